@@ -1,0 +1,36 @@
+# marinabench — two commands do all set-up: `make demo` and `make test`.
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+CONSTRAINTS := constraints/local-cpu.txt
+DEMO_DIR := demo
+
+.PHONY: demo test test-all lint clean-demo venv
+
+# Install torch first from the local CPU wheel, then the project under the same constraints,
+# so pip can never resolve a newer (CUDA) torch.
+$(VENV)/.installed: pyproject.toml $(CONSTRAINTS)
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -c $(CONSTRAINTS) torch==2.13.0
+	$(PY) -m pip install -q -c $(CONSTRAINTS) -e '.[dev]'
+	touch $@
+
+venv: $(VENV)/.installed
+
+test: $(VENV)/.installed
+	$(PY) -m pytest -q -m "not slow"
+
+test-all: $(VENV)/.installed
+	$(PY) -m pytest -q
+
+lint: $(VENV)/.installed
+	$(VENV)/bin/ruff check marinabench tests benchmarks
+
+demo: $(VENV)/.installed
+	$(VENV)/bin/marinabench gen-routes --layout nominal --train 40 --val 10 --test 10 --seed 0 --out $(DEMO_DIR)/routes --overwrite
+	$(VENV)/bin/marinabench map --layout nominal --routes $(DEMO_DIR)/routes --out $(DEMO_DIR)/map.png --overwrite
+	@echo "demo outputs in $(DEMO_DIR)/"
+
+clean-demo:
+	rm -rf $(DEMO_DIR)

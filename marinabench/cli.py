@@ -1,0 +1,192 @@
+"""The ``marinabench`` command line: argument parsing and error translation only.
+
+Library errors (bad layouts, settings, files) become a one-line message and exit code 2; no
+traceback. Heavy imports happen inside the commands, so ``marinabench --help`` is instant.
+"""
+
+from __future__ import annotations
+
+import functools
+import sys
+import time
+from pathlib import Path
+
+import click
+
+from .config import ConfigError
+
+
+class InputError(click.ClickException):
+    """Bad input (file, field or value): message and exit code 2."""
+
+    exit_code = 2
+
+
+def translate_errors(func):
+    """Turn library errors into :class:`InputError` (exit 2) with the library's message."""
+
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        try:
+            return func(*args, **kwargs)
+        except (ConfigError, FileExistsError, FileNotFoundError) as exc:
+            raise InputError(str(exc)) from None
+
+    return wrapper
+
+
+def _layout_option(multiple: bool = False):
+    return click.option(
+        "--layout", "layout", required=True, multiple=multiple, metavar="NAME|PATH",
+        help="Layout name (looked up in ./layouts) or path to a layout YAML file.",
+    )
+
+
+def _overwrite_option():
+    return click.option("--overwrite", is_flag=True, help="Replace existing output instead of refusing.")
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 100})
+@click.version_option(package_name="marinabench")
+def main():
+    """marinabench: benchmark learned sensor selection for maritime surveillance.
+
+    A simulated, georeferenced marina (cameras, LiDARs), a particle filter tracking one small
+    vessel, and a fair, matched-seed comparison of sensor-selection policies, zone by zone.
+
+    \b
+    Typical pipeline:
+      marinabench gen-routes --layout nominal --out routes/nominal
+      marinabench map --layout nominal --routes routes/nominal --out map.png
+    """
+
+
+# ------------------------------------------------------------------------------ layouts
+@main.group()
+def layout():
+    """Inspect and validate layouts."""
+
+
+@layout.command("check")
+@_layout_option()
+@translate_errors
+def layout_check(layout):
+    """Validate a layout and print a summary of its world (areas, zones, sensors)."""
+    from .geo import World
+
+    world = World.load(layout)
+    click.echo(f"layout {world.spec.name!r} ({world.source}) is valid")
+    click.echo(f"  anchor: lon {world.spec.anchor.lon_deg}, lat {world.spec.anchor.lat_deg}; frame {world.frame.proj4}")
+    g = world.grid
+    click.echo(f"  raster: {g.nx} x {g.ny} cells of {g.cell_m:g} m; domain {world.domain_area_km2:.2f} km2, "
+               f"open sea {world.sea_area_km2:.2f} km2 ({world.n_water_components} water component(s))")
+    for zid, area in world.zone_sea_area_km2().items():
+        click.echo(f"  zone {zid} ({world.zone_names[zid]}): {area:.3f} km2 of sea")
+    for s, (x, y) in zip(world.spec.sensors, world.sensor_xy_m):
+        click.echo(f"  sensor {s.name} ({s.type}) at x {x:.1f} m, y {y:.1f} m, height {s.height_m:g} m")
+
+
+# ------------------------------------------------------------------------------ routes
+@main.command("gen-routes")
+@_layout_option()
+@click.option("--train", "n_train", type=click.IntRange(min=0), default=8000, show_default=True,
+              help="Training routes.")
+@click.option("--val", "n_val", type=click.IntRange(min=0), default=1000, show_default=True,
+              help="Validation routes.")
+@click.option("--test", "n_test", type=click.IntRange(min=0), default=1000, show_default=True,
+              help="Test routes.")
+@click.option("--seed", type=int, default=0, show_default=True, help="Base seed; each route gets its own.")
+@click.option("--settings", "settings_path", type=click.Path(dir_okay=False), default=None,
+              help="YAML file overriding RouteSettings fields (speeds, clearance, distances...).")
+@click.option("--workers", type=click.IntRange(min=1), default=None,
+              help="Worker processes [default: all CPUs].")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True,
+              help="Output folder, e.g. routes/nominal.")
+@_overwrite_option()
+@click.option("--quiet", is_flag=True, help="No progress bar.")
+@translate_errors
+def gen_routes(layout, n_train, n_val, n_test, seed, settings_path, workers, out_dir, overwrite, quiet):
+    """Generate train/val/test route splits through the layout's open sea.
+
+    Shortest water paths with shore clearance, simplified to waypoints and smoothed with Dubins
+    curves within the turn-rate limit; speeds uniform in [2.5, 15] km/h. Writes compact parquet
+    files (Dubins segments, not samples) and a manifest with settings, seeds and checksums.
+    """
+    from .config import RouteSettings, load_settings
+    from .geo import World
+    from .routes import default_workers, write_splits
+
+    world = World.load(layout)
+    settings = load_settings(RouteSettings, settings_path) if settings_path else RouteSettings()
+    counts = {"train": n_train, "val": n_val, "test": n_test}
+    if sum(counts.values()) == 0:
+        raise InputError("nothing to generate: --train, --val and --test are all 0")
+    start = time.perf_counter()
+    manifest = write_splits(Path(out_dir), world, settings, counts, seed, workers=workers or default_workers(),
+                            overwrite=overwrite, progress=not quiet)
+    wall = time.perf_counter() - start
+    size = sum((Path(out_dir) / name).stat().st_size for name in manifest["files"]) / 1e6
+    for split, info in manifest["splits"].items():
+        click.echo(f"{split}: {info['n_routes']} routes, {info['total_samples']} samples at 1 s "
+                   f"({info['total_duration_s'] / 3600:.1f} h of vessel time)")
+    click.echo(f"wrote {out_dir} ({size:.2f} MB) in {wall:.1f} s")
+
+
+@main.command("routes-info")
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), required=True, help="Route folder.")
+@click.option("--split", type=click.Choice(["train", "val", "test"]), default="test", show_default=True)
+@_layout_option()
+@translate_errors
+def routes_info(routes_dir, split, layout):
+    """Summarise a route split: counts, speeds, lengths and the time share in each zone."""
+    from .geo import World
+    from .routes import RouteSplit, zone_time_shares
+
+    world = World.load(layout)
+    rs = RouteSplit(routes_dir, split)
+    r = rs.routes
+    click.echo(f"{routes_dir} [{split}]: {len(rs)} routes on layout {rs.layout!r}")
+    click.echo(f"  speed km/h: min {r.speed_mps.min() * 3.6:.2f}, mean {r.speed_mps.mean() * 3.6:.2f}, "
+               f"max {r.speed_mps.max() * 3.6:.2f}")
+    click.echo(f"  length m: mean {r.length_m.mean():.0f}; duration s: mean {r.duration_s.mean():.0f}, "
+               f"total {r.n_samples.sum()} samples")
+    shares = zone_time_shares(rs, world)
+    click.echo("  time share by zone: " + ", ".join(f"zone {z}: {100 * s:.1f} %" for z, s in shares.items()))
+
+
+# ------------------------------------------------------------------------------ figures
+@main.command("map")
+@_layout_option()
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default=None,
+              help="Route folder to draw an example route from.")
+@click.option("--split", type=click.Choice(["train", "val", "test"]), default="test", show_default=True)
+@click.option("--route", "route_id", type=int, default=0, show_default=True, help="Example route id.")
+@click.option("--out", "out_path", type=click.Path(dir_okay=False), required=True, help="PNG file to write.")
+@_overwrite_option()
+@translate_errors
+def map_cmd(layout, routes_dir, split, route_id, out_path, overwrite):
+    """Draw the site: land, breakwaters, zones, sensors with their coverage, and an example route."""
+    from .figures import plot_map
+    from .geo import World
+    from .routes import RouteSplit
+
+    out = Path(out_path)
+    if out.exists() and not overwrite:
+        raise InputError(f"{out} exists (pass --overwrite to replace it)")
+    world = World.load(layout)
+    samples = None
+    if routes_dir:
+        rs = RouteSplit(routes_dir, split)
+        if route_id not in set(rs.route_ids.tolist()):
+            raise InputError(f"{routes_dir}: split {split!r} has no route {route_id} (0..{len(rs) - 1})")
+        samples = rs.samples(route_id, world)
+    plot_map(world, out, route_samples=samples)
+    click.echo(f"wrote {out}")
+
+
+def run() -> None:  # pragma: no cover - console entry when run as a module
+    sys.exit(main())
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

@@ -1,0 +1,275 @@
+"""The georeferenced world: WGS84 ↔ local frame, land raster, water components, zones.
+
+Everything downstream runs in a local metric frame (x east, y north, metres): a transverse
+Mercator projection centred on the layout's anchor (scale 1 at the anchor, so distances within a
+few km are true to better than 1e-6). The land mask is a raster whose cells are land when their
+centre lies in a land or breakwater polygon; the *sea* is the water-connected component that
+touches the domain's border most, i.e. the open sea. Routes and evaluation live in the sea.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+import shapely
+from pyproj import Transformer
+from scipy import ndimage
+from shapely.geometry import MultiPolygon, Polygon, shape
+from shapely.ops import unary_union
+
+from .config import ConfigError, LayoutSpec, load_layout_spec
+
+#: GeoJSON ``properties.kind`` values the land file may use.
+LAND_KINDS = ("land", "breakwater")
+
+
+class LocalFrame:
+    """Transverse Mercator frame centred on a WGS84 anchor (x east, y north, metres)."""
+
+    def __init__(self, anchor_lon_deg: float, anchor_lat_deg: float):
+        self.anchor_lon_deg = float(anchor_lon_deg)
+        self.anchor_lat_deg = float(anchor_lat_deg)
+        self.proj4 = (
+            f"+proj=tmerc +lat_0={self.anchor_lat_deg!r} +lon_0={self.anchor_lon_deg!r} "
+            "+k=1 +x_0=0 +y_0=0 +ellps=WGS84 +units=m +no_defs"
+        )
+        self._fwd = Transformer.from_crs("EPSG:4326", self.proj4, always_xy=True)
+        self._inv = Transformer.from_crs(self.proj4, "EPSG:4326", always_xy=True)
+
+    def to_local(self, lon_deg, lat_deg) -> tuple[np.ndarray, np.ndarray]:
+        """WGS84 lon/lat (degrees, any shape) → local x, y (metres)."""
+        return self._fwd.transform(np.asarray(lon_deg, float), np.asarray(lat_deg, float))
+
+    def to_wgs84(self, x_m, y_m) -> tuple[np.ndarray, np.ndarray]:
+        """Local x, y (metres, any shape) → WGS84 lon, lat (degrees)."""
+        return self._inv.transform(np.asarray(x_m, float), np.asarray(y_m, float))
+
+    def polygon_to_local(self, geom):
+        """Shapely geometry in lon/lat → the same geometry in local metres."""
+        return shapely.transform(geom, lambda c: np.column_stack(self.to_local(c[:, 0], c[:, 1])))
+
+    def polygon_to_wgs84(self, geom):
+        """Shapely geometry in local metres → lon/lat."""
+        return shapely.transform(geom, lambda c: np.column_stack(self.to_wgs84(c[:, 0], c[:, 1])))
+
+
+@dataclass(frozen=True)
+class Grid:
+    """A regular raster: cell (row i, col j) has centre (x0 + (j+½)·cell, y0 + (i+½)·cell).
+
+    Row 0 is the southern edge (y increases with the row index).
+    """
+
+    x0_m: float
+    """West edge of the raster, metres."""
+    y0_m: float
+    """South edge of the raster, metres."""
+    cell_m: float
+    """Cell size, metres."""
+    nx: int
+    """Number of columns."""
+    ny: int
+    """Number of rows."""
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return (self.ny, self.nx)
+
+    @property
+    def bounds(self) -> tuple[float, float, float, float]:
+        """(xmin, ymin, xmax, ymax) in metres."""
+        return (self.x0_m, self.y0_m, self.x0_m + self.nx * self.cell_m, self.y0_m + self.ny * self.cell_m)
+
+    def centres(self) -> tuple[np.ndarray, np.ndarray]:
+        """Cell-centre coordinates, each (ny, nx)."""
+        xs = self.x0_m + (np.arange(self.nx) + 0.5) * self.cell_m
+        ys = self.y0_m + (np.arange(self.ny) + 0.5) * self.cell_m
+        return np.meshgrid(xs, ys)
+
+    def index(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Rows, columns and an inside-the-raster mask for points ``xy`` (..., 2)."""
+        xy = np.asarray(xy, float)
+        j = np.floor((xy[..., 0] - self.x0_m) / self.cell_m).astype(np.int64)
+        i = np.floor((xy[..., 1] - self.y0_m) / self.cell_m).astype(np.int64)
+        inside = (i >= 0) & (i < self.ny) & (j >= 0) & (j < self.nx)
+        return np.clip(i, 0, self.ny - 1), np.clip(j, 0, self.nx - 1), inside
+
+    def lookup(self, raster: np.ndarray, xy: np.ndarray, outside):
+        """Raster values at points ``xy`` (..., 2); ``outside`` where a point is off the raster."""
+        i, j, inside = self.index(xy)
+        return np.where(inside, raster[i, j], outside)
+
+    def cell_centre(self, i, j) -> np.ndarray:
+        """Centre (x, y) of cells (i, j), shape (..., 2)."""
+        i = np.asarray(i)
+        j = np.asarray(j)
+        return np.stack([self.x0_m + (j + 0.5) * self.cell_m, self.y0_m + (i + 0.5) * self.cell_m], -1)
+
+
+def read_land_file(path: Path) -> tuple[list[Polygon], list[Polygon]]:
+    """Land and breakwater polygons (lon/lat) from a GeoJSON FeatureCollection (RFC 7946)."""
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise ConfigError(path, "", f"cannot read land file ({exc.strerror or exc})") from None
+    except json.JSONDecodeError as exc:
+        raise ConfigError(path, "", f"not valid JSON (line {exc.lineno}, column {exc.colno})") from None
+    if not isinstance(data, dict) or data.get("type") != "FeatureCollection":
+        raise ConfigError(path, "type", "expected a GeoJSON FeatureCollection")
+    features = data.get("features")
+    if not isinstance(features, list) or not features:
+        raise ConfigError(path, "features", "expected a non-empty list of features")
+    land, breakwaters = [], []
+    for k, feat in enumerate(features):
+        where = f"features[{k}]"
+        if not isinstance(feat, dict) or feat.get("type") != "Feature":
+            raise ConfigError(path, where, "expected a GeoJSON Feature")
+        kind = (feat.get("properties") or {}).get("kind", "land")
+        if kind not in LAND_KINDS:
+            raise ConfigError(path, f"{where}.properties.kind", f"expected one of {list(LAND_KINDS)}, got {kind!r}")
+        try:
+            geom = shape(feat.get("geometry"))
+        except Exception as exc:  # shapely raises several types for malformed geometry
+            raise ConfigError(path, f"{where}.geometry", f"not a valid GeoJSON geometry ({exc})") from None
+        if not isinstance(geom, (Polygon, MultiPolygon)):
+            raise ConfigError(path, f"{where}.geometry", f"expected Polygon or MultiPolygon, got {geom.geom_type}")
+        coords = shapely.get_coordinates(geom)
+        if not (np.all(np.abs(coords[:, 0]) <= 180) and np.all(np.abs(coords[:, 1]) <= 90)):
+            raise ConfigError(path, f"{where}.geometry", "coordinates must be [lon, lat] in degrees (WGS84)")
+        if not geom.is_valid:
+            raise ConfigError(path, f"{where}.geometry", f"invalid polygon ({shapely.is_valid_reason(geom)})")
+        parts = list(geom.geoms) if isinstance(geom, MultiPolygon) else [geom]
+        (breakwaters if kind == "breakwater" else land).extend(parts)
+    return land, breakwaters
+
+
+class World:
+    """A loaded layout: frame, land/breakwater polygons, rasters, zones and sensor positions.
+
+    Build with :meth:`World.load`. All point queries take arrays ``xy`` shaped (..., 2) in local
+    metres and return arrays shaped (...).
+    """
+
+    def __init__(self, spec: LayoutSpec, source: Path):
+        self.spec = spec
+        self.source = Path(source)
+        self.frame = LocalFrame(spec.anchor.lon_deg, spec.anchor.lat_deg)
+        land_path = (self.source.parent / spec.land_file).resolve()
+        land_ll, breakwater_ll = read_land_file(land_path)
+        self.land_file = land_path
+        self.land_polygons = [self.frame.polygon_to_local(p) for p in land_ll]
+        self.breakwater_polygons = [self.frame.polygon_to_local(p) for p in breakwater_ll]
+        self.solid = unary_union(self.land_polygons + self.breakwater_polygons)
+        self.zones = {z.id: self.frame.polygon_to_local(Polygon(z.polygon)) for z in spec.zones}
+        for z in spec.zones:
+            if not self.zones[z.id].is_valid:
+                raise ConfigError(self.source, f"zones[id={z.id}].polygon", "self-intersecting polygon")
+        self.zone_names = {z.id: z.name for z in spec.zones}
+        lon = np.array([s.lon_deg for s in spec.sensors])
+        lat = np.array([s.lat_deg for s in spec.sensors])
+        self.sensor_xy_m = np.column_stack(self.frame.to_local(lon, lat))
+        self.grid = self._make_grid()
+        self._rasterise()
+        self._validate()
+
+    @classmethod
+    def load(cls, name_or_path: str | Path) -> World:
+        """Load and validate a layout by name ('nominal') or path; raises ConfigError."""
+        spec, path = load_layout_spec(name_or_path)
+        return cls(spec, path)
+
+    # ---------------------------------------------------------------- construction
+    def _make_grid(self) -> Grid:
+        xmin, ymin, xmax, ymax = unary_union(list(self.zones.values())).bounds
+        cell = self.spec.raster_cell_m
+        # Whole cells inside the zones' bounding box (5 cm slack for lon/lat rounding).
+        x0, y0 = np.ceil((xmin - 0.05) / cell) * cell, np.ceil((ymin - 0.05) / cell) * cell
+        nx = int(np.floor((xmax + 0.05 - x0) / cell))
+        ny = int(np.floor((ymax + 0.05 - y0) / cell))
+        return Grid(float(x0), float(y0), float(cell), nx, ny)
+
+    def _rasterise(self) -> None:
+        cx, cy = self.grid.centres()
+        self.land = shapely.contains_xy(self.solid, cx, cy)
+        labels, n = ndimage.label(~self.land)  # 4-connectivity: diagonal gaps do not connect water
+        self.water_labels = labels
+        border = np.concatenate([labels[0], labels[-1], labels[:, 0], labels[:, -1]])
+        border = border[border > 0]
+        if border.size == 0:
+            raise ConfigError(self.source, "zones", "no water reaches the edge of the zones' extent (no open sea)")
+        self.sea_label = int(np.bincount(border).argmax())
+        self.n_water_components = int(n)
+        self.sea = labels == self.sea_label
+        # Distance from each sea cell centre to the nearest non-sea cell centre, minus half a cell:
+        # an estimate of the distance to the shore line.
+        dist = ndimage.distance_transform_edt(self.sea, sampling=self.grid.cell_m)
+        self.shore_distance_m = np.where(self.sea, np.maximum(dist - 0.5 * self.grid.cell_m, 0.0), 0.0)
+        zone_raster = np.zeros(self.grid.shape, np.int16)
+        for zid in reversed(list(self.zones)):  # first listed zone wins where zones overlap
+            inside = shapely.contains_xy(self.zones[zid], cx, cy)
+            zone_raster[inside] = zid
+        self.zone_raster = zone_raster
+
+    def _validate(self) -> None:
+        uncovered = self.sea & (self.zone_raster == 0)
+        if uncovered.any():
+            i, j = np.argwhere(uncovered)[0]
+            x, y = self.grid.cell_centre(i, j)
+            lon, lat = self.frame.to_wgs84(x, y)
+            raise ConfigError(
+                self.source,
+                "zones",
+                f"zones do not cover the water area: {int(uncovered.sum())} sea cells are in no zone "
+                f"(e.g. lon {float(lon):.6f}, lat {float(lat):.6f})",
+            )
+        on_land = shapely.contains_xy(self.solid, self.sensor_xy_m[:, 0], self.sensor_xy_m[:, 1])
+        # Tolerate mounts on the very edge of a quay or breakwater (within one raster cell).
+        near = shapely.distance(self.solid, shapely.points(self.sensor_xy_m)) <= self.grid.cell_m
+        for k, s in enumerate(self.spec.sensors):
+            if not (on_land[k] or near[k]):
+                raise ConfigError(
+                    self.source,
+                    f"sensors[{k}]",
+                    f"sensor {s.name!r} at lon {s.lon_deg}, lat {s.lat_deg} is in the sea; fixed "
+                    "sensors must stand on land or a breakwater",
+                )
+
+    # ---------------------------------------------------------------- point queries
+    def is_land(self, xy) -> np.ndarray:
+        """True where the raster cell is land or breakwater; points off the raster count as land."""
+        return self.grid.lookup(self.land, xy, True)
+
+    def is_sea(self, xy) -> np.ndarray:
+        """True where the point lies in the open-sea water component (routes live here)."""
+        return self.grid.lookup(self.sea, xy, False)
+
+    def zone_of(self, xy) -> np.ndarray:
+        """Zone id at each point (0 = outside every zone or off the raster), int16."""
+        return self.grid.lookup(self.zone_raster, xy, 0).astype(np.int16)
+
+    def shore_distance(self, xy) -> np.ndarray:
+        """Approximate distance to the nearest non-sea cell (0 on land / off raster), metres."""
+        return self.grid.lookup(self.shore_distance_m, xy, 0.0)
+
+    # ---------------------------------------------------------------- summaries
+    @cached_property
+    def zone_ids(self) -> list[int]:
+        return sorted(self.zones)
+
+    @property
+    def sea_area_km2(self) -> float:
+        return float(self.sea.sum()) * self.grid.cell_m**2 / 1e6
+
+    @property
+    def domain_area_km2(self) -> float:
+        xmin, ymin, xmax, ymax = self.grid.bounds
+        return (xmax - xmin) * (ymax - ymin) / 1e6
+
+    def zone_sea_area_km2(self) -> dict[int, float]:
+        """Sea area per zone, km²."""
+        a = self.grid.cell_m**2 / 1e6
+        return {z: float(((self.zone_raster == z) & self.sea).sum()) * a for z in self.zone_ids}
