@@ -18,17 +18,10 @@ zones:
 - id: 2
   name: near-shore approach
   polygon:
-  - [34.0008975, 34.9777648]
-  - [33.9988662, 34.9775404]
-  - [33.9961634, 34.9778541]
-  - [33.9939052, 34.9782974]
-  - [33.9884115, 34.9783799]
-  - [33.9856192, 34.9788031]
-  - [33.9832511, 34.978731]
-  - [33.9805485, 34.9791334]
-  - [33.9805477, 34.9846544]
-  - [34.0024523, 34.9846544]
-  - [34.0024514, 34.978191]
+  - [33.9986183, 34.9765422]
+  - [33.998619, 34.9846546]
+  - [33.9849286, 34.9846547]
+  - [33.9849293, 34.9765422]
 - id: 3
   name: far field offshore
   polygon:
@@ -37,11 +30,14 @@ zones:
   - [33.9805477, 34.9846544]
   - [33.9805495, 34.9711336]
 sensors:
-- {type: camera, name: cam_marina, lon_deg: 33.9890906, lat_deg: 34.9824014, height_m: 15.0, yaw_deg: 135.0,
-  pitch_deg: 6.0, fx_px: 1400.0, fy_px: 1400.0, width_px: 1920, height_px: 1080, cx_px: 960.0, cy_px: 540.0}
-- {type: camera, name: cam_west, lon_deg: 33.9838335, lat_deg: 34.9833476, height_m: 30.0, yaw_deg: 170.0,
-  pitch_deg: 1.5, fx_px: 2000.0, fy_px: 2000.0, width_px: 1920, height_px: 1080, cx_px: 960.0, cy_px: 540.0}
+- {type: camera, name: cam_marina, lon_deg: 33.9891453, lat_deg: 34.9828701, height_m: 15.0, yaw_deg: 140.0,
+  pitch_deg: 15.0, fx_px: 400.0, fy_px: 400.0, width_px: 1280, height_px: 720, cx_px: 640.0, cy_px: 360.0,
+  min_length_px: 6.0}
+- {type: camera, name: cam_west, lon_deg: 33.9838335, lat_deg: 34.9833476, height_m: 30.0, yaw_deg: 150.0,
+  pitch_deg: 1.0, fx_px: 1500.0, fy_px: 1500.0, width_px: 1920, height_px: 1080, cx_px: 960.0, cy_px: 540.0,
+  min_length_px: 6.0}
 - {type: camera, name: cam_east, lon_deg: 33.9991664, lat_deg: 34.9821758, height_m: 25.0, yaw_deg: 200.0,
-  pitch_deg: 1.5, fx_px: 2000.0, fy_px: 2000.0, width_px: 1920, height_px: 1080, cx_px: 960.0, cy_px: 540.0}
+  pitch_deg: 1.0, fx_px: 1500.0, fy_px: 1500.0, width_px: 1920, height_px: 1080, cx_px: 960.0, cy_px: 540.0,
+  min_length_px: 6.0}
 - {type: lidar, name: lidar_entrance, lon_deg: 33.9933618, lat_deg: 34.980238, height_m: 6.0}
 - {type: lidar, name: lidar_basin, lon_deg: 33.9910619, lat_deg: 34.9817253, height_m: 6.0}

@@ -60,7 +60,7 @@ def plot_map(world: World, out_path: str | Path, route_samples=None) -> Path:
         _draw_polygon(ax, zone, facecolor="none", edgecolor=ZONE_COLOURS.get(zid, "k"), lw=1.4, ls="--",
                       label=f"Zone {zid}: {world.zone_names[zid]}", zorder=3)
     xs, ys, cov = sensor_coverage(world, sensors)
-    for k, s in enumerate(sensors):
+    for k in range(len(sensors)):
         colour = SENSOR_COLOURS[k % len(SENSOR_COLOURS)]
         if cov[k].any():
             ax.contourf(xs, ys, cov[k].astype(float), levels=[0.5, 1.5], colors=[colour], alpha=0.18, zorder=1)
@@ -92,7 +92,7 @@ def plot_map(world: World, out_path: str | Path, route_samples=None) -> Path:
     lon, lat = world.spec.anchor.lon_deg, world.spec.anchor.lat_deg
     ax.set_title(f"Layout '{world.spec.name}' — local frame at {lat:.4f}°N, {lon:.4f}°E\n"
                  "(shaded: sensor coverage of the vessel)", fontsize=9)
-    ax.legend(loc="lower left", fontsize=6, framealpha=0.9, ncol=2)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), fontsize=6.5, ncol=3, frameon=False)
     ax.tick_params(labelsize=7)
     fig.tight_layout()
     out_path = Path(out_path)

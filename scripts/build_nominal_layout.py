@@ -33,14 +33,16 @@ BREAKWATERS = {  # centre lines and half-widths (m)
     "central jetty": ([(-40, 150), (-40, 20)], 10.0),
 }
 
-CAMERA = dict(width_px=1920, height_px=1080, cx_px=960.0, cy_px=540.0)
-SENSORS = [
-    dict(type="camera", name="cam_marina", xy=(-220, 100), height_m=15.0, yaw_deg=135.0,
-         pitch_deg=6.0, fx_px=1400.0, fy_px=1400.0, **CAMERA),
-    dict(type="camera", name="cam_west", xy=(-700, 205), height_m=30.0, yaw_deg=170.0,
-         pitch_deg=1.5, fx_px=2000.0, fy_px=2000.0, **CAMERA),
+# A detector needs about 6 px of hull: this, not the horizon, bounds each camera's reach.
+CAMERA = dict(width_px=1920, height_px=1080, cx_px=960.0, cy_px=540.0, min_length_px=6.0)
+WIDE_CAMERA = dict(width_px=1280, height_px=720, cx_px=640.0, cy_px=360.0, min_length_px=6.0)
+SENSORS = [  # wide basin camera, two long-range coastal cameras, two LiDARs inside the marina
+    dict(type="camera", name="cam_marina", xy=(-215, 152), height_m=15.0, yaw_deg=140.0,
+         pitch_deg=15.0, fx_px=400.0, fy_px=400.0, **WIDE_CAMERA),
+    dict(type="camera", name="cam_west", xy=(-700, 205), height_m=30.0, yaw_deg=150.0,
+         pitch_deg=1.0, fx_px=1500.0, fy_px=1500.0, **CAMERA),
     dict(type="camera", name="cam_east", xy=(700, 75), height_m=25.0, yaw_deg=200.0,
-         pitch_deg=1.5, fx_px=2000.0, fy_px=2000.0, **CAMERA),
+         pitch_deg=1.0, fx_px=1500.0, fy_px=1500.0, **CAMERA),
     dict(type="lidar", name="lidar_entrance", xy=(170, -140), height_m=6.0),
     dict(type="lidar", name="lidar_basin", xy=(-40, 25), height_m=6.0),
 ]
@@ -60,7 +62,7 @@ def main() -> None:
     (ROOT / "layouts" / "nominal_land.geojson").write_text(json.dumps(geojson, indent=1) + "\n")
 
     zone1 = box(-240, -250, 190, 200)
-    zone2 = land.buffer(500.0).intersection(DOMAIN).simplify(10.0)
+    zone2 = box(-600, -550, 650, 350)  # the approach to the marina, within ~0.5 km of the entrance
     zones = [(1, "marina basin and entrance", zone1), (2, "near-shore approach", zone2),
              (3, "far field offshore", DOMAIN)]
 

@@ -81,7 +81,8 @@ def test_sensor_in_the_sea_is_rejected(tmp_path):
 
 def test_zones_must_cover_the_water(tmp_path):
     def mutate(d):
-        d["zones"] = [z for z in d["zones"] if z["id"] != 3]  # drop the far field
+        far = d["zones"][2]
+        far["polygon"] = far["polygon"][:3]  # a triangle: same extent, half the far field uncovered
 
     with pytest.raises(ConfigError, match="zones do not cover the water area"):
         World.load(_copy_layout(tmp_path, mutate))

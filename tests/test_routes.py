@@ -10,7 +10,14 @@ import pytest
 
 from marinabench import dubins
 from marinabench.config import RouteSettings
-from marinabench.routes import SPLITS, RouteGenerator, RouteSplit, route_seed, write_splits, zone_time_shares
+from marinabench.routes import (
+    SPLITS,
+    RouteGenerator,
+    RouteSplit,
+    route_seed,
+    write_splits,
+    zone_time_shares,
+)
 from tests.conftest import TINY_COUNTS
 
 
