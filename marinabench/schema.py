@@ -1,0 +1,127 @@
+"""The per-step log: one row per episode step, the single source of truth for its columns.
+
+Written by rollouts (``marinabench compare``) as a hive-partitioned parquet dataset
+(``layout=…/selector=…/part-*.parquet``), read by metrics and statistics. Every step of an
+episode is a row, bootstrap steps included (``decision`` is False there: the simulator, not the
+selector, chose all sensors on). ``check_steps`` validates a table read back.
+"""
+
+from __future__ import annotations
+
+import pyarrow as pa
+
+#: Sentinel for "not applicable" in float columns (e.g. the estimate before initialisation): NaN.
+STEP_SCHEMA = pa.schema(
+    [
+        pa.field("layout", pa.string(), metadata={"doc": "layout name"}),
+        pa.field("selector", pa.string(), metadata={"doc": "selector name, e.g. 'eig', 'policy'"}),
+        pa.field("split", pa.string(), metadata={"doc": "route split: train, val or test"}),
+        pa.field("route_id", pa.int32(), metadata={"doc": "route index within the split"}),
+        pa.field(
+            "seed",
+            pa.int64(),
+            metadata={"doc": "base seed of the rollout (episode streams derive from it)"},
+        ),
+        pa.field("t_s", pa.float64(), metadata={"doc": "time since route start, s"}),
+        pa.field("zone", pa.int16(), metadata={"doc": "zone id of the true position (0 = none)"}),
+        pa.field("truth_x_m", pa.float64(), metadata={"doc": "true x (east), m"}),
+        pa.field("truth_y_m", pa.float64(), metadata={"doc": "true y (north), m"}),
+        pa.field(
+            "est_x_m", pa.float64(), metadata={"doc": "PF estimate x, m (NaN when not initialised)"}
+        ),
+        pa.field(
+            "est_y_m", pa.float64(), metadata={"doc": "PF estimate y, m (NaN when not initialised)"}
+        ),
+        pa.field(
+            "err_m",
+            pa.float64(),
+            metadata={"doc": "position error |est - truth|, m (NaN when not initialised)"},
+        ),
+        pa.field("lost", pa.bool_(), metadata={"doc": "not initialised, or err_m > d_lost (50 m)"}),
+        pa.field(
+            "pf_initialized", pa.bool_(), metadata={"doc": "filter initialised after this step"}
+        ),
+        pa.field(
+            "decision",
+            pa.bool_(),
+            metadata={"doc": "the selector chose this step's sensors (False in bootstrap)"},
+        ),
+        pa.field(
+            "covered",
+            pa.bool_(),
+            metadata={"doc": "some *active* sensor geometrically covers the truth"},
+        ),
+        pa.field(
+            "observable",
+            pa.bool_(),
+            metadata={"doc": "M_t: some sensor (any) geometrically covers the truth"},
+        ),
+        pa.field(
+            "action", pa.int32(), metadata={"doc": "bitmask of active sensors (bit k = sensor k)"}
+        ),
+        pa.field(
+            "detected", pa.int32(), metadata={"doc": "bitmask of active sensors that detected"}
+        ),
+        pa.field("n_measurements", pa.int16(), metadata={"doc": "detections passed to the filter"}),
+        pa.field("n_missed", pa.int16(), metadata={"doc": "missed-detection updates applied"}),
+        pa.field(
+            "gated", pa.int16(), metadata={"doc": "detections rejected by the Mahalanobis gate"}
+        ),
+        pa.field("resampled", pa.bool_(), metadata={"doc": "systematic resampling happened"}),
+        pa.field(
+            "diverged",
+            pa.bool_(),
+            metadata={"doc": "filter declared diverged (re-bootstrap follows)"},
+        ),
+        pa.field(
+            "h_prior_bits",
+            pa.float64(),
+            metadata={"doc": "Gaussian entropy after prediction, bits"},
+        ),
+        pa.field(
+            "h_post_bits", pa.float64(), metadata={"doc": "Gaussian entropy after the update, bits"}
+        ),
+        pa.field(
+            "ig_bits",
+            pa.float64(),
+            metadata={"doc": "realised information gain h_prior - h_post, bits"},
+        ),
+        pa.field("reward", pa.float64(), metadata={"doc": "M_t * clip(ig / log2(N_p), -1, 1)"}),
+        pa.field(
+            "select_time_s",
+            pa.float64(),
+            metadata={"doc": "wall time of the selection, s (per episode share)"},
+        ),
+    ]
+)
+
+STEP_COLUMNS = tuple(STEP_SCHEMA.names)
+EPISODE_KEYS = ("layout", "selector", "split", "route_id", "seed")
+"""Columns that identify an episode; with ``t_s`` they identify a row."""
+
+
+class SchemaError(ValueError):
+    """A step table does not match :data:`STEP_SCHEMA`."""
+
+
+def check_steps(table: pa.Table, source: str = "<steps>") -> pa.Table:
+    """Validate that ``table`` has every column of :data:`STEP_SCHEMA` with a compatible type.
+
+    Returns the table cast to the schema's types and column order (extra columns are dropped);
+    raises :class:`SchemaError` naming ``source`` and the offending column.
+    """
+    missing = [n for n in STEP_COLUMNS if n not in table.column_names]
+    if missing:
+        raise SchemaError(f"{source}: missing step-log columns {missing}")
+    cols = []
+    for f in STEP_SCHEMA:
+        col = table[f.name]
+        if col.type != f.type:  # e.g. hive partition columns come back dictionary-encoded
+            try:
+                col = col.cast(f.type)
+            except (pa.ArrowInvalid, pa.ArrowNotImplementedError):
+                raise SchemaError(
+                    f"{source}: column {f.name!r} has type {col.type}, expected {f.type}"
+                ) from None
+        cols.append(col)
+    return pa.table(cols, schema=STEP_SCHEMA)

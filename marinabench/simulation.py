@@ -1,0 +1,336 @@
+"""The batched episode core: truth playback, matched sensor draws, particle filter, reward, features.
+
+One :class:`Simulation` holds ``B`` episode *slots* and steps them together; the Gymnasium env
+(B = 1), the SB3 vector env (B = n_envs) and the rollouts (B = many) all drive this one class, so
+there is a single code path for the physics.
+
+An episode is one route of a split under one seed. Its random streams are keyed (see
+:mod:`marinabench.rng`): sensor ``k``'s detection uniform and noise normals at step ``t`` depend
+only on ``(seed, layout, split, route_id, k, t)``, whatever the selector does, so every selector
+sees the same draw for the same sensor at the same step (matched seeds); the tracker has its own
+stream ``(seed, layout, split, route_id, "tracker")``.
+
+Step order at time index ``t`` (truth sample ``t``, ``t_s = t · dt``):
+
+1. the filter predicts from ``t - 1`` to ``t`` (initialised slots);
+2. the selector chooses the active sensors (bootstrap slots: all sensors, chosen by the simulator);
+3. every active sensor draws its detection from its own stream; detections update the filter in
+   sensor order (Mahalanobis-gated), active sensors that missed apply the missed-detection update;
+4. realised IG = H(prior) − H(posterior); reward ``r = M_t · clip(IG / log2 N_p, −1, 1)`` with
+   ``M_t`` = some sensor (any, active or not) geometrically covers the true position;
+5. the next observation is built from the posterior belief and the detection history.
+
+The episode ends after the last truth sample. Slots whose filter is not initialised (episode start,
+or after divergence) are stepped by the simulator with all sensors on until three consecutive
+detection steps initialise it; the selector is asked only when a slot is initialised.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import rng, tracker
+from .features import FeatureConfig, FeatureHistory, build_observation, observation_size
+from .geo import World
+from .routes import RouteSplit
+from .sensors import build_sensors
+from .tracker import ParticleBelief, TrackerConfig
+
+SENSOR_SUBSTREAM_DETECT = 0
+"""Sensor-stream substream of the detection uniform (1 per step)."""
+SENSOR_SUBSTREAM_NOISE = 1
+"""Sensor-stream substream of the measurement-noise normals (2 per step)."""
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """Simulation settings that are not the tracker's or the features'."""
+
+    d_lost_m: float = 50.0
+    """Position error above which a step counts as lost (m), for the step records."""
+    tracker: TrackerConfig = field(default_factory=TrackerConfig)
+    """Particle filter."""
+    features: FeatureConfig = field(default_factory=FeatureConfig)
+    """Observation normalisation."""
+
+
+@dataclass(frozen=True)
+class Episode:
+    """One (layout, split, route, seed) episode and its 1 s ground truth."""
+
+    layout: str
+    split: str
+    route_id: int
+    seed: int
+    truth_xy_m: np.ndarray
+    """(T, 2) true positions."""
+    zone: np.ndarray
+    """(T,) zone ids."""
+    dt_s: float = 1.0
+
+    @property
+    def n_steps(self) -> int:
+        return int(self.truth_xy_m.shape[0])
+
+    @classmethod
+    def from_split(cls, split: RouteSplit, route_id: int, seed: int, world: World) -> Episode:
+        """Episode for ``route_id`` of ``split`` (its truth sampled at the split's dt)."""
+        df = split.samples(route_id, world)
+        return cls(
+            split.layout,
+            split.split,
+            int(route_id),
+            int(seed),
+            np.ascontiguousarray(df[["x_m", "y_m"]].to_numpy()),
+            df["zone"].to_numpy(np.int16),
+            split.settings.dt_s,
+        )
+
+
+def information_reward(ig_bits: np.ndarray, observable: np.ndarray, n_particles: int) -> np.ndarray:
+    """r = M_t · clip(I / log2 N_p, −1, 1); NaN IG (filter not tracking) gives 0."""
+    ig = np.nan_to_num(np.asarray(ig_bits, float), nan=0.0)
+    return np.asarray(observable, float) * np.clip(ig / math.log2(n_particles), -1.0, 1.0)
+
+
+def episode_keys(ep: Episode, layout: str, n_sensors: int) -> tuple[np.uint64, np.ndarray]:
+    """The tracker key and the (N,) sensor keys of an episode (layout name enters the key)."""
+    tkey = rng.tracker_key(ep.seed, layout, ep.split, ep.route_id)
+    skeys = np.array(
+        [rng.sensor_key(ep.seed, layout, ep.split, ep.route_id, k) for k in range(n_sensors)],
+        dtype=np.uint64,
+    )
+    return tkey, skeys
+
+
+@dataclass
+class StepRecord:
+    """Per-slot outcome of one simulated step, for the rows that were stepped (arrays over R rows)."""
+
+    rows: np.ndarray
+    t_index: np.ndarray
+    decision: np.ndarray
+    action: np.ndarray
+    detected: np.ndarray
+    observable: np.ndarray
+    covered: np.ndarray
+    result: tracker.StepResult
+    reward: np.ndarray
+    truth_xy_m: np.ndarray
+    zone: np.ndarray
+    n_missed: np.ndarray
+
+
+class Simulation:
+    """``n_slots`` episodes stepped together on one world (see the module docstring)."""
+
+    def __init__(self, world: World, n_slots: int, config: SimConfig | None = None):
+        self.world = world
+        self.config = config or SimConfig()
+        self.tc = self.config.tracker
+        self.sensors = build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
+        self.sensor_names = [s.name for s in self.sensors]
+        self.n_sensors = N = len(self.sensors)
+        self.n_slots = B = int(n_slots)
+        self.obs_size = observation_size(N)
+        self.ig_norm_bits = math.log2(self.tc.n_particles)
+        self.bounds_m = world.grid.bounds
+        self.belief = ParticleBelief.empty(B, self.tc)
+        self.history = FeatureHistory(B, N, self.config.features)
+        self.tracker_keys = np.zeros(B, np.uint64)
+        self.sensor_keys = np.zeros((B, N), np.uint64)
+        self.t = np.zeros(B, np.int64)
+        self.n_steps = np.zeros(B, np.int64)
+        self.loaded = np.zeros(B, bool)
+        self.done = np.ones(B, bool)
+        self.episodes: list[Episode | None] = [None] * B
+        self._truth = np.zeros((B, 1, 2))
+        self._zone = np.zeros((B, 1), np.int16)
+        self.estimate = np.full((B, 4), np.nan)
+        self.spread_m = np.full(B, np.nan)
+        self.obs = np.zeros((B, self.obs_size), np.float32)
+        self.all_on = np.ones(N, bool)
+
+    # ------------------------------------------------------------------ loading
+    def load(self, slots, episodes: list[Episode]) -> None:
+        """Put ``episodes`` into ``slots`` (fresh filter and history, t = 0); no step is taken."""
+        slots = np.asarray(slots, np.int64)
+        T = max(ep.n_steps for ep in episodes)
+        if T > self._truth.shape[1]:
+            grow = max(T, 2 * self._truth.shape[1])
+            truth = np.zeros((self.n_slots, grow, 2))
+            zone = np.zeros((self.n_slots, grow), np.int16)
+            truth[:, : self._truth.shape[1]] = self._truth
+            zone[:, : self._zone.shape[1]] = self._zone
+            self._truth, self._zone = truth, zone
+        for b, ep in zip(slots, episodes):
+            self._truth[b, : ep.n_steps] = ep.truth_xy_m
+            self._zone[b, : ep.n_steps] = ep.zone
+            self._truth[b, ep.n_steps :] = ep.truth_xy_m[-1]
+            self.tracker_keys[b], self.sensor_keys[b] = episode_keys(
+                ep, self.world.spec.name, self.n_sensors
+            )
+            self.n_steps[b] = ep.n_steps
+            self.episodes[b] = ep
+        self.t[slots] = 0
+        self.loaded[slots] = True
+        self.done[slots] = False
+        self.belief.reset(slots)
+        self.history.reset(slots)
+        self.estimate[slots] = np.nan
+        self.spread_m[slots] = np.nan
+
+    # ------------------------------------------------------------------ queries
+    @property
+    def needs_decision(self) -> np.ndarray:
+        """(B,) slots waiting for the selector: loaded, not done, filter initialised."""
+        return self.loaded & ~self.done & self.belief.initialized
+
+    @property
+    def in_bootstrap(self) -> np.ndarray:
+        """(B,) slots the simulator steps itself: loaded, not done, filter not initialised."""
+        return self.loaded & ~self.done & ~self.belief.initialized
+
+    def truth_now(self, rows: np.ndarray) -> np.ndarray:
+        """(R, 2) true positions of ``rows`` at their current step."""
+        return self._truth[rows, self.t[rows]]
+
+    # ------------------------------------------------------------------ stepping
+    def _sub_belief(self, rows: np.ndarray):
+        if rows.size == self.n_slots:
+            return self.belief, False
+        return self.belief.select(rows), True
+
+    def predict(self, rows: np.ndarray):
+        """Phase 1 of a step for ``rows``: predict their filters; returns (sub-belief, H(prior))."""
+        belief, is_copy = self._sub_belief(rows)
+        h_prior = tracker.predict_step(belief, self.tracker_keys[rows], self.t[rows], self.tc)
+        return belief, is_copy, h_prior
+
+    def update(
+        self,
+        rows: np.ndarray,
+        belief,
+        is_copy: bool,
+        h_prior: np.ndarray,
+        action: np.ndarray,
+        decision: np.ndarray,
+    ) -> StepRecord:
+        """Phase 2 for ``rows``: sensing with ``action`` (R, N) bool, update, reward, features."""
+        R, N = rows.size, self.n_sensors
+        t = self.t[rows]
+        truth = self._truth[rows, t]
+        keys = self.sensor_keys[rows].reshape(-1)
+        counters = np.repeat(t, N)
+        u = rng.keyed_uniforms(keys, counters, 1, SENSOR_SUBSTREAM_DETECT).reshape(R, N)
+        nrm = rng.keyed_normals(keys, counters, 2, SENSOR_SUBSTREAM_NOISE).reshape(R, N, 2)
+        z = np.zeros((R, N, 2))
+        Rm = np.zeros((R, N, 2, 2))
+        Rm[:, :, 0, 0] = Rm[:, :, 1, 1] = 1.0
+        detected = np.zeros((R, N), bool)
+        covers_truth = np.zeros((R, N), bool)
+        for k, s in enumerate(self.sensors):
+            covers_truth[:, k] = s.covers(truth)
+            act = action[:, k]
+            if not act.any():
+                continue
+            det, zk, Rk = s.measure(truth, u[:, k], nrm[:, k])
+            det &= act
+            detected[:, k] = det
+            z[det, k] = zk[det]
+            Rm[det, k] = Rk[det]
+        missing = action & ~detected
+        missed = missing.any(axis=1) & belief.initialized
+        p_d = None
+        if missed.any():
+            keep = np.ones((R, belief.n_particles))
+            xy = belief.particles[..., :2]
+            for k in np.flatnonzero(missing[missed].any(axis=0)):
+                pk = self.sensors[k].detection_probability(xy)
+                keep *= np.where(missing[:, k, None], 1.0 - pk, 1.0)
+            p_d = 1.0 - keep
+        res = tracker.update_step(
+            belief,
+            self.tracker_keys[rows],
+            t,
+            z,
+            Rm,
+            detected,
+            self.tc,
+            h_prior,
+            p_d=p_d,
+            missed=missed,
+        )
+        if is_copy:
+            self.belief.assign(rows, belief)
+        observable = covers_truth.any(axis=1)
+        reward = information_reward(res.ig_bits, observable, self.tc.n_particles)
+        t_s = t * self.tc.dt_s
+        self.history.record(rows, t_s, action, detected, decision, res.ig_bits)
+        self.estimate[rows] = res.estimate
+        self.spread_m[rows] = res.spread_m
+        rec = StepRecord(
+            rows=rows,
+            t_index=t.copy(),
+            decision=decision,
+            action=action,
+            detected=detected,
+            observable=observable,
+            covered=(covers_truth & action).any(axis=1),
+            result=res,
+            reward=reward,
+            truth_xy_m=truth,
+            zone=self._zone[rows, t],
+            n_missed=missing.sum(1),
+        )
+        # advance the clock; a slot is done after its last truth sample
+        self.t[rows] += 1
+        self.done[rows] = self.t[rows] >= self.n_steps[rows]
+        return rec
+
+    def observe(self, rows: np.ndarray) -> np.ndarray:
+        """Observation (R, 11 + 9N) of ``rows`` from their current belief and history."""
+        belief, _ = self._sub_belief(rows)
+        w = np.exp(belief.log_w)
+        xy = belief.particles[..., :2]
+        cov = np.empty((rows.size, self.n_sensors))
+        epd = np.empty((rows.size, self.n_sensors))
+        for k, s in enumerate(self.sensors):
+            c = s.covers(xy)
+            mass = np.einsum("ep,ep->e", w, c)
+            cov[:, k] = mass
+            epd[:, k] = s.p_detect * mass
+        obs = build_observation(
+            self.config.features,
+            self.history,
+            rows,
+            self.bounds_m,
+            self.world.sensor_xy_m,
+            self.belief.initialized[rows],
+            self.estimate[rows],
+            self.spread_m[rows],
+            np.minimum(self.t[rows], self.n_steps[rows] - 1) * self.tc.dt_s,
+            cov,
+            epd,
+            self.ig_norm_bits,
+        )
+        self.obs[rows] = obs
+        return obs
+
+    def step_rows(self, rows: np.ndarray, action: np.ndarray, decision: np.ndarray) -> StepRecord:
+        """Both phases for ``rows`` with a fixed ``action`` (R, N) bool."""
+        belief, is_copy, h_prior = self.predict(rows)
+        return self.update(rows, belief, is_copy, h_prior, action, decision)
+
+    def run_bootstrap(self) -> list[StepRecord]:
+        """Step every bootstrap slot with all sensors on until it initialises or its route ends."""
+        records = []
+        while True:
+            rows = np.flatnonzero(self.in_bootstrap)
+            if rows.size == 0:
+                return records
+            action = np.ones((rows.size, self.n_sensors), bool)
+            records.append(self.step_rows(rows, action, np.zeros(rows.size, bool)))
