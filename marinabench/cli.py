@@ -154,6 +154,57 @@ def routes_info(routes_dir, split, layout):
     click.echo("  time share by zone: " + ", ".join(f"zone {z}: {100 * s:.1f} %" for z, s in shares.items()))
 
 
+# ------------------------------------------------------------------------------ compare
+@main.command("compare")
+@_layout_option(multiple=True)
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), required=True,
+              help="Route folder from gen-routes.")
+@click.option("--split", type=click.Choice(["train", "val", "test"]), default="test", show_default=True)
+@click.option("--n-routes", type=click.IntRange(min=1), default=None,
+              help="First N routes of the split [default: all].")
+@click.option("--selectors", "selectors_text", default="always-on,random,eig,myopic", show_default=True,
+              help="Comma-separated: always-on, random, eig, myopic, policy=PATH (or NAME=PATH).")
+@click.option("--seed", type=int, default=0, show_default=True, help="Episode seed shared by all selectors.")
+@click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
+              help="Simulated detections per candidate sensor in EIG-SS.")
+@click.option("--chunk-size", type=click.IntRange(min=1), default=50, show_default=True,
+              help="Episodes per task (batched in one simulation).")
+@click.option("--workers", type=click.IntRange(min=1), default=None, help="Local worker processes [default: all CPUs].")
+@click.option("--scheduler", default=None, metavar="tcp://HOST:PORT",
+              help="Run the tasks on this Dask distributed scheduler instead of local processes.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True,
+              help="Output folder, e.g. results/compare/NAME.")
+@_overwrite_option()
+@click.option("--quiet", is_flag=True, help="No progress bar.")
+@translate_errors
+def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws, chunk_size, workers, scheduler,
+            out_dir, overwrite, quiet):
+    """Run selectors on the same episodes (matched seeds) and log every step to parquet.
+
+    Writes OUT/steps/layout=L/selector=S/part-*.parquet and OUT/manifest.json. Rerunning the
+    same command resumes: finished chunks are skipped. Several --layout values evaluate the
+    same routes on each layout (zero-shot perturbation study).
+    """
+    from .rollout import default_workers, execute, plan_comparison
+    from .selectors import SelectorSpec
+
+    try:
+        specs = SelectorSpec.parse_list(selectors_text)
+    except ValueError as exc:
+        raise InputError(f"--selectors: {exc}") from None
+    start = time.perf_counter()
+    tasks, manifest = plan_comparison(Path(out_dir), list(layout), routes_dir, split, n_routes, specs, seed,
+                                      eig_draws=eig_draws, chunk_size=chunk_size, overwrite=overwrite)
+    n_total = len(manifest["config"]["route_ids"]) * len(specs) * len(layout)
+    if not tasks:
+        click.echo(f"{out_dir}: every chunk is already done ({n_total} episodes); nothing to run")
+        return
+    done = execute(tasks, workers=workers or default_workers(), scheduler=scheduler, progress=not quiet)
+    rows = sum(d["rows"] for d in done)
+    click.echo(f"wrote {len(done)} chunk(s), {rows} step rows, to {out_dir}/steps in "
+               f"{time.perf_counter() - start:.1f} s")
+
+
 # ------------------------------------------------------------------------------ figures
 @main.command("map")
 @_layout_option()

@@ -28,6 +28,7 @@ detection steps initialise it; the selector is asked only when a slot is initial
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -36,6 +37,7 @@ from . import rng, tracker
 from .features import FeatureConfig, FeatureHistory, build_observation, observation_size
 from .geo import World
 from .routes import RouteSplit
+from .selectors import BeliefContext, as_action_mask
 from .sensors import build_sensors
 from .tracker import ParticleBelief, TrackerConfig
 
@@ -142,6 +144,7 @@ class Simulation:
         self.history = FeatureHistory(B, N, self.config.features)
         self.tracker_keys = np.zeros(B, np.uint64)
         self.sensor_keys = np.zeros((B, N), np.uint64)
+        self.selector_keys = np.zeros(B, np.uint64)
         self.t = np.zeros(B, np.int64)
         self.n_steps = np.zeros(B, np.int64)
         self.loaded = np.zeros(B, bool)
@@ -324,6 +327,25 @@ class Simulation:
         """Both phases for ``rows`` with a fixed ``action`` (R, N) bool."""
         belief, is_copy, h_prior = self.predict(rows)
         return self.update(rows, belief, is_copy, h_prior, action, decision)
+
+    def decide(self, rows: np.ndarray, selector, observation: np.ndarray | None = None):
+        """One decision step for ``rows``: predict, ask ``selector``, sense and update.
+
+        Belief-based selectors get the predicted belief through ``selector.bind``. Returns the
+        step record and the selector's wall time (s) for the whole batch.
+        """
+        belief, is_copy, h_prior = self.predict(rows)
+        if observation is None:
+            observation = np.zeros((rows.size, 0), np.float32)
+        start = time.perf_counter()
+        if getattr(selector, "needs_belief", False):
+            selector.bind(BeliefContext(belief, h_prior, self.selector_keys[rows], self.t[rows], self.sensors,
+                                        self.tc))
+        actions, _ = selector.predict(observation, deterministic=True)
+        action = as_action_mask(actions, self.n_sensors)
+        select_s = time.perf_counter() - start
+        rec = self.update(rows, belief, is_copy, h_prior, action, np.ones(rows.size, bool))
+        return rec, select_s
 
     def run_bootstrap(self) -> list[StepRecord]:
         """Step every bootstrap slot with all sensors on until it initialises or its route ends."""

@@ -90,9 +90,12 @@ class TrackerConfig:
     """Prediction interval (s); the simulator and decision step."""
     max_turn_rate_deg_s: float = 30.0
     """Turn-rate limit (deg/s): sampled turn rates are clipped to +- this."""
-    turn_rate_sigma_deg_s: float = 10.0
-    """Std of the white turn rate drawn per particle and step (deg/s), before clipping."""
-    speed_noise_mps2: float = 0.3
+    turn_rate_sigma_deg_s: float = 20.0
+    """Std of the white turn rate drawn per particle and step (deg/s), before clipping. Routes turn
+    at up to 30/1.1 deg/s on their Dubins arcs; 20 puts ~13 % of the particles at the +-30 limit,
+    so a 90-degree turn is followed (with 10, 1-m tracks diverged in such turns; 30 costs RMSE on
+    straight legs)."""
+    speed_noise_mps2: float = 0.2
     """Std of the along-track acceleration (m/s^2); the speed changes by N(0, (this * dt)^2)."""
     position_noise_m: float = 0.1
     """Std of an isotropic position jitter per step (m); keeps resampled duplicates apart."""
@@ -123,7 +126,9 @@ class TrackerConfig:
     missed_weight_floor: float = 1e-300
     """Floor on 1 - p_d in the missed-detection update, so weights never all vanish."""
     parallel: bool = False
-    """Run kernels with one numba thread per episode block (results identical; see README)."""
+    """Run the step kernels multi-threaded over episodes (numba prange); results are bit-identical.
+    Off by default: a process that has used numba's OpenMP layer cannot safely fork (a 'fork'
+    process pool's workers are terminated), and on 2 cores the gain is under 2x."""
 
     def __post_init__(self) -> None:
         positive = (
@@ -270,6 +275,24 @@ class ParticleBelief:
             boot_count=np.zeros(E, dtype=np.int64),
             consecutive_gated=np.zeros(E, dtype=np.int64),
         )
+
+    @classmethod
+    def from_particles(
+        cls, particles: np.ndarray, config: TrackerConfig, log_w: np.ndarray | None = None
+    ) -> ParticleBelief:
+        """An initialised belief holding ``particles`` (E, P, 4) and ``log_w`` (E, P; default
+        uniform, otherwise normalised here)."""
+        particles = np.array(particles, dtype=np.float64, order="C", copy=True)
+        E = particles.shape[0]
+        belief = cls.empty(E, config)
+        if particles.shape != belief.particles.shape:
+            raise ValueError(f"particles must have shape {belief.particles.shape}")
+        belief.particles = particles
+        if log_w is not None:
+            lw = np.asarray(log_w, dtype=np.float64)
+            belief.log_w = np.ascontiguousarray(lw - logsumexp(lw, axis=-1, keepdims=True))
+        belief.initialized[:] = True
+        return belief
 
     @property
     def n_episodes(self) -> int:

@@ -1,0 +1,308 @@
+"""Sensor selectors behind one small protocol shared with Stable-Baselines3 models.
+
+Every selector has SB3's ``predict(observation, state=None, episode_start=None,
+deterministic=True) -> (actions, state)``, so a trained PPO model and a baseline plug into the
+same rollout. ``actions`` is either (R,) sensor indices (one sensor per episode) or an (R, N)
+bool mask (several sensors at once, e.g. always-on). Baselines that need the belief declare
+``needs_belief = True``; the rollout then hands them a :class:`BeliefContext` through
+``bind(context)`` before each ``predict`` call.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+
+from . import rng, tracker
+from .tracker import ParticleBelief, TrackerConfig
+
+SELECTOR_SUBSTREAM_RANDOM = 0
+"""Selector-stream substream of the random selector's uniform."""
+SELECTOR_SUBSTREAM_EIG_INDEX = 1
+"""Selector-stream substream of EIG's simulated-measurement particle draws."""
+SELECTOR_SUBSTREAM_EIG_NOISE = 2
+"""Selector-stream substream of EIG's simulated-measurement noise."""
+BASELINE_NAMES = ("always-on", "random", "eig", "myopic")
+
+
+@runtime_checkable
+class PolicyPredictor(Protocol):
+    """Anything with SB3's ``predict`` (PPO models, every selector here)."""
+
+    def predict(self, observation, state=None, episode_start=None, deterministic: bool = True) -> tuple[Any, Any]:
+        ...
+
+
+@dataclass
+class BeliefContext:
+    """What a belief-based selector may look at for the R episodes being decided.
+
+    ``belief`` is the *predicted* belief (after this step's prediction, before sensing),
+    ``h_prior_bits`` its entropy; ``selector_keys`` (R,) and ``t_index`` (R,) address the
+    selector's own keyed random stream; ``sensors`` are the layout's sensor models.
+    """
+
+    belief: ParticleBelief
+    h_prior_bits: np.ndarray
+    selector_keys: np.ndarray
+    t_index: np.ndarray
+    sensors: list
+    tracker_config: TrackerConfig
+
+
+class Selector:
+    """Base class: a named selector with the SB3 ``predict`` signature."""
+
+    name = "selector"
+    needs_belief = False
+
+    def __init__(self) -> None:
+        self.context: BeliefContext | None = None
+
+    def bind(self, context: BeliefContext) -> None:
+        """Give the selector the belief of the episodes of the next ``predict`` call."""
+        self.context = context
+
+    def predict(self, observation, state=None, episode_start=None, deterministic: bool = True):
+        raise NotImplementedError
+
+
+class AlwaysOn(Selector):
+    """All sensors, every step; every measurement processed."""
+
+    name = "always-on"
+
+    def __init__(self, n_sensors: int):
+        super().__init__()
+        self.n_sensors = n_sensors
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        obs = np.atleast_2d(observation)
+        return np.ones((obs.shape[0], self.n_sensors), bool), state
+
+
+class RandomSelector(Selector):
+    """One sensor uniformly at random, from the selector's own keyed stream (matched, batch-free)."""
+
+    name = "random"
+    needs_belief = True
+
+    def __init__(self, n_sensors: int):
+        super().__init__()
+        self.n_sensors = n_sensors
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        ctx = self.context
+        u = rng.keyed_uniforms(ctx.selector_keys, ctx.t_index, 1, SELECTOR_SUBSTREAM_RANDOM)[:, 0]
+        return np.minimum((u * self.n_sensors).astype(np.int64), self.n_sensors - 1), state
+
+
+def detection_probabilities(sensors, xy: np.ndarray) -> np.ndarray:
+    """(R, N, P) p_d of every sensor at particle positions ``xy`` (R, P, 2)."""
+    return np.stack([s.detection_probability(xy) for s in sensors], axis=1)
+
+
+class Myopic(Selector):
+    """Beyond the paper: the sensor most likely to detect under the belief.
+
+    Score = expected detection probability p̂_d,k = Σ_i w_i p_d,k(x_i); ties (within
+    ``tie_tolerance``) go to the smaller expected measurement covariance (trace, at the estimate).
+    Cheap and interpretable: no counterfactual filter updates.
+    """
+
+    name = "myopic"
+    needs_belief = True
+
+    def __init__(self, tie_tolerance: float = 1e-6):
+        super().__init__()
+        self.tie_tolerance = tie_tolerance
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        ctx = self.context
+        b = ctx.belief
+        w = np.exp(b.log_w)
+        p_hat = np.einsum("rp,rnp->rn", w, detection_probabilities(ctx.sensors, b.particles[..., :2]))
+        mean_xy = np.einsum("rp,rpd->rd", w, b.particles[..., :2])
+        trace = np.stack([np.trace(s.expected_covariance(mean_xy), axis1=-2, axis2=-1) for s in ctx.sensors], 1)
+        trace = np.where(np.isfinite(trace), trace, np.inf)
+        best = p_hat.max(axis=1, keepdims=True)
+        tied = p_hat >= best - self.tie_tolerance
+        return np.argmin(np.where(tied, trace, np.inf), axis=1), state
+
+
+class ExpectedInformationGain(Selector):
+    """EIG-SS: the sensor with the largest expected information gain.
+
+    For candidate k: ``EIG_k = p̂_k · IG(detection) + (1 − p̂_k) · IG(miss)``, with
+    p̂_k = Σ_i w_i p_d,k(x_i); IG(miss) from the missed-detection update of the predicted belief;
+    IG(detection) averaged over ``n_draws`` simulated detections: a particle drawn with weight
+    ∝ w_i p_d,k(x_i) (the belief given a detection), plus Gaussian noise with the sensor's expected
+    covariance there, then the gated detection update. All episodes × candidates × draws are one
+    batched filter call (arrays, no Python-object copies).
+    """
+
+    name = "eig"
+    needs_belief = True
+
+    def __init__(self, n_draws: int = 4):
+        super().__init__()
+        if n_draws < 1:
+            raise ValueError("eig needs n_draws >= 1")
+        self.n_draws = n_draws
+        self.last_eig_bits: np.ndarray | None = None
+
+    def expected_ig(self, ctx: BeliefContext) -> np.ndarray:
+        """(R, N) expected information gain of each candidate sensor, bits."""
+        b, cfg = ctx.belief, ctx.tracker_config
+        R, P = b.log_w.shape
+        N, M = len(ctx.sensors), self.n_draws
+        s_p, s_v = cfg.entropy_position_scale_m, cfg.entropy_velocity_scale_mps
+        xy = b.particles[..., :2]
+        pd = detection_probabilities(ctx.sensors, xy)  # (R, N, P)
+        w = np.exp(b.log_w)
+        p_hat = np.einsum("rp,rnp->rn", w, pd)
+        h_prior = ctx.h_prior_bits
+        # miss branch: R·N counterfactual beliefs
+        rep = np.repeat(np.arange(R), N)
+        parts_n = b.particles[rep]
+        lw_miss = tracker.missed_detection_update(b.log_w[rep], pd.reshape(R * N, P), np.ones(R * N, bool), cfg)
+        h_miss = tracker.gaussian_entropy_bits(parts_n, lw_miss, s_p, s_v, cfg.entropy_jitter).reshape(R, N)
+        # detection branch: R·N·M simulated detections drawn from w·p_d
+        q = w[:, None, :] * pd
+        qsum = q.sum(-1, keepdims=True)
+        cdf = np.cumsum(q / np.where(qsum > 0, qsum, 1.0), axis=-1)
+        u = rng.keyed_uniforms(ctx.selector_keys, ctx.t_index, N * M, SELECTOR_SUBSTREAM_EIG_INDEX).reshape(R, N, M)
+        idx = np.minimum((cdf[:, :, None, :] < u[..., None]).sum(-1), P - 1)  # (R, N, M)
+        src = xy[np.arange(R)[:, None, None], idx]  # (R, N, M, 2)
+        Rz = np.stack([ctx.sensors[k].expected_covariance(src[:, k]) for k in range(N)], axis=1)
+        ok = np.isfinite(Rz).all(axis=(-1, -2)) & (qsum[..., 0, None] > 0)
+        Rz = np.where(ok[..., None, None], Rz, np.eye(2))
+        nrm = rng.keyed_normals(ctx.selector_keys, ctx.t_index, N * M * 2, SELECTOR_SUBSTREAM_EIG_NOISE)
+        nrm = nrm.reshape(R, N, M, 2)
+        L = np.linalg.cholesky(Rz)
+        z = src + np.einsum("rnmij,rnmj->rnmi", L, nrm)
+        rep3 = np.repeat(np.arange(R), N * M)
+        lw_det, _ = tracker.detection_update(b.particles[rep3], b.log_w[rep3], z.reshape(-1, 2),
+                                             Rz.reshape(-1, 2, 2), ok.reshape(-1), cfg)
+        h_det = tracker.gaussian_entropy_bits(b.particles[rep3], lw_det, s_p, s_v, cfg.entropy_jitter)
+        ig_det = (h_prior[:, None, None] - h_det.reshape(R, N, M)).mean(-1)
+        ig_miss = h_prior[:, None] - h_miss
+        eig = p_hat * np.where(p_hat > 0, ig_det, 0.0) + (1.0 - p_hat) * ig_miss
+        return eig
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        eig = self.expected_ig(self.context)
+        self.last_eig_bits = eig
+        return np.argmax(eig, axis=1), state
+
+
+class PolicySelector(Selector):
+    """A PPO model saved by ``marinabench train`` (zip + observation normaliser)."""
+
+    name = "policy"
+
+    def __init__(self, model, obs_rms=None, clip_obs: float = 10.0, epsilon: float = 1e-8, label: str = "policy"):
+        super().__init__()
+        self.model = model
+        self.obs_rms = obs_rms
+        self.clip_obs = clip_obs
+        self.epsilon = epsilon
+        self.name = label
+
+    @property
+    def observation_size(self) -> int:
+        return int(self.model.observation_space.shape[0])
+
+    def normalize(self, obs: np.ndarray) -> np.ndarray:
+        if self.obs_rms is None:
+            return obs
+        return np.clip((obs - self.obs_rms.mean) / np.sqrt(self.obs_rms.var + self.epsilon),
+                       -self.clip_obs, self.clip_obs).astype(np.float32)
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        actions, state = self.model.predict(self.normalize(np.atleast_2d(observation)), state=state,
+                                            episode_start=episode_start, deterministic=deterministic)
+        return np.asarray(actions, np.int64).reshape(-1), state
+
+    @classmethod
+    def load(cls, path: str | Path, label: str = "policy") -> PolicySelector:
+        """Load ``best_model.zip`` (or any SB3 PPO zip) and the ``vecnormalize.pkl`` beside it."""
+        import pickle
+
+        from stable_baselines3 import PPO
+
+        path = Path(path)
+        if path.is_dir():
+            path = path / "best_model.zip"
+        if not path.exists():
+            raise FileNotFoundError(f"policy model not found: {path}")
+        model = PPO.load(path, device="cpu")
+        norm_path = path.with_name(path.stem + "_vecnormalize.pkl")
+        if not norm_path.exists():
+            norm_path = path.with_name("vecnormalize.pkl")
+        obs_rms, clip_obs, eps = None, 10.0, 1e-8
+        if norm_path.exists():
+            with open(norm_path, "rb") as fh:
+                vn = pickle.load(fh)
+            obs_rms, clip_obs, eps = vn.obs_rms, vn.clip_obs, vn.epsilon
+        return cls(model, obs_rms, clip_obs, eps, label)
+
+
+@dataclass(frozen=True)
+class SelectorSpec:
+    """A parsed ``--selectors`` entry: a baseline name, or ``policy=PATH`` (optionally NAME=PATH)."""
+
+    name: str
+    kind: str
+    path: str | None = None
+
+    @classmethod
+    def parse_list(cls, text: str) -> list[SelectorSpec]:
+        specs = []
+        for item in [s.strip() for s in text.split(",") if s.strip()]:
+            if "=" in item:
+                label, path = item.split("=", 1)
+                specs.append(cls(label.strip(), "policy", path.strip()))
+            elif item in BASELINE_NAMES:
+                specs.append(cls(item, item))
+            else:
+                raise ValueError(f"unknown selector {item!r}; choose from {', '.join(BASELINE_NAMES)} or policy=PATH")
+        names = [s.name for s in specs]
+        if len(set(names)) != len(names):
+            raise ValueError(f"duplicate selector names in {names}")
+        if not specs:
+            raise ValueError("no selectors given")
+        return specs
+
+    def build(self, n_sensors: int, obs_size: int, eig_draws: int = 4) -> Selector:
+        """Instantiate the selector (loads a policy model and checks its observation size)."""
+        if self.kind == "always-on":
+            return AlwaysOn(n_sensors)
+        if self.kind == "random":
+            return RandomSelector(n_sensors)
+        if self.kind == "myopic":
+            return Myopic()
+        if self.kind == "eig":
+            return ExpectedInformationGain(eig_draws)
+        sel = PolicySelector.load(self.path, label=self.name)
+        if sel.observation_size != obs_size:
+            raise ValueError(f"policy {self.path}: trained for observations of size {sel.observation_size}, "
+                             f"but this layout gives {obs_size} (11 + 9 x {n_sensors} sensors)")
+        n_act = int(sel.model.action_space.n)
+        if n_act != n_sensors:
+            raise ValueError(f"policy {self.path}: trained for {n_act} sensors, this layout has {n_sensors}")
+        return sel
+
+
+def as_action_mask(actions, n_sensors: int) -> np.ndarray:
+    """(R,) indices or (R, N) masks → (R, N) bool mask."""
+    a = np.asarray(actions)
+    if a.ndim == 2:
+        return a.astype(bool)
+    mask = np.zeros((a.shape[0], n_sensors), bool)
+    mask[np.arange(a.shape[0]), a.astype(np.int64)] = True
+    return mask
+

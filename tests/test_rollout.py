@@ -1,0 +1,184 @@
+"""Selectors and matched-seed rollouts: determinism, resumption, Dask, sanity ordering, EIG."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pyarrow.parquet as pq
+import pytest
+from click.testing import CliRunner
+
+from marinabench.cli import main
+from marinabench.rollout import execute, plan_comparison, read_steps
+from marinabench.schema import STEP_COLUMNS
+from marinabench.selectors import BeliefContext, ExpectedInformationGain, SelectorSpec
+from marinabench.tracker import ParticleBelief, TrackerConfig
+
+
+def _plan(out, routes, selectors="always-on,random", n_routes=4, chunk=2, **kw):
+    return plan_comparison(out, ["nominal"], str(routes), "train", n_routes, SelectorSpec.parse_list(selectors),
+                           seed=3, chunk_size=chunk, **kw)
+
+
+def _table(out, timing=False) -> pd.DataFrame:
+    """All step rows, sorted; without the measured wall time unless ``timing`` (it never repeats)."""
+    df = read_steps(out).to_pandas()
+    if not timing:
+        df = df.drop(columns="select_time_s")
+    df["layout"] = df["layout"].astype(str)
+    df["selector"] = df["selector"].astype(str)
+    return df.sort_values(["layout", "selector", "route_id", "t_s"]).reset_index(drop=True)
+
+
+def test_compare_schema_determinism_and_resume(tiny_routes, tmp_path):
+    a, b = tmp_path / "a", tmp_path / "b"
+    tasks, _ = _plan(a, tiny_routes)
+    assert len(tasks) == 4  # 2 selectors x 2 chunks
+    execute(tasks, workers=1, progress=False)
+    execute(_plan(b, tiny_routes)[0], workers=2, progress=False)
+    ta, tb = _table(a), _table(b)
+    assert list(_table(a, timing=True).columns) == list(STEP_COLUMNS)
+    pd.testing.assert_frame_equal(ta, tb)  # same command twice (1 vs 2 workers) => identical rows
+    # resume: nothing left to do; delete one chunk => exactly that chunk is planned again
+    assert _plan(a, tiny_routes)[0] == []
+    victim = sorted((a / "steps").rglob("part-*.parquet"))[1]
+    before = {p: p.stat().st_mtime_ns for p in (a / "steps").rglob("*.parquet") if p != victim}
+    victim.unlink()
+    again, _ = _plan(a, tiny_routes)
+    assert [t.out_file for t in again] == [str(victim)]
+    execute(again, workers=1, progress=False)
+    assert all(p.stat().st_mtime_ns == m for p, m in before.items())
+    pd.testing.assert_frame_equal(_table(a), ta)
+
+
+def test_every_episode_and_step_logged(tiny_routes, world, tmp_path):
+    from marinabench.routes import RouteSplit
+
+    out = tmp_path / "c"
+    execute(_plan(out, tiny_routes, "always-on", n_routes=3, chunk=3)[0], workers=1, progress=False)
+    df = _table(out)
+    split = RouteSplit(tiny_routes, "train")
+    for rid in range(3):
+        ep = df[df.route_id == rid]
+        truth = split.samples(rid, world)
+        assert len(ep) == len(truth)
+        assert np.allclose(ep.truth_x_m, truth.x_m) and np.array_equal(ep.zone, truth.zone)
+        assert (ep.action == 0b11111).all()
+        assert not ep.decision.iloc[:3].any()  # bootstrap steps are logged, chosen by the simulator
+    ok = df.pf_initialized
+    assert np.allclose(df.err_m[ok], np.hypot(df.est_x_m - df.truth_x_m, df.est_y_m - df.truth_y_m)[ok])
+    assert (df.lost == (~df.pf_initialized | (df.err_m > 50))).all()
+    assert (df.reward[~df.observable] == 0).all()
+
+
+def test_dask_local_cluster_matches_process_pool(tiny_routes, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    a, b = tmp_path / "pool", tmp_path / "dask"
+    execute(_plan(a, tiny_routes, "random", n_routes=2)[0], workers=2, progress=False)
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster:
+        execute(_plan(b, tiny_routes, "random", n_routes=2)[0], scheduler=cluster.scheduler_address,
+                progress=False)
+    pd.testing.assert_frame_equal(_table(a), _table(b))
+
+
+@pytest.mark.slow
+def test_sanity_ordering_of_lost_share(tmp_path):
+    """On 40 test routes always-on loses the track no more than random, and EIG less than random."""
+    out = tmp_path / "order"
+    tasks, _ = plan_comparison(out, ["nominal"], "routes/nominal", "test", 40,
+                               SelectorSpec.parse_list("always-on,random,eig"), seed=0, chunk_size=20)
+    execute(tasks, workers=2, progress=False)
+    lost = _table(out).groupby("selector").lost.mean()
+    assert lost["always-on"] <= lost["random"]
+    assert lost["eig"] < lost["random"]
+
+
+def _belief_at(xy, spread=5.0, n=400):
+    rng = np.random.default_rng(0)
+    cfg = TrackerConfig(n_particles=n)
+    b = ParticleBelief.empty(1, cfg)
+    b.particles[0, :, :2] = xy + spread * rng.standard_normal((n, 2))
+    b.particles[0, :, 2:] = 0.5 * rng.standard_normal((n, 2))
+    b.initialized[:] = True
+    return b, cfg
+
+
+def test_eig_zero_for_blind_sensor_and_largest_for_best(world):
+    from marinabench.sensors import build_sensors
+    from marinabench.tracker import gaussian_entropy_bits
+
+    sensors = build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
+    lidar_k = [s.name for s in sensors].index("lidar_basin")
+    xy = world.sensor_xy_m[lidar_k] + np.array([60.0, 40.0])  # well inside that LiDAR's ring
+    b, cfg = _belief_at(xy)
+    covered = [s.covers(b.particles[0, :, :2]).mean() for s in sensors]
+    h = gaussian_entropy_bits(b.particles, b.log_w)
+    ctx = BeliefContext(b, h, np.array([7], np.uint64), np.array([1]), sensors, cfg)
+    eig = ExpectedInformationGain(n_draws=8).expected_ig(ctx)[0]
+    blind = [k for k, c in enumerate(covered) if c == 0.0]
+    assert blind and np.allclose(eig[blind], 0.0, atol=1e-9)
+    assert covered[lidar_k] == 1.0
+    assert np.argmax(eig) == lidar_k and eig[lidar_k] > 0.1
+
+
+def test_selector_parsing():
+    specs = SelectorSpec.parse_list("always-on, eig,best=results/x.zip")
+    assert [s.name for s in specs] == ["always-on", "eig", "best"] and specs[2].kind == "policy"
+    with pytest.raises(ValueError, match="unknown selector 'oracle'"):
+        SelectorSpec.parse_list("oracle")
+    with pytest.raises(ValueError, match="duplicate"):
+        SelectorSpec.parse_list("eig,eig")
+
+
+@pytest.mark.parametrize(
+    "extra, words",
+    [
+        (["--selectors", "oracle"], "unknown selector"),
+        (["--selectors", "policy=nowhere/model.zip"], "not found"),
+        (["--routes", "nowhere"], "no manifest.json"),
+        (["--n-routes", "999"], "has only"),
+    ],
+)
+def test_compare_bad_input(tiny_routes, tmp_path, extra, words):
+    args = ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val", "--out",
+            str(tmp_path / "o"), "--quiet"]
+    res = CliRunner().invoke(main, args + extra)
+    assert res.exit_code == 2, res.output
+    assert words in res.output and "Traceback" not in res.output
+
+
+def test_compare_refuses_other_config_and_wrong_layout(tiny_routes, tmp_path):
+    out = tmp_path / "o"
+    base = ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val", "--n-routes", "1",
+            "--selectors", "random", "--out", str(out), "--quiet", "--workers", "1"]
+    runner = CliRunner()
+    assert runner.invoke(main, base).exit_code == 0
+    res = runner.invoke(main, base)
+    assert res.exit_code == 0 and "already done" in res.output
+    res = runner.invoke(main, base + ["--seed", "5"])
+    assert res.exit_code == 2 and "different config" in res.output and "seed" in res.output
+    # a layout with another land file cannot use these routes
+    import shutil
+
+    import yaml
+
+    from marinabench.config import LAYOUTS_DIR
+
+    data = yaml.safe_load((LAYOUTS_DIR / "nominal.yaml").read_text())
+    land = (LAYOUTS_DIR / "nominal_land.geojson").read_text()
+    (tmp_path / "other_land.geojson").write_text(land.replace("stylised", "stylized"))
+    data["name"], data["land_file"] = "other", "other_land.geojson"
+    (tmp_path / "other.yaml").write_text(yaml.safe_dump(data))
+    res = runner.invoke(main, ["compare", "--layout", str(tmp_path / "other.yaml"), "--routes", str(tiny_routes),
+                               "--out", str(tmp_path / "p"), "--quiet"])
+    assert res.exit_code == 2 and "generated for layout" in res.output
+    shutil.rmtree(tmp_path / "p", ignore_errors=True)
+
+
+def test_part_files_are_plain_parquet(tiny_routes, tmp_path):
+    out = tmp_path / "d"
+    execute(_plan(out, tiny_routes, "myopic", n_routes=2, chunk=2)[0], workers=1, progress=False)
+    (part,) = list((out / "steps").rglob("*.parquet"))
+    assert "layout=nominal" in str(part) and "selector=myopic" in str(part)
+    assert pq.read_table(part).num_rows > 0
