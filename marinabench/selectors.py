@@ -102,6 +102,7 @@ class RandomSelector(Selector):
 
 def detection_probabilities(sensors, xy: np.ndarray) -> np.ndarray:
     """(R, N, P) p_d of every sensor at particle positions ``xy`` (R, P, 2)."""
+    xy = np.ascontiguousarray(xy)
     return np.stack([s.detection_probability(xy) for s in sensors], axis=1)
 
 

@@ -250,7 +250,7 @@ class Simulation:
         p_d = None
         if missed.any():
             keep = np.ones((R, belief.n_particles))
-            xy = belief.particles[..., :2]
+            xy = np.ascontiguousarray(belief.particles[..., :2])  # one copy for every sensor call
             for k in np.flatnonzero(missing[missed].any(axis=0)):
                 pk = self.sensors[k].detection_probability(xy)
                 keep *= np.where(missing[:, k, None], 1.0 - pk, 1.0)
@@ -298,7 +298,7 @@ class Simulation:
         """Observation (R, 11 + 9N) of ``rows`` from their current belief and history."""
         belief, _ = self._sub_belief(rows)
         w = np.exp(belief.log_w)
-        xy = belief.particles[..., :2]
+        xy = np.ascontiguousarray(belief.particles[..., :2])  # one copy for every sensor call
         cov = np.empty((rows.size, self.n_sensors))
         epd = np.empty((rows.size, self.n_sensors))
         for k, s in enumerate(self.sensors):
