@@ -205,6 +205,64 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
                f"{time.perf_counter() - start:.1f} s")
 
 
+# ------------------------------------------------------------------------------ benchmarks
+@main.group()
+def bench():
+    """Benchmarks that print numbers (medians over repeats; the machine is stated)."""
+
+
+@bench.command("tracker")
+@click.option("--repeats", type=click.IntRange(min=1), default=9, show_default=True)
+@click.option("--steps", type=click.IntRange(min=1), default=20, show_default=True, help="Steps per timed block.")
+@click.option("--parallel", is_flag=True, help="Also time the numba-parallel kernels.")
+def bench_tracker_cmd(repeats, steps, parallel):
+    """Particle-filter step: µs per episode-step batched (1, 50 episodes; 500, 2000 particles) vs a loop."""
+    from .bench_tracker import report
+
+    click.echo(report(repeats=repeats, steps=steps, parallel=parallel))
+
+
+@bench.command("env")
+@_layout_option()
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True)
+@click.option("--steps", type=click.IntRange(min=10), default=400, show_default=True, help="Vec-steps per timed block.")
+@click.option("--repeats", type=click.IntRange(min=1), default=3, show_default=True)
+@translate_errors
+def bench_env_cmd(layout, routes_dir, steps, repeats):
+    """Env-steps/s of MarinaVecEnv (n = 1, 10, 50) and of 50 MarinaEnv stepped one at a time."""
+    from .bench_env import bench_env, header
+
+    click.echo(header())
+    rows = bench_env(routes_dir, layout=layout, steps=steps, repeats=repeats)
+    click.echo(f"{'mode':<26}{'n_envs':>7}{'env-steps/s':>14}{'peak RSS MB':>13}")
+    for r in rows:
+        click.echo(f"{r['mode']:<26}{r['n_envs']:>7}{r['env_steps_per_s']:>14.0f}{r['peak_rss_mb']:>13.0f}")
+    vec50 = next(r for r in rows if r["mode"] == "MarinaVecEnv" and r["n_envs"] == 50)
+    loop = rows[-1]
+    click.echo(f"batched (50) vs one at a time: {vec50['env_steps_per_s'] / loop['env_steps_per_s']:.1f}x")
+
+
+@bench.command("selectors")
+@_layout_option()
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True)
+@click.option("--episodes", type=click.IntRange(min=1), default=50, show_default=True)
+@click.option("--steps", type=click.IntRange(min=5), default=60, show_default=True)
+@click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True)
+@click.option("--policy", type=click.Path(), default=None, help="Also time a trained policy (model zip or run folder).")
+@translate_errors
+def bench_selectors_cmd(layout, routes_dir, episodes, steps, eig_draws, policy):
+    """Wall time per decision step of each selector, batched over the episodes."""
+    from .bench_env import bench_selectors, header
+
+    click.echo(header())
+    rows = bench_selectors(routes_dir, layout=layout, n_episodes=episodes, steps=steps, eig_draws=eig_draws,
+                           policy=policy)
+    click.echo(f"{'selector':<12}{'episodes':>9}{'select µs/ep-step':>19}{'step µs/ep-step':>17}{'x random':>10}")
+    for r in rows:
+        click.echo(f"{r['selector']:<12}{r['episodes']:>9}{r['select_us']:>19.1f}{r['step_us']:>17.1f}"
+                   f"{r['vs_random_step']:>10.2f}")
+
+
 # ------------------------------------------------------------------------------ figures
 @main.command("map")
 @_layout_option()

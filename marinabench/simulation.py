@@ -57,6 +57,11 @@ class SimConfig:
     """Particle filter."""
     features: FeatureConfig = field(default_factory=FeatureConfig)
     """Observation normalisation."""
+    fast_bootstrap: bool = True
+    """Skip, in one vectorised pass, bootstrap steps that cannot start three consecutive detection
+    steps (identical results to stepping them one by one; tested)."""
+    bootstrap_scan_steps: int = 32
+    """Time window the fast bootstrap scans ahead per pass, steps."""
 
 
 @dataclass(frozen=True)
@@ -354,5 +359,97 @@ class Simulation:
             rows = np.flatnonzero(self.in_bootstrap)
             if rows.size == 0:
                 return records
+            if self.config.fast_bootstrap:
+                idle = rows[self.belief.boot_count[rows] == 0]
+                if idle.size:
+                    skipped = self._skip_idle_bootstrap(idle)
+                    if skipped is not None:
+                        records.append(skipped)
+                    rows = np.flatnonzero(self.in_bootstrap)
+                    if rows.size == 0:
+                        return records
             action = np.ones((rows.size, self.n_sensors), bool)
             records.append(self.step_rows(rows, action, np.zeros(rows.size, bool)))
+
+    def _detections_all_on(self, rows: np.ndarray, t: np.ndarray):
+        """Detections (M, N) and M_t (M,) of every sensor at (rows[m], t[m]), from the keyed draws."""
+        M, N = rows.size, self.n_sensors
+        truth = self._truth[rows, t]
+        keys = self.sensor_keys[rows].reshape(-1)
+        counters = np.repeat(t, N)
+        u = rng.keyed_uniforms(keys, counters, 1, SENSOR_SUBSTREAM_DETECT).reshape(M, N)
+        nrm = rng.keyed_normals(keys, counters, 2, SENSOR_SUBSTREAM_NOISE).reshape(M, N, 2)
+        detected = np.zeros((M, N), bool)
+        observable = np.zeros(M, bool)
+        for k, s in enumerate(self.sensors):
+            observable |= s.covers(truth)
+            detected[:, k] = s.measure(truth, u[:, k], nrm[:, k])[0]
+        return detected, observable, truth
+
+    def _skip_idle_bootstrap(self, rows: np.ndarray) -> StepRecord | None:
+        """Jump bootstrap ``rows`` (empty buffer) to the first step that starts a detection run.
+
+        Steps before it cannot complete three consecutive detection steps, so the filter's only
+        state — its bootstrap buffer — is empty again after them; they are logged and the
+        detection history is updated exactly as stepping them one by one would.
+        """
+        W = self.config.bootstrap_scan_steps
+        K = self.tc.bootstrap_detections
+        t0 = self.t[rows]
+        offs = np.arange(W)
+        t = t0[:, None] + offs[None, :]
+        valid = t < self.n_steps[rows][:, None]
+        rr = np.repeat(rows, W).reshape(rows.size, W)
+        detected, observable, truth = self._detections_all_on(rr[valid], t[valid])
+        det = np.zeros((rows.size, W, self.n_sensors), bool)
+        det[valid] = detected
+        hit = det.any(-1)
+        # run[j] = hit[j] & ... & hit[j+K-1] (False past the window or the route end)
+        run = hit.copy()
+        for d in range(1, K):
+            run[:, : W - d] &= hit[:, d:]
+            run[:, W - d:] = False
+        has_run = run.any(1)
+        first = np.where(has_run, run.argmax(1), 0)
+        # without a run in the window: skip all but a trailing partial run (it may continue)
+        n_valid = valid.sum(1)
+        trailing = np.zeros(rows.size, np.int64)
+        for d in range(1, K):
+            ok = (n_valid - d >= 0) & (trailing == d - 1)
+            idx = np.clip(n_valid - d, 0, W - 1)
+            trailing = np.where(ok & hit[np.arange(rows.size), idx], d, trailing)
+        at_end = n_valid < W
+        n_skip = np.where(has_run, first, np.where(at_end, n_valid, n_valid - trailing))
+        if not n_skip.any():
+            return None
+        skip = offs[None, :] < n_skip[:, None]
+        obs_full = np.zeros((rows.size, W), bool)
+        obs_full[valid] = observable
+        truth_full = np.zeros((rows.size, W, 2))
+        truth_full[valid] = truth
+        # detection history, step by step over the skipped offsets (cheap array updates)
+        all_on = np.ones((rows.size, self.n_sensors), bool)
+        for j in range(int(n_skip.max())):
+            m = skip[:, j]
+            self.history.record(rows[m], (t0[m] + j) * self.tc.dt_s, all_on[m], det[m, j],
+                                np.zeros(int(m.sum()), bool), np.full(int(m.sum()), np.nan))
+        sel_rows = rr[skip]
+        n = sel_rows.size
+        nan = np.full(n, np.nan)
+        zeros_i = np.zeros(n, np.int64)
+        false = np.zeros(n, bool)
+        result = tracker.StepResult(
+            tracked=false, h_prior_bits=nan, h_post_bits=nan.copy(), ig_bits=nan.copy(),
+            n_detections_applied=zeros_i, n_gated=zeros_i.copy(), gated=false.copy(), missed_applied=false.copy(),
+            n_eff=nan.copy(), resampled=false.copy(), spread_m=nan.copy(), diverged=false.copy(),
+            bootstrapped=false.copy(), initialized=false.copy(), estimate=np.full((n, 4), np.nan),
+            covariance=np.full((n, 4, 4), np.nan))
+        t_index = t[skip]
+        rec = StepRecord(rows=sel_rows, t_index=t_index, decision=false.copy(),
+                         action=np.ones((n, self.n_sensors), bool), detected=det[skip],
+                         observable=obs_full[skip], covered=obs_full[skip], result=result,
+                         reward=np.zeros(n), truth_xy_m=truth_full[skip], zone=self._zone[sel_rows, t_index],
+                         n_missed=(~det[skip]).sum(1))
+        self.t[rows] = t0 + n_skip
+        self.done[rows] = self.t[rows] >= self.n_steps[rows]
+        return rec

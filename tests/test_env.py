@@ -218,3 +218,24 @@ def _run_obs(sim, out):
         act[0, len(out) % 5] = True
         yield sim.step_rows(np.array([0]), act, np.ones(1, bool))
         sim.run_bootstrap()
+
+
+def test_fast_bootstrap_matches_step_by_step(world):
+    """Skipping idle bootstrap steps in one pass logs exactly what stepping them one by one does."""
+    import dataclasses
+
+    from marinabench.rollout import run_episodes
+    from marinabench.selectors import RandomSelector
+    from marinabench.simulation import SimConfig
+
+    split = RouteSplit("routes/nominal", "test")
+    eps = [Episode.from_split(split, rid, 0, world) for rid in (2, 22, 90, 91, 0, 1)]  # long bootstraps
+    fast = run_episodes(world, eps, RandomSelector(5), batch_size=4, config=SimConfig())
+    slow = run_episodes(world, eps, RandomSelector(5), batch_size=4,
+                        config=dataclasses.replace(SimConfig(), fast_bootstrap=False, bootstrap_scan_steps=4))
+    a = fast.drop_columns(["select_time_s"]).to_pandas()
+    b = slow.drop_columns(["select_time_s"]).to_pandas()
+    assert (~a.decision).sum() > 100  # long bootstraps (uncovered starts) were exercised
+    import pandas as pd
+
+    pd.testing.assert_frame_equal(a, b)

@@ -7,12 +7,11 @@ H(prior), the update, H(posterior), N_eff, estimate, the divergence check and re
 N_eff < 0.5 P. Reported: the median (and min) over ``repeats`` of the mean time per step of a
 block of ``steps`` steps, divided by E; the cases are timed round-robin.
 
-Run: ``.venv/bin/python benchmarks/bench_tracker.py [--repeats N] [--steps N]``.
+Run: ``marinabench bench tracker [--repeats N] [--steps N] [--parallel]``.
 """
 
 from __future__ import annotations
 
-import argparse
 import os
 import platform
 import time
@@ -139,21 +138,13 @@ def _table(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--repeats", type=int, default=9)
-    parser.add_argument("--steps", type=int, default=20)
-    parser.add_argument("--parallel", action="store_true", help="also time TrackerConfig.parallel")
-    args = parser.parse_args()
-    print(machine_info())
-    modes = [False, True] if args.parallel else [False]
-    for parallel in modes:
-        rows = run(args.repeats, args.steps, parallel)
-        print(_table(rows))
+def report(repeats: int = 9, steps: int = 20, parallel: bool = False) -> str:
+    """The printed benchmark: machine, one table per mode, and the batched/loop ratio."""
+    out = [machine_info()]
+    for par in ([False, True] if parallel else [False]):
+        rows = run(repeats, steps, par)
+        out.append(_table(rows))
         by = {(r["mode"], r["E"], r["P"]): r["us_per_episode_step"] for r in rows}
         ratio = by[("one at a time", 50, 500)] / by[("batched", 50, 500)]
-        print(f"batched (50, 500) vs one at a time: {ratio:.1f}x faster\n")
-
-
-if __name__ == "__main__":
-    main()
+        out.append(f"batched (50, 500) vs one at a time: {ratio:.1f}x faster\n")
+    return "\n".join(out)
