@@ -28,8 +28,10 @@ lint: $(VENV)/.installed
 	$(VENV)/bin/ruff check marinabench tests benchmarks
 
 demo: $(VENV)/.installed
-	$(VENV)/bin/marinabench gen-routes --layout nominal --train 40 --val 10 --test 10 --seed 0 --out $(DEMO_DIR)/routes --overwrite
+	$(VENV)/bin/marinabench gen-routes --layout nominal --train 40 --val 10 --test 10 --seed 0 --out $(DEMO_DIR)/routes --overwrite --quiet
 	$(VENV)/bin/marinabench map --layout nominal --routes $(DEMO_DIR)/routes --out $(DEMO_DIR)/map.png --overwrite
+	$(VENV)/bin/marinabench train --layout nominal --routes $(DEMO_DIR)/routes --config quick --out $(DEMO_DIR)/run --overwrite --quiet
+	$(VENV)/bin/marinabench compare --layout nominal --routes $(DEMO_DIR)/routes --split test --selectors always-on,random,eig,myopic,policy=$(DEMO_DIR)/run --seed 0 --out $(DEMO_DIR)/compare --overwrite --quiet
 	@echo "demo outputs in $(DEMO_DIR)/"
 
 clean-demo:

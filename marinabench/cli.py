@@ -205,6 +205,48 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
                f"{time.perf_counter() - start:.1f} s")
 
 
+# ------------------------------------------------------------------------------ training
+@main.command("train")
+@_layout_option()
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), required=True, help="Route folder.")
+@click.option("--config", "config", default="paper", show_default=True, metavar="NAME|PATH",
+              help="Training preset (paper, quick) or a YAML file of TrainConfig fields.")
+@click.option("--total-steps", type=click.IntRange(min=1), default=None, help="Override total_timesteps.")
+@click.option("--n-envs", type=click.IntRange(min=1), default=None, help="Override n_envs.")
+@click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True, help="Run folder.")
+@click.option("--resume", is_flag=True, help="Continue an interrupted run from its last checkpoint.")
+@_overwrite_option()
+@click.option("--quiet", is_flag=True, help="No progress bar.")
+@translate_errors
+def train_cmd(layout, routes_dir, config, total_steps, n_envs, seed, out_dir, resume, overwrite, quiet):
+    """Train a PPO sensor-selection policy on the batched vector env.
+
+    Validation rollouts (fixed routes and seeds) every eval_every_steps keep the model with the
+    lowest observable-region RMSE as OUT/best_model.zip (+ best_model_vecnormalize.pkl).
+    """
+    import dataclasses
+
+    from .routes import RouteSplit
+    from .train import load_train_config, train
+
+    cfg = load_train_config(config)
+    if total_steps is not None:
+        cfg = dataclasses.replace(cfg, total_timesteps=total_steps)
+    if n_envs is not None:
+        cfg = dataclasses.replace(cfg, n_envs=n_envs)
+    try:
+        cfg.validate()
+    except Exception as exc:  # FieldError from an override
+        raise InputError(f"training config: {exc}") from None
+    RouteSplit(routes_dir, "train")
+    RouteSplit(routes_dir, "val")
+    state = train(layout, routes_dir, cfg, Path(out_dir), seed=seed, resume=resume, overwrite=overwrite, quiet=quiet)
+    click.echo(f"trained {state['timesteps']} steps in {state['train_wall_s']:.0f} s "
+               f"({state['steps_per_s']:.0f} steps/s); best validation observable-region RMSE "
+               f"{state['best_rmse_m']:.2f} m at {state['best_timesteps']} steps -> {out_dir}/best_model.zip")
+
+
 # ------------------------------------------------------------------------------ benchmarks
 @main.group()
 def bench():

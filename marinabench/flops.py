@@ -1,0 +1,789 @@
+"""Arithmetic cost (FLOPs) per decision step of every selector plus the particle filter (SPEC §10).
+
+Everything here is an *analytic* count of the arithmetic the code performs for **one episode at
+one decision step with an initialised filter** (the paper's "initialised particle-filter tracking
+cost"); only the policy network's matrix products are counted by
+:class:`torch.utils.flop_counter.FlopCounterMode`. Each count names the function it reads (see the
+``*_flops`` helpers), so a change in the maths there should change the number here.
+
+Convention
+----------
+* 1 multiply-add = 2 FLOPs (what ``FlopCounterMode`` reports for a matrix product: 2·m·n·k);
+* an add, subtract, multiply, divide, negation, compare, min or max each = 1 FLOP; a clip = 2;
+* exp, log, sqrt, sin, cos, atan2 each = 1 FLOP (the code evaluates them as polynomials, but the
+  convention counts the call); ``hypot(a, b)`` = 4 (two squares, an add, a sqrt);
+* ``tanh`` = :data:`TANH_FLOPS` = 5 (``e = exp(2x)``: 1 multiply + 1 exp; ``(e − 1)/(e + 1)``:
+  2 adds + 1 divide);
+* a uniform random number = :data:`UNIFORM_FLOPS` = 2 (integer hashing is not floating point; the
+  int → float conversion and the scale are counted as 2); a pair of standard normals =
+  :data:`NORMAL_PAIR_FLOPS` = 2 uniforms + Box–Muller (log, multiply, sqrt, sin, cos and two
+  multiplies: 7) = 11;
+* copies, gathers, integer arithmetic, boolean and/or, selects (``where``, ternaries) and
+  per-call scalar constants (e.g. a camera's horizon row) are 0 FLOPs; copied bytes are stated
+  where they matter (EIG-SS's clones);
+* data-dependent branches: the branch a moving particle takes (a particle slower than 1e-6 m/s
+  takes the isotropic kick instead, which costs the same order); simulated EIG-SS detections are
+  counted as passing the Mahalanobis gate (they are drawn from the belief);
+* the sensors' own measurement generation and the simulator's ground-truth bookkeeping (coverage
+  of the truth, reward) are *not* counted: in deployment a sensor delivers its measurement.
+
+What is counted per decision step
+---------------------------------
+* **Selection** (:func:`selection_items`): random (one uniform, scale, truncate, clamp: 5 FLOPs),
+  always-on (a constant all-sensor mask: 0 FLOPs), myopic (p̂_d of every sensor, expected
+  covariance at the estimate), EIG-SS (:func:`eig_items`: p̂_d, for every candidate a cloned
+  belief's missed-detection update and entropy and ``n_draws`` simulated detection updates and
+  entropies, the expectation and the argmax), policy (:func:`policy_flops`: observation
+  normalisation, the actor MLP, bias adds, activations, argmax).
+* **Features** (policy only, :func:`feature_items`): building the 11 + 9N observation from the
+  belief — per sensor a coverage test of every particle and the weighted mass — listed apart.
+* **Tracking** (:func:`tracking_items`): prediction, prior moments and entropy, detection updates
+  (per applied detection), gated detections, missed-detection updates (p_d of each missing
+  sensor at every particle, the weight update), estimation with posterior entropy and N_eff,
+  systematic resampling — weighted by the event rates measured in the step logs
+  (:func:`event_ratios`, built on :func:`marinabench.metrics.pf_event_ratios`).
+
+Wall time: the step logs record ``select_time_s`` (the selector's share of a batched ``predict``
+call; the policy's observation building happens before that timer). The tracker's wall time is
+not logged, so :func:`flops_table` reports none for it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from marinabench.features import N_GLOBAL, N_PER_SENSOR, observation_size
+from marinabench.metrics import pf_event_ratios
+
+__all__ = [
+    "FMA_FLOPS",
+    "NORMALISATION_FLOPS_PER_INPUT",
+    "NORMAL_PAIR_FLOPS",
+    "TANH_FLOPS",
+    "UNIFORM_FLOPS",
+    "FlopItem",
+    "PolicyFlops",
+    "build_actor",
+    "eig_flops",
+    "eig_items",
+    "event_ratios",
+    "feature_flops",
+    "feature_items",
+    "flops_breakdown",
+    "flops_table",
+    "policy_flops",
+    "selection_items",
+    "tracking_flops",
+    "tracking_items",
+]
+
+FMA_FLOPS = 2
+"""One multiply-add."""
+HYPOT_FLOPS = 4
+"""``hypot(a, b)``: two squares, an add and a sqrt."""
+TANH_FLOPS = 5
+"""One tanh: exp(2x) (multiply + exp) and (e − 1)/(e + 1) (two adds, one divide)."""
+UNIFORM_FLOPS = 2
+"""One uniform from the keyed stream: int → float conversion and scale (the hashing is integer)."""
+NORMAL_PAIR_FLOPS = 2 * UNIFORM_FLOPS + 7
+"""Two standard normals (Box–Muller): 2 uniforms, log, ×(−2), sqrt, sin, cos, 2 multiplies."""
+NORMALISATION_FLOPS_PER_INPUT = 4
+"""Observation normalisation ``clip((x − μ) · (1/σ), −c, c)``: subtract, multiply, 2 compares
+(1/σ = 1/sqrt(var + ε) is a constant of the trained model; ``PolicySelector.normalize`` currently
+recomputes sqrt(var + ε) on every call, 2 FLOPs per input more, not counted)."""
+RELU_FLOPS = 1
+"""One ReLU (a compare), for policies trained with ReLU."""
+SENSOR_KINDS = ("camera", "lidar")
+BYTES_PER_FLOAT = 8
+
+
+@dataclass(frozen=True)
+class FlopItem:
+    """One line of the FLOP account: ``count`` times ``flops_each`` per decision step."""
+
+    stage: str
+    """'selection', 'features' or 'tracking'."""
+    item: str
+    """What is computed."""
+    count: float
+    """How many times per decision step (an event rate from the logs for tracking items)."""
+    flops_each: float
+    """FLOPs of one occurrence."""
+    note: str = ""
+    """Formula or source."""
+
+    @property
+    def flops(self) -> float:
+        return float(self.count) * float(self.flops_each)
+
+
+def _lin(fn) -> str:
+    """``fn(P) = a P + b`` written as 'a P + b' (every per-belief count here is affine in P)."""
+    a, b = fn(1) - fn(0), fn(0)
+    return f"{a} P + {b}" if b else f"{a} P"
+
+
+def _total(items: Sequence[FlopItem]) -> float:
+    return float(sum(i.flops for i in items))
+
+
+def _kinds(n_sensors: int | Sequence[str]) -> list[str]:
+    """Sensor kinds from a count (all cameras, the dearer model) or an explicit sequence."""
+    if isinstance(n_sensors, int | np.integer):
+        if n_sensors < 1:
+            raise ValueError(f"need at least one sensor, got {n_sensors}")
+        return ["camera"] * int(n_sensors)
+    kinds = [str(k) for k in n_sensors]
+    bad = [k for k in kinds if k not in SENSOR_KINDS]
+    if bad or not kinds:
+        raise ValueError(f"sensor kinds must be {SENSOR_KINDS}, got {kinds}")
+    return kinds
+
+
+# ------------------------------------------------------------------------------------------------
+# Building blocks (per point / per particle), read off the kernels they name
+# ------------------------------------------------------------------------------------------------
+def covers_flops(kind: str) -> int:
+    """Coverage test of one point (``sensors._camera_visible`` / ``_lidar_covers_kernel``).
+
+    Camera: dx, dy (2); camera z (4), x·fx (4), y·fy (5); depth > 0 and ≤ max (2); horizon margin
+    (dx² + dy²)·tan² < h² (5); four frame-edge tests ``umin·Z ≤ fx·X`` … (8) = 30.
+    LiDAR: dx, dy (2); r² (3); two range compares (2) = 7. ``detection_probability`` is the same
+    test followed by a select (0).
+    """
+    return {"camera": 30, "lidar": 7}[kind]
+
+
+def expected_covariance_flops(kind: str) -> int:
+    """``Sensor.expected_covariance`` at one point.
+
+    Camera: projection (dx, dy 2; X 3, Y 4, Z 4; u, v 3 + 3) 19; pixel sigma (range: d 2 + hypot
+    4; rows below the horizon 2; range factor 2; exp(−rows/scale) 3; horizon factor 2; product 2)
+    17; back-projection Jacobian (ray 19; 1/D 2; four entries 3 + 4 + 8 + 8) 44; R = σ² J Jᵀ
+    (σ² 1, J Jᵀ 12, scale 4) 17; depth test 1 = 98.
+    LiDAR: range and bearing (d 2, hypot 4, atan2 1) 7; cos, sin 2; (r σ_b)² 2; three entries
+    5 + 5 + 3 = 24.
+    """
+    return {"camera": 98, "lidar": 24}[kind]
+
+
+def predict_particle_flops() -> int:
+    """``tracker._predict_row`` per particle, excluding its random numbers.
+
+    speed hypot 4; has-heading compare 1; 1/s 1; new speed s + σ_s n (FMA 2) clipped (2) 4;
+    kick kx, ky 2; |k| hypot 4; kick clamp compare 1; v0 = s1·v/s (2 × 2) 4; turn rate σ_w n
+    clipped 3; φ = ω dt 1; arc coefficients (``_arc_coeffs``: φ² 1, sinc series 8 FMA 16, cosc
+    series 8 FMA + 1 multiply 17, cos = 1 − φ·cosc 2, sin = φ·sinc 1) 37; a, b 2; position
+    updates 6 + 6; velocity rotation 3 + 3 = 82.
+    """
+    return 82
+
+
+def predict_flops(n_particles: int) -> int:
+    """Prediction of the cloud: 82 FLOPs and two normal pairs (turn/speed, jitter) per particle."""
+    return n_particles * (predict_particle_flops() + 2 * NORMAL_PAIR_FLOPS)
+
+
+def exp_weights_flops(n_particles: int) -> int:
+    """``w = exp(log_w)``: one exp per particle."""
+    return n_particles
+
+
+def moments_flops(n_particles: int) -> int:
+    """``tracker._moments_row``: Σw (P adds), 1/Σw (1), weighted mean (4 FMA = 8 per particle,
+    4 scalings), covariance (4 subtracts + 10 entries × (2 multiplies + 1 add) = 34 per particle,
+    10 scalings): 43 P + 15."""
+    return 43 * n_particles + 15
+
+
+ENTROPY_FROM_COV_FLOPS = 81
+"""``tracker._entropy_bits_row``: scaling D Σ D + jitter (16 × 2 + 4 = 36), 4 × 4 Cholesky with
+log-determinant (42), 0.5·logdet/ln 2 + constant (3)."""
+
+
+def belief_entropy_flops(n_particles: int) -> int:
+    """Entropy of a weighted cloud from scratch (``gaussian_entropy_bits``: exp, moments, det)."""
+    return exp_weights_flops(n_particles) + moments_flops(n_particles) + ENTROPY_FROM_COV_FLOPS
+
+
+def normalise_flops(n_particles: int) -> int:
+    """``tracker._normalize_row``: max (P compares), finiteness (1), exp(lw − m) (2 P), Σ (P),
+    shift = m + log Σ and 1/Σ (3), lw −= shift and w ·= 1/Σ (2 P): 6 P + 4."""
+    return 6 * n_particles + 4
+
+
+GATE_FLOPS = 21
+"""One Mahalanobis gate: R symmetrisation (2), ``_gate_d2_row`` (S 3, ν 2, quadratic form 9,
+determinant 3, divide 1 = 18), compare (1)."""
+
+
+def likelihood_flops(n_particles: int) -> int:
+    """``_detection_row`` after the gate: det R and R⁻¹ entries (7); per particle ν (2), the 2 × 2
+    quadratic form (9), × −0.5 (1), add to log w (1) = 13."""
+    return 7 + 13 * n_particles
+
+
+def detection_update_flops(n_particles: int) -> int:
+    """One accepted detection: gate, Gaussian log-likelihood of every particle, renormalisation."""
+    return GATE_FLOPS + likelihood_flops(n_particles) + normalise_flops(n_particles)
+
+
+def missed_update_flops(n_particles: int) -> int:
+    """``_missed_row``: per particle 1 − p_d (1), clamp (2), log (1), add (1); renormalisation."""
+    return 5 * n_particles + normalise_flops(n_particles)
+
+
+def posterior_flops(n_particles: int) -> int:
+    """Estimation after the update (``_update_one``): moments (43 P + 15), H(posterior) (81),
+    N_eff = 1/Σw² (2 P + 1), spread sqrt(Σxx + Σyy) (2), divergence and resampling tests (3)."""
+    return moments_flops(n_particles) + ENTROPY_FROM_COV_FLOPS + 2 * n_particles + 1 + 2 + 3
+
+
+def resample_flops(n_particles: int) -> int:
+    """``_systematic_indices_row``: one uniform; positions (u + k)/P (2 P); the merge walk (≤ P
+    cumulative adds, ≤ 2 P compares); the particle copy is 0 FLOPs: 5 P + 2."""
+    return UNIFORM_FLOPS + 5 * n_particles
+
+
+# ------------------------------------------------------------------------------------------------
+# Selection
+# ------------------------------------------------------------------------------------------------
+def eig_items(
+    n_sensors: int | Sequence[str], n_particles: int, n_draws: int
+) -> list[FlopItem]:
+    """FLOP items of one EIG-SS decision (``selectors.ExpectedInformationGain.expected_ig``).
+
+    ``n_sensors``: a count (every candidate costed as a camera, the dearer p_d / covariance model)
+    or the sensor kinds in order. Every item is linear in N; the detection branch is N·n_draws.
+    """
+    kinds = _kinds(n_sensors)
+    N, P, M = len(kinds), int(n_particles), int(n_draws)
+    if M < 1:
+        raise ValueError("EIG-SS needs n_draws >= 1")
+    clone_bytes = (BYTES_PER_FLOAT * 4 + BYTES_PER_FLOAT) * P  # particles (P, 4) + log-weights
+    it = [
+        FlopItem("selection", "EIG-SS: belief weights exp(log w)", 1, exp_weights_flops(P), "P"),
+    ]
+    for kind in SENSOR_KINDS:
+        n_k = kinds.count(kind)
+        if not n_k:
+            continue
+        it += [
+            FlopItem("selection", f"EIG-SS: p_d of every particle ({kind})", n_k,
+                     covers_flops(kind) * P, f"{covers_flops(kind)} P"),
+            FlopItem("selection", f"EIG-SS: simulated measurement covariance ({kind})", n_k * M,
+                     expected_covariance_flops(kind), "per draw"),
+        ]
+    it += [
+        FlopItem("selection", "EIG-SS: p̂_d = Σ w p_d", N, FMA_FLOPS * P, "2 P per candidate"),
+        FlopItem("selection", f"EIG-SS: clone belief ({clone_bytes * (1 + M) / 1e3:.1f} kB "
+                 "copied per candidate)", N * (1 + M), 0, "copies, 0 FLOPs"),
+        FlopItem("selection", "EIG-SS: missed-detection update of the clone", N,
+                 missed_update_flops(P), _lin(missed_update_flops)),
+        FlopItem("selection", "EIG-SS: entropy after the missed update", N,
+                 belief_entropy_flops(P), _lin(belief_entropy_flops)),
+        FlopItem("selection", "EIG-SS: draw weights q = w p_d, Σq, q/Σq, cumsum", N, 4 * P + 1,
+                 "4 P + 1"),
+        FlopItem("selection", "EIG-SS: draw a particle (uniform + P compares)", N * M,
+                 UNIFORM_FLOPS + P, "P + 2"),
+        FlopItem("selection", "EIG-SS: noise (normal pair, 2×2 Cholesky, z = x + L n, checks)",
+                 N * M, NORMAL_PAIR_FLOPS + 5 + 8 + 4, "28"),
+        FlopItem("selection", "EIG-SS: simulated detection update (moments for the gate, "
+                 "likelihood, normalise)", N * M,
+                 exp_weights_flops(P) + moments_flops(P) + detection_update_flops(P),
+                 _lin(lambda p: exp_weights_flops(p) + moments_flops(p) + detection_update_flops(p))),
+        FlopItem("selection", "EIG-SS: entropy after the simulated detection", N * M,
+                 belief_entropy_flops(P), _lin(belief_entropy_flops)),
+        FlopItem("selection", "EIG-SS: IG of each draw, mean over draws", N, 2 * M, "2 n_draws"),
+        FlopItem("selection", "EIG-SS: EIG = p̂ IG_det + (1 − p̂) IG_miss", N, 6, "6"),
+        FlopItem("selection", "EIG-SS: argmax", 1, N - 1, "N − 1 compares"),
+    ]
+    return it
+
+
+def eig_flops(n_sensors: int | Sequence[str], n_particles: int, n_draws: int) -> float:
+    """Total EIG-SS selection FLOPs per decision step (see :func:`eig_items`)."""
+    return _total(eig_items(n_sensors, n_particles, n_draws))
+
+
+def myopic_items(n_sensors: int | Sequence[str], n_particles: int) -> list[FlopItem]:
+    """``selectors.Myopic``: p̂_d of every sensor and the expected covariance at the estimate."""
+    kinds = _kinds(n_sensors)
+    N, P = len(kinds), int(n_particles)
+    it = [FlopItem("selection", "myopic: belief weights exp(log w)", 1, exp_weights_flops(P), "P")]
+    for kind in SENSOR_KINDS:
+        n_k = kinds.count(kind)
+        if n_k:
+            it += [
+                FlopItem("selection", f"myopic: p_d of every particle ({kind})", n_k,
+                         covers_flops(kind) * P, f"{covers_flops(kind)} P"),
+                FlopItem("selection", f"myopic: covariance at the estimate ({kind})", n_k,
+                         expected_covariance_flops(kind) + 1 + 2, "+ trace, finiteness"),
+            ]
+    it += [
+        FlopItem("selection", "myopic: p̂_d = Σ w p_d", N, FMA_FLOPS * P, "2 P"),
+        FlopItem("selection", "myopic: weighted mean position", 1, 2 * FMA_FLOPS * P, "4 P"),
+        FlopItem("selection", "myopic: max, tie test, argmin", 1, (N - 1) + 2 * N + (N - 1),
+                 "4 N − 2"),
+    ]
+    return it
+
+
+@dataclass(frozen=True)
+class PolicyFlops:
+    """FLOPs of one policy decision (the actor only; the critic is not run at deployment)."""
+
+    observation_size: int
+    layers: tuple[tuple[int, int], ...]
+    """(in, out) of every linear layer, in order."""
+    matmul: int
+    """Matrix-product FLOPs counted by ``FlopCounterMode`` (2 · in · out per layer)."""
+    bias: int
+    """Bias additions (one per output of every linear layer)."""
+    activation: int
+    """Activation FLOPs (tanh: :data:`TANH_FLOPS` per element)."""
+    activation_elements: int
+    normalisation: int
+    """Observation normalisation (:data:`NORMALISATION_FLOPS_PER_INPUT` per input)."""
+    argmax: int
+    """Deterministic action: argmax over the N logits (N − 1 compares); SB3's Categorical also
+    log-normalises the logits, which an argmax does not need (not counted)."""
+    activation_name: str = "tanh"
+    counts_by_op: dict = field(default_factory=dict)
+
+    @property
+    def total(self) -> int:
+        return self.matmul + self.bias + self.activation + self.normalisation + self.argmax
+
+    def items(self) -> list[FlopItem]:
+        dims = " → ".join([str(self.layers[0][0])] + [str(o) for _, o in self.layers])
+        return [
+            FlopItem("selection", "policy: observation normalisation", self.observation_size,
+                     NORMALISATION_FLOPS_PER_INPUT, "(x − μ)/σ clipped"),
+            FlopItem("selection", f"policy: actor matrix products ({dims})", 1, self.matmul,
+                     "FlopCounterMode, 2 · in · out"),
+            FlopItem("selection", "policy: bias additions", 1, self.bias, "Σ out"),
+            FlopItem("selection", f"policy: {self.activation_name} activations",
+                     self.activation_elements, self.activation / max(self.activation_elements, 1),
+                     f"{self.activation_elements} elements"),
+            FlopItem("selection", "policy: argmax over logits", 1, self.argmax, "N − 1"),
+        ]
+
+
+def build_actor(n_sensors: int, hidden: Sequence[int] = (128, 128)):
+    """An SB3 ``ActorCriticPolicy`` as ``marinabench train`` builds it: separate actor and critic
+    MLPs ``hidden``, tanh, a linear head to N logits, observation size 11 + 9N."""
+    import gymnasium as gym
+    import torch
+    from stable_baselines3.common.policies import ActorCriticPolicy
+
+    obs_space = gym.spaces.Box(0.0, 1.0, (observation_size(n_sensors),), np.float32)
+    arch = list(hidden)
+    return ActorCriticPolicy(obs_space, gym.spaces.Discrete(n_sensors), lambda _: 3e-4,
+                             net_arch={"pi": arch, "vf": arch}, activation_fn=torch.nn.Tanh)
+
+
+def _as_policy(model):
+    """An SB3 policy from a PPO model, a policy, or a path to a saved PPO zip."""
+    if isinstance(model, str | Path):
+        from stable_baselines3 import PPO
+
+        path = Path(model)
+        if path.is_dir():
+            path = path / "best_model.zip"
+        model = PPO.load(path, device="cpu")
+    return getattr(model, "policy", model)
+
+
+def policy_flops(n_sensors: int, hidden: Sequence[int] = (128, 128), model=None) -> PolicyFlops:
+    """Count one deterministic actor decision on one observation.
+
+    Parameters
+    ----------
+    n_sensors : int
+        N (actions); the observation has 11 + 9N entries.
+    hidden : sequence of int
+        Actor hidden sizes when no ``model`` is given (the paper's [128, 128]).
+    model : SB3 PPO model, its ``policy``, or a path to a PPO zip, optional
+        A trained policy to count instead of the freshly built one.
+
+    Returns
+    -------
+    PolicyFlops
+        Matrix products from ``FlopCounterMode`` over the actor's forward pass (features
+        extractor, ``mlp_extractor.forward_actor``, ``action_net``); bias additions, activations
+        (forward hooks on the actor's modules), normalisation and argmax added analytically.
+    """
+    import torch
+    from torch.utils.flop_counter import FlopCounterMode
+
+    policy = _as_policy(model) if model is not None else build_actor(n_sensors, hidden)
+    obs_size = int(np.prod(policy.observation_space.shape))
+    n_actions = int(policy.action_space.n)
+    if n_actions != n_sensors:
+        raise ValueError(f"the policy has {n_actions} actions, expected {n_sensors}")
+    actor_modules = [policy.pi_features_extractor, policy.mlp_extractor.policy_net, policy.action_net]
+    layers: list[tuple[int, int]] = []
+    tally = {"bias": 0, "act": 0, "act_flops": 0, "names": set()}
+
+    def hook(module, _inputs, output):
+        if isinstance(module, torch.nn.Linear):
+            layers.append((module.in_features, module.out_features))
+            if module.bias is not None:
+                tally["bias"] += output.numel()
+        elif isinstance(module, torch.nn.Tanh):
+            tally["act"] += output.numel()
+            tally["act_flops"] += TANH_FLOPS * output.numel()
+            tally["names"].add("tanh")
+        elif isinstance(module, torch.nn.ReLU):
+            tally["act"] += output.numel()
+            tally["act_flops"] += RELU_FLOPS * output.numel()
+            tally["names"].add("ReLU")
+
+    handles = [m.register_forward_hook(hook) for top in actor_modules for m in top.modules()
+               if not list(m.children())]
+    try:
+        x = torch.zeros((1, obs_size), dtype=torch.float32)
+        with torch.no_grad(), FlopCounterMode(display=False) as counter:
+            feats = policy.extract_features(x, policy.pi_features_extractor)
+            logits = policy.action_net(policy.mlp_extractor.forward_actor(feats))
+        assert logits.shape == (1, n_actions)
+    finally:
+        for h in handles:
+            h.remove()
+    by_op = {str(k): int(v) for k, v in counter.get_flop_counts().get("Global", {}).items()}
+    return PolicyFlops(
+        observation_size=obs_size,
+        layers=tuple(layers),
+        matmul=int(counter.get_total_flops()),
+        bias=int(tally["bias"]),
+        activation=int(tally["act_flops"]),
+        activation_elements=int(tally["act"]),
+        normalisation=NORMALISATION_FLOPS_PER_INPUT * obs_size,
+        argmax=n_actions - 1,
+        activation_name="/".join(sorted(tally["names"])) or "no",
+        counts_by_op=by_op,
+    )
+
+
+def feature_items(n_sensors: int | Sequence[str], n_particles: int) -> list[FlopItem]:
+    """Building the observation (``Simulation.observe`` + ``features.build_observation``).
+
+    Per sensor: coverage of every particle (:func:`covers_flops`), the weighted mass Σ w·covers
+    (2 P), expected p_d = p_detect · mass (1), and 21 FLOPs of per-sensor features (detection rate
+    2, ages 3, coverage/p_d masking 2, offset 2, range hypot 4 + scale 1, bearing atan2 1 and its
+    sin/cos encodings 6). Global features 36 (NaN guards 5, time since detection 1, lock tests 2,
+    position/velocity/speed/spread/time scalings 22, previous-IG encoding 5, masking 2); weights
+    exp (P); the final clip to [0, 1] (2 per entry).
+    """
+    kinds = _kinds(n_sensors)
+    N, P = len(kinds), int(n_particles)
+    it = [FlopItem("features", "features: belief weights exp(log w)", 1, exp_weights_flops(P), "P")]
+    for kind in SENSOR_KINDS:
+        n_k = kinds.count(kind)
+        if n_k:
+            it.append(FlopItem("features", f"features: coverage of every particle ({kind})", n_k,
+                               covers_flops(kind) * P, f"{covers_flops(kind)} P"))
+    it += [
+        FlopItem("features", "features: belief coverage Σ w covers, expected p_d", N,
+                 FMA_FLOPS * P + 1, "2 P + 1"),
+        FlopItem("features", "features: per-sensor range, bearing, ages, rates", N, 21, "21"),
+        FlopItem("features", "features: global (estimate, spread, times, lock, IG)", 1, 36, "36"),
+        FlopItem("features", "features: clip to [0, 1]", N_GLOBAL + N_PER_SENSOR * N, 2, "2"),
+    ]
+    return it
+
+
+def feature_flops(n_sensors: int | Sequence[str], n_particles: int) -> float:
+    """Total observation-building FLOPs (see :func:`feature_items`)."""
+    return _total(feature_items(n_sensors, n_particles))
+
+
+def selection_items(
+    kind: str,
+    n_sensors: int | Sequence[str],
+    n_particles: int,
+    n_draws: int,
+    policy: PolicyFlops | None = None,
+) -> list[FlopItem]:
+    """Selection FLOP items of one selector kind ('always-on', 'random', 'myopic', 'eig',
+    'policy'); a policy needs ``policy`` (:func:`policy_flops`)."""
+    kinds = _kinds(n_sensors)
+    if kind == "always-on":
+        return [FlopItem("selection", "always-on: constant all-sensor mask", 1, 0, "0")]
+    if kind == "random":
+        return [FlopItem("selection", "random: uniform, × N, truncate, clamp", 1,
+                         UNIFORM_FLOPS + 3, "5")]
+    if kind == "myopic":
+        return myopic_items(kinds, n_particles)
+    if kind == "eig":
+        return eig_items(kinds, n_particles, n_draws)
+    if kind == "policy":
+        if policy is None:
+            policy = policy_flops(len(kinds))
+        return policy.items()
+    raise ValueError(f"unknown selector kind {kind!r}")
+
+
+# ------------------------------------------------------------------------------------------------
+# Tracking
+# ------------------------------------------------------------------------------------------------
+_RATIO_REQUIRED = ("detection_ratio", "missed_update_ratio", "resampling_ratio")
+
+
+def _ratio(row: Mapping[str, Any], key: str, default: float) -> float:
+    v = row.get(key, default)
+    v = default if v is None or (isinstance(v, float) and np.isnan(v)) else v
+    return float(v)
+
+
+def tracking_items(
+    ratios_row: Mapping[str, Any] | pd.Series,
+    n_particles: int,
+    n_sensors: int | Sequence[str] | None = None,
+) -> list[FlopItem]:
+    """PF FLOP items of one initialised step, weighted by the measured event rates.
+
+    Parameters
+    ----------
+    ratios_row : mapping or pandas.Series
+        One row of :func:`event_ratios` / :func:`marinabench.metrics.pf_event_ratios`. Required:
+        ``detection_ratio, missed_update_ratio, resampling_ratio``. Optional (defaults):
+        ``mean_measurements`` (applied detections per step; = detection_ratio),
+        ``mean_gated`` (0), ``mean_extra_updates`` (detection slots processed after an applied
+        one, each refreshing the moments; max(mean_measurements − detection_ratio, 0)),
+        ``mean_missed_camera`` / ``mean_missed_lidar`` (missing sensors per step by kind; else
+        ``mean_missed_updates`` (= missed_update_ratio) split in the layout's kind proportions).
+    n_particles : int
+        P.
+    n_sensors : int or sequence of kinds, optional
+        The layout's sensors, for the p_d cost of a missing sensor when the ratios do not split
+        it by kind (default: cameras).
+
+    Returns
+    -------
+    list of FlopItem
+        Prediction, prior entropy, detection updates, gated detections, moment refreshes,
+        missed-detection p_d and update, estimation/posterior entropy, resampling.
+    """
+    missing = [k for k in _RATIO_REQUIRED if k not in ratios_row]
+    if missing:
+        raise KeyError(f"ratios lack {missing}")
+    P = int(n_particles)
+    det = _ratio(ratios_row, "detection_ratio", 0.0)
+    miss = _ratio(ratios_row, "missed_update_ratio", 0.0)
+    res = _ratio(ratios_row, "resampling_ratio", 0.0)
+    meas = _ratio(ratios_row, "mean_measurements", det)
+    gated = _ratio(ratios_row, "mean_gated", 0.0)
+    extra = _ratio(ratios_row, "mean_extra_updates", max(meas - det, 0.0))
+    if "mean_missed_camera" in ratios_row or "mean_missed_lidar" in ratios_row:
+        by_kind = {k: _ratio(ratios_row, f"mean_missed_{k}", 0.0) for k in SENSOR_KINDS}
+    else:
+        kinds = _kinds(n_sensors if n_sensors is not None else 1)
+        n_missing = _ratio(ratios_row, "mean_missed_updates", miss)
+        by_kind = {k: n_missing * kinds.count(k) / len(kinds) for k in SENSOR_KINDS}
+    it = [
+        FlopItem("tracking", "PF prediction (turn-rate arc, speed noise, jitter)", 1,
+                 predict_flops(P), f"{_lin(predict_flops)} (82 + 2 normal pairs per particle)"),
+        FlopItem("tracking", "PF prior moments + entropy H(prior)", 1, belief_entropy_flops(P),
+                 _lin(belief_entropy_flops)),
+        FlopItem("tracking", "PF detection update (gate, likelihood, normalise)", meas,
+                 detection_update_flops(P), f"{_lin(detection_update_flops)}; × detections per step"),
+        FlopItem("tracking", "PF gated detection (gate only)", gated, GATE_FLOPS, "21"),
+        FlopItem("tracking", "PF moment refresh before a later detection", extra,
+                 moments_flops(P), _lin(moments_flops)),
+    ]
+    for kind in SENSOR_KINDS:
+        if by_kind[kind] > 0:
+            it.append(FlopItem("tracking", f"PF missed detection: p_d of every particle ({kind})",
+                               by_kind[kind], (covers_flops(kind) + 2) * P,
+                               f"{covers_flops(kind) + 2} P; × missing sensors per step"))
+    it += [
+        FlopItem("tracking", "PF missed-detection update", miss, missed_update_flops(P) + P,
+                 _lin(lambda p: missed_update_flops(p) + p)),
+        FlopItem("tracking", "PF estimation (mean, covariance), H(posterior), N_eff", 1,
+                 posterior_flops(P), _lin(posterior_flops)),
+        FlopItem("tracking", "PF systematic resampling", res, resample_flops(P), _lin(resample_flops)),
+    ]
+    return it
+
+
+def tracking_flops(
+    ratios_row: Mapping[str, Any] | pd.Series,
+    n_particles: int,
+    n_sensors: int | Sequence[str] | None = None,
+) -> float:
+    """PF tracking FLOPs per initialised decision step (see :func:`tracking_items`)."""
+    return _total(tracking_items(ratios_row, n_particles, n_sensors))
+
+
+def event_ratios(
+    steps: pd.DataFrame, sensor_kinds: Sequence[str] | None = None, by: Sequence[str] = ("selector",)
+) -> pd.DataFrame:
+    """:func:`marinabench.metrics.pf_event_ratios` plus the columns the FLOP model refines.
+
+    Adds ``mean_extra_updates`` (per step, detection slots after the first applied detection:
+    ``max(n_measurements + gated − 1, 0)`` where a detection was applied — the moment refreshes
+    when the applied detections come first, an upper bound otherwise) and, with
+    ``sensor_kinds`` (kind of bit k of ``action``), ``mean_missed_camera`` /
+    ``mean_missed_lidar`` (active sensors of that kind without a detection, per step). Same
+    steps as ``pf_event_ratios``: decision steps with the filter initialised.
+    """
+    by = list(by)
+    out = pf_event_ratios(steps, by=by)
+    mask = steps["decision"].to_numpy(dtype=bool) & steps["pf_initialized"].to_numpy(dtype=bool)
+    s = steps.loc[mask]
+    n_meas = s["n_measurements"].to_numpy(dtype=float)
+    slots = n_meas + s["gated"].to_numpy(dtype=float)
+    cols = {"mean_extra_updates": np.where(n_meas > 0, np.maximum(slots - 1.0, 0.0), 0.0)}
+    if sensor_kinds is not None:
+        missing_bits = s["action"].to_numpy(dtype=np.int64) & ~s["detected"].to_numpy(dtype=np.int64)
+        for kind in SENSOR_KINDS:
+            bits = sum(1 << k for k, kk in enumerate(sensor_kinds) if kk == kind)
+            cols[f"mean_missed_{kind}"] = np.bitwise_count(
+                (missing_bits & bits).astype(np.uint64)).astype(float)
+    frame = s[by].reset_index(drop=True).assign(**cols)
+    extra = frame.groupby(by, sort=True, observed=True)[list(cols)].mean().reset_index()
+    return out.merge(extra, on=by, how="left")
+
+
+# ------------------------------------------------------------------------------------------------
+# Tables
+# ------------------------------------------------------------------------------------------------
+def _selector_specs(selectors) -> list[tuple[str, str]]:
+    """(name, kind) pairs from names or manifest-style mappings {name, kind}."""
+    from marinabench.selectors import BASELINE_NAMES
+
+    specs = []
+    for s in selectors:
+        if isinstance(s, Mapping):
+            specs.append((str(s["name"]), str(s.get("kind") or s["name"])))
+        elif hasattr(s, "kind") and hasattr(s, "name"):
+            specs.append((str(s.name), str(s.kind)))
+        else:
+            name = str(s)
+            specs.append((name, name if name in BASELINE_NAMES else "policy"))
+    return specs
+
+
+def _policy_for(name: str, policy_model, n_sensors: int) -> PolicyFlops:
+    model = policy_model.get(name) if isinstance(policy_model, Mapping) else policy_model
+    return policy_flops(n_sensors, model=model)
+
+
+def flops_breakdown(
+    steps_or_ratios: pd.DataFrame,
+    selectors,
+    n_sensors: int | Sequence[str],
+    n_particles: int,
+    n_draws: int,
+    policy_model=None,
+) -> pd.DataFrame:
+    """Every FLOP item of every selector (long table).
+
+    Parameters are those of :func:`flops_table`. Returns columns ``selector, kind, stage, item,
+    count, flops_each, flops, note``.
+    """
+    kinds = _kinds(n_sensors)
+    ratios = _ratios_frame(steps_or_ratios, kinds)
+    rows = []
+    for name, kind in _selector_specs(selectors):
+        r = ratios.loc[ratios["selector"] == name]
+        if r.empty:
+            raise ValueError(f"no decision steps (event ratios) for selector {name!r}")
+        policy = _policy_for(name, policy_model, len(kinds)) if kind == "policy" else None
+        items = selection_items(kind, kinds, n_particles, n_draws, policy)
+        if kind == "policy":
+            items += feature_items(kinds, n_particles)
+        items += tracking_items(r.iloc[0], n_particles, kinds)
+        rows += [{"selector": name, "kind": kind, "stage": i.stage, "item": i.item,
+                  "count": float(i.count), "flops_each": float(i.flops_each), "flops": i.flops,
+                  "note": i.note} for i in items]
+    return pd.DataFrame(rows)
+
+
+def _ratios_frame(steps_or_ratios: pd.DataFrame, kinds: Sequence[str]) -> pd.DataFrame:
+    if "detection_ratio" in steps_or_ratios.columns:
+        return steps_or_ratios.assign(selector=steps_or_ratios["selector"].astype(str))
+    r = event_ratios(steps_or_ratios, kinds)
+    return r.assign(selector=r["selector"].astype(str))
+
+
+def flops_table(
+    steps_or_ratios: pd.DataFrame,
+    selectors,
+    n_sensors: int | Sequence[str],
+    n_particles: int,
+    n_draws: int,
+    policy_model=None,
+) -> pd.DataFrame:
+    """FLOPs and measured selection wall time per decision step, one row per selector.
+
+    Parameters
+    ----------
+    steps_or_ratios : pandas.DataFrame
+        A step log (columns of :data:`marinabench.schema.STEP_SCHEMA`; ratios and wall times are
+        measured from it) or a ratios table with ``selector`` and the :func:`event_ratios`
+        columns (then no wall time).
+    selectors : sequence
+        Selector names (a name that is not a baseline is a policy) or manifest entries
+        ``{"name", "kind"}``.
+    n_sensors : int or sequence of str
+        N, or the layout's sensor kinds in order ('camera' / 'lidar').
+    n_particles : int
+        P.
+    n_draws : int
+        EIG-SS simulated detections per candidate.
+    policy_model : model, path, or mapping name → model/path, optional
+        Trained policies (SB3 PPO, its policy, or a zip); by default the [128, 128] tanh actor.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``selector, kind, selection_flops, feature_flops`` (policy only, else 0),
+        ``tracking_flops, total_flops, detection_ratio, missed_update_ratio, resampling_ratio,
+        mean_measurements, n_decision_steps``, and from a step log ``select_time_us`` (mean
+        ``select_time_s`` over decision steps, µs; the selector's share of a batched call) and
+        ``select_time_us_ci`` (half-width of its 95 % t-interval). The tracker's wall time is
+        not logged: there is no column for it.
+    """
+    kinds = _kinds(n_sensors)
+    ratios = _ratios_frame(steps_or_ratios, kinds)
+    br = flops_breakdown(ratios, selectors, kinds, n_particles, n_draws, policy_model)
+    wide = br.pivot_table(index=["selector", "kind"], columns="stage", values="flops",
+                          aggfunc="sum", sort=False).reset_index()
+    for stage in ("selection", "features", "tracking"):
+        if stage not in wide.columns:
+            wide[stage] = 0.0
+    out = pd.DataFrame({
+        "selector": wide["selector"].astype(str),
+        "kind": wide["kind"].astype(str),
+        "selection_flops": wide["selection"].fillna(0.0).to_numpy(),
+        "feature_flops": wide["features"].fillna(0.0).to_numpy(),
+        "tracking_flops": wide["tracking"].fillna(0.0).to_numpy(),
+    })
+    out["total_flops"] = out["selection_flops"] + out["feature_flops"] + out["tracking_flops"]
+    keep = ["selector", "detection_ratio", "missed_update_ratio", "resampling_ratio",
+            "mean_measurements", "n_steps"]
+    r = ratios[[c for c in keep if c in ratios.columns]].rename(columns={"n_steps": "n_decision_steps"})
+    out = out.merge(r, on="selector", how="left")
+    if "select_time_s" in steps_or_ratios.columns:
+        from marinabench.stats import t_interval
+
+        dec = steps_or_ratios.loc[steps_or_ratios["decision"].to_numpy(dtype=bool)]
+        sel = dec["selector"].astype(str).to_numpy()
+        t_us = dec["select_time_s"].to_numpy(dtype=float) * 1e6
+        mean, half = [], []
+        for name in out["selector"]:
+            ci = t_interval(t_us[sel == name])
+            mean.append(ci.mean)
+            half.append((ci.high - ci.low) / 2.0)
+        out["select_time_us"] = mean
+        out["select_time_us_ci"] = half
+    return out

@@ -1,0 +1,322 @@
+"""PPO training on the batched MarinaVecEnv, with validation checkpoint selection (SPEC §7).
+
+The body reads top to bottom: config → vec env (VecMonitor, VecNormalize on observations) →
+PPO with separate actor/critic MLPs → callbacks (entropy schedule, progress, periodic
+validation + checkpoints) → ``learn``. Every run folder holds its full config, a manifest, the
+best model by validation observable-region RMSE (``best_model.zip`` + its normaliser) and the
+last one, an evaluation log, and TensorBoard logs with namespaced keys.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import pickle
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from .config import ConfigError, FieldError, check, from_mapping, load_settings, to_mapping
+
+CONFIGS_DIR = Path(__file__).resolve().parent.parent / "configs"
+"""Shipped training presets (``paper.yaml``, ``quick.yaml``)."""
+
+
+@dataclass(frozen=True)
+class LinearSchedule:
+    """A value moving linearly from ``initial`` (start of training) to ``final`` (end)."""
+
+    initial: float
+    """Value at the first step."""
+    final: float
+    """Value at the last step."""
+
+    def __call__(self, progress_remaining: float) -> float:
+        """SB3 convention: ``progress_remaining`` goes 1 → 0 over training."""
+        return self.final + (self.initial - self.final) * float(progress_remaining)
+
+
+@dataclass(frozen=True)
+class NetArch:
+    """Separate actor and critic MLPs."""
+
+    pi: list[int] = field(default_factory=lambda: [128, 128])
+    """Actor hidden layer sizes."""
+    vf: list[int] = field(default_factory=lambda: [128, 128])
+    """Critic hidden layer sizes."""
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """PPO hyperparameters and the run's budget (RL-Zoo style YAML; defaults = the paper's table)."""
+
+    total_timesteps: int = 20_000_000
+    """Environment steps (decisions) in all."""
+    n_envs: int = 50
+    """Parallel environments, stepped as one batch."""
+    learning_rate: LinearSchedule = field(default_factory=lambda: LinearSchedule(1e-3, 5e-5))
+    """Adam step size, linear over training."""
+    ent_coef: LinearSchedule = field(default_factory=lambda: LinearSchedule(2e-2, 2e-3))
+    """Entropy bonus, linear over training (set by a callback: SB3 has no schedule for it)."""
+    gamma: float = 0.995
+    """Discount factor."""
+    gae_lambda: float = 0.95
+    """GAE λ."""
+    clip_range: float = 0.2
+    """PPO clip range."""
+    n_steps: int = 1000
+    """Steps per env per rollout (rollout = n_steps × n_envs samples)."""
+    batch_size: int = 2500
+    """Minibatch size."""
+    n_epochs: int = 10
+    """Passes over each rollout (the paper is silent: SB3's default)."""
+    vf_coef: float = 0.5
+    """Value-loss coefficient."""
+    max_grad_norm: float = 0.5
+    """Gradient clipping norm."""
+    target_kl: float = 0.03
+    """Early stop of an update's epochs when the approximate KL exceeds this."""
+    net_arch: NetArch = field(default_factory=NetArch)
+    """Actor and critic hidden sizes."""
+    activation: str = "tanh"
+    """Hidden activation: 'tanh' (SB3 default) or 'relu'."""
+    normalize_obs: bool = True
+    """Running observation normalisation (saved with the model)."""
+    clip_obs: float = 10.0
+    """Normalised observations are clipped to ± this."""
+    eval_every_steps: int = 1_000_000
+    """Validation (and checkpoint) interval, environment steps."""
+    eval_routes: int = 200
+    """Validation routes (the first N of the split: fixed indices)."""
+    eval_seed: int = 0
+    """Episode seed of the validation rollouts (fixed)."""
+    torch_threads: int = 2
+    """torch intra-op threads for the PPO update (the env runs between updates, not alongside)."""
+    device: str = "cpu"
+    """torch device."""
+
+    def validate(self) -> None:
+        for name in ("total_timesteps", "n_envs", "n_steps", "batch_size", "n_epochs", "eval_every_steps",
+                     "eval_routes", "torch_threads"):
+            check(getattr(self, name) > 0, name, "must be > 0")
+        check(0 < self.gamma <= 1, "gamma", "must be in (0, 1]")
+        check(0 <= self.gae_lambda <= 1, "gae_lambda", "must be in [0, 1]")
+        check(self.activation in ("tanh", "relu"), "activation", "must be 'tanh' or 'relu'")
+        check(self.batch_size <= self.n_steps * self.n_envs, "batch_size", "must be <= n_steps * n_envs")
+        check(self.learning_rate.initial > 0 and self.learning_rate.final > 0, "learning_rate", "must be > 0")
+
+
+def load_train_config(path_or_name: str | Path) -> TrainConfig:
+    """A preset name ('paper', 'quick') or a YAML path → TrainConfig (strict)."""
+    path = Path(path_or_name)
+    if not path.suffix and not path.exists():
+        path = CONFIGS_DIR / f"{path_or_name}.yaml"
+    if not path.exists():
+        raise ConfigError(path, "", "training config not found (presets: " +
+                          ", ".join(sorted(p.stem for p in CONFIGS_DIR.glob("*.yaml"))) + ")")
+    return load_settings(TrainConfig, path)
+
+
+# ----------------------------------------------------------------------------- callbacks
+def _callbacks(cfg: TrainConfig, run: Path, evaluator, state: dict):
+    from stable_baselines3.common.callbacks import BaseCallback
+    from tqdm.auto import tqdm
+
+    class EntropySchedule(BaseCallback):
+        """Sets ``ent_coef`` from the linear schedule at each rollout start.
+
+        Progress is taken from the step counter and the configured budget (not SB3's cached
+        progress, which is stale right after a resume).
+        """
+
+        def _on_rollout_start(self) -> None:
+            progress_remaining = 1.0 - self.model.num_timesteps / cfg.total_timesteps
+            self.model.ent_coef = cfg.ent_coef(max(progress_remaining, 0.0))
+            self.logger.record("train/ent_coef", self.model.ent_coef)
+
+        def _on_step(self) -> bool:
+            return True
+
+    class Progress(BaseCallback):
+        """tqdm bar over environment steps, with steps/s."""
+
+        def _on_training_start(self) -> None:
+            self.bar = tqdm(total=cfg.total_timesteps, initial=self.model.num_timesteps, unit="step",
+                            desc="train", smoothing=0.05, disable=state.get("quiet", False))
+            self.last = self.model.num_timesteps
+
+        def _on_step(self) -> bool:
+            return True
+
+        def _on_rollout_end(self) -> None:
+            self.bar.update(self.model.num_timesteps - self.last)
+            self.last = self.model.num_timesteps
+            best = state.get("best_rmse_m")
+            self.bar.set_postfix_str(f"best eval RMSE {best:.2f} m" if best is not None else "")
+
+        def _on_training_end(self) -> None:
+            self.bar.close()
+
+    class Validate(BaseCallback):
+        """Every ``eval_every_steps``: validation rollouts, best-model and last-model checkpoints."""
+
+        def _on_step(self) -> bool:
+            return True
+
+        def _on_rollout_end(self) -> None:
+            if self.model.num_timesteps >= state["next_eval"]:
+                evaluate_and_checkpoint(self.model, run, evaluator, state, self.logger)
+                while state["next_eval"] <= self.model.num_timesteps:
+                    state["next_eval"] += cfg.eval_every_steps
+
+    return [EntropySchedule(), Progress(), Validate()]
+
+
+class Evaluator:
+    """Deterministic validation rollouts on fixed routes and seeds, through the compare machinery."""
+
+    def __init__(self, world, routes: str, cfg: TrainConfig):
+        from .routes import RouteSplit
+        from .simulation import Episode
+
+        split = RouteSplit(routes, "val")
+        ids = split.route_ids[: cfg.eval_routes]
+        self.world = world
+        self.episodes = [Episode.from_split(split, int(r), cfg.eval_seed, world) for r in ids]
+
+    def __call__(self, model, obs_rms, clip_obs: float) -> dict:
+        from .metrics import observable_rmse_m
+        from .rollout import run_episodes
+        from .selectors import PolicySelector
+
+        sel = PolicySelector(model, obs_rms, clip_obs)
+        table = run_episodes(self.world, self.episodes, sel, batch_size=len(self.episodes),
+                             meta={"layout": self.world.spec.name, "selector": "policy", "split": "val"})
+        df = table.to_pandas()
+        ok = df["lost"].to_numpy()
+        return {"rmse_m": float(observable_rmse_m(df)), "lost_pct": float(100 * ok.mean()),
+                "non_lost_rmse_m": float(np.sqrt(np.nanmean(df.loc[~df.lost, "err_m"] ** 2)))}
+
+
+def _save(model, venv, run: Path, stem: str) -> None:
+    from .io import atomic_write_bytes
+
+    tmp = run / f".{stem}.tmp.zip"
+    model.save(tmp)
+    tmp.replace(run / f"{stem}.zip")
+    if venv is not None:
+        atomic_write_bytes(run / f"{stem}_vecnormalize.pkl", pickle.dumps(venv))
+
+
+def evaluate_and_checkpoint(model, run: Path, evaluator, state: dict, logger) -> dict:
+    """Run validation, log ``eval/*``, save last (+ best) model, append to ``eval_log.csv``."""
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from .io import atomic_write_json
+
+    venv = model.get_env()
+    norm = venv if isinstance(venv, VecNormalize) else None
+    start = time.perf_counter()
+    res = evaluator(model, norm.obs_rms if norm else None, norm.clip_obs if norm else 10.0)
+    res["eval_wall_s"] = time.perf_counter() - start
+    res["timesteps"] = int(model.num_timesteps)
+    for k in ("rmse_m", "lost_pct", "non_lost_rmse_m"):
+        logger.record(f"eval/{k}", res[k])
+    best = state.get("best_rmse_m")
+    if best is None or res["rmse_m"] < best:
+        state["best_rmse_m"] = res["rmse_m"]
+        state["best_timesteps"] = res["timesteps"]
+        _save(model, norm, run, "best_model")
+    _save(model, norm, run, "last_model")
+    new = not (run / "eval_log.csv").exists()
+    with open(run / "eval_log.csv", "a", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=["timesteps", "rmse_m", "lost_pct", "non_lost_rmse_m", "eval_wall_s"])
+        if new:
+            w.writeheader()
+        w.writerow({k: res[k] for k in w.fieldnames})
+    state["last_timesteps"] = res["timesteps"]
+    atomic_write_json(run / "state.json", {k: v for k, v in state.items() if k != "quiet"})
+    return res
+
+
+# ----------------------------------------------------------------------------- entry point
+def train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int = 0, resume: bool = False,
+          overwrite: bool = False, quiet: bool = False) -> dict:
+    """Train (or resume) a PPO policy; returns the final state (best RMSE, timesteps, wall time)."""
+    import shutil
+
+    import torch
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
+
+    from .env import MarinaVecEnv
+    from .geo import World
+    from .io import atomic_write_bytes, atomic_write_json, run_metadata
+
+    out = Path(out)
+    cfg_path = out / "config.yaml"
+    if out.exists() and any(out.iterdir()) and not resume:
+        if not overwrite:
+            raise FileExistsError(f"{out} already holds a run (pass --resume to continue it or --overwrite)")
+        shutil.rmtree(out)
+    if resume:
+        if not (out / "last_model.zip").exists():
+            raise ConfigError(out, "", "nothing to resume (no last_model.zip); start without --resume")
+        saved = from_mapping(TrainConfig, yaml.safe_load(cfg_path.read_text())["train"], source=cfg_path,
+                             path="train")
+        if saved != cfg:
+            raise ConfigError(cfg_path, "train", "the run was started with a different training config; "
+                              "resume with the same --config / --total-steps / --n-envs")
+    out.mkdir(parents=True, exist_ok=True)
+    torch.set_num_threads(cfg.torch_threads)
+    world = World.load(layout)
+    full_config = {"layout": str(layout), "routes": str(routes), "seed": int(seed), "train": to_mapping(cfg)}
+    atomic_write_bytes(cfg_path, yaml.safe_dump(full_config, sort_keys=False).encode())
+    venv = VecMonitor(MarinaVecEnv(cfg.n_envs, layout=str(world.source), routes=str(routes), split="train"))
+    state = {"next_eval": cfg.eval_every_steps, "quiet": quiet}
+    if resume:
+        state.update(json.loads((out / "state.json").read_text()))
+        with open(out / "last_model_vecnormalize.pkl", "rb") as fh:
+            norm = pickle.load(fh)
+        norm.set_venv(venv)
+        model = PPO.load(out / "last_model.zip", env=norm, device=cfg.device,
+                         custom_objects={"learning_rate": cfg.learning_rate, "lr_schedule": cfg.learning_rate})
+        state["next_eval"] = (model.num_timesteps // cfg.eval_every_steps + 1) * cfg.eval_every_steps
+    else:
+        venv.seed(seed)
+        norm = VecNormalize(venv, norm_obs=cfg.normalize_obs, norm_reward=False, clip_obs=cfg.clip_obs,
+                            gamma=cfg.gamma)
+        act = {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU}[cfg.activation]
+        model = PPO(
+            "MlpPolicy", norm, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps, batch_size=cfg.batch_size,
+            n_epochs=cfg.n_epochs, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range,
+            ent_coef=cfg.ent_coef.initial, vf_coef=cfg.vf_coef, max_grad_norm=cfg.max_grad_norm,
+            target_kl=cfg.target_kl, seed=seed, device=cfg.device, tensorboard_log=str(out / "tb"),
+            policy_kwargs={"net_arch": {"pi": list(cfg.net_arch.pi), "vf": list(cfg.net_arch.vf)},
+                           "activation_fn": act},
+        )
+    manifest = {"kind": "marinabench.train", "config": full_config, "resumed": bool(resume), **run_metadata()}
+    atomic_write_json(out / ("manifest.json" if not resume else f"manifest_resume_{int(time.time())}.json"),
+                      manifest)
+    evaluator = Evaluator(world, str(routes), cfg)
+    remaining = cfg.total_timesteps - model.num_timesteps
+    start = time.perf_counter()
+    start_steps = model.num_timesteps
+    if remaining > 0:
+        model.learn(total_timesteps=remaining, callback=_callbacks(cfg, out, evaluator, state),
+                    reset_num_timesteps=not resume, tb_log_name="ppo", progress_bar=False)
+    wall = time.perf_counter() - start
+    if state.get("last_timesteps") != model.num_timesteps:
+        evaluate_and_checkpoint(model, out, evaluator, state, model.logger)
+    state["train_wall_s"] = state.get("train_wall_s", 0.0) + wall
+    state["steps_per_s"] = (model.num_timesteps - start_steps) / wall if wall > 0 else math.nan
+    state["timesteps"] = int(model.num_timesteps)
+    atomic_write_json(out / "state.json", {k: v for k, v in state.items() if k != "quiet"})
+    return state
+
+
+__all__ = ["FieldError", "LinearSchedule", "TrainConfig", "load_train_config", "train"]

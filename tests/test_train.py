@@ -1,0 +1,119 @@
+"""PPO training: files written, model usable in compare, resume, schedules, config errors."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+
+from marinabench.config import ConfigError
+from marinabench.train import LinearSchedule, TrainConfig, load_train_config, train
+
+
+def _quick(**kw) -> TrainConfig:
+    cfg = load_train_config("quick")
+    return dataclasses.replace(cfg, total_timesteps=2000, n_envs=4, n_steps=250, batch_size=500, n_epochs=2,
+                               eval_every_steps=1000, eval_routes=2, **kw)
+
+
+def test_linear_schedules_start_middle_end():
+    lr = TrainConfig().learning_rate
+    ent = TrainConfig().ent_coef
+    assert lr(1.0) == pytest.approx(1e-3) and lr(0.0) == pytest.approx(5e-5)
+    assert lr(0.5) == pytest.approx((1e-3 + 5e-5) / 2)
+    assert ent(1.0) == pytest.approx(2e-2) and ent(0.5) == pytest.approx(1.1e-2) and ent(0.0) == pytest.approx(2e-3)
+    assert load_train_config("paper") == TrainConfig()  # the shipped preset is the paper's table
+
+
+def test_config_errors(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("learning_rat: {initial: 1.0e-3, final: 1.0e-4}\n")
+    with pytest.raises(ConfigError, match=r"bad\.yaml: learning_rat: unknown key"):
+        load_train_config(bad)
+    bad.write_text("gamma: high\n")
+    with pytest.raises(ConfigError, match=r"gamma: expected a number"):
+        load_train_config(bad)
+    bad.write_text("batch_size: 999999\n")
+    with pytest.raises(ConfigError, match=r"batch_size: must be <= n_steps \* n_envs"):
+        load_train_config(bad)
+    with pytest.raises(ConfigError, match="presets: paper, quick"):
+        load_train_config("nonexistent")
+
+
+def test_quick_training_end_to_end_and_resume(tiny_routes, tmp_path, monkeypatch):
+    import marinabench.train as tr
+    from marinabench.selectors import PolicySelector
+
+    cfg = _quick()
+    run = tmp_path / "run"
+    real = tr.evaluate_and_checkpoint
+    calls = {"n": 0}
+
+    def interrupt_after_first(*args, **kwargs):
+        out = real(*args, **kwargs)
+        calls["n"] += 1
+        if calls["n"] == 1:
+            raise KeyboardInterrupt  # the run dies right after its first checkpoint
+        return out
+
+    monkeypatch.setattr(tr, "evaluate_and_checkpoint", interrupt_after_first)
+    with pytest.raises(KeyboardInterrupt):
+        train("nominal", str(tiny_routes), cfg, run, seed=1, quiet=True)
+    monkeypatch.setattr(tr, "evaluate_and_checkpoint", real)
+    first = json.loads((run / "state.json").read_text())["last_timesteps"]
+    assert 1000 <= first < 2000
+    with pytest.raises(FileExistsError, match="--resume"):
+        train("nominal", str(tiny_routes), cfg, run, seed=1, quiet=True)
+    with pytest.raises(ConfigError, match="different training config"):
+        train("nominal", str(tiny_routes), dataclasses.replace(cfg, gamma=0.9), run, resume=True, quiet=True)
+    state = train("nominal", str(tiny_routes), cfg, run, seed=1, resume=True, quiet=True)
+    assert state["timesteps"] == 2000
+    for name in ("config.yaml", "manifest.json", "best_model.zip", "best_model_vecnormalize.pkl",
+                 "last_model.zip", "last_model_vecnormalize.pkl", "eval_log.csv", "state.json"):
+        assert (run / name).exists(), name
+    assert list((run / "tb").rglob("events.out.tfevents.*"))
+    log = (run / "eval_log.csv").read_text().splitlines()
+    steps = [int(line.split(",")[0]) for line in log[1:]]
+    assert steps == sorted(steps) and steps[0] == first and steps[-1] == 2000
+    # the entropy coefficient followed its schedule to the last rollout
+    from stable_baselines3 import PPO
+
+    model = PPO.load(run / "last_model.zip", device="cpu")
+    last_rollout_start = 2000 - cfg.n_steps * cfg.n_envs
+    assert model.ent_coef == pytest.approx(cfg.ent_coef(1 - last_rollout_start / 2000))
+    # the saved policy loads and acts, with the right observation size
+    sel = PolicySelector.load(run)
+    assert sel.observation_size == 56 and sel.obs_rms is not None
+    act, _ = sel.predict(np.random.default_rng(0).random((3, 56)).astype(np.float32))
+    assert act.shape == (3,) and np.all((act >= 0) & (act < 5))
+
+
+def test_policy_in_compare_and_wrong_obs_size(tiny_routes, tmp_path):
+    from click.testing import CliRunner
+
+    from marinabench.cli import main
+
+    run = tmp_path / "run"
+    train("nominal", str(tiny_routes), _quick(), run, seed=2, quiet=True)
+    res = CliRunner().invoke(main, ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val",
+                                    "--n-routes", "2", "--selectors", f"random,ppo={run}", "--workers", "1",
+                                    "--out", str(tmp_path / "cmp"), "--quiet"])
+    assert res.exit_code == 0, res.output
+    from marinabench.rollout import read_steps
+
+    df = read_steps(tmp_path / "cmp").to_pandas()
+    assert set(df.selector.astype(str)) == {"random", "ppo"}
+    # a policy trained for another observation size is refused clearly
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.env_util import make_vec_env
+
+    import gymnasium as gym
+
+    other = PPO("MlpPolicy", make_vec_env(lambda: gym.make("CartPole-v1"), n_envs=1), n_steps=16, batch_size=16)
+    other.save(tmp_path / "cartpole.zip")
+    res = CliRunner().invoke(main, ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val",
+                                    "--selectors", f"policy={tmp_path / 'cartpole.zip'}", "--out",
+                                    str(tmp_path / "c2"), "--quiet"])
+    assert res.exit_code == 2 and "observations of size 4" in res.output, res.output
