@@ -108,3 +108,242 @@ def _box(world: World):
     from shapely.geometry import box
 
     return box(*world.grid.bounds)
+
+
+# ------------------------------------------------------------------------------ report figures
+REPORT_FIGSIZE_IN = (7.0, 5.0)
+"""Size of the report figures, inches: a two-column paper's full width; fonts are sized so that
+the figure stays legible when scaled to a 3.5-inch column (≥ 6.5 pt there)."""
+REPORT_DPI = 200
+REPORT_FONT_PT = 13
+"""Base font size at the 7-inch size (≈ 6.5 pt at column width)."""
+SELECTOR_LABELS = {"always-on": "Always-on", "random": "Random", "eig": "EIG-SS", "myopic": "Myopic"}
+"""Display names of the baselines; any other selector (a policy) is shown by its own name."""
+_BASELINE_STYLE = {"always-on": ("#1f77b4", "s"), "random": ("#7f7f7f", "v"), "eig": ("#2ca02c", "D"),
+                   "myopic": ("#9467bd", "^")}
+_POLICY_STYLE = [("#d62728", "o"), ("#ff7f0e", "P"), ("#8c564b", "X"), ("#e377c2", "h")]
+REPORT_METRICS = {
+    "rmse_m": "Non-lost RMSE (m)",
+    "lost_pct": "Lost track (% of steps)",
+    "duration_s": "Continuous non-lost\nduration (s)",
+    "interruptions": "Interruptions per episode",
+}
+"""The zone-summary panels A–D: metric column → axis label (with unit)."""
+
+
+def selector_label(name: str) -> str:
+    """Display name of a selector (``eig`` → ``EIG-SS``)."""
+    return SELECTOR_LABELS.get(name, name)
+
+
+def selector_styles(names) -> dict[str, tuple[str, str]]:
+    """(colour, marker) of every selector, the same in every report figure."""
+    styles, k = {}, 0
+    for n in names:
+        if n in _BASELINE_STYLE:
+            styles[n] = _BASELINE_STYLE[n]
+        else:
+            styles[n] = _POLICY_STYLE[k % len(_POLICY_STYLE)]
+            k += 1
+    return styles
+
+
+def _report_rc():
+    return {"font.size": REPORT_FONT_PT, "axes.labelsize": REPORT_FONT_PT,
+            "axes.titlesize": REPORT_FONT_PT, "xtick.labelsize": REPORT_FONT_PT - 1,
+            "ytick.labelsize": REPORT_FONT_PT - 1, "legend.fontsize": REPORT_FONT_PT - 1,
+            "axes.spines.top": False, "axes.spines.right": False}
+
+
+def _save_figure(fig, out_path) -> Path:
+    """Save to a temporary name in the target folder, then rename (atomic)."""
+    plt = _pyplot()
+    out_path = Path(out_path)
+    out_path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out_path.with_name(f".{out_path.stem}.tmp.png")
+    try:
+        fig.savefig(tmp, dpi=REPORT_DPI)
+        tmp.replace(out_path)
+    finally:
+        plt.close(fig)
+        tmp.unlink(missing_ok=True)
+    return out_path
+
+
+def _dodge(n: int, width: float = 0.64) -> np.ndarray:
+    """Offsets of n markers centred on a category."""
+    return np.zeros(1) if n == 1 else np.linspace(-width / 2, width / 2, n)
+
+
+def plot_zone_summary(summary, out_path, selectors, zones=None, title: str | None = None) -> Path:
+    """Four panels (A RMSE, B lost %, C continuous duration, D interruptions): per zone and selector
+    the mean over episodes with its 95 % CI, markers dodged per selector.
+
+    ``summary``: :func:`marinabench.metrics.summarise` rows of one layout (columns ``selector,
+    zone, metric, mean, ci_low, ci_high``); ``selectors``: order of the legend.
+    """
+    plt = _pyplot()
+    import matplotlib as mpl
+
+    zones = sorted(summary["zone"].unique()) if zones is None else list(zones)
+    styles = selector_styles(selectors)
+    offsets = _dodge(len(selectors), 0.6 if len(selectors) > 2 else 0.3)
+    with mpl.rc_context(_report_rc()):
+        fig, axes = plt.subplots(2, 2, figsize=REPORT_FIGSIZE_IN, sharex=True)
+        for ax, (letter, (metric, ylabel)) in zip(axes.flat, zip("ABCD", REPORT_METRICS.items())):
+            rows = summary[summary["metric"] == metric]
+            for j, sel in enumerate(selectors):
+                r = rows[rows["selector"] == sel].set_index("zone").reindex(zones)
+                x = np.arange(len(zones)) + offsets[j]
+                mean = r["mean"].to_numpy(dtype=float)
+                lo = r["ci_low"].to_numpy(dtype=float)
+                hi = r["ci_high"].to_numpy(dtype=float)
+                err = np.vstack([np.where(np.isfinite(lo), mean - lo, 0.0),
+                                 np.where(np.isfinite(hi), hi - mean, 0.0)])
+                colour, marker = styles[sel]
+                ax.errorbar(x, mean, yerr=err, fmt=marker, color=colour, ms=6, capsize=2.5,
+                            elinewidth=1.1, mec="k", mew=0.4, label=selector_label(sel), zorder=3)
+            ax.set_ylabel(ylabel)
+            ax.set_ylim(bottom=0)
+            ax.set_xticks(np.arange(len(zones)), [f"Zone {z}" for z in zones])
+            ax.set_xlim(-0.6, len(zones) - 0.4)
+            ax.grid(axis="y", lw=0.5, alpha=0.4)
+            ax.text(-0.2, 1.04, letter, transform=ax.transAxes, fontsize=REPORT_FONT_PT + 3,
+                    fontweight="bold", va="bottom", ha="left")
+        handles, labels = axes.flat[0].get_legend_handles_labels()
+        fig.legend(handles, labels, loc="upper center", ncol=min(len(selectors), 5), frameon=False,
+                   bbox_to_anchor=(0.5, 1.0), handletextpad=0.3, columnspacing=1.2)
+        if title:
+            fig.suptitle(title, y=0.02, va="bottom", fontsize=REPORT_FONT_PT - 2)
+        fig.tight_layout(rect=(0, 0.03 if title else 0, 1, 0.93), h_pad=1.2, w_pad=1.5)
+    return _save_figure(fig, out_path)
+
+
+def plot_layout_sensitivity(per_layout, summary, out_path, selectors, margin_m: float = 1.0,
+                            zones=None) -> Path:
+    """ΔRMSE (perturbed − nominal) per zone and method: a dot per perturbed layout (its mean over
+    matched episodes), a diamond for the mean over layouts with its 95 % CI (over layouts; with a
+    single perturbed layout, over its episodes), and the +margin line (red, dashed).
+
+    ``per_layout`` / ``summary``: :func:`marinabench.stats.layout_sensitivity`'s two tables.
+    """
+    plt = _pyplot()
+    import matplotlib as mpl
+    from matplotlib.lines import Line2D
+
+    zones = sorted(per_layout["zone"].unique()) if zones is None else list(zones)
+    styles = selector_styles(selectors)
+    offsets = _dodge(len(selectors), 0.6 if len(selectors) > 2 else 0.3)
+    n_layouts = per_layout["layout"].nunique()
+    rng = np.random.default_rng(0)  # horizontal jitter of the dots only
+    with mpl.rc_context(_report_rc()):
+        fig, ax = plt.subplots(figsize=(REPORT_FIGSIZE_IN[0], 4.2))
+        ax.axhline(0.0, color="0.5", lw=0.8, zorder=1)
+        ax.axhline(margin_m, color="#d62728", lw=1.4, ls="--", zorder=1)
+        for j, sel in enumerate(selectors):
+            colour, marker = styles[sel]
+            for i, z in enumerate(zones):
+                x0 = i + offsets[j]
+                d = per_layout[(per_layout["selector"] == sel) & (per_layout["zone"] == z)]
+                if d.empty:
+                    continue
+                jit = rng.uniform(-0.03, 0.03, len(d)) if len(d) > 1 else np.zeros(1)
+                ax.plot(x0 + jit, d["mean_delta"], "o", color=colour, ms=4, alpha=0.55, mew=0,
+                        zorder=2)
+                s = summary[(summary["selector"] == sel) & (summary["zone"] == z)]
+                if n_layouts >= 2:
+                    m, lo, hi = (float(s[c].iloc[0]) for c in ("mean_delta", "ci_low", "ci_high"))
+                else:
+                    m, lo, hi = (float(d[c].iloc[0]) for c in ("mean_delta", "ci_low", "ci_high"))
+                err = [[m - lo if np.isfinite(lo) else 0.0], [hi - m if np.isfinite(hi) else 0.0]]
+                ax.errorbar([x0], [m], yerr=err, fmt="D", color=colour, mec="k", mew=0.6, ms=7,
+                            capsize=3, elinewidth=1.3, zorder=3)
+        ax.set_xticks(np.arange(len(zones)), [f"Zone {z}" for z in zones])
+        ax.set_xlim(-0.6, len(zones) - 0.4)
+        ax.set_ylabel("ΔRMSE, perturbed − nominal (m)")
+        ax.grid(axis="y", lw=0.5, alpha=0.4)
+        ci_what = "over layouts" if n_layouts >= 2 else "over matched episodes"
+        handles = [Line2D([], [], ls="none", marker="D", color=styles[s][0], mec="k", mew=0.6,
+                          ms=7, label=selector_label(s)) for s in selectors]
+        handles += [
+            Line2D([], [], ls="none", marker="o", color="0.4", alpha=0.6, ms=4,
+                   label=f"one perturbed layout ({n_layouts} in all)"),
+            Line2D([], [], ls="none", marker="D", color="w", mec="k", ms=7,
+                   label=f"mean, 95 % CI {ci_what}"),
+            Line2D([], [], color="#d62728", ls="--", lw=1.4, label=f"+{margin_m:g} m margin"),
+        ]
+        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=3,
+                  frameon=False, handletextpad=0.3, columnspacing=1.0)
+        lo_y, hi_y = ax.get_ylim()
+        ax.set_ylim(min(lo_y, -0.5), max(hi_y, margin_m * 1.25))
+        fig.tight_layout()
+    return _save_figure(fig, out_path)
+
+
+def _si(x: float) -> str:
+    """FLOP count with an SI prefix: 1.4e6 → '1.40 M'."""
+    for scale, prefix in ((1e9, "G"), (1e6, "M"), (1e3, "k")):
+        if abs(x) >= scale:
+            return f"{x / scale:.3g} {prefix}"
+    return f"{x:.3g} "
+
+
+def plot_flops(table, out_path) -> Path:
+    """Stacked bars of FLOPs per decision step per method — selection, feature computation
+    (policies) and PF tracking — labelled with the total; beside them, the measured selection wall
+    time per decision step when the table has it (``select_time_us``).
+
+    ``table``: :func:`marinabench.flops.flops_table`, rows in display order.
+    """
+    plt = _pyplot()
+    import matplotlib as mpl
+
+    names = table["selector"].astype(str).tolist()
+    labels = [selector_label(n) for n in names]
+    sel = table["selection_flops"].to_numpy(dtype=float)
+    feat = table["feature_flops"].to_numpy(dtype=float)
+    trk = table["tracking_flops"].to_numpy(dtype=float)
+    total = sel + feat + trk
+    has_time = "select_time_us" in table.columns and np.isfinite(table["select_time_us"]).any()
+    log = total.max() / max(total.min(), 1.0) > 50.0
+    y = np.arange(len(names))[::-1]
+    with mpl.rc_context(_report_rc()):
+        if has_time:
+            fig, (ax, ax_t) = plt.subplots(1, 2, figsize=(REPORT_FIGSIZE_IN[0], 3.6), sharey=True,
+                                           gridspec_kw={"width_ratios": [2.1, 1.0]})
+        else:
+            fig, ax = plt.subplots(figsize=(REPORT_FIGSIZE_IN[0], 3.6))
+        left = np.full(len(names), 1.0 if log else 0.0)
+        for part, lab, colour, hatch in ((trk, "PF tracking", "#9ecae1", None),
+                                         (sel, "selection", "#e6550d", None),
+                                         (feat, "feature computation", "#fdae6b", "//")):
+            if not (part > 0).any():
+                continue
+            ax.barh(y, part, left=left, color=colour, edgecolor="k", lw=0.5, height=0.62,
+                    label=lab, hatch=hatch)
+            left = left + part
+        for yi, t in zip(y, total):
+            ax.text(t * (1.08 if log else 1.0) + (0 if log else total.max() * 0.015), yi,
+                    f"{_si(t)}FLOP", va="center", ha="left", fontsize=REPORT_FONT_PT - 2)
+        ax.set_yticks(y, labels)
+        if log:
+            ax.set_xscale("log")
+            ax.set_xlim(left=max(total.min() / 5, 1.0), right=total.max() * 6)
+        else:
+            ax.set_xlim(0, total.max() * 1.32)
+            ax.ticklabel_format(axis="x", style="sci", scilimits=(0, 0))
+        ax.set_xlabel("FLOPs per decision step" + (" (log scale)" if log else ""))
+        ax.legend(loc="lower right", frameon=False, fontsize=REPORT_FONT_PT - 2)
+        ax.grid(axis="x", lw=0.5, alpha=0.4)
+        if has_time:
+            t_us = table["select_time_us"].to_numpy(dtype=float)
+            half = table["select_time_us_ci"].to_numpy(dtype=float) if "select_time_us_ci" in table else None
+            ax_t.barh(y, t_us, xerr=half, color="#bdbdbd", edgecolor="k", lw=0.5, height=0.62,
+                      capsize=2)
+            ax_t.set_xscale("log")
+            ax_t.set_xlabel("selection wall time (µs)")
+            ax_t.set_xlim(left=max(np.nanmin(t_us) / 3, 1e-2), right=np.nanmax(t_us) * 4)
+            ax_t.grid(axis="x", lw=0.5, alpha=0.4)
+            ax_t.tick_params(axis="y", left=False)
+        fig.tight_layout(w_pad=0.8)
+    return _save_figure(fig, out_path)
