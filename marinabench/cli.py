@@ -86,6 +86,23 @@ def layout_check(layout):
         click.echo(f"  sensor {s.name} ({s.type}) at x {x:.1f} m, y {y:.1f} m, height {s.height_m:g} m")
 
 
+@layout.command("perturb")
+@_layout_option()
+@click.option("--n", "n_layouts", type=click.IntRange(min=1), default=10, show_default=True)
+@click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True, help="e.g. layouts/perturbed")
+@_overwrite_option()
+@translate_errors
+def layout_perturb(layout, n_layouts, seed, out_dir, overwrite):
+    """Perturbed copies for the zero-shot study: camera yaw ±15°, height ±10 m; LiDARs moved ≤ 50 m on land."""
+    from .geo import World
+    from .perturb import write_perturbed_layouts
+
+    world = World.load(layout)
+    for path in write_perturbed_layouts(world, n_layouts, seed, Path(out_dir), overwrite=overwrite):
+        click.echo(f"wrote {path}")
+
+
 # ------------------------------------------------------------------------------ routes
 @main.command("gen-routes")
 @_layout_option()

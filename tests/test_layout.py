@@ -177,3 +177,30 @@ def test_shipped_layouts_folder_is_found_from_anywhere(tmp_path, monkeypatch):
     spec, path = load_layout_spec("nominal")
     assert path.resolve() == (LAYOUTS_DIR / "nominal.yaml").resolve() and spec.name == "nominal"
 
+
+
+def test_perturbed_layouts_respect_bounds(world, tmp_path):
+    import shapely
+
+    from marinabench.perturb import PerturbationSettings, write_perturbed_layouts
+
+    paths = write_perturbed_layouts(world, 4, seed=3, out_dir=tmp_path / "p")
+    again = write_perturbed_layouts(world, 4, seed=3, out_dir=tmp_path / "q")
+    s = PerturbationSettings()
+    for path, twin in zip(paths, again):
+        assert path.read_text() == twin.read_text()  # deterministic
+        w = World.load(path)
+        assert w.land_file == world.land_file and w.spec.zones == world.spec.zones
+        for k, (a, b) in enumerate(zip(world.spec.sensors, w.spec.sensors)):
+            if a.type == "camera":
+                dyaw = (b.yaw_deg - a.yaw_deg + 180) % 360 - 180
+                assert 0 < abs(dyaw) <= s.camera_yaw_deg
+                assert abs(b.height_m - a.height_m) <= s.camera_height_m and b.height_m >= s.min_camera_height_m
+                assert (a.lon_deg, a.lat_deg) == (b.lon_deg, b.lat_deg)
+            else:
+                shift = np.hypot(*(w.sensor_xy_m[k] - world.sensor_xy_m[k]))
+                assert 0 < shift <= s.lidar_shift_m + 0.01
+                assert shapely.contains_xy(world.solid, *w.sensor_xy_m[k])
+    assert len({p.read_text() for p in paths}) == 4
+    with pytest.raises(FileExistsError, match="--overwrite"):
+        write_perturbed_layouts(world, 1, seed=3, out_dir=tmp_path / "p")
