@@ -5,7 +5,6 @@ Both drive :class:`marinabench.simulation.Simulation` (B = 1 and B = n_envs): on
 
 from __future__ import annotations
 
-from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -15,8 +14,8 @@ from gymnasium import spaces
 from stable_baselines3.common.vec_env import VecEnv
 
 from .features import feature_names
-from .geo import World
-from .routes import RouteSplit
+from .geo import World, cached_world
+from .routes import cached_split
 from .simulation import Episode, SimConfig, Simulation
 
 ENV_ID = "marinabench/Marina-v0"
@@ -24,14 +23,6 @@ MAX_ROUTE_REDRAWS = 100
 """Routes tried at a reset when the filter never initialises before the route ends."""
 
 
-@lru_cache(maxsize=8)
-def _world(layout: str) -> World:
-    return World.load(layout)
-
-
-@lru_cache(maxsize=8)
-def _split(routes: str, split: str) -> RouteSplit:
-    return RouteSplit(routes, split)
 
 
 class _EpisodeSampler:
@@ -41,14 +32,14 @@ class _EpisodeSampler:
         self.world = world
         self.routes = routes
         self.split_name = split
-        self.split = _split(str(routes), split)
+        self.split = cached_split(str(routes), split)
         self.route_ids = self.split.route_ids
 
     def episode(self, np_random: np.random.Generator, options: dict | None) -> tuple[Episode, bool]:
         options = options or {}
         split = self.split
         if "split" in options and options["split"] != self.split_name:
-            split = _split(str(self.routes), options["split"])
+            split = cached_split(str(self.routes), options["split"])
         if "route" in options:
             route_id, fixed = int(options["route"]), True
             if route_id not in split.routes.index:
@@ -136,7 +127,7 @@ class MarinaEnv(gym.Env):
     def __init__(self, layout: str = "nominal", routes: str | Path = "routes/nominal", split: str = "train",
                  config: SimConfig | None = None):
         super().__init__()
-        self.world = _world(str(layout))
+        self.world = cached_world(str(layout))
         self.sim = Simulation(self.world, 1, config)
         self.sampler = _EpisodeSampler(self.world, str(routes), split)
         N = self.sim.n_sensors
@@ -197,7 +188,7 @@ class MarinaVecEnv(VecEnv):
 
     def __init__(self, n_envs: int, layout: str = "nominal", routes: str | Path = "routes/nominal",
                  split: str = "train", config: SimConfig | None = None):
-        self.world = _world(str(layout))
+        self.world = cached_world(str(layout))
         self.sim = Simulation(self.world, n_envs, config)
         self.sampler = _EpisodeSampler(self.world, str(routes), split)
         obs_space = spaces.Box(0.0, 1.0, (self.sim.obs_size,), np.float32)

@@ -124,9 +124,9 @@ _BASELINE_STYLE = {"always-on": ("#1f77b4", "s"), "random": ("#7f7f7f", "v"), "e
 _POLICY_STYLE = [("#d62728", "o"), ("#ff7f0e", "P"), ("#8c564b", "X"), ("#e377c2", "h")]
 REPORT_METRICS = {
     "rmse_m": "Non-lost RMSE (m)",
-    "lost_pct": "Lost track (% of steps)",
-    "duration_s": "Continuous non-lost\nduration (s)",
-    "interruptions": "Interruptions per episode",
+    "lost_pct": "Lost track (%)",
+    "duration_s": "Non-lost duration (s)",
+    "interruptions": "Interruptions / episode",
 }
 """The zone-summary panels A–D: metric column → axis label (with unit)."""
 
@@ -204,18 +204,19 @@ def plot_zone_summary(summary, out_path, selectors, zones=None, title: str | Non
                 ax.errorbar(x, mean, yerr=err, fmt=marker, color=colour, ms=6, capsize=2.5,
                             elinewidth=1.1, mec="k", mew=0.4, label=selector_label(sel), zorder=3)
             ax.set_ylabel(ylabel)
-            ax.set_ylim(bottom=0)
+            top = max(ax.get_ylim()[1], 1e-9)
+            ax.set_ylim(-0.03 * top, top)  # t-interval bounds below 0 are cut at the axis
             ax.set_xticks(np.arange(len(zones)), [f"Zone {z}" for z in zones])
             ax.set_xlim(-0.6, len(zones) - 0.4)
             ax.grid(axis="y", lw=0.5, alpha=0.4)
-            ax.text(-0.2, 1.04, letter, transform=ax.transAxes, fontsize=REPORT_FONT_PT + 3,
-                    fontweight="bold", va="bottom", ha="left")
+            ax.set_title(letter, loc="left", fontsize=REPORT_FONT_PT + 2, fontweight="bold",
+                         x=-0.02, pad=4)
         handles, labels = axes.flat[0].get_legend_handles_labels()
         fig.legend(handles, labels, loc="upper center", ncol=min(len(selectors), 5), frameon=False,
                    bbox_to_anchor=(0.5, 1.0), handletextpad=0.3, columnspacing=1.2)
         if title:
             fig.suptitle(title, y=0.02, va="bottom", fontsize=REPORT_FONT_PT - 2)
-        fig.tight_layout(rect=(0, 0.03 if title else 0, 1, 0.93), h_pad=1.2, w_pad=1.5)
+        fig.tight_layout(rect=(0, 0.03 if title else 0, 1, 0.94), h_pad=0.8, w_pad=1.2)
     return _save_figure(fig, out_path)
 
 
@@ -297,6 +298,7 @@ def plot_flops(table, out_path) -> Path:
     """
     plt = _pyplot()
     import matplotlib as mpl
+    from matplotlib.ticker import FuncFormatter, LogLocator, MaxNLocator
 
     names = table["selector"].astype(str).tolist()
     labels = [selector_label(n) for n in names]
@@ -331,9 +333,13 @@ def plot_flops(table, out_path) -> Path:
             ax.set_xlim(left=max(total.min() / 5, 1.0), right=total.max() * 6)
         else:
             ax.set_xlim(0, total.max() * 1.32)
-            ax.ticklabel_format(axis="x", style="sci", scilimits=(0, 0))
+        if not log:
+            ax.xaxis.set_major_locator(MaxNLocator(nbins=4))
+        ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _pos: _si(v).strip() if v else "0"))
         ax.set_xlabel("FLOPs per decision step" + (" (log scale)" if log else ""))
-        ax.legend(loc="lower right", frameon=False, fontsize=REPORT_FONT_PT - 2)
+        handles, leg_labels = ax.get_legend_handles_labels()
+        fig.legend(handles, leg_labels, loc="upper center", bbox_to_anchor=(0.5, 1.0), ncol=3,
+                   frameon=False, handlelength=1.4, columnspacing=1.2)
         ax.grid(axis="x", lw=0.5, alpha=0.4)
         if has_time:
             t_us = table["select_time_us"].to_numpy(dtype=float)
@@ -341,9 +347,10 @@ def plot_flops(table, out_path) -> Path:
             ax_t.barh(y, t_us, xerr=half, color="#bdbdbd", edgecolor="k", lw=0.5, height=0.62,
                       capsize=2)
             ax_t.set_xscale("log")
-            ax_t.set_xlabel("selection wall time (µs)")
+            ax_t.set_xlabel("selection time (µs)")
             ax_t.set_xlim(left=max(np.nanmin(t_us) / 3, 1e-2), right=np.nanmax(t_us) * 4)
+            ax_t.xaxis.set_major_locator(LogLocator(base=10.0, numticks=6))
             ax_t.grid(axis="x", lw=0.5, alpha=0.4)
             ax_t.tick_params(axis="y", left=False)
-        fig.tight_layout(w_pad=0.8)
+        fig.tight_layout(rect=(0, 0, 1, 0.9), w_pad=0.8)
     return _save_figure(fig, out_path)

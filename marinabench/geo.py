@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -273,3 +273,9 @@ class World:
         """Sea area per zone, km²."""
         a = self.grid.cell_m**2 / 1e6
         return {z: float(((self.zone_raster == z) & self.sea).sum()) * a for z in self.zone_ids}
+
+
+@lru_cache(maxsize=16)
+def cached_world(name_or_path: str) -> World:
+    """:meth:`World.load`, memoised per process (workers and envs load a layout once)."""
+    return World.load(name_or_path)

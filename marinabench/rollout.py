@@ -14,13 +14,11 @@ see the same sensor draws on the same episodes.
 from __future__ import annotations
 
 import json
-import os
 import shutil
 import time
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -29,9 +27,9 @@ import pyarrow.dataset as ds
 import pyarrow.parquet as pq
 
 from .config import ConfigError, to_mapping
-from .geo import World
+from .geo import World, cached_world
 from .io import atomic_write_bytes, atomic_write_json, file_sha256, run_metadata
-from .routes import RouteSplit
+from .routes import RouteSplit, cached_split, default_workers
 from .schema import STEP_SCHEMA, check_steps
 from .selectors import SelectorSpec
 from .simulation import Episode, SimConfig, Simulation, StepRecord
@@ -63,14 +61,6 @@ class RolloutTask:
     out_file: str
 
 
-@lru_cache(maxsize=16)
-def _world(path: str) -> World:
-    return World.load(path)
-
-
-@lru_cache(maxsize=4)
-def _split(routes_dir: str, split: str) -> RouteSplit:
-    return RouteSplit(routes_dir, split)
 
 
 def _record_columns(rec: StepRecord, sim: Simulation, meta: dict, select_time_s: float, d_lost_m: float) -> dict:
@@ -156,8 +146,8 @@ def run_episodes(world: World, episodes: list[Episode], selector, batch_size: in
 def run_task(task: RolloutTask) -> dict:
     """Run one chunk and write its parquet file atomically; returns a small summary."""
     start = time.perf_counter()
-    world = _world(task.layout_path)
-    split = _split(task.routes_dir, task.split)
+    world = cached_world(task.layout_path)
+    split = cached_split(task.routes_dir, task.split)
     from .features import observation_size
 
     selector = task.selector.build(len(world.spec.sensors), observation_size(len(world.spec.sensors)),
@@ -318,9 +308,4 @@ def read_steps(out_dir: str | Path, columns: list[str] | None = None, filter_exp
     return table
 
 
-def default_workers() -> int:
-    """All usable CPUs."""
-    try:
-        return max(1, len(os.sched_getaffinity(0)))
-    except AttributeError:  # pragma: no cover
-        return max(1, os.cpu_count() or 1)
+__all__ = ["default_workers", "execute", "plan_comparison", "read_steps", "run_episodes", "run_task"]

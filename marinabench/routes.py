@@ -20,6 +20,7 @@ import math
 import os
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -393,6 +394,12 @@ class RouteSplit:
         return self.route(route_id).sample(world)
 
 
+@lru_cache(maxsize=8)
+def cached_split(folder: str, split: str) -> RouteSplit:
+    """:class:`RouteSplit`, memoised per process."""
+    return RouteSplit(folder, split)
+
+
 def zone_time_shares(split: RouteSplit, world: World, route_ids=None) -> dict[int, float]:
     """Share of route time steps spent in each zone (0 = outside every zone)."""
     counts: dict[int, int] = {}
@@ -412,5 +419,5 @@ def default_workers() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-__all__ = ["Route", "RouteGenerator", "RouteSplit", "SPLITS", "RouteError", "route_seed", "write_splits",
+__all__ = ["Route", "RouteGenerator", "RouteSplit", "cached_split", "default_workers", "SPLITS", "RouteError", "route_seed", "write_splits",
            "zone_time_shares"]
