@@ -32,7 +32,8 @@ demo: $(VENV)/.installed
 	$(VENV)/bin/marinabench map --layout nominal --routes $(DEMO_DIR)/routes --out $(DEMO_DIR)/map.png --overwrite
 	$(VENV)/bin/marinabench train --layout nominal --routes $(DEMO_DIR)/routes --config quick --out $(DEMO_DIR)/run --overwrite --quiet
 	$(VENV)/bin/marinabench compare --layout nominal --routes $(DEMO_DIR)/routes --split test --selectors always-on,random,eig,myopic,policy=$(DEMO_DIR)/run --seed 0 --out $(DEMO_DIR)/compare --overwrite --quiet
-	@echo "demo outputs in $(DEMO_DIR)/"
+	$(VENV)/bin/marinabench stats report $(DEMO_DIR)/compare --out $(DEMO_DIR)/report --overwrite
+	@echo "demo report: $(DEMO_DIR)/report/report.md"
 
 clean-demo:
 	rm -rf $(DEMO_DIR)

@@ -264,6 +264,64 @@ def train_cmd(layout, routes_dir, config, total_steps, n_envs, seed, out_dir, re
                f"{state['best_rmse_m']:.2f} m at {state['best_timesteps']} steps -> {out_dir}/best_model.zip")
 
 
+# ------------------------------------------------------------------------------ statistics
+@main.group()
+def stats():
+    """Zone-wise metrics, paired tests, TOST and FLOPs from a comparison's step logs."""
+
+
+def _margin_option(name: str, default: float, what: str):
+    return click.option(f"--{name}-margin", f"{name.replace('-', '_')}_margin", type=click.FloatRange(min=0),
+                        default=default, show_default=True, help=what)
+
+
+@stats.command("report")
+@click.argument("compare_dir", type=click.Path(file_okay=False))
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), default=None,
+              help="Report folder [default: COMPARE_DIR/report].")
+@click.option("--candidate", default=None, help="Selector under test [default: the policy, else myopic].")
+@click.option("--baselines", default=None, help="Comma-separated baselines [default: every other selector].")
+@_margin_option("rmse", 2.0, "Equivalence / non-inferiority margin for RMSE, m.")
+@_margin_option("lost", 2.0, "Equivalence / non-inferiority margin for lost-track share, percentage points.")
+@_margin_option("layout", 1.0, "Layout-sensitivity non-inferiority margin on ΔRMSE, m.")
+@click.option("--nominal", default="nominal", show_default=True, help="Reference layout name.")
+@_overwrite_option()
+@translate_errors
+def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_margin, layout_margin, nominal,
+                 overwrite):
+    """Write report.md, CSV and LaTeX tables and PNG figures for a comparison."""
+    from .report import build_report
+
+    path = build_report(compare_dir, out_dir, candidate=candidate,
+                        baselines=[b.strip() for b in baselines.split(",")] if baselines else None,
+                        margins={"rmse_m": rmse_margin, "lost_pct": lost_margin}, nominal=nominal,
+                        overwrite=overwrite, layout_margin_m=layout_margin)
+    click.echo(f"wrote {path / 'report.md'}" if path.is_dir() else f"wrote {path}")
+
+
+@stats.command("flops")
+@click.argument("compare_dir", type=click.Path(file_okay=False))
+@click.option("--nominal", default="nominal", show_default=True, help="Reference layout name.")
+@click.option("--breakdown", is_flag=True, help="Print every FLOP item, not just the totals.")
+@translate_errors
+def stats_flops(compare_dir, nominal, breakdown):
+    """FLOPs per decision step (1 multiply-add = 2 FLOPs): selection + tracking, with measured time."""
+    import pandas as pd
+
+    from .report import comparison_flops
+
+    table, items, notes = comparison_flops(compare_dir, nominal=nominal)
+    with pd.option_context("display.width", 160, "display.max_columns", 20, "display.max_rows", 200):
+        cols = [c for c in ("selector", "selection_flops", "feature_flops", "tracking_flops", "total_flops",
+                            "select_time_us") if c in table.columns]
+        click.echo(table[cols].to_string(index=False, float_format=lambda v: f"{v:,.1f}"))
+        if breakdown:
+            click.echo(items[["selector", "stage", "item", "count", "flops_each", "flops"]].to_string(index=False))
+    click.echo("convention: 1 multiply-add = 2 FLOPs; exp/log/sqrt/sin/cos = 1 FLOP each (see marinabench/flops.py)")
+    for n in notes:
+        click.echo(f"note: {n}")
+
+
 # ------------------------------------------------------------------------------ benchmarks
 @main.group()
 def bench():
@@ -320,6 +378,41 @@ def bench_selectors_cmd(layout, routes_dir, episodes, steps, eig_draws, policy):
     for r in rows:
         click.echo(f"{r['selector']:<12}{r['episodes']:>9}{r['select_us']:>19.1f}{r['step_us']:>17.1f}"
                    f"{r['vs_random_step']:>10.2f}")
+
+
+@bench.command("scaling")
+@_layout_option()
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True)
+@click.option("--sensors", "counts", default="5,10,20,40", show_default=True, help="Sensor counts N.")
+@click.option("--episodes", type=click.IntRange(min=1), default=50, show_default=True)
+@click.option("--steps", type=click.IntRange(min=3), default=30, show_default=True)
+@click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True)
+@click.option("--out", "out_path", type=click.Path(dir_okay=False), default=None, help="PNG plot to write.")
+@click.option("--csv", "csv_path", type=click.Path(dir_okay=False), default=None, help="CSV table to write.")
+@translate_errors
+def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, eig_draws, out_path, csv_path):
+    """Policy inference vs EIG-SS per decision step for N = 5, 10, 20, 40 sensors: FLOPs and time."""
+    from .bench_env import header
+    from .bench_scaling import bench_scaling, plot_scaling
+
+    try:
+        ns = [int(v) for v in counts.split(",")]
+    except ValueError:
+        raise InputError(f"--sensors: expected comma-separated integers, got {counts!r}") from None
+    click.echo(header())
+    rows = bench_scaling(routes_dir, layout=layout, counts=ns, n_episodes=episodes, steps=steps, n_draws=eig_draws)
+    click.echo(f"{'N':>4}{'obs':>6}{'policy FLOPs':>15}{'(features)':>13}{'EIG FLOPs':>14}"
+               f"{'policy µs':>11}{'EIG µs':>10}{'EIG/policy µs':>15}")
+    for r in rows:
+        click.echo(f"{r['n_sensors']:>4}{r['obs_size']:>6}{r['policy_path_flops']:>15.3g}{r['feature_flops']:>13.3g}"
+                   f"{r['eig_flops']:>14.3g}{r['policy_path_us']:>11.1f}{r['eig_us']:>10.1f}"
+                   f"{r['eig_us'] / r['policy_path_us']:>15.1f}")
+    if csv_path:
+        import pandas as pd
+
+        pd.DataFrame(rows).to_csv(csv_path, index=False)
+    if out_path:
+        click.echo(f"wrote {plot_scaling(rows, out_path)}")
 
 
 # ------------------------------------------------------------------------------ figures

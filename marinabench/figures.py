@@ -205,6 +205,8 @@ def plot_zone_summary(summary, out_path, selectors, zones=None, title: str | Non
                             elinewidth=1.1, mec="k", mew=0.4, label=selector_label(sel), zorder=3)
             ax.set_ylabel(ylabel)
             top = max(ax.get_ylim()[1], 1e-9)
+            if metric == "lost_pct":
+                top = min(top, 105.0)  # a percentage: CI bounds above 100 are cut at the axis
             ax.set_ylim(-0.03 * top, top)  # t-interval bounds below 0 are cut at the axis
             ax.set_xticks(np.arange(len(zones)), [f"Zone {z}" for z in zones])
             ax.set_xlim(-0.6, len(zones) - 0.4)
@@ -242,7 +244,7 @@ def plot_layout_sensitivity(per_layout, summary, out_path, selectors, margin_m: 
         ax.axhline(0.0, color="0.5", lw=0.8, zorder=1)
         ax.axhline(margin_m, color="#d62728", lw=1.4, ls="--", zorder=1)
         for j, sel in enumerate(selectors):
-            colour, marker = styles[sel]
+            colour = styles[sel][0]
             for i, z in enumerate(zones):
                 x0 = i + offsets[j]
                 d = per_layout[(per_layout["selector"] == sel) & (per_layout["zone"] == z)]
@@ -261,23 +263,24 @@ def plot_layout_sensitivity(per_layout, summary, out_path, selectors, margin_m: 
                             capsize=3, elinewidth=1.3, zorder=3)
         ax.set_xticks(np.arange(len(zones)), [f"Zone {z}" for z in zones])
         ax.set_xlim(-0.6, len(zones) - 0.4)
-        ax.set_ylabel("ΔRMSE, perturbed − nominal (m)")
+        ax.set_ylabel("ΔRMSE (m)\nperturbed − nominal")
         ax.grid(axis="y", lw=0.5, alpha=0.4)
-        ci_what = "over layouts" if n_layouts >= 2 else "over matched episodes"
-        handles = [Line2D([], [], ls="none", marker="D", color=styles[s][0], mec="k", mew=0.6,
+        methods = [Line2D([], [], ls="none", marker="D", color=styles[s][0], mec="k", mew=0.6,
                           ms=7, label=selector_label(s)) for s in selectors]
-        handles += [
-            Line2D([], [], ls="none", marker="o", color="0.4", alpha=0.6, ms=4,
-                   label=f"one perturbed layout ({n_layouts} in all)"),
+        keys = [
+            Line2D([], [], ls="none", marker="o", color="0.4", alpha=0.6, ms=5,
+                   label=f"per layout (n = {n_layouts})"),
             Line2D([], [], ls="none", marker="D", color="w", mec="k", ms=7,
-                   label=f"mean, 95 % CI {ci_what}"),
+                   label="mean, 95 % CI"),
             Line2D([], [], color="#d62728", ls="--", lw=1.4, label=f"+{margin_m:g} m margin"),
         ]
-        ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=3,
-                  frameon=False, handletextpad=0.3, columnspacing=1.0)
+        fig.legend(handles=methods, loc="upper center", bbox_to_anchor=(0.5, 1.0),
+                   ncol=min(len(methods), 5), frameon=False, handletextpad=0.3, columnspacing=1.2)
+        fig.legend(handles=keys, loc="lower center", bbox_to_anchor=(0.5, 0.0), ncol=3,
+                   frameon=False, handletextpad=0.3, columnspacing=1.2)
         lo_y, hi_y = ax.get_ylim()
         ax.set_ylim(min(lo_y, -0.5), max(hi_y, margin_m * 1.25))
-        fig.tight_layout()
+        fig.tight_layout(rect=(0, 0.08, 1, 0.9))
     return _save_figure(fig, out_path)
 
 

@@ -77,6 +77,7 @@ __all__ = [
     "feature_items",
     "flops_breakdown",
     "flops_table",
+    "load_policy",
     "policy_flops",
     "selection_items",
     "tracking_flops",
@@ -329,8 +330,8 @@ def myopic_items(n_sensors: int | Sequence[str], n_particles: int) -> list[FlopI
     it += [
         FlopItem("selection", "myopic: p̂_d = Σ w p_d", N, FMA_FLOPS * P, "2 P"),
         FlopItem("selection", "myopic: weighted mean position", 1, 2 * FMA_FLOPS * P, "4 P"),
-        FlopItem("selection", "myopic: max, tie test, argmin", 1, (N - 1) + 2 * N + (N - 1),
-                 "4 N − 2"),
+        FlopItem("selection", "myopic: max, tie test (best − tolerance, N compares), argmin", 1,
+                 (N - 1) + (1 + N) + (N - 1), "3 N − 1"),
     ]
     return it
 
@@ -385,12 +386,14 @@ def build_actor(n_sensors: int, hidden: Sequence[int] = (128, 128)):
 
     obs_space = gym.spaces.Box(0.0, 1.0, (observation_size(n_sensors),), np.float32)
     arch = list(hidden)
+    # ortho_init=False: the weights do not change the count, and the QR-based init is slow
     return ActorCriticPolicy(obs_space, gym.spaces.Discrete(n_sensors), lambda _: 3e-4,
-                             net_arch={"pi": arch, "vf": arch}, activation_fn=torch.nn.Tanh)
+                             net_arch={"pi": arch, "vf": arch}, activation_fn=torch.nn.Tanh,
+                             ortho_init=False)
 
 
-def _as_policy(model):
-    """An SB3 policy from a PPO model, a policy, or a path to a saved PPO zip."""
+def load_policy(model):
+    """An SB3 policy from a PPO model, a policy, or a path to a saved PPO zip (or its folder)."""
     if isinstance(model, str | Path):
         from stable_baselines3 import PPO
 
@@ -423,7 +426,7 @@ def policy_flops(n_sensors: int, hidden: Sequence[int] = (128, 128), model=None)
     import torch
     from torch.utils.flop_counter import FlopCounterMode
 
-    policy = _as_policy(model) if model is not None else build_actor(n_sensors, hidden)
+    policy = load_policy(model) if model is not None else build_actor(n_sensors, hidden)
     obs_size = int(np.prod(policy.observation_space.shape))
     n_actions = int(policy.action_space.n)
     if n_actions != n_sensors:
@@ -479,7 +482,7 @@ def feature_items(n_sensors: int | Sequence[str], n_particles: int) -> list[Flop
     (2 P), expected p_d = p_detect · mass (1), and 21 FLOPs of per-sensor features (detection rate
     2, ages 3, coverage/p_d masking 2, offset 2, range hypot 4 + scale 1, bearing atan2 1 and its
     sin/cos encodings 6). Global features 36 (NaN guards 5, time since detection 1, lock tests 2,
-    position/velocity/speed/spread/time scalings 22, previous-IG encoding 5, masking 2); weights
+    position/velocity/speed/spread/time scalings 21, previous-IG encoding 5, masking 2); weights
     exp (P); the final clip to [0, 1] (2 per entry).
     """
     kinds = _kinds(n_sensors)

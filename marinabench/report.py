@@ -36,8 +36,10 @@ import re
 import shutil
 import tempfile
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -47,7 +49,7 @@ from marinabench.config import ConfigError
 from marinabench.io import atomic_write_bytes, atomic_write_json, run_metadata
 from marinabench.rollout import read_steps
 
-__all__ = ["REPORT_FILES", "build_report"]
+__all__ = ["REPORT_FILES", "Comparison", "build_report", "comparison_flops", "load_comparison"]
 
 METRIC_SHORT = {"rmse_m": "non-lost RMSE", "lost_pct": "lost-track percentage",
                 "duration_s": "continuous non-lost duration", "interruptions": "interruptions"}
@@ -165,14 +167,15 @@ def _read_manifest(compare_dir: Path) -> dict:
 
 def _resolve(path: str | None, compare_dir: Path) -> Path | None:
     """A path recorded in the manifest: as written (relative to the working directory), else
-    relative to the comparison folder or its parents."""
+    relative to the comparison folder, one of its parents, or the source checkout."""
     if not path:
         return None
     p = Path(path)
     if p.exists():
         return p
     if not p.is_absolute():
-        for base in (compare_dir, *compare_dir.resolve().parents):
+        repo = Path(__file__).resolve().parents[1]  # a source checkout's root (layouts/, routes/)
+        for base in (compare_dir, *compare_dir.resolve().parents, repo):
             if (base / p).exists():
                 return base / p
     return None
@@ -255,6 +258,108 @@ def _episode_counts(steps: pd.DataFrame) -> pd.DataFrame:
     return ep.groupby(["layout", "selector"], sort=False).size().rename("n_episodes").reset_index()
 
 
+@dataclass
+class Comparison:
+    """A comparison folder read back: its step log, manifest, layouts and selectors."""
+
+    folder: Path
+    steps: pd.DataFrame
+    """The step log (``layout``, ``selector``, ``split`` as str)."""
+    manifest: dict
+    layouts: list[str]
+    """Layout names, manifest order."""
+    reference: str
+    """The reference (nominal) layout."""
+    selectors: list[dict]
+    """``{"name", "kind", "path"}`` per selector with logs, manifest order."""
+    world: Any
+    """The reference layout's :class:`~marinabench.geo.World` (None if it cannot be loaded)."""
+    sensor_names: list[str]
+    sensor_kinds: list[str]
+    notes: list[str] = field(default_factory=list)
+    """Caveats for the report (what could not be found, what was assumed)."""
+
+    @property
+    def config(self) -> dict:
+        return self.manifest.get("config", {})
+
+    @property
+    def names(self) -> list[str]:
+        return [s["name"] for s in self.selectors]
+
+    @property
+    def n_particles(self) -> int:
+        return int(self.config.get("sim_config", {}).get("tracker", {}).get("n_particles", 500))
+
+    @property
+    def n_draws(self) -> int:
+        return int(self.config.get("eig_draws", 4))
+
+
+def load_comparison(compare_dir: str | Path, nominal: str = "nominal") -> Comparison:
+    """Read a comparison folder (logs, manifest, reference layout); ConfigError without logs, or
+    with several layouts none of which is named ``nominal``."""
+    compare_dir = Path(compare_dir)
+    steps = read_steps(compare_dir).to_pandas()  # ConfigError when there are no logs
+    for c in ("layout", "selector", "split"):
+        steps[c] = steps[c].astype(str)
+    manifest = _read_manifest(compare_dir)
+    cfg = manifest.get("config", {})
+    notes = []
+    if not manifest:
+        notes.append("no manifest.json: provenance unknown; FLOPs assume the default 500 "
+                     "particles and 4 EIG-SS draws")
+    layouts_cfg = cfg.get("layouts", {})
+    present = list(dict.fromkeys(steps["layout"]))
+    layouts = [n for n in layouts_cfg if n in present] + [n for n in present if n not in layouts_cfg]
+    if nominal in layouts:
+        ref = nominal
+    elif len(layouts) == 1:
+        ref = layouts[0]
+        notes.append(f"there is no layout named {nominal!r}; the single layout {ref!r} is the "
+                     "reference")
+    else:
+        raise ConfigError(compare_dir, "", f"several layouts ({', '.join(layouts)}) but none named "
+                          f"{nominal!r}: pass the nominal layout's name")
+    specs = _selector_specs(manifest, list(dict.fromkeys(steps["selector"])))
+    world, err = _load_world(ref, layouts_cfg.get(ref), compare_dir)
+    if world is not None:
+        sensor_names = [x.name for x in world.spec.sensors]
+        sensor_kinds = [x.type for x in world.spec.sensors]
+    else:
+        notes.append(err + "; the map is left out and FLOPs assume camera-cost sensors")
+        n = int(np.bitwise_or.reduce(steps["action"].to_numpy(dtype=np.int64))).bit_length()
+        sensor_names = [f"sensor {k}" for k in range(n)]
+        sensor_kinds = ["camera"] * n
+    return Comparison(compare_dir, steps, manifest, layouts, ref, specs, world, sensor_names,
+                      sensor_kinds, notes)
+
+
+def comparison_flops(comparison: Comparison | str | Path, nominal: str = "nominal"
+                     ) -> tuple[pd.DataFrame, pd.DataFrame, list[str]]:
+    """FLOPs per decision step of a comparison's selectors on its reference layout.
+
+    Returns ``(table, breakdown, notes)``: :func:`marinabench.flops.flops_table` and
+    :func:`~marinabench.flops.flops_breakdown` with the manifest's particle count, EIG-SS draws,
+    the layout's sensor kinds and each policy's saved model (the [128, 128] tanh actor when the
+    model file is not found, said in ``notes``). For ``marinabench stats flops``.
+    """
+    c = comparison if isinstance(comparison, Comparison) else load_comparison(comparison, nominal)
+    models, notes = {}, []
+    for s in c.selectors:
+        if s["kind"] == "policy":
+            path = _resolve(s.get("path"), c.folder)
+            if path is not None:
+                models[s["name"]] = flops.load_policy(path)  # once, for both tables
+            else:
+                notes.append(f"policy `{s['name']}`: model file `{s.get('path')}` not found, "
+                             "the [128, 128] tanh actor is counted")
+    ref_steps = c.steps[c.steps["layout"] == c.reference]
+    args = (ref_steps, c.selectors, c.sensor_kinds, c.n_particles, c.n_draws)
+    return (flops.flops_table(*args, policy_model=models),
+            flops.flops_breakdown(*args, policy_model=models), notes)
+
+
 def build_report(
     compare_dir: str | Path,
     out_dir: str | Path | None = None,
@@ -309,14 +414,12 @@ def build_report(
         ``out_dir`` already holds files and ``overwrite`` is False.
     """
     compare_dir = Path(compare_dir)
-    table = read_steps(compare_dir)  # ConfigError when there are no logs
+    comp = load_comparison(compare_dir, nominal)  # ConfigError without logs
     out_dir = Path(out_dir) if out_dir is not None else compare_dir / "report"
     _check_out_dir(out_dir, compare_dir, overwrite)
-    steps = table.to_pandas()
-    for c in ("layout", "selector", "split"):
-        steps[c] = steps[c].astype(str)
-    manifest = _read_manifest(compare_dir)
-    cfg = manifest.get("config", {})
+    candidate, baselines = _choose(comp, candidate, baselines)
+    margins = dict(stats.DEFAULT_MARGINS if margins is None else margins)
+    manifest, cfg = comp.manifest, comp.config
 
     out_dir.parent.mkdir(parents=True, exist_ok=True)
     stage = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", suffix=".tmp", dir=out_dir.parent))
@@ -324,15 +427,16 @@ def build_report(
     os.umask(umask)
     os.chmod(stage, 0o777 & ~umask)  # mkdtemp creates 0700; give the folder the usual permissions
     try:
-        files = _build(stage, compare_dir, steps, manifest, candidate, baselines, margins, nominal,
-                       layout_margin_m, alpha, example_route)
+        files = _build(stage, comp, candidate, baselines, margins, layout_margin_m, alpha,
+                       example_route)
         atomic_write_json(stage / "manifest.json", {
             "kind": "marinabench.report",
             "format_version": 1,
             "config": {
-                "compare_dir": str(compare_dir), "candidate": files["candidate"],
-                "baselines": files["baselines"], "margins": files["margins"],
-                "nominal": files["reference"], "layout_margin_m": layout_margin_m,
+                "compare_dir": str(compare_dir), "candidate": candidate,
+                "baselines": baselines,
+                "margins": {k: v if np.isscalar(v) else list(v) for k, v in margins.items()},
+                "nominal": comp.reference, "layout_margin_m": layout_margin_m,
                 "alpha": alpha, "example_route": files["example_route"],
             },
             "source": {k: manifest.get(k) for k in ("created_utc", "command", "git_commit")}
@@ -354,57 +458,35 @@ def build_report(
     return out_dir
 
 
-def _build(stage: Path, compare_dir: Path, steps: pd.DataFrame, manifest: dict, candidate,
-           baselines, margins, nominal: str, layout_margin_m: float, alpha: float,
-           example_route) -> dict:
-    cfg = manifest.get("config", {})
-    w = _Writer(stage)
-    notes: list[str] = []
-    layouts_cfg = cfg.get("layouts", {})
-    present_layouts = list(dict.fromkeys(steps["layout"]))
-    layouts = [name for name in layouts_cfg if name in present_layouts]
-    layouts += [name for name in present_layouts if name not in layouts]
-    if nominal in layouts:
-        ref = nominal
-    elif len(layouts) == 1:
-        ref = layouts[0]
-        notes.append(f"there is no layout named {nominal!r}; the single layout {ref!r} is the "
-                     "reference")
-    else:
-        raise ConfigError(compare_dir, "", f"several layouts ({', '.join(layouts)}) but none named "
-                          f"{nominal!r}: pass the nominal layout's name")
-    specs = _selector_specs(manifest, list(dict.fromkeys(steps["selector"])))
-    names = [s["name"] for s in specs]
-    kinds = {s["name"]: s["kind"] for s in specs}
-
-    world, err = _load_world(ref, layouts_cfg.get(ref), compare_dir)
-    if err:
-        notes.append(err + "; the map is left out and FLOPs assume camera-cost sensors")
-    zone_names = dict(world.zone_names) if world is not None else {}
-    if world is not None:
-        sensor_names = [s.name for s in world.spec.sensors]
-        sensor_kinds = [s.type for s in world.spec.sensors]
-    else:
-        n = int(np.bitwise_or.reduce(steps["action"].to_numpy(dtype=np.int64))).bit_length()
-        sensor_names = [f"sensor {k}" for k in range(n)]
-        sensor_kinds = ["camera"] * n
-
-    # ---- candidate and baselines
+def _choose(c: Comparison, candidate, baselines) -> tuple[str | None, list[str]]:
+    """The candidate (default: the policy, else myopic) and baselines (default: the others)."""
+    names = c.names
     if candidate is None:
-        policies = [s["name"] for s in specs if s["kind"] == "policy"]
+        policies = [s["name"] for s in c.selectors if s["kind"] == "policy"]
         candidate = policies[0] if policies else ("myopic" if "myopic" in names else None)
     elif candidate not in names:
-        raise ConfigError(compare_dir, "", f"candidate {candidate!r} has no logs here "
+        raise ConfigError(c.folder, "", f"candidate {candidate!r} has no logs here "
                           f"(selectors: {', '.join(names)})")
     if baselines is None:
-        baselines = [n for n in names if n != candidate]
-    else:
-        baselines = list(baselines)
-        unknown = [b for b in baselines if b not in names or b == candidate]
-        if unknown:
-            raise ConfigError(compare_dir, "", f"baselines {unknown} are not other selectors with "
-                              f"logs here (selectors: {', '.join(names)})")
-    margins = dict(stats.DEFAULT_MARGINS if margins is None else margins)
+        return candidate, [n for n in names if n != candidate]
+    baselines = list(baselines)
+    unknown = [b for b in baselines if b not in names or b == candidate]
+    if unknown:
+        raise ConfigError(c.folder, "", f"baselines {unknown} are not other selectors with logs "
+                          f"here (selectors: {', '.join(names)})")
+    return candidate, baselines
+
+
+def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_margin_m: float,
+           alpha: float, example_route) -> dict:
+    compare_dir, steps, manifest, cfg = comp.folder, comp.steps, comp.manifest, comp.config
+    w = _Writer(stage)
+    notes = list(comp.notes)
+    layouts, ref, specs, world = comp.layouts, comp.reference, comp.selectors, comp.world
+    names = comp.names
+    kinds = {s["name"]: s["kind"] for s in specs}
+    zone_names = dict(world.zone_names) if world is not None else {}
+    sensor_names, sensor_kinds = comp.sensor_names, comp.sensor_kinds
 
     # ---- measurements
     ep = metrics.episode_zone_metrics(steps)
@@ -546,21 +628,8 @@ def _build(stage: Path, compare_dir: Path, steps: pd.DataFrame, manifest: dict, 
 
     # ---- FLOPs
     w.text("## Computational cost per decision step")
-    n_particles = int(cfg.get("sim_config", {}).get("tracker", {}).get("n_particles", 500))
-    n_draws = int(cfg.get("eig_draws", 4))
-    policy_models, pol_notes = {}, []
-    for s in specs:
-        if s["kind"] == "policy":
-            path = _resolve(s.get("path"), compare_dir)
-            if path is not None:
-                policy_models[s["name"]] = path
-            else:
-                pol_notes.append(f"policy `{s['name']}`: model file `{s.get('path')}` not found, "
-                                 "the [128, 128] tanh actor is counted")
-    ftab = flops.flops_table(ref_steps, specs, sensor_kinds, n_particles, n_draws,
-                             policy_model=policy_models)
-    fbr = flops.flops_breakdown(ref_steps, specs, sensor_kinds, n_particles, n_draws,
-                                policy_model=policy_models)
+    n_particles, n_draws = comp.n_particles, comp.n_draws
+    ftab, fbr, pol_notes = comparison_flops(comp)
     w.csv("flops", ftab)
     w.csv("flops_breakdown", fbr)
     w.csv("pf_event_ratios", flops.event_ratios(ref_steps, sensor_kinds))
@@ -625,7 +694,8 @@ def _build(stage: Path, compare_dir: Path, steps: pd.DataFrame, manifest: dict, 
             except (ConfigError, FileNotFoundError, KeyError, IndexError, ValueError) as exc:
                 map_note = f"route {route_id} of `{rd}` could not be read ({exc})"
         else:
-            map_note = f"routes folder `{cfg.get('routes_dir')}` not found"
+            map_note = (f"routes folder `{cfg['routes_dir']}` not found" if cfg.get("routes_dir")
+                        else "no routes folder recorded")
         figures.plot_map(world, stage / "map.png", route_samples=samples)
         cap = (f"Layout `{ref}`: land, breakwaters, zones, sensors with their sea coverage"
                + (f", and test route {route_id} of split `{split}`" if samples is not None else ""))
@@ -637,10 +707,7 @@ def _build(stage: Path, compare_dir: Path, steps: pd.DataFrame, manifest: dict, 
 
     w.text("## Files", *[f"- `{f}`" for f in sorted(set(w.files)) + ["manifest.json"]])
     atomic_write_bytes(stage / "report.md", ("\n".join(w.md).rstrip() + "\n").encode())
-    return {"files": [*w.files, "report.md", "manifest.json"], "candidate": candidate,
-            "baselines": list(baselines), "margins": {k: v if np.isscalar(v) else list(v)
-                                                      for k, v in margins.items()},
-            "reference": ref, "example_route": route_id}
+    return {"files": [*w.files, "report.md", "manifest.json"], "example_route": route_id}
 
 
 # ------------------------------------------------------------------------------------------------
@@ -731,27 +798,32 @@ def _comparison_section(w: _Writer, cmp: pd.DataFrame, candidate: str, baselines
                 no = tm[~tm[col].astype(bool)]
                 mg = margins[m]
                 mtxt = (f"±{mg:g}" if np.isscalar(mg) else f"{list(mg)}") + f" {DELTA_UNIT.get(m, '')}"
-                head = (f"  - {METRIC_INFO[m][0]} (margin {mtxt.strip()}): {cand} is {what} to "
-                        f"{bl} ")
+                head = f"  - {METRIC_INFO[m][0]} (margin {mtxt.strip()}): "
+
+                def zones_p(frame, pcol=pcol):
+                    return ", ".join(f"Zone {int(z)} (p = {_p(v)})"
+                                     for z, v in zip(frame["zone"], frame[pcol]))
+
                 if len(no) == 0:
-                    lines.append(head + "in every zone (p = "
-                                 + ", ".join(f"{_p(v)} in Zone {int(z)}" for z, v in
-                                             zip(tm["zone"], tm[pcol])) + ").")
+                    lines.append(head + f"{cand} is {what} to {bl} in every zone: "
+                                 + zones_p(yes) + ".")
+                elif len(yes) == 0:
+                    lines.append(head + f"{cand} is not shown to be {what} to {bl} in any "
+                                 "zone: " + zones_p(no) + ".")
                 else:
-                    lines.append(head + ("in " + ", ".join(f"Zone {int(z)} (p = {_p(v)})" for z, v
-                                                           in zip(yes["zone"], yes[pcol]))
-                                         if len(yes) else "in no zone")
-                                 + "; not shown in " + ", ".join(f"Zone {int(z)} (p = {_p(v)})"
-                                                                 for z, v in zip(no["zone"], no[pcol]))
-                                 + ".")
+                    lines.append(head + f"{cand} is {what} to {bl} in " + zones_p(yes)
+                                 + "; not shown in " + zones_p(no) + ".")
     w.text(*lines)
 
 
 def _sensitivity_section(w: _Writer, sens, names, margin: float) -> None:
     s, per = sens.summary, sens.per_layout
     n_pert = per["layout"].nunique()
+    # With one perturbed layout there is no spread over layouts: show its CI over episodes.
+    src = s if n_pert >= 2 else per.assign(n_layouts=1, max_delta=per["mean_delta"],
+                                           all_below_margin=per["below_margin"])
     disp = []
-    for r in s.assign(_o=s["selector"].map({n: i for i, n in enumerate(names)})).sort_values(
+    for r in src.assign(_o=src["selector"].map({n: i for i, n in enumerate(names)})).sort_values(
             ["_o", "zone"]).itertuples():
         disp.append({
             "Selector": figures.selector_label(r.selector), "Zone": str(int(r.zone)),
@@ -760,8 +832,10 @@ def _sensitivity_section(w: _Writer, sens, names, margin: float) -> None:
             "Max ΔRMSE (m)": _signed(r.max_delta, 2),
             f"All below +{margin:g} m": "yes" if r.all_below_margin else "no",
         })
+    what = "CI over layouts" if n_pert >= 2 else "CI over matched episodes"
     w.table("layout_sensitivity", pd.DataFrame(disp),
-            f"Change in non-lost RMSE, perturbed − nominal, over {n_pert} perturbed layout(s)")
+            f"Change in non-lost RMSE, perturbed − nominal, over {n_pert} perturbed layout(s) "
+            f"({what})")
     lines = []
     for n in names:
         g = s[s["selector"] == n]

@@ -146,6 +146,10 @@ def run_episodes(world: World, episodes: list[Episode], selector, batch_size: in
 def run_task(task: RolloutTask) -> dict:
     """Run one chunk and write its parquet file atomically; returns a small summary."""
     start = time.perf_counter()
+    if task.selector.kind == "policy":
+        import torch
+
+        torch.set_num_threads(1)  # one process per core: torch's own threads would oversubscribe
     world = cached_world(task.layout_path)
     split = cached_split(task.routes_dir, task.split)
     from .features import observation_size

@@ -1,0 +1,177 @@
+"""The report on a small real comparison: every file, refusals, and numbers recomputed."""
+
+from __future__ import annotations
+
+import json
+import shutil
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from marinabench import flops, metrics
+from marinabench.config import ConfigError
+from marinabench.report import build_report
+from marinabench.rollout import execute, plan_comparison, read_steps
+from marinabench.selectors import SelectorSpec
+
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+N_ROUTES = 3
+
+
+def _untrained_ppo(path):
+    """Save an untrained PPO of the paper's architecture (56-d observation, 5 actions)."""
+    import gymnasium as gym
+    from stable_baselines3 import PPO
+
+    class Dummy(gym.Env):
+        observation_space = gym.spaces.Box(0.0, 1.0, (56,), np.float32)
+        action_space = gym.spaces.Discrete(5)
+
+        def reset(self, *, seed=None, options=None):
+            return np.zeros(56, np.float32), {}
+
+        def step(self, action):
+            return np.zeros(56, np.float32), 0.0, True, False, {}
+
+    kwargs = {"net_arch": {"pi": [128, 128], "vf": [128, 128]}, "ortho_init": False}  # fast init
+    PPO("MlpPolicy", Dummy(), seed=0, device="cpu", policy_kwargs=kwargs).save(path)
+    return path
+
+
+def _perturbed_layout(world, folder):
+    """A copy of the nominal layout: cam_west yaw +10°, lidar_basin 30 m north (still on land)."""
+    spec = yaml.safe_load(world.source.read_text())
+    spec["name"] = "perturbed_01"
+    for s in spec["sensors"]:
+        if s["name"] == "cam_west":
+            s["yaw_deg"] += 10.0
+        if s["name"] == "lidar_basin":
+            s["lat_deg"] += 30.0 / 111_320.0
+    shutil.copy(world.land_file, folder / spec["land_file"])
+    path = folder / "perturbed_01.yaml"
+    path.write_text(yaml.safe_dump(spec, sort_keys=False))
+    return path
+
+
+@pytest.fixture(scope="module")
+def comparison(tiny_routes, world, tmp_path_factory):
+    """3 routes x (always-on, eig, an untrained policy 'ppo') x (nominal, perturbed_01).
+
+    The val split: its first three routes visit all three zones in 881 steps (the test split's
+    take 1930).
+    """
+    root = tmp_path_factory.mktemp("report")
+    model = _untrained_ppo(root / "ppo.zip")
+    layout = _perturbed_layout(world, root)
+    selectors = SelectorSpec.parse_list(f"always-on,eig,ppo={model}")
+    tasks, _ = plan_comparison(root / "cmp", ["nominal", str(layout)], str(tiny_routes), "val",
+                               N_ROUTES, selectors, seed=0)
+    import torch
+
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)  # one-observation MLP calls: intra-op threads only add overhead
+    try:
+        execute(tasks, workers=1, progress=False)
+    finally:
+        torch.set_num_threads(threads)
+    return root / "cmp"
+
+
+@pytest.fixture(scope="module")
+def report(comparison):
+    return build_report(comparison, comparison / "report")
+
+
+def test_report_writes_every_file(report):
+    names = {p.name for p in report.iterdir()}
+    for f in ("report.md", "manifest.json", "zone_summary.png", "flops.png", "map.png",
+              "layout_sensitivity.png"):
+        assert f in names, f
+    csvs = {"zone_summary", "episode_metrics", "coverage", "sensor_usage", "comparisons",
+            "layout_sensitivity", "layout_sensitivity_per_layout", "flops", "flops_breakdown",
+            "pf_event_ratios"}
+    assert {f"{c}.csv" for c in csvs} <= names
+    texs = sorted(report.glob("*.tex"))
+    assert {p.stem for p in texs} >= {"zone_summary", "coverage", "sensor_usage", "comparisons",
+                                      "layout_sensitivity", "flops"}
+    for t in texs:
+        text = t.read_text()
+        assert all(k in text for k in ("\\toprule", "\\midrule", "\\bottomrule", "\\begin{tabular}"))
+    for png in report.glob("*.png"):
+        data = png.read_bytes()
+        assert data[:8] == PNG_MAGIC and len(data) > 10_000, png.name
+    assert not list(report.parent.glob(".report.*"))  # no staging folder left behind
+    manifest = json.loads((report / "manifest.json").read_text())
+    assert manifest["config"]["candidate"] == "ppo"  # the policy selector by default
+    assert set(manifest["files"]) <= names
+
+
+def test_report_text_is_generated_from_the_numbers(report, comparison):
+    md = (report / "report.md").read_text()
+    src = json.loads((comparison / "manifest.json").read_text())
+    assert src["command"] in md and "## Provenance" in md
+    for png in ("zone_summary.png", "flops.png", "map.png", "layout_sensitivity.png"):
+        assert f"]({png})" in md
+    s = pd.read_csv(report / "zone_summary.csv")
+    r = s[(s.layout == "nominal") & (s.selector == "always-on") & (s.metric == "lost_pct")].iloc[0]
+    expected = f"Always-on {r['mean']:.1f} [{r.ci_low:.1f}, {r.ci_high:.1f}] %"
+    assert expected.replace("-0.0", "0.0") in md
+    assert "ppo vs EIG-SS" in md and "ppo vs Always-on" in md
+    assert "equivalent to EIG-SS" in md and "non-inferior to Always-on" in md
+    f = pd.read_csv(report / "flops.csv").set_index("selector")
+    assert f.loc["ppo", "selection_flops"] == flops.policy_flops(5).total
+    assert f.loc["ppo", "feature_flops"] > 0 and f.loc["always-on", "selection_flops"] == 0
+    assert f.loc["eig", "selection_flops"] == flops.eig_flops(
+        ["camera"] * 3 + ["lidar"] * 2, 500, src["config"]["eig_draws"])
+
+
+def test_csv_numbers_equal_an_independent_recomputation(report, comparison):
+    steps = read_steps(comparison).to_pandas()
+    for c in ("layout", "selector", "split"):
+        steps[c] = steps[c].astype(str)
+    ep = metrics.episode_zone_metrics(steps)
+    want = metrics.summarise(ep).astype({"layout": str, "selector": str, "metric": str})
+    got = pd.read_csv(report / "zone_summary.csv", dtype={"layout": str, "selector": str,
+                                                          "metric": str})
+    keys = ["layout", "selector", "zone", "metric"]
+    want, got = (d.sort_values(keys).reset_index(drop=True) for d in (want, got))
+    assert len(got) == len(want) == 4 * ep.groupby(["layout", "selector", "zone"]).ngroups
+    pd.testing.assert_frame_equal(got[keys], want[keys], check_dtype=False)
+    for c in ("n", "mean", "ci_low", "ci_high", "sd"):
+        np.testing.assert_allclose(got[c], want[c], rtol=1e-12, atol=0, equal_nan=True)
+    cov = pd.read_csv(report / "coverage.csv")
+    np.testing.assert_allclose(cov["unobservable_pct"],
+                               metrics.coverage_analysis(steps)["unobservable_pct"], rtol=1e-12)
+
+
+def test_refuses_to_overwrite_and_replaces_with_overwrite(report, comparison, tmp_path):
+    with pytest.raises(FileExistsError, match="overwrite"):
+        build_report(comparison, report)
+    old = tmp_path / "old_report"
+    old.mkdir()
+    (old / "stale.txt").write_text("from an older report")
+    with pytest.raises(FileExistsError, match="overwrite"):
+        build_report(comparison, old)
+    assert (old / "stale.txt").exists()
+    out = build_report(comparison, old, overwrite=True, candidate="eig", baselines=["always-on"])
+    assert out == old and not (old / "stale.txt").exists() and (old / "report.md").exists()
+    assert json.loads((old / "manifest.json").read_text())["config"]["candidate"] == "eig"
+    assert "EIG-SS vs Always-on" in (old / "report.md").read_text()
+    assert not list(tmp_path.glob(".old_report.*"))
+
+
+def test_fails_clearly_without_logs_or_with_bad_options(tmp_path, comparison):
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    with pytest.raises(ConfigError, match="no step logs"):
+        build_report(empty, tmp_path / "out")
+    assert not (tmp_path / "out").exists()
+    with pytest.raises(ConfigError, match="must not be the comparison folder"):
+        build_report(comparison, comparison)
+    with pytest.raises(ConfigError, match="candidate"):
+        build_report(comparison, tmp_path / "r1", candidate="nope")
+    with pytest.raises(ConfigError, match="none named"):
+        build_report(comparison, tmp_path / "r2", nominal="other")
+    assert not list(tmp_path.glob(".r*"))
