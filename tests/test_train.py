@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from marinabench.config import ConfigError
-from marinabench.train import LinearSchedule, TrainConfig, load_train_config, train
+from marinabench.train import TrainConfig, load_train_config, train
 
 
 def _quick(**kw) -> TrainConfig:
@@ -106,10 +106,9 @@ def test_policy_in_compare_and_wrong_obs_size(tiny_routes, tmp_path):
     df = read_steps(tmp_path / "cmp").to_pandas()
     assert set(df.selector.astype(str)) == {"random", "ppo"}
     # a policy trained for another observation size is refused clearly
+    import gymnasium as gym
     from stable_baselines3 import PPO
     from stable_baselines3.common.env_util import make_vec_env
-
-    import gymnasium as gym
 
     other = PPO("MlpPolicy", make_vec_env(lambda: gym.make("CartPole-v1"), n_envs=1), n_steps=16, batch_size=16)
     other.save(tmp_path / "cartpole.zip")
