@@ -41,8 +41,9 @@ TASK_RETRIES = 2
 PARTITION_COLUMNS = ("layout", "selector")
 """Step-log columns stored in the hive folder names, not inside the part files."""
 FILE_SCHEMA = pa.schema([f for f in STEP_SCHEMA if f.name not in PARTITION_COLUMNS])
-MANIFEST_CONFIG_KEYS = ("routes_sha256", "split", "route_ids", "seed", "selectors", "layouts", "eig_draws",
-                        "chunk_size", "sim_config")
+MANIFEST_CONFIG_KEYS = ("routes_sha256", "split", "route_ids", "seed", "eig_draws", "chunk_size", "sim_config")
+"""What defines the episodes of a comparison; a folder refuses a run that differs in any of them.
+Selectors and layouts may be *added* to an existing comparison (same episodes, new rows)."""
 
 
 @dataclass(frozen=True)
@@ -268,15 +269,20 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
         "sim_config": to_mapping(SimConfig()),
     }
     manifest_path = out_dir / "manifest.json"
-    if manifest_path.exists():
-        old = json.loads(manifest_path.read_text())
-        same = all(old.get("config", {}).get(k) == config[k] for k in MANIFEST_CONFIG_KEYS)
-        if not same:
-            if not overwrite:
-                differing = [k for k in MANIFEST_CONFIG_KEYS if old.get("config", {}).get(k) != config[k]]
-                raise ConfigError(manifest_path, "config", f"this folder holds a comparison with a different "
-                                  f"config ({', '.join(differing)} differ); use another --out or --overwrite")
-            shutil.rmtree(out_dir / "steps", ignore_errors=True)
+    if manifest_path.exists() and not overwrite:
+        old = json.loads(manifest_path.read_text()).get("config", {})
+        differing = [k for k in MANIFEST_CONFIG_KEYS if old.get(k) != config[k]]
+        old_sel = {s["name"]: s for s in old.get("selectors", [])}
+        differing += [f"selector {s['name']!r}" for s in config["selectors"]
+                      if s["name"] in old_sel and old_sel[s["name"]] != s]
+        old_lay = old.get("layouts", {})
+        differing += [f"layout {n!r}" for n, v in config["layouts"].items() if n in old_lay and old_lay[n] != v]
+        if differing:
+            raise ConfigError(manifest_path, "config", f"this folder holds a comparison with a different "
+                              f"config ({', '.join(differing)} differ); use another --out or --overwrite")
+        names = {s["name"] for s in config["selectors"]}
+        config = {**config, "selectors": config["selectors"] + [s for n, s in old_sel.items() if n not in names],
+                  "layouts": {**old_lay, **config["layouts"]}}
     elif overwrite:
         shutil.rmtree(out_dir / "steps", ignore_errors=True)
     manifest = {"kind": "marinabench.compare", "format_version": 1, "config": config, **run_metadata()}

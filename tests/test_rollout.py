@@ -9,6 +9,7 @@ import pytest
 from click.testing import CliRunner
 
 from marinabench.cli import main
+from marinabench.config import ConfigError
 from marinabench.rollout import execute, plan_comparison, read_steps
 from marinabench.schema import STEP_COLUMNS
 from marinabench.selectors import BeliefContext, ExpectedInformationGain, SelectorSpec
@@ -182,3 +183,20 @@ def test_part_files_are_plain_parquet(tiny_routes, tmp_path):
     (part,) = list((out / "steps").rglob("*.parquet"))
     assert "layout=nominal" in str(part) and "selector=myopic" in str(part)
     assert pq.read_table(part).num_rows > 0
+
+
+def test_selectors_and_layouts_can_be_added_to_a_comparison(tiny_routes, tmp_path):
+    import json
+
+    out = tmp_path / "grow"
+    execute(_plan(out, tiny_routes, "random", n_routes=2)[0], workers=1, progress=False)
+    before = {p: p.stat().st_mtime_ns for p in (out / "steps").rglob("*.parquet")}
+    tasks, manifest = _plan(out, tiny_routes, "myopic", n_routes=2)
+    assert {t.selector.name for t in tasks} == {"myopic"}  # only the new selector runs
+    execute(tasks, workers=1, progress=False)
+    assert all(p.stat().st_mtime_ns == m for p, m in before.items())
+    names = [s["name"] for s in json.loads((out / "manifest.json").read_text())["config"]["selectors"]]
+    assert sorted(names) == ["myopic", "random"]
+    assert set(_table(out).selector) == {"myopic", "random"}
+    with pytest.raises(ConfigError, match="different config"):  # other episodes: refused
+        _plan(out, tiny_routes, "myopic", n_routes=3)
