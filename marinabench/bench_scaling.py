@@ -118,7 +118,7 @@ class _ModelShim:
 
 def plot_scaling(rows: list[dict], out_path: str | Path) -> Path:
     """Two panels: FLOPs and measured µs per decision step vs N, policy path and EIG-SS."""
-    from .figures import _pyplot
+    from .figures import _pyplot, save_figure
 
     plt = _pyplot()
     n = [r["n_sensors"] for r in rows]
@@ -137,10 +137,4 @@ def plot_scaling(rows: list[dict], out_path: str | Path) -> Path:
     axes[0].legend(fontsize=7, frameon=False)
     fig.suptitle("Selection cost vs sensor count (500 particles; EIG-SS with 4 simulated detections)", fontsize=8)
     fig.tight_layout()
-    out_path = Path(out_path)
-    out_path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out_path.with_name(f".{out_path.stem}.tmp.png")
-    fig.savefig(tmp)
-    plt.close(fig)
-    tmp.replace(out_path)
-    return out_path
+    return save_figure(fig, out_path, dpi=fig.dpi)

@@ -95,13 +95,7 @@ def plot_map(world: World, out_path: str | Path, route_samples=None) -> Path:
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.1), fontsize=6.5, ncol=3, frameon=False)
     ax.tick_params(labelsize=7)
     fig.tight_layout()
-    out_path = Path(out_path)
-    out_path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out_path.with_name(f".{out_path.stem}.tmp.png")
-    fig.savefig(tmp)
-    plt.close(fig)
-    tmp.replace(out_path)
-    return out_path
+    return save_figure(fig, out_path, dpi=fig.dpi)
 
 
 def _box(world: World):
@@ -155,14 +149,14 @@ def _report_rc():
             "axes.spines.top": False, "axes.spines.right": False}
 
 
-def _save_figure(fig, out_path) -> Path:
-    """Save to a temporary name in the target folder, then rename (atomic)."""
+def save_figure(fig, out_path, dpi: float | None = None) -> Path:
+    """Save to a temporary name in the target folder, then rename (atomic); closes ``fig``."""
     plt = _pyplot()
     out_path = Path(out_path)
     out_path.parent.mkdir(parents=True, exist_ok=True)
     tmp = out_path.with_name(f".{out_path.stem}.tmp.png")
     try:
-        fig.savefig(tmp, dpi=REPORT_DPI)
+        fig.savefig(tmp, dpi=dpi or REPORT_DPI)
         tmp.replace(out_path)
     finally:
         plt.close(fig)
@@ -219,7 +213,7 @@ def plot_zone_summary(summary, out_path, selectors, zones=None, title: str | Non
         if title:
             fig.suptitle(title, y=0.02, va="bottom", fontsize=REPORT_FONT_PT - 2)
         fig.tight_layout(rect=(0, 0.03 if title else 0, 1, 0.94), h_pad=0.8, w_pad=1.2)
-    return _save_figure(fig, out_path)
+    return save_figure(fig, out_path)
 
 
 def plot_layout_sensitivity(per_layout, summary, out_path, selectors, margin_m: float = 1.0,
@@ -281,7 +275,7 @@ def plot_layout_sensitivity(per_layout, summary, out_path, selectors, margin_m: 
         lo_y, hi_y = ax.get_ylim()
         ax.set_ylim(min(lo_y, -0.5), max(hi_y, margin_m * 1.25))
         fig.tight_layout(rect=(0, 0.08, 1, 0.9))
-    return _save_figure(fig, out_path)
+    return save_figure(fig, out_path)
 
 
 def _si(x: float) -> str:
@@ -356,4 +350,4 @@ def plot_flops(table, out_path) -> Path:
             ax_t.grid(axis="x", lw=0.5, alpha=0.4)
             ax_t.tick_params(axis="y", left=False)
         fig.tight_layout(rect=(0, 0, 1, 0.9), w_pad=0.8)
-    return _save_figure(fig, out_path)
+    return save_figure(fig, out_path)
