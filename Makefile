@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 CONSTRAINTS := constraints/local-cpu.txt
 DEMO_DIR := demo
 
-.PHONY: demo test test-all lint clean-demo venv
+.PHONY: demo test test-all lint clean-demo venv reproduce
 
 # Install torch first from the local CPU wheel, then the project under the same constraints,
 # so pip can never resolve a newer (CUDA) torch.
@@ -34,6 +34,22 @@ demo: $(VENV)/.installed
 	$(VENV)/bin/marinabench compare --layout nominal --routes $(DEMO_DIR)/routes --split test --selectors always-on,random,eig,myopic,policy=$(DEMO_DIR)/run --seed 0 --out $(DEMO_DIR)/compare --overwrite --quiet
 	$(VENV)/bin/marinabench stats report $(DEMO_DIR)/compare --out $(DEMO_DIR)/report --overwrite
 	@echo "demo report: $(DEMO_DIR)/report/report.md"
+
+# The paper's experiment at full scale (hours on 2 cores). Every step resumes or skips what is done:
+# committed routes and perturbed layouts are reused, training resumes, compare skips finished chunks.
+PAPER_RUN := results/runs/paper
+PAPER_CMP := results/compare/paper
+PERTURBED := $(sort $(wildcard layouts/perturbed/nominal-p*.yaml))
+reproduce: $(VENV)/.installed
+	test -f routes/nominal/manifest.json || $(VENV)/bin/marinabench gen-routes --layout nominal --train 8000 --val 1000 --test 1000 --seed 0 --out routes/nominal
+	test -f layouts/perturbed/manifest.json || $(VENV)/bin/marinabench layout perturb --layout nominal --n 10 --seed 0 --out layouts/perturbed
+	if [ -f $(PAPER_RUN)/last_model.zip ]; then $(VENV)/bin/marinabench train --layout nominal --routes routes/nominal --config paper --seed 0 --out $(PAPER_RUN) --resume; \
+	else $(VENV)/bin/marinabench train --layout nominal --routes routes/nominal --config paper --seed 0 --out $(PAPER_RUN); fi
+	$(VENV)/bin/marinabench compare --layout nominal $(foreach L,$(PERTURBED),--layout $(L)) --routes routes/nominal --split test --n-routes 1000 --selectors always-on,random,eig,myopic,ig-rlss=$(PAPER_RUN) --seed 0 --out $(PAPER_CMP)
+	$(VENV)/bin/marinabench stats report $(PAPER_CMP) --out results/paper/report --candidate ig-rlss --overwrite
+	$(VENV)/bin/marinabench bench scaling --layout nominal --out results/paper/scaling.png --csv results/paper/scaling.csv
+	mkdir -p results/paper/policy && cp $(PAPER_RUN)/best_model.zip $(PAPER_RUN)/best_model_vecnormalize.pkl $(PAPER_RUN)/eval_log.csv $(PAPER_RUN)/config.yaml $(PAPER_RUN)/manifest.json results/paper/policy/
+	@echo "report: results/paper/report/report.md"
 
 clean-demo:
 	rm -rf $(DEMO_DIR)
