@@ -160,7 +160,6 @@ class Simulation:
         self.estimate = np.full((B, 4), np.nan)
         self.spread_m = np.full(B, np.nan)
         self.obs = np.zeros((B, self.obs_size), np.float32)
-        self.all_on = np.ones(N, bool)
 
     # ------------------------------------------------------------------ loading
     def load(self, slots, episodes: list[Episode]) -> None:
@@ -228,28 +227,9 @@ class Simulation:
         decision: np.ndarray,
     ) -> StepRecord:
         """Phase 2 for ``rows``: sensing with ``action`` (R, N) bool, update, reward, features."""
-        R, N = rows.size, self.n_sensors
+        R = rows.size
         t = self.t[rows]
-        truth = self._truth[rows, t]
-        keys = self.sensor_keys[rows].reshape(-1)
-        counters = np.repeat(t, N)
-        u = rng.keyed_uniforms(keys, counters, 1, SENSOR_SUBSTREAM_DETECT).reshape(R, N)
-        nrm = rng.keyed_normals(keys, counters, 2, SENSOR_SUBSTREAM_NOISE).reshape(R, N, 2)
-        z = np.zeros((R, N, 2))
-        Rm = np.zeros((R, N, 2, 2))
-        Rm[:, :, 0, 0] = Rm[:, :, 1, 1] = 1.0
-        detected = np.zeros((R, N), bool)
-        covers_truth = np.zeros((R, N), bool)
-        for k, s in enumerate(self.sensors):
-            covers_truth[:, k] = s.covers(truth)
-            act = action[:, k]
-            if not act.any():
-                continue
-            det, zk, Rk = s.measure(truth, u[:, k], nrm[:, k])
-            det &= act
-            detected[:, k] = det
-            z[det, k] = zk[det]
-            Rm[det, k] = Rk[det]
+        truth, covers_truth, detected, z, Rm = self.sense(rows, t, action)
         missing = action & ~detected
         missed = missing.any(axis=1) & belief.initialized
         p_d = None
@@ -371,20 +351,35 @@ class Simulation:
             action = np.ones((rows.size, self.n_sensors), bool)
             records.append(self.step_rows(rows, action, np.zeros(rows.size, bool)))
 
-    def _detections_all_on(self, rows: np.ndarray, t: np.ndarray):
-        """Detections (M, N) and M_t (M,) of every sensor at (rows[m], t[m]), from the keyed draws."""
+    def sense(self, rows: np.ndarray, t: np.ndarray, action: np.ndarray):
+        """Sensor draws at (rows[m], t[m]) from the keyed streams, for the active sensors ``action``.
+
+        Returns truth (M, 2), covers_truth (M, N), detected (M, N), z (M, N, 2) and R (M, N, 2, 2)
+        (identity where there is no detection). The draws exist whether or not a sensor is
+        active, so every selector sees the same draw for the same sensor and step.
+        """
         M, N = rows.size, self.n_sensors
         truth = self._truth[rows, t]
         keys = self.sensor_keys[rows].reshape(-1)
         counters = np.repeat(t, N)
         u = rng.keyed_uniforms(keys, counters, 1, SENSOR_SUBSTREAM_DETECT).reshape(M, N)
         nrm = rng.keyed_normals(keys, counters, 2, SENSOR_SUBSTREAM_NOISE).reshape(M, N, 2)
+        z = np.zeros((M, N, 2))
+        Rm = np.zeros((M, N, 2, 2))
+        Rm[:, :, 0, 0] = Rm[:, :, 1, 1] = 1.0
         detected = np.zeros((M, N), bool)
-        observable = np.zeros(M, bool)
-        for k, s in enumerate(self.sensors):
-            observable |= s.covers(truth)
-            detected[:, k] = s.measure(truth, u[:, k], nrm[:, k])[0]
-        return detected, observable, truth
+        covers_truth = np.zeros((M, N), bool)
+        for k, sensor in enumerate(self.sensors):
+            covers_truth[:, k] = sensor.covers(truth)
+            act = action[:, k]
+            if not act.any():
+                continue
+            det, zk, Rk = sensor.measure(truth, u[:, k], nrm[:, k])
+            det &= act
+            detected[:, k] = det
+            z[det, k] = zk[det]
+            Rm[det, k] = Rk[det]
+        return truth, covers_truth, detected, z, Rm
 
     def _skip_idle_bootstrap(self, rows: np.ndarray) -> StepRecord | None:
         """Jump bootstrap ``rows`` (empty buffer) to the first step that starts a detection run.
@@ -400,7 +395,9 @@ class Simulation:
         t = t0[:, None] + offs[None, :]
         valid = t < self.n_steps[rows][:, None]
         rr = np.repeat(rows, W).reshape(rows.size, W)
-        detected, observable, truth = self._detections_all_on(rr[valid], t[valid])
+        truth, covers_truth, detected, _, _ = self.sense(rr[valid], t[valid],
+                                                         np.ones((int(valid.sum()), self.n_sensors), bool))
+        observable = covers_truth.any(axis=1)
         det = np.zeros((rows.size, W, self.n_sensors), bool)
         det[valid] = detected
         hit = det.any(-1)
