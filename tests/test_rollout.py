@@ -200,3 +200,30 @@ def test_selectors_and_layouts_can_be_added_to_a_comparison(tiny_routes, tmp_pat
     assert set(_table(out).selector) == {"myopic", "random"}
     with pytest.raises(ConfigError, match="different config"):  # other episodes: refused
         _plan(out, tiny_routes, "myopic", n_routes=3)
+
+
+def _die_once(task):
+    """Kill the worker process the first time a chunk runs (a crashed worker), then work."""
+    import os
+    from pathlib import Path
+
+    from marinabench import rollout
+
+    marker = Path(task.out_file).parent.parent.parent / f"died-{task.chunk_index}"
+    if not marker.exists():
+        marker.parent.mkdir(parents=True, exist_ok=True)
+        marker.touch()
+        os._exit(1)
+    return rollout._real_run_task(task)
+
+
+def test_a_dead_worker_is_retried(tiny_routes, tmp_path, monkeypatch):
+    from marinabench import rollout
+
+    monkeypatch.setattr(rollout, "_real_run_task", rollout.run_task, raising=False)
+    monkeypatch.setattr(rollout, "run_task", _die_once)
+    out = tmp_path / "dies"
+    tasks, _ = _plan(out, tiny_routes, "random", n_routes=2, chunk=1)
+    done = execute(tasks, workers=2, progress=False)
+    assert len(done) == 2 and len(list((out / "steps").rglob("*.parquet"))) == 2
+    assert len(list(out.rglob("died-*"))) == 2  # each chunk's first worker died
