@@ -37,7 +37,7 @@ demo: $(VENV)/.installed
 
 # The paper's experiment at full scale (hours on 2 cores). Every step resumes or skips what is done:
 # committed routes and perturbed layouts are reused, training resumes, compare skips finished chunks.
-PAPER_RUN := results/runs/paper
+PAPER_RUN := results/paper/policy
 PAPER_CMP := results/compare/paper
 PERTURBED := $(sort $(wildcard layouts/perturbed/nominal-p*.yaml))
 reproduce: $(VENV)/.installed
@@ -48,7 +48,6 @@ reproduce: $(VENV)/.installed
 	$(VENV)/bin/marinabench compare --layout nominal $(foreach L,$(PERTURBED),--layout $(L)) --routes routes/nominal --split test --n-routes 1000 --selectors always-on,random,eig,myopic,ig-rlss=$(PAPER_RUN) --seed 0 --out $(PAPER_CMP)
 	$(VENV)/bin/marinabench stats report $(PAPER_CMP) --out results/paper/report --candidate ig-rlss --overwrite
 	$(VENV)/bin/marinabench bench scaling --layout nominal --out results/paper/scaling.png --csv results/paper/scaling.csv
-	mkdir -p results/paper/policy && cp $(PAPER_RUN)/best_model.zip $(PAPER_RUN)/best_model_vecnormalize.pkl $(PAPER_RUN)/eval_log.csv $(PAPER_RUN)/config.yaml $(PAPER_RUN)/manifest.json results/paper/policy/
 	@echo "report: results/paper/report/report.md"
 
 clean-demo:

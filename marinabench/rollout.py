@@ -273,8 +273,11 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
         old = json.loads(manifest_path.read_text()).get("config", {})
         differing = [k for k in MANIFEST_CONFIG_KEYS if old.get(k) != config[k]]
         old_sel = {s["name"]: s for s in old.get("selectors", [])}
+        def identity(sel):  # a model moved to another path is the same model
+            return {k: v for k, v in sel.items() if k != "path"}
+
         differing += [f"selector {s['name']!r}" for s in config["selectors"]
-                      if s["name"] in old_sel and old_sel[s["name"]] != s]
+                      if s["name"] in old_sel and identity(old_sel[s["name"]]) != identity(s)]
         old_lay = old.get("layouts", {})
         differing += [f"layout {n!r}" for n, v in config["layouts"].items() if n in old_lay and old_lay[n] != v]
         if differing:
