@@ -130,7 +130,7 @@ def plot_scaling(rows: list[dict], out_path: str | Path) -> Path:
         ax.set_xscale("log", base=2)
         ax.set_yscale("log")
         ax.set_xticks(n, [str(v) for v in n])
-        ax.set_xlabel("number of sensors N")
+        ax.set_xlabel("number of sensors N", fontsize=8)
         ax.set_ylabel(label, fontsize=8)
         ax.grid(True, which="both", alpha=0.3)
         ax.tick_params(labelsize=7)
