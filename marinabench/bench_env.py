@@ -96,10 +96,11 @@ def bench_selectors(routes: str, layout: str = "nominal", split: str = "test", n
             if live.size == 0:
                 break
             start = time.perf_counter()
-            obs = sim.observe(live) if spec.kind == "policy" else None
+            needs_obs = getattr(sel, "needs_observation", True)
+            obs = sim.observe(live) if needs_obs else None
             _, sel_s = sim.decide(live, sel, obs)
             sim.run_bootstrap()
-            if spec.kind != "policy":
+            if not needs_obs:
                 sim.observe(live)  # every consumer builds the next observation; time it for all
             total = time.perf_counter() - start
             if k >= 5:  # warm-up

@@ -108,7 +108,7 @@ def run_episodes(world: World, episodes: list[Episode], selector, batch_size: in
     sim = Simulation(world, min(batch_size, len(episodes)), config)
     queue = list(episodes)
     cols: list[dict] = []
-    needs_obs = not getattr(selector, "needs_belief", False) and selector.name not in ("always-on",)
+    needs_obs = getattr(selector, "needs_observation", True)
 
     def refill(slots):
         take = [queue.pop(0) for _ in range(min(len(slots), len(queue)))]

@@ -5,7 +5,9 @@ deterministic=True) -> (actions, state)``, so a trained PPO model and a baseline
 same rollout. ``actions`` is either (R,) sensor indices (one sensor per episode) or an (R, N)
 bool mask (several sensors at once, e.g. always-on). Baselines that need the belief declare
 ``needs_belief = True``; the rollout then hands them a :class:`BeliefContext` through
-``bind(context)`` before each ``predict`` call.
+``bind(context)`` before each ``predict`` call. Selectors that read the observation declare
+``needs_observation = True`` (anything without the attribute, e.g. a bare SB3 model, is assumed
+to need it); the others are spared building it.
 """
 
 from __future__ import annotations
@@ -58,6 +60,7 @@ class Selector:
 
     name = "selector"
     needs_belief = False
+    needs_observation = False
 
     def __init__(self) -> None:
         self.context: BeliefContext | None = None
@@ -204,6 +207,7 @@ class PolicySelector(Selector):
     """A PPO model saved by ``marinabench train`` (zip + observation normaliser)."""
 
     name = "policy"
+    needs_observation = True
 
     def __init__(self, model, obs_rms=None, clip_obs: float = 10.0, epsilon: float = 1e-8, label: str = "policy"):
         super().__init__()

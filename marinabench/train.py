@@ -197,8 +197,7 @@ class Evaluator:
         table = run_episodes(self.world, self.episodes, sel, batch_size=len(self.episodes),
                              meta={"layout": self.world.spec.name, "selector": "policy", "split": "val"})
         df = table.to_pandas()
-        ok = df["lost"].to_numpy()
-        return {"rmse_m": float(observable_rmse_m(df)), "lost_pct": float(100 * ok.mean()),
+        return {"rmse_m": float(observable_rmse_m(df)), "lost_pct": float(100 * df["lost"].mean()),
                 "non_lost_rmse_m": float(np.sqrt(np.nanmean(df.loc[~df.lost, "err_m"] ** 2)))}
 
 
