@@ -402,13 +402,24 @@ class LayoutSpec:
     """Fixed sensors; cameras and LiDARs must stand on land (or a breakwater)."""
     description: str = ""
     """Free text: what the layout models and where its geometry comes from."""
+    stream_site: str = ""
+    """Random-stream site. A layout derived from another (e.g. ``layout perturb``) names its base
+    here, so that on the same route and seed it sees the base's detection and noise draws (matched
+    seeds across layouts); empty: the layout's own name (distinct sites get distinct draws)."""
     raster_cell_m: float = 5.0
     """Land-mask raster cell size, metres (SPEC: 2–5 m)."""
     vessel: VesselSpec = field(default_factory=VesselSpec)
     """The tracked target."""
 
+    @property
+    def stream_name(self) -> str:
+        """The site name that keys this layout's random streams (:attr:`stream_site` or ``name``)."""
+        return self.stream_site or self.name
+
     def validate(self) -> None:
         check(bool(self.name) and all(c.isalnum() or c in "-_" for c in self.name), "name",
+              "use letters, digits, '-' and '_' only")
+        check(all(c.isalnum() or c in "-_" for c in self.stream_site), "stream_site",
               "use letters, digits, '-' and '_' only")
         check(2.0 <= self.raster_cell_m <= 5.0, "raster_cell_m", "must be between 2 and 5 m")
         check(len(self.zones) >= 1, "zones", "at least one zone is needed")

@@ -70,7 +70,8 @@ def perturb_layout(world: World, index: int, seed: int, settings: PerturbationSe
     desc = f"Zero-shot perturbation {index + 1} (seed {seed}) of layout {spec.name!r}: " + "; ".join(
         f"{e['sensor']} " + (f"yaw {e['yaw_change_deg']:+.1f} deg, height {e['height_change_m']:+.1f} m"
                              if "yaw_change_deg" in e else f"moved {e['shift_m']:.1f} m") for e in log)
-    return dataclasses.replace(spec, name=name, description=desc, sensors=sensors), log
+    return dataclasses.replace(spec, name=name, description=desc, sensors=sensors,
+                               stream_site=spec.stream_name), log
 
 
 def write_perturbed_layouts(world: World, n: int, seed: int, out_dir: Path, settings: PerturbationSettings | None = None,

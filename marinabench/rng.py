@@ -8,13 +8,20 @@ Every random draw of the simulation is a pure function of ``(key, counter, subst
   ========== ====================================================================
   purpose    key parts
   ========== ====================================================================
-  sensor     ``(seed, layout, split, route_id, "sensor", sensor_index)``
-  tracker    ``(seed, layout, split, route_id, "tracker")``
+  sensor     ``(seed, site, split, route_id, "sensor", sensor_name)``
+  tracker    ``(seed, site, split, route_id, "tracker")``
+  selector   ``(seed, site, split, route_id, "selector")``
   ========== ====================================================================
 
-  (see :func:`sensor_key` and :func:`tracker_key`), so every selector sees the same detection and
-  noise draw for the same sensor at the same time step, while the tracker's own randomness is a
-  separate stream.
+  (see :func:`sensor_key`, :func:`tracker_key` and :func:`selector_key`), so every selector sees
+  the same detection and noise draw for the same sensor at the same time step, while the tracker's
+  and the selector's own randomness (random selection, EIG-SS's simulated detections) are separate
+  streams, different for every episode. ``site`` is the layout's *stream site*
+  (:attr:`marinabench.config.LayoutSpec.stream_name`): its own name, or for a layout derived from
+  another (a perturbation) the base layout's, so that a perturbed layout sees the same draws as its
+  base on the same route and seed (matched seeds across layouts) while distinct sites stay
+  distinct. Sensors are keyed by name, so a derived layout's sensor shares its base namesake's
+  stream.
 * ``counter`` (non-negative int) is typically the time step index ``t``.
 * ``substream`` (non-negative int) lets one key serve several purposes at one step, e.g. the
   detection uniform (substream 0) and the measurement-noise normals (substream 1).
@@ -61,6 +68,7 @@ __all__ = [
     "keyed_uniforms",
     "log_positive",
     "normal_pair_at",
+    "selector_key",
     "sensor_key",
     "stream_key",
     "stream_seed",
@@ -149,14 +157,20 @@ def stream_key(*parts: int | str) -> np.uint64:
     return np.random.SeedSequence(entropy=words).generate_state(1, np.uint64)[0]
 
 
-def sensor_key(seed: int, layout: str, split: str, route_id: int, sensor_index: int) -> np.uint64:
-    """Key of one sensor's detection/noise stream: ``(seed, layout, split, route_id, "sensor", i)``."""
-    return stream_key(seed, layout, split, route_id, "sensor", sensor_index)
+def sensor_key(seed: int, site: str, split: str, route_id: int, sensor_name: str) -> np.uint64:
+    """Key of one sensor's detection/noise stream: ``(seed, site, split, route_id, "sensor", name)``."""
+    return stream_key(seed, site, split, route_id, "sensor", sensor_name)
 
 
-def tracker_key(seed: int, layout: str, split: str, route_id: int) -> np.uint64:
-    """Key of the particle filter's own stream: ``(seed, layout, split, route_id, "tracker")``."""
-    return stream_key(seed, layout, split, route_id, "tracker")
+def tracker_key(seed: int, site: str, split: str, route_id: int) -> np.uint64:
+    """Key of the particle filter's own stream: ``(seed, site, split, route_id, "tracker")``."""
+    return stream_key(seed, site, split, route_id, "tracker")
+
+
+def selector_key(seed: int, site: str, split: str, route_id: int) -> np.uint64:
+    """Key of the selector's stream (random choice, EIG-SS draws): ``(seed, site, split, route_id,
+    "selector")``."""
+    return stream_key(seed, site, split, route_id, "selector")
 
 
 # --- numba core ----------------------------------------------------------------------------------

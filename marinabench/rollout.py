@@ -32,7 +32,7 @@ from .io import atomic_write_bytes, atomic_write_json, file_sha256, run_metadata
 from .routes import RouteSplit, cached_split, default_workers
 from .schema import STEP_SCHEMA, check_steps
 from .selectors import SelectorSpec
-from .simulation import Episode, SimConfig, Simulation, StepRecord
+from .simulation import SIM_VERSION, Episode, SimConfig, Simulation, StepRecord
 
 DEFAULT_CHUNK_SIZE = 50
 """Episodes per task (batched inside one simulation)."""
@@ -41,7 +41,8 @@ TASK_RETRIES = 2
 PARTITION_COLUMNS = ("layout", "selector")
 """Step-log columns stored in the hive folder names, not inside the part files."""
 FILE_SCHEMA = pa.schema([f for f in STEP_SCHEMA if f.name not in PARTITION_COLUMNS])
-MANIFEST_CONFIG_KEYS = ("routes_sha256", "split", "route_ids", "seed", "eig_draws", "chunk_size", "sim_config")
+MANIFEST_CONFIG_KEYS = ("sim_version", "routes_sha256", "split", "route_ids", "seed", "eig_draws", "chunk_size",
+                        "sim_config")
 """What defines the episodes of a comparison; a folder refuses a run that differs in any of them.
 Selectors and layouts may be *added* to an existing comparison (same episodes, new rows)."""
 
@@ -256,6 +257,7 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
             except (ValueError, FileNotFoundError) as exc:
                 raise ConfigError(s.path, "", str(exc)) from None
     config = {
+        "sim_version": SIM_VERSION,
         "routes_dir": str(routes_dir),
         "routes_sha256": split_obj.manifest["files"],
         "split": split,
@@ -271,7 +273,7 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
     manifest_path = out_dir / "manifest.json"
     if manifest_path.exists() and not overwrite:
         old = json.loads(manifest_path.read_text()).get("config", {})
-        differing = [k for k in MANIFEST_CONFIG_KEYS if old.get(k) != config[k]]
+        differing = [k for k in MANIFEST_CONFIG_KEYS if old.get(k, 1 if k == "sim_version" else None) != config[k]]
         old_sel = {s["name"]: s for s in old.get("selectors", [])}
         def identity(sel):  # a model moved to another path is the same model
             return {k: v for k, v in sel.items() if k != "path"}

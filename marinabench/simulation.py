@@ -41,6 +41,13 @@ from .selectors import BeliefContext, as_action_mask
 from .sensors import build_sensors
 from .tracker import ParticleBelief, TrackerConfig
 
+SIM_VERSION = 2
+"""Version of the simulator's behaviour: bump it on every change that alters what an episode
+produces (physics, sensor models, random-stream keys, the filter, divergence, rewards). It is part
+of every comparison's and training run's identity, so results of different code are never mixed
+on resume. History: 1 — the first release; 2 — per-episode selector streams, stream sites shared by
+perturbed layouts, sensor streams keyed by name, per-sensor divergence rule (issue 11)."""
+
 SENSOR_SUBSTREAM_DETECT = 0
 """Sensor-stream substream of the detection uniform (1 per step)."""
 SENSOR_SUBSTREAM_NOISE = 1
@@ -103,14 +110,18 @@ def information_reward(ig_bits: np.ndarray, observable: np.ndarray, n_particles:
     return np.asarray(observable, float) * np.clip(ig / math.log2(n_particles), -1.0, 1.0)
 
 
-def episode_keys(ep: Episode, layout: str, n_sensors: int) -> tuple[np.uint64, np.ndarray]:
-    """The tracker key and the (N,) sensor keys of an episode (layout name enters the key)."""
-    tkey = rng.tracker_key(ep.seed, layout, ep.split, ep.route_id)
+def episode_keys(ep: Episode, site: str, sensor_names: list[str]) -> tuple[np.uint64, np.ndarray, np.uint64]:
+    """The tracker key, the (N,) sensor keys and the selector key of an episode.
+
+    ``site`` is the layout's stream site (:attr:`~marinabench.config.LayoutSpec.stream_name`), so
+    a perturbed layout shares its base layout's draws; sensors are keyed by name.
+    """
+    tkey = rng.tracker_key(ep.seed, site, ep.split, ep.route_id)
     skeys = np.array(
-        [rng.sensor_key(ep.seed, layout, ep.split, ep.route_id, k) for k in range(n_sensors)],
+        [rng.sensor_key(ep.seed, site, ep.split, ep.route_id, name) for name in sensor_names],
         dtype=np.uint64,
     )
-    return tkey, skeys
+    return tkey, skeys, rng.selector_key(ep.seed, site, ep.split, ep.route_id)
 
 
 @dataclass
@@ -145,7 +156,7 @@ class Simulation:
         self.obs_size = observation_size(N)
         self.ig_norm_bits = math.log2(self.tc.n_particles)
         self.bounds_m = world.grid.bounds
-        self.belief = ParticleBelief.empty(B, self.tc)
+        self.belief = ParticleBelief.empty(B, self.tc, n_slots=N)
         self.history = FeatureHistory(B, N, self.config.features)
         self.tracker_keys = np.zeros(B, np.uint64)
         self.sensor_keys = np.zeros((B, N), np.uint64)
@@ -177,8 +188,8 @@ class Simulation:
             self._truth[b, : ep.n_steps] = ep.truth_xy_m
             self._zone[b, : ep.n_steps] = ep.zone
             self._truth[b, ep.n_steps :] = ep.truth_xy_m[-1]
-            self.tracker_keys[b], self.sensor_keys[b] = episode_keys(
-                ep, self.world.spec.name, self.n_sensors
+            self.tracker_keys[b], self.sensor_keys[b], self.selector_keys[b] = episode_keys(
+                ep, self.world.spec.stream_name, self.sensor_names
             )
             self.n_steps[b] = ep.n_steps
             self.episodes[b] = ep

@@ -25,6 +25,12 @@ Decisions (the paper is silent)
   episodes as the paired t-test; ``"wilcox"`` (scipy's default) would discard them first and test
   only the episodes that differ. It is an option everywhere. When every Δ is 0 the test is not
   defined; it is reported as ``W = 0, p = 1`` (no evidence of a difference).
+* **Ties** (:data:`TIE_RTOL`, :data:`TIE_ATOL`): two selectors that produce the same trajectory
+  give metrics that differ only by floating-point rounding (1e-16…1e-13, from a different order of
+  summation), not by 0. :func:`paired_differences` sets Δ to exactly 0 where ``|a − b| ≤ TIE_ATOL
+  + TIE_RTOL · max(|a|, |b|)`` (1e-12 plus 1e-9 relative: far below any physical difference in
+  metres or percentage points), so such pairs are ties: counted in ``n_zero`` and ranked as zeros
+  by Wilcoxon, and W does not depend on rounding noise.
 * **Paired t-test on constant Δ**: all Δ = 0 gives ``t = 0, p = 1``; a constant non-zero Δ keeps
   scipy's ``t = ±inf, p = 0``. Fewer than two pairs gives NaN.
 * **Holm families**: one comparison = one (candidate, baseline, layout, split); its family is
@@ -72,6 +78,7 @@ __all__ = [
     "paired_tests",
     "t_interval",
     "t_interval_from_summary",
+    "tie_to_zero",
     "tost_equivalence",
 ]
 
@@ -264,6 +271,21 @@ def _metric_order(metrics: Sequence[str]) -> dict[str, int]:
     return {m: i for i, m in enumerate(metrics)}
 
 
+TIE_RTOL = 1e-9
+"""Relative tolerance below which a paired difference is a tie (Δ = 0); see the module doc."""
+TIE_ATOL = 1e-12
+"""Absolute tolerance (metric units) below which a paired difference is a tie."""
+
+
+def tie_to_zero(candidate: np.ndarray, baseline: np.ndarray) -> np.ndarray:
+    """Δ = candidate − baseline, with rounding-level differences set to exactly 0 (NaN kept)."""
+    a = np.asarray(candidate, dtype=float)
+    b = np.asarray(baseline, dtype=float)
+    delta = a - b
+    tie = np.abs(delta) <= TIE_ATOL + TIE_RTOL * np.maximum(np.abs(a), np.abs(b))
+    return np.where(tie, 0.0, delta)
+
+
 def paired_differences(
     ep_metrics: pd.DataFrame,
     candidate: str,
@@ -316,7 +338,7 @@ def paired_differences(
     d = sides[0].merge(sides[1], on=[*keys, "metric"], how="inner")
     d["candidate"] = d["candidate"].astype(float)
     d["baseline"] = d["baseline"].astype(float)
-    d["delta"] = d["candidate"] - d["baseline"]
+    d["delta"] = tie_to_zero(d["candidate"].to_numpy(), d["baseline"].to_numpy())
     if dropna:
         d = d[d["delta"].notna()]
     order = _metric_order(metrics)

@@ -112,7 +112,11 @@ class TrackerConfig:
     resample_threshold: float = 0.5
     """Resample when N_eff < this * n_particles."""
     diverge_consecutive_gated: int = 5
-    """Declare divergence after this many consecutive gated-out detections."""
+    """Declare divergence when one sensor's last this-many detections were all gated out, or the
+    last this-many steps with detections had every detection gated out (both counted per
+    episode; see :class:`ParticleBelief`). Counting per sensor and per step — not per detection —
+    treats one-sensor and all-sensor selectors alike and catches a cloud held by one sensor while
+    another is gated every step."""
     diverge_spread_m: float = 300.0
     """Declare divergence when the position spread sqrt(trace Sigma_pos) exceeds this (m)."""
     bootstrap_detections: int = 3
@@ -249,7 +253,10 @@ class ParticleBelief:
     boot_R : (E, K, 2, 2) float64 -- their covariances.
     boot_t : (E, K) int64 -- their time-step indices.
     boot_count : (E,) int64 -- how many consecutive-step detections are buffered.
-    consecutive_gated : (E,) int64 -- gated-out detections since the last accepted one.
+    consecutive_gated : (E, S) int64 -- per detection slot (the simulator's slot s is sensor s):
+        that sensor's gated-out detections since its last accepted one.
+    gated_steps : (E,) int64 -- consecutive steps whose detections were all gated out (a step
+        without detections leaves it unchanged; one accepted detection resets it).
     """
 
     particles: np.ndarray
@@ -260,10 +267,12 @@ class ParticleBelief:
     boot_t: np.ndarray
     boot_count: np.ndarray
     consecutive_gated: np.ndarray
+    gated_steps: np.ndarray
 
     @classmethod
-    def empty(cls, n_episodes: int, config: TrackerConfig) -> ParticleBelief:
-        """``n_episodes`` un-initialised rows (zero particles, uniform weights, empty buffer)."""
+    def empty(cls, n_episodes: int, config: TrackerConfig, n_slots: int = 1) -> ParticleBelief:
+        """``n_episodes`` un-initialised rows (zero particles, uniform weights, empty buffer),
+        with divergence counters for ``n_slots`` detection slots (grown on demand)."""
         E, P, K = int(n_episodes), config.n_particles, config.bootstrap_detections
         return cls(
             particles=np.zeros((E, P, _STATE_DIM)),
@@ -273,7 +282,8 @@ class ParticleBelief:
             boot_R=np.zeros((E, K, _POS_DIM, _POS_DIM)),
             boot_t=np.zeros((E, K), dtype=np.int64),
             boot_count=np.zeros(E, dtype=np.int64),
-            consecutive_gated=np.zeros(E, dtype=np.int64),
+            consecutive_gated=np.zeros((E, max(int(n_slots), 1)), dtype=np.int64),
+            gated_steps=np.zeros(E, dtype=np.int64),
         )
 
     @classmethod
@@ -332,6 +342,7 @@ class ParticleBelief:
         self.initialized[mask] = False
         self.boot_count[mask] = 0
         self.consecutive_gated[mask] = 0
+        self.gated_steps[mask] = 0
         self.log_w[mask] = -math.log(self.n_particles)
 
 
@@ -799,6 +810,7 @@ def _update_one(
     boot_t,
     boot_count,
     consecutive_gated,
+    gated_steps,
     keys,
     t,
     z,
@@ -845,7 +857,8 @@ def _update_one(
         seed = rng.stream_seed(keys[e], t[e], SUBSTREAM_INIT)
         _init_row(x, lw, we, boot_z[e], boot_R[e], boot_t[e], seed, up[4], up[5], up[6], up[7])
         boot_count[e] = 0
-        consecutive_gated[e] = 0
+        consecutive_gated[e, :] = 0
+        gated_steps[e] = 0
         initialized[e] = True
         out_i[e, 5] = 1
         _moments_row(x, we, mean[e], cov[e])
@@ -876,10 +889,18 @@ def _update_one(
         )
         if gated:
             n_gated += 1
-            consecutive_gated[e] += 1
+            consecutive_gated[e, s] += 1
         else:
             n_applied += 1
-            consecutive_gated[e] = 0
+            consecutive_gated[e, s] = 0
+    if n_applied > 0:
+        gated_steps[e] = 0
+    elif n_gated > 0:
+        gated_steps[e] += 1
+    stuck = gated_steps[e] >= ip[0]
+    for s in range(consecutive_gated.shape[1]):
+        if consecutive_gated[e, s] >= ip[0]:
+            stuck = True
     if missed[e]:
         _missed_row(lw, we, p_d[e], up[1])
         out_i[e, 2] = 1
@@ -894,11 +915,12 @@ def _update_one(
     out_f[e, 1] = n_eff
     spread = np.sqrt(cov[e, 0, 0] + cov[e, 1, 1])
     out_f[e, 2] = spread
-    if consecutive_gated[e] >= ip[0] or not spread <= up[3]:
+    if stuck or not spread <= up[3]:
         out_i[e, 4] = 1
         initialized[e] = False
         boot_count[e] = 0
-        consecutive_gated[e] = 0
+        consecutive_gated[e, :] = 0
+        gated_steps[e] = 0
         for i in range(P):
             lw[i] = -np.log(P)
             we[i] = 1.0 / P
@@ -911,13 +933,13 @@ def _update_one(
 @njit(**_JIT)
 def _update_phase_serial(
     particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated,
-    keys, t, z, R, has_z, p_d, missed, have_moments, mean, cov, scratch, idx, xtmp,
+    gated_steps, keys, t, z, R, has_z, p_d, missed, have_moments, mean, cov, scratch, idx, xtmp,
     out_f, out_i, up, ep, ip,
 ):  # fmt: skip
     for e in range(particles.shape[0]):
         _update_one(
             e, particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count,
-            consecutive_gated, keys, t, z, R, has_z, p_d, missed, have_moments, mean, cov,
+            consecutive_gated, gated_steps, keys, t, z, R, has_z, p_d, missed, have_moments, mean, cov,
             scratch, idx, xtmp, out_f, out_i, up, ep, ip,
         )  # fmt: skip
 
@@ -925,13 +947,13 @@ def _update_phase_serial(
 @njit(parallel=True, **_JIT)
 def _update_phase_parallel(
     particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated,
-    keys, t, z, R, has_z, p_d, missed, have_moments, mean, cov, scratch, idx, xtmp,
+    gated_steps, keys, t, z, R, has_z, p_d, missed, have_moments, mean, cov, scratch, idx, xtmp,
     out_f, out_i, up, ep, ip,
 ):  # fmt: skip
     for e in prange(particles.shape[0]):
         _update_one(
             e, particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count,
-            consecutive_gated, keys, t, z, R, has_z, p_d, missed, have_moments, mean, cov,
+            consecutive_gated, gated_steps, keys, t, z, R, has_z, p_d, missed, have_moments, mean, cov,
             scratch, idx, xtmp, out_f, out_i, up, ep, ip,
         )  # fmt: skip
 
@@ -1070,6 +1092,15 @@ def _as_measurements(z, R, has_z, n_episodes: int):
     return z, R, has_z
 
 
+def _ensure_slot_counters(belief: ParticleBelief, n_slots: int) -> None:
+    """Grow ``belief.consecutive_gated`` to at least ``n_slots`` columns (new columns start at 0)."""
+    have = belief.consecutive_gated.shape[1]
+    if n_slots > have:
+        belief.consecutive_gated = np.ascontiguousarray(
+            np.pad(belief.consecutive_gated, ((0, 0), (0, n_slots - have)))
+        )
+
+
 def _predict_params(config: TrackerConfig) -> np.ndarray:
     return config._kernel_params[0]
 
@@ -1179,6 +1210,7 @@ def update_step(
     keys = _as_keys(keys, E)
     t = _as_steps(t, E)
     z, R, has_z = _as_measurements(z, R, has_z, E)
+    _ensure_slot_counters(belief, z.shape[1])
     missed = _as_mask(missed, E, "missed")
     h_prior = np.array(h_prior, dtype=np.float64)
     if h_prior.shape != (E,):
@@ -1200,7 +1232,8 @@ def update_step(
     kernel = _update_phase_parallel if config.parallel else _update_phase_serial
     kernel(
         belief.particles, belief.log_w, ws.w, belief.initialized, belief.boot_z, belief.boot_R,
-        belief.boot_t, belief.boot_count, belief.consecutive_gated, keys, t, z, R, has_z, p_d,
+        belief.boot_t, belief.boot_count, belief.consecutive_gated, belief.gated_steps, keys, t, z,
+        R, has_z, p_d,
         missed, ws.have_moments, ws.mean, ws.cov, ws.scratch, ws.idx, ws.xtmp, out_f,
         out_i, up, _entropy_params(config), ip,
     )  # fmt: skip
@@ -1625,6 +1658,7 @@ def step_reference(
     keys = _as_keys(keys, E)
     t = _as_steps(t, E)
     z, R, has_z = _as_measurements(z, R, has_z, E)
+    _ensure_slot_counters(belief, z.shape[1])
     missed = _as_mask(missed, E, "missed")
     tracked = belief.initialized.copy()
     missed &= tracked
@@ -1653,8 +1687,8 @@ def step_reference(
             r_idx = np.flatnonzero(rows)
             out_i[r_idx, 1] += gated
             out_i[r_idx, 0] += ~gated
-            belief.consecutive_gated[r_idx] = np.where(
-                gated, belief.consecutive_gated[r_idx] + 1, 0
+            belief.consecutive_gated[r_idx, s] = np.where(
+                gated, belief.consecutive_gated[r_idx, s] + 1, 0
             )
         if missed.any():
             p_d = p_d_fn(x[..., :_POS_DIM])
@@ -1669,10 +1703,14 @@ def step_reference(
         )
         out_f[tracked, 1] = effective_sample_size(lw[tracked])
         out_f[tracked, 2] = np.sqrt(c[:, 0, 0] + c[:, 1, 1])
-        diverged = tracked & (
-            (belief.consecutive_gated >= config.diverge_consecutive_gated)
-            | ~(out_f[:, 2] <= config.diverge_spread_m)
-        )
+        any_applied = out_i[:, 0] > 0
+        all_gated = ~any_applied & (out_i[:, 1] > 0)
+        belief.gated_steps[tracked & any_applied] = 0
+        belief.gated_steps[tracked & all_gated] += 1
+        stuck = (belief.gated_steps >= config.diverge_consecutive_gated) | (
+            belief.consecutive_gated >= config.diverge_consecutive_gated
+        ).any(axis=1)
+        diverged = tracked & (stuck | ~(out_f[:, 2] <= config.diverge_spread_m))
         out_i[diverged, 4] = 1
         belief.reset(diverged)
         rs = tracked & ~diverged
@@ -1705,6 +1743,7 @@ def step_reference(
             belief.initialized[ready] = True
             belief.boot_count[ready] = 0
             belief.consecutive_gated[ready] = 0
+            belief.gated_steps[ready] = 0
             out_i[ready, 5] = 1
             mean[ready], cov[ready] = estimate_reference(xi, lwi)
     return _make_result(tracked, h_prior, out_f, out_i, belief.initialized, mean, cov)

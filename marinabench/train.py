@@ -21,6 +21,7 @@ import numpy as np
 import yaml
 
 from .config import ConfigError, FieldError, check, from_mapping, load_settings, to_mapping
+from .simulation import SIM_VERSION
 
 CONFIGS_DIR = Path(__file__).resolve().parent.parent / "configs"
 """Shipped training presets (``paper.yaml``, ``quick.yaml``)."""
@@ -270,10 +271,15 @@ def train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int = 0, 
         if saved != cfg:
             raise ConfigError(cfg_path, "train", "the run was started with a different training config; "
                               "resume with the same --config / --total-steps / --n-envs")
+        saved_version = yaml.safe_load(cfg_path.read_text()).get("sim_version", 1)
+        if saved_version != SIM_VERSION:
+            raise ConfigError(cfg_path, "sim_version", f"the run was trained on simulator version {saved_version}, "
+                              f"this is version {SIM_VERSION}; a resumed run would mix both (start a new run)")
     out.mkdir(parents=True, exist_ok=True)
     torch.set_num_threads(cfg.torch_threads)
     world = World.load(layout)
-    full_config = {"layout": str(layout), "routes": str(routes), "seed": int(seed), "train": to_mapping(cfg)}
+    full_config = {"layout": str(layout), "routes": str(routes), "seed": int(seed), "sim_version": SIM_VERSION,
+                   "train": to_mapping(cfg)}
     atomic_write_bytes(cfg_path, yaml.safe_dump(full_config, sort_keys=False).encode())
     venv = VecMonitor(MarinaVecEnv(cfg.n_envs, layout=str(world.source), routes=str(routes), split="train"))
     state = {"next_eval": cfg.eval_every_steps, "quiet": quiet}

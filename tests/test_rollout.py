@@ -227,3 +227,50 @@ def test_a_dead_worker_is_retried(tiny_routes, tmp_path, monkeypatch):
     done = execute(tasks, workers=2, progress=False)
     assert len(done) == 2 and len(list((out / "steps").rglob("*.parquet"))) == 2
     assert len(list(out.rglob("died-*"))) == 2  # each chunk's first worker died
+
+
+def test_sim_version_is_part_of_the_comparison_identity(tiny_routes, tmp_path, monkeypatch):
+    """A comparison computed by one simulator version is never resumed by another (issue 11)."""
+    import marinabench.rollout as rollout_mod
+
+    out = tmp_path / "v"
+    _, manifest = _plan(out, tiny_routes)
+    assert manifest["config"]["sim_version"] == rollout_mod.SIM_VERSION
+    monkeypatch.setattr(rollout_mod, "SIM_VERSION", rollout_mod.SIM_VERSION + 1)
+    with pytest.raises(ConfigError, match="sim_version"):
+        _plan(out, tiny_routes)
+
+
+# Digest of a short always-on + EIG-SS + random rollout, per simulator version. If this test fails,
+# the simulator's behaviour changed: bump marinabench.simulation.SIM_VERSION (so no old comparison
+# or training run is resumed across the change) and record the new digest here.
+SIM_DIGESTS = {2: "fe97daedf59141e4"}
+
+
+def _behaviour_digest(tiny_routes, world) -> str:
+    import hashlib
+
+    from marinabench.routes import RouteSplit
+    from marinabench.rollout import run_episodes
+    from marinabench.simulation import Episode
+
+    split = RouteSplit(tiny_routes, "train")
+    h = hashlib.sha256()
+    for name in ("always-on", "eig", "random"):
+        sel = SelectorSpec.parse_list(name)[0].build(len(world.spec.sensors), 56, 2)
+        eps = [Episode.from_split(split, r, 5, world) for r in (0, 1)]
+        df = run_episodes(world, eps, sel, meta={"layout": "nominal", "selector": name, "split": "train",
+                                                 "seed": 5}).to_pandas()
+        for col in ("err_m", "h_post_bits", "reward"):
+            h.update(np.round(np.nan_to_num(df[col].to_numpy(float), nan=-1.0), 6).tobytes())
+        for col in ("action", "detected", "gated", "diverged", "lost"):
+            h.update(df[col].to_numpy(np.int64).tobytes())
+    return h.hexdigest()[:16]
+
+
+def test_behaviour_change_bumps_sim_version(tiny_routes, world):
+    from marinabench.simulation import SIM_VERSION
+
+    digest = _behaviour_digest(tiny_routes, world)
+    assert SIM_DIGESTS.get(SIM_VERSION) == digest, (
+        f"simulator output changed (digest {digest}); bump SIM_VERSION and record the digest in SIM_DIGESTS")

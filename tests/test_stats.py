@@ -345,3 +345,17 @@ def test_layout_sensitivity_known_shift():
             and e["summary_upper_below_margin"]
         )
         assert e["mean_delta"] == pytest.approx(0.1, abs=0.1)
+
+
+def test_rounding_noise_is_a_tie():
+    """Issue 11: identical trajectories give Δ of 1e-16…1e-13, not 0; they must count as ties."""
+    delta = np.array([0, 0, 0, 0, 1, 2, -1, 3, 4, 0, 5, -2, 6, 2, 1, 0, 3, 7, -1, 2], dtype=float)
+    noisy = delta.copy()
+    noisy[delta == 0] = np.array([1e-16, -3e-15, 2e-13, -1e-14, 4e-16, -2e-13])
+    exact = paired_tests(_delta_frame(delta), "policy", "eig").set_index("metric").loc["interruptions"]
+    row = paired_tests(_delta_frame(noisy), "policy", "eig").set_index("metric").loc["interruptions"]
+    assert row["n_zero"] == exact["n_zero"] == 6
+    assert row["w_stat"] == exact["w_stat"] and row["p_w"] == exact["p_w"]
+    # a real difference, however small in absolute terms, is not a tie
+    real = paired_tests(_delta_frame(np.full(20, 1e-6)), "policy", "eig").set_index("metric")
+    assert real.loc["interruptions", "n_zero"] == 0

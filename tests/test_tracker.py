@@ -525,6 +525,76 @@ def test_far_measurements_for_five_steps_diverge_and_uninitialise():
     assert r.bootstrapped[0] and b.initialized[0]
 
 
+def _tracked_belief(truth, z, n_slots):
+    """A one-episode belief initialised on ``z[:10]`` (one good slot), ready at t = 10."""
+    b = tr.ParticleBelief.empty(1, CFG, n_slots=n_slots)
+    for t in range(10):
+        zz = np.zeros((1, n_slots, 2))
+        zz[0, 0] = z[t]
+        has = np.zeros((1, n_slots), bool)
+        has[0, 0] = True
+        tr.step(b, _keys(1), t, zz, np.broadcast_to(np.eye(2), (1, n_slots, 2, 2)), has, CFG)
+    assert b.initialized[0]
+    return b
+
+
+@pytest.mark.parametrize("step_fn", [tr.step, tr.step_reference], ids=["kernel", "reference"])
+def test_one_sensor_gated_every_step_diverges_though_another_is_accepted(step_fn):
+    """Issue 11 reproducer in miniature: slot 0 holds the cloud (accepted every step) while slot 1
+    reports 200 m away every step; the old rule (reset on any accepted detection) never diverged."""
+    truth, z = _detections(30, seed=3)
+    b = _tracked_belief(truth, z, 2)
+    R = np.broadcast_to(np.eye(2), (1, 2, 2, 2))
+    for k in range(5):
+        zz = np.stack([z[10 + k], z[10 + k] + 200.0])[None]
+        r = step_fn(b, _keys(1), 10 + k, zz, R, np.ones((1, 2), bool), CFG)
+        assert r.n_detections_applied[0] == 1 and r.n_gated[0] == 1
+        assert r.diverged[0] == (k == 4), k
+    assert not b.initialized[0]
+
+
+@pytest.mark.parametrize("step_fn", [tr.step, tr.step_reference], ids=["kernel", "reference"])
+def test_five_sensors_gated_in_one_step_do_not_diverge_at_once(step_fn):
+    """Divergence counts steps (and per-sensor detections), not detections: five sensors gated in
+    one step are one gated step, so an always-on selector is not penalised for having more sensors."""
+    truth, z = _detections(30, seed=4)
+    b = _tracked_belief(truth, z, 5)
+    R = np.broadcast_to(np.eye(2), (1, 5, 2, 2))
+    for k in range(5):
+        zz = (z[10 + k] + 400.0)[None, None].repeat(5, 1)
+        r = step_fn(b, _keys(1), 10 + k, zz, R, np.ones((1, 5), bool), CFG)
+        assert r.n_gated[0] == 5
+        assert r.diverged[0] == (k == 4), k
+
+
+@pytest.mark.parametrize("step_fn", [tr.step, tr.step_reference], ids=["kernel", "reference"])
+def test_gated_steps_of_alternating_sensors_diverge(step_fn):
+    """A one-sensor selector switching sensors whose detections are all gated diverges after five
+    gated steps, although no single sensor was gated five times."""
+    truth, z = _detections(30, seed=5)
+    b = _tracked_belief(truth, z, 3)
+    R = np.broadcast_to(np.eye(2), (1, 3, 2, 2))
+    for k in range(5):
+        zz = np.zeros((1, 3, 2))
+        has = np.zeros((1, 3), bool)
+        zz[0, k % 3] = z[10 + k] + 300.0
+        has[0, k % 3] = True
+        r = step_fn(b, _keys(1), 10 + k, zz, R, has, CFG)
+        assert r.diverged[0] == (k == 4), k
+
+
+def test_step_without_detections_keeps_the_gated_step_count():
+    truth, z = _detections(30, seed=6)
+    b = _tracked_belief(truth, z, 1)
+    R = np.eye(2)[None]
+    far = [True, True, False, True, True, True]  # a step without detections in the middle
+    diverged = []
+    for k, f in enumerate(far):
+        r = tr.step(b, _keys(1), 10 + k, (z[10 + k] + 300.0)[None], R, np.array([f]), CFG)
+        diverged.append(bool(r.diverged[0]))
+    assert diverged == [False, False, False, False, False, True]
+
+
 def test_wide_spread_diverges():
     x, lw = _cloud(2, seed=21, spread_m=5.0)
     x[0, :, :2] *= 1.0

@@ -116,3 +116,20 @@ def test_policy_in_compare_and_wrong_obs_size(tiny_routes, tmp_path):
                                     "--selectors", f"policy={tmp_path / 'cartpole.zip'}", "--out",
                                     str(tmp_path / "c2"), "--quiet"])
     assert res.exit_code == 2 and "observations of size 4" in res.output, res.output
+
+
+def test_resume_across_a_simulator_version_is_refused(tiny_routes, tmp_path):
+    """A run trained by one simulator version must not be continued by another (issue 11)."""
+    import yaml
+
+    from marinabench.config import to_mapping
+    from marinabench.simulation import SIM_VERSION
+
+    cfg = _quick()
+    run = tmp_path / "run"
+    run.mkdir()
+    (run / "last_model.zip").write_bytes(b"")
+    (run / "config.yaml").write_text(yaml.safe_dump({"layout": "nominal", "routes": str(tiny_routes), "seed": 0,
+                                                     "sim_version": SIM_VERSION - 1, "train": to_mapping(cfg)}))
+    with pytest.raises(ConfigError, match="simulator version"):
+        train("nominal", str(tiny_routes), cfg, run, resume=True, quiet=True)

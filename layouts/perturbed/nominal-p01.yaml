@@ -44,5 +44,6 @@ sensors:
 description: 'Zero-shot perturbation 1 (seed 0) of layout ''nominal'': cam_marina yaw +4.1 deg, height
   -4.6 m; cam_west yaw -13.8 deg, height -9.7 m; cam_east yaw +9.4 deg, height +8.3 m; lidar_entrance
   moved 8.4 m; lidar_basin moved 44.4 m'
+stream_site: nominal
 raster_cell_m: 5.0
 vessel: {length_m: 5.0, beam_m: 1.0}

@@ -44,5 +44,6 @@ sensors:
 description: 'Zero-shot perturbation 2 (seed 0) of layout ''nominal'': cam_marina yaw +11.7 deg, height
   +1.1 m; cam_west yaw +9.0 deg, height +9.1 m; cam_east yaw -13.2 deg, height -5.3 m; lidar_entrance
   moved 3.2 m; lidar_basin moved 9.1 m'
+stream_site: nominal
 raster_cell_m: 5.0
 vessel: {length_m: 5.0, beam_m: 1.0}

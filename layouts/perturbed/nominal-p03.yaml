@@ -44,5 +44,6 @@ sensors:
 description: 'Zero-shot perturbation 3 (seed 0) of layout ''nominal'': cam_marina yaw -12.6 deg, height
   -2.0 m; cam_west yaw +3.0 deg, height -7.1 m; cam_east yaw -11.5 deg, height -3.5 m; lidar_entrance
   moved 34.6 m; lidar_basin moved 29.7 m'
+stream_site: nominal
 raster_cell_m: 5.0
 vessel: {length_m: 5.0, beam_m: 1.0}

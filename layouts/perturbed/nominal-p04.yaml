@@ -44,5 +44,6 @@ sensors:
 description: 'Zero-shot perturbation 4 (seed 0) of layout ''nominal'': cam_marina yaw +11.8 deg, height
   +7.2 m; cam_west yaw -5.4 deg, height -3.7 m; cam_east yaw -6.0 deg, height +3.8 m; lidar_entrance moved
   12.7 m; lidar_basin moved 39.1 m'
+stream_site: nominal
 raster_cell_m: 5.0
 vessel: {length_m: 5.0, beam_m: 1.0}

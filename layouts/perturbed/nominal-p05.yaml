@@ -44,5 +44,6 @@ sensors:
 description: 'Zero-shot perturbation 5 (seed 0) of layout ''nominal'': cam_marina yaw +11.5 deg, height
   -5.4 m; cam_west yaw -2.7 deg, height -1.1 m; cam_east yaw +8.1 deg, height -5.6 m; lidar_entrance moved
   5.8 m; lidar_basin moved 6.9 m'
+stream_site: nominal
 raster_cell_m: 5.0
 vessel: {length_m: 5.0, beam_m: 1.0}

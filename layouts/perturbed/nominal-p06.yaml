@@ -44,5 +44,6 @@ sensors:
 description: 'Zero-shot perturbation 6 (seed 0) of layout ''nominal'': cam_marina yaw -3.5 deg, height
   +1.0 m; cam_west yaw -2.7 deg, height -2.6 m; cam_east yaw -10.9 deg, height +2.2 m; lidar_entrance
   moved 4.1 m; lidar_basin moved 33.3 m'
+stream_site: nominal
 raster_cell_m: 5.0
 vessel: {length_m: 5.0, beam_m: 1.0}

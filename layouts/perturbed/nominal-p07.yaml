@@ -44,5 +44,6 @@ sensors:
 description: 'Zero-shot perturbation 7 (seed 0) of layout ''nominal'': cam_marina yaw -2.6 deg, height
   -5.7 m; cam_west yaw +6.9 deg, height +0.9 m; cam_east yaw +1.0 deg, height +2.5 m; lidar_entrance moved
   6.7 m; lidar_basin moved 38.2 m'
+stream_site: nominal
 raster_cell_m: 5.0
 vessel: {length_m: 5.0, beam_m: 1.0}

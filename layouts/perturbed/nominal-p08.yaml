@@ -44,5 +44,6 @@ sensors:
 description: 'Zero-shot perturbation 8 (seed 0) of layout ''nominal'': cam_marina yaw -13.8 deg, height
   +5.5 m; cam_west yaw +9.0 deg, height -0.5 m; cam_east yaw +10.2 deg, height +9.0 m; lidar_entrance
   moved 36.8 m; lidar_basin moved 44.5 m'
+stream_site: nominal
 raster_cell_m: 5.0
 vessel: {length_m: 5.0, beam_m: 1.0}

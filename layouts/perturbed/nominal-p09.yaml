@@ -44,5 +44,6 @@ sensors:
 description: 'Zero-shot perturbation 9 (seed 0) of layout ''nominal'': cam_marina yaw +7.8 deg, height
   +5.5 m; cam_west yaw -10.5 deg, height -8.5 m; cam_east yaw -0.6 deg, height +0.7 m; lidar_entrance
   moved 42.2 m; lidar_basin moved 27.0 m'
+stream_site: nominal
 raster_cell_m: 5.0
 vessel: {length_m: 5.0, beam_m: 1.0}

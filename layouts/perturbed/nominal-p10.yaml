@@ -44,5 +44,6 @@ sensors:
 description: 'Zero-shot perturbation 10 (seed 0) of layout ''nominal'': cam_marina yaw +2.0 deg, height
   +9.7 m; cam_west yaw -7.9 deg, height +3.4 m; cam_east yaw +12.7 deg, height -6.8 m; lidar_entrance
   moved 8.3 m; lidar_basin moved 45.8 m'
+stream_site: nominal
 raster_cell_m: 5.0
 vessel: {length_m: 5.0, beam_m: 1.0}
