@@ -250,8 +250,8 @@ SIM_DIGESTS = {2: "fe97daedf59141e4"}
 def _behaviour_digest(tiny_routes, world) -> str:
     import hashlib
 
-    from marinabench.routes import RouteSplit
     from marinabench.rollout import run_episodes
+    from marinabench.routes import RouteSplit
     from marinabench.simulation import Episode
 
     split = RouteSplit(tiny_routes, "train")

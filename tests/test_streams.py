@@ -13,8 +13,8 @@ import pytest
 
 from marinabench.geo import World
 from marinabench.perturb import PerturbationSettings, perturb_layout
-from marinabench.routes import RouteSplit
 from marinabench.rollout import run_episodes
+from marinabench.routes import RouteSplit
 from marinabench.selectors import SelectorSpec
 from marinabench.simulation import Episode, Simulation, episode_keys
 
