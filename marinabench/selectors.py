@@ -19,6 +19,7 @@ from typing import Any, Protocol, runtime_checkable
 import numpy as np
 
 from . import rng, tracker
+from .sensors import IMAGE_PARAMS_SIZE, likelihood_table
 from .tracker import ParticleBelief, TrackerConfig
 
 SELECTOR_SUBSTREAM_RANDOM = 0
@@ -144,7 +145,9 @@ class ExpectedInformationGain(Selector):
     p̂_k = Σ_i w_i p_d,k(x_i); IG(miss) from the missed-detection update of the predicted belief;
     IG(detection) averaged over ``n_draws`` simulated detections: a particle drawn with weight
     ∝ w_i p_d,k(x_i) (the belief given a detection), plus Gaussian noise with the sensor's expected
-    covariance there, then the gated detection update. All episodes × candidates × draws are one
+    covariance there, then the gated detection update. Under ``camera_likelihood="image"`` a camera's
+    simulated detection is instead the pixel ``π(x_j) + σ_px(x_j)·n`` (same normals n), run through
+    the filter's image-space update, so EIG values what the filter will actually do. All episodes × candidates × draws are one
     batched filter call (arrays, no Python-object copies).
     """
 
@@ -189,8 +192,22 @@ class ExpectedInformationGain(Selector):
         L = np.linalg.cholesky(Rz)
         z = src + np.einsum("rnmij,rnmj->rnmi", L, nrm)
         rep3 = np.repeat(np.arange(R), N * M)
+        pix = table = None
+        if cfg.camera_likelihood == "image":  # cameras: a pixel pi(x_j) + sigma_px(x_j) n, same noise
+            pix = np.zeros((R, N, M, 2))
+            for k, s in enumerate(ctx.sensors):
+                if s.kind != "camera":
+                    continue
+                with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+                    pu, pv, _ = s.project(src[:, k])
+                    sig = s.pixel_sigma(np.linalg.norm(src[:, k] - s.position_xy_m, axis=-1), pv)
+                    pk = np.stack([pu + sig * nrm[:, k, :, 0], pv + sig * nrm[:, k, :, 1]], axis=-1)
+                pix[:, k] = np.where(ok[:, k, :, None], pk, 0.0)
+            table = np.broadcast_to(likelihood_table(ctx.sensors)[None, :, None], (R, N, M, IMAGE_PARAMS_SIZE))
+            pix, table = pix.reshape(-1, 2), table.reshape(-1, IMAGE_PARAMS_SIZE)
         lw_det, _ = tracker.detection_update(b.particles[rep3], b.log_w[rep3], z.reshape(-1, 2),
-                                             Rz.reshape(-1, 2, 2), ok.reshape(-1), cfg)
+                                             Rz.reshape(-1, 2, 2), ok.reshape(-1), cfg,
+                                             pix=pix, sensor_params=table)
         h_det = tracker.gaussian_entropy_bits(b.particles[rep3], lw_det, s_p, s_v, cfg.entropy_jitter)
         ig_det = (h_prior[:, None, None] - h_det.reshape(R, N, M)).mean(-1)
         ig_miss = h_prior[:, None] - h_miss

@@ -97,6 +97,9 @@ _TAN2_MARGIN = _TAN_MARGIN * _TAN_MARGIN
 
 SensorKind = Literal["camera", "lidar"]
 
+#: Columns of :func:`likelihood_table`.
+IMAGE_PARAMS_SIZE: int = 22
+
 
 # --------------------------------------------------------------------------------------------
 # Helpers
@@ -351,6 +354,15 @@ class Camera(Sensor):
             self._fx, self._fy, -self._cx, self._w - self._cx, -self._cy, self._hpx - self._cy,
             self._depth_max, self._h2, _TAN2_MARGIN,
         )
+        #: Row of :func:`likelihood_table` (see there for the layout): the constants the filter's
+        #: image-space likelihood needs (pinhole, horizon margin and the σ_px formula).
+        self.image_params = np.array(
+            [1.0, float(self.position_xy_m[0]), float(self.position_xy_m[1]),
+             self._r0, self._r1, self._d0, self._d1, self._y0, self._f0, self._f1, self._z0,
+             self._fx, self._fy, self._cx, self._cy, self._h2, _TAN2_MARGIN,
+             float(spec.pixel_sigma_px), float(spec.sigma_range_scale_m), float(spec.horizon_gain),
+             float(spec.horizon_scale_px), self.horizon_row_px], dtype=np.float64)
+        self.image_params.setflags(write=False)
 
     # -- geometry -------------------------------------------------------------------------
 
@@ -474,7 +486,9 @@ class Camera(Sensor):
 
     # -- measurement ------------------------------------------------------------------------
 
-    def measure(self, xy_true, u_detect, normals):
+    def measure(self, xy_true, u_detect, normals, return_pixel: bool = False):
+        """See :meth:`Sensor.measure`; with ``return_pixel`` also the measured pixels (E, 2)
+        ``(u_m, v_m)`` (NaN where not detected) — what the filter's image-space likelihood uses."""
         xy, u_det, nrm = _check_measure_inputs(xy_true, u_detect, normals)
         covered = self.covers(xy)
         # Rows behind the camera carry inf/NaN pixels; they are never detected, so silence them.
@@ -489,6 +503,10 @@ class Camera(Sensor):
             jac = self.back_project_jacobian(un, vn)
             R = (sigma_m**2)[:, None, None] * (jac @ np.swapaxes(jac, -1, -2))
         _nan_rows(detected, z, R)
+        if return_pixel:
+            pix = np.stack([un, vn], axis=-1)
+            pix[~detected] = np.nan
+            return detected, z, R, pix
         return detected, z, R
 
     def expected_covariance(self, xy):
@@ -533,6 +551,9 @@ class Lidar(Sensor):
         self._rmax2 = self.max_range_eff_m * self.max_range_eff_m
         self._sigma_r = float(spec.sigma_range_m)
         self._sigma_b = math.radians(spec.sigma_bearing_deg)
+        #: Row of :func:`likelihood_table`: all zeros (flag 0 = Cartesian likelihood).
+        self.image_params = np.zeros(IMAGE_PARAMS_SIZE)
+        self.image_params.setflags(write=False)
 
     def _covers_kernel(self, pts):
         return _lidar_covers_kernel(pts, float(self.position_xy_m[0]), float(self.position_xy_m[1]),
@@ -562,7 +583,8 @@ class Lidar(Sensor):
         R[..., 0, 1] = R[..., 1, 0] = (vr - vb) * c * s
         return R
 
-    def measure(self, xy_true, u_detect, normals):
+    def measure(self, xy_true, u_detect, normals, return_pixel: bool = False):
+        """See :meth:`Sensor.measure`; ``return_pixel`` adds an all-NaN (E, 2) (no image)."""
         xy, u_det, nrm = _check_measure_inputs(xy_true, u_detect, normals)
         detected = self.covers(xy) & (u_det < self.p_detect)
         r, b = self.range_bearing(xy)
@@ -571,6 +593,8 @@ class Lidar(Sensor):
         z = self.position_xy_m + rm[:, None] * np.stack([np.cos(bm), np.sin(bm)], axis=-1)
         R = self._covariance(rm, bm)
         _nan_rows(detected, z, R)
+        if return_pixel:
+            return detected, z, R, np.full_like(z, np.nan)
         return detected, z, R
 
     def expected_covariance(self, xy):
@@ -602,6 +626,21 @@ def build_sensors(specs: Sequence[SensorSpec], positions_xy_m, vessel: VesselSpe
     return [make_sensor(spec, p, vessel) for spec, p in zip(specs, pos, strict=True)]
 
 
+def likelihood_table(sensors: Sequence[Sensor]) -> np.ndarray:
+    """Per-sensor constants of the filter's image-space camera likelihood → float64 (N, 22).
+
+    Row k belongs to ``sensors[k]``; columns: ``0`` camera flag (1 camera, 0 LiDAR — a LiDAR row
+    is all zeros and its slot stays Cartesian), ``1–2`` mount (px, py), ``3–10`` the camera-frame
+    terms of a sea point (X = c3 dx + c4 dy; Y = c5 dx + c6 dy + c7; Z = c8 dx + c9 dy + c10, as in
+    :class:`Camera`), ``11–14`` fx, fy, cx, cy, ``15`` h², ``16`` tan²(horizon margin),
+    ``17–20`` pixel_sigma_px, sigma_range_scale_m, horizon_gain, horizon_scale_px, ``21`` the
+    horizon row v_h. See :func:`marinabench.tracker.update_step`.
+    """
+    if not sensors:
+        return np.zeros((0, IMAGE_PARAMS_SIZE))
+    return np.ascontiguousarray(np.stack([s.image_params for s in sensors]))
+
+
 def coverage_matrix(sensors: Sequence[Sensor], xy) -> np.ndarray:
     """``covers`` of every sensor at ``xy`` (..., 2) → bool (..., N), sensors last."""
     return np.stack([s.covers(xy) for s in sensors], axis=-1)
@@ -614,6 +653,8 @@ __all__ = [
     "Sensor",
     "SensorKind",
     "build_sensors",
+    "IMAGE_PARAMS_SIZE",
     "coverage_matrix",
+    "likelihood_table",
     "make_sensor",
 ]

@@ -38,7 +38,7 @@ from .features import FeatureConfig, FeatureHistory, build_observation, observat
 from .geo import World
 from .routes import RouteSplit
 from .selectors import BeliefContext, as_action_mask
-from .sensors import build_sensors
+from .sensors import build_sensors, likelihood_table
 from .tracker import ParticleBelief, TrackerConfig
 
 SENSOR_SUBSTREAM_DETECT = 0
@@ -141,6 +141,7 @@ class Simulation:
         self.sensors = build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
         self.sensor_names = [s.name for s in self.sensors]
         self.n_sensors = N = len(self.sensors)
+        self.sensor_table = likelihood_table(self.sensors)  # slot k = sensor k (tracker.update_step)
         self.n_slots = B = int(n_slots)
         self.obs_size = observation_size(N)
         self.ig_norm_bits = math.log2(self.tc.n_particles)
@@ -229,7 +230,7 @@ class Simulation:
         """Phase 2 for ``rows``: sensing with ``action`` (R, N) bool, update, reward, features."""
         R = rows.size
         t = self.t[rows]
-        truth, covers_truth, detected, z, Rm = self.sense(rows, t, action)
+        truth, covers_truth, detected, z, Rm, pix = self.sense(rows, t, action, with_pixels=True)
         missing = action & ~detected
         missed = missing.any(axis=1) & belief.initialized
         p_d = None
@@ -251,6 +252,8 @@ class Simulation:
             h_prior,
             p_d=p_d,
             missed=missed,
+            pix=pix,
+            sensor_params=self.sensor_table,
         )
         if is_copy:
             self.belief.assign(rows, belief)
@@ -351,11 +354,12 @@ class Simulation:
             action = np.ones((rows.size, self.n_sensors), bool)
             records.append(self.step_rows(rows, action, np.zeros(rows.size, bool)))
 
-    def sense(self, rows: np.ndarray, t: np.ndarray, action: np.ndarray):
+    def sense(self, rows: np.ndarray, t: np.ndarray, action: np.ndarray, with_pixels: bool = False):
         """Sensor draws at (rows[m], t[m]) from the keyed streams, for the active sensors ``action``.
 
         Returns truth (M, 2), covers_truth (M, N), detected (M, N), z (M, N, 2) and R (M, N, 2, 2)
-        (identity where there is no detection). The draws exist whether or not a sensor is
+        (identity where there is no detection), and with ``with_pixels`` the measured pixels
+        pix (M, N, 2) (camera detections; zeros elsewhere). The draws exist whether or not a sensor is
         active, so every selector sees the same draw for the same sensor and step.
         """
         M, N = rows.size, self.n_sensors
@@ -367,6 +371,7 @@ class Simulation:
         z = np.zeros((M, N, 2))
         Rm = np.zeros((M, N, 2, 2))
         Rm[:, :, 0, 0] = Rm[:, :, 1, 1] = 1.0
+        pix = np.zeros((M, N, 2))
         detected = np.zeros((M, N), bool)
         covers_truth = np.zeros((M, N), bool)
         for k, sensor in enumerate(self.sensors):
@@ -374,11 +379,15 @@ class Simulation:
             act = action[:, k]
             if not act.any():
                 continue
-            det, zk, Rk = sensor.measure(truth, u[:, k], nrm[:, k])
+            det, zk, Rk, pk = sensor.measure(truth, u[:, k], nrm[:, k], return_pixel=True)
             det &= act
             detected[:, k] = det
             z[det, k] = zk[det]
             Rm[det, k] = Rk[det]
+            if sensor.kind == "camera":
+                pix[det, k] = pk[det]
+        if with_pixels:
+            return truth, covers_truth, detected, z, Rm, pix
         return truth, covers_truth, detected, z, Rm
 
     def _skip_idle_bootstrap(self, rows: np.ndarray) -> StepRecord | None:

@@ -63,6 +63,9 @@ __all__ = [
     "gaussian_entropy_bits",
     "gaussian_entropy_bits_reference",
     "gaussian_loglik",
+    "image_loglik_reference",
+    "detection_update_image_reference",
+    "CAMERA_LIKELIHOODS",
     "init_noise",
     "missed_detection_update",
     "missed_detection_update_reference",
@@ -78,6 +81,11 @@ __all__ = [
     "systematic_resample_indices",
     "update_step",
 ]
+
+
+CAMERA_LIKELIHOODS = ("image", "first_order")
+"""Values of :attr:`TrackerConfig.camera_likelihood`."""
+_CAM_COLS = 22  # columns of the per-sensor table, :func:`marinabench.sensors.likelihood_table`
 
 
 @dataclass(frozen=True)
@@ -125,6 +133,12 @@ class TrackerConfig:
     """Added to the diagonal of the normalised covariance before det (guards det <= 0)."""
     missed_weight_floor: float = 1e-300
     """Floor on 1 - p_d in the missed-detection update, so weights never all vanish."""
+    camera_likelihood: str = "image"
+    """Camera measurement model of the detection update: ``"image"`` (default) weights particle i
+    by ``N((u_m, v_m); pi(x_i), sigma_px(x_i)^2 I)`` in the image, with the gate in pixel space;
+    ``"first_order"`` (the paper's) uses the Cartesian ``N(z; x_i, R)`` with ``R = J Sigma_px J^T``
+    at the measured pixel, which is optimistic in the tails (README, "Decisions the paper leaves
+    open"). LiDARs are Cartesian under both; the bootstrap always fuses the Cartesian (z, R)."""
     parallel: bool = False
     """Run the step kernels multi-threaded over episodes (numba prange); results are bit-identical.
     Off by default: a process that has used numba's OpenMP layer cannot safely fork (a 'fork'
@@ -157,6 +171,11 @@ class TrackerConfig:
         for name in non_negative:
             if not getattr(self, name) >= 0:
                 raise ValueError(f"TrackerConfig.{name} must be >= 0, got {getattr(self, name)}")
+        if self.camera_likelihood not in CAMERA_LIKELIHOODS:
+            raise ValueError(
+                f"TrackerConfig.camera_likelihood must be one of {CAMERA_LIKELIHOODS}, "
+                f"got {self.camera_likelihood!r}"
+            )
         if not 0.0 < self.gate_probability < 1.0:
             raise ValueError("TrackerConfig.gate_probability must lie in (0, 1)")
         if not 0.0 <= self.resample_threshold <= 1.0:
@@ -626,6 +645,90 @@ def _detection_row(x, log_w, w, mean, cov, z0, z1, r00, r01, r11, gate_d2):
 
 
 @njit(**_JIT)
+def _camera_pixel(cam, x, y):
+    """(ok, u, v, sigma_px) of sea point (x, y) for the camera row ``cam`` of the sensor table;
+    ok is False behind the camera or above the horizon margin (then u, v, sigma are 0)."""
+    dx = x - cam[1]
+    dy = y - cam[2]
+    zc = cam[8] * dx + cam[9] * dy + cam[10]
+    rho2 = dx * dx + dy * dy
+    if not (zc > 0.0 and cam[15] > rho2 * cam[16]):
+        return False, 0.0, 0.0, 0.0
+    u = cam[13] + cam[11] * ((cam[3] * dx + cam[4] * dy) / zc)
+    v = cam[14] + cam[12] * ((cam[5] * dx + cam[6] * dy + cam[7]) / zc)
+    rows = max(v - cam[21], 0.0)
+    sig = cam[17] * (1.0 + np.sqrt(rho2) / cam[18]) * (1.0 + cam[19] * np.exp(-rows / cam[20]))
+    return True, u, v, sig
+
+
+@njit(**_JIT)
+def _camera_gate_d2_row(mean, cov, um, vm, cam):
+    """Pixel-space gate: r^T (H Sigma_pos H^T + sigma_px(mu)^2 I)^-1 r, r = (um, vm) - pi(mu),
+    H = d pi / d(x, y) at mu; inf where mu is not a usable sea pixel."""
+    ok, u, v, sig = _camera_pixel(cam, mean[0], mean[1])
+    if not ok:
+        return np.inf
+    dx = mean[0] - cam[1]
+    dy = mean[1] - cam[2]
+    xc = cam[3] * dx + cam[4] * dy
+    yc = cam[5] * dx + cam[6] * dy + cam[7]
+    zc = cam[8] * dx + cam[9] * dy + cam[10]
+    iz2 = 1.0 / (zc * zc)
+    h00 = cam[11] * (cam[3] * zc - xc * cam[8]) * iz2
+    h01 = cam[11] * (cam[4] * zc - xc * cam[9]) * iz2
+    h10 = cam[12] * (cam[5] * zc - yc * cam[8]) * iz2
+    h11 = cam[12] * (cam[6] * zc - yc * cam[9]) * iz2
+    c00 = cov[0, 0]
+    c01 = 0.5 * (cov[0, 1] + cov[1, 0])
+    c11 = cov[1, 1]
+    a0 = h00 * c00 + h01 * c01  # rows of H Sigma
+    a1 = h00 * c01 + h01 * c11
+    b0 = h10 * c00 + h11 * c01
+    b1 = h10 * c01 + h11 * c11
+    s2 = sig * sig
+    s00 = a0 * h00 + a1 * h01 + s2
+    s01 = a0 * h10 + a1 * h11
+    s11 = b0 * h10 + b1 * h11 + s2
+    n0 = um - u
+    n1 = vm - v
+    return (s11 * n0 * n0 - 2.0 * s01 * n0 * n1 + s00 * n1 * n1) / (s00 * s11 - s01 * s01)
+
+
+@njit(**_JIT)
+def _camera_detection_row(x, log_w, w, mean, cov, um, vm, cam, gate_d2):
+    """Image-space update: gate in pixel space, then log_w_i += log N((um, vm); pi(x_i),
+    sigma_px(x_i)^2 I) (-inf for particles that are no usable sea pixel); True if gated. A row
+    whose particles are all unusable keeps its weights and counts as gated."""
+    d2 = _camera_gate_d2_row(mean, cov, um, vm, cam)
+    if not d2 <= gate_d2:
+        return True
+    n_ok = 0
+    for i in range(x.shape[0]):  # w is scratch here; _normalize_row rewrites it
+        ok, u, v, sig = _camera_pixel(cam, x[i, 0], x[i, 1])
+        if ok:
+            du = um - u
+            dv = vm - v
+            w[i] = -0.5 * (du * du + dv * dv) / (sig * sig) - 2.0 * np.log(sig)
+            n_ok += 1
+        else:
+            w[i] = -np.inf
+    if n_ok == 0:
+        _exp_weights_row(log_w, w)
+        return True
+    for i in range(x.shape[0]):
+        log_w[i] += w[i]
+    _normalize_row(log_w, w)
+    return False
+
+
+@njit(**_JIT)
+def _cartesian_slot(x, log_w, w, mean, cov, zs, Rs, gate_d2):
+    """:func:`_detection_row` on one slot's z (2,) and R (2, 2) (R symmetrised)."""
+    r01 = 0.5 * (Rs[0, 1] + Rs[1, 0])
+    return _detection_row(x, log_w, w, mean, cov, zs[0], zs[1], Rs[0, 0], r01, Rs[1, 1], gate_d2)
+
+
+@njit(**_JIT)
 def _missed_row(log_w, w, p_d, floor):
     """w_i <- w_i (1 - p_d,i), with 1 - p_d clamped to [floor, 1]; renormalise."""
     for i in range(log_w.shape[0]):
@@ -804,6 +907,8 @@ def _update_one(
     z,
     R,
     has_z,
+    pix,
+    cam,
     p_d,
     missed,
     have_moments,
@@ -860,20 +965,12 @@ def _update_one(
             continue
         if n_applied > 0:  # the gate of a later slot uses the cloud updated by earlier slots
             _moments_row(x, we, mean[e], cov[e])
-        r01 = 0.5 * (R[e, s, 0, 1] + R[e, s, 1, 0])
-        gated = _detection_row(
-            x,
-            lw,
-            we,
-            mean[e],
-            cov[e],
-            z[e, s, 0],
-            z[e, s, 1],
-            R[e, s, 0, 0],
-            r01,
-            R[e, s, 1, 1],
-            up[0],
-        )
+        if cam[s, 0] > 0.0:  # camera slot under camera_likelihood="image"
+            gated = _camera_detection_row(
+                x, lw, we, mean[e], cov[e], pix[e, s, 0], pix[e, s, 1], cam[s], up[0]
+            )
+        else:
+            gated = _cartesian_slot(x, lw, we, mean[e], cov[e], z[e, s], R[e, s], up[0])
         if gated:
             n_gated += 1
             consecutive_gated[e] += 1
@@ -911,13 +1008,13 @@ def _update_one(
 @njit(**_JIT)
 def _update_phase_serial(
     particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated,
-    keys, t, z, R, has_z, p_d, missed, have_moments, mean, cov, scratch, idx, xtmp,
+    keys, t, z, R, has_z, pix, cam, p_d, missed, have_moments, mean, cov, scratch, idx, xtmp,
     out_f, out_i, up, ep, ip,
 ):  # fmt: skip
     for e in range(particles.shape[0]):
         _update_one(
             e, particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count,
-            consecutive_gated, keys, t, z, R, has_z, p_d, missed, have_moments, mean, cov,
+            consecutive_gated, keys, t, z, R, has_z, pix, cam, p_d, missed, have_moments, mean, cov,
             scratch, idx, xtmp, out_f, out_i, up, ep, ip,
         )  # fmt: skip
 
@@ -925,13 +1022,13 @@ def _update_phase_serial(
 @njit(parallel=True, **_JIT)
 def _update_phase_parallel(
     particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated,
-    keys, t, z, R, has_z, p_d, missed, have_moments, mean, cov, scratch, idx, xtmp,
+    keys, t, z, R, has_z, pix, cam, p_d, missed, have_moments, mean, cov, scratch, idx, xtmp,
     out_f, out_i, up, ep, ip,
 ):  # fmt: skip
     for e in prange(particles.shape[0]):
         _update_one(
             e, particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count,
-            consecutive_gated, keys, t, z, R, has_z, p_d, missed, have_moments, mean, cov,
+            consecutive_gated, keys, t, z, R, has_z, pix, cam, p_d, missed, have_moments, mean, cov,
             scratch, idx, xtmp, out_f, out_i, up, ep, ip,
         )  # fmt: skip
 
@@ -946,12 +1043,18 @@ def _predict_batch(particles, keys, t, xtmp, pp):
 
 
 @njit(**_JIT)
-def _detection_batch(particles, log_w, w, z, R, has_z, gate_d2, mean, cov, gated):
+def _detection_batch(particles, log_w, w, z, R, has_z, gate_d2, mean, cov, gated, pix, cam):
     for e in range(particles.shape[0]):
         if not has_z[e]:
             continue
         _exp_weights_row(log_w[e], w[e])
         _moments_row(particles[e], w[e], mean[e], cov[e])
+        if cam[e, 0] > 0.0:
+            gated[e] = _camera_detection_row(
+                particles[e], log_w[e], w[e], mean[e], cov[e], pix[e, 0], pix[e, 1], cam[e],
+                gate_d2,
+            )  # fmt: skip
+            continue
         r01 = 0.5 * (R[e, 0, 1] + R[e, 1, 0])
         gated[e] = _detection_row(
             particles[e], log_w[e], w[e], mean[e], cov[e], z[e, 0], z[e, 1], R[e, 0, 0], r01,
@@ -1155,6 +1258,8 @@ def update_step(
     p_d: np.ndarray | None = None,
     missed=None,
     _ws: _Workspace | None = None,
+    pix=None,
+    sensor_params=None,
 ) -> StepResult:
     """Sensing update, entropy, estimate, divergence check, resampling and bootstrap, in place.
 
@@ -1171,8 +1276,15 @@ def update_step(
     missed : (E,) bool, episodes whose active sensor(s) produced no detection. Ignored for rows
         that are not initialised (the bootstrap counts a step without detections as a break).
 
+    pix : (E, S, 2) measured pixels (u_m, v_m) of the camera slots (anything elsewhere).
+    sensor_params : (S, 22) per-slot sensor table (:func:`marinabench.sensors.likelihood_table`;
+        slot s = sensor s). Under ``config.camera_likelihood == "image"`` a valid slot whose row
+        has the camera flag set is applied in image space (:func:`detection_update`); every other
+        slot, and every slot under ``"first_order"`` or without a table, uses the Cartesian
+        ``N(z; x_i, R)``.
+
     Un-initialised rows feed the bootstrap with the information-weighted fusion of their valid
-    slots (the simulator runs all sensors during the bootstrap).
+    slots' Cartesian (z, R) (the simulator runs all sensors during the bootstrap).
     """
     _check_belief(belief, config)
     E, P = belief.n_episodes, belief.n_particles
@@ -1193,6 +1305,7 @@ def update_step(
             raise ValueError(f"p_d must have shape ({E}, {P}), got {p_d.shape}")
     else:
         p_d = np.zeros((E, 0))
+    pix, cam = _image_inputs(pix, sensor_params, has_z, config)
     ws = _ws if _ws is not None else _Workspace.new(E, P)
     out_f = np.full((E, 3), np.nan)
     out_i = np.zeros((E, 6), dtype=np.int64)
@@ -1200,11 +1313,32 @@ def update_step(
     kernel = _update_phase_parallel if config.parallel else _update_phase_serial
     kernel(
         belief.particles, belief.log_w, ws.w, belief.initialized, belief.boot_z, belief.boot_R,
-        belief.boot_t, belief.boot_count, belief.consecutive_gated, keys, t, z, R, has_z, p_d,
-        missed, ws.have_moments, ws.mean, ws.cov, ws.scratch, ws.idx, ws.xtmp, out_f,
+        belief.boot_t, belief.boot_count, belief.consecutive_gated, keys, t, z, R, has_z, pix,
+        cam, p_d, missed, ws.have_moments, ws.mean, ws.cov, ws.scratch, ws.idx, ws.xtmp, out_f,
         out_i, up, _entropy_params(config), ip,
     )  # fmt: skip
     return _make_result(tracked, h_prior, out_f, out_i, belief.initialized, ws.mean, ws.cov)
+
+
+def _image_inputs(pix, sensor_params, has_z, config: TrackerConfig):
+    """pix (E, S, 2) and the table (S, 22) for the kernels; camera flags cleared unless "image"."""
+    E, S = has_z.shape
+    if sensor_params is None or config.camera_likelihood != "image":
+        return np.zeros((E, S, _POS_DIM)), np.zeros((S, _CAM_COLS))
+    cam = np.ascontiguousarray(sensor_params, dtype=np.float64)
+    if cam.shape != (S, _CAM_COLS):
+        raise ValueError(f"sensor_params must have shape ({S}, {_CAM_COLS}), got {cam.shape}")
+    if pix is None:
+        raise ValueError("pix is required with sensor_params under camera_likelihood='image'")
+    pix = np.ascontiguousarray(pix, dtype=np.float64)
+    if pix.ndim == 2:
+        pix = pix[:, None]
+    if pix.shape != (E, S, _POS_DIM):
+        raise ValueError(f"pix must have shape ({E}, {S}, 2), got {pix.shape}")
+    use = has_z & (cam[None, :, 0] > 0.0)
+    if not np.isfinite(pix[use]).all():
+        raise ValueError("pix must be finite in the camera slots that hold a detection")
+    return pix, cam
 
 
 def _make_result(tracked, h_prior, out_f, out_i, initialized, mean, cov) -> StepResult:
@@ -1247,6 +1381,8 @@ def step(
     config: TrackerConfig,
     p_d_fn: Callable[[np.ndarray], np.ndarray] | None = None,
     missed=None,
+    pix=None,
+    sensor_params=None,
 ) -> StepResult:
     """One full filter step, in place: predict, H(prior), updates, H(posterior), resample, estimate.
 
@@ -1265,7 +1401,8 @@ def step(
             raise ValueError("p_d_fn is required where missed is True")
         p_d = p_d_fn(belief.particles[..., :_POS_DIM])
     return update_step(
-        belief, keys, t, z, R, has_z, config, h_prior, p_d=p_d, missed=missed_mask, _ws=ws
+        belief, keys, t, z, R, has_z, config, h_prior, p_d=p_d, missed=missed_mask, _ws=ws,
+        pix=pix, sensor_params=sensor_params,
     )
 
 
@@ -1279,7 +1416,8 @@ def predict(particles: np.ndarray, keys, t, config: TrackerConfig) -> np.ndarray
 
 
 def detection_update(
-    particles: np.ndarray, log_w: np.ndarray, z, R, has_z, config: TrackerConfig
+    particles: np.ndarray, log_w: np.ndarray, z, R, has_z, config: TrackerConfig,
+    pix=None, sensor_params=None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Gated Gaussian detection update (pure). Returns ``(log_w_new (E, P), gated (E,))``.
 
@@ -1287,6 +1425,14 @@ def detection_update(
     The gate compares ``d2 = (z - mu)^T (Sigma_pos + R)^-1 (z - mu)`` (mu, Sigma_pos: weighted
     mean/covariance of the particles' positions) with ``chi2.ppf(gate_probability, 2)``; a gated
     row keeps its weights.
+
+    Image space: with ``sensor_params`` (E, 22) (row e = the sensor of episode e's measurement,
+    :func:`marinabench.sensors.likelihood_table`) and ``pix`` (E, 2) measured pixels, a row whose
+    sensor is a camera is, under ``camera_likelihood == "image"``, gated on
+    ``r^T (H Sigma_pos H^T + sigma_px(mu)^2 I)^-1 r`` (r = pix - pi(mu), H = d pi/d(x, y) at mu)
+    and weighted by ``N(pix; pi(x_i), sigma_px(x_i)^2 I)`` (zero for particles behind the camera
+    or above the horizon margin; a row left with no usable particle counts as gated). Its z, R
+    are still validated but not used.
     """
     x = np.ascontiguousarray(particles, dtype=np.float64)
     E, P = x.shape[0], x.shape[1]
@@ -1294,8 +1440,21 @@ def detection_update(
     lw = np.array(log_w, dtype=np.float64, order="C", copy=True)
     ws = _Workspace.new(E, P)
     gated = np.zeros(E, dtype=bool)
+    pix3 = None if pix is None else np.asarray(pix, dtype=np.float64).reshape(E, 1, 2)
+    if sensor_params is None or config.camera_likelihood != "image":
+        pix_r, cam_r = np.zeros((E, _POS_DIM)), np.zeros((E, _CAM_COLS))
+    else:
+        cam_r = np.ascontiguousarray(sensor_params, dtype=np.float64)
+        if cam_r.shape != (E, _CAM_COLS):
+            raise ValueError(f"sensor_params must have shape ({E}, {_CAM_COLS}), got {cam_r.shape}")
+        if pix3 is None:
+            raise ValueError("pix is required with sensor_params under camera_likelihood='image'")
+        pix_r = np.ascontiguousarray(pix3[:, 0])
+        if not np.isfinite(pix_r[h2[:, 0] & (cam_r[:, 0] > 0.0)]).all():
+            raise ValueError("pix must be finite in the camera rows that hold a detection")
     _detection_batch(
-        x, lw, ws.w, z3[:, 0], R3[:, 0], h2[:, 0], config.gate_d2, ws.mean, ws.cov, gated
+        x, lw, ws.w, z3[:, 0], R3[:, 0], h2[:, 0], config.gate_d2, ws.mean, ws.cov, gated,
+        pix_r, cam_r,
     )
     return lw, gated
 
@@ -1510,6 +1669,75 @@ def detection_update_reference(
     if apply.any():
         ll = gaussian_loglik(particles[apply, :, :_POS_DIM], z[apply], Rs[apply])
         out[apply] = _normalize_reference(out[apply] + ll)
+    return out, gated
+
+
+def image_loglik_reference(xy: np.ndarray, pix: np.ndarray, camera) -> tuple[np.ndarray, np.ndarray]:
+    """(loglik, usable) (...) of ``log N(pix; pi(x), sigma_px(x)^2 I)`` up to the constant
+    ``-log 2 pi``, for sea points xy (..., 2) seen by ``camera`` (a :class:`~marinabench.sensors.Camera`),
+    from its own :meth:`~marinabench.sensors.Camera.project` and ``pixel_sigma``; ``usable``: in
+    front of the camera and below the horizon margin (loglik is -inf elsewhere)."""
+    from marinabench.sensors import HORIZON_MARGIN_DEG
+
+    xy = np.asarray(xy, dtype=np.float64)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        u, v, depth = camera.project(xy)
+        rho = np.linalg.norm(xy - camera.position_xy_m, axis=-1)
+        below = np.arctan2(camera.height_m, rho) > math.radians(HORIZON_MARGIN_DEG)
+        usable = (depth > 0.0) & below
+        sig = camera.pixel_sigma(rho, v)
+        r2 = (pix[..., 0] - u) ** 2 + (pix[..., 1] - v) ** 2
+        ll = -0.5 * r2 / sig**2 - np.log(sig**2)
+    return np.where(usable, ll, -np.inf), usable
+
+
+def _pixel_jacobian_reference(camera, xy: np.ndarray) -> np.ndarray:
+    """d(u, v)/d(x, y) (E, 2, 2) of the pinhole projection, in matrix form: with camera-frame
+    p = M (x - c) (M = ``camera.rotation``), d(u, v)/dp = [[fx/Z, 0, -fx X/Z^2], [0, fy/Z, -fy Y/Z^2]]
+    and dp/d(x, y) = the first two columns of M."""
+    M = np.asarray(camera.rotation)
+    d = np.concatenate([xy - camera.position_xy_m, np.full(xy.shape[:-1] + (1,), -camera.height_m)], -1)
+    p = d @ M.T
+    X, Y, Z = p[..., 0], p[..., 1], p[..., 2]
+    fx, fy = camera.spec.fx_px, camera.spec.fy_px
+    A = np.zeros(xy.shape[:-1] + (2, 3))
+    A[..., 0, 0] = fx / Z
+    A[..., 0, 2] = -fx * X / Z**2
+    A[..., 1, 1] = fy / Z
+    A[..., 1, 2] = -fy * Y / Z**2
+    return A @ M[:, :2]
+
+
+def detection_update_image_reference(
+    particles: np.ndarray, log_w: np.ndarray, pix, cameras, has_z, config: TrackerConfig
+) -> tuple[np.ndarray, np.ndarray]:
+    """Numpy image-space :func:`detection_update`: row e's measured pixel ``pix[e]`` from camera
+    ``cameras[e]`` (one :class:`~marinabench.sensors.Camera` per row)."""
+    pix, has_z = np.asarray(pix, dtype=np.float64), np.asarray(has_z, dtype=bool)
+    E = pix.shape[0]
+    mean, cov = estimate_reference(particles, log_w)
+    out = np.array(log_w, dtype=np.float64, copy=True)
+    gated = np.zeros(E, dtype=bool)
+    for e in np.flatnonzero(has_z):
+        cam = cameras[e]
+        mu = mean[e, :_POS_DIM]
+        _, ok_mu = image_loglik_reference(mu, pix[e], cam)
+        if not ok_mu:
+            gated[e] = True
+            continue
+        u, v, _ = cam.project(mu)
+        sig = cam.pixel_sigma(np.linalg.norm(mu - cam.position_xy_m), v)
+        H = _pixel_jacobian_reference(cam, mu)
+        S = H @ cov[e, :_POS_DIM, :_POS_DIM] @ H.T + sig**2 * np.eye(2)
+        r = pix[e] - np.array([u, v])
+        if not r @ np.linalg.solve(S, r) <= config.gate_d2:
+            gated[e] = True
+            continue
+        ll, usable = image_loglik_reference(particles[e, :, :_POS_DIM], pix[e], cam)
+        if not usable.any():
+            gated[e] = True
+            continue
+        out[e] = _normalize_reference(out[e] + ll)
     return out, gated
 
 
