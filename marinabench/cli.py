@@ -339,6 +339,18 @@ def bench_tracker_cmd(repeats, steps, parallel):
     click.echo(report(repeats=repeats, steps=steps, parallel=parallel))
 
 
+@bench.command("consistency")
+@click.option("--layout", default="nominal", show_default=True, help="Layout name or YAML path.")
+@click.option("--n", "n", type=click.IntRange(min=1), default=200_000, show_default=True,
+              help="Candidate points per sensor (uniform over the layout; sea and covered ones are kept).")
+@click.option("--seed", type=int, default=0, show_default=True)
+def bench_consistency_cmd(layout, n, seed):
+    """Measurement-model consistency: mean NEES and share beyond the chi2(0.999) gate, per sensor."""
+    from .bench_consistency import report
+
+    click.echo(report(layout=layout, n=n, seed=seed))
+
+
 @bench.command("env")
 @_layout_option()
 @click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True)
