@@ -60,6 +60,14 @@ first-order propagation ``R = J Σ_px Jᵀ`` with ``J = ∂(x, y)/∂(u, v)`` of
 quantities a real camera pipeline knows. A noisy pixel outside the frame or not at least
 :data:`HORIZON_MARGIN_DEG` below the horizon yields no measurement (a missed detection).
 
+That first-order R is the paper's model and is optimistic in the tails (≈1 % of detections beyond
+the χ²₂(0.999) gate, from the skew of the back-projection and σ_px's dependence on the unknown
+true pixel); the filter therefore uses, by default, the likelihood in image space
+(``TrackerConfig.camera_likelihood = "image"``): ``measure(..., return_pixel=True)`` also returns
+the measured pixel, and :attr:`Camera.image_params` / :func:`likelihood_table` give the tracker's
+kernel the constants of :meth:`Camera.project` and :meth:`Camera.pixel_sigma`. ``(z, R)`` are
+still reported (bootstrap fusion, ``"first_order"``). ``marinabench bench consistency`` measures both.
+
 LiDAR model
 -----------
 360° horizontal field of view; a sea point at horizontal range r is seen at elevation

@@ -22,7 +22,11 @@ the predicted belief before choosing a sensor):
 1. prediction (coordinated-turn arcs, turn rate clipped to +-30 deg/s, speed noise);
 2. ``H(prior)`` -- Gaussian entropy of the predicted cloud, normalised by ``s_p``, ``s_v``;
 3. detection updates, one per measurement slot, applied in slot order (several sensors reporting
-   in one step are applied sequentially), each behind a chi-square Mahalanobis gate;
+   in one step are applied sequentially), each behind a chi-square Mahalanobis gate; a camera
+   slot under ``TrackerConfig.camera_likelihood = "image"`` (default) is weighted in image space,
+   ``N((u_m, v_m); pi(x_i), sigma_px(x_i)^2 I)``, and gated in pixel space (per-sensor constants
+   from :func:`marinabench.sensors.likelihood_table`); LiDAR slots and ``"first_order"`` use the
+   Cartesian ``N(z; x_i, R)``;
 4. the missed-detection update ``w_i <- w_i (1 - p_d(x_i))`` for episodes whose active sensor(s)
    missed (pass ``p_d = 1 - prod_s (1 - p_d,s)`` for several missing sensors);
 5. ``H(posterior)``, ``IG = H(prior) - H(posterior)``, N_eff, the estimate (weighted mean and
