@@ -186,8 +186,8 @@ def test_no_ground_truth_leak(world, tiny_routes, monkeypatch):
     for k, s in enumerate(sim.sensors):
         originals[k] = s.measure
 
-        def spy(xy, u, n, k=k, f=s.measure):
-            out = f(xy, u, n)
+        def spy(xy, u, n, k=k, f=s.measure, **kw):
+            out = f(xy, u, n, **kw)
             recorded[(k, len(recorded))] = out
             return out
 
@@ -201,7 +201,7 @@ def test_no_ground_truth_leak(world, tiny_routes, monkeypatch):
                     ep.zone, ep.dt_s)
     sim2 = Simulation(world, 1)
     for s in sim2.sensors:
-        monkeypatch.setattr(s, "measure", lambda xy, u, n: next(replay))
+        monkeypatch.setattr(s, "measure", lambda xy, u, n, **kw: next(replay))
     sim2.load([0], [moved])
     obs_b = []
     for _ in _run_obs(sim2, obs_b):
