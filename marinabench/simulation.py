@@ -41,12 +41,13 @@ from .selectors import BeliefContext, as_action_mask
 from .sensors import build_sensors, likelihood_table
 from .tracker import ParticleBelief, TrackerConfig
 
-SIM_VERSION = 2
+SIM_VERSION = 3
 """Version of the simulator's behaviour: bump it on every change that alters what an episode
 produces (physics, sensor models, random-stream keys, the filter, divergence, rewards). It is part
 of every comparison's and training run's identity, so results of different code are never mixed
 on resume. History: 1 — the first release; 2 — per-episode selector streams, stream sites shared by
-perturbed layouts, sensor streams keyed by name, per-sensor divergence rule (issue 11)."""
+perturbed layouts, sensor streams keyed by name, per-sensor divergence rule (issue 11); 3 — camera
+detections weighted by an image-space likelihood (``TrackerConfig.camera_likelihood``, issue 11)."""
 
 SENSOR_SUBSTREAM_DETECT = 0
 """Sensor-stream substream of the detection uniform (1 per step)."""
