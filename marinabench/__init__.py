@@ -1,0 +1,14 @@
+"""marinabench: benchmark learned sensor selection for maritime surveillance.
+
+Importing the package registers the Gymnasium environment ``marinabench/Marina-v0`` (Gymnasium's
+convention: ``import marinabench; gymnasium.make("marinabench/Marina-v0", routes=...)``). Only
+gymnasium's registry is imported here; the environment module loads on the first ``make``.
+"""
+
+import gymnasium as _gym
+
+ENV_ID = "marinabench/Marina-v0"
+"""The Gymnasium id of :class:`marinabench.env.MarinaEnv`."""
+
+if ENV_ID not in _gym.registry:
+    _gym.register(id=ENV_ID, entry_point="marinabench.env:MarinaEnv")

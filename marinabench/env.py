@@ -13,12 +13,12 @@ import numpy as np
 from gymnasium import spaces
 from stable_baselines3.common.vec_env import VecEnv
 
+from . import ENV_ID as ENV_ID  # re-exported; registered on package import (__init__.py)
 from .features import feature_names
 from .geo import World, cached_world
 from .routes import cached_split
 from .simulation import Episode, SimConfig, Simulation
 
-ENV_ID = "marinabench/Marina-v0"
 MAX_ROUTE_REDRAWS = 100
 """Routes tried at a reset when the filter never initialises before the route ends."""
 
@@ -264,10 +264,3 @@ class MarinaVecEnv(VecEnv):
             return [indices]
         return indices
 
-
-def _register() -> None:
-    if ENV_ID not in gym.registry:
-        gym.register(id=ENV_ID, entry_point="marinabench.env:MarinaEnv")
-
-
-_register()

@@ -239,3 +239,17 @@ def test_fast_bootstrap_matches_step_by_step(world):
     import pandas as pd
 
     pd.testing.assert_frame_equal(a, b)
+
+
+def test_gym_make_after_package_import_in_fresh_interpreter(tiny_routes):
+    """Gymnasium's convention: importing the package registers the env (not only marinabench.env)."""
+    import subprocess
+    import sys
+
+    code = ("import gymnasium as gym, marinabench, sys; "
+            "assert 'marinabench.env' not in sys.modules; "
+            f"env = gym.make('marinabench/Marina-v0', routes={str(tiny_routes)!r}); "
+            "obs, _ = env.reset(seed=0); print(obs.shape)")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr
+    assert res.stdout.strip() == "(56,)"
