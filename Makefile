@@ -25,13 +25,19 @@ test-all: $(VENV)/.installed
 	$(PY) -m pytest -q
 
 lint: $(VENV)/.installed
-	$(VENV)/bin/ruff check marinabench tests benchmarks
+	$(VENV)/bin/ruff check $(wildcard marinabench tests benchmarks)
 
+# About 3 min after the install on 2 cores (README: "What `make demo` does"); each step says what it does.
 demo: $(VENV)/.installed
-	$(VENV)/bin/marinabench gen-routes --layout nominal --train 40 --val 10 --test 10 --seed 0 --out $(DEMO_DIR)/routes --overwrite --quiet
+	@echo "== demo 1/5: 60 routes (40 train, 10 val, 10 test) through the nominal marina -> $(DEMO_DIR)/routes"
+	$(VENV)/bin/marinabench gen-routes --layout nominal --train 40 --val 10 --test 10 --seed 0 --out $(DEMO_DIR)/routes --overwrite
+	@echo "== demo 2/5: the site map with an example route -> $(DEMO_DIR)/map.png"
 	$(VENV)/bin/marinabench map --layout nominal --routes $(DEMO_DIR)/routes --out $(DEMO_DIR)/map.png --overwrite
-	$(VENV)/bin/marinabench train --layout nominal --routes $(DEMO_DIR)/routes --config quick --out $(DEMO_DIR)/run --overwrite --quiet
-	$(VENV)/bin/marinabench compare --layout nominal --routes $(DEMO_DIR)/routes --split test --selectors always-on,random,eig,myopic,policy=$(DEMO_DIR)/run --seed 0 --out $(DEMO_DIR)/compare --overwrite --quiet
+	@echo "== demo 3/5: a smoke-test PPO policy (--config quick: 6000 steps, not the paper's 2e7) -> $(DEMO_DIR)/run"
+	$(VENV)/bin/marinabench train --layout nominal --routes $(DEMO_DIR)/routes --config quick --out $(DEMO_DIR)/run --overwrite
+	@echo "== demo 4/5: five selectors on the 10 test routes, matched seeds -> $(DEMO_DIR)/compare"
+	$(VENV)/bin/marinabench compare --layout nominal --routes $(DEMO_DIR)/routes --split test --selectors always-on,random,eig,myopic,policy=$(DEMO_DIR)/run --seed 0 --out $(DEMO_DIR)/compare --overwrite
+	@echo "== demo 5/5: statistics, tables and figures -> $(DEMO_DIR)/report"
 	$(VENV)/bin/marinabench stats report $(DEMO_DIR)/compare --out $(DEMO_DIR)/report --overwrite
 	@echo "demo report: $(DEMO_DIR)/report/report.md"
 

@@ -7,8 +7,10 @@ traceback. Heavy imports happen inside the commands, so ``marinabench --help`` i
 from __future__ import annotations
 
 import functools
+import pickle
 import sys
 import time
+import zipfile
 from pathlib import Path
 
 import click
@@ -22,23 +24,51 @@ class InputError(click.ClickException):
     exit_code = 2
 
 
+EXPECTED_ERRORS = (ConfigError, OSError, EOFError, pickle.UnpicklingError, zipfile.BadZipFile)
+"""Failures of input or output files (OSError covers permission, missing file, not a directory...)."""
+
+
+def _is_expected(exc: BaseException) -> bool:
+    if isinstance(exc, EXPECTED_ERRORS):
+        return True
+    pa, schema = sys.modules.get("pyarrow"), sys.modules.get("marinabench.schema")  # loaded if raised
+    return (pa is not None and isinstance(exc, pa.ArrowInvalid)) or (
+        schema is not None and isinstance(exc, schema.SchemaError))
+
+
+def error_line(exc: BaseException) -> str:
+    """One line for an expected failure, naming the file where the exception knows it."""
+    if isinstance(exc, OSError) and exc.filename is not None:
+        text = f"{exc.filename}: {exc.strerror or type(exc).__name__}"
+        if exc.filename2 is not None:
+            text += f" -> {exc.filename2}"
+    else:
+        text = str(exc) or type(exc).__name__
+    text = " ".join(line.strip() for line in text.splitlines() if line.strip())
+    return text.removeprefix("Error: ")  # click adds its own "Error: "
+
+
 def translate_errors(func):
-    """Turn library errors into :class:`InputError` (exit 2) with the library's message."""
+    """Turn expected library and file errors into :class:`InputError`: one line, exit code 2."""
 
     @functools.wraps(func)
     def wrapper(*args, **kwargs):
         try:
             return func(*args, **kwargs)
-        except (ConfigError, FileExistsError, FileNotFoundError) as exc:
-            raise InputError(str(exc)) from None
+        except Exception as exc:
+            if not _is_expected(exc):
+                raise
+            raise InputError(error_line(exc)) from None
 
     return wrapper
 
 
-def _layout_option(multiple: bool = False):
+def _layout_option(multiple: bool = False, default: str | None = None):
     return click.option(
-        "--layout", "layout", required=True, multiple=multiple, metavar="NAME|PATH",
-        help="Layout name (looked up in ./layouts) or path to a layout YAML file.",
+        "--layout", "layout", required=default is None, default=default, show_default=default is not None,
+        multiple=multiple, metavar="NAME|PATH",
+        help="Layout name (looked up in ./layouts) or path to a layout YAML file"
+        + (" (repeat for several)." if multiple else "."),
     )
 
 
@@ -64,14 +94,25 @@ def main():
 # ------------------------------------------------------------------------------ layouts
 @main.group()
 def layout():
-    """Inspect and validate layouts."""
+    """Inspect and validate layouts.
+
+    \b
+    Example:
+      marinabench layout check --layout nominal
+    """
 
 
 @layout.command("check")
 @_layout_option()
 @translate_errors
 def layout_check(layout):
-    """Validate a layout and print a summary of its world (areas, zones, sensors)."""
+    """Validate a layout and print a summary of its world (areas, zones, sensors).
+
+    \b
+    Example:
+      marinabench layout check --layout nominal
+      marinabench layout check --layout layouts/perturbed/nominal-p01.yaml
+    """
     from .geo import World
 
     world = World.load(layout)
@@ -88,13 +129,20 @@ def layout_check(layout):
 
 @layout.command("perturb")
 @_layout_option()
-@click.option("--n", "n_layouts", type=click.IntRange(min=1), default=10, show_default=True)
-@click.option("--seed", type=int, default=0, show_default=True)
-@click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True, help="e.g. layouts/perturbed")
+@click.option("--n", "n_layouts", type=click.IntRange(min=1), default=10, show_default=True,
+              help="Perturbed layouts to write.")
+@click.option("--seed", type=int, default=0, show_default=True, help="Seed of the perturbations.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True,
+              help="Output folder, e.g. layouts/perturbed.")
 @_overwrite_option()
 @translate_errors
 def layout_perturb(layout, n_layouts, seed, out_dir, overwrite):
-    """Perturbed copies for the zero-shot study: camera yaw ±15°, height ±10 m; LiDARs moved ≤ 50 m on land."""
+    """Perturbed copies for the zero-shot study: camera yaw ±15°, height ±10 m; LiDARs moved ≤ 50 m on land.
+
+    \b
+    Example:
+      marinabench layout perturb --layout nominal --n 10 --seed 0 --out layouts/perturbed
+    """
     from .geo import World
     from .perturb import write_perturbed_layouts
 
@@ -128,6 +176,11 @@ def gen_routes(layout, n_train, n_val, n_test, seed, settings_path, workers, out
     Shortest water paths with shore clearance, simplified to waypoints and smoothed with Dubins
     curves within the turn-rate limit; speeds uniform in [2.5, 15] km/h. Writes compact parquet
     files (Dubins segments, not samples) and a manifest with settings, seeds and checksums.
+
+    \b
+    Example:
+      marinabench gen-routes --layout nominal --train 8000 --val 1000 --test 1000 --out routes/nominal
+      marinabench gen-routes --layout nominal --train 40 --val 10 --test 10 --out demo/routes
     """
     from .config import RouteSettings, load_settings
     from .geo import World
@@ -151,11 +204,17 @@ def gen_routes(layout, n_train, n_val, n_test, seed, settings_path, workers, out
 
 @main.command("routes-info")
 @click.option("--routes", "routes_dir", type=click.Path(file_okay=False), required=True, help="Route folder.")
-@click.option("--split", type=click.Choice(["train", "val", "test"]), default="test", show_default=True)
+@click.option("--split", type=click.Choice(["train", "val", "test"]), default="test", show_default=True,
+              help="Route split to use.")
 @_layout_option()
 @translate_errors
 def routes_info(routes_dir, split, layout):
-    """Summarise a route split: counts, speeds, lengths and the time share in each zone."""
+    """Summarise a route split: counts, speeds, lengths and the time share in each zone.
+
+    \b
+    Example:
+      marinabench routes-info --routes routes/nominal --split test --layout nominal
+    """
     from .geo import World
     from .routes import RouteSplit, zone_time_shares
 
@@ -176,11 +235,13 @@ def routes_info(routes_dir, split, layout):
 @_layout_option(multiple=True)
 @click.option("--routes", "routes_dir", type=click.Path(file_okay=False), required=True,
               help="Route folder from gen-routes.")
-@click.option("--split", type=click.Choice(["train", "val", "test"]), default="test", show_default=True)
+@click.option("--split", type=click.Choice(["train", "val", "test"]), default="test", show_default=True,
+              help="Route split to use.")
 @click.option("--n-routes", type=click.IntRange(min=1), default=None,
               help="First N routes of the split [default: all].")
 @click.option("--selectors", "selectors_text", default="always-on,random,eig,myopic", show_default=True,
-              help="Comma-separated: always-on, random, eig, myopic, policy=PATH (or NAME=PATH).")
+              help="Comma-separated: always-on, random, eig, myopic, policy=PATH (or LABEL=PATH; a label "
+                   "has letters, digits, '-' and '_'). PATH: a run folder or a model zip.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Episode seed shared by all selectors.")
 @click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
               help="Simulated detections per candidate sensor in EIG-SS.")
@@ -201,6 +262,12 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
     Writes OUT/steps/layout=L/selector=S/part-*.parquet and OUT/manifest.json. Rerunning the
     same command resumes: finished chunks are skipped. Several --layout values evaluate the
     same routes on each layout (zero-shot perturbation study).
+
+    \b
+    Example:
+      marinabench compare --layout nominal --routes routes/nominal --split test --n-routes 100 \\
+          --selectors always-on,random,eig,myopic,policy=results/paper/policy --out results/compare/main
+      marinabench compare --layout nominal --layout layouts/perturbed/nominal-p01.yaml ... (zero-shot)
     """
     from .rollout import default_workers, execute, plan_comparison
     from .selectors import SelectorSpec
@@ -213,6 +280,11 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
     tasks, manifest = plan_comparison(Path(out_dir), list(layout), routes_dir, split, n_routes, specs, seed,
                                       eig_draws=eig_draws, chunk_size=chunk_size, overwrite=overwrite)
     n_total = len(manifest["config"]["route_ids"]) * len(specs) * len(layout)
+    labels = {s.name for s in specs}
+    for entry in manifest["config"]["selectors"]:  # policies used off their training site
+        if entry["name"] in labels:
+            for line in filter(None, (entry.get("site_checks") or {}).values()):
+                click.echo(line, err=True)
     if not tasks:
         click.echo(f"{out_dir}: every chunk is already done ({n_total} episodes); nothing to run")
         return
@@ -230,7 +302,7 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
               help="Training preset (paper, quick) or a YAML file of TrainConfig fields.")
 @click.option("--total-steps", type=click.IntRange(min=1), default=None, help="Override total_timesteps.")
 @click.option("--n-envs", type=click.IntRange(min=1), default=None, help="Override n_envs.")
-@click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--seed", type=int, default=0, show_default=True, help="Seed of PPO and the training envs.")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True, help="Run folder.")
 @click.option("--resume", is_flag=True, help="Continue an interrupted run from its last checkpoint.")
 @_overwrite_option()
@@ -241,6 +313,11 @@ def train_cmd(layout, routes_dir, config, total_steps, n_envs, seed, out_dir, re
 
     Validation rollouts (fixed routes and seeds) every eval_every_steps keep the model with the
     lowest observable-region RMSE as OUT/best_model.zip (+ best_model_vecnormalize.pkl).
+
+    \b
+    Example:
+      marinabench train --layout nominal --routes routes/nominal --config paper --out results/runs/paper
+      marinabench train --layout nominal --routes demo/routes --config quick --out demo/run   # smoke test
     """
     import dataclasses
 
@@ -267,7 +344,12 @@ def train_cmd(layout, routes_dir, config, total_steps, n_envs, seed, out_dir, re
 # ------------------------------------------------------------------------------ statistics
 @main.group()
 def stats():
-    """Zone-wise metrics, paired tests, TOST and FLOPs from a comparison's step logs."""
+    """Zone-wise metrics, paired tests, TOST and FLOPs from a comparison's step logs.
+
+    \b
+    Example:
+      marinabench stats report results/compare/main --candidate policy
+    """
 
 
 def _margin_option(name: str, default: float, what: str):
@@ -289,7 +371,12 @@ def _margin_option(name: str, default: float, what: str):
 @translate_errors
 def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_margin, layout_margin, nominal,
                  overwrite):
-    """Write report.md, CSV and LaTeX tables and PNG figures for a comparison."""
+    """Write report.md, CSV and LaTeX tables and PNG figures for a comparison.
+
+    \b
+    Example:
+      marinabench stats report results/compare/main --out results/compare/main/report --candidate policy
+    """
     from .report import build_report
 
     path = build_report(compare_dir, out_dir, candidate=candidate,
@@ -305,7 +392,12 @@ def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_m
 @click.option("--breakdown", is_flag=True, help="Print every FLOP item, not just the totals.")
 @translate_errors
 def stats_flops(compare_dir, nominal, breakdown):
-    """FLOPs per decision step (1 multiply-add = 2 FLOPs): selection + tracking, with measured time."""
+    """FLOPs per decision step (1 multiply-add = 2 FLOPs): selection + tracking, with measured time.
+
+    \b
+    Example:
+      marinabench stats flops results/compare/main --breakdown
+    """
     import pandas as pd
 
     from .report import comparison_flops
@@ -325,28 +417,44 @@ def stats_flops(compare_dir, nominal, breakdown):
 # ------------------------------------------------------------------------------ benchmarks
 @main.group()
 def bench():
-    """Benchmarks that print numbers (medians over repeats; the machine is stated)."""
+    """Benchmarks that print numbers (medians over repeats; the machine is stated).
+
+    \b
+    Example:
+      marinabench bench env
+    """
 
 
 @bench.command("tracker")
-@click.option("--repeats", type=click.IntRange(min=1), default=9, show_default=True)
+@click.option("--repeats", type=click.IntRange(min=1), default=9, show_default=True, help="Timed repeats (median).")
 @click.option("--steps", type=click.IntRange(min=1), default=20, show_default=True, help="Steps per timed block.")
 @click.option("--parallel", is_flag=True, help="Also time the numba-parallel kernels.")
 def bench_tracker_cmd(repeats, steps, parallel):
-    """Particle-filter step: µs per episode-step batched (1, 50 episodes; 500, 2000 particles) vs a loop."""
+    """Particle-filter step: µs per episode-step batched (1, 50 episodes; 500, 2000 particles) vs a loop.
+
+    \b
+    Example:
+      marinabench bench tracker --repeats 5
+    """
     from .bench_tracker import report
 
     click.echo(report(repeats=repeats, steps=steps, parallel=parallel))
 
 
 @bench.command("env")
-@_layout_option()
-@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True)
+@_layout_option(default="nominal")
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True,
+              help="Route folder the timed episodes come from.")
 @click.option("--steps", type=click.IntRange(min=10), default=400, show_default=True, help="Vec-steps per timed block.")
-@click.option("--repeats", type=click.IntRange(min=1), default=3, show_default=True)
+@click.option("--repeats", type=click.IntRange(min=1), default=3, show_default=True, help="Timed repeats (median).")
 @translate_errors
 def bench_env_cmd(layout, routes_dir, steps, repeats):
-    """Env-steps/s of MarinaVecEnv (n = 1, 10, 50) and of 50 MarinaEnv stepped one at a time."""
+    """Env-steps/s of MarinaVecEnv (n = 1, 10, 50) and of 50 MarinaEnv stepped one at a time.
+
+    \b
+    Example:
+      marinabench bench env --routes routes/nominal
+    """
     from .bench_env import bench_env, header
 
     click.echo(header())
@@ -360,15 +468,23 @@ def bench_env_cmd(layout, routes_dir, steps, repeats):
 
 
 @bench.command("selectors")
-@_layout_option()
-@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True)
-@click.option("--episodes", type=click.IntRange(min=1), default=50, show_default=True)
-@click.option("--steps", type=click.IntRange(min=5), default=60, show_default=True)
-@click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True)
+@_layout_option(default="nominal")
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True,
+              help="Route folder the timed episodes come from.")
+@click.option("--episodes", type=click.IntRange(min=1), default=50, show_default=True,
+              help="Episodes batched in one simulation.")
+@click.option("--steps", type=click.IntRange(min=5), default=60, show_default=True, help="Decision steps timed.")
+@click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
+              help="Simulated detections per candidate sensor in EIG-SS.")
 @click.option("--policy", type=click.Path(), default=None, help="Also time a trained policy (model zip or run folder).")
 @translate_errors
 def bench_selectors_cmd(layout, routes_dir, episodes, steps, eig_draws, policy):
-    """Wall time per decision step of each selector, batched over the episodes."""
+    """Wall time per decision step of each selector, batched over the episodes.
+
+    \b
+    Example:
+      marinabench bench selectors --policy results/paper/policy
+    """
     from .bench_env import bench_selectors, header
 
     click.echo(header())
@@ -381,17 +497,25 @@ def bench_selectors_cmd(layout, routes_dir, episodes, steps, eig_draws, policy):
 
 
 @bench.command("scaling")
-@_layout_option()
-@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True)
+@_layout_option(default="nominal")
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True,
+              help="Route folder the timed episodes come from.")
 @click.option("--sensors", "counts", default="5,10,20,40", show_default=True, help="Sensor counts N.")
-@click.option("--episodes", type=click.IntRange(min=1), default=50, show_default=True)
-@click.option("--steps", type=click.IntRange(min=3), default=30, show_default=True)
-@click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True)
+@click.option("--episodes", type=click.IntRange(min=1), default=50, show_default=True,
+              help="Episodes batched in one simulation.")
+@click.option("--steps", type=click.IntRange(min=3), default=30, show_default=True, help="Decision steps timed.")
+@click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
+              help="Simulated detections per candidate sensor in EIG-SS.")
 @click.option("--out", "out_path", type=click.Path(dir_okay=False), default=None, help="PNG plot to write.")
 @click.option("--csv", "csv_path", type=click.Path(dir_okay=False), default=None, help="CSV table to write.")
 @translate_errors
 def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, eig_draws, out_path, csv_path):
-    """Policy inference vs EIG-SS per decision step for N = 5, 10, 20, 40 sensors: FLOPs and time."""
+    """Policy inference vs EIG-SS per decision step for N = 5, 10, 20, 40 sensors: FLOPs and time.
+
+    \b
+    Example:
+      marinabench bench scaling --episodes 50 --steps 20 --out scaling.png --csv scaling.csv
+    """
     from .bench_env import header
     from .bench_scaling import bench_scaling, plot_scaling
 
@@ -420,13 +544,19 @@ def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, eig_draws, ou
 @_layout_option()
 @click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default=None,
               help="Route folder to draw an example route from.")
-@click.option("--split", type=click.Choice(["train", "val", "test"]), default="test", show_default=True)
+@click.option("--split", type=click.Choice(["train", "val", "test"]), default="test", show_default=True,
+              help="Route split to use.")
 @click.option("--route", "route_id", type=int, default=0, show_default=True, help="Example route id.")
 @click.option("--out", "out_path", type=click.Path(dir_okay=False), required=True, help="PNG file to write.")
 @_overwrite_option()
 @translate_errors
 def map_cmd(layout, routes_dir, split, route_id, out_path, overwrite):
-    """Draw the site: land, breakwaters, zones, sensors with their coverage, and an example route."""
+    """Draw the site: land, breakwaters, zones, sensors with their coverage, and an example route.
+
+    \b
+    Example:
+      marinabench map --layout nominal --routes routes/nominal --route 0 --out map.png
+    """
     from .figures import plot_map
     from .geo import World
     from .routes import RouteSplit

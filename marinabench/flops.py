@@ -395,12 +395,9 @@ def build_actor(n_sensors: int, hidden: Sequence[int] = (128, 128)):
 def load_policy(model):
     """An SB3 policy from a PPO model, a policy, or a path to a saved PPO zip (or its folder)."""
     if isinstance(model, str | Path):
-        from stable_baselines3 import PPO
+        from .selectors import load_ppo, model_file
 
-        path = Path(model)
-        if path.is_dir():
-            path = path / "best_model.zip"
-        model = PPO.load(path, device="cpu")
+        model = load_ppo(model_file(model))
     return getattr(model, "policy", model)
 
 

@@ -31,7 +31,7 @@ from .geo import World, cached_world
 from .io import atomic_write_bytes, atomic_write_json, file_sha256, run_metadata
 from .routes import RouteSplit, cached_split, default_workers
 from .schema import STEP_SCHEMA, check_steps
-from .selectors import SelectorSpec
+from .selectors import SelectorSpec, model_file, site_check, trained_on
 from .simulation import Episode, SimConfig, Simulation, StepRecord
 
 DEFAULT_CHUNK_SIZE = 50
@@ -249,12 +249,19 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
     names = [w.spec.name for w in worlds]
     if len(set(names)) != len(names):
         raise ConfigError(out_dir, "", f"duplicate layout names {names}")
+    sites = {}  # policy name -> where it was trained, and a note / warning per layout (or None)
     for s in selectors:  # fail early on bad policies (missing file, wrong observation size)
         if s.kind == "policy":
-            try:
-                s.build(len(worlds[0].spec.sensors), 11 + 9 * len(worlds[0].spec.sensors), eig_draws)
-            except (ValueError, FileNotFoundError) as exc:
-                raise ConfigError(s.path, "", str(exc)) from None
+            for n in sorted({len(w.spec.sensors) for w in worlds}):
+                try:
+                    s.build(n, 11 + 9 * n, eig_draws)
+                except ConfigError:
+                    raise
+                except (ValueError, FileNotFoundError) as exc:
+                    raise ConfigError(s.path, "", str(exc)) from None
+            trained = trained_on(s.path)
+            sites[s.name] = {"trained_on": trained,
+                             "site_checks": {w.spec.name: site_check(s.name, trained, w) for w in worlds}}
     config = {
         "routes_dir": str(routes_dir),
         "routes_sha256": split_obj.manifest["files"],
@@ -262,7 +269,8 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
         "route_ids": route_ids,
         "seed": int(seed),
         "selectors": [{"name": s.name, "kind": s.kind, "path": s.path,
-                       "sha256": file_sha256(_model_file(s.path)) if s.path else None} for s in selectors],
+                       "sha256": file_sha256(_model_file(s.path)) if s.path else None, **sites.get(s.name, {})}
+                      for s in selectors],
         "layouts": {w.spec.name: {"path": str(w.source), "sha256": file_sha256(w.source)} for w in worlds},
         "eig_draws": int(eig_draws),
         "chunk_size": int(chunk_size),
@@ -273,8 +281,8 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
         old = json.loads(manifest_path.read_text()).get("config", {})
         differing = [k for k in MANIFEST_CONFIG_KEYS if old.get(k) != config[k]]
         old_sel = {s["name"]: s for s in old.get("selectors", [])}
-        def identity(sel):  # a model moved to another path is the same model
-            return {k: v for k, v in sel.items() if k != "path"}
+        def identity(sel):  # a model moved to another path is the same model; site checks are derived
+            return {k: v for k, v in sel.items() if k not in ("path", "trained_on", "site_checks")}
 
         differing += [f"selector {s['name']!r}" for s in config["selectors"]
                       if s["name"] in old_sel and identity(old_sel[s["name"]]) != identity(s)]
@@ -303,9 +311,7 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
     return tasks, manifest
 
 
-def _model_file(path: str) -> Path:
-    p = Path(path)
-    return p / "best_model.zip" if p.is_dir() else p
+_model_file = model_file
 
 
 def read_steps(out_dir: str | Path, columns: list[str] | None = None, filter_expr=None) -> pa.Table:

@@ -12,6 +12,10 @@ to need it); the others are spared building it.
 
 from __future__ import annotations
 
+import json
+import pickle
+import re
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
@@ -19,6 +23,7 @@ from typing import Any, Protocol, runtime_checkable
 import numpy as np
 
 from . import rng, tracker
+from .config import ConfigError
 from .tracker import ParticleBelief, TrackerConfig
 
 SELECTOR_SUBSTREAM_RANDOM = 0
@@ -28,6 +33,8 @@ SELECTOR_SUBSTREAM_EIG_INDEX = 1
 SELECTOR_SUBSTREAM_EIG_NOISE = 2
 """Selector-stream substream of EIG's simulated-measurement noise."""
 BASELINE_NAMES = ("always-on", "random", "eig", "myopic")
+LABEL_RE = re.compile(r"[A-Za-z0-9_-]+")
+"""A policy's label in ``--selectors LABEL=PATH`` (it becomes a hive folder name)."""
 
 
 @runtime_checkable
@@ -234,26 +241,136 @@ class PolicySelector(Selector):
 
     @classmethod
     def load(cls, path: str | Path, label: str = "policy") -> PolicySelector:
-        """Load ``best_model.zip`` (or any SB3 PPO zip) and the ``vecnormalize.pkl`` beside it."""
-        import pickle
+        """Load ``best_model.zip`` (or any SB3 PPO zip, or a run folder) and its normaliser.
 
-        from stable_baselines3 import PPO
+        Refused (:class:`ConfigError` naming the file): a missing, corrupt or non-PPO zip, and a
+        missing or corrupt ``*_vecnormalize.pkl`` (the policy would act on unnormalised inputs).
+        """
+        path = model_file(path)
+        model = load_ppo(path)
+        norm_path = normalizer_file(path)
+        if norm_path is None:
+            raise ConfigError(path, "", f"no observation normaliser beside the model (expected "
+                              f"{path.stem}_vecnormalize.pkl); refusing to run the policy on "
+                              "unnormalised observations")
+        vn = load_normalizer(norm_path)
+        return cls(model, vn.obs_rms if vn.norm_obs else None, vn.clip_obs, vn.epsilon, label)
 
-        path = Path(path)
-        if path.is_dir():
-            path = path / "best_model.zip"
-        if not path.exists():
-            raise FileNotFoundError(f"policy model not found: {path}")
-        model = PPO.load(path, device="cpu")
-        norm_path = path.with_name(path.stem + "_vecnormalize.pkl")
-        if not norm_path.exists():
-            norm_path = path.with_name("vecnormalize.pkl")
-        obs_rms, clip_obs, eps = None, 10.0, 1e-8
-        if norm_path.exists():
-            with open(norm_path, "rb") as fh:
-                vn = pickle.load(fh)
-            obs_rms, clip_obs, eps = vn.obs_rms, vn.clip_obs, vn.epsilon
-        return cls(model, obs_rms, clip_obs, eps, label)
+
+def model_file(path: str | Path) -> Path:
+    """The model zip of a policy given as a zip or a run folder (``best_model.zip``)."""
+    p = Path(path)
+    return p / "best_model.zip" if p.is_dir() else p
+
+
+def normalizer_file(model_path: Path) -> Path | None:
+    """``STEM_vecnormalize.pkl`` beside the model (else ``vecnormalize.pkl``), None if absent."""
+    for p in (model_path.with_name(model_path.stem + "_vecnormalize.pkl"), model_path.with_name("vecnormalize.pkl")):
+        if p.exists():
+            return p
+    return None
+
+
+def _reason(exc: BaseException) -> str:
+    cause = exc.__cause__ or exc
+    if isinstance(cause, zipfile.BadZipFile):
+        return "not a zip file"
+    text = str(cause).strip().splitlines()
+    return f"{type(cause).__name__}: {text[0]}" if text else type(cause).__name__
+
+
+def load_ppo(path: str | Path, **kwargs):
+    """``PPO.load`` on CPU; a missing file, a corrupt zip or a zip that is no SB3 model is refused."""
+    from stable_baselines3 import PPO
+
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"policy model not found: {path}")
+    kwargs.setdefault("device", "cpu")
+    try:
+        return PPO.load(path, **kwargs)
+    except (ValueError, AssertionError, KeyError, TypeError, AttributeError, EOFError, RuntimeError,
+            zipfile.BadZipFile, pickle.UnpicklingError) as exc:
+        raise ConfigError(path, "", f"not a Stable-Baselines3 PPO model ({_reason(exc)})") from None
+
+
+def load_normalizer(path: str | Path):
+    """The pickled ``VecNormalize`` saved with a model; a corrupt or foreign pickle is refused."""
+    try:
+        with open(path, "rb") as fh:
+            vn = pickle.load(fh)
+    except (pickle.UnpicklingError, EOFError, AttributeError, ImportError, IndexError, KeyError, TypeError,
+            ValueError) as exc:
+        raise ConfigError(path, "", f"corrupt observation normaliser ({_reason(exc)})") from None
+    if not all(hasattr(vn, a) for a in ("obs_rms", "clip_obs", "epsilon", "norm_obs")):
+        raise ConfigError(path, "", f"not an observation normaliser (a pickled {type(vn).__name__}, "
+                          "expected VecNormalize)")
+    return vn
+
+
+# ----------------------------------------------------------------------------- training site
+def training_site(world) -> dict:
+    """What a policy was trained on, for the run manifest: layout name, file SHA-256, sensors."""
+    from .io import file_sha256
+
+    return {"layout": world.spec.name, "path": str(world.source), "sha256": file_sha256(world.source),
+            "sensors": [{"name": s.name, "type": s.type} for s in world.spec.sensors]}
+
+
+def trained_on(model_path: str | Path) -> dict | None:
+    """The training site recorded in the run manifest beside a model, or None when unknown.
+
+    Run folders from before the record have only the ``--layout`` argument: the layout name is
+    returned with ``sha256`` and ``sensors`` None.
+    """
+    path = model_file(model_path).with_name("manifest.json")
+    if not path.is_file():
+        return None
+    try:
+        manifest = json.loads(path.read_text())
+    except ValueError as exc:
+        raise ConfigError(path, "", f"not valid JSON ({exc})") from None
+    if manifest.get("trained_on"):
+        return manifest["trained_on"]
+    layout = (manifest.get("config") or {}).get("layout")
+    if not layout:
+        return None
+    name = Path(layout).stem if Path(layout).suffix in (".yaml", ".yml") else str(layout)
+    return {"layout": name, "path": None, "sha256": None, "sensors": None}
+
+
+def site_check(label: str, trained: dict | None, world) -> str | None:
+    """One line when policy ``label`` runs on another site than it was trained on, else None.
+
+    ``note:`` for the zero-shot study (a perturbed copy ``NAME-pNN`` of the training layout with
+    the same sensors); ``warning:`` for anything else that differs or cannot be checked.
+    """
+    here = training_site(world)
+    name = here["layout"]
+    if trained is None:
+        return (f"warning: policy {label!r}: training site unknown (no run manifest beside the model); "
+                f"cannot check it was trained on layout {name!r}")
+    same_sensors = trained.get("sensors") == here["sensors"]
+    if trained.get("sensors") is None:
+        if trained["layout"] == name:
+            return (f"warning: policy {label!r}: trained on layout {name!r} (an older run: its layout file and "
+                    "sensor list were not recorded, so they are not checked)")
+        if re.fullmatch(rf"{re.escape(trained['layout'])}-p\d+", name):
+            return (f"note: policy {label!r}: zero-shot on {name!r}, a perturbed copy of its training layout "
+                    f"{trained['layout']!r} (older run: sensor list not recorded)")
+    elif trained["layout"] == name and same_sensors:
+        if trained.get("sha256") == here["sha256"]:
+            return None
+        return (f"warning: policy {label!r}: layout {name!r} ({world.source}) has changed since training "
+                f"(SHA-256 {here['sha256'][:12]}, trained on {str(trained.get('sha256'))[:12]})")
+    elif same_sensors and re.fullmatch(rf"{re.escape(trained['layout'])}-p\d+", name):
+        return (f"note: policy {label!r}: zero-shot on {name!r}, a perturbed copy of its training layout "
+                f"{trained['layout']!r} (same sensors, moved or re-aimed)")
+    def sensors(lst):
+        return "unrecorded sensors" if lst is None else "sensors " + ", ".join(f"{s['name']} ({s['type']})" for s in lst)
+
+    return (f"warning: policy {label!r}: trained on layout {trained['layout']!r} ({sensors(trained.get('sensors'))}), "
+            f"used on layout {name!r} ({sensors(here['sensors'])})")
 
 
 @dataclass(frozen=True)
@@ -269,8 +386,13 @@ class SelectorSpec:
         specs = []
         for item in [s.strip() for s in text.split(",") if s.strip()]:
             if "=" in item:
-                label, path = item.split("=", 1)
-                specs.append(cls(label.strip(), "policy", path.strip()))
+                label, path = (part.strip() for part in item.split("=", 1))
+                if not LABEL_RE.fullmatch(label):
+                    raise ValueError(f"bad selector label {label!r} in {item!r}: use letters, digits, '-' "
+                                     "and '_' (it names a folder of the step logs)")
+                if not path:
+                    raise ValueError(f"selector {label!r}: no model path after '='")
+                specs.append(cls(label, "policy", path))
             elif item in BASELINE_NAMES:
                 specs.append(cls(item, item))
             else:

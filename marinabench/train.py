@@ -255,6 +255,7 @@ def train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int = 0, 
     from .env import MarinaVecEnv
     from .geo import World
     from .io import atomic_write_bytes, atomic_write_json, run_metadata
+    from .selectors import load_normalizer, load_ppo, training_site
 
     out = Path(out)
     cfg_path = out / "config.yaml"
@@ -279,10 +280,9 @@ def train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int = 0, 
     state = {"next_eval": cfg.eval_every_steps, "quiet": quiet}
     if resume:
         state.update(json.loads((out / "state.json").read_text()))
-        with open(out / "last_model_vecnormalize.pkl", "rb") as fh:
-            norm = pickle.load(fh)
+        norm = load_normalizer(out / "last_model_vecnormalize.pkl")
         norm.set_venv(venv)
-        model = PPO.load(out / "last_model.zip", env=norm, device=cfg.device,
+        model = load_ppo(out / "last_model.zip", env=norm, device=cfg.device,
                          custom_objects={"learning_rate": cfg.learning_rate, "lr_schedule": cfg.learning_rate})
         state["next_eval"] = (model.num_timesteps // cfg.eval_every_steps + 1) * cfg.eval_every_steps
     else:
@@ -298,7 +298,8 @@ def train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int = 0, 
             policy_kwargs={"net_arch": {"pi": list(cfg.net_arch.pi), "vf": list(cfg.net_arch.vf)},
                            "activation_fn": act},
         )
-    manifest = {"kind": "marinabench.train", "config": full_config, "resumed": bool(resume), **run_metadata()}
+    manifest = {"kind": "marinabench.train", "config": full_config, "trained_on": training_site(world),
+                "resumed": bool(resume), **run_metadata()}
     atomic_write_json(out / ("manifest.json" if not resume else f"manifest_resume_{int(time.time())}.json"),
                       manifest)
     evaluator = Evaluator(world, str(routes), cfg)
