@@ -38,7 +38,9 @@ def _is_expected(exc: BaseException) -> bool:
 
 def error_line(exc: BaseException) -> str:
     """One line for an expected failure, naming the file where the exception knows it."""
-    if isinstance(exc, OSError) and exc.filename is not None:
+    if isinstance(exc, FileExistsError) and exc.filename is not None and Path(exc.filename).is_file():
+        text = f"{exc.filename}: is a file, not a folder"  # e.g. --out below a file
+    elif isinstance(exc, OSError) and exc.filename is not None:
         text = f"{exc.filename}: {exc.strerror or type(exc).__name__}"
         if exc.filename2 is not None:
             text += f" -> {exc.filename2}"

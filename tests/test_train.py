@@ -101,17 +101,26 @@ def test_policy_in_compare_and_wrong_obs_size(tiny_routes, tmp_path):
                                     "--n-routes", "2", "--selectors", f"random,ppo={run}", "--workers", "1",
                                     "--out", str(tmp_path / "cmp"), "--quiet"])
     assert res.exit_code == 0, res.output
+    assert "warning" not in res.output  # used on the layout it was trained on
+    site = json.loads((run / "manifest.json").read_text())["trained_on"]
+    assert site["layout"] == "nominal" and len(site["sha256"]) == 64
+    assert [s["type"] for s in site["sensors"]] == ["camera"] * 3 + ["lidar"] * 2
     from marinabench.rollout import read_steps
 
     df = read_steps(tmp_path / "cmp").to_pandas()
     assert set(df.selector.astype(str)) == {"random", "ppo"}
     # a policy trained for another observation size is refused clearly
+    import pickle
+
     import gymnasium as gym
     from stable_baselines3 import PPO
     from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import VecNormalize
 
-    other = PPO("MlpPolicy", make_vec_env(lambda: gym.make("CartPole-v1"), n_envs=1), n_steps=16, batch_size=16)
+    venv = VecNormalize(make_vec_env(lambda: gym.make("CartPole-v1"), n_envs=1))
+    other = PPO("MlpPolicy", venv, n_steps=16, batch_size=16)
     other.save(tmp_path / "cartpole.zip")
+    (tmp_path / "cartpole_vecnormalize.pkl").write_bytes(pickle.dumps(venv))
     res = CliRunner().invoke(main, ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val",
                                     "--selectors", f"policy={tmp_path / 'cartpole.zip'}", "--out",
                                     str(tmp_path / "c2"), "--quiet"])

@@ -1,0 +1,248 @@
+"""Nothing lost, nothing silently wrong: bad policies, labels and files give one line and exit 2."""
+
+from __future__ import annotations
+
+import json
+import pickle
+import re
+import shutil
+import zipfile
+from pathlib import Path
+
+import pyarrow as pa
+import pyarrow.parquet as pq
+import pytest
+import yaml
+from click.testing import CliRunner
+
+from marinabench.cli import main
+from marinabench.config import LAYOUTS_DIR, ConfigError
+from marinabench.rollout import plan_comparison
+from marinabench.selectors import PolicySelector, SelectorSpec, training_site
+
+
+def _one_line_error(res, *words):
+    """Exit code 2, a single line 'Error: ...' (no doubled prefix), no traceback, naming ``words``."""
+    assert res.exit_code == 2, res.output
+    lines = res.output.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("Error: "), res.output
+    assert len(re.findall(r"(?<![A-Za-z])Error:", lines[0])) == 1 and "Traceback" not in res.output
+    for w in words:
+        assert str(w) in lines[0], res.output
+
+
+@pytest.fixture(scope="module")
+def fake_run(tiny_routes, world, tmp_path_factory):
+    """An untrained PPO saved like ``marinabench train`` does: zip, normaliser, manifest."""
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    from marinabench.env import MarinaEnv
+
+    run = tmp_path_factory.mktemp("fake") / "run"
+    run.mkdir()
+    venv = VecNormalize(DummyVecEnv([lambda: MarinaEnv(routes=str(tiny_routes))]), norm_reward=False)
+    PPO("MlpPolicy", venv, n_steps=16, batch_size=16, device="cpu").save(run / "best_model.zip")
+    (run / "best_model_vecnormalize.pkl").write_bytes(pickle.dumps(venv))
+    (run / "manifest.json").write_text(json.dumps({"kind": "marinabench.train", "config": {"layout": "nominal"},
+                                                   "trained_on": training_site(world)}))
+    return run
+
+
+def _copy(run: Path, dest: Path) -> Path:
+    shutil.copytree(run, dest)
+    return dest
+
+
+def _compare(routes, selectors, out, *layouts):
+    args = ["compare", "--routes", str(routes), "--split", "val", "--n-routes", "1", "--selectors", selectors,
+            "--workers", "1", "--out", str(out), "--quiet"]
+    for layout in layouts or ("nominal",):
+        args += ["--layout", str(layout)]
+    return CliRunner().invoke(main, args)
+
+
+# ------------------------------------------------------------------------------ 1. policies
+def test_fake_run_loads_with_its_normaliser(fake_run):
+    sel = PolicySelector.load(fake_run)
+    assert sel.observation_size == 56 and sel.obs_rms is not None
+
+
+@pytest.mark.parametrize("fault", ["no normaliser", "corrupt normaliser", "foreign pickle", "not a zip",
+                                   "zip but not SB3", "truncated zip"])
+def test_bad_policy_files_are_refused(fake_run, tiny_routes, tmp_path, fault):
+    run = _copy(fake_run, tmp_path / "run")
+    model, norm = run / "best_model.zip", run / "best_model_vecnormalize.pkl"
+    named = norm
+    if fault == "no normaliser":
+        norm.unlink()
+        named, words = model, "no observation normaliser"
+    elif fault == "corrupt normaliser":
+        norm.write_bytes(b"garbage")
+        words = "corrupt observation normaliser"
+    elif fault == "foreign pickle":
+        norm.write_bytes(pickle.dumps({"not": "a VecNormalize"}))
+        words = "not an observation normaliser"
+    else:
+        named, words = model, "not a Stable-Baselines3 PPO model"
+        if fault == "not a zip":
+            model.write_bytes(b"junk")
+        elif fault == "zip but not SB3":
+            with zipfile.ZipFile(model, "w") as z:
+                z.writestr("readme.txt", "hello")
+        else:
+            model.write_bytes(model.read_bytes()[:400])
+    with pytest.raises(ConfigError, match=words):
+        PolicySelector.load(run)
+    res = _compare(tiny_routes, f"ppo={run}", tmp_path / "cmp")
+    _one_line_error(res, named, words)
+    # a model zip given directly is checked the same way
+    _one_line_error(_compare(tiny_routes, f"ppo={model}", tmp_path / "cmp2"), named, words)
+
+
+def _layout_copy(tmp_path: Path, name: str, rename_sensor: bool) -> Path:
+    spec = yaml.safe_load((LAYOUTS_DIR / "nominal.yaml").read_text())
+    spec["name"] = name
+    spec["land_file"] = str((LAYOUTS_DIR / spec["land_file"]).resolve())
+    if rename_sensor:
+        spec["sensors"][0]["name"] = "cam_elsewhere"
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(spec, sort_keys=False))
+    return path
+
+
+def _site_checks(tmp_path, routes, run, *layouts) -> dict:
+    _, manifest = plan_comparison(tmp_path / "cmp", list(layouts), str(routes), "val", 1,
+                                  [SelectorSpec("ppo", "policy", str(run))], 0, overwrite=True)
+    entry = manifest["config"]["selectors"][0]
+    assert set(entry["site_checks"]) == {Path(str(x)).stem for x in layouts}
+    return entry
+
+
+def test_training_site_checked_against_each_layout(fake_run, tiny_routes, tmp_path):
+    perturbed = LAYOUTS_DIR / "perturbed" / "nominal-p01.yaml"
+    other = _layout_copy(tmp_path, "harbour", rename_sensor=True)
+    entry = _site_checks(tmp_path, tiny_routes, fake_run, "nominal", perturbed, other)
+    assert entry["trained_on"]["layout"] == "nominal" and len(entry["trained_on"]["sensors"]) == 5
+    checks = entry["site_checks"]
+    assert checks["nominal"] is None
+    assert checks["nominal-p01"].startswith("note:") and "zero-shot" in checks["nominal-p01"]
+    assert checks["harbour"].startswith("warning:") and "cam_elsewhere" in checks["harbour"]
+    # same sensors under another name is another site too
+    renamed = _layout_copy(tmp_path, "elsewhere", rename_sensor=False)
+    assert _site_checks(tmp_path, tiny_routes, fake_run, renamed)["site_checks"]["elsewhere"].startswith("warning:")
+    # the CLI prints the warning (one line) and still runs
+    res = _compare(tiny_routes, f"ppo={fake_run}", tmp_path / "cli", "nominal", other)
+    assert res.exit_code == 0, res.output
+    warnings = [ln for ln in res.output.splitlines() if ln.startswith("warning:")]
+    assert len(warnings) == 1 and "'harbour'" in warnings[0]
+
+
+def test_old_run_folders_load_with_a_warning(fake_run, tiny_routes, tmp_path):
+    legacy = _copy(fake_run, tmp_path / "legacy")
+    manifest = json.loads((legacy / "manifest.json").read_text())
+    del manifest["trained_on"]
+    (legacy / "manifest.json").write_text(json.dumps(manifest))
+    checks = _site_checks(tmp_path, tiny_routes, legacy, "nominal")["site_checks"]
+    assert checks["nominal"].startswith("warning:") and "not recorded" in checks["nominal"]
+    (legacy / "manifest.json").unlink()
+    checks = _site_checks(tmp_path, tiny_routes, legacy, "nominal")["site_checks"]
+    assert "training site unknown" in checks["nominal"]
+
+
+def test_paper_policy_still_loads():
+    paper = Path(__file__).resolve().parents[1] / "results" / "paper" / "policy"
+    if not (paper / "best_model.zip").exists():
+        pytest.skip("results/paper/policy not in this checkout")
+    assert PolicySelector.load(paper).observation_size == 56
+
+
+# ------------------------------------------------------------------------------ 2. labels
+@pytest.mark.parametrize("text", ["../../../evil=run", "=run", "a b=run", "ppo/x=run", "ppo="])
+def test_bad_selector_labels_refused(text, tmp_path, tiny_routes):
+    with pytest.raises(ValueError):
+        SelectorSpec.parse_list(text)
+    _one_line_error(_compare(tiny_routes, text, tmp_path / "cmp"), "--selectors")
+    assert not (tmp_path / "cmp").exists()
+
+
+def test_good_selector_labels():
+    specs = SelectorSpec.parse_list("random, ig-rlss_2=results/paper/policy")
+    assert [(s.name, s.kind) for s in specs] == [("random", "random"), ("ig-rlss_2", "policy")]
+
+
+# ------------------------------------------------------------------------------ 3. one line
+def test_out_below_a_file(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    _one_line_error(CliRunner().invoke(main, ["map", "--layout", "nominal", "--out", str(blocker / "m.png")]),
+                    blocker, "not a folder")
+    _one_line_error(CliRunner().invoke(main, ["map", "--layout", "nominal", "--out",
+                                              str(blocker / "sub" / "m.png")]), blocker, "Not a directory")
+
+
+@pytest.mark.parametrize("exc", [
+    PermissionError(13, "Permission denied", "/data/out/routes"),
+    IsADirectoryError(21, "Is a directory", "/data/out/routes"),
+    NotADirectoryError(20, "Not a directory", "/data/out/routes"),
+    pa.ArrowInvalid("Could not open Parquet input source '/data/out/routes/x.parquet': magic bytes"),
+    pickle.UnpicklingError("/data/out/routes: invalid load key"),
+    EOFError("/data/out/routes: Ran out of input"),
+    zipfile.BadZipFile("/data/out/routes: File is not a zip file"),
+    ValueError("Error: the file /data/out/routes wasn't a zip-file"),  # SB3's own prefix is dropped
+])
+def test_expected_errors_become_one_line(monkeypatch, exc):
+    import marinabench.cli as cli
+    import marinabench.routes as routes
+
+    def fail(*args, **kwargs):
+        raise exc
+
+    monkeypatch.setattr(routes, "write_splits", fail)
+    wrapped = cli.translate_errors(lambda: routes.write_splits())
+    if isinstance(exc, ValueError) and not isinstance(exc, pa.ArrowInvalid):
+        with pytest.raises(ValueError):  # an unexpected ValueError keeps its traceback
+            wrapped()
+        assert cli.error_line(exc) == "the file /data/out/routes wasn't a zip-file"
+        return
+    res = CliRunner().invoke(main, ["gen-routes", "--layout", "nominal", "--train", "1", "--val", "0", "--test",
+                                    "0", "--out", "/data/out/routes", "--quiet"])
+    _one_line_error(res, "/data/out/routes")
+
+
+def test_read_only_output_folder(tmp_path):
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    ro.chmod(0o555)
+    try:
+        (ro / "probe").touch()
+    except PermissionError:
+        pass
+    else:
+        ro.chmod(0o755)
+        pytest.skip("permissions are not enforced here (root)")
+    res = CliRunner().invoke(main, ["gen-routes", "--layout", "nominal", "--train", "1", "--val", "0", "--test",
+                                    "0", "--workers", "1", "--out", str(ro / "r"), "--quiet"])
+    ro.chmod(0o755)
+    _one_line_error(res, ro, "Permission denied")
+
+
+@pytest.fixture(scope="module")
+def small_comparison(tiny_routes, tmp_path_factory):
+    out = tmp_path_factory.mktemp("cmp") / "cmp"
+    res = _compare(tiny_routes, "random,myopic", out)
+    assert res.exit_code == 0, res.output
+    return out
+
+
+def test_corrupt_parquet_and_schema_errors(small_comparison, tmp_path):
+    bad = tmp_path / "bad"
+    shutil.copytree(small_comparison, bad)
+    part = sorted((bad / "steps").rglob("*.parquet"))[0]
+    part.write_bytes(b"junk")
+    _one_line_error(CliRunner().invoke(main, ["stats", "report", str(bad)]), part)
+    schema = tmp_path / "schema"
+    shutil.copytree(small_comparison, schema)
+    for part in (schema / "steps").rglob("*.parquet"):
+        pq.write_table(pq.read_table(part).drop(["err_m"]), part)
+    _one_line_error(CliRunner().invoke(main, ["stats", "report", str(schema)]), "missing step-log columns")
