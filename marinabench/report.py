@@ -85,11 +85,49 @@ def _signed(x, digits: int = 2) -> str:
     return f"{0.0 if round(x, digits) == 0 else x:+.{digits}f}"
 
 
-def _ci(mean, lo, hi, digits: int = 1, signed: bool = False) -> str:
+def _ci(mean, lo, hi, digits: int = 1, signed: bool = False, nonneg: bool = False) -> str:
+    """``mean [lo, hi]``; ``nonneg``: the quantity cannot be negative, bounds shown clipped at 0."""
     f = _signed if signed else _num
     if not (np.isfinite(lo) and np.isfinite(hi)):
         return f(mean, digits)
+    if nonneg:
+        lo, hi = max(lo, 0.0), max(hi, 0.0)
     return f"{f(mean, digits)} [{f(lo, digits)}, {f(hi, digits)}]"
+
+
+CLIP_NOTE = ("Interval bounds of quantities that cannot be negative (RMSE, lost and uncovered "
+             "shares, durations, interruptions) are shown clipped at 0; the CSVs keep the raw "
+             "Student-t bounds.")
+"""Footnote under tables whose displayed intervals were clipped."""
+MIN_EPISODES = 30
+"""Fewer episodes per selector than this and report.md opens with a warning."""
+SMOKE_TEST_SHARE = 0.1
+"""A policy trained for less than this share of the paper preset's steps is called a smoke test."""
+
+
+def _caveats(comp: Comparison, n_episodes: int) -> list[str]:
+    """Reasons to distrust the numbers: too few episodes, smoke-test policies."""
+    from marinabench.selectors import model_file
+    from marinabench.train import load_train_config
+
+    out = []
+    if n_episodes < MIN_EPISODES:
+        out.append(f"only {n_episodes} episode(s) per selector on the reference layout (fewer than "
+                   f"{MIN_EPISODES}): intervals are wide and the tests have little power")
+    paper = load_train_config("paper").total_timesteps
+    for s in comp.selectors:
+        path = _resolve(s.get("path"), comp.folder) if s.get("kind") == "policy" else None
+        manifest = model_file(path).with_name("manifest.json") if path is not None else None
+        if manifest is None or not manifest.is_file():
+            continue
+        try:
+            steps = json.loads(manifest.read_text())["config"]["train"]["total_timesteps"]
+        except (ValueError, KeyError, TypeError):
+            continue
+        if steps < SMOKE_TEST_SHARE * paper:
+            out.append(f"policy `{s['name']}` is a smoke test: trained for {steps:,} steps, the paper "
+                       f"preset trains for {paper:,}; its numbers say nothing about IG-RLSS")
+    return out
 
 
 def _p(p) -> str:
@@ -502,6 +540,9 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
     title = Path(compare_dir).resolve().name
     w.text(f"# marinabench report: {title}")
     n_ep = counts[counts["layout"] == ref]["n_episodes"]
+    caveats = _caveats(comp, int(n_ep.min()) if len(n_ep) else 0)
+    if caveats:
+        w.text("> **Warning: not a result to quote.**\n>\n" + "\n".join(f"> - {c}" for c in caveats))
     route_ids = cfg.get("route_ids") or []
     prov = [
         f"- comparison folder: `{compare_dir}`",
@@ -540,7 +581,8 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
     w.text(f"## Zone-wise tracking (layout `{ref}`)")
     s_ref = summary[summary["layout"] == ref]
     w.csv("zone_summary", summary)
-    figures.plot_zone_summary(s_ref, stage / "zone_summary.png", names, zones)
+    figures.plot_zone_summary(s_ref.assign(ci_low=s_ref["ci_low"].clip(lower=0)), stage / "zone_summary.png",
+                              names, zones)
     w.figure("zone_summary.png", "Zone-wise tracking: (A) non-lost RMSE, (B) lost-track "
              "percentage, (C) continuous non-lost track duration, (D) interruptions per episode. "
              "Markers: means over episodes; error bars: 95 % CIs of the mean.")
@@ -551,7 +593,7 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
             for m, (mname, unit, dig) in METRIC_INFO.items():
                 r = s_ref[(s_ref["selector"] == n) & (s_ref["zone"] == z) & (s_ref["metric"] == m)]
                 key = f"{mname} ({unit})" if unit else mname
-                row[key] = (_ci(r["mean"].iloc[0], r["ci_low"].iloc[0], r["ci_high"].iloc[0], dig)
+                row[key] = (_ci(r["mean"].iloc[0], r["ci_low"].iloc[0], r["ci_high"].iloc[0], dig, nonneg=True)
                             if len(r) else "–")
             row["n"] = str(int(s_ref[(s_ref["selector"] == n) & (s_ref["zone"] == z)
                                      & (s_ref["metric"] == "lost_pct")]["n"].sum()))
@@ -559,16 +601,18 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
     w.table("zone_summary", pd.DataFrame(disp),
             f"Zone-wise tracking metrics on layout {ref}: mean [95 % CI] over n episodes")
     w.text(*_zone_lines(s_ref, names, zones, zone_names))
+    c_ref = coverage[coverage["layout"] == ref]
+    if (s_ref["ci_low"] < 0).any() or (c_ref["ci_low"] < 0).any():
+        w.text(f"*{CLIP_NOTE}*")
 
     # ---- coverage
     w.text("## Coverage")
     w.csv("coverage", coverage)
-    c_ref = coverage[coverage["layout"] == ref]
     w.table("coverage", pd.DataFrame({
         "Zone": [str(int(z)) for z in c_ref["zone"]],
         "Episodes": [str(int(n)) for n in c_ref["n_episodes"]],
         "No sensor covers the truth (% of steps)": [
-            _ci(m, lo, hi, 1) for m, lo, hi in zip(c_ref["unobservable_pct"], c_ref["ci_low"],
+            _ci(m, lo, hi, 1, nonneg=True) for m, lo, hi in zip(c_ref["unobservable_pct"], c_ref["ci_low"],
                                                    c_ref["ci_high"])],
         "Pooled (%)": [_num(v, 1) for v in c_ref["pooled_unobservable_pct"]],
         "Steps": [str(int(v)) for v in c_ref["n_steps"]],
@@ -576,7 +620,7 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
         "(episode mean [95 % CI] and pooled share)")
     w.text(*[f"- In {_zone_label(r.zone, zone_names)}, no sensor geometrically covered the true "
              f"vessel position during {_num(r.unobservable_pct)} % of time steps on average "
-             f"(95 % CI [{_num(r.ci_low)}, {_num(r.ci_high)}] over {int(r.n_episodes)} episodes)."
+             f"(95 % CI [{_num(max(r.ci_low, 0.0))}, {_num(r.ci_high)}] over {int(r.n_episodes)} episodes)."
              for r in c_ref.itertuples()])
 
     # ---- sensor usage
@@ -722,7 +766,7 @@ def _zone_lines(s_ref: pd.DataFrame, names, zones, zone_names) -> list[str]:
             _, unit, dig = METRIC_INFO[m]
             r = s_ref[(s_ref["zone"] == z) & (s_ref["metric"] == m)].set_index("selector")
             vals = [f"{figures.selector_label(n)} "
-                    f"{_ci(r.loc[n, 'mean'], r.loc[n, 'ci_low'], r.loc[n, 'ci_high'], dig)} {unit}"
+                    f"{_ci(r.loc[n, 'mean'], r.loc[n, 'ci_low'], r.loc[n, 'ci_high'], dig, nonneg=True)} {unit}"
                     for n in names if n in r.index and np.isfinite(r.loc[n, "mean"])]
             if vals:
                 tail = " of steps" if m == "lost_pct" else ""

@@ -44,7 +44,8 @@ def fake_run(tiny_routes, world, tmp_path_factory):
     venv = VecNormalize(DummyVecEnv([lambda: MarinaEnv(routes=str(tiny_routes))]), norm_reward=False)
     PPO("MlpPolicy", venv, n_steps=16, batch_size=16, device="cpu").save(run / "best_model.zip")
     (run / "best_model_vecnormalize.pkl").write_bytes(pickle.dumps(venv))
-    (run / "manifest.json").write_text(json.dumps({"kind": "marinabench.train", "config": {"layout": "nominal"},
+    (run / "manifest.json").write_text(json.dumps({"kind": "marinabench.train",
+                                                   "config": {"layout": "nominal", "train": {"total_timesteps": 6000}},
                                                    "trained_on": training_site(world)}))
     return run
 
@@ -228,9 +229,9 @@ def test_read_only_output_folder(tmp_path):
 
 
 @pytest.fixture(scope="module")
-def small_comparison(tiny_routes, tmp_path_factory):
+def small_comparison(tiny_routes, fake_run, tmp_path_factory):
     out = tmp_path_factory.mktemp("cmp") / "cmp"
-    res = _compare(tiny_routes, "random,myopic", out)
+    res = _compare(tiny_routes, f"random,ppo={fake_run}", out)
     assert res.exit_code == 0, res.output
     return out
 
@@ -246,3 +247,12 @@ def test_corrupt_parquet_and_schema_errors(small_comparison, tmp_path):
     for part in (schema / "steps").rglob("*.parquet"):
         pq.write_table(pq.read_table(part).drop(["err_m"]), part)
     _one_line_error(CliRunner().invoke(main, ["stats", "report", str(schema)]), "missing step-log columns")
+
+
+def test_report_flags_a_smoke_test_policy(small_comparison, tmp_path):
+    res = CliRunner().invoke(main, ["stats", "report", str(small_comparison), "--out", str(tmp_path / "rep")])
+    assert res.exit_code == 0, res.output
+    head = (tmp_path / "rep" / "report.md").read_text().split("## Provenance")[0]
+    assert "policy `ppo` is a smoke test: trained for 6,000 steps" in head
+    assert "only 1 episode(s)" in head
+

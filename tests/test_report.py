@@ -21,9 +21,13 @@ N_ROUTES = 3
 
 
 def _untrained_ppo(path):
-    """Save an untrained PPO of the paper's architecture (56-d observation, 5 actions)."""
+    """Save an untrained PPO of the paper's architecture (56-d observation, 5 actions) and its
+    observation normaliser (``PATH_vecnormalize.pkl``, as ``marinabench train`` writes)."""
+    import pickle
+
     import gymnasium as gym
     from stable_baselines3 import PPO
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
     class Dummy(gym.Env):
         observation_space = gym.spaces.Box(0.0, 1.0, (56,), np.float32)
@@ -37,6 +41,8 @@ def _untrained_ppo(path):
 
     kwargs = {"net_arch": {"pi": [128, 128], "vf": [128, 128]}, "ortho_init": False}  # fast init
     PPO("MlpPolicy", Dummy(), seed=0, device="cpu", policy_kwargs=kwargs).save(path)
+    norm = VecNormalize(DummyVecEnv([Dummy]), norm_reward=False)
+    path.with_name(path.stem + "_vecnormalize.pkl").write_bytes(pickle.dumps(norm))
     return path
 
 
@@ -116,7 +122,7 @@ def test_report_text_is_generated_from_the_numbers(report, comparison):
         assert f"]({png})" in md
     s = pd.read_csv(report / "zone_summary.csv")
     r = s[(s.layout == "nominal") & (s.selector == "always-on") & (s.metric == "lost_pct")].iloc[0]
-    expected = f"Always-on {r['mean']:.1f} [{r.ci_low:.1f}, {r.ci_high:.1f}] %"
+    expected = f"Always-on {r['mean']:.1f} [{max(r.ci_low, 0):.1f}, {r.ci_high:.1f}] %"  # shown clipped at 0
     assert expected.replace("-0.0", "0.0") in md
     assert "ppo vs EIG-SS" in md and "ppo vs Always-on" in md
     assert "equivalent to EIG-SS" in md and "non-inferior to Always-on" in md
@@ -175,3 +181,16 @@ def test_fails_clearly_without_logs_or_with_bad_options(tmp_path, comparison):
     with pytest.raises(ConfigError, match="none named"):
         build_report(comparison, tmp_path / "r2", nominal="other")
     assert not list(tmp_path.glob(".r*"))
+
+
+def test_report_warns_and_clips_displayed_intervals(report, comparison):
+    """3 episodes: a warning box on top; bounds of non-negative metrics shown >= 0, CSV kept raw."""
+    text = (report / "report.md").read_text()
+    head = text.split("## Provenance")[0]
+    assert "> **Warning: not a result to quote.**" in head and "only 3 episode(s)" in head
+    raw = pd.read_csv(report / "zone_summary.csv")
+    assert (raw["ci_low"] < 0).any()  # Student-t bounds below zero for RMSE / lost share
+    zone_rows = [ln for ln in text.splitlines() if ln.startswith(("| 1 |", "| 2 |", "| 3 |"))]
+    assert zone_rows and not any("[-" in ln for ln in zone_rows)
+    assert "shown clipped at 0" in text
+
