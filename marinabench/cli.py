@@ -375,6 +375,8 @@ def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_m
                  overwrite):
     """Write report.md, CSV and LaTeX tables and PNG figures for a comparison.
 
+    COMPARE_DIR is a folder written by `marinabench compare`.
+
     \b
     Example:
       marinabench stats report results/compare/main --out results/compare/main/report --candidate policy
@@ -395,6 +397,8 @@ def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_m
 @translate_errors
 def stats_flops(compare_dir, nominal, breakdown):
     """FLOPs per decision step (1 multiply-add = 2 FLOPs): selection + tracking, with measured time.
+
+    COMPARE_DIR is a folder written by `marinabench compare`.
 
     \b
     Example:

@@ -91,3 +91,29 @@ def test_map_figure(runner, tiny_routes, tmp_path):
     res = runner.invoke(main, ["map", "--layout", "nominal", "--routes", str(tiny_routes), "--route", "99",
                                "--out", str(out), "--overwrite"])
     assert res.exit_code == 2 and "no route 99" in res.output
+
+
+def _commands(group, prefix=()):
+    import click
+
+    for name, cmd in group.commands.items():
+        yield (*prefix, name), cmd
+        if isinstance(cmd, click.Group):
+            yield from _commands(cmd, (*prefix, name))
+
+
+def test_every_command_has_an_example_and_every_option_a_description(runner):
+    import click
+
+    for path, cmd in _commands(main):
+        res = runner.invoke(main, [*path, "--help"])
+        assert res.exit_code == 0 and "Example:" in res.output, path
+        assert f"marinabench {' '.join(path)}" in res.output.split("Example:")[1], path
+        undocumented = [p.name for p in cmd.params if isinstance(p, click.Option) and not p.help]
+        assert not undocumented, (path, undocumented)
+
+
+def test_bench_layout_defaults_to_nominal():
+    for name in ("env", "selectors", "scaling"):
+        opt = next(p for p in main.commands["bench"].commands[name].params if p.name == "layout")
+        assert not opt.required and opt.default == "nominal", name
