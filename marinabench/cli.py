@@ -285,7 +285,7 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
     labels = {s.name for s in specs}
     for entry in manifest["config"]["selectors"]:  # policies used off their training site
         if entry["name"] in labels:
-            for line in filter(None, (entry.get("site_checks") or {}).values()):
+            for line in filter(None, [*(entry.get("site_checks") or {}).values(), entry.get("sim_version_check")]):
                 click.echo(line, err=True)
     if not tasks:
         click.echo(f"{out_dir}: every chunk is already done ({n_total} episodes); nothing to run")

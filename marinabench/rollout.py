@@ -31,7 +31,14 @@ from .geo import World, cached_world
 from .io import atomic_write_bytes, atomic_write_json, file_sha256, run_metadata
 from .routes import RouteSplit, cached_split, default_workers
 from .schema import STEP_SCHEMA, check_steps
-from .selectors import SelectorSpec, model_file, site_check, trained_on
+from .selectors import (
+    SelectorSpec,
+    model_file,
+    sim_version_check,
+    site_check,
+    trained_on,
+    trained_sim_version,
+)
 from .simulation import SIM_VERSION, Episode, SimConfig, Simulation, StepRecord
 
 DEFAULT_CHUNK_SIZE = 50
@@ -261,8 +268,11 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
                 except (ValueError, FileNotFoundError) as exc:
                     raise ConfigError(s.path, "", str(exc)) from None
             trained = trained_on(s.path)
+            trained_version = trained_sim_version(s.path)
             sites[s.name] = {"trained_on": trained,
-                             "site_checks": {w.spec.name: site_check(s.name, trained, w) for w in worlds}}
+                             "site_checks": {w.spec.name: site_check(s.name, trained, w) for w in worlds},
+                             "trained_sim_version": trained_version,
+                             "sim_version_check": sim_version_check(s.name, trained_version, SIM_VERSION)}
     config = {
         "sim_version": SIM_VERSION,
         "routes_dir": str(routes_dir),
@@ -284,7 +294,8 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
         differing = [k for k in MANIFEST_CONFIG_KEYS if old.get(k, 1 if k == "sim_version" else None) != config[k]]
         old_sel = {s["name"]: s for s in old.get("selectors", [])}
         def identity(sel):  # a model moved to another path is the same model; site checks are derived
-            return {k: v for k, v in sel.items() if k not in ("path", "trained_on", "site_checks")}
+            return {k: v for k, v in sel.items() if k not in ("path", "trained_on", "site_checks",
+                                                         "trained_sim_version", "sim_version_check")}
 
         differing += [f"selector {s['name']!r}" for s in config["selectors"]
                       if s["name"] in old_sel and identity(old_sel[s["name"]]) != identity(s)]

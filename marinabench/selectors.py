@@ -356,6 +356,28 @@ def trained_on(model_path: str | Path) -> dict | None:
     return {"layout": name, "path": None, "sha256": None, "sensors": None}
 
 
+def trained_sim_version(model_path: str | Path) -> int | None:
+    """The simulator version a policy was trained under (its run's ``config.yaml``; runs from
+    before the record are version 1), or None when there is no run config beside the model."""
+    import yaml
+
+    path = model_file(model_path).with_name("config.yaml")
+    if not path.is_file():
+        return None
+    try:
+        return int((yaml.safe_load(path.read_text()) or {}).get("sim_version", 1))
+    except (ValueError, TypeError, yaml.YAMLError) as exc:
+        raise ConfigError(path, "sim_version", f"unreadable ({exc})") from None
+
+
+def sim_version_check(label: str, trained_version: int | None, current: int) -> str | None:
+    """A note when policy ``label`` was trained under another simulator version than it runs on."""
+    if trained_version is None or trained_version == current:
+        return None
+    return (f"note: policy {label!r} was trained under simulator version {trained_version} and is evaluated "
+            f"under version {current} (the filter and sensors it learned from behave differently)")
+
+
 def site_check(label: str, trained: dict | None, world) -> str | None:
     """One line when policy ``label`` runs on another site than it was trained on, else None.
 

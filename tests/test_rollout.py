@@ -274,3 +274,14 @@ def test_behaviour_change_bumps_sim_version(tiny_routes, world):
     digest = _behaviour_digest(tiny_routes, world)
     assert SIM_DIGESTS.get(SIM_VERSION) == digest, (
         f"simulator output changed (digest {digest}); bump SIM_VERSION and record the digest in SIM_DIGESTS")
+
+
+def test_policy_trained_under_another_simulator_version_is_noted(tmp_path):
+    from marinabench.selectors import sim_version_check, trained_sim_version
+    from marinabench.simulation import SIM_VERSION
+
+    assert trained_sim_version("results/paper/policy") == 1  # trained before the version was recorded
+    note = sim_version_check("ig-rlss", 1, SIM_VERSION)
+    assert note.startswith("note:") and f"version {SIM_VERSION}" in note
+    assert sim_version_check("p", SIM_VERSION, SIM_VERSION) is None
+    assert trained_sim_version(tmp_path / "nothing.zip") is None
