@@ -1,7 +1,10 @@
-"""Small I/O helpers shared by every command: atomic writes, checksums, run metadata."""
+"""Small I/O helpers shared by every command: atomic writes, checksums, folder locks, run metadata."""
 
 from __future__ import annotations
 
+import contextlib
+import errno
+import fcntl
 import hashlib
 import json
 import os
@@ -12,6 +15,8 @@ import tempfile
 from datetime import UTC, datetime
 from importlib import metadata
 from pathlib import Path
+
+from .config import ConfigError
 
 #: Packages whose versions every manifest records.
 RECORDED_PACKAGES = ("marinabench", "numpy", "scipy", "pandas", "pyarrow", "shapely", "pyproj",
@@ -49,6 +54,54 @@ def file_sha256(path: str | Path) -> str:
         for block in iter(lambda: fh.read(1 << 20), b""):
             h.update(block)
     return h.hexdigest()
+
+
+LOCK_NAME = ".lock"
+"""The lock file a command holds in its output folder (``compare``, ``train``)."""
+
+
+class FolderInUseError(ConfigError):
+    """Another process holds the output folder's lock (a ConfigError: one line, exit code 2)."""
+
+    def __init__(self, folder: Path, pid: str, option: str):
+        super().__init__(folder, "", "in use")
+        self.args = (f"{folder} is in use by another marinabench process (pid {pid}); "
+                     f"wait for it or use another {option}",)
+
+    def __str__(self) -> str:
+        return self.args[0]
+
+
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C, after the command cleaned up; ``str()`` says what was kept and how to resume."""
+
+
+@contextlib.contextmanager
+def folder_lock(folder: str | Path, option: str = "--out"):
+    """Hold an exclusive, non-blocking ``flock`` on ``folder/.lock`` (created with the folder).
+
+    A second process is refused at once with :class:`FolderInUseError` naming the holder's pid.
+    The lock goes with the process (also when it is killed); the file itself stays.
+    """
+    folder = Path(folder)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        fd = os.open(folder / LOCK_NAME, os.O_RDWR | os.O_CREAT, 0o666)
+    except PermissionError as exc:
+        raise ConfigError(folder, "", f"cannot write here ({exc.strerror.lower()})") from None
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError as exc:
+            if exc.errno not in (errno.EWOULDBLOCK, errno.EACCES):
+                raise
+            pid = os.pread(fd, 32, 0).decode(errors="replace").strip() or "?"
+            raise FolderInUseError(folder, pid, option) from None
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+        yield
+    finally:
+        os.close(fd)  # releases the flock
 
 
 def git_commit(cwd: str | Path | None = None) -> str | None:

@@ -6,6 +6,18 @@ episodes batched in one :class:`~marinabench.simulation.Simulation` and writes o
 finished files, so an interrupted run resumes and loses nothing. The same task function runs in
 local worker processes (default) or on a Dask distributed cluster (``scheduler=ADDRESS``).
 
+Integrity: after its part file, a task writes (atomically) the chunk's *record*
+``_part-CCCCC.json`` beside it: row count, route ids, steps per route and the file's SHA-256
+(the leading ``_`` hides it from parquet readers). On resume every expected chunk is verified
+(:func:`verify_chunk`: checksum, row count, exactly the chunk's route ids, each episode exactly
+its route's number of 1 s samples); a bad chunk is reported in one line and recomputed. A part
+file without a record (written before records existed, or by a worker killed in between) is
+verified from its contents and then *adopted*: its record is written. ``stats report`` checks
+the same way (:func:`check_chunks`) that every layout × selector × chunk of the manifest is
+present and good. ``compare`` holds ``OUT/.lock`` (:func:`~marinabench.io.folder_lock`) while it
+plans and runs, so two processes never update one folder. On Ctrl-C the queued chunks are
+cancelled, the workers are killed (:mod:`marinabench.procs`) and finished chunks are kept.
+
 Every (layout, split, route) episode has one seed — the comparison's ``--seed`` — and its random
 streams are keyed by (seed, layout, split, route, sensor | tracker | selector), so all selectors
 see the same sensor draws on the same episodes.
@@ -13,9 +25,11 @@ see the same sensor draws on the same episodes.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import shutil
 import time
+from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
@@ -28,7 +42,8 @@ import pyarrow.parquet as pq
 
 from .config import ConfigError, to_mapping
 from .geo import World, cached_world
-from .io import atomic_write_bytes, atomic_write_json, file_sha256, run_metadata
+from .io import Interrupted, atomic_write_bytes, atomic_write_json, file_sha256, run_metadata
+from .procs import ignore_sigint, sigint_ignored, stop_pool
 from .routes import RouteSplit, cached_split, default_workers
 from .schema import STEP_SCHEMA, check_steps
 from .selectors import SelectorSpec
@@ -160,20 +175,154 @@ def run_task(task: RolloutTask) -> dict:
     episodes = [Episode.from_split(split, rid, task.seed, world) for rid in task.route_ids]
     meta = {"layout": task.layout_name, "selector": task.selector.name, "split": task.split, "seed": task.seed}
     table = run_episodes(world, episodes, selector, batch_size=len(episodes), meta=meta)
-    sink = pa.BufferOutputStream()
-    pq.write_table(table, sink, compression="zstd")
-    atomic_write_bytes(task.out_file, sink.getvalue().to_pybytes())
+    write_chunk(Path(task.out_file), table)
     return {"file": task.out_file, "rows": table.num_rows, "wall_s": time.perf_counter() - start,
             "layout": task.layout_name, "selector": task.selector.name}
 
 
+# ---------------------------------------------------------------------------------- chunk integrity
+RECORD_FORMAT = 1
+"""Version of the chunk record (``_part-CCCCC.json``)."""
+
+
+def chunk_path(out_dir: str | Path, layout: str, selector: str, index: int) -> Path:
+    """Where chunk ``index`` of (layout, selector) lives in a comparison folder."""
+    return Path(out_dir) / "steps" / f"layout={layout}" / f"selector={selector}" / f"part-{index:05d}.parquet"
+
+
+def record_path(part: str | Path) -> Path:
+    """The record of a part file: ``_part-CCCCC.json`` in the same folder."""
+    part = Path(part)
+    return part.with_name(f"_{part.stem}.json")
+
+
+def _record(part: Path, route_ids, steps, sha256: str) -> dict:
+    return {"format_version": RECORD_FORMAT, "file": part.name, "rows": int(sum(int(n) for n in steps)),
+            "route_ids": [int(r) for r in route_ids], "steps": [int(n) for n in steps], "sha256": sha256}
+
+
+def write_chunk(part: Path, table: pa.Table) -> dict:
+    """Write a chunk's parquet file, then its record, each atomically; returns the record."""
+    record_path(part).unlink(missing_ok=True)  # never leave an old record beside a new file
+    sink = pa.BufferOutputStream()
+    pq.write_table(table, sink, compression="zstd")
+    data = sink.getvalue().to_pybytes()
+    atomic_write_bytes(part, data)
+    ids, counts = np.unique(table["route_id"].to_numpy(), return_counts=True)
+    rec = _record(part, ids, counts, hashlib.sha256(data).hexdigest())
+    atomic_write_json(record_path(part), rec)
+    return rec
+
+
+def route_steps(split: RouteSplit) -> dict[int, int]:
+    """Steps (1 s samples) of each route of a split: what each episode must log."""
+    r = split.routes
+    return dict(zip(r["route_id"].astype(int).tolist(), r["n_samples"].astype(int).tolist()))
+
+
+@dataclass(frozen=True)
+class ChunkCheck:
+    """The verdict on one expected chunk."""
+
+    layout: str
+    selector: str
+    index: int
+    path: Path
+    problem: str | None
+    """None when good; else ``"missing"`` or ``"damaged (why)"``."""
+    record: dict | None = None
+    adopt: bool = False
+    """Good, but without a record (written by an older version): the record is ``record``."""
+
+
+def verify_chunk(part: Path, route_ids: Sequence[int], n_steps: Mapping[int, int] | None
+                 ) -> tuple[str | None, dict | None, bool]:
+    """Check a part file; returns ``(problem, record, adopt)`` (see :class:`ChunkCheck`).
+
+    With a record: checksum, row count (parquet footer), route ids, steps per route. Without:
+    the file is read (``route_id`` column) and the same facts are checked from its contents.
+    ``n_steps`` (route id → steps) may be None when the route files are not at hand.
+    """
+    if not part.exists():
+        return "missing", None, False
+    rec_file = record_path(part)
+    adopt = not rec_file.exists()
+    try:
+        if adopt:
+            col = pq.read_table(part, columns=["route_id"])["route_id"].to_numpy()
+            ids, counts = np.unique(col, return_counts=True)
+            rec = _record(part, ids, counts, file_sha256(part))
+        else:
+            try:
+                rec = json.loads(rec_file.read_text())
+                rows, ids, counts, sha = int(rec["rows"]), rec["route_ids"], rec["steps"], rec["sha256"]
+            except (ValueError, KeyError, TypeError):
+                return "damaged (unreadable record)", None, False
+            if file_sha256(part) != sha:
+                return "damaged (checksum)", None, False
+            if pq.read_metadata(part).num_rows != rows or sum(counts) != rows:
+                return "damaged (row count)", None, False
+    except (pa.ArrowException, OSError):
+        return "damaged (unreadable parquet)", None, False
+    if [int(i) for i in ids] != [int(r) for r in route_ids]:
+        return "damaged (wrong routes)", None, False
+    if n_steps is not None and any(n_steps.get(int(i)) != int(n) for i, n in zip(ids, counts)):
+        return "damaged (steps per episode)", None, False
+    return None, rec, adopt
+
+
+def expected_chunks(out_dir: str | Path, config: Mapping, layouts: Sequence[str] | None = None,
+                    selectors: Sequence[str] | None = None) -> list[tuple[str, str, int, list[int], Path]]:
+    """Every chunk a comparison's manifest ``config`` calls for: (layout, selector, index, ids, path)."""
+    route_ids, size = list(config["route_ids"]), int(config["chunk_size"])
+    layouts = list(config["layouts"]) if layouts is None else layouts
+    selectors = [s["name"] for s in config["selectors"]] if selectors is None else selectors
+    return [(lay, sel, c, route_ids[k:k + size], chunk_path(out_dir, lay, sel, c))
+            for lay in layouts for sel in selectors for c, k in enumerate(range(0, len(route_ids), size))]
+
+
+def check_chunks(out_dir: str | Path, config: Mapping, n_steps: Mapping[int, int] | None,
+                 layouts: Sequence[str] | None = None, selectors: Sequence[str] | None = None) -> list[ChunkCheck]:
+    """:func:`verify_chunk` on every chunk of :func:`expected_chunks`."""
+    out = []
+    for lay, sel, c, ids, path in expected_chunks(out_dir, config, layouts, selectors):
+        problem, rec, adopt = verify_chunk(path, ids, n_steps)
+        out.append(ChunkCheck(lay, sel, c, path, problem, rec, adopt))
+    return out
+
+
+def describe_problems(checks: Sequence[ChunkCheck]) -> str:
+    """One line naming every missing or damaged chunk, grouped by layout and selector."""
+    groups: dict[tuple[str, str], list[ChunkCheck]] = {}
+    for c in checks:
+        if c.problem is not None:
+            groups.setdefault((c.layout, c.selector), []).append(c)
+    parts = []
+    for (lay, sel), bad in groups.items():
+        missing = [str(c.index) for c in bad if c.problem == "missing"]
+        what = ([f"chunk{'s' if len(missing) > 1 else ''} {','.join(missing)} missing"] if missing else [])
+        what += [f"{c.path.stem} {c.problem}" for c in bad if c.problem != "missing"]
+        parts.append(f"layout={lay} selector={sel} " + ", ".join(what))
+    return "; ".join(parts)
+
+
 # ---------------------------------------------------------------------------------- execution
+def _remove_temp_files(tasks: list[RolloutTask]) -> None:
+    """Delete the temporary files that killed workers may have left for ``tasks``."""
+    for t in tasks:
+        part = Path(t.out_file)
+        for name in (part.name, record_path(part).name):
+            for tmp in part.parent.glob(f".{name}.*.tmp"):
+                tmp.unlink(missing_ok=True)
+
+
 def _run_local(tasks: list[RolloutTask], workers: int, on_done) -> None:
     attempts = {t.out_file: 0 for t in tasks}
     pending = list(tasks)
     while pending:
         retry = []
-        with ProcessPoolExecutor(max_workers=workers) as pool:
+        pool = ProcessPoolExecutor(max_workers=workers, initializer=ignore_sigint)
+        try:
             futures = {pool.submit(run_task, t): t for t in pending}
             for fut in as_completed(futures):
                 task = futures[fut]
@@ -185,6 +334,12 @@ def _run_local(tasks: list[RolloutTask], workers: int, on_done) -> None:
                         raise RuntimeError(f"task {task.out_file} failed {attempts[task.out_file]} times "
                                            "(worker died)") from None
                     retry.append(task)
+        except BaseException:  # Ctrl-C or a failure: cancel the queue, kill the workers, never wait
+            stop_pool(pool)
+            with sigint_ignored():
+                _remove_temp_files(pending)
+            raise
+        pool.shutdown(wait=True)
         pending = retry
 
 
@@ -199,12 +354,21 @@ def _run_dask(tasks: list[RolloutTask], scheduler: str, on_done) -> None:
 
     with Client(scheduler, timeout="30s") as client:
         futures = client.map(run_task, tasks, retries=TASK_RETRIES, pure=False)
-        for fut in dask_completed(futures):
-            on_done(fut.result())
+        try:
+            for fut in dask_completed(futures):
+                on_done(fut.result())
+        except KeyboardInterrupt:
+            with sigint_ignored():
+                client.cancel(futures)  # running tasks finish on their workers (atomic writes)
+            raise
 
 
 def execute(tasks: list[RolloutTask], workers: int = 1, scheduler: str | None = None, progress: bool = True) -> list[dict]:
-    """Run ``tasks`` (serially, on a process pool, or on a Dask cluster) with a progress bar."""
+    """Run ``tasks`` (serially, on a process pool, or on a Dask cluster) with a progress bar.
+
+    On Ctrl-C, raises :class:`~marinabench.io.Interrupted` (``.done``: the summaries of the chunks
+    finished, which are kept) once the pending work is cancelled.
+    """
     from tqdm.auto import tqdm
 
     done: list[dict] = []
@@ -222,16 +386,26 @@ def execute(tasks: list[RolloutTask], workers: int = 1, scheduler: str | None = 
             _run_serial(tasks, on_done)
         else:
             _run_local(tasks, workers, on_done)
+    except KeyboardInterrupt:
+        exc = Interrupted(f"interrupted: {len(done)}/{len(tasks)} chunk(s) done")
+        exc.done = done
+        raise exc from None
     finally:
-        bar.close()
+        with sigint_ignored():
+            bar.close()
     return done
 
 
 # ---------------------------------------------------------------------------------- comparison
 def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: str, n_routes: int | None,
                     selectors: list[SelectorSpec], seed: int, eig_draws: int = 4,
-                    chunk_size: int = DEFAULT_CHUNK_SIZE, overwrite: bool = False) -> tuple[list[RolloutTask], dict]:
-    """Validate inputs, write/check the manifest, and list the tasks still to run."""
+                    chunk_size: int = DEFAULT_CHUNK_SIZE, overwrite: bool = False,
+                    log: Callable[[str], None] | None = None) -> tuple[list[RolloutTask], dict]:
+    """Validate inputs, write/check the manifest, verify finished chunks, list the tasks still to run.
+
+    A damaged chunk is reported through ``log`` (one line), deleted and planned again; a good
+    chunk without a record is adopted (its record written). Call it holding the folder's lock.
+    """
     out_dir = Path(out_dir)
     split_obj = RouteSplit(routes_dir, split)
     route_ids = [int(r) for r in split_obj.route_ids]
@@ -290,16 +464,28 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
         shutil.rmtree(out_dir / "steps", ignore_errors=True)
     manifest = {"kind": "marinabench.compare", "format_version": 1, "config": config, **run_metadata()}
     atomic_write_json(manifest_path, manifest)
-    tasks = []
-    for w in worlds:
-        for s in selectors:
-            for c, k in enumerate(range(0, len(route_ids), chunk_size)):
-                out_file = out_dir / "steps" / f"layout={w.spec.name}" / f"selector={s.name}" / f"part-{c:05d}.parquet"
-                if out_file.exists():
-                    continue
-                tasks.append(RolloutTask(str(w.source), w.spec.name, str(routes_dir), split,
-                                         tuple(route_ids[k:k + chunk_size]), int(seed), s, eig_draws, c,
-                                         str(out_file)))
+    tasks, adopted = [], 0
+    layout_names = [w.spec.name for w in worlds]
+    for chunk in check_chunks(out_dir, config, route_steps(split_obj), layout_names, [s.name for s in selectors]):
+        if chunk.problem is None:
+            if chunk.adopt:
+                atomic_write_json(record_path(chunk.path), chunk.record)
+                adopted += 1
+            continue
+        if chunk.problem != "missing":
+            if log:
+                log(f"{chunk.path}: {chunk.problem}; recomputing it")
+            chunk.path.unlink(missing_ok=True)
+            record_path(chunk.path).unlink(missing_ok=True)
+        w = worlds[layout_names.index(chunk.layout)]
+        spec = next(s for s in selectors if s.name == chunk.selector)
+        k = chunk.index * chunk_size
+        tasks.append(RolloutTask(str(w.source), w.spec.name, str(routes_dir), split,
+                                 tuple(route_ids[k:k + chunk_size]), int(seed), spec, eig_draws, chunk.index,
+                                 str(chunk.path)))
+    if adopted and log:
+        log(f"{out_dir}: adopted {adopted} chunk(s) written without a record (verified: readable, "
+            "route ids, steps per episode)")
     return tasks, manifest
 
 
@@ -308,17 +494,41 @@ def _model_file(path: str) -> Path:
     return p / "best_model.zip" if p.is_dir() else p
 
 
-def read_steps(out_dir: str | Path, columns: list[str] | None = None, filter_expr=None) -> pa.Table:
-    """Read a comparison's step logs (all layouts and selectors), checked against the schema."""
+def read_steps(out_dir: str | Path, columns: list[str] | None = None, filter_expr=None,
+               files: Sequence[str | Path] | None = None) -> pa.Table:
+    """Read a comparison's step logs (all layouts and selectors, or only ``files``), checked
+    against the schema; an unreadable or foreign part file is a one-line ConfigError naming it."""
     steps = Path(out_dir) / "steps"
-    if not steps.is_dir() or not any(steps.rglob("*.parquet")):
-        raise ConfigError(out_dir, "", "no step logs here (expected steps/layout=*/selector=*/part-*.parquet); "
-                          "run `marinabench compare` first")
-    dataset = ds.dataset(str(steps), format="parquet", partitioning="hive")
-    table = dataset.to_table(columns=columns, filter=filter_expr)
+    if files is None:
+        if not steps.is_dir() or not any(steps.rglob("*.parquet")):
+            raise ConfigError(out_dir, "", "no step logs here (expected steps/layout=*/selector=*/part-*.parquet); "
+                              "run `marinabench compare` first")
+        files = sorted(steps.rglob("part-*.parquet"))
+    elif not files:
+        raise ConfigError(out_dir, "", "no complete chunk to read")
+    try:
+        dataset = ds.dataset([str(f) for f in files], format="parquet", partitioning="hive",
+                             partition_base_dir=str(steps))
+        table = dataset.to_table(columns=columns, filter=filter_expr)
+    except (pa.ArrowException, OSError) as exc:
+        raise _unreadable(files, exc) from None
     if columns is None:
         table = check_steps(table, str(steps))
     return table
 
 
-__all__ = ["default_workers", "execute", "plan_comparison", "read_steps", "run_episodes", "run_task"]
+def _unreadable(files: Sequence[str | Path], exc: Exception) -> ConfigError:
+    """The ConfigError for a failed read: the first file that is no parquet or has another schema."""
+    for f in files:
+        try:
+            schema = pq.read_schema(f)
+        except (pa.ArrowException, OSError) as err:
+            return ConfigError(f, "", f"not a readable parquet file ({str(err).splitlines()[0]})")
+        if not schema.equals(FILE_SCHEMA):
+            return ConfigError(f, "", "not a step log of this version (its columns or types differ)")
+    return ConfigError(Path(files[0]).parent, "", f"cannot read the step logs ({str(exc).splitlines()[0]})")
+
+
+__all__ = ["ChunkCheck", "check_chunks", "chunk_path", "default_workers", "describe_problems", "execute",
+           "expected_chunks", "plan_comparison", "read_steps", "record_path", "run_episodes", "run_task",
+           "verify_chunk", "write_chunk"]

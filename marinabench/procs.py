@@ -1,0 +1,56 @@
+"""Process pools that stop at once on Ctrl-C.
+
+Workers ignore SIGINT (:func:`ignore_sigint` as, or inside, the pool initializer), so a Ctrl-C
+reaches only the main process. The main process catches ``KeyboardInterrupt`` and calls
+:func:`stop_pool`: queued work is cancelled, the workers are terminated (killed if they linger)
+and every join is bounded, so neither the first nor a second Ctrl-C can leave it waiting.
+"""
+
+from __future__ import annotations
+
+import signal
+import threading
+from concurrent.futures import ProcessPoolExecutor
+
+STOP_TIMEOUT_S = 3.0
+"""How long :func:`stop_pool` waits for terminated workers before killing them."""
+
+
+def ignore_sigint(*_args) -> None:
+    """Pool initializer: this worker ignores Ctrl-C (the main process handles it)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+class sigint_ignored:
+    """Context manager: Ctrl-C is ignored inside (main thread only; a no-op elsewhere)."""
+
+    def __enter__(self):
+        self.old = None
+        if threading.current_thread() is threading.main_thread():
+            self.old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+        return self
+
+    def __exit__(self, *exc):
+        if self.old is not None:
+            signal.signal(signal.SIGINT, self.old)
+        return False
+
+
+def stop_pool(pool: ProcessPoolExecutor, timeout_s: float = STOP_TIMEOUT_S) -> None:
+    """Cancel ``pool``'s queued work and end its workers now; returns within about ``2 * timeout_s``."""
+    with sigint_ignored():  # a second Ctrl-C must not interrupt the cleanup half-way
+        procs = list((getattr(pool, "_processes", None) or {}).values())
+        pool.shutdown(wait=False, cancel_futures=True)
+        for p in procs:
+            p.terminate()
+        for p in procs:
+            p.join(timeout_s)
+            if p.is_alive():
+                p.kill()
+                p.join(1.0)
+        manager = getattr(pool, "_executor_manager_thread", None)
+        if manager is not None:
+            manager.join(timeout_s)
+
+
+__all__ = ["ignore_sigint", "sigint_ignored", "stop_pool"]
