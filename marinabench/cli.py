@@ -29,10 +29,36 @@ def translate_errors(func):
     def wrapper(*args, **kwargs):
         try:
             return func(*args, **kwargs)
-        except (ConfigError, FileExistsError, FileNotFoundError) as exc:
+        except (ConfigError, FileExistsError, FileNotFoundError, PermissionError) as exc:
             raise InputError(str(exc)) from None
 
     return wrapper
+
+
+INTERRUPTED_EXIT_CODE = 130
+"""Exit code after Ctrl-C (128 + SIGINT), as a shell reports it."""
+
+
+def on_interrupt(fallback: str):
+    """Ctrl-C: print one line (the command's own, else ``fallback``) and exit with code 130."""
+
+    def decorate(func):
+        @functools.wraps(func)
+        def wrapper(*args, **kwargs):
+            from .io import Interrupted
+
+            try:
+                return func(*args, **kwargs)
+            except Interrupted as exc:
+                message = str(exc)
+            except KeyboardInterrupt:
+                message = fallback.format(**kwargs)
+            click.echo(message, err=True)
+            sys.exit(INTERRUPTED_EXIT_CODE)
+
+        return wrapper
+
+    return decorate
 
 
 def _layout_option(multiple: bool = False):
@@ -121,6 +147,7 @@ def layout_perturb(layout, n_layouts, seed, out_dir, overwrite):
               help="Output folder, e.g. routes/nominal.")
 @_overwrite_option()
 @click.option("--quiet", is_flag=True, help="No progress bar.")
+@on_interrupt("interrupted: nothing written to {out_dir}")
 @translate_errors
 def gen_routes(layout, n_train, n_val, n_test, seed, settings_path, workers, out_dir, overwrite, quiet):
     """Generate train/val/test route splits through the layout's open sea.
@@ -193,15 +220,18 @@ def routes_info(routes_dir, split, layout):
               help="Output folder, e.g. results/compare/NAME.")
 @_overwrite_option()
 @click.option("--quiet", is_flag=True, help="No progress bar.")
+@on_interrupt("interrupted: finished chunks are kept in {out_dir}; rerun the same command to resume")
 @translate_errors
 def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws, chunk_size, workers, scheduler,
             out_dir, overwrite, quiet):
     """Run selectors on the same episodes (matched seeds) and log every step to parquet.
 
-    Writes OUT/steps/layout=L/selector=S/part-*.parquet and OUT/manifest.json. Rerunning the
-    same command resumes: finished chunks are skipped. Several --layout values evaluate the
-    same routes on each layout (zero-shot perturbation study).
+    Writes OUT/steps/layout=L/selector=S/part-*.parquet (each with a _part-*.json record: rows,
+    route ids, checksum) and OUT/manifest.json. Rerunning the same command resumes: finished
+    chunks are verified and skipped, damaged ones recomputed. OUT/.lock keeps a second process
+    out. Several --layout values evaluate the same routes on each layout (zero-shot study).
     """
+    from .io import Interrupted, folder_lock
     from .rollout import default_workers, execute, plan_comparison
     from .selectors import SelectorSpec
 
@@ -210,13 +240,21 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
     except ValueError as exc:
         raise InputError(f"--selectors: {exc}") from None
     start = time.perf_counter()
-    tasks, manifest = plan_comparison(Path(out_dir), list(layout), routes_dir, split, n_routes, specs, seed,
-                                      eig_draws=eig_draws, chunk_size=chunk_size, overwrite=overwrite)
-    n_total = len(manifest["config"]["route_ids"]) * len(specs) * len(layout)
-    if not tasks:
-        click.echo(f"{out_dir}: every chunk is already done ({n_total} episodes); nothing to run")
-        return
-    done = execute(tasks, workers=workers or default_workers(), scheduler=scheduler, progress=not quiet)
+    with folder_lock(out_dir):
+        tasks, manifest = plan_comparison(Path(out_dir), list(layout), routes_dir, split, n_routes, specs, seed,
+                                          eig_draws=eig_draws, chunk_size=chunk_size, overwrite=overwrite,
+                                          log=lambda line: click.echo(line, err=True))
+        n_total = len(manifest["config"]["route_ids"]) * len(specs) * len(layout)
+        if not tasks:
+            click.echo(f"{out_dir}: every chunk is already done ({n_total} episodes); nothing to run")
+            return
+        try:
+            done = execute(tasks, workers=workers or default_workers(), scheduler=scheduler, progress=not quiet)
+        except Interrupted as exc:
+            n_chunks = -(-len(manifest["config"]["route_ids"]) // chunk_size) * len(specs) * len(layout)
+            n_done = n_chunks - len(tasks) + len(exc.done)
+            raise Interrupted(f"interrupted: {n_done}/{n_chunks} chunks done, kept in {out_dir}; "
+                              "rerun the same command to resume") from None
     rows = sum(d["rows"] for d in done)
     click.echo(f"wrote {len(done)} chunk(s), {rows} step rows, to {out_dir}/steps in "
                f"{time.perf_counter() - start:.1f} s")
@@ -235,12 +273,14 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
 @click.option("--resume", is_flag=True, help="Continue an interrupted run from its last checkpoint.")
 @_overwrite_option()
 @click.option("--quiet", is_flag=True, help="No progress bar.")
+@on_interrupt("interrupted before training started; nothing new saved in {out_dir}")
 @translate_errors
 def train_cmd(layout, routes_dir, config, total_steps, n_envs, seed, out_dir, resume, overwrite, quiet):
     """Train a PPO sensor-selection policy on the batched vector env.
 
     Validation rollouts (fixed routes and seeds) every eval_every_steps keep the model with the
-    lowest observable-region RMSE as OUT/best_model.zip (+ best_model_vecnormalize.pkl).
+    lowest observable-region RMSE as OUT/best_model.zip (+ best_model_vecnormalize.pkl). Ctrl-C
+    saves OUT/last_model.zip; --resume continues from it. OUT/.lock keeps a second process out.
     """
     import dataclasses
 
@@ -285,17 +325,23 @@ def _margin_option(name: str, default: float, what: str):
 @_margin_option("lost", 2.0, "Equivalence / non-inferiority margin for lost-track share, percentage points.")
 @_margin_option("layout", 1.0, "Layout-sensitivity non-inferiority margin on ΔRMSE, m.")
 @click.option("--nominal", default="nominal", show_default=True, help="Reference layout name.")
+@click.option("--allow-incomplete", is_flag=True,
+              help="Report on the good chunks when some are missing or damaged (said at the top of report.md).")
 @_overwrite_option()
 @translate_errors
 def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_margin, layout_margin, nominal,
-                 overwrite):
-    """Write report.md, CSV and LaTeX tables and PNG figures for a comparison."""
+                 allow_incomplete, overwrite):
+    """Write report.md, CSV and LaTeX tables and PNG figures for a comparison.
+
+    Refuses (exit 2) a comparison with a chunk missing or damaged, naming them in one line,
+    unless --allow-incomplete.
+    """
     from .report import build_report
 
     path = build_report(compare_dir, out_dir, candidate=candidate,
                         baselines=[b.strip() for b in baselines.split(",")] if baselines else None,
                         margins={"rmse_m": rmse_margin, "lost_pct": lost_margin}, nominal=nominal,
-                        overwrite=overwrite, layout_margin_m=layout_margin)
+                        overwrite=overwrite, layout_margin_m=layout_margin, allow_incomplete=allow_incomplete)
     click.echo(f"wrote {path / 'report.md'}" if path.is_dir() else f"wrote {path}")
 
 

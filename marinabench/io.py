@@ -81,9 +81,11 @@ def folder_lock(folder: str | Path, option: str = "--out"):
     """Hold an exclusive, non-blocking ``flock`` on ``folder/.lock`` (created with the folder).
 
     A second process is refused at once with :class:`FolderInUseError` naming the holder's pid.
-    The lock goes with the process (also when it is killed); the file itself stays.
+    The lock goes with the process (also when it is killed); the file itself stays, unless the
+    folder was created here and holds nothing else at the end (a refused command leaves no folder).
     """
     folder = Path(folder)
+    created = not folder.exists()
     try:
         folder.mkdir(parents=True, exist_ok=True)
         fd = os.open(folder / LOCK_NAME, os.O_RDWR | os.O_CREAT, 0o666)
@@ -101,6 +103,9 @@ def folder_lock(folder: str | Path, option: str = "--out"):
         os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
         yield
     finally:
+        if created and [p.name for p in folder.iterdir()] == [LOCK_NAME]:
+            (folder / LOCK_NAME).unlink(missing_ok=True)
+            folder.rmdir()
         os.close(fd)  # releases the flock
 
 

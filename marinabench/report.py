@@ -47,7 +47,7 @@ import pandas as pd
 from marinabench import figures, flops, metrics, stats
 from marinabench.config import ConfigError
 from marinabench.io import atomic_write_bytes, atomic_write_json, run_metadata
-from marinabench.rollout import read_steps
+from marinabench.rollout import check_chunks, describe_problems, read_steps, route_steps
 
 __all__ = ["REPORT_FILES", "Comparison", "build_report", "comparison_flops", "load_comparison"]
 
@@ -278,6 +278,8 @@ class Comparison:
     sensor_kinds: list[str]
     notes: list[str] = field(default_factory=list)
     """Caveats for the report (what could not be found, what was assumed)."""
+    incomplete: str | None = None
+    """What is missing or damaged (one line) when the report was allowed to be incomplete."""
 
     @property
     def config(self) -> dict:
@@ -296,11 +298,41 @@ class Comparison:
         return int(self.config.get("eig_draws", 4))
 
 
-def load_comparison(compare_dir: str | Path, nominal: str = "nominal") -> Comparison:
+def verified_chunks(compare_dir: Path, manifest: dict, allow_incomplete: bool = False
+                    ) -> tuple[list[Path] | None, str | None]:
+    """The part files to read: every chunk the manifest calls for, verified
+    (:func:`marinabench.rollout.check_chunks`). Returns ``(files, problems)``; ``files`` is None
+    when the manifest cannot say (none, or an old one). A missing or damaged chunk is a ConfigError
+    naming them all in one line, unless ``allow_incomplete`` (then only good chunks are read)."""
+    cfg = manifest.get("config", {})
+    if not all(k in cfg for k in ("route_ids", "chunk_size", "layouts", "selectors")):
+        return None, None
+    from marinabench.routes import RouteSplit
+
+    n_steps = None
+    routes = _resolve(cfg.get("routes_dir"), compare_dir)
+    if routes is not None:
+        try:
+            n_steps = route_steps(RouteSplit(routes, cfg.get("split", "test"), verify=False))
+        except (ConfigError, OSError, KeyError):
+            n_steps = None  # without the route files, steps per episode are checked from records only
+    checks = check_chunks(compare_dir, cfg, n_steps)
+    problems = describe_problems(checks) or None
+    if problems and not allow_incomplete:
+        raise ConfigError(compare_dir, "", f"incomplete comparison: {problems}")
+    return [c.path for c in checks if c.problem is None], problems
+
+
+def load_comparison(compare_dir: str | Path, nominal: str = "nominal", allow_incomplete: bool | None = None
+                    ) -> Comparison:
     """Read a comparison folder (logs, manifest, reference layout); ConfigError without logs, or
-    with several layouts none of which is named ``nominal``."""
+    with several layouts none of which is named ``nominal``. With ``allow_incomplete`` False or
+    True, the chunks are first checked against the manifest (:func:`verified_chunks`)."""
     compare_dir = Path(compare_dir)
-    steps = read_steps(compare_dir).to_pandas()  # ConfigError when there are no logs
+    files, incomplete = None, None
+    if allow_incomplete is not None:
+        files, incomplete = verified_chunks(compare_dir, _read_manifest(compare_dir), allow_incomplete)
+    steps = read_steps(compare_dir, files=files).to_pandas()  # ConfigError when there are no logs
     for c in ("layout", "selector", "split"):
         steps[c] = steps[c].astype(str)
     manifest = _read_manifest(compare_dir)
@@ -332,7 +364,7 @@ def load_comparison(compare_dir: str | Path, nominal: str = "nominal") -> Compar
         sensor_names = [f"sensor {k}" for k in range(n)]
         sensor_kinds = ["camera"] * n
     return Comparison(compare_dir, steps, manifest, layouts, ref, specs, world, sensor_names,
-                      sensor_kinds, notes)
+                      sensor_kinds, notes, incomplete)
 
 
 def comparison_flops(comparison: Comparison | str | Path, nominal: str = "nominal"
@@ -372,6 +404,7 @@ def build_report(
     layout_margin_m: float = 1.0,
     alpha: float = 0.05,
     example_route: int | None = None,
+    allow_incomplete: bool = False,
 ) -> Path:
     """Build the report of one comparison folder.
 
@@ -399,6 +432,9 @@ def build_report(
         Level of the tests (Holm, TOST, non-inferiority).
     example_route : int, optional
         Route drawn on the map (default: the comparison's first route).
+    allow_incomplete : bool
+        Build the report from the good chunks when some are missing or damaged (said at the top
+        of report.md and in its manifest) instead of refusing.
 
     Returns
     -------
@@ -408,13 +444,14 @@ def build_report(
     Raises
     ------
     ConfigError
-        No step logs in ``compare_dir``; an unknown candidate/baseline; several layouts without
+        No step logs in ``compare_dir``; a chunk of the manifest missing or damaged (unless
+        ``allow_incomplete``); an unknown candidate/baseline; several layouts without
         ``nominal``; an output folder that overlaps the comparison.
     FileExistsError
         ``out_dir`` already holds files and ``overwrite`` is False.
     """
     compare_dir = Path(compare_dir)
-    comp = load_comparison(compare_dir, nominal)  # ConfigError without logs
+    comp = load_comparison(compare_dir, nominal, allow_incomplete)  # ConfigError without logs
     out_dir = Path(out_dir) if out_dir is not None else compare_dir / "report"
     _check_out_dir(out_dir, compare_dir, overwrite)
     candidate, baselines = _choose(comp, candidate, baselines)
@@ -438,7 +475,9 @@ def build_report(
                 "margins": {k: v if np.isscalar(v) else list(v) for k, v in margins.items()},
                 "nominal": comp.reference, "layout_margin_m": layout_margin_m,
                 "alpha": alpha, "example_route": files["example_route"],
+                "allow_incomplete": allow_incomplete,
             },
+            "incomplete": comp.incomplete,
             "source": {k: manifest.get(k) for k in ("created_utc", "command", "git_commit")}
             | {"routes_dir": cfg.get("routes_dir"), "split": cfg.get("split"),
                "seed": cfg.get("seed")},
@@ -501,6 +540,9 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
     # ---- header and provenance
     title = Path(compare_dir).resolve().name
     w.text(f"# marinabench report: {title}")
+    if comp.incomplete:
+        w.text(f"> **WARNING: INCOMPLETE COMPARISON** (built with `--allow-incomplete`): "
+               f"{comp.incomplete}. Every number below covers only the chunks that are present and good.")
     n_ep = counts[counts["layout"] == ref]["n_episodes"]
     route_ids = cfg.get("route_ids") or []
     prov = [

@@ -254,6 +254,9 @@ _WORKER: dict = {}
 
 
 def _init_worker(layout_path: str, settings: dict) -> None:
+    from .procs import ignore_sigint
+
+    ignore_sigint()  # Ctrl-C is the main process's to handle
     world = World.load(layout_path)
     _WORKER["gen"] = RouteGenerator(world, from_mapping(RouteSettings, settings))
 
@@ -278,23 +281,67 @@ def generate_split_routes(world: World, settings: RouteSettings, split: str, n: 
             out.extend(gen.generate(i, s) for i, s in chunk)
             bar.update(len(chunk))
     else:
-        with ProcessPoolExecutor(workers, initializer=_init_worker,
-                                 initargs=(str(world.source), to_mapping(settings))) as pool:
+        from .procs import stop_pool
+
+        pool = ProcessPoolExecutor(workers, initializer=_init_worker,
+                                   initargs=(str(world.source), to_mapping(settings)))
+        try:
             for routes in pool.map(_generate_chunk, chunks):
                 out.extend(routes)
                 bar.update(len(routes))
+        except BaseException:  # Ctrl-C or a failure: cancel the rest and kill the workers at once
+            stop_pool(pool)
+            raise
+        pool.shutdown(wait=True)
     bar.close()
     return out
 
 
 def write_splits(out_dir: Path, world: World, settings: RouteSettings, counts: dict[str, int], seed: int,
                  workers: int = 1, overwrite: bool = False, progress: bool = True) -> dict:
-    """Generate and write every split in ``counts`` to ``out_dir``; returns the manifest."""
+    """Generate and write every split in ``counts`` to ``out_dir``; returns the manifest.
+
+    Files are written into a temporary folder beside ``out_dir`` that replaces it at the end, so
+    an interrupted or failed run leaves neither an empty nor a partial route folder.
+    """
+    import shutil
+    import tempfile
+
     out_dir = Path(out_dir)
     manifest_path = out_dir / "manifest.json"
     if manifest_path.exists() and not overwrite:
         raise FileExistsError(f"{out_dir} already holds a route split (pass --overwrite to replace it)")
-    out_dir.mkdir(parents=True, exist_ok=True)
+    out_dir.parent.mkdir(parents=True, exist_ok=True)
+    stage = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", suffix=".tmp", dir=out_dir.parent))
+    try:
+        manifest = _write_splits(stage, world, settings, counts, seed, workers, progress)
+        _replace_folder(stage, out_dir)
+    except BaseException:
+        shutil.rmtree(stage, ignore_errors=True)
+        raise
+    return manifest
+
+
+def _replace_folder(stage: Path, out_dir: Path) -> None:
+    """Put the finished ``stage`` folder in place of ``out_dir`` (its manifest last)."""
+    import shutil
+
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(stage, 0o777 & ~umask)  # mkdtemp creates 0700
+    if not out_dir.exists() or (out_dir.is_dir() and not any(out_dir.iterdir())):
+        if out_dir.exists():
+            out_dir.rmdir()
+        stage.rename(out_dir)
+        return
+    for p in sorted(stage.iterdir(), key=lambda p: p.name == "manifest.json"):  # into a non-empty folder
+        os.replace(p, out_dir / p.name)
+    shutil.rmtree(stage, ignore_errors=True)
+
+
+def _write_splits(out_dir: Path, world: World, settings: RouteSettings, counts: dict[str, int], seed: int,
+                  workers: int, progress: bool) -> dict:
+    manifest_path = out_dir / "manifest.json"
     files, summary = {}, {}
     for split, n in counts.items():
         if n <= 0:

@@ -245,7 +245,20 @@ def evaluate_and_checkpoint(model, run: Path, evaluator, state: dict, logger) ->
 # ----------------------------------------------------------------------------- entry point
 def train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int = 0, resume: bool = False,
           overwrite: bool = False, quiet: bool = False) -> dict:
-    """Train (or resume) a PPO policy; returns the final state (best RMSE, timesteps, wall time)."""
+    """Train (or resume) a PPO policy; returns the final state (best RMSE, timesteps, wall time).
+
+    Holds ``out/.lock`` throughout (a second process on the same run folder is refused). On
+    Ctrl-C the current model is saved as the last checkpoint and
+    :class:`~marinabench.io.Interrupted` says how to resume.
+    """
+    from .io import folder_lock
+
+    with folder_lock(out):
+        return _train(layout, routes, cfg, Path(out), seed, resume, overwrite, quiet)
+
+
+def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, resume: bool, overwrite: bool,
+           quiet: bool) -> dict:
     import shutil
 
     import torch
@@ -256,12 +269,16 @@ def train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int = 0, 
     from .geo import World
     from .io import atomic_write_bytes, atomic_write_json, run_metadata
 
-    out = Path(out)
+    from .io import LOCK_NAME, Interrupted
+    from .procs import sigint_ignored
+
     cfg_path = out / "config.yaml"
-    if out.exists() and any(out.iterdir()) and not resume:
+    held = [p for p in out.iterdir() if p.name != LOCK_NAME] if out.exists() else []
+    if held and not resume:
         if not overwrite:
             raise FileExistsError(f"{out} already holds a run (pass --resume to continue it or --overwrite)")
-        shutil.rmtree(out)
+        for p in held:  # keep the lock file we hold
+            shutil.rmtree(p) if p.is_dir() and not p.is_symlink() else p.unlink()
     if resume:
         if not (out / "last_model.zip").exists():
             raise ConfigError(out, "", "nothing to resume (no last_model.zip); start without --resume")
@@ -306,8 +323,16 @@ def train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int = 0, 
     start = time.perf_counter()
     start_steps = model.num_timesteps
     if remaining > 0:
-        model.learn(total_timesteps=remaining, callback=_callbacks(cfg, out, evaluator, state),
-                    reset_num_timesteps=not resume, tb_log_name="ppo", progress_bar=False)
+        try:
+            model.learn(total_timesteps=remaining, callback=_callbacks(cfg, out, evaluator, state),
+                        reset_num_timesteps=not resume, tb_log_name="ppo", progress_bar=False)
+        except KeyboardInterrupt:
+            with sigint_ignored():  # save a checkpoint that --resume continues from
+                _save(model, norm, out, "last_model")
+                state["train_wall_s"] = state.get("train_wall_s", 0.0) + time.perf_counter() - start
+                atomic_write_json(out / "state.json", {k: v for k, v in state.items() if k != "quiet"})
+            raise Interrupted(f"interrupted at {model.num_timesteps} steps; checkpoint saved to "
+                              f"{out}/last_model.zip; rerun the same command with --resume to continue") from None
     wall = time.perf_counter() - start
     if state.get("last_timesteps") != model.num_timesteps:
         evaluate_and_checkpoint(model, out, evaluator, state, model.logger)
