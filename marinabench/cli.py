@@ -40,20 +40,37 @@ INTERRUPTED_EXIT_CODE = 130
 
 
 def on_interrupt(fallback: str):
-    """Ctrl-C: print one line (the command's own, else ``fallback``) and exit with code 130."""
+    """Ctrl-C: print one line (the command's own, else ``fallback``) and exit with code 130.
+
+    The first SIGINT raises KeyboardInterrupt; later ones are ignored while the command cleans
+    up (the cleanup is bounded) and exits, so a second Ctrl-C can neither hang it nor cut the
+    message.
+    """
 
     def decorate(func):
         @functools.wraps(func)
         def wrapper(*args, **kwargs):
+            import signal
+            import threading
+
             from .io import Interrupted
 
+            def first_sigint(signum, frame):
+                signal.signal(signal.SIGINT, signal.SIG_IGN)
+                raise KeyboardInterrupt
+
+            main_thread = threading.current_thread() is threading.main_thread()
+            previous = signal.signal(signal.SIGINT, first_sigint) if main_thread else None
             try:
                 return func(*args, **kwargs)
             except Interrupted as exc:
                 message = str(exc)
             except KeyboardInterrupt:
                 message = fallback.format(**kwargs)
-            click.echo(message, err=True)
+            finally:
+                if main_thread and signal.getsignal(signal.SIGINT) is first_sigint:
+                    signal.signal(signal.SIGINT, previous)  # no Ctrl-C came: as before
+            click.echo(message, err=True)  # SIGINT stays ignored until the process exits
             sys.exit(INTERRUPTED_EXIT_CODE)
 
         return wrapper
@@ -250,9 +267,9 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
             return
         try:
             done = execute(tasks, workers=workers or default_workers(), scheduler=scheduler, progress=not quiet)
-        except Interrupted as exc:
+        except Interrupted:
             n_chunks = -(-len(manifest["config"]["route_ids"]) // chunk_size) * len(specs) * len(layout)
-            n_done = n_chunks - len(tasks) + len(exc.done)
+            n_done = n_chunks - len(tasks) + sum(Path(t.out_file).exists() for t in tasks)
             raise Interrupted(f"interrupted: {n_done}/{n_chunks} chunks done, kept in {out_dir}; "
                               "rerun the same command to resume") from None
     rows = sum(d["rows"] for d in done)
