@@ -76,6 +76,22 @@ class Interrupted(KeyboardInterrupt):
     """Ctrl-C, after the command cleaned up; ``str()`` says what was kept and how to resume."""
 
 
+_HELD_LOCKS: set[int] = set()
+"""File descriptors of the locks this process holds."""
+
+
+def _close_inherited_locks() -> None:
+    """In a forked child (a pool worker): drop the parent's lock descriptors, so the lock ends
+    with the process that took it, not with the last of its orphaned workers."""
+    for fd in list(_HELD_LOCKS):
+        with contextlib.suppress(OSError):
+            os.close(fd)
+    _HELD_LOCKS.clear()
+
+
+os.register_at_fork(after_in_child=_close_inherited_locks)
+
+
 @contextlib.contextmanager
 def folder_lock(folder: str | Path, option: str = "--out"):
     """Hold an exclusive, non-blocking ``flock`` on ``folder/.lock`` (created with the folder).
@@ -101,8 +117,10 @@ def folder_lock(folder: str | Path, option: str = "--out"):
             raise FolderInUseError(folder, pid, option) from None
         os.ftruncate(fd, 0)
         os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+        _HELD_LOCKS.add(fd)
         yield
     finally:
+        _HELD_LOCKS.discard(fd)
         if created and [p.name for p in folder.iterdir()] == [LOCK_NAME]:
             (folder / LOCK_NAME).unlink(missing_ok=True)
             folder.rmdir()
