@@ -307,10 +307,9 @@ def describe_problems(checks: Sequence[ChunkCheck]) -> str:
 
 
 # ---------------------------------------------------------------------------------- execution
-def _remove_temp_files(tasks: list[RolloutTask]) -> None:
-    """Delete the temporary files that killed workers may have left for ``tasks``."""
-    for t in tasks:
-        part = Path(t.out_file)
+def _remove_temp_files(parts: Sequence[str | Path]) -> None:
+    """Delete the temporary files that killed workers may have left for these part files."""
+    for part in map(Path, parts):
         for name in (part.name, record_path(part).name):
             for tmp in part.parent.glob(f".{name}.*.tmp"):
                 tmp.unlink(missing_ok=True)
@@ -337,7 +336,7 @@ def _run_local(tasks: list[RolloutTask], workers: int, on_done) -> None:
         except BaseException:  # Ctrl-C or a failure: cancel the queue, kill the workers, never wait
             stop_pool(pool)
             with sigint_ignored():
-                _remove_temp_files(pending)
+                _remove_temp_files([t.out_file for t in pending])
             raise
         pool.shutdown(wait=True)
         pending = retry
@@ -404,7 +403,8 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
     """Validate inputs, write/check the manifest, verify finished chunks, list the tasks still to run.
 
     A damaged chunk is reported through ``log`` (one line), deleted and planned again; a good
-    chunk without a record is adopted (its record written). Call it holding the folder's lock.
+    chunk without a record is adopted (its record written); temporary files of these chunks (left
+    by killed workers) are deleted. Call it holding the folder's lock.
     """
     out_dir = Path(out_dir)
     split_obj = RouteSplit(routes_dir, split)
@@ -466,7 +466,9 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
     atomic_write_json(manifest_path, manifest)
     tasks, adopted = [], 0
     layout_names = [w.spec.name for w in worlds]
-    for chunk in check_chunks(out_dir, config, route_steps(split_obj), layout_names, [s.name for s in selectors]):
+    checks = check_chunks(out_dir, config, route_steps(split_obj), layout_names, [s.name for s in selectors])
+    _remove_temp_files([c.path for c in checks])  # left by killed workers (we hold the lock: nobody else writes)
+    for chunk in checks:
         if chunk.problem is None:
             if chunk.adopt:
                 atomic_write_json(record_path(chunk.path), chunk.record)
@@ -506,19 +508,22 @@ def read_steps(out_dir: str | Path, columns: list[str] | None = None, filter_exp
         files = sorted(steps.rglob("part-*.parquet"))
     elif not files:
         raise ConfigError(out_dir, "", "no complete chunk to read")
+    bad = _unreadable(files)  # every footer: a foreign file would silently read as nulls
+    if bad is not None:
+        raise bad
     try:
         dataset = ds.dataset([str(f) for f in files], format="parquet", partitioning="hive",
                              partition_base_dir=str(steps))
         table = dataset.to_table(columns=columns, filter=filter_expr)
     except (pa.ArrowException, OSError) as exc:
-        raise _unreadable(files, exc) from None
+        raise ConfigError(steps, "", f"cannot read the step logs ({str(exc).splitlines()[0]})") from None
     if columns is None:
         table = check_steps(table, str(steps))
     return table
 
 
-def _unreadable(files: Sequence[str | Path], exc: Exception) -> ConfigError:
-    """The ConfigError for a failed read: the first file that is no parquet or has another schema."""
+def _unreadable(files: Sequence[str | Path]) -> ConfigError | None:
+    """A ConfigError naming the first file that is no parquet or has another schema, else None."""
     for f in files:
         try:
             schema = pq.read_schema(f)
@@ -526,7 +531,7 @@ def _unreadable(files: Sequence[str | Path], exc: Exception) -> ConfigError:
             return ConfigError(f, "", f"not a readable parquet file ({str(err).splitlines()[0]})")
         if not schema.equals(FILE_SCHEMA):
             return ConfigError(f, "", "not a step log of this version (its columns or types differ)")
-    return ConfigError(Path(files[0]).parent, "", f"cannot read the step logs ({str(exc).splitlines()[0]})")
+    return None
 
 
 __all__ = ["ChunkCheck", "check_chunks", "chunk_path", "default_workers", "describe_problems", "execute",

@@ -134,6 +134,7 @@ def _callbacks(cfg: TrainConfig, run: Path, evaluator, state: dict):
         """
 
         def _on_rollout_start(self) -> None:
+            state["rollout_start_timesteps"] = self.model.num_timesteps  # where a Ctrl-C rolls back to
             progress_remaining = 1.0 - self.model.num_timesteps / cfg.total_timesteps
             self.model.ent_coef = cfg.ent_coef(max(progress_remaining, 0.0))
             self.logger.record("train/ent_coef", self.model.ent_coef)
@@ -328,11 +329,15 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
                         reset_num_timesteps=not resume, tb_log_name="ppo", progress_bar=False)
         except KeyboardInterrupt:
             with sigint_ignored():  # save a checkpoint that --resume continues from
+                seen = model.num_timesteps
+                if not model.rollout_buffer.full and "rollout_start_timesteps" in state:
+                    model.num_timesteps = state["rollout_start_timesteps"]  # a half-collected rollout: again
                 _save(model, norm, out, "last_model")
                 state["train_wall_s"] = state.get("train_wall_s", 0.0) + time.perf_counter() - start
                 atomic_write_json(out / "state.json", {k: v for k, v in state.items() if k != "quiet"})
-            raise Interrupted(f"interrupted at {model.num_timesteps} steps; checkpoint saved to "
-                              f"{out}/last_model.zip; rerun the same command with --resume to continue") from None
+            raise Interrupted(f"interrupted at {seen} steps; checkpoint at {model.num_timesteps} steps (the last "
+                              f"update) saved to {out}/last_model.zip; rerun the same command with --resume "
+                              "to continue") from None
     wall = time.perf_counter() - start
     if state.get("last_timesteps") != model.num_timesteps:
         evaluate_and_checkpoint(model, out, evaluator, state, model.logger)
