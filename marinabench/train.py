@@ -268,9 +268,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
 
     from .env import MarinaVecEnv
     from .geo import World
-    from .io import atomic_write_bytes, atomic_write_json, run_metadata
-
-    from .io import LOCK_NAME, Interrupted
+    from .io import LOCK_NAME, Interrupted, atomic_write_bytes, atomic_write_json, run_metadata
     from .procs import sigint_ignored
 
     cfg_path = out / "config.yaml"

@@ -267,8 +267,9 @@ def test_sigint_during_gen_routes_leaves_no_folder(tmp_path):
 
 
 def test_ctrl_c_during_train_saves_a_resumable_checkpoint(tiny_routes, tmp_path, monkeypatch):
-    import marinabench.train as tr
     from stable_baselines3.common.callbacks import BaseCallback
+
+    import marinabench.train as tr
 
     cfg = tmp_path / "tiny.yaml"
     cfg.write_text("total_timesteps: 400\nn_envs: 2\nn_steps: 100\nbatch_size: 100\nn_epochs: 1\n"
