@@ -511,12 +511,22 @@ def bench_tracker_cmd(repeats, steps, parallel):
 
 
 @bench.command("consistency")
-@click.option("--layout", default="nominal", show_default=True, help="Layout name or YAML path.")
+@_layout_option(default="nominal")
 @click.option("--n", "n", type=click.IntRange(min=1), default=200_000, show_default=True,
               help="Candidate points per sensor (uniform over the layout; sea and covered ones are kept).")
-@click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--seed", type=int, default=0, show_default=True, help="Seed of the candidate points and noise.")
+@translate_errors
 def bench_consistency_cmd(layout, n, seed):
-    """Measurement-model consistency: mean NEES and share beyond the chi2(0.999) gate, per sensor."""
+    """Measurement-model consistency: mean NEES and share beyond the chi2(0.999) gate, per sensor.
+
+    The filter's model (cameras: image-space likelihood; LiDARs: Cartesian R) against many simulated
+    detections, with the paper's first-order camera covariance beside it. Goal: every sensor's
+    share beyond the gate <= 0.3 % and mean NEES in [1.8, 2.2].
+
+    \b
+    Example:
+      marinabench bench consistency --layout nominal --n 200000 --seed 0
+    """
     from .bench_consistency import report
 
     click.echo(report(layout=layout, n=n, seed=seed))

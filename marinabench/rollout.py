@@ -541,6 +541,20 @@ def read_steps(out_dir: str | Path, columns: list[str] | None = None, filter_exp
     return table
 
 
+def _schema_difference(schema: pa.Schema) -> str:
+    """What differs between ``schema`` and the step-log file schema, in a few words."""
+    have = {f.name: f.type for f in schema}
+    want = {f.name: f.type for f in FILE_SCHEMA}
+    parts = []
+    if missing := [n for n in want if n not in have]:
+        parts.append(f"missing columns {missing}")
+    if extra := [n for n in have if n not in want]:
+        parts.append(f"unexpected columns {extra}")
+    if typed := [f"{n} is {have[n]}, expected {t}" for n, t in want.items() if n in have and have[n] != t]:
+        parts.append("; ".join(typed))
+    return "; ".join(parts) or "column order differs"
+
+
 def _unreadable(files: Sequence[str | Path]) -> ConfigError | None:
     """A ConfigError naming the first file that is no parquet or has another schema, else None."""
     for f in files:
@@ -549,7 +563,7 @@ def _unreadable(files: Sequence[str | Path]) -> ConfigError | None:
         except (pa.ArrowException, OSError) as err:
             return ConfigError(f, "", f"not a readable parquet file ({str(err).splitlines()[0]})")
         if not schema.equals(FILE_SCHEMA):
-            return ConfigError(f, "", "not a step log of this version (its columns or types differ)")
+            return ConfigError(f, "", f"not a step log of this version ({_schema_difference(schema)})")
     return None
 
 

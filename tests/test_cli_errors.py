@@ -241,12 +241,16 @@ def test_corrupt_parquet_and_schema_errors(small_comparison, tmp_path):
     shutil.copytree(small_comparison, bad)
     part = sorted((bad / "steps").rglob("*.parquet"))[0]
     part.write_bytes(b"junk")
-    _one_line_error(CliRunner().invoke(main, ["stats", "report", str(bad)]), part)
+    # the completeness check (issue 12) names the damaged chunk before anything reads it
+    _one_line_error(CliRunner().invoke(main, ["stats", "report", str(bad)]), bad, part.stem, "damaged")
     schema = tmp_path / "schema"
     shutil.copytree(small_comparison, schema)
     for part in (schema / "steps").rglob("*.parquet"):
         pq.write_table(pq.read_table(part).drop(["err_m"]), part)
-    _one_line_error(CliRunner().invoke(main, ["stats", "report", str(schema)]), "missing step-log columns")
+    for record in (schema / "steps").rglob("_part-*.json"):  # as if written before chunk records
+        record.unlink()
+    _one_line_error(CliRunner().invoke(main, ["stats", "report", str(schema)]), "part-00000.parquet",
+                    "missing columns ['err_m']")
 
 
 def test_report_flags_a_smoke_test_policy(small_comparison, tmp_path):
