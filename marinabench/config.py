@@ -318,6 +318,15 @@ class CameraSpec:
     """Rows below the horizon over which the horizon factor decays, pixels."""
     min_length_px: float = 3.0
     """Minimum projected hull length for the vessel to count as visible, pixels."""
+    horizon_margin_deg: float = 0.1
+    """A sea point counts as below the horizon only when its depression angle seen from the
+    camera, ``atan(height / range)``, exceeds this, degrees. On a flat sea every point is
+    geometrically below the horizon, but close to it the back-projection is ill-conditioned
+    (range error ∝ 1/angle²) and a detector cannot separate the hull from the horizon line. 0.1°
+    is ≈ 2.6 px for a 1500 px focal length; for a 20 m mast it cuts coverage at ≈ 11.5 km, far
+    beyond the hull-length limit, so for realistic layouts it only matters for very low cameras.
+    The same margin decides whether a noisy measured pixel is still a usable sea pixel (else: a
+    missed detection), and the filter's image-space likelihood uses it."""
 
     def validate(self) -> None:
         _check_lonlat(self.lon_deg, self.lat_deg)
@@ -332,6 +341,7 @@ class CameraSpec:
         check(0 < self.p_detect <= 1, "p_detect", "must be in (0, 1]")
         check(self.horizon_gain >= 0, "horizon_gain", "must be >= 0")
         check(self.min_length_px >= 0, "min_length_px", "must be >= 0")
+        check(0 <= self.horizon_margin_deg < 90, "horizon_margin_deg", "must be in [0, 90)")
 
     @property
     def hfov_deg(self) -> float:

@@ -13,9 +13,9 @@ shaped ``(...)`` (or ``(..., 2, 2)`` for covariances), so one call serves a sing
 or a particle cloud shaped ``(episodes, particles, 2)``.
 
 Hot paths. :meth:`Sensor.covers` and :meth:`Sensor.detection_probability` run numba kernels
-(``@njit(cache=True)``, no fastmath) over the flattened points. The pure-numpy references
-:meth:`Sensor.covers_reference` / :meth:`Sensor.detection_probability_reference` evaluate the
-same arithmetic, in the same order, and the tests check that both agree.
+(``@njit(cache=True)``, no fastmath) over the flattened points. The tests hold them against
+:mod:`marinabench.reference.sensors`, which derives coverage independently (from
+:meth:`Camera.project`, the image bounds and angles; LiDAR from range and elevation).
 
 Detection coupling (SPEC §3, *matched seeds*). :meth:`Sensor.measure` takes its randomness as
 arguments — one uniform ``u_detect`` and two standard normals per row — drawn by the caller from
@@ -42,7 +42,7 @@ A sea point ``(x, y, 0)`` is *covered* when all of the following hold:
 
 1. it is in front of the camera: depth (camera z) > 0;
 2. it is below the horizon by a margin: its depression angle ``atan(h / ρ)`` (ρ = horizontal
-   range) exceeds :data:`HORIZON_MARGIN_DEG`;
+   range) exceeds ``CameraSpec.horizon_margin_deg`` (default 0.1°);
 3. its projection — the vessel's waterline centre — lies in the image:
    ``0 ≤ u < width_px`` and ``0 ≤ v < height_px`` (the kernels test it without a division, as
    ``−cx·Z ≤ fx·X < (width_px − cx)·Z``; it can differ from :meth:`Camera.project`'s ``u`` only by
@@ -58,7 +58,7 @@ generated at the truth), then back-projected onto the sea plane. The reported co
 first-order propagation ``R = J Σ_px Jᵀ`` with ``J = ∂(x, y)/∂(u, v)`` of the back-projection and
 ``Σ_px = σ_px² I``, both evaluated at the *measured* pixel (and its back-projected range) — the
 quantities a real camera pipeline knows. A noisy pixel outside the frame or not at least
-:data:`HORIZON_MARGIN_DEG` below the horizon yields no measurement (a missed detection).
+``horizon_margin_deg`` below the horizon yields no measurement (a missed detection).
 
 That first-order R is the paper's model and is optimistic in the tails (≈1 % of detections beyond
 the χ²₂(0.999) gate, from the skew of the back-projection and σ_px's dependence on the unknown
@@ -91,22 +91,49 @@ from numba import njit
 
 from marinabench.config import CameraSpec, LidarSpec, SensorSpec, VesselSpec
 
-#: A sea point counts as "below the horizon" for a camera only when its depression angle seen
-#: from the camera exceeds this margin, degrees. On a flat sea every point is geometrically below
-#: the horizon, but close to it the back-projection is ill-conditioned (range error ∝ 1/angle²)
-#: and a real detector cannot separate the hull from the horizon line. 0.1° is ≈ 2.6 px for a
-#: 1500 px focal length; for a 20 m mast it cuts coverage at ≈ 11.5 km, far beyond the hull-length
-#: limit, so for realistic layouts it only matters for very low cameras. The same margin decides
-#: whether a noisy measured pixel is still a usable sea pixel.
-HORIZON_MARGIN_DEG: float = 0.1
-
-_TAN_MARGIN = math.tan(math.radians(HORIZON_MARGIN_DEG))
-_TAN2_MARGIN = _TAN_MARGIN * _TAN_MARGIN
-
 SensorKind = Literal["camera", "lidar"]
 
+# Columns of the camera likelihood table (:attr:`Camera.image_params`, :func:`likelihood_table`),
+# read by the tracker's image-space kernels. A sea point's camera-frame coordinates are
+# X = R0 dx + R1 dy, Y = D0 dx + D1 dy + Y0, Z = F0 dx + F1 dy + Z0 (dx, dy from the mount).
+IMG_FLAG = 0  #: 1 for a camera (image-space likelihood), 0 for a LiDAR (the row is all zeros)
+IMG_PX = 1  #: mount x (m)
+IMG_PY = 2  #: mount y (m)
+IMG_R0 = 3  #: X coefficient of dx
+IMG_R1 = 4  #: X coefficient of dy
+IMG_D0 = 5  #: Y coefficient of dx
+IMG_D1 = 6  #: Y coefficient of dy
+IMG_Y0 = 7  #: Y constant
+IMG_F0 = 8  #: Z (depth) coefficient of dx
+IMG_F1 = 9  #: Z coefficient of dy
+IMG_Z0 = 10  #: Z constant
+IMG_FX = 11  #: focal length fx (px)
+IMG_FY = 12  #: focal length fy (px)
+IMG_CX = 13  #: principal point cx (px)
+IMG_CY = 14  #: principal point cy (px)
+IMG_H2 = 15  #: camera height squared (m^2)
+IMG_TAN2_MARGIN = 16  #: tan^2 of the horizon margin (CameraSpec.horizon_margin_deg)
+IMG_SIGMA_PX = 17  #: CameraSpec.pixel_sigma_px
+IMG_SIGMA_RANGE_SCALE = 18  #: CameraSpec.sigma_range_scale_m
+IMG_HORIZON_GAIN = 19  #: CameraSpec.horizon_gain
+IMG_HORIZON_SCALE = 20  #: CameraSpec.horizon_scale_px
+IMG_HORIZON_ROW = 21  #: horizon row v_h (px)
 #: Columns of :func:`likelihood_table`.
 IMAGE_PARAMS_SIZE: int = 22
+
+# Entries of :attr:`Camera.covers_params`, the constants of the coverage kernels (same X, Y, Z
+# terms; the frame test "0 <= u < width" is done without a division, as U_MIN Z <= fx X < U_MAX Z).
+CV_PX, CV_PY = 0, 1  # mount (m)
+CV_R0, CV_R1 = 2, 3  # X = R0 dx + R1 dy
+CV_D0, CV_D1, CV_Y0 = 4, 5, 6  # Y = D0 dx + D1 dy + Y0
+CV_F0, CV_F1, CV_Z0 = 7, 8, 9  # Z = F0 dx + F1 dy + Z0
+CV_FX, CV_FY = 10, 11  # focal lengths (px)
+CV_U_MIN, CV_U_MAX = 12, 13  # -cx, width - cx (px)
+CV_V_MIN, CV_V_MAX = 14, 15  # -cy, height - cy (px)
+CV_DEPTH_MAX = 16  # hull-length depth limit (m; inf if none)
+CV_H2 = 17  # height^2 (m^2)
+CV_TAN2_MARGIN = 18  # tan^2(horizon margin)
+CV_SIZE = 19
 
 
 # --------------------------------------------------------------------------------------------
@@ -142,38 +169,34 @@ def _nan_rows(detected: np.ndarray, z: np.ndarray, R: np.ndarray) -> None:
 
 
 @njit(cache=True, error_model="numpy")
-def _camera_visible(x, y, px, py, r0, r1, d0, d1, y0, f0, f1, z0, fx, fy, umin, umax, vmin, vmax,
-                    depth_max, h2, tan2m):  # pragma: no cover - numba
-    dx = x - px
-    dy = y - py
-    zc = f0 * dx + f1 * dy + z0
-    xu = fx * (r0 * dx + r1 * dy)
-    yv = fy * (d0 * dx + d1 * dy + y0)
+def _camera_visible(x, y, g):  # pragma: no cover - numba
+    """Coverage of sea point (x, y) for the coverage constants ``g`` (CV_* entries)."""
+    dx = x - g[CV_PX]
+    dy = y - g[CV_PY]
+    zc = g[CV_F0] * dx + g[CV_F1] * dy + g[CV_Z0]
+    xu = g[CV_FX] * (g[CV_R0] * dx + g[CV_R1] * dy)
+    yv = g[CV_FY] * (g[CV_D0] * dx + g[CV_D1] * dy + g[CV_Y0])
     # Branch-free; "0 <= u < W" is tested as "-cx·Z <= fx·X < (W - cx)·Z" (valid as Z > 0).
-    return ((zc > 0.0) & (zc <= depth_max) & (h2 > (dx * dx + dy * dy) * tan2m)
-            & (xu >= umin * zc) & (xu < umax * zc) & (yv >= vmin * zc) & (yv < vmax * zc))
+    return ((zc > 0.0) & (zc <= g[CV_DEPTH_MAX]) & (g[CV_H2] > (dx * dx + dy * dy) * g[CV_TAN2_MARGIN])
+            & (xu >= g[CV_U_MIN] * zc) & (xu < g[CV_U_MAX] * zc)
+            & (yv >= g[CV_V_MIN] * zc) & (yv < g[CV_V_MAX] * zc))
 
 
 @njit(cache=True, error_model="numpy")
-def _camera_covers_kernel(pts, px, py, r0, r1, d0, d1, y0, f0, f1, z0, fx, fy, umin, umax,
-                          vmin, vmax, depth_max, h2, tan2m):  # pragma: no cover - numba
+def _camera_covers_kernel(pts, g):  # pragma: no cover - numba
     n = pts.shape[0]
     out = np.empty(n, dtype=np.bool_)
     for i in range(n):
-        out[i] = _camera_visible(pts[i, 0], pts[i, 1], px, py, r0, r1, d0, d1, y0, f0, f1, z0,
-                                 fx, fy, umin, umax, vmin, vmax, depth_max, h2, tan2m)
+        out[i] = _camera_visible(pts[i, 0], pts[i, 1], g)
     return out
 
 
 @njit(cache=True, error_model="numpy")
-def _camera_pd_kernel(pts, px, py, r0, r1, d0, d1, y0, f0, f1, z0, fx, fy, umin, umax,
-                      vmin, vmax, depth_max, h2, tan2m, p_detect):  # pragma: no cover - numba
+def _camera_pd_kernel(pts, g, p_detect):  # pragma: no cover - numba
     n = pts.shape[0]
     out = np.empty(n, dtype=np.float64)
     for i in range(n):
-        vis = _camera_visible(pts[i, 0], pts[i, 1], px, py, r0, r1, d0, d1, y0, f0, f1, z0,
-                              fx, fy, umin, umax, vmin, vmax, depth_max, h2, tan2m)
-        out[i] = p_detect if vis else 0.0
+        out[i] = p_detect if _camera_visible(pts[i, 0], pts[i, 1], g) else 0.0
     return out
 
 
@@ -253,18 +276,6 @@ class Sensor(ABC):
         pts, lead = _as_points(xy)
         return self._pd_kernel(pts).reshape(lead)
 
-    # -- numpy references -------------------------------------------------------------------
-
-    def covers_reference(self, xy) -> np.ndarray:
-        """Pure-numpy :meth:`covers` (same arithmetic, for testing and readability)."""
-        pts, lead = _as_points(xy)
-        return self._covers_numpy(pts).reshape(lead)
-
-    def detection_probability_reference(self, xy) -> np.ndarray:
-        """Pure-numpy :meth:`detection_probability`."""
-        pts, lead = _as_points(xy)
-        return np.where(self._covers_numpy(pts), self.p_detect, 0.0).reshape(lead)
-
     # -- plotting ---------------------------------------------------------------------------
 
     def coverage_grid(self, xs, ys) -> np.ndarray:
@@ -283,9 +294,6 @@ class Sensor(ABC):
 
     @abstractmethod
     def _pd_kernel(self, pts: np.ndarray) -> np.ndarray: ...
-
-    @abstractmethod
-    def _covers_numpy(self, pts: np.ndarray) -> np.ndarray: ...
 
     @abstractmethod
     def measure(self, xy_true, u_detect, normals) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -356,21 +364,41 @@ class Camera(Sensor):
         else:
             self._depth_max = math.inf
         self._h2 = h * h
-        self._kargs = (
-            float(self.position_xy_m[0]), float(self.position_xy_m[1]),
-            self._r0, self._r1, self._d0, self._d1, self._y0, self._f0, self._f1, self._z0,
-            self._fx, self._fy, -self._cx, self._w - self._cx, -self._cy, self._hpx - self._cy,
-            self._depth_max, self._h2, _TAN2_MARGIN,
-        )
-        #: Row of :func:`likelihood_table` (see there for the layout): the constants the filter's
-        #: image-space likelihood needs (pinhole, horizon margin and the σ_px formula).
-        self.image_params = np.array(
-            [1.0, float(self.position_xy_m[0]), float(self.position_xy_m[1]),
-             self._r0, self._r1, self._d0, self._d1, self._y0, self._f0, self._f1, self._z0,
-             self._fx, self._fy, self._cx, self._cy, self._h2, _TAN2_MARGIN,
-             float(spec.pixel_sigma_px), float(spec.sigma_range_scale_m), float(spec.horizon_gain),
-             float(spec.horizon_scale_px), self.horizon_row_px], dtype=np.float64)
-        self.image_params.setflags(write=False)
+        tan_margin = math.tan(math.radians(spec.horizon_margin_deg))
+        self._tan2_margin = tan_margin * tan_margin
+        covers = np.empty(CV_SIZE)
+        covers[CV_PX], covers[CV_PY] = self.position_xy_m
+        covers[CV_R0], covers[CV_R1] = self._r0, self._r1
+        covers[CV_D0], covers[CV_D1], covers[CV_Y0] = self._d0, self._d1, self._y0
+        covers[CV_F0], covers[CV_F1], covers[CV_Z0] = self._f0, self._f1, self._z0
+        covers[CV_FX], covers[CV_FY] = self._fx, self._fy
+        covers[CV_U_MIN], covers[CV_U_MAX] = -self._cx, self._w - self._cx
+        covers[CV_V_MIN], covers[CV_V_MAX] = -self._cy, self._hpx - self._cy
+        covers[CV_DEPTH_MAX] = self._depth_max
+        covers[CV_H2] = self._h2
+        covers[CV_TAN2_MARGIN] = self._tan2_margin
+        covers.setflags(write=False)
+        #: Constants of the coverage kernels (entries CV_*).
+        self.covers_params = covers
+        image = np.empty(IMAGE_PARAMS_SIZE)
+        image[IMG_FLAG] = 1.0
+        image[IMG_PX], image[IMG_PY] = self.position_xy_m
+        image[IMG_R0], image[IMG_R1] = self._r0, self._r1
+        image[IMG_D0], image[IMG_D1], image[IMG_Y0] = self._d0, self._d1, self._y0
+        image[IMG_F0], image[IMG_F1], image[IMG_Z0] = self._f0, self._f1, self._z0
+        image[IMG_FX], image[IMG_FY] = self._fx, self._fy
+        image[IMG_CX], image[IMG_CY] = self._cx, self._cy
+        image[IMG_H2] = self._h2
+        image[IMG_TAN2_MARGIN] = self._tan2_margin
+        image[IMG_SIGMA_PX] = spec.pixel_sigma_px
+        image[IMG_SIGMA_RANGE_SCALE] = spec.sigma_range_scale_m
+        image[IMG_HORIZON_GAIN] = spec.horizon_gain
+        image[IMG_HORIZON_SCALE] = spec.horizon_scale_px
+        image[IMG_HORIZON_ROW] = self.horizon_row_px
+        image.setflags(write=False)
+        #: Row of :func:`likelihood_table` (columns IMG_*): the constants the filter's image-space
+        #: likelihood needs (pinhole, horizon margin and the σ_px formula).
+        self.image_params = image
 
     # -- geometry -------------------------------------------------------------------------
 
@@ -470,27 +498,16 @@ class Camera(Sensor):
         """In frame and at least the horizon margin below the horizon (``xy`` = back-projection)."""
         d = xy - self.position_xy_m
         with np.errstate(invalid="ignore"):
-            below = self._h2 > (d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1]) * _TAN2_MARGIN
+            below = self._h2 > (d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1]) * self._tan2_margin
             return (u >= 0.0) & (u < self._w) & (v >= 0.0) & (v < self._hpx) & below
 
     # -- coverage ---------------------------------------------------------------------------
 
     def _covers_kernel(self, pts):
-        return _camera_covers_kernel(pts, *self._kargs)
+        return _camera_covers_kernel(pts, self.covers_params)
 
     def _pd_kernel(self, pts):
-        return _camera_pd_kernel(pts, *self._kargs, self.p_detect)
-
-    def _covers_numpy(self, pts):
-        (px, py, r0, r1, d0, d1, y0, f0, f1, z0, fx, fy, umin, umax, vmin, vmax,
-         depth_max, h2, tan2m) = self._kargs
-        dx = pts[:, 0] - px
-        dy = pts[:, 1] - py
-        zc = f0 * dx + f1 * dy + z0
-        xu = fx * (r0 * dx + r1 * dy)
-        yv = fy * (d0 * dx + d1 * dy + y0)
-        return ((zc > 0.0) & (zc <= depth_max) & (h2 > (dx * dx + dy * dy) * tan2m)
-                & (xu >= umin * zc) & (xu < umax * zc) & (yv >= vmin * zc) & (yv < vmax * zc))
+        return _camera_pd_kernel(pts, self.covers_params, self.p_detect)
 
     # -- measurement ------------------------------------------------------------------------
 
@@ -571,12 +588,6 @@ class Lidar(Sensor):
         return _lidar_pd_kernel(pts, float(self.position_xy_m[0]), float(self.position_xy_m[1]),
                                 self._rmin2, self._rmax2, self.p_detect)
 
-    def _covers_numpy(self, pts):
-        dx = pts[:, 0] - self.position_xy_m[0]
-        dy = pts[:, 1] - self.position_xy_m[1]
-        r2 = dx * dx + dy * dy
-        return (r2 >= self._rmin2) & (r2 <= self._rmax2)
-
     def range_bearing(self, xy) -> tuple[np.ndarray, np.ndarray]:
         """Horizontal range (m) and bearing (rad, counter-clockwise from east) of ``xy`` (..., 2)."""
         d = np.asarray(xy, dtype=np.float64) - self.position_xy_m
@@ -655,7 +666,6 @@ def coverage_matrix(sensors: Sequence[Sensor], xy) -> np.ndarray:
 
 
 __all__ = [
-    "HORIZON_MARGIN_DEG",
     "Camera",
     "Lidar",
     "Sensor",

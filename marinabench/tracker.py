@@ -7,14 +7,18 @@ per row), measurements ``z`` ``(E, 2)`` or ``(E, S, 2)``, their covariances ``R`
 ``(E, S, 2, 2)``. Row ``e`` of every output depends only on row ``e`` of the inputs and on
 ``keys[e]``, so a batch and one-episode calls agree exactly.
 
-Two implementations of the same maths live here:
+The filter runs as numba kernels; noise comes from the tracker's keyed stream
+(:mod:`marinabench.rng`, key ``(seed, layout, split, route_id, "tracker")``), addressed by
+``(key, t, substream)`` with the ``SUBSTREAM_*`` constants below. The numpy reference of the same
+equations, with explicit noise arrays, is the test oracle :mod:`marinabench.reference.tracker`.
 
-* the fast path (numba kernels; no suffix): noise comes from the tracker's keyed stream
-  (:mod:`marinabench.rng`, key ``(seed, layout, split, route_id, "tracker")``), addressed by
-  ``(key, t, substream)`` with the ``SUBSTREAM_*`` constants below;
-* the numpy reference (``*_reference``): the same equations written with array operations, taking
-  explicit noise arrays (:func:`process_noise`, :func:`init_noise`, :func:`resample_uniforms`
-  produce exactly the noise the fast path draws). Tests hold the two together to ~1e-12.
+Reading order: the containers (:class:`TrackerConfig`, :class:`ParticleBelief`,
+:class:`StepResult`); the row kernels (``_*_row``: one episode, one operation); the episode
+kernels (``_*_one``: one phase of one episode row, e.g. ``_update_one`` = ``_bootstrap_one`` or
+``_detection_slots_one`` then ``_posterior_one``) and the loops that drive them (serial,
+``prange``, and the ``_*_batch`` loops of the pure functions); then the Python API. Kernel
+parameter arrays and output columns are addressed by name (``PP_*``, ``EP_*``, ``UP_*``, ``IP_*``,
+``OUT_F_*``, ``OUT_I_*`` below; the camera table's ``IMG_*`` in :mod:`marinabench.sensors`).
 
 Per time step (:func:`step`, or :func:`predict_step` then :func:`update_step` when a selector needs
 the predicted belief before choosing a sensor):
@@ -49,47 +53,35 @@ from scipy.special import logsumexp
 from scipy.stats import chi2
 
 from marinabench import rng
+from marinabench.sensors import (
+    IMAGE_PARAMS_SIZE, IMG_CX, IMG_CY, IMG_D0, IMG_D1, IMG_F0, IMG_F1, IMG_FLAG, IMG_FX, IMG_FY,
+    IMG_H2, IMG_HORIZON_GAIN, IMG_HORIZON_ROW, IMG_HORIZON_SCALE, IMG_PX, IMG_PY, IMG_R0, IMG_R1,
+    IMG_SIGMA_PX, IMG_SIGMA_RANGE_SCALE, IMG_TAN2_MARGIN, IMG_Y0, IMG_Z0,
+)  # fmt: skip
 
 __all__ = [
+    "CAMERA_LIKELIHOODS",
     "SUBSTREAM_INIT",
     "SUBSTREAM_PREDICT",
     "SUBSTREAM_RESAMPLE",
     "ParticleBelief",
     "StepResult",
     "TrackerConfig",
-    "bootstrap_init_reference",
     "detection_update",
-    "detection_update_reference",
     "effective_sample_size",
-    "entropy_bits_from_cov",
     "estimate",
-    "estimate_reference",
     "gaussian_entropy_bits",
-    "gaussian_entropy_bits_reference",
-    "gaussian_loglik",
-    "image_loglik_reference",
-    "detection_update_image_reference",
-    "CAMERA_LIKELIHOODS",
-    "init_noise",
     "missed_detection_update",
-    "missed_detection_update_reference",
     "predict",
-    "predict_reference",
     "predict_step",
-    "process_noise",
     "resample",
-    "resample_reference",
-    "resample_uniforms",
     "step",
-    "step_reference",
-    "systematic_resample_indices",
     "update_step",
 ]
 
 
 CAMERA_LIKELIHOODS = ("image", "first_order")
 """Values of :attr:`TrackerConfig.camera_likelihood`."""
-_CAM_COLS = 22  # columns of the per-sensor table, :func:`marinabench.sensors.likelihood_table`
 
 
 @dataclass(frozen=True)
@@ -203,34 +195,31 @@ class TrackerConfig:
 
     @cached_property
     def _kernel_params(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """Parameter arrays of the numba kernels (predict, entropy, update, integer); see there."""
-        predict = np.array(
-            [
-                self.dt_s,
-                math.radians(self.max_turn_rate_deg_s),
-                math.radians(self.turn_rate_sigma_deg_s),
-                self.speed_noise_mps2 * self.dt_s,
-                self.position_noise_m,
-                self.max_speed_mps,
-                self.min_heading_speed_mps,
-            ]
-        )
-        entropy = np.array(
-            [self.entropy_position_scale_m, self.entropy_velocity_scale_mps, self.entropy_jitter]
-        )
-        update = np.array(
-            [
-                self.gate_d2,
-                self.missed_weight_floor,
-                self.resample_threshold,
-                self.diverge_spread_m,
-                self.dt_s,
-                self.init_position_scale,
-                self.init_velocity_sigma_mps,
-                self.max_speed_mps,
-            ]
-        )
-        integer = np.array([self.diverge_consecutive_gated, self.bootstrap_detections], np.int64)
+        """Parameter arrays of the numba kernels (pp, ep, up, ip), indexed by the PP_/EP_/UP_/IP_ names."""
+        predict = np.empty(PP_SIZE)
+        predict[PP_DT] = self.dt_s
+        predict[PP_MAX_TURN] = math.radians(self.max_turn_rate_deg_s)
+        predict[PP_TURN_SIGMA] = math.radians(self.turn_rate_sigma_deg_s)
+        predict[PP_SPEED_SIGMA] = self.speed_noise_mps2 * self.dt_s
+        predict[PP_POS_SIGMA] = self.position_noise_m
+        predict[PP_MAX_SPEED] = self.max_speed_mps
+        predict[PP_MIN_HEADING_SPEED] = self.min_heading_speed_mps
+        entropy = np.empty(EP_SIZE)
+        entropy[EP_S_P] = self.entropy_position_scale_m
+        entropy[EP_S_V] = self.entropy_velocity_scale_mps
+        entropy[EP_JITTER] = self.entropy_jitter
+        update = np.empty(UP_SIZE)
+        update[UP_GATE_D2] = self.gate_d2
+        update[UP_MISSED_FLOOR] = self.missed_weight_floor
+        update[UP_RESAMPLE_FRAC] = self.resample_threshold
+        update[UP_DIVERGE_SPREAD] = self.diverge_spread_m
+        update[UP_DT] = self.dt_s
+        update[UP_INIT_POS_SCALE] = self.init_position_scale
+        update[UP_INIT_VEL_SIGMA] = self.init_velocity_sigma_mps
+        update[UP_MAX_SPEED] = self.max_speed_mps
+        integer = np.empty(IP_SIZE, np.int64)
+        integer[IP_DIVERGE_GATED] = self.diverge_consecutive_gated
+        integer[IP_BOOTSTRAP_K] = self.bootstrap_detections
         for a in (predict, entropy, update, integer):
             a.flags.writeable = False
         return predict, entropy, update, integer
@@ -242,7 +231,8 @@ class TrackerConfig:
 
 
 SUBSTREAM_PREDICT = 0
-"""Tracker substream of the prediction normals (4P per step; layout in :func:`process_noise`)."""
+"""Tracker substream of the prediction normals (4P per step; layout in
+:func:`marinabench.reference.tracker.process_noise`)."""
 SUBSTREAM_RESAMPLE = 1
 """Tracker substream of the one systematic-resampling uniform per episode and step."""
 SUBSTREAM_INIT = 2
@@ -258,6 +248,50 @@ _LN2 = math.log(2.0)
 # |phi| <= pi/4, with no division and no small-angle branch.
 _SINC = tuple(1.0 / math.factorial(2 * k + 1) for k in range(9))
 _COSC = tuple(1.0 / math.factorial(2 * k + 2) for k in range(9))
+
+# --- names of the kernels' parameter arrays and output columns -----------------------------------
+# (built by TrackerConfig._kernel_params; numba freezes these module integers as constants)
+# pp, the prediction parameters:
+PP_DT = 0  # prediction interval dt (s)
+PP_MAX_TURN = 1  # turn-rate limit (rad/s)
+PP_TURN_SIGMA = 2  # turn-rate std (rad/s)
+PP_SPEED_SIGMA = 3  # speed std per step, speed_noise_mps2 * dt (m/s)
+PP_POS_SIGMA = 4  # position jitter std (m)
+PP_MAX_SPEED = 5  # speed clip (m/s)
+PP_MIN_HEADING_SPEED = 6  # below this speed a particle has no heading (m/s)
+PP_SIZE = 7
+# ep, the entropy parameters:
+EP_S_P = 0  # position scale s_p (m)
+EP_S_V = 1  # velocity scale s_v (m/s)
+EP_JITTER = 2  # diagonal jitter
+EP_SIZE = 3
+# up, the update parameters (floats):
+UP_GATE_D2 = 0  # gate threshold on the squared Mahalanobis distance
+UP_MISSED_FLOOR = 1  # floor on 1 - p_d
+UP_RESAMPLE_FRAC = 2  # resample when N_eff < this * P
+UP_DIVERGE_SPREAD = 3  # divergence spread limit (m)
+UP_DT = 4  # dt (s), for the bootstrap's velocity fit
+UP_INIT_POS_SCALE = 5  # initial position spread / detection std
+UP_INIT_VEL_SIGMA = 6  # initial velocity std added in quadrature (m/s)
+UP_MAX_SPEED = 7  # speed clip of the initial velocities (m/s)
+UP_SIZE = 8
+# ip, the update parameters (integers):
+IP_DIVERGE_GATED = 0  # diverge after this many gated detections / all-gated steps
+IP_BOOTSTRAP_K = 1  # detections on consecutive steps that initialise the cloud
+IP_SIZE = 2
+# out_f (E, OUT_F_SIZE) float outputs of the update phase (NaN where not tracked):
+OUT_F_H_POST = 0  # H(posterior) (bits)
+OUT_F_N_EFF = 1  # N_eff before resampling
+OUT_F_SPREAD = 2  # sqrt(trace Sigma_pos) (m)
+OUT_F_SIZE = 3
+# out_i (E, OUT_I_SIZE) integer outputs of the update phase (flags are 0/1):
+OUT_I_APPLIED = 0  # detections applied
+OUT_I_GATED = 1  # detections gated out
+OUT_I_MISSED = 2  # missed-detection update applied
+OUT_I_RESAMPLED = 3  # resampled
+OUT_I_DIVERGED = 4  # divergence declared (row reset)
+OUT_I_BOOTSTRAPPED = 5  # the bootstrap initialised the row
+OUT_I_SIZE = 6
 
 
 # =================================================================================================
@@ -661,18 +695,23 @@ def _detection_row(x, log_w, w, mean, cov, z0, z1, r00, r01, r11, gate_d2):
 
 @njit(**_JIT)
 def _camera_pixel(cam, x, y):
-    """(ok, u, v, sigma_px) of sea point (x, y) for the camera row ``cam`` of the sensor table;
-    ok is False behind the camera or above the horizon margin (then u, v, sigma are 0)."""
-    dx = x - cam[1]
-    dy = y - cam[2]
-    zc = cam[8] * dx + cam[9] * dy + cam[10]
+    """(ok, u, v, sigma_px) of sea point (x, y) for the camera row ``cam`` of the sensor table
+    (columns IMG_*, :mod:`marinabench.sensors`); ok is False behind the camera or above the
+    horizon margin (then u, v, sigma are 0)."""
+    dx = x - cam[IMG_PX]
+    dy = y - cam[IMG_PY]
+    zc = cam[IMG_F0] * dx + cam[IMG_F1] * dy + cam[IMG_Z0]
     rho2 = dx * dx + dy * dy
-    if not (zc > 0.0 and cam[15] > rho2 * cam[16]):
+    if not (zc > 0.0 and cam[IMG_H2] > rho2 * cam[IMG_TAN2_MARGIN]):
         return False, 0.0, 0.0, 0.0
-    u = cam[13] + cam[11] * ((cam[3] * dx + cam[4] * dy) / zc)
-    v = cam[14] + cam[12] * ((cam[5] * dx + cam[6] * dy + cam[7]) / zc)
-    rows = max(v - cam[21], 0.0)
-    sig = cam[17] * (1.0 + np.sqrt(rho2) / cam[18]) * (1.0 + cam[19] * np.exp(-rows / cam[20]))
+    u = cam[IMG_CX] + cam[IMG_FX] * ((cam[IMG_R0] * dx + cam[IMG_R1] * dy) / zc)
+    v = cam[IMG_CY] + cam[IMG_FY] * ((cam[IMG_D0] * dx + cam[IMG_D1] * dy + cam[IMG_Y0]) / zc)
+    rows = max(v - cam[IMG_HORIZON_ROW], 0.0)
+    sig = (
+        cam[IMG_SIGMA_PX]
+        * (1.0 + np.sqrt(rho2) / cam[IMG_SIGMA_RANGE_SCALE])
+        * (1.0 + cam[IMG_HORIZON_GAIN] * np.exp(-rows / cam[IMG_HORIZON_SCALE]))
+    )
     return True, u, v, sig
 
 
@@ -683,16 +722,16 @@ def _camera_gate_d2_row(mean, cov, um, vm, cam):
     ok, u, v, sig = _camera_pixel(cam, mean[0], mean[1])
     if not ok:
         return np.inf
-    dx = mean[0] - cam[1]
-    dy = mean[1] - cam[2]
-    xc = cam[3] * dx + cam[4] * dy
-    yc = cam[5] * dx + cam[6] * dy + cam[7]
-    zc = cam[8] * dx + cam[9] * dy + cam[10]
+    dx = mean[0] - cam[IMG_PX]
+    dy = mean[1] - cam[IMG_PY]
+    xc = cam[IMG_R0] * dx + cam[IMG_R1] * dy
+    yc = cam[IMG_D0] * dx + cam[IMG_D1] * dy + cam[IMG_Y0]
+    zc = cam[IMG_F0] * dx + cam[IMG_F1] * dy + cam[IMG_Z0]
     iz2 = 1.0 / (zc * zc)
-    h00 = cam[11] * (cam[3] * zc - xc * cam[8]) * iz2
-    h01 = cam[11] * (cam[4] * zc - xc * cam[9]) * iz2
-    h10 = cam[12] * (cam[5] * zc - yc * cam[8]) * iz2
-    h11 = cam[12] * (cam[6] * zc - yc * cam[9]) * iz2
+    h00 = cam[IMG_FX] * (cam[IMG_R0] * zc - xc * cam[IMG_F0]) * iz2
+    h01 = cam[IMG_FX] * (cam[IMG_R1] * zc - xc * cam[IMG_F1]) * iz2
+    h10 = cam[IMG_FY] * (cam[IMG_D0] * zc - yc * cam[IMG_F0]) * iz2
+    h11 = cam[IMG_FY] * (cam[IMG_D1] * zc - yc * cam[IMG_F1]) * iz2
     c00 = cov[0, 0]
     c01 = 0.5 * (cov[0, 1] + cov[1, 0])
     c11 = cov[1, 1]
@@ -864,29 +903,69 @@ def _fuse_row(z, R, has_z):
 
 
 # =================================================================================================
-# Batched numba kernels: one row function per phase, looped by a serial and a prange kernel
-# (TrackerConfig.parallel). Rows never interact, so both give bit-identical results.
+# Episode kernels: ``_*_one(e, ...)`` does one phase for episode row ``e``; a serial and a prange
+# loop drive the step phases (TrackerConfig.parallel), and plain loops (``_*_batch``) drive the
+# pure single-operation functions through the same ``_*_one`` / row functions. Rows never
+# interact, so every driver gives bit-identical results. Parameter arrays (pp, ep, up, ip) and
+# output columns (out_f, out_i) are addressed through the PP_/EP_/UP_/IP_/OUT_ names above.
 # =================================================================================================
-# pp (predict parameters): dt, max turn (rad/s), turn sigma (rad/s), speed sigma per step (m/s),
-#   position sigma (m), max speed, min heading speed.
-# ep (entropy parameters): s_p, s_v, jitter.
-# up (update parameters): gate_d2, 1 - p_d floor, resample fraction, spread limit, dt,
-#   init position scale, init velocity sigma, max speed.
-# ip (integer parameters): diverge gated count, bootstrap detections.
-# out_f columns: h_post, n_eff, spread. out_i columns: applied, gated, missed, resampled,
-#   diverged, bootstrapped.
+@njit(**_JIT)
+def _predict_particles_one(e, particles, keys, t, xtmp, pp):
+    """Coordinated-turn prediction of row e with its (key, t, SUBSTREAM_PREDICT) normals."""
+    seed = rng.stream_seed(keys[e], t[e], SUBSTREAM_PREDICT)
+    soa = xtmp[e].reshape((_STATE_DIM, particles.shape[1]))
+    _predict_row(
+        particles[e], seed, soa, pp[PP_DT], pp[PP_MAX_TURN], pp[PP_TURN_SIGMA],
+        pp[PP_SPEED_SIGMA], pp[PP_POS_SIGMA], pp[PP_MAX_SPEED], pp[PP_MIN_HEADING_SPEED],
+    )  # fmt: skip
 
 
+@njit(**_JIT)
+def _moments_one(e, particles, log_w, w, mean, cov):
+    """w[e] = exp(log_w[e]); the weighted mean[e] and cov[e] of row e."""
+    _exp_weights_row(log_w[e], w[e])
+    _moments_row(particles[e], w[e], mean[e], cov[e])
+
+
+@njit(**_JIT)
+def _entropy_one(e, particles, log_w, w, mean, cov, scratch, ep):
+    """Moments of row e, then its Gaussian entropy (bits)."""
+    _moments_one(e, particles, log_w, w, mean, cov)
+    return _entropy_bits_row(cov[e], ep[EP_S_P], ep[EP_S_V], ep[EP_JITTER], scratch[e])
+
+
+@njit(**_JIT)
+def _n_eff_row(w):
+    """1 / sum_i w_i^2 of normalised weights."""
+    sw2 = 0.0
+    for i in range(w.shape[0]):
+        sw2 += w[i] * w[i]
+    return 1.0 / sw2
+
+
+@njit(**_JIT)
+def _resample_one(e, particles, log_w, w, keys, t, idx, xtmp):
+    """Systematic resampling of row e with the uniform (key, t, SUBSTREAM_RESAMPLE)[0]."""
+    u = rng.uniform_at(rng.stream_seed(keys[e], t[e], SUBSTREAM_RESAMPLE), 0)
+    _resample_row(particles[e], log_w[e], w[e], u, idx[e], xtmp[e])
+
+
+@njit(**_JIT)
+def _detection_slot_row(x, log_w, w, mean, cov, z, R, pix, cam, gate_d2):
+    """One detection: in image space when ``cam`` (a likelihood-table row) is a camera's with
+    the flag set, else Cartesian N(z; x_i, R). Moments must be current. True if gated."""
+    if cam[IMG_FLAG] > 0.0:
+        return _camera_detection_row(x, log_w, w, mean, cov, pix[0], pix[1], cam, gate_d2)
+    return _cartesian_slot(x, log_w, w, mean, cov, z, R, gate_d2)
+
+
+# --- step, phase 1: prediction and H(prior) ------------------------------------------------------
 @njit(**_JIT)
 def _predict_one(e, particles, log_w, w, active, keys, t, xtmp, mean, cov, scratch, h, pp, ep):
     if not active[e]:
         return
-    seed = rng.stream_seed(keys[e], t[e], SUBSTREAM_PREDICT)
-    soa = xtmp[e].reshape((_STATE_DIM, particles.shape[1]))
-    _predict_row(particles[e], seed, soa, pp[0], pp[1], pp[2], pp[3], pp[4], pp[5], pp[6])
-    _exp_weights_row(log_w[e], w[e])
-    _moments_row(particles[e], w[e], mean[e], cov[e])
-    h[e] = _entropy_bits_row(cov[e], ep[0], ep[1], ep[2], scratch[e])
+    _predict_particles_one(e, particles, keys, t, xtmp, pp)
+    h[e] = _entropy_one(e, particles, log_w, w, mean, cov, scratch, ep)
 
 
 @njit(**_JIT)
@@ -905,187 +984,198 @@ def _predict_phase_parallel(
         _predict_one(e, particles, log_w, w, active, keys, t, xtmp, mean, cov, scratch, h, pp, ep)
 
 
+# --- step, phase 2: bootstrap, or detections + posterior -----------------------------------------
 @njit(**_JIT)
-def _update_one(
-    e,
-    particles,
-    log_w,
-    w,
-    initialized,
-    boot_z,
-    boot_R,
-    boot_t,
-    boot_count,
-    consecutive_gated,
-    gated_steps,
-    keys,
-    t,
-    z,
-    R,
-    has_z,
-    pix,
-    cam,
-    p_d,
-    missed,
-    have_moments,
-    mean,
-    cov,
-    scratch,
-    idx,
-    xtmp,
-    out_f,
-    out_i,
-    up,
-    ep,
-    ip,
-):
-    x = particles[e]
-    lw = log_w[e]
-    we = w[e]
-    P = x.shape[0]
-    if not initialized[e]:
-        # bootstrap: buffer the fused detection; K consecutive steps initialise the cloud
-        ok, f0, f1, f00, f01, f11 = _fuse_row(z[e], R[e], has_z[e])
-        if not ok:
-            boot_count[e] = 0
-            return
-        c = boot_count[e]
-        if c > 0 and boot_t[e, c - 1] != t[e] - 1:
-            c = 0
-        boot_z[e, c, 0] = f0
-        boot_z[e, c, 1] = f1
-        boot_R[e, c, 0, 0] = f00
-        boot_R[e, c, 0, 1] = f01
-        boot_R[e, c, 1, 0] = f01
-        boot_R[e, c, 1, 1] = f11
-        boot_t[e, c] = t[e]
-        c += 1
-        if c < ip[1]:
-            boot_count[e] = c
-            return
-        seed = rng.stream_seed(keys[e], t[e], SUBSTREAM_INIT)
-        _init_row(x, lw, we, boot_z[e], boot_R[e], boot_t[e], seed, up[4], up[5], up[6], up[7])
+def _bootstrap_one(
+    e, particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated,
+    gated_steps, keys, t, z, R, has_z, mean, cov, out_i, up, ip,
+):  # fmt: skip
+    """Un-initialised row e: buffer the fused detection of its valid slots; K detections on
+    consecutive steps initialise the cloud (then mean[e], cov[e] hold its moments)."""
+    ok, f0, f1, f00, f01, f11 = _fuse_row(z[e], R[e], has_z[e])
+    if not ok:
         boot_count[e] = 0
-        consecutive_gated[e, :] = 0
-        gated_steps[e] = 0
-        initialized[e] = True
-        out_i[e, 5] = 1
-        _moments_row(x, we, mean[e], cov[e])
         return
-    if not have_moments:
-        _exp_weights_row(lw, we)
-        _moments_row(x, we, mean[e], cov[e])
+    c = boot_count[e]
+    if c > 0 and boot_t[e, c - 1] != t[e] - 1:
+        c = 0
+    boot_z[e, c, 0] = f0
+    boot_z[e, c, 1] = f1
+    boot_R[e, c, 0, 0] = f00
+    boot_R[e, c, 0, 1] = f01
+    boot_R[e, c, 1, 0] = f01
+    boot_R[e, c, 1, 1] = f11
+    boot_t[e, c] = t[e]
+    c += 1
+    if c < ip[IP_BOOTSTRAP_K]:
+        boot_count[e] = c
+        return
+    seed = rng.stream_seed(keys[e], t[e], SUBSTREAM_INIT)
+    _init_row(
+        particles[e], log_w[e], w[e], boot_z[e], boot_R[e], boot_t[e], seed, up[UP_DT],
+        up[UP_INIT_POS_SCALE], up[UP_INIT_VEL_SIGMA], up[UP_MAX_SPEED],
+    )  # fmt: skip
+    boot_count[e] = 0
+    consecutive_gated[e, :] = 0
+    gated_steps[e] = 0
+    initialized[e] = True
+    out_i[e, OUT_I_BOOTSTRAPPED] = 1
+    _moments_row(particles[e], w[e], mean[e], cov[e])
+
+
+@njit(**_JIT)
+def _detection_slots_one(
+    e, particles, log_w, w, consecutive_gated, z, R, has_z, pix, cam, mean, cov, gate_d2
+):
+    """Apply row e's valid slots in order (moments current on entry); count each sensor's gated
+    detections. Returns (n_applied, n_gated)."""
+    x = particles[e]
     n_applied = 0
     n_gated = 0
     for s in range(z.shape[1]):
         if not has_z[e, s]:
             continue
         if n_applied > 0:  # the gate of a later slot uses the cloud updated by earlier slots
-            _moments_row(x, we, mean[e], cov[e])
-        if cam[s, 0] > 0.0:  # camera slot under camera_likelihood="image"
-            gated = _camera_detection_row(
-                x, lw, we, mean[e], cov[e], pix[e, s, 0], pix[e, s, 1], cam[s], up[0]
-            )
-        else:
-            gated = _cartesian_slot(x, lw, we, mean[e], cov[e], z[e, s], R[e, s], up[0])
+            _moments_row(x, w[e], mean[e], cov[e])
+        gated = _detection_slot_row(
+            x, log_w[e], w[e], mean[e], cov[e], z[e, s], R[e, s], pix[e, s], cam[s], gate_d2
+        )
         if gated:
             n_gated += 1
             consecutive_gated[e, s] += 1
         else:
             n_applied += 1
             consecutive_gated[e, s] = 0
+    return n_applied, n_gated
+
+
+@njit(**_JIT)
+def _stuck_one(e, consecutive_gated, gated_steps, n_applied, n_gated, max_gated):
+    """Update the all-gated step counter of row e; True when it or a sensor's gated run reached
+    ``max_gated`` (TrackerConfig.diverge_consecutive_gated)."""
     if n_applied > 0:
         gated_steps[e] = 0
     elif n_gated > 0:
         gated_steps[e] += 1
-    stuck = gated_steps[e] >= ip[0]
+    stuck = gated_steps[e] >= max_gated
     for s in range(consecutive_gated.shape[1]):
-        if consecutive_gated[e, s] >= ip[0]:
+        if consecutive_gated[e, s] >= max_gated:
             stuck = True
-    if missed[e]:
-        _missed_row(lw, we, p_d[e], up[1])
-        out_i[e, 2] = 1
-    out_i[e, 0] = n_applied
-    out_i[e, 1] = n_gated
-    _moments_row(x, we, mean[e], cov[e])
-    out_f[e, 0] = _entropy_bits_row(cov[e], ep[0], ep[1], ep[2], scratch[e])
-    sw2 = 0.0
+    return stuck
+
+
+@njit(**_JIT)
+def _reset_one(e, log_w, w, initialized, boot_count, consecutive_gated, gated_steps):
+    """Send row e back to the bootstrap (uniform weights, empty buffer, counters cleared)."""
+    P = log_w.shape[1]
+    initialized[e] = False
+    boot_count[e] = 0
+    consecutive_gated[e, :] = 0
+    gated_steps[e] = 0
     for i in range(P):
-        sw2 += we[i] * we[i]
-    n_eff = 1.0 / sw2
-    out_f[e, 1] = n_eff
+        log_w[e, i] = -np.log(P)
+        w[e, i] = 1.0 / P
+
+
+@njit(**_JIT)
+def _posterior_one(
+    e, particles, log_w, w, initialized, boot_count, consecutive_gated, gated_steps, keys, t,
+    p_d, missed, mean, cov, scratch, idx, xtmp, n_applied, n_gated, out_f, out_i, up, ep, ip,
+):  # fmt: skip
+    """After the detections of row e: missed-detection update, H(posterior), N_eff, spread (the
+    estimate in mean[e], cov[e]), then divergence (reset) or resampling."""
+    stuck = _stuck_one(e, consecutive_gated, gated_steps, n_applied, n_gated, ip[IP_DIVERGE_GATED])
+    if missed[e]:
+        _missed_row(log_w[e], w[e], p_d[e], up[UP_MISSED_FLOOR])
+        out_i[e, OUT_I_MISSED] = 1
+    out_i[e, OUT_I_APPLIED] = n_applied
+    out_i[e, OUT_I_GATED] = n_gated
+    _moments_row(particles[e], w[e], mean[e], cov[e])
+    out_f[e, OUT_F_H_POST] = _entropy_bits_row(
+        cov[e], ep[EP_S_P], ep[EP_S_V], ep[EP_JITTER], scratch[e]
+    )
+    n_eff = _n_eff_row(w[e])
+    out_f[e, OUT_F_N_EFF] = n_eff
     spread = np.sqrt(cov[e, 0, 0] + cov[e, 1, 1])
-    out_f[e, 2] = spread
-    if stuck or not spread <= up[3]:
-        out_i[e, 4] = 1
-        initialized[e] = False
-        boot_count[e] = 0
-        consecutive_gated[e, :] = 0
-        gated_steps[e] = 0
-        for i in range(P):
-            lw[i] = -np.log(P)
-            we[i] = 1.0 / P
-    elif n_eff < up[2] * P:
-        u = rng.uniform_at(rng.stream_seed(keys[e], t[e], SUBSTREAM_RESAMPLE), 0)
-        _resample_row(x, lw, we, u, idx[e], xtmp[e])
-        out_i[e, 3] = 1
+    out_f[e, OUT_F_SPREAD] = spread
+    if stuck or not spread <= up[UP_DIVERGE_SPREAD]:
+        out_i[e, OUT_I_DIVERGED] = 1
+        _reset_one(e, log_w, w, initialized, boot_count, consecutive_gated, gated_steps)
+    elif n_eff < up[UP_RESAMPLE_FRAC] * particles.shape[1]:
+        _resample_one(e, particles, log_w, w, keys, t, idx, xtmp)
+        out_i[e, OUT_I_RESAMPLED] = 1
+
+
+@njit(**_JIT)
+def _update_one(
+    e, particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated,
+    gated_steps, keys, t, z, R, has_z, pix, cam, p_d, missed, have_moments, mean, cov, scratch,
+    idx, xtmp, out_f, out_i, up, ep, ip,
+):  # fmt: skip
+    """Phase 2 of a step for row e: the bootstrap if it is not initialised, else its detection
+    slots then the posterior part (see :func:`update_step`)."""
+    if not initialized[e]:
+        _bootstrap_one(
+            e, particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count,
+            consecutive_gated, gated_steps, keys, t, z, R, has_z, mean, cov, out_i, up, ip,
+        )  # fmt: skip
+        return
+    if not have_moments:
+        _moments_one(e, particles, log_w, w, mean, cov)
+    n_applied, n_gated = _detection_slots_one(
+        e, particles, log_w, w, consecutive_gated, z, R, has_z, pix, cam, mean, cov, up[UP_GATE_D2]
+    )
+    _posterior_one(
+        e, particles, log_w, w, initialized, boot_count, consecutive_gated, gated_steps, keys, t,
+        p_d, missed, mean, cov, scratch, idx, xtmp, n_applied, n_gated, out_f, out_i, up, ep, ip,
+    )  # fmt: skip
 
 
 @njit(**_JIT)
 def _update_phase_serial(
     particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated,
-    gated_steps, keys, t, z, R, has_z, pix, cam, p_d, missed, have_moments, mean, cov, scratch, idx, xtmp,
-    out_f, out_i, up, ep, ip,
+    gated_steps, keys, t, z, R, has_z, pix, cam, p_d, missed, have_moments, mean, cov, scratch,
+    idx, xtmp, out_f, out_i, up, ep, ip,
 ):  # fmt: skip
     for e in range(particles.shape[0]):
         _update_one(
             e, particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count,
-            consecutive_gated, gated_steps, keys, t, z, R, has_z, pix, cam, p_d, missed, have_moments, mean, cov,
-            scratch, idx, xtmp, out_f, out_i, up, ep, ip,
+            consecutive_gated, gated_steps, keys, t, z, R, has_z, pix, cam, p_d, missed,
+            have_moments, mean, cov, scratch, idx, xtmp, out_f, out_i, up, ep, ip,
         )  # fmt: skip
 
 
 @njit(parallel=True, **_JIT)
 def _update_phase_parallel(
     particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated,
-    gated_steps, keys, t, z, R, has_z, pix, cam, p_d, missed, have_moments, mean, cov, scratch, idx, xtmp,
-    out_f, out_i, up, ep, ip,
+    gated_steps, keys, t, z, R, has_z, pix, cam, p_d, missed, have_moments, mean, cov, scratch,
+    idx, xtmp, out_f, out_i, up, ep, ip,
 ):  # fmt: skip
     for e in prange(particles.shape[0]):
         _update_one(
             e, particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count,
-            consecutive_gated, gated_steps, keys, t, z, R, has_z, pix, cam, p_d, missed, have_moments, mean, cov,
-            scratch, idx, xtmp, out_f, out_i, up, ep, ip,
+            consecutive_gated, gated_steps, keys, t, z, R, has_z, pix, cam, p_d, missed,
+            have_moments, mean, cov, scratch, idx, xtmp, out_f, out_i, up, ep, ip,
         )  # fmt: skip
 
 
-# --- kernels behind the pure, single-operation functions -----------------------------------------
+# --- loops behind the pure, single-operation functions (same _*_one / row functions) -------------
 @njit(**_JIT)
 def _predict_batch(particles, keys, t, xtmp, pp):
     for e in range(particles.shape[0]):
-        seed = rng.stream_seed(keys[e], t[e], SUBSTREAM_PREDICT)
-        soa = xtmp[e].reshape((_STATE_DIM, particles.shape[1]))
-        _predict_row(particles[e], seed, soa, pp[0], pp[1], pp[2], pp[3], pp[4], pp[5], pp[6])
+        _predict_particles_one(e, particles, keys, t, xtmp, pp)
 
 
 @njit(**_JIT)
 def _detection_batch(particles, log_w, w, z, R, has_z, gate_d2, mean, cov, gated, pix, cam):
+    """One detection per row: z (E, 2), R (E, 2, 2), pix (E, 2), cam (E, table columns)."""
     for e in range(particles.shape[0]):
         if not has_z[e]:
             continue
-        _exp_weights_row(log_w[e], w[e])
-        _moments_row(particles[e], w[e], mean[e], cov[e])
-        if cam[e, 0] > 0.0:
-            gated[e] = _camera_detection_row(
-                particles[e], log_w[e], w[e], mean[e], cov[e], pix[e, 0], pix[e, 1], cam[e],
-                gate_d2,
-            )  # fmt: skip
-            continue
-        r01 = 0.5 * (R[e, 0, 1] + R[e, 1, 0])
-        gated[e] = _detection_row(
-            particles[e], log_w[e], w[e], mean[e], cov[e], z[e, 0], z[e, 1], R[e, 0, 0], r01,
-            R[e, 1, 1], gate_d2,
-        )  # fmt: skip
+        _moments_one(e, particles, log_w, w, mean, cov)
+        gated[e] = _detection_slot_row(
+            particles[e], log_w[e], w[e], mean[e], cov[e], z[e], R[e], pix[e], cam[e], gate_d2
+        )
 
 
 @njit(**_JIT)
@@ -1098,29 +1188,21 @@ def _missed_batch(log_w, w, p_d, mask, floor):
 @njit(**_JIT)
 def _moments_batch(particles, log_w, w, mean, cov):
     for e in range(particles.shape[0]):
-        _exp_weights_row(log_w[e], w[e])
-        _moments_row(particles[e], w[e], mean[e], cov[e])
+        _moments_one(e, particles, log_w, w, mean, cov)
 
 
 @njit(**_JIT)
-def _entropy_batch(particles, log_w, w, mean, cov, scratch, s_p, s_v, jitter, h):
+def _entropy_batch(particles, log_w, w, mean, cov, scratch, ep, h):
     for e in range(particles.shape[0]):
-        _exp_weights_row(log_w[e], w[e])
-        _moments_row(particles[e], w[e], mean[e], cov[e])
-        h[e] = _entropy_bits_row(cov[e], s_p, s_v, jitter, scratch[e])
+        h[e] = _entropy_one(e, particles, log_w, w, mean, cov, scratch, ep)
 
 
 @njit(**_JIT)
 def _resample_batch(particles, log_w, w, keys, t, frac, idx, xtmp, resampled):
-    P = particles.shape[1]
     for e in range(particles.shape[0]):
         _exp_weights_row(log_w[e], w[e])
-        sw2 = 0.0
-        for i in range(P):
-            sw2 += w[e, i] * w[e, i]
-        if 1.0 / sw2 < frac * P:
-            u = rng.uniform_at(rng.stream_seed(keys[e], t[e], SUBSTREAM_RESAMPLE), 0)
-            _resample_row(particles[e], log_w[e], w[e], u, idx[e], xtmp[e])
+        if _n_eff_row(w[e]) < frac * particles.shape[1]:
+            _resample_one(e, particles, log_w, w, keys, t, idx, xtmp)
             resampled[e] = True
 
 
@@ -1343,8 +1425,8 @@ def update_step(
         p_d = np.zeros((E, 0))
     pix, cam = _image_inputs(pix, sensor_params, has_z, config)
     ws = _ws if _ws is not None else _Workspace.new(E, P)
-    out_f = np.full((E, 3), np.nan)
-    out_i = np.zeros((E, 6), dtype=np.int64)
+    out_f = np.full((E, OUT_F_SIZE), np.nan)
+    out_i = np.zeros((E, OUT_I_SIZE), dtype=np.int64)
     up, ip = _update_params(config)
     kernel = _update_phase_parallel if config.parallel else _update_phase_serial
     kernel(
@@ -1361,10 +1443,10 @@ def _image_inputs(pix, sensor_params, has_z, config: TrackerConfig):
     """pix (E, S, 2) and the table (S, 22) for the kernels; camera flags cleared unless "image"."""
     E, S = has_z.shape
     if sensor_params is None or config.camera_likelihood != "image":
-        return np.zeros((E, S, _POS_DIM)), np.zeros((S, _CAM_COLS))
+        return np.zeros((E, S, _POS_DIM)), np.zeros((S, IMAGE_PARAMS_SIZE))
     cam = np.ascontiguousarray(sensor_params, dtype=np.float64)
-    if cam.shape != (S, _CAM_COLS):
-        raise ValueError(f"sensor_params must have shape ({S}, {_CAM_COLS}), got {cam.shape}")
+    if cam.shape != (S, IMAGE_PARAMS_SIZE):
+        raise ValueError(f"sensor_params must have shape ({S}, {IMAGE_PARAMS_SIZE}), got {cam.shape}")
     if pix is None:
         raise ValueError("pix is required with sensor_params under camera_likelihood='image'")
     pix = np.ascontiguousarray(pix, dtype=np.float64)
@@ -1372,7 +1454,7 @@ def _image_inputs(pix, sensor_params, has_z, config: TrackerConfig):
         pix = pix[:, None]
     if pix.shape != (E, S, _POS_DIM):
         raise ValueError(f"pix must have shape ({E}, {S}, 2), got {pix.shape}")
-    use = has_z & (cam[None, :, 0] > 0.0)
+    use = has_z & (cam[None, :, IMG_FLAG] > 0.0)
     if not np.isfinite(pix[use]).all():
         raise ValueError("pix must be finite in the camera slots that hold a detection")
     return pix, cam
@@ -1387,21 +1469,21 @@ def _make_result(tracked, h_prior, out_f, out_i, initialized, mean, cov) -> Step
         mean[~live] = np.nan
         cov[~live] = np.nan
     flags = out_i > 0
-    h_post = out_f[:, 0]
+    h_post = out_f[:, OUT_F_H_POST]
     return StepResult(
         tracked=tracked,
         h_prior_bits=h_prior,
         h_post_bits=h_post,
         ig_bits=h_prior - h_post,
-        n_detections_applied=out_i[:, 0],
-        n_gated=out_i[:, 1],
-        gated=flags[:, 1],
-        missed_applied=flags[:, 2],
-        n_eff=out_f[:, 1],
-        resampled=flags[:, 3],
-        spread_m=out_f[:, 2],
-        diverged=flags[:, 4],
-        bootstrapped=flags[:, 5],
+        n_detections_applied=out_i[:, OUT_I_APPLIED],
+        n_gated=out_i[:, OUT_I_GATED],
+        gated=flags[:, OUT_I_GATED],
+        missed_applied=flags[:, OUT_I_MISSED],
+        n_eff=out_f[:, OUT_F_N_EFF],
+        resampled=flags[:, OUT_I_RESAMPLED],
+        spread_m=out_f[:, OUT_F_SPREAD],
+        diverged=flags[:, OUT_I_DIVERGED],
+        bootstrapped=flags[:, OUT_I_BOOTSTRAPPED],
         initialized=live,
         estimate=mean,
         covariance=cov,
@@ -1479,15 +1561,15 @@ def detection_update(
     gated = np.zeros(E, dtype=bool)
     pix3 = None if pix is None else np.asarray(pix, dtype=np.float64).reshape(E, 1, 2)
     if sensor_params is None or config.camera_likelihood != "image":
-        pix_r, cam_r = np.zeros((E, _POS_DIM)), np.zeros((E, _CAM_COLS))
+        pix_r, cam_r = np.zeros((E, _POS_DIM)), np.zeros((E, IMAGE_PARAMS_SIZE))
     else:
         cam_r = np.ascontiguousarray(sensor_params, dtype=np.float64)
-        if cam_r.shape != (E, _CAM_COLS):
-            raise ValueError(f"sensor_params must have shape ({E}, {_CAM_COLS}), got {cam_r.shape}")
+        if cam_r.shape != (E, IMAGE_PARAMS_SIZE):
+            raise ValueError(f"sensor_params must have shape ({E}, {IMAGE_PARAMS_SIZE}), got {cam_r.shape}")
         if pix3 is None:
             raise ValueError("pix is required with sensor_params under camera_likelihood='image'")
         pix_r = np.ascontiguousarray(pix3[:, 0])
-        if not np.isfinite(pix_r[h2[:, 0] & (cam_r[:, 0] > 0.0)]).all():
+        if not np.isfinite(pix_r[h2[:, 0] & (cam_r[:, IMG_FLAG] > 0.0)]).all():
             raise ValueError("pix must be finite in the camera rows that hold a detection")
     _detection_batch(
         x, lw, ws.w, z3[:, 0], R3[:, 0], h2[:, 0], config.gate_d2, ws.mean, ws.cov, gated,
@@ -1558,424 +1640,12 @@ def gaussian_entropy_bits(
     E, P = x.shape[0], x.shape[1]
     ws = _Workspace.new(E, P)
     h = np.empty(E)
-    _entropy_batch(
-        x, lw, ws.w, ws.mean, ws.cov, ws.scratch, float(s_p), float(s_v), float(jitter), h
-    )
+    ep = np.empty(EP_SIZE)
+    ep[EP_S_P], ep[EP_S_V], ep[EP_JITTER] = s_p, s_v, jitter
+    _entropy_batch(x, lw, ws.w, ws.mean, ws.cov, ws.scratch, ep, h)
     return h
 
 
 def effective_sample_size(log_w: np.ndarray) -> np.ndarray:
     """(E,) ``N_eff = 1 / sum_i w_i^2`` of normalised log-weights (E, P)."""
     return 1.0 / np.exp(2.0 * np.asarray(log_w)).sum(axis=-1)
-
-
-# =================================================================================================
-# Numpy reference path (explicit noise; the same equations as the kernels above)
-# =================================================================================================
-def process_noise(keys, t, n_particles: int) -> np.ndarray:
-    """(E, P, 4) the standard normals the fast prediction draws: (turn, speed, jitter x, jitter y).
-
-    In the stream ``(key, t, SUBSTREAM_PREDICT)``, particle i's (turn, speed) are normals
-    (2i, 2i + 1), one Box–Muller pair, and its jitter (x, y) are normals (2P + 2i, 2P + 2i + 1).
-    """
-    return _pair_normals(keys, t, n_particles, SUBSTREAM_PREDICT)
-
-
-def init_noise(keys, t, n_particles: int) -> np.ndarray:
-    """(E, P, 4) the standard normals the bootstrap initialisation draws (same layout)."""
-    return _pair_normals(keys, t, n_particles, SUBSTREAM_INIT)
-
-
-def _pair_normals(keys, t, n_particles: int, substream: int) -> np.ndarray:
-    E, P = np.asarray(keys).shape[0], n_particles
-    n = rng.keyed_normals(keys, _as_steps(t, E), _STATE_DIM * P, substream)
-    return np.ascontiguousarray(n.reshape(E, 2, P, 2).transpose(0, 2, 1, 3).reshape(E, P, 4))
-
-
-def resample_uniforms(keys, t) -> np.ndarray:
-    """(E,) the one uniform per episode that systematic resampling uses at step ``t``."""
-    E = np.asarray(keys).shape[0]
-    return rng.keyed_uniforms(keys, _as_steps(t, E), 1, SUBSTREAM_RESAMPLE)[:, 0]
-
-
-def _arc_coeffs_reference(phi: np.ndarray):
-    safe = np.where(phi == 0.0, 1.0, phi)
-    sinc = np.where(phi == 0.0, 1.0, np.sin(safe) / safe)
-    cosc = np.where(phi == 0.0, 0.0, 2.0 * np.sin(0.5 * safe) ** 2 / safe)
-    return np.cos(phi), np.sin(phi), sinc, cosc
-
-
-def predict_reference(
-    particles: np.ndarray, noise: np.ndarray, config: TrackerConfig
-) -> np.ndarray:
-    """Numpy prediction of (E, P, 4) particles with standard normals ``noise`` (E, P, 4).
-
-    Per particle: turn rate ``omega = clip(sigma_w n0, +-omega_max)``; speed
-    ``s' = clip(s + sigma_a dt n1, 0, v_max)`` along the current heading; position advanced along
-    the arc ``integral_0^dt R(omega tau) v dtau`` plus jitter ``sigma_pos (n2, n3)``; velocity
-    rotated by ``omega dt``. A particle slower than ``min_heading_speed_mps`` gets the isotropic
-    velocity ``sigma_a dt (n1, n0)`` (clipped to v_max) and no turn.
-    """
-    pp = _predict_params(config)
-    dt, w_max, sigma_w, sigma_s, sigma_pos, v_max, v_min = pp
-    x = np.asarray(particles, dtype=np.float64)
-    n_w, n_s = noise[..., 0], noise[..., 1]
-    vx, vy = x[..., 2], x[..., 3]
-    s = np.hypot(vx, vy)
-    has_heading = s >= v_min
-    safe_s = np.where(has_heading, s, 1.0)
-    s1 = np.clip(s + sigma_s * n_s, 0.0, v_max)
-    kx, ky = sigma_s * n_s, sigma_s * n_w
-    km = np.hypot(kx, ky)
-    k_scale = np.where(km > v_max, v_max / np.where(km > 0, km, 1.0), 1.0)
-    v0x = np.where(has_heading, s1 * vx / safe_s, kx * k_scale)
-    v0y = np.where(has_heading, s1 * vy / safe_s, ky * k_scale)
-    phi = np.where(has_heading, np.clip(sigma_w * n_w, -w_max, w_max) * dt, 0.0)
-    c, sn, sinc, cosc = _arc_coeffs_reference(phi)
-    a, b = dt * sinc, dt * cosc
-    out = np.empty_like(x)
-    out[..., 0] = x[..., 0] + a * v0x - b * v0y + sigma_pos * noise[..., 2]
-    out[..., 1] = x[..., 1] + b * v0x + a * v0y + sigma_pos * noise[..., 3]
-    out[..., 2] = c * v0x - sn * v0y
-    out[..., 3] = sn * v0x + c * v0y
-    return out
-
-
-def gaussian_loglik(xy: np.ndarray, z: np.ndarray, R: np.ndarray) -> np.ndarray:
-    """(E, P) ``log N(z; x_i, R)`` for particle positions xy (E, P, 2), z (E, 2), R (E, 2, 2)."""
-    nu = z[:, None, :] - xy
-    R_inv = np.linalg.inv(R)
-    d2 = np.einsum("epi,eij,epj->ep", nu, R_inv, nu)
-    _, logdet = np.linalg.slogdet(R)
-    return -0.5 * d2 - math.log(2.0 * math.pi) - 0.5 * logdet[:, None]
-
-
-def _normalize_reference(log_w: np.ndarray) -> np.ndarray:
-    return log_w - logsumexp(log_w, axis=-1, keepdims=True)
-
-
-def estimate_reference(particles: np.ndarray, log_w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Numpy weighted mean (E, 4) and covariance (E, 4, 4)."""
-    w = np.exp(log_w)
-    w = w / w.sum(axis=-1, keepdims=True)
-    mean = np.einsum("ep,epj->ej", w, particles)
-    d = particles - mean[:, None, :]
-    return mean, np.einsum("ep,epj,epk->ejk", w, d, d)
-
-
-def entropy_bits_from_cov(
-    cov: np.ndarray, s_p: float, s_v: float, jitter: float = 0.0
-) -> np.ndarray:
-    """Closed form ``1/2 log2((2 pi e)^4 det(D cov D + jitter I))``, D = diag(1/s_p, 1/s_p, 1/s_v, 1/s_v)."""
-    d = np.array([1.0 / s_p, 1.0 / s_p, 1.0 / s_v, 1.0 / s_v])
-    scaled = np.asarray(cov) * d[:, None] * d[None, :] + jitter * np.eye(_STATE_DIM)
-    _, logdet = np.linalg.slogdet(scaled)
-    return 0.5 * (_STATE_DIM * _LOG2_2PIE + logdet / _LN2)
-
-
-def gaussian_entropy_bits_reference(
-    particles: np.ndarray,
-    log_w: np.ndarray,
-    s_p: float = TrackerConfig.entropy_position_scale_m,
-    s_v: float = TrackerConfig.entropy_velocity_scale_mps,
-    jitter: float = TrackerConfig.entropy_jitter,
-) -> np.ndarray:
-    """Numpy :func:`gaussian_entropy_bits`: normalise the particles, then the closed form."""
-    scale = np.array([s_p, s_p, s_v, s_v])
-    _, cov = estimate_reference(np.asarray(particles) / scale, log_w)
-    return entropy_bits_from_cov(cov, 1.0, 1.0, jitter)
-
-
-def _gate_reference(particles, log_w, z, R):
-    mean, cov = estimate_reference(particles, log_w)
-    nu = z - mean[:, :_POS_DIM]
-    S = cov[:, :_POS_DIM, :_POS_DIM] + R
-    return np.einsum("ei,eij,ej->e", nu, np.linalg.inv(S), nu)
-
-
-def detection_update_reference(
-    particles: np.ndarray, log_w: np.ndarray, z, R, has_z, config: TrackerConfig
-) -> tuple[np.ndarray, np.ndarray]:
-    """Numpy :func:`detection_update` (one measurement per episode)."""
-    z, R, has_z = (np.asarray(a) for a in (z, R, has_z))
-    Rs = 0.5 * (R + np.swapaxes(R, -1, -2))
-    d2 = _gate_reference(particles, log_w, z, Rs)
-    gated = has_z & ~(d2 <= config.gate_d2)
-    apply = has_z & ~gated
-    out = np.array(log_w, dtype=np.float64, copy=True)
-    if apply.any():
-        ll = gaussian_loglik(particles[apply, :, :_POS_DIM], z[apply], Rs[apply])
-        out[apply] = _normalize_reference(out[apply] + ll)
-    return out, gated
-
-
-def image_loglik_reference(xy: np.ndarray, pix: np.ndarray, camera) -> tuple[np.ndarray, np.ndarray]:
-    """(loglik, usable) (...) of ``log N(pix; pi(x), sigma_px(x)^2 I)`` up to the constant
-    ``-log 2 pi``, for sea points xy (..., 2) seen by ``camera`` (a :class:`~marinabench.sensors.Camera`),
-    from its own :meth:`~marinabench.sensors.Camera.project` and ``pixel_sigma``; ``usable``: in
-    front of the camera and below the horizon margin (loglik is -inf elsewhere)."""
-    from marinabench.sensors import HORIZON_MARGIN_DEG
-
-    xy = np.asarray(xy, dtype=np.float64)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        u, v, depth = camera.project(xy)
-        rho = np.linalg.norm(xy - camera.position_xy_m, axis=-1)
-        below = np.arctan2(camera.height_m, rho) > math.radians(HORIZON_MARGIN_DEG)
-        usable = (depth > 0.0) & below
-        sig = camera.pixel_sigma(rho, v)
-        r2 = (pix[..., 0] - u) ** 2 + (pix[..., 1] - v) ** 2
-        ll = -0.5 * r2 / sig**2 - np.log(sig**2)
-    return np.where(usable, ll, -np.inf), usable
-
-
-def _pixel_jacobian_reference(camera, xy: np.ndarray) -> np.ndarray:
-    """d(u, v)/d(x, y) (E, 2, 2) of the pinhole projection, in matrix form: with camera-frame
-    p = M (x - c) (M = ``camera.rotation``), d(u, v)/dp = [[fx/Z, 0, -fx X/Z^2], [0, fy/Z, -fy Y/Z^2]]
-    and dp/d(x, y) = the first two columns of M."""
-    M = np.asarray(camera.rotation)
-    d = np.concatenate([xy - camera.position_xy_m, np.full(xy.shape[:-1] + (1,), -camera.height_m)], -1)
-    p = d @ M.T
-    X, Y, Z = p[..., 0], p[..., 1], p[..., 2]
-    fx, fy = camera.spec.fx_px, camera.spec.fy_px
-    A = np.zeros(xy.shape[:-1] + (2, 3))
-    A[..., 0, 0] = fx / Z
-    A[..., 0, 2] = -fx * X / Z**2
-    A[..., 1, 1] = fy / Z
-    A[..., 1, 2] = -fy * Y / Z**2
-    return A @ M[:, :2]
-
-
-def detection_update_image_reference(
-    particles: np.ndarray, log_w: np.ndarray, pix, cameras, has_z, config: TrackerConfig
-) -> tuple[np.ndarray, np.ndarray]:
-    """Numpy image-space :func:`detection_update`: row e's measured pixel ``pix[e]`` from camera
-    ``cameras[e]`` (one :class:`~marinabench.sensors.Camera` per row)."""
-    pix, has_z = np.asarray(pix, dtype=np.float64), np.asarray(has_z, dtype=bool)
-    E = pix.shape[0]
-    mean, cov = estimate_reference(particles, log_w)
-    out = np.array(log_w, dtype=np.float64, copy=True)
-    gated = np.zeros(E, dtype=bool)
-    for e in np.flatnonzero(has_z):
-        cam = cameras[e]
-        mu = mean[e, :_POS_DIM]
-        _, ok_mu = image_loglik_reference(mu, pix[e], cam)
-        if not ok_mu:
-            gated[e] = True
-            continue
-        u, v, _ = cam.project(mu)
-        sig = cam.pixel_sigma(np.linalg.norm(mu - cam.position_xy_m), v)
-        H = _pixel_jacobian_reference(cam, mu)
-        S = H @ cov[e, :_POS_DIM, :_POS_DIM] @ H.T + sig**2 * np.eye(2)
-        r = pix[e] - np.array([u, v])
-        if not r @ np.linalg.solve(S, r) <= config.gate_d2:
-            gated[e] = True
-            continue
-        ll, usable = image_loglik_reference(particles[e, :, :_POS_DIM], pix[e], cam)
-        if not usable.any():
-            gated[e] = True
-            continue
-        out[e] = _normalize_reference(out[e] + ll)
-    return out, gated
-
-
-def missed_detection_update_reference(
-    log_w: np.ndarray, p_d: np.ndarray, mask, config: TrackerConfig
-) -> np.ndarray:
-    """Numpy :func:`missed_detection_update`."""
-    mask = np.asarray(mask, dtype=bool)
-    out = np.array(log_w, dtype=np.float64, copy=True)
-    q = np.clip(1.0 - np.asarray(p_d)[mask], config.missed_weight_floor, 1.0)
-    out[mask] = _normalize_reference(out[mask] + np.log(q))
-    return out
-
-
-def systematic_resample_indices(log_w: np.ndarray, u: np.ndarray) -> np.ndarray:
-    """Systematic resampling indices (E, P) from log-weights (E, P) and one uniform per row (E,).
-
-    ``idx[e, k]`` = the smallest ``i`` with ``cumsum(w[e])[i] >= (u[e] + k) / P`` (clamped to
-    P - 1 against round-off): particle ``i`` gets ``floor(P w_i)`` or ``ceil(P w_i)`` copies, and
-    ``P w_i`` on average over ``u ~ U(0, 1)``.
-    """
-    log_w = np.asarray(log_w, dtype=np.float64)
-    E, P = log_w.shape
-    w = np.exp(log_w - logsumexp(log_w, axis=-1, keepdims=True))
-    cum = np.cumsum(w, axis=-1)
-    positions = (np.asarray(u, dtype=np.float64)[:, None] + np.arange(P)) / P
-    idx = np.empty((E, P), dtype=np.int64)
-    for e in range(E):
-        idx[e] = np.searchsorted(cum[e], positions[e], side="left")
-    return np.minimum(idx, P - 1)
-
-
-def resample_reference(
-    particles: np.ndarray, log_w: np.ndarray, u: np.ndarray, config: TrackerConfig
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Numpy :func:`resample` with explicit uniforms u (E,)."""
-    E, P = np.shape(log_w)
-    resampled = effective_sample_size(log_w) < config.resample_threshold * P
-    x = np.array(particles, dtype=np.float64, copy=True)
-    lw = np.array(log_w, dtype=np.float64, copy=True)
-    if resampled.any():
-        idx = systematic_resample_indices(lw[resampled], np.asarray(u)[resampled])
-        x[resampled] = np.take_along_axis(x[resampled], idx[:, :, None], axis=1)
-        lw[resampled] = -math.log(P)
-    return x, lw, resampled
-
-
-def _fuse_reference(z: np.ndarray, R: np.ndarray, has_z: np.ndarray):
-    """Information-weighted fusion over slots: (ok (E,), z (E, 2), R (E, 2, 2))."""
-    Rs = 0.5 * (R + np.swapaxes(R, -1, -2))
-    safe = np.where(has_z[..., None, None], Rs, np.eye(_POS_DIM))
-    info = np.linalg.inv(safe) * has_z[..., None, None]
-    L = info.sum(axis=1)
-    eta = np.einsum("esij,esj->ei", info, np.where(has_z[..., None], z, 0.0))
-    ok = has_z.any(axis=1)
-    Rf = np.linalg.inv(np.where(ok[:, None, None], L, np.eye(_POS_DIM)))
-    return ok, np.einsum("eij,ej->ei", Rf, eta), Rf
-
-
-def bootstrap_init_reference(
-    boot_z: np.ndarray,
-    boot_R: np.ndarray,
-    boot_t: np.ndarray,
-    noise: np.ndarray,
-    config: TrackerConfig,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Initial particles (E, P, 4) and log-weights (E, P) from K buffered detections.
-
-    Positions ~ N(z_K, (init_position_scale)^2 R_K) (the latest detection); velocity ~ N(v_LS,
-    sum_k c_k^2 R_k + sigma_v0^2 I), the least-squares slope ``v_LS = sum_k c_k z_k`` with
-    ``c_k = (tau_k - mean tau) / sum_j (tau_j - mean tau)^2``, ``tau = t dt``; speed clipped to
-    ``max_speed_mps``. noise (E, P, 4) standard normals (see :func:`init_noise`).
-    """
-    E, P = noise.shape[0], noise.shape[1]
-    tau = np.asarray(boot_t, dtype=np.float64) * config.dt_s
-    dtau = tau - tau.mean(axis=1, keepdims=True)
-    c = dtau / (dtau**2).sum(axis=1, keepdims=True)
-    Rs = 0.5 * (boot_R + np.swapaxes(boot_R, -1, -2))
-    v = np.einsum("ek,eki->ei", c, boot_z)
-    Qv = np.einsum("ek,ekij->eij", c**2, Rs) + config.init_velocity_sigma_mps**2 * np.eye(_POS_DIM)
-    Lp = (
-        np.linalg.cholesky(config.init_position_scale**2 * Rs[:, -1])
-        if config.init_position_scale > 0
-        else np.zeros((E, 2, 2))
-    )
-    Lv = np.linalg.cholesky(Qv)
-    x = np.empty((E, P, _STATE_DIM))
-    x[..., :_POS_DIM] = boot_z[:, -1, None, :] + np.einsum("eij,epj->epi", Lp, noise[..., :2])
-    vel = v[:, None, :] + np.einsum("eij,epj->epi", Lv, noise[..., 2:])
-    sp = np.linalg.norm(vel, axis=-1, keepdims=True)
-    x[..., _POS_DIM:] = vel * np.where(
-        sp > config.max_speed_mps, config.max_speed_mps / np.where(sp > 0, sp, 1.0), 1.0
-    )
-    return x, np.full((E, P), -math.log(P))
-
-
-def step_reference(
-    belief: ParticleBelief,
-    keys,
-    t,
-    z,
-    R,
-    has_z,
-    config: TrackerConfig,
-    p_d_fn: Callable[[np.ndarray], np.ndarray] | None = None,
-    missed=None,
-) -> StepResult:
-    """Numpy :func:`step` (same arguments, same in-place effect), built from the ``*_reference``
-    functions with the noise of :func:`process_noise`, :func:`init_noise`, :func:`resample_uniforms`.
-    """
-    _check_belief(belief, config)
-    E, P = belief.n_episodes, belief.n_particles
-    keys = _as_keys(keys, E)
-    t = _as_steps(t, E)
-    z, R, has_z = _as_measurements(z, R, has_z, E)
-    _ensure_slot_counters(belief, z.shape[1])
-    missed = _as_mask(missed, E, "missed")
-    tracked = belief.initialized.copy()
-    missed &= tracked
-    x, lw = belief.particles, belief.log_w
-    out_f = np.full((E, 3), np.nan)
-    out_i = np.zeros((E, 6), dtype=np.int64)
-    mean = np.full((E, _STATE_DIM), np.nan)
-    cov = np.full((E, _STATE_DIM, _STATE_DIM), np.nan)
-    s_p, s_v, jitter = _entropy_params(config)
-    h_prior = np.full(E, np.nan)
-    if tracked.any():
-        x[tracked] = predict_reference(
-            x[tracked], process_noise(keys[tracked], t[tracked], P), config
-        )
-        h_prior[tracked] = gaussian_entropy_bits_reference(
-            x[tracked], lw[tracked], s_p, s_v, jitter
-        )
-        for s in range(z.shape[1]):
-            rows = tracked & has_z[:, s]
-            if not rows.any():
-                continue
-            new_lw, gated = detection_update_reference(
-                x[rows], lw[rows], z[rows, s], R[rows, s], np.ones(rows.sum(), bool), config
-            )
-            lw[rows] = new_lw
-            r_idx = np.flatnonzero(rows)
-            out_i[r_idx, 1] += gated
-            out_i[r_idx, 0] += ~gated
-            belief.consecutive_gated[r_idx, s] = np.where(
-                gated, belief.consecutive_gated[r_idx, s] + 1, 0
-            )
-        if missed.any():
-            p_d = p_d_fn(x[..., :_POS_DIM])
-            lw[missed] = missed_detection_update_reference(
-                lw[missed], p_d[missed], np.ones(missed.sum(), bool), config
-            )
-            out_i[missed, 2] = 1
-        m, c = estimate_reference(x[tracked], lw[tracked])
-        mean[tracked], cov[tracked] = m, c
-        out_f[tracked, 0] = gaussian_entropy_bits_reference(
-            x[tracked], lw[tracked], s_p, s_v, jitter
-        )
-        out_f[tracked, 1] = effective_sample_size(lw[tracked])
-        out_f[tracked, 2] = np.sqrt(c[:, 0, 0] + c[:, 1, 1])
-        any_applied = out_i[:, 0] > 0
-        all_gated = ~any_applied & (out_i[:, 1] > 0)
-        belief.gated_steps[tracked & any_applied] = 0
-        belief.gated_steps[tracked & all_gated] += 1
-        stuck = (belief.gated_steps >= config.diverge_consecutive_gated) | (
-            belief.consecutive_gated >= config.diverge_consecutive_gated
-        ).any(axis=1)
-        diverged = tracked & (stuck | ~(out_f[:, 2] <= config.diverge_spread_m))
-        out_i[diverged, 4] = 1
-        belief.reset(diverged)
-        rs = tracked & ~diverged
-        if rs.any():
-            u = resample_uniforms(keys[rs], t[rs])
-            x[rs], lw[rs], did = resample_reference(x[rs], lw[rs], u, config)
-            out_i[np.flatnonzero(rs)[did], 3] = 1
-    # bootstrap
-    boot = ~tracked
-    if boot.any():
-        ok, zf, Rf = _fuse_reference(z, R, has_z)
-        for e in np.flatnonzero(boot):
-            if not ok[e]:
-                belief.boot_count[e] = 0
-                continue
-            c_ = belief.boot_count[e]
-            if c_ > 0 and belief.boot_t[e, c_ - 1] != t[e] - 1:
-                c_ = 0
-            belief.boot_z[e, c_] = zf[e]
-            belief.boot_R[e, c_] = Rf[e]
-            belief.boot_t[e, c_] = t[e]
-            belief.boot_count[e] = c_ + 1
-        ready = boot & (belief.boot_count >= config.bootstrap_detections)
-        if ready.any():
-            xi, lwi = bootstrap_init_reference(
-                belief.boot_z[ready], belief.boot_R[ready], belief.boot_t[ready],
-                init_noise(keys[ready], t[ready], P), config,
-            )  # fmt: skip
-            x[ready], lw[ready] = xi, lwi
-            belief.initialized[ready] = True
-            belief.boot_count[ready] = 0
-            belief.consecutive_gated[ready] = 0
-            belief.gated_steps[ready] = 0
-            out_i[ready, 5] = 1
-            mean[ready], cov[ready] = estimate_reference(xi, lwi)
-    return _make_result(tracked, h_prior, out_f, out_i, belief.initialized, mean, cov)

@@ -11,6 +11,7 @@ import pytest
 from click.testing import CliRunner
 
 from marinabench import tracker as tr
+from marinabench.reference import tracker as npref
 from marinabench.bench_consistency import passes, sensor_nees
 from marinabench.cli import main
 from marinabench.sensors import build_sensors, likelihood_table
@@ -58,7 +59,7 @@ def test_image_update_matches_numpy_reference(sensors, k):
     R = np.where(det[:, None, None], R, np.eye(2))
     table = np.repeat(likelihood_table([cam]), E, axis=0)
     new, gated = tr.detection_update(x, lw, z, R, det, IMG, pix=pix, sensor_params=table)
-    ref, gated_ref = tr.detection_update_image_reference(x, lw, pix, [cam] * E, det, IMG)
+    ref, gated_ref = npref.detection_update_image_reference(x, lw, pix, [cam] * E, det, IMG)
     np.testing.assert_array_equal(gated, gated_ref)
     assert gated[:5][det[:5]].all() and not gated[10:][det[10:]].all()
     fin = np.isfinite(ref)
@@ -79,7 +80,7 @@ def test_image_loglik_reference_is_the_simulators_noise_model(sensors):
     u, v, _ = cam.project(pts)
     sig = cam.pixel_sigma(np.linalg.norm(pts - cam.position_xy_m, axis=-1), v)
     pix = np.column_stack([u, v]) + 1.3
-    ll, ok = tr.image_loglik_reference(pts, pix, cam)
+    ll, ok = npref.image_loglik_reference(pts, pix, cam)
     from scipy.stats import multivariate_normal as mvn
 
     want = [mvn(mean=[u[i], v[i]], cov=sig[i] ** 2 * np.eye(2)).logpdf(pix[i]) for i in range(len(pts))]

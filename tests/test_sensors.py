@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 
 from marinabench.config import CameraSpec, LidarSpec, VesselSpec
+from marinabench.reference.sensors import covers_reference, detection_probability_reference
 from marinabench.sensors import (
-    HORIZON_MARGIN_DEG,
+    IMG_TAN2_MARGIN,
     Camera,
     Lidar,
     Sensor,
@@ -19,6 +20,7 @@ from marinabench.sensors import (
     make_sensor,
 )
 
+HORIZON_MARGIN_DEG = CameraSpec.horizon_margin_deg  # the default margin
 CAM_POS = (120.0, -35.0)
 LIDAR_POS = (-60.0, 40.0)
 VESSEL = VesselSpec(length_m=5.0, beam_m=1.0)
@@ -413,27 +415,61 @@ def test_lidar_measure_unbiased_at_moderate_range(lidar):
 # --------------------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("kind", ["camera", "camera_nolimit", "camera_up", "lidar"])
+def _assert_agree_off_boundaries(sensor, xy, kernel):
+    """kernel == reference, except possibly at points on a coverage boundary: there the reference
+    itself must flip within 1e-6 m (the two derive coverage differently, so may round apart)."""
+    ref = covers_reference(sensor, xy)
+    bad = np.flatnonzero((kernel != ref).reshape(-1))
+    pts = xy.reshape(-1, 2)[bad]
+    for step in (np.array([1e-6, 0.0]), np.array([0.0, 1e-6])):
+        flips = covers_reference(sensor, pts + step) != covers_reference(sensor, pts - step)
+        pts = pts[~flips]
+    assert len(pts) == 0, f"kernel and reference disagree off a boundary at {pts[:5]}"
+    assert len(bad) <= 1e-4 * kernel.size
+
+
+@pytest.mark.parametrize("kind", ["camera", "camera_nolimit", "camera_up", "camera_margin", "lidar",
+                                  "lidar_top"])
 def test_numba_kernels_match_numpy_reference(kind):
     sensor = {
         "camera": lambda: Camera(camera_spec(), CAM_POS, VESSEL),
         "camera_nolimit": lambda: Camera(camera_spec(min_length_px=0.0, yaw_deg=300.0), CAM_POS,
                                          VESSEL),
         "camera_up": lambda: Camera(camera_spec(pitch_deg=-8.0, yaw_deg=45.0), CAM_POS, VESSEL),
+        "camera_margin": lambda: Camera(camera_spec(min_length_px=0.0, height_m=3.0,
+                                                    horizon_margin_deg=0.3), CAM_POS, VESSEL),
         "lidar": lambda: Lidar(lidar_spec(), LIDAR_POS, VESSEL),
+        "lidar_top": lambda: Lidar(lidar_spec(vfov_max_deg=-2.0, vfov_min_deg=-40.0), LIDAR_POS,
+                                   VESSEL),
     }[kind]()
     rng = np.random.default_rng(14)
-    span = 250.0 if kind == "lidar" else 4000.0
+    span = 250.0 if kind.startswith("lidar") else 4000.0
     xy = sensor.position_xy_m + rng.uniform(-span, span, (8, 5000, 2))
     xy[0, :3] = sensor.position_xy_m  # the mast itself
     cov = sensor.covers(xy)
     assert cov.shape == (8, 5000) and cov.dtype == bool
-    np.testing.assert_array_equal(cov, sensor.covers_reference(xy))
+    _assert_agree_off_boundaries(sensor, xy, cov)
     assert 0 < cov.sum() < cov.size
     pd = sensor.detection_probability(xy)
     assert pd.shape == (8, 5000) and pd.dtype == np.float64
-    np.testing.assert_array_equal(pd, sensor.detection_probability_reference(xy))
     np.testing.assert_array_equal(pd, np.where(cov, sensor.p_detect, 0.0))
+    ref_pd = detection_probability_reference(sensor, xy)
+    assert set(np.unique(ref_pd)) <= {0.0, sensor.p_detect}
+    np.testing.assert_array_equal(ref_pd > 0, covers_reference(sensor, xy))
+
+
+def test_camera_horizon_margin_is_a_setting():
+    """horizon_margin_deg moves the coverage edge and the usable-pixel test; validated."""
+    rho = 20.0 / math.tan(math.radians(0.5))
+    for margin, covered in ((0.1, True), (0.6, False)):
+        c = Camera(camera_spec(min_length_px=0.0, horizon_margin_deg=margin), CAM_POS, VESSEL)
+        p = at(c, 0.9 * rho, 160.0)
+        assert bool(c.covers(p)) is covered
+        assert bool(covers_reference(c, p)) is covered
+        assert c.image_params[IMG_TAN2_MARGIN] == pytest.approx(math.tan(math.radians(margin)) ** 2)
+    for bad in (-0.1, 90.0):
+        with pytest.raises(ValueError, match=r"\[0, 90\)"):
+            camera_spec(horizon_margin_deg=bad)
 
 
 def test_shapes_preserved(cam, lidar):
@@ -446,7 +482,7 @@ def test_shapes_preserved(cam, lidar):
         assert s.expected_covariance(xy).shape == (3, 4, 5, 2, 2)
         # Non-contiguous views and integer inputs work too.
         big = np.tile(s.position_xy_m, 2) + np.full((10, 4), 80.0)
-        np.testing.assert_array_equal(s.covers(big[:, ::2]), s.covers_reference(big[:, ::2]))
+        np.testing.assert_array_equal(s.covers(big[:, ::2]), covers_reference(s, big[:, ::2]))
         assert s.covers(np.array([[100, -200]])).shape == (1,)
     u, v, d = cam.project(np.zeros((2, 3, 2)))
     assert u.shape == v.shape == d.shape == (2, 3)

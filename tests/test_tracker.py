@@ -11,6 +11,7 @@ import pytest
 from scipy import stats
 
 from marinabench import tracker as tr
+from marinabench.reference import tracker as npref
 from marinabench.rng import tracker_key
 
 CFG = tr.TrackerConfig()
@@ -77,7 +78,7 @@ def test_gaussian_loglik_matches_scipy():
     z = g.normal(0, 10, (E, 2))
     A = g.normal(size=(E, 2, 2))
     R = A @ np.swapaxes(A, 1, 2) + 0.5 * np.eye(2)
-    ll = tr.gaussian_loglik(xy, z, R)
+    ll = npref.gaussian_loglik(xy, z, R)
     for e in range(E):
         ref = stats.multivariate_normal(mean=z[e], cov=R[e]).logpdf(xy[e])
         np.testing.assert_allclose(ll[e], ref, rtol=0, atol=1e-10)
@@ -103,13 +104,13 @@ def test_entropy_matches_closed_form():
     x, lw = _cloud_with_cov(np.array([100.0, -50.0, 2.0, 1.0]), cov, 400, seed=2)
     d = np.array([s_p, s_p, s_v, s_v])
     expected = 0.5 * np.log2((2 * np.pi * np.e) ** 4 * np.linalg.det(cov / np.outer(d, d)))
-    for f in (tr.gaussian_entropy_bits, tr.gaussian_entropy_bits_reference):
+    for f in (tr.gaussian_entropy_bits, npref.gaussian_entropy_bits_reference):
         h = f(x[None], lw[None], s_p, s_v)
         assert h.shape == (1,)
         assert h[0] == pytest.approx(expected, abs=1e-8)  # the 1e-12 jitter moves it < 1e-10
     # and the covariance form, exactly, for a diagonal case: sum of 1-D entropies
     sig = np.array([3.0, 4.0, 0.5, 0.25])
-    h_diag = tr.entropy_bits_from_cov(np.diag(sig**2), s_p, s_v)
+    h_diag = npref.entropy_bits_from_cov(np.diag(sig**2), s_p, s_v)
     assert h_diag == pytest.approx(
         np.sum(0.5 * np.log2(2 * np.pi * np.e * (sig / d) ** 2)), abs=1e-12
     )
@@ -125,7 +126,7 @@ def test_entropy_invariant_to_particle_permutation():
     np.testing.assert_allclose(
         tr.gaussian_entropy_bits(x[:, perm], lw[:, perm]), h, rtol=0, atol=1e-10
     )
-    np.testing.assert_allclose(tr.gaussian_entropy_bits_reference(x, lw), h, rtol=0, atol=1e-10)
+    np.testing.assert_allclose(npref.gaussian_entropy_bits_reference(x, lw), h, rtol=0, atol=1e-10)
 
 
 def test_entropy_of_collapsed_cloud_is_finite():
@@ -134,14 +135,14 @@ def test_entropy_of_collapsed_cloud_is_finite():
     h = tr.gaussian_entropy_bits(x, lw)
     assert np.isfinite(h).all()
     assert h[0] == pytest.approx(
-        tr.entropy_bits_from_cov(np.zeros((4, 4)), 20, 5, CFG.entropy_jitter)
+        npref.entropy_bits_from_cov(np.zeros((4, 4)), 20, 5, CFG.entropy_jitter)
     )
 
 
 def test_estimate_matches_reference_and_ess():
     x, lw = _cloud(5, seed=4)
     m, c = tr.estimate(x, lw)
-    mr, cr = tr.estimate_reference(x, lw)
+    mr, cr = npref.estimate_reference(x, lw)
     np.testing.assert_allclose(m, mr, rtol=0, atol=1e-10)
     np.testing.assert_allclose(c, cr, rtol=0, atol=1e-10)
     uniform = np.full((1, P), -np.log(P))
@@ -159,7 +160,7 @@ def test_zero_noise_prediction_moves_straight():
     keys = _keys(3)
     np.testing.assert_allclose(tr.predict(x, keys, 7, cfg), expected, rtol=0, atol=1e-12)
     np.testing.assert_allclose(
-        tr.predict_reference(x, tr.process_noise(keys, 7, P), cfg), expected, rtol=0, atol=1e-12
+        npref.predict_reference(x, npref.process_noise(keys, 7, P), cfg), expected, rtol=0, atol=1e-12
     )
 
 
@@ -169,7 +170,7 @@ def test_prediction_matches_reference():
     keys = _keys(6)
     t = np.arange(6) + 3
     fast = tr.predict(x, keys, t, CFG)
-    ref = tr.predict_reference(x, tr.process_noise(keys, t, P), CFG)
+    ref = npref.predict_reference(x, npref.process_noise(keys, t, P), CFG)
     np.testing.assert_allclose(fast, ref, rtol=0, atol=1e-12)
     assert not np.array_equal(fast, tr.predict(x, keys, t + 1, CFG))  # a new step, new noise
 
@@ -228,7 +229,7 @@ def test_gate_rejects_far_measurement_and_accepts_near_one():
     np.testing.assert_array_equal(new[0], lw[0])  # unchanged, bit for bit
     assert np.abs(new[1] - lw[1]).max() > 0.1
     assert tr.effective_sample_size(new[1:])[0] < tr.effective_sample_size(lw[1:])[0]
-    ref, gated_ref = tr.detection_update_reference(x, lw, z, R, np.ones(2, bool), CFG)
+    ref, gated_ref = npref.detection_update_reference(x, lw, z, R, np.ones(2, bool), CFG)
     np.testing.assert_array_equal(gated_ref, gated)
     np.testing.assert_allclose(new, ref, rtol=0, atol=1e-12)
 
@@ -240,7 +241,7 @@ def test_detection_update_is_bayes_rule():
     z = mean[:, :2] + 1.0
     new, gated = tr.detection_update(x, lw, z, R, np.array([True, True, False]), CFG)
     assert not gated.any()
-    expected = lw + tr.gaussian_loglik(x[..., :2], z, R)
+    expected = lw + npref.gaussian_loglik(x[..., :2], z, R)
     expected -= np.log(np.exp(expected).sum(axis=1, keepdims=True))
     np.testing.assert_allclose(new[:2], expected[:2], rtol=0, atol=1e-12)
     np.testing.assert_array_equal(new[2], lw[2])  # has_z False
@@ -272,7 +273,7 @@ def test_missed_detection_moves_mass_out_of_the_covered_region():
     expected = lw[0] + np.log(1 - p_d[0])
     expected -= np.log(np.exp(expected).sum())
     np.testing.assert_allclose(new[0], expected, rtol=0, atol=1e-12)
-    ref = tr.missed_detection_update_reference(lw, p_d, np.array([True, False]), CFG)
+    ref = npref.missed_detection_update_reference(lw, p_d, np.array([True, False]), CFG)
     np.testing.assert_allclose(new, ref, rtol=0, atol=1e-12)
 
 
@@ -291,7 +292,7 @@ def test_resampling_all_weight_on_one_particle():
     lw[0, 17] = 0.0
     lw[1, P - 1] = 0.0
     for u in (1e-9, 0.5, 1 - 1e-9):
-        idx = tr.systematic_resample_indices(lw, np.array([u, u]))
+        idx = npref.systematic_resample_indices(lw, np.array([u, u]))
         assert (idx[0] == 17).all() and (idx[1] == P - 1).all()
     x, _ = _cloud(2, seed=13)
     new_x, new_lw, resampled = tr.resample(x, lw, _keys(2), 0, CFG)
@@ -309,7 +310,7 @@ def test_systematic_resampling_is_unbiased():
     trials = 4000
     counts = np.zeros(n)
     for u in g.random(trials):
-        c = np.bincount(tr.systematic_resample_indices(lw, np.array([u]))[0], minlength=n)
+        c = np.bincount(npref.systematic_resample_indices(lw, np.array([u]))[0], minlength=n)
         assert ((c == np.floor(n * w)) | (c == np.ceil(n * w))).all()  # low variance property
         counts += c
     # E[count_i] = n w_i; the count is Bernoulli around floor(n w_i): se <= 0.5 / sqrt(trials)
@@ -321,7 +322,7 @@ def test_resample_matches_reference_and_threshold():
     lw[0] = -np.log(P)  # N_eff = P: no resampling
     keys = _keys(4)
     fast = tr.resample(x, lw, keys, 3, CFG)
-    ref = tr.resample_reference(x, lw, tr.resample_uniforms(keys, 3), CFG)
+    ref = npref.resample_reference(x, lw, npref.resample_uniforms(keys, 3), CFG)
     expected = tr.effective_sample_size(lw) < CFG.resample_threshold * P
     np.testing.assert_array_equal(fast[2], expected)
     np.testing.assert_array_equal(fast[2], ref[2])
@@ -402,7 +403,7 @@ def test_step_matches_numpy_reference():
     E, T = 6, 40
     keys = _keys(E, seed=2)
     b_fast, r_fast = _run(tr.step, E, T, seed=17, keys=keys, t_offset=0)
-    b_ref, r_ref = _run(tr.step_reference, E, T, seed=17, keys=keys, t_offset=0)
+    b_ref, r_ref = _run(npref.step_reference, E, T, seed=17, keys=keys, t_offset=0)
     events = {"diverged": 0, "bootstrapped": 0, "resampled": 0, "gated": 0, "missed_applied": 0}
     for a, b in zip(r_fast, r_ref, strict=True):
         _assert_results_close(a, b, atol=1e-9)
@@ -538,7 +539,7 @@ def _tracked_belief(truth, z, n_slots):
     return b
 
 
-@pytest.mark.parametrize("step_fn", [tr.step, tr.step_reference], ids=["kernel", "reference"])
+@pytest.mark.parametrize("step_fn", [tr.step, npref.step_reference], ids=["kernel", "reference"])
 def test_one_sensor_gated_every_step_diverges_though_another_is_accepted(step_fn):
     """Issue 11 reproducer in miniature: slot 0 holds the cloud (accepted every step) while slot 1
     reports 200 m away every step; the old rule (reset on any accepted detection) never diverged."""
@@ -553,7 +554,7 @@ def test_one_sensor_gated_every_step_diverges_though_another_is_accepted(step_fn
     assert not b.initialized[0]
 
 
-@pytest.mark.parametrize("step_fn", [tr.step, tr.step_reference], ids=["kernel", "reference"])
+@pytest.mark.parametrize("step_fn", [tr.step, npref.step_reference], ids=["kernel", "reference"])
 def test_five_sensors_gated_in_one_step_do_not_diverge_at_once(step_fn):
     """Divergence counts steps (and per-sensor detections), not detections: five sensors gated in
     one step are one gated step, so an always-on selector is not penalised for having more sensors."""
@@ -567,7 +568,7 @@ def test_five_sensors_gated_in_one_step_do_not_diverge_at_once(step_fn):
         assert r.diverged[0] == (k == 4), k
 
 
-@pytest.mark.parametrize("step_fn", [tr.step, tr.step_reference], ids=["kernel", "reference"])
+@pytest.mark.parametrize("step_fn", [tr.step, npref.step_reference], ids=["kernel", "reference"])
 def test_gated_steps_of_alternating_sensors_diverge(step_fn):
     """A one-sensor selector switching sensors whose detections are all gated diverges after five
     gated steps, although no single sensor was gated five times."""
