@@ -164,7 +164,7 @@ def _nan_rows(detected: np.ndarray, z: np.ndarray, R: np.ndarray) -> None:
 
 
 # --------------------------------------------------------------------------------------------
-# numba kernels (flattened (n, 2) points; scalars passed explicitly so the kernels are pure)
+# numba kernels (flattened (n, 2) points; constants passed explicitly so the kernels are pure)
 # --------------------------------------------------------------------------------------------
 
 
@@ -366,39 +366,46 @@ class Camera(Sensor):
         self._h2 = h * h
         tan_margin = math.tan(math.radians(spec.horizon_margin_deg))
         self._tan2_margin = tan_margin * tan_margin
-        covers = np.empty(CV_SIZE)
-        covers[CV_PX], covers[CV_PY] = self.position_xy_m
-        covers[CV_R0], covers[CV_R1] = self._r0, self._r1
-        covers[CV_D0], covers[CV_D1], covers[CV_Y0] = self._d0, self._d1, self._y0
-        covers[CV_F0], covers[CV_F1], covers[CV_Z0] = self._f0, self._f1, self._z0
-        covers[CV_FX], covers[CV_FY] = self._fx, self._fy
-        covers[CV_U_MIN], covers[CV_U_MAX] = -self._cx, self._w - self._cx
-        covers[CV_V_MIN], covers[CV_V_MAX] = -self._cy, self._hpx - self._cy
-        covers[CV_DEPTH_MAX] = self._depth_max
-        covers[CV_H2] = self._h2
-        covers[CV_TAN2_MARGIN] = self._tan2_margin
-        covers.setflags(write=False)
         #: Constants of the coverage kernels (entries CV_*).
-        self.covers_params = covers
-        image = np.empty(IMAGE_PARAMS_SIZE)
-        image[IMG_FLAG] = 1.0
-        image[IMG_PX], image[IMG_PY] = self.position_xy_m
-        image[IMG_R0], image[IMG_R1] = self._r0, self._r1
-        image[IMG_D0], image[IMG_D1], image[IMG_Y0] = self._d0, self._d1, self._y0
-        image[IMG_F0], image[IMG_F1], image[IMG_Z0] = self._f0, self._f1, self._z0
-        image[IMG_FX], image[IMG_FY] = self._fx, self._fy
-        image[IMG_CX], image[IMG_CY] = self._cx, self._cy
-        image[IMG_H2] = self._h2
-        image[IMG_TAN2_MARGIN] = self._tan2_margin
-        image[IMG_SIGMA_PX] = spec.pixel_sigma_px
-        image[IMG_SIGMA_RANGE_SCALE] = spec.sigma_range_scale_m
-        image[IMG_HORIZON_GAIN] = spec.horizon_gain
-        image[IMG_HORIZON_SCALE] = spec.horizon_scale_px
-        image[IMG_HORIZON_ROW] = self.horizon_row_px
-        image.setflags(write=False)
+        self.covers_params = self._covers_params()
         #: Row of :func:`likelihood_table` (columns IMG_*): the constants the filter's image-space
         #: likelihood needs (pinhole, horizon margin and the σ_px formula).
-        self.image_params = image
+        self.image_params = self._image_params()
+
+    def _covers_params(self) -> np.ndarray:
+        g = np.empty(CV_SIZE)
+        g[CV_PX], g[CV_PY] = self.position_xy_m
+        g[CV_R0], g[CV_R1] = self._r0, self._r1
+        g[CV_D0], g[CV_D1], g[CV_Y0] = self._d0, self._d1, self._y0
+        g[CV_F0], g[CV_F1], g[CV_Z0] = self._f0, self._f1, self._z0
+        g[CV_FX], g[CV_FY] = self._fx, self._fy
+        g[CV_U_MIN], g[CV_U_MAX] = -self._cx, self._w - self._cx
+        g[CV_V_MIN], g[CV_V_MAX] = -self._cy, self._hpx - self._cy
+        g[CV_DEPTH_MAX] = self._depth_max
+        g[CV_H2] = self._h2
+        g[CV_TAN2_MARGIN] = self._tan2_margin
+        g.setflags(write=False)
+        return g
+
+    def _image_params(self) -> np.ndarray:
+        spec = self.spec
+        row = np.empty(IMAGE_PARAMS_SIZE)
+        row[IMG_FLAG] = 1.0
+        row[IMG_PX], row[IMG_PY] = self.position_xy_m
+        row[IMG_R0], row[IMG_R1] = self._r0, self._r1
+        row[IMG_D0], row[IMG_D1], row[IMG_Y0] = self._d0, self._d1, self._y0
+        row[IMG_F0], row[IMG_F1], row[IMG_Z0] = self._f0, self._f1, self._z0
+        row[IMG_FX], row[IMG_FY] = self._fx, self._fy
+        row[IMG_CX], row[IMG_CY] = self._cx, self._cy
+        row[IMG_H2] = self._h2
+        row[IMG_TAN2_MARGIN] = self._tan2_margin
+        row[IMG_SIGMA_PX] = spec.pixel_sigma_px
+        row[IMG_SIGMA_RANGE_SCALE] = spec.sigma_range_scale_m
+        row[IMG_HORIZON_GAIN] = spec.horizon_gain
+        row[IMG_HORIZON_SCALE] = spec.horizon_scale_px
+        row[IMG_HORIZON_ROW] = self.horizon_row_px
+        row.setflags(write=False)
+        return row
 
     # -- geometry -------------------------------------------------------------------------
 
@@ -648,12 +655,11 @@ def build_sensors(specs: Sequence[SensorSpec], positions_xy_m, vessel: VesselSpe
 def likelihood_table(sensors: Sequence[Sensor]) -> np.ndarray:
     """Per-sensor constants of the filter's image-space camera likelihood → float64 (N, 22).
 
-    Row k belongs to ``sensors[k]``; columns: ``0`` camera flag (1 camera, 0 LiDAR — a LiDAR row
-    is all zeros and its slot stays Cartesian), ``1–2`` mount (px, py), ``3–10`` the camera-frame
-    terms of a sea point (X = c3 dx + c4 dy; Y = c5 dx + c6 dy + c7; Z = c8 dx + c9 dy + c10, as in
-    :class:`Camera`), ``11–14`` fx, fy, cx, cy, ``15`` h², ``16`` tan²(horizon margin),
-    ``17–20`` pixel_sigma_px, sigma_range_scale_m, horizon_gain, horizon_scale_px, ``21`` the
-    horizon row v_h. See :func:`marinabench.tracker.update_step`.
+    Row k belongs to ``sensors[k]``; the columns are named by the ``IMG_*`` constants of this
+    module (``IMG_FLAG``: 1 camera, 0 LiDAR — a LiDAR row is all zeros and its slot stays
+    Cartesian; then the mount, the camera-frame terms of a sea point, the intrinsics, h²,
+    tan²(horizon margin), the σ_px constants and the horizon row). See
+    :func:`marinabench.tracker.update_step`.
     """
     if not sensors:
         return np.zeros((0, IMAGE_PARAMS_SIZE))

@@ -54,9 +54,29 @@ from scipy.stats import chi2
 
 from marinabench import rng
 from marinabench.sensors import (
-    IMAGE_PARAMS_SIZE, IMG_CX, IMG_CY, IMG_D0, IMG_D1, IMG_F0, IMG_F1, IMG_FLAG, IMG_FX, IMG_FY,
-    IMG_H2, IMG_HORIZON_GAIN, IMG_HORIZON_ROW, IMG_HORIZON_SCALE, IMG_PX, IMG_PY, IMG_R0, IMG_R1,
-    IMG_SIGMA_PX, IMG_SIGMA_RANGE_SCALE, IMG_TAN2_MARGIN, IMG_Y0, IMG_Z0,
+    IMAGE_PARAMS_SIZE,
+    IMG_CX,
+    IMG_CY,
+    IMG_D0,
+    IMG_D1,
+    IMG_F0,
+    IMG_F1,
+    IMG_FLAG,
+    IMG_FX,
+    IMG_FY,
+    IMG_H2,
+    IMG_HORIZON_GAIN,
+    IMG_HORIZON_ROW,
+    IMG_HORIZON_SCALE,
+    IMG_PX,
+    IMG_PY,
+    IMG_R0,
+    IMG_R1,
+    IMG_SIGMA_PX,
+    IMG_SIGMA_RANGE_SCALE,
+    IMG_TAN2_MARGIN,
+    IMG_Y0,
+    IMG_Z0,
 )  # fmt: skip
 
 __all__ = [

@@ -11,9 +11,9 @@ import pytest
 from click.testing import CliRunner
 
 from marinabench import tracker as tr
-from marinabench.reference import tracker as npref
 from marinabench.bench_consistency import passes, sensor_nees
 from marinabench.cli import main
+from marinabench.reference import tracker as npref
 from marinabench.sensors import build_sensors, likelihood_table
 from marinabench.simulation import SimConfig
 
