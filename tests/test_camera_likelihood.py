@@ -98,8 +98,9 @@ def test_camera_likelihood_setting_is_recorded_and_validated():
 
 
 # Digests of the step records of 4 test routes x 150 steps (always-on, eig 2 draws, random),
-# computed with the code before the image-space likelihood existed (commit dd2d982).
-FIRST_ORDER_DIGESTS = {"always-on": "54576d74be6594a1", "eig": "e82ec34d50fd9502", "random": "e2c6351831f26641"}
+# computed with the code just before the image-space likelihood existed (commit 50ef9ed,
+# SIM_VERSION 2: selector streams, stream sites and the divergence rule already in).
+FIRST_ORDER_DIGESTS = {"always-on": "4f9cf20be6ff25ec", "eig": "04e8bc52689cfb1d", "random": "284e7c0d247cd4df"}
 
 
 def _episode_digests(world, cfg):
