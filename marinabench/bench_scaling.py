@@ -69,6 +69,7 @@ def bench_scaling(routes: str, layout: str = "nominal", counts=SENSOR_COUNTS, n_
             eig = ExpectedInformationGain(n_draws)
             eps = [Episode.from_split(split, int(r), seed, world) for r in split.route_ids[:n_episodes]]
             sim = Simulation(world, len(eps))
+            kinds = [str(sen.kind) for sen in sim.sensors]  # the layout's kinds, not all cameras
             sim.load(np.arange(len(eps)), eps)
             sim.run_bootstrap()
             rng = np.random.default_rng(seed)
@@ -95,9 +96,9 @@ def bench_scaling(routes: str, layout: str = "nominal", counts=SENSOR_COUNTS, n_
                 sim.run_bootstrap()
             rows.append({
                 "n_sensors": n, "obs_size": 11 + 9 * n,
-                "policy_flops": float(pf.total), "feature_flops": float(feature_flops(n, P)),
-                "policy_path_flops": float(pf.total + feature_flops(n, P)),
-                "eig_flops": float(eig_flops(n, P, n_draws)),
+                "policy_flops": float(pf.total), "feature_flops": float(feature_flops(kinds, P)),
+                "policy_path_flops": float(pf.total + feature_flops(kinds, P)),
+                "eig_flops": float(eig_flops(kinds, P, n_draws, sim.tc.camera_likelihood)),
                 "policy_path_us": float(np.median(t_policy)), "eig_us": float(np.median(t_eig)),
                 "episodes": len(eps),
             })

@@ -33,15 +33,24 @@ What is counted per decision step
   always-on (a constant all-sensor mask: 0 FLOPs), myopic (p̂_d of every sensor, expected
   covariance at the estimate), EIG-SS (:func:`eig_items`: p̂_d, for every candidate a cloned
   belief's missed-detection update and entropy and ``n_draws`` simulated detection updates and
-  entropies, the expectation and the argmax), policy (:func:`policy_flops`: observation
+  entropies, the expectation and the argmax; under ``camera_likelihood="image"`` a camera
+  candidate's draw also simulates a pixel π(x_j) + σ_px(x_j) n and runs the image-space update),
+  policy (:func:`policy_flops`: observation
   normalisation, the actor MLP, bias adds, activations, argmax).
 * **Features** (policy only, :func:`feature_items`): building the 11 + 9N observation from the
   belief — per sensor a coverage test of every particle and the weighted mass — listed apart.
 * **Tracking** (:func:`tracking_items`): prediction, prior moments and entropy, detection updates
-  (per applied detection), gated detections, missed-detection updates (p_d of each missing
+  (per applied detection) and gated detections, each by sensor kind, missed-detection updates (p_d of each missing
   sensor at every particle, the weight update), estimation with posterior entropy and N_eff,
   systematic resampling — weighted by the event rates measured in the step logs
   (:func:`event_ratios`, built on :func:`marinabench.metrics.pf_event_ratios`).
+* **Detections by kind and likelihood** (:func:`gate_flops`, :func:`likelihood_flops`,
+  :func:`detection_update_flops`, after ``TrackerConfig.camera_likelihood``): a LiDAR detection,
+  and a camera's under ``"first_order"``, is the Cartesian N(z; x_i, R) update (gate 21,
+  7 + 13 P); a camera's under ``"image"`` (the tracker's default) is gated in pixel space with the
+  projection Jacobian at the cloud mean (114) and weighted per particle by N(pix; π(x_i),
+  σ_px(x_i)² I), projection and σ_px of every particle included (49 P). The report passes the
+  comparison's recorded ``camera_likelihood`` (old manifests without it: ``"first_order"``).
 
 Wall time: the step logs record ``select_time_s`` (the selector's share of a batched ``predict``
 call; the policy's observation building happens before that timer). The tracker's wall time is
@@ -69,7 +78,13 @@ __all__ = [
     "UNIFORM_FLOPS",
     "FlopItem",
     "PolicyFlops",
+    "CAMERA_GATE_FLOPS",
+    "CAMERA_LIKELIHOODS",
+    "CAMERA_PIXEL_FLOPS",
+    "DEFAULT_CAMERA_LIKELIHOOD",
+    "GATE_FLOPS",
     "build_actor",
+    "detection_update_flops",
     "eig_flops",
     "eig_items",
     "event_ratios",
@@ -77,9 +92,12 @@ __all__ = [
     "feature_items",
     "flops_breakdown",
     "flops_table",
+    "gate_flops",
+    "likelihood_flops",
     "load_policy",
     "policy_flops",
     "selection_items",
+    "simulated_pixel_flops",
     "tracking_flops",
     "tracking_items",
 ]
@@ -220,19 +238,87 @@ def normalise_flops(n_particles: int) -> int:
 
 
 GATE_FLOPS = 21
-"""One Mahalanobis gate: R symmetrisation (2), ``_gate_d2_row`` (S 3, ν 2, quadratic form 9,
+"""One Cartesian Mahalanobis gate (LiDAR, and cameras under ``camera_likelihood="first_order"``):
+R symmetrisation (``_cartesian_slot``, 2), ``_gate_d2_row`` (S 3, ν 2, quadratic form 9,
 determinant 3, divide 1 = 18), compare (1)."""
 
+CAMERA_LIKELIHOODS = ("image", "first_order")
+"""Values of :attr:`marinabench.tracker.TrackerConfig.camera_likelihood`."""
+DEFAULT_CAMERA_LIKELIHOOD = "image"
+"""The tracker's default (``TrackerConfig.camera_likelihood``)."""
 
-def likelihood_flops(n_particles: int) -> int:
-    """``_detection_row`` after the gate: det R and R⁻¹ entries (7); per particle ν (2), the 2 × 2
-    quadratic form (9), × −0.5 (1), add to log w (1) = 13."""
-    return 7 + 13 * n_particles
+CAMERA_PIXEL_FLOPS = 37
+"""``tracker._camera_pixel`` at one sea point: dx, dy (2); z_c = f0 dx + f1 dy + z0 (4);
+ρ² = dx² + dy² (3); the behind-camera / horizon-margin test z_c > 0, ρ² tan² < h² (3);
+u = c_x + f_x (r0 dx + r1 dy)/z_c (6); v = c_y + f_y (d0 dx + d1 dy + y0)/z_c (7); rows =
+max(v − v_h, 0) (2); σ_px = σ0 (1 + sqrt(ρ²)/s_r)(1 + g exp(−rows/s_h)) (sqrt, divide, add 3;
+negate, divide, exp, multiply, add 5; two products 2 = 10) = 37."""
+
+CAMERA_GATE_FLOPS = CAMERA_PIXEL_FLOPS + 76 + 1
+"""One pixel-space gate (``tracker._camera_gate_d2_row`` + the compare in
+``_camera_detection_row``): π(μ) and σ_px(μ) (:data:`CAMERA_PIXEL_FLOPS`, 37); dx, dy (2);
+x_c 3, y_c 4, z_c 4 (11); 1/z_c² (2); the four Jacobian entries f (a z_c − x_c f) / z_c² (5 each,
+20); Σ symmetrisation (2); rows of H Σ (4 × 3 = 12); σ² (1); S = H Σ Hᵀ + σ² I (4 + 3 + 4 = 11);
+residual (2); quadratic form 9, determinant 3, divide 1 (13) — 76 after the projection; compare
+(1) = 114."""
 
 
-def detection_update_flops(n_particles: int) -> int:
-    """One accepted detection: gate, Gaussian log-likelihood of every particle, renormalisation."""
-    return GATE_FLOPS + likelihood_flops(n_particles) + normalise_flops(n_particles)
+def _check_kind(kind: str, camera_likelihood: str) -> None:
+    if kind not in SENSOR_KINDS:
+        raise ValueError(f"sensor kind must be one of {SENSOR_KINDS}, got {kind!r}")
+    if camera_likelihood not in CAMERA_LIKELIHOODS:
+        raise ValueError(f"camera_likelihood must be one of {CAMERA_LIKELIHOODS}, "
+                         f"got {camera_likelihood!r}")
+
+
+def _image_space(kind: str, camera_likelihood: str) -> bool:
+    _check_kind(kind, camera_likelihood)
+    return kind == "camera" and camera_likelihood == "image"
+
+
+def gate_flops(kind: str = "lidar", camera_likelihood: str = DEFAULT_CAMERA_LIKELIHOOD) -> int:
+    """One gate of a detection of ``kind`` (``tracker._detection_slot_row`` dispatch): the
+    pixel-space :data:`CAMERA_GATE_FLOPS` (114) for a camera under ``"image"``, else the Cartesian
+    :data:`GATE_FLOPS` (21)."""
+    return CAMERA_GATE_FLOPS if _image_space(kind, camera_likelihood) else GATE_FLOPS
+
+
+def likelihood_flops(n_particles: int, kind: str = "lidar",
+                     camera_likelihood: str = DEFAULT_CAMERA_LIKELIHOOD) -> int:
+    """Log-likelihood of every particle after the gate, for a detection of ``kind``.
+
+    Cartesian (LiDAR; camera under ``"first_order"``), ``tracker._detection_row``: det R and R⁻¹
+    entries (7); per particle ν (2), the 2 × 2 quadratic form (9), × −0.5 (1), add to log w (1)
+    = 7 + 13 P.
+
+    Camera under ``"image"``, ``tracker._camera_detection_row``: per particle π(x_i) and
+    σ_px(x_i) (``_camera_pixel``, :data:`CAMERA_PIXEL_FLOPS` = 37); du, dv (2);
+    −0.5 (du² + dv²)/σ² − 2 log σ (squares and add 3, × −0.5 1, σ² 1, divide 1, log 1, × 2 1,
+    subtract 1 = 9); log w += (1, the second loop) = 49 P (particles behind the camera or above
+    the horizon margin skip the 12 after the projection; counted as usable).
+    """
+    P = int(n_particles)
+    if _image_space(kind, camera_likelihood):
+        return (CAMERA_PIXEL_FLOPS + 2 + 9 + 1) * P
+    return 7 + 13 * P
+
+
+def detection_update_flops(n_particles: int, kind: str = "lidar",
+                           camera_likelihood: str = DEFAULT_CAMERA_LIKELIHOOD) -> int:
+    """One accepted detection of ``kind``: gate (:func:`gate_flops`), log-likelihood of every
+    particle (:func:`likelihood_flops`), renormalisation (:func:`normalise_flops`). Cartesian:
+    26 P + 32; camera under ``"image"``: 55 P + 118."""
+    return (gate_flops(kind, camera_likelihood) + likelihood_flops(n_particles, kind, camera_likelihood)
+            + normalise_flops(n_particles))
+
+
+def simulated_pixel_flops() -> int:
+    """EIG-SS's simulated camera pixel under ``"image"`` (``ExpectedInformationGain.expected_ig``)
+    from the drawn particle: ``Camera.project`` (dx, dy 2; x_c 3, y_c 4, z_c 4; u, v 3 + 3 = 19);
+    the horizontal range ``norm(x_j − c)`` (2 + 4 = 6); ``Camera.pixel_sigma`` (rows 2; range
+    factor 2; exp(−rows/s_h) with gain 5; two products 2 = 11); u, v + σ n (2 FMA, 4) = 40. The
+    normals are the draw's (counted in its noise item)."""
+    return 19 + 6 + 11 + 4
 
 
 def missed_update_flops(n_particles: int) -> int:
@@ -256,17 +342,27 @@ def resample_flops(n_particles: int) -> int:
 # Selection
 # ------------------------------------------------------------------------------------------------
 def eig_items(
-    n_sensors: int | Sequence[str], n_particles: int, n_draws: int
+    n_sensors: int | Sequence[str], n_particles: int, n_draws: int,
+    camera_likelihood: str = DEFAULT_CAMERA_LIKELIHOOD,
 ) -> list[FlopItem]:
     """FLOP items of one EIG-SS decision (``selectors.ExpectedInformationGain.expected_ig``).
 
-    ``n_sensors``: a count (every candidate costed as a camera, the dearer p_d / covariance model)
-    or the sensor kinds in order. Every item is linear in N; the detection branch is N·n_draws.
+    ``n_sensors``: a count (every candidate costed as a camera, the dearer p_d / covariance /
+    likelihood model) or the sensor kinds in order. ``camera_likelihood``: the tracker's
+    (``TrackerConfig.camera_likelihood``). Every candidate's draw computes the expected covariance
+    at the drawn particle, its Cholesky noise and z = x + L n (for a camera under ``"image"`` the
+    covariance still decides which draws are usable and z is passed but unused — both counted as
+    computed); a camera under ``"image"`` also simulates the pixel π(x_j) + σ_px(x_j) n
+    (:func:`simulated_pixel_flops`), and its simulated detection update is the image-space one
+    (:func:`detection_update_flops` of its kind). Every item is linear in N; the detection branch
+    is N·n_draws.
     """
     kinds = _kinds(n_sensors)
     N, P, M = len(kinds), int(n_particles), int(n_draws)
     if M < 1:
         raise ValueError("EIG-SS needs n_draws >= 1")
+    lik = camera_likelihood
+    _check_kind("camera", lik)
     clone_bytes = (BYTES_PER_FLOAT * 4 + BYTES_PER_FLOAT) * P  # particles (P, 4) + log-weights
     it = [
         FlopItem("selection", "EIG-SS: belief weights exp(log w)", 1, exp_weights_flops(P), "P"),
@@ -281,6 +377,9 @@ def eig_items(
             FlopItem("selection", f"EIG-SS: simulated measurement covariance ({kind})", n_k * M,
                      expected_covariance_flops(kind), "per draw"),
         ]
+        if _image_space(kind, lik):
+            it.append(FlopItem("selection", "EIG-SS: simulated pixel π(x_j) + σ_px(x_j) n (camera, "
+                               "image-space)", n_k * M, simulated_pixel_flops(), "per draw"))
     it += [
         FlopItem("selection", "EIG-SS: p̂_d = Σ w p_d", N, FMA_FLOPS * P, "2 P per candidate"),
         FlopItem("selection", f"EIG-SS: clone belief ({clone_bytes * (1 + M) / 1e3:.1f} kB "
@@ -295,10 +394,19 @@ def eig_items(
                  UNIFORM_FLOPS + P, "P + 2"),
         FlopItem("selection", "EIG-SS: noise (normal pair, 2×2 Cholesky, z = x + L n, checks)",
                  N * M, NORMAL_PAIR_FLOPS + 5 + 8 + 4, "28"),
-        FlopItem("selection", "EIG-SS: simulated detection update (moments for the gate, "
-                 "likelihood, normalise)", N * M,
-                 exp_weights_flops(P) + moments_flops(P) + detection_update_flops(P),
-                 _lin(lambda p: exp_weights_flops(p) + moments_flops(p) + detection_update_flops(p))),
+    ]
+    for kind in SENSOR_KINDS:
+        n_k = kinds.count(kind)
+        if not n_k:
+            continue
+
+        def upd(p, kind=kind):
+            return exp_weights_flops(p) + moments_flops(p) + detection_update_flops(p, kind, lik)
+
+        space = "image-space" if _image_space(kind, lik) else "Cartesian"
+        it.append(FlopItem("selection", f"EIG-SS: simulated detection update ({kind}, {space}: "
+                           "moments for the gate, likelihood, normalise)", n_k * M, upd(P), _lin(upd)))
+    it += [
         FlopItem("selection", "EIG-SS: entropy after the simulated detection", N * M,
                  belief_entropy_flops(P), _lin(belief_entropy_flops)),
         FlopItem("selection", "EIG-SS: IG of each draw, mean over draws", N, 2 * M, "2 n_draws"),
@@ -308,9 +416,10 @@ def eig_items(
     return it
 
 
-def eig_flops(n_sensors: int | Sequence[str], n_particles: int, n_draws: int) -> float:
+def eig_flops(n_sensors: int | Sequence[str], n_particles: int, n_draws: int,
+              camera_likelihood: str = DEFAULT_CAMERA_LIKELIHOOD) -> float:
     """Total EIG-SS selection FLOPs per decision step (see :func:`eig_items`)."""
-    return _total(eig_items(n_sensors, n_particles, n_draws))
+    return _total(eig_items(n_sensors, n_particles, n_draws, camera_likelihood))
 
 
 def myopic_items(n_sensors: int | Sequence[str], n_particles: int) -> list[FlopItem]:
@@ -511,9 +620,11 @@ def selection_items(
     n_particles: int,
     n_draws: int,
     policy: PolicyFlops | None = None,
+    camera_likelihood: str = DEFAULT_CAMERA_LIKELIHOOD,
 ) -> list[FlopItem]:
     """Selection FLOP items of one selector kind ('always-on', 'random', 'myopic', 'eig',
-    'policy'); a policy needs ``policy`` (:func:`policy_flops`)."""
+    'policy'); a policy needs ``policy`` (:func:`policy_flops`); ``camera_likelihood`` matters
+    for EIG-SS only."""
     kinds = _kinds(n_sensors)
     if kind == "always-on":
         return [FlopItem("selection", "always-on: constant all-sensor mask", 1, 0, "0")]
@@ -523,7 +634,7 @@ def selection_items(
     if kind == "myopic":
         return myopic_items(kinds, n_particles)
     if kind == "eig":
-        return eig_items(kinds, n_particles, n_draws)
+        return eig_items(kinds, n_particles, n_draws, camera_likelihood)
     if kind == "policy":
         if policy is None:
             policy = policy_flops(len(kinds))
@@ -547,6 +658,7 @@ def tracking_items(
     ratios_row: Mapping[str, Any] | pd.Series,
     n_particles: int,
     n_sensors: int | Sequence[str] | None = None,
+    camera_likelihood: str = DEFAULT_CAMERA_LIKELIHOOD,
 ) -> list[FlopItem]:
     """PF FLOP items of one initialised step, weighted by the measured event rates.
 
@@ -559,12 +671,20 @@ def tracking_items(
         ``mean_gated`` (0), ``mean_extra_updates`` (detection slots processed after an applied
         one, each refreshing the moments; max(mean_measurements − detection_ratio, 0)),
         ``mean_missed_camera`` / ``mean_missed_lidar`` (missing sensors per step by kind; else
-        ``mean_missed_updates`` (= missed_update_ratio) split in the layout's kind proportions).
+        ``mean_missed_updates`` (= missed_update_ratio) split in the layout's kind proportions),
+        ``mean_measurements_camera`` / ``mean_measurements_lidar`` and ``mean_gated_camera`` /
+        ``mean_gated_lidar`` (applied and gated detections per step by kind, from
+        :func:`event_ratios` with ``sensor_kinds``; else ``mean_measurements`` and ``mean_gated``
+        split in the layout's kind proportions — with no layout, all cameras, the dearer model).
     n_particles : int
         P.
     n_sensors : int or sequence of kinds, optional
-        The layout's sensors, for the p_d cost of a missing sensor when the ratios do not split
-        it by kind (default: cameras).
+        The layout's sensors, for the p_d cost of a missing sensor and the likelihood of a
+        detection when the ratios do not split them by kind (default: cameras, the dearer model).
+    camera_likelihood : {"image", "first_order"}
+        The tracker's ``TrackerConfig.camera_likelihood``: camera detections are costed with the
+        pixel-space gate and image-space likelihood under "image", the Cartesian ones otherwise
+        (LiDAR detections always Cartesian).
 
     Returns
     -------
@@ -588,14 +708,36 @@ def tracking_items(
         kinds = _kinds(n_sensors if n_sensors is not None else 1)
         n_missing = _ratio(ratios_row, "mean_missed_updates", miss)
         by_kind = {k: n_missing * kinds.count(k) / len(kinds) for k in SENSOR_KINDS}
+    if any(f"mean_{c}_{k}" in ratios_row for c in ("measurements", "gated") for k in SENSOR_KINDS):
+        meas_k = {k: _ratio(ratios_row, f"mean_measurements_{k}", 0.0) for k in SENSOR_KINDS}
+        gated_k = {k: _ratio(ratios_row, f"mean_gated_{k}", 0.0) for k in SENSOR_KINDS}
+    else:
+        kinds = _kinds(n_sensors if n_sensors is not None else 1)
+        meas_k = {k: meas * kinds.count(k) / len(kinds) for k in SENSOR_KINDS}
+        gated_k = {k: gated * kinds.count(k) / len(kinds) for k in SENSOR_KINDS}
+    lik = camera_likelihood
+    _check_kind("camera", lik)
+    det_items = []
+    for kind in SENSOR_KINDS:
+        if meas_k[kind] <= 0 and gated_k[kind] <= 0:
+            continue
+        space = "image-space" if _image_space(kind, lik) else "Cartesian"
+
+        def upd(p, kind=kind):
+            return detection_update_flops(p, kind, lik)
+
+        det_items += [
+            FlopItem("tracking", f"PF detection update ({kind}, {space}: gate, likelihood, "
+                     "normalise)", meas_k[kind], upd(P), f"{_lin(upd)}; × detections per step"),
+            FlopItem("tracking", f"PF gated detection ({kind}, gate only)", gated_k[kind],
+                     gate_flops(kind, lik), str(gate_flops(kind, lik))),
+        ]
     it = [
         FlopItem("tracking", "PF prediction (turn-rate arc, speed noise, jitter)", 1,
                  predict_flops(P), f"{_lin(predict_flops)} (82 + 2 normal pairs per particle)"),
         FlopItem("tracking", "PF prior moments + entropy H(prior)", 1, belief_entropy_flops(P),
                  _lin(belief_entropy_flops)),
-        FlopItem("tracking", "PF detection update (gate, likelihood, normalise)", meas,
-                 detection_update_flops(P), f"{_lin(detection_update_flops)}; × detections per step"),
-        FlopItem("tracking", "PF gated detection (gate only)", gated, GATE_FLOPS, "21"),
+        *det_items,
         FlopItem("tracking", "PF moment refresh before a later detection", extra,
                  moments_flops(P), _lin(moments_flops)),
     ]
@@ -618,9 +760,10 @@ def tracking_flops(
     ratios_row: Mapping[str, Any] | pd.Series,
     n_particles: int,
     n_sensors: int | Sequence[str] | None = None,
+    camera_likelihood: str = DEFAULT_CAMERA_LIKELIHOOD,
 ) -> float:
     """PF tracking FLOPs per initialised decision step (see :func:`tracking_items`)."""
-    return _total(tracking_items(ratios_row, n_particles, n_sensors))
+    return _total(tracking_items(ratios_row, n_particles, n_sensors, camera_likelihood))
 
 
 def event_ratios(
@@ -632,8 +775,14 @@ def event_ratios(
     ``max(n_measurements + gated − 1, 0)`` where a detection was applied — the moment refreshes
     when the applied detections come first, an upper bound otherwise) and, with
     ``sensor_kinds`` (kind of bit k of ``action``), ``mean_missed_camera`` /
-    ``mean_missed_lidar`` (active sensors of that kind without a detection, per step). Same
-    steps as ``pf_event_ratios``: decision steps with the filter initialised.
+    ``mean_missed_lidar`` (active sensors of that kind without a detection, per step) and
+    ``mean_measurements_camera`` / ``_lidar``, ``mean_gated_camera`` / ``_lidar`` (applied and
+    gated detections per step by kind). The log says which sensors detected (``detected``) and
+    how many detections were applied (``n_measurements``) and gated (``gated``), not which kind
+    was gated: a step's applied and gated counts are apportioned in the proportions of the kinds
+    that detected in it (exact when only one kind detected; a step with counts but no detected
+    bit is costed as cameras, the dearer model). Same steps as ``pf_event_ratios``: decision
+    steps with the filter initialised.
     """
     by = list(by)
     out = pf_event_ratios(steps, by=by)
@@ -648,6 +797,16 @@ def event_ratios(
             bits = sum(1 << k for k, kk in enumerate(sensor_kinds) if kk == kind)
             cols[f"mean_missed_{kind}"] = np.bitwise_count(
                 (missing_bits & bits).astype(np.uint64)).astype(float)
+        det_bits = s["detected"].to_numpy(dtype=np.int64)
+        n_det = {kind: np.bitwise_count((det_bits & sum(
+            1 << k for k, kk in enumerate(sensor_kinds) if kk == kind)).astype(np.uint64)).astype(float)
+            for kind in SENSOR_KINDS}
+        total = n_det["camera"] + n_det["lidar"]
+        share_cam = np.divide(n_det["camera"], total, out=np.ones_like(total), where=total > 0)
+        n_gat = s["gated"].to_numpy(dtype=float)
+        for kind, share in (("camera", share_cam), ("lidar", 1.0 - share_cam)):
+            cols[f"mean_measurements_{kind}"] = n_meas * share
+            cols[f"mean_gated_{kind}"] = n_gat * share
     frame = s[by].reset_index(drop=True).assign(**cols)
     extra = frame.groupby(by, sort=True, observed=True)[list(cols)].mean().reset_index()
     return out.merge(extra, on=by, how="left")
@@ -684,6 +843,7 @@ def flops_breakdown(
     n_particles: int,
     n_draws: int,
     policy_model=None,
+    camera_likelihood: str = DEFAULT_CAMERA_LIKELIHOOD,
 ) -> pd.DataFrame:
     """Every FLOP item of every selector (long table).
 
@@ -698,10 +858,10 @@ def flops_breakdown(
         if r.empty:
             raise ValueError(f"no decision steps (event ratios) for selector {name!r}")
         policy = _policy_for(name, policy_model, len(kinds)) if kind == "policy" else None
-        items = selection_items(kind, kinds, n_particles, n_draws, policy)
+        items = selection_items(kind, kinds, n_particles, n_draws, policy, camera_likelihood)
         if kind == "policy":
             items += feature_items(kinds, n_particles)
-        items += tracking_items(r.iloc[0], n_particles, kinds)
+        items += tracking_items(r.iloc[0], n_particles, kinds, camera_likelihood)
         rows += [{"selector": name, "kind": kind, "stage": i.stage, "item": i.item,
                   "count": float(i.count), "flops_each": float(i.flops_each), "flops": i.flops,
                   "note": i.note} for i in items]
@@ -722,6 +882,7 @@ def flops_table(
     n_particles: int,
     n_draws: int,
     policy_model=None,
+    camera_likelihood: str = DEFAULT_CAMERA_LIKELIHOOD,
 ) -> pd.DataFrame:
     """FLOPs and measured selection wall time per decision step, one row per selector.
 
@@ -742,6 +903,9 @@ def flops_table(
         EIG-SS simulated detections per candidate.
     policy_model : model, path, or mapping name → model/path, optional
         Trained policies (SB3 PPO, its policy, or a zip); by default the [128, 128] tanh actor.
+    camera_likelihood : {"image", "first_order"}
+        ``TrackerConfig.camera_likelihood`` of the run that produced the logs (camera detections
+        in tracking and EIG-SS's simulated ones; default the tracker's "image").
 
     Returns
     -------
@@ -755,7 +919,8 @@ def flops_table(
     """
     kinds = _kinds(n_sensors)
     ratios = _ratios_frame(steps_or_ratios, kinds)
-    br = flops_breakdown(ratios, selectors, kinds, n_particles, n_draws, policy_model)
+    br = flops_breakdown(ratios, selectors, kinds, n_particles, n_draws, policy_model,
+                         camera_likelihood)
     wide = br.pivot_table(index=["selector", "kind"], columns="stage", values="flops",
                           aggfunc="sum", sort=False).reset_index()
     for stage in ("selection", "features", "tracking"):

@@ -335,6 +335,13 @@ class Comparison:
     def n_draws(self) -> int:
         return int(self.config.get("eig_draws", 4))
 
+    @property
+    def camera_likelihood(self) -> str:
+        """``TrackerConfig.camera_likelihood`` of the run (manifests from before the image-space
+        likelihood do not record it: their cameras used the first-order Cartesian model)."""
+        tracker_cfg = self.config.get("sim_config", {}).get("tracker", {})
+        return str(tracker_cfg.get("camera_likelihood") or "first_order")
+
 
 def verified_chunks(compare_dir: Path, manifest: dict, allow_incomplete: bool = False
                     ) -> tuple[list[Path] | None, str | None]:
@@ -411,8 +418,9 @@ def comparison_flops(comparison: Comparison | str | Path, nominal: str = "nomina
 
     Returns ``(table, breakdown, notes)``: :func:`marinabench.flops.flops_table` and
     :func:`~marinabench.flops.flops_breakdown` with the manifest's particle count, EIG-SS draws,
-    the layout's sensor kinds and each policy's saved model (the [128, 128] tanh actor when the
-    model file is not found, said in ``notes``). For ``marinabench stats flops``.
+    the layout's sensor kinds, the run's camera likelihood (:attr:`Comparison.camera_likelihood`)
+    and each policy's saved model (the [128, 128] tanh actor when the model file is not found, said
+    in ``notes``). For ``marinabench stats flops``.
     """
     c = comparison if isinstance(comparison, Comparison) else load_comparison(comparison, nominal)
     models, notes = {}, []
@@ -426,8 +434,9 @@ def comparison_flops(comparison: Comparison | str | Path, nominal: str = "nomina
                              "the [128, 128] tanh actor is counted")
     ref_steps = c.steps[c.steps["layout"] == c.reference]
     args = (ref_steps, c.selectors, c.sensor_kinds, c.n_particles, c.n_draws)
-    return (flops.flops_table(*args, policy_model=models),
-            flops.flops_breakdown(*args, policy_model=models), notes)
+    lik = c.camera_likelihood
+    return (flops.flops_table(*args, policy_model=models, camera_likelihood=lik),
+            flops.flops_breakdown(*args, policy_model=models, camera_likelihood=lik), notes)
 
 
 def build_report(
@@ -732,7 +741,8 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
         "clones are listed with their bytes). Tracking = one initialised PF step (prediction, "
         "update, estimation, resampling) weighted by the detection, missed-update and "
         f"resampling rates measured on `{ref}`'s decision steps; P = {n_particles} particles, "
-        f"{n_draws} EIG-SS draws, sensors: {', '.join(sensor_kinds)}. Policy matrix products "
+        f"{n_draws} EIG-SS draws, sensors: {', '.join(sensor_kinds)}, camera likelihood "
+        f"`{comp.camera_likelihood}`. Policy matrix products "
         "are counted by `torch.utils.flop_counter.FlopCounterMode`; the rest is counted "
         "analytically from the kernels (see `marinabench/flops.py`). Wall time: the logged "
         "`select_time_s` (the selector's share of a batched call over episodes; a policy's "

@@ -78,7 +78,10 @@ def test_actor_flops_of_a_saved_model_and_other_widths(tmp_path):
 
 def test_eig_flops_linear_in_sensors_and_draws():
     P = 500
-    f = flops.eig_flops
+
+    def f(n, p, m):  # the Cartesian model (first-order cameras); image-space: tests below
+        return flops.eig_flops(n, p, m, "first_order")
+
     per_sensor = {f(n + 1, P, 4) - f(n, P, 4) for n in range(1, 8)}
     assert len(per_sensor) == 1  # exactly the same increment per candidate sensor
     per_draw = {f(5, P, m + 1) - f(5, P, m) for m in range(1, 8)}
@@ -105,13 +108,13 @@ def test_eig_flops_linear_in_sensors_and_draws():
 def test_tracking_detection_ratio_zero_vs_one_differs_by_one_detection_update():
     P = 500
     base = {"detection_ratio": 0.0, "missed_update_ratio": 0.0, "resampling_ratio": 0.0}
-    t0 = flops.tracking_flops(base, P)
-    t1 = flops.tracking_flops(base | {"detection_ratio": 1.0}, P)
+    t0 = flops.tracking_flops(base, P, None, "first_order")
+    t1 = flops.tracking_flops(base | {"detection_ratio": 1.0}, P, None, "first_order")
     # gate (R symmetrised 2, Mahalanobis 18, compare 1) + likelihood (7 + 13 P) + normalise (6 P + 4)
     assert t1 - t0 == flops.detection_update_flops(P) == 21 + 7 + 13 * P + 6 * P + 4
     # one missed-detection update with one missing LiDAR: p_d (7 P + 2 P combine) + update (12 P + 4)
     tm = flops.tracking_flops(base | {"missed_update_ratio": 1.0, "mean_missed_lidar": 1.0,
-                                      "mean_missed_camera": 0.0}, P)
+                                      "mean_missed_camera": 0.0}, P, None, "first_order")
     assert tm - t0 == 9 * P + 12 * P + 4
     tr = flops.tracking_flops(base | {"resampling_ratio": 1.0}, P)
     assert tr - t0 == flops.resample_flops(P) == 5 * P + 2
@@ -173,3 +176,118 @@ def test_policy_row_lists_feature_computation_separately():
     assert row["feature_flops"] == flops.feature_flops(kinds, P)
     assert per_particle * P < row["feature_flops"] < per_particle * P + 1000
     assert row["total_flops"] == row["selection_flops"] + row["feature_flops"] + row["tracking_flops"]
+
+
+# ------------------------------------------------------------------------------------------------
+# Kind-aware detections: image-space camera likelihood vs the Cartesian one (issue 11)
+# ------------------------------------------------------------------------------------------------
+NOMINAL = ["camera"] * 3 + ["lidar"] * 2
+RATIOS_ROW = {"detection_ratio": 0.6, "missed_update_ratio": 0.5, "resampling_ratio": 0.2,
+              "mean_measurements": 0.9, "mean_gated": 0.3}
+
+
+def test_cartesian_counts_pinned_to_before_the_image_space_likelihood():
+    """Totals computed on 8e9dd6b (before kind-aware counts): LiDAR and first-order cameras keep
+    them exactly."""
+    P = 500
+    assert flops.GATE_FLOPS == 21
+    for kind in ("lidar", "camera"):
+        lik = "image" if kind == "lidar" else "first_order"  # LiDAR ignores the camera setting
+        assert flops.gate_flops(kind, lik) == 21
+        assert flops.likelihood_flops(P, kind, lik) == 7 + 13 * P == 6507
+        assert flops.detection_update_flops(P, kind, lik) == 9532
+    assert flops.detection_update_flops(P) == 9532  # default kind: the Cartesian (LiDAR) model
+    assert flops.eig_flops(NOMINAL, P, 4, "first_order") == 1290407
+    assert flops.eig_flops(5, P, 4, "first_order") == 1313999
+    assert flops.eig_flops(["lidar"] * 2, P, 4) == flops.eig_flops(["lidar"] * 2, P, 4, "first_order") == 502307
+    assert flops.tracking_flops(RATIOS_ROW, P, NOMINAL, "first_order") == 120940
+    assert flops.tracking_flops(RATIOS_ROW, P, None, "first_order") == 123240
+
+
+def test_image_space_camera_counts_by_hand():
+    P = 500
+    # tracker._camera_pixel: dx, dy 2; z_c 4; rho^2 3; behind/horizon test 3; u 6; v 7;
+    # rows = max(v - v_h, 0) 2; sigma = s0 (1 + sqrt(rho^2)/s_r)(1 + g exp(-rows/s_h)) 3 + 5 + 2
+    pixel = 2 + 4 + 3 + 3 + 6 + 7 + 2 + (3 + 5 + 2)
+    assert flops.CAMERA_PIXEL_FLOPS == pixel == 37
+    # _camera_gate_d2_row: pixel of the mean 37; dx, dy 2; x_c, y_c, z_c 3 + 4 + 4; 1/z_c^2 2;
+    # H 4 x 5; Sigma sym 2; H Sigma 4 x 3; sigma^2 1; S 4 + 3 + 4; residual 2; quad form 9 + 3 + 1;
+    # and the compare d2 <= gate in _camera_detection_row 1
+    gate = 37 + 2 + 11 + 2 + 20 + 2 + 12 + 1 + 11 + 2 + 13 + 1
+    assert flops.gate_flops("camera", "image") == flops.CAMERA_GATE_FLOPS == gate == 114
+    # per particle: pixel 37; du, dv 2; -0.5 (du^2 + dv^2)/sig^2 - 2 log sig 9; log_w += 1
+    assert flops.likelihood_flops(P, "camera", "image") == (37 + 2 + 9 + 1) * P == 24500
+    assert flops.likelihood_flops(P, "camera") == 24500  # "image" is the tracker's default
+    assert flops.detection_update_flops(P, "camera", "image") == 114 + 49 * P + 6 * P + 4 == 27618
+    assert flops.likelihood_flops(P, "camera", "image") > flops.likelihood_flops(P, "camera", "first_order")
+    # EIG-SS's simulated pixel: project 19; range norm 2 + 4; pixel_sigma 2 + 2 + 5 + 2; u, v + sig n 4
+    assert flops.simulated_pixel_flops() == 19 + 6 + 11 + 4 == 40
+    with pytest.raises(ValueError):
+        flops.likelihood_flops(P, "radar")
+    with pytest.raises(ValueError):
+        flops.gate_flops("camera", "second_order")
+
+
+def test_eig_image_adds_pixel_and_image_update_per_camera_draw():
+    P, M = 500, 4
+    before = flops.eig_flops(NOMINAL, P, M, "first_order")
+    after = flops.eig_flops(NOMINAL, P, M, "image")
+    per_camera_draw = (flops.simulated_pixel_flops()
+                       + flops.detection_update_flops(P, "camera", "image")
+                       - flops.detection_update_flops(P, "camera", "first_order"))
+    assert after - before == 3 * M * per_camera_draw == 217512
+    assert after == flops.eig_flops(NOMINAL, P, M) == 1507919  # default: "image"
+    # unknown kinds stay the dearer model: all cameras cost more than the nominal mix
+    assert flops.eig_flops(5, P, M) > after
+    items = {i.item: i for i in flops.eig_items(NOMINAL, P, M)}
+    upd = [i for i in items.values() if i.item.startswith("EIG-SS: simulated detection update")]
+    assert sorted(i.count for i in upd) == [2 * M, 3 * M]
+    assert sum(i.flops for i in flops.eig_items(NOMINAL, P, M)) == after
+
+
+def test_tracking_detections_split_by_kind():
+    P = 500
+    lidar_only = {"detection_ratio": 1.0, "missed_update_ratio": 0.0, "resampling_ratio": 0.0,
+                  "mean_measurements": 1.0, "mean_gated": 1.0,
+                  "mean_measurements_lidar": 1.0, "mean_gated_lidar": 1.0}
+    cam_only = lidar_only | {"mean_measurements_lidar": 0.0, "mean_gated_lidar": 0.0,
+                             "mean_measurements_camera": 1.0, "mean_gated_camera": 1.0}
+    t_l = flops.tracking_flops(lidar_only, P, NOMINAL, "image")
+    t_c = flops.tracking_flops(cam_only, P, NOMINAL, "image")
+    assert t_c - t_l == (27618 + 114) - (9532 + 21)
+    assert flops.tracking_flops(cam_only, P, NOMINAL, "first_order") == t_l
+    # no per-kind columns: split in layout proportions (3/5 cameras); no layout: all cameras
+    t_mix = flops.tracking_flops(RATIOS_ROW, P, NOMINAL, "image")
+    extra = 0.9 * 0.6 * (27618 - 9532) + 0.3 * 0.6 * (114 - 21)
+    np.testing.assert_allclose(t_mix - flops.tracking_flops(RATIOS_ROW, P, NOMINAL, "first_order"), extra)
+    assert flops.tracking_flops(RATIOS_ROW, P, None, "image") > t_mix
+
+
+def test_event_ratios_apportion_detections_by_detected_kind():
+    kinds = ["camera", "camera", "camera", "lidar", "lidar"]
+    rows = [
+        # selector, action, detected, n_meas, n_missed, gated, resampled, select_time_s
+        ("a", 0b11111, 0b01001, 1, 3, 1, False, 1e-6),  # one camera, one LiDAR: 1 applied, 1 gated
+        ("a", 0b11111, 0b00011, 2, 3, 0, False, 1e-6),  # two cameras, both applied
+        ("b", 0b10000, 0b10000, 0, 0, 1, False, 1e-6),  # one LiDAR, gated
+    ]
+    steps = pd.DataFrame(rows, columns=["selector", "action", "detected", "n_measurements",
+                                        "n_missed", "gated", "resampled", "select_time_s"])
+    steps = steps.assign(decision=True, pf_initialized=True, layout="nominal")
+    r = flops.event_ratios(steps, kinds).set_index("selector")
+    assert r.loc["a", "mean_measurements_camera"] == (0.5 + 2) / 2
+    assert r.loc["a", "mean_measurements_lidar"] == 0.5 / 2
+    assert r.loc["a", "mean_gated_camera"] == r.loc["a", "mean_gated_lidar"] == 0.5 / 2
+    assert r.loc["b", "mean_gated_lidar"] == 1 and r.loc["b", "mean_gated_camera"] == 0
+    np.testing.assert_allclose(r["mean_measurements_camera"] + r["mean_measurements_lidar"],
+                               r["mean_measurements"])
+    t = flops.tracking_items(r.loc["b"], 100, kinds, "image")
+    gated = [i for i in t if "gated" in i.item]
+    assert [(i.item, i.count, i.flops_each) for i in gated] == [
+        ("PF gated detection (lidar, gate only)", 1.0, 21)]
+    # the table passes camera_likelihood through to both stages
+    tab_f = flops.flops_table(steps.replace({"selector": {"a": "always-on"}}), ["always-on"],
+                              kinds, 100, 2, camera_likelihood="first_order")
+    tab_i = flops.flops_table(steps.replace({"selector": {"a": "always-on"}}), ["always-on"],
+                              kinds, 100, 2, camera_likelihood="image")
+    assert tab_i["tracking_flops"].iloc[0] > tab_f["tracking_flops"].iloc[0]

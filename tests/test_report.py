@@ -129,8 +129,11 @@ def test_report_text_is_generated_from_the_numbers(report, comparison):
     f = pd.read_csv(report / "flops.csv").set_index("selector")
     assert f.loc["ppo", "selection_flops"] == flops.policy_flops(5).total
     assert f.loc["ppo", "feature_flops"] > 0 and f.loc["always-on", "selection_flops"] == 0
+    lik = src["config"]["sim_config"]["tracker"]["camera_likelihood"]
+    assert lik == "image"  # the tracker's default, recorded in the manifest
     assert f.loc["eig", "selection_flops"] == flops.eig_flops(
-        ["camera"] * 3 + ["lidar"] * 2, 500, src["config"]["eig_draws"])
+        ["camera"] * 3 + ["lidar"] * 2, 500, src["config"]["eig_draws"], lik)
+    assert f"camera likelihood `{lik}`" in md
 
 
 def test_csv_numbers_equal_an_independent_recomputation(report, comparison):
@@ -194,3 +197,30 @@ def test_report_warns_and_clips_displayed_intervals(report, comparison):
     assert zone_rows and not any("[-" in ln for ln in zone_rows)
     assert "shown clipped at 0" in text
 
+
+
+def test_flops_use_the_manifests_camera_likelihood(comparison):
+    """comparison_flops costs camera detections with the run's recorded camera_likelihood; a
+    manifest from before it was recorded (no key) is costed with the first-order model."""
+    import copy
+
+    from marinabench.report import comparison_flops, load_comparison
+
+    kinds = ["camera"] * 3 + ["lidar"] * 2
+    c = load_comparison(comparison)
+    draws = c.n_draws
+    tab, br, _ = comparison_flops(c)
+    eig = tab.set_index("selector").loc["eig"]
+    assert c.camera_likelihood == "image"
+    assert eig["selection_flops"] == flops.eig_flops(kinds, 500, draws, "image")
+    assert br["item"].str.contains("image-space").any()
+    old = copy.copy(c)
+    old.manifest = copy.deepcopy(c.manifest)
+    del old.manifest["config"]["sim_config"]["tracker"]["camera_likelihood"]
+    assert old.camera_likelihood == "first_order"
+    tab_old, br_old, _ = comparison_flops(old)
+    eig_old = tab_old.set_index("selector").loc["eig"]
+    assert eig_old["selection_flops"] == flops.eig_flops(kinds, 500, draws, "first_order")
+    assert not br_old["item"].str.contains("image-space").any()
+    assert (tab_old["tracking_flops"].to_numpy() <= tab["tracking_flops"].to_numpy()).all()
+    assert eig_old["selection_flops"] < eig["selection_flops"]
