@@ -51,6 +51,7 @@ def bench_scaling(routes: str, layout: str = "nominal", counts=SENSOR_COUNTS, n_
     """One row per N: FLOPs and median µs per episode-step for the policy path and for EIG-SS."""
     import torch
 
+    from .features import observation_size
     from .flops import build_actor, eig_flops, feature_flops, policy_flops
     from .routes import RouteSplit
     from .selectors import BeliefContext, ExpectedInformationGain, PolicySelector
@@ -94,7 +95,7 @@ def bench_scaling(routes: str, layout: str = "nominal", counts=SENSOR_COUNTS, n_
                 sim.update(live, belief, is_copy, h_prior, act, np.ones(live.size, bool))
                 sim.run_bootstrap()
             rows.append({
-                "n_sensors": n, "obs_size": 11 + 9 * n,
+                "n_sensors": n, "obs_size": observation_size(n),
                 "policy_flops": float(pf.total), "feature_flops": float(feature_flops(n, P)),
                 "policy_path_flops": float(pf.total + feature_flops(n, P)),
                 "eig_flops": float(eig_flops(n, P, n_draws)),

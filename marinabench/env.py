@@ -66,7 +66,9 @@ class MarinaEnv(gym.Env):
     layout's sensor order (``cam_marina, cam_west, cam_east, lidar_entrance, lidar_basin``).
 
     ## Observation Space
-    ``Box(0, 1, (11 + 9N,), float32)`` (56 for N = 5). Scales are :class:`FeatureConfig` fields.
+    ``Box(0, 1, (11 + 9N,), float32)`` (56 for N = 5). Scales are :class:`FeatureConfig` fields,
+    except the velocity scale and the spread scale: the tracker's ``max_speed_mps`` (6 m/s) and
+    ``diverge_spread_m`` (300 m).
 
     | idx | feature | meaning | normalisation |
     |-----|---------|---------|---------------|

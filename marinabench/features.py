@@ -2,8 +2,10 @@
 
 Every feature is derived from the particle belief, the sensor geometry and the detection
 history — never from the ground truth. :data:`GLOBAL_FEATURES` and :data:`SENSOR_FEATURES`
-name the features in order; :class:`FeatureConfig` holds every normalisation scale. The env's
-docstring carries the full table.
+name the features in order; :class:`FeatureConfig` holds the normalisation scales that are the
+features' own, and the two that are the tracker's (the velocity scale v_max is
+``TrackerConfig.max_speed_mps``, the spread scale is ``TrackerConfig.diverge_spread_m``) are
+passed to :func:`build_observation` by the simulation. The env's docstring carries the full table.
 """
 
 from __future__ import annotations
@@ -16,10 +18,10 @@ GLOBAL_FEATURES = (
     "pf_initialized",  # 1 when the filter is initialised, else 0
     "est_x",  # (x̂ - xmin) / (xmax - xmin), clipped
     "est_y",  # (ŷ - ymin) / (ymax - ymin), clipped
-    "est_vx",  # ½ (1 + v̂x / v_max), clipped
+    "est_vx",  # ½ (1 + v̂x / v_max), clipped (v_max: the tracker's speed clip)
     "est_vy",  # ½ (1 + v̂y / v_max), clipped
     "est_speed",  # |v̂| / v_max, clipped
-    "spread",  # sqrt(trace Σ_pos) / spread_scale_m, clipped
+    "spread",  # sqrt(trace Σ_pos) / spread_scale_m, clipped (the tracker's divergence spread)
     "episode_time",  # t / episode_time_scale_s, clipped
     "time_since_detection",  # (t - t_last_detection) / detection_age_scale_s, clipped
     "track_lock",  # 1 if initialised, spread ≤ lock_spread_m and a detection ≤ lock_timeout_s ago
@@ -52,12 +54,9 @@ def feature_names(sensor_names: list[str]) -> list[str]:
 
 @dataclass(frozen=True)
 class FeatureConfig:
-    """Normalisation scales of the observation features."""
+    """Normalisation scales of the observation features (besides the tracker's two, see the
+    module docstring)."""
 
-    max_speed_mps: float = 6.0
-    """Velocity scale v_max (m/s); matches the tracker's speed clip."""
-    spread_scale_m: float = 300.0
-    """Particle-cloud spread that maps to 1 (m); the divergence threshold."""
     episode_time_scale_s: float = 3600.0
     """Episode time that maps to 1 (s)."""
     detection_age_scale_s: float = 60.0
@@ -138,6 +137,8 @@ def build_observation(
     belief_coverage: np.ndarray,
     expected_pd: np.ndarray,
     ig_norm_bits: float,
+    max_speed_mps: float,
+    spread_scale_m: float,
 ) -> np.ndarray:
     """The (E, 11 + 9N) float32 observation.
 
@@ -150,6 +151,8 @@ def build_observation(
         initialised); spread_m : (E,) position spread; t_s : (E,) current time.
     belief_coverage, expected_pd : (E, N) particle mass inside each FOV and E_w[p_d].
     ig_norm_bits : log2 N_p.
+    max_speed_mps : velocity scale v_max (the tracker's speed clip, ``TrackerConfig.max_speed_mps``).
+    spread_scale_m : spread that maps to 1 (the tracker's ``TrackerConfig.diverge_spread_m``).
     """
     c = config
     E = initialized.shape[0]
@@ -157,17 +160,17 @@ def build_observation(
     init = initialized.astype(np.float64)
     est = np.where(initialized[:, None], np.nan_to_num(estimate), 0.0)
     xmin, ymin, xmax, ymax = bounds_m
-    spread = np.where(initialized, np.nan_to_num(spread_m, nan=c.spread_scale_m), c.spread_scale_m)
+    spread = np.where(initialized, np.nan_to_num(spread_m, nan=spread_scale_m), spread_scale_m)
     since = t_s - history.t_last_detection[rows]
     lock = initialized & (spread <= c.lock_spread_m) & (since <= c.lock_timeout_s)
     g = np.empty((E, N_GLOBAL))
     g[:, 0] = init
     g[:, 1] = (est[:, 0] - xmin) / (xmax - xmin)
     g[:, 2] = (est[:, 1] - ymin) / (ymax - ymin)
-    g[:, 3] = 0.5 * (1.0 + est[:, 2] / c.max_speed_mps)
-    g[:, 4] = 0.5 * (1.0 + est[:, 3] / c.max_speed_mps)
-    g[:, 5] = np.hypot(est[:, 2], est[:, 3]) / c.max_speed_mps
-    g[:, 6] = spread / c.spread_scale_m
+    g[:, 3] = 0.5 * (1.0 + est[:, 2] / max_speed_mps)
+    g[:, 4] = 0.5 * (1.0 + est[:, 3] / max_speed_mps)
+    g[:, 5] = np.hypot(est[:, 2], est[:, 3]) / max_speed_mps
+    g[:, 6] = spread / spread_scale_m
     g[:, 7] = t_s / c.episode_time_scale_s
     g[:, 8] = np.minimum(since, c.detection_age_scale_s) / c.detection_age_scale_s
     g[:, 9] = lock

@@ -10,8 +10,9 @@ steps are ordered by ``t_s``; rows may come in any order. How metrics are *teste
 Definitions and decisions
 -------------------------
 * **Lost step** (SPEC §9): the filter is not initialised, or ``err_m > d_lost`` (default
-  :data:`D_LOST_M` = 50 m; an error of exactly ``d_lost`` is not lost). At the default the
-  logged ``lost`` column is used as written; for any other ``d_lost_m`` it is recomputed from
+  :data:`D_LOST_M` = 50 m, defined in :mod:`marinabench.schema` with the ``lost`` column and
+  re-exported here; an error of exactly ``d_lost`` is not lost). At the default the logged
+  ``lost`` column is used as written; for any other ``d_lost_m`` it is recomputed from
   ``pf_initialized`` and ``err_m`` (an initialised step with NaN error then counts as lost).
 * **Zones**: ``zone`` is the zone of the *true* position. Metrics are reported for zones ≥ 1;
   zone 0 (outside every zone) steps are not reported but still break runs.
@@ -42,7 +43,7 @@ from collections.abc import Sequence
 import numpy as np
 import pandas as pd
 
-from marinabench.schema import EPISODE_KEYS
+from marinabench.schema import D_LOST_M, EPISODE_KEYS
 from marinabench.stats import PAPER_METRICS, bootstrap_interval, t_interval_from_summary
 
 __all__ = [
@@ -56,9 +57,6 @@ __all__ = [
     "sensor_usage",
     "summarise",
 ]
-
-D_LOST_M: float = 50.0
-"""Lost-track distance d_lost, metres: a step whose position error exceeds it is lost (SPEC §9)."""
 
 DEFAULT_DT_S: float = 1.0
 """Step length assumed for an episode with a single step (no ``t_s`` spacing), seconds (SPEC §2)."""

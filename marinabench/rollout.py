@@ -40,7 +40,8 @@ import pyarrow as pa
 import pyarrow.dataset as ds
 import pyarrow.parquet as pq
 
-from .config import ConfigError, to_mapping
+from .config import ConfigError
+from .features import observation_size
 from .geo import World, cached_world
 from .io import Interrupted, atomic_write_bytes, atomic_write_json, file_sha256, run_metadata
 from .procs import ignore_sigint, sigint_ignored, stop_pool
@@ -54,7 +55,7 @@ from .selectors import (
     trained_on,
     trained_sim_version,
 )
-from .simulation import SIM_VERSION, Episode, SimConfig, Simulation, StepRecord
+from .simulation import SIM_VERSION, Episode, SimConfig, Simulation, StepRecord, config_record
 
 DEFAULT_CHUNK_SIZE = 50
 """Episodes per task (batched inside one simulation)."""
@@ -176,8 +177,6 @@ def run_task(task: RolloutTask) -> dict:
         torch.set_num_threads(1)  # one process per core: torch's own threads would oversubscribe
     world = cached_world(task.layout_path)
     split = cached_split(task.routes_dir, task.split)
-    from .features import observation_size
-
     selector = task.selector.build(len(world.spec.sensors), observation_size(len(world.spec.sensors)),
                                    task.eig_draws)
     episodes = [Episode.from_split(split, rid, task.seed, world) for rid in task.route_ids]
@@ -436,7 +435,7 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
         if s.kind == "policy":
             for n in sorted({len(w.spec.sensors) for w in worlds}):
                 try:
-                    s.build(n, 11 + 9 * n, eig_draws)
+                    s.build(n, observation_size(n), eig_draws)
                 except ConfigError:
                     raise
                 except (ValueError, FileNotFoundError) as exc:
@@ -460,7 +459,7 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
         "layouts": {w.spec.name: {"path": str(w.source), "sha256": file_sha256(w.source)} for w in worlds},
         "eig_draws": int(eig_draws),
         "chunk_size": int(chunk_size),
-        "sim_config": to_mapping(SimConfig()),
+        "sim_config": config_record(SimConfig()),
     }
     manifest_path = out_dir / "manifest.json"
     if manifest_path.exists() and not overwrite:

@@ -10,6 +10,11 @@ from __future__ import annotations
 
 import pyarrow as pa
 
+D_LOST_M: float = 50.0
+"""Lost-track distance d_lost, metres: a step whose position error exceeds it is lost (SPEC §9).
+It defines the logged ``lost`` column; the simulation's default (``SimConfig.d_lost_m``) and the
+metrics' default (:func:`marinabench.metrics.lost_mask`) are this value."""
+
 #: Sentinel for "not applicable" in float columns (e.g. the estimate before initialisation): NaN.
 STEP_SCHEMA = pa.schema(
     [
@@ -37,7 +42,7 @@ STEP_SCHEMA = pa.schema(
             pa.float64(),
             metadata={"doc": "position error |est - truth|, m (NaN when not initialised)"},
         ),
-        pa.field("lost", pa.bool_(), metadata={"doc": "not initialised, or err_m > d_lost (50 m)"}),
+        pa.field("lost", pa.bool_(), metadata={"doc": f"not initialised, or err_m > d_lost ({D_LOST_M:g} m)"}),
         pa.field(
             "pf_initialized", pa.bool_(), metadata={"doc": "filter initialised after this step"}
         ),

@@ -4,8 +4,9 @@ Every selector has SB3's ``predict(observation, state=None, episode_start=None,
 deterministic=True) -> (actions, state)``, so a trained PPO model and a baseline plug into the
 same rollout. ``actions`` is either (R,) sensor indices (one sensor per episode) or an (R, N)
 bool mask (several sensors at once, e.g. always-on). Baselines that need the belief declare
-``needs_belief = True``; the rollout then hands them a :class:`BeliefContext` through
-``bind(context)`` before each ``predict`` call. Selectors that read the observation declare
+``needs_belief = True``; the simulation then hands them a
+:class:`~marinabench.protocols.BeliefContext` through ``bind(context)`` before each ``predict``
+call (the protocol lives in :mod:`marinabench.protocols`, re-exported here). Selectors that read the observation declare
 ``needs_observation = True`` (anything without the attribute, e.g. a bare SB3 model, is assumed
 to need it); the others are spared building it.
 """
@@ -18,14 +19,14 @@ import re
 import zipfile
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
 from . import rng, tracker
 from .config import ConfigError
+from .features import N_GLOBAL, N_PER_SENSOR
+from .protocols import BeliefContext, PolicyPredictor, as_action_mask  # noqa: F401  (re-exported)
 from .sensors import IMAGE_PARAMS_SIZE, likelihood_table
-from .tracker import ParticleBelief, TrackerConfig
 
 SELECTOR_SUBSTREAM_RANDOM = 0
 """Selector-stream substream of the random selector's uniform."""
@@ -36,31 +37,6 @@ SELECTOR_SUBSTREAM_EIG_NOISE = 2
 BASELINE_NAMES = ("always-on", "random", "eig", "myopic")
 LABEL_RE = re.compile(r"[A-Za-z0-9_-]+")
 """A policy's label in ``--selectors LABEL=PATH`` (it becomes a hive folder name)."""
-
-
-@runtime_checkable
-class PolicyPredictor(Protocol):
-    """Anything with SB3's ``predict`` (PPO models, every selector here)."""
-
-    def predict(self, observation, state=None, episode_start=None, deterministic: bool = True) -> tuple[Any, Any]:
-        ...
-
-
-@dataclass
-class BeliefContext:
-    """What a belief-based selector may look at for the R episodes being decided.
-
-    ``belief`` is the *predicted* belief (after this step's prediction, before sensing),
-    ``h_prior_bits`` its entropy; ``selector_keys`` (R,) and ``t_index`` (R,) address the
-    selector's own keyed random stream; ``sensors`` are the layout's sensor models.
-    """
-
-    belief: ParticleBelief
-    h_prior_bits: np.ndarray
-    selector_keys: np.ndarray
-    t_index: np.ndarray
-    sensors: list
-    tracker_config: TrackerConfig
 
 
 class Selector:
@@ -456,19 +432,8 @@ class SelectorSpec:
         sel = PolicySelector.load(self.path, label=self.name)
         if sel.observation_size != obs_size:
             raise ValueError(f"policy {self.path}: trained for observations of size {sel.observation_size}, "
-                             f"but this layout gives {obs_size} (11 + 9 x {n_sensors} sensors)")
+                             f"but this layout gives {obs_size} ({N_GLOBAL} + {N_PER_SENSOR} x {n_sensors} sensors)")
         n_act = int(sel.model.action_space.n)
         if n_act != n_sensors:
             raise ValueError(f"policy {self.path}: trained for {n_act} sensors, this layout has {n_sensors}")
         return sel
-
-
-def as_action_mask(actions, n_sensors: int) -> np.ndarray:
-    """(R,) indices or (R, N) masks → (R, N) bool mask."""
-    a = np.asarray(actions)
-    if a.ndim == 2:
-        return a.astype(bool)
-    mask = np.zeros((a.shape[0], n_sensors), bool)
-    mask[np.arange(a.shape[0]), a.astype(np.int64)] = True
-    return mask
-

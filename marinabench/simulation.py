@@ -34,10 +34,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import rng, tracker
+from .config import to_mapping
 from .features import FeatureConfig, FeatureHistory, build_observation, observation_size
 from .geo import World
+from .protocols import BeliefContext, as_action_mask
 from .routes import RouteSplit
-from .selectors import BeliefContext, as_action_mask
+from .schema import D_LOST_M
 from .sensors import build_sensors, likelihood_table
 from .tracker import ParticleBelief, TrackerConfig
 
@@ -59,17 +61,30 @@ SENSOR_SUBSTREAM_NOISE = 1
 class SimConfig:
     """Simulation settings that are not the tracker's or the features'."""
 
-    d_lost_m: float = 50.0
+    d_lost_m: float = D_LOST_M
     """Position error above which a step counts as lost (m), for the step records."""
     tracker: TrackerConfig = field(default_factory=TrackerConfig)
     """Particle filter."""
     features: FeatureConfig = field(default_factory=FeatureConfig)
-    """Observation normalisation."""
+    """Observation normalisation (the velocity and spread scales are the tracker's)."""
     fast_bootstrap: bool = True
     """Skip, in one vectorised pass, bootstrap steps that cannot start three consecutive detection
     steps (identical results to stepping them one by one; tested)."""
     bootstrap_scan_steps: int = 32
     """Time window the fast bootstrap scans ahead per pass, steps."""
+
+
+def config_record(config: SimConfig) -> dict:
+    """``config`` as the plain mapping a comparison's manifest records (part of its identity).
+
+    The observation's velocity and spread scales are the tracker's ``max_speed_mps`` and
+    ``diverge_spread_m``; they are also recorded under ``features``, where manifests written
+    while :class:`FeatureConfig` held copies of them have them, so those comparisons resume.
+    """
+    record = to_mapping(config)
+    record["features"] = {"max_speed_mps": config.tracker.max_speed_mps,
+                          "spread_scale_m": config.tracker.diverge_spread_m, **record["features"]}
+    return record
 
 
 @dataclass(frozen=True)
@@ -319,6 +334,8 @@ class Simulation:
             cov,
             epd,
             self.ig_norm_bits,
+            self.tc.max_speed_mps,
+            self.tc.diverge_spread_m,
         )
         self.obs[rows] = obs
         return obs
