@@ -494,7 +494,6 @@ def build_report(
     _check_out_dir(out_dir, compare_dir, overwrite)
     candidate, baselines = _choose(comp, candidate, baselines)
     margins = dict(stats.DEFAULT_MARGINS if margins is None else margins)
-    manifest, cfg = comp.manifest, comp.config
 
     out_dir.parent.mkdir(parents=True, exist_ok=True)
     stage = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", suffix=".tmp", dir=out_dir.parent))
@@ -504,24 +503,9 @@ def build_report(
     try:
         files = _build(stage, comp, candidate, baselines, margins, layout_margin_m, alpha,
                        example_route)
-        atomic_write_json(stage / "manifest.json", {
-            "kind": "marinabench.report",
-            "format_version": 1,
-            "config": {
-                "compare_dir": str(compare_dir), "candidate": candidate,
-                "baselines": baselines,
-                "margins": {k: v if np.isscalar(v) else list(v) for k, v in margins.items()},
-                "nominal": comp.reference, "layout_margin_m": layout_margin_m,
-                "alpha": alpha, "example_route": files["example_route"],
-                "allow_incomplete": allow_incomplete,
-            },
-            "incomplete": comp.incomplete,
-            "source": {k: manifest.get(k) for k in ("created_utc", "command", "git_commit")}
-            | {"routes_dir": cfg.get("routes_dir"), "split": cfg.get("split"),
-               "seed": cfg.get("seed")},
-            "files": sorted(files["files"]),
-            **run_metadata(),
-        })
+        atomic_write_json(stage / "manifest.json", _report_manifest(
+            comp, files, candidate=candidate, baselines=baselines, margins=margins,
+            layout_margin_m=layout_margin_m, alpha=alpha, allow_incomplete=allow_incomplete))
         if out_dir.exists():
             old = out_dir.with_name(f".{out_dir.name}.old-{stage.name.rsplit('.', 2)[-2]}")
             out_dir.rename(old)
@@ -533,6 +517,30 @@ def build_report(
         shutil.rmtree(stage, ignore_errors=True)
         raise
     return out_dir
+
+
+def _report_manifest(comp: Comparison, files: dict, *, candidate, baselines, margins, layout_margin_m: float,
+                     alpha: float, allow_incomplete: bool) -> dict:
+    """The report's manifest.json: its options, its source comparison and its files."""
+    manifest, cfg = comp.manifest, comp.config
+    return {
+        "kind": "marinabench.report",
+        "format_version": 1,
+        "config": {
+            "compare_dir": str(comp.folder), "candidate": candidate,
+            "baselines": baselines,
+            "margins": {k: v if np.isscalar(v) else list(v) for k, v in margins.items()},
+            "nominal": comp.reference, "layout_margin_m": layout_margin_m,
+            "alpha": alpha, "example_route": files["example_route"],
+            "allow_incomplete": allow_incomplete,
+        },
+        "incomplete": comp.incomplete,
+        "source": {k: manifest.get(k) for k in ("created_utc", "command", "git_commit")}
+        | {"routes_dir": cfg.get("routes_dir"), "split": cfg.get("split"),
+           "seed": cfg.get("seed")},
+        "files": sorted(files["files"]),
+        **run_metadata(),
+    }
 
 
 def _choose(c: Comparison, candidate, baselines) -> tuple[str | None, list[str]]:
@@ -554,37 +562,89 @@ def _choose(c: Comparison, candidate, baselines) -> tuple[str | None, list[str]]
     return candidate, baselines
 
 
+@dataclass
+class _Measured:
+    """The measurements every report section reads (computed once, from the step log)."""
+
+    ep: pd.DataFrame
+    """Per episode × zone metrics (:func:`marinabench.metrics.episode_zone_metrics`)."""
+    summary: pd.DataFrame
+    """Their means and intervals per layout × selector × zone × metric."""
+    coverage: pd.DataFrame
+    usage: pd.DataFrame
+    counts: pd.DataFrame
+    """Episodes per layout × selector."""
+    ref_steps: pd.DataFrame
+    """The reference layout's step rows."""
+    zones: list[int]
+    order: dict[str, int]
+    """Selector name → its position in the manifest (table order)."""
+    zone_names: dict
+    kinds: dict[str, str]
+    """Selector name → kind."""
+
+
+def _measure(comp: Comparison) -> _Measured:
+    steps, ref, world = comp.steps, comp.reference, comp.world
+    ep = metrics.episode_zone_metrics(steps)
+    return _Measured(
+        ep=ep,
+        summary=metrics.summarise(ep),
+        coverage=metrics.coverage_analysis(steps),
+        usage=metrics.sensor_usage(steps, comp.sensor_names),
+        counts=_episode_counts(steps),
+        ref_steps=steps[steps["layout"] == ref],
+        zones=sorted(int(z) for z in ep["zone"].unique()),
+        order={n: i for i, n in enumerate(comp.names)},
+        zone_names=dict(world.zone_names) if world is not None else {},
+        kinds={s["name"]: s["kind"] for s in comp.selectors},
+    )
+
+
 def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_margin_m: float,
            alpha: float, example_route) -> dict:
-    compare_dir, steps, manifest, cfg = comp.folder, comp.steps, comp.manifest, comp.config
+    """Write every section of the report into ``stage``; returns its files and example route."""
     w = _Writer(stage)
-    notes = list(comp.notes)
-    layouts, ref, specs, world = comp.layouts, comp.reference, comp.selectors, comp.world
-    names = comp.names
-    kinds = {s["name"]: s["kind"] for s in specs}
-    zone_names = dict(world.zone_names) if world is not None else {}
-    sensor_names, sensor_kinds = comp.sensor_names, comp.sensor_kinds
+    m = _measure(comp)
+    _title_section(w, comp, m)
+    _provenance_section(w, comp, m)
+    _zone_summary_section(w, comp, m)
+    _coverage_section(w, comp, m)
+    _sensor_usage_section(w, comp, m)
+    _comparisons_section(w, comp, m, candidate, baselines, margins, alpha)
+    if len(comp.layouts) > 1:
+        _layout_sensitivity_section(w, comp, m, layout_margin_m)
+    _flops_section(w, comp, m)
+    route_id = _map_section(w, comp, m, example_route)
+    w.text("## Files", *[f"- `{f}`" for f in sorted(set(w.files)) + ["manifest.json"]])
+    atomic_write_bytes(stage / "report.md", ("\n".join(w.md).rstrip() + "\n").encode())
+    return {"files": [*w.files, "report.md", "manifest.json"], "example_route": route_id}
 
-    # ---- measurements
-    ep = metrics.episode_zone_metrics(steps)
-    summary = metrics.summarise(ep)
-    coverage = metrics.coverage_analysis(steps)
-    usage = metrics.sensor_usage(steps, sensor_names)
-    counts = _episode_counts(steps)
-    ref_steps = steps[steps["layout"] == ref]
-    zones = sorted(int(z) for z in ep["zone"].unique())
-    order = {n: i for i, n in enumerate(names)}
 
-    # ---- header and provenance
-    title = Path(compare_dir).resolve().name
+def _reference_episodes(comp: Comparison, m: _Measured) -> pd.Series:
+    """Episodes per selector on the reference layout."""
+    return m.counts[m.counts["layout"] == comp.reference]["n_episodes"]
+
+
+def _title_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
+    """The title and the warning boxes (incomplete comparison; numbers not to quote)."""
+    title = Path(comp.folder).resolve().name
     w.text(f"# marinabench report: {title}")
     if comp.incomplete:
         w.text(f"> **WARNING: INCOMPLETE COMPARISON** (built with `--allow-incomplete`): "
                f"{comp.incomplete}. Every number below covers only the chunks that are present and good.")
-    n_ep = counts[counts["layout"] == ref]["n_episodes"]
+    n_ep = _reference_episodes(comp, m)
     caveats = _caveats(comp, int(n_ep.min()) if len(n_ep) else 0)
     if caveats:
         w.text("> **Warning: not a result to quote.**\n>\n" + "\n".join(f"> - {c}" for c in caveats))
+
+
+def _provenance_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
+    """Where the comparison came from, the notes on what could not be found, the definitions,
+    and the per-episode CSVs."""
+    compare_dir, steps, manifest, cfg = comp.folder, comp.steps, comp.manifest, comp.config
+    layouts, ref, names = comp.layouts, comp.reference, comp.names
+    n_ep = _reference_episodes(comp, m)
     route_ids = cfg.get("route_ids") or []
     prov = [
         f"- comparison folder: `{compare_dir}`",
@@ -595,7 +655,7 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
         f"{len(route_ids) if route_ids else steps['route_id'].nunique()} routes; seed "
         f"{cfg.get('seed', '?')}",
         f"- layouts: {', '.join(f'`{n}`' for n in layouts)} (reference `{ref}`)",
-        f"- selectors: {', '.join(f'`{n}` ({kinds[n]})' for n in names)}",
+        f"- selectors: {', '.join(f'`{n}` ({m.kinds[n]})' for n in names)}",
         f"- episodes per selector on `{ref}`: {int(n_ep.min()) if len(n_ep) else 0}"
         + ("" if n_ep.nunique() <= 1 else f" to {int(n_ep.max())}")
         + f"; {len(steps)} step rows in all",
@@ -607,23 +667,26 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
         f"- report generated {datetime.now(UTC).isoformat(timespec='seconds')}",
     ]
     w.text("## Provenance", *prov)
-    if notes:
-        w.text(*[f"> Note: {n}." for n in notes])
+    if comp.notes:
+        w.text(*[f"> Note: {n}." for n in comp.notes])
     w.text(
         "Definitions (SPEC §9–10): a step is *lost* when the filter is not initialised or the "
-        "position error exceeds 50 m; RMSE is over a zone's non-lost steps; durations are mean "
+        f"position error exceeds {metrics.D_LOST_M:g} m; RMSE is over a zone's non-lost steps; durations are mean "
         "lengths of maximal non-lost runs within a zone; interruptions count non-lost → lost "
         "transitions. Means are over episodes (one route, one seed) with 95 % Student-t "
         "intervals; the paired unit is the episode."
     )
-    w.csv("episode_metrics", ep)
-    w.csv("episodes", counts)
+    w.csv("episode_metrics", m.ep)
+    w.csv("episodes", m.counts)
 
-    # ---- zone summary
+
+def _zone_summary_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
+    """Zone-wise tracking metrics: CSV, figure, table, one sentence per zone, the clipping note."""
+    ref, names, zones, summary = comp.reference, comp.names, m.zones, m.summary
     w.text(f"## Zone-wise tracking (layout `{ref}`)")
     s_ref = summary[summary["layout"] == ref]
     w.csv("zone_summary", summary)
-    figures.plot_zone_summary(s_ref.assign(ci_low=s_ref["ci_low"].clip(lower=0)), stage / "zone_summary.png",
+    figures.plot_zone_summary(s_ref.assign(ci_low=s_ref["ci_low"].clip(lower=0)), w.folder / "zone_summary.png",
                               names, zones)
     w.figure("zone_summary.png", "Zone-wise tracking: (A) non-lost RMSE, (B) lost-track "
              "percentage, (C) continuous non-lost track duration, (D) interruptions per episode. "
@@ -632,8 +695,8 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
     for z in zones:
         for n in names:
             row = {"Zone": str(z), "Selector": figures.selector_label(n)}
-            for m, (mname, unit, dig) in METRIC_INFO.items():
-                r = s_ref[(s_ref["selector"] == n) & (s_ref["zone"] == z) & (s_ref["metric"] == m)]
+            for metric, (mname, unit, dig) in METRIC_INFO.items():
+                r = s_ref[(s_ref["selector"] == n) & (s_ref["zone"] == z) & (s_ref["metric"] == metric)]
                 key = f"{mname} ({unit})" if unit else mname
                 row[key] = (_ci(r["mean"].iloc[0], r["ci_low"].iloc[0], r["ci_high"].iloc[0], dig, nonneg=True)
                             if len(r) else "–")
@@ -642,84 +705,97 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
             disp.append(row)
     w.table("zone_summary", pd.DataFrame(disp),
             f"Zone-wise tracking metrics on layout {ref}: mean [95 % CI] over n episodes")
-    w.text(*_zone_lines(s_ref, names, zones, zone_names))
-    c_ref = coverage[coverage["layout"] == ref]
+    w.text(*_zone_lines(s_ref, names, zones, m.zone_names))
+    c_ref = m.coverage[m.coverage["layout"] == ref]
     if (s_ref["ci_low"] < 0).any() or (c_ref["ci_low"] < 0).any():
         w.text(f"*{CLIP_NOTE}*")
 
-    # ---- coverage
+
+def _coverage_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
+    """Steps on which no sensor covers the true position: CSV, table, one line per zone."""
+    ref, coverage = comp.reference, m.coverage
+    c_ref = coverage[coverage["layout"] == ref]
     w.text("## Coverage")
     w.csv("coverage", coverage)
     w.table("coverage", pd.DataFrame({
         "Zone": [str(int(z)) for z in c_ref["zone"]],
         "Episodes": [str(int(n)) for n in c_ref["n_episodes"]],
         "No sensor covers the truth (% of steps)": [
-            _ci(m, lo, hi, 1, nonneg=True) for m, lo, hi in zip(c_ref["unobservable_pct"], c_ref["ci_low"],
-                                                   c_ref["ci_high"])],
+            _ci(mean, lo, hi, 1, nonneg=True) for mean, lo, hi in zip(c_ref["unobservable_pct"], c_ref["ci_low"],
+                                                      c_ref["ci_high"])],
         "Pooled (%)": [_num(v, 1) for v in c_ref["pooled_unobservable_pct"]],
         "Steps": [str(int(v)) for v in c_ref["n_steps"]],
     }), f"Steps on which no sensor geometrically covers the true position, layout {ref} "
         "(episode mean [95 % CI] and pooled share)")
-    w.text(*[f"- In {_zone_label(r.zone, zone_names)}, no sensor geometrically covered the true "
+    w.text(*[f"- In {_zone_label(r.zone, m.zone_names)}, no sensor geometrically covered the true "
              f"vessel position during {_num(r.unobservable_pct)} % of time steps on average "
              f"(95 % CI [{_num(max(r.ci_low, 0.0))}, {_num(r.ci_high)}] over {int(r.n_episodes)} episodes)."
              for r in c_ref.itertuples()])
 
-    # ---- sensor usage
+
+def _sensor_usage_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
+    """Share of decision steps each sensor was active, per selector and zone."""
+    ref, usage = comp.reference, m.usage
     w.text("## Sensor usage")
     w.csv("sensor_usage", usage)
     u_ref = usage[usage["layout"] == ref]
     piv = u_ref.pivot_table(index=["selector", "zone"], columns="sensor", values="active_pct",
                             sort=False).reset_index()
-    piv = piv.assign(_o=piv["selector"].map(order)).sort_values(["_o", "zone"])
+    piv = piv.assign(_o=piv["selector"].map(m.order)).sort_values(["_o", "zone"])
     w.table("sensor_usage", pd.DataFrame(
         {"Selector": [figures.selector_label(s) for s in piv["selector"]],
          "Zone": [str(int(z)) for z in piv["zone"]],
-         **{s: [_num(v, 1) for v in piv[s]] for s in sensor_names if s in piv}}),
+         **{s: [_num(v, 1) for v in piv[s]] for s in comp.sensor_names if s in piv}}),
         f"Share of decision steps (%) on which each sensor was active, layout {ref}")
 
-    # ---- comparisons
-    cmp_table = None
+
+def _comparisons_section(w: _Writer, comp: Comparison, m: _Measured, candidate, baselines, margins,
+                         alpha: float) -> None:
+    """Paired tests of the candidate against each baseline (or a line saying there are none)."""
     if candidate is None or not baselines:
         w.text("## Paired comparisons",
                "No candidate (no policy and no `myopic` selector): comparisons are left out.")
-    else:
-        eq_to = "eig" if "eig" in baselines else None
-        ni_to = "always-on" if "always-on" in baselines else None
-        cmp_table = stats.compare(ep, candidate, baselines, equivalence_to=eq_to,
-                                  noninferiority_to=ni_to, margins=margins, alpha=alpha)
-        cmp_table = cmp_table.assign(_o=cmp_table["baseline"].map(order)).sort_values(
-            ["_o", "layout", "zone"], kind="stable").drop(columns="_o").reset_index(drop=True)
-        w.csv("comparisons", cmp_table)
-        _comparison_section(w, cmp_table, candidate, baselines, eq_to, ni_to, margins, alpha, ref)
+        return
+    eq_to = "eig" if "eig" in baselines else None
+    ni_to = "always-on" if "always-on" in baselines else None
+    cmp_table = stats.compare(m.ep, candidate, baselines, equivalence_to=eq_to,
+                              noninferiority_to=ni_to, margins=margins, alpha=alpha)
+    cmp_table = cmp_table.assign(_o=cmp_table["baseline"].map(m.order)).sort_values(
+        ["_o", "layout", "zone"], kind="stable").drop(columns="_o").reset_index(drop=True)
+    w.csv("comparisons", cmp_table)
+    _comparison_text(w, cmp_table, candidate, baselines, eq_to, ni_to, margins, alpha, comp.reference)
 
-    # ---- layout sensitivity
-    sens = None
-    if len(layouts) > 1:
-        sens = stats.layout_sensitivity(ep, nominal=ref, margin=layout_margin_m)
-        w.text(f"## Layout sensitivity (zero-shot, reference `{ref}`)")
-        w.csv("layout_sensitivity_per_layout", sens.per_layout)
-        w.csv("layout_sensitivity", sens.summary)
-        sel_in = [n for n in names if n in set(sens.per_layout["selector"])]
-        figures.plot_layout_sensitivity(sens.per_layout, sens.summary,
-                                        stage / "layout_sensitivity.png", sel_in, layout_margin_m,
-                                        zones)
-        n_pert = sens.per_layout["layout"].nunique()
-        w.figure("layout_sensitivity.png", "Zone-wise change in non-lost RMSE for perturbed "
-                 f"layouts relative to `{ref}` (matched routes and seeds). Dots: one perturbed "
-                 f"layout each ({n_pert} in all); diamonds: mean with 95 % CI "
-                 + ("over layouts" if n_pert >= 2 else "over matched episodes (one perturbed "
-                    "layout)") + f"; red dashed line: +{layout_margin_m:g} m margin.")
-        _sensitivity_section(w, sens, names, layout_margin_m)
 
-    # ---- FLOPs
+def _layout_sensitivity_section(w: _Writer, comp: Comparison, m: _Measured, layout_margin_m: float) -> None:
+    """Zero-shot study: ΔRMSE of every perturbed layout against the reference (several layouts)."""
+    ref, names = comp.reference, comp.names
+    sens = stats.layout_sensitivity(m.ep, nominal=ref, margin=layout_margin_m)
+    w.text(f"## Layout sensitivity (zero-shot, reference `{ref}`)")
+    w.csv("layout_sensitivity_per_layout", sens.per_layout)
+    w.csv("layout_sensitivity", sens.summary)
+    sel_in = [n for n in names if n in set(sens.per_layout["selector"])]
+    figures.plot_layout_sensitivity(sens.per_layout, sens.summary,
+                                    w.folder / "layout_sensitivity.png", sel_in, layout_margin_m,
+                                    m.zones)
+    n_pert = sens.per_layout["layout"].nunique()
+    w.figure("layout_sensitivity.png", "Zone-wise change in non-lost RMSE for perturbed "
+             f"layouts relative to `{ref}` (matched routes and seeds). Dots: one perturbed "
+             f"layout each ({n_pert} in all); diamonds: mean with 95 % CI "
+             + ("over layouts" if n_pert >= 2 else "over matched episodes (one perturbed "
+                "layout)") + f"; red dashed line: +{layout_margin_m:g} m margin.")
+    _sensitivity_text(w, sens, names, layout_margin_m)
+
+
+def _flops_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
+    """FLOPs per decision step and measured selection time: CSVs, figure, convention, tables."""
+    ref, sensor_kinds = comp.reference, comp.sensor_kinds
     w.text("## Computational cost per decision step")
     n_particles, n_draws = comp.n_particles, comp.n_draws
     ftab, fbr, pol_notes = comparison_flops(comp)
     w.csv("flops", ftab)
     w.csv("flops_breakdown", fbr)
-    w.csv("pf_event_ratios", flops.event_ratios(ref_steps, sensor_kinds))
-    figures.plot_flops(ftab, stage / "flops.png")
+    w.csv("pf_event_ratios", flops.event_ratios(m.ref_steps, sensor_kinds))
+    figures.plot_flops(ftab, w.folder / "flops.png")
     w.figure("flops.png", "Estimated arithmetic cost per decision step (left: selection, feature "
              "computation and initialised particle-filter tracking, stacked, total on the right of "
              "each bar) and measured selection wall time per decision step (right: mean with 95 % "
@@ -753,7 +829,7 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
                                 for m, h in zip(ftab["select_time_us"], ftab["select_time_us_ci"])],
     }), f"FLOPs per decision step and measured selection wall time, layout {ref}")
     w.text(*_flops_lines(ftab))
-    by_stage = fbr.assign(_o=fbr["selector"].map(order))
+    by_stage = fbr.assign(_o=fbr["selector"].map(m.order))
     w.table("flops_breakdown", pd.DataFrame({
         "Selector": [figures.selector_label(s) for s in by_stage["selector"]],
         "Item": by_stage["item"],
@@ -763,7 +839,11 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
         "Formula": by_stage["note"],
     }), "FLOP account per decision step, item by item")
 
-    # ---- map
+
+def _map_section(w: _Writer, comp: Comparison, m: _Measured, example_route) -> int | None:
+    """The site map with an example route; returns the route drawn (None without a world)."""
+    compare_dir, cfg, world, ref = comp.folder, comp.config, comp.world, comp.reference
+    route_ids = cfg.get("route_ids") or []
     w.text("## Site map")
     route_id, map_note = None, None
     if world is not None:
@@ -771,7 +851,7 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
         rd = _resolve(cfg.get("routes_dir"), compare_dir)
         split = cfg.get("split", "test")
         route_id = example_route if example_route is not None else (
-            route_ids[0] if route_ids else int(ref_steps["route_id"].min()))
+            route_ids[0] if route_ids else int(m.ref_steps["route_id"].min()))
         if rd is not None:
             from marinabench.routes import RouteSplit
 
@@ -782,7 +862,7 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
         else:
             map_note = (f"routes folder `{cfg['routes_dir']}` not found" if cfg.get("routes_dir")
                         else "no routes folder recorded")
-        figures.plot_map(world, stage / "map.png", route_samples=samples)
+        figures.plot_map(world, w.folder / "map.png", route_samples=samples)
         cap = (f"Layout `{ref}`: land, breakwaters, zones, sensors with their sea coverage"
                + (f", and test route {route_id} of split `{split}`" if samples is not None else ""))
         w.figure("map.png", cap + ".")
@@ -790,10 +870,7 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
             w.text(f"> Note: {map_note}; the map has no route.")
     else:
         w.text("The reference layout could not be loaded: no map.")
-
-    w.text("## Files", *[f"- `{f}`" for f in sorted(set(w.files)) + ["manifest.json"]])
-    atomic_write_bytes(stage / "report.md", ("\n".join(w.md).rstrip() + "\n").encode())
-    return {"files": [*w.files, "report.md", "manifest.json"], "example_route": route_id}
+    return route_id
 
 
 # ------------------------------------------------------------------------------------------------
@@ -825,7 +902,7 @@ def _zone_lines(s_ref: pd.DataFrame, names, zones, zone_names) -> list[str]:
     return lines
 
 
-def _comparison_section(w: _Writer, cmp: pd.DataFrame, candidate: str, baselines, eq_to, ni_to,
+def _comparison_text(w: _Writer, cmp: pd.DataFrame, candidate: str, baselines, eq_to, ni_to,
                         margins, alpha: float, ref: str) -> None:
     cand = figures.selector_label(candidate)
     w.text(f"## Paired comparisons: {cand} vs baselines (layout `{ref}`)",
@@ -902,7 +979,7 @@ def _comparison_section(w: _Writer, cmp: pd.DataFrame, candidate: str, baselines
     w.text(*lines)
 
 
-def _sensitivity_section(w: _Writer, sens, names, margin: float) -> None:
+def _sensitivity_text(w: _Writer, sens, names, margin: float) -> None:
     s, per = sens.summary, sens.per_layout
     n_pert = per["layout"].nunique()
     # With one perturbed layout there is no spread over layouts: show its CI over episodes.
