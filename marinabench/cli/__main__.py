@@ -1,0 +1,5 @@
+"""``python -m marinabench.cli``: the same as the ``marinabench`` console script."""
+
+from . import main
+
+main()

@@ -1,0 +1,153 @@
+"""Benchmark commands: ``marinabench bench tracker|consistency|env|selectors|scaling``."""
+
+from __future__ import annotations
+
+import click
+
+from .common import InputError, _layout_option, translate_errors
+
+
+@click.group()
+def bench():
+    """Benchmarks that print numbers (medians over repeats; the machine is stated).
+
+    \b
+    Example:
+      marinabench bench env
+    """
+
+
+@bench.command("tracker")
+@click.option("--repeats", type=click.IntRange(min=1), default=9, show_default=True, help="Timed repeats (median).")
+@click.option("--steps", type=click.IntRange(min=1), default=20, show_default=True, help="Steps per timed block.")
+@click.option("--parallel", is_flag=True, help="Also time the numba-parallel kernels.")
+def bench_tracker_cmd(repeats, steps, parallel):
+    """Particle-filter step: µs per episode-step batched (1, 50 episodes; 500, 2000 particles) vs a loop.
+
+    \b
+    Example:
+      marinabench bench tracker --repeats 5
+    """
+    from ..bench_tracker import report
+
+    click.echo(report(repeats=repeats, steps=steps, parallel=parallel))
+
+
+@bench.command("consistency")
+@_layout_option(default="nominal")
+@click.option("--n", "n", type=click.IntRange(min=1), default=200_000, show_default=True,
+              help="Candidate points per sensor (uniform over the layout; sea and covered ones are kept).")
+@click.option("--seed", type=int, default=0, show_default=True, help="Seed of the candidate points and noise.")
+@translate_errors
+def bench_consistency_cmd(layout, n, seed):
+    """Measurement-model consistency: mean NEES and share beyond the chi2(0.999) gate, per sensor.
+
+    The filter's model (cameras: image-space likelihood; LiDARs: Cartesian R) against many simulated
+    detections, with the paper's first-order camera covariance beside it. Goal: every sensor's
+    share beyond the gate <= 0.3 % and mean NEES in [1.8, 2.2].
+
+    \b
+    Example:
+      marinabench bench consistency --layout nominal --n 200000 --seed 0
+    """
+    from ..bench_consistency import report
+
+    click.echo(report(layout=layout, n=n, seed=seed))
+
+
+@bench.command("env")
+@_layout_option(default="nominal")
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True,
+              help="Route folder the timed episodes come from.")
+@click.option("--steps", type=click.IntRange(min=10), default=400, show_default=True, help="Vec-steps per timed block.")
+@click.option("--repeats", type=click.IntRange(min=1), default=3, show_default=True, help="Timed repeats (median).")
+@translate_errors
+def bench_env_cmd(layout, routes_dir, steps, repeats):
+    """Env-steps/s of MarinaVecEnv (n = 1, 10, 50) and of 50 MarinaEnv stepped one at a time.
+
+    \b
+    Example:
+      marinabench bench env --routes routes/nominal
+    """
+    from ..bench_env import bench_env, header
+
+    click.echo(header())
+    rows = bench_env(routes_dir, layout=layout, steps=steps, repeats=repeats)
+    click.echo(f"{'mode':<26}{'n_envs':>7}{'env-steps/s':>14}{'peak RSS MB':>13}")
+    for r in rows:
+        click.echo(f"{r['mode']:<26}{r['n_envs']:>7}{r['env_steps_per_s']:>14.0f}{r['peak_rss_mb']:>13.0f}")
+    vec50 = next(r for r in rows if r["mode"] == "MarinaVecEnv" and r["n_envs"] == 50)
+    loop = rows[-1]
+    click.echo(f"batched (50) vs one at a time: {vec50['env_steps_per_s'] / loop['env_steps_per_s']:.1f}x")
+
+
+@bench.command("selectors")
+@_layout_option(default="nominal")
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True,
+              help="Route folder the timed episodes come from.")
+@click.option("--episodes", type=click.IntRange(min=1), default=50, show_default=True,
+              help="Episodes batched in one simulation.")
+@click.option("--steps", type=click.IntRange(min=5), default=60, show_default=True, help="Decision steps timed.")
+@click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
+              help="Simulated detections per candidate sensor in EIG-SS.")
+@click.option("--policy", type=click.Path(), default=None, help="Also time a trained policy (model zip or run folder).")
+@translate_errors
+def bench_selectors_cmd(layout, routes_dir, episodes, steps, eig_draws, policy):
+    """Wall time per decision step of each selector, batched over the episodes.
+
+    \b
+    Example:
+      marinabench bench selectors --policy results/paper/policy
+    """
+    from ..bench_env import bench_selectors, header
+
+    click.echo(header())
+    rows = bench_selectors(routes_dir, layout=layout, n_episodes=episodes, steps=steps, eig_draws=eig_draws,
+                           policy=policy)
+    click.echo(f"{'selector':<12}{'episodes':>9}{'select µs/ep-step':>19}{'step µs/ep-step':>17}{'x random':>10}")
+    for r in rows:
+        click.echo(f"{r['selector']:<12}{r['episodes']:>9}{r['select_us']:>19.1f}{r['step_us']:>17.1f}"
+                   f"{r['vs_random_step']:>10.2f}")
+
+
+@bench.command("scaling")
+@_layout_option(default="nominal")
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True,
+              help="Route folder the timed episodes come from.")
+@click.option("--sensors", "counts", default="5,10,20,40", show_default=True, help="Sensor counts N.")
+@click.option("--episodes", type=click.IntRange(min=1), default=50, show_default=True,
+              help="Episodes batched in one simulation.")
+@click.option("--steps", type=click.IntRange(min=3), default=30, show_default=True, help="Decision steps timed.")
+@click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
+              help="Simulated detections per candidate sensor in EIG-SS.")
+@click.option("--out", "out_path", type=click.Path(dir_okay=False), default=None, help="PNG plot to write.")
+@click.option("--csv", "csv_path", type=click.Path(dir_okay=False), default=None, help="CSV table to write.")
+@translate_errors
+def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, eig_draws, out_path, csv_path):
+    """Policy inference vs EIG-SS per decision step for N = 5, 10, 20, 40 sensors: FLOPs and time.
+
+    \b
+    Example:
+      marinabench bench scaling --episodes 50 --steps 20 --out scaling.png --csv scaling.csv
+    """
+    from ..bench_env import header
+    from ..bench_scaling import bench_scaling, plot_scaling
+
+    try:
+        ns = [int(v) for v in counts.split(",")]
+    except ValueError:
+        raise InputError(f"--sensors: expected comma-separated integers, got {counts!r}") from None
+    click.echo(header())
+    rows = bench_scaling(routes_dir, layout=layout, counts=ns, n_episodes=episodes, steps=steps, n_draws=eig_draws)
+    click.echo(f"{'N':>4}{'obs':>6}{'policy FLOPs':>15}{'(features)':>13}{'EIG FLOPs':>14}"
+               f"{'policy µs':>11}{'EIG µs':>10}{'EIG/policy µs':>15}")
+    for r in rows:
+        click.echo(f"{r['n_sensors']:>4}{r['obs_size']:>6}{r['policy_path_flops']:>15.3g}{r['feature_flops']:>13.3g}"
+                   f"{r['eig_flops']:>14.3g}{r['policy_path_us']:>11.1f}{r['eig_us']:>10.1f}"
+                   f"{r['eig_us'] / r['policy_path_us']:>15.1f}")
+    if csv_path:
+        import pandas as pd
+
+        pd.DataFrame(rows).to_csv(csv_path, index=False)
+    if out_path:
+        click.echo(f"wrote {plot_scaling(rows, out_path)}")

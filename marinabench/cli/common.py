@@ -1,0 +1,123 @@
+"""What every command shares: error translation, Ctrl-C handling and the common options.
+
+Library errors (bad layouts, settings, files) become a one-line message and exit code 2
+(:func:`translate_errors`, :class:`InputError`); Ctrl-C becomes one line and exit code 130
+(:func:`on_interrupt`).
+"""
+
+from __future__ import annotations
+
+import functools
+import pickle
+import sys
+import zipfile
+from pathlib import Path
+
+import click
+
+from ..config import ConfigError
+
+
+class InputError(click.ClickException):
+    """Bad input (file, field or value): message and exit code 2."""
+
+    exit_code = 2
+
+
+EXPECTED_ERRORS = (ConfigError, OSError, EOFError, pickle.UnpicklingError, zipfile.BadZipFile)
+"""Failures of input or output files (OSError covers permission, missing file, not a directory...)."""
+
+
+def _is_expected(exc: BaseException) -> bool:
+    if isinstance(exc, EXPECTED_ERRORS):
+        return True
+    pa, schema = sys.modules.get("pyarrow"), sys.modules.get("marinabench.schema")  # loaded if raised
+    return (pa is not None and isinstance(exc, pa.ArrowInvalid)) or (
+        schema is not None and isinstance(exc, schema.SchemaError))
+
+
+def error_line(exc: BaseException) -> str:
+    """One line for an expected failure, naming the file where the exception knows it."""
+    if isinstance(exc, FileExistsError) and exc.filename is not None and Path(exc.filename).is_file():
+        text = f"{exc.filename}: is a file, not a folder"  # e.g. --out below a file
+    elif isinstance(exc, OSError) and exc.filename is not None:
+        text = f"{exc.filename}: {exc.strerror or type(exc).__name__}"
+        if exc.filename2 is not None:
+            text += f" -> {exc.filename2}"
+    else:
+        text = str(exc) or type(exc).__name__
+    text = " ".join(line.strip() for line in text.splitlines() if line.strip())
+    return text.removeprefix("Error: ")  # click adds its own "Error: "
+
+
+def translate_errors(func):
+    """Turn expected library and file errors into :class:`InputError`: one line, exit code 2."""
+
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        try:
+            return func(*args, **kwargs)
+        except Exception as exc:
+            if not _is_expected(exc):
+                raise
+            raise InputError(error_line(exc)) from None
+
+    return wrapper
+
+
+INTERRUPTED_EXIT_CODE = 130
+"""Exit code after Ctrl-C (128 + SIGINT), as a shell reports it."""
+
+
+def on_interrupt(fallback: str):
+    """Ctrl-C: print one line (the command's own, else ``fallback``) and exit with code 130.
+
+    The first SIGINT raises KeyboardInterrupt; later ones are ignored while the command cleans
+    up (the cleanup is bounded) and exits, so a second Ctrl-C can neither hang it nor cut the
+    message.
+    """
+
+    def decorate(func):
+        @functools.wraps(func)
+        def wrapper(*args, **kwargs):
+            import signal
+            import threading
+
+            from ..io import Interrupted
+
+            def first_sigint(signum, frame):
+                signal.signal(signal.SIGINT, signal.SIG_IGN)
+                raise KeyboardInterrupt
+
+            main_thread = threading.current_thread() is threading.main_thread()
+            previous = signal.signal(signal.SIGINT, first_sigint) if main_thread else None
+            try:
+                return func(*args, **kwargs)
+            except Interrupted as exc:
+                message = str(exc)
+            except KeyboardInterrupt:
+                message = fallback.format(**kwargs)
+            finally:
+                if main_thread and signal.getsignal(signal.SIGINT) is first_sigint:
+                    signal.signal(signal.SIGINT, previous)  # no Ctrl-C came: as before
+            click.echo(message, err=True)  # SIGINT stays ignored until the process exits
+            sys.exit(INTERRUPTED_EXIT_CODE)
+
+        return wrapper
+
+    return decorate
+
+
+def _layout_option(multiple: bool = False, default: str | None = None):
+    """``--layout NAME|PATH`` (required unless it has a default; ``multiple``: repeatable)."""
+    return click.option(
+        "--layout", "layout", required=default is None, default=default, show_default=default is not None,
+        multiple=multiple, metavar="NAME|PATH",
+        help="Layout name (looked up in ./layouts) or path to a layout YAML file"
+        + (" (repeat for several)." if multiple else "."),
+    )
+
+
+def _overwrite_option():
+    """``--overwrite``: replace existing output instead of refusing."""
+    return click.option("--overwrite", is_flag=True, help="Replace existing output instead of refusing.")

@@ -1,0 +1,85 @@
+"""``marinabench compare``: matched-seed rollouts of several selectors into parquet step logs."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import click
+
+from .common import InputError, _layout_option, _overwrite_option, on_interrupt, translate_errors
+
+
+@click.command("compare")
+@_layout_option(multiple=True)
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), required=True,
+              help="Route folder from gen-routes.")
+@click.option("--split", type=click.Choice(["train", "val", "test"]), default="test", show_default=True,
+              help="Route split to use.")
+@click.option("--n-routes", type=click.IntRange(min=1), default=None,
+              help="First N routes of the split [default: all].")
+@click.option("--selectors", "selectors_text", default="always-on,random,eig,myopic", show_default=True,
+              help="Comma-separated: always-on, random, eig, myopic, policy=PATH (or LABEL=PATH; a label "
+                   "has letters, digits, '-' and '_'). PATH: a run folder or a model zip.")
+@click.option("--seed", type=int, default=0, show_default=True, help="Episode seed shared by all selectors.")
+@click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
+              help="Simulated detections per candidate sensor in EIG-SS.")
+@click.option("--chunk-size", type=click.IntRange(min=1), default=50, show_default=True,
+              help="Episodes per task (batched in one simulation).")
+@click.option("--workers", type=click.IntRange(min=1), default=None, help="Local worker processes [default: all CPUs].")
+@click.option("--scheduler", default=None, metavar="tcp://HOST:PORT",
+              help="Run the tasks on this Dask distributed scheduler instead of local processes.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True,
+              help="Output folder, e.g. results/compare/NAME.")
+@_overwrite_option()
+@click.option("--quiet", is_flag=True, help="No progress bar.")
+@on_interrupt("interrupted: finished chunks are kept in {out_dir}; rerun the same command to resume")
+@translate_errors
+def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws, chunk_size, workers, scheduler,
+            out_dir, overwrite, quiet):
+    """Run selectors on the same episodes (matched seeds) and log every step to parquet.
+
+    Writes OUT/steps/layout=L/selector=S/part-*.parquet (each with a _part-*.json record: rows,
+    route ids, checksum) and OUT/manifest.json. Rerunning the same command resumes: finished
+    chunks are verified and skipped, damaged ones recomputed. OUT/.lock keeps a second process
+    out. Several --layout values evaluate the same routes on each layout (zero-shot study).
+
+    \b
+    Example:
+      marinabench compare --layout nominal --routes routes/nominal --split test --n-routes 100 \\
+          --selectors always-on,random,eig,myopic,policy=results/paper/policy --out results/compare/main
+      marinabench compare --layout nominal --layout layouts/perturbed/nominal-p01.yaml ... (zero-shot)
+    """
+    from ..io import Interrupted, folder_lock
+    from ..rollout import default_workers, execute, plan_comparison
+    from ..selectors import SelectorSpec
+
+    try:
+        specs = SelectorSpec.parse_list(selectors_text)
+    except ValueError as exc:
+        raise InputError(f"--selectors: {exc}") from None
+    start = time.perf_counter()
+    with folder_lock(out_dir):
+        tasks, manifest = plan_comparison(Path(out_dir), list(layout), routes_dir, split, n_routes, specs, seed,
+                                          eig_draws=eig_draws, chunk_size=chunk_size, overwrite=overwrite,
+                                          log=lambda line: click.echo(line, err=True))
+        n_total = len(manifest["config"]["route_ids"]) * len(specs) * len(layout)
+        labels = {s.name for s in specs}
+        for entry in manifest["config"]["selectors"]:  # policies used off their training site or version
+            if entry["name"] in labels:
+                for line in filter(None, [*(entry.get("site_checks") or {}).values(),
+                                          entry.get("sim_version_check")]):
+                    click.echo(line, err=True)
+        if not tasks:
+            click.echo(f"{out_dir}: every chunk is already done ({n_total} episodes); nothing to run")
+            return
+        try:
+            done = execute(tasks, workers=workers or default_workers(), scheduler=scheduler, progress=not quiet)
+        except Interrupted:
+            n_chunks = -(-len(manifest["config"]["route_ids"]) // chunk_size) * len(specs) * len(layout)
+            n_done = n_chunks - len(tasks) + sum(Path(t.out_file).exists() for t in tasks)
+            raise Interrupted(f"interrupted: {n_done}/{n_chunks} chunks done, kept in {out_dir}; "
+                              "rerun the same command to resume") from None
+    rows = sum(d["rows"] for d in done)
+    click.echo(f"wrote {len(done)} chunk(s), {rows} step rows, to {out_dir}/steps in "
+               f"{time.perf_counter() - start:.1f} s")

@@ -1,0 +1,88 @@
+"""Statistics commands: ``marinabench stats report`` and ``stats flops``."""
+
+from __future__ import annotations
+
+import click
+
+from .common import _overwrite_option, translate_errors
+
+
+@click.group()
+def stats():
+    """Zone-wise metrics, paired tests, TOST and FLOPs from a comparison's step logs.
+
+    \b
+    Example:
+      marinabench stats report results/compare/main --candidate policy
+    """
+
+
+def _margin_option(name: str, default: float, what: str):
+    return click.option(f"--{name}-margin", f"{name.replace('-', '_')}_margin", type=click.FloatRange(min=0),
+                        default=default, show_default=True, help=what)
+
+
+@stats.command("report")
+@click.argument("compare_dir", type=click.Path(file_okay=False))
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), default=None,
+              help="Report folder [default: COMPARE_DIR/report].")
+@click.option("--candidate", default=None, help="Selector under test [default: the policy, else myopic].")
+@click.option("--baselines", default=None, help="Comma-separated baselines [default: every other selector].")
+@_margin_option("rmse", 2.0, "Equivalence / non-inferiority margin for RMSE, m.")
+@_margin_option("lost", 2.0, "Equivalence / non-inferiority margin for lost-track share, percentage points.")
+@_margin_option("layout", 1.0, "Layout-sensitivity non-inferiority margin on ΔRMSE, m.")
+@click.option("--nominal", default="nominal", show_default=True, help="Reference layout name.")
+@click.option("--allow-incomplete", is_flag=True,
+              help="Report on the good chunks when some are missing or damaged (said at the top of report.md).")
+@_overwrite_option()
+@translate_errors
+def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_margin, layout_margin, nominal,
+                 allow_incomplete, overwrite):
+    """Write report.md, CSV and LaTeX tables and PNG figures for a comparison.
+
+    Refuses (exit 2) a comparison with a chunk missing or damaged, naming them in one line,
+    unless --allow-incomplete.
+
+    COMPARE_DIR is a folder written by `marinabench compare`.
+
+    \b
+    Example:
+      marinabench stats report results/compare/main --out results/compare/main/report --candidate policy
+    """
+    from ..report import build_report
+
+    path = build_report(compare_dir, out_dir, candidate=candidate,
+                        baselines=[b.strip() for b in baselines.split(",")] if baselines else None,
+                        margins={"rmse_m": rmse_margin, "lost_pct": lost_margin}, nominal=nominal,
+                        overwrite=overwrite, layout_margin_m=layout_margin, allow_incomplete=allow_incomplete)
+    click.echo(f"wrote {path / 'report.md'}" if path.is_dir() else f"wrote {path}")
+
+
+@stats.command("flops")
+@click.argument("compare_dir", type=click.Path(file_okay=False))
+@click.option("--nominal", default="nominal", show_default=True, help="Reference layout name.")
+@click.option("--breakdown", is_flag=True, help="Print every FLOP item, not just the totals.")
+@translate_errors
+def stats_flops(compare_dir, nominal, breakdown):
+    """FLOPs per decision step (1 multiply-add = 2 FLOPs): selection + tracking, with measured time.
+
+    COMPARE_DIR is a folder written by `marinabench compare`.
+
+    \b
+    Example:
+      marinabench stats flops results/compare/main --breakdown
+    """
+    import pandas as pd
+
+    from ..report import comparison_flops
+
+    table, items, notes = comparison_flops(compare_dir, nominal=nominal)
+    with pd.option_context("display.width", 160, "display.max_columns", 20, "display.max_rows", 200):
+        cols = [c for c in ("selector", "selection_flops", "feature_flops", "tracking_flops", "total_flops",
+                            "select_time_us") if c in table.columns]
+        click.echo(table[cols].to_string(index=False, float_format=lambda v: f"{v:,.1f}"))
+        if breakdown:
+            click.echo(items[["selector", "stage", "item", "count", "flops_each", "flops"]].to_string(index=False))
+    click.echo("convention: 1 multiply-add = 2 FLOPs; exp/log/sqrt/sin/cos = 1 FLOP each (see marinabench/flops.py)")
+    for n in notes:
+        click.echo(f"note: {n}")

@@ -1,0 +1,57 @@
+"""``marinabench train``: PPO training of a sensor-selection policy."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+from .common import InputError, _layout_option, _overwrite_option, on_interrupt, translate_errors
+
+
+@click.command("train")
+@_layout_option()
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), required=True, help="Route folder.")
+@click.option("--config", "config", default="paper", show_default=True, metavar="NAME|PATH",
+              help="Training preset (paper, quick) or a YAML file of TrainConfig fields.")
+@click.option("--total-steps", type=click.IntRange(min=1), default=None, help="Override total_timesteps.")
+@click.option("--n-envs", type=click.IntRange(min=1), default=None, help="Override n_envs.")
+@click.option("--seed", type=int, default=0, show_default=True, help="Seed of PPO and the training envs.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True, help="Run folder.")
+@click.option("--resume", is_flag=True, help="Continue an interrupted run from its last checkpoint.")
+@_overwrite_option()
+@click.option("--quiet", is_flag=True, help="No progress bar.")
+@on_interrupt("interrupted before training started; nothing new saved in {out_dir}")
+@translate_errors
+def train_cmd(layout, routes_dir, config, total_steps, n_envs, seed, out_dir, resume, overwrite, quiet):
+    """Train a PPO sensor-selection policy on the batched vector env.
+
+    Validation rollouts (fixed routes and seeds) every eval_every_steps keep the model with the
+    lowest observable-region RMSE as OUT/best_model.zip (+ best_model_vecnormalize.pkl). Ctrl-C
+    saves OUT/last_model.zip; --resume continues from it. OUT/.lock keeps a second process out.
+
+    \b
+    Example:
+      marinabench train --layout nominal --routes routes/nominal --config paper --out results/runs/paper
+      marinabench train --layout nominal --routes demo/routes --config quick --out demo/run   # smoke test
+    """
+    import dataclasses
+
+    from ..routes import RouteSplit
+    from ..train import load_train_config, train
+
+    cfg = load_train_config(config)
+    if total_steps is not None:
+        cfg = dataclasses.replace(cfg, total_timesteps=total_steps)
+    if n_envs is not None:
+        cfg = dataclasses.replace(cfg, n_envs=n_envs)
+    try:
+        cfg.validate()
+    except Exception as exc:  # FieldError from an override
+        raise InputError(f"training config: {exc}") from None
+    RouteSplit(routes_dir, "train")
+    RouteSplit(routes_dir, "val")
+    state = train(layout, routes_dir, cfg, Path(out_dir), seed=seed, resume=resume, overwrite=overwrite, quiet=quiet)
+    click.echo(f"trained {state['timesteps']} steps in {state['train_wall_s']:.0f} s "
+               f"({state['steps_per_s']:.0f} steps/s); best validation observable-region RMSE "
+               f"{state['best_rmse_m']:.2f} m at {state['best_timesteps']} steps -> {out_dir}/best_model.zip")
