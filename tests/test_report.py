@@ -1,8 +1,10 @@
-"""The report on a small real comparison: every file, refusals, and numbers recomputed."""
+"""The report on a small real comparison: every file, refusals, and numbers recomputed from the
+definitions."""
 
 from __future__ import annotations
 
 import json
+import math
 import shutil
 
 import numpy as np
@@ -133,7 +135,70 @@ def test_report_text_is_generated_from_the_numbers(report, comparison):
         ["camera"] * 3 + ["lidar"] * 2, 500, src["config"]["eig_draws"])
 
 
-def test_csv_numbers_equal_an_independent_recomputation(report, comparison):
+def _plain_mean_ci(values: list[float]) -> tuple[int, float, float, float]:
+    """n, mean and the 95 % Student-t interval of ``values``, written out (no project code)."""
+    import statistics
+
+    from scipy.stats import t
+
+    n = len(values)
+    mean = statistics.fmean(values)
+    if n < 2:
+        return n, mean, math.nan, math.nan
+    half = t.ppf(0.975, n - 1) * statistics.stdev(values) / math.sqrt(n)
+    return n, mean, mean - half, mean + half
+
+
+def test_csv_numbers_equal_a_recomputation_from_the_definitions(report, comparison):
+    """RMSE, lost share and coverage recomputed row by row from SPEC §9's definitions, with plain
+    Python loops and scipy's t quantile — not through marinabench.metrics or stats."""
+    steps = read_steps(comparison).to_pandas()
+    for c in ("layout", "selector", "split"):
+        steps[c] = steps[c].astype(str)
+    episodes: dict = {}  # (layout, selector, zone) -> episode -> [n, n_lost, sum of squared non-lost errors]
+    unobservable: dict = {}  # (layout, zone) -> route episode -> [n, n not observable]
+    for r in steps[steps["zone"] >= 1].itertuples():
+        lost = (not r.pf_initialized) or not (r.err_m <= 50.0)  # an error of exactly 50 m is kept
+        assert lost == r.lost
+        acc = episodes.setdefault((r.layout, r.selector, r.zone), {}).setdefault(
+            (r.split, r.route_id, r.seed), [0, 0, 0.0])
+        acc[0] += 1
+        acc[1] += lost
+        acc[2] += 0.0 if lost else r.err_m ** 2
+        cov = unobservable.setdefault((r.layout, r.zone), {}).setdefault(
+            (r.selector, r.split, r.route_id, r.seed), [0, 0])
+        cov[0] += 1
+        cov[1] += not r.observable
+    got = pd.read_csv(report / "zone_summary.csv").set_index(["layout", "selector", "zone", "metric"])
+    checked = 0
+    for (layout, selector, zone), eps in episodes.items():
+        lost_pct = [100.0 * n_lost / n for n, n_lost, _ in eps.values()]
+        rmse = [math.sqrt(sq / (n - n_lost)) for n, n_lost, sq in eps.values() if n > n_lost]
+        for metric, values in (("lost_pct", lost_pct), ("rmse_m", rmse)):
+            n, mean, lo, hi = _plain_mean_ci(values)
+            row = got.loc[(layout, selector, zone, metric)]
+            assert row["n"] == n
+            np.testing.assert_allclose([row["mean"], row["ci_low"], row["ci_high"]], [mean, lo, hi],
+                                       rtol=1e-9, equal_nan=True)
+            checked += 1
+    assert checked == 2 * len(got) // 4  # every RMSE and lost-share row (duration, interruptions:
+    # the loop reference of tests/test_metrics.py checks them)
+    cov = pd.read_csv(report / "coverage.csv").set_index(["layout", "zone"])
+    for (layout, zone), eps in unobservable.items():
+        per_route: dict = {}  # the same route episode under every selector counts once
+        for (_, *route), (n, n_unobs) in eps.items():
+            per_route.setdefault(tuple(route), []).append(100.0 * n_unobs / n)
+        assert all(len(set(v)) == 1 for v in per_route.values())  # coverage ignores the selector
+        n, mean, lo, hi = _plain_mean_ci([v[0] for v in per_route.values()])
+        row = cov.loc[(layout, zone)]
+        assert row["n_episodes"] == n
+        np.testing.assert_allclose([row["unobservable_pct"], row["ci_low"], row["ci_high"]], [mean, lo, hi],
+                                   rtol=1e-9, equal_nan=True)
+    assert len(cov) == len(unobservable)
+
+
+def test_csv_numbers_are_the_metrics_modules_at_full_precision(report, comparison):
+    """The report writes what marinabench.metrics computes, unrounded, for every metric."""
     steps = read_steps(comparison).to_pandas()
     for c in ("layout", "selector", "split"):
         steps[c] = steps[c].astype(str)

@@ -24,7 +24,39 @@ def test_linear_schedules_start_middle_end():
     assert lr(1.0) == pytest.approx(1e-3) and lr(0.0) == pytest.approx(5e-5)
     assert lr(0.5) == pytest.approx((1e-3 + 5e-5) / 2)
     assert ent(1.0) == pytest.approx(2e-2) and ent(0.5) == pytest.approx(1.1e-2) and ent(0.0) == pytest.approx(2e-3)
-    assert load_train_config("paper") == TrainConfig()  # the shipped preset is the paper's table
+
+
+# The paper's Table "PPO Hyperparameters" (IG-RLSS, Section "Results and Analysis"), typed from
+# the paper; the architecture is from the text above it ("separate two-layer MLPs with hidden
+# sizes [128,128]"). The paper does not give n_epochs (we use SB3's default, 10).
+PAPER_PPO_TABLE = {
+    "learning_rate": ("linear", 1e-3, 5e-5),  # linear 10^-3 -> 5x10^-5
+    "gamma": 0.995,  # discount factor
+    "gae_lambda": 0.95,
+    "clip_range": 0.2,
+    "n_steps": 1000,  # steps per rollout
+    "batch_size": 2500,  # minibatch size
+    "ent_coef": ("linear", 2e-2, 2e-3),  # linear 2x10^-2 -> 2x10^-3
+    "vf_coef": 0.5,  # value function coefficient
+    "max_grad_norm": 0.5,
+    "target_kl": 0.03,
+    "n_envs": 50,  # parallel environments
+    "total_timesteps": 2 * 10**7,
+    "net_arch": {"pi": [128, 128], "vf": [128, 128]},
+}
+
+
+@pytest.mark.parametrize("source", ["paper preset (configs/paper.yaml)", "TrainConfig defaults"])
+def test_paper_preset_and_defaults_are_the_papers_table(source):
+    cfg = load_train_config("paper") if source.startswith("paper") else TrainConfig()
+    for name, want in PAPER_PPO_TABLE.items():
+        got = getattr(cfg, name)
+        if isinstance(want, tuple):
+            got = ("linear", got.initial, got.final)
+        elif name == "net_arch":
+            got = {"pi": got.pi, "vf": got.vf}
+        assert got == want, f"{source}: {name} = {got}, the paper's table says {want}"
+    assert cfg.n_epochs == 10 and cfg.activation == "tanh"  # not in the table: SB3's defaults
 
 
 def test_config_errors(tmp_path):
