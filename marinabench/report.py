@@ -904,6 +904,7 @@ def _zone_lines(s_ref: pd.DataFrame, names, zones, zone_names) -> list[str]:
 
 def _comparison_text(w: _Writer, cmp: pd.DataFrame, candidate: str, baselines, eq_to, ni_to,
                         margins, alpha: float, ref: str) -> None:
+    """The paired-comparison heading, its table and the generated verdict lines."""
     cand = figures.selector_label(candidate)
     w.text(f"## Paired comparisons: {cand} vs baselines (layout `{ref}`)",
            f"Δ = {cand} − baseline per matched episode and zone; paired t-test and Wilcoxon "
@@ -933,6 +934,11 @@ def _comparison_text(w: _Writer, cmp: pd.DataFrame, candidate: str, baselines, e
         })
     w.table("comparisons", pd.DataFrame(rows),
             f"Paired differences {cand} − baseline, layout {ref}")
+    w.text(*_comparison_lines(c, cand, baselines, eq_to, ni_to, margins, alpha))
+
+
+def _comparison_lines(c: pd.DataFrame, cand: str, baselines, eq_to, ni_to, margins, alpha: float) -> list[str]:
+    """Per baseline: the detectable differences, then the TOST / non-inferiority verdicts."""
     lines = []
     for b in baselines:
         g = c[c["baseline"] == b]
@@ -976,7 +982,7 @@ def _comparison_text(w: _Writer, cmp: pd.DataFrame, candidate: str, baselines, e
                 else:
                     lines.append(head + f"{cand} is {what} to {bl} in " + zones_p(yes)
                                  + "; not shown in " + zones_p(no) + ".")
-    w.text(*lines)
+    return lines
 
 
 def _sensitivity_text(w: _Writer, sens, names, margin: float) -> None:
