@@ -285,3 +285,19 @@ def test_policy_trained_under_another_simulator_version_is_noted(tmp_path):
     assert note.startswith("note:") and f"version {SIM_VERSION}" in note
     assert sim_version_check("p", SIM_VERSION, SIM_VERSION) is None
     assert trained_sim_version(tmp_path / "nothing.zip") is None
+
+
+def test_manifest_records_the_tracker_derived_observation_scales_as_before():
+    """The observation's v_max and spread scale are the tracker's (one definition); a comparison's
+    manifest still records them under ``features``, exactly as manifests written before did."""
+    import json
+
+    from marinabench.simulation import SimConfig, config_record
+    from marinabench.tracker import TrackerConfig
+
+    record = config_record(SimConfig(tracker=TrackerConfig(max_speed_mps=7.5, diverge_spread_m=250.0)))
+    assert record["features"]["max_speed_mps"] == 7.5 and record["features"]["spread_scale_m"] == 250.0
+    old = json.loads(open("results/paper/compare_manifest.json").read())["config"]["sim_config"]
+    new = config_record(SimConfig())
+    assert list(new["features"].items()) == list(old["features"].items())  # same keys, order, values
+    assert new["d_lost_m"] == old["d_lost_m"] == 50.0
