@@ -288,6 +288,9 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
         if saved != cfg:
             raise ConfigError(cfg_path, "train", "the run was started with a different training config; "
                               "resume with the same --config / --total-steps / --n-envs")
+        finished = json.loads((out / "state.json").read_text()) if (out / "state.json").exists() else {}
+        if finished.get("timesteps", 0) >= cfg.total_timesteps:  # nothing to do: leave the run as it is
+            return {**finished, "already_complete": True}
         saved_version = yaml.safe_load(cfg_path.read_text()).get("sim_version", 1)
         if saved_version != SIM_VERSION:
             raise ConfigError(cfg_path, "sim_version", f"the run was trained on simulator version {saved_version}, "

@@ -174,3 +174,21 @@ def test_resume_across_a_simulator_version_is_refused(tiny_routes, tmp_path):
                                                      "sim_version": SIM_VERSION - 1, "train": to_mapping(cfg)}))
     with pytest.raises(ConfigError, match="simulator version"):
         train("nominal", str(tiny_routes), cfg, run, resume=True, quiet=True)
+
+
+def test_resume_of_a_finished_run_changes_nothing(tiny_routes, tmp_path):
+    """`make reproduce` resumes the committed paper run: a finished run is left exactly as it is
+    (even one trained under an older simulator version)."""
+    import yaml
+
+    from marinabench.config import to_mapping
+
+    cfg = _quick()
+    run = tmp_path / "run"
+    run.mkdir()
+    (run / "last_model.zip").write_bytes(b"")
+    text = yaml.safe_dump({"layout": "nominal", "routes": str(tiny_routes), "seed": 0, "train": to_mapping(cfg)})
+    (run / "config.yaml").write_text(text)
+    (run / "state.json").write_text(json.dumps({"timesteps": cfg.total_timesteps, "best_rmse_m": 1.0}))
+    state = train("nominal", str(tiny_routes), cfg, run, resume=True, quiet=True)
+    assert state["already_complete"] and (run / "config.yaml").read_text() == text

@@ -52,6 +52,9 @@ def train_cmd(layout, routes_dir, config, total_steps, n_envs, seed, out_dir, re
     RouteSplit(routes_dir, "train")
     RouteSplit(routes_dir, "val")
     state = train(layout, routes_dir, cfg, Path(out_dir), seed=seed, resume=resume, overwrite=overwrite, quiet=quiet)
+    if state.get("already_complete"):
+        click.echo(f"{out_dir}: the run is already complete ({state['timesteps']} steps); nothing to resume")
+        return
     click.echo(f"trained {state['timesteps']} steps in {state['train_wall_s']:.0f} s "
                f"({state['steps_per_s']:.0f} steps/s); best validation observable-region RMSE "
                f"{state['best_rmse_m']:.2f} m at {state['best_timesteps']} steps -> {out_dir}/best_model.zip")
