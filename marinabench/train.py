@@ -244,6 +244,25 @@ def evaluate_and_checkpoint(model, run: Path, evaluator, state: dict, logger) ->
     return res
 
 
+def make_ppo(cfg: TrainConfig, env, seed: int, tensorboard_log: str | None = None, cls=None):
+    """A fresh SB3 PPO (``cls``, default ``PPO``) on ``env`` with ``cfg``'s hyperparameters and networks.
+
+    The one place the training model is built: ``train`` and ``bench train`` both call it.
+    """
+    import torch
+    from stable_baselines3 import PPO
+
+    act = {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU}[cfg.activation]
+    return (cls or PPO)(
+        "MlpPolicy", env, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps, batch_size=cfg.batch_size,
+        n_epochs=cfg.n_epochs, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range,
+        ent_coef=cfg.ent_coef.initial, vf_coef=cfg.vf_coef, max_grad_norm=cfg.max_grad_norm,
+        target_kl=cfg.target_kl, seed=seed, device=cfg.device, tensorboard_log=tensorboard_log,
+        policy_kwargs={"net_arch": {"pi": list(cfg.net_arch.pi), "vf": list(cfg.net_arch.vf)},
+                       "activation_fn": act},
+    )
+
+
 # ----------------------------------------------------------------------------- entry point
 def train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int = 0, resume: bool = False,
           overwrite: bool = False, quiet: bool = False) -> dict:
@@ -264,7 +283,6 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     import shutil
 
     import torch
-    from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
     from .env import MarinaVecEnv
@@ -311,15 +329,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
         venv.seed(seed)
         norm = VecNormalize(venv, norm_obs=cfg.normalize_obs, norm_reward=False, clip_obs=cfg.clip_obs,
                             gamma=cfg.gamma)
-        act = {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU}[cfg.activation]
-        model = PPO(
-            "MlpPolicy", norm, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps, batch_size=cfg.batch_size,
-            n_epochs=cfg.n_epochs, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range,
-            ent_coef=cfg.ent_coef.initial, vf_coef=cfg.vf_coef, max_grad_norm=cfg.max_grad_norm,
-            target_kl=cfg.target_kl, seed=seed, device=cfg.device, tensorboard_log=str(out / "tb"),
-            policy_kwargs={"net_arch": {"pi": list(cfg.net_arch.pi), "vf": list(cfg.net_arch.vf)},
-                           "activation_fn": act},
-        )
+        model = make_ppo(cfg, norm, seed, tensorboard_log=str(out / "tb"))
     manifest = {"kind": "marinabench.train", "config": full_config, "trained_on": training_site(world),
                 "resumed": bool(resume), **run_metadata()}
     atomic_write_json(out / ("manifest.json" if not resume else f"manifest_resume_{int(time.time())}.json"),
@@ -353,4 +363,4 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     return state
 
 
-__all__ = ["FieldError", "LinearSchedule", "TrainConfig", "load_train_config", "train"]
+__all__ = ["FieldError", "LinearSchedule", "TrainConfig", "load_train_config", "make_ppo", "train"]

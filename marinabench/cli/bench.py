@@ -1,4 +1,4 @@
-"""Benchmark commands: ``marinabench bench tracker|consistency|env|selectors|scaling``."""
+"""Benchmark commands: ``marinabench bench tracker|consistency|env|selectors|scaling|train``."""
 
 from __future__ import annotations
 
@@ -151,3 +151,58 @@ def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, eig_draws, ou
         pd.DataFrame(rows).to_csv(csv_path, index=False)
     if out_path:
         click.echo(f"wrote {plot_scaling(rows, out_path)}")
+
+
+@bench.command("train")
+@_layout_option(default="nominal")
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True,
+              help="Route folder whose train split the training episodes come from.")
+@click.option("--config", "config", default="paper", show_default=True, metavar="NAME|PATH",
+              help="Training preset (paper, quick) or a YAML file of TrainConfig fields: network, PPO sizes.")
+@click.option("--n-envs", type=click.IntRange(min=1), default=None,
+              help="Parallel environments (default: the preset's, 50 for paper).")
+@click.option("--n-steps", type=click.IntRange(min=2), default=None,
+              help="Steps per env per rollout (default: the preset's, 1000 for paper); the minibatch is "
+                   "clipped to one rollout.")
+@click.option("--rollouts", type=click.IntRange(min=1), default=2, show_default=True,
+              help="Rollouts collected, each followed by its PPO update.")
+@click.option("--repeats", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Fresh timed runs (same seed); the profile printed is the median one.")
+@click.option("--torch-threads", type=click.IntRange(min=1), default=None,
+              help="torch intra-op threads in the PPO update (default: the preset's torch_threads, 2).")
+@click.option("--collect-threads", type=click.IntRange(min=1), default=None,
+              help="torch intra-op threads during rollout collection (default: as --torch-threads).")
+@click.option("--tracker-parallel", is_flag=True,
+              help="Run the tracker's numba-parallel kernels (TrackerConfig.parallel) in the training env.")
+@click.option("--seed", type=int, default=0, show_default=True, help="Seed of PPO and the training envs.")
+@translate_errors
+def bench_train_cmd(layout, routes_dir, config, n_envs, n_steps, rollouts, repeats, torch_threads, collect_threads,
+                    tracker_parallel, seed):
+    """Steps/s of a short PPO training, split into simulation, policy inference, PPO update, other.
+
+    Builds the run as `marinabench train` does (no validation, no checkpoints), times
+    ``model.learn`` over ROLLOUTS rollouts and their updates, and prints seconds, % of wall and
+    CPU % (200 % = two cores busy) per part, the unattributed residual, and the simulation split
+    into tracker predict/update, sensing, observation features and episode starts.
+
+    \b
+    Example:
+      marinabench bench train --routes routes/nominal --n-envs 50 --rollouts 2 --repeats 3
+    """
+    from ..bench_train import bench_train, format_profile
+    from ..config import FieldError
+    from ..routes import RouteSplit
+
+    RouteSplit(routes_dir, "train")
+    try:
+        result = bench_train(layout=layout, routes=routes_dir, config=config, n_envs=n_envs, n_steps=n_steps,
+                             rollouts=rollouts, repeats=repeats, torch_threads=torch_threads,
+                             collect_threads=collect_threads, tracker_parallel=tracker_parallel, seed=seed)
+    except FieldError as exc:  # from an override
+        raise InputError(f"training config: {exc}") from None
+    cfg = result["cfg"]
+    click.echo(f"command: marinabench bench train --layout {layout} --routes {routes_dir} --config {config} "
+               f"--n-envs {cfg.n_envs} --n-steps {cfg.n_steps} --rollouts {rollouts} --repeats {repeats} "
+               f"--torch-threads {cfg.torch_threads} --collect-threads {result['collect_threads']}"
+               f"{' --tracker-parallel' if tracker_parallel else ''} --seed {seed}")
+    click.echo(format_profile(result))

@@ -1,0 +1,353 @@
+"""Where a PPO training step goes: ``marinabench bench train`` (a command that prints numbers, not a test).
+
+A short PPO run exactly as :func:`marinabench.train.train` builds it (MarinaVecEnv → VecMonitor →
+VecNormalize, :func:`~marinabench.train.make_ppo`, the training callbacks; no validation rollouts,
+no checkpoints) for ``rollouts`` rollouts of ``n_steps × n_envs`` steps and their PPO updates. The
+wall time of ``model.learn`` is split into
+
+* **simulation** — ``MarinaVecEnv.step_wait`` and ``reset`` (physics, sensing, filter, features,
+  bootstraps and auto-resets), split further into the tracker's predict and update, the sensor
+  draws, the observation features and the episode starts;
+* **policy inference** — the actor/critic forward passes during collection (``policy.forward``
+  and ``policy.predict_values``);
+* **PPO update** — SB3's ``train()``;
+* **other** — the SB3 wrappers and bookkeeping that have their own timer: VecNormalize and
+  VecMonitor, the rollout buffer (``add``, returns and advantages), the callbacks, log dumps and
+  ``learn``'s setup;
+
+and the **unattributed** residual (wall − the four parts): SB3's own collection loop (tensor
+conversion, info buffer), which has no method to time. Each part is exclusive (a timer's nested
+timers are subtracted), so the parts plus the residual are the wall time and a negative residual
+would mean double counting.
+
+The timers wrap methods *on the instances* of this run (and, for the duration of the run only,
+``marinabench.tracker.update_step``); no class is changed, so other processes and an
+uninstrumented simulator pay nothing. Each timer costs ~1 µs per call (a few per vector step).
+
+CPU % is process CPU time (all threads, ``time.process_time``) over wall time, per part and
+overall: 200 % = both cores of a 2-core machine busy.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import functools
+import statistics
+import time
+from collections import defaultdict
+
+import numpy as np
+
+__all__ = ["PARTS", "Profiler", "bench_train", "format_profile", "instrument_simulation"]
+
+PARTS = ("simulation", "policy inference", "PPO update", "other")
+"""The four parts of the wall time, in report order (the residual is printed after them)."""
+
+# timer name -> part; a timer without a part (collect, learn) is the unattributed residual
+_PART_OF = {
+    "env step": "simulation", "env reset": "simulation",
+    "tracker predict": "simulation", "tracker update": "simulation", "sensing": "simulation",
+    "update bookkeeping": "simulation", "observation": "simulation", "bootstrap": "simulation",
+    "episode start": "simulation",
+    "policy forward": "policy inference", "value forward": "policy inference",
+    "PPO train()": "PPO update",
+    "VecNormalize+VecMonitor": "other", "rollout buffer": "other", "callbacks": "other",
+    "log dump": "other", "learn setup": "other",
+}
+
+_SIM_ROWS = (
+    ("tracker predict", "tracker predict (Simulation.predict)"),
+    ("tracker update", "tracker update (tracker.update_step)"),
+    ("sensing", "sensing (Simulation.sense: draws, measure)"),
+    ("update bookkeeping", "update rest (missed p_d, history, reward)"),
+    ("observation", "observation features (Simulation.observe)"),
+    ("episode start", "episode draws + load"),
+    ("bootstrap", "bootstrap loop (incl. fast-skip scan)"),
+    ("env step", "step_wait / reset glue"),
+    ("env reset", "reset glue"),
+)
+
+_OTHER_ROWS = ("VecNormalize+VecMonitor", "rollout buffer", "callbacks", "log dump", "learn setup")
+
+
+class Profiler:
+    """Exclusive wall and CPU seconds per call path of named timers (nested timers subtracted)."""
+
+    def __init__(self) -> None:
+        self.wall: dict[tuple[str, ...], float] = defaultdict(float)
+        self.cpu: dict[tuple[str, ...], float] = defaultdict(float)
+        self.calls: dict[tuple[str, ...], int] = defaultdict(int)
+        self._stack: list[list] = []  # [name, wall0, cpu0, child_wall, child_cpu]
+
+    def wrap(self, name: str, fn):
+        """``fn`` timed as ``name`` (keeps its signature and return value)."""
+
+        @functools.wraps(fn)
+        def timed(*args, **kwargs):
+            frame = [name, time.perf_counter(), time.process_time(), 0.0, 0.0]
+            self._stack.append(frame)
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                wall = time.perf_counter() - frame[1]
+                cpu = time.process_time() - frame[2]
+                path = tuple(f[0] for f in self._stack)
+                self._stack.pop()
+                self.wall[path] += wall - frame[3]
+                self.cpu[path] += cpu - frame[4]
+                self.calls[path] += 1
+                if self._stack:
+                    self._stack[-1][3] += wall
+                    self._stack[-1][4] += cpu
+
+        timed.__wrapped_by_profiler__ = True
+        return timed
+
+    def wrap_method(self, obj, attr: str, name: str) -> None:
+        """Replace ``obj.attr`` by its timed version, on this instance only."""
+        setattr(obj, attr, self.wrap(name, getattr(obj, attr)))
+
+    def by_name(self, name: str, under: str | None = None, not_under: str | None = None) -> tuple[float, float]:
+        """(wall, cpu) exclusive seconds of timer ``name`` over every path (optionally filtered)."""
+        w = c = 0.0
+        for path, v in self.wall.items():
+            if path[-1] != name or (under and under not in path[:-1]) or (not_under and not_under in path[:-1]):
+                continue
+            w += v
+            c += self.cpu[path]
+        return w, c
+
+    def part(self, part: str) -> tuple[float, float]:
+        """(wall, cpu) seconds of one of :data:`PARTS` (every timer mapped to it)."""
+        w = c = 0.0
+        for path, v in self.wall.items():
+            if _PART_OF.get(path[-1]) == part:
+                w += v
+                c += self.cpu[path]
+        return w, c
+
+
+def instrument_simulation(prof: Profiler, venv) -> contextlib.AbstractContextManager:
+    """Timers on a MarinaVecEnv instance and its Simulation; a context that also times
+    ``tracker.update_step`` (module attribute, restored on exit)."""
+    from . import tracker
+
+    sim = venv.sim
+    prof.wrap_method(venv, "step_wait", "env step")
+    prof.wrap_method(venv, "reset", "env reset")
+    prof.wrap_method(venv, "_start", "episode start")
+    prof.wrap_method(sim, "predict", "tracker predict")
+    prof.wrap_method(sim, "update", "update bookkeeping")
+    prof.wrap_method(sim, "sense", "sensing")
+    prof.wrap_method(sim, "observe", "observation")
+    prof.wrap_method(sim, "run_bootstrap", "bootstrap")
+
+    @contextlib.contextmanager
+    def patched():
+        original = tracker.update_step
+        tracker.update_step = prof.wrap("tracker update", original)
+        try:
+            yield
+        finally:
+            tracker.update_step = original
+
+    return patched()
+
+
+def _instrument_model(prof: Profiler, model, norm, collect_threads: int, update_threads: int, counts: dict) -> None:
+    import torch
+
+    prof.wrap_method(norm, "step_wait", "VecNormalize+VecMonitor")
+    prof.wrap_method(model.policy, "forward", "policy forward")
+    prof.wrap_method(model.policy, "predict_values", "value forward")
+    prof.wrap_method(model.rollout_buffer, "add", "rollout buffer")
+    prof.wrap_method(model.rollout_buffer, "compute_returns_and_advantage", "rollout buffer")
+    prof.wrap_method(model, "dump_logs", "log dump")
+    prof.wrap_method(model, "_setup_learn", "learn setup")
+
+    opt_step = model.policy.optimizer.step
+
+    def counted_step(*a, **kw):
+        counts["gradient_steps"] += 1
+        return opt_step(*a, **kw)
+
+    model.policy.optimizer.step = counted_step
+
+    collect = model.collect_rollouts
+    wrapped_callbacks = set()
+
+    def collect_rollouts(env, callback, rollout_buffer, n_rollout_steps):
+        if id(callback) not in wrapped_callbacks:
+            for attr in ("on_step", "on_rollout_start", "on_rollout_end", "update_locals"):
+                prof.wrap_method(callback, attr, "callbacks")
+            wrapped_callbacks.add(id(callback))
+        torch.set_num_threads(collect_threads)
+        return collect(env, callback, rollout_buffer, n_rollout_steps)
+
+    model.collect_rollouts = prof.wrap("collect", collect_rollouts)
+    train = model.train
+
+    def train_update():
+        torch.set_num_threads(update_threads)
+        return train()
+
+    model.train = prof.wrap("PPO train()", train_update)
+
+
+def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, collect_threads: int, update_threads: int,
+             sim_config) -> dict:
+    import tempfile
+
+    import torch
+    from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
+
+    from .env import MarinaVecEnv
+    from .train import _callbacks, make_ppo
+
+    t0 = time.perf_counter()
+    torch.set_num_threads(update_threads)
+    raw = MarinaVecEnv(cfg.n_envs, layout=layout, routes=routes, split="train", config=sim_config)
+    venv = VecMonitor(raw)
+    venv.seed(seed)
+    norm = VecNormalize(venv, norm_obs=cfg.normalize_obs, norm_reward=False, clip_obs=cfg.clip_obs, gamma=cfg.gamma)
+    prof = Profiler()
+    counts = {"gradient_steps": 0}
+    with tempfile.TemporaryDirectory() as tmp:
+        model = make_ppo(cfg, norm, seed, tensorboard_log=tmp)
+        _instrument_model(prof, model, norm, collect_threads, update_threads, counts)
+        state = {"next_eval": float("inf"), "quiet": True}  # no validation rollouts in the bench
+        callbacks = _callbacks(cfg, None, None, state)
+        startup = time.perf_counter() - t0
+        with instrument_simulation(prof, raw):
+            wall0, cpu0 = time.perf_counter(), time.process_time()
+            model.learn(total_timesteps=rollouts * cfg.n_steps * cfg.n_envs, callback=callbacks,
+                        tb_log_name="bench", progress_bar=False)
+            wall, cpu = time.perf_counter() - wall0, time.process_time() - cpu0
+    return {"prof": prof, "wall_s": wall, "cpu_s": cpu, "startup_s": startup, "timesteps": int(model.num_timesteps),
+            "gradient_steps": counts["gradient_steps"], "max_gradient_steps":
+            rollouts * cfg.n_epochs * -(-cfg.n_steps * cfg.n_envs // cfg.batch_size)}
+
+
+def _warm_up(layout: str, routes: str, sim_config) -> None:
+    """Numba kernels loaded (from its cache or compiled) before any timed run."""
+    from .env import MarinaVecEnv
+
+    env = MarinaVecEnv(2, layout=layout, routes=routes, split="train", config=sim_config)
+    env.seed(0)
+    env.reset()
+    g = np.random.default_rng(0)
+    for _ in range(10):
+        env.step(g.integers(0, env.action_space.n, 2))
+
+
+def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config: str = "paper",
+                n_envs: int | None = None, n_steps: int | None = None, rollouts: int = 2, repeats: int = 1,
+                torch_threads: int | None = None, collect_threads: int | None = None, tracker_parallel: bool = False,
+                seed: int = 0) -> dict:
+    """Time ``repeats`` fresh short PPO runs; returns the runs and the one with the median wall time.
+
+    ``n_envs``/``n_steps``/``torch_threads`` default to the preset's; the batch size is clipped to
+    one rollout when ``n_steps × n_envs`` is smaller. ``collect_threads`` (torch threads during
+    rollout collection) defaults to ``torch_threads``.
+    """
+    from .simulation import SimConfig
+    from .tracker import TrackerConfig
+    from .train import load_train_config
+
+    cfg = load_train_config(config)
+    cfg = dataclasses.replace(cfg, n_envs=n_envs or cfg.n_envs, n_steps=n_steps or cfg.n_steps,
+                              torch_threads=torch_threads or cfg.torch_threads)
+    cfg = dataclasses.replace(cfg, batch_size=min(cfg.batch_size, cfg.n_steps * cfg.n_envs),
+                              total_timesteps=rollouts * cfg.n_steps * cfg.n_envs)
+    cfg.validate()
+    sim_config = SimConfig(tracker=TrackerConfig(parallel=True)) if tracker_parallel else None
+    collect_threads = collect_threads or cfg.torch_threads
+    _warm_up(layout, routes, sim_config)
+    runs = [_one_run(cfg, layout, routes, rollouts, seed, collect_threads, cfg.torch_threads, sim_config)
+            for _ in range(repeats)]
+    order = sorted(range(repeats), key=lambda i: runs[i]["wall_s"])
+    return {"cfg": cfg, "runs": runs, "median": runs[order[(repeats - 1) // 2]], "rollouts": rollouts,
+            "collect_threads": collect_threads, "tracker_parallel": tracker_parallel}
+
+
+def summary(run: dict) -> dict:
+    """Seconds, % of wall and CPU % per part, the residual, and the rates of one run."""
+    prof, wall = run["prof"], run["wall_s"]
+    parts = {p: prof.part(p) for p in PARTS}
+    measured = sum(w for w, _ in parts.values())
+    measured_cpu = sum(c for _, c in parts.values())
+    sim_w = parts["simulation"][0]
+    collect_w = sum(v for path, v in prof.wall.items() if "collect" in path)
+    return {
+        "parts": {p: {"s": w, "pct": 100 * w / wall, "cpu_pct": 100 * c / w if w > 0 else float("nan")}
+                  for p, (w, c) in parts.items()},
+        "residual_s": wall - measured, "residual_cpu_s": run["cpu_s"] - measured_cpu,
+        "wall_s": wall, "cpu_pct": 100 * run["cpu_s"] / wall, "steps_per_s": run["timesteps"] / wall,
+        "collect_steps_per_s": run["timesteps"] / collect_w if collect_w > 0 else float("nan"),
+        "sim_steps_per_s": run["timesteps"] / sim_w if sim_w > 0 else float("nan"),
+    }
+
+
+def format_profile(result: dict) -> str:
+    """The printed report of :func:`bench_train`'s result."""
+    from .bench_env import header
+
+    cfg, run = result["cfg"], result["median"]
+    prof, s = run["prof"], summary(run)
+    wall = s["wall_s"]
+    per_rollout = cfg.n_steps * cfg.n_envs
+    rates = [r["timesteps"] / r["wall_s"] for r in result["runs"]]
+    lines = [
+        header(),
+        f"sizes: n_envs {cfg.n_envs} x n_steps {cfg.n_steps} = {per_rollout:,} steps per rollout, "
+        f"{result['rollouts']} rollouts = {run['timesteps']:,} steps; PPO batch {cfg.batch_size}, "
+        f"{cfg.n_epochs} epochs, target_kl {cfg.target_kl}; net pi {list(cfg.net_arch.pi)} vf "
+        f"{list(cfg.net_arch.vf)} {cfg.activation}",
+        f"threads: torch {result['collect_threads']} in collection, {cfg.torch_threads} in the update; "
+        f"tracker parallel kernels {'on' if result['tracker_parallel'] else 'off'}",
+        f"startup before learn (env, model; not in the wall time): {run['startup_s']:.1f} s; "
+        f"gradient steps {run['gradient_steps']} of at most {run['max_gradient_steps']}",
+        f"repeats: {len(rates)}; steps/s " + ", ".join(f"{r:,.0f}" for r in rates) +
+        f" -> median {statistics.median(rates):,.0f} (the profile below is the median run)",
+        "",
+        f"{'part':<44}{'seconds':>9}{'% wall':>8}{'CPU %':>7}",
+    ]
+    for p in PARTS:
+        d = s["parts"][p]
+        lines.append(f"{p:<44}{d['s']:>9.2f}{d['pct']:>8.1f}{d['cpu_pct']:>7.0f}")
+        if p == "other":
+            for name in _OTHER_ROWS:
+                w, c = prof.by_name(name)
+                lines.append(f"  {name:<42}{w:>9.2f}{100 * w / wall:>8.1f}{(100 * c / w if w else 0):>7.0f}")
+    res, rcpu = s["residual_s"], s["residual_cpu_s"]
+    lines.append(f"{'unattributed (SB3 collection loop itself)':<44}{res:>9.2f}{100 * res / wall:>8.1f}"
+                 f"{(100 * rcpu / res if res > 0 else 0):>7.0f}")
+    lines.append(f"{'wall (model.learn)':<44}{wall:>9.2f}{100.0:>8.1f}{s['cpu_pct']:>7.0f}")
+    lines += [
+        "",
+        f"steps/s: overall {s['steps_per_s']:,.0f}; collection only {s['collect_steps_per_s']:,.0f}; "
+        f"simulation only {s['sim_steps_per_s']:,.0f} env-steps/s; process CPU {s['cpu_pct']:.0f} % "
+        f"(200 % = two cores busy)",
+        "",
+        f"{'simulation split (seconds)':<44}{'step':>7}{'re-boot':>8}{'ep start':>9}{'total':>8}{'% sim':>7}"
+        f"{'CPU %':>7}",
+    ]
+    sim_total = s["parts"]["simulation"]["s"]
+    for key, label in _SIM_ROWS:
+        w, c = prof.by_name(key)
+        if key in ("env step", "env reset") and w == 0:
+            continue
+        start = boot = 0.0
+        for path, v in prof.wall.items():
+            if path[-1] != key:
+                continue
+            if "episode start" in path or "env reset" in path:
+                start += v
+            elif "bootstrap" in path:
+                boot += v
+        lines.append(f"  {label:<42}{w - boot - start:>7.2f}{boot:>8.2f}{start:>9.2f}{w:>8.2f}"
+                     f"{100 * w / sim_total:>7.1f}{(100 * c / w if w else 0):>7.0f}")
+    lines.append("  (step: in decision steps; re-boot: all-on bootstraps after a divergence; ep start: "
+                 "route draws, loads and first bootstraps of new episodes)")
+    return "\n".join(lines)

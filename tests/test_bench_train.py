@@ -1,0 +1,76 @@
+"""``bench train``: the profile's parts add up to the wall time, every part is printed, timers change nothing."""
+
+from __future__ import annotations
+
+import contextlib
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from marinabench import tracker
+from marinabench.bench_train import PARTS, Profiler, bench_train, instrument_simulation, summary
+from marinabench.cli import main
+
+N_ENVS, N_STEPS = 4, 32
+
+
+@pytest.fixture(scope="module")
+def result(tiny_routes):
+    return bench_train(routes=str(tiny_routes), n_envs=N_ENVS, n_steps=N_STEPS, rollouts=1)
+
+
+def test_parts_add_up_to_the_wall_time(result):
+    run = result["median"]
+    s = summary(run)
+    assert run["timesteps"] == N_ENVS * N_STEPS
+    parts = {p: s["parts"][p]["s"] for p in PARTS}
+    assert all(v > 0 for v in parts.values()), parts
+    # exclusive timers: no double counting (the residual is not negative) and little left unattributed
+    assert sum(parts.values()) + s["residual_s"] == pytest.approx(s["wall_s"], rel=1e-9)
+    assert -1e-3 <= s["residual_s"] <= 0.15 * s["wall_s"], (parts, s["residual_s"], s["wall_s"])
+    total_timed = sum(run["prof"].wall.values())  # collect/learn self time included
+    assert total_timed <= s["wall_s"] * (1 + 1e-6)
+    assert run["gradient_steps"] > 0 and 0 < s["cpu_pct"] < 100 * 64
+
+
+def test_simulation_split_covers_the_simulation_part(result):
+    prof = result["median"]["prof"]
+    names = ("env step", "env reset", "episode start", "bootstrap", "tracker predict", "tracker update", "sensing",
+             "update bookkeeping", "observation")
+    split = sum(prof.by_name(n)[0] for n in names)
+    assert split == pytest.approx(prof.part("simulation")[0], rel=1e-9)
+    assert all(prof.by_name(n)[0] > 0 for n in ("tracker predict", "tracker update", "sensing", "observation"))
+
+
+def test_timers_change_no_result_and_are_removed(tiny_routes):
+    from marinabench.env import MarinaVecEnv
+
+    original = tracker.update_step
+    envs = [MarinaVecEnv(3, routes=str(tiny_routes)) for _ in range(2)]
+    prof = Profiler()
+    out = []
+    for i, env in enumerate(envs):
+        env.seed(5)
+        g = np.random.default_rng(1)
+        with instrument_simulation(prof, env) if i else contextlib.nullcontext():
+            obs = [env.reset()]
+            for _ in range(40):
+                o, r, d, _ = env.step(g.integers(0, env.action_space.n, 3))
+                obs += [o, r, d]
+        out.append(obs)
+    assert tracker.update_step is original
+    for a, b in zip(*out):
+        np.testing.assert_array_equal(a, b)
+    assert prof.by_name("tracker update")[0] > 0
+
+
+def test_cli_prints_every_part(tiny_routes):
+    res = CliRunner().invoke(main, ["bench", "train", "--routes", str(tiny_routes), "--n-envs", "2", "--n-steps",
+                                    "16", "--rollouts", "1", "--torch-threads", "1"])
+    assert res.exit_code == 0, res.output
+    out = res.output
+    assert "machine:" in out and "command: marinabench bench train" in out and "--n-envs 2" in out
+    for label in (*PARTS, "unattributed", "wall (model.learn)", "steps/s: overall", "CPU %", "tracker update",
+                  "sensing", "observation features", "VecNormalize+VecMonitor", "rollout buffer"):
+        assert label in out, label
