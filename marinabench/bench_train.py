@@ -155,9 +155,7 @@ def instrument_simulation(prof: Profiler, venv) -> contextlib.AbstractContextMan
     return patched()
 
 
-def _instrument_model(prof: Profiler, model, norm, collect_threads: int, update_threads: int, counts: dict) -> None:
-    import torch
-
+def _instrument_model(prof: Profiler, model, norm, counts: dict) -> None:
     prof.wrap_method(norm, "step_wait", "VecNormalize+VecMonitor")
     prof.wrap_method(model.policy, "forward", "policy forward")
     prof.wrap_method(model.policy, "predict_values", "value forward")
@@ -182,21 +180,13 @@ def _instrument_model(prof: Profiler, model, norm, collect_threads: int, update_
             for attr in ("on_step", "on_rollout_start", "on_rollout_end", "update_locals"):
                 prof.wrap_method(callback, attr, "callbacks")
             wrapped_callbacks.add(id(callback))
-        torch.set_num_threads(collect_threads)
         return collect(env, callback, rollout_buffer, n_rollout_steps)
 
     model.collect_rollouts = prof.wrap("collect", collect_rollouts)
-    train = model.train
-
-    def train_update():
-        torch.set_num_threads(update_threads)
-        return train()
-
-    model.train = prof.wrap("PPO train()", train_update)
+    prof.wrap_method(model, "train", "PPO train()")
 
 
-def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, collect_threads: int, update_threads: int,
-             sim_config) -> dict:
+def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config) -> dict:
     import tempfile
 
     import torch
@@ -206,7 +196,7 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, collect_th
     from .train import _callbacks, make_ppo
 
     t0 = time.perf_counter()
-    torch.set_num_threads(update_threads)
+    torch.set_num_threads(cfg.torch_threads)  # as train does; the callbacks set them per phase
     raw = MarinaVecEnv(cfg.n_envs, layout=layout, routes=routes, split="train", config=sim_config)
     venv = VecMonitor(raw)
     venv.seed(seed)
@@ -215,7 +205,7 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, collect_th
     counts = {"gradient_steps": 0}
     with tempfile.TemporaryDirectory() as tmp:
         model = make_ppo(cfg, norm, seed, tensorboard_log=tmp)
-        _instrument_model(prof, model, norm, collect_threads, update_threads, counts)
+        _instrument_model(prof, model, norm, counts)
         state = {"next_eval": float("inf"), "quiet": True}  # no validation rollouts in the bench
         callbacks = _callbacks(cfg, None, None, state)
         startup = time.perf_counter() - t0
@@ -247,9 +237,10 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
                 seed: int = 0) -> dict:
     """Time ``repeats`` fresh short PPO runs; returns the runs and the one with the median wall time.
 
-    ``n_envs``/``n_steps``/``torch_threads`` default to the preset's; the batch size is clipped to
-    one rollout when ``n_steps × n_envs`` is smaller. ``collect_threads`` (torch threads during
-    rollout collection) defaults to ``torch_threads``.
+    ``n_envs``/``n_steps``/``torch_threads`` (the update's) default to the preset's; the batch size
+    is clipped to one rollout when ``n_steps × n_envs`` is smaller. ``collect_threads`` (torch
+    threads while collecting) defaults to the preset's ``collect_torch_threads``, or to
+    ``torch_threads`` when that is given.
     """
     from .simulation import SimConfig
     from .tracker import TrackerConfig
@@ -258,17 +249,17 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
     cfg = load_train_config(config)
     cfg = dataclasses.replace(cfg, n_envs=n_envs or cfg.n_envs, n_steps=n_steps or cfg.n_steps,
                               torch_threads=torch_threads or cfg.torch_threads)
+    cfg = dataclasses.replace(cfg, collect_torch_threads=collect_threads or (
+        cfg.torch_threads if torch_threads else cfg.collect_torch_threads))
     cfg = dataclasses.replace(cfg, batch_size=min(cfg.batch_size, cfg.n_steps * cfg.n_envs),
                               total_timesteps=rollouts * cfg.n_steps * cfg.n_envs)
     cfg.validate()
     sim_config = SimConfig(tracker=TrackerConfig(parallel=True)) if tracker_parallel else None
-    collect_threads = collect_threads or cfg.torch_threads
     _warm_up(layout, routes, sim_config)
-    runs = [_one_run(cfg, layout, routes, rollouts, seed, collect_threads, cfg.torch_threads, sim_config)
-            for _ in range(repeats)]
+    runs = [_one_run(cfg, layout, routes, rollouts, seed, sim_config) for _ in range(repeats)]
     order = sorted(range(repeats), key=lambda i: runs[i]["wall_s"])
     return {"cfg": cfg, "runs": runs, "median": runs[order[(repeats - 1) // 2]], "rollouts": rollouts,
-            "collect_threads": collect_threads, "tracker_parallel": tracker_parallel}
+            "collect_threads": cfg.collect_torch_threads, "tracker_parallel": tracker_parallel}
 
 
 def summary(run: dict) -> dict:

@@ -97,12 +97,14 @@ class TrainConfig:
     """Episode seed of the validation rollouts (fixed)."""
     torch_threads: int = 2
     """torch intra-op threads for the PPO update (the env runs between updates, not alongside)."""
+    collect_torch_threads: int = 2
+    """torch intra-op threads while collecting rollouts and validating (forwards of ``n_envs`` rows)."""
     device: str = "cpu"
     """torch device."""
 
     def validate(self) -> None:
         for name in ("total_timesteps", "n_envs", "n_steps", "batch_size", "n_epochs", "eval_every_steps",
-                     "eval_routes", "torch_threads"):
+                     "eval_routes", "torch_threads", "collect_torch_threads"):
             check(getattr(self, name) > 0, name, "must be > 0")
         check(0 < self.gamma <= 1, "gamma", "must be in (0, 1]")
         check(0 <= self.gae_lambda <= 1, "gae_lambda", "must be in [0, 1]")
@@ -124,6 +126,7 @@ def load_train_config(path_or_name: str | Path) -> TrainConfig:
 
 # ----------------------------------------------------------------------------- callbacks
 def _callbacks(cfg: TrainConfig, run: Path, evaluator, state: dict):
+    import torch
     from stable_baselines3.common.callbacks import BaseCallback
     from tqdm.auto import tqdm
 
@@ -175,7 +178,20 @@ def _callbacks(cfg: TrainConfig, run: Path, evaluator, state: dict):
                 while state["next_eval"] <= self.model.num_timesteps:
                     state["next_eval"] += cfg.eval_every_steps
 
-    return [EntropySchedule(), Progress(), Validate()]
+    class TorchThreads(BaseCallback):
+        """torch threads per phase: ``collect_torch_threads`` while collecting (and validating at a
+        rollout's end), ``torch_threads`` in the PPO update that follows. Last in the list."""
+
+        def _on_rollout_start(self) -> None:
+            torch.set_num_threads(cfg.collect_torch_threads)
+
+        def _on_step(self) -> bool:
+            return True
+
+        def _on_rollout_end(self) -> None:
+            torch.set_num_threads(cfg.torch_threads)
+
+    return [EntropySchedule(), Progress(), Validate(), TorchThreads()]
 
 
 class Evaluator:
@@ -355,6 +371,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
                               "to continue") from None
     wall = time.perf_counter() - start
     if state.get("last_timesteps") != model.num_timesteps:
+        torch.set_num_threads(cfg.collect_torch_threads)
         evaluate_and_checkpoint(model, out, evaluator, state, model.logger)
     state["train_wall_s"] = state.get("train_wall_s", 0.0) + wall
     state["steps_per_s"] = (model.num_timesteps - start_steps) / wall if wall > 0 else math.nan

@@ -174,3 +174,26 @@ def test_resume_across_a_simulator_version_is_refused(tiny_routes, tmp_path):
                                                      "sim_version": SIM_VERSION - 1, "train": to_mapping(cfg)}))
     with pytest.raises(ConfigError, match="simulator version"):
         train("nominal", str(tiny_routes), cfg, run, resume=True, quiet=True)
+
+
+def test_torch_threads_per_phase_collection_then_update():
+    import torch
+
+    from marinabench.train import _callbacks
+
+    before = torch.get_num_threads()
+    cfg = dataclasses.replace(_quick(), torch_threads=2, collect_torch_threads=1)
+    threads = _callbacks(cfg, None, None, {"next_eval": float("inf"), "quiet": True})[-1]
+    assert type(threads).__name__ == "TorchThreads"  # last: validation at a rollout's end runs with the collect threads
+    try:
+        threads._on_rollout_start()
+        assert torch.get_num_threads() == 1
+        threads._on_rollout_end()
+        assert torch.get_num_threads() == 2
+    finally:
+        torch.set_num_threads(before)
+    from marinabench.config import FieldError
+
+    with pytest.raises(FieldError) as err:
+        dataclasses.replace(cfg, collect_torch_threads=0).validate()
+    assert err.value.field_name == "collect_torch_threads"

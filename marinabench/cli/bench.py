@@ -169,9 +169,10 @@ def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, eig_draws, ou
 @click.option("--repeats", type=click.IntRange(min=1), default=1, show_default=True,
               help="Fresh timed runs (same seed); the profile printed is the median one.")
 @click.option("--torch-threads", type=click.IntRange(min=1), default=None,
-              help="torch intra-op threads in the PPO update (default: the preset's torch_threads, 2).")
+              help="torch intra-op threads in the PPO update (default: the preset's torch_threads).")
 @click.option("--collect-threads", type=click.IntRange(min=1), default=None,
-              help="torch intra-op threads during rollout collection (default: as --torch-threads).")
+              help="torch intra-op threads during rollout collection (default: the preset's "
+                   "collect_torch_threads, or --torch-threads when given).")
 @click.option("--tracker-parallel", is_flag=True,
               help="Run the tracker's numba-parallel kernels (TrackerConfig.parallel) in the training env.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of PPO and the training envs.")
