@@ -39,7 +39,7 @@ from collections import defaultdict
 
 import numpy as np
 
-__all__ = ["PARTS", "Profiler", "bench_train", "format_profile", "instrument_simulation"]
+__all__ = ["PARTS", "Profiler", "bench_train", "format_profile", "instrument_simulation", "policy_digest"]
 
 PARTS = ("simulation", "policy inference", "PPO update", "other")
 """The four parts of the wall time, in report order (the residual is printed after them)."""
@@ -214,9 +214,20 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
             model.learn(total_timesteps=rollouts * cfg.n_steps * cfg.n_envs, callback=callbacks,
                         tb_log_name="bench", progress_bar=False)
             wall, cpu = time.perf_counter() - wall0, time.process_time() - cpu0
-    return {"prof": prof, "wall_s": wall, "cpu_s": cpu, "startup_s": startup, "timesteps": int(model.num_timesteps),
+    return {"prof": prof, "policy_digest": policy_digest(model), "wall_s": wall, "cpu_s": cpu, "startup_s": startup, "timesteps": int(model.num_timesteps),
             "gradient_steps": counts["gradient_steps"], "max_gradient_steps":
             rollouts * cfg.n_epochs * -(-cfg.n_steps * cfg.n_envs // cfg.batch_size)}
+
+
+def policy_digest(model) -> str:
+    """SHA-256 (16 hex digits) of the policy's parameters: equal digests = the same training result."""
+    import hashlib
+
+    h = hashlib.sha256()
+    for name, tensor in sorted(model.policy.state_dict().items()):
+        h.update(name.encode())
+        h.update(tensor.detach().cpu().numpy().tobytes())
+    return h.hexdigest()[:16]
 
 
 def _warm_up(layout: str, routes: str, sim_config) -> None:
@@ -255,11 +266,14 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
                               total_timesteps=rollouts * cfg.n_steps * cfg.n_envs)
     cfg.validate()
     sim_config = SimConfig(tracker=TrackerConfig(parallel=True)) if tracker_parallel else None
+    t0 = time.perf_counter()
     _warm_up(layout, routes, sim_config)
+    warm_up_s = time.perf_counter() - t0
     runs = [_one_run(cfg, layout, routes, rollouts, seed, sim_config) for _ in range(repeats)]
     order = sorted(range(repeats), key=lambda i: runs[i]["wall_s"])
     return {"cfg": cfg, "runs": runs, "median": runs[order[(repeats - 1) // 2]], "rollouts": rollouts,
-            "collect_threads": cfg.collect_torch_threads, "tracker_parallel": tracker_parallel}
+            "collect_threads": cfg.collect_torch_threads, "tracker_parallel": tracker_parallel,
+            "warm_up_s": warm_up_s}
 
 
 def summary(run: dict) -> dict:
@@ -297,8 +311,10 @@ def format_profile(result: dict) -> str:
         f"{list(cfg.net_arch.vf)} {cfg.activation}",
         f"threads: torch {result['collect_threads']} in collection, {cfg.torch_threads} in the update; "
         f"tracker parallel kernels {'on' if result['tracker_parallel'] else 'off'}",
-        f"startup before learn (env, model; not in the wall time): {run['startup_s']:.1f} s; "
-        f"gradient steps {run['gradient_steps']} of at most {run['max_gradient_steps']}",
+        f"not in the wall time: warm-up {result['warm_up_s']:.1f} s (world, splits, numba kernels), then per run "
+        f"{run['startup_s']:.2f} s (env, model); gradient steps {run['gradient_steps']} of at most "
+        f"{run['max_gradient_steps']}; final policy digest {run['policy_digest']}"
+        + ("" if len({r["policy_digest"] for r in result["runs"]}) == 1 else " (differs between repeats)"),
         f"repeats: {len(rates)}; steps/s " + ", ".join(f"{r:,.0f}" for r in rates) +
         f" -> median {statistics.median(rates):,.0f} (the profile below is the median run)",
         "",

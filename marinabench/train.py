@@ -98,7 +98,11 @@ class TrainConfig:
     torch_threads: int = 2
     """torch intra-op threads for the PPO update (the env runs between updates, not alongside)."""
     collect_torch_threads: int = 2
-    """torch intra-op threads while collecting rollouts and validating (forwards of ``n_envs`` rows)."""
+    """torch intra-op threads while collecting rollouts and validating (forwards of ``n_envs`` rows).
+    The trained policy is the same for any value (tested). One thread cuts the inference time and
+    the CPU use (a second one's OpenMP worker spins beside the simulator: ~165 % vs ~125 %), but
+    the steps/s gain was within the machine's run-to-run noise (``bench train``, 6 interleaved
+    pairs), so the default stays as before."""
     device: str = "cpu"
     """torch device."""
 

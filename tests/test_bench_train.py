@@ -74,3 +74,14 @@ def test_cli_prints_every_part(tiny_routes):
     for label in (*PARTS, "unattributed", "wall (model.learn)", "steps/s: overall", "CPU %", "tracker update",
                   "sensing", "observation features", "VecNormalize+VecMonitor", "rollout buffer"):
         assert label in out, label
+
+
+def test_collect_threads_give_the_same_training_result(tiny_routes, result):
+    # torch threads while collecting are a speed setting: the trained policy is bit-identical
+    one = bench_train(routes=str(tiny_routes), n_envs=N_ENVS, n_steps=N_STEPS, rollouts=1, torch_threads=2,
+                      collect_threads=1)
+    two = bench_train(routes=str(tiny_routes), n_envs=N_ENVS, n_steps=N_STEPS, rollouts=1, torch_threads=2,
+                      collect_threads=2)
+    assert one["cfg"].collect_torch_threads == 1 and two["cfg"].collect_torch_threads == 2
+    assert one["median"]["policy_digest"] == two["median"]["policy_digest"]
+    assert result["cfg"].collect_torch_threads == 2  # the preset's default (TrainConfig's)
