@@ -97,12 +97,18 @@ class TrainConfig:
     """Episode seed of the validation rollouts (fixed)."""
     torch_threads: int = 2
     """torch intra-op threads for the PPO update (the env runs between updates, not alongside)."""
+    collect_torch_threads: int = 2
+    """torch intra-op threads while collecting rollouts and validating (forwards of ``n_envs`` rows).
+    The trained policy is the same for any value (tested). One thread cuts the inference time and
+    the CPU use (a second one's OpenMP worker spins beside the simulator: ~165 % vs ~125 %), but
+    the steps/s gain was within the machine's run-to-run noise (``bench train``, 6 interleaved
+    pairs), so the default stays as before."""
     device: str = "cpu"
     """torch device."""
 
     def validate(self) -> None:
         for name in ("total_timesteps", "n_envs", "n_steps", "batch_size", "n_epochs", "eval_every_steps",
-                     "eval_routes", "torch_threads"):
+                     "eval_routes", "torch_threads", "collect_torch_threads"):
             check(getattr(self, name) > 0, name, "must be > 0")
         check(0 < self.gamma <= 1, "gamma", "must be in (0, 1]")
         check(0 <= self.gae_lambda <= 1, "gae_lambda", "must be in [0, 1]")
@@ -124,6 +130,7 @@ def load_train_config(path_or_name: str | Path) -> TrainConfig:
 
 # ----------------------------------------------------------------------------- callbacks
 def _callbacks(cfg: TrainConfig, run: Path, evaluator, state: dict):
+    import torch
     from stable_baselines3.common.callbacks import BaseCallback
     from tqdm.auto import tqdm
 
@@ -175,7 +182,20 @@ def _callbacks(cfg: TrainConfig, run: Path, evaluator, state: dict):
                 while state["next_eval"] <= self.model.num_timesteps:
                     state["next_eval"] += cfg.eval_every_steps
 
-    return [EntropySchedule(), Progress(), Validate()]
+    class TorchThreads(BaseCallback):
+        """torch threads per phase: ``collect_torch_threads`` while collecting (and validating at a
+        rollout's end), ``torch_threads`` in the PPO update that follows. Last in the list."""
+
+        def _on_rollout_start(self) -> None:
+            torch.set_num_threads(cfg.collect_torch_threads)
+
+        def _on_step(self) -> bool:
+            return True
+
+        def _on_rollout_end(self) -> None:
+            torch.set_num_threads(cfg.torch_threads)
+
+    return [EntropySchedule(), Progress(), Validate(), TorchThreads()]
 
 
 class Evaluator:
@@ -244,6 +264,25 @@ def evaluate_and_checkpoint(model, run: Path, evaluator, state: dict, logger) ->
     return res
 
 
+def make_ppo(cfg: TrainConfig, env, seed: int, tensorboard_log: str | None = None, cls=None):
+    """A fresh SB3 PPO (``cls``, default ``PPO``) on ``env`` with ``cfg``'s hyperparameters and networks.
+
+    The one place the training model is built: ``train`` and ``bench train`` both call it.
+    """
+    import torch
+    from stable_baselines3 import PPO
+
+    act = {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU}[cfg.activation]
+    return (cls or PPO)(
+        "MlpPolicy", env, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps, batch_size=cfg.batch_size,
+        n_epochs=cfg.n_epochs, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range,
+        ent_coef=cfg.ent_coef.initial, vf_coef=cfg.vf_coef, max_grad_norm=cfg.max_grad_norm,
+        target_kl=cfg.target_kl, seed=seed, device=cfg.device, tensorboard_log=tensorboard_log,
+        policy_kwargs={"net_arch": {"pi": list(cfg.net_arch.pi), "vf": list(cfg.net_arch.vf)},
+                       "activation_fn": act},
+    )
+
+
 # ----------------------------------------------------------------------------- entry point
 def train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int = 0, resume: bool = False,
           overwrite: bool = False, quiet: bool = False) -> dict:
@@ -264,7 +303,6 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     import shutil
 
     import torch
-    from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
     from .env import MarinaVecEnv
@@ -314,15 +352,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
         venv.seed(seed)
         norm = VecNormalize(venv, norm_obs=cfg.normalize_obs, norm_reward=False, clip_obs=cfg.clip_obs,
                             gamma=cfg.gamma)
-        act = {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU}[cfg.activation]
-        model = PPO(
-            "MlpPolicy", norm, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps, batch_size=cfg.batch_size,
-            n_epochs=cfg.n_epochs, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range,
-            ent_coef=cfg.ent_coef.initial, vf_coef=cfg.vf_coef, max_grad_norm=cfg.max_grad_norm,
-            target_kl=cfg.target_kl, seed=seed, device=cfg.device, tensorboard_log=str(out / "tb"),
-            policy_kwargs={"net_arch": {"pi": list(cfg.net_arch.pi), "vf": list(cfg.net_arch.vf)},
-                           "activation_fn": act},
-        )
+        model = make_ppo(cfg, norm, seed, tensorboard_log=str(out / "tb"))
     manifest = {"kind": "marinabench.train", "config": full_config, "trained_on": training_site(world),
                 "resumed": bool(resume), **run_metadata()}
     atomic_write_json(out / ("manifest.json" if not resume else f"manifest_resume_{int(time.time())}.json"),
@@ -348,6 +378,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
                               "to continue") from None
     wall = time.perf_counter() - start
     if state.get("last_timesteps") != model.num_timesteps:
+        torch.set_num_threads(cfg.collect_torch_threads)
         evaluate_and_checkpoint(model, out, evaluator, state, model.logger)
     state["train_wall_s"] = state.get("train_wall_s", 0.0) + wall
     state["steps_per_s"] = (model.num_timesteps - start_steps) / wall if wall > 0 else math.nan
@@ -356,4 +387,4 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     return state
 
 
-__all__ = ["FieldError", "LinearSchedule", "TrainConfig", "load_train_config", "train"]
+__all__ = ["FieldError", "LinearSchedule", "TrainConfig", "load_train_config", "make_ppo", "train"]
