@@ -51,6 +51,23 @@ def stop_pool(pool: ProcessPoolExecutor, timeout_s: float = STOP_TIMEOUT_S) -> N
         manager = getattr(pool, "_executor_manager_thread", None)
         if manager is not None:
             manager.join(timeout_s)
+            if not manager.is_alive():
+                _forget_wakeup(manager)
+
+
+def _forget_wakeup(manager: threading.Thread) -> None:
+    """Drop a finished pool's entry from the interpreter-exit wake-up list.
+
+    At exit, ``concurrent.futures.process`` writes to every registered pool's wake-up pipe; for a
+    pool stopped by :func:`stop_pool` that pipe may already be closed, and the write prints an
+    ``OSError: [Errno 9] Bad file descriptor`` traceback after our one-line message (seen under
+    load). The manager thread has ended, so there is nothing left to wake.
+    """
+    from concurrent.futures import process as cf_process
+
+    wakeups = getattr(cf_process, "_threads_wakeups", None)  # CPython's private registry
+    if wakeups is not None:
+        wakeups.pop(manager, None)
 
 
 __all__ = ["ignore_sigint", "sigint_ignored", "stop_pool"]
