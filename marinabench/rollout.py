@@ -55,7 +55,15 @@ from .selectors import (
     trained_on,
     trained_sim_version,
 )
-from .simulation import SIM_VERSION, Episode, SimConfig, Simulation, StepRecord, config_record
+from .simulation import (
+    SIM_VERSION,
+    Episode,
+    SimConfig,
+    Simulation,
+    StepRecord,
+    config_record,
+    recorded_sim_version,
+)
 
 DEFAULT_CHUNK_SIZE = 50
 """Episodes per task (batched inside one simulation)."""
@@ -454,7 +462,7 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
         "route_ids": route_ids,
         "seed": int(seed),
         "selectors": [{"name": s.name, "kind": s.kind, "path": s.path,
-                       "sha256": file_sha256(_model_file(s.path)) if s.path else None, **sites.get(s.name, {})}
+                       "sha256": file_sha256(model_file(s.path)) if s.path else None, **sites.get(s.name, {})}
                       for s in selectors],
         "layouts": {w.spec.name: {"path": str(w.source), "sha256": file_sha256(w.source)} for w in worlds},
         "eig_draws": int(eig_draws),
@@ -464,7 +472,8 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
     manifest_path = out_dir / "manifest.json"
     if manifest_path.exists() and not overwrite:
         old = json.loads(manifest_path.read_text()).get("config", {})
-        differing = [k for k in MANIFEST_CONFIG_KEYS if old.get(k, 1 if k == "sim_version" else None) != config[k]]
+        old = {**old, "sim_version": recorded_sim_version(old)}
+        differing = [k for k in MANIFEST_CONFIG_KEYS if old.get(k) != config[k]]
         old_sel = {s["name"]: s for s in old.get("selectors", [])}
         def identity(sel):  # a model moved to another path is the same model; site checks are derived
             return {k: v for k, v in sel.items() if k not in ("path", "trained_on", "site_checks",
@@ -509,9 +518,6 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
         log(f"{out_dir}: adopted {adopted} chunk(s) written without a record (verified: readable, "
             "route ids, steps per episode)")
     return tasks, manifest
-
-
-_model_file = model_file
 
 
 def read_steps(out_dir: str | Path, columns: list[str] | None = None, filter_expr=None,

@@ -337,11 +337,13 @@ def trained_sim_version(model_path: str | Path) -> int | None:
     before the record are version 1), or None when there is no run config beside the model."""
     import yaml
 
+    from .simulation import recorded_sim_version
+
     path = model_file(model_path).with_name("config.yaml")
     if not path.is_file():
         return None
     try:
-        return int((yaml.safe_load(path.read_text()) or {}).get("sim_version", 1))
+        return recorded_sim_version(yaml.safe_load(path.read_text()) or {})
     except (ValueError, TypeError, yaml.YAMLError) as exc:
         raise ConfigError(path, "sim_version", f"unreadable ({exc})") from None
 

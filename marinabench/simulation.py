@@ -51,6 +51,14 @@ on resume. History: 1 — the first release; 2 — per-episode selector streams,
 perturbed layouts, sensor streams keyed by name, per-sensor divergence rule (issue 11); 3 — camera
 detections weighted by an image-space likelihood (``TrackerConfig.camera_likelihood``, issue 11)."""
 
+
+
+def recorded_sim_version(record) -> int:
+    """The simulator version a comparison manifest's config or a run's config.yaml records; records
+    written before the version existed are version 1."""
+    return int(record.get("sim_version", 1))
+
+
 SENSOR_SUBSTREAM_DETECT = 0
 """Sensor-stream substream of the detection uniform (1 per step)."""
 SENSOR_SUBSTREAM_NOISE = 1

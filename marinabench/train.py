@@ -21,7 +21,7 @@ import numpy as np
 import yaml
 
 from .config import ConfigError, FieldError, check, from_mapping, load_settings, to_mapping
-from .simulation import SIM_VERSION
+from .simulation import SIM_VERSION, recorded_sim_version
 
 CONFIGS_DIR = Path(__file__).resolve().parent.parent / "configs"
 """Shipped training presets (``paper.yaml``, ``quick.yaml``)."""
@@ -321,15 +321,15 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     if resume:
         if not (out / "last_model.zip").exists():
             raise ConfigError(out, "", "nothing to resume (no last_model.zip); start without --resume")
-        saved = from_mapping(TrainConfig, yaml.safe_load(cfg_path.read_text())["train"], source=cfg_path,
-                             path="train")
+        saved_run = yaml.safe_load(cfg_path.read_text())
+        saved = from_mapping(TrainConfig, saved_run["train"], source=cfg_path, path="train")
         if saved != cfg:
             raise ConfigError(cfg_path, "train", "the run was started with a different training config; "
                               "resume with the same --config / --total-steps / --n-envs")
         finished = json.loads((out / "state.json").read_text()) if (out / "state.json").exists() else {}
         if finished.get("timesteps", 0) >= cfg.total_timesteps:  # nothing to do: leave the run as it is
             return {**finished, "already_complete": True}
-        saved_version = yaml.safe_load(cfg_path.read_text()).get("sim_version", 1)
+        saved_version = recorded_sim_version(saved_run)
         if saved_version != SIM_VERSION:
             raise ConfigError(cfg_path, "sim_version", f"the run was trained on simulator version {saved_version}, "
                               f"this is version {SIM_VERSION}; a resumed run would mix both (start a new run)")

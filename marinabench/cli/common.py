@@ -118,6 +118,11 @@ def _layout_option(multiple: bool = False, default: str | None = None):
     )
 
 
+def _quiet_option():
+    """``--quiet``: no progress bar."""
+    return click.option("--quiet", is_flag=True, help="No progress bar.")
+
+
 def _overwrite_option():
     """``--overwrite``: replace existing output instead of refusing."""
     return click.option("--overwrite", is_flag=True, help="Replace existing output instead of refusing.")

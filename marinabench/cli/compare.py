@@ -7,7 +7,14 @@ from pathlib import Path
 
 import click
 
-from .common import InputError, _layout_option, _overwrite_option, on_interrupt, translate_errors
+from .common import (
+    InputError,
+    _layout_option,
+    _overwrite_option,
+    _quiet_option,
+    on_interrupt,
+    translate_errors,
+)
 
 
 @click.command("compare")
@@ -32,7 +39,7 @@ from .common import InputError, _layout_option, _overwrite_option, on_interrupt,
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True,
               help="Output folder, e.g. results/compare/NAME.")
 @_overwrite_option()
-@click.option("--quiet", is_flag=True, help="No progress bar.")
+@_quiet_option()
 @on_interrupt("interrupted: finished chunks are kept in {out_dir}; rerun the same command to resume")
 @translate_errors
 def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws, chunk_size, workers, scheduler,

@@ -7,7 +7,14 @@ from pathlib import Path
 
 import click
 
-from .common import InputError, _layout_option, _overwrite_option, on_interrupt, translate_errors
+from .common import (
+    InputError,
+    _layout_option,
+    _overwrite_option,
+    _quiet_option,
+    on_interrupt,
+    translate_errors,
+)
 
 
 @click.command("gen-routes")
@@ -26,7 +33,7 @@ from .common import InputError, _layout_option, _overwrite_option, on_interrupt,
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True,
               help="Output folder, e.g. routes/nominal.")
 @_overwrite_option()
-@click.option("--quiet", is_flag=True, help="No progress bar.")
+@_quiet_option()
 @on_interrupt("interrupted: nothing written to {out_dir}")
 @translate_errors
 def gen_routes(layout, n_train, n_val, n_test, seed, settings_path, workers, out_dir, overwrite, quiet):

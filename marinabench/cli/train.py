@@ -6,7 +6,14 @@ from pathlib import Path
 
 import click
 
-from .common import InputError, _layout_option, _overwrite_option, on_interrupt, translate_errors
+from .common import (
+    InputError,
+    _layout_option,
+    _overwrite_option,
+    _quiet_option,
+    on_interrupt,
+    translate_errors,
+)
 
 
 @click.command("train")
@@ -20,7 +27,7 @@ from .common import InputError, _layout_option, _overwrite_option, on_interrupt,
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True, help="Run folder.")
 @click.option("--resume", is_flag=True, help="Continue an interrupted run from its last checkpoint.")
 @_overwrite_option()
-@click.option("--quiet", is_flag=True, help="No progress bar.")
+@_quiet_option()
 @on_interrupt("interrupted before training started; nothing new saved in {out_dir}")
 @translate_errors
 def train_cmd(layout, routes_dir, config, total_steps, n_envs, seed, out_dir, resume, overwrite, quiet):
