@@ -41,15 +41,20 @@ from .protocols import BeliefContext, as_action_mask
 from .routes import RouteSplit
 from .schema import D_LOST_M
 from .sensors import build_sensors, likelihood_table
+from .sim_kernels import ST_PD, belief_mass_kernel, missed_pd_kernel, sense_kernel, sensing_table
 from .tracker import ParticleBelief, TrackerConfig
 
-SIM_VERSION = 3
+SIM_VERSION = 4
 """Version of the simulator's behaviour: bump it on every change that alters what an episode
 produces (physics, sensor models, random-stream keys, the filter, divergence, rewards). It is part
 of every comparison's and training run's identity, so results of different code are never mixed
 on resume. History: 1 — the first release; 2 — per-episode selector streams, stream sites shared by
 perturbed layouts, sensor streams keyed by name, per-sensor divergence rule (issue 11); 3 — camera
-detections weighted by an image-space likelihood (``TrackerConfig.camera_likelihood``, issue 11)."""
+detections weighted by an image-space likelihood (``TrackerConfig.camera_likelihood``, issue 11); 4 —
+sensing, missed-detection p_d and belief coverage fused into numba passes (:mod:`marinabench.sim_kernels`,
+issue 14): the same model, but ``exp``/``atan2`` now come from the C library instead of numpy's
+SIMD loops, so low-order bits differ from v3 (on 60 test routes × 3 selectors: the same actions and
+detections, position errors within 1.3e-7 m)."""
 
 
 
@@ -177,6 +182,8 @@ class Simulation:
         self.sensor_names = [s.name for s in self.sensors]
         self.n_sensors = N = len(self.sensors)
         self.sensor_table = likelihood_table(self.sensors)  # slot k = sensor k (tracker.update_step)
+        self.sensing_table = sensing_table(self.sensors)  # the fused kernels' constants (sim_kernels)
+        self._p_detect = self.sensing_table[:, ST_PD].copy()
         self.n_slots = B = int(n_slots)
         self.obs_size = observation_size(N)
         self.ig_norm_bits = math.log2(self.tc.n_particles)
@@ -270,12 +277,9 @@ class Simulation:
         missed = missing.any(axis=1) & belief.initialized
         p_d = None
         if missed.any():
-            keep = np.ones((R, belief.n_particles))
-            xy = np.ascontiguousarray(belief.particles[..., :2])  # one copy for every sensor call
-            for k in np.flatnonzero(missing[missed].any(axis=0)):
-                pk = self.sensors[k].detection_probability(xy)
-                keep *= np.where(missing[:, k, None], 1.0 - pk, 1.0)
-            p_d = 1.0 - keep
+            p_d = np.zeros((R, belief.n_particles))
+            missed_pd_kernel(self.sensing_table, belief.particles, missing,
+                             np.flatnonzero(missing.any(axis=1)), p_d)
         res = tracker.update_step(
             belief,
             self.tracker_keys[rows],
@@ -319,16 +323,9 @@ class Simulation:
 
     def observe(self, rows: np.ndarray) -> np.ndarray:
         """Observation (R, 11 + 9N) of ``rows`` from their current belief and history."""
-        belief, _ = self._sub_belief(rows)
-        w = np.exp(belief.log_w)
-        xy = np.ascontiguousarray(belief.particles[..., :2])  # one copy for every sensor call
-        cov = np.empty((rows.size, self.n_sensors))
-        epd = np.empty((rows.size, self.n_sensors))
-        for k, s in enumerate(self.sensors):
-            c = s.covers(xy)
-            mass = np.einsum("ep,ep->e", w, c)
-            cov[:, k] = mass
-            epd[:, k] = s.p_detect * mass
+        mass = np.empty((rows.size, self.n_sensors))
+        belief_mass_kernel(self.sensing_table, self.belief.particles, self.belief.log_w,
+                           np.asarray(rows, np.int64), mass)
         obs = build_observation(
             self.config.features,
             self.history,
@@ -339,8 +336,8 @@ class Simulation:
             self.estimate[rows],
             self.spread_m[rows],
             np.minimum(self.t[rows], self.n_steps[rows] - 1) * self.tc.dt_s,
-            cov,
-            epd,
+            mass,
+            mass * self._p_detect,
             self.ig_norm_bits,
             self.tc.max_speed_mps,
             self.tc.diverge_spread_m,
@@ -411,18 +408,8 @@ class Simulation:
         pix = np.zeros((M, N, 2))
         detected = np.zeros((M, N), bool)
         covers_truth = np.zeros((M, N), bool)
-        for k, sensor in enumerate(self.sensors):
-            covers_truth[:, k] = sensor.covers(truth)
-            act = action[:, k]
-            if not act.any():
-                continue
-            det, zk, Rk, pk = sensor.measure(truth, u[:, k], nrm[:, k], return_pixel=True)
-            det &= act
-            detected[:, k] = det
-            z[det, k] = zk[det]
-            Rm[det, k] = Rk[det]
-            if sensor.kind == "camera":
-                pix[det, k] = pk[det]
+        sense_kernel(self.sensing_table, np.ascontiguousarray(truth), np.ascontiguousarray(action, bool),
+                     u, nrm, covers_truth, detected, z, Rm, pix)
         if with_pixels:
             return truth, covers_truth, detected, z, Rm, pix
         return truth, covers_truth, detected, z, Rm

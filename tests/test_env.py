@@ -181,27 +181,29 @@ def test_no_ground_truth_leak(world, tiny_routes, monkeypatch):
     """Same measurements, different truth ⇒ identical observations (the truth only sets M_t)."""
     ep = _episode(tiny_routes, world, route_id=3, seed=2)
     sim = Simulation(world, 1)
-    recorded = {}
-    originals = {}
-    for k, s in enumerate(sim.sensors):
-        originals[k] = s.measure
+    recorded = []
 
-        def spy(xy, u, n, k=k, f=s.measure, **kw):
-            out = f(xy, u, n, **kw)
-            recorded[(k, len(recorded))] = out
-            return out
+    def spy(rows, t, action, with_pixels=False, f=sim.sense):
+        out = f(rows, t, action, with_pixels=with_pixels)
+        recorded.append(out)
+        return out
 
-        monkeypatch.setattr(s, "measure", spy)
+    monkeypatch.setattr(sim, "sense", spy)
     sim.load([0], [ep])
     obs_a = []
     for _ in _run_obs(sim, obs_a):
         pass
-    replay = iter(recorded.values())
+    replay = iter(recorded)
     moved = Episode(ep.layout, ep.split, ep.route_id, ep.seed, ep.truth_xy_m + np.array([300.0, -250.0]),
                     ep.zone, ep.dt_s)
     sim2 = Simulation(world, 1)
-    for s in sim2.sensors:
-        monkeypatch.setattr(s, "measure", lambda xy, u, n, **kw: next(replay))
+
+    def replayed(rows, t, action, with_pixels=False, f=sim2.sense):
+        truth, covers_truth = f(rows, t, action)[:2]  # the moved truth; the measurements recorded
+        measured = next(replay)[2:]
+        return (truth, covers_truth, *(measured if with_pixels else measured[:3]))
+
+    monkeypatch.setattr(sim2, "sense", replayed)
     sim2.load([0], [moved])
     obs_b = []
     for _ in _run_obs(sim2, obs_b):

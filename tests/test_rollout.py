@@ -244,7 +244,7 @@ def test_sim_version_is_part_of_the_comparison_identity(tiny_routes, tmp_path, m
 # Digest of a short always-on + EIG-SS + random rollout, per simulator version. If this test fails,
 # the simulator's behaviour changed: bump marinabench.simulation.SIM_VERSION (so no old comparison
 # or training run is resumed across the change) and record the new digest here.
-SIM_DIGESTS = {2: "fe97daedf59141e4", 3: "417de376b10cfd6a"}
+SIM_DIGESTS = {2: "fe97daedf59141e4", 3: "417de376b10cfd6a", 4: "d2f19ec03923cc3a"}
 
 
 def _behaviour_digest(tiny_routes, world) -> str:

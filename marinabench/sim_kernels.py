@@ -1,0 +1,277 @@
+"""Fused numba passes of the simulator's per-step work outside the filter (SIM v4).
+
+:class:`~marinabench.simulation.Simulation` used to call each sensor's numpy methods in a Python
+loop per step (draw → measure → coverage → missed-detection p_d → belief coverage); at 50 episodes
+that was ~60 % of the simulation time in small-array overhead. The kernels here do the same
+arithmetic in one numba pass each, from one table of sensor constants:
+
+* :func:`sense_kernel` — every sensor's detection, measurement ``z``, covariance ``R`` and pixel
+  for a batch of true positions (the same model as :meth:`Camera.measure <marinabench.sensors.
+  Camera.measure>` and :meth:`Lidar.measure <marinabench.sensors.Lidar.measure>`, which stay the
+  readable reference; tests hold the two together);
+* :func:`missed_pd_kernel` — the joint missed-detection probability ``1 − Π_k (1 − p_d,k(x_i))``
+  over the active sensors that missed (bit-identical to the numpy loop it replaces);
+* :func:`belief_mass_kernel` — per sensor the particle mass inside its coverage, ``Σ_i w_i
+  covers_k(x_i)`` (the observation's ``belief_coverage``; ``expected_pd`` is ``p_detect`` times it).
+
+The scalar coverage tests are the sensors' own kernels (:func:`~marinabench.sensors._camera_visible`
+and the LiDAR annulus), so coverage is decided by one piece of code everywhere.
+
+Rounding: numba's ``exp`` and ``atan2`` come from the C library, numpy's from its CPU-dispatched
+SIMD loops, which differ in the last bit on a few % of inputs (and between CPUs with and without
+AVX-512). The fused simulator therefore produces different low-order bits than SIM v3 did; the
+model is unchanged. Libm results do not depend on which SIMD extensions a CPU has.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from numba import njit
+
+from .sensors import CV_SIZE, Camera, Lidar, Sensor, _camera_visible
+
+# Columns of :func:`sensing_table` (one row per sensor).
+ST_KIND = 0  #: 0 camera, 1 LiDAR
+ST_PD = 1  #: p_detect inside the coverage region
+ST_PX, ST_PY = 2, 3  #: mount position (m)
+ST_CV = 4  #: start of the camera coverage constants (CV_* entries of Camera.covers_params)
+_C = ST_CV + CV_SIZE
+ST_CX, ST_CY, ST_FX, ST_FY = _C, _C + 1, _C + 2, _C + 3  #: camera intrinsics (px)
+ST_SIN_YAW, ST_COS_YAW, ST_SIN_PITCH, ST_COS_PITCH = _C + 4, _C + 5, _C + 6, _C + 7
+ST_H = _C + 8  #: mount height (m)
+ST_W, ST_HPX = _C + 9, _C + 10  #: image width, height (px)
+ST_SIGMA_PX, ST_SIGMA_RANGE_SCALE = _C + 11, _C + 12  #: σ_px constants (CameraSpec)
+ST_HORIZON_GAIN, ST_HORIZON_SCALE, ST_HORIZON_ROW = _C + 13, _C + 14, _C + 15
+ST_R0, ST_R1, ST_D0, ST_D1, ST_Y0, ST_F0, ST_F1, ST_Z0 = (_C + 16 + i for i in range(8))  #: camera frame
+ST_H2, ST_TAN2_MARGIN = _C + 24, _C + 25
+_L = _C + 26
+ST_RMIN2, ST_RMAX2 = _L, _L + 1  #: LiDAR coverage annulus, squared radii (m²)
+ST_SIGMA_R, ST_SIGMA_B = _L + 2, _L + 3  #: LiDAR range (m) and bearing (rad) noise
+#: Columns of :func:`sensing_table`.
+ST_SIZE = _L + 4
+
+KIND_CAMERA = 0
+KIND_LIDAR = 1
+
+
+def sensing_table(sensors: Sequence[Sensor]) -> np.ndarray:
+    """The constants every kernel here needs, one row per sensor → float64 (N, ST_SIZE)."""
+    table = np.zeros((len(sensors), ST_SIZE))
+    for k, s in enumerate(sensors):
+        row = table[k]
+        row[ST_PD] = s.p_detect
+        row[ST_PX], row[ST_PY] = s.position_xy_m
+        if isinstance(s, Camera):
+            spec = s.spec
+            row[ST_KIND] = KIND_CAMERA
+            row[ST_CV: ST_CV + CV_SIZE] = s.covers_params
+            row[ST_CX], row[ST_CY], row[ST_FX], row[ST_FY] = s._cx, s._cy, s._fx, s._fy
+            row[ST_SIN_YAW], row[ST_COS_YAW] = s._sin_yaw, s._cos_yaw
+            row[ST_SIN_PITCH], row[ST_COS_PITCH] = s._sin_pitch, s._cos_pitch
+            row[ST_H], row[ST_W], row[ST_HPX] = s._h, s._w, s._hpx
+            row[ST_SIGMA_PX], row[ST_SIGMA_RANGE_SCALE] = spec.pixel_sigma_px, spec.sigma_range_scale_m
+            row[ST_HORIZON_GAIN], row[ST_HORIZON_SCALE] = spec.horizon_gain, spec.horizon_scale_px
+            row[ST_HORIZON_ROW] = s.horizon_row_px
+            row[ST_R0], row[ST_R1] = s._r0, s._r1
+            row[ST_D0], row[ST_D1], row[ST_Y0] = s._d0, s._d1, s._y0
+            row[ST_F0], row[ST_F1], row[ST_Z0] = s._f0, s._f1, s._z0
+            row[ST_H2], row[ST_TAN2_MARGIN] = s._h2, s._tan2_margin
+        elif isinstance(s, Lidar):
+            row[ST_KIND] = KIND_LIDAR
+            row[ST_RMIN2], row[ST_RMAX2] = s._rmin2, s._rmax2
+            row[ST_SIGMA_R], row[ST_SIGMA_B] = s._sigma_r, s._sigma_b
+        else:  # pragma: no cover - build_sensors makes only these two
+            raise TypeError(f"no fused kernel for sensor type {type(s).__name__}")
+    table.setflags(write=False)
+    return table
+
+
+_JIT = {"cache": True, "error_model": "numpy", "nogil": True}
+
+
+@njit(**_JIT)
+def _covers(row, x, y):  # pragma: no cover - numba
+    """Coverage of sea point (x, y) by the sensor of table row ``row``."""
+    if row[ST_KIND] == KIND_CAMERA:
+        return _camera_visible(x, y, row[ST_CV: ST_CV + CV_SIZE])
+    dx = x - row[ST_PX]
+    dy = y - row[ST_PY]
+    r2 = dx * dx + dy * dy
+    return r2 >= row[ST_RMIN2] and r2 <= row[ST_RMAX2]
+
+
+@njit(**_JIT)
+def _pixel_sigma(row, range_m, v):  # pragma: no cover - numba
+    rows = max(v - row[ST_HORIZON_ROW], 0.0)
+    return (row[ST_SIGMA_PX] * (1.0 + range_m / row[ST_SIGMA_RANGE_SCALE])
+            * (1.0 + row[ST_HORIZON_GAIN] * math.exp(-rows / row[ST_HORIZON_SCALE])))
+
+
+@njit(**_JIT)
+def _camera_measure(row, x, y, u_det, n0, n1, out_z, out_r, out_pix):  # pragma: no cover - numba
+    """One camera draw (Camera.measure for one row); writes z, R, pixel; returns detected."""
+    px, py = row[ST_PX], row[ST_PY]
+    covered = _camera_visible(x, y, row[ST_CV: ST_CV + CV_SIZE])
+    dx = x - px
+    dy = y - py
+    xc = row[ST_R0] * dx + row[ST_R1] * dy
+    yc = row[ST_D0] * dx + row[ST_D1] * dy + row[ST_Y0]
+    zc = row[ST_F0] * dx + row[ST_F1] * dy + row[ST_Z0]
+    if not (covered and zc > 0.0):
+        return False
+    cx, cy, fx, fy = row[ST_CX], row[ST_CY], row[ST_FX], row[ST_FY]
+    u = cx + fx * (xc / zc)
+    v = cy + fy * (yc / zc)
+    sigma = _pixel_sigma(row, math.hypot(dx, dy), v)
+    un = u + sigma * n0
+    vn = v + sigma * n1
+    # back-projection of the measured pixel onto the sea plane
+    sp, cp, st, ct = row[ST_SIN_YAW], row[ST_COS_YAW], row[ST_SIN_PITCH], row[ST_COS_PITCH]
+    xn = (un - cx) / fx
+    yn = (vn - cy) / fy
+    ray_x = xn * cp - yn * st * sp + sp * ct
+    ray_y = -xn * sp - yn * st * cp + cp * ct
+    down = yn * ct + st
+    if not down > 0.0:
+        return False
+    h = row[ST_H]
+    t = h / down
+    zx = px + t * ray_x
+    zy = py + t * ray_y
+    ddx = zx - px
+    ddy = zy - py
+    usable = ((un >= 0.0) & (un < row[ST_W]) & (vn >= 0.0) & (vn < row[ST_HPX])
+              & (row[ST_H2] > (ddx * ddx + ddy * ddy) * row[ST_TAN2_MARGIN]))
+    if not (usable and u_det < row[ST_PD]):
+        return False
+    sigma_m = _pixel_sigma(row, math.hypot(ddx, ddy), vn)
+    inv = 1.0 / down
+    j00 = h * cp * inv / fx
+    j10 = -h * sp * inv / fx
+    j01 = -h * (sp + xn * ct * cp) * inv * inv / fy
+    j11 = -h * (cp - xn * ct * sp) * inv * inv / fy
+    s2 = sigma_m * sigma_m
+    out_z[0] = zx
+    out_z[1] = zy
+    out_r[0, 0] = s2 * (j00 * j00 + j01 * j01)
+    out_r[0, 1] = out_r[1, 0] = s2 * (j00 * j10 + j01 * j11)
+    out_r[1, 1] = s2 * (j10 * j10 + j11 * j11)
+    out_pix[0] = un
+    out_pix[1] = vn
+    return True
+
+
+@njit(**_JIT)
+def _lidar_measure(row, x, y, u_det, n0, n1, out_z, out_r):  # pragma: no cover - numba
+    """One LiDAR draw (Lidar.measure for one row); writes z, R; returns detected."""
+    px, py = row[ST_PX], row[ST_PY]
+    dx = x - px
+    dy = y - py
+    r2 = dx * dx + dy * dy
+    if not (r2 >= row[ST_RMIN2] and r2 <= row[ST_RMAX2] and u_det < row[ST_PD]):
+        return False
+    rm = math.hypot(dx, dy) + row[ST_SIGMA_R] * n0
+    bm = math.atan2(dy, dx) + row[ST_SIGMA_B] * n1
+    c = math.cos(bm)
+    s = math.sin(bm)
+    vr = row[ST_SIGMA_R] * row[ST_SIGMA_R]
+    rb = rm * row[ST_SIGMA_B]
+    vb = rb * rb
+    out_z[0] = px + rm * c
+    out_z[1] = py + rm * s
+    out_r[0, 0] = vr * c * c + vb * s * s
+    out_r[1, 1] = vr * s * s + vb * c * c
+    out_r[0, 1] = out_r[1, 0] = (vr - vb) * c * s
+    return True
+
+
+@njit(**_JIT)
+def sense_kernel(table, truth, action, u, nrm, covers_truth, detected, z, R, pix):  # pragma: no cover
+    """Every sensor's draw at truth (M, 2) with detection uniforms u (M, N) and normals (M, N, 2).
+
+    Fills covers_truth (M, N) for every sensor, and for the active ones (``action`` (M, N)) the
+    detection flags ``detected``, ``z`` (M, N, 2), ``R`` (M, N, 2, 2) and camera pixels ``pix``
+    (M, N, 2). Entries without a detection are left as the caller initialised them.
+    """
+    M, N = action.shape
+    for m in range(M):
+        x = truth[m, 0]
+        y = truth[m, 1]
+        for k in range(N):
+            row = table[k]
+            covers_truth[m, k] = _covers(row, x, y)
+            if not action[m, k]:
+                continue
+            if row[ST_KIND] == KIND_CAMERA:
+                detected[m, k] = _camera_measure(row, x, y, u[m, k], nrm[m, k, 0], nrm[m, k, 1],
+                                                 z[m, k], R[m, k], pix[m, k])
+            else:
+                detected[m, k] = _lidar_measure(row, x, y, u[m, k], nrm[m, k, 0], nrm[m, k, 1],
+                                                z[m, k], R[m, k])
+
+
+@njit(**_JIT)
+def _coverage_row(row, particles, r, out):  # pragma: no cover - numba
+    """out[i] = covers(particles[r, i]) for the sensor of table row ``row`` (kind tested once)."""
+    P = particles.shape[1]
+    if row[ST_KIND] == KIND_CAMERA:
+        g = row[ST_CV: ST_CV + CV_SIZE]
+        for i in range(P):
+            out[i] = _camera_visible(particles[r, i, 0], particles[r, i, 1], g)
+    else:
+        px, py, rmin2, rmax2 = row[ST_PX], row[ST_PY], row[ST_RMIN2], row[ST_RMAX2]
+        for i in range(P):
+            dx = particles[r, i, 0] - px
+            dy = particles[r, i, 1] - py
+            r2 = dx * dx + dy * dy
+            out[i] = r2 >= rmin2 and r2 <= rmax2
+
+
+@njit(**_JIT)
+def missed_pd_kernel(table, particles, missing, rows_missed, p_d):  # pragma: no cover - numba
+    """p_d[r, i] = 1 − Π_{k: missing[r, k]} (1 − p_d,k(x_ri)) for rows ``rows_missed``.
+
+    ``particles`` (R, P, 4); ``p_d`` (R, P) is written only in those rows. Sensors are applied in
+    index order, as the numpy loop this replaces did (bit-identical).
+    """
+    P = particles.shape[1]
+    N = missing.shape[1]
+    covered = np.empty(P, np.bool_)
+    for r in rows_missed:
+        for i in range(P):
+            p_d[r, i] = 1.0
+        for k in range(N):
+            if not missing[r, k]:
+                continue
+            _coverage_row(table[k], particles, r, covered)
+            q = 1.0 - table[k, ST_PD]
+            for i in range(P):
+                p_d[r, i] *= q if covered[i] else 1.0
+        for i in range(P):
+            p_d[r, i] = 1.0 - p_d[r, i]
+
+
+@njit(**_JIT)
+def belief_mass_kernel(table, particles, log_w, rows, mass):  # pragma: no cover - numba
+    """mass[j, k] = Σ_i exp(log_w[e, i]) covers_k(particles[e, i]) for e = rows[j]."""
+    P = particles.shape[1]
+    N = table.shape[0]
+    w = np.empty(P)
+    covered = np.empty(P, np.bool_)
+    for j in range(rows.size):
+        e = rows[j]
+        for i in range(P):
+            w[i] = math.exp(log_w[e, i])
+        for k in range(N):
+            _coverage_row(table[k], particles, e, covered)
+            s = 0.0
+            for i in range(P):
+                if covered[i]:
+                    s += w[i]
+            mass[j, k] = s
+
+
+__all__ = ["ST_SIZE", "belief_mass_kernel", "missed_pd_kernel", "sense_kernel", "sensing_table"]

@@ -1,0 +1,88 @@
+"""The simulator's fused numba passes (marinabench.sim_kernels) against the sensors' numpy models."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from marinabench.sensors import build_sensors
+from marinabench.sim_kernels import belief_mass_kernel, missed_pd_kernel, sense_kernel, sensing_table
+
+
+@pytest.fixture(scope="module")
+def sensors(world):
+    return build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
+
+
+def _sea_points(world, n, seed):
+    """Points over the whole map, half of them near a sensor (where coverage and gates are busy)."""
+    rng = np.random.default_rng(seed)
+    xmin, ymin, xmax, ymax = world.grid.bounds
+    far = np.column_stack([rng.uniform(xmin, xmax, n // 2), rng.uniform(ymin, ymax, n // 2)])
+    near = world.sensor_xy_m[rng.integers(len(world.sensor_xy_m), size=n - n // 2)]
+    near = near + rng.normal(0.0, 250.0, near.shape)
+    return np.concatenate([far, near])
+
+
+def test_sense_kernel_matches_each_sensors_measure(world, sensors):
+    M, N = 20_000, len(sensors)
+    truth = _sea_points(world, M, 0)
+    rng = np.random.default_rng(1)
+    u = rng.uniform(size=(M, N))
+    nrm = rng.normal(size=(M, N, 2))
+    action = rng.uniform(size=(M, N)) < 0.8
+    cov = np.zeros((M, N), bool)
+    det = np.zeros((M, N), bool)
+    z = np.zeros((M, N, 2))
+    R = np.zeros((M, N, 2, 2))
+    pix = np.zeros((M, N, 2))
+    sense_kernel(sensing_table(sensors), truth, action, u, nrm, cov, det, z, R, pix)
+    n_det = 0
+    for k, s in enumerate(sensors):
+        np.testing.assert_array_equal(cov[:, k], s.covers(truth))
+        d_ref, z_ref, R_ref, p_ref = s.measure(truth, u[:, k], nrm[:, k], return_pixel=True)
+        d_ref &= action[:, k]
+        np.testing.assert_array_equal(det[:, k], d_ref, err_msg=s.name)
+        np.testing.assert_allclose(z[d_ref, k], z_ref[d_ref], rtol=1e-12, atol=1e-9)
+        np.testing.assert_allclose(R[d_ref, k], R_ref[d_ref], rtol=1e-9, atol=1e-12)
+        if s.kind == "camera":
+            np.testing.assert_allclose(pix[d_ref, k], p_ref[d_ref], rtol=1e-12, atol=1e-9)
+        assert not z[~d_ref, k].any() and not R[~d_ref, k].any()  # untouched without a detection
+        n_det += int(d_ref.sum())
+    assert n_det > 1000  # the comparison saw detections of every kind
+
+
+def test_missed_pd_kernel_is_the_numpy_product_bit_for_bit(world, sensors):
+    R, P, N = 40, 300, len(sensors)
+    rng = np.random.default_rng(2)
+    centres = _sea_points(world, R, 3)
+    particles = np.zeros((R, P, 4))
+    particles[..., :2] = centres[:, None, :] + rng.normal(0.0, 80.0, (R, P, 2))
+    missing = rng.uniform(size=(R, N)) < 0.4
+    missing[0] = False
+    rows = np.flatnonzero(missing.any(axis=1))
+    p_d = np.zeros((R, P))
+    missed_pd_kernel(sensing_table(sensors), particles, missing, rows, p_d)
+    keep = np.ones((R, P))
+    for k in range(N):  # the loop the kernel replaced
+        pk = sensors[k].detection_probability(particles[..., :2])
+        keep *= np.where(missing[:, k, None], 1.0 - pk, 1.0)
+    np.testing.assert_array_equal(p_d, 1.0 - keep)
+    assert (p_d[rows] > 0).any() and not p_d[0].any()
+
+
+def test_belief_mass_kernel_matches_weighted_coverage(world, sensors):
+    E, P = 30, 400
+    rng = np.random.default_rng(4)
+    centres = _sea_points(world, E, 5)
+    particles = np.zeros((E, P, 4))
+    particles[..., :2] = centres[:, None, :] + rng.normal(0.0, 120.0, (E, P, 2))
+    log_w = rng.normal(size=(E, P))
+    log_w -= np.log(np.exp(log_w).sum(1, keepdims=True))
+    rows = np.array([3, 0, 29, 3])
+    mass = np.empty((rows.size, len(sensors)))
+    belief_mass_kernel(sensing_table(sensors), particles, log_w, rows, mass)
+    w = np.exp(log_w[rows])
+    ref = np.stack([np.einsum("ep,ep->e", w, s.covers(particles[rows, :, :2])) for s in sensors], axis=1)
+    np.testing.assert_allclose(mass, ref, rtol=1e-12, atol=1e-15)
+    assert ((ref > 0) & (ref < 1)).any()
