@@ -7,7 +7,9 @@ H(prior), the update, H(posterior), N_eff, estimate, the divergence check and re
 N_eff < 0.5 P. Reported: the median (and min) over ``repeats`` of the mean time per step of a
 block of ``steps`` steps, divided by E; the cases are timed round-robin.
 
-Run: ``marinabench bench tracker [--repeats N] [--steps N] [--parallel]``.
+Run: ``marinabench bench tracker [--repeats N] [--steps N] [--parallel]``; with
+``--against stonesoup``, the same scenario beside Stone Soup's particle filter
+(:mod:`marinabench.bench_stonesoup`).
 """
 
 from __future__ import annotations
@@ -39,6 +41,7 @@ class _Scenario:
         vel = SPEED_MPS * np.stack([np.cos(heading), np.sin(heading)], axis=1)
         t = np.arange(n_steps)[:, None, None]
         truth = g.uniform(-500.0, 500.0, (E, 2))[None] + t * vel[None]
+        self.truth = truth  # (T, E, 2) positions (m)
         self.z = truth + SIGMA_M * g.standard_normal(truth.shape)  # (T, E, 2)
         self.R = np.broadcast_to(SIGMA_M**2 * np.eye(2), (E, 2, 2)).copy()
         self.has_z = g.random((n_steps, E)) < DETECTION_RATE
@@ -50,13 +53,15 @@ class _Scenario:
         return np.full(xy.shape[:2], P_D_MISSED)
 
 
-def _run_steps(belief, sc: _Scenario, rows, t0: int, n_steps: int, config) -> None:
+def _run_steps(belief, sc: _Scenario, rows, t0: int, n_steps: int, config) -> tracker.StepResult:
+    """Step ``belief`` (episodes ``rows``) through steps ``t0 ..``; the last step's result."""
     for t in range(t0, t0 + n_steps):
         has = sc.has_z[t, rows]
-        tracker.step(
+        res = tracker.step(
             belief, sc.keys[rows], t, sc.z[t, rows], sc.R[rows], has, config,
             p_d_fn=_Scenario.p_d_fn, missed=~has,
         )  # fmt: skip
+    return res
 
 
 class _Case:

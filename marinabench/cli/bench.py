@@ -17,20 +17,48 @@ def bench():
     """
 
 
+STONESOUP_MISSING = "--against stonesoup needs Stone Soup, an optional extra: pip install 'marinabench[stonesoup]'"
+"""The one-line error of ``bench tracker --against stonesoup`` without the extra."""
+
+
 @bench.command("tracker")
 @click.option("--repeats", type=click.IntRange(min=1), default=9, show_default=True, help="Timed repeats (median).")
 @click.option("--steps", type=click.IntRange(min=1), default=20, show_default=True, help="Steps per timed block.")
 @click.option("--parallel", is_flag=True, help="Also time the numba-parallel kernels.")
-def bench_tracker_cmd(repeats, steps, parallel):
+@click.option("--against", type=click.Choice(["stonesoup"]), default=None,
+              help="Time Stone Soup's particle filter beside ours on the same measurements, and compare "
+                   "their errors (needs the extra: pip install 'marinabench[stonesoup]').")
+@click.option("--episodes", type=click.IntRange(min=1), default=None,
+              help="With --against: episodes E (default 50).")
+@click.option("--particles", type=click.IntRange(min=1), default=None,
+              help="With --against: particles per episode P (default 500).")
+def bench_tracker_cmd(repeats, steps, parallel, against, episodes, particles):
     """Particle-filter step: µs per episode-step batched (1, 50 episodes; 500, 2000 particles) vs a loop.
+
+    With --against stonesoup: ours batched (E episodes in one call), ours one episode at a time and
+    Stone Soup's particle filter one episode at a time, E x P, timed in alternating rounds on the
+    same measurements; prints the ratios and each filter's mean position error.
 
     \b
     Example:
       marinabench bench tracker --repeats 5
+      marinabench bench tracker --against stonesoup --episodes 50 --particles 500
     """
-    from ..bench_tracker import report
+    if against is None:
+        if episodes is not None or particles is not None:
+            raise InputError("--episodes and --particles apply with --against only")
+        from ..bench_tracker import report
 
-    click.echo(report(repeats=repeats, steps=steps, parallel=parallel))
+        click.echo(report(repeats=repeats, steps=steps, parallel=parallel))
+        return
+    try:
+        from ..bench_stonesoup import report as against_report
+    except ImportError as exc:
+        if (exc.name or "").startswith("marinabench"):
+            raise
+        raise InputError(f"{STONESOUP_MISSING} ({exc})") from None
+    click.echo(against_report(n_episodes=episodes or 50, n_particles=particles or 500, repeats=repeats,
+                              steps=steps, parallel=parallel))
 
 
 @bench.command("consistency")
