@@ -34,6 +34,20 @@ class _EpisodeSampler:
         self.split_name = split
         self.split = cached_split(str(routes), split)
         self.route_ids = self.split.route_ids
+        self._truth: dict[tuple[str, int], tuple[np.ndarray, np.ndarray]] = {}
+
+    def _load(self, split, route_id: int, seed: int) -> Episode:
+        """The episode, its truth sampled once per route and kept (read-only): sampling a route
+        costs ~2 ms, and training draws each route many times (18 bytes per second of route)."""
+        key = (split.split, route_id)
+        if key not in self._truth:
+            ep = Episode.from_split(split, route_id, seed, self.world)
+            ep.truth_xy_m.setflags(write=False)
+            ep.zone.setflags(write=False)
+            self._truth[key] = (ep.truth_xy_m, ep.zone)
+            return ep
+        truth, zone = self._truth[key]
+        return Episode(split.layout, split.split, route_id, seed, truth, zone, split.settings.dt_s)
 
     def episode(self, np_random: np.random.Generator, options: dict | None) -> tuple[Episode, bool]:
         options = options or {}
@@ -47,7 +61,7 @@ class _EpisodeSampler:
         else:
             route_id, fixed = int(split.route_ids[np_random.integers(len(split))]), False
         seed = int(options.get("episode_seed", np_random.integers(2**62)))
-        return Episode.from_split(split, route_id, seed, self.world), fixed
+        return self._load(split, route_id, seed), fixed
 
 
 class MarinaEnv(gym.Env):

@@ -10,9 +10,11 @@ passed to :func:`build_observation` by the simulation. The env's docstring carri
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 GLOBAL_FEATURES = (
     "pf_initialized",  # 1 when the filter is initialised, else 0
@@ -106,22 +108,133 @@ class FeatureHistory:
         decision: np.ndarray,
         ig_bits: np.ndarray,
     ) -> None:
-        """Add one step of episodes ``rows``: active (R, N), detected (R, N), decision (R,), ig (R,)."""
-        self.active[rows] = active
-        self.prev_selected[rows] = np.where(decision[:, None], active, self.prev_selected[rows])
-        any_det = detected.any(axis=1)
-        self.t_last_detection[rows] = np.where(any_det, t_s, self.t_last_detection[rows])
-        self.t_last_detection_k[rows] = np.where(
-            detected, t_s[:, None], self.t_last_detection_k[rows]
-        )
-        self.prev_ig_bits[rows] = np.nan_to_num(ig_bits, nan=0.0)
-        r, k = np.nonzero(active)
-        if r.size:
-            rr = rows[r]
-            pos = self.rate_pos[rr, k]
-            self.rate_hits[rr, k, pos] = detected[r, k]
-            self.rate_used[rr, k, pos] = True
-            self.rate_pos[rr, k] = (pos + 1) % self.config.rate_window
+        """Add one step of episodes ``rows``: active (R, N), detected (R, N), decision (R,), ig (R,).
+
+        One numba pass (:func:`_record_kernel`); the numpy version it replaced is
+        :func:`marinabench.reference.features.record_reference` (tests hold them equal).
+        """
+        _record_kernel(np.asarray(rows, np.int64), np.asarray(t_s, np.float64), np.asarray(active, np.bool_),
+                       np.asarray(detected, np.bool_), np.asarray(decision, np.bool_),
+                       np.asarray(ig_bits, np.float64), self.active, self.prev_selected,
+                       self.t_last_detection, self.t_last_detection_k, self.prev_ig_bits, self.rate_hits,
+                       self.rate_used, self.rate_pos)
+
+
+_JIT = {"cache": True, "error_model": "numpy", "nogil": True}
+_FLOAT_MAX = float(np.finfo(np.float64).max)
+
+
+@njit(**_JIT)
+def _nan_to_num(x, nan):  # pragma: no cover - numba
+    """np.nan_to_num for one float: NaN → ``nan``, ±inf → ±largest float."""
+    if math.isnan(x):
+        return nan
+    if math.isinf(x):
+        return _FLOAT_MAX if x > 0 else -_FLOAT_MAX
+    return x
+
+
+@njit(**_JIT)
+def _record_kernel(rows, t_s, active, detected, decision, ig_bits, h_active, h_prev_selected,
+                   h_t_last, h_t_last_k, h_prev_ig, h_rate_hits, h_rate_used, h_rate_pos):  # pragma: no cover
+    N = active.shape[1]
+    W = h_rate_hits.shape[2]
+    for r in range(rows.size):
+        e = rows[r]
+        any_det = False
+        for k in range(N):
+            h_active[e, k] = active[r, k]
+            if decision[r]:
+                h_prev_selected[e, k] = active[r, k]
+            if detected[r, k]:
+                any_det = True
+                h_t_last_k[e, k] = t_s[r]
+            if active[r, k]:
+                pos = h_rate_pos[e, k]
+                h_rate_hits[e, k, pos] = detected[r, k]
+                h_rate_used[e, k, pos] = True
+                h_rate_pos[e, k] = (pos + 1) % W
+        if any_det:
+            h_t_last[e] = t_s[r]
+        h_prev_ig[e] = _nan_to_num(ig_bits[r], 0.0)
+
+
+@njit(**_JIT)
+def _clip01(x):  # pragma: no cover - numba
+    """np.clip(x, 0, 1) for one float (NaN stays NaN)."""
+    if x < 0.0:
+        return 0.0
+    if x > 1.0:
+        return 1.0
+    return x
+
+
+@njit(**_JIT)
+def _observation_kernel(rows, bounds, sensor_xy, initialized, estimate, spread_m, t_s, coverage,
+                        expected_pd, ig_norm_bits, max_speed, spread_scale, time_scale, age_scale,
+                        range_scale, lock_spread, lock_timeout, h_active, h_prev_selected, h_t_last,
+                        h_t_last_k, h_prev_ig, h_rate_hits, h_rate_used, out):  # pragma: no cover
+    E = rows.size
+    N = sensor_xy.shape[0]
+    W = h_rate_hits.shape[2]
+    xmin, ymin, xmax, ymax = bounds[0], bounds[1], bounds[2], bounds[3]
+    g = np.empty(11)
+    for j in range(E):
+        e = rows[j]
+        ini = initialized[j]
+        init = 1.0 if ini else 0.0
+        ex = ey = evx = evy = 0.0
+        spread = spread_scale
+        if ini:
+            ex = _nan_to_num(estimate[j, 0], 0.0)
+            ey = _nan_to_num(estimate[j, 1], 0.0)
+            evx = _nan_to_num(estimate[j, 2], 0.0)
+            evy = _nan_to_num(estimate[j, 3], 0.0)
+            spread = _nan_to_num(spread_m[j], spread_scale)
+        since = t_s[j] - h_t_last[e]
+        lock = ini and spread <= lock_spread and since <= lock_timeout
+        g[0] = init
+        g[1] = (ex - xmin) / (xmax - xmin) * init
+        g[2] = (ey - ymin) / (ymax - ymin) * init
+        g[3] = 0.5 * (1.0 + evx / max_speed)
+        g[4] = 0.5 * (1.0 + evy / max_speed)
+        g[5] = math.hypot(evx, evy) / max_speed
+        g[6] = spread / spread_scale
+        g[7] = t_s[j] / time_scale
+        g[8] = min(since, age_scale) / age_scale
+        g[9] = 1.0 if lock else 0.0
+        g[10] = 0.5 * (1.0 + min(max(h_prev_ig[e] / ig_norm_bits, -1.0), 1.0))
+        for i in range(11):
+            out[j, i] = np.float32(_clip01(g[i]))
+        for k in range(N):
+            used = 0
+            hits = 0
+            for w in range(W):
+                if h_rate_used[e, k, w]:
+                    used += 1
+                    if h_rate_hits[e, k, w]:
+                        hits += 1
+            o = 11 + 9 * k
+            age = t_s[j] - h_t_last_k[e, k]
+            s1 = hits / max(used, 1) if used > 0 else 0.5
+            if ini:
+                dx = ex - sensor_xy[k, 0]
+                dy = ey - sensor_xy[k, 1]
+                bearing = math.atan2(dy, dx)
+                s5 = math.hypot(dx, dy) / range_scale
+                s6 = 0.5 * (1.0 + math.sin(bearing))
+                s7 = 0.5 * (1.0 + math.cos(bearing))
+            else:
+                s5, s6, s7 = 1.0, 0.5, 0.5
+            out[j, o + 0] = np.float32(1.0 if h_active[e, k] else 0.0)
+            out[j, o + 1] = np.float32(_clip01(s1))
+            out[j, o + 2] = np.float32(_clip01(min(age, age_scale) / age_scale))
+            out[j, o + 3] = np.float32(_clip01(coverage[j, k] * init))
+            out[j, o + 4] = np.float32(_clip01(expected_pd[j, k] * init))
+            out[j, o + 5] = np.float32(_clip01(s5))
+            out[j, o + 6] = np.float32(_clip01(s6))
+            out[j, o + 7] = np.float32(_clip01(s7))
+            out[j, o + 8] = np.float32(1.0 if h_prev_selected[e, k] else 0.0)
 
 
 def build_observation(
@@ -140,7 +253,8 @@ def build_observation(
     max_speed_mps: float,
     spread_scale_m: float,
 ) -> np.ndarray:
-    """The (E, 11 + 9N) float32 observation.
+    """The (E, 11 + 9N) float32 observation (one numba pass; the numpy version it replaced is
+    :func:`marinabench.reference.features.build_observation_reference`, held equal by the tests).
 
     Parameters
     ----------
@@ -155,42 +269,13 @@ def build_observation(
     spread_scale_m : spread that maps to 1 (the tracker's ``TrackerConfig.diverge_spread_m``).
     """
     c = config
-    E = initialized.shape[0]
-    N = sensor_xy_m.shape[0]
-    init = initialized.astype(np.float64)
-    est = np.where(initialized[:, None], np.nan_to_num(estimate), 0.0)
-    xmin, ymin, xmax, ymax = bounds_m
-    spread = np.where(initialized, np.nan_to_num(spread_m, nan=spread_scale_m), spread_scale_m)
-    since = t_s - history.t_last_detection[rows]
-    lock = initialized & (spread <= c.lock_spread_m) & (since <= c.lock_timeout_s)
-    g = np.empty((E, N_GLOBAL))
-    g[:, 0] = init
-    g[:, 1] = (est[:, 0] - xmin) / (xmax - xmin)
-    g[:, 2] = (est[:, 1] - ymin) / (ymax - ymin)
-    g[:, 3] = 0.5 * (1.0 + est[:, 2] / max_speed_mps)
-    g[:, 4] = 0.5 * (1.0 + est[:, 3] / max_speed_mps)
-    g[:, 5] = np.hypot(est[:, 2], est[:, 3]) / max_speed_mps
-    g[:, 6] = spread / spread_scale_m
-    g[:, 7] = t_s / c.episode_time_scale_s
-    g[:, 8] = np.minimum(since, c.detection_age_scale_s) / c.detection_age_scale_s
-    g[:, 9] = lock
-    g[:, 10] = 0.5 * (1.0 + np.clip(history.prev_ig_bits[rows] / ig_norm_bits, -1.0, 1.0))
-    g[:, 1:3] *= init[:, None]  # an uninitialised filter has no position: report 0
-    s = np.empty((E, N, N_PER_SENSOR))
-    used = history.rate_used[rows].sum(-1)
-    hits = (history.rate_hits[rows] & history.rate_used[rows]).sum(-1)
-    s[..., 0] = history.active[rows]
-    s[..., 1] = np.where(used > 0, hits / np.maximum(used, 1), 0.5)
-    age = t_s[:, None] - history.t_last_detection_k[rows]
-    s[..., 2] = np.minimum(age, c.detection_age_scale_s) / c.detection_age_scale_s
-    s[..., 3] = belief_coverage * init[:, None]
-    s[..., 4] = expected_pd * init[:, None]
-    d = est[:, None, :2] - sensor_xy_m[None, :, :]
-    rng_m = np.hypot(d[..., 0], d[..., 1])
-    bearing = np.arctan2(d[..., 1], d[..., 0])
-    s[..., 5] = np.where(initialized[:, None], rng_m / c.range_scale_m, 1.0)
-    s[..., 6] = np.where(initialized[:, None], 0.5 * (1.0 + np.sin(bearing)), 0.5)
-    s[..., 7] = np.where(initialized[:, None], 0.5 * (1.0 + np.cos(bearing)), 0.5)
-    s[..., 8] = history.prev_selected[rows]
-    obs = np.concatenate([g, s.reshape(E, N * N_PER_SENSOR)], axis=1)
-    return np.clip(obs, 0.0, 1.0).astype(np.float32)
+    out = np.empty((initialized.shape[0], observation_size(sensor_xy_m.shape[0])), np.float32)
+    _observation_kernel(
+        np.asarray(rows, np.int64), np.asarray(bounds_m, np.float64), np.ascontiguousarray(sensor_xy_m, np.float64),
+        np.asarray(initialized, np.bool_), np.asarray(estimate, np.float64), np.asarray(spread_m, np.float64),
+        np.asarray(t_s, np.float64), np.asarray(belief_coverage, np.float64), np.asarray(expected_pd, np.float64),
+        float(ig_norm_bits), float(max_speed_mps), float(spread_scale_m), c.episode_time_scale_s,
+        c.detection_age_scale_s, c.range_scale_m, c.lock_spread_m, c.lock_timeout_s, history.active,
+        history.prev_selected, history.t_last_detection, history.t_last_detection_k, history.prev_ig_bits,
+        history.rate_hits, history.rate_used, out)
+    return out

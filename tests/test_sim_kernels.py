@@ -86,3 +86,48 @@ def test_belief_mass_kernel_matches_weighted_coverage(world, sensors):
     ref = np.stack([np.einsum("ep,ep->e", w, s.covers(particles[rows, :, :2])) for s in sensors], axis=1)
     np.testing.assert_allclose(mass, ref, rtol=1e-12, atol=1e-15)
     assert ((ref > 0) & (ref < 1)).any()
+
+
+def test_feature_kernels_match_the_numpy_reference(world):
+    """History recording (exact) and the observation (float32, up to one rounding of atan2) against
+    marinabench.reference.features, over a random run with decisions, bootstraps and NaN estimates."""
+    from marinabench.features import FeatureConfig, FeatureHistory, build_observation
+    from marinabench.reference.features import build_observation_reference, record_reference
+
+    E, N, cfg = 64, len(world.spec.sensors), FeatureConfig()
+    fast, ref = FeatureHistory(E, N, cfg), FeatureHistory(E, N, cfg)
+    rng = np.random.default_rng(6)
+    xmin, ymin, xmax, ymax = world.grid.bounds
+    for step in range(60):
+        rows = np.sort(rng.choice(E, size=int(rng.integers(1, E)), replace=False))
+        R = rows.size
+        t_s = np.full(R, float(step))
+        active = rng.uniform(size=(R, N)) < 0.4
+        detected = active & (rng.uniform(size=(R, N)) < 0.6)
+        decision = rng.uniform(size=R) < 0.8
+        ig = np.where(rng.uniform(size=R) < 0.2, np.nan, rng.normal(0.0, 3.0, R))
+        fast.record(rows, t_s, active, detected, decision, ig)
+        record_reference(ref, rows, t_s, active, detected, decision, ig)
+        if step % 5 == 4:
+            gone = rng.choice(E, size=3, replace=False)
+            fast.reset(gone)
+            ref.reset(gone)
+    for name in vars(ref):
+        if name != "config":
+            np.testing.assert_array_equal(getattr(fast, name), getattr(ref, name), err_msg=name)
+    rows = np.arange(E)
+    initialized = rng.uniform(size=E) < 0.8
+    estimate = np.column_stack([rng.uniform(xmin - 100, xmax + 100, E), rng.uniform(ymin - 100, ymax + 100, E),
+                                rng.normal(0, 5, (E, 2))])
+    estimate[~initialized] = np.nan
+    spread = np.where(rng.uniform(size=E) < 0.1, np.nan, rng.uniform(0, 400, E))
+    t_s = np.full(E, 61.0)
+    cov = rng.uniform(size=(E, N))
+    args = (cfg, fast, rows, world.grid.bounds, world.sensor_xy_m, initialized, estimate, spread, t_s, cov,
+            0.9 * cov, np.log2(500), 6.0, 300.0)
+    obs = build_observation(*args)
+    expected = build_observation_reference(*args)
+    assert obs.dtype == np.float32 and obs.shape == expected.shape == (E, 11 + 9 * N)
+    np.testing.assert_allclose(obs, expected, rtol=0, atol=1.2e-7)
+    assert (obs == expected).mean() > 0.999
+    assert (expected > 0).any(axis=0).sum() > 40 and (expected < 1).any(axis=0).sum() > 40  # features vary

@@ -1,0 +1,105 @@
+"""Numpy reference of the observation features (:mod:`marinabench.features`) -- a test oracle.
+
+The simulator builds the observation and records the detection history with numba kernels
+(:func:`marinabench.features.build_observation`, :meth:`marinabench.features.FeatureHistory.record`);
+these are the array-at-a-time numpy versions they replaced (SIM v3), kept to hold the kernels to.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from marinabench.features import N_GLOBAL, N_PER_SENSOR, FeatureConfig, FeatureHistory
+
+__all__ = ["build_observation_reference", "record_reference"]
+
+
+def record_reference(history: FeatureHistory, rows, t_s, active, detected, decision, ig_bits) -> None:
+    """:meth:`FeatureHistory.record` in numpy."""
+    history.active[rows] = active
+    history.prev_selected[rows] = np.where(decision[:, None], active, history.prev_selected[rows])
+    any_det = detected.any(axis=1)
+    history.t_last_detection[rows] = np.where(any_det, t_s, history.t_last_detection[rows])
+    history.t_last_detection_k[rows] = np.where(
+        detected, t_s[:, None], history.t_last_detection_k[rows]
+    )
+    history.prev_ig_bits[rows] = np.nan_to_num(ig_bits, nan=0.0)
+    r, k = np.nonzero(active)
+    if r.size:
+        rr = rows[r]
+        pos = history.rate_pos[rr, k]
+        history.rate_hits[rr, k, pos] = detected[r, k]
+        history.rate_used[rr, k, pos] = True
+        history.rate_pos[rr, k] = (pos + 1) % history.config.rate_window
+
+
+def build_observation_reference(
+    config: FeatureConfig,
+    history: FeatureHistory,
+    rows: np.ndarray,
+    bounds_m: tuple[float, float, float, float],
+    sensor_xy_m: np.ndarray,
+    initialized: np.ndarray,
+    estimate: np.ndarray,
+    spread_m: np.ndarray,
+    t_s: np.ndarray,
+    belief_coverage: np.ndarray,
+    expected_pd: np.ndarray,
+    ig_norm_bits: float,
+    max_speed_mps: float,
+    spread_scale_m: float,
+) -> np.ndarray:
+    """:func:`marinabench.features.build_observation` in numpy: the (E, 11 + 9N) float32 observation.
+
+    Parameters
+    ----------
+    rows : (E,) indices of the episodes in ``history`` that the other arguments describe.
+    bounds_m : (xmin, ymin, xmax, ymax) of the map, metres.
+    sensor_xy_m : (N, 2) sensor positions.
+    initialized : (E,) bool; estimate : (E, 4) weighted mean [x, y, vx, vy] (any value where not
+        initialised); spread_m : (E,) position spread; t_s : (E,) current time.
+    belief_coverage, expected_pd : (E, N) particle mass inside each FOV and E_w[p_d].
+    ig_norm_bits : log2 N_p.
+    max_speed_mps : velocity scale v_max (the tracker's speed clip, ``TrackerConfig.max_speed_mps``).
+    spread_scale_m : spread that maps to 1 (the tracker's ``TrackerConfig.diverge_spread_m``).
+    """
+    c = config
+    E = initialized.shape[0]
+    N = sensor_xy_m.shape[0]
+    init = initialized.astype(np.float64)
+    est = np.where(initialized[:, None], np.nan_to_num(estimate), 0.0)
+    xmin, ymin, xmax, ymax = bounds_m
+    spread = np.where(initialized, np.nan_to_num(spread_m, nan=spread_scale_m), spread_scale_m)
+    since = t_s - history.t_last_detection[rows]
+    lock = initialized & (spread <= c.lock_spread_m) & (since <= c.lock_timeout_s)
+    g = np.empty((E, N_GLOBAL))
+    g[:, 0] = init
+    g[:, 1] = (est[:, 0] - xmin) / (xmax - xmin)
+    g[:, 2] = (est[:, 1] - ymin) / (ymax - ymin)
+    g[:, 3] = 0.5 * (1.0 + est[:, 2] / max_speed_mps)
+    g[:, 4] = 0.5 * (1.0 + est[:, 3] / max_speed_mps)
+    g[:, 5] = np.hypot(est[:, 2], est[:, 3]) / max_speed_mps
+    g[:, 6] = spread / spread_scale_m
+    g[:, 7] = t_s / c.episode_time_scale_s
+    g[:, 8] = np.minimum(since, c.detection_age_scale_s) / c.detection_age_scale_s
+    g[:, 9] = lock
+    g[:, 10] = 0.5 * (1.0 + np.clip(history.prev_ig_bits[rows] / ig_norm_bits, -1.0, 1.0))
+    g[:, 1:3] *= init[:, None]  # an uninitialised filter has no position: report 0
+    s = np.empty((E, N, N_PER_SENSOR))
+    used = history.rate_used[rows].sum(-1)
+    hits = (history.rate_hits[rows] & history.rate_used[rows]).sum(-1)
+    s[..., 0] = history.active[rows]
+    s[..., 1] = np.where(used > 0, hits / np.maximum(used, 1), 0.5)
+    age = t_s[:, None] - history.t_last_detection_k[rows]
+    s[..., 2] = np.minimum(age, c.detection_age_scale_s) / c.detection_age_scale_s
+    s[..., 3] = belief_coverage * init[:, None]
+    s[..., 4] = expected_pd * init[:, None]
+    d = est[:, None, :2] - sensor_xy_m[None, :, :]
+    rng_m = np.hypot(d[..., 0], d[..., 1])
+    bearing = np.arctan2(d[..., 1], d[..., 0])
+    s[..., 5] = np.where(initialized[:, None], rng_m / c.range_scale_m, 1.0)
+    s[..., 6] = np.where(initialized[:, None], 0.5 * (1.0 + np.sin(bearing)), 0.5)
+    s[..., 7] = np.where(initialized[:, None], 0.5 * (1.0 + np.cos(bearing)), 0.5)
+    s[..., 8] = history.prev_selected[rows]
+    obs = np.concatenate([g, s.reshape(E, N * N_PER_SENSOR)], axis=1)
+    return np.clip(obs, 0.0, 1.0).astype(np.float32)
