@@ -168,26 +168,41 @@ def _nan_rows(detected: np.ndarray, z: np.ndarray, R: np.ndarray) -> None:
 # --------------------------------------------------------------------------------------------
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _camera_test(dx, dy, r0, r1, d0, d1, y0, f0, f1, z0, fx, fy, umin, umax, vmin, vmax, dmax, h2, tan2):
+    """Coverage of the sea point at (dx, dy) from the mount (the one formula; CV_* constants)."""  # noqa
+    zc = f0 * dx + f1 * dy + z0
+    xu = fx * (r0 * dx + r1 * dy)
+    yv = fy * (d0 * dx + d1 * dy + y0)
+    # Branch-free; "0 <= u < W" is tested as "-cx·Z <= fx·X < (W - cx)·Z" (valid as Z > 0).
+    return ((zc > 0.0) & (zc <= dmax) & (h2 > (dx * dx + dy * dy) * tan2)
+            & (xu >= umin * zc) & (xu < umax * zc) & (yv >= vmin * zc) & (yv < vmax * zc))
+
+
 @njit(cache=True, error_model="numpy")
 def _camera_visible(x, y, g):  # pragma: no cover - numba
     """Coverage of sea point (x, y) for the coverage constants ``g`` (CV_* entries)."""
-    dx = x - g[CV_PX]
-    dy = y - g[CV_PY]
-    zc = g[CV_F0] * dx + g[CV_F1] * dy + g[CV_Z0]
-    xu = g[CV_FX] * (g[CV_R0] * dx + g[CV_R1] * dy)
-    yv = g[CV_FY] * (g[CV_D0] * dx + g[CV_D1] * dy + g[CV_Y0])
-    # Branch-free; "0 <= u < W" is tested as "-cx·Z <= fx·X < (W - cx)·Z" (valid as Z > 0).
-    return ((zc > 0.0) & (zc <= g[CV_DEPTH_MAX]) & (g[CV_H2] > (dx * dx + dy * dy) * g[CV_TAN2_MARGIN])
-            & (xu >= g[CV_U_MIN] * zc) & (xu < g[CV_U_MAX] * zc)
-            & (yv >= g[CV_V_MIN] * zc) & (yv < g[CV_V_MAX] * zc))
+    return _camera_test(x - g[CV_PX], y - g[CV_PY], g[CV_R0], g[CV_R1], g[CV_D0], g[CV_D1], g[CV_Y0],
+                        g[CV_F0], g[CV_F1], g[CV_Z0], g[CV_FX], g[CV_FY], g[CV_U_MIN], g[CV_U_MAX],
+                        g[CV_V_MIN], g[CV_V_MAX], g[CV_DEPTH_MAX], g[CV_H2], g[CV_TAN2_MARGIN])
+
+
+@njit(cache=True, error_model="numpy", nogil=True)
+def _camera_mask(g, x, y, out):  # pragma: no cover - numba
+    """out[i] = coverage of (x[i], y[i]); the constants are read once (the loop vectorises)."""
+    px, py, r0, r1, d0, d1 = g[CV_PX], g[CV_PY], g[CV_R0], g[CV_R1], g[CV_D0], g[CV_D1]
+    y0, f0, f1, z0, fx, fy = g[CV_Y0], g[CV_F0], g[CV_F1], g[CV_Z0], g[CV_FX], g[CV_FY]
+    umin, umax, vmin, vmax = g[CV_U_MIN], g[CV_U_MAX], g[CV_V_MIN], g[CV_V_MAX]
+    dmax, h2, tan2 = g[CV_DEPTH_MAX], g[CV_H2], g[CV_TAN2_MARGIN]
+    for i in range(x.shape[0]):
+        out[i] = _camera_test(x[i] - px, y[i] - py, r0, r1, d0, d1, y0, f0, f1, z0, fx, fy, umin, umax,
+                              vmin, vmax, dmax, h2, tan2)
 
 
 @njit(cache=True, error_model="numpy")
 def _camera_covers_kernel(pts, g):  # pragma: no cover - numba
-    n = pts.shape[0]
-    out = np.empty(n, dtype=np.bool_)
-    for i in range(n):
-        out[i] = _camera_visible(pts[i, 0], pts[i, 1], g)
+    out = np.empty(pts.shape[0], dtype=np.bool_)
+    _camera_mask(g, pts[:, 0], pts[:, 1], out)
     return out
 
 

@@ -31,7 +31,7 @@ from collections.abc import Sequence
 import numpy as np
 from numba import njit
 
-from .sensors import CV_SIZE, Camera, Lidar, Sensor, _camera_visible
+from .sensors import CV_SIZE, Camera, Lidar, Sensor, _camera_mask, _camera_visible
 
 # Columns of :func:`sensing_table` (one row per sensor).
 ST_KIND = 0  #: 0 camera, 1 LiDAR
@@ -214,20 +214,25 @@ def sense_kernel(table, truth, action, u, nrm, covers_truth, detected, z, R, pix
 
 
 @njit(**_JIT)
-def _coverage_row(row, particles, r, out):  # pragma: no cover - numba
-    """out[i] = covers(particles[r, i]) for the sensor of table row ``row`` (kind tested once)."""
-    P = particles.shape[1]
+def _coverage_row(row, x, y, out):  # pragma: no cover - numba
+    """out[i] = covers(x[i], y[i]) for the sensor of table row ``row`` (kind tested once)."""
     if row[ST_KIND] == KIND_CAMERA:
-        g = row[ST_CV: ST_CV + CV_SIZE]
-        for i in range(P):
-            out[i] = _camera_visible(particles[r, i, 0], particles[r, i, 1], g)
+        _camera_mask(row[ST_CV: ST_CV + CV_SIZE], x, y, out)
     else:
         px, py, rmin2, rmax2 = row[ST_PX], row[ST_PY], row[ST_RMIN2], row[ST_RMAX2]
-        for i in range(P):
-            dx = particles[r, i, 0] - px
-            dy = particles[r, i, 1] - py
+        for i in range(x.shape[0]):
+            dx = x[i] - px
+            dy = y[i] - py
             r2 = dx * dx + dy * dy
-            out[i] = r2 >= rmin2 and r2 <= rmax2
+            out[i] = (r2 >= rmin2) & (r2 <= rmax2)
+
+
+@njit(**_JIT)
+def _positions(particles, e, x, y):  # pragma: no cover - numba
+    """Contiguous copies of row ``e``'s particle positions (what the coverage loops read)."""
+    for i in range(particles.shape[1]):
+        x[i] = particles[e, i, 0]
+        y[i] = particles[e, i, 1]
 
 
 @njit(**_JIT)
@@ -240,13 +245,16 @@ def missed_pd_kernel(table, particles, missing, rows_missed, p_d):  # pragma: no
     P = particles.shape[1]
     N = missing.shape[1]
     covered = np.empty(P, np.bool_)
+    x = np.empty(P)
+    y = np.empty(P)
     for r in rows_missed:
+        _positions(particles, r, x, y)
         for i in range(P):
             p_d[r, i] = 1.0
         for k in range(N):
             if not missing[r, k]:
                 continue
-            _coverage_row(table[k], particles, r, covered)
+            _coverage_row(table[k], x, y, covered)
             q = 1.0 - table[k, ST_PD]
             for i in range(P):
                 p_d[r, i] *= q if covered[i] else 1.0
@@ -256,17 +264,34 @@ def missed_pd_kernel(table, particles, missing, rows_missed, p_d):  # pragma: no
 
 @njit(**_JIT)
 def belief_mass_kernel(table, particles, log_w, rows, mass):  # pragma: no cover - numba
-    """mass[j, k] = Σ_i exp(log_w[e, i]) covers_k(particles[e, i]) for e = rows[j]."""
+    """mass[j, k] = Σ_i exp(log_w[e, i]) covers_k(particles[e, i]) for e = rows[j].
+
+    Sums run in particle order. After a resampling every weight of a row is the same, so its
+    ``exp`` is taken once (the same value as taking it per particle).
+    """
     P = particles.shape[1]
     N = table.shape[0]
     w = np.empty(P)
+    x = np.empty(P)
+    y = np.empty(P)
     covered = np.empty(P, np.bool_)
     for j in range(rows.size):
         e = rows[j]
+        _positions(particles, e, x, y)
+        uniform = True
         for i in range(P):
-            w[i] = math.exp(log_w[e, i])
+            if log_w[e, i] != log_w[e, 0]:
+                uniform = False
+                break
+        if uniform:
+            w0 = math.exp(log_w[e, 0])
+            for i in range(P):
+                w[i] = w0
+        else:
+            for i in range(P):
+                w[i] = math.exp(log_w[e, i])
         for k in range(N):
-            _coverage_row(table[k], particles, e, covered)
+            _coverage_row(table[k], x, y, covered)
             s = 0.0
             for i in range(P):
                 if covered[i]:
