@@ -260,3 +260,18 @@ def test_report_flags_a_smoke_test_policy(small_comparison, tmp_path):
     assert "policy `ppo` is a smoke test: trained for 6,000 steps" in head
     assert "only 1 episode(s)" in head
 
+
+
+@pytest.mark.parametrize("command", [
+    ["train", "--routes", "r", "--out", "o"],
+    ["compare", "--routes", "r", "--split", "test", "--selectors", "always-on", "--out", "o"],
+    ["gen-routes", "--out", "o"],
+    ["map", "--out", "o.png"],
+    ["layout", "check"],
+])
+def test_a_missing_layout_is_a_usage_error(command):
+    """--layout is required (Click >= 8.3 took an explicit default=None as a value: train ran on and
+    crashed with a TypeError traceback)."""
+    result = CliRunner().invoke(main, command)
+    assert result.exit_code == 2 and "Missing option '--layout'" in result.output
+    assert not isinstance(result.exception, TypeError)

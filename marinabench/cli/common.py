@@ -110,8 +110,11 @@ def on_interrupt(fallback: str):
 
 def _layout_option(multiple: bool = False, default: str | None = None):
     """``--layout NAME|PATH`` (required unless it has a default; ``multiple``: repeatable)."""
+    # Click >= 8.3 takes an explicit ``default=None`` as a value that satisfies ``required``: pass
+    # a default only when there is one.
+    extra = {} if default is None else {"default": default, "show_default": True}
     return click.option(
-        "--layout", "layout", required=default is None, default=default, show_default=default is not None,
+        "--layout", "layout", required=default is None, **extra,
         multiple=multiple, metavar="NAME|PATH",
         help="Layout name (looked up in ./layouts) or path to a layout YAML file"
         + (" (repeat for several)." if multiple else "."),
