@@ -6,7 +6,12 @@ import numpy as np
 import pytest
 
 from marinabench.sensors import build_sensors
-from marinabench.sim_kernels import belief_mass_kernel, missed_pd_kernel, sense_kernel, sensing_table
+from marinabench.sim_kernels import (
+    belief_mass_kernel,
+    missed_pd_kernel,
+    sense_kernel,
+    sensing_table,
+)
 
 
 @pytest.fixture(scope="module")
