@@ -1,8 +1,9 @@
 """Benchmarks of the environment and of the selectors (commands that print numbers, not tests).
 
 ``marinabench bench env``: env-steps/s of :class:`MarinaVecEnv` with random actions at
-n = 1, 10, 50, and the same 50 episodes stepped one at a time as separate :class:`MarinaEnv`;
-everything included (sensors, filter, features, reward, bootstraps and auto-resets).
+n = 1, 10, 50 (with ``--workers N``, also :class:`MarinaWorkerVecEnv` at n = 50), and the same 50
+episodes stepped one at a time as separate :class:`MarinaEnv`; everything included (sensors,
+filter, features, reward, bootstraps and auto-resets).
 
 ``marinabench bench selectors``: wall time per decision step of each selector, batched over
 50 episodes of the test split, split into selection and the rest of the step.
@@ -27,27 +28,64 @@ def peak_rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
+def _vec_rate(vec, steps: int, rng) -> float:
+    """Env-steps/s of one timed block of ``steps`` random-action vec-steps."""
+    n = vec.num_envs
+    start = time.perf_counter()
+    for _ in range(steps):
+        vec.step(rng.integers(0, vec.action_space.n, n))
+    return n * steps / (time.perf_counter() - start)
+
+
+def _warm(vec, rng, seed: int) -> None:
+    vec.seed(seed)
+    vec.reset()
+    for _ in range(20):  # JIT warm-up
+        vec.step(rng.integers(0, vec.action_space.n, vec.num_envs))
+
+
+def _workers_peak_rss_mb(vec) -> float:
+    """Sum of the worker processes' peak resident memory (VmHWM), MB."""
+    total = 0.0
+    for p in vec._procs:
+        with open(f"/proc/{p.pid}/status") as fh:
+            total += next(int(line.split()[1]) for line in fh if line.startswith("VmHWM:")) / 1024.0
+    return total
+
+
 def bench_env(routes: str, layout: str = "nominal", split: str = "train", steps: int = 400, repeats: int = 3,
-              sizes=(1, 10, 50), seed: int = 0) -> list[dict]:
-    """Median env-steps/s over ``repeats`` blocks of ``steps`` vec-steps for each size, and the loop."""
-    from .env import MarinaEnv, MarinaVecEnv
+              sizes=(1, 10, 50), seed: int = 0, workers: int = 1) -> list[dict]:
+    """Median env-steps/s over ``repeats`` blocks of ``steps`` vec-steps for each size, and the loop.
+
+    With ``workers`` > 1, also :class:`MarinaWorkerVecEnv` at the largest size, its blocks
+    interleaved with the in-process env's (the same machine load for both); its row adds the
+    workers' start-up seconds, the IPC round trip per vec-step (µs, no simulation) and the
+    workers' peak RSS (the in-process rows give this process's).
+    """
+    from .env import MarinaEnv, MarinaVecEnv, MarinaWorkerVecEnv
 
     rng = np.random.default_rng(seed)
     rows = []
     for n in sizes:
         vec = MarinaVecEnv(n, layout=layout, routes=routes, split=split)
-        vec.seed(seed)
-        vec.reset()
-        for _ in range(20):  # JIT warm-up
-            vec.step(rng.integers(0, vec.action_space.n, n))
-        rates = []
+        _warm(vec, rng, seed)
+        par = None
+        if workers > 1 and n == max(sizes):
+            par = MarinaWorkerVecEnv(n, layout=layout, routes=routes, split=split, n_workers=workers)
+            _warm(par, rng, seed)
+        rates, par_rates = [], []
         for _ in range(repeats):
-            start = time.perf_counter()
-            for _ in range(steps):
-                vec.step(rng.integers(0, vec.action_space.n, n))
-            rates.append(n * steps / (time.perf_counter() - start))
+            rates.append(_vec_rate(vec, steps, rng))
+            if par is not None:
+                par_rates.append(_vec_rate(par, steps, rng))
         rows.append({"mode": "MarinaVecEnv", "n_envs": n, "env_steps_per_s": float(np.median(rates)),
                      "peak_rss_mb": peak_rss_mb()})
+        if par is not None:
+            ipc_s = par.ipc_round_trip_s()
+            rows.append({"mode": f"MarinaWorkerVecEnv x{workers}", "n_envs": n, "workers": workers,
+                         "env_steps_per_s": float(np.median(par_rates)), "peak_rss_mb": _workers_peak_rss_mb(par),
+                         "start_s": par.start_s, "ipc_us": ipc_s * 1e6})
+            par.close()
     n = max(sizes)
     envs = [MarinaEnv(layout=layout, routes=routes, split=split) for _ in range(n)]
     for i, e in enumerate(envs):

@@ -193,11 +193,11 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
     from .env import MarinaVecEnv
-    from .train import _callbacks, make_ppo
+    from .train import _callbacks, make_ppo, make_training_env
 
     t0 = time.perf_counter()
     torch.set_num_threads(cfg.torch_threads)  # as train does; the callbacks set them per phase
-    raw = MarinaVecEnv(cfg.n_envs, layout=layout, routes=routes, split="train", config=sim_config)
+    raw = make_training_env(cfg, layout, routes, sim_config)
     venv = VecMonitor(raw)
     venv.seed(seed)
     norm = VecNormalize(venv, norm_obs=cfg.normalize_obs, norm_reward=False, clip_obs=cfg.clip_obs, gamma=cfg.gamma)
@@ -209,14 +209,34 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
         state = {"next_eval": float("inf"), "quiet": True}  # no validation rollouts in the bench
         callbacks = _callbacks(cfg, None, None, state)
         startup = time.perf_counter() - t0
-        with instrument_simulation(prof, raw):
-            wall0, cpu0 = time.perf_counter(), time.process_time()
+        if isinstance(raw, MarinaVecEnv):
+            timers = instrument_simulation(prof, raw)
+        else:  # the simulation runs in the workers: only the parent's wait for them can be timed
+            prof.wrap_method(raw, "step_wait", "env step")
+            prof.wrap_method(raw, "reset", "env reset")
+            timers = contextlib.nullcontext()
+        with timers:
+            wall0, cpu0, wcpu0 = time.perf_counter(), time.process_time(), _workers_cpu_s(raw)
             model.learn(total_timesteps=rollouts * cfg.n_steps * cfg.n_envs, callback=callbacks,
                         tb_log_name="bench", progress_bar=False)
             wall, cpu = time.perf_counter() - wall0, time.process_time() - cpu0
-    return {"prof": prof, "policy_digest": policy_digest(model), "wall_s": wall, "cpu_s": cpu, "startup_s": startup, "timesteps": int(model.num_timesteps),
+            workers_cpu = _workers_cpu_s(raw) - wcpu0
+    raw.close()
+    return {"prof": prof, "workers_cpu_s": workers_cpu, "policy_digest": policy_digest(model), "wall_s": wall, "cpu_s": cpu, "startup_s": startup, "timesteps": int(model.num_timesteps),
             "gradient_steps": counts["gradient_steps"], "max_gradient_steps":
             rollouts * cfg.n_epochs * -(-cfg.n_steps * cfg.n_envs // cfg.batch_size)}
+
+
+def _workers_cpu_s(venv) -> float:
+    """CPU seconds (user + system) the env's worker processes used so far; 0 without workers."""
+    import os
+
+    total = 0
+    for p in getattr(venv, "_procs", ()):
+        with open(f"/proc/{p.pid}/stat") as fh:
+            fields = fh.read().rsplit(")", 1)[1].split()
+        total += int(fields[11]) + int(fields[12])  # utime, stime (fields 14, 15 of proc(5))
+    return total / os.sysconf("SC_CLK_TCK")
 
 
 def policy_digest(model) -> str:
@@ -245,13 +265,14 @@ def _warm_up(layout: str, routes: str, sim_config) -> None:
 def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config: str = "paper",
                 n_envs: int | None = None, n_steps: int | None = None, rollouts: int = 2, repeats: int = 1,
                 torch_threads: int | None = None, collect_threads: int | None = None, tracker_parallel: bool = False,
-                seed: int = 0) -> dict:
+                seed: int = 0, env_workers: int | None = None) -> dict:
     """Time ``repeats`` fresh short PPO runs; returns the runs and the one with the median wall time.
 
     ``n_envs``/``n_steps``/``torch_threads`` (the update's) default to the preset's; the batch size
     is clipped to one rollout when ``n_steps × n_envs`` is smaller. ``collect_threads`` (torch
     threads while collecting) defaults to the preset's ``collect_torch_threads``, or to
-    ``torch_threads`` when that is given.
+    ``torch_threads`` when that is given. ``env_workers`` (processes the envs are split over)
+    defaults to the preset's; with workers the simulation is one number (see :func:`format_profile`).
     """
     from .simulation import SimConfig
     from .tracker import TrackerConfig
@@ -259,7 +280,8 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
 
     cfg = load_train_config(config)
     cfg = dataclasses.replace(cfg, n_envs=n_envs or cfg.n_envs, n_steps=n_steps or cfg.n_steps,
-                              torch_threads=torch_threads or cfg.torch_threads)
+                              torch_threads=torch_threads or cfg.torch_threads,
+                              env_workers=env_workers or cfg.env_workers)
     cfg = dataclasses.replace(cfg, collect_torch_threads=collect_threads or (
         cfg.torch_threads if torch_threads else cfg.collect_torch_threads))
     cfg = dataclasses.replace(cfg, batch_size=min(cfg.batch_size, cfg.n_steps * cfg.n_envs),
@@ -310,7 +332,7 @@ def format_profile(result: dict) -> str:
         f"{cfg.n_epochs} epochs, target_kl {cfg.target_kl}; net pi {list(cfg.net_arch.pi)} vf "
         f"{list(cfg.net_arch.vf)} {cfg.activation}",
         f"threads: torch {result['collect_threads']} in collection, {cfg.torch_threads} in the update; "
-        f"tracker parallel kernels {'on' if result['tracker_parallel'] else 'off'}",
+        f"tracker parallel kernels {'on' if result['tracker_parallel'] else 'off'}; env workers {cfg.env_workers}",
         f"not in the wall time: warm-up {result['warm_up_s']:.1f} s (world, splits, numba kernels), then per run "
         f"{run['startup_s']:.2f} s (env, model); gradient steps {run['gradient_steps']} of at most "
         f"{run['max_gradient_steps']}; final policy digest {run['policy_digest']}"
@@ -337,6 +359,16 @@ def format_profile(result: dict) -> str:
         f"simulation only {s['sim_steps_per_s']:,.0f} env-steps/s; process CPU {s['cpu_pct']:.0f} % "
         f"(200 % = two cores busy)",
         "",
+    ]
+    if cfg.env_workers > 1:
+        lines += [
+            f"simulation in {cfg.env_workers} worker processes: the part above is this process's wall time in "
+            "step_wait and reset (waiting for the workers, IPC included); its CPU % and the process CPU are "
+            f"this process's only; the workers used {run['workers_cpu_s']:.2f} s CPU "
+            f"({100 * run['workers_cpu_s'] / wall:.0f} % of wall). No simulation split with workers.",
+        ]
+        return "\n".join(lines)
+    lines += [
         f"{'simulation split (seconds)':<44}{'step':>7}{'re-boot':>8}{'ep start':>9}{'total':>8}{'% sim':>7}"
         f"{'CPU %':>7}",
     ]

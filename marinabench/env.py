@@ -1,10 +1,19 @@
-"""Gymnasium environment ``marinabench/Marina-v0`` and its batched SB3 vector env.
+"""Gymnasium environment ``marinabench/Marina-v0``, its batched SB3 vector env and a multi-process one.
 
-Both drive :class:`marinabench.simulation.Simulation` (B = 1 and B = n_envs): one code path.
+All drive :class:`marinabench.simulation.Simulation` (B = 1 and B = n_envs): one code path.
+:class:`MarinaWorkerVecEnv` splits the slots of a :class:`MarinaVecEnv` over worker processes.
 """
 
 from __future__ import annotations
 
+import contextlib
+import multiprocessing as mp
+import os
+import pickle
+import sys
+import time
+import traceback
+import weakref
 from pathlib import Path
 from typing import Any
 
@@ -16,6 +25,7 @@ from stable_baselines3.common.vec_env import VecEnv
 from . import ENV_ID as ENV_ID  # re-exported; registered on package import (__init__.py)
 from .features import feature_names
 from .geo import World, cached_world
+from .procs import STOP_TIMEOUT_S, ignore_sigint, sigint_ignored
 from .routes import cached_split
 from .simulation import Episode, SimConfig, Simulation
 
@@ -266,3 +276,303 @@ class MarinaVecEnv(VecEnv):
             return [indices]
         return indices
 
+
+
+# ----------------------------------------------------------------------------- worker processes
+WORKER_START_METHOD = "forkserver"
+"""Start method of :class:`MarinaWorkerVecEnv`'s workers: never a fork of the parent, which holds
+torch/OpenMP threads. The fork server (one per process, started at the first worker env) is a
+fresh single-threaded interpreter that imports this module once (:data:`WORKER_PRELOAD`); each
+worker is a fork of it, so a second env's workers skip the imports (torch via SB3: seconds)."""
+
+WORKER_PRELOAD = ["marinabench.env"]
+"""Modules the fork server imports before forking workers."""
+
+WORKER_THREAD_VARS = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS", "NUMBA_NUM_THREADS")
+"""Set to 1 in the fork server's environment (so in every worker's, before any import): the workers
+share the cores, none starts a thread pool. The fork server also starts with Ctrl-C ignored."""
+
+
+class EnvWorkerError(RuntimeError):
+    """A :class:`MarinaWorkerVecEnv` worker process ended without answering."""
+
+
+@contextlib.contextmanager
+def _worker_environ():
+    """:data:`WORKER_THREAD_VARS` = 1 in ``os.environ`` (inherited by a fork server started inside),
+    restored on exit."""
+    saved = {k: os.environ.get(k) for k in WORKER_THREAD_VARS}
+    os.environ.update({k: "1" for k in WORKER_THREAD_VARS})
+    try:
+        yield
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
+def _error_reply(exc: BaseException) -> tuple:
+    """``("error", (exception, worker traceback))``; one that does not pickle becomes a RuntimeError."""
+    tb = traceback.format_exc()
+    try:
+        pickle.loads(pickle.dumps(exc))
+    except Exception:
+        exc = RuntimeError(f"{type(exc).__name__}: {exc}")
+    return ("error", (exc, tb))
+
+
+def _worker_main(conn, n_envs: int, env_kwargs: dict) -> None:
+    """A worker process: one :class:`MarinaVecEnv` of ``n_envs`` slots, one reply per request.
+
+    Requests on ``conn`` are ``(command, data)``; replies ``("ok", result)`` or
+    ``("error", (exception, traceback))``.
+    Ends on ``"close"`` or when the parent's end of the pipe closes (the parent exited).
+    """
+    ignore_sigint()  # Ctrl-C is the parent's to handle (also ignored when the fork server started)
+    if "torch" in sys.modules:  # in case a fork server started elsewhere lacks WORKER_THREAD_VARS
+        sys.modules["torch"].set_num_threads(1)
+    try:
+        warm = MarinaVecEnv(min(n_envs, 2), **env_kwargs)  # numba kernels loaded now, not in the first reset
+        warm.seed(0)
+        warm.reset()
+        for a in range(10):
+            warm.step(np.full(warm.num_envs, a % warm.action_space.n))
+        env = MarinaVecEnv(n_envs, **env_kwargs)  # world and routes are cached: a fresh env is cheap
+        reply = ("ok", (env.observation_space, env.action_space))
+    except Exception as exc:
+        env, reply = None, _error_reply(exc)
+    last_step = None
+    while True:
+        try:
+            conn.send(reply)
+        except (BrokenPipeError, ConnectionResetError):
+            return
+        except Exception as exc:  # a result that does not pickle
+            reply = _error_reply(exc)
+            continue
+        if env is None:
+            return
+        try:
+            cmd, data = conn.recv()
+        except (EOFError, OSError):
+            return
+        try:
+            if cmd == "step":
+                env.step_async(data)
+                result = last_step = env.step_wait()
+            elif cmd == "reset":
+                env._seeds, env._options = list(data[0]), list(data[1])
+                result = env.reset()
+            elif cmd == "get_attr":
+                result = getattr(env, data)
+            elif cmd == "set_attr":
+                result = setattr(env, *data)
+            elif cmd == "echo":  # the IPC probe: the last step's results again, no simulation
+                result = last_step
+            elif cmd == "close":
+                return
+            else:
+                raise ValueError(f"unknown worker command {cmd!r}")
+            reply = ("ok", result)
+        except Exception as exc:
+            reply = _error_reply(exc)
+
+
+def _stop_workers(procs: list, conns: list, timeout_s: float = STOP_TIMEOUT_S) -> None:
+    """Ask the workers to end, wait up to ``timeout_s``, then terminate (and kill) those left."""
+    with sigint_ignored():  # a Ctrl-C must not interrupt the cleanup half-way
+        for conn in conns:
+            with contextlib.suppress(OSError, ValueError):
+                conn.send(("close", None))
+        deadline = time.monotonic() + timeout_s
+        for p in procs:
+            p.join(max(deadline - time.monotonic(), 0.0))
+        for p in procs:
+            if p.is_alive():
+                p.terminate()
+                p.join(1.0)
+            if p.is_alive():
+                p.kill()
+                p.join(1.0)
+        for conn in conns:
+            conn.close()
+
+
+class MarinaWorkerVecEnv(VecEnv):
+    """:class:`MarinaVecEnv`'s ``n_envs`` slots split over ``n_workers`` processes that step concurrently.
+
+    Worker ``w`` holds a :class:`MarinaVecEnv` of a contiguous share of the slots (``bounds[w]`` to
+    ``bounds[w + 1]``; 25 + 25 for 50 slots on 2 workers). Same semantics as
+    :class:`MarinaVecEnv` — seeds ``seed + i`` per env at the next reset, automatic reset with
+    ``info["terminal_observation"]`` — and, given the same seeds, bit-identical observations,
+    rewards, dones and terminal observations (tested): every slot's episode is independent and keyed.
+
+    One message per worker per step: the actions are sent to every worker in :meth:`step_async`,
+    the results received in :meth:`step_wait`. Workers come from a fork server (see
+    :data:`WORKER_START_METHOD`), run one thread each (:data:`WORKER_THREAD_VARS`) and ignore
+    Ctrl-C; :meth:`close` ends them, and so do interpreter exit, a Ctrl-C inside a call and a
+    failed worker. A worker's exception is raised here with a note naming the worker, its slots
+    and its traceback; a worker that dies raises :class:`EnvWorkerError`. Either closes the env,
+    except an error of ``get_attr``/``set_attr``. As with spawned processes, a worker imports the
+    main script: a script that builds this env must guard its entry point
+    (``if __name__ == "__main__":``).
+
+    ``get_attr``/``set_attr`` reach the workers' :class:`MarinaVecEnv` objects: ``get_attr`` gives,
+    per index, the value in the worker holding that slot; ``set_attr`` sets it in every worker
+    holding one of the indices (all when ``indices`` is None).
+    """
+
+    def __init__(self, n_envs: int, layout: str = "nominal", routes: str | Path = "routes/nominal",
+                 split: str = "train", config: SimConfig | None = None, n_workers: int = 2):
+        if not 1 <= n_workers <= n_envs:
+            raise ValueError(f"n_workers must be in [1, n_envs = {n_envs}], got {n_workers}")
+        sizes = [n_envs // n_workers + (w < n_envs % n_workers) for w in range(n_workers)]
+        self.bounds = np.concatenate([[0], np.cumsum(sizes)]).astype(int)
+        """Worker ``w`` holds the slots ``bounds[w]`` to ``bounds[w + 1] - 1``."""
+        self.n_workers = n_workers
+        self._procs: list = []
+        self._conns: list = []
+        self._closed = False
+        self._stepping = False
+        self._finalizer = weakref.finalize(self, _stop_workers, self._procs, self._conns)
+        kwargs = {"layout": str(layout), "routes": str(routes), "split": split, "config": config}
+        ctx = mp.get_context(WORKER_START_METHOD)
+        ctx.set_forkserver_preload(WORKER_PRELOAD)  # used when this process's fork server starts
+        start = time.perf_counter()
+        with _worker_environ(), sigint_ignored():  # both inherited by a fork server started here
+            for w, size in enumerate(sizes):
+                conn, child = ctx.Pipe()
+                proc = ctx.Process(target=_worker_main, args=(child, size, kwargs), name=f"marina-env-worker-{w}",
+                                   daemon=True)
+                proc.start()
+                child.close()  # the parent keeps only its end: a worker's death reads as EOF here
+                self._procs.append(proc)
+                self._conns.append(conn)
+        obs_space, act_space = self._receive("start", range(n_workers))[0]
+        self.start_s = time.perf_counter() - start
+        """Seconds from starting the workers to every worker's env built and its numba kernels loaded
+        (world, routes, a 10-step warm-up; the imports too when this started the fork server)."""
+        self.render_mode = None
+        super().__init__(n_envs, obs_space, act_space)
+
+    # ----------------------------------------------------------------- messages
+    def _slots(self, w: int) -> str:
+        return f"worker {w} (envs {self.bounds[w]}-{self.bounds[w + 1] - 1})"
+
+    def _check_open(self) -> None:
+        if self._closed:
+            raise EnvWorkerError("MarinaWorkerVecEnv is closed (after close() or a failed worker)")
+
+    def _send(self, cmd: str, data: dict[int, Any]) -> list[int]:
+        """Send ``data[w]`` to each worker ``w`` first (they work concurrently); the workers sent to."""
+        self._check_open()
+        sent = []
+        try:
+            for w, d in data.items():
+                try:
+                    self._conns[w].send((cmd, d))
+                except (BrokenPipeError, ConnectionResetError):
+                    pass  # dead worker: its recv below reads EOF
+                sent.append(w)
+        except BaseException:  # e.g. Ctrl-C between two sends: the pipes are out of step
+            self.close()
+            raise
+        return sent
+
+    def _receive(self, cmd: str, workers) -> list:
+        """One reply from each of ``workers`` (all drained first), in order; raises the first failure."""
+        replies = []
+        try:
+            for w in workers:
+                try:
+                    replies.append((w, *self._conns[w].recv()))
+                except (EOFError, OSError):
+                    replies.append((w, "died", None))
+        except BaseException:  # Ctrl-C inside a call: replies are left unread, the env cannot go on
+            self.close()
+            raise
+        for w, status, payload in replies:
+            if status == "ok":
+                continue
+            keep_open = cmd in ("get_attr", "set_attr") and status == "error"
+            if not keep_open:
+                self.close()
+            if status == "died":
+                code = self._procs[w].exitcode
+                raise EnvWorkerError(f"MarinaWorkerVecEnv {self._slots(w)} exited unexpectedly during {cmd} "
+                                     f"(exit code {code})")
+            exc, tb = payload
+            exc.add_note(f"raised in MarinaWorkerVecEnv {self._slots(w)} during {cmd}"
+                         f"{'' if keep_open else '; the env is closed'}; the worker's traceback:\n{tb.rstrip()}")
+            raise exc
+        return [payload for _, _, payload in replies]
+
+    def _request(self, cmd: str, data: dict[int, Any]) -> list:
+        return self._receive(cmd, self._send(cmd, data))
+
+    def _worker_of(self, i: int) -> int:
+        return int(np.searchsorted(self.bounds, i, side="right") - 1)
+
+    # ----------------------------------------------------------------- VecEnv API
+    def reset(self):
+        b = self.bounds
+        data = {w: (self._seeds[b[w]:b[w + 1]], self._options[b[w]:b[w + 1]]) for w in range(self.n_workers)}
+        obs = np.concatenate(self._request("reset", data))
+        self._reset_seeds()
+        self._reset_options()
+        return obs
+
+    def step_async(self, actions) -> None:
+        actions = np.asarray(actions).reshape(self.num_envs)
+        b = self.bounds
+        self._pending = self._send("step", {w: actions[b[w]:b[w + 1]] for w in range(self.n_workers)})
+
+    def step_wait(self):
+        outs = self._receive("step", self._pending)
+        obs = np.concatenate([o[0] for o in outs])
+        rewards = np.concatenate([o[1] for o in outs])
+        dones = np.concatenate([o[2] for o in outs])
+        infos = [info for o in outs for info in o[3]]
+        return obs, rewards, dones, infos
+
+    def ipc_round_trip_s(self, repeats: int = 200) -> float:
+        """Median seconds of one vec-step's messages without the simulation (the actions out, the last
+        step's results back, every worker): the IPC overhead per step. Call after a step."""
+        actions = np.zeros(self.num_envs, np.int64)
+        b = self.bounds
+        times = []
+        for _ in range(repeats):
+            start = time.perf_counter()
+            self._request("echo", {w: actions[b[w]:b[w + 1]] for w in range(self.n_workers)})
+            times.append(time.perf_counter() - start)
+        return float(np.median(times))
+
+    def close(self) -> None:
+        """End the workers (idempotent; bounded: about ``STOP_TIMEOUT_S`` at most)."""
+        self._closed = True
+        self._finalizer()
+
+    def get_attr(self, attr_name: str, indices=None) -> list[Any]:
+        idx = [int(i) for i in self._get_indices(indices)]
+        workers = sorted({self._worker_of(i) for i in idx})
+        values = dict(zip(workers, self._request("get_attr", {w: attr_name for w in workers})))
+        return [values[self._worker_of(i)] for i in idx]
+
+    def set_attr(self, attr_name: str, value: Any, indices=None) -> None:
+        workers = sorted({self._worker_of(int(i)) for i in self._get_indices(indices)})
+        self._request("set_attr", {w: (attr_name, value) for w in workers})
+
+    def env_method(self, method_name: str, *method_args, indices=None, **method_kwargs) -> list[Any]:
+        raise NotImplementedError("MarinaWorkerVecEnv has no per-env objects; call methods on the vec env")
+
+    def env_is_wrapped(self, wrapper_class, indices=None) -> list[bool]:
+        return [False for _ in self._get_indices(indices)]
+
+    def _get_indices(self, indices):
+        if indices is None:
+            return range(self.num_envs)
+        if isinstance(indices, int):
+            return [indices]
+        return indices

@@ -59,6 +59,10 @@ class TrainConfig:
     """Environment steps (decisions) in all."""
     n_envs: int = 50
     """Parallel environments, stepped as one batch."""
+    env_workers: int = 1
+    """Processes the ``n_envs`` environments are split over (contiguous shares, stepped concurrently:
+    :class:`~marinabench.env.MarinaWorkerVecEnv`); 1 = in this process. A speed setting: results are
+    identical for any value (every environment's episode is independent and keyed; tested)."""
     learning_rate: LinearSchedule = field(default_factory=lambda: LinearSchedule(1e-3, 5e-5))
     """Adam step size, linear over training."""
     ent_coef: LinearSchedule = field(default_factory=lambda: LinearSchedule(2e-2, 2e-3))
@@ -107,9 +111,10 @@ class TrainConfig:
     """torch device."""
 
     def validate(self) -> None:
-        for name in ("total_timesteps", "n_envs", "n_steps", "batch_size", "n_epochs", "eval_every_steps",
-                     "eval_routes", "torch_threads", "collect_torch_threads"):
+        for name in ("total_timesteps", "n_envs", "env_workers", "n_steps", "batch_size", "n_epochs",
+                     "eval_every_steps", "eval_routes", "torch_threads", "collect_torch_threads"):
             check(getattr(self, name) > 0, name, "must be > 0")
+        check(self.env_workers <= self.n_envs, "env_workers", "must be <= n_envs")
         check(0 < self.gamma <= 1, "gamma", "must be in (0, 1]")
         check(0 <= self.gae_lambda <= 1, "gae_lambda", "must be in [0, 1]")
         check(self.activation in ("tanh", "relu"), "activation", "must be 'tanh' or 'relu'")
@@ -283,6 +288,17 @@ def make_ppo(cfg: TrainConfig, env, seed: int, tensorboard_log: str | None = Non
     )
 
 
+def make_training_env(cfg: TrainConfig, layout: str, routes: str, config=None):
+    """The training vec env of ``cfg.n_envs`` train-split episodes: in this process, or split over
+    ``cfg.env_workers`` worker processes (same trajectories). ``config``: a :class:`SimConfig`."""
+    from .env import MarinaVecEnv, MarinaWorkerVecEnv
+
+    kwargs = {"layout": layout, "routes": routes, "split": "train", "config": config}
+    if cfg.env_workers > 1:
+        return MarinaWorkerVecEnv(cfg.n_envs, n_workers=cfg.env_workers, **kwargs)
+    return MarinaVecEnv(cfg.n_envs, **kwargs)
+
+
 # ----------------------------------------------------------------------------- entry point
 def train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int = 0, resume: bool = False,
           overwrite: bool = False, quiet: bool = False) -> dict:
@@ -305,7 +321,6 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     import torch
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
-    from .env import MarinaVecEnv
     from .geo import World
     from .io import LOCK_NAME, Interrupted, atomic_write_bytes, atomic_write_json, run_metadata
     from .procs import sigint_ignored
@@ -339,7 +354,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     full_config = {"layout": str(layout), "routes": str(routes), "seed": int(seed), "sim_version": SIM_VERSION,
                    "train": to_mapping(cfg)}
     atomic_write_bytes(cfg_path, yaml.safe_dump(full_config, sort_keys=False).encode())
-    venv = VecMonitor(MarinaVecEnv(cfg.n_envs, layout=str(world.source), routes=str(routes), split="train"))
+    venv = VecMonitor(make_training_env(cfg, str(world.source), str(routes)))
     state = {"next_eval": cfg.eval_every_steps, "quiet": quiet}
     if resume:
         state.update(json.loads((out / "state.json").read_text()))
@@ -376,6 +391,8 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
             raise Interrupted(f"interrupted at {seen} steps; checkpoint at {model.num_timesteps} steps (the last "
                               f"update) saved to {out}/last_model.zip; rerun the same command with --resume "
                               "to continue") from None
+        finally:
+            venv.close()  # ends the env's worker processes, if any (validation does not use the env)
     wall = time.perf_counter() - start
     if state.get("last_timesteps") != model.num_timesteps:
         torch.set_num_threads(cfg.collect_torch_threads)
@@ -387,4 +404,5 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     return state
 
 
-__all__ = ["FieldError", "LinearSchedule", "TrainConfig", "load_train_config", "make_ppo", "train"]
+__all__ = ["FieldError", "LinearSchedule", "TrainConfig", "load_train_config", "make_ppo", "make_training_env",
+           "train"]

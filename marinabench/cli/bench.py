@@ -61,24 +61,32 @@ def bench_consistency_cmd(layout, n, seed):
               help="Route folder the timed episodes come from.")
 @click.option("--steps", type=click.IntRange(min=10), default=400, show_default=True, help="Vec-steps per timed block.")
 @click.option("--repeats", type=click.IntRange(min=1), default=3, show_default=True, help="Timed repeats (median).")
+@click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Also time MarinaWorkerVecEnv at n = 50 over this many worker processes (blocks interleaved "
+                   "with the in-process env's).")
 @translate_errors
-def bench_env_cmd(layout, routes_dir, steps, repeats):
+def bench_env_cmd(layout, routes_dir, steps, repeats, workers):
     """Env-steps/s of MarinaVecEnv (n = 1, 10, 50) and of 50 MarinaEnv stepped one at a time.
 
     \b
     Example:
-      marinabench bench env --routes routes/nominal
+      marinabench bench env --routes routes/nominal --workers 2
     """
     from ..bench_env import bench_env, header
 
     click.echo(header())
-    rows = bench_env(routes_dir, layout=layout, steps=steps, repeats=repeats)
+    rows = bench_env(routes_dir, layout=layout, steps=steps, repeats=repeats, workers=workers)
     click.echo(f"{'mode':<26}{'n_envs':>7}{'env-steps/s':>14}{'peak RSS MB':>13}")
     for r in rows:
         click.echo(f"{r['mode']:<26}{r['n_envs']:>7}{r['env_steps_per_s']:>14.0f}{r['peak_rss_mb']:>13.0f}")
     vec50 = next(r for r in rows if r["mode"] == "MarinaVecEnv" and r["n_envs"] == 50)
     loop = rows[-1]
     click.echo(f"batched (50) vs one at a time: {vec50['env_steps_per_s'] / loop['env_steps_per_s']:.1f}x")
+    par = next((r for r in rows if "workers" in r), None)
+    if par:
+        click.echo(f"{par['workers']} workers vs in-process (50): {par['env_steps_per_s'] / vec50['env_steps_per_s']:.2f}x; "
+                   f"worker start-up {par['start_s']:.1f} s; IPC {par['ipc_us']:.0f} µs per vec-step (messages only, "
+                   f"no simulation); peak RSS of the {par['workers']} workers together")
 
 
 @bench.command("selectors")
@@ -175,10 +183,13 @@ def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, eig_draws, ou
                    "collect_torch_threads, or --torch-threads when given).")
 @click.option("--tracker-parallel", is_flag=True,
               help="Run the tracker's numba-parallel kernels (TrackerConfig.parallel) in the training env.")
+@click.option("--env-workers", type=click.IntRange(min=1), default=None,
+              help="Processes the envs are split over (default: the preset's env_workers); with more than 1 the "
+                   "simulation is timed as one number (the wait for the workers), without its split.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of PPO and the training envs.")
 @translate_errors
 def bench_train_cmd(layout, routes_dir, config, n_envs, n_steps, rollouts, repeats, torch_threads, collect_threads,
-                    tracker_parallel, seed):
+                    tracker_parallel, env_workers, seed):
     """Steps/s of a short PPO training, split into simulation, policy inference, PPO update, other.
 
     Builds the run as `marinabench train` does (no validation, no checkpoints), times
@@ -198,12 +209,13 @@ def bench_train_cmd(layout, routes_dir, config, n_envs, n_steps, rollouts, repea
     try:
         result = bench_train(layout=layout, routes=routes_dir, config=config, n_envs=n_envs, n_steps=n_steps,
                              rollouts=rollouts, repeats=repeats, torch_threads=torch_threads,
-                             collect_threads=collect_threads, tracker_parallel=tracker_parallel, seed=seed)
+                             collect_threads=collect_threads, tracker_parallel=tracker_parallel, seed=seed,
+                             env_workers=env_workers)
     except FieldError as exc:  # from an override
         raise InputError(f"training config: {exc}") from None
     cfg = result["cfg"]
     click.echo(f"command: marinabench bench train --layout {layout} --routes {routes_dir} --config {config} "
                f"--n-envs {cfg.n_envs} --n-steps {cfg.n_steps} --rollouts {rollouts} --repeats {repeats} "
                f"--torch-threads {cfg.torch_threads} --collect-threads {result['collect_threads']}"
-               f"{' --tracker-parallel' if tracker_parallel else ''} --seed {seed}")
+               f"{' --tracker-parallel' if tracker_parallel else ''} --env-workers {cfg.env_workers} --seed {seed}")
     click.echo(format_profile(result))
