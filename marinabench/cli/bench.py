@@ -84,9 +84,10 @@ def bench_env_cmd(layout, routes_dir, steps, repeats, workers):
     click.echo(f"batched (50) vs one at a time: {vec50['env_steps_per_s'] / loop['env_steps_per_s']:.1f}x")
     par = next((r for r in rows if "workers" in r), None)
     if par:
-        click.echo(f"{par['workers']} workers vs in-process (50): {par['env_steps_per_s'] / vec50['env_steps_per_s']:.2f}x; "
-                   f"worker start-up {par['start_s']:.1f} s; IPC {par['ipc_us']:.0f} µs per vec-step (messages only, "
-                   f"no simulation); peak RSS of the {par['workers']} workers together")
+        ratio = par["env_steps_per_s"] / vec50["env_steps_per_s"]
+        click.echo(f"{par['workers']} workers vs in-process (50): {ratio:.2f}x; worker start-up {par['start_s']:.1f} s; "
+                   f"IPC {par['ipc_us']:.0f} µs per vec-step (messages only, no simulation); the workers' row gives "
+                   "their peak RSS together")
 
 
 @bench.command("selectors")
