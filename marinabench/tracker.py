@@ -469,7 +469,7 @@ class StepResult:
 # =================================================================================================
 # Numba row kernels (one episode each; the batched kernels loop over rows)
 # =================================================================================================
-_JIT = {"cache": True, "error_model": "numpy"}
+_JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 _JIT_INLINE = {"cache": True, "error_model": "numpy", "inline": "always"}
 
 
