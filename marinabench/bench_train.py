@@ -20,6 +20,13 @@ conversion, info buffer), which has no method to time. Each part is exclusive (a
 timers are subtracted), so the parts plus the residual are the wall time and a negative residual
 would mean double counting.
 
+Pipelined (``pipeline=True``, :class:`~marinabench.ppo_pipeline.PipelinedPPO`): the parts are the
+main thread's, and its **PPO update** part is the time it waits for the update thread (at each
+rollout's end, and the whole last update); the update's own wall and CPU time (the update
+thread's) and the overlap achieved (its wall minus the wait) are reported beside them. Per-part
+CPU % is then the main thread's CPU (``time.thread_time``; threads it starts, e.g. the
+tracker's parallel kernels, not counted); the overall CPU % is still the process's.
+
 The timers wrap methods *on the instances* of this run (and, for the duration of the run only,
 ``marinabench.tracker.update_step``); no class is changed, so other processes and an
 uninstrumented simulator pay nothing. Each timer costs ~1 µs per call (a few per vector step).
@@ -51,7 +58,7 @@ _PART_OF = {
     "update bookkeeping": "simulation", "observation": "simulation", "bootstrap": "simulation",
     "episode start": "simulation",
     "policy forward": "policy inference", "value forward": "policy inference",
-    "PPO train()": "PPO update",
+    "PPO train()": "PPO update", "update wait": "PPO update",
     "VecNormalize+VecMonitor": "other", "rollout buffer": "other", "callbacks": "other",
     "log dump": "other", "learn setup": "other",
 }
@@ -74,7 +81,9 @@ _OTHER_ROWS = ("VecNormalize+VecMonitor", "rollout buffer", "callbacks", "log du
 class Profiler:
     """Exclusive wall and CPU seconds per call path of named timers (nested timers subtracted)."""
 
-    def __init__(self) -> None:
+    def __init__(self, cpu_clock=time.process_time) -> None:
+        self.cpu_clock = cpu_clock
+        """CPU seconds clock: the process's (default) or ``time.thread_time`` (the timed thread's)."""
         self.wall: dict[tuple[str, ...], float] = defaultdict(float)
         self.cpu: dict[tuple[str, ...], float] = defaultdict(float)
         self.calls: dict[tuple[str, ...], int] = defaultdict(int)
@@ -85,13 +94,13 @@ class Profiler:
 
         @functools.wraps(fn)
         def timed(*args, **kwargs):
-            frame = [name, time.perf_counter(), time.process_time(), 0.0, 0.0]
+            frame = [name, time.perf_counter(), self.cpu_clock(), 0.0, 0.0]
             self._stack.append(frame)
             try:
                 return fn(*args, **kwargs)
             finally:
                 wall = time.perf_counter() - frame[1]
-                cpu = time.process_time() - frame[2]
+                cpu = self.cpu_clock() - frame[2]
                 path = tuple(f[0] for f in self._stack)
                 self._stack.pop()
                 self.wall[path] += wall - frame[3]
@@ -156,11 +165,15 @@ def instrument_simulation(prof: Profiler, venv) -> contextlib.AbstractContextMan
 
 
 def _instrument_model(prof: Profiler, model, norm, counts: dict) -> None:
+    """Timers on this run's instances, all in the main thread (pipelined: nothing the update thread calls)."""
+    pipelined = hasattr(model, "behaviour_policy")
     prof.wrap_method(norm, "step_wait", "VecNormalize+VecMonitor")
-    prof.wrap_method(model.policy, "forward", "policy forward")
-    prof.wrap_method(model.policy, "predict_values", "value forward")
-    prof.wrap_method(model.rollout_buffer, "add", "rollout buffer")
-    prof.wrap_method(model.rollout_buffer, "compute_returns_and_advantage", "rollout buffer")
+    collector = model.behaviour_policy if pipelined else model.policy
+    prof.wrap_method(collector, "forward", "policy forward")
+    prof.wrap_method(collector, "predict_values", "value forward")
+    for buffer in model.rollout_buffers if pipelined else (model.rollout_buffer,):
+        prof.wrap_method(buffer, "add", "rollout buffer")
+        prof.wrap_method(buffer, "compute_returns_and_advantage", "rollout buffer")
     prof.wrap_method(model, "dump_logs", "log dump")
     prof.wrap_method(model, "_setup_learn", "learn setup")
 
@@ -183,7 +196,10 @@ def _instrument_model(prof: Profiler, model, norm, counts: dict) -> None:
         return collect(env, callback, rollout_buffer, n_rollout_steps)
 
     model.collect_rollouts = prof.wrap("collect", collect_rollouts)
-    prof.wrap_method(model, "train", "PPO train()")
+    if pipelined:
+        prof.wrap_method(model, "_join_update", "update wait")
+    else:
+        prof.wrap_method(model, "train", "PPO train()")
 
 
 def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config) -> dict:
@@ -193,15 +209,15 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
     from .env import MarinaVecEnv
-    from .train import _callbacks, make_ppo
+    from .train import _callbacks, make_ppo, phase_threads
 
     t0 = time.perf_counter()
-    torch.set_num_threads(cfg.torch_threads)  # as train does; the callbacks set them per phase
+    torch.set_num_threads(phase_threads(cfg)[1])  # as train does; the callbacks set them per phase
     raw = MarinaVecEnv(cfg.n_envs, layout=layout, routes=routes, split="train", config=sim_config)
     venv = VecMonitor(raw)
     venv.seed(seed)
     norm = VecNormalize(venv, norm_obs=cfg.normalize_obs, norm_reward=False, clip_obs=cfg.clip_obs, gamma=cfg.gamma)
-    prof = Profiler()
+    prof = Profiler(time.thread_time if cfg.pipeline_update else time.process_time)
     counts = {"gradient_steps": 0}
     with tempfile.TemporaryDirectory() as tmp:
         model = make_ppo(cfg, norm, seed, tensorboard_log=tmp)
@@ -210,13 +226,15 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
         callbacks = _callbacks(cfg, None, None, state)
         startup = time.perf_counter() - t0
         with instrument_simulation(prof, raw):
-            wall0, cpu0 = time.perf_counter(), time.process_time()
+            wall0, cpu0, main0 = time.perf_counter(), time.process_time(), time.thread_time()
             model.learn(total_timesteps=rollouts * cfg.n_steps * cfg.n_envs, callback=callbacks,
                         tb_log_name="bench", progress_bar=False)
-            wall, cpu = time.perf_counter() - wall0, time.process_time() - cpu0
-    return {"prof": prof, "policy_digest": policy_digest(model), "wall_s": wall, "cpu_s": cpu, "startup_s": startup, "timesteps": int(model.num_timesteps),
-            "gradient_steps": counts["gradient_steps"], "max_gradient_steps":
-            rollouts * cfg.n_epochs * -(-cfg.n_steps * cfg.n_envs // cfg.batch_size)}
+            wall, cpu, main_cpu = time.perf_counter() - wall0, time.process_time() - cpu0, time.thread_time() - main0
+    return {"prof": prof, "policy_digest": policy_digest(model), "wall_s": wall, "cpu_s": cpu, "main_cpu_s": main_cpu,
+            "startup_s": startup,
+            "timesteps": int(model.num_timesteps), "gradient_steps": counts["gradient_steps"],
+            "max_gradient_steps": rollouts * cfg.n_epochs * -(-cfg.n_steps * cfg.n_envs // cfg.batch_size),
+            "pipeline": dict(model.pipeline_stats) if cfg.pipeline_update else None}
 
 
 def policy_digest(model) -> str:
@@ -245,19 +263,25 @@ def _warm_up(layout: str, routes: str, sim_config) -> None:
 def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config: str = "paper",
                 n_envs: int | None = None, n_steps: int | None = None, rollouts: int = 2, repeats: int = 1,
                 torch_threads: int | None = None, collect_threads: int | None = None, tracker_parallel: bool = False,
-                seed: int = 0) -> dict:
+                seed: int = 0, pipeline: bool = False) -> dict:
     """Time ``repeats`` fresh short PPO runs; returns the runs and the one with the median wall time.
 
     ``n_envs``/``n_steps``/``torch_threads`` (the update's) default to the preset's; the batch size
     is clipped to one rollout when ``n_steps × n_envs`` is smaller. ``collect_threads`` (torch
     threads while collecting) defaults to the preset's ``collect_torch_threads``, or to
-    ``torch_threads`` when that is given.
+    ``torch_threads`` when that is given. ``pipeline``: :class:`~marinabench.ppo_pipeline.PipelinedPPO`
+    (``pipeline_update``; torch 1 thread, other thread counts refused).
     """
+    from .config import FieldError
     from .simulation import SimConfig
     from .tracker import TrackerConfig
-    from .train import load_train_config
+    from .train import load_train_config, phase_threads
 
+    if pipeline and {torch_threads, collect_threads} - {None, 1}:
+        raise FieldError("torch_threads", "the pipelined update runs torch on 1 thread in both phases "
+                         "(no other --torch-threads / --collect-threads)")
     cfg = load_train_config(config)
+    cfg = dataclasses.replace(cfg, pipeline_update=pipeline or cfg.pipeline_update)
     cfg = dataclasses.replace(cfg, n_envs=n_envs or cfg.n_envs, n_steps=n_steps or cfg.n_steps,
                               torch_threads=torch_threads or cfg.torch_threads)
     cfg = dataclasses.replace(cfg, collect_torch_threads=collect_threads or (
@@ -271,8 +295,9 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
     warm_up_s = time.perf_counter() - t0
     runs = [_one_run(cfg, layout, routes, rollouts, seed, sim_config) for _ in range(repeats)]
     order = sorted(range(repeats), key=lambda i: runs[i]["wall_s"])
+    collect, update = phase_threads(cfg)
     return {"cfg": cfg, "runs": runs, "median": runs[order[(repeats - 1) // 2]], "rollouts": rollouts,
-            "collect_threads": cfg.collect_torch_threads, "tracker_parallel": tracker_parallel,
+            "collect_threads": collect, "update_threads": update, "tracker_parallel": tracker_parallel,
             "warm_up_s": warm_up_s}
 
 
@@ -284,10 +309,18 @@ def summary(run: dict) -> dict:
     measured_cpu = sum(c for _, c in parts.values())
     sim_w = parts["simulation"][0]
     collect_w = sum(v for path, v in prof.wall.items() if "collect" in path)
+    pipe = run.get("pipeline")
+    pipeline = None if pipe is None else {
+        "updates": pipe["updates"], "update_wall_s": pipe["update_wall_s"], "update_cpu_s": pipe["update_cpu_s"],
+        "wait_s": pipe["wait_s"], "overlap_s": max(pipe["update_wall_s"] - pipe["wait_s"], 0.0),
+        "overlap_pct": 100 * max(pipe["update_wall_s"] - pipe["wait_s"], 0.0) / pipe["update_wall_s"]
+        if pipe["update_wall_s"] > 0 else float("nan")}
     return {
+        "pipeline": pipeline,
         "parts": {p: {"s": w, "pct": 100 * w / wall, "cpu_pct": 100 * c / w if w > 0 else float("nan")}
                   for p, (w, c) in parts.items()},
-        "residual_s": wall - measured, "residual_cpu_s": run["cpu_s"] - measured_cpu,
+        "residual_s": wall - measured,
+        "residual_cpu_s": run["main_cpu_s" if pipe else "cpu_s"] - measured_cpu,  # the parts' clock
         "wall_s": wall, "cpu_pct": 100 * run["cpu_s"] / wall, "steps_per_s": run["timesteps"] / wall,
         "collect_steps_per_s": run["timesteps"] / collect_w if collect_w > 0 else float("nan"),
         "sim_steps_per_s": run["timesteps"] / sim_w if sim_w > 0 else float("nan"),
@@ -309,8 +342,11 @@ def format_profile(result: dict) -> str:
         f"{result['rollouts']} rollouts = {run['timesteps']:,} steps; PPO batch {cfg.batch_size}, "
         f"{cfg.n_epochs} epochs, target_kl {cfg.target_kl}; net pi {list(cfg.net_arch.pi)} vf "
         f"{list(cfg.net_arch.vf)} {cfg.activation}",
-        f"threads: torch {result['collect_threads']} in collection, {cfg.torch_threads} in the update; "
+        f"threads: torch {result['collect_threads']} in collection, {result['update_threads']} in the update; "
         f"tracker parallel kernels {'on' if result['tracker_parallel'] else 'off'}",
+        *(["pipelined: each rollout's update runs in a thread while the next rollout is collected (policy lag 1); "
+           "the parts and their CPU % are the main thread's, 'PPO update' is its wait for the update thread"]
+          if s["pipeline"] else []),
         f"not in the wall time: warm-up {result['warm_up_s']:.1f} s (world, splits, numba kernels), then per run "
         f"{run['startup_s']:.2f} s (env, model); gradient steps {run['gradient_steps']} of at most "
         f"{run['max_gradient_steps']}; final policy digest {run['policy_digest']}"
@@ -331,6 +367,16 @@ def format_profile(result: dict) -> str:
     lines.append(f"{'unattributed (SB3 collection loop itself)':<44}{res:>9.2f}{100 * res / wall:>8.1f}"
                  f"{(100 * rcpu / res if res > 0 else 0):>7.0f}")
     lines.append(f"{'wall (model.learn)':<44}{wall:>9.2f}{100.0:>8.1f}{s['cpu_pct']:>7.0f}")
+    if s["pipeline"]:
+        pp = s["pipeline"]
+        lines += [
+            f"{'PPO update, own time (update thread)':<44}{pp['update_wall_s']:>9.2f}"
+            f"{100 * pp['update_wall_s'] / wall:>8.1f}"
+            f"{(100 * pp['update_cpu_s'] / pp['update_wall_s'] if pp['update_wall_s'] else 0):>7.0f}",
+            f"  overlapped with collection: {pp['overlap_s']:.2f} s = {pp['overlap_pct']:.0f} % of the update's wall "
+            f"({pp['updates']} updates; the last one has no collection to overlap); waited for: {pp['wait_s']:.2f} s; "
+            f"serial equivalent {wall + pp['overlap_s']:.2f} s",
+        ]
     lines += [
         "",
         f"steps/s: overall {s['steps_per_s']:,.0f}; collection only {s['collect_steps_per_s']:,.0f}; "

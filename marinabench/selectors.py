@@ -272,8 +272,9 @@ def _reason(exc: BaseException) -> str:
     return f"{type(cause).__name__}: {text[0]}" if text else type(cause).__name__
 
 
-def load_ppo(path: str | Path, **kwargs):
-    """``PPO.load`` on CPU; a missing file, a corrupt zip or a zip that is no SB3 model is refused."""
+def load_ppo(path: str | Path, cls=None, **kwargs):
+    """``PPO.load`` (or ``cls.load``, a PPO subclass) on CPU; a missing file, a corrupt zip or a zip that is
+    no SB3 model is refused."""
     from stable_baselines3 import PPO
 
     path = Path(path)
@@ -281,7 +282,7 @@ def load_ppo(path: str | Path, **kwargs):
         raise FileNotFoundError(f"policy model not found: {path}")
     kwargs.setdefault("device", "cpu")
     try:
-        return PPO.load(path, **kwargs)
+        return (cls or PPO).load(path, **kwargs)
     except (ValueError, AssertionError, KeyError, TypeError, AttributeError, EOFError, RuntimeError,
             zipfile.BadZipFile, pickle.UnpicklingError) as exc:
         raise ConfigError(path, "", f"not a Stable-Baselines3 PPO model ({_reason(exc)})") from None

@@ -103,6 +103,12 @@ class TrainConfig:
     the CPU use (a second one's OpenMP worker spins beside the simulator: ~165 % vs ~125 %), but
     the steps/s gain was within the machine's run-to-run noise (``bench train``, 6 interleaved
     pairs), so the default stays as before."""
+    pipeline_update: bool = False
+    """Overlap each PPO update with the next rollout's collection (:class:`~marinabench.ppo_pipeline.PipelinedPPO`:
+    rollouts are collected by the policy before the last update, a lag of one update; a different result
+    from the plain loop, deterministic for a seed). torch then runs 1 intra-op thread in both phases
+    (``torch_threads`` and ``collect_torch_threads`` are not used): the phases run at once, one core
+    each, and the thread count is process-wide."""
     device: str = "cpu"
     """torch device."""
 
@@ -115,6 +121,22 @@ class TrainConfig:
         check(self.activation in ("tanh", "relu"), "activation", "must be 'tanh' or 'relu'")
         check(self.batch_size <= self.n_steps * self.n_envs, "batch_size", "must be <= n_steps * n_envs")
         check(self.learning_rate.initial > 0 and self.learning_rate.final > 0, "learning_rate", "must be > 0")
+
+
+def phase_threads(cfg: TrainConfig) -> tuple[int, int]:
+    """torch intra-op threads (collection, update): the config's, or (1, 1) when pipelined."""
+    return (1, 1) if cfg.pipeline_update else (cfg.collect_torch_threads, cfg.torch_threads)
+
+
+def ppo_class(cfg: TrainConfig):
+    """SB3's ``PPO``, or :class:`~marinabench.ppo_pipeline.PipelinedPPO` with ``pipeline_update``."""
+    if cfg.pipeline_update:
+        from .ppo_pipeline import PipelinedPPO
+
+        return PipelinedPPO
+    from stable_baselines3 import PPO
+
+    return PPO
 
 
 def load_train_config(path_or_name: str | Path) -> TrainConfig:
@@ -182,18 +204,23 @@ def _callbacks(cfg: TrainConfig, run: Path, evaluator, state: dict):
                 while state["next_eval"] <= self.model.num_timesteps:
                     state["next_eval"] += cfg.eval_every_steps
 
+    collect_threads, update_threads = phase_threads(cfg)
+
     class TorchThreads(BaseCallback):
         """torch threads per phase: ``collect_torch_threads`` while collecting (and validating at a
-        rollout's end), ``torch_threads`` in the PPO update that follows. Last in the list."""
+        rollout's end), ``torch_threads`` in the PPO update that follows. Last in the list. Pipelined:
+        nothing (1 thread throughout, set before ``learn``)."""
 
         def _on_rollout_start(self) -> None:
-            torch.set_num_threads(cfg.collect_torch_threads)
+            if not cfg.pipeline_update:
+                torch.set_num_threads(collect_threads)
 
         def _on_step(self) -> bool:
             return True
 
         def _on_rollout_end(self) -> None:
-            torch.set_num_threads(cfg.torch_threads)
+            if not cfg.pipeline_update:
+                torch.set_num_threads(update_threads)
 
     return [EntropySchedule(), Progress(), Validate(), TorchThreads()]
 
@@ -265,15 +292,15 @@ def evaluate_and_checkpoint(model, run: Path, evaluator, state: dict, logger) ->
 
 
 def make_ppo(cfg: TrainConfig, env, seed: int, tensorboard_log: str | None = None, cls=None):
-    """A fresh SB3 PPO (``cls``, default ``PPO``) on ``env`` with ``cfg``'s hyperparameters and networks.
+    """A fresh SB3 PPO (``cls``, default :func:`ppo_class`) on ``env`` with ``cfg``'s hyperparameters and
+    networks.
 
     The one place the training model is built: ``train`` and ``bench train`` both call it.
     """
     import torch
-    from stable_baselines3 import PPO
 
     act = {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU}[cfg.activation]
-    return (cls or PPO)(
+    return (cls or ppo_class(cfg))(
         "MlpPolicy", env, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps, batch_size=cfg.batch_size,
         n_epochs=cfg.n_epochs, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range,
         ent_coef=cfg.ent_coef.initial, vf_coef=cfg.vf_coef, max_grad_norm=cfg.max_grad_norm,
@@ -334,7 +361,8 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
             raise ConfigError(cfg_path, "sim_version", f"the run was trained on simulator version {saved_version}, "
                               f"this is version {SIM_VERSION}; a resumed run would mix both (start a new run)")
     out.mkdir(parents=True, exist_ok=True)
-    torch.set_num_threads(cfg.torch_threads)
+    collect_threads, update_threads = phase_threads(cfg)
+    torch.set_num_threads(update_threads)
     world = World.load(layout)
     full_config = {"layout": str(layout), "routes": str(routes), "seed": int(seed), "sim_version": SIM_VERSION,
                    "train": to_mapping(cfg)}
@@ -345,7 +373,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
         state.update(json.loads((out / "state.json").read_text()))
         norm = load_normalizer(out / "last_model_vecnormalize.pkl")
         norm.set_venv(venv)
-        model = load_ppo(out / "last_model.zip", env=norm, device=cfg.device,
+        model = load_ppo(out / "last_model.zip", env=norm, device=cfg.device, cls=ppo_class(cfg),
                          custom_objects={"learning_rate": cfg.learning_rate, "lr_schedule": cfg.learning_rate})
         state["next_eval"] = (model.num_timesteps // cfg.eval_every_steps + 1) * cfg.eval_every_steps
     else:
@@ -378,7 +406,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
                               "to continue") from None
     wall = time.perf_counter() - start
     if state.get("last_timesteps") != model.num_timesteps:
-        torch.set_num_threads(cfg.collect_torch_threads)
+        torch.set_num_threads(collect_threads)
         evaluate_and_checkpoint(model, out, evaluator, state, model.logger)
     state["train_wall_s"] = state.get("train_wall_s", 0.0) + wall
     state["steps_per_s"] = (model.num_timesteps - start_steps) / wall if wall > 0 else math.nan
@@ -387,4 +415,5 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     return state
 
 
-__all__ = ["FieldError", "LinearSchedule", "TrainConfig", "load_train_config", "make_ppo", "train"]
+__all__ = ["FieldError", "LinearSchedule", "TrainConfig", "load_train_config", "make_ppo", "phase_threads", "ppo_class",
+           "train"]

@@ -85,3 +85,36 @@ def test_collect_threads_give_the_same_training_result(tiny_routes, result):
     assert one["cfg"].collect_torch_threads == 1 and two["cfg"].collect_torch_threads == 2
     assert one["median"]["policy_digest"] == two["median"]["policy_digest"]
     assert result["cfg"].collect_torch_threads == 2  # the preset's default (TrainConfig's)
+
+
+def test_pipelined_bench_is_deterministic_and_reports_the_overlap(tiny_routes):
+    # the data flow is fixed (update k in a thread, rollout k+1 by the copy of the policy before it):
+    # the same seed gives the same policy whatever the thread timing
+    runs = [bench_train(routes=str(tiny_routes), n_envs=N_ENVS, n_steps=N_STEPS, rollouts=3, pipeline=True)
+            for _ in range(2)]
+    assert runs[0]["median"]["policy_digest"] == runs[1]["median"]["policy_digest"]
+    assert runs[0]["cfg"].pipeline_update and (runs[0]["collect_threads"], runs[0]["update_threads"]) == (1, 1)
+    run = runs[0]["median"]
+    s = summary(run)
+    assert sum(s["parts"][p]["s"] for p in PARTS) + s["residual_s"] == pytest.approx(s["wall_s"], rel=1e-9)
+    assert -1e-3 <= s["residual_s"] <= 0.15 * s["wall_s"]
+    pp = s["pipeline"]
+    assert pp["updates"] == 3 and pp["update_wall_s"] > 0 and pp["update_cpu_s"] > 0
+    assert 0 <= pp["overlap_s"] <= pp["update_wall_s"] and pp["wait_s"] <= s["wall_s"]
+    assert run["gradient_steps"] > 0
+    # a different algorithm from the plain loop (same seed, same threads), which also trains
+    plain = bench_train(routes=str(tiny_routes), n_envs=N_ENVS, n_steps=N_STEPS, rollouts=3, torch_threads=1,
+                        collect_threads=1)
+    assert plain["median"]["gradient_steps"] > 0
+    assert plain["median"]["policy_digest"] != run["policy_digest"]
+
+
+def test_cli_pipelined(tiny_routes):
+    args = ["bench", "train", "--routes", str(tiny_routes), "--n-envs", "2", "--n-steps", "16", "--rollouts", "2"]
+    res = CliRunner().invoke(main, [*args, "--pipeline"])
+    assert res.exit_code == 0, res.output
+    for label in (*PARTS, "--pipeline", "pipelined:", "PPO update, own time (update thread)",
+                  "overlapped with collection", "serial equivalent"):
+        assert label in res.output, label
+    res = CliRunner().invoke(main, [*args, "--pipeline", "--torch-threads", "2"])
+    assert res.exit_code == 2 and "1 thread" in res.output, res.output

@@ -215,3 +215,142 @@ def test_torch_threads_per_phase_collection_then_update():
     with pytest.raises(FieldError) as err:
         dataclasses.replace(cfg, collect_torch_threads=0).validate()
     assert err.value.field_name == "collect_torch_threads"
+
+
+def _digest(path) -> str:
+    from marinabench.bench_train import policy_digest
+    from marinabench.selectors import load_ppo
+
+    return policy_digest(load_ppo(path))
+
+
+def test_pipelined_first_update_is_the_plain_one(tiny_routes, tmp_path, monkeypatch):
+    """Both loops make the same first update (same data, ent_coef, learning rate): the policy validated at
+    the end of rollout 2 (after one update) is bit-identical; then the pipelined rollouts are collected one
+    update behind, and the runs differ (both train: the policy moves at every update)."""
+    import marinabench.train as tr
+    from marinabench.bench_train import policy_digest
+
+    cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, eval_every_steps=500, torch_threads=1,
+                              collect_torch_threads=1)
+    real = tr.evaluate_and_checkpoint
+    validated = {}
+
+    def record(model, *args, **kwargs):
+        validated.setdefault(type(model).__name__, []).append((model.num_timesteps, policy_digest(model)))
+        return real(model, *args, **kwargs)
+
+    monkeypatch.setattr(tr, "evaluate_and_checkpoint", record)
+    for pipelined in (False, True):
+        train("nominal", str(tiny_routes), dataclasses.replace(cfg, pipeline_update=pipelined),
+              tmp_path / f"run_{pipelined}", seed=3, quiet=True)
+    plain, pipe = validated["PPO"], validated["PipelinedPPO"]
+    assert [t for t, _ in plain] == [t for t, _ in pipe] == [500, 1000, 1500, 2000]
+    assert plain[0] == pipe[0] and plain[1] == pipe[1]  # before any update, after the first one
+    assert plain[2][1] != pipe[2][1] and plain[3][1] != pipe[3][1]
+    assert len({d for _, d in pipe}) == len({d for _, d in plain}) == 4
+
+
+def test_pipelined_interrupt_and_resume(tiny_routes, tmp_path, monkeypatch):
+    """A Ctrl-C while an update runs: the update is waited for, the checkpoint holds it at the start of the
+    half-collected rollout; --resume finishes the run; the models load as plain PPO."""
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    import marinabench.train as tr
+    from marinabench.io import Interrupted
+    from marinabench.selectors import PolicySelector
+
+    cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, pipeline_update=True)
+    run = tmp_path / "run"
+    real = tr._callbacks
+
+    class CtrlC(BaseCallback):
+        def _on_step(self) -> bool:
+            if self.model.num_timesteps == 1200:  # rollout 3 (1000..1500), while rollout 2's update runs
+                raise KeyboardInterrupt
+            return True
+
+    monkeypatch.setattr(tr, "_callbacks", lambda *a: [*real(*a), CtrlC()])
+    with pytest.raises(Interrupted, match="checkpoint at 1000 steps"):
+        train("nominal", str(tiny_routes), cfg, run, seed=1, quiet=True)
+    monkeypatch.setattr(tr, "_callbacks", real)
+    saved = PPO.load(run / "last_model.zip", device="cpu")
+    assert saved.num_timesteps == 1000 and saved._n_updates == 2 * cfg.n_epochs  # rollouts 1 and 2's updates
+    state = train("nominal", str(tiny_routes), cfg, run, seed=1, resume=True, quiet=True)
+    assert state["timesteps"] == 2000
+    log = (run / "eval_log.csv").read_text().splitlines()
+    assert [int(line.split(",")[0]) for line in log[1:]] == [1000, 2000]
+    model = PPO.load(run / "last_model.zip", device="cpu")
+    assert model.ent_coef == pytest.approx(cfg.ent_coef(1 - (2000 - 500) / 2000))
+    # 2 updates before the Ctrl-C, then 2 rollouts: the checkpoint at the end holds the first of their updates
+    # (as in the plain loop, a run's last update comes after its last checkpoint)
+    assert model._n_updates == (2 + 1) * cfg.n_epochs
+    assert PolicySelector.load(run).observation_size == 56
+    with pytest.raises(ConfigError, match="different training config"):
+        train("nominal", str(tiny_routes), dataclasses.replace(cfg, pipeline_update=False), run, resume=True,
+              quiet=True)
+
+
+def test_update_view_keeps_its_writes_until_the_join():
+    from types import SimpleNamespace
+
+    from marinabench.ppo_pipeline import _Records, _UpdateView
+
+    class Model:
+        def __init__(self):
+            self.ent_coef, self._n_updates, self.n_epochs = 0.5, 3, 7
+            self.logger = SimpleNamespace(records=[], record=lambda k, v, exclude=None: self.logger.records.append(
+                (k, v, exclude)))
+
+        def bump(self):
+            self._n_updates += 1
+            self.logger.record("train/n", self._n_updates)
+            return self.ent_coef
+
+    model = Model()
+    view = _UpdateView(model, ent_coef=0.1, logger=_Records())
+    model.ent_coef = 0.9  # the main thread moves on
+    assert Model.bump(view) == 0.1 and view.n_epochs == 7
+    assert model._n_updates == 3 and model.logger.records == []
+    view.commit()
+    assert model._n_updates == 4 and model.logger.records == [("train/n", 4, None)] and model.ent_coef == 0.9
+
+
+def test_pipelined_ctrl_c_waits_for_the_running_update(tiny_routes, tmp_path, monkeypatch):
+    """A real SIGINT while the second update runs: the checkpoint holds both updates (none half-applied)."""
+    import signal
+
+    from stable_baselines3 import PPO
+
+    from marinabench.io import Interrupted
+    from marinabench.ppo_pipeline import PipelinedPPO
+
+    cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, pipeline_update=True)
+    real = PipelinedPPO._run_update
+    calls = []
+
+    def run_update(self, view):
+        calls.append(1)
+        if len(calls) == 2:  # while rollout 3 (1000..1500) is collected, or the main thread waits at its end
+            signal.raise_signal(signal.SIGINT)
+        return real(self, view)
+
+    monkeypatch.setattr(PipelinedPPO, "_run_update", run_update)
+    with pytest.raises(Interrupted):
+        train("nominal", str(tiny_routes), cfg, tmp_path / "run", seed=1, quiet=True)
+    saved = PPO.load(tmp_path / "run" / "last_model.zip", device="cpu")
+    assert saved._n_updates == 2 * cfg.n_epochs and saved.num_timesteps in (1000, 1500)
+
+
+def test_ctrl_c_is_held_while_waiting_for_an_update():
+    import signal
+
+    from marinabench.ppo_pipeline import _sigint_deferred
+
+    done = []
+    with pytest.raises(KeyboardInterrupt):
+        with _sigint_deferred():
+            signal.raise_signal(signal.SIGINT)
+            done.append("after the signal")  # not interrupted: held until the end of the block
+    assert done == ["after the signal"] and signal.getsignal(signal.SIGINT) is signal.default_int_handler

@@ -176,9 +176,12 @@ def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, eig_draws, ou
 @click.option("--tracker-parallel", is_flag=True,
               help="Run the tracker's numba-parallel kernels (TrackerConfig.parallel) in the training env.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of PPO and the training envs.")
+@click.option("--pipeline", is_flag=True,
+              help="Pipelined PPO (TrainConfig.pipeline_update): each update runs in a thread while the next "
+                   "rollout is collected; torch 1 thread. Reports the update's own time and the overlap.")
 @translate_errors
 def bench_train_cmd(layout, routes_dir, config, n_envs, n_steps, rollouts, repeats, torch_threads, collect_threads,
-                    tracker_parallel, seed):
+                    tracker_parallel, seed, pipeline):
     """Steps/s of a short PPO training, split into simulation, policy inference, PPO update, other.
 
     Builds the run as `marinabench train` does (no validation, no checkpoints), times
@@ -198,12 +201,14 @@ def bench_train_cmd(layout, routes_dir, config, n_envs, n_steps, rollouts, repea
     try:
         result = bench_train(layout=layout, routes=routes_dir, config=config, n_envs=n_envs, n_steps=n_steps,
                              rollouts=rollouts, repeats=repeats, torch_threads=torch_threads,
-                             collect_threads=collect_threads, tracker_parallel=tracker_parallel, seed=seed)
+                             collect_threads=collect_threads, tracker_parallel=tracker_parallel, seed=seed,
+                             pipeline=pipeline)
     except FieldError as exc:  # from an override
         raise InputError(f"training config: {exc}") from None
     cfg = result["cfg"]
     click.echo(f"command: marinabench bench train --layout {layout} --routes {routes_dir} --config {config} "
                f"--n-envs {cfg.n_envs} --n-steps {cfg.n_steps} --rollouts {rollouts} --repeats {repeats} "
-               f"--torch-threads {cfg.torch_threads} --collect-threads {result['collect_threads']}"
-               f"{' --tracker-parallel' if tracker_parallel else ''} --seed {seed}")
+               + ("--pipeline" if cfg.pipeline_update else
+                  f"--torch-threads {cfg.torch_threads} --collect-threads {result['collect_threads']}")
+               + f"{' --tracker-parallel' if tracker_parallel else ''} --seed {seed}")
     click.echo(format_profile(result))
