@@ -209,7 +209,7 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
     from .env import MarinaVecEnv
-    from .train import _callbacks, make_ppo, phase_threads
+    from .train import _callbacks, make_ppo, phase_threads, unchecked_distributions
 
     t0 = time.perf_counter()
     torch.set_num_threads(phase_threads(cfg)[1])  # as train does; the callbacks set them per phase
@@ -225,7 +225,7 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
         state = {"next_eval": float("inf"), "quiet": True}  # no validation rollouts in the bench
         callbacks = _callbacks(cfg, None, None, state)
         startup = time.perf_counter() - t0
-        with instrument_simulation(prof, raw):
+        with instrument_simulation(prof, raw), unchecked_distributions():  # as train does
             wall0, cpu0, main0 = time.perf_counter(), time.process_time(), time.thread_time()
             model.learn(total_timesteps=rollouts * cfg.n_steps * cfg.n_envs, callback=callbacks,
                         tb_log_name="bench", progress_bar=False)

@@ -9,6 +9,7 @@ last one, an evaluation log, and TensorBoard logs with namespaced keys.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import json
 import math
@@ -97,12 +98,13 @@ class TrainConfig:
     """Episode seed of the validation rollouts (fixed)."""
     torch_threads: int = 2
     """torch intra-op threads for the PPO update (the env runs between updates, not alongside)."""
-    collect_torch_threads: int = 2
+    collect_torch_threads: int = 1
     """torch intra-op threads while collecting rollouts and validating (forwards of ``n_envs`` rows).
-    The trained policy is the same for any value (tested). One thread cuts the inference time and
-    the CPU use (a second one's OpenMP worker spins beside the simulator: ~165 % vs ~125 %), but
-    the steps/s gain was within the machine's run-to-run noise (``bench train``, 6 interleaved
-    pairs), so the default stays as before."""
+    The trained policy is the same for any value (tested). One thread (``bench train``, paper sizes,
+    issue 14): policy inference 0.7-1.3 s per rollout vs 0.9-2.2 s with two, process CPU ~100 % vs
+    ~140 % (a second thread's OpenMP worker spins beside the simulator), steps/s within noise on a
+    quiet machine; with another process on the second core a 2-thread forward waited ~50 ms for
+    its worker (~0.8 ms on one)."""
     pipeline_update: bool = False
     """Overlap each PPO update with the next rollout's collection (:class:`~marinabench.ppo_pipeline.PipelinedPPO`:
     rollouts are collected by the policy before the last update, a lag of one update; a different result
@@ -126,6 +128,21 @@ class TrainConfig:
 def phase_threads(cfg: TrainConfig) -> tuple[int, int]:
     """torch intra-op threads (collection, update): the config's, or (1, 1) when pipelined."""
     return (1, 1) if cfg.pipeline_update else (cfg.collect_torch_threads, cfg.torch_threads)
+
+
+@contextlib.contextmanager
+def unchecked_distributions():
+    """torch.distributions' argument checks off (restored after): they only raise on invalid parameters,
+    so results are bit-identical; ~15 % of a 50-row policy forward during collection. A NaN policy
+    output still stops training, one step later: the action sampling refuses NaN probabilities."""
+    from torch.distributions import Distribution
+
+    before = Distribution._validate_args
+    Distribution.set_default_validate_args(False)
+    try:
+        yield
+    finally:
+        Distribution.set_default_validate_args(before)
 
 
 def ppo_class(cfg: TrainConfig):
@@ -391,8 +408,9 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     start_steps = model.num_timesteps
     if remaining > 0:
         try:
-            model.learn(total_timesteps=remaining, callback=_callbacks(cfg, out, evaluator, state),
-                        reset_num_timesteps=not resume, tb_log_name="ppo", progress_bar=False)
+            with unchecked_distributions():
+                model.learn(total_timesteps=remaining, callback=_callbacks(cfg, out, evaluator, state),
+                            reset_num_timesteps=not resume, tb_log_name="ppo", progress_bar=False)
         except KeyboardInterrupt:
             with sigint_ignored():  # save a checkpoint that --resume continues from
                 seen = model.num_timesteps
@@ -416,4 +434,4 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
 
 
 __all__ = ["FieldError", "LinearSchedule", "TrainConfig", "load_train_config", "make_ppo", "phase_threads", "ppo_class",
-           "train"]
+           "train", "unchecked_distributions"]

@@ -84,7 +84,22 @@ def test_collect_threads_give_the_same_training_result(tiny_routes, result):
                       collect_threads=2)
     assert one["cfg"].collect_torch_threads == 1 and two["cfg"].collect_torch_threads == 2
     assert one["median"]["policy_digest"] == two["median"]["policy_digest"]
-    assert result["cfg"].collect_torch_threads == 2  # the preset's default (TrainConfig's)
+    assert result["cfg"].collect_torch_threads == 1  # the preset's default (TrainConfig's)
+
+
+def test_distribution_checks_off_give_the_same_training_result(tiny_routes, monkeypatch):
+    # bench train (as train) collects and updates with torch.distributions' argument checks off: they only
+    # raise on invalid parameters, the trained policy is bit-identical
+    import torch
+
+    import marinabench.train as tr
+
+    before = torch.distributions.Distribution._validate_args
+    run = dict(routes=str(tiny_routes), n_envs=N_ENVS, n_steps=N_STEPS, rollouts=2)
+    unchecked = bench_train(**run)["median"]["policy_digest"]
+    assert torch.distributions.Distribution._validate_args == before  # restored
+    monkeypatch.setattr(tr, "unchecked_distributions", contextlib.nullcontext)
+    assert bench_train(**run)["median"]["policy_digest"] == unchecked
 
 
 def test_pipelined_bench_is_deterministic_and_reports_the_overlap(tiny_routes):
