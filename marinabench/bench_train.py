@@ -269,19 +269,19 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
     ``n_envs``/``n_steps``/``torch_threads`` (the update's) default to the preset's; the batch size
     is clipped to one rollout when ``n_steps × n_envs`` is smaller. ``collect_threads`` (torch
     threads while collecting) defaults to the preset's ``collect_torch_threads``, or to
-    ``torch_threads`` when that is given. ``pipeline``: :class:`~marinabench.ppo_pipeline.PipelinedPPO`
-    (``pipeline_update``; torch 1 thread, other thread counts refused).
+    ``torch_threads`` when that is given. ``pipeline`` (or the config's ``pipeline_update``):
+    :class:`~marinabench.ppo_pipeline.PipelinedPPO`, torch on 1 thread (other thread counts refused).
     """
     from .config import FieldError
     from .simulation import SimConfig
     from .tracker import TrackerConfig
     from .train import load_train_config, phase_threads
 
-    if pipeline and {torch_threads, collect_threads} - {None, 1}:
-        raise FieldError("torch_threads", "the pipelined update runs torch on 1 thread in both phases "
-                         "(no other --torch-threads / --collect-threads)")
     cfg = load_train_config(config)
     cfg = dataclasses.replace(cfg, pipeline_update=pipeline or cfg.pipeline_update)
+    if cfg.pipeline_update and {torch_threads, collect_threads} - {None, 1}:
+        raise FieldError("torch_threads", "the pipelined update runs torch on 1 thread in both phases "
+                         "(no other --torch-threads / --collect-threads)")
     cfg = dataclasses.replace(cfg, n_envs=n_envs or cfg.n_envs, n_steps=n_steps or cfg.n_steps,
                               torch_threads=torch_threads or cfg.torch_threads)
     cfg = dataclasses.replace(cfg, collect_torch_threads=collect_threads or (

@@ -12,7 +12,8 @@ and ``PPO.train`` are used unchanged)::
 Rollout k+1 is collected by a frozen copy of the policy that collected rollout k: a policy lag
 of one update. The PPO ratio uses the log-probabilities stored in the buffer (the behaviour
 policy's), so the clipped objective is still the importance-weighted one; the first minibatch of an
-update starts with the KL of one update already behind it (``target_kl`` counts it).
+update starts with the KL of one update already behind it, which ``target_kl`` counts (no early
+stop in either loop over the first 6 paper-size updates: 200 of 200 gradient steps each).
 
 Isolation: the update runs on an :class:`_UpdateView` of the model that owns the live policy, the
 buffer being trained, ``ent_coef`` and the progress as they were at the start of the update, and a
@@ -22,6 +23,14 @@ while an update runs), fills the other buffer and updates VecNormalize's ``obs_r
 thread reads what the other writes. The global numpy RNG (minibatch permutations) is drawn only by
 the update and the torch RNG (action sampling) only by collection, so a run is deterministic for a
 seed whatever the thread timing.
+
+When it pays: the overlap needs the collecting thread to leave the GIL most of the time. The
+in-process MarinaVecEnv holds it (numba kernels without ``nogil``, Python glue): beside it, an
+update minibatch step took ~44 ms instead of ~10 and a 50-env step 11-15 ms instead of 7, and a
+pipelined paper-size run was slower than the plain loop (2 rollouts, quiet 2-core machine:
+25.5-29.1 s vs 19.9 s). With a stand-in env whose step waits 7 ms without the GIL, as a vec env
+whose simulation runs in worker processes does, it hides most of the update (5 rollouts: 55.1 s
+vs 70.5 s; 3 rollouts: 37.9 s vs 43.7-46.8 s; a run's last update has nothing to overlap). Issue 14.
 
 A Ctrl-C while the main thread waits for an update is held until the update is in (seconds); one
 during collection is raised at once, and the update running then is waited for before the

@@ -110,7 +110,8 @@ class TrainConfig:
     rollouts are collected by the policy before the last update, a lag of one update; a different result
     from the plain loop, deterministic for a seed). torch then runs 1 intra-op thread in both phases
     (``torch_threads`` and ``collect_torch_threads`` are not used): the phases run at once, one core
-    each, and the thread count is process-wide."""
+    each, and the thread count is process-wide. Faster only when the simulation leaves the GIL (a
+    vec env with worker processes); beside the in-process MarinaVecEnv it is slower (ppo_pipeline)."""
     device: str = "cpu"
     """torch device."""
 
