@@ -292,7 +292,7 @@ class MarinaVecEnv(VecEnv):
 
 
 
-# ----------------------------------------------------------------------------- threads
+# ----------------------------------------------------------------------------- shares of the slots
 def split_slots(n_envs: int, n_parts: int) -> np.ndarray:
     """Bounds of ``n_parts`` contiguous shares of ``n_envs`` slots (25 + 25 for 50 on 2): part ``w``
     holds slots ``bounds[w]`` to ``bounds[w + 1] - 1``."""
@@ -300,74 +300,6 @@ def split_slots(n_envs: int, n_parts: int) -> np.ndarray:
         raise ValueError(f"the number of shares must be in [1, n_envs = {n_envs}], got {n_parts}")
     sizes = [n_envs // n_parts + (w < n_envs % n_parts) for w in range(n_parts)]
     return np.concatenate([[0], np.cumsum(sizes)]).astype(int)
-
-
-class MarinaThreadVecEnv(VecEnv):
-    """:class:`MarinaVecEnv`'s ``n_envs`` slots split over ``n_threads`` shares stepped in threads.
-
-    The simulator's numba kernels release the GIL (``nogil``), so two shares step concurrently on
-    two cores while their Python glue takes turns. Same semantics and, given the same seeds,
-    bit-identical results as :class:`MarinaVecEnv` (tested), with none of the worker processes'
-    start-up, pickling or ``__main__`` guard (compare :class:`MarinaWorkerVecEnv`).
-    """
-
-    def __init__(self, n_envs: int, layout: str = "nominal", routes: str | Path = "routes/nominal",
-                 split: str = "train", config: SimConfig | None = None, n_threads: int = 2):
-        from concurrent.futures import ThreadPoolExecutor
-
-        self.bounds = split_slots(n_envs, n_threads)
-        self.shares = [MarinaVecEnv(int(hi - lo), layout=layout, routes=routes, split=split, config=config)
-                       for lo, hi in zip(self.bounds[:-1], self.bounds[1:])]
-        self._pool = ThreadPoolExecutor(n_threads, thread_name_prefix="marina-env")
-        self.render_mode = None
-        super().__init__(n_envs, self.shares[0].observation_space, self.shares[0].action_space)
-
-    def _parts(self, seq):
-        return [seq[lo:hi] for lo, hi in zip(self.bounds[:-1], self.bounds[1:])]
-
-    def _map(self, fn, *per_share):
-        return list(self._pool.map(fn, self.shares, *per_share))
-
-    def reset(self):
-        def reset_share(env, seeds, options):
-            env._seeds, env._options = list(seeds), list(options)
-            return env.reset()
-
-        obs = np.concatenate(self._map(reset_share, self._parts(self._seeds), self._parts(self._options)))
-        self._reset_seeds()
-        self._reset_options()
-        return obs
-
-    def step_async(self, actions) -> None:
-        self._actions = self._parts(np.asarray(actions).reshape(self.num_envs))
-
-    def step_wait(self):
-        outs = self._map(lambda env, a: env.step(a), self._actions)
-        infos = [info for o in outs for info in o[3]]
-        return (np.concatenate([o[0] for o in outs]), np.concatenate([o[1] for o in outs]),
-                np.concatenate([o[2] for o in outs]), infos)
-
-    def close(self) -> None:
-        self._pool.shutdown(wait=True)
-
-    def get_attr(self, attr_name: str, indices=None) -> list[Any]:
-        return [getattr(self, attr_name) for _ in self._get_indices(indices)]
-
-    def set_attr(self, attr_name: str, value: Any, indices=None) -> None:
-        setattr(self, attr_name, value)
-
-    def env_method(self, method_name: str, *method_args, indices=None, **method_kwargs) -> list[Any]:
-        raise NotImplementedError("MarinaThreadVecEnv has no per-env objects; call methods on the vec env")
-
-    def env_is_wrapped(self, wrapper_class, indices=None) -> list[bool]:
-        return [False for _ in self._get_indices(indices)]
-
-    def _get_indices(self, indices):
-        if indices is None:
-            return range(self.num_envs)
-        if isinstance(indices, int):
-            return [indices]
-        return indices
 
 
 # ----------------------------------------------------------------------------- worker processes

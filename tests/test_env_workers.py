@@ -209,24 +209,3 @@ def test_env_workers_train_the_same_policy(tiny_routes):
     assert "simulation in 2 worker processes" in out and "simulation split (seconds)" not in out
     assert runs[2]["median"]["workers_cpu_s"] > 0
 
-
-def test_thread_shares_match_in_process_vec_env(env_kwargs):
-    """MarinaThreadVecEnv (shares stepped in threads) gives MarinaVecEnv's results bit for bit, with
-    uneven shares, re-seeding with per-env options and episodes ending and restarting."""
-    from marinabench.env import MarinaThreadVecEnv
-
-    ref = MarinaVecEnv(5, **env_kwargs)
-    env = MarinaThreadVecEnv(5, n_threads=2, **env_kwargs)
-    assert env.bounds.tolist() == [0, 3, 5]
-    for e in (ref, env):
-        e.seed(3)
-    np.testing.assert_array_equal(ref.reset(), env.reset())
-    assert _assert_same_steps(ref, env, 700, seed=1) >= 3
-    for e in (ref, env):
-        e.seed(11)
-        e.set_options([{"route": 2}] + [{}] * 4)
-    np.testing.assert_array_equal(ref.reset(), env.reset())
-    _assert_same_steps(ref, env, 100, seed=2)
-    env.close()
-    with pytest.raises(ValueError, match="shares"):
-        MarinaThreadVecEnv(2, n_threads=3, **env_kwargs)
