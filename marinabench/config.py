@@ -9,6 +9,7 @@ file and the field (``layouts/x.yaml: sensors[2].fx_px: expected a number, got '
 from __future__ import annotations
 
 import dataclasses
+import math
 import types
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -222,8 +223,38 @@ def load_settings(cls: type[T], path: str | Path) -> T:
 
 
 def _check_lonlat(lon: float, lat: float, prefix: str = "") -> None:
+    swapped = " (lon/lat swapped?)" if -90.0 <= lon <= 90.0 and -180.0 <= lat <= 180.0 else ""
     check(-180.0 <= lon <= 180.0, f"{prefix}lon_deg", f"longitude {lon} outside [-180, 180]")
-    check(-90.0 <= lat <= 90.0, f"{prefix}lat_deg", f"latitude {lat} outside [-90, 90]")
+    check(-90.0 <= lat <= 90.0, f"{prefix}lat_deg", f"latitude {lat} outside [-90, 90]{swapped}")
+
+
+#: Plausible camera pitch (depression below horizontal), degrees: [min, max).
+CAMERA_PITCH_RANGE_DEG = (-30.0, 90.0)
+#: Plausible field of view of a (pinhole, rectilinear) camera along each image axis, degrees:
+#: [min, max]. Rectilinear lenses stop near 130°; beyond 150° a pinhole model is meaningless, and a
+#: FOV in degrees typed as fx_px (fx_px: 60 for 1280 px) gives 169°.
+CAMERA_HFOV_RANGE_DEG = (1.0, 150.0)
+
+
+def _fov_deg(focal_px: float, centre_px: float, size_px: float) -> float:
+    """Field of view along one image axis, degrees."""
+    return math.degrees(math.atan2(centre_px, focal_px) + math.atan2(size_px - centre_px, focal_px))
+
+
+def _check_focal(focal_px: float, centre_px: float, size_px: int, name: str, axis: str, size_name: str) -> None:
+    """Refuse a focal length whose field of view is implausible (a FOV in degrees typed as fx?)."""
+    fov = _fov_deg(focal_px, centre_px, size_px)
+    lo, hi = CAMERA_HFOV_RANGE_DEG
+    if lo <= fov <= hi:
+        return
+    x, w = ("X", "W") if axis == "horizontal" else ("Y", "H")
+    message = (f"{focal_px:g} px gives a {axis} FOV of {fov:.1f}° for {size_name} {size_px} (plausible: "
+               f"{lo:g}–{hi:g}°); {name} is a focal length in pixels (for a {axis} FOV of {x}° and "
+               f"{size_name.split('_')[0]} {w} px: {name[:2]} = {w} / (2 tan({x}/2)))")
+    if lo <= focal_px <= hi:
+        message += (f"; if {focal_px:g} is a FOV in degrees: {name} = {size_px} / (2 tan({focal_px / 2:g}°)) "
+                    f"= {size_px / (2 * math.tan(math.radians(focal_px / 2))):.1f}")
+    raise FieldError(name, message)
 
 
 @dataclass(frozen=True)
@@ -291,13 +322,14 @@ class CameraSpec:
     height_m: float
     """Optical centre above mean sea level, metres."""
     yaw_deg: float
-    """Optical-axis bearing, degrees clockwise from north."""
+    """Optical-axis bearing, degrees clockwise from north, in [0, 360]."""
     pitch_deg: float
-    """Optical-axis depression below horizontal, degrees (positive looks down)."""
+    """Optical-axis depression below horizontal, degrees (positive looks down), in [-30, 90)."""
     fx_px: float
-    """Focal length along image x, pixels."""
+    """Focal length along image x, pixels (not a FOV: fx = width / (2 tan(hfov/2)); the horizontal
+    FOV it gives must be 1–150°)."""
     fy_px: float
-    """Focal length along image y, pixels."""
+    """Focal length along image y, pixels (vertical FOV 1–150°)."""
     cx_px: float
     """Principal point x, pixels."""
     cy_px: float
@@ -331,13 +363,21 @@ class CameraSpec:
     def validate(self) -> None:
         _check_lonlat(self.lon_deg, self.lat_deg)
         check(self.height_m > 0, "height_m", "camera must be above the sea surface (> 0 m)")
-        check(-90 < self.pitch_deg < 90, "pitch_deg", "must be in (-90, 90)")
+        check(0.0 <= self.yaw_deg <= 360.0, "yaw_deg",
+              f"{self.yaw_deg:g} outside [0, 360]: the compass bearing of the optical axis, degrees "
+              f"clockwise from north ({self.yaw_deg:g} mod 360 = {self.yaw_deg % 360.0:g})")
+        lo, hi = CAMERA_PITCH_RANGE_DEG
+        check(lo <= self.pitch_deg < hi, "pitch_deg",
+              f"{self.pitch_deg:g} outside [{lo:g}, {hi:g}): pitch_deg is the depression of the optical axis "
+              "below horizontal, degrees (positive looks down)")
         for name in ("fx_px", "fy_px", "pixel_sigma_px", "sigma_range_scale_m", "horizon_scale_px"):
             check(getattr(self, name) > 0, name, "must be > 0")
         check(self.width_px > 0, "width_px", "must be > 0")
         check(self.height_px > 0, "height_px", "must be > 0")
         check(0 <= self.cx_px <= self.width_px, "cx_px", "principal point outside the image")
         check(0 <= self.cy_px <= self.height_px, "cy_px", "principal point outside the image")
+        _check_focal(self.fx_px, self.cx_px, self.width_px, "fx_px", "horizontal", "width_px")
+        _check_focal(self.fy_px, self.cy_px, self.height_px, "fy_px", "vertical", "height_px")
         check(0 < self.p_detect <= 1, "p_detect", "must be in (0, 1]")
         check(self.horizon_gain >= 0, "horizon_gain", "must be >= 0")
         check(self.min_length_px >= 0, "min_length_px", "must be >= 0")
@@ -346,11 +386,12 @@ class CameraSpec:
     @property
     def hfov_deg(self) -> float:
         """Horizontal field of view, degrees."""
-        import math
+        return _fov_deg(self.fx_px, self.cx_px, self.width_px)
 
-        left = math.atan2(self.cx_px, self.fx_px)
-        right = math.atan2(self.width_px - self.cx_px, self.fx_px)
-        return math.degrees(left + right)
+    @property
+    def vfov_deg(self) -> float:
+        """Vertical field of view, degrees."""
+        return _fov_deg(self.fy_px, self.cy_px, self.height_px)
 
 
 @dataclass(frozen=True)

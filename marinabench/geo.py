@@ -26,6 +26,32 @@ from .config import ConfigError, LayoutSpec, load_layout_spec
 #: GeoJSON ``properties.kind`` values the land file may use.
 LAND_KINDS = ("land", "breakwater")
 
+#: Largest side of the simulated domain (the zones' bounding box), km. A larger box is almost
+#: always a coordinate mistake (a polygon written as [lat, lon]); it is refused before any raster
+#: is allocated.
+MAX_DOMAIN_SIDE_KM = 20.0
+#: Largest land-mask raster, cells (its working arrays take ~40 bytes a cell: 2 GB here).
+MAX_RASTER_CELLS = 50_000_000
+#: The anchor must lie within this distance of the nearest zone vertex, km.
+MAX_ANCHOR_DISTANCE_KM = 50.0
+#: ``layout check`` warns when more than this share of a zone's water is cut off from the sea.
+CUT_OFF_WARN_SHARE = 0.5
+#: ``layout check`` warns when the zones cover less than this share of the domain.
+ZONE_COVER_WARN_SHARE = 0.5
+
+_GEOD = None
+
+
+def geodesic_km(lon1_deg, lat1_deg, lon2_deg, lat2_deg) -> np.ndarray:
+    """WGS84 geodesic distance between points (degrees, broadcast), km."""
+    global _GEOD
+    if _GEOD is None:
+        from pyproj import Geod
+
+        _GEOD = Geod(ellps="WGS84")
+    a, b, c, d = np.broadcast_arrays(*(np.asarray(v, float) for v in (lon1_deg, lat1_deg, lon2_deg, lat2_deg)))
+    return np.asarray(_GEOD.inv(a, b, c, d)[2]) / 1000.0
+
 
 class LocalFrame:
     """Transverse Mercator frame centred on a WGS84 anchor (x east, y north, metres)."""
@@ -169,6 +195,7 @@ class World:
             if not self.zones[z.id].is_valid:
                 raise ConfigError(self.source, f"zones[id={z.id}].polygon", "self-intersecting polygon")
         self.zone_names = {z.id: z.name for z in spec.zones}
+        self._check_anchor()
         lon = np.array([s.lon_deg for s in spec.sensors])
         lat = np.array([s.lat_deg for s in spec.sensors])
         self.sensor_xy_m = np.column_stack(self.frame.to_local(lon, lat))
@@ -183,6 +210,32 @@ class World:
         return cls(spec, path)
 
     # ---------------------------------------------------------------- construction
+    def _zone_distances_km(self, lon_deg: float, lat_deg: float) -> dict[int, tuple[float, float]]:
+        """Per zone: (nearest, farthest) vertex distance from a point, km."""
+        out = {}
+        for z in self.spec.zones:
+            ll = np.asarray(z.polygon, float)
+            d = geodesic_km(lon_deg, lat_deg, ll[:, 0], ll[:, 1])
+            out[z.id] = (float(d.min()), float(d.max()))
+        return out
+
+    def _check_anchor(self) -> None:
+        """Refuse an anchor far from every zone (lon/lat swapped?) before the zones are blamed."""
+        a = self.spec.anchor
+        near = min(d[0] for d in self._zone_distances_km(a.lon_deg, a.lat_deg).values())
+        if near <= MAX_ANCHOR_DISTANCE_KM:
+            return
+        hint = "is the anchor in the wrong place?"
+        if -90.0 <= a.lon_deg <= 90.0:
+            swapped = min(d[0] for d in self._zone_distances_km(a.lat_deg, a.lon_deg).values())
+            if swapped <= MAX_ANCHOR_DISTANCE_KM:
+                hint = f"anchor lon/lat swapped? (swapped, it is {swapped:.1f} km from them)"
+        raise ConfigError(
+            self.source, "anchor",
+            f"the anchor (lon {a.lon_deg}, lat {a.lat_deg}) is {near:.0f} km from the nearest zone vertex "
+            f"(limit {MAX_ANCHOR_DISTANCE_KM:g} km): {hint}",
+        )
+
     def _make_grid(self) -> Grid:
         xmin, ymin, xmax, ymax = unary_union(list(self.zones.values())).bounds
         cell = self.spec.raster_cell_m
@@ -190,7 +243,29 @@ class World:
         x0, y0 = np.ceil((xmin - 0.05) / cell) * cell, np.ceil((ymin - 0.05) / cell) * cell
         nx = int(np.floor((xmax + 0.05 - x0) / cell))
         ny = int(np.floor((ymax + 0.05 - y0) / cell))
+        width_km, height_km = (xmax - xmin) / 1000.0, (ymax - ymin) / 1000.0
+        if max(width_km, height_km) > MAX_DOMAIN_SIDE_KM or nx * ny > MAX_RASTER_CELLS:
+            self._refuse_domain(width_km, height_km, nx, ny, cell)
         return Grid(float(x0), float(y0), float(cell), nx, ny)
+
+    def _refuse_domain(self, width_km: float, height_km: float, nx: int, ny: int, cell_m: float) -> None:
+        """Raise for a domain too large to rasterise, naming the zone that most likely causes it."""
+        a = self.spec.anchor
+        far = self._zone_distances_km(a.lon_deg, a.lat_deg)
+        zid = max(far, key=lambda z: far[z][1])
+        size = (f"the domain (the zones' bounding box) is {width_km:.1f} km x {height_km:.1f} km, a raster of "
+                f"{nx} x {ny} cells of {cell_m:g} m ({nx * ny / 1e6:.0f} M cells; limits "
+                f"{MAX_DOMAIN_SIDE_KM:g} km a side, {MAX_RASTER_CELLS / 1e6:.0f} M cells)")
+        k = [z.id for z in self.spec.zones].index(zid)
+        ll = np.asarray(self.spec.zones[k].polygon, float)
+        swapped_fits = bool(np.all(np.abs(ll[:, 0]) <= 90.0)) and float(
+            geodesic_km(a.lon_deg, a.lat_deg, ll[:, 1], ll[:, 0]).max()) <= MAX_DOMAIN_SIDE_KM
+        if swapped_fits or far[zid][1] > MAX_ANCHOR_DISTANCE_KM:
+            cause = "a polygon written as [lat, lon]?" if swapped_fits else "a vertex in the wrong place?"
+            raise ConfigError(self.source, f"zones[{k}].polygon",
+                              f"{size}; zone {zid} ({self.zone_names[zid]!r}) reaches {far[zid][1]:.0f} km from "
+                              f"the anchor: {cause}")
+        raise ConfigError(self.source, "zones", f"{size}: draw the zones round the marina only")
 
     def _rasterise(self) -> None:
         cx, cy = self.grid.centres()
@@ -229,14 +304,32 @@ class World:
         on_land = shapely.contains_xy(self.solid, self.sensor_xy_m[:, 0], self.sensor_xy_m[:, 1])
         # Tolerate mounts on the very edge of a quay or breakwater (within one raster cell).
         near = shapely.distance(self.solid, shapely.points(self.sensor_xy_m)) <= self.grid.cell_m
+        xmin, ymin, xmax, ymax = self.grid.bounds
         for k, s in enumerate(self.spec.sensors):
             if not (on_land[k] or near[k]):
+                x, y = self.sensor_xy_m[k]
+                where = "in the sea"
+                if not (xmin <= x <= xmax and ymin <= y <= ymax):
+                    where = f"outside the domain, {np.hypot(x, y) / 1000:.1f} km from the anchor"
+                    if -90.0 <= s.lon_deg <= 90.0:
+                        sx, sy = self.frame.to_local(s.lat_deg, s.lon_deg)
+                        if xmin <= sx <= xmax and ymin <= sy <= ymax:
+                            where += " (lon/lat swapped?)"
                 raise ConfigError(
                     self.source,
                     f"sensors[{k}]",
-                    f"sensor {s.name!r} at lon {s.lon_deg}, lat {s.lat_deg} is in the sea; fixed "
+                    f"sensor {s.name!r} at lon {s.lon_deg}, lat {s.lat_deg} is {where}; fixed "
                     "sensors must stand on land or a breakwater",
                 )
+            if s.type == "camera":
+                lowest_deg = s.pitch_deg + np.degrees(np.arctan2(s.height_px - s.cy_px, s.fy_px))
+                if lowest_deg <= s.horizon_margin_deg:
+                    raise ConfigError(
+                        self.source, f"sensors[{k}].pitch_deg",
+                        f"camera {s.name!r} sees no sea: with pitch_deg {s.pitch_deg:g} even its bottom image "
+                        f"row looks {-lowest_deg:.1f}° above the horizontal; pitch_deg is the depression below "
+                        "horizontal (positive looks down)",
+                    )
 
     # ---------------------------------------------------------------- point queries
     def is_land(self, xy) -> np.ndarray:
@@ -273,6 +366,60 @@ class World:
         """Sea area per zone, km²."""
         a = self.grid.cell_m**2 / 1e6
         return {z: float(((self.zone_raster == z) & self.sea).sum()) * a for z in self.zone_ids}
+
+    def zone_water_area_km2(self) -> dict[int, float]:
+        """Water area per zone (sea and water cut off from it), km²."""
+        a = self.grid.cell_m**2 / 1e6
+        return {z: float(((self.zone_raster == z) & ~self.land).sum()) * a for z in self.zone_ids}
+
+    def cut_off_water(self, n: int = 5) -> list[dict]:
+        """The ``n`` largest water components not connected to the sea, largest first.
+
+        Each: ``area_km2``, a ``lon_deg``/``lat_deg`` inside it and the ``zones`` it lies in.
+        """
+        counts = np.bincount(self.water_labels.ravel(), minlength=self.n_water_components + 1)
+        counts[0] = counts[self.sea_label] = 0
+        out = []
+        for label in np.argsort(-counts, kind="stable")[:n]:
+            if counts[label] == 0:
+                break
+            mask = self.water_labels == label
+            cells = np.argwhere(mask)
+            i, j = cells[np.argmin(((cells - cells.mean(0)) ** 2).sum(1))]
+            lon, lat = self.frame.to_wgs84(*self.grid.cell_centre(i, j))
+            zones = sorted(int(z) for z in np.unique(self.zone_raster[mask]) if z)
+            out.append({"area_km2": float(counts[label]) * self.grid.cell_m**2 / 1e6,
+                        "lon_deg": float(lon), "lat_deg": float(lat), "zones": zones})
+        return out
+
+    def warnings(self) -> list[str]:
+        """Implausible but loadable features of the layout, one line each (``layout check`` prints them)."""
+        out = []
+        water, sea = self.zone_water_area_km2(), self.zone_sea_area_km2()
+        for z in self.zone_ids:
+            if water[z] > 0 and 1.0 - sea[z] / water[z] > CUT_OFF_WARN_SHARE:
+                out.append(f"zone {z} ({self.zone_names[z]!r}): {1.0 - sea[z] / water[z]:.0%} of its water "
+                           f"({water[z] - sea[z]:.3f} of {water[z]:.3f} km2) is cut off from the open sea (a "
+                           "breakwater closing an entrance?); routes never enter it")
+        # The domain is the bounding box of all zones; a user expects the outermost zone's box.
+        xmin, ymin, xmax, ymax = self.grid.bounds
+        outer = max(self.zone_ids, key=lambda z: shapely.box(*self.zones[z].bounds).area)
+        oxmin, oymin, oxmax, oymax = self.zones[outer].bounds
+        for z in self.zone_ids:
+            bx = self.zones[z].bounds
+            beyond = max(oxmin - bx[0], oymin - bx[1], bx[2] - oxmax, bx[3] - oymax)
+            if z != outer and beyond > self.grid.cell_m:
+                out.append(f"zone {z} ({self.zone_names[z]!r}) extends {beyond:.0f} m outside the box of zone "
+                           f"{outer} ({self.zone_names[outer]!r}); the domain is the box of all zones")
+        zones_km2 = unary_union(list(self.zones.values())).area / 1e6
+        if zones_km2 < ZONE_COVER_WARN_SHARE * self.domain_area_km2:
+            out.append(f"the zones cover only {zones_km2 / self.domain_area_km2:.0%} of the domain "
+                       f"({zones_km2:.2f} of {self.domain_area_km2:.2f} km2, the zones' bounding box)")
+        for k, s in enumerate(self.spec.sensors):
+            if s.type == "camera" and s.pitch_deg < 0:
+                out.append(f"sensors[{k}] {s.name!r}: pitch_deg {s.pitch_deg:g} looks above the horizontal; "
+                           "pitch_deg is the depression (positive looks down): sign flipped?")
+        return out
 
 
 @lru_cache(maxsize=16)

@@ -9,6 +9,7 @@ import shutil
 import zipfile
 from pathlib import Path
 
+import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
@@ -275,3 +276,145 @@ def test_a_missing_layout_is_a_usage_error(command):
     result = CliRunner().invoke(main, command)
     assert result.exit_code == 2 and "Missing option '--layout'" in result.output
     assert not isinstance(result.exception, TypeError)
+
+
+# ------------------------------------------------------------------ layout check: silent or misleading checks (issue 15)
+
+
+def _site(tmp_path: Path, mutate=None, extra_land=None) -> Path:
+    """The nominal layout copied to ``tmp_path``, ``mutate``d; ``extra_land``: features added to its land file."""
+    spec = yaml.safe_load((LAYOUTS_DIR / "nominal.yaml").read_text())
+    land = json.loads((LAYOUTS_DIR / spec["land_file"]).read_text())
+    if mutate:
+        mutate(spec)
+    land["features"].extend(extra_land or [])
+    (tmp_path / spec["land_file"]).write_text(json.dumps(land))
+    path = tmp_path / "site.yaml"
+    path.write_text(yaml.safe_dump(spec, sort_keys=False))
+    return path
+
+
+def _check(path: Path, *extra):
+    return CliRunner().invoke(main, ["layout", "check", "--layout", str(path), *extra])
+
+
+@pytest.mark.parametrize("mutate, field, words", [
+    (lambda d: d["sensors"][0].update(yaw_deg=400.0), "sensors[0].yaw_deg", ["400 outside [0, 360]", "= 40)"]),
+    (lambda d: d["sensors"][1].update(yaw_deg=-20.0), "sensors[1].yaw_deg", ["-20 outside [0, 360]"]),
+    (lambda d: d["sensors"][0].update(pitch_deg=-60.0), "sensors[0].pitch_deg", ["-60 outside [-30, 90)", "positive looks down"]),
+    (lambda d: d["sensors"][2].update(pitch_deg=95.0), "sensors[2].pitch_deg", ["95 outside"]),
+    (lambda d: d["sensors"][1].update(pitch_deg=-25.0), "sensors[1].pitch_deg", ["sees no sea", "positive looks down"]),
+    (lambda d: d["sensors"][1].update(fx_px=60.0), "sensors[1].fx_px",
+     ["horizontal FOV of 172.8° for width_px 1920", "fx_px is a focal length in pixels (for a horizontal FOV of X° "
+      "and width W px: fx = W / (2 tan(X/2)))", "= 1662.8"]),
+    (lambda d: d["sensors"][1].update(fx_px=200000.0), "sensors[1].fx_px", ["horizontal FOV of 0.6°"]),
+    (lambda d: d["sensors"][2].update(fy_px=20.0), "sensors[2].fy_px", ["vertical FOV", "fy = H / (2 tan(Y/2))"]),
+    (lambda d: d["anchor"].update(lon_deg=34.9815, lat_deg=33.9915), "anchor",
+     ["lon 34.9815, lat 33.9915", "km from the nearest zone", "anchor lon/lat swapped?"]),
+    (lambda d: d["anchor"].update(lon_deg=34.9815, lat_deg=133.9915), "anchor.lat_deg", ["133.9915", "lon/lat swapped?"]),
+    (lambda d: d["anchor"].update(lon_deg=10.0, lat_deg=50.0), "anchor", ["km from the nearest zone", "wrong place"]),
+    (lambda d: d["sensors"][3].update(lon_deg=d["sensors"][3]["lat_deg"], lat_deg=d["sensors"][3]["lon_deg"]),
+     "sensors[3]", ["outside the domain", "lon/lat swapped?"]),
+])
+def test_layout_check_refuses_implausible_values(tmp_path, mutate, field, words):
+    """Each used to pass (or be blamed on the zones): now one line naming file, field and value."""
+    path = _site(tmp_path, mutate)
+    _one_line_error(_check(path), f"{path}: {field}: ", *words)
+
+
+def test_a_lat_lon_zone_fails_fast(tmp_path):
+    """A zone written as [lat, lon] made a 119 km x 142 km raster (10 min, 13 GB): refused before allocating."""
+    import time
+    import tracemalloc
+
+    def mutate(d):
+        d["zones"][2]["polygon"] = [[lat, lon] for lon, lat in d["zones"][2]["polygon"]]
+
+    path = _site(tmp_path, mutate)
+    tracemalloc.start()
+    t0 = time.perf_counter()
+    res = _check(path)
+    elapsed = time.perf_counter() - t0
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    _one_line_error(res, f"{path}: zones[2].polygon: ", "km x ", "M cells", "limits 20 km a side",
+                    "zone 3 ('far field offshore') reaches", "a polygon written as [lat, lon]?")
+    assert elapsed < 1.0 and peak < 50e6, (elapsed, peak)
+
+
+def test_a_domain_too_large_is_refused(tmp_path):
+    from marinabench.geo import LocalFrame
+
+    frame = LocalFrame(33.9915, 34.9815)
+
+    def mutate(d):  # a 30 km far field, drawn in the right place and order
+        lon, lat = frame.to_wgs84(np.array([-15e3, 15e3, 15e3, -15e3]), np.array([-29e3, -29e3, 350.0, 350.0]))
+        d["zones"][2]["polygon"] = [[float(a), float(b)] for a, b in zip(lon, lat)]
+
+    path = _site(tmp_path, mutate)
+    _one_line_error(_check(path), f"{path}: zones: ", "30.0 km x 29.4 km", "limits 20 km a side")
+
+
+def _local_polygon(xy):
+    from marinabench.geo import LocalFrame
+
+    frame = LocalFrame(33.9915, 34.9815)
+    lon, lat = frame.to_wgs84(np.array([p[0] for p in xy]), np.array([p[1] for p in xy]))
+    return [[float(a), float(b)] for a, b in zip(lon, lat)]
+
+
+def test_layout_check_reports_water_cut_off_from_the_sea(tmp_path):
+    """A breakwater across the entrance used to pass as "valid" while the basin dropped out of the sea."""
+    ring = _local_polygon([(70, -150), (175, -150), (175, -130), (70, -130), (70, -150)])
+    closing = {"type": "Feature", "properties": {"kind": "breakwater", "name": "closing mole"},
+               "geometry": {"type": "Polygon", "coordinates": [ring]}}
+    path = _site(tmp_path, extra_land=[closing])
+    res = _check(path)
+    assert res.exit_code == 0, res.output
+    assert "is valid, with 2 warning(s)" in res.output and "warning: sensor 'lidar_basin' covers no open sea" in res.output
+    assert re.search(r"cut off from the sea: 0\.1\d+ km2 of water around lon [\d.]+, lat [\d.]+ \(zones 1\)", res.output)
+    assert re.search(r"warning: zone 1 \('marina basin and entrance'\): \d+% of its water \(0\.1\d+ of 0\.\d+ km2\) "
+                     r"is cut off from the open sea", res.output), res.output
+    _one_line_error(_check(path, "--strict"), f"{path}: 2 warning(s) (--strict)", "zone 1")
+
+
+def test_layout_check_warns_about_the_domain(tmp_path):
+    """The domain is the box of all zones: a zone outside the outer zone's box, or a domain mostly
+    outside the zones, is reported (a smaller Zone 3 used to shrink or shift it silently)."""
+    def mutate(d):
+        d["zones"][1]["polygon"] = _local_polygon([(-690, -400), (690, -400), (690, 450), (-690, 450)])
+
+    res = _check(_site(tmp_path, mutate))
+    assert res.exit_code == 0, res.output
+    assert "warning: zone 2 ('near-shore approach') extends 100 m outside the box of zone 3" in res.output, res.output
+    assert "domain (the zones' bounding box): 2.00 km x 1.60 km" in res.output
+
+    def mutate_spike(d):  # a zone 1 vertex 3 km inland: the domain grows to 2.8 times the sea's box
+        d["zones"][0]["polygon"] = _local_polygon([(190, -250), (190, 200), (0, 3000), (-240, 200), (-240, -250)])
+
+    inland = {"type": "Feature", "properties": {"kind": "land"}, "geometry": {"type": "Polygon", "coordinates": [
+        _local_polygon([(-1100, 500), (1100, 500), (1100, 3100), (-1100, 3100), (-1100, 500)])]}}
+    res = _check(_site(tmp_path, mutate_spike, extra_land=[inland]))
+    assert "warning: zone 1 ('marina basin and entrance') extends 2650 m outside the box of zone 3" in res.output
+    assert "warning: the zones cover only" in res.output, res.output
+
+
+def test_layout_check_prints_camera_reach(tmp_path):
+    """min_length_px sets a camera's reach (3 px default vs 6 px nominal doubles it): printed per camera."""
+    res = _check(LAYOUTS_DIR / "nominal.yaml")
+    assert res.exit_code == 0 and "is valid\n" in res.output, res.output
+    assert "sensor cam_west (camera)" in res.output and "yaw 150°" in res.output and "hfov 65.2°" in res.output
+    assert re.search(r"cam_west .*reach 1250 m \(min_length_px 6: the 5 m hull is >= 6 px", res.output), res.output
+
+    def mutate(d):
+        del d["sensors"][1]["min_length_px"]
+
+    res = _check(_site(tmp_path, mutate))
+    assert re.search(r"cam_west .*reach 2500 m \(min_length_px 3:", res.output), res.output
+
+
+@pytest.mark.parametrize("path", [LAYOUTS_DIR / "nominal.yaml", *sorted((LAYOUTS_DIR / "perturbed").glob("*.yaml"))],
+                         ids=lambda p: p.stem)
+def test_shipped_layouts_check_without_warnings(path):
+    res = _check(path, "--strict")
+    assert res.exit_code == 0 and "is valid\n" in res.output, res.output

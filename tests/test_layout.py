@@ -204,3 +204,20 @@ def test_perturbed_layouts_respect_bounds(world, tmp_path):
     assert len({p.read_text() for p in paths}) == 4
     with pytest.raises(FileExistsError, match="--overwrite"):
         write_perturbed_layouts(world, 1, seed=3, out_dir=tmp_path / "p")
+
+
+def test_shipped_layouts_have_no_warnings(world):
+    assert world.warnings() == [] and world.cut_off_water() == []
+    assert world.zone_water_area_km2() == world.zone_sea_area_km2()
+
+
+def test_camera_checks_at_spec_level():
+    base = yaml.safe_load((LAYOUTS_DIR / "nominal.yaml").read_text())
+    base["sensors"][0]["yaw_deg"] = 400.0
+    with pytest.raises(ConfigError, match=r"sensors\[0\]\.yaw_deg: 400 outside \[0, 360\]"):
+        from_mapping(LayoutSpec, base, source="x.yaml")
+    base["sensors"][0]["yaw_deg"] = 360.0  # the same bearing as 0: allowed
+    base["sensors"][0]["fx_px"] = 60.0
+    with pytest.raises(ConfigError, match=r"sensors\[0\]\.fx_px: 60 px gives a horizontal FOV of 169\.3° "
+                                          r"for width_px 1280 \(plausible: 1–150°\)"):
+        from_mapping(LayoutSpec, base, source="x.yaml")
