@@ -1,4 +1,4 @@
-"""Layout commands: ``marinabench layout check`` and ``layout perturb``."""
+"""Layout commands: ``marinabench layout check``, ``layout import`` and ``layout perturb``."""
 
 from __future__ import annotations
 
@@ -11,11 +11,12 @@ from .common import InputError, _layout_option, _overwrite_option, translate_err
 
 @click.group()
 def layout():
-    """Inspect and validate layouts.
+    """Inspect, validate and import layouts.
 
     \b
     Example:
       marinabench layout check --layout nominal
+      marinabench layout import --coastline coast.osm --bbox 33.98,34.97,34.00,34.99 --out layouts/mysite.yaml
     """
 
 
@@ -107,3 +108,68 @@ def layout_perturb(layout, n_layouts, seed, out_dir, overwrite):
     world = World.load(layout)
     for path in write_perturbed_layouts(world, n_layouts, seed, Path(out_dir), overwrite=overwrite):
         click.echo(f"wrote {path}")
+
+
+@layout.command("import")
+@click.option("--coastline", "coastline", type=click.Path(dir_okay=False), required=True, metavar="FILE",
+              help="GeoJSON (coastline LineStrings, land Polygons, breakwater lines) or OSM XML export (.osm).")
+@click.option("--bbox", "bbox", required=True, metavar="LON_MIN,LAT_MIN,LON_MAX,LAT_MAX",
+              help="Domain box, WGS84 degrees, lon first.")
+@click.option("--breakwater-width-m", type=float, default=8.0, show_default=True,
+              help="Width given to breakwater/pier/groyne lines, metres.")
+@click.option("--out", "out", type=click.Path(dir_okay=False), required=True, metavar="NEW.yaml",
+              help="Layout skeleton to write; the land file NEW_land.geojson goes beside it.")
+@_overwrite_option()
+@translate_errors
+def layout_import(coastline, bbox, breakwater_width_m, out, overwrite):
+    """Land polygons from a coastline and a box, and a layout skeleton using them.
+
+    \b
+    Coastlines follow OpenStreetMap's rule: land on the LEFT of the line's direction. Closed
+    lines are islands; breakwater lines (OSM man_made=breakwater|pier|groyne, GeoJSON
+    properties.kind: breakwater) get --breakwater-width-m. Zones and sensors in the skeleton
+    are placeholders to edit before `layout check`.
+
+    \b
+    Example:
+      marinabench layout import --coastline coast.osm --bbox 33.98,34.97,34.00,34.99 --out layouts/mysite.yaml
+    """
+    import json
+
+    from ..coastline import build_land, land_geojson, layout_skeleton, parse_bbox, read_coastline
+    from ..geo import World
+
+    try:
+        box_deg = parse_bbox(bbox)
+    except ValueError as exc:
+        raise InputError(str(exc)) from None
+    if not breakwater_width_m > 0:
+        raise InputError(f"--breakwater-width-m {breakwater_width_m:g}: must be > 0")
+    out = Path(out)
+    land_path = out.with_name(f"{out.stem}_land.geojson")
+    if out.suffix not in (".yaml", ".yml"):
+        raise InputError(f"{out}: the layout must be a .yaml file")
+    for path in (out, land_path):
+        if path.exists() and not overwrite:
+            raise FileExistsError(f"{path} exists (pass --overwrite to replace it)")
+    features = read_coastline(coastline)
+    result = build_land(features, box_deg, breakwater_width_m, source=coastline)
+    name = "".join(c if c.isalnum() or c in "-_" else "_" for c in out.stem)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    land_path.write_text(json.dumps(land_geojson(result, Path(coastline).name), indent=1) + "\n", encoding="utf-8")
+    out.write_text(layout_skeleton(name, land_path.name, result, Path(coastline).name), encoding="utf-8")
+    c = result.counts
+    used = ", ".join(f"{c[k]} {k}" for k in ("coastline", "land", "island", "breakwater", "water") if c[k])
+    click.echo(f"read {len(features)} feature(s) from {coastline}; used {used}")
+    if result.ignored:
+        click.echo(f"  ignored {len(result.ignored)} outside the box: {', '.join(result.ignored[:5])}"
+                   + (" ..." if len(result.ignored) > 5 else ""))
+    click.echo(f"land: {result.land_km2:.3f} km2 of the {result.box_km2:.3f} km2 box "
+               f"({result.land_km2 / result.box_km2:.0%}): {len(result.land)} land polygon(s) "
+               f"({c['island']} island(s)), {len(result.breakwaters)} breakwater polygon(s) from {c['breakwater']} "
+               f"breakwater(s) ({breakwater_width_m:g} m wide where drawn as lines)")
+    click.echo(f"wrote {land_path}")
+    world = World.load(out)
+    click.echo(f"wrote {out}: anchor lon {world.spec.anchor.lon_deg}, lat {world.spec.anchor.lat_deg}; open sea "
+               f"{world.sea_area_km2:.3f} km2; 3 placeholder zones and 2 example sensors to edit")
+    click.echo(f"next: draw the zones and put in your sensors, then: marinabench layout check --layout {out}")
