@@ -300,6 +300,16 @@ def _coastline_land(lines: list[tuple[LineString, str]], domain: Polygon, source
     return land
 
 
+def _span_hint(features: list[CoastFeature], bbox_deg: tuple[float, float, float, float]) -> str:
+    """Where the features are, and whether the box looks lat/lon swapped."""
+    x0, y0, x1, y1 = unary_union([f.geom for f in features]).bounds
+    hint = f"the features span lon {x0:g}..{x1:g}, lat {y0:g}..{y1:g}"
+    lon0, lat0, lon1, lat1 = bbox_deg
+    if box(lat0, lon0, lat1, lon1).intersects(box(x0, y0, x1, y1)):
+        hint += " (--bbox lat/lon swapped? it is LON_MIN,LAT_MIN,LON_MAX,LAT_MAX)"
+    return hint
+
+
 def build_land(features: list[CoastFeature], bbox_deg: tuple[float, float, float, float],
                breakwater_width_m: float = BREAKWATER_WIDTH_M, source: str | Path = "<coastline>") -> LandResult:
     """Land and breakwater polygons in ``bbox_deg`` (lon_min, lat_min, lon_max, lat_max) from ``features``."""
@@ -356,7 +366,7 @@ def build_land(features: list[CoastFeature], bbox_deg: tuple[float, float, float
         if not lines and not land_parts and not breakwaters:
             raise ConfigError(source, f"coastline {coast_lines[0][1]}",
                               f"does not cross the box {', '.join(f'{v:g}' for v in bbox_deg)} "
-                              "(LON_MIN,LAT_MIN,LON_MAX,LAT_MAX): no land inside it")
+                              f"(LON_MIN,LAT_MIN,LON_MAX,LAT_MAX): no land inside it; {_span_hint(features, bbox_deg)}")
         if lines:
             counts["coastline"] = len(lines)
             land_parts.extend(_coastline_land(lines, domain, source))
@@ -367,7 +377,7 @@ def build_land(features: list[CoastFeature], bbox_deg: tuple[float, float, float
     land_polys, bw_polys = _polygons(land), _polygons(bw)
     if not land_polys and not bw_polys:
         raise ConfigError(source, "", f"no land inside the box {', '.join(f'{v:g}' for v in bbox_deg)} "
-                                      "(LON_MIN,LAT_MIN,LON_MAX,LAT_MAX)")
+                                      f"(LON_MIN,LAT_MIN,LON_MAX,LAT_MAX); {_span_hint(features, bbox_deg)}")
     return LandResult(
         land=[frame.polygon_to_wgs84(p) for p in land_polys],
         breakwaters=[frame.polygon_to_wgs84(p) for p in bw_polys],
