@@ -73,7 +73,8 @@ class LandResult:
     box_km2: float
     """Area of the box, km²."""
     counts: dict[str, int] = field(default_factory=dict)
-    """Features used per kind (coastline: merged lines crossing the box)."""
+    """Features used per kind (coastline: merged lines crossing the box; ``breakwater_lines``: the
+    breakwaters drawn as lines, buffered)."""
     ignored: list[str] = field(default_factory=list)
     """Features left out (outside the box), by name."""
 
@@ -331,6 +332,7 @@ def build_land(features: list[CoastFeature], bbox_deg: tuple[float, float, float
             coast_lines.append((geom, f.name))
             continue
         if f.kind == "breakwater" and not isinstance(geom, Polygon):
+            counts["breakwater_lines"] = counts.get("breakwater_lines", 0) + bool(geom.intersects(domain))
             geom = geom.buffer(breakwater_width_m / 2, cap_style="flat", join_style="round")
         elif not isinstance(geom, Polygon):
             geom = Polygon(geom.coords)

@@ -167,7 +167,8 @@ def layout_import(coastline, bbox, breakwater_width_m, out, overwrite):
     click.echo(f"land: {result.land_km2:.3f} km2 of the {result.box_km2:.3f} km2 box "
                f"({result.land_km2 / result.box_km2:.0%}): {len(result.land)} land polygon(s) "
                f"({c['island']} island(s)), {len(result.breakwaters)} breakwater polygon(s) from {c['breakwater']} "
-               f"breakwater(s) ({breakwater_width_m:g} m wide where drawn as lines)")
+               f"breakwater(s)" + (f", {c['breakwater_lines']} of them lines made {breakwater_width_m:g} m wide"
+                                   if c.get("breakwater_lines") else ""))
     click.echo(f"wrote {land_path}")
     world = World.load(out)
     click.echo(f"wrote {out}: anchor lon {world.spec.anchor.lon_deg}, lat {world.spec.anchor.lat_deg}; open sea "
