@@ -221,3 +221,26 @@ def test_camera_checks_at_spec_level():
     with pytest.raises(ConfigError, match=r"sensors\[0\]\.fx_px: 60 px gives a horizontal FOV of 169\.3° "
                                           r"for width_px 1280 \(plausible: 1–150°\)"):
         from_mapping(LayoutSpec, base, source="x.yaml")
+
+
+def test_layout_check_prints_each_zones_share_seen_by_no_sensor(world):
+    """The printed share per zone agrees with an independent count over the sea cells (coverage matrix)."""
+    import re
+
+    from click.testing import CliRunner
+
+    from marinabench.cli import main
+    from marinabench.sensors import build_sensors, coverage_matrix
+
+    result = CliRunner().invoke(main, ["layout", "check", "--layout", "nominal"])
+    assert result.exit_code == 0, result.output
+    printed = {int(z): int(p) for z, p in re.findall(r"zone (\d) \(.*?\): [\d.]+ km2 of sea; (\d+) % of it seen by no sensor",
+                                                       result.output)}
+    assert sorted(printed) == world.zone_ids
+    sensors = build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
+    iy, ix = np.nonzero(world.sea)
+    seen = coverage_matrix(sensors, world.grid.cell_centre(iy, ix)).any(axis=-1)
+    zone = world.zone_raster[iy, ix]
+    for z, pct in printed.items():
+        assert pct == round(100 * float((~seen[zone == z]).mean()))
+    assert printed[1] < printed[3]  # the marina is watched more closely than the far field

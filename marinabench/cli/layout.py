@@ -45,7 +45,10 @@ def layout_check(layout, strict):
     sea_xy = g.cell_centre(cy, cx)
     cell_km2 = g.cell_m**2 / 1e6
     sensors = build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
-    covered = [float(sensor.covers(sea_xy).sum()) * cell_km2 for sensor in sensors]
+    masks = [sensor.covers(sea_xy) for sensor in sensors]  # per sensor, over the open-sea cells
+    covered = [float(m.sum()) * cell_km2 for m in masks]
+    any_cover = np.logical_or.reduce(masks) if masks else np.zeros(sea_xy.shape[0], bool)
+    sea_zone = world.zone_raster[cy, cx]
     warnings = world.warnings() + [f"sensor {s.name!r} covers no open sea"
                                    for s, km2 in zip(world.spec.sensors, covered) if km2 == 0]
     if strict and warnings:
@@ -62,7 +65,9 @@ def layout_check(layout, strict):
     for zid, area in world.zone_sea_area_km2().items():
         lost = water[zid] - area
         extra = f" ({lost:.3f} km2 of water cut off from it)" if lost > 0 else ""
-        click.echo(f"  zone {zid} ({world.zone_names[zid]}): {area:.3f} km2 of sea{extra}")
+        in_zone = sea_zone == zid
+        blind = f"; {100 * float((~any_cover[in_zone]).mean()):.0f} % of it seen by no sensor" if in_zone.any() else ""
+        click.echo(f"  zone {zid} ({world.zone_names[zid]}): {area:.3f} km2 of sea{blind}{extra}")
     for c in world.cut_off_water():
         zones = ", ".join(map(str, c["zones"])) or "none"
         click.echo(f"  cut off from the sea: {c['area_km2']:.4f} km2 of water around lon {c['lon_deg']:.6f}, "
