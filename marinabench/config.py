@@ -437,6 +437,11 @@ class LidarSpec:
 SensorSpec = CameraSpec | LidarSpec
 
 
+def parse_sensor(data: Any, source: str | Path = "<settings>", path: str = "") -> SensorSpec:
+    """One sensor mapping (``type: camera | lidar``) → its validated spec (errors name ``source`` and ``path``)."""
+    return _convert_tagged([CameraSpec, LidarSpec], data, str(source), path)
+
+
 @dataclass(frozen=True)
 class LayoutSpec:
     """A georeferenced site: frame anchor, land file, evaluation zones and fixed sensors."""

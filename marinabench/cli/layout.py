@@ -179,3 +179,43 @@ def layout_import(coastline, bbox, breakwater_width_m, out, overwrite):
     click.echo(f"wrote {out}: anchor lon {world.spec.anchor.lon_deg}, lat {world.spec.anchor.lat_deg}; open sea "
                f"{world.sea_area_km2:.3f} km2; 3 placeholder zones and 2 example sensors to edit")
     click.echo(f"next: draw the zones and put in your sensors, then: marinabench layout check --layout {out}")
+
+
+@layout.command("sensors")
+@_layout_option()
+@click.option("--sheet", "sheet", type=click.Path(dir_okay=False), required=True, metavar="FILE.csv|FILE.yaml",
+              help="Sensor sheet: one row per sensor (see below).")
+@click.option("--out", "out", type=click.Path(dir_okay=False), default=None, metavar="FILE.yaml",
+              help="Write the converted `sensors:` block here (default: print it).")
+@_overwrite_option()
+@translate_errors
+def layout_sensors(layout, sheet, out, overwrite):
+    """Convert a sensor sheet in installers' units into the layout's `sensors:` entries.
+
+    Positions in lon_deg/lat_deg or in x_m/y_m (metres east/north of the layout's anchor);
+    cameras with yaw_deg (compass), pitch_down_deg or pitch_up_deg (the sign stated), hfov_deg or
+    fx_px (and vfov_deg or fy_px; default square pixels), width_px/height_px; every other sensor
+    field as in the layout. Prints what was converted; each sensor is validated as in a layout.
+
+    \b
+    Example:
+      marinabench layout sensors --layout mysite.yaml --sheet installers.csv --out sensors.yaml
+    """
+    import yaml
+
+    from ..config import load_layout_spec
+    from ..io import atomic_write_bytes
+    from ..sensor_sheet import convert_sheet, read_sheet
+
+    spec, _ = load_layout_spec(layout)
+    sensors, notes = convert_sheet(read_sheet(sheet), spec, source=sheet)
+    text = yaml.safe_dump({"sensors": sensors}, sort_keys=False)
+    for line in notes:
+        click.echo(f"  {line}", err=out is None)
+    if out is None:
+        click.echo(text, nl=False)
+        return
+    if Path(out).exists() and not overwrite:
+        raise InputError(f"{out} exists (pass --overwrite to replace it)")
+    atomic_write_bytes(Path(out), text.encode())
+    click.echo(f"wrote {len(sensors)} sensor(s) to {out}: paste them as the layout's `sensors:` list")
