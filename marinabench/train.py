@@ -444,6 +444,8 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     if state.get("last_timesteps") != model.num_timesteps:
         torch.set_num_threads(collect_threads)
         evaluate_and_checkpoint(model, out, evaluator, state, model.logger)
+    elif remaining > 0:  # the last rollout's checkpoint came before its update: keep the final policy
+        _save(model, norm, out, "last_model")
     state["train_wall_s"] = state.get("train_wall_s", 0.0) + wall
     state["steps_per_s"] = (model.num_timesteps - start_steps) / wall if wall > 0 else math.nan
     state["timesteps"] = int(model.num_timesteps)

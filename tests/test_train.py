@@ -283,9 +283,8 @@ def test_pipelined_interrupt_and_resume(tiny_routes, tmp_path, monkeypatch):
     assert [int(line.split(",")[0]) for line in log[1:]] == [1000, 2000]
     model = PPO.load(run / "last_model.zip", device="cpu")
     assert model.ent_coef == pytest.approx(cfg.ent_coef(1 - (2000 - 500) / 2000))
-    # 2 updates before the Ctrl-C, then 2 rollouts: the checkpoint at the end holds the first of their updates
-    # (as in the plain loop, a run's last update comes after its last checkpoint)
-    assert model._n_updates == (2 + 1) * cfg.n_epochs
+    # 2 updates before the Ctrl-C, then 2 rollouts and both their updates: the last model is the final policy
+    assert model._n_updates == (2 + 2) * cfg.n_epochs
     assert PolicySelector.load(run).observation_size == 56
     with pytest.raises(ConfigError, match="different training config"):
         train("nominal", str(tiny_routes), dataclasses.replace(cfg, pipeline_update=False), run, resume=True,
@@ -354,3 +353,14 @@ def test_ctrl_c_is_held_while_waiting_for_an_update():
             signal.raise_signal(signal.SIGINT)
             done.append("after the signal")  # not interrupted: held until the end of the block
     assert done == ["after the signal"] and signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_last_model_holds_the_final_update(tiny_routes, tmp_path):
+    """The last rollout's validation checkpoint comes before that rollout's PPO update; the saved
+    last model must still be the final policy (2 rollouts x 2 epochs = 4 updates, not 2)."""
+    from marinabench.selectors import load_ppo
+
+    run = tmp_path / "run"
+    train("nominal", str(tiny_routes), _quick(), run, seed=3, quiet=True)
+    assert load_ppo(run / "last_model.zip")._n_updates == 4
+    assert load_ppo(run / "best_model.zip")._n_updates in (0, 2)  # a validated policy: before an update
