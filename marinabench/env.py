@@ -203,7 +203,21 @@ class MarinaEnv(gym.Env):
         return obs, float(rec.reward[0]), bool(self.sim.done[0]), False, info
 
 
-class MarinaVecEnv(VecEnv):
+class _SlotsVecEnv(VecEnv):
+    """What both batched vec envs share: no wrapped per-env objects, SB3's ``indices`` convention."""
+
+    def env_is_wrapped(self, wrapper_class, indices=None) -> list[bool]:
+        return [False for _ in self._get_indices(indices)]
+
+    def _get_indices(self, indices):
+        if indices is None:
+            return range(self.num_envs)
+        if isinstance(indices, int):
+            return [indices]
+        return indices
+
+
+class MarinaVecEnv(_SlotsVecEnv):
     """``n_envs`` Marina episodes stepped in one batched simulator call (SB3 ``VecEnv``).
 
     Same semantics as ``DummyVecEnv([MarinaEnv] * n)``: seeds ``seed + i`` per env at the next
@@ -280,15 +294,6 @@ class MarinaVecEnv(VecEnv):
     def env_method(self, method_name: str, *method_args, indices=None, **method_kwargs) -> list[Any]:
         raise NotImplementedError("MarinaVecEnv has no per-env objects; call methods on the vec env")
 
-    def env_is_wrapped(self, wrapper_class, indices=None) -> list[bool]:
-        return [False for _ in self._get_indices(indices)]
-
-    def _get_indices(self, indices):
-        if indices is None:
-            return range(self.num_envs)
-        if isinstance(indices, int):
-            return [indices]
-        return indices
 
 
 
@@ -424,7 +429,7 @@ def _stop_workers(procs: list, conns: list, timeout_s: float = STOP_TIMEOUT_S) -
             conn.close()
 
 
-class MarinaWorkerVecEnv(VecEnv):
+class MarinaWorkerVecEnv(_SlotsVecEnv):
     """:class:`MarinaVecEnv`'s ``n_envs`` slots split over ``n_workers`` processes that step concurrently.
 
     Worker ``w`` holds a :class:`MarinaVecEnv` of a contiguous share of the slots (``bounds[w]`` to
@@ -591,12 +596,3 @@ class MarinaWorkerVecEnv(VecEnv):
     def env_method(self, method_name: str, *method_args, indices=None, **method_kwargs) -> list[Any]:
         raise NotImplementedError("MarinaWorkerVecEnv has no per-env objects; call methods on the vec env")
 
-    def env_is_wrapped(self, wrapper_class, indices=None) -> list[bool]:
-        return [False for _ in self._get_indices(indices)]
-
-    def _get_indices(self, indices):
-        if indices is None:
-            return range(self.num_envs)
-        if isinstance(indices, int):
-            return [indices]
-        return indices

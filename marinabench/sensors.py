@@ -215,15 +215,19 @@ def _camera_pd_kernel(pts, g, p_detect):  # pragma: no cover - numba
     return out
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _lidar_test(dx, dy, rmin2, rmax2):  # pragma: no cover - numba
+    """LiDAR coverage of the sea point at (dx, dy) from the mast: the annulus r_min <= r <= r_max (the one formula)."""
+    r2 = dx * dx + dy * dy
+    return (r2 >= rmin2) & (r2 <= rmax2)
+
+
 @njit(cache=True, error_model="numpy")
 def _lidar_covers_kernel(pts, px, py, rmin2, rmax2):  # pragma: no cover - numba
     n = pts.shape[0]
     out = np.zeros(n, dtype=np.bool_)
     for i in range(n):
-        dx = pts[i, 0] - px
-        dy = pts[i, 1] - py
-        r2 = dx * dx + dy * dy
-        out[i] = r2 >= rmin2 and r2 <= rmax2
+        out[i] = _lidar_test(pts[i, 0] - px, pts[i, 1] - py, rmin2, rmax2)
     return out
 
 
@@ -232,10 +236,7 @@ def _lidar_pd_kernel(pts, px, py, rmin2, rmax2, p_detect):  # pragma: no cover -
     n = pts.shape[0]
     out = np.zeros(n, dtype=np.float64)
     for i in range(n):
-        dx = pts[i, 0] - px
-        dy = pts[i, 1] - py
-        r2 = dx * dx + dy * dy
-        if r2 >= rmin2 and r2 <= rmax2:
+        if _lidar_test(pts[i, 0] - px, pts[i, 1] - py, rmin2, rmax2):
             out[i] = p_detect
     return out
 

@@ -31,7 +31,25 @@ from collections.abc import Sequence
 import numpy as np
 from numba import njit
 
-from .sensors import CV_SIZE, Camera, Lidar, Sensor, _camera_mask, _camera_visible
+from .sensors import (
+    CV_D0,
+    CV_D1,
+    CV_F0,
+    CV_F1,
+    CV_H2,
+    CV_R0,
+    CV_R1,
+    CV_SIZE,
+    CV_TAN2_MARGIN,
+    CV_Y0,
+    CV_Z0,
+    Camera,
+    Lidar,
+    Sensor,
+    _camera_mask,
+    _camera_visible,
+    _lidar_test,
+)
 
 # Columns of :func:`sensing_table` (one row per sensor).
 ST_KIND = 0  #: 0 camera, 1 LiDAR
@@ -45,9 +63,7 @@ ST_H = _C + 8  #: mount height (m)
 ST_W, ST_HPX = _C + 9, _C + 10  #: image width, height (px)
 ST_SIGMA_PX, ST_SIGMA_RANGE_SCALE = _C + 11, _C + 12  #: σ_px constants (CameraSpec)
 ST_HORIZON_GAIN, ST_HORIZON_SCALE, ST_HORIZON_ROW = _C + 13, _C + 14, _C + 15
-ST_R0, ST_R1, ST_D0, ST_D1, ST_Y0, ST_F0, ST_F1, ST_Z0 = (_C + 16 + i for i in range(8))  #: camera frame
-ST_H2, ST_TAN2_MARGIN = _C + 24, _C + 25
-_L = _C + 26
+_L = _C + 16
 ST_RMIN2, ST_RMAX2 = _L, _L + 1  #: LiDAR coverage annulus, squared radii (m²)
 ST_SIGMA_R, ST_SIGMA_B = _L + 2, _L + 3  #: LiDAR range (m) and bearing (rad) noise
 #: Columns of :func:`sensing_table`.
@@ -75,10 +91,6 @@ def sensing_table(sensors: Sequence[Sensor]) -> np.ndarray:
             row[ST_SIGMA_PX], row[ST_SIGMA_RANGE_SCALE] = spec.pixel_sigma_px, spec.sigma_range_scale_m
             row[ST_HORIZON_GAIN], row[ST_HORIZON_SCALE] = spec.horizon_gain, spec.horizon_scale_px
             row[ST_HORIZON_ROW] = s.horizon_row_px
-            row[ST_R0], row[ST_R1] = s._r0, s._r1
-            row[ST_D0], row[ST_D1], row[ST_Y0] = s._d0, s._d1, s._y0
-            row[ST_F0], row[ST_F1], row[ST_Z0] = s._f0, s._f1, s._z0
-            row[ST_H2], row[ST_TAN2_MARGIN] = s._h2, s._tan2_margin
         elif isinstance(s, Lidar):
             row[ST_KIND] = KIND_LIDAR
             row[ST_RMIN2], row[ST_RMAX2] = s._rmin2, s._rmax2
@@ -97,10 +109,7 @@ def _covers(row, x, y):  # pragma: no cover - numba
     """Coverage of sea point (x, y) by the sensor of table row ``row``."""
     if row[ST_KIND] == KIND_CAMERA:
         return _camera_visible(x, y, row[ST_CV: ST_CV + CV_SIZE])
-    dx = x - row[ST_PX]
-    dy = y - row[ST_PY]
-    r2 = dx * dx + dy * dy
-    return r2 >= row[ST_RMIN2] and r2 <= row[ST_RMAX2]
+    return _lidar_test(x - row[ST_PX], y - row[ST_PY], row[ST_RMIN2], row[ST_RMAX2])
 
 
 @njit(**_JIT)
@@ -117,9 +126,10 @@ def _camera_measure(row, x, y, u_det, n0, n1, out_z, out_r, out_pix):  # pragma:
     covered = _camera_visible(x, y, row[ST_CV: ST_CV + CV_SIZE])
     dx = x - px
     dy = y - py
-    xc = row[ST_R0] * dx + row[ST_R1] * dy
-    yc = row[ST_D0] * dx + row[ST_D1] * dy + row[ST_Y0]
-    zc = row[ST_F0] * dx + row[ST_F1] * dy + row[ST_Z0]
+    g = row[ST_CV: ST_CV + CV_SIZE]  # the camera-frame terms of a sea point (Camera.covers_params)
+    xc = g[CV_R0] * dx + g[CV_R1] * dy
+    yc = g[CV_D0] * dx + g[CV_D1] * dy + g[CV_Y0]
+    zc = g[CV_F0] * dx + g[CV_F1] * dy + g[CV_Z0]
     if not (covered and zc > 0.0):
         return False
     cx, cy, fx, fy = row[ST_CX], row[ST_CY], row[ST_FX], row[ST_FY]
@@ -144,7 +154,7 @@ def _camera_measure(row, x, y, u_det, n0, n1, out_z, out_r, out_pix):  # pragma:
     ddx = zx - px
     ddy = zy - py
     usable = ((un >= 0.0) & (un < row[ST_W]) & (vn >= 0.0) & (vn < row[ST_HPX])
-              & (row[ST_H2] > (ddx * ddx + ddy * ddy) * row[ST_TAN2_MARGIN]))
+              & (g[CV_H2] > (ddx * ddx + ddy * ddy) * g[CV_TAN2_MARGIN]))
     if not (usable and u_det < row[ST_PD]):
         return False
     sigma_m = _pixel_sigma(row, math.hypot(ddx, ddy), vn)
@@ -170,8 +180,7 @@ def _lidar_measure(row, x, y, u_det, n0, n1, out_z, out_r):  # pragma: no cover 
     px, py = row[ST_PX], row[ST_PY]
     dx = x - px
     dy = y - py
-    r2 = dx * dx + dy * dy
-    if not (r2 >= row[ST_RMIN2] and r2 <= row[ST_RMAX2] and u_det < row[ST_PD]):
+    if not (_lidar_test(dx, dy, row[ST_RMIN2], row[ST_RMAX2]) and u_det < row[ST_PD]):
         return False
     rm = math.hypot(dx, dy) + row[ST_SIGMA_R] * n0
     bm = math.atan2(dy, dx) + row[ST_SIGMA_B] * n1
@@ -221,10 +230,7 @@ def _coverage_row(row, x, y, out):  # pragma: no cover - numba
     else:
         px, py, rmin2, rmax2 = row[ST_PX], row[ST_PY], row[ST_RMIN2], row[ST_RMAX2]
         for i in range(x.shape[0]):
-            dx = x[i] - px
-            dy = y[i] - py
-            r2 = dx * dx + dy * dy
-            out[i] = (r2 >= rmin2) & (r2 <= rmax2)
+            out[i] = _lidar_test(x[i] - px, y[i] - py, rmin2, rmax2)
 
 
 @njit(**_JIT)

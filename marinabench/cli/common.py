@@ -121,6 +121,12 @@ def _layout_option(multiple: bool = False, default: str | None = None):
     )
 
 
+def refuse_existing(path, overwrite: bool) -> None:
+    """One-line refusal to replace an existing output file without ``--overwrite``."""
+    if Path(path).exists() and not overwrite:
+        raise InputError(f"{path} exists (pass --overwrite to replace it)")
+
+
 def _quiet_option():
     """``--quiet``: no progress bar."""
     return click.option("--quiet", is_flag=True, help="No progress bar.")

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from .common import InputError, _layout_option, _overwrite_option, translate_errors
+from .common import InputError, _layout_option, _overwrite_option, refuse_existing, translate_errors
 
 
 @click.group()
@@ -155,8 +155,7 @@ def layout_import(coastline, bbox, breakwater_width_m, out, overwrite):
     if out.suffix not in (".yaml", ".yml"):
         raise InputError(f"{out}: the layout must be a .yaml file")
     for path in (out, land_path):
-        if path.exists() and not overwrite:
-            raise FileExistsError(f"{path} exists (pass --overwrite to replace it)")
+        refuse_existing(path, overwrite)
     features = read_coastline(coastline)
     result = build_land(features, box_deg, breakwater_width_m, source=coastline)
     name = "".join(c if c.isalnum() or c in "-_" else "_" for c in out.stem)
@@ -215,7 +214,6 @@ def layout_sensors(layout, sheet, out, overwrite):
     if out is None:
         click.echo(text, nl=False)
         return
-    if Path(out).exists() and not overwrite:
-        raise InputError(f"{out} exists (pass --overwrite to replace it)")
+    refuse_existing(out, overwrite)
     atomic_write_bytes(Path(out), text.encode())
     click.echo(f"wrote {len(sensors)} sensor(s) to {out}: paste them as the layout's `sensors:` list")

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from .common import InputError, _layout_option, _overwrite_option, translate_errors
+from .common import InputError, _layout_option, _overwrite_option, refuse_existing, translate_errors
 
 
 @click.command("map")
@@ -31,8 +31,7 @@ def map_cmd(layout, routes_dir, split, route_id, out_path, overwrite):
     from ..routes import RouteSplit
 
     out = Path(out_path)
-    if out.exists() and not overwrite:
-        raise InputError(f"{out} exists (pass --overwrite to replace it)")
+    refuse_existing(out, overwrite)
     world = World.load(layout)
     samples = None
     if routes_dir:
