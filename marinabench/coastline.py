@@ -431,36 +431,37 @@ def example_sensor_site(result: LandResult) -> tuple[float, float, float]:
 
 
 def layout_skeleton(name: str, land_file: str, result: LandResult, source: str) -> str:
-    """Text of a layout YAML: anchor at the box centre, placeholder zones, two example sensors."""
-    frame, (xmin, ymin, xmax, ymax) = result.frame, result.domain_m.bounds
-
-    def ring(share: float) -> str:
-        hx, hy = (xmax - xmin) * share / 2, (ymax - ymin) * share / 2
-        cx, cy = (xmin + xmax) / 2, (ymin + ymax) / 2
-        lon, lat = frame.to_wgs84(np.array([cx + hx, cx + hx, cx - hx, cx - hx]),
-                                  np.array([cy - hy, cy + hy, cy + hy, cy - hy]))
-        return "[" + ", ".join(f"[{a:.7f}, {b:.7f}]" for a, b in zip(lon, lat)) + "]"
-
+    """Text of a layout YAML: anchor at the box centre, the box as the domain, three rule zones
+    (placeholders that load: near the example site, near the shore, the rest), two example sensors."""
+    frame = result.frame
+    lon0, lat0 = frame.to_wgs84(*result.domain_m.bounds[:2])
+    lon1, lat1 = frame.to_wgs84(*result.domain_m.bounds[2:])
     lon, lat, yaw = example_sensor_site(result)
+    side_m = min(result.domain_m.bounds[2] - result.domain_m.bounds[0],
+                 result.domain_m.bounds[3] - result.domain_m.bounds[1])
+    near_m, shore_m = round(side_m / 8, -1) or 10.0, round(side_m / 4, -1) or 20.0
+    shore_of = "land" if result.land else "breakwaters"
     a = frame
     return f"""\
 # Layout skeleton written by `marinabench layout import` from {source}.
 # Land: {land_file} ({len(result.land)} land polygon(s), {len(result.breakwaters)} breakwater(s);
 # {result.land_km2:.3f} km2 of land in the {result.box_km2:.3f} km2 box).
-# TO DO: (1) draw the three zones (placeholders below: nested boxes round the box centre); together
-# they must cover the sea, and zone 3's box is the simulated domain. (2) Replace the two example
-# sensors (placed by the import on the shore nearest the box centre, looking at the most sea) with
-# yours. Then: marinabench layout check --layout <this file>
+# TO DO: (1) set the three zones: the placeholders below are rules (near the example site, near the
+# shore, the rest of the box); use rules or draw polygons ([lon, lat] rings). (2) Replace the two
+# example sensors (placed by the import on the shore nearest the box centre, looking at the most
+# sea) with yours (`marinabench layout sensors` converts an installer's sheet).
+# Then: marinabench layout check --layout <this file>
 name: {name}
 description: {json.dumps(f"Imported from {source} by marinabench layout import; zones and sensors are placeholders.")}
 anchor: {{lon_deg: {a.anchor_lon_deg:.7f}, lat_deg: {a.anchor_lat_deg:.7f}}}   # origin of the local frame (the box centre): lon first
 land_file: {land_file}   # relative to this file
+domain: {{lon_min_deg: {float(lon0):.7f}, lat_min_deg: {float(lat0):.7f}, lon_max_deg: {float(lon1):.7f}, lat_max_deg: {float(lat1):.7f}}}   # the simulated box
 raster_cell_m: 5.0               # land-mask cell size, 2-5 m
 vessel: {{length_m: 5.0, beam_m: 1.0}}
-zones:                           # PLACEHOLDERS: draw them. Tested in order, first match wins; [lon, lat] pairs
-  - {{id: 1, name: harbour (placeholder), polygon: {ring(1 / 3)}}}
-  - {{id: 2, name: approach (placeholder), polygon: {ring(2 / 3)}}}
-  - {{id: 3, name: offshore (placeholder), polygon: {ring(1.0)}}}   # the domain: the whole imported box
+zones:                           # PLACEHOLDERS. Tested in order; a rule zone takes what earlier zones left
+  - {{id: 1, name: harbour (placeholder), rule: {{of: points, points: [[{lon:.7f}, {lat:.7f}]], within_m: {near_m:g}}}}}
+  - {{id: 2, name: near shore (placeholder), rule: {{of: {shore_of}, within_m: {shore_m:g}}}}}
+  - {{id: 3, name: offshore (placeholder), rule: {{of: rest}}}}   # the rest of the domain box
 sensors:                         # EXAMPLES on land: replace with yours (at least one; on land or a breakwater)
   - {{type: camera, name: cam_example, lon_deg: {lon:.7f}, lat_deg: {lat:.7f}, height_m: 20,
      yaw_deg: {yaw:g},               # compass bearing of the optical axis, [0, 360]

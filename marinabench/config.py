@@ -73,6 +73,8 @@ def _convert(tp: Any, value: Any, source: str, path: str) -> Any:
         if value is None and type(None) in options:
             return None
         options = [o for o in options if o is not type(None)]
+        if len(options) == 1:  # Optional[X]: X's own error, with its field path
+            return _convert(options[0], value, source, path)
         tagged = [o for o in options if dataclasses.is_dataclass(o) and "type" in _fields(o)]
         if tagged and len(tagged) == len(options):
             return _convert_tagged(tagged, value, source, path)
@@ -188,12 +190,18 @@ def from_mapping(cls: type[T], data: Any, *, source: str | Path = "<settings>", 
 def to_mapping(obj: Any) -> Any:
     """Plain-Python (YAML/JSON-ready) form of a settings dataclass, recursively."""
     if dataclasses.is_dataclass(obj):
-        return {f.name: to_mapping(getattr(obj, f.name)) for f in dataclasses.fields(obj) if f.init}
+        omit = getattr(obj, "OMIT_IF_DEFAULT", ())
+        return {f.name: to_mapping(getattr(obj, f.name)) for f in dataclasses.fields(obj)
+                if f.init and not (f.name in omit and getattr(obj, f.name) == _default(f))}
     if isinstance(obj, (list, tuple)):
         return [to_mapping(v) for v in obj]
     if isinstance(obj, dict):
         return {k: to_mapping(v) for k, v in obj.items()}
     return obj
+
+
+def _default(f: dataclasses.Field) -> Any:
+    return f.default_factory() if f.default_factory is not dataclasses.MISSING else f.default
 
 
 def read_yaml(path: str | Path) -> Any:
@@ -284,23 +292,103 @@ class VesselSpec:
         check(self.beam_m > 0, "beam_m", "must be > 0")
 
 
+#: What a zone rule can measure distance from (see :class:`ZoneRule`).
+ZONE_RULE_FEATURES = ("points", "line", "breakwaters", "land", "zone", "rest")
+#: Largest ``within_m`` of a zone rule, metres (the domain is at most 20 km a side).
+MAX_ZONE_RULE_M = 20_000.0
+
+
+@dataclass(frozen=True)
+class ZoneRule:
+    """A zone given by a rule instead of a drawn polygon: the water within a distance of a feature.
+
+    The zone is everything within ``within_m`` of the feature, inside the domain, that no zone
+    listed before it has taken, e.g. ``{of: points, points: [[lon, lat]], within_m: 100}`` (100 m
+    round the entrance), ``{of: breakwaters, within_m: 500}`` listed after the basin zone (500 m
+    outside the breakwater), ``{of: rest}`` (the rest of the domain; needs the layout's ``domain``).
+    """
+
+    of: Literal["points", "line", "breakwaters", "land", "zone", "rest"]
+    """The feature: ``points`` (one or more [lon, lat]), ``line`` (a polyline through ``points``),
+    ``breakwaters`` / ``land`` (the land file's polygons of that kind), ``zone`` (the zone with id
+    ``zone``, listed earlier), or ``rest`` (the domain left over by the zones listed earlier)."""
+    within_m: float = 0.0
+    """Distance from the feature, metres (> 0; leave out for ``rest``)."""
+    points: list[tuple[float, float]] = field(default_factory=list)
+    """[lon_deg, lat_deg] pairs for ``points`` (≥ 1) and ``line`` (≥ 2)."""
+    zone: int = 0
+    """For ``of: zone``: the id of an earlier zone (the ring round it)."""
+
+    def validate(self) -> None:
+        if self.of == "rest":
+            check(self.within_m == 0.0, "within_m", "'rest' takes no distance: it is the domain left over")
+        else:
+            check(0.0 < self.within_m <= MAX_ZONE_RULE_M, "within_m",
+                  f"must be > 0 and <= {MAX_ZONE_RULE_M:g} m, got {self.within_m:g}")
+        need = {"points": 1, "line": 2}.get(self.of, 0)
+        if need:
+            check(len(self.points) >= need, "points", f"'{self.of}' needs at least {need} [lon, lat] pair(s)")
+        else:
+            check(not self.points, "points", f"only 'points' and 'line' take points, not '{self.of}'")
+        for i, (lon, lat) in enumerate(self.points):
+            check(-180 <= lon <= 180 and -90 <= lat <= 90, f"points[{i}]",
+                  f"({lon}, {lat}) is not a valid [lon, lat] pair")
+        if self.of == "zone":
+            check(self.zone >= 1, "zone", "give the id of an earlier zone")
+        else:
+            check(self.zone == 0, "zone", f"only 'of: zone' takes a zone id, not '{self.of}'")
+
+
 @dataclass(frozen=True)
 class ZoneSpec:
-    """An evaluation zone. Zones are tested in the order listed; the first containing one wins."""
+    """An evaluation zone: a drawn ``polygon`` or a ``rule``. Tested in the order listed; the first
+    containing a point wins (a rule zone takes only what earlier zones left)."""
+
+    #: Fields :func:`to_mapping` leaves out while they hold their default (a zone has one of them).
+    OMIT_IF_DEFAULT = ("polygon", "rule")
 
     id: int
     """Zone number reported in logs and tables (1 = near field … 3 = far field)."""
     name: str
     """Human-readable name, e.g. 'marina basin and entrance'."""
-    polygon: list[tuple[float, float]]
+    polygon: list[tuple[float, float]] = field(default_factory=list)
     """Outer ring as [lon_deg, lat_deg] pairs (WGS84, RFC 7946 order)."""
+    rule: ZoneRule | None = None
+    """The zone as a rule (:class:`ZoneRule`) instead of a polygon."""
 
     def validate(self) -> None:
         check(self.id >= 1, "id", "zone ids start at 1 (0 means 'outside every zone')")
-        check(len(self.polygon) >= 3, "polygon", "needs at least 3 vertices")
+        if self.rule is not None:
+            check(not self.polygon, "polygon", "give a polygon or a rule, not both")
+            return
+        check(len(self.polygon) >= 3, "polygon", "needs at least 3 vertices (or give a rule)")
         for i, (lon, lat) in enumerate(self.polygon):
             check(-180 <= lon <= 180 and -90 <= lat <= 90, f"polygon[{i}]",
                   f"({lon}, {lat}) is not a valid [lon, lat] pair")
+
+
+@dataclass(frozen=True)
+class DomainBox:
+    """The simulated domain as a lon/lat box (the raster is the local-frame rectangle round it)."""
+
+    lon_min_deg: float
+    lat_min_deg: float
+    lon_max_deg: float
+    lat_max_deg: float
+
+    def validate(self) -> None:
+        for name in ("lon_min_deg", "lon_max_deg"):
+            check(-180.0 <= getattr(self, name) <= 180.0, name, f"longitude {getattr(self, name)} outside [-180, 180]")
+        for name in ("lat_min_deg", "lat_max_deg"):
+            check(-90.0 <= getattr(self, name) <= 90.0, name, f"latitude {getattr(self, name)} outside [-90, 90]")
+        check(self.lon_min_deg < self.lon_max_deg, "lon_max_deg", "must be greater than lon_min_deg")
+        check(self.lat_min_deg < self.lat_max_deg, "lat_max_deg", "must be greater than lat_min_deg")
+
+    @property
+    def corners(self) -> list[tuple[float, float]]:
+        """The four corners, [lon, lat], anticlockwise from the south-west."""
+        return [(self.lon_min_deg, self.lat_min_deg), (self.lon_max_deg, self.lat_min_deg),
+                (self.lon_max_deg, self.lat_max_deg), (self.lon_min_deg, self.lat_max_deg)]
 
 
 @dataclass(frozen=True)
@@ -446,6 +534,9 @@ def parse_sensor(data: Any, source: str | Path = "<settings>", path: str = "") -
 class LayoutSpec:
     """A georeferenced site: frame anchor, land file, evaluation zones and fixed sensors."""
 
+    #: Fields :func:`to_mapping` leaves out while they hold their default.
+    OMIT_IF_DEFAULT = ("domain",)
+
     name: str
     """Layout name (used in file names, logs and random-stream keys)."""
     anchor: Anchor
@@ -456,6 +547,9 @@ class LayoutSpec:
     """Evaluation zones; together they must cover all navigable water."""
     sensors: list[SensorSpec]
     """Fixed sensors; cameras and LiDARs must stand on land (or a breakwater)."""
+    domain: DomainBox | None = None
+    """The simulated domain; leave out to take the zones' bounding box (needed by an ``of: rest``
+    zone). Zones are clipped to it."""
     description: str = ""
     """Free text: what the layout models and where its geometry comes from."""
     stream_site: str = ""
@@ -481,6 +575,14 @@ class LayoutSpec:
         check(len(self.zones) >= 1, "zones", "at least one zone is needed")
         ids = [z.id for z in self.zones]
         check(len(set(ids)) == len(ids), "zones", f"duplicate zone ids {ids}")
+        for k, z in enumerate(self.zones):
+            if z.rule is not None and z.rule.of == "zone":
+                check(z.rule.zone in ids[:k], f"zones[{k}].rule.zone",
+                      f"zone {z.rule.zone} is not listed before zone {z.id} (ids before it: {ids[:k]})")
+            if z.rule is not None and z.rule.of == "rest":
+                check(self.domain is not None, f"zones[{k}].rule",
+                      "'of: rest' needs the layout's domain box (domain: {lon_min_deg: .., lat_min_deg: .., "
+                      "lon_max_deg: .., lat_max_deg: ..})")
         check(len(self.sensors) >= 1, "sensors", "at least one sensor is needed")
         names = [s.name for s in self.sensors]
         dup = sorted({n for n in names if names.count(n) > 1})
@@ -571,6 +673,8 @@ __all__ = [
     "SensorSpec",
     "VesselSpec",
     "ZoneSpec",
+    "ZoneRule",
+    "DomainBox",
     "check",
     "from_mapping",
     "load_layout_spec",

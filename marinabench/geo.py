@@ -26,7 +26,7 @@ from .config import ConfigError, LayoutSpec, load_layout_spec
 #: GeoJSON ``properties.kind`` values the land file may use.
 LAND_KINDS = ("land", "breakwater")
 
-#: Largest side of the simulated domain (the zones' bounding box), km. A larger box is almost
+#: Largest side of the simulated domain (the layout's domain box, else the zones' bounding box), km. A larger box is almost
 #: always a coordinate mistake (a polygon written as [lat, lon]); it is refused before any raster
 #: is allocated.
 MAX_DOMAIN_SIDE_KM = 20.0
@@ -190,12 +190,10 @@ class World:
         self.land_polygons = [self.frame.polygon_to_local(p) for p in land_ll]
         self.breakwater_polygons = [self.frame.polygon_to_local(p) for p in breakwater_ll]
         self.solid = unary_union(self.land_polygons + self.breakwater_polygons)
-        self.zones = {z.id: self.frame.polygon_to_local(Polygon(z.polygon)) for z in spec.zones}
-        for z in spec.zones:
-            if not self.zones[z.id].is_valid:
-                raise ConfigError(self.source, f"zones[id={z.id}].polygon", "self-intersecting polygon")
         self.zone_names = {z.id: z.name for z in spec.zones}
         self._check_anchor()
+        self.domain_m = self._domain_rectangle()
+        self.zones = self._resolve_zones()
         lon = np.array([s.lon_deg for s in spec.sensors])
         lat = np.array([s.lat_deg for s in spec.sensors])
         self.sensor_xy_m = np.column_stack(self.frame.to_local(lon, lat))
@@ -210,19 +208,32 @@ class World:
         return cls(spec, path)
 
     # ---------------------------------------------------------------- construction
-    def _zone_distances_km(self, lon_deg: float, lat_deg: float) -> dict[int, tuple[float, float]]:
-        """Per zone: (nearest, farthest) vertex distance from a point, km."""
-        out = {}
+    def _reference_points_ll(self) -> dict[int | str, np.ndarray]:
+        """Lon/lat points that pin each zone (drawn vertices, rule points) and the domain's corners."""
+        out: dict[int | str, np.ndarray] = {}
         for z in self.spec.zones:
-            ll = np.asarray(z.polygon, float)
+            pts = z.polygon if z.rule is None else z.rule.points
+            if len(pts):
+                out[z.id] = np.asarray(pts, float)
+        if self.spec.domain is not None:
+            out["domain"] = np.asarray(self.spec.domain.corners, float)
+        return out
+
+    def _zone_distances_km(self, lon_deg: float, lat_deg: float) -> dict[int | str, tuple[float, float]]:
+        """Per zone (and the domain box): (nearest, farthest) reference-point distance from a point, km."""
+        out = {}
+        for key, ll in self._reference_points_ll().items():
             d = geodesic_km(lon_deg, lat_deg, ll[:, 0], ll[:, 1])
-            out[z.id] = (float(d.min()), float(d.max()))
+            out[key] = (float(d.min()), float(d.max()))
         return out
 
     def _check_anchor(self) -> None:
         """Refuse an anchor far from every zone (lon/lat swapped?) before the zones are blamed."""
         a = self.spec.anchor
-        near = min(d[0] for d in self._zone_distances_km(a.lon_deg, a.lat_deg).values())
+        dist = self._zone_distances_km(a.lon_deg, a.lat_deg)
+        if not dist:  # only rule zones on the land file's features: the land file pins the site
+            return
+        near = min(d[0] for d in dist.values())
         if near <= MAX_ANCHOR_DISTANCE_KM:
             return
         hint = "is the anchor in the wrong place?"
@@ -236,8 +247,92 @@ class World:
             f"(limit {MAX_ANCHOR_DISTANCE_KM:g} km): {hint}",
         )
 
+    def _domain_rectangle(self) -> Polygon | None:
+        """The ``domain`` box as the local-frame rectangle round it (None: the zones' bounding box)."""
+        d = self.spec.domain
+        if d is None:
+            return None
+        ll = shapely.box(d.lon_min_deg, d.lat_min_deg, d.lon_max_deg, d.lat_max_deg)
+        ll = ll.segmentize(max(d.lon_max_deg - d.lon_min_deg, d.lat_max_deg - d.lat_min_deg) / 50)
+        xmin, ymin, xmax, ymax = self.frame.polygon_to_local(ll).bounds
+        a = self.spec.anchor
+        lon_c, lat_c = (d.lon_min_deg + d.lon_max_deg) / 2, (d.lat_min_deg + d.lat_max_deg) / 2
+        away_km = float(geodesic_km(a.lon_deg, a.lat_deg, lon_c, lat_c))
+        if away_km > MAX_ANCHOR_DISTANCE_KM:
+            swapped = ""
+            if abs(lat_c) <= 180.0 and abs(lon_c) <= 90.0 and float(
+                    geodesic_km(a.lon_deg, a.lat_deg, lat_c, lon_c)) <= MAX_ANCHOR_DISTANCE_KM:
+                swapped = ": lon/lat swapped? (swapped, its centre is near the anchor)"
+            raise ConfigError(self.source, "domain", f"the domain box's centre is {away_km:.0f} km from the anchor "
+                              f"(limit {MAX_ANCHOR_DISTANCE_KM:g} km){swapped}")
+        if max(xmax - xmin, ymax - ymin) / 1000.0 > MAX_DOMAIN_SIDE_KM:
+            swapped = ""
+            if max(abs(d.lon_min_deg), abs(d.lon_max_deg)) <= 90.0:
+                sw = geodesic_km(d.lat_min_deg, d.lon_min_deg, d.lat_max_deg, d.lon_max_deg)
+                if float(sw) <= MAX_DOMAIN_SIDE_KM * 1.5:
+                    swapped = ": lon/lat swapped?"
+            raise ConfigError(self.source, "domain",
+                              f"the domain box is {(xmax - xmin) / 1000:.1f} km x {(ymax - ymin) / 1000:.1f} km "
+                              f"(limit {MAX_DOMAIN_SIDE_KM:g} km a side){swapped}")
+        return shapely.box(xmin, ymin, xmax, ymax)
+
+    def _rule_feature(self, k: int, rule, resolved: dict[int, object]):
+        """Local-frame geometry a rule measures its distance from."""
+        where = f"zones[{k}].rule"
+        if rule.of in ("points", "line"):
+            x, y = self.frame.to_local(*np.asarray(rule.points, float).T)
+            if rule.of == "points":
+                return shapely.multipoints(np.column_stack([x, y]))
+            return shapely.linestrings(np.column_stack([x, y]))
+        if rule.of in ("breakwaters", "land"):
+            polys = self.breakwater_polygons if rule.of == "breakwaters" else self.land_polygons
+            if not polys:
+                raise ConfigError(self.source, f"{where}.of",
+                                  f"the land file {self.land_file.name} has no {rule.of} polygons")
+            return unary_union(polys)
+        return resolved[rule.zone]  # 'zone' (LayoutSpec.validate checked it is listed earlier)
+
+    def _resolve_zones(self) -> dict[int, object]:
+        """Each zone as a local-frame (Multi)Polygon: drawn polygons as drawn (clipped to the domain),
+        rule zones as their region minus what earlier zones took."""
+        zones: dict[int, object] = {}
+        taken = Polygon()
+        domain = self.domain_m
+        for k, z in enumerate(self.spec.zones):
+            if z.rule is None:
+                region = self.frame.polygon_to_local(Polygon(z.polygon))
+                if not region.is_valid:
+                    raise ConfigError(self.source, f"zones[{k}].polygon", "self-intersecting polygon")
+                if domain is not None:
+                    region = region.intersection(domain)
+                    if region.is_empty:
+                        raise ConfigError(self.source, f"zones[{k}].polygon",
+                                          f"zone {z.id} ({z.name!r}) lies outside the domain box")
+            else:
+                rule = z.rule
+                if rule.of == "rest":
+                    region = domain.difference(taken)
+                else:
+                    region = self._rule_feature(k, rule, zones).buffer(rule.within_m, quad_segs=16)
+                    if rule.of == "zone":
+                        region = region.difference(zones[rule.zone])
+                    if domain is not None:
+                        region = region.intersection(domain)
+                    region = region.difference(taken)
+                region = shapely.make_valid(shapely.set_precision(region, 0.01))
+                region = unary_union([g for g in getattr(region, "geoms", [region]) if g.geom_type == "Polygon"]
+                                     or [Polygon()])
+                if region.is_empty or region.area < 1.0:
+                    raise ConfigError(self.source, f"zones[{k}].rule",
+                                      f"zone {z.id} ({z.name!r}) is empty: the zones listed before it "
+                                      "(or the domain's edge) already take everything its rule covers")
+            zones[z.id] = region
+            taken = taken.union(region)
+        return zones
+
     def _make_grid(self) -> Grid:
-        xmin, ymin, xmax, ymax = unary_union(list(self.zones.values())).bounds
+        region = self.domain_m if self.domain_m is not None else unary_union(list(self.zones.values()))
+        xmin, ymin, xmax, ymax = region.bounds
         cell = self.spec.raster_cell_m
         # Whole cells inside the zones' bounding box (5 cm slack for lon/lat rounding).
         x0, y0 = np.ceil((xmin - 0.05) / cell) * cell, np.ceil((ymin - 0.05) / cell) * cell
@@ -251,18 +346,23 @@ class World:
     def _refuse_domain(self, width_km: float, height_km: float, nx: int, ny: int, cell_m: float) -> None:
         """Raise for a domain too large to rasterise, naming the zone that most likely causes it."""
         a = self.spec.anchor
-        far = self._zone_distances_km(a.lon_deg, a.lat_deg)
+        far = {z: d for z, d in self._zone_distances_km(a.lon_deg, a.lat_deg).items() if z != "domain"}
+        if not far:
+            raise ConfigError(self.source, "zones", f"the domain (the zones' bounding box) is {width_km:.1f} km x "
+                              f"{height_km:.1f} km (limits {MAX_DOMAIN_SIDE_KM:g} km a side, "
+                              f"{MAX_RASTER_CELLS / 1e6:.0f} M cells): shorten the rules' within_m or give a domain box")
         zid = max(far, key=lambda z: far[z][1])
         size = (f"the domain (the zones' bounding box) is {width_km:.1f} km x {height_km:.1f} km, a raster of "
                 f"{nx} x {ny} cells of {cell_m:g} m ({nx * ny / 1e6:.0f} M cells; limits "
                 f"{MAX_DOMAIN_SIDE_KM:g} km a side, {MAX_RASTER_CELLS / 1e6:.0f} M cells)")
         k = [z.id for z in self.spec.zones].index(zid)
-        ll = np.asarray(self.spec.zones[k].polygon, float)
+        ll = self._reference_points_ll()[zid]
+        field_name = f"zones[{k}].polygon" if self.spec.zones[k].rule is None else f"zones[{k}].rule.points"
         swapped_fits = bool(np.all(np.abs(ll[:, 0]) <= 90.0)) and float(
             geodesic_km(a.lon_deg, a.lat_deg, ll[:, 1], ll[:, 0]).max()) <= MAX_DOMAIN_SIDE_KM
         if swapped_fits or far[zid][1] > MAX_ANCHOR_DISTANCE_KM:
             cause = "a polygon written as [lat, lon]?" if swapped_fits else "a vertex in the wrong place?"
-            raise ConfigError(self.source, f"zones[{k}].polygon",
+            raise ConfigError(self.source, field_name,
                               f"{size}; zone {zid} ({self.zone_names[zid]!r}) reaches {far[zid][1]:.0f} km from "
                               f"the anchor: {cause}")
         raise ConfigError(self.source, "zones", f"{size}: draw the zones round the marina only")
@@ -401,20 +501,30 @@ class World:
                 out.append(f"zone {z} ({self.zone_names[z]!r}): {1.0 - sea[z] / water[z]:.0%} of its water "
                            f"({water[z] - sea[z]:.3f} of {water[z]:.3f} km2) is cut off from the open sea (a "
                            "breakwater closing an entrance?); routes never enter it")
-        # The domain is the bounding box of all zones; a user expects the outermost zone's box.
-        xmin, ymin, xmax, ymax = self.grid.bounds
-        outer = max(self.zone_ids, key=lambda z: shapely.box(*self.zones[z].bounds).area)
-        oxmin, oymin, oxmax, oymax = self.zones[outer].bounds
-        for z in self.zone_ids:
-            bx = self.zones[z].bounds
-            beyond = max(oxmin - bx[0], oymin - bx[1], bx[2] - oxmax, bx[3] - oymax)
-            if z != outer and beyond > self.grid.cell_m:
-                out.append(f"zone {z} ({self.zone_names[z]!r}) extends {beyond:.0f} m outside the box of zone "
-                           f"{outer} ({self.zone_names[outer]!r}); the domain is the box of all zones")
+        if self.domain_m is None:
+            # The domain is the bounding box of all zones; a user expects the outermost zone's box.
+            outer = max(self.zone_ids, key=lambda z: shapely.box(*self.zones[z].bounds).area)
+            oxmin, oymin, oxmax, oymax = self.zones[outer].bounds
+            for z in self.zone_ids:
+                bx = self.zones[z].bounds
+                beyond = max(oxmin - bx[0], oymin - bx[1], bx[2] - oxmax, bx[3] - oymax)
+                if z != outer and beyond > self.grid.cell_m:
+                    out.append(f"zone {z} ({self.zone_names[z]!r}) extends {beyond:.0f} m outside the box of zone "
+                               f"{outer} ({self.zone_names[outer]!r}); the domain is the box of all zones "
+                               "(or give a domain box)")
+        else:
+            for z in self.spec.zones:
+                if z.rule is None:
+                    drawn = self.frame.polygon_to_local(Polygon(z.polygon))
+                    cut = drawn.difference(self.domain_m).area / max(drawn.area, 1e-9)
+                    if cut > 0.01:
+                        out.append(f"zone {z.id} ({z.name!r}): {cut:.0%} of its polygon lies outside the domain "
+                                   "box and is cut off")
         zones_km2 = unary_union(list(self.zones.values())).area / 1e6
         if zones_km2 < ZONE_COVER_WARN_SHARE * self.domain_area_km2:
+            what = "the zones' bounding box" if self.domain_m is None else "the domain box"
             out.append(f"the zones cover only {zones_km2 / self.domain_area_km2:.0%} of the domain "
-                       f"({zones_km2:.2f} of {self.domain_area_km2:.2f} km2, the zones' bounding box)")
+                       f"({zones_km2:.2f} of {self.domain_area_km2:.2f} km2, {what})")
         for k, s in enumerate(self.spec.sensors):
             if s.type == "camera" and s.pitch_deg < 0:
                 out.append(f"sensors[{k}] {s.name!r}: pitch_deg {s.pitch_deg:g} looks above the horizontal; "

@@ -20,6 +20,15 @@ def layout():
     """
 
 
+def _describe_rule(rule) -> str:
+    """A zone rule in words, e.g. 'within 500 m of the breakwaters, not in earlier zones'."""
+    if rule.of == "rest":
+        return "the rest of the domain"
+    what = {"points": f"{len(rule.points)} point(s)", "line": f"a {len(rule.points)}-point line",
+            "breakwaters": "the breakwaters", "land": "the land", "zone": f"zone {rule.zone}"}[rule.of]
+    return f"within {rule.within_m:g} m of {what}, not in earlier zones"
+
+
 @layout.command("check")
 @_layout_option()
 @click.option("--strict", is_flag=True, help="Treat warnings as errors (exit code 2).")
@@ -57,7 +66,8 @@ def layout_check(layout, strict):
     click.echo(f"layout {world.spec.name!r} ({world.source}) is {state}")
     click.echo(f"  anchor: lon {world.spec.anchor.lon_deg}, lat {world.spec.anchor.lat_deg}; frame {world.frame.proj4}")
     xmin, ymin, xmax, ymax = g.bounds
-    click.echo(f"  domain (the zones' bounding box): {(xmax - xmin) / 1000:.2f} km x {(ymax - ymin) / 1000:.2f} km, "
+    what = "the zones' bounding box" if world.spec.domain is None else "the domain box"
+    click.echo(f"  domain ({what}): {(xmax - xmin) / 1000:.2f} km x {(ymax - ymin) / 1000:.2f} km, "
                f"x {xmin:.0f}..{xmax:.0f} m, y {ymin:.0f}..{ymax:.0f} m")
     click.echo(f"  raster: {g.nx} x {g.ny} cells of {g.cell_m:g} m; domain {world.domain_area_km2:.2f} km2, "
                f"open sea {world.sea_area_km2:.2f} km2 ({world.n_water_components} water component(s))")
@@ -67,7 +77,9 @@ def layout_check(layout, strict):
         extra = f" ({lost:.3f} km2 of water cut off from it)" if lost > 0 else ""
         in_zone = sea_zone == zid
         blind = f"; {100 * float((~any_cover[in_zone]).mean()):.0f} % of it seen by no sensor" if in_zone.any() else ""
-        click.echo(f"  zone {zid} ({world.zone_names[zid]}): {area:.3f} km2 of sea{blind}{extra}")
+        rule = world.spec.zones[[z.id for z in world.spec.zones].index(zid)].rule
+        how = f" [rule: {_describe_rule(rule)}]" if rule is not None else ""
+        click.echo(f"  zone {zid} ({world.zone_names[zid]}){how}: {area:.3f} km2 of sea{blind}{extra}")
     for c in world.cut_off_water():
         zones = ", ".join(map(str, c["zones"])) or "none"
         click.echo(f"  cut off from the sea: {c['area_km2']:.4f} km2 of water around lon {c['lon_deg']:.6f}, "
