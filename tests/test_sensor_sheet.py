@@ -78,3 +78,30 @@ def test_bad_sheet_rows_name_the_row_and_field(tmp_path, change, message):
     assert result.exit_code == 2, result.output
     assert message in result.output and str(sheet) in result.output
     assert "Traceback" not in result.output
+
+
+def test_into_writes_a_checked_copy_of_the_layout(tmp_path):
+    from marinabench.config import LAYOUTS_DIR
+
+    layout = tmp_path / "site.yaml"
+    text = (LAYOUTS_DIR / "nominal.yaml").read_text()
+    layout.write_text(text)
+    (tmp_path / "nominal_land.geojson").write_text((LAYOUTS_DIR / "nominal_land.geojson").read_text())
+    sheet = tmp_path / "sheet.csv"
+    sheet.write_text("name,type,x_m,y_m,height_m\nlid_a,lidar,170,-140,6\n")
+    res = CliRunner().invoke(main, ["layout", "sensors", "--layout", str(layout), "--sheet", str(sheet),
+                                    "--into", str(tmp_path / "new.yaml")])
+    assert res.exit_code == 0, res.output
+    new = (tmp_path / "new.yaml").read_text()
+    spec, _ = load_layout_spec(tmp_path / "new.yaml")
+    assert [s.name for s in spec.sensors] == ["lid_a"]
+    assert new.startswith(text[: text.index("\nsensors:")])  # comments, zones and the rest kept verbatim
+    # A sensor in the sea: refused naming the new file, nothing written; an existing file: --overwrite.
+    sheet.write_text("name,type,x_m,y_m,height_m\nlid_a,lidar,170,-340,6\n")
+    res = CliRunner().invoke(main, ["layout", "sensors", "--layout", str(layout), "--sheet", str(sheet),
+                                    "--into", str(tmp_path / "bad.yaml")])
+    assert res.exit_code == 2 and "bad.yaml: sensors[0]" in res.output and "in the sea" in res.output
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["new.yaml", "nominal_land.geojson", "sheet.csv", "site.yaml"]
+    res = CliRunner().invoke(main, ["layout", "sensors", "--layout", str(layout), "--sheet", str(sheet),
+                                    "--into", str(tmp_path / "new.yaml")])
+    assert res.exit_code == 2 and "--overwrite" in res.output

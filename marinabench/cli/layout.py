@@ -198,9 +198,12 @@ def layout_import(coastline, bbox, breakwater_width_m, out, overwrite):
               help="Sensor sheet: one row per sensor (see below).")
 @click.option("--out", "out", type=click.Path(dir_okay=False), default=None, metavar="FILE.yaml",
               help="Write the converted `sensors:` block here (default: print it).")
+@click.option("--into", "into", type=click.Path(dir_okay=False), default=None, metavar="NEW.yaml",
+              help="Write a copy of the layout with its `sensors:` replaced by the sheet's (comments and "
+                   "everything else kept), checked as a layout before it is written.")
 @_overwrite_option()
 @translate_errors
-def layout_sensors(layout, sheet, out, overwrite):
+def layout_sensors(layout, sheet, out, into, overwrite):
     """Convert a sensor sheet in installers' units into the layout's `sensors:` entries.
 
     Positions in lon_deg/lat_deg or in x_m/y_m (metres east/north of the layout's anchor);
@@ -218,14 +221,57 @@ def layout_sensors(layout, sheet, out, overwrite):
     from ..io import atomic_write_bytes
     from ..sensor_sheet import convert_sheet, read_sheet
 
-    spec, _ = load_layout_spec(layout)
+    spec, layout_path = load_layout_spec(layout)
     sensors, notes = convert_sheet(read_sheet(sheet), spec, source=sheet)
     text = yaml.safe_dump({"sensors": sensors}, sort_keys=False)
     for line in notes:
-        click.echo(f"  {line}", err=out is None)
+        click.echo(f"  {line}", err=out is None and into is None)
+    if into is not None:
+        _write_layout_with_sensors(layout_path, sensors, Path(into), overwrite)
+        click.echo(f"wrote {into}: layout {spec.name!r} with the sheet's {len(sensors)} sensor(s); "
+                   f"next: marinabench layout check --layout {into}")
     if out is None:
-        click.echo(text, nl=False)
+        if into is None:
+            click.echo(text, nl=False)
         return
     refuse_existing(out, overwrite)
     atomic_write_bytes(Path(out), text.encode())
     click.echo(f"wrote {len(sensors)} sensor(s) to {out}: paste them as the layout's `sensors:` list")
+
+
+def _write_layout_with_sensors(layout_path: Path, sensors: list[dict], into: Path, overwrite: bool) -> None:
+    """Copy of the layout file with its top-level ``sensors:`` block replaced, validated first."""
+    import re
+
+    import yaml
+
+    from ..config import ConfigError
+    from ..geo import World
+    from ..io import atomic_write_bytes
+
+    refuse_existing(into, overwrite)
+    lines = layout_path.read_text(encoding="utf-8").splitlines(keepends=True)
+    top = re.compile(r"^[A-Za-z_][\w-]*\s*:")
+    start = next((i for i, ln in enumerate(lines) if re.match(r"^sensors\s*:", ln)), None)
+    if start is None:
+        raise InputError(f"{layout_path}: no top-level `sensors:` block to replace")
+    end = next((i for i in range(start + 1, len(lines)) if top.match(lines[i])), len(lines))
+    block = "sensors:\n" + "".join(
+        "- " + yaml.safe_dump(s, default_flow_style=True, sort_keys=False, width=110).strip().replace("\n", "\n  ")
+        + "\n" for s in sensors)
+    text = "".join(lines[:start]) + block + "".join(lines[end:])
+    if into.resolve().parent != layout_path.resolve().parent:
+        land = yaml.safe_load(text).get("land_file", "")
+        if land and not (into.parent / land).exists():
+            raise InputError(f"{into}: its land_file {land!r} is relative to the layout; write the new layout "
+                             f"next to {layout_path} (or copy the land file beside it)")
+    into.parent.mkdir(parents=True, exist_ok=True)
+    probe = into.with_name(f".{into.name}.check.yaml")
+    try:
+        probe.write_text(text, encoding="utf-8")
+        World.load(probe)
+    except ConfigError as exc:
+        raise ConfigError(into, exc.field_path, exc.detail + " (not written)") from None
+    finally:
+        probe.unlink(missing_ok=True)
+    atomic_write_bytes(into, text.encode())
