@@ -453,5 +453,109 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     return state
 
 
-__all__ = ["FieldError", "LinearSchedule", "TrainConfig", "load_train_config", "make_ppo", "make_training_env",
-           "phase_threads", "ppo_class", "train", "unchecked_distributions"]
+# ----------------------------------------------------------------------------- several seeds
+#: ``kind`` of the file that marks a multi-seed run folder (``OUT/seeds.json``).
+SEEDS_KIND = "marinabench.train_seeds"
+
+
+def seed_dir(out: Path, seed: int) -> Path:
+    """The run folder of one training seed inside a multi-seed run folder."""
+    return Path(out) / f"seed-{int(seed)}"
+
+
+def parse_seeds(text: str) -> list[int]:
+    """``'0-4'`` → [0, 1, 2, 3, 4]; ``'0,2,7'`` → [0, 2, 7]; ``'1-2,5'`` → [1, 2, 5]. ValueError if malformed."""
+    seeds: list[int] = []
+    for part in text.split(","):
+        part = part.strip()
+        lo, sep, hi = part.partition("-") if not part.startswith("-") else (part, "", "")
+        try:
+            a, b = (int(lo), int(hi)) if sep else (int(part), int(part))
+        except ValueError:
+            raise ValueError(f"--seeds {text!r}: expected seeds like 0-4 or 0,2,7 (non-negative integers)") from None
+        if a < 0 or b < a:
+            raise ValueError(f"--seeds {text!r}: {part!r} is not a range LOW-HIGH with 0 <= LOW <= HIGH")
+        seeds.extend(range(a, b + 1))
+    if len(set(seeds)) != len(seeds):
+        raise ValueError(f"--seeds {text!r}: a seed is listed twice")
+    return seeds
+
+
+def read_seed_run(out: Path) -> dict | None:
+    """``OUT/seeds.json`` of a multi-seed run folder, or None when ``out`` is not one."""
+    path = Path(out) / "seeds.json"
+    if not path.exists():
+        return None
+    record = json.loads(path.read_text())
+    if record.get("kind") != SEEDS_KIND:
+        raise ConfigError(path, "kind", f"expected {SEEDS_KIND!r}, got {record.get('kind')!r}")
+    return record
+
+
+def _train_one_seed(args: tuple) -> dict:
+    layout, routes, cfg, out, seed, resume, quiet = args
+    sub = seed_dir(out, seed)
+    started = (sub / "last_model.zip").exists()
+    state = train(layout, routes, cfg, sub, seed=seed, resume=resume and started, overwrite=False, quiet=quiet)
+    return {"seed": int(seed), **{k: state.get(k) for k in ("timesteps", "best_rmse_m", "best_timesteps",
+                                                            "train_wall_s", "already_complete")}}
+
+
+def train_seeds(layout: str, routes: str, cfg: TrainConfig, out: Path, seeds: list[int], resume: bool = False,
+                overwrite: bool = False, quiet: bool = False, scheduler: str | None = None,
+                log=print) -> list[dict]:
+    """Train one policy per seed into ``OUT/seed-N`` (each a normal run folder), one after another
+    or as tasks on a Dask scheduler; ``OUT/seeds.json`` lists the seeds and the shared settings.
+
+    With ``resume``, finished seeds are skipped, an interrupted one continues from its checkpoint
+    and seeds not started yet start. Without it, any seed folder holding a run is refused up front
+    (before anything trains) unless ``overwrite``.
+    """
+    out = Path(out)
+    existing = read_seed_run(out)
+    record = {"kind": SEEDS_KIND, "format_version": 1, "layout": str(layout), "routes": str(routes),
+              "sim_version": SIM_VERSION, "train": to_mapping(cfg)}
+    if existing is not None and not overwrite:
+        same = {k: existing.get(k) for k in ("layout", "routes", "sim_version", "train")}
+        if same != {k: record[k] for k in same}:
+            raise ConfigError(out / "seeds.json", "train", "this multi-seed run was started with other settings "
+                              "(layout, routes, simulator or training config); use another --out or --overwrite")
+    held = [s for s in seeds if seed_dir(out, s).exists() and any(seed_dir(out, s).iterdir())]
+    if held and not resume and not overwrite:
+        raise FileExistsError(f"{out}: seed(s) {held} already hold runs (pass --resume to continue them, "
+                              "or --overwrite)")
+    if overwrite:
+        import shutil
+
+        for s in held:
+            shutil.rmtree(seed_dir(out, s))
+    all_seeds = sorted(set(seeds) | set(existing.get("seeds", []) if existing and not overwrite else []))
+    out.mkdir(parents=True, exist_ok=True)
+    from .io import atomic_write_json
+
+    atomic_write_json(out / "seeds.json", {**record, "seeds": all_seeds})
+    tasks = [(str(layout), str(routes), cfg, out, int(s), resume, quiet) for s in seeds]
+    results = []
+    if scheduler:
+        from distributed import Client
+        from distributed import as_completed as dask_completed
+
+        with Client(scheduler, timeout="30s") as client:
+            futures = client.map(_train_one_seed, tasks, pure=False)
+            for fut in dask_completed(futures):
+                r = fut.result()
+                log(f"seed {r['seed']}: {r['timesteps']} steps, best validation RMSE {r['best_rmse_m']:.2f} m")
+                results.append(r)
+    else:
+        for t in tasks:
+            log(f"seed {t[4]}: training into {seed_dir(out, t[4])}")
+            r = _train_one_seed(t)
+            log(f"seed {r['seed']}: {r['timesteps']} steps, best validation RMSE {r['best_rmse_m']:.2f} m"
+                + (" (already complete)" if r.get("already_complete") else ""))
+            results.append(r)
+    return sorted(results, key=lambda r: r["seed"])
+
+
+__all__ = ["FieldError", "LinearSchedule", "SEEDS_KIND", "TrainConfig", "load_train_config", "make_ppo",
+           "make_training_env", "parse_seeds", "phase_threads", "ppo_class", "read_seed_run", "seed_dir", "train",
+           "train_seeds", "unchecked_distributions"]

@@ -364,3 +364,64 @@ def test_last_model_holds_the_final_update(tiny_routes, tmp_path):
     train("nominal", str(tiny_routes), _quick(), run, seed=3, quiet=True)
     assert load_ppo(run / "last_model.zip")._n_updates == 4
     assert load_ppo(run / "best_model.zip")._n_updates in (0, 2)  # a validated policy: before an update
+
+
+def test_parse_seeds():
+    from marinabench.train import parse_seeds
+
+    assert parse_seeds("0-4") == [0, 1, 2, 3, 4]
+    assert parse_seeds("3") == [3] and parse_seeds("1-2,7") == [1, 2, 7]
+    for bad in ("", "a", "4-2", "-1", "0,0", "1-"):
+        with pytest.raises(ValueError, match="--seeds"):
+            parse_seeds(bad)
+
+
+def test_train_several_seeds_resume_and_refusals(tiny_routes, tmp_path):
+    import yaml
+    from click.testing import CliRunner
+
+    from marinabench.cli import main
+    from marinabench.config import to_mapping
+    from marinabench.train import read_seed_run
+
+    cfg_file = tmp_path / "tiny.yaml"
+    cfg_file.write_text(yaml.safe_dump(to_mapping(dataclasses.replace(_quick(), total_timesteps=1000))))
+    out = tmp_path / "multi"
+    args = ["train", "--layout", "nominal", "--routes", str(tiny_routes), "--config", str(cfg_file), "--quiet",
+            "--out", str(out)]
+    res = CliRunner().invoke(main, args + ["--seeds", "0-1"])
+    assert res.exit_code == 0, res.output
+    record = read_seed_run(out)
+    assert record["seeds"] == [0, 1] and record["train"]["total_timesteps"] == 1000
+    seeds = [json.loads((out / f"seed-{s}" / "manifest.json").read_text())["config"]["seed"] for s in (0, 1)]
+    assert seeds == [0, 1]
+    a, b = ((out / f"seed-{s}" / "last_model.zip").read_bytes() for s in (0, 1))
+    assert a != b  # two seeds, two policies
+    res = CliRunner().invoke(main, args + ["--seeds", "0-1"])
+    assert res.exit_code == 2 and "already hold runs" in res.output and "--resume" in res.output
+    res = CliRunner().invoke(main, args + ["--seeds", "0-2", "--resume"])  # 0-1 done, 2 starts
+    assert res.exit_code == 0, res.output
+    assert res.output.count("(already complete)") == 2 and (out / "seed-2" / "last_model.zip").exists()
+    assert read_seed_run(out)["seeds"] == [0, 1, 2]
+    res = CliRunner().invoke(main, args + ["--seeds", "0-1", "--resume", "--total-steps", "2000"])
+    assert res.exit_code == 2 and "other settings" in res.output
+    for extra, words in ((["--seeds", "0-1", "--seed", "3"], "not both"), (["--seeds", "2-1"], "--seeds"),
+                         (["--scheduler", "tcp://127.0.0.1:1"], "needs --seeds")):
+        res = CliRunner().invoke(main, args + extra)
+        assert res.exit_code == 2 and words in res.output and "Traceback" not in res.output, res.output
+
+
+@pytest.mark.slow
+def test_train_seeds_on_a_dask_cluster_match_local(tiny_routes, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    from marinabench.train import train_seeds
+
+    cfg = dataclasses.replace(_quick(), total_timesteps=1000)
+    train_seeds("nominal", str(tiny_routes), cfg, tmp_path / "local", [0, 1], quiet=True, log=lambda _: None)
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None) as c:
+        train_seeds("nominal", str(tiny_routes), cfg, tmp_path / "dask", [0, 1], quiet=True, scheduler=c.scheduler_address,
+                    log=lambda _: None)
+    for s in (0, 1):
+        local, dask = ([ln.split(",")[:4] for ln in (tmp_path / where / f"seed-{s}" / "eval_log.csv").read_text()
+                        .splitlines()] for where in ("local", "dask"))
+        assert len(local) >= 2 and local == dask  # same validation results per seed, wherever it trained

@@ -23,14 +23,20 @@ from .common import (
               help="Training preset (paper, quick) or a YAML file of TrainConfig fields.")
 @click.option("--total-steps", type=click.IntRange(min=1), default=None, help="Override total_timesteps.")
 @click.option("--n-envs", type=click.IntRange(min=1), default=None, help="Override n_envs.")
-@click.option("--seed", type=int, default=0, show_default=True, help="Seed of PPO and the training envs.")
+@click.option("--seed", type=int, default=None, help="Seed of PPO and the training envs [default: 0].")
+@click.option("--seeds", "seeds_text", default=None, metavar="0-4|0,2,7",
+              help="Train one policy per seed into OUT/seed-N (one after another, or on --scheduler); "
+                   "OUT/seeds.json lists them. compare takes OUT as one selector.")
+@click.option("--scheduler", default=None, metavar="tcp://HOST:PORT",
+              help="With --seeds: train the seeds as tasks on this Dask scheduler (shared filesystem).")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True, help="Run folder.")
 @click.option("--resume", is_flag=True, help="Continue an interrupted run from its last checkpoint.")
 @_overwrite_option()
 @_quiet_option()
 @on_interrupt("interrupted before training started; nothing new saved in {out_dir}")
 @translate_errors
-def train_cmd(layout, routes_dir, config, total_steps, n_envs, seed, out_dir, resume, overwrite, quiet):
+def train_cmd(layout, routes_dir, config, total_steps, n_envs, seed, seeds_text, scheduler, out_dir, resume, overwrite,
+              quiet):
     """Train a PPO sensor-selection policy on the batched vector env.
 
     Validation rollouts (fixed routes and seeds) every eval_every_steps keep the model with the
@@ -41,6 +47,7 @@ def train_cmd(layout, routes_dir, config, total_steps, n_envs, seed, out_dir, re
     Example:
       marinabench train --layout nominal --routes routes/nominal --config paper --out results/runs/paper
       marinabench train --layout nominal --routes demo/routes --config quick --out demo/run   # smoke test
+      marinabench train --layout nominal --routes routes/nominal --config paper --seeds 0-4 --out results/runs/paper
     """
     import dataclasses
 
@@ -58,6 +65,23 @@ def train_cmd(layout, routes_dir, config, total_steps, n_envs, seed, out_dir, re
         raise InputError(f"training config: {exc}") from None
     RouteSplit(routes_dir, "train")
     RouteSplit(routes_dir, "val")
+    if seeds_text is not None or scheduler is not None:
+        from ..train import parse_seeds, train_seeds
+
+        if seeds_text is None:
+            raise InputError("--scheduler needs --seeds (it runs one task per training seed)")
+        if seed is not None:
+            raise InputError("give --seed or --seeds, not both")
+        try:
+            seeds = parse_seeds(seeds_text)
+        except ValueError as exc:
+            raise InputError(str(exc)) from None
+        results = train_seeds(layout, routes_dir, cfg, Path(out_dir), seeds, resume=resume, overwrite=overwrite,
+                              quiet=quiet, scheduler=scheduler, log=click.echo)
+        best = ", ".join(f"seed {r['seed']} {r['best_rmse_m']:.2f} m" for r in results)
+        click.echo(f"trained {len(results)} seed(s) -> {out_dir}/seed-N; best validation RMSE: {best}")
+        return
+    seed = 0 if seed is None else seed
     state = train(layout, routes_dir, cfg, Path(out_dir), seed=seed, resume=resume, overwrite=overwrite, quiet=quiet)
     if state.get("already_complete"):
         click.echo(f"{out_dir}: the run is already complete ({state['timesteps']} steps); nothing to resume")
