@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 CONSTRAINTS := constraints/local-cpu.txt
 DEMO_DIR := demo
 
-.PHONY: demo test test-all lint clean-demo venv reproduce
+.PHONY: demo test test-all lint clean-demo venv reproduce estuary
 
 # Install torch first from the local CPU wheel, then the project under the same constraints,
 # so pip can never resolve a newer (CUDA) torch.
@@ -57,6 +57,17 @@ reproduce: $(VENV)/.installed
 	cp $(PAPER_CMP)/manifest.json results/paper/compare_manifest.json
 	$(VENV)/bin/marinabench bench scaling --layout nominal --out results/paper/scaling.png --csv results/paper/scaling.csv
 	@echo "report: results/paper/report/report.md"
+
+# The second example site (issue 15): its layout and routes are committed; the baselines compared
+# on its 1000 test routes (about 5 min on 2 cores), then the report.
+ESTUARY_CMP := results/compare/estuary
+estuary: $(VENV)/.installed
+	test -f routes/estuary/manifest.json || $(VENV)/bin/marinabench gen-routes --layout estuary --train 8000 --val 1000 --test 1000 --seed 0 --out routes/estuary
+	$(VENV)/bin/marinabench compare --layout estuary --routes routes/estuary --split test --selectors always-on,random,eig,myopic --seed 0 --out $(ESTUARY_CMP)
+	$(VENV)/bin/marinabench stats report $(ESTUARY_CMP) --out results/estuary/report --overwrite
+	gzip -9 -k -n -f results/estuary/report/episode_metrics.csv
+	cp $(ESTUARY_CMP)/manifest.json results/estuary/compare_manifest.json
+	@echo "report: results/estuary/report/report.md"
 
 clean-demo:
 	rm -rf $(DEMO_DIR)

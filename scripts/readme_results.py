@@ -1,6 +1,7 @@
 """Print the README's Results tables from a report folder (numbers read from its CSVs).
 
     .venv/bin/python scripts/readme_results.py results/paper/report [--candidate ig-rlss]
+    .venv/bin/python scripts/readme_results.py --sites nominal=results/paper/report estuary=results/estuary/report
 """
 
 from __future__ import annotations
@@ -24,12 +25,38 @@ def fmt(row) -> str:
     return f"{row['mean']:.1f} [{row['ci_low']:.1f}, {row['ci_high']:.1f}]"
 
 
+def sites_table(sites: list[str]) -> None:
+    """Zone by zone, one row per site and metric: the baselines side by side (+ no-coverage share)."""
+    folders = dict(item.split("=", 1) for item in sites)
+    print("| Zone | Metric | Site | " + " | ".join(ORDER) + " | no sensor covers (% of steps) |")
+    print("|---|---|---|" + "---|" * (len(ORDER) + 1))
+    tables = {name: (pd.read_csv(Path(f) / "zone_summary.csv"), pd.read_csv(Path(f) / "coverage.csv"))
+              for name, f in folders.items()}
+    for zone in (1, 2, 3):
+        for metric, label in (("rmse_m", "non-lost RMSE (m)"), ("lost_pct", "lost track (%)")):
+            for name, (z, cov) in tables.items():
+                z, cov = z[z.layout == name], cov[cov.layout == name]
+                cells = []
+                for sel in ORDER:
+                    r = z[(z.selector == sel) & (z.zone == zone) & (z.metric == metric)]
+                    cells.append(fmt(r.iloc[0]) if len(r) else "–")
+                c = cov[cov.zone == zone]
+                nocov = (f"{c.unobservable_pct.iloc[0]:.1f} [{c.ci_low.iloc[0]:.1f}, {c.ci_high.iloc[0]:.1f}]"
+                         if len(c) and metric == "lost_pct" else "")
+                print(f"| {zone} | {label} | {name} | " + " | ".join(cells) + f" | {nocov} |")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("report", type=Path)
+    ap.add_argument("report", type=Path, nargs="?")
+    ap.add_argument("--sites", nargs="+", metavar="LAYOUT=REPORT_DIR",
+                    help="Side-by-side baseline table of several sites' reports.")
     ap.add_argument("--candidate", default="ig-rlss")
     ap.add_argument("--layout", default="nominal")
     args = ap.parse_args()
+    if args.sites:
+        sites_table(args.sites)
+        return
     z = pd.read_csv(args.report / "zone_summary.csv")
     z = z[z.layout == args.layout]
     selectors = [s for s in ORDER if s in set(z.selector)] + [s for s in z.selector.unique() if s not in ORDER]
