@@ -162,7 +162,11 @@ def read_land_file(path: Path) -> tuple[list[Polygon], list[Polygon]]:
         except Exception as exc:  # shapely raises several types for malformed geometry
             raise ConfigError(path, f"{where}.geometry", f"not a valid GeoJSON geometry ({exc})") from None
         if not isinstance(geom, (Polygon, MultiPolygon)):
-            raise ConfigError(path, f"{where}.geometry", f"expected Polygon or MultiPolygon, got {geom.geom_type}")
+            hint = ""
+            if geom.geom_type in ("LineString", "MultiLineString"):
+                hint = ("; a coastline drawn as lines (OpenStreetMap)? `marinabench layout import --coastline FILE "
+                        "--bbox ...` turns it into land polygons")
+            raise ConfigError(path, f"{where}.geometry", f"expected Polygon or MultiPolygon, got {geom.geom_type}{hint}")
         coords = shapely.get_coordinates(geom)
         if not (np.all(np.abs(coords[:, 0]) <= 180) and np.all(np.abs(coords[:, 1]) <= 90)):
             raise ConfigError(path, f"{where}.geometry", "coordinates must be [lon, lat] in degrees (WGS84)")
@@ -395,11 +399,23 @@ class World:
             i, j = np.argwhere(uncovered)[0]
             x, y = self.grid.cell_centre(i, j)
             lon, lat = self.frame.to_wgs84(x, y)
+            hint = "; end the zones with `rule: {of: rest}` (and a `domain` box) to take all remaining water"
+            if self.domain_m is None:
+                outer = max(self.zone_ids, key=lambda z: shapely.box(*self.zones[z].bounds).area)
+                ob = self.zones[outer].bounds
+                for z in self.zone_ids:
+                    b = self.zones[z].bounds
+                    beyond = max(ob[0] - b[0], ob[1] - b[1], b[2] - ob[2], b[3] - ob[3])
+                    if z != outer and beyond > self.grid.cell_m:
+                        hint = (f"; zone {z} reaches {beyond:.0f} m beyond the box of zone {outer}, and the domain is "
+                                f"the bounding box of all zones, so water outside zone {outer} is in the domain: "
+                                f"enlarge zone {outer}, or give a `domain` box and make the last zone `rule: {{of: rest}}`")
+                        break
             raise ConfigError(
                 self.source,
                 "zones",
                 f"zones do not cover the water area: {int(uncovered.sum())} sea cells are in no zone "
-                f"(e.g. lon {float(lon):.6f}, lat {float(lat):.6f})",
+                f"(e.g. lon {float(lon):.6f}, lat {float(lat):.6f}){hint}",
             )
         on_land = shapely.contains_xy(self.solid, self.sensor_xy_m[:, 0], self.sensor_xy_m[:, 1])
         # Tolerate mounts on the very edge of a quay or breakwater (within one raster cell).

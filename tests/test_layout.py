@@ -84,8 +84,18 @@ def test_zones_must_cover_the_water(tmp_path):
         far = d["zones"][2]
         far["polygon"] = far["polygon"][:3]  # a triangle: same extent, half the far field uncovered
 
-    with pytest.raises(ConfigError, match="zones do not cover the water area"):
+    with pytest.raises(ConfigError, match="zones do not cover the water area") as err:
         World.load(_copy_layout(tmp_path, mutate))
+    assert "rule: {of: rest}" in str(err.value)
+
+
+def test_a_zone_beyond_the_outer_zones_box_is_named_when_water_goes_uncovered(tmp_path):
+    def mutate(d):  # zone 3 drawn 666 m shorter to the south: zone 2 now reaches beyond its box
+        d["zones"][2]["polygon"] = [[lon, lat + 0.006 if lat < 34.98 else lat] for lon, lat in d["zones"][2]["polygon"]]
+
+    with pytest.raises(ConfigError) as err:
+        World.load(_copy_layout(tmp_path, mutate))
+    assert "zone 2 reaches 66 m beyond the box of zone 3" in str(err.value), str(err.value)
 
 
 @pytest.mark.parametrize(
@@ -99,6 +109,8 @@ def test_zones_must_cover_the_water(tmp_path):
         ({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {},
                                                      "geometry": {"type": "Point", "coordinates": [33.99, 34.98]}}]},
          "expected Polygon"),
+        ({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {}, "geometry": {
+            "type": "LineString", "coordinates": [[33.98, 34.983], [34.00, 34.983]]}}]}, "layout import --coastline"),
         ({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {},
                                                      "geometry": {"type": "Polygon", "coordinates": [[[0, 0], [500, 0], [500, 100], [0, 0]]]}}]},
          "lon, lat"),
