@@ -6,7 +6,14 @@ from pathlib import Path
 
 import click
 
-from .common import InputError, _layout_option, _overwrite_option, refuse_existing, translate_errors
+from .common import (
+    InputError,
+    _layout_option,
+    _overwrite_option,
+    _quiet_option,
+    refuse_existing,
+    translate_errors,
+)
 
 
 @click.group()
@@ -125,6 +132,45 @@ def layout_perturb(layout, n_layouts, seed, out_dir, overwrite):
     world = World.load(layout)
     for path in write_perturbed_layouts(world, n_layouts, seed, Path(out_dir), overwrite=overwrite):
         click.echo(f"wrote {path}")
+
+
+@layout.command("generate")
+@click.option("--n", "n_sites", type=click.IntRange(min=1), default=200, show_default=True, help="Sites to draw.")
+@click.option("--val", "n_val", type=click.IntRange(min=0), default=20, show_default=True,
+              help="Of them, held out for validation (the ones before the test sites).")
+@click.option("--test", "n_test", type=click.IntRange(min=0), default=20, show_default=True,
+              help="Of them, held out for testing (the last ones).")
+@click.option("--seed", type=int, default=0, show_default=True,
+              help="Seed; site i depends only on (seed, i), so a larger --n keeps the first sites.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True,
+              help="Output folder, e.g. layouts/generated.")
+@_overwrite_option()
+@_quiet_option()
+@translate_errors
+def layout_generate(n_sites, n_val, n_test, seed, out_dir, overwrite, quiet):
+    """Draw plausible random sites (for training and testing one policy on many sites).
+
+    Each site: a wavy coast facing any direction, a harbour (a basin behind two moles, an estuary
+    between two jetties, or an open coast with a pier), zones by rule (the harbour, a ring round it,
+    the rest of the box) and 3-8 sensors of both types on land looking out to sea. Every site is
+    checked as a layout (no errors, no warnings, every sensor sees sea) and redrawn if not.
+    OUT/manifest.json lists the sites, their splits and what was drawn.
+
+    \b
+    Example:
+      marinabench layout generate --n 200 --val 20 --test 20 --seed 0 --out layouts/generated
+    """
+    from ..sitegen import write_generated_sites
+
+    if n_val + n_test >= n_sites:
+        raise InputError(f"--val {n_val} + --test {n_test} leave no training sites of --n {n_sites}")
+    m = write_generated_sites(n_sites, seed, Path(out_dir), n_val=n_val, n_test=n_test, overwrite=overwrite,
+                              progress=not quiet)
+    kinds = {k: sum(s["kind"] == k for s in m["sites"]) for k in ("basin", "estuary", "open")}
+    sensors = [s["n_cameras"] + s["n_lidars"] for s in m["sites"]]
+    click.echo(f"wrote {n_sites} site(s) to {out_dir} ({len(m['splits']['train'])} train, {len(m['splits']['val'])} "
+               f"val, {len(m['splits']['test'])} test): " + ", ".join(f"{v} {k}" for k, v in kinds.items())
+               + f"; {min(sensors)}-{max(sensors)} sensors per site")
 
 
 @layout.command("import")
