@@ -33,6 +33,9 @@ class ConfigError(ValueError):
         where = f"{source}: {field_path}" if field_path else f"{source}"
         super().__init__(f"{where}: {message}")
 
+    def __reduce__(self):  # picklable (raised in worker processes, re-raised in the parent)
+        return (type(self), (self.source, self.field_path, self.detail))
+
 
 class FieldError(ValueError):
     """Raised by a dataclass's ``validate`` for one field; the loader adds file and path."""

@@ -15,7 +15,8 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from .tracker import ParticleBelief, TrackerConfig
+from .config import ConfigError
+from .tracker import TrackerConfig
 
 __all__ = ["BeliefContext", "PolicyPredictor", "as_action_mask"]
 
@@ -32,22 +33,49 @@ class PolicyPredictor(Protocol):
 class BeliefContext:
     """What a belief-based selector may look at for the R episodes being decided.
 
-    ``belief`` is the *predicted* belief (after this step's prediction, before sensing),
-    ``h_prior_bits`` its entropy; ``selector_keys`` (R,) and ``t_index`` (R,) address the
-    selector's own keyed random stream; ``sensors`` are the layout's sensor models.
+    ``belief`` is the *predicted* belief (after this step's prediction, before sensing) of the
+    simulation's ``tracker`` (a :class:`~marinabench.tracker.ParticleBelief` for ``pf``; see
+    :mod:`marinabench.trackers.base` for any tracker), ``h_prior_bits`` its entropy;
+    ``selector_keys`` (R,) and ``t_index`` (R,) address the selector's own keyed random stream;
+    ``sensors`` are the layout's sensor models. Tracker-independent views: :meth:`points`,
+    :meth:`moments`.
     """
 
-    belief: ParticleBelief
+    belief: Any
     h_prior_bits: np.ndarray
     selector_keys: np.ndarray
     t_index: np.ndarray
     sensors: list
     tracker_config: TrackerConfig
+    tracker: Any = None
+    """The simulation's tracker (None: a particle belief with the PF's functions)."""
+
+    def __post_init__(self) -> None:
+        if self.tracker is None:
+            from .trackers import ParticleTracker
+
+            self.tracker = ParticleTracker(self.tracker_config)
+
+    def points(self) -> tuple[np.ndarray, np.ndarray]:
+        """(R, P, 4) weighted points of the belief and their (R, P) normalised log-weights."""
+        return self.tracker.points(self.belief)
+
+    def moments(self) -> tuple[np.ndarray, np.ndarray]:
+        """(R, 4) mean and (R, 4, 4) covariance of the belief."""
+        return self.tracker.moments(self.belief)
 
 
-def as_action_mask(actions, n_sensors: int) -> np.ndarray:
-    """(R,) indices or (R, N) masks → (R, N) bool mask."""
+def as_action_mask(actions, n_sensors: int, n_rows: int | None = None, who: str = "selector") -> np.ndarray:
+    """(R,) indices or (R, N) masks → (R, N) bool mask; with ``n_rows``, anything else (another
+    shape, an index out of range, non-integers) is a ConfigError naming ``who``."""
     a = np.asarray(actions)
+    if n_rows is not None:
+        ok = (a.ndim == 2 and a.shape == (n_rows, n_sensors) and (a.dtype == bool or np.isin(a, (0, 1)).all())) or (
+            a.ndim == 1 and a.shape == (n_rows,) and a.dtype.kind in "iu" and ((a >= 0) & (a < n_sensors)).all())
+        if not ok:
+            raise ConfigError(f"selector {who}", "", f"predict returned {a.dtype} actions of shape {a.shape}; "
+                              f"expected ({n_rows},) sensor indices in [0, {n_sensors}) or a ({n_rows}, "
+                              f"{n_sensors}) bool mask (see marinabench.protocols)")
     if a.ndim == 2:
         return a.astype(bool)
     mask = np.zeros((a.shape[0], n_sensors), bool)

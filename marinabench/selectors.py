@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import rng, tracker
+from . import rng
 from .config import ConfigError
 from .features import N_GLOBAL, N_PER_SENSOR
 from .protocols import BeliefContext, PolicyPredictor, as_action_mask  # noqa: F401  (re-exported)
@@ -110,10 +110,10 @@ class Myopic(Selector):
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         ctx = self.context
-        b = ctx.belief
-        w = np.exp(b.log_w)
-        p_hat = np.einsum("rp,rnp->rn", w, detection_probabilities(ctx.sensors, b.particles[..., :2]))
-        mean_xy = np.einsum("rp,rpd->rd", w, b.particles[..., :2])
+        points, log_w = ctx.points()
+        w = np.exp(log_w)
+        p_hat = np.einsum("rp,rnp->rn", w, detection_probabilities(ctx.sensors, points[..., :2]))
+        mean_xy = np.einsum("rp,rpd->rd", w, points[..., :2])
         trace = np.stack([np.trace(s.expected_covariance(mean_xy), axis1=-2, axis2=-1) for s in ctx.sensors], 1)
         trace = np.where(np.isfinite(trace), trace, np.inf)
         best = p_hat.max(axis=1, keepdims=True)
@@ -146,20 +146,18 @@ class ExpectedInformationGain(Selector):
 
     def expected_ig(self, ctx: BeliefContext) -> np.ndarray:
         """(R, N) expected information gain of each candidate sensor, bits."""
-        b, cfg = ctx.belief, ctx.tracker_config
-        R, P = b.log_w.shape
+        b, cfg, filt = ctx.belief, ctx.tracker_config, ctx.tracker
+        points, log_w = ctx.points()
+        R, P = log_w.shape
         N, M = len(ctx.sensors), self.n_draws
-        s_p, s_v = cfg.entropy_position_scale_m, cfg.entropy_velocity_scale_mps
-        xy = b.particles[..., :2]
+        xy = points[..., :2]
         pd = detection_probabilities(ctx.sensors, xy)  # (R, N, P)
-        w = np.exp(b.log_w)
+        w = np.exp(log_w)
         p_hat = np.einsum("rp,rnp->rn", w, pd)
         h_prior = ctx.h_prior_bits
         # miss branch: R·N counterfactual beliefs
         rep = np.repeat(np.arange(R), N)
-        parts_n = b.particles[rep]
-        lw_miss = tracker.missed_detection_update(b.log_w[rep], pd.reshape(R * N, P), np.ones(R * N, bool), cfg)
-        h_miss = tracker.gaussian_entropy_bits(parts_n, lw_miss, s_p, s_v, cfg.entropy_jitter).reshape(R, N)
+        h_miss = filt.entropy_after_miss(b, rep, pd.reshape(R * N, P)).reshape(R, N)
         # detection branch: R·N·M simulated detections drawn from w·p_d
         q = w[:, None, :] * pd
         qsum = q.sum(-1, keepdims=True)
@@ -188,10 +186,8 @@ class ExpectedInformationGain(Selector):
                 pix[:, k] = np.where(ok[:, k, :, None], pk, 0.0)
             table = np.broadcast_to(likelihood_table(ctx.sensors)[None, :, None], (R, N, M, IMAGE_PARAMS_SIZE))
             pix, table = pix.reshape(-1, 2), table.reshape(-1, IMAGE_PARAMS_SIZE)
-        lw_det, _ = tracker.detection_update(b.particles[rep3], b.log_w[rep3], z.reshape(-1, 2),
-                                             Rz.reshape(-1, 2, 2), ok.reshape(-1), cfg,
-                                             pix=pix, sensor_params=table)
-        h_det = tracker.gaussian_entropy_bits(b.particles[rep3], lw_det, s_p, s_v, cfg.entropy_jitter)
+        h_det = filt.entropy_after_detection(b, rep3, z.reshape(-1, 2), Rz.reshape(-1, 2, 2), ok.reshape(-1),
+                                             pix, table)
         ig_det = (h_prior[:, None, None] - h_det.reshape(R, N, M)).mean(-1)
         ig_miss = h_prior[:, None] - h_miss
         eig = p_hat * np.where(p_hat > 0, ig_det, 0.0) + (1.0 - p_hat) * ig_miss

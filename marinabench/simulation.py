@@ -34,15 +34,16 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import rng, tracker
-from .config import to_mapping
+from .config import ConfigError, FieldError, to_mapping
 from .features import FeatureConfig, FeatureHistory, build_observation, observation_size
 from .geo import World
 from .protocols import BeliefContext, as_action_mask
 from .routes import RouteSplit
 from .schema import D_LOST_M
 from .sensors import build_sensors, likelihood_table
-from .sim_kernels import ST_PD, belief_mass_kernel, missed_pd_kernel, sense_kernel, sensing_table
-from .tracker import ParticleBelief, TrackerConfig
+from .sim_kernels import ST_PD, belief_mass_kernel, sense_kernel, sensing_table
+from .tracker import SLOT_BOOTSTRAP, SLOT_NONE, TrackerConfig
+from .trackers import EKFConfig, Measurements, build_tracker
 
 SIM_VERSION = 4
 """Version of the simulator's behaviour: bump it on every change that alters what an episode
@@ -71,13 +72,65 @@ SENSOR_SUBSTREAM_NOISE = 1
 
 
 @dataclass(frozen=True)
+class SensorNoise:
+    """Overrides of one sensor's detection and noise settings (None: the layout's value)."""
+
+    p_detect: float | None = None
+    """Detection probability inside the coverage (cameras and LiDARs)."""
+    pixel_sigma_px: float | None = None
+    """Cameras: waterline pixel noise at zero range (px)."""
+    sigma_range_m: float | None = None
+    """LiDARs: range noise std (m)."""
+    sigma_bearing_deg: float | None = None
+    """LiDARs: bearing noise std (deg)."""
+
+
+def apply_sensor_noise(specs, noise: dict[str, SensorNoise], source: str = "<settings>") -> list:
+    """The layout's sensor specs with ``noise`` applied by sensor name (validated as a layout's);
+    an unknown sensor, or a field the sensor type does not have, is a ConfigError."""
+    import dataclasses
+
+    by_name = {s.name: s for s in specs}
+    out = {s.name: s for s in specs}
+    for name, over in noise.items():
+        if name not in by_name:
+            raise ConfigError(source, f"sensor_noise.{name}", f"no sensor of that name in the layout (sensors: "
+                              f"{', '.join(by_name)})")
+        spec = by_name[name]
+        changes = {k: v for k, v in dataclasses.asdict(over).items() if v is not None}
+        allowed = {f.name for f in dataclasses.fields(spec)}
+        for k in changes:
+            if k not in allowed:
+                raise ConfigError(source, f"sensor_noise.{name}.{k}", f"not a setting of a {spec.type}")
+        new = dataclasses.replace(spec, **changes)
+        try:
+            new.validate()
+        except FieldError as exc:
+            raise ConfigError(source, f"sensor_noise.{name}.{exc.field_name}", str(exc)) from None
+        out[name] = new
+    return [out[s.name] for s in specs]
+
+
+@dataclass(frozen=True)
 class SimConfig:
-    """Simulation settings that are not the tracker's or the features'."""
+    """Simulation settings: the tracker (which, and its settings), sensor-noise overrides, the
+    features' scales and the step records' loss threshold. ``compare --sim-config FILE.yaml``
+    reads this (strictly); the comparison's manifest records it."""
+
+    OMIT_IF_DEFAULT = ("tracker_name", "ekf", "sensor_noise")  # records of default settings as before
 
     d_lost_m: float = D_LOST_M
     """Position error above which a step counts as lost (m), for the step records."""
+    tracker_name: str = "pf"
+    """Which tracker: ``pf`` (particle filter), ``ekf`` (extended Kalman filter), an installed
+    plug-in's entry-point name or ``module:attr`` (:mod:`marinabench.trackers`)."""
     tracker: TrackerConfig = field(default_factory=TrackerConfig)
-    """Particle filter."""
+    """The particle filter's settings; the motion noise, gate, bootstrap, divergence, entropy
+    scales and camera likelihood are every built-in tracker's."""
+    ekf: EKFConfig = field(default_factory=EKFConfig)
+    """The extended Kalman filter's own settings (used with ``tracker_name: ekf``)."""
+    sensor_noise: dict[str, SensorNoise] = field(default_factory=dict)
+    """Per sensor name: detection probability and noise overriding the layout's."""
     features: FeatureConfig = field(default_factory=FeatureConfig)
     """Observation normalisation (the velocity and spread scales are the tracker's)."""
     fast_bootstrap: bool = True
@@ -95,6 +148,8 @@ def config_record(config: SimConfig) -> dict:
     while :class:`FeatureConfig` held copies of them have them, so those comparisons resume.
     """
     record = to_mapping(config)
+    if config.tracker_name == "ekf":
+        record["ekf"] = to_mapping(config.ekf)  # recorded whenever it is used, defaults included
     record["features"] = {"max_speed_mps": config.tracker.max_speed_mps,
                           "spread_scale_m": config.tracker.diverge_spread_m, **record["features"]}
     return record
@@ -169,6 +224,8 @@ class StepRecord:
     truth_xy_m: np.ndarray
     zone: np.ndarray
     n_missed: np.ndarray
+    measurements: Measurements | None = None
+    """This step's sensing (None for the bootstrap steps the simulator skipped in one pass)."""
 
 
 class Simulation:
@@ -178,7 +235,8 @@ class Simulation:
         self.world = world
         self.config = config or SimConfig()
         self.tc = self.config.tracker
-        self.sensors = build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
+        specs = apply_sensor_noise(world.spec.sensors, self.config.sensor_noise)
+        self.sensors = build_sensors(specs, world.sensor_xy_m, world.spec.vessel)
         self.sensor_names = [s.name for s in self.sensors]
         self.n_sensors = N = len(self.sensors)
         self.sensor_table = likelihood_table(self.sensors)  # slot k = sensor k (tracker.update_step)
@@ -188,7 +246,8 @@ class Simulation:
         self.obs_size = observation_size(N)
         self.ig_norm_bits = math.log2(self.tc.n_particles)
         self.bounds_m = world.grid.bounds
-        self.belief = ParticleBelief.empty(B, self.tc, n_slots=N)
+        self.tracker = build_tracker(self.config, self.sensors)
+        self.belief = self.tracker.new_belief(B)
         self.history = FeatureHistory(B, N, self.config.features)
         self.tracker_keys = np.zeros(B, np.uint64)
         self.sensor_keys = np.zeros((B, N), np.uint64)
@@ -257,7 +316,7 @@ class Simulation:
     def predict(self, rows: np.ndarray):
         """Phase 1 of a step for ``rows``: predict their filters; returns (sub-belief, H(prior))."""
         belief, is_copy = self._sub_belief(rows)
-        h_prior = tracker.predict_step(belief, self.tracker_keys[rows], self.t[rows], self.tc)
+        h_prior = self.tracker.predict(belief, self.tracker_keys[rows], self.t[rows])
         return belief, is_copy, h_prior
 
     def update(
@@ -270,30 +329,11 @@ class Simulation:
         decision: np.ndarray,
     ) -> StepRecord:
         """Phase 2 for ``rows``: sensing with ``action`` (R, N) bool, update, reward, features."""
-        R = rows.size
         t = self.t[rows]
         truth, covers_truth, detected, z, Rm, pix = self.sense(rows, t, action, with_pixels=True)
         missing = action & ~detected
-        missed = missing.any(axis=1) & belief.initialized
-        p_d = None
-        if missed.any():
-            p_d = np.zeros((R, belief.n_particles))
-            missed_pd_kernel(self.sensing_table, belief.particles, missing,
-                             np.flatnonzero(missing.any(axis=1)), p_d)
-        res = tracker.update_step(
-            belief,
-            self.tracker_keys[rows],
-            t,
-            z,
-            Rm,
-            detected,
-            self.tc,
-            h_prior,
-            p_d=p_d,
-            missed=missed,
-            pix=pix,
-            sensor_params=self.sensor_table,
-        )
+        meas = Measurements(action, detected, z, Rm, pix)
+        res = self.tracker.update(belief, self.tracker_keys[rows], t, meas, h_prior)
         if is_copy:
             self.belief.assign(rows, belief)
         observable = covers_truth.any(axis=1)
@@ -315,6 +355,7 @@ class Simulation:
             truth_xy_m=truth,
             zone=self._zone[rows, t],
             n_missed=missing.sum(1),
+            measurements=meas,
         )
         # advance the clock; a slot is done after its last truth sample
         self.t[rows] += 1
@@ -324,8 +365,8 @@ class Simulation:
     def observe(self, rows: np.ndarray) -> np.ndarray:
         """Observation (R, 11 + 9N) of ``rows`` from their current belief and history."""
         mass = np.empty((rows.size, self.n_sensors))
-        belief_mass_kernel(self.sensing_table, self.belief.particles, self.belief.log_w,
-                           np.asarray(rows, np.int64), mass)
+        points, log_w = self.tracker.points(self.belief)
+        belief_mass_kernel(self.sensing_table, points, log_w, np.asarray(rows, np.int64), mass)
         obs = build_observation(
             self.config.features,
             self.history,
@@ -362,9 +403,9 @@ class Simulation:
         start = time.perf_counter()
         if getattr(selector, "needs_belief", False):
             selector.bind(BeliefContext(belief, h_prior, self.selector_keys[rows], self.t[rows], self.sensors,
-                                        self.tc))
+                                        self.tc, self.tracker))
         actions, _ = selector.predict(observation, deterministic=True)
-        action = as_action_mask(actions, self.n_sensors)
+        action = as_action_mask(actions, self.n_sensors, rows.size, getattr(selector, "name", type(selector).__name__))
         select_s = time.perf_counter() - start
         rec = self.update(rows, belief, is_copy, h_prior, action, np.ones(rows.size, bool))
         return rec, select_s
@@ -376,7 +417,7 @@ class Simulation:
             rows = np.flatnonzero(self.in_bootstrap)
             if rows.size == 0:
                 return records
-            if self.config.fast_bootstrap:
+            if self.config.fast_bootstrap and getattr(self.tracker, "bootstrap_detections", None):
                 idle = rows[self.belief.boot_count[rows] == 0]
                 if idle.size:
                     skipped = self._skip_idle_bootstrap(idle)
@@ -422,14 +463,14 @@ class Simulation:
         detection history is updated exactly as stepping them one by one would.
         """
         W = self.config.bootstrap_scan_steps
-        K = self.tc.bootstrap_detections
+        K = self.tracker.bootstrap_detections
         t0 = self.t[rows]
         offs = np.arange(W)
         t = t0[:, None] + offs[None, :]
         valid = t < self.n_steps[rows][:, None]
         rr = np.repeat(rows, W).reshape(rows.size, W)
-        truth, covers_truth, detected, _, _ = self.sense(rr[valid], t[valid],
-                                                         np.ones((int(valid.sum()), self.n_sensors), bool))
+        truth, covers_truth, detected, z_all, R_all, pix_all = self.sense(
+            rr[valid], t[valid], np.ones((int(valid.sum()), self.n_sensors), bool), with_pixels=True)
         observable = covers_truth.any(axis=1)
         det = np.zeros((rows.size, W, self.n_sensors), bool)
         det[valid] = detected
@@ -474,12 +515,18 @@ class Simulation:
             n_eff=nan.copy(), resampled=false.copy(), spread_m=nan.copy(), diverged=false.copy(),
             bootstrapped=false.copy(), initialized=false.copy(), estimate=np.full((n, 4), np.nan),
             covariance=np.full((n, 4, 4), np.nan))
+        result.slot_status = np.where(det[skip], SLOT_BOOTSTRAP, SLOT_NONE).astype(np.int8)
+        N = self.n_sensors
+        z_full, R_full, pix_full = np.zeros((rows.size, W, N, 2)), np.zeros((rows.size, W, N, 2, 2)), \
+            np.zeros((rows.size, W, N, 2))
+        z_full[valid], R_full[valid], pix_full[valid] = z_all, R_all, pix_all
+        meas = Measurements(np.ones((n, N), bool), det[skip], z_full[skip], R_full[skip], pix_full[skip])
         t_index = t[skip]
         rec = StepRecord(rows=sel_rows, t_index=t_index, decision=false.copy(),
                          action=np.ones((n, self.n_sensors), bool), detected=det[skip],
                          observable=obs_full[skip], covered=obs_full[skip], result=result,
                          reward=np.zeros(n), truth_xy_m=truth_full[skip], zone=self._zone[sel_rows, t_index],
-                         n_missed=(~det[skip]).sum(1))
+                         n_missed=(~det[skip]).sum(1), measurements=meas)
         self.t[rows] = t0 + n_skip
         self.done[rows] = self.t[rows] >= self.n_steps[rows]
         return rec

@@ -312,6 +312,11 @@ OUT_I_RESAMPLED = 3  # resampled
 OUT_I_DIVERGED = 4  # divergence declared (row reset)
 OUT_I_BOOTSTRAPPED = 5  # the bootstrap initialised the row
 OUT_I_SIZE = 6
+# slot_status (E, S) int8 of the update phase (StepResult.slot_status): what became of each slot
+SLOT_NONE = 0  # no detection in this slot
+SLOT_ACCEPTED = 1  # passed the gate and updated the belief
+SLOT_GATED = 2  # rejected by the gate
+SLOT_BOOTSTRAP = 3  # fed the bootstrap (the row was not initialised)
 
 
 # =================================================================================================
@@ -464,6 +469,9 @@ class StepResult:
     """(E, 4) float: weighted mean [x, y, vx, vy] after the step."""
     covariance: np.ndarray
     """(E, 4, 4) float: weighted covariance after the step."""
+    slot_status: np.ndarray | None = None
+    """(E, S) int8 per measurement slot: ``SLOT_NONE``, ``SLOT_ACCEPTED``, ``SLOT_GATED`` or
+    ``SLOT_BOOTSTRAP`` (None where the caller did not run a sensing update)."""
 
 
 # =================================================================================================
@@ -1045,10 +1053,10 @@ def _bootstrap_one(
 
 @njit(**_JIT)
 def _detection_slots_one(
-    e, particles, log_w, w, consecutive_gated, z, R, has_z, pix, cam, mean, cov, gate_d2
+    e, particles, log_w, w, consecutive_gated, z, R, has_z, pix, cam, mean, cov, gate_d2, slot_status
 ):
     """Apply row e's valid slots in order (moments current on entry); count each sensor's gated
-    detections. Returns (n_applied, n_gated)."""
+    detections; slot_status[e, s] = SLOT_ACCEPTED or SLOT_GATED. Returns (n_applied, n_gated)."""
     x = particles[e]
     n_applied = 0
     n_gated = 0
@@ -1063,9 +1071,11 @@ def _detection_slots_one(
         if gated:
             n_gated += 1
             consecutive_gated[e, s] += 1
+            slot_status[e, s] = SLOT_GATED
         else:
             n_applied += 1
             consecutive_gated[e, s] = 0
+            slot_status[e, s] = SLOT_ACCEPTED
     return n_applied, n_gated
 
 
@@ -1130,7 +1140,7 @@ def _posterior_one(
 def _update_one(
     e, particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated,
     gated_steps, keys, t, z, R, has_z, pix, cam, p_d, missed, have_moments, mean, cov, scratch,
-    idx, xtmp, out_f, out_i, up, ep, ip,
+    idx, xtmp, out_f, out_i, up, ep, ip, slot_status,
 ):  # fmt: skip
     """Phase 2 of a step for row e: the bootstrap if it is not initialised, else its detection
     slots then the posterior part (see :func:`update_step`)."""
@@ -1143,7 +1153,8 @@ def _update_one(
     if not have_moments:
         _moments_one(e, particles, log_w, w, mean, cov)
     n_applied, n_gated = _detection_slots_one(
-        e, particles, log_w, w, consecutive_gated, z, R, has_z, pix, cam, mean, cov, up[UP_GATE_D2]
+        e, particles, log_w, w, consecutive_gated, z, R, has_z, pix, cam, mean, cov, up[UP_GATE_D2],
+        slot_status,
     )
     _posterior_one(
         e, particles, log_w, w, initialized, boot_count, consecutive_gated, gated_steps, keys, t,
@@ -1155,13 +1166,13 @@ def _update_one(
 def _update_phase_serial(
     particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated,
     gated_steps, keys, t, z, R, has_z, pix, cam, p_d, missed, have_moments, mean, cov, scratch,
-    idx, xtmp, out_f, out_i, up, ep, ip,
+    idx, xtmp, out_f, out_i, up, ep, ip, slot_status,
 ):  # fmt: skip
     for e in range(particles.shape[0]):
         _update_one(
             e, particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count,
             consecutive_gated, gated_steps, keys, t, z, R, has_z, pix, cam, p_d, missed,
-            have_moments, mean, cov, scratch, idx, xtmp, out_f, out_i, up, ep, ip,
+            have_moments, mean, cov, scratch, idx, xtmp, out_f, out_i, up, ep, ip, slot_status,
         )  # fmt: skip
 
 
@@ -1169,13 +1180,13 @@ def _update_phase_serial(
 def _update_phase_parallel(
     particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated,
     gated_steps, keys, t, z, R, has_z, pix, cam, p_d, missed, have_moments, mean, cov, scratch,
-    idx, xtmp, out_f, out_i, up, ep, ip,
+    idx, xtmp, out_f, out_i, up, ep, ip, slot_status,
 ):  # fmt: skip
     for e in prange(particles.shape[0]):
         _update_one(
             e, particles, log_w, w, initialized, boot_z, boot_R, boot_t, boot_count,
             consecutive_gated, gated_steps, keys, t, z, R, has_z, pix, cam, p_d, missed,
-            have_moments, mean, cov, scratch, idx, xtmp, out_f, out_i, up, ep, ip,
+            have_moments, mean, cov, scratch, idx, xtmp, out_f, out_i, up, ep, ip, slot_status,
         )  # fmt: skip
 
 
@@ -1447,6 +1458,7 @@ def update_step(
     ws = _ws if _ws is not None else _Workspace.new(E, P)
     out_f = np.full((E, OUT_F_SIZE), np.nan)
     out_i = np.zeros((E, OUT_I_SIZE), dtype=np.int64)
+    slot_status = np.zeros(has_z.shape, dtype=np.int8)
     up, ip = _update_params(config)
     kernel = _update_phase_parallel if config.parallel else _update_phase_serial
     kernel(
@@ -1454,9 +1466,12 @@ def update_step(
         belief.boot_t, belief.boot_count, belief.consecutive_gated, belief.gated_steps, keys, t, z,
         R, has_z, pix, cam, p_d, missed, ws.have_moments, ws.mean, ws.cov, ws.scratch, ws.idx, ws.xtmp,
         out_f,
-        out_i, up, _entropy_params(config), ip,
+        out_i, up, _entropy_params(config), ip, slot_status,
     )  # fmt: skip
-    return _make_result(tracked, h_prior, out_f, out_i, belief.initialized, ws.mean, ws.cov)
+    slot_status[~tracked[:, None] & has_z] = SLOT_BOOTSTRAP
+    result = _make_result(tracked, h_prior, out_f, out_i, belief.initialized, ws.mean, ws.cov)
+    result.slot_status = slot_status
+    return result
 
 
 def _image_inputs(pix, sensor_params, has_z, config: TrackerConfig):

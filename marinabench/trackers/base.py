@@ -1,0 +1,101 @@
+"""The tracker protocol: what the simulator, the features and the belief-based selectors ask of a
+filter.
+
+A tracker is batched over ``E`` episode rows and holds no per-episode state itself: the state lives
+in its *belief* object (``new_belief``), which the simulator slices and writes back by rows. Step
+order per time index ``t`` (the simulator drives it; see :mod:`marinabench.simulation`)::
+
+    h_prior = tracker.predict(belief, keys, t)              # in place, initialised rows only
+    ... the selector may look at the predicted belief ...
+    result = tracker.update(belief, keys, t, meas, h_prior) # detections, misses, bootstrap, reset
+
+``keys`` are the episodes' tracker-stream keys (:func:`marinabench.rng.tracker_key`): a tracker
+that needs randomness draws it from ``(key, t, substream)`` so a run is reproducible and does not
+depend on the batch. ``meas`` (:class:`Measurements`) holds, per sensor, whether it was active,
+whether it detected, its Cartesian ``z``/``R`` and, for cameras, the measured pixel; slot ``k`` is
+sensor ``k`` of the layout, and detections are meant to be applied in slot order. ``result`` is a
+:class:`~marinabench.tracker.StepResult` (estimate, covariance, entropies, counts, per-slot
+``slot_status``: accepted / gated / bootstrap).
+
+Belief queries (used by the observation features, EIG-SS and myopic):
+
+* ``points(belief) -> (x (E, P, 4), log_w (E, P))``: a weighted point set of the belief (the
+  particles of a particle filter; deterministic sample points of a Gaussian). Sensor-coverage
+  expectations (belief coverage, expected p_d) are weighted sums over these points.
+* ``moments(belief) -> (mean (E, 4), cov (E, 4, 4))`` and ``entropy_bits(belief) -> (E,)``.
+* ``entropy_after_miss(belief, rows, p_d)`` and ``entropy_after_detection(belief, rows, z, R,
+  valid, pix, sensor_params)``: the posterior entropy of rows ``rows`` (repeats allowed) after one
+  hypothetical miss (``p_d`` (M, P) at the points) or one hypothetical detection, without changing
+  ``belief`` — EIG-SS's counterfactuals.
+
+The belief object must have ``initialized`` (E,) bool and the row methods ``select(index)`` (a new
+belief of those rows), ``assign(index, other)`` and ``reset(rows)`` (back to un-initialised).
+A tracker whose un-initialised rows follow the particle filter's bootstrap rule — ``K`` detection
+steps in a row initialise it, and a row with ``belief.boot_count == 0`` has no state — sets
+``bootstrap_detections = K`` and the simulator may then skip steps that cannot start such a run
+(identical results); ``None`` makes it step every bootstrap step.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+
+from ..tracker import StepResult
+
+__all__ = ["Measurements", "Tracker", "TRACKER_METHODS"]
+
+
+@dataclass
+class Measurements:
+    """One step's sensing for R episode rows; slot k is sensor k of the layout."""
+
+    active: np.ndarray
+    """(R, N) bool: the sensors that were switched on."""
+    detected: np.ndarray
+    """(R, N) bool: the active sensors that detected the vessel."""
+    z: np.ndarray
+    """(R, N, 2) Cartesian detections (m, local ENU); zeros where not detected."""
+    R: np.ndarray
+    """(R, N, 2, 2) their covariances (m²); identity where not detected."""
+    pix: np.ndarray
+    """(R, N, 2) measured pixels (u, v) of camera detections; zeros elsewhere."""
+
+    @property
+    def missing(self) -> np.ndarray:
+        """(R, N) bool: active sensors that did not detect (missed detections)."""
+        return self.active & ~self.detected
+
+
+TRACKER_METHODS = ("new_belief", "predict", "update", "points", "moments", "entropy_bits",
+                   "entropy_after_miss", "entropy_after_detection")
+"""What an object must have to be used as a tracker (checked when a plug-in is loaded)."""
+
+
+@runtime_checkable
+class Tracker(Protocol):
+    """A batched tracker (see the module docstring)."""
+
+    name: str
+    bootstrap_detections: int | None
+
+    def new_belief(self, n_episodes: int) -> Any: ...
+
+    def predict(self, belief, keys: np.ndarray, t: np.ndarray) -> np.ndarray: ...
+
+    def update(self, belief, keys: np.ndarray, t: np.ndarray, meas: Measurements,
+               h_prior: np.ndarray) -> StepResult: ...
+
+    def points(self, belief) -> tuple[np.ndarray, np.ndarray]: ...
+
+    def moments(self, belief) -> tuple[np.ndarray, np.ndarray]: ...
+
+    def entropy_bits(self, belief) -> np.ndarray: ...
+
+    def entropy_after_miss(self, belief, rows: np.ndarray, p_d: np.ndarray) -> np.ndarray: ...
+
+    def entropy_after_detection(self, belief, rows: np.ndarray, z: np.ndarray, R: np.ndarray,
+                                valid: np.ndarray, pix: np.ndarray | None,
+                                sensor_params: np.ndarray | None) -> np.ndarray: ...

@@ -1,0 +1,596 @@
+"""A Gaussian tracker behind the same protocol (``ekf``): extended Kalman filter, iterated for
+camera pixels if asked, on the particle filter's measurement models.
+
+State ``x = [x, y, vx, vy]`` with covariance ``P``, batched over episode rows. What it shares with
+the particle filter (:mod:`marinabench.tracker`), setting for setting (``TrackerConfig``):
+
+* **motion** — the PF's coordinated-turn model in second moments: constant velocity plus white
+  acceleration with covariance ``A = σ_s² u uᵀ + (|v| σ_ω)² n nᵀ`` (``u`` along the mean velocity,
+  ``n`` across it; σ_s = ``speed_noise_mps2``, σ_ω = ``turn_rate_sigma_deg_s``; isotropic σ_s² I
+  below ``min_heading_speed_mps``), discretised as ``Q = [[dt⁴/4 A, dt³/2 A], [dt³/2 A, dt² A]]``,
+  plus the position jitter ``position_noise_m``² on x, y; the mean speed is clipped at
+  ``max_speed_mps``;
+* **LiDAR** (and cameras under ``camera_likelihood: first_order``) — the PF's Cartesian likelihood
+  ``N(z; Hx, R)`` with ``H = [I 0]``: linear, so the Kalman update is exact for it;
+* **cameras** under ``camera_likelihood: image`` (default) — the PF's image-space likelihood
+  ``N(pix; π(x), σ_px(x)² I)``, linearised at the predicted mean (``iterations > 1``: an iterated
+  EKF, relinearised at each new estimate), with σ_px at the linearisation point;
+* **gate** — the PF's own gate functions on the filter's mean and covariance (chi-square
+  ``gate_probability``; pixel space for image-space cameras), slots applied in sensor order;
+* **bootstrap** — ``bootstrap_detections`` detection steps in a row, fused the PF's way; the
+  initial Gaussian is the one the PF samples its cloud from (last fused detection, least-squares
+  velocity, ``init_position_scale``, ``init_velocity_sigma_mps``);
+* **divergence** — the same rules (a sensor's last ``diverge_consecutive_gated`` detections all
+  gated, as many all-gated detection steps, or spread ``sqrt(P_xx + P_yy)`` above
+  ``diverge_spread_m``) reset the row to the bootstrap;
+* **entropy** — the same scaled Gaussian entropy (``entropy_position_scale_m``, …), so realised
+  information gain and the reward mean the same thing.
+
+Missed detections (a documented approximation): the Gaussian is represented by ``n_points``
+deterministic sample points ``μ + S z_j`` (``z_j`` fixed standard-normal points, antithetic and
+whitened so their mean and covariance are exactly 0 and I; ``S Sᵀ = P``); a miss of active sensor(s)
+reweights them by ``1 − p_d(x_j)`` (the PF's missed-detection likelihood, floored at
+``missed_weight_floor``) and the Gaussian is replaced by their weighted mean and covariance
+(moment matching). ``missed_detections: ignore`` skips it. The same points are what
+:meth:`GaussianTracker.points` returns, so the observation's belief coverage and expected p_d,
+myopic's and EIG-SS's expectations are sums over them.
+
+Randomness: none (the filter is deterministic given the measurements).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from numba import njit
+
+from ..config import check
+from ..sensors import (
+    IMAGE_PARAMS_SIZE,
+    IMG_D0,
+    IMG_D1,
+    IMG_F0,
+    IMG_F1,
+    IMG_FLAG,
+    IMG_FX,
+    IMG_FY,
+    IMG_PX,
+    IMG_PY,
+    IMG_R0,
+    IMG_R1,
+    IMG_Y0,
+    IMG_Z0,
+    likelihood_table,
+)
+from ..sim_kernels import missed_pd_kernel, sensing_table
+from ..tracker import (
+    OUT_F_H_POST,
+    OUT_F_SIZE,
+    OUT_F_SPREAD,
+    OUT_I_APPLIED,
+    OUT_I_BOOTSTRAPPED,
+    OUT_I_DIVERGED,
+    OUT_I_GATED,
+    OUT_I_MISSED,
+    OUT_I_SIZE,
+    SLOT_ACCEPTED,
+    SLOT_BOOTSTRAP,
+    SLOT_GATED,
+    StepResult,
+    TrackerConfig,
+    _as_keys,
+    _as_steps,
+    _camera_gate_d2_row,
+    _camera_pixel,
+    _entropy_bits_row,
+    _fuse_row,
+    _make_result,
+    _stuck_one,
+)
+from .base import Measurements
+
+_JIT = {"cache": True, "error_model": "numpy", "nogil": True}
+POINTS_SEED = 20250917
+"""Seed of the fixed standard-normal sample points (the same points in every run)."""
+
+
+@dataclass(frozen=True)
+class EKFConfig:
+    """Settings of the Gaussian tracker that the particle filter does not have (the shared ones —
+    motion noise, gate, bootstrap, divergence, entropy scales, camera likelihood — are
+    ``SimConfig.tracker``'s)."""
+
+    iterations: int = 1
+    """Linearisations per image-space camera update: 1 = EKF, more = iterated EKF."""
+    n_points: int = 200
+    """Sample points of the Gaussian (even) for the missed-detection update and the expectations."""
+    missed_detections: Literal["moment_match", "ignore"] = "moment_match"
+    """How a miss of an active sensor updates the Gaussian (module docstring)."""
+
+    def validate(self) -> None:
+        check(self.iterations >= 1, "iterations", "must be >= 1")
+        check(self.n_points >= 10 and self.n_points % 2 == 0, "n_points", "must be an even number >= 10")
+
+
+@dataclass
+class GaussianBelief:
+    """Per-episode Gaussian state, batched over E rows (the bootstrap fields are the PF's).
+
+    mean (E, 4), cov (E, 4, 4); initialized (E,); boot_z (E, K, 2), boot_R (E, K, 2, 2),
+    boot_t (E, K), boot_count (E,); consecutive_gated (E, S); gated_steps (E,).
+    """
+
+    mean: np.ndarray
+    cov: np.ndarray
+    initialized: np.ndarray
+    boot_z: np.ndarray
+    boot_R: np.ndarray
+    boot_t: np.ndarray
+    boot_count: np.ndarray
+    consecutive_gated: np.ndarray
+    gated_steps: np.ndarray
+
+    @classmethod
+    def empty(cls, n_episodes: int, k: int, n_slots: int) -> GaussianBelief:
+        E = int(n_episodes)
+        return cls(np.zeros((E, 4)), np.zeros((E, 4, 4)), np.zeros(E, bool), np.zeros((E, k, 2)),
+                   np.zeros((E, k, 2, 2)), np.zeros((E, k), np.int64), np.zeros(E, np.int64),
+                   np.zeros((E, max(int(n_slots), 1)), np.int64), np.zeros(E, np.int64))
+
+    @property
+    def n_episodes(self) -> int:
+        return self.mean.shape[0]
+
+    def copy(self) -> GaussianBelief:
+        return GaussianBelief(**{k: v.copy() for k, v in vars(self).items()})
+
+    def select(self, index) -> GaussianBelief:
+        return GaussianBelief(**{k: np.ascontiguousarray(v[index]) for k, v in vars(self).items()})
+
+    def assign(self, index, other: GaussianBelief) -> None:
+        for k, v in vars(self).items():
+            v[index] = getattr(other, k)
+
+    def reset(self, mask) -> None:
+        mask = np.asarray(mask)
+        self.initialized[mask] = False
+        self.boot_count[mask] = 0
+        self.consecutive_gated[mask] = 0
+        self.gated_steps[mask] = 0
+
+
+# ------------------------------------------------------------------------------------------ kernels
+@njit(**_JIT)
+def _predict_rows(mean, cov, active, dt, s_speed, s_turn, s_pos, v_max, v_min, ep0, ep1, ep2, h):
+    """Constant-velocity prediction with the PF's acceleration second moments; H(prior) in h."""
+    a = np.empty((4, 4))
+    for e in range(mean.shape[0]):
+        if not active[e]:
+            continue
+        vx, vy = mean[e, 2], mean[e, 3]
+        sp = math.sqrt(vx * vx + vy * vy)
+        s2 = s_speed * s_speed
+        if sp < v_min:
+            a00, a01, a11 = s2, 0.0, s2
+        else:
+            ux, uy = vx / sp, vy / sp
+            c2 = (sp * s_turn) ** 2
+            a00 = s2 * ux * ux + c2 * uy * uy
+            a11 = s2 * uy * uy + c2 * ux * ux
+            a01 = (s2 - c2) * ux * uy
+        P = cov[e]
+        # P <- F P F^T + Q, F = [[I, dt I], [0, I]]
+        Pn = np.empty((4, 4))
+        for i in range(4):
+            for j in range(4):
+                Pn[i, j] = P[i, j]
+        for j in range(4):
+            Pn[0, j] += dt * P[2, j]
+            Pn[1, j] += dt * P[3, j]
+        Pf = np.empty((4, 4))
+        for i in range(4):
+            for j in range(4):
+                Pf[i, j] = Pn[i, j]
+            Pf[i, 0] += dt * Pn[i, 2]
+            Pf[i, 1] += dt * Pn[i, 3]
+        q4, q3, q2 = dt ** 4 / 4.0, dt ** 3 / 2.0, dt * dt
+        A = ((a00, a01), (a01, a11))
+        for i in range(2):
+            for j in range(2):
+                P[i, j] = Pf[i, j] + q4 * A[i][j]
+                P[i, j + 2] = Pf[i, j + 2] + q3 * A[i][j]
+                P[i + 2, j] = Pf[i + 2, j] + q3 * A[i][j]
+                P[i + 2, j + 2] = Pf[i + 2, j + 2] + q2 * A[i][j]
+        P[0, 0] += s_pos * s_pos
+        P[1, 1] += s_pos * s_pos
+        mean[e, 0] += dt * vx
+        mean[e, 1] += dt * vy
+        if sp > v_max:
+            mean[e, 2] = vx * v_max / sp
+            mean[e, 3] = vy * v_max / sp
+        h[e] = _entropy_bits_row(P, ep0, ep1, ep2, a)
+
+
+@njit(**_JIT)
+def _kalman_apply(x0, P, x_out, Hp, Sinv, r, Rm):
+    """x_out = x0 + K r and P <- (I - K H) P (I - K H)^T + K Rm K^T, with K = P Hp^T Sinv
+    (Hp: (2, 4), Sinv, Rm: (2, 2))."""
+    K = np.zeros((4, 2))
+    PH = np.zeros((4, 2))
+    for i in range(4):
+        for j in range(2):
+            acc = 0.0
+            for k in range(4):
+                acc += P[i, k] * Hp[j, k]
+            PH[i, j] = acc
+    for i in range(4):
+        for j in range(2):
+            K[i, j] = PH[i, 0] * Sinv[0, j] + PH[i, 1] * Sinv[1, j]
+    for i in range(4):
+        x_out[i] = x0[i] + K[i, 0] * r[0] + K[i, 1] * r[1]
+    IKH = np.eye(4)
+    for i in range(4):
+        for j in range(4):
+            IKH[i, j] -= K[i, 0] * Hp[0, j] + K[i, 1] * Hp[1, j]
+    T = IKH @ P
+    Pn = T @ IKH.T + K @ Rm @ K.T
+    for i in range(4):
+        for j in range(4):
+            P[i, j] = 0.5 * (Pn[i, j] + Pn[j, i])
+
+
+@njit(**_JIT)
+def _inv2(s00, s01, s11):
+    det = s00 * s11 - s01 * s01
+    out = np.empty((2, 2))
+    out[0, 0] = s11 / det
+    out[0, 1] = out[1, 0] = -s01 / det
+    out[1, 1] = s00 / det
+    return out
+
+
+@njit(**_JIT)
+def _camera_jacobian(cam, x, y):
+    """(ok, u, v, sigma, H (2, 2)) of the pixel model at sea point (x, y)."""
+    ok, u, v, sig = _camera_pixel(cam, x, y)
+    H = np.zeros((2, 2))
+    if not ok:
+        return False, u, v, sig, H
+    dx = x - cam[IMG_PX]
+    dy = y - cam[IMG_PY]
+    xc = cam[IMG_R0] * dx + cam[IMG_R1] * dy
+    yc = cam[IMG_D0] * dx + cam[IMG_D1] * dy + cam[IMG_Y0]
+    zc = cam[IMG_F0] * dx + cam[IMG_F1] * dy + cam[IMG_Z0]
+    iz2 = 1.0 / (zc * zc)
+    H[0, 0] = cam[IMG_FX] * (cam[IMG_R0] * zc - xc * cam[IMG_F0]) * iz2
+    H[0, 1] = cam[IMG_FX] * (cam[IMG_R1] * zc - xc * cam[IMG_F1]) * iz2
+    H[1, 0] = cam[IMG_FY] * (cam[IMG_D0] * zc - yc * cam[IMG_F0]) * iz2
+    H[1, 1] = cam[IMG_FY] * (cam[IMG_D1] * zc - yc * cam[IMG_F1]) * iz2
+    return True, u, v, sig, H
+
+
+@njit(**_JIT)
+def _slot_update(mean, P, z, R, pix, cam, image, gate_d2, iterations):
+    """One gated measurement update of (mean (4,), P (4, 4)) in place; True if gated."""
+    if image:
+        d2 = _camera_gate_d2_row(mean, P, pix[0], pix[1], cam)
+        if not d2 <= gate_d2:
+            return True
+        x0 = mean.copy()
+        P0 = P.copy()
+        xj = mean.copy()
+        xn = np.empty(4)
+        used = False
+        Pw = P0.copy()
+        for _ in range(iterations):
+            ok, u, v, sig, H = _camera_jacobian(cam, xj[0], xj[1])
+            if not ok:
+                break
+            Hp = np.zeros((2, 4))
+            Hp[:, :2] = H
+            s2 = sig * sig
+            S00 = H[0, 0] * (H[0, 0] * P0[0, 0] + H[0, 1] * P0[1, 0]) + H[0, 1] * (H[0, 0] * P0[0, 1] + H[0, 1] * P0[1, 1]) + s2
+            S01 = H[0, 0] * (H[1, 0] * P0[0, 0] + H[1, 1] * P0[0, 1]) + H[0, 1] * (H[1, 0] * P0[1, 0] + H[1, 1] * P0[1, 1])
+            S11 = H[1, 0] * (H[1, 0] * P0[0, 0] + H[1, 1] * P0[1, 0]) + H[1, 1] * (H[1, 0] * P0[0, 1] + H[1, 1] * P0[1, 1]) + s2
+            r = np.empty(2)
+            ddx = x0[0] - xj[0]
+            ddy = x0[1] - xj[1]
+            r[0] = pix[0] - u - (H[0, 0] * ddx + H[0, 1] * ddy)
+            r[1] = pix[1] - v - (H[1, 0] * ddx + H[1, 1] * ddy)
+            Rm = np.zeros((2, 2))
+            Rm[0, 0] = Rm[1, 1] = s2
+            Pw = P0.copy()
+            _kalman_apply(x0, Pw, xn, Hp, _inv2(S00, S01, S11), r, Rm)
+            xj = xn.copy()
+            used = True
+        if not used:
+            return True
+        mean[:] = xj
+        P[:, :] = Pw
+        return False
+    r00 = R[0, 0]
+    r01 = 0.5 * (R[0, 1] + R[1, 0])
+    r11 = R[1, 1]
+    s00 = P[0, 0] + r00
+    s01 = 0.5 * (P[0, 1] + P[1, 0]) + r01
+    s11 = P[1, 1] + r11
+    n0 = z[0] - mean[0]
+    n1 = z[1] - mean[1]
+    d2 = (s11 * n0 * n0 - 2.0 * s01 * n0 * n1 + s00 * n1 * n1) / (s00 * s11 - s01 * s01)
+    if not d2 <= gate_d2:
+        return True
+    Hp = np.zeros((2, 4))
+    Hp[0, 0] = Hp[1, 1] = 1.0
+    Rm = np.empty((2, 2))
+    Rm[0, 0], Rm[0, 1], Rm[1, 0], Rm[1, 1] = r00, r01, r01, r11
+    r = np.empty(2)
+    r[0], r[1] = n0, n1
+    x0 = mean.copy()
+    _kalman_apply(x0, P, mean, Hp, _inv2(s00, s01, s11), r, Rm)
+    return False
+
+
+@njit(**_JIT)
+def _bootstrap_row(e, mean, cov, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated,
+                   gated_steps, t, z, R, has_z, K, dt, pos_scale, vel_sigma, v_max):
+    """The PF's bootstrap buffer; at K detection steps in a row the row starts as the Gaussian the
+    PF samples its cloud from. Returns True when it initialised."""
+    ok, f0, f1, f00, f01, f11 = _fuse_row(z[e], R[e], has_z[e])
+    if not ok:
+        boot_count[e] = 0
+        return False
+    c = boot_count[e]
+    if c > 0 and boot_t[e, c - 1] != t[e] - 1:
+        c = 0
+    boot_z[e, c, 0] = f0
+    boot_z[e, c, 1] = f1
+    boot_R[e, c, 0, 0] = f00
+    boot_R[e, c, 0, 1] = f01
+    boot_R[e, c, 1, 0] = f01
+    boot_R[e, c, 1, 1] = f11
+    boot_t[e, c] = t[e]
+    c += 1
+    if c < K:
+        boot_count[e] = c
+        return False
+    bz, bR, bt = boot_z[e], boot_R[e], boot_t[e]
+    tau_mean = 0.0
+    for k in range(K):
+        tau_mean += bt[k] * dt
+    tau_mean /= K
+    den = 0.0
+    for k in range(K):
+        d = bt[k] * dt - tau_mean
+        den += d * d
+    v0 = v1 = q00 = q01 = q11 = 0.0
+    for k in range(K):
+        ck = (bt[k] * dt - tau_mean) / den
+        v0 += ck * bz[k, 0]
+        v1 += ck * bz[k, 1]
+        q00 += ck * ck * bR[k, 0, 0]
+        q01 += ck * ck * 0.5 * (bR[k, 0, 1] + bR[k, 1, 0])
+        q11 += ck * ck * bR[k, 1, 1]
+    sp = math.sqrt(v0 * v0 + v1 * v1)
+    scale = v_max / sp if sp > v_max else 1.0
+    last = K - 1
+    s2 = pos_scale * pos_scale
+    mean[e, 0], mean[e, 1], mean[e, 2], mean[e, 3] = bz[last, 0], bz[last, 1], v0 * scale, v1 * scale
+    cov[e, :, :] = 0.0
+    cov[e, 0, 0] = s2 * bR[last, 0, 0]
+    cov[e, 0, 1] = cov[e, 1, 0] = s2 * 0.5 * (bR[last, 0, 1] + bR[last, 1, 0])
+    cov[e, 1, 1] = s2 * bR[last, 1, 1]
+    var_v = vel_sigma * vel_sigma
+    cov[e, 2, 2] = q00 + var_v
+    cov[e, 2, 3] = cov[e, 3, 2] = q01
+    cov[e, 3, 3] = q11 + var_v
+    boot_count[e] = 0
+    consecutive_gated[e, :] = 0
+    gated_steps[e] = 0
+    initialized[e] = True
+    return True
+
+
+@njit(**_JIT)
+def _update_rows(mean, cov, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated, gated_steps,
+                 t, z, R, has_z, pix, cam, image, gate_d2, iterations, max_gated, K, dt, pos_scale, vel_sigma,
+                 v_max, out_i, stuck, slot_status):
+    """Detections of every row (bootstrap rows: the bootstrap), in slot order."""
+    for e in range(mean.shape[0]):
+        if not initialized[e]:
+            if _bootstrap_row(e, mean, cov, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated,
+                              gated_steps, t, z, R, has_z, K, dt, pos_scale, vel_sigma, v_max):
+                out_i[e, OUT_I_BOOTSTRAPPED] = 1
+            for s in range(has_z.shape[1]):
+                if has_z[e, s]:
+                    slot_status[e, s] = SLOT_BOOTSTRAP
+            continue
+        n_applied = 0
+        n_gated = 0
+        for s in range(has_z.shape[1]):
+            if not has_z[e, s]:
+                continue
+            use_image = image and cam[s, IMG_FLAG] > 0.0
+            gated = _slot_update(mean[e], cov[e], z[e, s], R[e, s], pix[e, s], cam[s], use_image, gate_d2,
+                                 iterations)
+            if gated:
+                n_gated += 1
+                consecutive_gated[e, s] += 1
+                slot_status[e, s] = SLOT_GATED
+            else:
+                n_applied += 1
+                consecutive_gated[e, s] = 0
+                slot_status[e, s] = SLOT_ACCEPTED
+        stuck[e] = _stuck_one(e, consecutive_gated, gated_steps, n_applied, n_gated, max_gated)
+        out_i[e, OUT_I_APPLIED] = n_applied
+        out_i[e, OUT_I_GATED] = n_gated
+
+
+@njit(**_JIT)
+def _single_updates(mean, cov, z, R, valid, pix, cam, image, gate_d2, iterations):
+    """One measurement per row (row e: z[e], cam[e]) on copies held in mean, cov (in place)."""
+    for e in range(mean.shape[0]):
+        if valid[e]:
+            _slot_update(mean[e], cov[e], z[e], R[e], pix[e], cam[e], image and cam[e, IMG_FLAG] > 0.0,
+                         gate_d2, iterations)
+
+
+@njit(**_JIT)
+def _entropies(cov, s_p, s_v, jitter, h):
+    a = np.empty((4, 4))
+    for e in range(cov.shape[0]):
+        h[e] = _entropy_bits_row(cov[e], s_p, s_v, jitter, a)
+
+
+# ------------------------------------------------------------------------------------------ tracker
+def unit_points(n_points: int) -> np.ndarray:
+    """(n, 4) fixed standard-normal points, antithetic and whitened: mean 0, covariance I exactly."""
+    half = np.random.default_rng(POINTS_SEED).standard_normal((n_points // 2, 4))
+    pts = np.concatenate([half, -half])
+    L = np.linalg.cholesky(pts.T @ pts / n_points)
+    return np.ascontiguousarray(np.linalg.solve(L, pts.T).T)
+
+
+def _sqrt_psd(cov: np.ndarray) -> np.ndarray:
+    """(E, 4, 4) S with S Sᵀ = cov (symmetric square root; negative round-off eigenvalues → 0)."""
+    sym = 0.5 * (cov + np.swapaxes(cov, -1, -2))
+    lam, vec = np.linalg.eigh(sym)
+    return vec * np.sqrt(np.maximum(lam, 0.0))[..., None, :]
+
+
+class GaussianTracker:
+    """Extended Kalman filter (module docstring); ``sensors`` are needed for :meth:`update`."""
+
+    name = "ekf"
+
+    def __init__(self, config: TrackerConfig, ekf: EKFConfig | None = None, sensors=None):
+        self.config = config
+        self.ekf = ekf or EKFConfig()
+        self.bootstrap_detections = config.bootstrap_detections
+        self.unit = unit_points(self.ekf.n_points)
+        self.sensors = sensors
+        self.n_sensors = len(sensors) if sensors is not None else 1
+        if sensors is not None:
+            self.sensor_table = likelihood_table(sensors)
+            self.sensing_table = sensing_table(sensors)
+
+    # -- stepping -------------------------------------------------------------------------------
+    def new_belief(self, n_episodes: int) -> GaussianBelief:
+        return GaussianBelief.empty(n_episodes, self.config.bootstrap_detections, self.n_sensors)
+
+    def predict(self, belief: GaussianBelief, keys, t) -> np.ndarray:
+        c = self.config
+        E = belief.n_episodes
+        _as_keys(keys, E)
+        _as_steps(t, E)
+        h = np.full(E, np.nan)
+        _predict_rows(belief.mean, belief.cov, belief.initialized, c.dt_s, c.speed_noise_mps2,
+                      math.radians(c.turn_rate_sigma_deg_s), c.position_noise_m, c.max_speed_mps,
+                      c.min_heading_speed_mps, c.entropy_position_scale_m, c.entropy_velocity_scale_mps,
+                      c.entropy_jitter, h)
+        return h
+
+    def _image(self) -> bool:
+        return self.config.camera_likelihood == "image"
+
+    def update(self, belief: GaussianBelief, keys, t, meas: Measurements, h_prior) -> StepResult:
+        c, E = self.config, belief.n_episodes
+        t = _as_steps(t, E)
+        tracked = belief.initialized.copy()
+        out_f = np.full((E, OUT_F_SIZE), np.nan)
+        out_i = np.zeros((E, OUT_I_SIZE), np.int64)
+        stuck = np.zeros(E, bool)
+        has_z = np.ascontiguousarray(meas.detected, bool)
+        slot_status = np.zeros(has_z.shape, np.int8)
+        _update_rows(belief.mean, belief.cov, belief.initialized, belief.boot_z, belief.boot_R, belief.boot_t,
+                     belief.boot_count, belief.consecutive_gated, belief.gated_steps, t,
+                     np.ascontiguousarray(meas.z, float), np.ascontiguousarray(meas.R, float), has_z,
+                     np.ascontiguousarray(meas.pix, float), self.sensor_table, self._image(), c.gate_d2,
+                     self.ekf.iterations, c.diverge_consecutive_gated, c.bootstrap_detections, c.dt_s,
+                     c.init_position_scale, c.init_velocity_sigma_mps, c.max_speed_mps, out_i, stuck, slot_status)
+        missing = meas.missing
+        missed = missing.any(axis=1) & tracked
+        if missed.any() and self.ekf.missed_detections == "moment_match":
+            rows = np.flatnonzero(missed)
+            pts = self._points_of(belief.mean[rows], belief.cov[rows])
+            p_d = np.zeros((rows.size, pts.shape[1]))
+            missed_pd_kernel(self.sensing_table, pts, np.ascontiguousarray(missing[rows]),
+                             np.arange(rows.size, dtype=np.int64), p_d)
+            belief.mean[rows], belief.cov[rows] = self._moment_match(pts, p_d)
+            out_i[rows, OUT_I_MISSED] = 1
+        rows = np.flatnonzero(tracked)
+        if rows.size:
+            h = np.empty(rows.size)
+            _entropies(np.ascontiguousarray(belief.cov[rows]), c.entropy_position_scale_m,
+                       c.entropy_velocity_scale_mps, c.entropy_jitter, h)
+            out_f[rows, OUT_F_H_POST] = h
+            spread = np.sqrt(np.maximum(belief.cov[rows, 0, 0] + belief.cov[rows, 1, 1], 0.0))
+            out_f[rows, OUT_F_SPREAD] = spread
+            bad = rows[stuck[rows] | ~(spread <= c.diverge_spread_m)]
+            if bad.size:
+                out_i[bad, OUT_I_DIVERGED] = 1
+                belief.reset(bad)
+        result = _make_result(tracked, np.array(h_prior, float), out_f, out_i, belief.initialized,
+                              belief.mean.copy(), belief.cov.copy())
+        result.slot_status = slot_status
+        return result
+
+    # -- belief queries -------------------------------------------------------------------------
+    def _points_of(self, mean: np.ndarray, cov: np.ndarray) -> np.ndarray:
+        return np.ascontiguousarray(mean[:, None, :] + np.einsum("eij,pj->epi", _sqrt_psd(cov), self.unit))
+
+    def _moment_match(self, pts: np.ndarray, p_d: np.ndarray):
+        w = np.maximum(1.0 - p_d, self.config.missed_weight_floor)
+        w = w / w.sum(axis=1, keepdims=True)
+        mean = np.einsum("ep,epi->ei", w, pts)
+        d = pts - mean[:, None, :]
+        cov = np.einsum("ep,epi,epj->eij", w, d, d)
+        return mean, 0.5 * (cov + np.swapaxes(cov, -1, -2))
+
+    def points(self, belief: GaussianBelief) -> tuple[np.ndarray, np.ndarray]:
+        n = self.unit.shape[0]
+        pts = self._points_of(belief.mean, belief.cov)
+        return pts, np.full(pts.shape[:2], -math.log(n))
+
+    def moments(self, belief: GaussianBelief) -> tuple[np.ndarray, np.ndarray]:
+        return belief.mean.copy(), belief.cov.copy()
+
+    def entropy_bits(self, belief: GaussianBelief) -> np.ndarray:
+        c = self.config
+        h = np.empty(belief.n_episodes)
+        _entropies(np.ascontiguousarray(belief.cov), c.entropy_position_scale_m, c.entropy_velocity_scale_mps,
+                   c.entropy_jitter, h)
+        return h
+
+    def entropy_after_miss(self, belief: GaussianBelief, rows, p_d) -> np.ndarray:
+        rows = np.asarray(rows)
+        c = self.config
+        if self.ekf.missed_detections == "ignore":
+            return self.entropy_bits(belief.select(rows))
+        pts = self._points_of(belief.mean[rows], belief.cov[rows])
+        _, cov = self._moment_match(pts, np.asarray(p_d, float))
+        h = np.empty(rows.size)
+        _entropies(np.ascontiguousarray(cov), c.entropy_position_scale_m, c.entropy_velocity_scale_mps,
+                   c.entropy_jitter, h)
+        return h
+
+    def entropy_after_detection(self, belief: GaussianBelief, rows, z, R, valid, pix=None,
+                                sensor_params=None) -> np.ndarray:
+        rows = np.asarray(rows)
+        c = self.config
+        M = rows.size
+        mean = np.ascontiguousarray(belief.mean[rows])
+        cov = np.ascontiguousarray(belief.cov[rows])
+        cam = np.zeros((M, IMAGE_PARAMS_SIZE)) if sensor_params is None else np.ascontiguousarray(sensor_params, float)
+        pix = np.zeros((M, 2)) if pix is None else np.ascontiguousarray(pix, float)
+        _single_updates(mean, cov, np.ascontiguousarray(z, float), np.ascontiguousarray(R, float),
+                        np.ascontiguousarray(valid, bool), pix, cam, self._image() and sensor_params is not None,
+                        c.gate_d2, self.ekf.iterations)
+        h = np.empty(M)
+        _entropies(cov, c.entropy_position_scale_m, c.entropy_velocity_scale_mps, c.entropy_jitter, h)
+        return h
+
+
+__all__ = ["EKFConfig", "GaussianBelief", "GaussianTracker", "unit_points"]
