@@ -44,26 +44,29 @@ from .config import ConfigError
 from .features import observation_size
 from .geo import World, cached_world
 from .io import Interrupted, atomic_write_bytes, atomic_write_json, file_sha256, run_metadata
+from .measurements import MEASUREMENT_FILE_SCHEMA, TRACKER_METADATA_KEY, measurement_columns
 from .procs import ignore_sigint, sigint_ignored, stop_pool
 from .routes import RouteSplit, cached_split, default_workers
 from .schema import STEP_SCHEMA, check_steps
 from .selectors import (
     SelectorSpec,
-    model_file,
     sim_version_check,
     site_check,
     trained_on,
     trained_sim_version,
 )
+from .sensors import build_sensors
 from .simulation import (
     SIM_VERSION,
     Episode,
     SimConfig,
     Simulation,
     StepRecord,
+    apply_sensor_noise,
     config_record,
     recorded_sim_version,
 )
+from .trackers import build_tracker, tracker_record
 
 DEFAULT_CHUNK_SIZE = 50
 """Episodes per task (batched inside one simulation)."""
@@ -92,6 +95,9 @@ class RolloutTask:
     eig_draws: int
     chunk_index: int
     out_file: str
+    sim_config: SimConfig = SimConfig()
+    measurements_file: str | None = None
+    """Where to write the chunk's measurement log (``--log-measurements``), or None."""
 
 
 
@@ -134,19 +140,32 @@ def _record_columns(rec: StepRecord, sim: Simulation, meta: dict, select_time_s:
 
 
 def run_episodes(world: World, episodes: list[Episode], selector, batch_size: int = DEFAULT_CHUNK_SIZE,
-                 config: SimConfig | None = None, meta: dict | None = None) -> pa.Table:
-    """Run ``episodes`` with ``selector`` (slots refilled as episodes end); one row per step."""
+                 config: SimConfig | None = None, meta: dict | None = None, with_measurements: bool = False):
+    """Run ``episodes`` with ``selector`` (slots refilled as episodes end); one row per step.
+
+    With ``with_measurements``, returns ``(steps, measurements)``: also the measurement log, one
+    row per step and sensor (:mod:`marinabench.measurements`). Both tables carry the tracker's
+    name in their schema metadata.
+    """
     config = config or SimConfig()
     sim = Simulation(world, min(batch_size, len(episodes)), config)
     queue = list(episodes)
     cols: list[dict] = []
+    mcols: list[dict] = []
     needs_obs = getattr(selector, "needs_observation", True)
+
+    def keep(recs, select_s=0.0):
+        for r in recs:
+            c = _record_columns(r, sim, meta, select_s, config.d_lost_m)
+            cols.append(c)
+            if with_measurements:
+                mcols.append(measurement_columns(r, sim, c["route_id"], r.t_index))
 
     def refill(slots):
         take = [queue.pop(0) for _ in range(min(len(slots), len(queue)))]
         if take:
             sim.load(np.asarray(slots[: len(take)]), take)
-            cols.extend(_record_columns(r, sim, meta, 0.0, config.d_lost_m) for r in sim.run_bootstrap())
+            keep(sim.run_bootstrap())
 
     while True:
         free = np.flatnonzero(sim.done)
@@ -159,21 +178,31 @@ def run_episodes(world: World, episodes: list[Episode], selector, batch_size: in
             break
         obs = sim.observe(rows) if needs_obs else None
         rec, sel_s = sim.decide(rows, selector, obs)
-        cols.append(_record_columns(rec, sim, meta, sel_s / rows.size, config.d_lost_m))
-        cols.extend(_record_columns(r, sim, meta, 0.0, config.d_lost_m) for r in sim.run_bootstrap())
+        keep([rec], sel_s / rows.size)
+        keep(sim.run_bootstrap())
+    meta = meta or {}
+    tracker_meta = {TRACKER_METADATA_KEY: sim.tracker.name.encode()}
+    out = _as_table(cols, FILE_SCHEMA, meta, episodes).replace_schema_metadata(tracker_meta)
+    out = out.sort_by([("route_id", "ascending"), ("t_s", "ascending")])
+    if not with_measurements:
+        return out
+    mt = _as_table(mcols, MEASUREMENT_FILE_SCHEMA, meta, episodes).replace_schema_metadata(tracker_meta)
+    return out, mt.sort_by([("route_id", "ascending"), ("t_s", "ascending"), ("sensor", "ascending")])
+
+
+def _as_table(cols: list[dict], schema: pa.Schema, meta: dict, episodes: list[Episode]) -> pa.Table:
+    """The columns of ``cols`` concatenated, the constant ones (seed, split, ...) from ``meta``."""
     table = {k: np.concatenate([c[k] for c in cols]) for k in cols[0]}
     n = len(table["t_s"])
-    meta = meta or {}
     full = {}
-    for f in FILE_SCHEMA:
+    for f in schema:
         if f.name in table:
             full[f.name] = table[f.name]
         elif f.name == "seed":
             full[f.name] = np.full(n, int(meta.get("seed", episodes[0].seed)), np.int64)
         else:
             full[f.name] = np.full(n, str(meta.get(f.name, "")), object)
-    out = pa.table({f.name: pa.array(full[f.name], type=f.type) for f in FILE_SCHEMA}, schema=FILE_SCHEMA)
-    return out.sort_by([("route_id", "ascending"), ("t_s", "ascending")])
+    return pa.table({f.name: pa.array(full[f.name], type=f.type) for f in schema}, schema=schema)
 
 
 def run_task(task: RolloutTask) -> dict:
@@ -189,7 +218,12 @@ def run_task(task: RolloutTask) -> dict:
                                    task.eig_draws)
     episodes = [Episode.from_split(split, rid, task.seed, world) for rid in task.route_ids]
     meta = {"layout": task.layout_name, "selector": task.selector.name, "split": task.split, "seed": task.seed}
-    table = run_episodes(world, episodes, selector, batch_size=len(episodes), meta=meta)
+    if task.measurements_file:
+        table, mtable = run_episodes(world, episodes, selector, batch_size=len(episodes), config=task.sim_config,
+                                     meta=meta, with_measurements=True)
+        write_chunk(Path(task.measurements_file), mtable)  # before the step chunk, which marks the chunk done
+    else:
+        table = run_episodes(world, episodes, selector, batch_size=len(episodes), config=task.sim_config, meta=meta)
     write_chunk(Path(task.out_file), table)
     return {"file": task.out_file, "rows": table.num_rows, "wall_s": time.perf_counter() - start,
             "layout": task.layout_name, "selector": task.selector.name}
@@ -414,14 +448,22 @@ def execute(tasks: list[RolloutTask], workers: int = 1, scheduler: str | None = 
 def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: str, n_routes: int | None,
                     selectors: list[SelectorSpec], seed: int, eig_draws: int = 4,
                     chunk_size: int = DEFAULT_CHUNK_SIZE, overwrite: bool = False,
-                    log: Callable[[str], None] | None = None) -> tuple[list[RolloutTask], dict]:
+                    log: Callable[[str], None] | None = None, sim_config: SimConfig | None = None,
+                    sim_config_source: str | None = None,
+                    log_measurements: bool = False) -> tuple[list[RolloutTask], dict]:
     """Validate inputs, write/check the manifest, verify finished chunks, list the tasks still to run.
 
     A damaged chunk is reported through ``log`` (one line), deleted and planned again; a good
     chunk without a record is adopted (its record written); temporary files of these chunks (left
     by killed workers) are deleted. Call it holding the folder's lock.
+
+    ``sim_config`` (default ``SimConfig()``; ``sim_config_source`` names its file in messages) is
+    part of the comparison's identity, the tracker with it. With ``log_measurements`` every chunk
+    also writes its measurement log; a finished chunk whose log is missing or damaged is recomputed.
     """
     out_dir = Path(out_dir)
+    sim_config = sim_config or SimConfig()
+    source = sim_config_source or "--sim-config"
     split_obj = RouteSplit(routes_dir, split)
     route_ids = [int(r) for r in split_obj.route_ids]
     if n_routes is not None:
@@ -435,11 +477,17 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
             raise ConfigError(routes_dir, "", f"routes were generated for layout {split_obj.layout!r} (another "
                               f"land file than layout {w.spec.name!r}'s {w.land_file.name})")
         worlds.append(w)
+    for w in worlds:  # fail early: sensor names of the noise overrides, the tracker plug-in
+        specs = apply_sensor_noise(w.spec.sensors, sim_config.sensor_noise, source=source)
+        build_tracker(sim_config, build_sensors(specs, w.sensor_xy_m, w.spec.vessel))
     names = [w.spec.name for w in worlds]
     if len(set(names)) != len(names):
         raise ConfigError(out_dir, "", f"duplicate layout names {names}")
     sites = {}  # policy name -> where it was trained, and a note / warning per layout (or None)
-    for s in selectors:  # fail early on bad policies (missing file, wrong observation size)
+    for s in selectors:  # fail early on bad policies (missing file, wrong observation size) and plug-ins
+        if s.kind == "plugin":
+            for n in sorted({len(w.spec.sensors) for w in worlds}):
+                s.build(n, observation_size(n), eig_draws)
         if s.kind == "policy":
             for n in sorted({len(w.spec.sensors) for w in worlds}):
                 try:
@@ -461,19 +509,21 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
         "split": split,
         "route_ids": route_ids,
         "seed": int(seed),
-        "selectors": [{"name": s.name, "kind": s.kind, "path": s.path,
-                       "sha256": file_sha256(model_file(s.path)) if s.path else None, **sites.get(s.name, {})}
-                      for s in selectors],
+        "selectors": [s.record() | sites.get(s.name, {}) for s in selectors],
         "layouts": {w.spec.name: {"path": str(w.source), "sha256": file_sha256(w.source)} for w in worlds},
         "eig_draws": int(eig_draws),
         "chunk_size": int(chunk_size),
-        "sim_config": config_record(SimConfig()),
+        "sim_config": config_record(sim_config),
+        "tracker": tracker_record(sim_config.tracker_name),
+        "sim_config_file": sim_config_source,
+        "log_measurements": bool(log_measurements),
     }
     manifest_path = out_dir / "manifest.json"
     if manifest_path.exists() and not overwrite:
         old = json.loads(manifest_path.read_text()).get("config", {})
         old = {**old, "sim_version": recorded_sim_version(old)}
-        differing = [k for k in MANIFEST_CONFIG_KEYS if old.get(k) != config[k]]
+        differing = [k if k != "sim_config" else f"sim_config ({_difference(old.get(k), config[k])})"
+                     for k in MANIFEST_CONFIG_KEYS if old.get(k) != config[k]]
         old_sel = {s["name"]: s for s in old.get("selectors", [])}
         def identity(sel):  # a model moved to another path is the same model; site checks are derived
             return {k: v for k, v in sel.items() if k not in ("path", "trained_on", "site_checks",
@@ -488,7 +538,8 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
                               f"config ({', '.join(differing)} differ); use another --out or --overwrite")
         names = {s["name"] for s in config["selectors"]}
         config = {**config, "selectors": config["selectors"] + [s for n, s in old_sel.items() if n not in names],
-                  "layouts": {**old_lay, **config["layouts"]}}
+                  "layouts": {**old_lay, **config["layouts"]},
+                  "log_measurements": bool(log_measurements or old.get("log_measurements"))}
     elif overwrite:
         shutil.rmtree(out_dir / "steps", ignore_errors=True)
     manifest = {"kind": "marinabench.compare", "format_version": 1, "config": config, **run_metadata()}
@@ -497,6 +548,9 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
     layout_names = [w.spec.name for w in worlds]
     checks = check_chunks(out_dir, config, route_steps(split_obj), layout_names, [s.name for s in selectors])
     _remove_temp_files([c.path for c in checks])  # left by killed workers (we hold the lock: nobody else writes)
+    if log_measurements:  # a finished chunk without a good measurement log is recomputed
+        checks = [_with_measurements(c, out_dir, expected) for c, expected in
+                  zip(checks, expected_chunks(out_dir, config, layout_names, [s.name for s in selectors]))]
     for chunk in checks:
         if chunk.problem is None:
             if chunk.adopt:
@@ -511,13 +565,46 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
         w = worlds[layout_names.index(chunk.layout)]
         spec = next(s for s in selectors if s.name == chunk.selector)
         k = chunk.index * chunk_size
+        mpath = measurements_path(out_dir, chunk.layout, chunk.selector, chunk.index) if log_measurements else None
         tasks.append(RolloutTask(str(w.source), w.spec.name, str(routes_dir), split,
                                  tuple(route_ids[k:k + chunk_size]), int(seed), spec, eig_draws, chunk.index,
-                                 str(chunk.path)))
+                                 str(chunk.path), sim_config, str(mpath) if mpath else None))
     if adopted and log:
         log(f"{out_dir}: adopted {adopted} chunk(s) written without a record (verified: readable, "
             "route ids, steps per episode)")
     return tasks, manifest
+
+
+def measurements_path(out_dir: str | Path, layout: str, selector: str, index: int) -> Path:
+    """Where the measurement log of chunk ``index`` of (layout, selector) lives."""
+    return (Path(out_dir) / "measurements" / f"layout={layout}" / f"selector={selector}"
+            / f"part-{index:05d}.parquet")
+
+
+def _with_measurements(check: ChunkCheck, out_dir: Path, expected) -> ChunkCheck:
+    """``check``, made "missing" when its step chunk is good but its measurement log is not."""
+    if check.problem is not None:
+        return check
+    lay, sel, index, ids, _ = expected
+    problem, _, adopt = verify_chunk(measurements_path(out_dir, lay, sel, index), ids, None)
+    if problem is None and not adopt:
+        return check
+    return ChunkCheck(check.layout, check.selector, check.index, check.path, "missing")
+
+
+def _difference(old, new, prefix: str = "") -> str:
+    """The first few leaf paths where two records differ: ``tracker_name: 'pf' -> 'ekf'``."""
+    out = []
+
+    def walk(a, b, path):
+        if isinstance(a, dict) and isinstance(b, dict):
+            for k in list(a) + [k for k in b if k not in a]:
+                walk(a.get(k), b.get(k), f"{path}.{k}" if path else str(k))
+        elif a != b:
+            out.append(f"{path}: {a!r} -> {b!r}")
+
+    walk(old or {}, new or {}, prefix)
+    return "; ".join(out[:3]) + ("; ..." if len(out) > 3 else "")
 
 
 def read_steps(out_dir: str | Path, columns: list[str] | None = None, filter_expr=None,
@@ -561,7 +648,9 @@ def _schema_difference(schema: pa.Schema) -> str:
 
 
 def _unreadable(files: Sequence[str | Path]) -> ConfigError | None:
-    """A ConfigError naming the first file that is no parquet or has another schema, else None."""
+    """A ConfigError naming the first file that is no parquet or has another schema, or the first
+    whose tracker differs from the others' (never mixed silently), else None."""
+    trackers: dict[str, str] = {}
     for f in files:
         try:
             schema = pq.read_schema(f)
@@ -569,6 +658,12 @@ def _unreadable(files: Sequence[str | Path]) -> ConfigError | None:
             return ConfigError(f, "", f"not a readable parquet file ({str(err).splitlines()[0]})")
         if not schema.equals(FILE_SCHEMA):
             return ConfigError(f, "", f"not a step log of this version ({_schema_difference(schema)})")
+        name = (schema.metadata or {}).get(TRACKER_METADATA_KEY, b"pf").decode()  # older logs: the PF's
+        if trackers and name not in trackers:
+            (other, where), = list(trackers.items())[:1]
+            return ConfigError(f, "", f"step log of tracker {name!r}, but {where} is of tracker {other!r}; "
+                               "logs of different trackers are never read together")
+        trackers.setdefault(name, str(f))
     return None
 
 

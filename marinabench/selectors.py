@@ -25,6 +25,7 @@ import numpy as np
 from . import rng
 from .config import ConfigError
 from .features import N_GLOBAL, N_PER_SENSOR
+from .io import file_sha256
 from .protocols import BeliefContext, PolicyPredictor, as_action_mask  # noqa: F401  (re-exported)
 from .sensors import IMAGE_PARAMS_SIZE, likelihood_table
 
@@ -389,14 +390,19 @@ def site_check(label: str, trained: dict | None, world) -> str | None:
 
 @dataclass(frozen=True)
 class SelectorSpec:
-    """A parsed ``--selectors`` entry: a baseline name, or ``policy=PATH`` (optionally NAME=PATH)."""
+    """A parsed ``--selectors`` entry: a baseline name, ``policy=PATH`` (optionally NAME=PATH), a
+    plug-in ``LABEL=module:attr`` / ``LABEL=file.py:attr``, or an installed plug-in's entry-point
+    name (group ``marinabench.selectors``; :mod:`marinabench.plugins`)."""
 
     name: str
     kind: str
     path: str | None = None
+    """The model path of a policy; the target of a plug-in (None: the entry point ``name``)."""
 
     @classmethod
     def parse_list(cls, text: str) -> list[SelectorSpec]:
+        from .plugins import SELECTOR_GROUP, entry_points, is_target, normalise_target
+
         specs = []
         for item in [s.strip() for s in text.split(",") if s.strip()]:
             if "=" in item:
@@ -405,12 +411,22 @@ class SelectorSpec:
                     raise ValueError(f"bad selector label {label!r} in {item!r}: use letters, digits, '-' "
                                      "and '_' (it names a folder of the step logs)")
                 if not path:
-                    raise ValueError(f"selector {label!r}: no model path after '='")
-                specs.append(cls(label, "policy", path))
+                    raise ValueError(f"selector {label!r}: no model path or plug-in after '='")
+                if is_target(path):
+                    specs.append(cls(label, "plugin", normalise_target(path)))
+                else:
+                    specs.append(cls(label, "policy", path))
             elif item in BASELINE_NAMES:
                 specs.append(cls(item, item))
+            elif is_target(item):
+                raise ValueError(f"selector plug-in {item!r} needs a label: LABEL={item}")
+            elif LABEL_RE.fullmatch(item) and item in entry_points(SELECTOR_GROUP):
+                specs.append(cls(item, "plugin"))
             else:
-                raise ValueError(f"unknown selector {item!r}; choose from {', '.join(BASELINE_NAMES)} or policy=PATH")
+                installed = sorted(entry_points(SELECTOR_GROUP))
+                raise ValueError(f"unknown selector {item!r}; choose from {', '.join(BASELINE_NAMES)}, policy=PATH, "
+                                 "LABEL=module:attr" + (f" or an installed plug-in ({', '.join(installed)})"
+                                                        if installed else ""))
         names = [s.name for s in specs]
         if len(set(names)) != len(names):
             raise ValueError(f"duplicate selector names in {names}")
@@ -418,8 +434,49 @@ class SelectorSpec:
             raise ValueError("no selectors given")
         return specs
 
+    def record(self) -> dict:
+        """What a comparison's manifest records about this selector (part of its identity)."""
+        from .plugins import SELECTOR_GROUP, entry_point_version
+
+        out = {"name": self.name, "kind": self.kind, "path": self.path,
+               "sha256": file_sha256(model_file(self.path)) if self.kind == "policy" and self.path else None}
+        if self.kind == "plugin":
+            out = {"name": self.name, "kind": "plugin", "path": None, "sha256": None,
+                   "plugin": self.path or f"entry point {self.name}",
+                   "distribution": None if self.path else entry_point_version(SELECTOR_GROUP, self.name)}
+        return out
+
+    def _build_plugin(self, n_sensors: int, obs_size: int) -> Selector:
+        import inspect
+
+        from .plugins import SELECTOR_GROUP, load_entry_point, load_target
+
+        label = f"selector {self.name!r} ({self.path or 'entry point'})"
+        obj = load_target(self.path, "selector") if self.path else load_entry_point(SELECTOR_GROUP, self.name,
+                                                                                   "selector")
+        if callable(obj) and not callable(getattr(obj, "predict", None)) or inspect.isclass(obj):
+            offered = {"n_sensors": n_sensors, "observation_size": obs_size}
+            try:
+                params = inspect.signature(obj).parameters
+                kwargs = ({k: v for k, v in offered.items() if k in params}
+                          if not any(p.kind == p.VAR_KEYWORD for p in params.values()) else offered)
+            except (TypeError, ValueError):
+                kwargs = {}
+            try:
+                obj = obj(**kwargs)
+            except Exception as exc:
+                raise ConfigError(label, "", f"failed to build ({type(exc).__name__}: {exc})") from None
+        if not callable(getattr(obj, "predict", None)):
+            raise ConfigError(label, "", f"not a selector: {type(obj).__name__} has no predict(observation, state=None, "
+                              "episode_start=None, deterministic=True) (see marinabench.protocols)")
+        if getattr(obj, "needs_belief", False) and not callable(getattr(obj, "bind", None)):
+            raise ConfigError(label, "", "needs_belief is set but there is no bind(context) method")
+        return obj
+
     def build(self, n_sensors: int, obs_size: int, eig_draws: int = 4) -> Selector:
         """Instantiate the selector (loads a policy model and checks its observation size)."""
+        if self.kind == "plugin":
+            return self._build_plugin(n_sensors, obs_size)
         if self.kind == "always-on":
             return AlwaysOn(n_sensors)
         if self.kind == "random":

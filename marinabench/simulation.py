@@ -140,6 +140,24 @@ class SimConfig:
     """Time window the fast bootstrap scans ahead per pass, steps."""
 
 
+def load_sim_config(path) -> SimConfig:
+    """A SimConfig from a YAML file, strictly (unknown keys, wrong types, out-of-range values: a
+    ConfigError naming the file and the field)."""
+    import re
+
+    from .config import load_settings
+
+    try:
+        return load_settings(SimConfig, path)
+    except ConfigError:
+        raise
+    except ValueError as exc:  # TrackerConfig's own checks: "TrackerConfig.n_particles must be > 0, got 0"
+        m = re.match(r"TrackerConfig\.(\w+) (.*)", str(exc))
+        if m:
+            raise ConfigError(path, f"tracker.{m[1]}", m[2]) from None
+        raise ConfigError(path, "tracker", str(exc).removeprefix("TrackerConfig.")) from None
+
+
 def config_record(config: SimConfig) -> dict:
     """``config`` as the plain mapping a comparison's manifest records (part of its identity).
 
@@ -238,6 +256,7 @@ class Simulation:
         specs = apply_sensor_noise(world.spec.sensors, self.config.sensor_noise)
         self.sensors = build_sensors(specs, world.sensor_xy_m, world.spec.vessel)
         self.sensor_names = [s.name for s in self.sensors]
+        self.is_camera = np.array([s.kind == "camera" for s in self.sensors], bool)
         self.n_sensors = N = len(self.sensors)
         self.sensor_table = likelihood_table(self.sensors)  # slot k = sensor k (tracker.update_step)
         self.sensing_table = sensing_table(self.sensors)  # the fused kernels' constants (sim_kernels)

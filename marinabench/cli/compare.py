@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from pathlib import Path
 
@@ -27,7 +28,9 @@ from .common import (
               help="First N routes of the split [default: all].")
 @click.option("--selectors", "selectors_text", default="always-on,random,eig,myopic", show_default=True,
               help="Comma-separated: always-on, random, eig, myopic, policy=PATH (or LABEL=PATH; a label "
-                   "has letters, digits, '-' and '_'). PATH: a run folder or a model zip.")
+                   "has letters, digits, '-' and '_'). PATH: a run folder or a model zip. Plug-ins: "
+                   "LABEL=module:attr, LABEL=file.py:attr, or an installed plug-in's name (entry points "
+                   "'marinabench.selectors').")
 @click.option("--seed", type=int, default=0, show_default=True, help="Episode seed shared by all selectors.")
 @click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
               help="Simulated detections per candidate sensor in EIG-SS.")
@@ -36,6 +39,15 @@ from .common import (
 @click.option("--workers", type=click.IntRange(min=1), default=None, help="Local worker processes [default: all CPUs].")
 @click.option("--scheduler", default=None, metavar="tcp://HOST:PORT",
               help="Run the tasks on this Dask distributed scheduler instead of local processes.")
+@click.option("--tracker", "tracker_name", default=None, metavar="pf|ekf|NAME|module:attr",
+              help="Tracker: pf (particle filter), ekf (extended Kalman filter), an installed plug-in's name "
+                   "(entry points 'marinabench.trackers') or module:attr [default: the --sim-config file's, else pf].")
+@click.option("--sim-config", "sim_config_path", type=click.Path(dir_okay=False), default=None,
+              help="YAML file of simulation settings (tracker_name, tracker, ekf, sensor_noise, d_lost_m, features); "
+                   "strict, recorded in the manifest.")
+@click.option("--log-measurements", is_flag=True,
+              help="Also write OUT/measurements/layout=L/selector=S/part-*.parquet: per step and sensor the "
+                   "detection, z, R, pixel and what the tracker did with it (see `marinabench export`).")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True,
               help="Output folder, e.g. results/compare/NAME.")
 @_overwrite_option()
@@ -43,7 +55,7 @@ from .common import (
 @on_interrupt("interrupted: finished chunks are kept in {out_dir}; rerun the same command to resume")
 @translate_errors
 def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws, chunk_size, workers, scheduler,
-            out_dir, overwrite, quiet):
+            tracker_name, sim_config_path, log_measurements, out_dir, overwrite, quiet):
     """Run selectors on the same episodes (matched seeds) and log every step to parquet.
 
     Writes OUT/steps/layout=L/selector=S/part-*.parquet (each with a _part-*.json record: rows,
@@ -56,20 +68,29 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
       marinabench compare --layout nominal --routes routes/nominal --split test --n-routes 100 \\
           --selectors always-on,random,eig,myopic,policy=results/paper/policy --out results/compare/main
       marinabench compare --layout nominal --layout layouts/perturbed/nominal-p01.yaml ... (zero-shot)
+      marinabench compare ... --selectors always-on,mine=examples/nearest_selector.py:NearestSensor \\
+          --tracker ekf --sim-config settings.yaml --log-measurements --out results/compare/mine
     """
     from ..io import Interrupted, folder_lock
     from ..rollout import default_workers, execute, plan_comparison
     from ..selectors import SelectorSpec
+    from ..simulation import SimConfig, load_sim_config
 
     try:
         specs = SelectorSpec.parse_list(selectors_text)
     except ValueError as exc:
         raise InputError(f"--selectors: {exc}") from None
+    sim_config = load_sim_config(sim_config_path) if sim_config_path else SimConfig()
+    if tracker_name is not None:
+        if not tracker_name.strip():
+            raise InputError("--tracker: empty name")
+        sim_config = dataclasses.replace(sim_config, tracker_name=tracker_name.strip())
     start = time.perf_counter()
     with folder_lock(out_dir):
         tasks, manifest = plan_comparison(Path(out_dir), list(layout), routes_dir, split, n_routes, specs, seed,
                                           eig_draws=eig_draws, chunk_size=chunk_size, overwrite=overwrite,
-                                          log=lambda line: click.echo(line, err=True))
+                                          log=lambda line: click.echo(line, err=True), sim_config=sim_config,
+                                          sim_config_source=sim_config_path, log_measurements=log_measurements)
         n_total = len(manifest["config"]["route_ids"]) * len(specs) * len(layout)
         labels = {s.name for s in specs}
         for entry in manifest["config"]["selectors"]:  # policies used off their training site or version
