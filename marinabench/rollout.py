@@ -140,15 +140,18 @@ def _record_columns(rec: StepRecord, sim: Simulation, meta: dict, select_time_s:
 
 
 def run_episodes(world: World, episodes: list[Episode], selector, batch_size: int = DEFAULT_CHUNK_SIZE,
-                 config: SimConfig | None = None, meta: dict | None = None, with_measurements: bool = False):
+                 config: SimConfig | None = None, meta: dict | None = None, with_measurements: bool = False,
+                 timing: dict | None = None):
     """Run ``episodes`` with ``selector`` (slots refilled as episodes end); one row per step.
 
     With ``with_measurements``, returns ``(steps, measurements)``: also the measurement log, one
     row per step and sensor (:mod:`marinabench.measurements`). Both tables carry the tracker's
-    name in their schema metadata.
+    name in their schema metadata. ``timing`` (a dict) receives ``tracker_s``, the wall time spent
+    in the tracker.
     """
     config = config or SimConfig()
     sim = Simulation(world, min(batch_size, len(episodes)), config)
+    sim.selector_label = (meta or {}).get("selector")
     queue = list(episodes)
     cols: list[dict] = []
     mcols: list[dict] = []
@@ -181,6 +184,8 @@ def run_episodes(world: World, episodes: list[Episode], selector, batch_size: in
         keep([rec], sel_s / rows.size)
         keep(sim.run_bootstrap())
     meta = meta or {}
+    if timing is not None:
+        timing["tracker_s"] = sim.tracker_time_s
     tracker_meta = {TRACKER_METADATA_KEY: sim.tracker.name.encode()}
     out = _as_table(cols, FILE_SCHEMA, meta, episodes).replace_schema_metadata(tracker_meta)
     out = out.sort_by([("route_id", "ascending"), ("t_s", "ascending")])
@@ -218,13 +223,17 @@ def run_task(task: RolloutTask) -> dict:
                                    task.eig_draws)
     episodes = [Episode.from_split(split, rid, task.seed, world) for rid in task.route_ids]
     meta = {"layout": task.layout_name, "selector": task.selector.name, "split": task.split, "seed": task.seed}
+    timing: dict = {}
     if task.measurements_file:
         table, mtable = run_episodes(world, episodes, selector, batch_size=len(episodes), config=task.sim_config,
-                                     meta=meta, with_measurements=True)
+                                     meta=meta, with_measurements=True, timing=timing)
         write_chunk(Path(task.measurements_file), mtable)  # before the step chunk, which marks the chunk done
     else:
-        table = run_episodes(world, episodes, selector, batch_size=len(episodes), config=task.sim_config, meta=meta)
-    write_chunk(Path(task.out_file), table)
+        table = run_episodes(world, episodes, selector, batch_size=len(episodes), config=task.sim_config, meta=meta,
+                             timing=timing)
+    extra = {"tracker": task.sim_config.tracker_name, "wall_s": round(time.perf_counter() - start, 4),
+             "tracker_s": round(timing["tracker_s"], 4)}
+    write_chunk(Path(task.out_file), table, extra)
     return {"file": task.out_file, "rows": table.num_rows, "wall_s": time.perf_counter() - start,
             "layout": task.layout_name, "selector": task.selector.name}
 
@@ -250,15 +259,16 @@ def _record(part: Path, route_ids, steps, sha256: str) -> dict:
             "route_ids": [int(r) for r in route_ids], "steps": [int(n) for n in steps], "sha256": sha256}
 
 
-def write_chunk(part: Path, table: pa.Table) -> dict:
-    """Write a chunk's parquet file, then its record, each atomically; returns the record."""
+def write_chunk(part: Path, table: pa.Table, extra: dict | None = None) -> dict:
+    """Write a chunk's parquet file, then its record (with ``extra`` facts: the tracker, the wall
+    times), each atomically; returns the record."""
     record_path(part).unlink(missing_ok=True)  # never leave an old record beside a new file
     sink = pa.BufferOutputStream()
     pq.write_table(table, sink, compression="zstd")
     data = sink.getvalue().to_pybytes()
     atomic_write_bytes(part, data)
     ids, counts = np.unique(table["route_id"].to_numpy(), return_counts=True)
-    rec = _record(part, ids, counts, hashlib.sha256(data).hexdigest())
+    rec = {**_record(part, ids, counts, hashlib.sha256(data).hexdigest()), **(extra or {})}
     atomic_write_json(record_path(part), rec)
     return rec
 
@@ -595,6 +605,12 @@ def _with_measurements(check: ChunkCheck, out_dir: Path, expected) -> ChunkCheck
 def _difference(old, new, prefix: str = "") -> str:
     """The first few leaf paths where two records differ: ``tracker_name: 'pf' -> 'ekf'``."""
     out = []
+    from .config import to_mapping
+    from .trackers import EKFConfig
+
+    omitted = {"tracker_name": "pf", "ekf": to_mapping(EKFConfig()), "sensor_noise": {}}  # recorded only if not default
+    old = {**omitted, **(old or {})} if prefix == "" else old
+    new = {**omitted, **(new or {})} if prefix == "" else new
 
     def walk(a, b, path):
         if isinstance(a, dict) and isinstance(b, dict):

@@ -281,6 +281,10 @@ class Simulation:
         self.estimate = np.full((B, 4), np.nan)
         self.spread_m = np.full(B, np.nan)
         self.obs = np.zeros((B, self.obs_size), np.float32)
+        self.tracker_time_s = 0.0
+        """Wall time spent in the tracker's predict and update so far (s)."""
+        self.selector_label: str | None = None
+        """The selector's name in messages (a comparison's label for it)."""
 
     # ------------------------------------------------------------------ loading
     def load(self, slots, episodes: list[Episode]) -> None:
@@ -335,7 +339,9 @@ class Simulation:
     def predict(self, rows: np.ndarray):
         """Phase 1 of a step for ``rows``: predict their filters; returns (sub-belief, H(prior))."""
         belief, is_copy = self._sub_belief(rows)
+        start = time.perf_counter()
         h_prior = self.tracker.predict(belief, self.tracker_keys[rows], self.t[rows])
+        self.tracker_time_s += time.perf_counter() - start
         return belief, is_copy, h_prior
 
     def update(
@@ -352,7 +358,9 @@ class Simulation:
         truth, covers_truth, detected, z, Rm, pix = self.sense(rows, t, action, with_pixels=True)
         missing = action & ~detected
         meas = Measurements(action, detected, z, Rm, pix)
+        start = time.perf_counter()
         res = self.tracker.update(belief, self.tracker_keys[rows], t, meas, h_prior)
+        self.tracker_time_s += time.perf_counter() - start
         if is_copy:
             self.belief.assign(rows, belief)
         observable = covers_truth.any(axis=1)
@@ -424,7 +432,8 @@ class Simulation:
             selector.bind(BeliefContext(belief, h_prior, self.selector_keys[rows], self.t[rows], self.sensors,
                                         self.tc, self.tracker))
         actions, _ = selector.predict(observation, deterministic=True)
-        action = as_action_mask(actions, self.n_sensors, rows.size, getattr(selector, "name", type(selector).__name__))
+        who = self.selector_label or getattr(selector, "name", type(selector).__name__)
+        action = as_action_mask(actions, self.n_sensors, rows.size, who)
         select_s = time.perf_counter() - start
         rec = self.update(rows, belief, is_copy, h_prior, action, np.ones(rows.size, bool))
         return rec, select_s
