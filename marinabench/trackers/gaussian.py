@@ -27,9 +27,9 @@ the particle filter (:mod:`marinabench.tracker`), setting for setting (``Tracker
   information gain and the reward mean the same thing.
 
 Missed detections (a documented approximation): the Gaussian is represented by ``n_points``
-deterministic sample points ``μ + S z_j`` (``z_j`` fixed standard-normal points, antithetic and
-whitened so their mean and covariance are exactly 0 and I; ``S Sᵀ = P``); a miss of active sensor(s)
-reweights them by ``1 − p_d(x_j)`` (the PF's missed-detection likelihood, floored at
+deterministic sample points ``μ + L z_j`` (``z_j`` fixed standard-normal points, antithetic and
+whitened so their mean and covariance are exactly 0 and I; ``L`` the Cholesky factor of ``P``); a
+miss of active sensor(s) reweights them by ``1 − p_d(x_j)`` (the PF's missed-detection likelihood, floored at
 ``missed_weight_floor``) and the Gaussian is replaced by their weighted mean and covariance
 (moment matching). ``missed_detections: ignore`` skips it. The same points are what
 :meth:`GaussianTracker.points` returns, so the observation's belief coverage and expected p_d,
@@ -444,6 +444,82 @@ def _entropies(cov, s_p, s_v, jitter, h):
         h[e] = _entropy_bits_row(cov[e], s_p, s_v, jitter, a)
 
 
+@njit(**_JIT)
+def _chol4(c, L):
+    """Lower Cholesky factor of the symmetric 4x4 ``c`` into L (pivots clamped at 0: PSD-safe)."""
+    for j in range(4):
+        for k in range(4):
+            L[j, k] = 0.0
+    for j in range(4):
+        d = 0.5 * (c[j, j] + c[j, j])
+        for k in range(j):
+            d -= L[j, k] * L[j, k]
+        ljj = math.sqrt(d) if d > 0.0 else 0.0
+        L[j, j] = ljj
+        for r in range(j + 1, 4):
+            acc = 0.5 * (c[r, j] + c[j, r])
+            for k in range(j):
+                acc -= L[r, k] * L[j, k]
+            L[r, j] = acc / ljj if ljj > 0.0 else 0.0
+
+
+@njit(**_JIT)
+def _points_row(mean, cov, unit, L, out):
+    """out (P, 4) = mean + L z_j for the unit points z_j (L L^T = cov)."""
+    _chol4(cov, L)
+    for p in range(unit.shape[0]):
+        for i in range(4):
+            acc = mean[i]
+            for k in range(i + 1):
+                acc += L[i, k] * unit[p, k]
+            out[p, i] = acc
+
+
+@njit(**_JIT)
+def _points_rows(mean, cov, unit, out):
+    L = np.empty((4, 4))
+    for e in range(mean.shape[0]):
+        _points_row(mean[e], cov[e], unit, L, out[e])
+
+
+@njit(**_JIT)
+def _miss_rows(mean, cov, rows, unit, table, missing, floor, p_d_in, out_mean, out_cov):
+    """Moment-matched missed-detection update of rows ``rows`` (module docstring): the points
+    reweighted by max(1 - p_d, floor); p_d from the sensors ``missing[r]`` (the simulator's
+    kernel), or given in ``p_d_in`` (R, P) when it has rows. Results in out_mean/out_cov (R, ...)."""
+    P = unit.shape[0]
+    L = np.empty((4, 4))
+    pts = np.empty((1, P, 4))
+    pd = np.empty((1, P))
+    zero = np.zeros(1, np.int64)
+    for j in range(rows.size):
+        e = rows[j]
+        _points_row(mean[e], cov[e], unit, L, pts[0])
+        if p_d_in.shape[0] > 0:
+            for p in range(P):
+                pd[0, p] = p_d_in[j, p]
+        else:
+            missed_pd_kernel(table, pts, missing[j:j + 1], zero, pd)
+        wsum = 0.0
+        for p in range(P):
+            wp = max(1.0 - pd[0, p], floor)
+            pd[0, p] = wp
+            wsum += wp
+        m = np.zeros(4)
+        for p in range(P):
+            for i in range(4):
+                m[i] += pd[0, p] * pts[0, p, i]
+        for i in range(4):
+            m[i] /= wsum
+            out_mean[j, i] = m[i]
+        for i in range(4):
+            for k in range(i, 4):
+                acc = 0.0
+                for p in range(P):
+                    acc += pd[0, p] * (pts[0, p, i] - m[i]) * (pts[0, p, k] - m[k])
+                out_cov[j, i, k] = out_cov[j, k, i] = acc / wsum
+
+
 # ------------------------------------------------------------------------------------------ tracker
 def unit_points(n_points: int) -> np.ndarray:
     """(n, 4) fixed standard-normal points, antithetic and whitened: mean 0, covariance I exactly."""
@@ -451,13 +527,6 @@ def unit_points(n_points: int) -> np.ndarray:
     pts = np.concatenate([half, -half])
     L = np.linalg.cholesky(pts.T @ pts / n_points)
     return np.ascontiguousarray(np.linalg.solve(L, pts.T).T)
-
-
-def _sqrt_psd(cov: np.ndarray) -> np.ndarray:
-    """(E, 4, 4) S with S Sᵀ = cov (symmetric square root; negative round-off eigenvalues → 0)."""
-    sym = 0.5 * (cov + np.swapaxes(cov, -1, -2))
-    lam, vec = np.linalg.eigh(sym)
-    return vec * np.sqrt(np.maximum(lam, 0.0))[..., None, :]
 
 
 class GaussianTracker:
@@ -514,11 +583,7 @@ class GaussianTracker:
         missed = missing.any(axis=1) & tracked
         if missed.any() and self.ekf.missed_detections == "moment_match":
             rows = np.flatnonzero(missed)
-            pts = self._points_of(belief.mean[rows], belief.cov[rows])
-            p_d = np.zeros((rows.size, pts.shape[1]))
-            missed_pd_kernel(self.sensing_table, pts, np.ascontiguousarray(missing[rows]),
-                             np.arange(rows.size, dtype=np.int64), p_d)
-            belief.mean[rows], belief.cov[rows] = self._moment_match(pts, p_d)
+            belief.mean[rows], belief.cov[rows] = self._moment_match(belief, rows, missing[rows])
             out_i[rows, OUT_I_MISSED] = 1
         rows = np.flatnonzero(tracked)
         if rows.size:
@@ -539,15 +604,21 @@ class GaussianTracker:
 
     # -- belief queries -------------------------------------------------------------------------
     def _points_of(self, mean: np.ndarray, cov: np.ndarray) -> np.ndarray:
-        return np.ascontiguousarray(mean[:, None, :] + np.einsum("eij,pj->epi", _sqrt_psd(cov), self.unit))
+        out = np.empty((mean.shape[0], self.unit.shape[0], 4))
+        _points_rows(np.ascontiguousarray(mean, float), np.ascontiguousarray(cov, float), self.unit, out)
+        return out
 
-    def _moment_match(self, pts: np.ndarray, p_d: np.ndarray):
-        w = np.maximum(1.0 - p_d, self.config.missed_weight_floor)
-        w = w / w.sum(axis=1, keepdims=True)
-        mean = np.einsum("ep,epi->ei", w, pts)
-        d = pts - mean[:, None, :]
-        cov = np.einsum("ep,epi,epj->eij", w, d, d)
-        return mean, 0.5 * (cov + np.swapaxes(cov, -1, -2))
+    def _moment_match(self, belief: GaussianBelief, rows: np.ndarray, missing=None, p_d=None):
+        """Mean (M, 4) and covariance (M, 4, 4) of rows ``rows`` after a miss of the sensors
+        ``missing`` (M, N), or with the detection probabilities ``p_d`` (M, P) at the points."""
+        M = rows.size
+        mean, cov = np.empty((M, 4)), np.empty((M, 4, 4))
+        p_d_in = np.zeros((0, self.unit.shape[0])) if p_d is None else np.ascontiguousarray(p_d, float)
+        missing = np.zeros((M, self.n_sensors), bool) if missing is None else np.ascontiguousarray(missing, bool)
+        table = self.sensing_table if self.sensors is not None else np.zeros((0, 1))
+        _miss_rows(belief.mean, belief.cov, np.asarray(rows, np.int64), self.unit, table, missing,
+                   self.config.missed_weight_floor, p_d_in, mean, cov)
+        return mean, cov
 
     def points(self, belief: GaussianBelief) -> tuple[np.ndarray, np.ndarray]:
         n = self.unit.shape[0]
@@ -569,8 +640,7 @@ class GaussianTracker:
         c = self.config
         if self.ekf.missed_detections == "ignore":
             return self.entropy_bits(belief.select(rows))
-        pts = self._points_of(belief.mean[rows], belief.cov[rows])
-        _, cov = self._moment_match(pts, np.asarray(p_d, float))
+        _, cov = self._moment_match(belief, rows, p_d=p_d)
         h = np.empty(rows.size)
         _entropies(np.ascontiguousarray(cov), c.entropy_position_scale_m, c.entropy_velocity_scale_mps,
                    c.entropy_jitter, h)

@@ -1,0 +1,171 @@
+"""The tracker protocol and its Gaussian implementation (issue 17)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from marinabench.sensors import build_sensors
+from marinabench.simulation import SimConfig
+from marinabench.tracker import SLOT_ACCEPTED, TrackerConfig
+from marinabench.trackers import (
+    EKFConfig,
+    GaussianTracker,
+    Measurements,
+    ParticleTracker,
+    build_tracker,
+    check_tracker,
+)
+
+
+@pytest.fixture(scope="module")
+def sensors(world):
+    return build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
+
+
+def _meas(n_rows, N, slot=None, z=None, R=None, pix=None, active=None):
+    det = np.zeros((n_rows, N), bool)
+    zz, RR, pp = np.zeros((n_rows, N, 2)), np.tile(np.eye(2), (n_rows, N, 1, 1)), np.zeros((n_rows, N, 2))
+    if slot is not None:
+        det[:, slot] = True
+        zz[:, slot], RR[:, slot] = z, R
+        if pix is not None:
+            pp[:, slot] = pix
+    act = det.copy() if active is None else active
+    return Measurements(act, det, zz, RR, pp)
+
+
+def _initialised(tracker, mean, cov):
+    b = tracker.new_belief(len(mean))
+    b.mean[:], b.cov[:], b.initialized[:] = mean, cov, True
+    return b
+
+
+def _index(sensors, kind):
+    return next(k for k, s in enumerate(sensors) if s.kind == kind)
+
+
+def test_both_trackers_follow_the_protocol(sensors):
+    for name in ("pf", "ekf"):
+        t = check_tracker(build_tracker(SimConfig(tracker_name=name), sensors), name)
+        assert t.name == name and t.bootstrap_detections == 3
+
+
+def test_points_have_the_gaussian_moments(sensors):
+    ekf = GaussianTracker(TrackerConfig(), EKFConfig(n_points=64), sensors)
+    A = np.random.default_rng(1).standard_normal((3, 4, 4))
+    cov = A @ np.swapaxes(A, 1, 2) + 0.1 * np.eye(4)
+    b = _initialised(ekf, np.arange(12.0).reshape(3, 4), cov)
+    pts, lw = ekf.points(b)
+    w = np.exp(lw)
+    assert pts.shape == (3, 64, 4) and np.allclose(w.sum(1), 1)
+    mean = np.einsum("ep,epi->ei", w, pts)
+    d = pts - mean[:, None]
+    assert np.allclose(mean, b.mean) and np.allclose(np.einsum("ep,epi,epj->eij", w, d, d), cov)
+
+
+def test_lidar_update_is_the_exact_kalman_update(sensors):
+    ekf = GaussianTracker(TrackerConfig(), sensors=sensors)
+    k = _index(sensors, "lidar")
+    xy = sensors[k].position_xy_m + [40.0, 10.0]
+    mean = np.array([[xy[0], xy[1], 1.0, 0.0]])
+    P = np.diag([25.0, 25.0, 1.0, 1.0])
+    R = sensors[k].expected_covariance(xy[None])[0]
+    z = xy + [1.0, -0.5]
+    b = _initialised(ekf, mean, P[None])
+    h_expected = ekf.entropy_after_detection(b, np.array([0]), z[None], R[None], np.array([True]))
+    res = ekf.update(b, np.zeros(1, np.uint64), np.array([5]), _meas(1, len(sensors), k, z, R), np.array([1.0]))
+    H = np.hstack([np.eye(2), np.zeros((2, 2))])
+    S = H @ P @ H.T + R
+    K = P @ H.T @ np.linalg.inv(S)
+    assert np.allclose(b.mean[0], mean[0] + K @ (z - xy)) and np.allclose(b.cov[0], (np.eye(4) - K @ H) @ P)
+    assert res.slot_status[0, k] == SLOT_ACCEPTED and res.n_detections_applied[0] == 1
+    assert np.allclose(res.h_post_bits, h_expected) and np.allclose(res.estimate, b.mean)
+    # far outside the gate: rejected, belief unchanged
+    b2 = _initialised(ekf, mean, P[None])
+    res2 = ekf.update(b2, np.zeros(1, np.uint64), np.array([5]), _meas(1, len(sensors), k, z + 500.0, R),
+                      np.array([1.0]))
+    assert res2.n_gated[0] == 1 and np.array_equal(b2.mean, mean)
+
+
+def test_camera_pixel_update_moves_the_estimate_towards_the_pixel(sensors):
+    k = _index(sensors, "camera")
+    cam = sensors[k]
+    truth = None
+    for d in (150.0, 250.0, 400.0):  # a sea point the camera sees
+        for yaw in np.linspace(-np.pi, np.pi, 72):
+            p = cam.position_xy_m + d * np.array([np.cos(yaw), np.sin(yaw)])
+            if cam.covers(p[None])[0]:
+                truth = p
+                break
+        if truth is not None:
+            break
+    assert truth is not None
+    u, v, _ = cam.project(truth[None])
+    pix = np.array([u[0], v[0]])
+    for iterations in (1, 3):
+        ekf = GaussianTracker(TrackerConfig(), EKFConfig(iterations=iterations), sensors)
+        mean = np.array([[truth[0] + 6.0, truth[1] - 4.0, 0.0, 0.0]])
+        b = _initialised(ekf, mean, np.diag([100.0, 100.0, 1.0, 1.0])[None])
+        res = ekf.update(b, np.zeros(1, np.uint64), np.array([1]),
+                         _meas(1, len(sensors), k, truth, np.eye(2), pix), np.array([0.0]))
+        assert res.n_detections_applied[0] == 1
+        uu, vv, _ = cam.project(b.mean[:1, :2])
+        before = np.hypot(*(np.array(cam.project(mean[:, :2])[:2]).ravel() - pix))
+        assert np.hypot(uu[0] - pix[0], vv[0] - pix[1]) < 0.5 * before
+
+
+def test_a_miss_pushes_the_gaussian_out_of_coverage(sensors):
+    ekf = GaussianTracker(TrackerConfig(), sensors=sensors)
+    k = _index(sensors, "lidar")
+    s = sensors[k]
+    edge = s.position_xy_m + [s.max_range_eff_m, 0.0]  # the belief straddles the outer edge
+    b = _initialised(ekf, np.array([[edge[0], edge[1], 0.0, 0.0]]), np.diag([400.0, 400.0, 1.0, 1.0])[None])
+    pts, lw = ekf.points(b)
+    p_d = s.detection_probability(np.ascontiguousarray(pts[..., :2]))
+    h_miss = ekf.entropy_after_miss(b, np.array([0]), p_d)
+    active = np.zeros((1, len(sensors)), bool)
+    active[0, k] = True
+    res = ekf.update(b, np.zeros(1, np.uint64), np.array([1]), _meas(1, len(sensors), active=active), np.array([0.0]))
+    assert res.missed_applied[0] and b.mean[0, 0] > edge[0] + 5.0  # moved outwards
+    assert np.allclose(res.h_post_bits, h_miss)
+    ignore = GaussianTracker(TrackerConfig(), EKFConfig(missed_detections="ignore"), sensors)
+    b2 = _initialised(ignore, np.array([[edge[0], edge[1], 0.0, 0.0]]), np.diag([400.0, 400.0, 1.0, 1.0])[None])
+    res2 = ignore.update(b2, np.zeros(1, np.uint64), np.array([1]), _meas(1, len(sensors), active=active),
+                         np.array([0.0]))
+    assert not res2.missed_applied[0] and b2.mean[0, 0] == edge[0]
+
+
+def test_bootstrap_and_divergence_follow_the_particle_filter_rules(sensors):
+    ekf = GaussianTracker(TrackerConfig(), sensors=sensors)
+    k = _index(sensors, "lidar")
+    base = sensors[k].position_xy_m + [30.0, 0.0]
+    R = np.diag([0.25, 0.25])
+    b = ekf.new_belief(1)
+    for t in range(3):
+        z = base + [2.0 * t, 0.0]
+        ekf.predict(b, np.zeros(1, np.uint64), np.array([t]))
+        res = ekf.update(b, np.zeros(1, np.uint64), np.array([t]), _meas(1, len(sensors), k, z, R), np.full(1, np.nan))
+        assert res.initialized[0] == (t == 2)
+    assert res.bootstrapped[0] and np.allclose(b.mean[0], [base[0] + 4.0, base[1], 2.0, 0.0])
+    pf = ParticleTracker(TrackerConfig())
+    assert pf.bootstrap_detections == ekf.bootstrap_detections
+    for t in range(3, 3 + TrackerConfig().diverge_consecutive_gated):  # every detection gated: reset
+        h = ekf.predict(b, np.zeros(1, np.uint64), np.array([t]))
+        res = ekf.update(b, np.zeros(1, np.uint64), np.array([t]), _meas(1, len(sensors), k, base + 900.0, R), h)
+    assert res.diverged[0] and not b.initialized[0] and np.isnan(res.estimate).all()
+
+
+def test_ekf_fast_bootstrap_matches_stepping_one_by_one(tiny_routes, world):
+    from marinabench.rollout import run_episodes
+    from marinabench.routes import RouteSplit
+    from marinabench.selectors import ExpectedInformationGain
+    from marinabench.simulation import Episode
+
+    split = RouteSplit(tiny_routes, "train")
+    eps = [Episode.from_split(split, r, 2, world) for r in (3, 4)]
+    a, b = (run_episodes(world, eps, ExpectedInformationGain(2),
+                         config=SimConfig(tracker_name="ekf", fast_bootstrap=fast)).to_pandas()
+            for fast in (True, False))
+    cols = [c for c in a.columns if c != "select_time_s"]
+    assert a[cols].equals(b[cols]) and a.pf_initialized.mean() > 0.5
