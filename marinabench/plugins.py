@@ -113,6 +113,25 @@ def entry_point_version(group: str, name: str) -> str | None:
     return f"{dist.name}=={dist.version}" if dist is not None else None
 
 
+def target_sha256(target: str) -> str | None:
+    """SHA-256 of the file that defines a ``module:attr`` / ``file.py:attr`` target (None if not found):
+    recorded so a comparison notices when a plug-in's code changed."""
+    from .io import file_sha256
+
+    m = TARGET_RE.match(target)
+    if not m:
+        return None
+    if m["module"].endswith(".py"):
+        path = Path(m["module"])
+    else:
+        try:
+            spec = importlib.util.find_spec(m["module"])
+        except (ImportError, ValueError):
+            return None
+        path = Path(spec.origin) if spec is not None and spec.origin else None
+    return file_sha256(path) if path is not None and path.is_file() else None
+
+
 def resolve(group: str, name_or_target: str, what: str):
     """A target (``module:attr``) or an entry-point name → the object."""
     if is_target(name_or_target):
@@ -121,4 +140,4 @@ def resolve(group: str, name_or_target: str, what: str):
 
 
 __all__ = ["SELECTOR_GROUP", "TRACKER_GROUP", "entry_point_version", "entry_points", "is_target", "load_entry_point",
-           "load_target", "normalise_target", "resolve"]
+           "load_target", "normalise_target", "resolve", "target_sha256"]

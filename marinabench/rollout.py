@@ -539,6 +539,8 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
             return {k: v for k, v in sel.items() if k not in ("path", "trained_on", "site_checks",
                                                          "trained_sim_version", "sim_version_check")}
 
+        if old.get("tracker", {"name": "pf", "source": "built-in"}) != config["tracker"]:  # older: the PF
+            differing.append("tracker")
         differing += [f"selector {s['name']!r}" for s in config["selectors"]
                       if s["name"] in old_sel and identity(old_sel[s["name"]]) != identity(s)]
         old_lay = old.get("layouts", {})

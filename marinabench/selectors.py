@@ -436,12 +436,13 @@ class SelectorSpec:
 
     def record(self) -> dict:
         """What a comparison's manifest records about this selector (part of its identity)."""
-        from .plugins import SELECTOR_GROUP, entry_point_version
+        from .plugins import SELECTOR_GROUP, entry_point_version, target_sha256
 
         out = {"name": self.name, "kind": self.kind, "path": self.path,
                "sha256": file_sha256(model_file(self.path)) if self.kind == "policy" and self.path else None}
         if self.kind == "plugin":
-            out = {"name": self.name, "kind": "plugin", "path": None, "sha256": None,
+            out = {"name": self.name, "kind": "plugin", "path": None,
+                   "sha256": target_sha256(self.path) if self.path else None,
                    "plugin": self.path or f"entry point {self.name}",
                    "distribution": None if self.path else entry_point_version(SELECTOR_GROUP, self.name)}
         return out

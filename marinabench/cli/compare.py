@@ -73,6 +73,7 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
     """
     from ..io import Interrupted, folder_lock
     from ..rollout import default_workers, execute, plan_comparison
+    from ..plugins import normalise_target
     from ..selectors import SelectorSpec
     from ..simulation import SimConfig, load_sim_config
 
@@ -84,7 +85,7 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
     if tracker_name is not None:
         if not tracker_name.strip():
             raise InputError("--tracker: empty name")
-        sim_config = dataclasses.replace(sim_config, tracker_name=tracker_name.strip())
+        sim_config = dataclasses.replace(sim_config, tracker_name=normalise_target(tracker_name.strip()))
     start = time.perf_counter()
     with folder_lock(out_dir):
         tasks, manifest = plan_comparison(Path(out_dir), list(layout), routes_dir, split, n_routes, specs, seed,

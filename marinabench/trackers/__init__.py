@@ -11,7 +11,7 @@ order; ``config``: the :class:`~marinabench.simulation.SimConfig`) and must retu
 from __future__ import annotations
 
 from ..config import ConfigError
-from ..plugins import TRACKER_GROUP, entry_point_version, is_target, resolve
+from ..plugins import TRACKER_GROUP, entry_point_version, is_target, resolve, target_sha256
 from .base import TRACKER_METHODS, Measurements, Tracker
 from .gaussian import EKFConfig, GaussianBelief, GaussianTracker
 from .particle import ParticleTracker
@@ -69,7 +69,7 @@ def tracker_record(name: str) -> dict:
     if name in _BUILTIN:
         return {"name": name, "source": "built-in"}
     if is_target(name):
-        return {"name": name, "source": "target"}
+        return {"name": name, "source": "target", "sha256": target_sha256(name)}
     return {"name": name, "source": "entry point", "distribution": entry_point_version(TRACKER_GROUP, name)}
 
 
