@@ -4,8 +4,8 @@
 
 Prints a markdown table per zone and selector: non-lost RMSE (m) and lost share (%), each the mean
 over episodes with a 95 % t interval (:func:`marinabench.metrics.summarise`), and the cost per step
-from the chunk records: the tracker's own time (predict + update) and the whole simulation's wall
-time (tracker, sensing, selector, features, logging), both in ms per logged step.
+from the step part files' metadata: the tracker's own time (predict + update) and the whole
+simulation's wall time (tracker, sensing, selector, features, logging), in ms per logged step.
 """
 
 from __future__ import annotations
@@ -15,18 +15,19 @@ import sys
 from pathlib import Path
 
 import pandas as pd
+import pyarrow.parquet as pq
 
 from marinabench.geo import World
 from marinabench.metrics import episode_zone_metrics, summarise
-from marinabench.rollout import read_steps
+from marinabench.rollout import TIMING_METADATA_KEY, read_steps
 
 
 def cost_per_step(folder: Path) -> pd.DataFrame:
     rows = []
-    for rec in (folder / "steps").rglob("_part-*.json"):
-        r = json.loads(rec.read_text())
-        rows.append({"selector": rec.parent.name.split("=", 1)[1], "rows": r["rows"],
-                     "tracker_s": r.get("tracker_s"), "wall_s": r.get("wall_s")})
+    for part in (folder / "steps").rglob("part-*.parquet"):
+        meta = pq.read_metadata(part)
+        timing = json.loads(meta.metadata[TIMING_METADATA_KEY])
+        rows.append({"selector": part.parent.name.split("=", 1)[1], "rows": meta.num_rows, **timing})
     df = pd.DataFrame(rows).groupby("selector").sum()
     return pd.DataFrame({"tracker_ms": 1e3 * df.tracker_s / df.rows, "wall_ms": 1e3 * df.wall_s / df.rows})
 

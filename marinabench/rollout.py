@@ -75,6 +75,9 @@ TASK_RETRIES = 2
 PARTITION_COLUMNS = ("layout", "selector")
 """Step-log columns stored in the hive folder names, not inside the part files."""
 FILE_SCHEMA = pa.schema([f for f in STEP_SCHEMA if f.name not in PARTITION_COLUMNS])
+TIMING_METADATA_KEY = b"marinabench.timing"
+"""Parquet schema-metadata key of a step part file: JSON ``{"wall_s", "tracker_s"}``, the task's wall
+time and the time spent in the tracker (beside ``marinabench.tracker``, the tracker's name)."""
 MANIFEST_CONFIG_KEYS = ("sim_version", "routes_sha256", "split", "route_ids", "seed", "eig_draws", "chunk_size",
                         "sim_config")
 """What defines the episodes of a comparison; a folder refuses a run that differs in any of them.
@@ -231,9 +234,10 @@ def run_task(task: RolloutTask) -> dict:
     else:
         table = run_episodes(world, episodes, selector, batch_size=len(episodes), config=task.sim_config, meta=meta,
                              timing=timing)
-    extra = {"tracker": task.sim_config.tracker_name, "wall_s": round(time.perf_counter() - start, 4),
-             "tracker_s": round(timing["tracker_s"], 4)}
-    write_chunk(Path(task.out_file), table, extra)
+    timing_meta = json.dumps({"wall_s": round(time.perf_counter() - start, 4),
+                              "tracker_s": round(timing["tracker_s"], 4)}).encode()
+    table = table.replace_schema_metadata({**table.schema.metadata, TIMING_METADATA_KEY: timing_meta})
+    write_chunk(Path(task.out_file), table)
     return {"file": task.out_file, "rows": table.num_rows, "wall_s": time.perf_counter() - start,
             "layout": task.layout_name, "selector": task.selector.name}
 
@@ -259,16 +263,15 @@ def _record(part: Path, route_ids, steps, sha256: str) -> dict:
             "route_ids": [int(r) for r in route_ids], "steps": [int(n) for n in steps], "sha256": sha256}
 
 
-def write_chunk(part: Path, table: pa.Table, extra: dict | None = None) -> dict:
-    """Write a chunk's parquet file, then its record (with ``extra`` facts: the tracker, the wall
-    times), each atomically; returns the record."""
+def write_chunk(part: Path, table: pa.Table) -> dict:
+    """Write a chunk's parquet file, then its record, each atomically; returns the record."""
     record_path(part).unlink(missing_ok=True)  # never leave an old record beside a new file
     sink = pa.BufferOutputStream()
     pq.write_table(table, sink, compression="zstd")
     data = sink.getvalue().to_pybytes()
     atomic_write_bytes(part, data)
     ids, counts = np.unique(table["route_id"].to_numpy(), return_counts=True)
-    rec = {**_record(part, ids, counts, hashlib.sha256(data).hexdigest()), **(extra or {})}
+    rec = _record(part, ids, counts, hashlib.sha256(data).hexdigest())
     atomic_write_json(record_path(part), rec)
     return rec
 
@@ -560,6 +563,7 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
     layout_names = [w.spec.name for w in worlds]
     checks = check_chunks(out_dir, config, route_steps(split_obj), layout_names, [s.name for s in selectors])
     _remove_temp_files([c.path for c in checks])  # left by killed workers (we hold the lock: nobody else writes)
+    log_measurements = config["log_measurements"]  # once asked for, a comparison keeps logging them
     if log_measurements:  # a finished chunk without a good measurement log is recomputed
         checks = [_with_measurements(c, out_dir, expected) for c, expected in
                   zip(checks, expected_chunks(out_dir, config, layout_names, [s.name for s in selectors]))]

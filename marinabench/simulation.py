@@ -1,4 +1,7 @@
-"""The batched episode core: truth playback, matched sensor draws, particle filter, reward, features.
+"""The batched episode core: truth playback, matched sensor draws, the tracker, reward, features.
+
+The tracker is any implementation of :mod:`marinabench.trackers.base` (``SimConfig.tracker_name``:
+the particle filter by default, the EKF, or a plug-in); "the filter" below is whichever it is.
 
 One :class:`Simulation` holds ``B`` episode *slots* and steps them together; the Gymnasium env
 (B = 1), the SB3 vector env (B = n_envs) and the rollouts (B = many) all drive this one class, so
@@ -40,7 +43,7 @@ from .geo import World
 from .protocols import BeliefContext, as_action_mask
 from .routes import RouteSplit
 from .schema import D_LOST_M
-from .sensors import build_sensors, likelihood_table
+from .sensors import build_sensors
 from .sim_kernels import ST_PD, belief_mass_kernel, sense_kernel, sensing_table
 from .tracker import SLOT_BOOTSTRAP, SLOT_NONE, TrackerConfig
 from .trackers import EKFConfig, Measurements, build_tracker
@@ -138,6 +141,11 @@ class SimConfig:
     steps (identical results to stepping them one by one; tested)."""
     bootstrap_scan_steps: int = 32
     """Time window the fast bootstrap scans ahead per pass, steps."""
+
+    def __hash__(self) -> int:  # the dict field is not hashable; the record is
+        import json
+
+        return hash(json.dumps(to_mapping(self), sort_keys=True))
 
 
 def load_sim_config(path) -> SimConfig:
@@ -243,7 +251,8 @@ class StepRecord:
     zone: np.ndarray
     n_missed: np.ndarray
     measurements: Measurements | None = None
-    """This step's sensing (None for the bootstrap steps the simulator skipped in one pass)."""
+    """This step's sensing: active sensors, detections, z, R, pixels (what the tracker was given;
+    for the bootstrap steps skipped in one pass, what it would have been given)."""
 
 
 class Simulation:
@@ -258,7 +267,6 @@ class Simulation:
         self.sensor_names = [s.name for s in self.sensors]
         self.is_camera = np.array([s.kind == "camera" for s in self.sensors], bool)
         self.n_sensors = N = len(self.sensors)
-        self.sensor_table = likelihood_table(self.sensors)  # slot k = sensor k (tracker.update_step)
         self.sensing_table = sensing_table(self.sensors)  # the fused kernels' constants (sim_kernels)
         self._p_detect = self.sensing_table[:, ST_PD].copy()
         self.n_slots = B = int(n_slots)

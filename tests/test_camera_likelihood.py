@@ -136,7 +136,7 @@ def test_first_order_step_equals_the_cartesian_path(world, sensors):
            for e in (Episode.from_split(split, rid, 0, world) for rid in (0, 1))]
     for cfg in (FO, IMG):
         sims = [Simulation(world, 2, SimConfig(tracker=cfg)) for _ in range(2)]
-        sims[1].sensor_table = np.zeros_like(sims[1].sensor_table)  # the Cartesian path everywhere
+        sims[1].tracker.sensor_table = np.zeros_like(sims[1].tracker.sensor_table)  # the Cartesian path everywhere
         for s in sims:
             s.load(np.arange(2), eps)
             s.run_bootstrap()

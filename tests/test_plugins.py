@@ -285,6 +285,9 @@ def test_export_errors_and_measurements_added_on_resume(tiny_routes, tmp_path):
     pd.testing.assert_frame_equal(_steps(out).drop(columns="select_time_s"), before.drop(columns="select_time_s"))
     res = CliRunner().invoke(main, ["export", "measurements", str(out), "--selector", "random", "--out", dest])
     assert res.exit_code == 0, res.output
+    # a selector added later, without the flag, is logged too (the comparison keeps logging)
+    assert _compare(tiny_routes, out, selectors="eig").exit_code == 0
+    assert len(list((out / "measurements" / "layout=nominal" / "selector=eig").glob("part-*.parquet"))) == 1
     part = sorted((out / "measurements").rglob("part-*.parquet"))[0]
     part.write_bytes(b"junk")
     _one_line_error(CliRunner().invoke(main, ["export", "measurements", str(out), "--selector", part.parent.name[9:],

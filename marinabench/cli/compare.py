@@ -72,8 +72,8 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
           --tracker ekf --sim-config settings.yaml --log-measurements --out results/compare/mine
     """
     from ..io import Interrupted, folder_lock
-    from ..rollout import default_workers, execute, plan_comparison
     from ..plugins import normalise_target
+    from ..rollout import default_workers, execute, plan_comparison
     from ..selectors import SelectorSpec
     from ..simulation import SimConfig, load_sim_config
 

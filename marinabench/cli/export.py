@@ -11,7 +11,12 @@ from .common import InputError, _overwrite_option, refuse_existing, translate_er
 
 @click.group("export")
 def export():
-    """Export what a comparison logged, for other tools."""
+    """Export what a comparison logged, for other tools.
+
+    \b
+    Example:
+      marinabench export measurements results/compare/mine --selector always-on --out meas.csv
+    """
 
 
 @export.command("measurements")
