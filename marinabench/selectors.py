@@ -22,9 +22,10 @@ from pathlib import Path
 
 import numpy as np
 
-from . import rng, tracker
+from . import rng
 from .config import ConfigError
 from .features import N_GLOBAL, N_PER_SENSOR
+from .io import file_sha256
 from .protocols import BeliefContext, PolicyPredictor, as_action_mask  # noqa: F401  (re-exported)
 from .sensors import IMAGE_PARAMS_SIZE, likelihood_table
 
@@ -110,10 +111,10 @@ class Myopic(Selector):
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         ctx = self.context
-        b = ctx.belief
-        w = np.exp(b.log_w)
-        p_hat = np.einsum("rp,rnp->rn", w, detection_probabilities(ctx.sensors, b.particles[..., :2]))
-        mean_xy = np.einsum("rp,rpd->rd", w, b.particles[..., :2])
+        points, log_w = ctx.points()
+        w = np.exp(log_w)
+        p_hat = np.einsum("rp,rnp->rn", w, detection_probabilities(ctx.sensors, points[..., :2]))
+        mean_xy = np.einsum("rp,rpd->rd", w, points[..., :2])
         trace = np.stack([np.trace(s.expected_covariance(mean_xy), axis1=-2, axis2=-1) for s in ctx.sensors], 1)
         trace = np.where(np.isfinite(trace), trace, np.inf)
         best = p_hat.max(axis=1, keepdims=True)
@@ -146,20 +147,18 @@ class ExpectedInformationGain(Selector):
 
     def expected_ig(self, ctx: BeliefContext) -> np.ndarray:
         """(R, N) expected information gain of each candidate sensor, bits."""
-        b, cfg = ctx.belief, ctx.tracker_config
-        R, P = b.log_w.shape
+        b, cfg, filt = ctx.belief, ctx.tracker_config, ctx.tracker
+        points, log_w = ctx.points()
+        R, P = log_w.shape
         N, M = len(ctx.sensors), self.n_draws
-        s_p, s_v = cfg.entropy_position_scale_m, cfg.entropy_velocity_scale_mps
-        xy = b.particles[..., :2]
+        xy = points[..., :2]
         pd = detection_probabilities(ctx.sensors, xy)  # (R, N, P)
-        w = np.exp(b.log_w)
+        w = np.exp(log_w)
         p_hat = np.einsum("rp,rnp->rn", w, pd)
         h_prior = ctx.h_prior_bits
         # miss branch: R·N counterfactual beliefs
         rep = np.repeat(np.arange(R), N)
-        parts_n = b.particles[rep]
-        lw_miss = tracker.missed_detection_update(b.log_w[rep], pd.reshape(R * N, P), np.ones(R * N, bool), cfg)
-        h_miss = tracker.gaussian_entropy_bits(parts_n, lw_miss, s_p, s_v, cfg.entropy_jitter).reshape(R, N)
+        h_miss = filt.entropy_after_miss(b, rep, pd.reshape(R * N, P)).reshape(R, N)
         # detection branch: R·N·M simulated detections drawn from w·p_d
         q = w[:, None, :] * pd
         qsum = q.sum(-1, keepdims=True)
@@ -188,10 +187,8 @@ class ExpectedInformationGain(Selector):
                 pix[:, k] = np.where(ok[:, k, :, None], pk, 0.0)
             table = np.broadcast_to(likelihood_table(ctx.sensors)[None, :, None], (R, N, M, IMAGE_PARAMS_SIZE))
             pix, table = pix.reshape(-1, 2), table.reshape(-1, IMAGE_PARAMS_SIZE)
-        lw_det, _ = tracker.detection_update(b.particles[rep3], b.log_w[rep3], z.reshape(-1, 2),
-                                             Rz.reshape(-1, 2, 2), ok.reshape(-1), cfg,
-                                             pix=pix, sensor_params=table)
-        h_det = tracker.gaussian_entropy_bits(b.particles[rep3], lw_det, s_p, s_v, cfg.entropy_jitter)
+        h_det = filt.entropy_after_detection(b, rep3, z.reshape(-1, 2), Rz.reshape(-1, 2, 2), ok.reshape(-1),
+                                             pix, table)
         ig_det = (h_prior[:, None, None] - h_det.reshape(R, N, M)).mean(-1)
         ig_miss = h_prior[:, None] - h_miss
         eig = p_hat * np.where(p_hat > 0, ig_det, 0.0) + (1.0 - p_hat) * ig_miss
@@ -393,14 +390,19 @@ def site_check(label: str, trained: dict | None, world) -> str | None:
 
 @dataclass(frozen=True)
 class SelectorSpec:
-    """A parsed ``--selectors`` entry: a baseline name, or ``policy=PATH`` (optionally NAME=PATH)."""
+    """A parsed ``--selectors`` entry: a baseline name, ``policy=PATH`` (optionally NAME=PATH), a
+    plug-in ``LABEL=module:attr`` / ``LABEL=file.py:attr``, or an installed plug-in's entry-point
+    name (group ``marinabench.selectors``; :mod:`marinabench.plugins`)."""
 
     name: str
     kind: str
     path: str | None = None
+    """The model path of a policy; the target of a plug-in (None: the entry point ``name``)."""
 
     @classmethod
     def parse_list(cls, text: str) -> list[SelectorSpec]:
+        from .plugins import SELECTOR_GROUP, entry_points, is_target, normalise_target
+
         specs = []
         for item in [s.strip() for s in text.split(",") if s.strip()]:
             if "=" in item:
@@ -409,12 +411,22 @@ class SelectorSpec:
                     raise ValueError(f"bad selector label {label!r} in {item!r}: use letters, digits, '-' "
                                      "and '_' (it names a folder of the step logs)")
                 if not path:
-                    raise ValueError(f"selector {label!r}: no model path after '='")
-                specs.append(cls(label, "policy", path))
+                    raise ValueError(f"selector {label!r}: no model path or plug-in after '='")
+                if is_target(path):
+                    specs.append(cls(label, "plugin", normalise_target(path)))
+                else:
+                    specs.append(cls(label, "policy", path))
             elif item in BASELINE_NAMES:
                 specs.append(cls(item, item))
+            elif is_target(item):
+                raise ValueError(f"selector plug-in {item!r} needs a label: LABEL={item}")
+            elif LABEL_RE.fullmatch(item) and item in entry_points(SELECTOR_GROUP):
+                specs.append(cls(item, "plugin"))
             else:
-                raise ValueError(f"unknown selector {item!r}; choose from {', '.join(BASELINE_NAMES)} or policy=PATH")
+                installed = sorted(entry_points(SELECTOR_GROUP))
+                raise ValueError(f"unknown selector {item!r}; choose from {', '.join(BASELINE_NAMES)}, policy=PATH, "
+                                 "LABEL=module:attr" + (f" or an installed plug-in ({', '.join(installed)})"
+                                                        if installed else ""))
         names = [s.name for s in specs]
         if len(set(names)) != len(names):
             raise ValueError(f"duplicate selector names in {names}")
@@ -422,8 +434,50 @@ class SelectorSpec:
             raise ValueError("no selectors given")
         return specs
 
+    def record(self) -> dict:
+        """What a comparison's manifest records about this selector (part of its identity)."""
+        from .plugins import SELECTOR_GROUP, entry_point_version, target_sha256
+
+        out = {"name": self.name, "kind": self.kind, "path": self.path,
+               "sha256": file_sha256(model_file(self.path)) if self.kind == "policy" and self.path else None}
+        if self.kind == "plugin":
+            out = {"name": self.name, "kind": "plugin", "path": None,
+                   "sha256": target_sha256(self.path) if self.path else None,
+                   "plugin": self.path or f"entry point {self.name}",
+                   "distribution": None if self.path else entry_point_version(SELECTOR_GROUP, self.name)}
+        return out
+
+    def _build_plugin(self, n_sensors: int, obs_size: int) -> Selector:
+        import inspect
+
+        from .plugins import SELECTOR_GROUP, load_entry_point, load_target
+
+        label = f"selector {self.name!r} ({self.path or 'entry point'})"
+        obj = load_target(self.path, "selector") if self.path else load_entry_point(SELECTOR_GROUP, self.name,
+                                                                                   "selector")
+        if callable(obj) and not callable(getattr(obj, "predict", None)) or inspect.isclass(obj):
+            offered = {"n_sensors": n_sensors, "observation_size": obs_size}
+            try:
+                params = inspect.signature(obj).parameters
+                kwargs = ({k: v for k, v in offered.items() if k in params}
+                          if not any(p.kind == p.VAR_KEYWORD for p in params.values()) else offered)
+            except (TypeError, ValueError):
+                kwargs = {}
+            try:
+                obj = obj(**kwargs)
+            except Exception as exc:
+                raise ConfigError(label, "", f"failed to build ({type(exc).__name__}: {exc})") from None
+        if not callable(getattr(obj, "predict", None)):
+            raise ConfigError(label, "", f"not a selector: {type(obj).__name__} has no predict(observation, state=None, "
+                              "episode_start=None, deterministic=True) (see marinabench.protocols)")
+        if getattr(obj, "needs_belief", False) and not callable(getattr(obj, "bind", None)):
+            raise ConfigError(label, "", "needs_belief is set but there is no bind(context) method")
+        return obj
+
     def build(self, n_sensors: int, obs_size: int, eig_draws: int = 4) -> Selector:
         """Instantiate the selector (loads a policy model and checks its observation size)."""
+        if self.kind == "plugin":
+            return self._build_plugin(n_sensors, obs_size)
         if self.kind == "always-on":
             return AlwaysOn(n_sensors)
         if self.kind == "random":
