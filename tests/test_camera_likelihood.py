@@ -4,9 +4,10 @@ regression, per-sensor consistency and the ``bench consistency`` command."""
 from __future__ import annotations
 
 import dataclasses
-import hashlib
+from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 from click.testing import CliRunner
 
@@ -97,13 +98,16 @@ def test_camera_likelihood_setting_is_recorded_and_validated():
         tr.TrackerConfig(camera_likelihood="unscented")
 
 
-# Digests of the step records of 4 test routes x 150 steps (always-on, eig 2 draws, random),
-# computed with the code just before the image-space likelihood existed (commit 50ef9ed,
-# SIM_VERSION 2: selector streams, stream sites and the divergence rule already in).
-FIRST_ORDER_DIGESTS = {"always-on": "4f9cf20be6ff25ec", "eig": "04e8bc52689cfb1d", "random": "284e7c0d247cd4df"}
+# The step records of 4 test routes x 150 steps (always-on, eig 2 draws, random) computed with the
+# code just before the image-space likelihood existed (commit 50ef9ed, SIM_VERSION 2: selector
+# streams, stream sites and the divergence rule already in), key columns only. They replaced a
+# digest of the full records, which SIM_VERSION 4's rounding change (C-library exp/atan2) broke
+# although every decision, detection and lost flag stayed the same (re-checked against 50ef9ed:
+# positions within 4e-10 m, information gains within 8e-10 bits).
+FIRST_ORDER_RECORDS = Path(__file__).parent / "data" / "first_order_v2_records.parquet"
 
 
-def _episode_digests(world, cfg):
+def _episode_records(world, cfg):
     from marinabench.rollout import run_episodes
     from marinabench.routes import RouteSplit
     from marinabench.selectors import AlwaysOn, ExpectedInformationGain, RandomSelector
@@ -113,17 +117,23 @@ def _episode_digests(world, cfg):
     eps = [Episode.from_split(split, rid, 0, world) for rid in (0, 1, 2, 3)]
     eps = [dataclasses.replace(e, truth_xy_m=e.truth_xy_m[:150], zone=e.zone[:150]) for e in eps]
     N = len(world.spec.sensors)
-    out = {}
+    frames = []
     for sel in (AlwaysOn(N), ExpectedInformationGain(2), RandomSelector(N)):
-        df = run_episodes(world, eps, sel, batch_size=4, config=cfg).to_pandas()
-        df = df.sort_values(["route_id", "t_s"]).drop(columns=["select_time_s"])
-        out[sel.name] = hashlib.sha256(df.to_csv(index=False).encode()).hexdigest()[:16]
-    return out
+        df = run_episodes(world, eps, sel, batch_size=4, config=cfg).to_pandas().sort_values(["route_id", "t_s"])
+        frames.append(df.assign(selector=sel.name))
+    return pd.concat(frames, ignore_index=True)
 
 
 @pytest.mark.slow
-def test_first_order_reproduces_the_previous_results_exactly(world):
-    assert _episode_digests(world, SimConfig(tracker=FO)) == FIRST_ORDER_DIGESTS
+def test_first_order_reproduces_the_previous_results(world):
+    """Every decision, detection, gate and lost flag as at SIM_VERSION 2; estimates to 1e-8 m."""
+    want = pd.read_parquet(FIRST_ORDER_RECORDS)
+    got = _episode_records(world, SimConfig(tracker=FO))[list(want.columns)]
+    assert len(got) == len(want) == 1800
+    for col in ("selector", "route_id", "t_s", "action", "detected", "lost", "gated", "n_measurements", "diverged"):
+        np.testing.assert_array_equal(got[col].to_numpy(), want[col].to_numpy(), err_msg=col)
+    for col, tol in (("est_x_m", 1e-8), ("est_y_m", 1e-8), ("ig_bits", 1e-8)):
+        np.testing.assert_allclose(got[col].to_numpy(), want[col].to_numpy(), rtol=0, atol=tol, err_msg=col)
 
 
 def test_first_order_step_equals_the_cartesian_path(world, sensors):
