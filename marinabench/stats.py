@@ -33,14 +33,36 @@ Decisions (the paper is silent)
   by Wilcoxon, and W does not depend on rounding noise.
 * **Paired t-test on constant Δ**: all Δ = 0 gives ``t = 0, p = 1``; a constant non-zero Δ keeps
   scipy's ``t = ±inf, p = 0``. Fewer than two pairs gives NaN.
-* **Holm families**: one comparison = one (candidate, baseline, layout, split); its family is
-  every zone × metric of that comparison, adjusted separately for the t-test p-values and the
-  Wilcoxon p-values. NaN p-values (too few pairs) are left out of the family and stay NaN.
-* **TOST / non-inferiority** are not multiplicity-adjusted: the claim "equivalent (non-inferior)
-  in every zone" is an intersection–union test, which is level α when each component test is
-  level α (Berger 1982), and each TOST is itself level α without correction for its two one-sided
-  tests. ``equivalent`` / ``non_inferior`` is ``p < alpha``; the reported interval is the
-  ``1 − 2α`` (90 % for α = 0.05) two-sided CI, whose bounds are the one-sided ``1 − α`` bounds.
+* **Holm families** (:func:`decide`, ``family="baseline"``, the default and the paper's): one
+  comparison = one (candidate, baseline, layout, split); its family is every zone × metric of
+  that comparison (12 tests for 3 zones × 4 metrics), adjusted separately for the t-test p-values
+  and the Wilcoxon p-values, with no correction across baselines. ``family="all"``: one family
+  per (candidate, layout, split) holding every difference test of every baseline and every TOST
+  and non-inferiority test (48 + 6 + 6 = 60 in the paper's comparison). NaN p-values (too few
+  pairs) are left out of the family and stay NaN. ``p_t_holm`` / ``p_w_holm`` of
+  :func:`paired_tests` and :func:`compare` are always the per-baseline ones.
+* **Primary test** (:func:`decide`, ``primary``): the paired t-test (default) or the Wilcoxon
+  signed-rank test decides the difference hypotheses; the other is a sensitivity analysis over
+  the same families, and ``tests_disagree`` marks every decision where they differ. TOST and
+  non-inferiority are t-based whichever test is primary: their margins are on the *mean*
+  difference, which the signed-rank test does not estimate.
+* **TOST / non-inferiority** are not multiplicity-adjusted under the per-baseline family: the
+  claim "equivalent (non-inferior) in every zone" is an intersection–union test, which is level α
+  when each component test is level α (Berger 1982), and each TOST is itself level α without
+  correction for its two one-sided tests. ``equivalent`` / ``non_inferior`` is ``p < alpha``
+  (the Holm-adjusted p under ``family="all"``); the interval that decides them is the ``1 − 2α``
+  (90 % for α = 0.05) two-sided CI (``ci_equiv_low``, ``ci_equiv_high``; ``tost_ci_*``), whose
+  bounds are the one-sided ``1 − α`` bounds.
+* **Effect sizes**: Cohen's d_z = mean Δ / sd Δ (:func:`cohen_dz`; the paired t statistic is
+  d_z · √n) and the relative difference 100 · mean Δ / mean baseline over the same pairs.
+* **Fully lost zone visits** have no RMSE and no duration (NaN) and drop out of those tests;
+  :func:`count_fully_lost` is the sensitivity analysis that counts them at RMSE = d_lost and
+  duration = 0 s.
+* **Bounded metrics** (:func:`bounded_interval`, :data:`METRIC_BOUNDS`): the Student-t interval
+  when n ≥ :data:`SMALL_N` and it stays inside the metric's range; otherwise the percentile
+  bootstrap of the episode mean, which cannot leave ``[min, max]`` of the data.
+* **Per-step quantities** (wall time): pooled mean and quantiles with percentile-bootstrap CIs
+  that resample episodes, not steps (:func:`cluster_bootstrap`).
 * **Margins** (:data:`DEFAULT_MARGINS`): ±2 m for ``rmse_m`` and ±2 percentage points for
   ``lost_pct`` (the paper's pre-specified application tolerances); a mapping metric → margin
   (a positive number for a symmetric margin, or a ``(low, high)`` pair) overrides them.
@@ -62,6 +84,10 @@ from statsmodels.stats.weightstats import DescrStatsW
 
 __all__ = [
     "DEFAULT_MARGINS",
+    "FAMILIES",
+    "METRIC_BOUNDS",
+    "PRIMARY_TESTS",
+    "SMALL_N",
     "HIGHER_IS_WORSE",
     "PAIR_KEYS",
     "PAPER_METRICS",
@@ -69,13 +95,21 @@ __all__ = [
     "NonInferiorityResult",
     "TInterval",
     "TostResult",
+    "add_bounded_intervals",
     "bootstrap_interval",
+    "bounded_interval",
+    "cluster_bootstrap",
+    "cohen_dz",
     "compare",
+    "count_fully_lost",
+    "decide",
+    "decision_changes",
     "holm",
     "layout_sensitivity",
     "non_inferiority",
     "paired_differences",
     "paired_tests",
+    "pooled_zone_metrics",
     "t_interval",
     "t_interval_from_summary",
     "tie_to_zero",
@@ -374,8 +408,39 @@ def _wilcoxon(delta: np.ndarray, zero_method: str) -> tuple[float, float]:
     return float(res.statistic), float(res.pvalue)
 
 
+def cohen_dz(delta) -> float:
+    """Cohen's d_z of paired differences: mean(Δ) / sd(Δ) (``ddof=1``; NaN entries dropped).
+
+    The standardised mean of the differences themselves (not of either selector's values), so
+    the paired t statistic is ``d_z · √n``. 0 when every Δ is 0; ``±inf`` for a constant non-zero
+    Δ; NaN for fewer than two differences.
+    """
+    x = np.asarray(delta, dtype=float).ravel()
+    x = x[~np.isnan(x)]
+    if x.size < 2:
+        return math.nan
+    mean, sd = float(x.mean()), float(x.std(ddof=1))
+    if sd == 0:
+        return 0.0 if mean == 0 else math.copysign(math.inf, mean)
+    return mean / sd
+
+
+def _signed_rank_direction(delta: np.ndarray, zero_method: str) -> int:
+    """Sign of R+ − R− (sum of the ranks of |Δ| of positive minus negative Δ): the direction in
+    which the signed-rank statistic leans (Pratt: zeros ranked, then given no sign)."""
+    x = delta[delta != 0] if zero_method == "wilcox" else delta
+    if x.size == 0:
+        return 0
+    r = sps.rankdata(np.abs(x))
+    return int(np.sign(r[x > 0].sum() - r[x < 0].sum()))
+
+
 def _tests_on_differences(
-    d: pd.DataFrame, metrics: Sequence[str], confidence: float, zero_method: str
+    d: pd.DataFrame,
+    metrics: Sequence[str],
+    confidence: float,
+    zero_method: str,
+    alpha: float = 0.05,
 ) -> pd.DataFrame:
     """Per (layout, split, zone, metric) tests on a :func:`paired_differences` frame (NaNs kept)."""
     rows = []
@@ -383,10 +448,16 @@ def _tests_on_differences(
         ["layout", "split", "zone", "metric"], sort=False, observed=True
     ):
         all_delta = g["delta"].to_numpy(dtype=float)
-        delta = all_delta[~np.isnan(all_delta)]
+        keep = ~np.isnan(all_delta)
+        delta = all_delta[keep]
+        cand_nan = g["candidate"].isna().to_numpy()
+        base_nan = g["baseline"].isna().to_numpy()
         ci = t_interval(delta, confidence)
+        ci_eq = t_interval(delta, 1 - 2 * alpha)
         t_stat, p_t = _t_test(delta)
         w_stat, p_w = _wilcoxon(delta, zero_method)
+        w_dir = _signed_rank_direction(delta, zero_method)
+        mean_base = float(g["baseline"].to_numpy()[keep].mean()) if delta.size else math.nan
         rows.append(
             {
                 "layout": layout,
@@ -395,15 +466,29 @@ def _tests_on_differences(
                 "metric": metric,
                 "n": ci.n,
                 "n_nan": int(all_delta.size - delta.size),
+                "n_nan_candidate": int(np.count_nonzero(cand_nan & ~base_nan)),
+                "n_nan_baseline": int(np.count_nonzero(base_nan & ~cand_nan)),
+                "n_nan_both": int(np.count_nonzero(cand_nan & base_nan)),
                 "n_zero": int(np.count_nonzero(delta == 0)),
+                "mean_candidate": (
+                    float(g["candidate"].to_numpy()[keep].mean()) if delta.size else math.nan
+                ),
+                "mean_baseline": mean_base,
                 "mean_delta": ci.mean,
                 "sd_delta": ci.sd,
                 "ci_low": ci.low,
                 "ci_high": ci.high,
+                "ci_equiv_low": ci_eq.low,
+                "ci_equiv_high": ci_eq.high,
+                "cohen_dz": cohen_dz(delta),
+                "rel_delta_pct": (
+                    100.0 * ci.mean / mean_base if mean_base and np.isfinite(mean_base) else math.nan
+                ),
                 "t_stat": t_stat,
                 "p_t": p_t,
                 "w_stat": w_stat,
                 "p_w": p_w,
+                "w_direction": w_dir,
             }
         )
     out = pd.DataFrame(rows)
@@ -423,17 +508,27 @@ def _tests_on_differences(
         "metric",
         "n",
         "n_nan",
+        "n_nan_candidate",
+        "n_nan_baseline",
+        "n_nan_both",
         "n_zero",
+        "mean_candidate",
+        "mean_baseline",
         "mean_delta",
         "sd_delta",
         "ci_low",
         "ci_high",
+        "ci_equiv_low",
+        "ci_equiv_high",
+        "cohen_dz",
+        "rel_delta_pct",
         "t_stat",
         "p_t",
         "p_t_holm",
         "w_stat",
         "p_w",
         "p_w_holm",
+        "w_direction",
     ]
     return out[cols].reset_index(drop=True)
 
@@ -445,6 +540,7 @@ def paired_tests(
     metrics: Sequence[str] = PAPER_METRICS,
     confidence: float = 0.95,
     zero_method: str = DEFAULT_ZERO_METHOD,
+    alpha: float = 0.05,
 ) -> pd.DataFrame:
     """Paired t-test and Wilcoxon signed-rank test of Δ = candidate − baseline, Holm-adjusted.
 
@@ -460,18 +556,26 @@ def paired_tests(
         Level of the t-interval of mean Δ.
     zero_method : {"pratt", "wilcox", "zsplit"}
         Wilcoxon zero handling (default ``"pratt"``, see the module docstring).
+    alpha : float
+        Level whose ``1 − 2α`` interval is given beside the ``confidence`` one.
 
     Returns
     -------
     pandas.DataFrame
         One row per (layout, split, zone, metric): ``candidate, baseline, layout, split, zone,
         metric, n`` (pairs used), ``n_nan`` (matched pairs dropped because a value is NaN),
-        ``n_zero`` (pairs with Δ = 0), ``mean_delta, sd_delta, ci_low, ci_high`` (t-CI of mean
-        Δ), ``t_stat, p_t, p_t_holm, w_stat, p_w, p_w_holm``. Holm families are all zones ×
-        metrics of one (layout, split), one family for the t-tests and one for the Wilcoxon tests.
+        ``n_nan_candidate`` / ``n_nan_baseline`` / ``n_nan_both`` (which side was NaN: e.g. no
+        non-lost step ⇒ no RMSE), ``n_zero`` (pairs with Δ = 0), ``mean_candidate,
+        mean_baseline`` (over the pairs used), ``mean_delta, sd_delta, ci_low, ci_high`` (t-CI of
+        mean Δ at ``confidence``), ``ci_equiv_low, ci_equiv_high`` (its ``1 − 2α`` t-CI, 90 % for
+        α = 0.05: the interval that decides TOST and non-inferiority), ``cohen_dz``
+        (:func:`cohen_dz`), ``rel_delta_pct`` (100 · mean Δ / mean baseline), ``t_stat, p_t,
+        p_t_holm, w_stat, p_w, p_w_holm``. Holm families are all zones × metrics of one (layout,
+        split), one family for the t-tests and one for the Wilcoxon tests (:func:`decide` offers
+        other families).
     """
     d = paired_differences(ep_metrics, candidate, baseline, metrics, dropna=False)
-    out = _tests_on_differences(d, metrics, confidence, zero_method)
+    out = _tests_on_differences(d, metrics, confidence, zero_method, alpha)
     out.insert(0, "baseline", baseline)
     out.insert(0, "candidate", candidate)
     return out
@@ -704,7 +808,7 @@ def compare(
     tables = []
     for baseline in baselines:
         d = paired_differences(ep_metrics, candidate, baseline, metrics, dropna=False)
-        t = _tests_on_differences(d, metrics, confidence, zero_method)
+        t = _tests_on_differences(d, metrics, confidence, zero_method, alpha)
         for c in _TOST_COLS + _NI_COLS:
             t[c] = (
                 pd.Series(pd.NA, index=t.index, dtype="boolean")
@@ -848,3 +952,461 @@ def layout_sensitivity(
         ]
     ]
     return LayoutSensitivity(per.reset_index(drop=True), summary)
+
+
+# --------------------------------------------------------------------------------------------
+# Decisions: primary test, multiplicity families, sensitivity analyses
+# --------------------------------------------------------------------------------------------
+
+PRIMARY_TESTS: tuple[str, ...] = ("t", "wilcoxon")
+"""Tests that can decide the difference hypotheses (:func:`decide`); the other one is reported as
+a sensitivity analysis."""
+FAMILIES: tuple[str, ...] = ("baseline", "all")
+"""Multiplicity families of :func:`decide`: ``"baseline"`` (one Holm family per candidate ×
+baseline × layout × split: its zones × metrics; TOST and non-inferiority unadjusted) or
+``"all"`` (one Holm family per candidate × layout × split: every difference, TOST and
+non-inferiority test of that layout together)."""
+_TEST_P = {"t": "p_t", "wilcoxon": "p_w"}
+TEST_LABEL = {"t": "paired t-test", "wilcoxon": "Wilcoxon signed-rank test"}
+"""Name of each primary-test option in a sentence."""
+
+
+def _check_choice(value: str, choices: Sequence[str], what: str) -> str:
+    if value not in choices:
+        raise ValueError(f"{what} must be one of {', '.join(choices)}; got {value!r}")
+    return value
+
+
+def other_test(primary: str) -> str:
+    """The sensitivity test of a primary test (``"t"`` ↔ ``"wilcoxon"``)."""
+    return "wilcoxon" if _check_choice(primary, PRIMARY_TESTS, "the primary test") == "t" else "t"
+
+
+def other_family(family: str) -> str:
+    """The alternative multiplicity family (``"baseline"`` ↔ ``"all"``)."""
+    return "all" if _check_choice(family, FAMILIES, "the family") == "baseline" else "baseline"
+
+
+def _family_keys(family: str) -> list[str]:
+    return ["candidate", "baseline", *COMPARISON_KEYS] if family == "baseline" else [
+        "candidate", *COMPARISON_KEYS]
+
+
+def _adjust(table: pd.DataFrame, p_diff: str, family: str) -> tuple[np.ndarray, ...]:
+    """Holm-adjusted p of the difference tests (column ``p_diff``), TOST and non-inferiority
+    tests of ``table`` under ``family``, and each difference test's family size."""
+    n = len(table)
+    adj_d, adj_e, adj_n = np.full(n, np.nan), np.full(n, np.nan), np.full(n, np.nan)
+    size = np.zeros(n, dtype=np.int64)
+    p_d = table[p_diff].to_numpy(dtype=float)
+    p_e = table["p_tost"].to_numpy(dtype=float) if "p_tost" in table else np.full(n, np.nan)
+    p_n = table["p_ni"].to_numpy(dtype=float) if "p_ni" in table else np.full(n, np.nan)
+    if family == "baseline":
+        adj_e, adj_n = p_e.copy(), p_n.copy()  # intersection–union: no adjustment
+    keys = _family_keys(family)
+    for _, idx in table.reset_index(drop=True).groupby(keys, sort=False, observed=True).groups.items():
+        idx = np.asarray(idx)
+        if family == "baseline":
+            adj_d[idx] = holm(p_d[idx])
+            size[idx] = int(np.count_nonzero(~np.isnan(p_d[idx])))
+        else:
+            joint = holm(np.concatenate([p_d[idx], p_e[idx], p_n[idx]]))
+            k = idx.size
+            adj_d[idx], adj_e[idx], adj_n[idx] = joint[:k], joint[k:2 * k], joint[2 * k:]
+            size[idx] = int(np.count_nonzero(~np.isnan(np.concatenate([p_d[idx], p_e[idx],
+                                                                        p_n[idx]]))))
+    return adj_d, adj_e, adj_n, size
+
+
+def _below(p: np.ndarray, alpha: float) -> pd.Series:
+    """``p < alpha`` as a nullable boolean (NA where p is NaN)."""
+    out = pd.Series(p < alpha, dtype="boolean")
+    out[np.isnan(p)] = pd.NA
+    return out
+
+
+def decide(table: pd.DataFrame, primary: str = "t", family: str = "baseline",
+           alpha: float = 0.05) -> pd.DataFrame:
+    """The decisions of a :func:`compare` table under a primary test and a multiplicity family.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        :func:`compare`'s output (``p_t``, ``p_w``, ``p_tost``, ``p_ni``, ``mean_delta``,
+        ``w_direction`` and the keys).
+    primary : {"t", "wilcoxon"}
+        The test that decides the difference hypotheses; the other is the sensitivity analysis,
+        adjusted over the same families.
+    family : {"baseline", "all"}
+        ``"baseline"``: Holm over the zones × metrics of one candidate × baseline × layout ×
+        split (the paper's 12 tests per baseline), TOST and non-inferiority not adjusted
+        (intersection–union argument, see the module docstring). ``"all"``: one Holm family per
+        candidate × layout × split holding every difference, TOST and non-inferiority test of
+        that layout (for the sensitivity test, the same family with its own difference p).
+    alpha : float
+        Familywise level.
+
+    Returns
+    -------
+    pandas.DataFrame
+        A copy of ``table`` with ``primary_test, family, family_size`` (hypotheses with a p in
+        the row's family), ``p_primary, p_primary_adj, significant`` (nullable boolean; NA
+        where the test is undefined), ``direction`` (+1 / −1 where significant, else 0: the sign
+        of mean Δ for the t-test, of R+ − R− for Wilcoxon), ``p_sensitivity,
+        p_sensitivity_adj, significant_sensitivity, direction_sensitivity, tests_disagree``
+        (the two tests reach different decisions), ``p_tost_adj, equivalent, p_ni_adj,
+        non_inferior`` (decided on the adjusted p).
+    """
+    _check_choice(primary, PRIMARY_TESTS, "the primary test")
+    _check_choice(family, FAMILIES, "the family")
+    out = table.copy().reset_index(drop=True)
+    sens = other_test(primary)
+    adj_d, adj_e, adj_n, size = _adjust(out, _TEST_P[primary], family)
+    adj_s, _, _, _ = _adjust(out, _TEST_P[sens], family)
+    out["primary_test"] = primary
+    out["family"] = family
+    out["family_size"] = size
+    sign_t = np.sign(out["mean_delta"].to_numpy(dtype=float))
+    sign_w = out["w_direction"].to_numpy(dtype=float) if "w_direction" in out else sign_t
+    signs = {"t": np.nan_to_num(sign_t), "wilcoxon": np.nan_to_num(sign_w)}
+    for prefix, test, adj in (("", primary, adj_d), ("_sensitivity", sens, adj_s)):
+        name = "primary" if prefix == "" else "sensitivity"
+        out[f"p_{name}"] = out[_TEST_P[test]].to_numpy(dtype=float)
+        out[f"p_{name}_adj"] = adj
+        sig = _below(adj, alpha)
+        out[f"significant{prefix}"] = sig
+        out[f"direction{prefix}"] = np.where(sig.fillna(False).to_numpy(dtype=bool),
+                                             signs[test], 0).astype(int)
+    a, b = out["significant"], out["significant_sensitivity"]
+    out["tests_disagree"] = ((a.fillna(False) != b.fillna(False))
+                             | (out["direction"] != out["direction_sensitivity"])).astype(bool)
+    out["p_tost_adj"] = adj_e
+    out["p_ni_adj"] = adj_n
+    if "p_tost" in out:
+        out["equivalent"] = _below(adj_e, alpha)
+    if "p_ni" in out:
+        out["non_inferior"] = _below(adj_n, alpha)
+    return out
+
+
+DECISION_KEYS: tuple[str, ...] = ("candidate", "baseline", "layout", "split", "zone", "metric")
+
+
+def _decision_long(d: pd.DataFrame) -> pd.DataFrame:
+    """One row per hypothesis: ``kind`` (difference / equivalence / non-inferiority), the decision
+    as a word and its adjusted p."""
+    keys = list(DECISION_KEYS)
+    parts = []
+    diff = d[keys].copy()
+    diff["kind"] = "difference"
+    diff["decision"] = np.select(
+        [d["significant"].isna().to_numpy(), d["direction"].to_numpy() > 0,
+         d["direction"].to_numpy() < 0], ["untestable", "higher", "lower"], "no difference")
+    diff["p_adj"] = d["p_primary_adj"].to_numpy()
+    parts.append(diff)
+    for kind, col, pcol, word in (("equivalence", "equivalent", "p_tost_adj", "equivalent"),
+                                  ("non-inferiority", "non_inferior", "p_ni_adj", "non-inferior")):
+        if col not in d:
+            continue
+        has = d[pcol].notna().to_numpy()
+        if not has.any():
+            continue
+        part = d.loc[has, keys].copy()
+        part["kind"] = kind
+        part["decision"] = np.where(d.loc[has, col].fillna(False).to_numpy(dtype=bool), word,
+                                    "not shown")
+        part["p_adj"] = d.loc[has, pcol].to_numpy()
+        parts.append(part)
+    return pd.concat(parts, ignore_index=True)
+
+
+def decision_changes(headline: pd.DataFrame, alternative: pd.DataFrame) -> pd.DataFrame:
+    """Every decision that differs between two :func:`decide` tables of the same comparisons.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns :data:`DECISION_KEYS`, ``kind`` (difference / equivalence / non-inferiority),
+        ``headline, alternative`` (the decision in words: higher / lower / no difference /
+        untestable; equivalent / non-inferior / not shown), ``p_adj_headline,
+        p_adj_alternative``; only rows whose decision differs.
+    """
+    keys = [*DECISION_KEYS, "kind"]
+    a, b = _decision_long(headline), _decision_long(alternative)
+    m = a.merge(b, on=keys, how="outer", suffixes=("_headline", "_alternative"))
+    m["decision_headline"] = m["decision_headline"].fillna("not tested")
+    m["decision_alternative"] = m["decision_alternative"].fillna("not tested")
+    m = m[m["decision_headline"] != m["decision_alternative"]]
+    return m.rename(columns={"decision_headline": "headline",
+                             "decision_alternative": "alternative"})[
+        [*keys, "headline", "alternative", "p_adj_headline", "p_adj_alternative"]
+    ].reset_index(drop=True)
+
+
+def count_fully_lost(ep_metrics: pd.DataFrame, d_lost_m: float) -> pd.DataFrame:
+    """Episode × zone metrics with the fully lost zone visits counted instead of dropped.
+
+    A zone visit with no non-lost step has no non-lost RMSE and no non-lost run (NaN, so the
+    pair drops out of RMSE and duration tests — which favours the selector that loses the
+    track). Here its ``rmse_m`` is ``d_lost_m`` (every error is at least the lost threshold) and
+    its ``duration_s`` is 0 s. Only rows with ``n_lost == n_steps`` are filled when those columns
+    are present; otherwise every NaN is.
+
+    Returns
+    -------
+    pandas.DataFrame
+        A copy with ``rmse_m`` and ``duration_s`` filled.
+    """
+    out = ep_metrics.copy()
+    if {"n_lost", "n_steps"} <= set(out.columns):
+        full = (out["n_lost"] == out["n_steps"]).to_numpy()
+    else:
+        full = np.ones(len(out), dtype=bool)
+    for col, value in (("rmse_m", float(d_lost_m)), ("duration_s", 0.0)):
+        if col in out:
+            fill = full & out[col].isna().to_numpy()
+            out[col] = np.where(fill, value, out[col].to_numpy(dtype=float))
+    return out
+
+
+# --------------------------------------------------------------------------------------------
+# Intervals that respect a metric's bounds
+# --------------------------------------------------------------------------------------------
+
+SMALL_N = 30
+"""Fewer episodes than this and an interval of a bounded metric is a bootstrap one (and the
+report warns)."""
+METRIC_BOUNDS: dict[str, tuple[float, float]] = {
+    "rmse_m": (0.0, math.inf),
+    "lost_pct": (0.0, 100.0),
+    "lost_pct_after_bootstrap": (0.0, 100.0),
+    "duration_s": (0.0, math.inf),
+    "interruptions": (0.0, math.inf),
+    "rmse_dlost_m": (0.0, math.inf),
+    "duration_dlost_s": (0.0, math.inf),
+    "unobservable_pct": (0.0, 100.0),
+}
+"""The range each per-episode metric lives in."""
+CI_T, CI_BOOT, CI_NONE = "t", "percentile bootstrap", "none"
+
+
+def bounded_interval(
+    x,
+    bounds: tuple[float, float],
+    rng: np.random.Generator,
+    confidence: float = 0.95,
+    min_n: int = SMALL_N,
+    n_resamples: int = 9999,
+) -> tuple[TInterval, str]:
+    """Interval of the mean of a bounded per-episode quantity.
+
+    The Student-t interval when ``n ≥ min_n`` and it lies within ``bounds``; otherwise the
+    percentile bootstrap of the mean (:func:`bootstrap_interval`, ``method="percentile"``),
+    whose bounds are means of resamples, hence inside ``[min x, max x] ⊂ bounds`` (clipped to
+    it against rounding).
+
+    Returns
+    -------
+    (TInterval, str)
+        The interval and its method: ``"t"``, ``"percentile bootstrap"`` or ``"none"`` (fewer
+        than two values).
+    """
+    lo_b, hi_b = bounds
+    t = t_interval(x, confidence)
+    if t.n < 2:
+        return t, CI_NONE
+    if t.n >= min_n and lo_b <= t.low and t.high <= hi_b:
+        return t, CI_T
+    b = bootstrap_interval(x, rng, confidence, n_resamples, method="percentile")
+    v = np.asarray(x, dtype=float)
+    lo, hi = np.nanmin(v), np.nanmax(v)  # a resample mean can pass them by rounding only
+    return b._replace(low=float(np.clip(b.low, lo, hi)), high=float(np.clip(b.high, lo, hi))), CI_BOOT
+
+
+def add_bounded_intervals(
+    summary: pd.DataFrame,
+    ep_metrics: pd.DataFrame,
+    by: Sequence[str],
+    rng: np.random.Generator,
+    confidence: float = 0.95,
+    min_n: int = SMALL_N,
+    n_resamples: int = 9999,
+    value_col: str | None = None,
+) -> pd.DataFrame:
+    """The interval to show beside a summary's Student-t one (:func:`bounded_interval`'s rule).
+
+    Parameters
+    ----------
+    summary : pandas.DataFrame
+        Rows of ``*by, metric, n, mean, ci_low, ci_high`` (``metrics.summarise``), or, with
+        ``value_col``, rows of ``*by`` and ``n, mean, ci_low, ci_high`` of that one column.
+    ep_metrics : pandas.DataFrame
+        The per-episode values the summary was computed from (``by`` and metric columns).
+    by : sequence of str
+        Group keys of ``summary``.
+    rng : numpy.random.Generator
+        Bootstrap source (consumed in row order, only by rows that need it).
+    value_col : str, optional
+        Summarise this one column (its bounds: :data:`METRIC_BOUNDS`) instead of a ``metric``
+        column naming each row's metric.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``summary`` plus ``shown_ci_low, shown_ci_high, ci_method``: equal to the t bounds where
+        the method is ``"t"``.
+    """
+    by = list(by)
+    out = summary.copy().reset_index(drop=True)
+    low, high = out["ci_low"].to_numpy(dtype=float).copy(), out["ci_high"].to_numpy(dtype=float).copy()
+    method = np.full(len(out), CI_T, dtype=object)
+    groups = ep_metrics.groupby(by, sort=False, observed=True) if len(out) else None
+    for i, r in enumerate(out.itertuples(index=False)):
+        metric = value_col or r.metric
+        bounds = METRIC_BOUNDS.get(metric, (-math.inf, math.inf))
+        n = int(r.n)
+        if n < 2:
+            method[i] = CI_NONE
+            continue
+        if n >= min_n and bounds[0] <= low[i] and high[i] <= bounds[1]:
+            continue
+        key = tuple(getattr(r, k) for k in by)
+        x = groups.get_group(key)[metric].to_numpy(dtype=float)
+        ci, method[i] = bounded_interval(x, bounds, rng, confidence, min_n, n_resamples)
+        low[i], high[i] = ci.low, ci.high
+    out["shown_ci_low"], out["shown_ci_high"], out["ci_method"] = low, high, method
+    return out
+
+
+# --------------------------------------------------------------------------------------------
+# Pooled view and clustered quantiles
+# --------------------------------------------------------------------------------------------
+
+
+def pooled_zone_metrics(ep_metrics: pd.DataFrame, by: Sequence[str] = ("layout", "selector", "zone")
+                        ) -> pd.DataFrame:
+    """The step-pooled counterparts of the per-episode means.
+
+    The report's metrics are means over episodes of per-episode values (each episode counts
+    once, whatever its length). Pooled over steps instead: RMSE ``sqrt(Σ err² / Σ non-lost
+    steps)`` over every non-lost step of the group, lost ``100 · Σ lost / Σ steps``, duration
+    ``Σ non-lost steps · dt / Σ runs`` and interruptions ``Σ interruptions / episodes`` (the same
+    as their mean). Computed from :func:`marinabench.metrics.episode_zone_metrics`'s counts
+    (``rmse_m² · (n_steps − n_lost)`` is an episode's sum of squared non-lost errors).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``*by, metric, n_episodes, n_steps, pooled, episode_mean``.
+    """
+    by = list(by)
+    need = [*by, "n_steps", "n_lost", "n_runs", "dt_s", "rmse_m", "lost_pct", "duration_s",
+            "interruptions"]
+    missing = [c for c in need if c not in ep_metrics.columns]
+    if missing:
+        raise KeyError(f"ep_metrics lacks columns {missing}")
+    e = ep_metrics[need].copy()
+    n_ok = (e["n_steps"] - e["n_lost"]).to_numpy(dtype=float)
+    rmse = e["rmse_m"].to_numpy(dtype=float)
+    e["_sq"] = np.where(n_ok > 0, np.nan_to_num(rmse) ** 2 * n_ok, 0.0)
+    e["_ok"] = n_ok
+    e["_ok_s"] = n_ok * e["dt_s"].to_numpy(dtype=float)
+    g = e.groupby(by, sort=True, observed=True)
+    s = g.agg(n_episodes=("n_steps", "size"), n_steps=("n_steps", "sum"), n_lost=("n_lost", "sum"),
+              n_runs=("n_runs", "sum"), sq=("_sq", "sum"), ok=("_ok", "sum"), ok_s=("_ok_s", "sum"),
+              interruptions=("interruptions", "sum"), m_rmse=("rmse_m", "mean"),
+              m_lost=("lost_pct", "mean"), m_dur=("duration_s", "mean"),
+              m_int=("interruptions", "mean")).reset_index()
+    with np.errstate(invalid="ignore", divide="ignore"):
+        pooled = {
+            "rmse_m": np.where(s["ok"] > 0, np.sqrt(s["sq"] / s["ok"]), np.nan),
+            "lost_pct": 100.0 * s["n_lost"] / s["n_steps"],
+            "duration_s": np.where(s["n_runs"] > 0, s["ok_s"] / s["n_runs"], np.nan),
+            "interruptions": s["interruptions"] / s["n_episodes"],
+        }
+    means = {"rmse_m": "m_rmse", "lost_pct": "m_lost", "duration_s": "m_dur",
+             "interruptions": "m_int"}
+    rows = [s[by].assign(metric=m, n_episodes=s["n_episodes"], n_steps=s["n_steps"],
+                         pooled=np.asarray(pooled[m], dtype=float), episode_mean=s[means[m]])
+            for m in PAPER_METRICS]
+    out = pd.concat(rows, ignore_index=True)
+    rank = {m: i for i, m in enumerate(PAPER_METRICS)}
+    return out.assign(_m=out["metric"].map(rank)).sort_values([*by, "_m"], kind="stable").drop(
+        columns="_m").reset_index(drop=True)
+
+
+def _weighted_quantiles(sorted_values: np.ndarray, cum_weights: np.ndarray, qs) -> np.ndarray:
+    """Inverted-CDF quantiles: the smallest value whose cumulative weight reaches q · total."""
+    total = cum_weights[-1]
+    idx = np.searchsorted(cum_weights, np.asarray(qs, dtype=float) * total, side="left")
+    return sorted_values[np.minimum(idx, sorted_values.size - 1)]
+
+
+def cluster_bootstrap(
+    values,
+    clusters,
+    rng: np.random.Generator,
+    quantiles: Sequence[float] = (0.5, 0.95),
+    confidence: float = 0.95,
+    n_resamples: int = 1999,
+) -> dict[str, float]:
+    """Mean and quantiles of pooled values with percentile-bootstrap CIs that resample clusters.
+
+    For per-step measurements (wall time per decision step) the independent unit is the
+    episode, not the step: each resample draws episodes with replacement and pools all their
+    steps. Quantiles use the inverted-CDF definition (``numpy.quantile(method="inverted_cdf")``)
+    on the pooled (resampled) steps.
+
+    Parameters
+    ----------
+    values : array_like, shape ``(n,)``
+        Per-step values (NaN entries dropped).
+    clusters : array_like, shape ``(n,)``
+        Cluster (episode) label of each value.
+    rng : numpy.random.Generator
+        Resampling source: ``rng.integers(0, E, (n_resamples, E))`` draws the episodes.
+    quantiles : sequence of float
+        Quantiles reported (as ``q50``, ``q95``, … keys: ``q{round(100 q)}``).
+
+    Returns
+    -------
+    dict
+        ``n, n_clusters, mean, mean_low, mean_high`` and for each quantile ``qXX, qXX_low,
+        qXX_high``; ``top1_share``: the share of the total held by the largest 1 % of values
+        (point estimate). NaN entries when there are no values.
+    """
+    v = np.asarray(values, dtype=float).ravel()
+    c = np.asarray(clusters).ravel()
+    ok = ~np.isnan(v)
+    v, c = v[ok], c[ok]
+    names = [f"q{round(100 * q)}" for q in quantiles]
+    out: dict[str, float] = {"n": float(v.size)}
+    if v.size == 0:
+        out.update({"n_clusters": 0.0, "mean": math.nan, "mean_low": math.nan,
+                    "mean_high": math.nan, "top1_share": math.nan})
+        for nm in names:
+            out.update({nm: math.nan, f"{nm}_low": math.nan, f"{nm}_high": math.nan})
+        return out
+    codes, uniq = pd.factorize(c)
+    n_cl = len(uniq)
+    order = np.argsort(v, kind="stable")
+    vs, cs = v[order], codes[order]
+    sums = np.bincount(codes, weights=v, minlength=n_cl)
+    counts = np.bincount(codes, minlength=n_cl).astype(float)
+    out["n_clusters"] = float(n_cl)
+    out["mean"] = float(v.mean())
+    point = _weighted_quantiles(vs, np.arange(1, vs.size + 1, dtype=float), quantiles)
+    k = max(1, math.ceil(0.01 * v.size))
+    out["top1_share"] = float(vs[-k:].sum() / v.sum()) if v.sum() > 0 else math.nan
+    means = np.empty(n_resamples)
+    qs = np.empty((n_resamples, len(quantiles)))
+    for r in range(n_resamples):
+        w = np.bincount(rng.integers(0, n_cl, n_cl), minlength=n_cl).astype(float)
+        means[r] = (w @ sums) / (w @ counts)
+        qs[r] = _weighted_quantiles(vs, np.cumsum(w[cs]), quantiles)
+    a = (1 - confidence) / 2
+    out["mean_low"], out["mean_high"] = (float(x) for x in np.quantile(means, [a, 1 - a]))
+    for j, nm in enumerate(names):
+        out[nm] = float(point[j])
+        out[f"{nm}_low"], out[f"{nm}_high"] = (float(x) for x in np.quantile(qs[:, j], [a, 1 - a]))
+    return out
