@@ -278,6 +278,106 @@ def plot_layout_sensitivity(per_layout, summary, out_path, selectors, margin_m: 
     return save_figure(fig, out_path)
 
 
+DELTA_LABELS = {
+    "rmse_m": "Δ non-lost RMSE (m)",
+    "lost_pct": "Δ lost track (pp)",
+    "duration_s": "Δ non-lost duration (s)",
+    "interruptions": "Δ interruptions / episode",
+}
+"""Forest-plot panels: metric → x-axis label of its paired difference."""
+
+
+def plot_forest(rows, out_path, baselines, zones=None, margins=None, candidate: str = "candidate",
+                level_inner: float = 0.90) -> Path:
+    """Forest plot of paired differences Δ = candidate − baseline: one panel per metric, one row
+    per zone × baseline; marker at the mean Δ, thick bar its ``level_inner`` CI (``ci_equiv_*``),
+    thin line with caps its 95 % CI (``ci_*``); the ±margin band shaded where a metric has a
+    margin; filled marker where the row's ``significant`` is True (the primary test's decision).
+
+    ``rows``: :func:`marinabench.stats.decide` rows of one layout (columns ``baseline, zone,
+    metric, mean_delta, ci_low, ci_high, ci_equiv_low, ci_equiv_high, significant``);
+    ``margins``: metric → ``(low, high)``.
+    """
+    plt = _pyplot()
+    import matplotlib as mpl
+    import pandas as pd
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    margins = dict(margins or {})
+    zones = sorted(rows["zone"].unique()) if zones is None else list(zones)
+    baselines = [b for b in baselines if b in set(rows["baseline"])]
+    styles = selector_styles(baselines)
+    nb = len(baselines)
+    gap = 0.9
+    ypos = {}
+    for i, z in enumerate(zones):  # Zone 1 at the top
+        for j, b in enumerate(baselines):
+            ypos[(z, b)] = -(i * (nb + gap) + j)
+    centres = [np.mean([ypos[(z, b)] for b in baselines]) for z in zones]
+    metrics = [m for m in DELTA_LABELS if m in set(rows["metric"])]
+    ncols = 2 if len(metrics) > 1 else 1
+    nrows = int(np.ceil(len(metrics) / ncols))
+    panel_h = 0.24 * len(ypos) + 0.3
+    height = 1.3 + nrows * (panel_h + 0.75)
+    with mpl.rc_context(_report_rc()):
+        fig, axes = plt.subplots(nrows, ncols, figsize=(REPORT_FIGSIZE_IN[0], height), sharey=True,
+                                 squeeze=False)
+        for ax, metric in zip(axes.flat, metrics):
+            d = rows[rows["metric"] == metric]
+            if metric in margins:
+                lo_m, hi_m = margins[metric]
+                ax.axvspan(lo_m, hi_m, color="#fdd49e", alpha=0.45, lw=0, zorder=0)
+                for v in (lo_m, hi_m):
+                    ax.axvline(v, color="#d94801", lw=0.9, ls="--", zorder=1)
+            ax.axvline(0.0, color="0.35", lw=0.9, zorder=1)
+            for k in range(1, len(zones)):  # between the zone groups
+                ax.axhline(ypos[(zones[k - 1], baselines[-1])] - (1 + gap) / 2, color="0.8", lw=0.8,
+                           zorder=0)
+            for r in d.itertuples():
+                key = (r.zone, r.baseline)
+                if key not in ypos or not np.isfinite(r.mean_delta):
+                    continue
+                y = ypos[key]
+                colour, marker = styles[r.baseline]
+                if np.isfinite(r.ci_low) and np.isfinite(r.ci_high):
+                    ax.errorbar([r.mean_delta], [y], xerr=[[r.mean_delta - r.ci_low], [r.ci_high - r.mean_delta]],
+                                fmt="none", ecolor=colour, elinewidth=1.0, capsize=2.5, zorder=2)
+                if np.isfinite(r.ci_equiv_low) and np.isfinite(r.ci_equiv_high):
+                    ax.plot([r.ci_equiv_low, r.ci_equiv_high], [y, y], color=colour, lw=4.0,
+                            solid_capstyle="butt", alpha=0.85, zorder=3)
+                sig = r.significant is not pd.NA and bool(r.significant)
+                ax.plot([r.mean_delta], [y], marker, ms=6.5, mec="k" if sig else colour,
+                        mew=0.7 if sig else 1.4, mfc=colour if sig else "white", zorder=4)
+            ax.set_xlabel(DELTA_LABELS[metric])
+            ax.grid(axis="x", lw=0.5, alpha=0.4)
+            ax.tick_params(axis="y", length=0)
+            ax.margins(x=0.08)
+        for ax in axes.flat[len(metrics):]:
+            ax.set_visible(False)
+        for ax in axes[:, 0]:
+            ax.set_yticks(centres, [f"Zone {z}" for z in zones])
+        lo_y = min(ypos.values()) - 0.8 if ypos else -1
+        axes.flat[0].set_ylim(lo_y, 0.8)
+        handles = [Line2D([], [], ls="none", marker=styles[b][1], color=styles[b][0], mec="k", mew=0.7,
+                          ms=6.5, label=f"vs {selector_label(b)}") for b in baselines]
+        keys = [Line2D([], [], color="0.3", lw=4.0, label=f"{100 * level_inner:g} % CI"),
+                Line2D([], [], color="0.3", lw=1.0, marker="|", ms=6, label="95 % CI"),
+                Line2D([], [], ls="none", marker="o", mfc="0.3", mec="k", label="declared"),
+                Line2D([], [], ls="none", marker="o", mfc="white", mec="k", label="not declared"),
+                Patch(facecolor="#fdd49e", edgecolor="#d94801", ls="--", label="±margin")]
+        fig.suptitle(f"Paired differences: {candidate} − baseline", y=1 - 0.08 / height, va="top",
+                     fontsize=REPORT_FONT_PT)
+        fig.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, 1 - 0.38 / height),
+                   ncol=min(len(handles), 4), frameon=False, handletextpad=0.3, columnspacing=1.0)
+        fig.legend(handles=keys, loc="lower center", bbox_to_anchor=(0.5, 0.0), ncol=5,
+                   frameon=False, handletextpad=0.4, columnspacing=0.9,
+                   fontsize=REPORT_FONT_PT - 3)
+        fig.subplots_adjust(left=0.13, right=0.98, top=1 - 0.75 / height, bottom=0.95 / height,
+                            hspace=0.62 / panel_h, wspace=0.08)
+    return save_figure(fig, out_path)
+
+
 def _si(x: float) -> str:
     """FLOP count with an SI prefix: 1.4e6 → '1.40 M'."""
     for scale, prefix in ((1e9, "G"), (1e6, "M"), (1e3, "k")):
@@ -289,7 +389,8 @@ def _si(x: float) -> str:
 def plot_flops(table, out_path) -> Path:
     """Stacked bars of FLOPs per decision step per method — selection, feature computation
     (policies) and PF tracking — labelled with the total; beside them, the measured selection wall
-    time per decision step when the table has it (``select_time_us``).
+    time per decision step when the table has it: median bars (``median_us``, with
+    ``median_us_low`` / ``median_us_high`` as error bars) and the 95th percentile (``p95_us``, ◆).
 
     ``table``: :func:`marinabench.flops.flops_table`, rows in display order.
     """
@@ -303,7 +404,7 @@ def plot_flops(table, out_path) -> Path:
     feat = table["feature_flops"].to_numpy(dtype=float)
     trk = table["tracking_flops"].to_numpy(dtype=float)
     total = sel + feat + trk
-    has_time = "select_time_us" in table.columns and np.isfinite(table["select_time_us"]).any()
+    has_time = "median_us" in table.columns and np.isfinite(table["median_us"]).any()
     log = total.max() / max(total.min(), 1.0) > 50.0
     y = np.arange(len(names))[::-1]
     with mpl.rc_context(_report_rc()):
@@ -339,13 +440,22 @@ def plot_flops(table, out_path) -> Path:
                    frameon=False, handlelength=1.4, columnspacing=1.2)
         ax.grid(axis="x", lw=0.5, alpha=0.4)
         if has_time:
-            t_us = table["select_time_us"].to_numpy(dtype=float)
-            half = table["select_time_us_ci"].to_numpy(dtype=float) if "select_time_us_ci" in table else None
-            ax_t.barh(y, t_us, xerr=half, color="#bdbdbd", edgecolor="k", lw=0.5, height=0.62,
+            t_us = table["median_us"].to_numpy(dtype=float)
+            err = None
+            if {"median_us_low", "median_us_high"} <= set(table.columns):
+                lo = table["median_us_low"].to_numpy(dtype=float)
+                hi = table["median_us_high"].to_numpy(dtype=float)
+                err = np.vstack([np.nan_to_num(t_us - lo), np.nan_to_num(hi - t_us)])
+            ax_t.barh(y, t_us, xerr=err, color="#bdbdbd", edgecolor="k", lw=0.5, height=0.62,
                       capsize=2)
+            right = np.nanmax(t_us)
+            if "p95_us" in table.columns:
+                p95 = table["p95_us"].to_numpy(dtype=float)
+                ax_t.plot(p95, y, "D", color="#636363", mec="k", mew=0.5, ms=5, zorder=3)
+                right = max(right, np.nanmax(p95))
             ax_t.set_xscale("log")
-            ax_t.set_xlabel("selection time (µs)")
-            ax_t.set_xlim(left=max(np.nanmin(t_us) / 3, 1e-2), right=np.nanmax(t_us) * 4)
+            ax_t.set_xlabel("selection time (µs)\nmedian; ◆ 95th pct.")
+            ax_t.set_xlim(left=max(np.nanmin(t_us) / 3, 1e-2), right=right * 4)
             ax_t.xaxis.set_major_locator(LogLocator(base=10.0, numticks=6))
             ax_t.grid(axis="x", lw=0.5, alpha=0.4)
             ax_t.tick_params(axis="y", left=False)

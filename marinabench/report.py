@@ -95,11 +95,7 @@ def _ci(mean, lo, hi, digits: int = 1, signed: bool = False, nonneg: bool = Fals
     return f"{f(mean, digits)} [{f(lo, digits)}, {f(hi, digits)}]"
 
 
-CLIP_NOTE = ("Interval bounds of quantities that cannot be negative (RMSE, lost and uncovered "
-             "shares, durations, interruptions) are shown clipped at 0; the CSVs keep the raw "
-             "Student-t bounds.")
-"""Footnote under tables whose displayed intervals were clipped."""
-MIN_EPISODES = 30
+MIN_EPISODES = stats.SMALL_N
 """Fewer episodes per selector than this and report.md opens with a warning."""
 SMOKE_TEST_SHARE = 0.1
 """A policy trained for less than this share of the paper preset's steps is called a smoke test."""
@@ -452,6 +448,8 @@ def build_report(
     alpha: float = 0.05,
     example_route: int | None = None,
     allow_incomplete: bool = False,
+    primary_test: str = "t",
+    family: str = "baseline",
 ) -> Path:
     """Build the report of one comparison folder.
 
@@ -482,6 +480,13 @@ def build_report(
     allow_incomplete : bool
         Build the report from the good chunks when some are missing or damaged (said at the top
         of report.md and in its manifest) instead of refusing.
+    primary_test : {"t", "wilcoxon"}
+        The test that decides the paired differences (:func:`marinabench.stats.decide`); the
+        other is reported as a sensitivity analysis and every disagreement is marked.
+    family : {"baseline", "all"}
+        Holm family: the zones × metrics of each baseline (default, the paper's), or every test
+        of the layout's comparisons (differences, TOST and non-inferiority) in one family. The
+        report lists the decisions that change under the other choice.
 
     Returns
     -------
@@ -492,12 +497,16 @@ def build_report(
     ------
     ConfigError
         No step logs in ``compare_dir``; a chunk of the manifest missing or damaged (unless
-        ``allow_incomplete``); an unknown candidate/baseline; several layouts without
-        ``nominal``; an output folder that overlaps the comparison.
+        ``allow_incomplete``); an unknown candidate/baseline, primary test or family; several
+        layouts without ``nominal``; an output folder that overlaps the comparison.
     FileExistsError
         ``out_dir`` already holds files and ``overwrite`` is False.
     """
     compare_dir = Path(compare_dir)
+    for value, choices, what in ((primary_test, stats.PRIMARY_TESTS, "primary test"),
+                                 (family, stats.FAMILIES, "family")):
+        if value not in choices:
+            raise ConfigError(compare_dir, "", f"unknown {what} {value!r} (one of {', '.join(choices)})")
     comp = load_comparison(compare_dir, nominal, allow_incomplete)  # ConfigError without logs
     out_dir = Path(out_dir) if out_dir is not None else compare_dir / "report"
     _check_out_dir(out_dir, compare_dir, overwrite)
@@ -510,11 +519,11 @@ def build_report(
     os.umask(umask)
     os.chmod(stage, 0o777 & ~umask)  # mkdtemp creates 0700; give the folder the usual permissions
     try:
-        files = _build(stage, comp, candidate, baselines, margins, layout_margin_m, alpha,
-                       example_route)
+        settings = _Settings(margins, alpha, primary_test, family)
+        files = _build(stage, comp, candidate, baselines, settings, layout_margin_m, example_route)
         atomic_write_json(stage / "manifest.json", _report_manifest(
-            comp, files, candidate=candidate, baselines=baselines, margins=margins,
-            layout_margin_m=layout_margin_m, alpha=alpha, allow_incomplete=allow_incomplete))
+            comp, files, candidate=candidate, baselines=baselines, settings=settings,
+            layout_margin_m=layout_margin_m, allow_incomplete=allow_incomplete))
         if out_dir.exists():
             old = out_dir.with_name(f".{out_dir.name}.old-{stage.name.rsplit('.', 2)[-2]}")
             out_dir.rename(old)
@@ -528,21 +537,24 @@ def build_report(
     return out_dir
 
 
-def _report_manifest(comp: Comparison, files: dict, *, candidate, baselines, margins, layout_margin_m: float,
-                     alpha: float, allow_incomplete: bool) -> dict:
+def _report_manifest(comp: Comparison, files: dict, *, candidate, baselines, settings: _Settings,
+                     layout_margin_m: float, allow_incomplete: bool) -> dict:
     """The report's manifest.json: its options, its source comparison and its files."""
     manifest, cfg = comp.manifest, comp.config
     return {
         "kind": "marinabench.report",
-        "format_version": 1,
+        "format_version": 2,
         "config": {
             "compare_dir": str(comp.folder), "candidate": candidate,
             "baselines": baselines,
-            "margins": {k: v if np.isscalar(v) else list(v) for k, v in margins.items()},
+            "margins": {k: v if np.isscalar(v) else list(v) for k, v in settings.margins.items()},
             "nominal": comp.reference, "layout_margin_m": layout_margin_m,
-            "alpha": alpha, "example_route": files["example_route"],
-            "allow_incomplete": allow_incomplete,
+            "alpha": settings.alpha, "primary_test": settings.primary,
+            "sensitivity_test": stats.other_test(settings.primary), "family": settings.family,
+            "example_route": files["example_route"],
+            "allow_incomplete": allow_incomplete, "bootstrap_seed": REPORT_SEED,
         },
+        "report_machine": _this_machine(),
         "incomplete": comp.incomplete,
         "source": {k: manifest.get(k) for k in ("created_utc", "command", "git_commit")}
         | {"routes_dir": cfg.get("routes_dir"), "split": cfg.get("split"),
@@ -576,9 +588,13 @@ class _Measured:
     """The measurements every report section reads (computed once, from the step log)."""
 
     ep: pd.DataFrame
-    """Per episode × zone metrics (:func:`marinabench.metrics.episode_zone_metrics`)."""
+    """Per episode × zone metrics (:func:`marinabench.metrics.episode_zone_metrics`) plus the
+    initial-bootstrap counts and the sensitivity metrics (:data:`EXTRA_METRICS`)."""
     summary: pd.DataFrame
-    """Their means and intervals per layout × selector × zone × metric."""
+    """Their means and intervals per layout × selector × zone × metric (Student-t ``ci_*`` and
+    the interval shown, ``shown_ci_*`` / ``ci_method``)."""
+    pooled: pd.DataFrame
+    """Step-pooled counterparts of the per-episode means (:func:`marinabench.stats.pooled_zone_metrics`)."""
     coverage: pd.DataFrame
     usage: pd.DataFrame
     counts: pd.DataFrame
@@ -591,15 +607,97 @@ class _Measured:
     zone_names: dict
     kinds: dict[str, str]
     """Selector name → kind."""
+    d_lost_m: float
+    d_lost_source: str
+    """Where ``d_lost_m`` came from (the manifest's simulation settings, or the default)."""
+    bootstrap_same: tuple[int, int]
+    """(episodes whose initial bootstrap has the same length under every selector, episodes)."""
+
+
+EXTRA_METRICS = {
+    "lost_pct_after_bootstrap": ("Lost track after the initial bootstrap", "%", 1),
+    "rmse_dlost_m": ("Non-lost RMSE, fully lost visits at d_lost", "m", 1),
+    "duration_dlost_s": ("Continuous non-lost duration, fully lost visits at 0 s", "s", 1),
+}
+"""Sensitivity metrics of every episode × zone, beside the paper's four (SPEC §9)."""
+REPORT_SEED = 20240916
+"""Seed of the report's bootstrap resampling (intervals of small or bounded groups, wall time)."""
+WALL_TIME_RESAMPLES = 1999
+"""Episode resamples of the wall-time intervals."""
+HEAVY_TAIL_SHARE = 0.1
+"""The slowest 1 % of steps holding more than this share of the time is called heavy-tailed."""
+
+
+def initial_bootstrap(steps: pd.DataFrame) -> pd.DataFrame:
+    """Per episode × zone ≥ 1: the steps of the episode's *initial* bootstrap and their lost ones.
+
+    The step log marks bootstrap steps with ``decision`` False (the simulator, not the selector,
+    chose all sensors on); the *initial* bootstrap is every step before the episode's first
+    decision step (all of it if the selector is never asked). Later bootstraps (after a
+    divergence) come after a decision and belong to the selector's record.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``layout, selector, split, route_id, seed, zone, n_boot, n_lost_boot``, one row per
+        (episode, zone ≥ 1) the episode visits.
+    """
+    order, ep, keys = metrics._episode_order(steps)
+    dec = steps["decision"].to_numpy(dtype=bool)[order]
+    zone = steps["zone"].to_numpy()[order]
+    lost = metrics.lost_mask(steps)[order]
+    new_ep = np.r_[True, ep[1:] != ep[:-1]] if ep.size else np.zeros(0, dtype=bool)
+    cs = np.cumsum(dec)
+    before = cs - dec  # decisions before this row, counted from the start of the log
+    start = np.maximum.accumulate(np.where(new_ep, np.arange(ep.size), 0)) if ep.size else ep
+    boot = (before - before[start]) == 0  # (this row not a decision either: cs == before)
+    boot &= ~dec
+    sel = zone >= 1
+    frame = pd.DataFrame({"_ep": ep[sel], "zone": zone[sel], "n_boot": boot[sel],
+                          "n_lost_boot": (boot & lost)[sel]})
+    g = frame.groupby(["_ep", "zone"], sort=True).sum().reset_index()
+    out = keys.iloc[g["_ep"].to_numpy()].reset_index(drop=True)
+    out["zone"] = g["zone"].to_numpy()
+    out["n_boot"] = g["n_boot"].astype(np.int64).to_numpy()
+    out["n_lost_boot"] = g["n_lost_boot"].astype(np.int64).to_numpy()
+    return out
+
+
+def _d_lost(comp: Comparison) -> tuple[float, str]:
+    value = comp.config.get("sim_config", {}).get("d_lost_m")
+    if value is None:
+        return metrics.D_LOST_M, f"not recorded in the comparison manifest: the default {metrics.D_LOST_M:g} m"
+    return float(value), "the comparison manifest's `sim_config.d_lost_m`"
 
 
 def _measure(comp: Comparison) -> _Measured:
     steps, ref, world = comp.steps, comp.reference, comp.world
-    ep = metrics.episode_zone_metrics(steps)
+    d_lost, d_src = _d_lost(comp)
+    ep = metrics.episode_zone_metrics(steps, d_lost_m=d_lost)
+    keys = [*metrics.EPISODE_KEYS, "zone"]
+    boot = initial_bootstrap(steps)
+    ep = ep.merge(boot, on=keys, how="left", validate="one_to_one")
+    after = (ep["n_steps"] - ep["n_boot"]).to_numpy(dtype=float)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ep["lost_pct_after_bootstrap"] = np.where(
+            after > 0, 100.0 * (ep["n_lost"] - ep["n_lost_boot"]) / after, np.nan)
+    full = stats.count_fully_lost(ep, d_lost)
+    ep["rmse_dlost_m"] = full["rmse_m"]
+    ep["duration_dlost_s"] = full["duration_s"]
+    per_ep = boot.groupby(list(metrics.EPISODE_KEYS), sort=False, observed=True)["n_boot"].sum()
+    per_ep = per_ep.reset_index()
+    spread = per_ep.groupby(["layout", "split", "route_id", "seed"], sort=False)["n_boot"].nunique()
+    rng = np.random.default_rng(REPORT_SEED)
+    all_metrics = [*stats.PAPER_METRICS, *EXTRA_METRICS]
+    summary = metrics.summarise(ep, metrics=all_metrics)
+    summary = stats.add_bounded_intervals(summary, ep, ["layout", "selector", "zone"], rng)
+    coverage = metrics.coverage_analysis(steps)
+    coverage = _bounded_coverage(coverage, ep, rng)
     return _Measured(
         ep=ep,
-        summary=metrics.summarise(ep),
-        coverage=metrics.coverage_analysis(steps),
+        summary=summary,
+        pooled=stats.pooled_zone_metrics(ep),
+        coverage=coverage,
         usage=metrics.sensor_usage(steps, comp.sensor_names),
         counts=_episode_counts(steps),
         ref_steps=steps[steps["layout"] == ref],
@@ -607,20 +705,69 @@ def _measure(comp: Comparison) -> _Measured:
         order={n: i for i, n in enumerate(comp.names)},
         zone_names=dict(world.zone_names) if world is not None else {},
         kinds={s["name"]: s["kind"] for s in comp.selectors},
+        d_lost_m=d_lost,
+        d_lost_source=d_src,
+        bootstrap_same=(int((spread == 1).sum()), int(spread.size)),
     )
 
 
-def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_margin_m: float,
-           alpha: float, example_route) -> dict:
+def _bounded_coverage(coverage: pd.DataFrame, ep: pd.DataFrame, rng) -> pd.DataFrame:
+    """Coverage rows with the interval to show (:func:`marinabench.stats.add_bounded_intervals`):
+    per route episode the share of its zone steps no sensor covers (equal under every selector,
+    averaged over them as :func:`marinabench.metrics.coverage_analysis` does)."""
+    unit = ["layout", "split", "route_id", "seed", "zone"]
+    per = (ep.assign(unobservable_pct=100.0 - ep["observable_pct"])
+           .groupby(unit, sort=False, observed=True)["unobservable_pct"].mean().reset_index())
+    c = coverage.rename(columns={"n_episodes": "n", "unobservable_pct": "mean"})
+    c = stats.add_bounded_intervals(c, per, ["layout", "zone"], rng, value_col="unobservable_pct")
+    return c.rename(columns={"n": "n_episodes", "mean": "unobservable_pct"})
+
+
+@dataclass(frozen=True)
+class _Settings:
+    """The statistical options of one report."""
+
+    margins: dict
+    alpha: float
+    primary: str
+    family: str
+
+
+def _this_machine() -> dict:
+    """The machine building the report: platform, CPU model, cores, load average now."""
+    import platform
+
+    model = platform.processor() or None
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    try:
+        load = [round(x, 2) for x in os.getloadavg()]
+    except (OSError, AttributeError):
+        load = None
+    return {"platform": platform.platform(), "cpu_model": model, "cpu_count": os.cpu_count(),
+            "load_average": load}
+
+
+def _build(stage: Path, comp: Comparison, candidate, baselines, settings: _Settings,
+           layout_margin_m: float, example_route) -> dict:
     """Write every section of the report into ``stage``; returns its files and example route."""
     w = _Writer(stage)
     m = _measure(comp)
+    analysis = _analyse(comp, m, candidate, baselines, settings)
     _title_section(w, comp, m)
     _provenance_section(w, comp, m)
+    _reading_section(w, comp, m, analysis, settings)
+    _settings_section(w, comp, m, analysis, settings)
     _zone_summary_section(w, comp, m)
+    _bootstrap_section(w, comp, m)
     _coverage_section(w, comp, m)
     _sensor_usage_section(w, comp, m)
-    _comparisons_section(w, comp, m, candidate, baselines, margins, alpha)
+    _comparisons_section(w, comp, m, analysis, settings)
     if len(comp.layouts) > 1:
         _layout_sensitivity_section(w, comp, m, layout_margin_m)
     _flops_section(w, comp, m)
@@ -628,6 +775,71 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, margins, layout_
     w.text("## Files", *[f"- `{f}`" for f in sorted(set(w.files)) + ["manifest.json"]])
     atomic_write_bytes(stage / "report.md", ("\n".join(w.md).rstrip() + "\n").encode())
     return {"files": [*w.files, "report.md", "manifest.json"], "example_route": route_id}
+
+
+@dataclass
+class _Analysis:
+    """The paired comparisons under the report's settings and under each alternative."""
+
+    candidate: str | None
+    baselines: list[str]
+    eq_to: str | None
+    ni_to: str | None
+    table: pd.DataFrame | None = None
+    """:func:`marinabench.stats.decide` of every layout's comparisons (the CSV)."""
+    ref: pd.DataFrame | None = None
+    """The same, reference layout only (the tables, figure and text)."""
+    variants: dict = field(default_factory=dict)
+    """Alternative name → its decided reference-layout table (:data:`ALTERNATIVES`)."""
+    changes: pd.DataFrame | None = None
+    """:func:`marinabench.stats.decision_changes` of every alternative, column ``analysis``."""
+
+
+ALTERNATIVES = ("family", "primary", "fully_lost", "after_bootstrap")
+"""The alternative analyses whose changed decisions the report lists."""
+
+
+def _alternative_label(name: str, settings: _Settings, m: _Measured) -> str:
+    if name == "family":
+        return ("one family for all tests" if settings.family == "baseline"
+                else "per-baseline families")
+    if name == "primary":
+        return f"{stats.TEST_LABEL[stats.other_test(settings.primary)]} as the primary test"
+    if name == "fully_lost":
+        return f"fully lost zone visits counted (RMSE = {m.d_lost_m:g} m, duration = 0 s)"
+    return "lost % without the initial bootstrap"
+
+
+def _analyse(comp: Comparison, m: _Measured, candidate, baselines, st: _Settings) -> _Analysis:
+    """Run the paired comparisons (every layout) and the alternatives (reference layout)."""
+    eq_to = "eig" if "eig" in baselines else None
+    ni_to = "always-on" if "always-on" in baselines else None
+    a = _Analysis(candidate, list(baselines), eq_to, ni_to)
+    if candidate is None or not baselines:
+        return a
+
+    def run(ep: pd.DataFrame, primary: str, family: str) -> pd.DataFrame:
+        t = stats.compare(ep, candidate, baselines, equivalence_to=eq_to, noninferiority_to=ni_to,
+                          margins=st.margins, alpha=st.alpha)
+        t = t.assign(_o=t["baseline"].map(m.order)).sort_values(
+            ["_o", "layout", "zone"], kind="stable").drop(columns="_o").reset_index(drop=True)
+        return stats.decide(t, primary, family, st.alpha)
+
+    a.table = run(m.ep, st.primary, st.family)
+    a.ref = a.table[a.table["layout"] == comp.reference].reset_index(drop=True)
+    ep_ref = m.ep[m.ep["layout"] == comp.reference]
+    a.variants = {
+        "family": stats.decide(a.ref, st.primary, stats.other_family(st.family), st.alpha),
+        "primary": stats.decide(a.ref, stats.other_test(st.primary), st.family, st.alpha),
+        "fully_lost": run(ep_ref.assign(rmse_m=ep_ref["rmse_dlost_m"],
+                                        duration_s=ep_ref["duration_dlost_s"]), st.primary, st.family),
+        "after_bootstrap": run(ep_ref.assign(lost_pct=ep_ref["lost_pct_after_bootstrap"]),
+                               st.primary, st.family),
+    }
+    parts = [stats.decision_changes(a.ref, a.variants[k]).assign(
+        analysis=k, analysis_label=_alternative_label(k, st, m)) for k in ALTERNATIVES]
+    a.changes = pd.concat(parts, ignore_index=True)
+    return a
 
 
 def _reference_episodes(comp: Comparison, m: _Measured) -> pd.Series:
@@ -680,44 +892,163 @@ def _provenance_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
         w.text(*[f"> Note: {n}." for n in comp.notes])
     w.text(
         "Definitions (SPEC §9–10): a step is *lost* when the filter is not initialised or the "
-        f"position error exceeds {metrics.D_LOST_M:g} m; RMSE is over a zone's non-lost steps; durations are mean "
-        "lengths of maximal non-lost runs within a zone; interruptions count non-lost → lost "
-        "transitions. Means are over episodes (one route, one seed) with 95 % Student-t "
-        "intervals; the paired unit is the episode."
+        f"position error exceeds d_lost = {m.d_lost_m:g} m ({m.d_lost_source}); RMSE is over a "
+        "zone's non-lost steps; durations are mean lengths of maximal non-lost runs within a zone; "
+        "interruptions count non-lost → lost transitions. Every metric is first computed per "
+        "episode (one route, one seed) and zone, then averaged over episodes; the paired unit is "
+        "the episode."
     )
     w.csv("episode_metrics", m.ep)
     w.csv("episodes", m.counts)
 
 
+BOOT_MARK = "†"
+"""Marks an interval that is a percentile bootstrap (small n, or a t-interval leaving the range)."""
+FLAG_CODES = {"primary": "T", "family": "F", "fully_lost": "L", "after_bootstrap": "B"}
+"""Code of each alternative analysis in a table's Flags column."""
+KIND_LABEL = {"difference": "difference", "equivalence": "equivalence (TOST)",
+              "non-inferiority": "non-inferiority"}
+
+
+def _metric_name(metric: str) -> str:
+    return (METRIC_INFO.get(metric) or EXTRA_METRICS.get(metric) or (metric,))[0]
+
+
+def _shown(r, digits: int, signed: bool = False) -> str:
+    """A summary row's mean and the interval it shows (``†`` for a bootstrap interval)."""
+    if r is None:
+        return "–"
+    text = _ci(r["mean"], r["shown_ci_low"], r["shown_ci_high"], digits, signed=signed)
+    return text + (f" {BOOT_MARK}" if r["ci_method"] == stats.CI_BOOT else "")
+
+
+def _interval_note(frame: pd.DataFrame) -> list[str]:
+    """The footnote on intervals when some shown interval is a bootstrap one or n is small."""
+    lines = []
+    if (frame["ci_method"] == stats.CI_BOOT).any():
+        lines.append(f"*{BOOT_MARK} percentile-bootstrap interval of the episode mean (9999 "
+                     f"resamples, seed {REPORT_SEED}): used where n < {stats.SMALL_N} episodes or the "
+                     "Student-t interval leaves the metric's range (below 0, or above 100 %); it "
+                     "stays inside the range of the data. Every other interval is Student-t. The "
+                     "CSVs keep both (`ci_low`/`ci_high`: t; `shown_ci_low`/`shown_ci_high`, "
+                     "`ci_method`: shown).*")
+    return lines
+
+
+def _row(frame: pd.DataFrame, **where):
+    mask = np.ones(len(frame), dtype=bool)
+    for k, v in where.items():
+        mask &= (frame[k] == v).to_numpy()
+    r = frame[mask]
+    return r.iloc[0] if len(r) else None
+
+
 def _zone_summary_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
-    """Zone-wise tracking metrics: CSV, figure, table, one sentence per zone, the clipping note."""
+    """Zone-wise tracking metrics: CSV, figure, table, pooled view, one sentence per zone."""
     ref, names, zones, summary = comp.reference, comp.names, m.zones, m.summary
     w.text(f"## Zone-wise tracking (layout `{ref}`)")
     s_ref = summary[summary["layout"] == ref]
     w.csv("zone_summary", summary)
-    figures.plot_zone_summary(s_ref.assign(ci_low=s_ref["ci_low"].clip(lower=0)), w.folder / "zone_summary.png",
-                              names, zones)
+    fig_rows = s_ref[s_ref["metric"].isin(stats.PAPER_METRICS)]
+    figures.plot_zone_summary(fig_rows.assign(ci_low=fig_rows["shown_ci_low"],
+                                              ci_high=fig_rows["shown_ci_high"]),
+                              w.folder / "zone_summary.png", names, zones)
     w.figure("zone_summary.png", "Zone-wise tracking: (A) non-lost RMSE, (B) lost-track "
              "percentage, (C) continuous non-lost track duration, (D) interruptions per episode. "
-             "Markers: means over episodes; error bars: 95 % CIs of the mean.")
+             "Markers: means over episodes of per-episode values; error bars: 95 % CIs of the "
+             "mean (unpaired: for the paired differences see the forest plot).")
     disp = []
     for z in zones:
         for n in names:
             row = {"Zone": str(z), "Selector": figures.selector_label(n)}
+            lost = _row(s_ref, selector=n, zone=z, metric="lost_pct")
+            rmse = _row(s_ref, selector=n, zone=z, metric="rmse_m")
+            row["n"] = str(int(lost["n"])) if lost is not None else "0"
             for metric, (mname, unit, dig) in METRIC_INFO.items():
-                r = s_ref[(s_ref["selector"] == n) & (s_ref["zone"] == z) & (s_ref["metric"] == metric)]
                 key = f"{mname} ({unit})" if unit else mname
-                row[key] = (_ci(r["mean"].iloc[0], r["ci_low"].iloc[0], r["ci_high"].iloc[0], dig, nonneg=True)
-                            if len(r) else "–")
-            row["n"] = str(int(s_ref[(s_ref["selector"] == n) & (s_ref["zone"] == z)
-                                     & (s_ref["metric"] == "lost_pct")]["n"].sum()))
+                row[key] = _shown(_row(s_ref, selector=n, zone=z, metric=metric), dig)
+                if metric == "rmse_m":
+                    row["n (RMSE, duration)"] = str(int(rmse["n"])) if rmse is not None else "0"
             disp.append(row)
     w.table("zone_summary", pd.DataFrame(disp),
-            f"Zone-wise tracking metrics on layout {ref}: mean [95 % CI] over n episodes")
+            f"Zone-wise tracking metrics on layout {ref}: mean over episodes of the per-episode "
+            "values [95 % CI]. n: episodes that visit the zone (lost track, interruptions); "
+            "n (RMSE, duration): those with a non-lost step there, the others have no RMSE or "
+            "duration and are left out. Lost track counts every step, the initial bootstrap "
+            "included (SPEC §9). Pooled over steps instead: next table")
+    w.text(*_interval_note(s_ref[s_ref["metric"].isin(stats.PAPER_METRICS)]))
     w.text(*_zone_lines(s_ref, names, zones, m.zone_names))
-    c_ref = m.coverage[m.coverage["layout"] == ref]
-    if (s_ref["ci_low"] < 0).any() or (c_ref["ci_low"] < 0).any():
-        w.text(f"*{CLIP_NOTE}*")
+    _pooled_table(w, comp, m)
+
+
+def _pooled_table(w: _Writer, comp: Comparison, m: _Measured) -> None:
+    """The step-pooled view beside the per-episode means."""
+    ref, names = comp.reference, comp.names
+    w.csv("zone_pooled", m.pooled)
+    p_ref = m.pooled[m.pooled["layout"] == ref]
+    disp = []
+    for z in m.zones:
+        for n in names:
+            row = {"Zone": str(z), "Selector": figures.selector_label(n)}
+            for metric in ("rmse_m", "lost_pct", "duration_s"):
+                mname, unit, dig = METRIC_INFO[metric]
+                r = _row(p_ref, selector=n, zone=z, metric=metric)
+                row[f"{mname} ({unit}): episode mean"] = _num(r["episode_mean"], dig) if r is not None else "–"
+                row[f"{mname} ({unit}): pooled"] = _num(r["pooled"], dig) if r is not None else "–"
+            disp.append(row)
+    w.table("zone_pooled", pd.DataFrame(disp),
+            f"Per-episode mean (the headline, each episode counts once) beside the value pooled "
+            f"over every step of the zone (long episodes count more), layout {ref}. Pooled RMSE = "
+            "sqrt(sum of squared non-lost errors / non-lost steps); pooled lost = lost steps / "
+            "steps; pooled duration = non-lost time / runs. No intervals: the pooled view is "
+            "descriptive")
+    r3 = p_ref[p_ref["metric"] == "rmse_m"]
+    if len(r3):
+        big = r3.assign(gap=r3["pooled"] - r3["episode_mean"]).sort_values("gap").iloc[-1]
+        w.text(f"- The largest gap: {figures.selector_label(big['selector'])} in Zone "
+               f"{int(big['zone'])}, non-lost RMSE {_num(big['episode_mean'], 1)} m as a mean of "
+               f"per-episode values, {_num(big['pooled'], 1)} m pooled over steps (episodes with "
+               "many, poorly tracked steps weigh more when pooled).")
+
+
+def _bootstrap_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
+    """Lost track with and without the initial bootstrap."""
+    ref, names = comp.reference, comp.names
+    e = m.ep[m.ep["layout"] == ref]
+    s_ref = m.summary[m.summary["layout"] == ref]
+    w.text("## Lost track and the initial bootstrap",
+           "Each episode starts with the filter uninitialised: the simulator keeps every sensor "
+           "on until three consecutive detection steps initialise it, and only then asks the "
+           "selector (steps with `decision` False in the step log before the episode's first "
+           "decision step: that is how the initial bootstrap is identified). These steps count "
+           "as lost (SPEC §9) and do not depend on the selector: the initial bootstrap has the "
+           f"same length under every selector in {m.bootstrap_same[0]} of {m.bootstrap_same[1]} "
+           "episodes (all layouts). The headline lost track (zone table, paired tests) counts "
+           "them; the sensitivity analysis leaves them out. A later bootstrap, after a "
+           "divergence, follows a decision and counts in both.")
+    g = e.groupby(["selector", "zone"], sort=False)[["n_steps", "n_lost", "n_boot", "n_lost_boot"]].sum()
+    disp = []
+    for z in m.zones:
+        for n in names:
+            if (n, z) not in g.index:
+                continue
+            c = g.loc[(n, z)]
+            share = 100.0 * c["n_lost_boot"] / c["n_lost"] if c["n_lost"] else math.nan
+            after = _row(s_ref, selector=n, zone=z, metric="lost_pct_after_bootstrap")
+            disp.append({
+                "Zone": str(z), "Selector": figures.selector_label(n),
+                "Steps": str(int(c["n_steps"])), "Lost steps": str(int(c["n_lost"])),
+                "of which initial bootstrap (%)": _num(share, 1),
+                "Lost track (%), all steps": _shown(_row(s_ref, selector=n, zone=z, metric="lost_pct"), 1),
+                "Lost track (%), after the initial bootstrap": _shown(after, 1),
+                "n after": str(int(after["n"])) if after is not None else "0",
+            })
+    w.table("lost_bootstrap", pd.DataFrame(disp),
+            f"Lost track with and without the initial bootstrap, layout {ref}: steps and lost "
+            "steps pooled over episodes, the share of lost steps that are initial-bootstrap steps, "
+            "and the mean over episodes [95 % CI] of the per-episode lost share with and "
+            "without them (n after: episodes with a step in the zone after the initial bootstrap)")
+    w.text(*_interval_note(s_ref[s_ref["metric"].isin(["lost_pct", "lost_pct_after_bootstrap"])]))
 
 
 def _coverage_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
@@ -726,19 +1057,19 @@ def _coverage_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
     c_ref = coverage[coverage["layout"] == ref]
     w.text("## Coverage")
     w.csv("coverage", coverage)
+    shown = c_ref.rename(columns={"unobservable_pct": "mean"})
     w.table("coverage", pd.DataFrame({
         "Zone": [str(int(z)) for z in c_ref["zone"]],
         "Episodes": [str(int(n)) for n in c_ref["n_episodes"]],
-        "No sensor covers the truth (% of steps)": [
-            _ci(mean, lo, hi, 1, nonneg=True) for mean, lo, hi in zip(c_ref["unobservable_pct"], c_ref["ci_low"],
-                                                      c_ref["ci_high"])],
+        "No sensor covers the truth (% of steps)": [_shown(r, 1) for _, r in shown.iterrows()],
         "Pooled (%)": [_num(v, 1) for v in c_ref["pooled_unobservable_pct"]],
         "Steps": [str(int(v)) for v in c_ref["n_steps"]],
     }), f"Steps on which no sensor geometrically covers the true position, layout {ref} "
         "(episode mean [95 % CI] and pooled share)")
+    w.text(*_interval_note(c_ref))
     w.text(*[f"- In {_zone_label(r.zone, m.zone_names)}, no sensor geometrically covered the true "
              f"vessel position during {_num(r.unobservable_pct)} % of time steps on average "
-             f"(95 % CI [{_num(max(r.ci_low, 0.0))}, {_num(r.ci_high)}] over {int(r.n_episodes)} episodes)."
+             f"(95 % CI [{_num(r.shown_ci_low)}, {_num(r.shown_ci_high)}] over {int(r.n_episodes)} episodes)."
              for r in c_ref.itertuples()])
 
 
@@ -758,21 +1089,297 @@ def _sensor_usage_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
         f"Share of decision steps (%) on which each sensor was active, layout {ref}")
 
 
-def _comparisons_section(w: _Writer, comp: Comparison, m: _Measured, candidate, baselines, margins,
-                         alpha: float) -> None:
+# ------------------------------------------------------------------------------------------------
+# Reading guide and statistical settings
+# ------------------------------------------------------------------------------------------------
+def _family_sizes(d: pd.DataFrame, family: str, m: _Measured) -> str:
+    """The families of a decided table in words, with their sizes."""
+    if d is None or d.empty:
+        return "none"
+    if family == "baseline":
+        per = d.groupby("baseline", sort=False)["family_size"].first()
+        sizes = sorted(set(int(v) for v in per))
+        what = ", ".join(figures.selector_label(b) for b in per.index)
+        size_txt = " or ".join(str(v) for v in sizes)
+        return (f"{len(per)} families, one per baseline ({what}), of {size_txt} difference tests each "
+                "(its zones × metrics), for the primary test and, separately, for the sensitivity "
+                "test; no correction across baselines")
+    return (f"one family of {int(d['family_size'].iloc[0])} tests: every difference test of every "
+            "baseline plus every TOST and non-inferiority test (for the sensitivity test, the same "
+            "family with its difference p-values)")
+
+
+def _reading_section(w: _Writer, comp: Comparison, m: _Measured, a: _Analysis, st: _Settings) -> None:
+    """How to read this report: the few rules a reader needs before the tables."""
+    prim = stats.TEST_LABEL[st.primary]
+    sens = stats.TEST_LABEL[stats.other_test(st.primary)]
+    w.text(
+        "## How to read this report",
+        "- **Unit.** Every metric is computed per episode (one route, one seed) and zone, then "
+        "averaged over episodes: each episode counts once, whatever its length. The pooled "
+        "(over steps) values are in the table after the zone table and in `zone_pooled.csv`.",
+        "- **n.** The number of episodes behind a number. RMSE and duration exist only for an "
+        "episode with a non-lost step in the zone, so they can have fewer episodes than lost "
+        "track; the paired tables say how many pairs each test dropped and on which side.",
+        f"- **Intervals.** 95 % intervals of a mean over episodes (Student-t; {BOOT_MARK}: "
+        f"percentile bootstrap where n < {stats.SMALL_N} or the t-interval leaves the metric's range). "
+        "Overlapping per-selector intervals do not mean \"no difference\": the selectors run on "
+        "the same episodes, and the paired differences (forest plot) are what the tests use.",
+        f"- **Decisions.** Δ = candidate − baseline per episode. A difference is declared by the "
+        f"**{prim}**, Holm-adjusted over the family stated under *Statistical settings*, at "
+        f"α = {st.alpha:g}; the {sens} is the sensitivity analysis. Equivalence (TOST) and "
+        "non-inferiority are decided by the 90 % interval (1 − 2α) against the margins, shown "
+        "in their own table.",
+        "- **Flags.** T: the two tests disagree; F: the decision changes under the other "
+        "multiplicity family; L: it changes when fully lost zone visits are counted "
+        f"(RMSE = {m.d_lost_m:g} m, duration = 0 s) instead of dropped; B: it changes when "
+        "the initial bootstrap is left out of lost track. The complete list is in "
+        "*Decisions that change* and `decision_changes.csv`.",
+        "- **Effect sizes.** d_z = mean Δ / sd Δ (standardised paired difference; the t "
+        "statistic is d_z √n) and the relative difference mean Δ / baseline mean.",
+        "- **Wall time** per decision step is heavy-tailed: the median and 95th percentile "
+        "are the summary, with intervals over episodes, and the machine is stated.",
+    )
+
+
+def _settings_section(w: _Writer, comp: Comparison, m: _Measured, a: _Analysis, st: _Settings) -> None:
+    """The declared analysis: tests, families and their sizes, margins, intervals."""
+    prim, sens = stats.TEST_LABEL[st.primary], stats.TEST_LABEL[stats.other_test(st.primary)]
+    lines = [
+        "## Statistical settings",
+        f"- Primary test: **{prim}**, two-sided, on the paired differences Δ = candidate − "
+        f"baseline (option `--primary-test {st.primary}`; `t` or `wilcoxon`). Sensitivity "
+        f"analysis: the {sens}, adjusted over the same families; every decision where the two "
+        "disagree is flagged T. Wilcoxon zeros: Pratt's method (zero differences stay in the "
+        "ranking).",
+        f"- Level α = {st.alpha:g}, familywise (Holm's step-down, `multipletests(method=\"holm\")`).",
+    ]
+    if a.ref is not None:
+        alt = a.variants["family"]
+        lines += [
+            f"- Multiplicity family (option `--family {st.family}`): "
+            + _family_sizes(a.ref, st.family, m) + ".",
+            f"- The other choice (`--family {stats.other_family(st.family)}`): "
+            + _family_sizes(alt, stats.other_family(st.family), m)
+            + f"; {int((a.changes['analysis'] == 'family').sum())} decision(s) change, listed below.",
+        ]
+        eq = (f"TOST equivalence vs {figures.selector_label(a.eq_to)}" if a.eq_to else "")
+        ni = (f"one-sided non-inferiority vs {figures.selector_label(a.ni_to)}" if a.ni_to else "")
+        if eq or ni:
+            n_tests = int(a.ref["p_tost"].notna().sum() + a.ref["p_ni"].notna().sum())
+            margins = ", ".join(f"±{v:g} {DELTA_UNIT.get(k, '')} ({_metric_name(k)})" if np.isscalar(v)
+                                else f"{list(v)} ({_metric_name(k)})" for k, v in st.margins.items())
+            adj = ("not multiplicity-adjusted: the claim \"equivalent (non-inferior) in every zone\" "
+                   "is an intersection–union test, level α when each of its tests is (Berger 1982)"
+                   if st.family == "baseline" else "Holm-adjusted in the single family above")
+            lines.append(f"- {' and '.join(x for x in (eq, ni) if x)}: {n_tests} tests, margins "
+                         f"{margins}; t-based whichever test is primary (the margins are on the mean "
+                         f"difference); {adj}. Each is decided by the {100 * (1 - 2 * st.alpha):g} % "
+                         "two-sided interval (1 − 2α), whose ends are the one-sided 1 − α bounds.")
+    lines += [
+        f"- Intervals: 95 % Student-t of a mean over episodes; a percentile bootstrap of the "
+        f"episode mean ({BOOT_MARK}, 9999 resamples, seed {REPORT_SEED}) where n < {stats.SMALL_N} "
+        "episodes or the t-interval leaves the metric's range (RMSE, durations and counts ≥ 0; "
+        "shares in [0, 100] %). Paired differences: Student-t intervals of the mean Δ.",
+        "- Headline lost track: every step of the zone, the initial bootstrap included (SPEC "
+        "§9); without it: sensitivity analysis B.",
+        f"- Fully lost zone visits (no non-lost step) have no RMSE or duration and are dropped "
+        f"from those tests (headline); sensitivity analysis L counts them at RMSE = d_lost = "
+        f"{m.d_lost_m:g} m ({m.d_lost_source}) and duration = 0 s.",
+    ]
+    w.text(*lines)
+
+
+# ------------------------------------------------------------------------------------------------
+# Paired comparisons
+# ------------------------------------------------------------------------------------------------
+def _flags(a: _Analysis) -> dict:
+    """(baseline, zone, metric, kind) → the codes of the alternatives that change its decision."""
+    out: dict = {}
+    if a.changes is None:
+        return out
+    for r in a.changes.itertuples():
+        out.setdefault((r.baseline, int(r.zone), r.metric, r.kind), []).append(FLAG_CODES[r.analysis])
+    return {k: "".join(sorted(set(v), key="TFLB".index)) for k, v in out.items()}
+
+
+def _decision_word(significant, direction: int, metric: str) -> str:
+    if significant is pd.NA or significant is None:
+        return "–"
+    if not bool(significant):
+        return "n.s."
+    worse = (direction > 0) == stats.HIGHER_IS_WORSE.get(metric, True)
+    return ("Δ > 0" if direction > 0 else "Δ < 0") + (" (worse)" if worse else " (better)")
+
+
+def _dropped(r) -> str:
+    if not int(r.n_nan):
+        return "–"
+    return f"{int(r.n_nan_candidate)}/{int(r.n_nan_baseline)}/{int(r.n_nan_both)}"
+
+
+def _unit(metric: str) -> str:
+    u = DELTA_UNIT.get(metric, "")
+    return f" {u}" if u else ""
+
+
+def _comparisons_section(w: _Writer, comp: Comparison, m: _Measured, a: _Analysis, st: _Settings) -> None:
     """Paired tests of the candidate against each baseline (or a line saying there are none)."""
-    if candidate is None or not baselines:
+    if a.table is None:
         w.text("## Paired comparisons",
                "No candidate (no policy and no `myopic` selector): comparisons are left out.")
         return
-    eq_to = "eig" if "eig" in baselines else None
-    ni_to = "always-on" if "always-on" in baselines else None
-    cmp_table = stats.compare(m.ep, candidate, baselines, equivalence_to=eq_to,
-                              noninferiority_to=ni_to, margins=margins, alpha=alpha)
-    cmp_table = cmp_table.assign(_o=cmp_table["baseline"].map(m.order)).sort_values(
-        ["_o", "layout", "zone"], kind="stable").drop(columns="_o").reset_index(drop=True)
-    w.csv("comparisons", cmp_table)
-    _comparison_text(w, cmp_table, candidate, baselines, eq_to, ni_to, margins, alpha, comp.reference)
+    ref, cand = comp.reference, figures.selector_label(a.candidate)
+    prim, sens = st.primary, stats.other_test(st.primary)
+    fam = "Holm, per baseline" if st.family == "baseline" else "Holm, one family"
+    w.csv("comparisons", a.table)
+    w.text(f"## Paired comparisons: {cand} vs baselines (layout `{ref}`)",
+           f"Δ = {cand} − baseline per matched episode and zone. Decided by the "
+           f"{stats.TEST_LABEL[prim]} ({fam}); the {stats.TEST_LABEL[sens]} beside it is the "
+           "sensitivity analysis (see *Statistical settings*).")
+    flags = _flags(a)
+    label = {"t": "t-test", "wilcoxon": "Wilcoxon"}
+    rows = []
+    for r in a.ref.itertuples():
+        p_of = {prim: r.p_primary_adj, sens: r.p_sensitivity_adj}
+        rows.append({
+            "Baseline": figures.selector_label(r.baseline), "Zone": str(int(r.zone)),
+            "Metric": _metric_name(r.metric), "n": str(int(r.n)),
+            "Dropped (c/b/both)": _dropped(r),
+            "Δ [95 % CI]": _ci(r.mean_delta, r.ci_low, r.ci_high, 2, signed=True) + _unit(r.metric),
+            "d_z": _signed(r.cohen_dz, 2), "Rel. Δ (%)": _signed(r.rel_delta_pct, 1),
+            f"{label['t']} p ({fam}){' *' if prim == 't' else ''}": _p(p_of["t"]),
+            f"{label['wilcoxon']} p ({fam}){' *' if prim == 'wilcoxon' else ''}": _p(p_of["wilcoxon"]),
+            "Decision": _decision_word(r.significant, r.direction, r.metric),
+            "Flags": flags.get((r.baseline, int(r.zone), r.metric, "difference"), ""),
+        })
+    w.table("comparisons", pd.DataFrame(rows),
+            f"Paired differences {cand} − baseline, layout {ref}: mean Δ [95 % CI] over n matched "
+            "episodes; Dropped: pairs left out because the candidate / the baseline / both have no "
+            "value (a zone visit with no non-lost step has no RMSE or duration); d_z = mean Δ / sd Δ; "
+            "Rel. Δ = mean Δ / baseline mean. * the primary test, which makes the Decision. Flags: "
+            "T the two tests disagree, F the other multiplicity family changes it, L counting fully "
+            "lost visits changes it, B leaving out the initial bootstrap changes it")
+    _forest(w, comp, m, a, st)
+    _equivalence_table(w, a, st, flags, cand, ref)
+    _variant_table(w, m, a, st, cand, ref)
+    _changes_table(w, m, a, st, cand)
+    w.text("### Verdicts", *_comparison_lines(a, cand, st))
+
+
+def _forest(w: _Writer, comp: Comparison, m: _Measured, a: _Analysis, st: _Settings) -> None:
+    cand = figures.selector_label(a.candidate)
+    margins = {k: stats._margin_pair(v) for k, v in st.margins.items()}
+    figures.plot_forest(a.ref, w.folder / "forest.png", a.baselines, m.zones, margins, cand,
+                        level_inner=1 - 2 * st.alpha)
+    w.figure("forest.png", f"Paired differences {cand} − baseline per zone and metric (layout "
+             f"`{comp.reference}`): mean Δ over matched episodes (marker), its "
+             f"{100 * (1 - 2 * st.alpha):g} % CI (thick bar: the interval that decides equivalence "
+             "and non-inferiority) and 95 % CI (thin line with caps); shaded: the ±margin band "
+             "(RMSE, lost track). Filled marker: a difference declared by the primary test "
+             f"({stats.TEST_LABEL[st.primary]}, Holm); hollow: not declared. Right of 0 the "
+             "candidate has the larger value (worse for RMSE, lost track and interruptions, "
+             "better for duration).")
+
+
+def _equivalence_table(w: _Writer, a: _Analysis, st: _Settings, flags: dict, cand: str, ref: str) -> None:
+    rows = []
+    level = f"{100 * (1 - 2 * st.alpha):g} % CI"
+    for kind, pcol, padj, col, word, who in (
+            ("equivalence", "p_tost", "p_tost_adj", "equivalent", "equivalent", a.eq_to),
+            ("non-inferiority", "p_ni", "p_ni_adj", "non_inferior", "non-inferior", a.ni_to)):
+        if who is None:
+            continue
+        g = a.ref[(a.ref["baseline"] == who) & a.ref[pcol].notna()]
+        for r in g.itertuples():
+            if kind == "equivalence":
+                mtxt = f"[{_signed(r.margin_low, 2)}, {_signed(r.margin_high, 2)}]"
+                ci = f"[{_signed(r.tost_ci_low, 2)}, {_signed(r.tost_ci_high, 2)}]"
+            else:
+                worse_up = stats.HIGHER_IS_WORSE.get(r.metric, True)
+                mtxt = ("< " if worse_up else "> ") + _signed(r.ni_margin if worse_up else -r.ni_margin, 2)
+                ci = f"[{_signed(r.ci_equiv_low, 2)}, {_signed(r.ci_equiv_high, 2)}]"
+            dec = getattr(r, col)
+            rows.append({
+                "Baseline": figures.selector_label(r.baseline), "Zone": str(int(r.zone)),
+                "Metric": _metric_name(r.metric), "Test": KIND_LABEL[kind], "n": str(int(r.n)),
+                "Δ": _signed(r.mean_delta, 2) + _unit(r.metric), level: ci + _unit(r.metric),
+                "Margin": mtxt + _unit(r.metric), "p": _p(getattr(r, pcol)),
+                "p (Holm)" if st.family == "all" else "p (not adjusted)": _p(getattr(r, padj)),
+                "Decision": "–" if dec is pd.NA else (word if bool(dec) else "not shown"),
+                "Flags": flags.get((r.baseline, int(r.zone), r.metric, kind), ""),
+            })
+    if not rows:
+        return
+    w.text("### Equivalence and non-inferiority")
+    w.table("equivalence", pd.DataFrame(rows),
+            f"Equivalence (TOST) and one-sided non-inferiority of {cand}, layout {ref}: mean Δ, "
+            f"its {level} (1 − 2α; equivalence when it lies inside the margins, non-inferiority "
+            "when its bad-side end is inside the margin) and the p-value of the test (TOST: the "
+            "larger of its two one-sided p-values)")
+
+
+def _variant_table(w: _Writer, m: _Measured, a: _Analysis, st: _Settings, cand: str, ref: str) -> None:
+    """The sensitivity analyses that change the data (L: fully lost counted; B: no initial
+    bootstrap): their rows of the metrics they change."""
+    head = {(r.baseline, int(r.zone), r.metric): r for r in a.ref.itertuples()}
+    rows, csv = [], []
+    for name, mets in (("fully_lost", ("rmse_m", "duration_s")), ("after_bootstrap", ("lost_pct",))):
+        v = a.variants[name]
+        csv.append(v.assign(analysis=name))
+        for r in v[v["metric"].isin(mets)].itertuples():
+            h = head.get((r.baseline, int(r.zone), r.metric))
+            eq = r.equivalent if r.baseline == a.eq_to else pd.NA
+            ni = r.non_inferior if r.baseline == a.ni_to else pd.NA
+            extra = "–"
+            if eq is not pd.NA and np.isfinite(r.p_tost):
+                extra = f"TOST {'yes' if bool(eq) else 'no'} (p {_p(r.p_tost_adj)})"
+            elif ni is not pd.NA and np.isfinite(r.p_ni):
+                extra = f"NI {'yes' if bool(ni) else 'no'} (p {_p(r.p_ni_adj)})"
+            rows.append({
+                "Analysis": FLAG_CODES[name], "Baseline": figures.selector_label(r.baseline),
+                "Zone": str(int(r.zone)), "Metric": _metric_name(r.metric),
+                "n": f"{int(r.n)}" + (f" ({int(h.n)})" if h is not None else ""),
+                "Δ [95 % CI]": _ci(r.mean_delta, r.ci_low, r.ci_high, 2, signed=True) + _unit(r.metric),
+                f"{100 * (1 - 2 * st.alpha):g} % CI": f"[{_signed(r.ci_equiv_low, 2)}, {_signed(r.ci_equiv_high, 2)}]",
+                "p (adj.)": _p(r.p_primary_adj),
+                "Decision": _decision_word(r.significant, r.direction, r.metric),
+                "Headline": _decision_word(h.significant, h.direction, h.metric) if h is not None else "–",
+                "Equivalence / NI": extra,
+            })
+    w.csv("comparisons_sensitivity", pd.concat(csv, ignore_index=True))
+    w.text("### Sensitivity analyses: fully lost visits and the initial bootstrap")
+    w.table("comparisons_sensitivity", pd.DataFrame(rows),
+            f"{cand} − baseline, layout {ref}, re-analysed with the same test and families: "
+            f"L counts a zone visit with no non-lost step at RMSE = {m.d_lost_m:g} m and duration "
+            "= 0 s instead of dropping it; B computes lost track without the initial bootstrap. "
+            "n (headline n); Headline: the decision of the headline analysis")
+
+
+def _changes_table(w: _Writer, m: _Measured, a: _Analysis, st: _Settings, cand: str) -> None:
+    ch = a.changes
+    w.csv("decision_changes", ch)
+    n_dec = int(a.ref["p_primary"].notna().sum() + a.ref["p_tost"].notna().sum()
+                + a.ref["p_ni"].notna().sum())
+    w.text("### Decisions that change",
+           f"{n_dec} decisions in the headline analysis (differences, equivalence, "
+           "non-inferiority). Under each alternative:",
+           *[f"- {FLAG_CODES[k]} — {_alternative_label(k, st, m)}: "
+             f"{int((ch['analysis'] == k).sum())} change(s)." for k in ALTERNATIVES])
+    if ch.empty:
+        return
+    w.table("decision_changes", pd.DataFrame({
+        "Alternative": [FLAG_CODES[k] for k in ch["analysis"]],
+        "Baseline": [figures.selector_label(b) for b in ch["baseline"]],
+        "Zone": [str(int(z)) for z in ch["zone"]],
+        "Metric": [_metric_name(x) for x in ch["metric"]],
+        "Hypothesis": [KIND_LABEL[k] for k in ch["kind"]],
+        "Headline": ch["headline"], "Alternative decision": ch["alternative"],
+        "p adj. (headline → alternative)": [f"{_p(x)} → {_p(y)}" for x, y in
+                                            zip(ch["p_adj_headline"], ch["p_adj_alternative"])],
+    }), f"Every decision of {cand}'s comparisons that differs under an alternative analysis "
+        "(T other primary test, F other family, L fully lost visits counted, B without the initial "
+        "bootstrap); higher / lower: the sign of the declared difference")
 
 
 def _layout_sensitivity_section(w: _Writer, comp: Comparison, m: _Measured, layout_margin_m: float) -> None:
@@ -795,20 +1402,108 @@ def _layout_sensitivity_section(w: _Writer, comp: Comparison, m: _Measured, layo
     _sensitivity_text(w, sens, names, layout_margin_m)
 
 
+def wall_time_table(steps: pd.DataFrame, names: Sequence[str], rng: np.random.Generator | None = None,
+                    n_resamples: int = WALL_TIME_RESAMPLES) -> pd.DataFrame:
+    """Selection wall time per decision step of each selector, summarised over episodes.
+
+    ``select_time_s`` of the decision steps (bootstrap steps have none), in µs, pooled per
+    selector: median, 95th percentile and mean with percentile-bootstrap 95 % CIs that resample
+    *episodes* (:func:`marinabench.stats.cluster_bootstrap`), and the share of the total time held
+    by the slowest 1 % of steps.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``selector, n_steps, n_episodes, median_us, median_us_low, median_us_high, p95_us,
+        p95_us_low, p95_us_high, mean_us, mean_us_low, mean_us_high, top1_share``.
+    """
+    rng = np.random.default_rng(REPORT_SEED) if rng is None else rng
+    rows = []
+    if "select_time_s" not in steps.columns:
+        return pd.DataFrame(columns=["selector"])
+    dec = steps[steps["decision"].to_numpy(dtype=bool)]
+    for n in names:
+        d = dec[dec["selector"] == n]
+        if d.empty:
+            continue
+        cl = d.groupby(["split", "route_id", "seed"], sort=False, observed=True).ngroup().to_numpy()
+        r = stats.cluster_bootstrap(d["select_time_s"].to_numpy(dtype=float) * 1e6, cl, rng,
+                                    quantiles=(0.5, 0.95), n_resamples=n_resamples)
+        rows.append({"selector": n, "n_steps": int(r["n"]), "n_episodes": int(r["n_clusters"]),
+                     "median_us": r["q50"], "median_us_low": r["q50_low"], "median_us_high": r["q50_high"],
+                     "p95_us": r["q95"], "p95_us_low": r["q95_low"], "p95_us_high": r["q95_high"],
+                     "mean_us": r["mean"], "mean_us_low": r["mean_low"], "mean_us_high": r["mean_high"],
+                     "top1_share": r["top1_share"]})
+    return pd.DataFrame(rows)
+
+
+def _run_machine(manifest: dict) -> list[str]:
+    """What the comparison manifest says about the machine that measured the times."""
+    cores = manifest.get("cpu_count")
+    load = manifest.get("load_average") or manifest.get("loadavg")
+    model = manifest.get("cpu_model")
+    return [
+        f"platform `{manifest.get('platform') or 'not recorded'}`",
+        f"CPU {model}" if model else "CPU model not recorded",
+        f"{cores} cores" if cores else "core count not recorded",
+        (f"load average {', '.join(f'{x:g}' for x in load)} (1, 5, 15 min) when the run started"
+         if load else "load average not recorded for this run (unknown)"),
+    ]
+
+
+def _wall_time_text(w: _Writer, comp: Comparison, wall: pd.DataFrame) -> None:
+    if wall.empty:
+        return
+    here = _this_machine()
+    w.text("### Selection wall time per decision step")
+    w.table("wall_time", pd.DataFrame({
+        "Selector": [figures.selector_label(s) for s in wall["selector"]],
+        "Decision steps": [str(int(v)) for v in wall["n_steps"]],
+        "Episodes": [str(int(v)) for v in wall["n_episodes"]],
+        "Median (µs)": [_ci(r.median_us, r.median_us_low, r.median_us_high, 1) for r in wall.itertuples()],
+        "95th percentile (µs)": [_ci(r.p95_us, r.p95_us_low, r.p95_us_high, 1) for r in wall.itertuples()],
+        "Mean (µs)": [_ci(r.mean_us, r.mean_us_low, r.mean_us_high, 1) for r in wall.itertuples()],
+        "Slowest 1 % of steps: share of time (%)": [_num(100 * v, 0) for v in wall["top1_share"]],
+    }), f"Measured selection wall time per decision step, layout {comp.reference}: pooled over "
+        "decision steps, 95 % CIs from a bootstrap that resamples episodes "
+        f"({WALL_TIME_RESAMPLES} resamples), not steps")
+    worst = wall.sort_values("top1_share").iloc[-1]
+    heavy = "heavy-tailed" if worst["top1_share"] > HEAVY_TAIL_SHARE else "not heavy-tailed here"
+    w.text(f"- The distribution is {heavy}: for {figures.selector_label(worst['selector'])} the "
+           f"slowest 1 % of decision steps hold {100 * worst['top1_share']:.0f} % of the selection "
+           f"time (median {_num(worst['median_us'], 1)} µs, mean {_num(worst['mean_us'], 1)} µs); "
+           "the median and the 95th percentile are the summary to quote, the mean is given for "
+           "totals.",
+           "- Measured on (comparison manifest): " + "; ".join(_run_machine(comp.manifest)) + ". "
+           "Times are the selector's share of a batched call and depend on the machine and its "
+           "load; compare selectors within one run only.",
+           f"- This report was built on `{here['platform']}`, {here['cpu_model'] or 'CPU model unknown'}, "
+           f"{here['cpu_count']} cores, load average "
+           + (", ".join(f"{x:g}" for x in here["load_average"]) if here["load_average"] else "unknown")
+           + " (recorded in the report's manifest; not necessarily the machine of the run).")
+
+
 def _flops_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
     """FLOPs per decision step and measured selection time: CSVs, figure, convention, tables."""
     ref, sensor_kinds = comp.reference, comp.sensor_kinds
     w.text("## Computational cost per decision step")
     n_particles, n_draws = comp.n_particles, comp.n_draws
     ftab, fbr, pol_notes = comparison_flops(comp)
+    wall = wall_time_table(m.ref_steps, comp.names)
+    # the step-level t-interval of flops_table's mean time treats steps as independent: the
+    # report gives the wall time over episodes instead (wall_time.csv)
+    ftab = ftab.drop(columns=[c for c in ("select_time_us", "select_time_us_ci") if c in ftab])
     w.csv("flops", ftab)
     w.csv("flops_breakdown", fbr)
     w.csv("pf_event_ratios", flops.event_ratios(m.ref_steps, sensor_kinds))
-    figures.plot_flops(ftab, w.folder / "flops.png")
+    w.csv("wall_time", wall)
+    fig_tab = ftab.merge(wall[["selector", "median_us", "median_us_low", "median_us_high", "p95_us"]],
+                         on="selector", how="left")
+    figures.plot_flops(fig_tab, w.folder / "flops.png")
     w.figure("flops.png", "Estimated arithmetic cost per decision step (left: selection, feature "
              "computation and initialised particle-filter tracking, stacked, total on the right of "
-             "each bar) and measured selection wall time per decision step (right: mean with 95 % "
-             "CI; PF tracking time is not logged).")
+             "each bar) and measured selection wall time per decision step (right: median with its "
+             "95 % CI over episodes, and the 95th percentile, ◆; PF tracking time is not logged).")
     w.text(
         f"Convention: 1 multiply-add = 2 FLOPs; add, multiply, divide, compare each 1; exp, log, "
         f"sqrt, sin, cos, atan2 each 1; tanh {flops.TANH_FLOPS}; observation normalisation "
@@ -835,10 +1530,9 @@ def _flops_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
         "Detections / step": [_num(v, 3) for v in ftab["mean_measurements"]],
         "Missed-update rate": [_num(v, 3) for v in ftab["missed_update_ratio"]],
         "Resampling rate": [_num(v, 3) for v in ftab["resampling_ratio"]],
-        "Selection time (µs)": [_ci(m, m - h, m + h, 1) if np.isfinite(h) else _num(m, 1)
-                                for m, h in zip(ftab["select_time_us"], ftab["select_time_us_ci"])],
-    }), f"FLOPs per decision step and measured selection wall time, layout {ref}")
+    }), f"FLOPs per decision step, layout {ref}")
     w.text(*_flops_lines(ftab))
+    _wall_time_text(w, comp, wall)
     by_stage = fbr.assign(_o=fbr["selector"].map(m.order))
     w.table("flops_breakdown", pd.DataFrame({
         "Selector": [figures.selector_label(s) for s in by_stage["selector"]],
@@ -894,8 +1588,7 @@ def _zone_lines(s_ref: pd.DataFrame, names, zones, zone_names) -> list[str]:
         for m, head in (("lost_pct", "the track is lost on"), ("rmse_m", "non-lost RMSE is")):
             _, unit, dig = METRIC_INFO[m]
             r = s_ref[(s_ref["zone"] == z) & (s_ref["metric"] == m)].set_index("selector")
-            vals = [f"{figures.selector_label(n)} "
-                    f"{_ci(r.loc[n, 'mean'], r.loc[n, 'ci_low'], r.loc[n, 'ci_high'], dig, nonneg=True)} {unit}"
+            vals = [f"{figures.selector_label(n)} {_shown(r.loc[n], dig)} {unit}"
                     for n in names if n in r.index and np.isfinite(r.loc[n, "mean"])]
             if vals:
                 tail = " of steps" if m == "lost_pct" else ""
@@ -912,83 +1605,56 @@ def _zone_lines(s_ref: pd.DataFrame, names, zones, zone_names) -> list[str]:
     return lines
 
 
-def _comparison_text(w: _Writer, cmp: pd.DataFrame, candidate: str, baselines, eq_to, ni_to,
-                        margins, alpha: float, ref: str) -> None:
-    """The paired-comparison heading, its table and the generated verdict lines."""
-    cand = figures.selector_label(candidate)
-    w.text(f"## Paired comparisons: {cand} vs baselines (layout `{ref}`)",
-           f"Δ = {cand} − baseline per matched episode and zone; paired t-test and Wilcoxon "
-           f"signed-rank test (Pratt's zero handling), Holm-adjusted over the zones × metrics of "
-           f"each comparison; α = {alpha:g}. "
-           + (f"TOST equivalence vs {figures.selector_label(eq_to)}" if eq_to else "")
-           + (" and " if eq_to and ni_to else "")
-           + (f"one-sided non-inferiority vs {figures.selector_label(ni_to)}" if ni_to else "")
-           + (", margins " + ", ".join(f"±{v:g} {DELTA_UNIT.get(k, '')} ({METRIC_INFO.get(k, (k,))[0]})"
-                                      if np.isscalar(v) else f"{list(v)} ({k})"
-                                      for k, v in margins.items()) if (eq_to or ni_to) else "")
-           + ".")
-    c = cmp[cmp["layout"] == ref]
-    rows = []
-    for r in c.itertuples():
-        tost = (f"{_p(r.p_tost)} ({'yes' if r.equivalent else 'no'})"
-                if r.equivalent is not pd.NA and np.isfinite(r.p_tost) else "–")
-        ni = (f"{_p(r.p_ni)} ({'yes' if r.non_inferior else 'no'})"
-              if r.non_inferior is not pd.NA and np.isfinite(r.p_ni) else "–")
-        rows.append({
-            "Baseline": figures.selector_label(r.baseline), "Zone": str(int(r.zone)),
-            "Metric": METRIC_INFO.get(r.metric, (r.metric,))[0], "n": str(int(r.n)),
-            "Δ [95 % CI]": _ci(r.mean_delta, r.ci_low, r.ci_high, 2, signed=True)
-            + (f" {DELTA_UNIT.get(r.metric, '')}" if DELTA_UNIT.get(r.metric) else ""),
-            "t-test p (Holm)": _p(r.p_t_holm), "Wilcoxon p (Holm)": _p(r.p_w_holm),
-            "TOST p (equiv.)": tost, "NI p (non-inf.)": ni,
-        })
-    w.table("comparisons", pd.DataFrame(rows),
-            f"Paired differences {cand} − baseline, layout {ref}")
-    w.text(*_comparison_lines(c, cand, baselines, eq_to, ni_to, margins, alpha))
-
-
-def _comparison_lines(c: pd.DataFrame, cand: str, baselines, eq_to, ni_to, margins, alpha: float) -> list[str]:
-    """Per baseline: the detectable differences, then the TOST / non-inferiority verdicts."""
+def _comparison_lines(a: _Analysis, cand: str, st: _Settings) -> list[str]:
+    """Per baseline: the declared differences, then the TOST / non-inferiority verdicts."""
+    c = a.ref
+    test = stats.TEST_LABEL[st.primary]
+    fam = "per-baseline Holm" if st.family == "baseline" else "Holm over all tests"
     lines = []
-    for b in baselines:
+    for b in a.baselines:
         g = c[c["baseline"] == b]
         bl = figures.selector_label(b)
-        det = g[g["p_t_holm"] < alpha]
+        det = g[g["significant"].fillna(False).astype(bool)]
+        dis = int(g["tests_disagree"].sum())
+        tail = (f" The {stats.TEST_LABEL[stats.other_test(st.primary)]} disagrees on {dis} of "
+                f"{len(g)}." if dis else "")
         if len(det):
             items = [f"{METRIC_SHORT.get(r.metric, r.metric)} in Zone {int(r.zone)} "
-                     f"(Δ = {_signed(r.mean_delta, 2)} {DELTA_UNIT.get(r.metric, '')}, "
-                     f"Holm p = {_p(r.p_t_holm)})".replace(" ,", ",").replace("  ", " ")
+                     f"(Δ = {_signed(r.mean_delta, 2)}{_unit(r.metric)}, d_z = {_signed(r.cohen_dz, 2)}, "
+                     f"adjusted p = {_p(r.p_primary_adj)})"
                      for r in det.itertuples()]
-            lines.append(f"- {cand} vs {bl}: detectable differences (Holm-adjusted paired "
-                         f"t-test p < {alpha:g}) in " + "; ".join(items) + ".")
+            lines.append(f"- {cand} vs {bl}: differences declared ({test}, {fam}, p < {st.alpha:g}) "
+                         "in " + "; ".join(items) + "." + tail)
         else:
-            pmin = g["p_t_holm"].min()
-            lines.append(f"- {cand} vs {bl}: no detectable difference in any of the {len(g)} "
-                         f"zone × metric comparisons (smallest Holm-adjusted t-test p = "
-                         f"{_p(pmin)}).")
-        for kind, col, pcol, what in (("tost", "equivalent", "p_tost", "equivalent"),
-                                      ("ni", "non_inferior", "p_ni", "non-inferior")):
-            if (kind == "tost" and b != eq_to) or (kind == "ni" and b != ni_to):
+            lines.append(f"- {cand} vs {bl}: no difference declared in any of the {len(g)} "
+                         f"zone × metric comparisons (smallest adjusted p = "
+                         f"{_p(g['p_primary_adj'].min())})." + tail)
+        for kind, col, pcol, what, who in (("tost", "equivalent", "p_tost_adj", "equivalent", a.eq_to),
+                                           ("ni", "non_inferior", "p_ni_adj", "non-inferior", a.ni_to)):
+            if b != who:
                 continue
-            t = g[g[col].notna()]
-            for m in t["metric"].unique():
-                tm = t[t["metric"] == m]
-                yes = tm[tm[col].astype(bool)]
-                no = tm[~tm[col].astype(bool)]
-                mg = margins[m]
-                mtxt = (f"±{mg:g}" if np.isscalar(mg) else f"{list(mg)}") + f" {DELTA_UNIT.get(m, '')}"
-                head = f"  - {METRIC_INFO[m][0]} (margin {mtxt.strip()}): "
+            t = g[g[pcol].notna()]
+            for metric in t["metric"].unique():
+                tm = t[t["metric"] == metric]
+                ok = tm[col].fillna(False).astype(bool)
+                yes, no = tm[ok], tm[~ok]
+                mg = st.margins[metric]
+                mtxt = (f"±{mg:g}" if np.isscalar(mg) else f"{list(mg)}") + _unit(metric)
+                head = f"  - {METRIC_INFO[metric][0]} (margin {mtxt}): "
 
-                def zones_p(frame, pcol=pcol):
-                    return ", ".join(f"Zone {int(z)} (p = {_p(v)})"
-                                     for z, v in zip(frame["zone"], frame[pcol]))
+                def zones_p(frame, pcol=pcol, kind=kind):
+                    lo = "tost_ci_low" if kind == "tost" else "ci_equiv_low"
+                    hi = "tost_ci_high" if kind == "tost" else "ci_equiv_high"
+                    return ", ".join(
+                        f"Zone {int(r['zone'])} ({100 * (1 - 2 * st.alpha):g} % CI "
+                        f"[{_signed(r[lo], 2)}, {_signed(r[hi], 2)}], p = {_p(r[pcol])})"
+                        for _, r in frame.iterrows())
 
                 if len(no) == 0:
-                    lines.append(head + f"{cand} is {what} to {bl} in every zone: "
-                                 + zones_p(yes) + ".")
+                    lines.append(head + f"{cand} is {what} to {bl} in every zone: " + zones_p(yes) + ".")
                 elif len(yes) == 0:
-                    lines.append(head + f"{cand} is not shown to be {what} to {bl} in any "
-                                 "zone: " + zones_p(no) + ".")
+                    lines.append(head + f"{cand} is not shown to be {what} to {bl} in any zone: "
+                                 + zones_p(no) + ".")
                 else:
                     lines.append(head + f"{cand} is {what} to {bl} in " + zones_p(yes)
                                  + "; not shown in " + zones_p(no) + ".")
@@ -1063,9 +1729,4 @@ def _flops_lines(ftab: pd.DataFrame) -> list[str]:
                          f"{r.mean_measurements:.2f} detections and a missed-detection update on "
                          f"{r.missed_update_ratio:.0%} of steps: tracking "
                          f"{_flops_str(r.tracking_flops)}.")
-    if "select_time_us" in ftab.columns:
-        tt = ftab.sort_values("select_time_us")
-        lines.append("- Measured selection wall time per decision step: "
-                     + "; ".join(f"{figures.selector_label(r.selector)} {_num(r.select_time_us, 1)} µs"
-                                 for r in tt.itertuples()) + ".")
     return lines

@@ -95,15 +95,16 @@ def report(comparison):
 def test_report_writes_every_file(report):
     names = {p.name for p in report.iterdir()}
     for f in ("report.md", "manifest.json", "zone_summary.png", "flops.png", "map.png",
-              "layout_sensitivity.png"):
+              "layout_sensitivity.png", "forest.png"):
         assert f in names, f
     csvs = {"zone_summary", "episode_metrics", "coverage", "sensor_usage", "comparisons",
             "layout_sensitivity", "layout_sensitivity_per_layout", "flops", "flops_breakdown",
-            "pf_event_ratios"}
+            "pf_event_ratios", "zone_pooled", "comparisons_sensitivity", "decision_changes", "wall_time"}
     assert {f"{c}.csv" for c in csvs} <= names
     texs = sorted(report.glob("*.tex"))
     assert {p.stem for p in texs} >= {"zone_summary", "coverage", "sensor_usage", "comparisons",
-                                      "layout_sensitivity", "flops"}
+                                      "layout_sensitivity", "flops", "equivalence", "zone_pooled",
+                                      "lost_bootstrap", "comparisons_sensitivity", "wall_time"}
     for t in texs:
         text = t.read_text()
         assert all(k in text for k in ("\\toprule", "\\midrule", "\\bottomrule", "\\begin{tabular}"))
@@ -124,8 +125,9 @@ def test_report_text_is_generated_from_the_numbers(report, comparison):
         assert f"]({png})" in md
     s = pd.read_csv(report / "zone_summary.csv")
     r = s[(s.layout == "nominal") & (s.selector == "always-on") & (s.metric == "lost_pct")].iloc[0]
-    expected = f"Always-on {r['mean']:.1f} [{max(r.ci_low, 0):.1f}, {r.ci_high:.1f}] %"  # shown clipped at 0
-    assert expected.replace("-0.0", "0.0") in md
+    assert r["ci_method"] == "percentile bootstrap"  # 3 episodes
+    expected = f"Always-on {r['mean']:.1f} [{r.shown_ci_low:.1f}, {r.shown_ci_high:.1f}] † %"
+    assert expected in md
     assert "ppo vs EIG-SS" in md and "ppo vs Always-on" in md
     assert "equivalent to EIG-SS" in md and "non-inferior to Always-on" in md
     f = pd.read_csv(report / "flops.csv").set_index("selector")
@@ -184,8 +186,9 @@ def test_csv_numbers_equal_a_recomputation_from_the_definitions(report, comparis
             np.testing.assert_allclose([row["mean"], row["ci_low"], row["ci_high"]], [mean, lo, hi],
                                        rtol=1e-9, equal_nan=True)
             checked += 1
-    assert checked == 2 * len(got) // 4  # every RMSE and lost-share row (duration, interruptions:
-    # the loop reference of tests/test_metrics.py checks them)
+    # every RMSE and lost-share row (duration, interruptions: the loop reference of
+    # tests/test_metrics.py checks them)
+    assert checked == got.index.get_level_values("metric").isin(["rmse_m", "lost_pct"]).sum()
     cov = pd.read_csv(report / "coverage.csv").set_index(["layout", "zone"])
     for (layout, zone), eps in unobservable.items():
         per_route: dict = {}  # the same route episode under every selector counts once
@@ -209,6 +212,7 @@ def test_csv_numbers_are_the_metrics_modules_at_full_precision(report, compariso
     want = metrics.summarise(ep).astype({"layout": str, "selector": str, "metric": str})
     got = pd.read_csv(report / "zone_summary.csv", dtype={"layout": str, "selector": str,
                                                           "metric": str})
+    got = got[got["metric"].isin(want["metric"].unique())]  # the paper's four
     keys = ["layout", "selector", "zone", "metric"]
     want, got = (d.sort_values(keys).reset_index(drop=True) for d in (want, got))
     assert len(got) == len(want) == 4 * ep.groupby(["layout", "selector", "zone"]).ngroups
@@ -251,17 +255,27 @@ def test_fails_clearly_without_logs_or_with_bad_options(tmp_path, comparison):
     assert not list(tmp_path.glob(".r*"))
 
 
-def test_report_warns_and_clips_displayed_intervals(report, comparison):
-    """3 episodes: a warning box on top; bounds of non-negative metrics shown >= 0, CSV kept raw."""
+def test_report_warns_and_keeps_intervals_inside_the_bounds(report, comparison):
+    """3 episodes: a warning box on top; every shown interval is a bootstrap one inside the metric's
+    range, while the CSV keeps the raw Student-t bounds beside it."""
+    from marinabench.stats import METRIC_BOUNDS
+
     text = (report / "report.md").read_text()
     head = text.split("## Provenance")[0]
     assert "> **Warning: not a result to quote.**" in head and "only 3 episode(s)" in head
     raw = pd.read_csv(report / "zone_summary.csv")
     assert (raw["ci_low"] < 0).any()  # Student-t bounds below zero for RMSE / lost share
+    ok = raw[raw["n"] >= 2]
+    assert (ok["ci_method"] == "percentile bootstrap").all() and (raw.loc[raw["n"] < 2, "ci_method"] == "none").all()
+    for metric, (lo, hi) in METRIC_BOUNDS.items():
+        r = ok[ok["metric"] == metric]
+        assert ((r["shown_ci_low"] >= lo) & (r["shown_ci_high"] <= hi)).all(), metric
+        assert ((r["shown_ci_low"] <= r["mean"] + 1e-9) & (r["mean"] <= r["shown_ci_high"] + 1e-9)).all()
     zone_rows = [ln for ln in text.splitlines() if ln.startswith(("| 1 |", "| 2 |", "| 3 |"))]
     assert zone_rows and not any("[-" in ln for ln in zone_rows)
-    assert "shown clipped at 0" in text
-
+    assert "percentile-bootstrap interval of the episode mean" in text
+    cov = pd.read_csv(report / "coverage.csv")
+    assert (cov["shown_ci_low"] >= 0).all() and (cov["shown_ci_high"] <= 100).all()
 
 
 def test_flops_use_the_manifests_camera_likelihood(comparison):
@@ -289,3 +303,130 @@ def test_flops_use_the_manifests_camera_likelihood(comparison):
     assert not br_old["item"].str.contains("image-space").any()
     assert (tab_old["tracking_flops"].to_numpy() <= tab["tracking_flops"].to_numpy()).all()
     assert eig_old["selection_flops"] < eig["selection_flops"]
+
+
+# ----------------------------------------------------------------------------- issue 16
+def _steps(comparison) -> pd.DataFrame:
+    steps = read_steps(comparison).to_pandas()
+    for c in ("layout", "selector", "split"):
+        steps[c] = steps[c].astype(str)
+    return steps
+
+
+def test_initial_bootstrap_fully_lost_and_pooled_columns_recomputed_by_hand(report, comparison):
+    """lost % after the initial bootstrap (steps before the first decision), RMSE with fully lost
+    visits at d_lost and the pooled RMSE, recomputed with plain loops from the step log."""
+    steps = _steps(comparison).sort_values(["layout", "selector", "split", "route_id", "seed", "t_s"])
+    acc: dict = {}
+    pooled: dict = {}
+    for key, e in steps.groupby(["layout", "selector", "split", "route_id", "seed"], sort=False):
+        decided = False
+        for r in e.itertuples():
+            decided = decided or r.decision
+            if r.zone < 1:
+                continue
+            a = acc.setdefault((*key, r.zone), [0, 0, 0, 0, 0.0])  # steps, lost, boot, lost boot, sq
+            a[0] += 1
+            a[1] += r.lost
+            boot = not decided
+            a[2] += boot
+            a[3] += boot and r.lost
+            a[4] += 0.0 if r.lost else r.err_m ** 2
+            pl = pooled.setdefault((key[0], key[1], r.zone), [0, 0.0])
+            if not r.lost:
+                pl[0] += 1
+                pl[1] += r.err_m ** 2
+    ep = pd.read_csv(report / "episode_metrics.csv", dtype={"layout": str, "selector": str, "split": str})
+    ep = ep.set_index(["layout", "selector", "split", "route_id", "seed", "zone"])
+    assert len(ep) == len(acc)
+    for k, (n, n_lost, n_boot, n_lost_boot, sq) in acc.items():
+        row = ep.loc[k]
+        assert (row["n_boot"], row["n_lost_boot"]) == (n_boot, n_lost_boot), k
+        after = 100.0 * (n_lost - n_lost_boot) / (n - n_boot) if n > n_boot else math.nan
+        np.testing.assert_allclose(row["lost_pct_after_bootstrap"], after, rtol=1e-12, equal_nan=True)
+        rmse = math.sqrt(sq / (n - n_lost)) if n > n_lost else 50.0  # d_lost of the run's manifest
+        np.testing.assert_allclose(row["rmse_dlost_m"], rmse, rtol=1e-12)
+        assert (row["duration_dlost_s"] == 0.0) == (n == n_lost)
+    assert (ep["n_boot"] > 0).any() and (ep["n_lost_boot"] < ep["n_lost"]).any()  # not vacuous
+    pool = pd.read_csv(report / "zone_pooled.csv", dtype={"layout": str, "selector": str})
+    pool = pool[pool["metric"] == "rmse_m"].set_index(["layout", "selector", "zone"])
+    for k, (n_ok, sq) in pooled.items():
+        np.testing.assert_allclose(pool.loc[k, "pooled"], math.sqrt(sq / n_ok), rtol=1e-12)
+
+
+def test_wall_time_is_summarised_over_episodes(report, comparison):
+    steps = _steps(comparison)
+    wall = pd.read_csv(report / "wall_time.csv").set_index("selector")
+    dec = steps[(steps["layout"] == "nominal") & steps["decision"]]
+    for sel, d in dec.groupby("selector"):
+        us = d["select_time_s"].to_numpy() * 1e6
+        r = wall.loc[sel]
+        assert r["n_steps"] == len(us) and r["n_episodes"] == N_ROUTES
+        assert r["median_us"] == pytest.approx(np.quantile(us, 0.5, method="inverted_cdf"))
+        assert r["p95_us"] == pytest.approx(np.quantile(us, 0.95, method="inverted_cdf"))
+        assert r["mean_us"] == pytest.approx(us.mean())
+        assert r["median_us_low"] <= r["median_us"] <= r["median_us_high"]
+    md = (report / "report.md").read_text()
+    assert "resamples episodes" in md and "load average not recorded for this run (unknown)" in md
+    assert "select_time_us" not in pd.read_csv(report / "flops.csv").columns  # no step-level CI
+
+
+def test_report_declares_the_primary_test_and_the_families(report):
+    from statsmodels.stats.multitest import multipletests
+
+    md = (report / "report.md").read_text()
+    assert "## How to read this report" in md and "## Statistical settings" in md
+    assert "Primary test: **paired t-test**" in md and "Sensitivity analysis: the Wilcoxon" in md
+    c = pd.read_csv(report / "comparisons.csv")
+    ref = c[c["layout"] == "nominal"]
+    # 2 baselines × 3 zones × 4 metrics; per-baseline families of 12; the other choice: 24 + 12
+    assert "2 families, one per baseline (Always-on, EIG-SS), of 12 difference tests" in md
+    n_all = 24 + ref["p_tost"].notna().sum() + ref["p_ni"].notna().sum()
+    assert f"one family of {n_all} tests" in md
+    for b, g in ref.groupby("baseline"):
+        assert g["p_primary_adj"].to_numpy() == pytest.approx(multipletests(g["p_t"], method="holm")[1])
+        assert (g["significant"] == (g["p_primary_adj"] < 0.05)).all()
+    assert (ref["primary_test"] == "t").all() and (ref["family"] == "baseline").all()
+    # every t / Wilcoxon disagreement is flagged T, and the change list holds exactly them
+    ch = pd.read_csv(report / "decision_changes.csv")
+    flagged = ch[(ch["analysis"] == "primary") & (ch["kind"] == "difference")]
+    keys = ["baseline", "zone", "metric"]
+    assert set(map(tuple, flagged[keys].to_numpy())) == set(map(tuple, ref.loc[ref["tests_disagree"], keys].to_numpy()))
+    assert "### Equivalence and non-inferiority" in md and "| 90 % CI |" in md
+    e = ref[(ref["baseline"] == "eig") & (ref["metric"] == "rmse_m") & (ref["zone"] == 1)].iloc[0]
+    assert f"[{e['tost_ci_low']:+.2f}, {e['tost_ci_high']:+.2f}] m" in md  # the interval that decides
+    assert "![Paired differences ppo − baseline" in md and "d_z" in md
+
+
+def test_cli_family_all_and_wilcoxon_primary(comparison, report, tmp_path):
+    from click.testing import CliRunner
+    from statsmodels.stats.multitest import multipletests
+
+    from marinabench.cli import main
+    from marinabench.stats import decide
+
+    out = tmp_path / "rep"
+    res = CliRunner().invoke(main, ["stats", "report", str(comparison), "--out", str(out), "--family", "all",
+                                    "--primary-test", "wilcoxon"])
+    assert res.exit_code == 0, res.output
+    cfg = json.loads((out / "manifest.json").read_text())["config"]
+    assert (cfg["primary_test"], cfg["sensitivity_test"], cfg["family"]) == ("wilcoxon", "t", "all")
+    c = pd.read_csv(out / "comparisons.csv")
+    ref = c[c["layout"] == "nominal"].reset_index(drop=True)
+    p = np.concatenate([ref["p_w"], ref["p_tost"].dropna(), ref["p_ni"].dropna()])
+    adj = multipletests(p, method="holm")[1]
+    assert ref["p_primary_adj"].to_numpy() == pytest.approx(adj[:len(ref)])
+    assert ref["p_tost_adj"].dropna().to_numpy() == pytest.approx(adj[len(ref):len(ref) + ref["p_tost"].notna().sum()])
+    md = (out / "report.md").read_text()
+    assert "Primary test: **Wilcoxon signed-rank test**" in md and "--family all" in md
+    # the same numbers decided the default way give the default report's decisions
+    default = pd.read_csv(report / "comparisons.csv")
+    again = decide(c, "t", "baseline")
+    np.testing.assert_array_equal(again["significant"].astype(bool), default["significant"].astype(bool))
+    bad = CliRunner().invoke(main, ["stats", "report", str(comparison), "--out", str(tmp_path / "x"),
+                                    "--family", "everything"])
+    assert bad.exit_code == 2 and "Traceback" not in bad.output
+    assert [ln for ln in bad.output.splitlines() if ln.startswith("Error:")] == [
+        "Error: Invalid value for '--family': 'everything' is not one of 'baseline', 'all'."]
+    with pytest.raises(ConfigError, match="primary test"):
+        build_report(comparison, tmp_path / "y", primary_test="z")

@@ -31,13 +31,19 @@ def _margin_option(name: str, default: float, what: str):
 @_margin_option("rmse", 2.0, "Equivalence / non-inferiority margin for RMSE, m.")
 @_margin_option("lost", 2.0, "Equivalence / non-inferiority margin for lost-track share, percentage points.")
 @_margin_option("layout", 1.0, "Layout-sensitivity non-inferiority margin on ΔRMSE, m.")
+@click.option("--primary-test", type=click.Choice(["t", "wilcoxon"]), default="t", show_default=True,
+              help="Test that decides the paired differences (paired t or Wilcoxon signed-rank); the other is "
+                   "reported as a sensitivity analysis and every disagreement is flagged.")
+@click.option("--family", type=click.Choice(["baseline", "all"]), default="baseline", show_default=True,
+              help="Holm family: the zones x metrics of each baseline, or every test of the report (differences, "
+                   "TOST, non-inferiority) in one; the decisions that change under the other are listed.")
 @click.option("--nominal", default="nominal", show_default=True, help="Reference layout name.")
 @click.option("--allow-incomplete", is_flag=True,
               help="Report on the good chunks when some are missing or damaged (said at the top of report.md).")
 @_overwrite_option()
 @translate_errors
-def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_margin, layout_margin, nominal,
-                 allow_incomplete, overwrite):
+def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_margin, layout_margin,
+                 primary_test, family, nominal, allow_incomplete, overwrite):
     """Write report.md, CSV and LaTeX tables and PNG figures for a comparison.
 
     Refuses (exit 2) a comparison with a chunk missing or damaged, naming them in one line,
@@ -48,13 +54,15 @@ def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_m
     \b
     Example:
       marinabench stats report results/compare/main --out results/compare/main/report --candidate policy
+      marinabench stats report results/compare/main --primary-test wilcoxon --family all --overwrite
     """
     from ..report import build_report
 
     path = build_report(compare_dir, out_dir, candidate=candidate,
                         baselines=[b.strip() for b in baselines.split(",")] if baselines else None,
                         margins={"rmse_m": rmse_margin, "lost_pct": lost_margin}, nominal=nominal,
-                        overwrite=overwrite, layout_margin_m=layout_margin, allow_incomplete=allow_incomplete)
+                        overwrite=overwrite, layout_margin_m=layout_margin, allow_incomplete=allow_incomplete,
+                        primary_test=primary_test, family=family)
     click.echo(f"wrote {path / 'report.md'}" if path.is_dir() else f"wrote {path}")
 
 
