@@ -383,7 +383,7 @@ def test_report_declares_the_primary_test_and_the_families(report):
     assert "2 families, one per baseline (Always-on, EIG-SS), of 12 difference tests" in md
     n_all = 24 + ref["p_tost"].notna().sum() + ref["p_ni"].notna().sum()
     assert f"one family of {n_all} tests" in md
-    for b, g in ref.groupby("baseline"):
+    for _b, g in ref.groupby("baseline"):
         assert g["p_primary_adj"].to_numpy() == pytest.approx(multipletests(g["p_t"], method="holm")[1])
         assert (g["significant"] == (g["p_primary_adj"] < 0.05)).all()
     assert (ref["primary_test"] == "t").all() and (ref["family"] == "baseline").all()
