@@ -342,27 +342,36 @@ def plot_forest(rows, out_path, baselines, zones=None, margins=None, candidate: 
                 colour, marker = styles[r.baseline]
                 if np.isfinite(r.ci_low) and np.isfinite(r.ci_high):
                     ax.errorbar([r.mean_delta], [y], xerr=[[r.mean_delta - r.ci_low], [r.ci_high - r.mean_delta]],
-                                fmt="none", ecolor=colour, elinewidth=1.0, capsize=2.5, zorder=2)
+                                fmt="none", ecolor=colour, elinewidth=1.2, capsize=3.0, capthick=1.2,
+                                zorder=2)
                 if np.isfinite(r.ci_equiv_low) and np.isfinite(r.ci_equiv_high):
-                    ax.plot([r.ci_equiv_low, r.ci_equiv_high], [y, y], color=colour, lw=4.0,
-                            solid_capstyle="butt", alpha=0.85, zorder=3)
+                    ax.plot([r.ci_equiv_low, r.ci_equiv_high], [y, y], color=colour, lw=5.0,
+                            solid_capstyle="butt", alpha=0.55, zorder=3)
                 sig = r.significant is not pd.NA and bool(r.significant)
-                ax.plot([r.mean_delta], [y], marker, ms=6.5, mec="k" if sig else colour,
-                        mew=0.7 if sig else 1.4, mfc=colour if sig else "white", zorder=4)
+                ax.plot([r.mean_delta], [y], marker, ms=4.5, mec="k" if sig else colour,
+                        mew=0.6 if sig else 1.2, mfc=colour if sig else "white", zorder=4)
             ax.set_xlabel(DELTA_LABELS[metric])
             ax.grid(axis="x", lw=0.5, alpha=0.4)
             ax.tick_params(axis="y", length=0)
             ax.margins(x=0.08)
         for ax in axes.flat[len(metrics):]:
             ax.set_visible(False)
-        for ax in axes[:, 0]:
-            ax.set_yticks(centres, [f"Zone {z}" for z in zones])
+        import matplotlib.transforms as mtransforms
+
+        ticks = sorted(ypos.items(), key=lambda kv: kv[1])
+        for ax in axes[:, 0]:  # a row label per baseline, a zone label per group
+            ax.set_yticks([v for _, v in ticks], [selector_label(b) for (_, b), _ in ticks],
+                          fontsize=REPORT_FONT_PT - 3)
+            trans = mtransforms.blended_transform_factory(ax.transAxes, ax.transData)
+            for z, c in zip(zones, centres):
+                ax.text(-0.36, c, f"Zone {z}", rotation=90, ha="center", va="center",
+                        transform=trans, fontsize=REPORT_FONT_PT - 1)
         lo_y = min(ypos.values()) - 0.8 if ypos else -1
         axes.flat[0].set_ylim(lo_y, 0.8)
-        handles = [Line2D([], [], ls="none", marker=styles[b][1], color=styles[b][0], mec="k", mew=0.7,
-                          ms=6.5, label=f"vs {selector_label(b)}") for b in baselines]
-        keys = [Line2D([], [], color="0.3", lw=4.0, label=f"{100 * level_inner:g} % CI"),
-                Line2D([], [], color="0.3", lw=1.0, marker="|", ms=6, label="95 % CI"),
+        handles = [Line2D([], [], ls="none", marker=styles[b][1], color=styles[b][0], mec="k", mew=0.6,
+                          ms=6, label=f"vs {selector_label(b)}") for b in baselines]
+        keys = [Line2D([], [], color="0.3", lw=5.0, alpha=0.55, label=f"{100 * level_inner:g} % CI"),
+                Line2D([], [], color="0.3", lw=1.2, marker="|", ms=6, label="95 % CI"),
                 Line2D([], [], ls="none", marker="o", mfc="0.3", mec="k", label="declared"),
                 Line2D([], [], ls="none", marker="o", mfc="white", mec="k", label="not declared"),
                 Patch(facecolor="#fdd49e", edgecolor="#d94801", ls="--", label="±margin")]
@@ -373,7 +382,7 @@ def plot_forest(rows, out_path, baselines, zones=None, margins=None, candidate: 
         fig.legend(handles=keys, loc="lower center", bbox_to_anchor=(0.5, 0.0), ncol=5,
                    frameon=False, handletextpad=0.4, columnspacing=0.9,
                    fontsize=REPORT_FONT_PT - 3)
-        fig.subplots_adjust(left=0.13, right=0.98, top=1 - 0.75 / height, bottom=0.95 / height,
+        fig.subplots_adjust(left=0.17, right=0.98, top=1 - 0.75 / height, bottom=0.95 / height,
                             hspace=0.62 / panel_h, wspace=0.08)
     return save_figure(fig, out_path)
 

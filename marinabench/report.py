@@ -132,6 +132,19 @@ def _p(p) -> str:
     return "< 0.001" if p < 0.001 else f"{p:.3f}"
 
 
+def _p_is(p, name: str = "p") -> str:
+    """``p = 0.018`` / ``p < 0.001`` inside a sentence."""
+    text = _p(p)
+    return f"{name} {text}" if text.startswith("<") else f"{name} = {text}"
+
+
+def _dz(x) -> str:
+    """Cohen's d_z; ±∞ for a constant non-zero difference."""
+    if x is not None and np.isinf(float(x)):
+        return "+∞" if x > 0 else "−∞"
+    return _signed(x, 2)
+
+
 def _flops_str(x: float) -> str:
     return f"{x:.3g}" if x < 1e3 else f"{x:.3e}".replace("e+0", "e").replace("e+", "e")
 
@@ -150,7 +163,9 @@ _TEX_SPECIAL = {"\\": r"\textbackslash{}", "&": r"\&", "%": r"\%", "$": r"\$", "
 _TEX_UNICODE = {"Δ": r"$\Delta$", "µ": r"$\mu$", "μ": r"$\mu$", "−": "$-$", "×": r"$\times$",
                 "±": r"$\pm$", "Σ": r"$\Sigma$", "→": r"$\rightarrow$", "≤": r"$\leq$",
                 "≥": r"$\geq$", "–": "--", "²": r"$^2$", "p̂": r"$\hat{p}$", "·": r"$\cdot$",
-                "≈": r"$\approx$", "<": r"$<$", ">": r"$>$", "✓": "yes", "✗": "no"}
+                "≈": r"$\approx$", "<": r"$<$", ">": r"$>$", "✓": "yes", "✗": "no",
+                "∞": r"$\infty$", "†": r"$^{\dagger}$", "√": r"$\surd$", "◆": r"$\blacklozenge$",
+                "α": r"$\alpha$", "π": r"$\pi$", "σ": r"$\sigma$", "§": r"\S{}"}
 
 
 def _tex_escape(s: str) -> str:
@@ -1247,7 +1262,7 @@ def _comparisons_section(w: _Writer, comp: Comparison, m: _Measured, a: _Analysi
             "Metric": _metric_name(r.metric), "n": str(int(r.n)),
             "Dropped (c/b/both)": _dropped(r),
             "Δ [95 % CI]": _ci(r.mean_delta, r.ci_low, r.ci_high, 2, signed=True) + _unit(r.metric),
-            "d_z": _signed(r.cohen_dz, 2), "Rel. Δ (%)": _signed(r.rel_delta_pct, 1),
+            "d_z": _dz(r.cohen_dz), "Rel. Δ (%)": _signed(r.rel_delta_pct, 1),
             f"{label['t']} p ({fam}){' *' if prim == 't' else ''}": _p(p_of["t"]),
             f"{label['wilcoxon']} p ({fam}){' *' if prim == 'wilcoxon' else ''}": _p(p_of["wilcoxon"]),
             "Decision": _decision_word(r.significant, r.direction, r.metric),
@@ -1333,9 +1348,9 @@ def _variant_table(w: _Writer, m: _Measured, a: _Analysis, st: _Settings, cand: 
             ni = r.non_inferior if r.baseline == a.ni_to else pd.NA
             extra = "–"
             if eq is not pd.NA and np.isfinite(r.p_tost):
-                extra = f"TOST {'yes' if bool(eq) else 'no'} (p {_p(r.p_tost_adj)})"
+                extra = f"TOST {'yes' if bool(eq) else 'no'} ({_p_is(r.p_tost_adj)})"
             elif ni is not pd.NA and np.isfinite(r.p_ni):
-                extra = f"NI {'yes' if bool(ni) else 'no'} (p {_p(r.p_ni_adj)})"
+                extra = f"NI {'yes' if bool(ni) else 'no'} ({_p_is(r.p_ni_adj)})"
             rows.append({
                 "Analysis": FLAG_CODES[name], "Baseline": figures.selector_label(r.baseline),
                 "Zone": str(int(r.zone)), "Metric": _metric_name(r.metric),
@@ -1620,15 +1635,15 @@ def _comparison_lines(a: _Analysis, cand: str, st: _Settings) -> list[str]:
                 f"{len(g)}." if dis else "")
         if len(det):
             items = [f"{METRIC_SHORT.get(r.metric, r.metric)} in Zone {int(r.zone)} "
-                     f"(Δ = {_signed(r.mean_delta, 2)}{_unit(r.metric)}, d_z = {_signed(r.cohen_dz, 2)}, "
-                     f"adjusted p = {_p(r.p_primary_adj)})"
+                     f"(Δ = {_signed(r.mean_delta, 2)}{_unit(r.metric)}, d_z = {_dz(r.cohen_dz)}, "
+                     f"{_p_is(r.p_primary_adj, 'adjusted p')})"
                      for r in det.itertuples()]
             lines.append(f"- {cand} vs {bl}: differences declared ({test}, {fam}, p < {st.alpha:g}) "
                          "in " + "; ".join(items) + "." + tail)
         else:
             lines.append(f"- {cand} vs {bl}: no difference declared in any of the {len(g)} "
-                         f"zone × metric comparisons (smallest adjusted p = "
-                         f"{_p(g['p_primary_adj'].min())})." + tail)
+                         f"zone × metric comparisons (smallest {_p_is(g['p_primary_adj'].min(), 'adjusted p')})."
+                         + tail)
         for kind, col, pcol, what, who in (("tost", "equivalent", "p_tost_adj", "equivalent", a.eq_to),
                                            ("ni", "non_inferior", "p_ni_adj", "non-inferior", a.ni_to)):
             if b != who:
@@ -1647,7 +1662,7 @@ def _comparison_lines(a: _Analysis, cand: str, st: _Settings) -> list[str]:
                     hi = "tost_ci_high" if kind == "tost" else "ci_equiv_high"
                     return ", ".join(
                         f"Zone {int(r['zone'])} ({100 * (1 - 2 * st.alpha):g} % CI "
-                        f"[{_signed(r[lo], 2)}, {_signed(r[hi], 2)}], p = {_p(r[pcol])})"
+                        f"[{_signed(r[lo], 2)}, {_signed(r[hi], 2)}], {_p_is(r[pcol])})"
                         for _, r in frame.iterrows())
 
                 if len(no) == 0:

@@ -70,6 +70,7 @@ Decisions (the paper is silent)
 
 from __future__ import annotations
 
+import gc
 import math
 import warnings
 from collections.abc import Mapping, Sequence
@@ -292,7 +293,17 @@ def holm(pvalues) -> np.ndarray:
     out = np.full(p.shape, np.nan)
     ok = ~np.isnan(p)
     if ok.any():
-        out[ok] = multipletests(p[ok], method="holm")[1]
+        # statsmodels' Holm branch calls gc.collect(), which walks every live object: with a
+        # report's step log in memory that is ~0.1 s per family. Frozen objects are skipped.
+        # (Objects a caller froze itself stay frozen: then nothing is frozen or unfrozen here.)
+        ours = gc.get_freeze_count() == 0
+        if ours:
+            gc.freeze()
+        try:
+            out[ok] = multipletests(p[ok], method="holm")[1]
+        finally:
+            if ours:
+                gc.unfreeze()
     return out
 
 

@@ -257,3 +257,15 @@ def test_cluster_bootstrap_resamples_episodes_not_steps():
     assert same["q95_low"] == same["q95_high"] and same["mean_low"] == pytest.approx(same["mean_high"])
     empty = cluster_bootstrap([], [], rng, n_resamples=10)
     assert empty["n"] == 0 and math.isnan(empty["q50"])
+
+
+def test_holm_leaves_the_garbage_collector_as_it_was():
+    import gc
+
+    from marinabench.stats import holm
+
+    before = gc.get_freeze_count()
+    p = [0.01, 0.04, 0.03, np.nan]
+    adj = holm(p)
+    assert adj[:3] == pytest.approx(multipletests(p[:3], method="holm")[1]) and np.isnan(adj[3])
+    assert gc.get_freeze_count() == before and gc.isenabled()
