@@ -9,8 +9,8 @@
   the numbers (nothing in it is a fixed claim);
 * ``*.csv`` — every table at full precision (machine names, tidy columns);
 * ``*.tex`` — the Markdown tables as LaTeX ``booktabs`` tables, one file each;
-* ``zone_summary.png``, ``flops.png``, ``map.png`` and, with several layouts,
-  ``layout_sensitivity.png``;
+* ``zone_summary.png``, ``flops.png``, ``map.png``, ``forest.png`` (paired differences, with a
+  candidate) and, with several layouts, ``layout_sensitivity.png``;
 * ``manifest.json`` — what the report was built from and with which options.
 
 The folder is built in a temporary sibling and renamed into place at the end, so a report
@@ -25,6 +25,20 @@ Decisions
   baselines are all the other selectors. TOST equivalence is tested against ``eig`` and one-sided
   non-inferiority against ``always-on`` when they are among the baselines.
 * **FLOP event rates** come from the reference layout's decision steps (initialised filter).
+* **What decides** (:func:`marinabench.stats.decide`): the primary test (``primary_test``, the
+  paired t-test by default) Holm-adjusted over the family (``family``: per baseline by default);
+  the other test, the other family, fully lost visits counted at d_lost
+  (:func:`marinabench.stats.count_fully_lost`) and lost track without the initial bootstrap are
+  re-run on the reference layout and every decision they change is listed
+  (``decision_changes.csv``) and flagged (T, F, L, B).
+* **Initial bootstrap** (:func:`initial_bootstrap`): the steps before an episode's first decision
+  step (``decision`` False); identical for every selector (checked and said in the report).
+  Headline lost track counts them (SPEC §9).
+* **d_lost** for the fully-lost sensitivity analysis: the comparison manifest's
+  ``sim_config.d_lost_m``, else :data:`marinabench.metrics.D_LOST_M` (said in the report).
+* **Intervals shown** (:func:`marinabench.stats.add_bounded_intervals`): Student-t, or a percentile
+  bootstrap (seed :data:`REPORT_SEED`) where n < 30 or t leaves the metric's range; the CSVs keep
+  both. Wall time: pooled median / p95 / mean with an episode bootstrap (:func:`wall_time_table`).
 """
 
 from __future__ import annotations
@@ -940,6 +954,12 @@ def _shown(r, digits: int, signed: bool = False) -> str:
 def _interval_note(frame: pd.DataFrame) -> list[str]:
     """The footnote on intervals when some shown interval is a bootstrap one or n is small."""
     lines = []
+    n_col = "n" if "n" in frame else "n_episodes"
+    small = frame[frame[n_col] < stats.SMALL_N]
+    if len(small):
+        lines.append(f"> **Warning:** {len(small)} of these {len(frame)} means rest on fewer than "
+                     f"{stats.SMALL_N} episodes (smallest n = {int(small[n_col].min())}): their "
+                     "intervals are wide and approximate.")
     if (frame["ci_method"] == stats.CI_BOOT).any():
         lines.append(f"*{BOOT_MARK} percentile-bootstrap interval of the episode mean (9999 "
                      f"resamples, seed {REPORT_SEED}): used where n < {stats.SMALL_N} episodes or the "
@@ -1041,6 +1061,8 @@ def _bootstrap_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
            "episodes (all layouts). The headline lost track (zone table, paired tests) counts "
            "them; the sensitivity analysis leaves them out. A later bootstrap, after a "
            "divergence, follows a decision and counts in both.")
+    w.csv("lost_bootstrap", m.ep.groupby(["layout", "selector", "zone"], sort=True, observed=True)[
+        ["n_steps", "n_lost", "n_boot", "n_lost_boot"]].sum().reset_index())
     g = e.groupby(["selector", "zone"], sort=False)[["n_steps", "n_lost", "n_boot", "n_lost_boot"]].sum()
     disp = []
     for z in m.zones:

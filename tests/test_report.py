@@ -99,7 +99,8 @@ def test_report_writes_every_file(report):
         assert f in names, f
     csvs = {"zone_summary", "episode_metrics", "coverage", "sensor_usage", "comparisons",
             "layout_sensitivity", "layout_sensitivity_per_layout", "flops", "flops_breakdown",
-            "pf_event_ratios", "zone_pooled", "comparisons_sensitivity", "decision_changes", "wall_time"}
+            "pf_event_ratios", "zone_pooled", "comparisons_sensitivity", "decision_changes", "wall_time",
+            "lost_bootstrap"}
     assert {f"{c}.csv" for c in csvs} <= names
     texs = sorted(report.glob("*.tex"))
     assert {p.stem for p in texs} >= {"zone_summary", "coverage", "sensor_usage", "comparisons",
@@ -108,6 +109,7 @@ def test_report_writes_every_file(report):
     for t in texs:
         text = t.read_text()
         assert all(k in text for k in ("\\toprule", "\\midrule", "\\bottomrule", "\\begin{tabular}"))
+        assert text.isascii(), (t.name, sorted({ch for ch in text if not ch.isascii()}))  # all escaped
     for png in report.glob("*.png"):
         data = png.read_bytes()
         assert data[:8] == PNG_MAGIC and len(data) > 10_000, png.name
