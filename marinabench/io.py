@@ -151,14 +151,32 @@ def package_versions() -> dict[str, str | None]:
     return out
 
 
+def machine_info() -> dict:
+    """This machine now: platform, CPU model, core count and load average (1, 5, 15 min)."""
+    model = platform.processor() or None
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    try:
+        load = [round(x, 2) for x in os.getloadavg()]
+    except (OSError, AttributeError):
+        load = None
+    return {"platform": platform.platform(), "cpu_model": model, "cpu_count": os.cpu_count(),
+            "load_average": load}
+
+
 def run_metadata() -> dict:
-    """Provenance for a manifest: time, command line, machine, versions, git commit."""
+    """Provenance for a manifest: time, command line, machine (with its load average when the
+    manifest is written), versions, git commit."""
     return {
         "created_utc": datetime.now(UTC).isoformat(timespec="seconds"),
         "command": " ".join([Path(sys.argv[0]).name, *sys.argv[1:]]),
         "python": platform.python_version(),
-        "platform": platform.platform(),
-        "cpu_count": os.cpu_count(),
+        **machine_info(),
         "packages": package_versions(),
         "git_commit": git_commit(),
     }

@@ -764,22 +764,9 @@ class _Settings:
 
 def _this_machine() -> dict:
     """The machine building the report: platform, CPU model, cores, load average now."""
-    import platform
+    from marinabench.io import machine_info
 
-    model = platform.processor() or None
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                model = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    try:
-        load = [round(x, 2) for x in os.getloadavg()]
-    except (OSError, AttributeError):
-        load = None
-    return {"platform": platform.platform(), "cpu_model": model, "cpu_count": os.cpu_count(),
-            "load_average": load}
+    return machine_info()
 
 
 def _build(stage: Path, comp: Comparison, candidate, baselines, settings: _Settings,

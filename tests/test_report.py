@@ -369,7 +369,13 @@ def test_wall_time_is_summarised_over_episodes(report, comparison):
         assert r["mean_us"] == pytest.approx(us.mean())
         assert r["median_us_low"] <= r["median_us"] <= r["median_us_high"]
     md = (report / "report.md").read_text()
-    assert "resamples episodes" in md and "load average not recorded for this run (unknown)" in md
+    load = json.loads((comparison / "manifest.json").read_text())["load_average"]
+    assert len(load) == 3 and all(x >= 0 for x in load)  # compare records the load when it starts
+    assert "resamples episodes" in md and f"load average {', '.join(f'{x:g}' for x in load)} (1, 5, 15 min)" in md
+    from marinabench.report import _run_machine
+
+    assert "load average not recorded for this run (unknown)" in _run_machine({"cpu_count": 2})
+    assert "CPU model not recorded" in _run_machine({}) and "CPU Xeon" in _run_machine({"cpu_model": "Xeon"})
     assert "select_time_us" not in pd.read_csv(report / "flops.csv").columns  # no step-level CI
 
 
