@@ -398,6 +398,11 @@ class SelectorSpec:
     kind: str
     path: str | None = None
     """The model path of a policy; the target of a plug-in (None: the entry point ``name``)."""
+    group: str | None = None
+    """For one seed of a multi-seed run given as ``LABEL=RUN_DIR``: ``LABEL`` (the spec's name is
+    ``LABEL-sN``); the report aggregates a group across its training seeds."""
+    train_seed: int | None = None
+    """The training seed of that policy."""
 
     @classmethod
     def parse_list(cls, text: str) -> list[SelectorSpec]:
@@ -414,6 +419,8 @@ class SelectorSpec:
                     raise ValueError(f"selector {label!r}: no model path or plug-in after '='")
                 if is_target(path):
                     specs.append(cls(label, "plugin", normalise_target(path)))
+                elif (Path(path) / "seeds.json").exists():
+                    specs.extend(cls._expand_seeds(label, Path(path)))
                 else:
                     specs.append(cls(label, "policy", path))
             elif item in BASELINE_NAMES:
@@ -434,12 +441,35 @@ class SelectorSpec:
             raise ValueError("no selectors given")
         return specs
 
+    @classmethod
+    def _expand_seeds(cls, label: str, run: Path) -> list[SelectorSpec]:
+        """``LABEL=RUN_DIR`` of ``train --seeds``: one policy per training seed, named ``LABEL-sN``;
+        refused unless every seed has finished training."""
+        from .train import read_seed_run, seed_dir
+
+        record = read_seed_run(run)
+        total = int(record["train"]["total_timesteps"])
+        specs, unfinished = [], []
+        for seed in record["seeds"]:
+            sub = seed_dir(run, seed)
+            state = json.loads((sub / "state.json").read_text()) if (sub / "state.json").exists() else {}
+            if int(state.get("timesteps", 0)) < total or not model_file(sub).exists():
+                unfinished.append(f"seed {seed} ({int(state.get('timesteps', 0))} of {total} steps)")
+            specs.append(cls(f"{label}-s{seed}", "policy", str(sub), group=label, train_seed=int(seed)))
+        if unfinished:
+            raise ValueError(f"selector {label!r}: {run} is a multi-seed run with unfinished seeds: "
+                             f"{', '.join(unfinished)}; finish them (train ... --seeds ... --resume) or give "
+                             f"finished seeds one by one ({label}-s0={seed_dir(run, record['seeds'][0])}, ...)")
+        return specs
+
     def record(self) -> dict:
         """What a comparison's manifest records about this selector (part of its identity)."""
         from .plugins import SELECTOR_GROUP, entry_point_version, target_sha256
 
         out = {"name": self.name, "kind": self.kind, "path": self.path,
                "sha256": file_sha256(model_file(self.path)) if self.kind == "policy" and self.path else None}
+        if self.group is not None:
+            out.update(group=self.group, train_seed=self.train_seed)
         if self.kind == "plugin":
             out = {"name": self.name, "kind": "plugin", "path": None,
                    "sha256": target_sha256(self.path) if self.path else None,

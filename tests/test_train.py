@@ -405,6 +405,20 @@ def test_train_several_seeds_resume_and_refusals(tiny_routes, tmp_path):
     assert read_seed_run(out)["seeds"] == [0, 1, 2]
     res = CliRunner().invoke(main, args + ["--seeds", "0-1", "--resume", "--total-steps", "2000"])
     assert res.exit_code == 2 and "other settings" in res.output
+    # compare takes the multi-seed run as one selector, one policy per training seed, recorded.
+    cmp_args = ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val", "--n-routes", "2",
+                "--selectors", f"random,ig={out}", "--workers", "1", "--quiet"]
+    res = CliRunner().invoke(main, cmp_args + ["--out", str(tmp_path / "cmp")])
+    assert res.exit_code == 0, res.output
+    sel = {s["name"]: s for s in json.loads((tmp_path / "cmp" / "manifest.json").read_text())["config"]["selectors"]}
+    assert [(sel[f"ig-s{k}"]["group"], sel[f"ig-s{k}"]["train_seed"]) for k in (0, 1, 2)] == [("ig", k) for k in (0, 1, 2)]
+    assert "group" not in sel["random"]
+    assert {p.name for p in (tmp_path / "cmp" / "steps" / "layout=nominal").iterdir()} == {
+        "selector=random", "selector=ig-s0", "selector=ig-s1", "selector=ig-s2"}
+    state = json.loads((out / "seed-2" / "state.json").read_text())
+    (out / "seed-2" / "state.json").write_text(json.dumps({**state, "timesteps": 500}))
+    res = CliRunner().invoke(main, cmp_args + ["--out", str(tmp_path / "cmp2")])
+    assert res.exit_code == 2 and "unfinished seeds: seed 2 (500 of 1000 steps)" in res.output, res.output
     for extra, words in ((["--seeds", "0-1", "--seed", "3"], "not both"), (["--seeds", "2-1"], "--seeds"),
                          (["--scheduler", "tcp://127.0.0.1:1"], "needs --seeds")):
         res = CliRunner().invoke(main, args + extra)
