@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
 from .geo import World
 
@@ -469,4 +471,29 @@ def plot_flops(table, out_path) -> Path:
             ax_t.grid(axis="x", lw=0.5, alpha=0.4)
             ax_t.tick_params(axis="y", left=False)
         fig.tight_layout(rect=(0, 0, 1, 0.9), w_pad=0.8)
+    return save_figure(fig, out_path)
+
+
+def plot_seed_curves(curves: Mapping[str, Mapping[int, pd.DataFrame]], out_path, metric: str = "rmse_m",
+                     label: str = "validation RMSE (m)") -> Path:
+    """Validation curves of each group's training seeds: one thin line per seed, the median across
+    seeds bold and the min–max band shaded (steps where every seed has a value)."""
+    plt = _pyplot()
+    with plt.rc_context(_report_rc()):
+        fig, ax = plt.subplots(figsize=(6.4, 3.8), constrained_layout=True)
+        colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+        for k, (group, seeds) in enumerate(curves.items()):
+            colour = colours[k % len(colours)]
+            table = pd.concat([c.set_index("timesteps")[metric].rename(s) for s, c in sorted(seeds.items())], axis=1)
+            for s in table.columns:
+                ax.plot(table.index, table[s], color=colour, lw=0.6, alpha=0.5)
+            full = table.dropna()
+            if len(full):
+                ax.fill_between(full.index, full.min(axis=1), full.max(axis=1), color=colour, alpha=0.18, lw=0)
+                ax.plot(full.index, full.median(axis=1), color=colour, lw=2.0,
+                        label=f"{group}: median of {table.shape[1]} seed(s), min–max band")
+        ax.set_xlabel("training steps")
+        ax.set_ylabel(label)
+        ax.legend(loc="upper right", frameon=False)
+        ax.grid(alpha=0.3)
     return save_figure(fig, out_path)

@@ -407,14 +407,35 @@ def test_train_several_seeds_resume_and_refusals(tiny_routes, tmp_path):
     assert res.exit_code == 2 and "other settings" in res.output
     # compare takes the multi-seed run as one selector, one policy per training seed, recorded.
     cmp_args = ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val", "--n-routes", "2",
-                "--selectors", f"random,ig={out}", "--workers", "1", "--quiet"]
+                "--selectors", f"eig,ig={out}", "--workers", "1", "--quiet"]
     res = CliRunner().invoke(main, cmp_args + ["--out", str(tmp_path / "cmp")])
     assert res.exit_code == 0, res.output
     sel = {s["name"]: s for s in json.loads((tmp_path / "cmp" / "manifest.json").read_text())["config"]["selectors"]}
     assert [(sel[f"ig-s{k}"]["group"], sel[f"ig-s{k}"]["train_seed"]) for k in (0, 1, 2)] == [("ig", k) for k in (0, 1, 2)]
-    assert "group" not in sel["random"]
+    assert "group" not in sel["eig"]
     assert {p.name for p in (tmp_path / "cmp" / "steps" / "layout=nominal").iterdir()} == {
-        "selector=random", "selector=ig-s0", "selector=ig-s1", "selector=ig-s2"}
+        "selector=eig", "selector=ig-s0", "selector=ig-s1", "selector=ig-s2"}
+    # The report aggregates the group across its seeds (recomputed here from the step log).
+    import pandas as pd
+
+    from marinabench import metrics
+    from marinabench.report import build_report
+    from marinabench.rollout import read_steps
+
+    rep = build_report(tmp_path / "cmp", tmp_path / "cmp" / "report")
+    md = (rep / "report.md").read_text()
+    assert "## Across training seeds" in md and "`ig`: 3 training seed(s) (0, 1, 2)" in md
+    assert (rep / "seed_curves.png").exists() and (rep / "seed_tost.tex").exists()
+    ep = metrics.episode_zone_metrics(read_steps(tmp_path / "cmp").to_pandas().astype({"layout": str, "selector": str, "split": str}))
+    agg = pd.read_csv(rep / "seed_aggregate.csv")
+    for r in agg[agg.metric == "lost_pct"].itertuples():
+        per_seed = [ep[(ep.selector == f"ig-s{k}") & (ep.zone == r.zone)]["lost_pct"].mean() for k in (0, 1, 2)]
+        assert r.n_seeds == 3 and r.mean == pytest.approx(np.mean(per_seed))
+    tost = pd.read_csv(rep / "seed_tost.csv")
+    assert set(tost.train_seed) == {-1, 0, 1, 2}
+    for r in tost[tost.train_seed == -1].itertuples():  # seeds with no paired episode there drop out
+        per = tost[(tost.train_seed >= 0) & (tost.zone == r.zone) & (tost.metric == r.metric)]
+        assert r.n == int((per.n > 0).sum()) and 2 <= r.n <= 3
     state = json.loads((out / "seed-2" / "state.json").read_text())
     (out / "seed-2" / "state.json").write_text(json.dumps({**state, "timesteps": 500}))
     res = CliRunner().invoke(main, cmp_args + ["--out", str(tmp_path / "cmp2")])
