@@ -52,8 +52,9 @@ Using it with PPO
   ``action_space.n``; the observation size must be ``G + N_max (F + 1)``);
 * ``encoder_arch`` (default ``(64, 64)``): hidden sizes of the per-sensor encoder φ(token ⊕
   global); its last entry is the embedding size H;
-* ``pooling`` (default ``"meanmax"``): ``"mean"``, ``"max"`` or ``"meanmax"`` (both,
-  concatenated) over the present sensors;
+* ``pooling`` (default ``"mean"``): ``"mean"``, ``"max"`` or ``"meanmax"`` (both, concatenated)
+  over the present sensors. Mean is the default: on the toy tasks it generalised best from
+  N ≤ 5 to N = 8 (the distribution of a mean does not move with N; a max grows with N);
 * ``n_attention_layers`` (default 0), ``n_heads`` (default 2): masked self-attention blocks
   (``h ← h + W_o · softmax(QKᵀ/√d) V`` over present sensors) between encoder and pooling;
 * ``head_arch`` (default ``(64,)``): hidden sizes of the per-sensor logit head ψ(h_k ⊕ pooled);
@@ -314,7 +315,7 @@ class SensorSetPolicy(ActorCriticPolicy):
         encoder_arch: Sequence[int] = (64, 64),
         head_arch: Sequence[int] = (64,),
         value_arch: Sequence[int] = (64,),
-        pooling: str = "meanmax",
+        pooling: str = "mean",
         n_attention_layers: int = 0,
         n_heads: int = 2,
         share_encoder: bool = False,
@@ -344,7 +345,8 @@ class SensorSetPolicy(ActorCriticPolicy):
         self.pooling = pooling
         self.n_attention_layers, self.n_heads = int(n_attention_layers), int(n_heads)
         self.share_encoder = bool(share_encoder)
-        kwargs.pop("net_arch", None)
+        if kwargs.pop("net_arch", None):
+            raise ValueError("SensorSetPolicy takes encoder_arch / head_arch / value_arch, not net_arch")
         super().__init__(observation_space, action_space, lr_schedule, net_arch=[],
                          activation_fn=activation_fn, ortho_init=ortho_init, **kwargs)
         assert isinstance(self.action_dist, CategoricalDistribution)
@@ -406,6 +408,10 @@ class SensorSetPolicy(ActorCriticPolicy):
         """Per-slot logits (B, N_max); padded slots hold :data:`MASKED_LOGIT`."""
         return self._logits_values(obs, need_values=False)[0]
 
+    def count_flops_per_decision(self, n_sensors: int, include_critic: bool = False) -> SetPolicyFlops:
+        """:func:`count_flops_per_decision` of this policy."""
+        return count_flops_per_decision(self, n_sensors, include_critic)
+
     def _dist(self, logits: th.Tensor) -> Distribution:
         return self.action_dist.proba_distribution(action_logits=logits)
 
@@ -463,6 +469,25 @@ class SetPolicyFlops:
     @property
     def total(self) -> int:
         return self.matmul + self.bias + self.activation + self.pooling + self.attention + self.argmax
+
+    def items(self):
+        """The count as ``marinabench.flops.FlopItem`` lines (stage "selection"), like
+        ``PolicyFlops.items``. Observation normalisation is not part of this policy; a pipeline
+        that normalises adds ``NORMALISATION_FLOPS_PER_INPUT`` × (G + N F) itself."""
+        from marinabench.flops import FlopItem
+
+        n = self.n_sensors
+        rows = [FlopItem("selection", "set policy: matrix products", 1, self.matmul,
+                         f"2 · rows · in · out over {len(self.layers)} layers, N = {n}"),
+                FlopItem("selection", "set policy: bias additions", 1, self.bias, "Σ rows · out"),
+                FlopItem("selection", "set policy: activations", 1, self.activation, "per element"),
+                FlopItem("selection", "set policy: masked pooling", 1, self.pooling,
+                         "mean: (N − 1) H adds + H divides; max: (N − 1) H compares")]
+        if self.attention:
+            rows.append(FlopItem("selection", "set policy: attention softmax and residual", 1,
+                                 self.attention, "scale, softmax, residual"))
+        rows.append(FlopItem("selection", "set policy: argmax over logits", 1, self.argmax, "N − 1"))
+        return rows
 
 
 def _linear_layers(module: nn.Module, name: str, rows: int) -> list[tuple[str, int, int, int]]:
@@ -568,8 +593,9 @@ class ToySensorSetVecEnv(VecEnv):
     * ``"argmax"``: the sensor with the largest token feature 0;
     * ``"flag"``: largest feature 0 if the global flag is 1, else largest feature 1 (needs the
       global context);
-    * ``"mean"``: the sensor whose feature 0 is closest to the set's mean of feature 0 (needs the
-      pooled set context).
+    * ``"mean"``: the sensor whose feature 0 is closest to the mean of feature 1 over the set
+      (needs the pooled set context; unambiguous for any N ≥ 1, unlike "closest to the mean of
+      feature 0", which is a tie for N = 2).
 
     ``infos[i]["target"]`` holds the target slot. Every step ends an episode (``dones`` all True,
     not truncated) and returns a fresh draw."""
@@ -605,7 +631,7 @@ class ToySensorSetVecEnv(VecEnv):
         elif self.rule == "flag":
             score = np.where(g[:, :1] > 0.5, x[..., 0], x[..., 1])
         else:
-            mean = np.where(mask, x[..., 0], 0).sum(1, keepdims=True) / n[:, None]
+            mean = np.where(mask, x[..., 1], 0).sum(1, keepdims=True) / n[:, None]
             score = -np.abs(x[..., 0] - mean)
         target = np.where(mask, score, -np.inf).argmax(1)
         x = np.where(mask[..., None], x, rng.random(x.shape).astype(np.float32))  # junk padding

@@ -27,8 +27,8 @@ th.set_num_threads(1)
 
 G, F, N_MAX = 11, 9, 12
 VARIANTS = {
-    "meanmax": {},
-    "mean": dict(pooling="mean"),
+    "default": {},  # mean pooling
+    "meanmax": dict(pooling="meanmax"),
     "max": dict(pooling="max"),
     "attn_shared": dict(n_attention_layers=1, share_encoder=True),
     "relu_deep": dict(activation_fn=th.nn.ReLU, encoder_arch=(32, 32, 16), head_arch=(16, 8),
@@ -99,6 +99,8 @@ def test_constructor_checks_the_layout():
         SensorSetPolicy(set_observation_space(G, F, 5), spaces.Box(0, 1, (5,)), lambda _: 1e-3)
     with pytest.raises(ValueError, match="pooling"):
         make_policy(pooling="sum")
+    with pytest.raises(ValueError, match="encoder_arch"):
+        make_policy(net_arch=[64, 64])
     p = make_policy(n_max=5)  # defaults G = 11, F = 9 are the project's features
     assert (p.n_global, p.n_token_features, p.n_max) == (11, 9, 5)
 
@@ -234,17 +236,19 @@ def _flop_counter_matmul(policy: SensorSetPolicy, n: int) -> int:
 def test_flops_per_decision(n):
     policy = make_policy(n_max=40)
     f = count_flops_per_decision(policy, n)
-    mm, bias, act, pool, attn = _expected_flops(n, (64, 64), (64,), (64,), 5, 2)
-    meanmax_pool = pool
+    mm, bias, act, pool, attn = _expected_flops(n, (64, 64), (64,), (64,), 5, 1)
+    mean_pool = pool
     assert (f.matmul, f.bias, f.activation, f.pooling, f.attention, f.argmax) == (
         mm, bias, act, pool, attn, n - 1)
     assert f.matmul == _flop_counter_matmul(policy, n)
     assert f.total == mm + bias + act + pool + n - 1
+    assert policy.count_flops_per_decision(n) == f
+    assert sum(item.flops for item in f.items()) == f.total
 
     relu = make_policy(n_max=40, activation_fn=th.nn.ReLU, encoder_arch=(32, 16), head_arch=(8, 4),
-                       pooling="mean", n_attention_layers=1, n_heads=4)
+                       pooling="meanmax", n_attention_layers=1, n_heads=4)
     fr = count_flops_per_decision(relu, n)
-    mm, bias, act, pool, attn = _expected_flops(n, (32, 16), (8, 4), (64,), 1, 1, attn_heads=4)
+    mm, bias, act, pool, attn = _expected_flops(n, (32, 16), (8, 4), (64,), 1, 2, attn_heads=4)
     assert (fr.matmul, fr.bias, fr.activation, fr.pooling, fr.attention) == (mm, bias, act, pool, attn)
     assert fr.matmul == _flop_counter_matmul(relu, n)
 
@@ -252,8 +256,8 @@ def test_flops_per_decision(n):
     fc = count_flops_per_decision(policy, n, include_critic=True)
     assert fc.total == f.total
     enc_mm, enc_bias, enc_act = 2 * (n * F * 64 + G * 64 + n * 64 * 64), 64 + n * 64 + n * 64, 5 * n * 128
-    value = 2 * ((128 + G) * 64 + 64) + 64 + 1 + 5 * 64
-    assert fc.critic == enc_mm + enc_bias + enc_act + meanmax_pool + value
+    value = 2 * ((64 + G) * 64 + 64) + 64 + 1 + 5 * 64
+    assert fc.critic == enc_mm + enc_bias + enc_act + mean_pool + value
 
 
 def test_flops_grow_linearly_without_attention():
