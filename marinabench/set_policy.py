@@ -20,7 +20,8 @@ One flat float vector of size ``G + N_max · F + N_max``::
   contents of padded slots are never read (zeros, garbage or NaN all give the same outputs).
 
 :func:`pack_observation` builds it (numpy, any leading batch shape, pads missing slots),
-:func:`unpack_observation` splits it again (numpy or torch), :func:`set_observation_space` is the
+:func:`unpack_observation` splits it again (numpy or torch), :func:`from_flat_observation`
+converts the project's current ``11 + 9 N`` observation, :func:`set_observation_space` is the
 matching ``gymnasium.spaces.Box`` and :func:`set_observation_size` its length. Action k means
 "the sensor in slot k"; the action space is ``spaces.Discrete(N_max)`` and padded slots have
 probability exactly 0.
@@ -107,6 +108,7 @@ __all__ = [
     "SetActor",
     "ToySensorSetVecEnv",
     "count_flops_per_decision",
+    "from_flat_observation",
     "pack_observation",
     "set_observation_size",
     "set_observation_space",
@@ -172,6 +174,19 @@ def pack_observation(global_features, tokens, mask=None, n_max: int | None = Non
     xs[..., :n, :] = np.where(m[..., None], x, 0)
     ms[..., :n] = m
     return np.concatenate([g, xs.reshape(*batch, n_max * f), ms], axis=-1)
+
+
+def from_flat_observation(flat, n_max: int, n_global: int = N_GLOBAL,
+                          n_token_features: int = N_PER_SENSOR) -> np.ndarray:
+    """The project's current observation ``[global (11) | sensor 0 (9) | … | sensor N−1 (9)]``
+    (``features.build_observation``, shape (..., 11 + 9 N)) packed for ``n_max`` slots: sensor k
+    in slot k, slots N … n_max − 1 padding."""
+    flat = np.asarray(flat)
+    n, rest = divmod(flat.shape[-1] - n_global, n_token_features)
+    if rest or n < 1:
+        raise ValueError(f"{flat.shape[-1]} entries are not {n_global} + {n_token_features} N")
+    tokens = flat[..., n_global:].reshape(*flat.shape[:-1], n, n_token_features)
+    return pack_observation(flat[..., :n_global], tokens, n_max=n_max)
 
 
 def unpack_observation(obs, n_global: int, n_token_features: int, n_max: int):

@@ -3,7 +3,8 @@
 PPO on :class:`marinabench.set_policy.ToySensorSetVecEnv` (one-step episodes, N ∈ [2, 5] sensors
 in random slots of N_max = 8, G = 11 global and F = 9 token features as in the project): for every
 (rule, variant, seed) the deterministic accuracy on 2000 fresh draws every ``--eval-every`` steps,
-with N drawn as in training ("train", N ∈ [2, 5]) and with N = 8 (never seen in training), and the
+with N drawn as in training ("train", N ∈ [2, 5]), with N = 8 (never seen in training), with N = 16
+and N = 40 (the same weights loaded into a policy with N_max = 40: a bigger site), and the
 wall and CPU (process) time of the training so far (the CPU time is the fairer number on a
 shared machine). Prints one CSV row per evaluation.
 
@@ -44,6 +45,21 @@ def mlp_accuracy(model: PPO, env: ToySensorSetVecEnv, n_sensors: int | None, cou
     return float((dist.distribution.probs.argmax(-1).numpy() == target).mean())
 
 
+def transfer_accuracy(model: PPO, kw: dict | None, env: ToySensorSetVecEnv, n_sensors: int,
+                      n_max: int = 40, count: int = 2000) -> float:
+    """Accuracy of the trained weights in a policy built for ``n_max`` slots, on draws with
+    ``n_sensors`` sensors (nan for the slot-tied MLP)."""
+    if kw is None:
+        return float("nan")
+    big_env = ToySensorSetVecEnv(1, n_max=n_max, n_range=(1, n_max), rule=env.rule,
+                                 n_global=env.n_global, n_token_features=env.n_token_features,
+                                 seed=20_000 + n_sensors)
+    big = SensorSetPolicy(big_env.observation_space, big_env.action_space, lambda _: 0.0,
+                          n_global=env.n_global, n_token_features=env.n_token_features, **kw)
+    big.load_state_dict(model.policy.state_dict())
+    return toy_accuracy(big, big_env, n_sensors, count)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rules", nargs="+", default=["flag", "mean"])
@@ -52,20 +68,21 @@ def main(argv=None) -> int:
     ap.add_argument("--steps", type=int, default=40_000)
     ap.add_argument("--eval-every", type=int, default=5_000)
     ap.add_argument("--n-envs", type=int, default=16)
+    ap.add_argument("--n-max", type=int, default=8, help="slots in training (N_max)")
     ap.add_argument("--n-train-max", type=int, default=5,
                     help="largest N in training (8: an in-distribution reference for N = 8)")
     ap.add_argument("--global-features", type=int, default=11)
     ap.add_argument("--token-features", type=int, default=9)
     args = ap.parse_args(argv)
     th.set_num_threads(1)
-    print("rule,variant,n_train_max,seed,steps,seconds,cpu_seconds,acc_train_n,acc_n8", flush=True)
+    print("rule,variant,n_train_max,seed,steps,seconds,cpu_seconds,acc_train_n,acc_n8,acc_n16,acc_n40", flush=True)
     for rule in args.rules:
         for variant in args.variants:
             for seed in args.seeds:
-                env = ToySensorSetVecEnv(args.n_envs, n_max=8, n_range=(2, args.n_train_max), rule=rule,
+                env = ToySensorSetVecEnv(args.n_envs, n_max=args.n_max, n_range=(2, args.n_train_max), rule=rule,
                                          n_global=args.global_features,
                                          n_token_features=args.token_features, seed=seed)
-                evaluator = ToySensorSetVecEnv(1, n_max=8, n_range=(2, args.n_train_max), rule=rule,
+                evaluator = ToySensorSetVecEnv(1, n_max=args.n_max, n_range=(2, args.n_train_max), rule=rule,
                                                n_global=args.global_features,
                                                n_token_features=args.token_features, seed=10_000 + seed)
                 kw = VARIANTS[variant]
@@ -85,7 +102,9 @@ def main(argv=None) -> int:
                     elapsed += time.perf_counter() - t0
                     cpu += time.process_time() - c0
                     print(f"{rule},{variant},{args.n_train_max},{seed},{model.num_timesteps},{elapsed:.1f},{cpu:.1f},"
-                          f"{acc(model, evaluator, None):.3f},{acc(model, evaluator, 8):.3f}", flush=True)
+                          f"{acc(model, evaluator, None):.3f},{acc(model, evaluator, 8):.3f},"
+                          f"{transfer_accuracy(model, kw, evaluator, 16):.3f},"
+                          f"{transfer_accuracy(model, kw, evaluator, 40):.3f}", flush=True)
     return 0
 
 

@@ -16,6 +16,7 @@ from marinabench.set_policy import (
     SensorSetPolicy,
     ToySensorSetVecEnv,
     count_flops_per_decision,
+    from_flat_observation,
     pack_observation,
     set_observation_size,
     set_observation_space,
@@ -90,6 +91,20 @@ def test_pack_unpack_round_trip():
         pack_observation(g, x, n_max=2)
     with pytest.raises(ValueError, match="expected"):
         unpack_observation(obs, G, F, 6)
+
+
+def test_from_the_projects_flat_observation():
+    from marinabench.features import N_GLOBAL, N_PER_SENSOR, observation_size
+
+    rng = np.random.default_rng(4)
+    flat = rng.random((5, observation_size(3))).astype(np.float32)  # 11 + 9 · 3
+    obs = from_flat_observation(flat, n_max=8)
+    g, x, m = unpack_observation(obs, N_GLOBAL, N_PER_SENSOR, 8)
+    np.testing.assert_array_equal(g, flat[:, :N_GLOBAL])
+    np.testing.assert_array_equal(x[:, 1], flat[:, N_GLOBAL + N_PER_SENSOR:N_GLOBAL + 2 * N_PER_SENSOR])
+    assert m[:, :3].all() and not m[:, 3:].any()
+    with pytest.raises(ValueError, match="entries"):
+        from_flat_observation(flat[:, :-1], n_max=8)
 
 
 def test_constructor_checks_the_layout():
@@ -285,3 +300,19 @@ def test_ppo_learns_the_toy_task_and_generalises_to_more_sensors():
     assert trained_n > 0.85, trained_n
     assert eight > 0.80, eight
     assert math.isfinite(model.logger.name_to_value.get("train/loss", 0.0))
+
+
+@pytest.mark.slow
+def test_ppo_learns_a_task_that_needs_the_set_context():
+    """'mean' rule (the sensor whose feature 0 is closest to the set's mean of feature 1: needs
+    the pooled context, a flat MLP stays near 33 %): > 85 % with N ∈ [2, 5] and > 78 % with
+    N = 8 within 61 440 steps (about 15 s of one core)."""
+    env = ToySensorSetVecEnv(num_envs=16, n_max=8, n_range=(2, 5), rule="mean", n_global=G,
+                             n_token_features=F, seed=0)
+    model = PPO(SensorSetPolicy, env, n_steps=64, batch_size=256, n_epochs=4, learning_rate=1e-3,
+                gamma=0.0, gae_lambda=1.0, ent_coef=0.0, seed=0, device="cpu",
+                policy_kwargs=dict(n_global=G, n_token_features=F))
+    model.learn(61_440)
+    trained_n, eight = toy_accuracy(model.policy, env), toy_accuracy(model.policy, env, n_sensors=8)
+    assert trained_n > 0.85, trained_n
+    assert eight > 0.78, eight
