@@ -37,10 +37,17 @@ VARIANTS = {
 }
 
 
-def make_policy(n_max: int = N_MAX, **kw) -> SensorSetPolicy:
+def make_policy(n_max: int = N_MAX, sharp: bool = False, **kw) -> SensorSetPolicy:
+    """A fresh policy; ``sharp`` scales the logit layer up (SB3's init gives near-uniform
+    probabilities, which would make probability checks weak)."""
     th.manual_seed(0)
-    return SensorSetPolicy(set_observation_space(G, F, n_max), spaces.Discrete(n_max),
-                           lambda _: 3e-4, n_global=G, n_token_features=F, **kw)
+    policy = SensorSetPolicy(set_observation_space(G, F, n_max), spaces.Discrete(n_max),
+                             lambda _: 3e-4, n_global=G, n_token_features=F, **kw)
+    if sharp:
+        with th.no_grad():
+            last = [m for m in policy.actor.modules() if isinstance(m, th.nn.Linear)][-1]
+            last.weight.mul_(300.0)
+    return policy
 
 
 def random_obs(rng, batch: int, n_max: int = N_MAX, n_range=(1, N_MAX)) -> np.ndarray:
@@ -122,7 +129,7 @@ def test_constructor_checks_the_layout():
 
 @pytest.mark.parametrize("variant", list(VARIANTS))
 def test_permutation_equivariance(variant):
-    policy = make_policy(**VARIANTS[variant])
+    policy = make_policy(sharp=True, **VARIANTS[variant])
     rng = np.random.default_rng(1)
     obs = random_obs(rng, 64)
     perm = np.argsort(rng.random((64, N_MAX)), axis=1)
@@ -130,12 +137,13 @@ def test_permutation_equivariance(variant):
     pp, vp = probs_values(policy, permute_slots(obs, perm))
     np.testing.assert_allclose(pp, np.take_along_axis(p, perm, axis=1), atol=1e-5)
     np.testing.assert_allclose(vp, v, atol=1e-5)
-    assert p.std(axis=1).max() > 1e-4  # not trivially uniform: the check has teeth
+    n = (obs[:, -N_MAX:] > 0.5).sum(1)
+    assert np.median(p.max(1) * n) > 2  # far from uniform (1): the check has teeth
 
 
 @pytest.mark.parametrize("variant", list(VARIANTS))
 def test_masking(variant):
-    policy = make_policy(**VARIANTS[variant])
+    policy = make_policy(sharp=True, **VARIANTS[variant])
     rng = np.random.default_rng(2)
     obs = random_obs(rng, 64)
     mask = obs[:, -N_MAX:] > 0.5
