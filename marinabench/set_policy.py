@@ -54,8 +54,7 @@ Using it with PPO
 * ``encoder_arch`` (default ``(64, 64)``): hidden sizes of the per-sensor encoder φ(token ⊕
   global); its last entry is the embedding size H;
 * ``pooling`` (default ``"mean"``): ``"mean"``, ``"max"`` or ``"meanmax"`` (both, concatenated)
-  over the present sensors. Mean is the default: on the toy tasks it generalised best from
-  N ≤ 5 to N = 8 (the distribution of a mean does not move with N; a max grows with N);
+  over the present sensors (see "Toy-task results" for the choice);
 * ``n_attention_layers`` (default 0), ``n_heads`` (default 2): masked self-attention blocks
   (``h ← h + W_o · softmax(QKᵀ/√d) V`` over present sensors) between encoder and pooling;
 * ``head_arch`` (default ``(64,)``): hidden sizes of the per-sensor logit head ψ(h_k ⊕ pooled);
@@ -79,8 +78,36 @@ Concatenations followed by a linear layer are computed as sums of two products (
 W_h h_k + W_c c), so the global features and the pooled context are multiplied once per
 decision, not once per sensor. :func:`count_flops_per_decision` gives the FLOPs of one actor
 decision for N sensors in the project's convention (``flops.py``: 1 multiply-add = 2 FLOPs, tanh 5,
-…). A toy task (:class:`ToySensorSetVecEnv`) checks that PPO with this policy learns and
-generalises to more sensors than it was trained on (``scripts/toy_set_policy.py``).
+…). With the defaults and G = 11, F = 9: 104 137 FLOPs for N = 5, 765 007 for N = 40 (18 882 per
+sensor: 2 · (9·64 + 64·64 + 64·64 + 64) multiply-adds plus biases, tanh and pooling), against 50 153 and
+141 083 for the flat [128, 128] MLP of ``flops.policy_flops``. One attention layer multiplies this by
+2.5 (N = 5) to 3.3 (N = 40); encoder_arch=(32, 32), head_arch=(32,) divides it by 3.5.
+
+Toy-task results
+----------------
+:class:`ToySensorSetVecEnv` (``scripts/toy_set_policy.py``; PPO, 16 envs, n_steps 64, batch 256,
+4 epochs, lr 1e-3; trained on N ∈ [2, 5] in random slots of N_max = 8, G = 11, F = 9;
+deterministic accuracy after 61 440 steps, mean over seeds 0-3, about 15 s of one core each):
+
+==============  ============  ==========  ===========  ===========  ============
+rule            pooling       N ∈ [2,5]   N = 8        N = 16 (*)   N = 40 (*)
+==============  ============  ==========  ===========  ===========  ============
+flag (argmax)   mean          0.973       0.948        0.885        0.732
+flag            meanmax       0.977       0.954        0.902        0.780
+flag            max (2 seeds) 0.976       0.956        0.905        0.797
+mean (context)  mean          0.914       0.833        0.716        0.461
+mean            meanmax       0.923       0.810        0.662        0.393
+mean            max (2 seeds) 0.872       0.702        0.493        0.260
+==============  ============  ==========  ===========  ===========  ============
+
+(*) the trained weights loaded into a policy with N_max = 40. SB3's flat MLP ([128, 128]) on the
+same padded vector reaches 0.59 / 0.40 (flag, N ≤ 5 / N = 8, 40 960 steps) and 0.32 / 0.13 (mean,
+61 440 steps). Mean pooling is the default: up to N = 16 it is within 0.02 of the best variant
+on both rules, and it is the best on the rule that needs a set statistic (a max moves with N, a mean does not); max or meanmax generalise
+better to N = 40 on the argmax rule. One masked attention layer learns faster early (0.80 vs
+0.65 at 10 240 steps on "mean") but ends no better (2 seeds) and costs 2.5-3.3× the FLOPs and
+about 2× the training time. Part of the drop at N = 40 is the task getting harder: the same policy
+trained on N ∈ [2, 40] reaches 0.877 (flag) and 0.624 (mean) at N = 40.
 """
 
 from __future__ import annotations
