@@ -431,6 +431,9 @@ class CameraSpec:
     """Image height, pixels."""
     p_detect: float = 0.95
     """Detection probability when the vessel is visible (paper: 0.95)."""
+    power_w: float = 6.0
+    """Electrical power while active, watts (a fixed IP camera with its share of the detector;
+    energy accounting of k-of-N scheduling, issue 20)."""
     pixel_sigma_px: float = 1.0
     """Base standard deviation of the waterline-centre pixel, pixels."""
     sigma_range_scale_m: float = 500.0
@@ -454,6 +457,7 @@ class CameraSpec:
     def validate(self) -> None:
         _check_lonlat(self.lon_deg, self.lat_deg)
         check(self.height_m > 0, "height_m", "camera must be above the sea surface (> 0 m)")
+        check(self.power_w >= 0, "power_w", f"{self.power_w:g} W: power cannot be negative")
         check(0.0 <= self.yaw_deg <= 360.0, "yaw_deg",
               f"{self.yaw_deg:g} outside [0, 360]: the compass bearing of the optical axis, degrees "
               f"clockwise from north ({self.yaw_deg:g} mod 360 = {self.yaw_deg % 360.0:g})")
@@ -511,10 +515,13 @@ class LidarSpec:
     """Bearing noise standard deviation, degrees."""
     p_detect: float = 0.99
     """Detection probability inside the field of view (paper: 0.99)."""
+    power_w: float = 18.0
+    """Electrical power while active, watts (a spinning automotive-class LiDAR: 3x a camera)."""
 
     def validate(self) -> None:
         _check_lonlat(self.lon_deg, self.lat_deg)
         check(self.height_m > 0, "height_m", "LiDAR must be above the sea surface (> 0 m)")
+        check(self.power_w >= 0, "power_w", f"{self.power_w:g} W: power cannot be negative")
         check(self.max_range_m > 0, "max_range_m", "must be > 0")
         check(-90 <= self.vfov_min_deg < self.vfov_max_deg <= 90, "vfov_min_deg",
               "need -90 <= vfov_min_deg < vfov_max_deg <= 90")

@@ -497,3 +497,37 @@ def plot_seed_curves(curves: Mapping[str, Mapping[int, pd.DataFrame]], out_path,
         ax.legend(loc="upper right", frameon=False)
         ax.grid(alpha=0.3)
     return save_figure(fig, out_path)
+
+
+def plot_energy_front(points: pd.DataFrame, out_path, zones, zone_names=None) -> Path:
+    """Non-lost RMSE against mean sensor power, one panel per zone, one point per selector; the
+    points no other selector beats on both axes (the Pareto front) joined by a line.
+
+    ``points``: columns ``selector, zone, power_w, rmse_m``.
+    """
+    plt = _pyplot()
+    styles = selector_styles(list(dict.fromkeys(points["selector"])))
+    with plt.rc_context(_report_rc()):
+        fig, axes = plt.subplots(1, len(zones), figsize=(3.3 * len(zones), 3.4), constrained_layout=True,
+                                 squeeze=False)
+        for ax, zone in zip(axes[0], zones):
+            part = points[points["zone"] == zone].sort_values("power_w")
+            for r in part.itertuples():
+                colour, marker = styles[r.selector]
+                ax.plot(r.power_w, r.rmse_m, marker=marker, color=colour, ls="none", ms=7,
+                        label=selector_label(r.selector))
+            best, front = np.inf, []
+            for r in part.itertuples():  # ascending power: on the front when it lowers the best RMSE
+                if r.rmse_m < best:
+                    best = r.rmse_m
+                    front.append((r.power_w, r.rmse_m))
+            if len(front) > 1:
+                ax.plot(*zip(*front), color="0.4", lw=1.0, zorder=0)
+            name = (zone_names or {}).get(int(zone))
+            ax.set_title(f"Zone {zone}" + (f": {name}" if name else ""), fontsize=REPORT_FONT_PT - 1)
+            ax.set_xlabel("mean sensor power (W)")
+            ax.grid(alpha=0.3)
+        axes[0][0].set_ylabel("non-lost RMSE (m)")
+        handles, labels = axes[0][0].get_legend_handles_labels()
+        fig.legend(handles, labels, loc="outside lower center", ncol=min(len(labels), 6), frameon=False)
+    return save_figure(fig, out_path)

@@ -50,6 +50,7 @@ __all__ = [
     "D_LOST_M",
     "EPISODE_ZONE_COLUMNS",
     "coverage_analysis",
+    "episode_energy",
     "episode_zone_metrics",
     "lost_mask",
     "observable_rmse_m",
@@ -404,6 +405,32 @@ def sensor_usage(
     rank = {n: i for i, n in enumerate(names)}
     long = long.assign(_k=long["sensor"].map(rank)).sort_values([*by, "_k"], kind="stable")
     return long[[*by, "sensor", "n_decisions", "active_pct"]].reset_index(drop=True)
+
+
+def episode_energy(steps: pd.DataFrame, power_w: Sequence[float], dt_s: float = DEFAULT_DT_S) -> pd.DataFrame:
+    """Energy the active sensors used in each episode, and the information it bought (issue 20).
+
+    Every step counts (the initial bootstrap too: its sensors draw power); a step's energy is
+    Σ_k [sensor k active] · ``power_w[k]`` · ``dt_s`` (bit k of ``action``). Returns one row per
+    episode (:data:`~marinabench.schema.EPISODE_KEYS`): ``n_steps``, ``energy_j``,
+    ``mean_power_w`` (= energy / duration), ``mean_active`` (sensors per step), ``info_bits``
+    (Σ realised information gain ``ig_bits``, NaN counted as 0) and ``bits_per_joule``.
+    """
+    keys = list(EPISODE_KEYS)
+    _require(steps, [*keys, "action", "ig_bits"])
+    power = np.asarray(power_w, float)
+    bits = (steps["action"].to_numpy(dtype=np.int64)[:, None] >> np.arange(power.size)) & 1
+    frame = steps[keys].reset_index(drop=True)
+    frame["energy_j"] = bits @ power * dt_s
+    frame["active"] = bits.sum(1)
+    frame["ig"] = np.nan_to_num(steps["ig_bits"].to_numpy(dtype=float))
+    g = frame.groupby(keys, sort=True, observed=True)
+    out = g.agg(n_steps=("energy_j", "size"), energy_j=("energy_j", "sum"), mean_active=("active", "mean"),
+                info_bits=("ig", "sum")).reset_index()
+    out["mean_power_w"] = out["energy_j"] / (out["n_steps"] * dt_s)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        out["bits_per_joule"] = np.where(out["energy_j"] > 0, out["info_bits"] / out["energy_j"], np.nan)
+    return out
 
 
 def observable_rmse_m(

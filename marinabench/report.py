@@ -785,6 +785,7 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, settings: _Setti
     _sensor_usage_section(w, comp, m)
     _comparisons_section(w, comp, m, analysis, settings)
     _seeds_section(w, comp, m)
+    _energy_section(w, comp, m)
     if len(comp.layouts) > 1:
         _layout_sensitivity_section(w, comp, m, layout_margin_m)
     _flops_section(w, comp, m)
@@ -1405,6 +1406,43 @@ def _changes_table(w: _Writer, m: _Measured, a: _Analysis, st: _Settings, cand: 
     }), f"Every decision of {cand}'s comparisons that differs under an alternative analysis "
         "(T other primary test, F other family, L fully lost visits counted, B without the initial "
         "bootstrap); higher / lower: the sign of the declared difference")
+
+
+def _energy_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
+    """Energy the selectors' active sensors drew, the information it bought, and RMSE vs power."""
+    if comp.world is None:
+        return
+    ref = comp.reference
+    power = [float(s.power_w) for s in comp.world.spec.sensors]
+    steps = m.ref_steps
+    en = metrics.episode_energy(steps, power)
+    w.csv("energy", en)
+    rows, points = [], []
+    for name in comp.names:
+        e = en[en["selector"] == name]
+        if e.empty:
+            continue
+        p = stats.t_interval(e["mean_power_w"].to_numpy())
+        b = stats.t_interval(e["bits_per_joule"].to_numpy())
+        rows.append({"Selector": figures.selector_label(name), "Sensors per step": _num(e["mean_active"].mean(), 2),
+                     "Mean power (W)": _ci(p.mean, p.low, p.high, 1),
+                     "Energy per episode (kJ)": _num(e["energy_j"].mean() / 1000.0, 2),
+                     "Information (bits/J)": _ci(b.mean, b.low, b.high, 3), "n": len(e)})
+        for zone in m.zones:
+            r = _row(m.summary, layout=ref, selector=name, zone=zone, metric="rmse_m")
+            if r is not None:
+                points.append({"selector": name, "zone": zone, "power_w": p.mean, "rmse_m": float(r["mean"])})
+    sensors = ", ".join(f"{s.name} {s.power_w:g} W" for s in comp.world.spec.sensors)
+    w.text(f"## Energy (layout `{ref}`)",
+           f"Each active sensor draws its `power_w` for the 1 s step ({sensors}); every step counts, the "
+           "initial bootstrap included. Information: realised information gain (bits) per joule. Means over "
+           "episodes [95 % Student-t CI].")
+    w.table("energy", pd.DataFrame(rows), f"Sensor energy and information per joule on layout {ref}")
+    if points:
+        figures.plot_energy_front(pd.DataFrame(points), w.folder / "energy_front.png", m.zones, m.zone_names)
+        w.figure("energy_front.png", "Non-lost RMSE against mean sensor power per selector and zone; the line "
+                 "joins the selectors no other beats on both (the Pareto front). Run `compare` with k-of-N "
+                 "baselines (random-kK, eig-kK, myopic-kK) to fill the front in")
 
 
 def _seed_curves(comp: Comparison, members) -> dict[int, pd.DataFrame]:

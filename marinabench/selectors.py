@@ -36,6 +36,8 @@ SELECTOR_SUBSTREAM_EIG_INDEX = 1
 SELECTOR_SUBSTREAM_EIG_NOISE = 2
 """Selector-stream substream of EIG's simulated-measurement noise."""
 BASELINE_NAMES = ("always-on", "random", "eig", "myopic")
+K_OF_N_RE = re.compile(r"(random|eig|myopic)-k([0-9]+)")
+"""A k-of-N baseline: K sensors per step (``eig-k2``)."""
 LABEL_RE = re.compile(r"[A-Za-z0-9_-]+")
 """A policy's label in ``--selectors LABEL=PATH`` (it becomes a hive folder name)."""
 
@@ -72,20 +74,42 @@ class AlwaysOn(Selector):
         return np.ones((obs.shape[0], self.n_sensors), bool), state
 
 
+def top_k_mask(order: np.ndarray, k: int) -> np.ndarray:
+    """(R, N) bool mask of the first ``k`` sensors of each row of ``order`` (R, N) (a ranking)."""
+    mask = np.zeros(order.shape, bool)
+    np.put_along_axis(mask, order[:, :k], True, axis=1)
+    return mask
+
+
 class RandomSelector(Selector):
-    """One sensor uniformly at random, from the selector's own keyed stream (matched, batch-free)."""
+    """One sensor uniformly at random (k > 1: a uniformly random k-subset), from the selector's own
+    keyed stream (matched, batch-free)."""
 
     name = "random"
     needs_belief = True
 
-    def __init__(self, n_sensors: int):
+    def __init__(self, n_sensors: int, k: int = 1):
         super().__init__()
         self.n_sensors = n_sensors
+        self.k = check_k(k, n_sensors)
+        if self.k > 1:
+            self.name = f"random-k{self.k}"
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         ctx = self.context
+        if self.k > 1:  # N uniforms per step: the k smallest pick a uniformly random k-subset
+            u = rng.keyed_uniforms(ctx.selector_keys, ctx.t_index, self.n_sensors, SELECTOR_SUBSTREAM_RANDOM)
+            return top_k_mask(np.argsort(u, axis=1, kind="stable"), self.k), state
         u = rng.keyed_uniforms(ctx.selector_keys, ctx.t_index, 1, SELECTOR_SUBSTREAM_RANDOM)[:, 0]
         return np.minimum((u * self.n_sensors).astype(np.int64), self.n_sensors - 1), state
+
+
+def check_k(k: int, n_sensors: int | None = None) -> int:
+    """Sensors per step for a k-of-N selector: 1 <= k (<= N when N is known)."""
+    k = int(k)
+    if k < 1 or (n_sensors is not None and k > n_sensors):
+        raise ValueError(f"k = {k} sensors per step: need 1 <= k <= {n_sensors if n_sensors else 'N'}")
+    return k
 
 
 def detection_probabilities(sensors, xy: np.ndarray) -> np.ndarray:
@@ -105,9 +129,12 @@ class Myopic(Selector):
     name = "myopic"
     needs_belief = True
 
-    def __init__(self, tie_tolerance: float = 1e-6):
+    def __init__(self, tie_tolerance: float = 1e-6, k: int = 1):
         super().__init__()
         self.tie_tolerance = tie_tolerance
+        self.k = check_k(k)
+        if self.k > 1:
+            self.name = f"myopic-k{self.k}"
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         ctx = self.context
@@ -117,6 +144,9 @@ class Myopic(Selector):
         mean_xy = np.einsum("rp,rpd->rd", w, points[..., :2])
         trace = np.stack([np.trace(s.expected_covariance(mean_xy), axis1=-2, axis2=-1) for s in ctx.sensors], 1)
         trace = np.where(np.isfinite(trace), trace, np.inf)
+        if self.k > 1:  # the k likeliest to detect (ties: the smaller expected covariance first)
+            order = np.lexsort((trace, -p_hat), axis=1)
+            return top_k_mask(order, min(self.k, p_hat.shape[1])), state
         best = p_hat.max(axis=1, keepdims=True)
         tied = p_hat >= best - self.tie_tolerance
         return np.argmin(np.where(tied, trace, np.inf), axis=1), state
@@ -138,11 +168,14 @@ class ExpectedInformationGain(Selector):
     name = "eig"
     needs_belief = True
 
-    def __init__(self, n_draws: int = 4):
+    def __init__(self, n_draws: int = 4, k: int = 1):
         super().__init__()
         if n_draws < 1:
             raise ValueError("eig needs n_draws >= 1")
         self.n_draws = n_draws
+        self.k = check_k(k)
+        if self.k > 1:
+            self.name = f"eig-k{self.k}"
         self.last_eig_bits: np.ndarray | None = None
 
     def expected_ig(self, ctx: BeliefContext) -> np.ndarray:
@@ -197,6 +230,9 @@ class ExpectedInformationGain(Selector):
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         eig = self.expected_ig(self.context)
         self.last_eig_bits = eig
+        if self.k > 1:  # the k largest single-sensor EIGs (ignores redundancy between them: see README)
+            order = np.argsort(-eig, axis=1, kind="stable")
+            return top_k_mask(order, min(self.k, eig.shape[1])), state
         return np.argmax(eig, axis=1), state
 
 
@@ -403,6 +439,8 @@ class SelectorSpec:
     ``LABEL-sN``); the report aggregates a group across its training seeds."""
     train_seed: int | None = None
     """The training seed of that policy."""
+    k: int = 1
+    """Sensors per step of a k-of-N baseline (``random-k2``, ``eig-k3``, ``myopic-k2``)."""
 
     @classmethod
     def parse_list(cls, text: str) -> list[SelectorSpec]:
@@ -425,13 +463,17 @@ class SelectorSpec:
                     specs.append(cls(label, "policy", path))
             elif item in BASELINE_NAMES:
                 specs.append(cls(item, item))
+            elif K_OF_N_RE.fullmatch(item):
+                base, k = K_OF_N_RE.fullmatch(item).groups()
+                specs.append(cls(item, base, k=check_k(int(k))))
             elif is_target(item):
                 raise ValueError(f"selector plug-in {item!r} needs a label: LABEL={item}")
             elif LABEL_RE.fullmatch(item) and item in entry_points(SELECTOR_GROUP):
                 specs.append(cls(item, "plugin"))
             else:
                 installed = sorted(entry_points(SELECTOR_GROUP))
-                raise ValueError(f"unknown selector {item!r}; choose from {', '.join(BASELINE_NAMES)}, policy=PATH, "
+                raise ValueError(f"unknown selector {item!r}; choose from {', '.join(BASELINE_NAMES)}, "
+                                 "random-kK / eig-kK / myopic-kK (K sensors per step), policy=PATH, "
                                  "LABEL=module:attr" + (f" or an installed plug-in ({', '.join(installed)})"
                                                         if installed else ""))
         names = [s.name for s in specs]
@@ -470,6 +512,8 @@ class SelectorSpec:
                "sha256": file_sha256(model_file(self.path)) if self.kind == "policy" and self.path else None}
         if self.group is not None:
             out.update(group=self.group, train_seed=self.train_seed)
+        if self.k != 1:
+            out["k"] = self.k
         if self.kind == "plugin":
             out = {"name": self.name, "kind": "plugin", "path": None,
                    "sha256": target_sha256(self.path) if self.path else None,
@@ -511,11 +555,11 @@ class SelectorSpec:
         if self.kind == "always-on":
             return AlwaysOn(n_sensors)
         if self.kind == "random":
-            return RandomSelector(n_sensors)
+            return RandomSelector(n_sensors, k=self.k)
         if self.kind == "myopic":
-            return Myopic()
+            return Myopic(k=check_k(self.k, n_sensors))
         if self.kind == "eig":
-            return ExpectedInformationGain(eig_draws)
+            return ExpectedInformationGain(eig_draws, k=check_k(self.k, n_sensors))
         sel = PolicySelector.load(self.path, label=self.name)
         if sel.observation_size != obs_size:
             raise ValueError(f"policy {self.path}: trained for observations of size {sel.observation_size}, "
