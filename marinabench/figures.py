@@ -127,17 +127,35 @@ REPORT_METRICS = {
 """The zone-summary panels A–D: metric column → axis label (with unit)."""
 
 
+_K_MARKERS = ("o", "P", "X", "*", "h", "p", "8")
+"""Markers of a k-of-N baseline's k = 2, 3, … (its colour is its family's)."""
+
+
+def _k_of_n(name: str):
+    import re
+
+    m = re.fullmatch(r"(random|eig|myopic)-k([0-9]+)", name)
+    return (m.group(1), int(m.group(2))) if m else None
+
+
 def selector_label(name: str) -> str:
-    """Display name of a selector (``eig`` → ``EIG-SS``)."""
+    """Display name of a selector (``eig`` → ``EIG-SS``, ``eig-k2`` → ``EIG-SS k=2``)."""
+    kn = _k_of_n(name)
+    if kn is not None:
+        return f"{SELECTOR_LABELS.get(kn[0], kn[0])} k={kn[1]}"
     return SELECTOR_LABELS.get(name, name)
 
 
 def selector_styles(names) -> dict[str, tuple[str, str]]:
-    """(colour, marker) of every selector, the same in every report figure."""
+    """(colour, marker) of every selector, the same in every report figure; a k-of-N baseline
+    takes its family's colour and a marker per k."""
     styles, k = {}, 0
     for n in names:
+        kn = _k_of_n(n)
         if n in _BASELINE_STYLE:
             styles[n] = _BASELINE_STYLE[n]
+        elif kn is not None:
+            styles[n] = (_BASELINE_STYLE[kn[0]][0], _K_MARKERS[(kn[1] - 2) % len(_K_MARKERS)])
         else:
             styles[n] = _POLICY_STYLE[k % len(_POLICY_STYLE)]
             k += 1
@@ -529,5 +547,6 @@ def plot_energy_front(points: pd.DataFrame, out_path, zones, zone_names=None) ->
             ax.grid(alpha=0.3)
         axes[0][0].set_ylabel("non-lost RMSE (m)")
         handles, labels = axes[0][0].get_legend_handles_labels()
-        fig.legend(handles, labels, loc="outside lower center", ncol=min(len(labels), 6), frameon=False)
+        fig.legend(handles, labels, loc="outside lower center", ncol=min(len(labels), 4 if len(zones) > 2 else 3),
+                   frameon=False)
     return save_figure(fig, out_path)
