@@ -516,8 +516,13 @@ def train_seeds(layout: str, routes: str, cfg: TrainConfig, out: Path, seeds: li
     record = {"kind": SEEDS_KIND, "format_version": 1, "layout": str(layout), "routes": str(routes),
               "sim_version": SIM_VERSION, "train": to_mapping(cfg)}
     if existing is not None and not overwrite:
-        same = {k: existing.get(k) for k in ("layout", "routes", "sim_version", "train")}
-        if same != {k: record[k] for k in same}:
+        # Compare the training config as settings (a field added since, at its default, is the same run).
+        try:
+            saved_cfg = from_mapping(TrainConfig, existing.get("train", {}), source=out / "seeds.json", path="train")
+        except ConfigError:
+            saved_cfg = None
+        same = {k: existing.get(k) for k in ("layout", "routes", "sim_version")}
+        if same != {k: record[k] for k in same} or saved_cfg != cfg:
             raise ConfigError(out / "seeds.json", "train", "this multi-seed run was started with other settings "
                               "(layout, routes, simulator or training config); use another --out or --overwrite")
     held = [s for s in seeds if seed_dir(out, s).exists() and any(seed_dir(out, s).iterdir())]

@@ -460,3 +460,22 @@ def test_train_seeds_on_a_dask_cluster_match_local(tiny_routes, tmp_path):
         local, dask = ([ln.split(",")[:4] for ln in (tmp_path / where / f"seed-{s}" / "eval_log.csv").read_text()
                         .splitlines()] for where in ("local", "dask"))
         assert len(local) >= 2 and local == dask  # same validation results per seed, wherever it trained
+
+
+def test_seed_run_record_compares_settings_not_text(tmp_path):
+    """A multi-seed run recorded before a TrainConfig field existed resumes (the field at its default)."""
+    from marinabench.config import to_mapping
+    from marinabench.simulation import SIM_VERSION
+    from marinabench.train import SEEDS_KIND, train_seeds
+
+    cfg = dataclasses.replace(_quick(), total_timesteps=1000)
+    old = to_mapping(cfg)
+    old.pop("pipeline_update")  # as if written before this field was added
+    out = tmp_path / "multi"
+    out.mkdir()
+    (out / "seeds.json").write_text(json.dumps({"kind": SEEDS_KIND, "format_version": 1, "layout": "nominal",
+                                                "routes": "r", "sim_version": SIM_VERSION, "train": old, "seeds": []}))
+    assert train_seeds("nominal", "r", cfg, out, [], resume=True, log=lambda _: None) == []
+    other = dataclasses.replace(cfg, total_timesteps=2000)
+    with pytest.raises(ConfigError, match="other settings"):
+        train_seeds("nominal", "r", other, out, [], resume=True, log=lambda _: None)
