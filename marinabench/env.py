@@ -138,7 +138,18 @@ class MarinaEnv(gym.Env):
 
     ## Arguments
     ``layout`` (name or path), ``routes`` (route folder), ``split`` ('train'|'val'|'test'),
-    ``config`` (:class:`SimConfig`).
+    ``config`` (:class:`SimConfig`), ``render_mode`` (None, 'rgb_array' or 'human'),
+    ``render_width_px`` (frame width).
+
+    ## Rendering
+    Gymnasium's convention: ``render_mode="rgb_array"`` makes :meth:`render` return the current
+    frame, an (H, W, 3) uint8 array; ``"human"`` shows it in a matplotlib window at
+    ``metadata["render_fps"]`` after every ``reset`` and ``step`` (drawn but not shown on a
+    non-interactive backend). A frame shows the site, the true vessel and its trail, the belief's
+    particles and the estimate with its 2σ ellipse, every sensor's coverage with the active one
+    highlighted, the detections with their 2σ covariance ellipses, and a strip of error, entropy
+    and reward over the episode (:mod:`marinabench.render`). With ``render_mode=None`` (the
+    default) nothing is recorded or drawn.
 
     ## Info
     ``t_s, zone, truth_xy_m, est_xy_m, err_m, observable, detected, pf_initialized, ig_bits,
@@ -148,11 +159,16 @@ class MarinaEnv(gym.Env):
     * v0: initial version (IG-RLSS reproduction).
     """
 
-    metadata = {"render_modes": []}
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 4}
 
     def __init__(self, layout: str = "nominal", routes: str | Path = "routes/nominal", split: str = "train",
-                 config: SimConfig | None = None):
+                 config: SimConfig | None = None, render_mode: str | None = None, render_width_px: int = 640):
         super().__init__()
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
+        self.render_mode = render_mode
+        self.render_width_px = int(render_width_px)
+        self._view = None  # marinabench.render.EnvView, made at the first reset when rendering
         self.world = cached_world(str(layout))
         self.sim = Simulation(self.world, 1, config)
         self.sampler = _EpisodeSampler(self.world, str(routes), split)
@@ -163,20 +179,23 @@ class MarinaEnv(gym.Env):
         self._rows = np.zeros(1, np.int64)
         self._bootstrap_steps = 0
 
-    def _start(self, options: dict | None) -> None:
+    def _start(self, options: dict | None) -> list:
         for _ in range(MAX_ROUTE_REDRAWS):
             ep, fixed = self.sampler.episode(self.np_random, options)
             self.sim.load(self._rows, [ep])
-            self._bootstrap_steps = len(self.sim.run_bootstrap())
+            records = self.sim.run_bootstrap()
+            self._bootstrap_steps = len(records)
             if self.sim.needs_decision[0] or fixed:
-                return
+                return records
         raise RuntimeError(f"no route initialised the filter in {MAX_ROUTE_REDRAWS} draws")
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
-        self._start(options)
+        records = self._start(options)
         obs = self.sim.observe(self._rows)[0].copy()
         ep = self.sim.episodes[0]
+        if self.render_mode is not None:
+            self._view_add(records, new_episode=True)
         return obs, {"route_id": ep.route_id, "episode_seed": ep.seed, "bootstrap_steps": self._bootstrap_steps}
 
     def step(self, action):
@@ -187,6 +206,8 @@ class MarinaEnv(gym.Env):
         rec = self.sim.step_rows(self._rows, act, np.ones(1, bool))
         boot = self.sim.run_bootstrap()
         obs = self.sim.observe(self._rows)[0].copy()
+        if self.render_mode is not None:
+            self._view_add([rec, *boot])
         res = rec.result
         info = {
             "t_s": float(rec.t_index[0] * self.sim.tc.dt_s),
@@ -201,6 +222,39 @@ class MarinaEnv(gym.Env):
             "bootstrap_steps": len(boot),
         }
         return obs, float(rec.reward[0]), bool(self.sim.done[0]), False, info
+
+    # ----------------------------------------------------------------- rendering
+    def _view_add(self, records: list, new_episode: bool = False) -> None:
+        """Record this step's frames (rendering on only); ``human`` shows the frame."""
+        if self._view is None:
+            from .render import EnvView
+
+            self._view = EnvView(self.world, self.sim, self.render_width_px)
+        if new_episode:
+            self._view.start(self.sim)
+        self._view.add(self.sim, records)
+        if self.render_mode == "human":
+            self._view.show(self.metadata["render_fps"])
+
+    def render(self):
+        """The current frame, (H, W, 3) uint8, for ``render_mode="rgb_array"``; ``"human"`` shows it
+        (and returns None); with ``render_mode=None``, a warning and None (Gymnasium's convention)."""
+        if self.render_mode is None:
+            gym.logger.warn("MarinaEnv.render() called without a render_mode: pass render_mode='rgb_array' "
+                            "or 'human' when making the env")
+            return None
+        if self._view is None:
+            raise gym.error.ResetNeeded("call reset() before render()")
+        if self.render_mode == "human":
+            self._view.show(self.metadata["render_fps"])
+            return None
+        return self._view.frame()
+
+    def close(self) -> None:
+        if self._view is not None:
+            self._view.close()
+            self._view = None
+        super().close()
 
 
 class _SlotsVecEnv(VecEnv):
