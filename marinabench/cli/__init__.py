@@ -2,7 +2,7 @@
 
 :func:`main` is the root group (the console script ``marinabench = marinabench.cli:main``). One
 module per command group — :mod:`.layout`, :mod:`.routes` (``gen-routes``, ``routes-info``),
-:mod:`.compare`, :mod:`.export`, :mod:`.train`, :mod:`.stats`, :mod:`.bench`, :mod:`.map` — and what they share
+:mod:`.compare`, :mod:`.export`, :mod:`.train`, :mod:`.stats`, :mod:`.bench`, :mod:`.map`, :mod:`.replay` — and what they share
 in :mod:`.common` (error translation, Ctrl-C, the ``--layout`` / ``--overwrite`` options).
 
 Library errors (bad layouts, settings, files) become a one-line message and exit code 2; no
@@ -15,7 +15,7 @@ import sys
 
 import click
 
-from . import bench, compare, export, layout, map, routes, stats, train
+from . import bench, compare, export, layout, map, replay, routes, stats, train
 from .common import (
     EXPECTED_ERRORS,
     INTERRUPTED_EXIT_CODE,
@@ -45,7 +45,7 @@ def main():
 
 
 for _command in (layout.layout, routes.gen_routes, routes.routes_info, compare.compare, train.train_cmd,
-                 stats.stats, bench.bench, map.map_cmd, export.export):
+                 stats.stats, bench.bench, map.map_cmd, export.export, replay.replay):
     main.add_command(_command)
 
 
