@@ -202,8 +202,8 @@ class _Column:
     @property
     def dynamic(self) -> list:
         """The artists redrawn every frame (animated: left out of the cached background)."""
-        return [self.route, self.trail, self.cloud, *self.det_rays, self.est_ellipse, *self.det_ellipses,
-                *self.det_marks, self.estimate, self.truth, self.info, *self.lines, *self.cursors]
+        return [self.route, self.trail, self.cloud, *self.det_rays, self.est_ellipse, self.estimate, self.truth,
+                *self.det_ellipses, *self.det_marks, self.info, *self.lines, *self.cursors]
 
 
 STRIPS = (("err_m", "error (m)"), ("h_post_bits", "entropy (bits)"), ("reward", "reward"))
