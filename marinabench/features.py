@@ -16,6 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from .sim_kernels import _covers
+
 GLOBAL_FEATURES = (
     "pf_initialized",  # 1 when the filter is initialised, else 0
     "est_x",  # (x̂ - xmin) / (xmax - xmin), clipped
@@ -276,6 +278,236 @@ def build_observation(
         np.asarray(t_s, np.float64), np.asarray(belief_coverage, np.float64), np.asarray(expected_pd, np.float64),
         float(ig_norm_bits), float(max_speed_mps), float(spread_scale_m), c.episode_time_scale_s,
         c.detection_age_scale_s, c.range_scale_m, c.lock_spread_m, c.lock_timeout_s, history.active,
+        history.prev_selected, history.t_last_detection, history.t_last_detection_k, history.prev_ig_bits,
+        history.rate_hits, history.rate_used, out)
+    return out
+
+
+# ----------------------------------------------------------------------------- site-invariant tokens
+# The observation of a *set* policy (issue 19, :mod:`marinabench.set_policy`): the same belief and
+# history as above, but every entry means the same on every site. The flat observation above is
+# unchanged (the paper policy and the pinned digests depend on it).
+TOKEN_GLOBAL_FEATURES = (
+    "pf_initialized",  # 1 when the filter is initialised, else 0
+    "est_speed",  # |v̂| / v_max, clipped
+    "spread",  # sqrt(trace Σ_pos) / spread_scale_m, clipped (1 if uninitialised)
+    "episode_time",  # t / episode_time_scale_s, clipped
+    "time_since_detection",  # (t - t_last_detection) / detection_age_scale_s, clipped
+    "track_lock",  # as in GLOBAL_FEATURES
+    "prev_ig",  # ½ (1 + clip(I_{t-1} / log2 N_p, -1, 1))
+    "sensor_count",  # N / TOKEN_COUNT_SCALE, clipped
+)
+TOKEN_FEATURES = (
+    "is_camera",  # 1 for a camera
+    "is_lidar",  # 1 for a LiDAR
+    "active",  # 1 if the sensor was on in the previous step
+    "detection_rate",  # detections / activations over the last rate_window activations (0.5 if none)
+    "detection_age",  # (t - t_last_detection_k) / detection_age_scale_s, clipped (1 if never)
+    "belief_coverage",  # Σ_i w_i · covers_k(x_i)
+    "expected_pd",  # Σ_i w_i · p_d,k(x_i)
+    "range",  # |sensor - x̂| / range_scale_m, clipped (1 if uninitialised)
+    "range_to_reach",  # ½ min(|sensor - x̂| / reach_k, 2): 0.5 at the edge of its reach (1 if uninit.)
+    "reach",  # reach_k / range_scale_m, clipped (camera: hull >= min_length_px; LiDAR: max range)
+    "in_fov",  # 1 if the sensor covers x̂ (its coverage test at the estimate)
+    "bearing_sin",  # ½ (1 + sin β), β = bearing of x̂ off the camera's optical axis (clockwise +); LiDAR 0.5
+    "bearing_cos",  # ½ (1 + cos β); LiDAR 0.5 (sin = cos = 0: no axis)
+    "off_axis",  # ½ min(|β| / (hfov / 2), 2): 0.5 at the edge of the FOV; LiDAR 0 (uninit. camera 1)
+    "fov",  # horizontal FOV / 360° (LiDAR 1)
+    "radial_speed",  # ½ (1 + v̂ · u / v_max), u = unit line of sight sensor → x̂ (> ½: moving away)
+    "lateral_speed",  # ½ (1 + v̂ · (u turned 90° clockwise) / v_max)
+    "prev_selected",  # 1 if the selector chose this sensor at the previous decision
+)
+N_TOKEN_GLOBAL = len(TOKEN_GLOBAL_FEATURES)
+N_TOKEN_FEATURES = len(TOKEN_FEATURES)
+TOKEN_COUNT_SCALE = 16.0
+"""Sensor count that maps to 1 in ``sensor_count``."""
+
+# Columns of :func:`token_sensor_table` (one row per sensor; the static, site-invariant facts).
+TK_KIND = 0  #: 0 camera, 1 LiDAR
+TK_PX, TK_PY = 1, 2  #: mount position (m)
+TK_SIN_YAW, TK_COS_YAW = 3, 4  #: compass yaw of the optical axis (camera; 0, 1 for a LiDAR)
+TK_HALF_FOV = 5  #: half the horizontal FOV (rad; π for a LiDAR)
+TK_REACH = 6  #: reach (m): camera depth where the hull is min_length_px long; LiDAR max range
+TK_SIZE = 7
+
+
+def token_observation_size(n_max: int) -> int:
+    """G + N_max (F + 1): the packed layout of :mod:`marinabench.set_policy`."""
+    return N_TOKEN_GLOBAL + int(n_max) * (N_TOKEN_FEATURES + 1)
+
+
+def token_sensor_table(sensors) -> np.ndarray:
+    """The static token facts of ``sensors`` (:class:`~marinabench.sensors.Camera` / ``Lidar``) →
+    float64 (N, TK_SIZE). A camera without a hull-length limit (``min_length_px`` 0) has an
+    infinite reach (its ``reach`` feature clips to 1, ``range_to_reach`` is 0)."""
+    table = np.zeros((len(sensors), TK_SIZE))
+    for k, s in enumerate(sensors):
+        row = table[k]
+        row[TK_PX], row[TK_PY] = s.position_xy_m
+        if s.kind == "camera":
+            spec = s.spec
+            row[TK_KIND] = 0.0
+            row[TK_SIN_YAW], row[TK_COS_YAW] = math.sin(math.radians(spec.yaw_deg)), math.cos(math.radians(spec.yaw_deg))
+            left = math.atan(spec.cx_px / spec.fx_px)
+            right = math.atan((spec.width_px - spec.cx_px) / spec.fx_px)
+            row[TK_HALF_FOV] = 0.5 * (left + right)
+            row[TK_REACH] = s.max_depth_m
+        else:
+            row[TK_KIND] = 1.0
+            row[TK_SIN_YAW], row[TK_COS_YAW] = 0.0, 1.0
+            row[TK_HALF_FOV] = math.pi
+            row[TK_REACH] = s.max_range_eff_m
+    table.setflags(write=False)
+    return table
+
+
+@njit(**_JIT)
+def _token_observation_kernel(rows, tokens, sensing, initialized, estimate, spread_m, t_s, coverage,
+                              expected_pd, ig_norm_bits, max_speed, spread_scale, time_scale, age_scale,
+                              range_scale, lock_spread, lock_timeout, count_scale, h_active, h_prev_selected,
+                              h_t_last, h_t_last_k, h_prev_ig, h_rate_hits, h_rate_used, out):  # pragma: no cover
+    E = rows.size
+    N = tokens.shape[0]
+    W = h_rate_hits.shape[2]
+    G = N_TOKEN_GLOBAL
+    F = N_TOKEN_FEATURES
+    n_max = (out.shape[1] - G) // (F + 1)
+    mask0 = G + n_max * F
+    g = np.empty(G)
+    for j in range(E):
+        e = rows[j]
+        ini = initialized[j]
+        init = 1.0 if ini else 0.0
+        ex = ey = evx = evy = 0.0
+        spread = spread_scale
+        if ini:
+            ex = _nan_to_num(estimate[j, 0], 0.0)
+            ey = _nan_to_num(estimate[j, 1], 0.0)
+            evx = _nan_to_num(estimate[j, 2], 0.0)
+            evy = _nan_to_num(estimate[j, 3], 0.0)
+            spread = _nan_to_num(spread_m[j], spread_scale)
+        since = t_s[j] - h_t_last[e]
+        lock = ini and spread <= lock_spread and since <= lock_timeout
+        g[0] = init
+        g[1] = math.hypot(evx, evy) / max_speed
+        g[2] = spread / spread_scale
+        g[3] = t_s[j] / time_scale
+        g[4] = min(since, age_scale) / age_scale
+        g[5] = 1.0 if lock else 0.0
+        g[6] = 0.5 * (1.0 + min(max(h_prev_ig[e] / ig_norm_bits, -1.0), 1.0))
+        g[7] = N / count_scale
+        for i in range(G):
+            out[j, i] = np.float32(_clip01(g[i]))
+        for i in range(G, out.shape[1]):
+            out[j, i] = np.float32(0.0)
+        for k in range(N):
+            used = 0
+            hits = 0
+            for w in range(W):
+                if h_rate_used[e, k, w]:
+                    used += 1
+                    if h_rate_hits[e, k, w]:
+                        hits += 1
+            camera = tokens[k, TK_KIND] == 0.0
+            reach = tokens[k, TK_REACH]
+            rate = hits / max(used, 1) if used > 0 else 0.5
+            age = t_s[j] - h_t_last_k[e, k]
+            if ini:
+                dx = ex - tokens[k, TK_PX]
+                dy = ey - tokens[k, TK_PY]
+                rng = math.hypot(dx, dy)
+                f_range = rng / range_scale
+                f_r2r = 0.5 * min(rng / reach, 2.0)
+                f_fov_in = 1.0 if _covers(sensing[k], ex, ey) else 0.0
+                if rng > 0.0:
+                    ux = dx / rng
+                    uy = dy / rng
+                    f_vr = 0.5 * (1.0 + (evx * ux + evy * uy) / max_speed)
+                    f_vl = 0.5 * (1.0 + (evx * uy - evy * ux) / max_speed)
+                else:
+                    ux, uy = 0.0, 1.0
+                    f_vr = f_vl = 0.5
+                if camera:
+                    sy = tokens[k, TK_SIN_YAW]
+                    cy = tokens[k, TK_COS_YAW]
+                    if rng > 0.0:
+                        ca = ux * sy + uy * cy
+                        sa = ux * cy - uy * sy
+                    else:
+                        ca, sa = 1.0, 0.0
+                    f_bs = 0.5 * (1.0 + sa)
+                    f_bc = 0.5 * (1.0 + ca)
+                    f_off = 0.5 * min(abs(math.atan2(sa, ca)) / tokens[k, TK_HALF_FOV], 2.0)
+                else:
+                    f_bs = f_bc = 0.5
+                    f_off = 0.0
+            else:
+                f_range = f_r2r = 1.0
+                f_fov_in = 0.0
+                f_bs = f_bc = f_vr = f_vl = 0.5
+                f_off = 1.0 if camera else 0.0
+            o = G + F * k
+            out[j, o + 0] = np.float32(1.0 if camera else 0.0)
+            out[j, o + 1] = np.float32(0.0 if camera else 1.0)
+            out[j, o + 2] = np.float32(1.0 if h_active[e, k] else 0.0)
+            out[j, o + 3] = np.float32(_clip01(rate))
+            out[j, o + 4] = np.float32(_clip01(min(age, age_scale) / age_scale))
+            out[j, o + 5] = np.float32(_clip01(coverage[j, k] * init))
+            out[j, o + 6] = np.float32(_clip01(expected_pd[j, k] * init))
+            out[j, o + 7] = np.float32(_clip01(f_range))
+            out[j, o + 8] = np.float32(_clip01(f_r2r))
+            out[j, o + 9] = np.float32(_clip01(reach / range_scale))
+            out[j, o + 10] = np.float32(f_fov_in)
+            out[j, o + 11] = np.float32(_clip01(f_bs))
+            out[j, o + 12] = np.float32(_clip01(f_bc))
+            out[j, o + 13] = np.float32(_clip01(f_off))
+            out[j, o + 14] = np.float32(_clip01(tokens[k, TK_HALF_FOV] / math.pi))
+            out[j, o + 15] = np.float32(_clip01(f_vr))
+            out[j, o + 16] = np.float32(_clip01(f_vl))
+            out[j, o + 17] = np.float32(1.0 if h_prev_selected[e, k] else 0.0)
+            out[j, mask0 + k] = np.float32(1.0)
+
+
+def build_token_observation(
+    config: FeatureConfig,
+    history: FeatureHistory,
+    rows: np.ndarray,
+    n_max: int,
+    token_table: np.ndarray,
+    sensing_table: np.ndarray,
+    initialized: np.ndarray,
+    estimate: np.ndarray,
+    spread_m: np.ndarray,
+    t_s: np.ndarray,
+    belief_coverage: np.ndarray,
+    expected_pd: np.ndarray,
+    ig_norm_bits: float,
+    max_speed_mps: float,
+    spread_scale_m: float,
+) -> np.ndarray:
+    """The (E, G + N_max (F + 1)) float32 packed token observation ``[global | tokens | mask]``
+    of :mod:`marinabench.set_policy` (G = 8 :data:`TOKEN_GLOBAL_FEATURES`, F = 18
+    :data:`TOKEN_FEATURES`); sensor k in slot k, slots N … N_max − 1 zero with mask 0. One numba
+    pass; the numpy version is :func:`marinabench.reference.features.build_token_observation_reference`
+    (held equal by the tests).
+
+    ``token_table``: :func:`token_sensor_table`; ``sensing_table``: the simulator's
+    :func:`~marinabench.sim_kernels.sensing_table` (for ``in_fov``, the one coverage test). The other
+    arguments are those of :func:`build_observation` (without the map bounds: positions in the
+    site's frame are not part of this observation).
+    """
+    c = config
+    N = token_table.shape[0]
+    if not 1 <= N <= n_max:
+        raise ValueError(f"{N} sensors do not fit a token observation of N_max = {n_max} slots")
+    out = np.empty((initialized.shape[0], token_observation_size(n_max)), np.float32)
+    _token_observation_kernel(
+        np.asarray(rows, np.int64), np.ascontiguousarray(token_table, np.float64),
+        np.ascontiguousarray(sensing_table, np.float64), np.asarray(initialized, np.bool_),
+        np.asarray(estimate, np.float64), np.asarray(spread_m, np.float64), np.asarray(t_s, np.float64),
+        np.asarray(belief_coverage, np.float64), np.asarray(expected_pd, np.float64), float(ig_norm_bits),
+        float(max_speed_mps), float(spread_scale_m), c.episode_time_scale_s, c.detection_age_scale_s,
+        c.range_scale_m, c.lock_spread_m, c.lock_timeout_s, TOKEN_COUNT_SCALE, history.active,
         history.prev_selected, history.t_last_detection, history.t_last_detection_k, history.prev_ig_bits,
         history.rate_hits, history.rate_used, out)
     return out

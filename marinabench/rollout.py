@@ -182,7 +182,7 @@ def run_episodes(world: World, episodes: list[Episode], selector, batch_size: in
             if queue:
                 continue
             break
-        obs = sim.observe(rows) if needs_obs else None
+        obs = sim.observe_for(selector, rows) if needs_obs else None
         rec, sel_s = sim.decide(rows, selector, obs)
         keep([rec], sel_s / rows.size)
         keep(sim.run_bootstrap())

@@ -38,7 +38,14 @@ import numpy as np
 
 from . import rng, tracker
 from .config import ConfigError, FieldError, to_mapping
-from .features import FeatureConfig, FeatureHistory, build_observation, observation_size
+from .features import (
+    FeatureConfig,
+    FeatureHistory,
+    build_observation,
+    build_token_observation,
+    observation_size,
+    token_sensor_table,
+)
 from .geo import World
 from .protocols import BeliefContext, as_action_mask
 from .routes import RouteSplit
@@ -269,6 +276,7 @@ class Simulation:
         self.n_sensors = N = len(self.sensors)
         self.sensing_table = sensing_table(self.sensors)  # the fused kernels' constants (sim_kernels)
         self._p_detect = self.sensing_table[:, ST_PD].copy()
+        self.token_table = token_sensor_table(self.sensors)  # the token observation's static facts
         self.n_slots = B = int(n_slots)
         self.obs_size = observation_size(N)
         self.ig_norm_bits = math.log2(self.tc.n_particles)
@@ -420,6 +428,37 @@ class Simulation:
         )
         self.obs[rows] = obs
         return obs
+
+    def observe_tokens(self, rows: np.ndarray, n_max: int) -> np.ndarray:
+        """The site-invariant token observation (R, G + N_max (F + 1)) of ``rows`` for a set policy
+        (:func:`~marinabench.features.build_token_observation`); the flat one (:meth:`observe`) and
+        its buffer ``obs`` are left as they are."""
+        mass = np.empty((rows.size, self.n_sensors))
+        points, log_w = self.tracker.points(self.belief)
+        belief_mass_kernel(self.sensing_table, points, log_w, np.asarray(rows, np.int64), mass)
+        return build_token_observation(
+            self.config.features,
+            self.history,
+            rows,
+            n_max,
+            self.token_table,
+            self.sensing_table,
+            self.belief.initialized[rows],
+            self.estimate[rows],
+            self.spread_m[rows],
+            np.minimum(self.t[rows], self.n_steps[rows] - 1) * self.tc.dt_s,
+            mass,
+            mass * self._p_detect,
+            self.ig_norm_bits,
+            self.tc.max_speed_mps,
+            self.tc.diverge_spread_m,
+        )
+
+    def observe_for(self, selector, rows: np.ndarray) -> np.ndarray:
+        """The observation ``selector`` reads: the token observation for ``token_n_max`` slots when
+        it has that attribute (a set policy), else the flat 11 + 9N one (:meth:`observe`)."""
+        n_max = getattr(selector, "token_n_max", None)
+        return self.observe(rows) if n_max is None else self.observe_tokens(rows, int(n_max))
 
     def step_rows(self, rows: np.ndarray, action: np.ndarray, decision: np.ndarray) -> StepRecord:
         """Both phases for ``rows`` with a fixed ``action`` (R, N) bool."""

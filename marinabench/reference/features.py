@@ -9,9 +9,17 @@ from __future__ import annotations
 
 import numpy as np
 
-from marinabench.features import N_GLOBAL, N_PER_SENSOR, FeatureConfig, FeatureHistory
+from marinabench.features import (
+    N_GLOBAL,
+    N_PER_SENSOR,
+    N_TOKEN_FEATURES,
+    N_TOKEN_GLOBAL,
+    TOKEN_COUNT_SCALE,
+    FeatureConfig,
+    FeatureHistory,
+)
 
-__all__ = ["build_observation_reference", "record_reference"]
+__all__ = ["build_observation_reference", "build_token_observation_reference", "record_reference"]
 
 
 def record_reference(history: FeatureHistory, rows, t_s, active, detected, decision, ig_bits) -> None:
@@ -103,3 +111,92 @@ def build_observation_reference(
     s[..., 8] = history.prev_selected[rows]
     obs = np.concatenate([g, s.reshape(E, N * N_PER_SENSOR)], axis=1)
     return np.clip(obs, 0.0, 1.0).astype(np.float32)
+
+
+def build_token_observation_reference(
+    config: FeatureConfig,
+    history: FeatureHistory,
+    rows: np.ndarray,
+    n_max: int,
+    sensors,
+    initialized: np.ndarray,
+    estimate: np.ndarray,
+    spread_m: np.ndarray,
+    t_s: np.ndarray,
+    belief_coverage: np.ndarray,
+    expected_pd: np.ndarray,
+    ig_norm_bits: float,
+    max_speed_mps: float,
+    spread_scale_m: float,
+) -> np.ndarray:
+    """:func:`marinabench.features.build_token_observation` in numpy, from the sensor objects
+    themselves (``sensors``: :class:`~marinabench.sensors.Camera` / ``Lidar``; their specs give yaw,
+    FOV and reach, :meth:`~marinabench.sensors.Sensor.covers` gives ``in_fov``), not from the
+    kernel's tables: the packed (E, G + N_max (F + 1)) float32 ``[global | tokens | mask]``."""
+    c = config
+    E, N = initialized.shape[0], len(sensors)
+    init = initialized.astype(np.float64)
+    est = np.where(initialized[:, None], np.nan_to_num(estimate), 0.0)
+    spread = np.where(initialized, np.nan_to_num(spread_m, nan=spread_scale_m), spread_scale_m)
+    since = t_s - history.t_last_detection[rows]
+    lock = initialized & (spread <= c.lock_spread_m) & (since <= c.lock_timeout_s)
+    g = np.empty((E, N_TOKEN_GLOBAL))
+    g[:, 0] = init
+    g[:, 1] = np.hypot(est[:, 2], est[:, 3]) / max_speed_mps
+    g[:, 2] = spread / spread_scale_m
+    g[:, 3] = t_s / c.episode_time_scale_s
+    g[:, 4] = np.minimum(since, c.detection_age_scale_s) / c.detection_age_scale_s
+    g[:, 5] = lock
+    g[:, 6] = 0.5 * (1.0 + np.clip(history.prev_ig_bits[rows] / ig_norm_bits, -1.0, 1.0))
+    g[:, 7] = N / TOKEN_COUNT_SCALE
+    is_cam = np.array([s.kind == "camera" for s in sensors])
+    pos = np.stack([s.position_xy_m for s in sensors])
+    reach = np.array([s.max_depth_m if s.kind == "camera" else s.max_range_eff_m for s in sensors])
+    yaw = np.radians([s.spec.yaw_deg if s.kind == "camera" else 0.0 for s in sensors])
+    half_fov = np.array([0.5 * (np.arctan(s.spec.cx_px / s.spec.fx_px)
+                                + np.arctan((s.spec.width_px - s.spec.cx_px) / s.spec.fx_px))
+                         if s.kind == "camera" else np.pi for s in sensors])
+    tok = np.empty((E, N, N_TOKEN_FEATURES))
+    used = history.rate_used[rows].sum(-1)
+    hits = (history.rate_hits[rows] & history.rate_used[rows]).sum(-1)
+    tok[..., 0] = is_cam
+    tok[..., 1] = ~is_cam
+    tok[..., 2] = history.active[rows]
+    tok[..., 3] = np.where(used > 0, hits / np.maximum(used, 1), 0.5)
+    age = t_s[:, None] - history.t_last_detection_k[rows]
+    tok[..., 4] = np.minimum(age, c.detection_age_scale_s) / c.detection_age_scale_s
+    tok[..., 5] = belief_coverage * init[:, None]
+    tok[..., 6] = expected_pd * init[:, None]
+    d = est[:, None, :2] - pos[None]
+    rng_m = np.hypot(d[..., 0], d[..., 1])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        u = np.where(rng_m[..., None] > 0, d / rng_m[..., None], [0.0, 1.0])
+        ratio = np.minimum(rng_m / reach, 2.0)
+    # line of sight in the camera's frame: cos along the optical axis, sin to its right (clockwise)
+    axis = np.stack([np.sin(yaw), np.cos(yaw)], -1)
+    right = np.stack([np.cos(yaw), -np.sin(yaw)], -1)
+    cos_b = np.where(rng_m > 0, (u * axis).sum(-1), 1.0)
+    sin_b = np.where(rng_m > 0, (u * right).sum(-1), 0.0)
+    v = est[:, None, 2:4]
+    v_rad = (v * u).sum(-1)
+    v_lat = v[..., 0] * u[..., 1] - v[..., 1] * u[..., 0]
+    in_fov = np.stack([s.covers(est[:, :2]) for s in sensors], axis=1)
+    ini = initialized[:, None]
+    tok[..., 7] = np.where(ini, rng_m / c.range_scale_m, 1.0)
+    tok[..., 8] = np.where(ini, 0.5 * ratio, 1.0)
+    tok[..., 9] = reach / c.range_scale_m
+    tok[..., 10] = ini & in_fov
+    tok[..., 11] = np.where(ini & is_cam, 0.5 * (1.0 + sin_b), 0.5)
+    tok[..., 12] = np.where(ini & is_cam, 0.5 * (1.0 + cos_b), 0.5)
+    off = np.minimum(np.abs(np.arctan2(sin_b, cos_b)) / half_fov, 2.0) * 0.5
+    tok[..., 13] = np.where(is_cam, np.where(ini, off, 1.0), 0.0)
+    tok[..., 14] = half_fov / np.pi
+    tok[..., 15] = np.where(ini & (rng_m > 0), 0.5 * (1.0 + v_rad / max_speed_mps), 0.5)
+    tok[..., 16] = np.where(ini & (rng_m > 0), 0.5 * (1.0 + v_lat / max_speed_mps), 0.5)
+    tok[..., 17] = history.prev_selected[rows]
+    tok = np.clip(tok, 0.0, 1.0)
+    out = np.zeros((E, N_TOKEN_GLOBAL + n_max * (N_TOKEN_FEATURES + 1)))
+    out[:, :N_TOKEN_GLOBAL] = np.clip(g, 0.0, 1.0)
+    out[:, N_TOKEN_GLOBAL:N_TOKEN_GLOBAL + N * N_TOKEN_FEATURES] = tok.reshape(E, N * N_TOKEN_FEATURES)
+    out[:, N_TOKEN_GLOBAL + n_max * N_TOKEN_FEATURES:][:, :N] = 1.0
+    return out.astype(np.float32)
