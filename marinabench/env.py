@@ -227,13 +227,17 @@ class MarinaVecEnv(_SlotsVecEnv):
     """
 
     def __init__(self, n_envs: int, layout: str = "nominal", routes: str | Path = "routes/nominal",
-                 split: str = "train", config: SimConfig | None = None):
+                 split: str = "train", config: SimConfig | None = None, observation: str = "flat",
+                 n_max: int | None = None):
         self.world = cached_world(str(layout))
         self.sim = Simulation(self.world, n_envs, config)
         self.sampler = _EpisodeSampler(self.world, str(routes), split)
-        obs_space = spaces.Box(0.0, 1.0, (self.sim.obs_size,), np.float32)
+        self.token_n_max = token_slots(observation, n_max, self.sim.n_sensors)
+        """None: the flat 11 + 9N observation and Discrete(N); else the site-invariant token observation
+        of a set policy packed for this many slots, and Discrete(token_n_max) (issue 19)."""
+        obs_space, act_space = observation_spaces(self.sim, self.token_n_max)
         self.render_mode = None
-        super().__init__(n_envs, obs_space, spaces.Discrete(self.sim.n_sensors))
+        super().__init__(n_envs, obs_space, act_space)
         self._np_random = [np.random.default_rng() for _ in range(n_envs)]
         self._actions = None
         self._rows = np.arange(n_envs)
@@ -258,7 +262,12 @@ class MarinaVecEnv(_SlotsVecEnv):
         self._start(self._rows, dict(enumerate(self._options)))
         self._reset_seeds()
         self._reset_options()
-        return self.sim.observe(self._rows).copy()
+        return self._observe(self._rows).copy()
+
+    def _observe(self, rows: np.ndarray) -> np.ndarray:
+        if self.token_n_max is None:
+            return self.sim.observe(rows)
+        return self.sim.observe_tokens(np.asarray(rows, np.int64), self.token_n_max)
 
     def step_async(self, actions) -> None:
         self._actions = np.asarray(actions).reshape(self.num_envs)
@@ -268,7 +277,7 @@ class MarinaVecEnv(_SlotsVecEnv):
         act[self._rows, self._actions.astype(np.int64)] = True
         rec = self.sim.step_rows(self._rows, act, np.ones(self.num_envs, bool))
         self.sim.run_bootstrap()
-        obs = self.sim.observe(self._rows).copy()
+        obs = self._observe(self._rows).copy()
         dones = self.sim.done.copy()
         rewards = rec.reward.astype(np.float32)
         infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
@@ -278,7 +287,7 @@ class MarinaVecEnv(_SlotsVecEnv):
                 infos[b]["terminal_observation"] = obs[b].copy()
                 infos[b]["TimeLimit.truncated"] = False
             self._start(done_rows, {})
-            obs[done_rows] = self.sim.observe(done_rows)
+            obs[done_rows] = self._observe(done_rows)
         return obs, rewards, dones, infos
 
     # ----------------------------------------------------------------- VecEnv API
@@ -295,6 +304,32 @@ class MarinaVecEnv(_SlotsVecEnv):
         raise NotImplementedError("MarinaVecEnv has no per-env objects; call methods on the vec env")
 
 
+
+
+def token_slots(observation: str, n_max: int | None, n_sensors: int) -> int | None:
+    """``observation`` 'flat' → None; 'tokens' → the slots of the token observation (``n_max``,
+    default N), checked to hold the site's N sensors."""
+    if observation == "flat":
+        if n_max is not None:
+            raise ValueError("n_max is for observation='tokens'")
+        return None
+    if observation != "tokens":
+        raise ValueError(f"observation must be 'flat' or 'tokens', got {observation!r}")
+    n_max = n_sensors if n_max is None else int(n_max)
+    if not 1 <= n_sensors <= n_max:
+        raise ValueError(f"the site has {n_sensors} sensors, more than the token observation's n_max = {n_max}")
+    return n_max
+
+
+def observation_spaces(sim: Simulation, token_n_max: int | None) -> tuple[spaces.Box, spaces.Discrete]:
+    """The observation and action spaces of a vec env over ``sim``: flat, or tokens for ``token_n_max``
+    slots (:func:`marinabench.set_policy.set_observation_space` with the token feature counts)."""
+    if token_n_max is None:
+        return spaces.Box(0.0, 1.0, (sim.obs_size,), np.float32), spaces.Discrete(sim.n_sensors)
+    from .features import token_observation_size
+
+    return (spaces.Box(0.0, 1.0, (token_observation_size(token_n_max),), np.float32),
+            spaces.Discrete(token_n_max))
 
 
 # ----------------------------------------------------------------------------- shares of the slots
@@ -367,7 +402,7 @@ def _worker_main(conn, n_envs: int, env_kwargs: dict) -> None:
         warm.seed(0)
         warm.reset()
         for a in range(10):
-            warm.step(np.full(warm.num_envs, a % warm.action_space.n))
+            warm.step(np.full(warm.num_envs, a % warm.sim.n_sensors))
         env = MarinaVecEnv(n_envs, **env_kwargs)  # world and routes are cached: a fresh env is cheap
         reply = ("ok", (env.observation_space, env.action_space))
     except Exception as exc:
@@ -454,7 +489,8 @@ class MarinaWorkerVecEnv(_SlotsVecEnv):
     """
 
     def __init__(self, n_envs: int, layout: str = "nominal", routes: str | Path = "routes/nominal",
-                 split: str = "train", config: SimConfig | None = None, n_workers: int = 2):
+                 split: str = "train", config: SimConfig | None = None, n_workers: int = 2,
+                 observation: str = "flat", n_max: int | None = None):
         if not 1 <= n_workers <= n_envs:
             raise ValueError(f"n_workers must be in [1, n_envs = {n_envs}], got {n_workers}")
         self.bounds = split_slots(n_envs, n_workers)
@@ -467,6 +503,8 @@ class MarinaWorkerVecEnv(_SlotsVecEnv):
         self._stepping = False
         self._finalizer = weakref.finalize(self, _stop_workers, self._procs, self._conns)
         kwargs = {"layout": str(layout), "routes": str(routes), "split": split, "config": config}
+        if observation != "flat":  # as before for the flat observation (no new keys)
+            kwargs.update(observation=observation, n_max=n_max)
         ctx = mp.get_context(WORKER_START_METHOD)
         ctx.set_forkserver_preload(WORKER_PRELOAD)  # used when this process's fork server starts
         start = time.perf_counter()

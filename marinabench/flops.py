@@ -90,6 +90,7 @@ __all__ = [
     "event_ratios",
     "feature_flops",
     "feature_items",
+    "token_feature_items",
     "flops_breakdown",
     "flops_table",
     "gate_flops",
@@ -533,6 +534,10 @@ def policy_flops(n_sensors: int, hidden: Sequence[int] = (128, 128), model=None)
     from torch.utils.flop_counter import FlopCounterMode
 
     policy = load_policy(model) if model is not None else build_actor(n_sensors, hidden)
+    from .set_policy import SensorSetPolicy
+
+    if isinstance(policy, SensorSetPolicy):  # any N <= n_max: its own analytic count (issue 19)
+        return policy.count_flops_per_decision(n_sensors)
     obs_size = int(np.prod(policy.observation_space.shape))
     n_actions = int(policy.action_space.n)
     if n_actions != n_sensors:
@@ -609,6 +614,45 @@ def feature_items(n_sensors: int | Sequence[str], n_particles: int) -> list[Flop
     return it
 
 
+def token_feature_items(n_sensors: int | Sequence[str], n_particles: int) -> list[FlopItem]:
+    """Building a set policy's token observation (``Simulation.observe_tokens`` +
+    ``features.build_token_observation``).
+
+    Per sensor as in :func:`feature_items`: coverage of every particle, the mass Σ w·covers and
+    expected p_d (2 P + 1); then 34 FLOPs of per-sensor features (detection rate 2, age 3,
+    coverage/p_d masking 2, offset 2, range hypot 4 + scale 1, range / reach divide, min and ½ 3,
+    reach scale 1, line-of-sight unit vector 2, radial and lateral speed dot products 8 and their
+    encodings 6) and the coverage test at the estimate (``in_fov``: :func:`covers_flops` of the
+    kind); a camera adds 18 (bearing off its axis: two dot products 8, sin/cos encodings 4, atan2,
+    abs, divide by the half FOV, min, ½: 5; FOV scale 1). Global features 24 (NaN guards 5, speed
+    hypot 4 + scale 1, spread 1, time 1, time since detection 3, lock tests 2, previous-IG encoding
+    5, sensor count 1, masking 1); weights exp (P); the clip to [0, 1] (2 per entry: 8 + 18 N)."""
+    from .features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL
+
+    kinds = _kinds(n_sensors)
+    N, P = len(kinds), int(n_particles)
+    it = [FlopItem("features", "tokens: belief weights exp(log w)", 1, exp_weights_flops(P), "P")]
+    for kind in SENSOR_KINDS:
+        n_k = kinds.count(kind)
+        if n_k:
+            it.append(FlopItem("features", f"tokens: coverage of every particle ({kind})", n_k,
+                               covers_flops(kind) * P, f"{covers_flops(kind)} P"))
+            it.append(FlopItem("features", f"tokens: in_fov, coverage test at the estimate ({kind})", n_k,
+                               covers_flops(kind), str(covers_flops(kind))))
+    it += [
+        FlopItem("features", "tokens: belief coverage Σ w covers, expected p_d", N, FMA_FLOPS * P + 1, "2 P + 1"),
+        FlopItem("features", "tokens: per-sensor range, reach, line of sight, speeds, ages, rates", N, 34, "34"),
+    ]
+    if kinds.count("camera"):
+        it.append(FlopItem("features", "tokens: bearing off the optical axis, off-axis share, FOV (camera)",
+                           kinds.count("camera"), 18, "18"))
+    it += [
+        FlopItem("features", "tokens: global (speed, spread, times, lock, IG, count)", 1, 24, "24"),
+        FlopItem("features", "tokens: clip to [0, 1]", N_TOKEN_GLOBAL + N_TOKEN_FEATURES * N, 2, "2"),
+    ]
+    return it
+
+
 def feature_flops(n_sensors: int | Sequence[str], n_particles: int) -> float:
     """Total observation-building FLOPs (see :func:`feature_items`)."""
     return _total(feature_items(n_sensors, n_particles))
@@ -623,8 +667,9 @@ def selection_items(
     camera_likelihood: str = DEFAULT_CAMERA_LIKELIHOOD,
 ) -> list[FlopItem]:
     """Selection FLOP items of one selector kind ('always-on', 'random', 'myopic', 'eig',
-    'policy'); a policy needs ``policy`` (:func:`policy_flops`); ``camera_likelihood`` matters
-    for EIG-SS only."""
+    'policy'); a policy needs ``policy`` (:func:`policy_flops`: a :class:`PolicyFlops`, or a set
+    policy's :class:`~marinabench.set_policy.SetPolicyFlops`); ``camera_likelihood`` matters for
+    EIG-SS only."""
     kinds = _kinds(n_sensors)
     if kind == "always-on":
         return [FlopItem("selection", "always-on: constant all-sensor mask", 1, 0, "0")]
@@ -860,7 +905,10 @@ def flops_breakdown(
         policy = _policy_for(name, policy_model, len(kinds)) if kind == "policy" else None
         items = selection_items(kind, kinds, n_particles, n_draws, policy, camera_likelihood)
         if kind == "policy":
-            items += feature_items(kinds, n_particles)
+            from .set_policy import SetPolicyFlops
+
+            items += (token_feature_items(kinds, n_particles) if isinstance(policy, SetPolicyFlops)
+                      else feature_items(kinds, n_particles))
         items += tracking_items(r.iloc[0], n_particles, kinds, camera_likelihood)
         rows += [{"selector": name, "kind": kind, "stage": i.stage, "item": i.item,
                   "count": float(i.count), "flops_each": float(i.flops_each), "flops": i.flops,

@@ -235,9 +235,13 @@ class PolicySelector(Selector):
 
         Refused (:class:`ConfigError` naming the file): a missing, corrupt or non-PPO zip, and a
         missing or corrupt ``*_vecnormalize.pkl`` (the policy would act on unnormalised inputs).
+        A set policy (:class:`~marinabench.set_policy.SensorSetPolicy`) comes back as a
+        :class:`SetPolicySelector`; it reads the token observation unnormalised and needs no normaliser.
         """
         path = model_file(path)
         model = load_ppo(path)
+        if is_set_policy(model):
+            return SetPolicySelector(model, label)
         norm_path = normalizer_file(path)
         if norm_path is None:
             raise ConfigError(path, "", f"no observation normaliser beside the model (expected "
@@ -245,6 +249,55 @@ class PolicySelector(Selector):
                               "unnormalised observations")
         vn = load_normalizer(norm_path)
         return cls(model, vn.obs_rms if vn.norm_obs else None, vn.clip_obs, vn.epsilon, label)
+
+
+def is_set_policy(model) -> bool:
+    """Whether an SB3 model (or its policy) is a sensor-set policy (issue 19)."""
+    from .set_policy import SensorSetPolicy
+
+    return isinstance(getattr(model, "policy", model), SensorSetPolicy)
+
+
+class SetPolicySelector(PolicySelector):
+    """A set policy (``architecture: set``): runs on any site with 1 <= N <= its ``n_max`` sensors.
+
+    It declares ``token_n_max``, so the simulation builds the site-invariant token observation for it
+    (:meth:`~marinabench.simulation.Simulation.observe_for`); sensor k of the site sits in slot k and
+    the action is the slot, i.e. the sensor. No observation normalisation (see ``TrainConfig.architecture``).
+    """
+
+    def __init__(self, model, label: str = "policy"):
+        super().__init__(model, None, 10.0, label=label)
+        policy = model.policy
+        self.token_n_max = int(policy.n_max)
+        self.n_global, self.n_token_features = int(policy.n_global), int(policy.n_token_features)
+
+    @property
+    def observation_size(self) -> int:
+        from .features import token_observation_size
+
+        return token_observation_size(self.token_n_max)
+
+    def check_site(self, n_sensors: int, path: str | None = None) -> None:
+        """ValueError unless the policy can run on a site of ``n_sensors`` sensors with this code's tokens."""
+        from .features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL
+
+        where = f"set policy {path}" if path else f"set policy {self.name!r}"
+        if (self.n_global, self.n_token_features) != (N_TOKEN_GLOBAL, N_TOKEN_FEATURES):
+            raise ValueError(f"{where}: trained on tokens of {self.n_global} global + {self.n_token_features} "
+                             f"per-sensor features, this version builds {N_TOKEN_GLOBAL} + {N_TOKEN_FEATURES}")
+        if not 1 <= n_sensors <= self.token_n_max:
+            raise ValueError(f"{where}: trained for at most n_max = {self.token_n_max} sensors, this layout has "
+                             f"{n_sensors}")
+
+
+def policy_selector(model, obs_rms=None, clip_obs: float = 10.0, epsilon: float = 1e-8,
+                    label: str = "policy") -> PolicySelector:
+    """The selector of a PPO model: :class:`SetPolicySelector` for a set policy (no normaliser), else
+    :class:`PolicySelector` with the observation normaliser ``obs_rms``."""
+    if is_set_policy(model):
+        return SetPolicySelector(model, label)
+    return PolicySelector(model, obs_rms, clip_obs, epsilon, label)
 
 
 def model_file(path: str | Path) -> Path:
@@ -362,6 +415,8 @@ def site_check(label: str, trained: dict | None, world) -> str | None:
     """
     here = training_site(world)
     name = here["layout"]
+    if trained is not None and trained.get("architecture") == "set":
+        return set_site_check(label, trained, world)
     if trained is None:
         return (f"warning: policy {label!r}: training site unknown (no run manifest beside the model); "
                 f"cannot check it was trained on layout {name!r}")
@@ -386,6 +441,29 @@ def site_check(label: str, trained: dict | None, world) -> str | None:
 
     return (f"warning: policy {label!r}: trained on layout {trained['layout']!r} ({sensors(trained.get('sensors'))}), "
             f"used on layout {name!r} ({sensors(here['sensors'])})")
+
+
+def set_site_check(label: str, trained: dict, world) -> str | None:
+    """A set policy on ``world``: running on a site it was not trained on is what it is for, so this
+    is a ``note:`` (zero-shot on a held-out or new site, or in-distribution on a training site), never
+    a warning; None on its single training site, unchanged."""
+    name = world.spec.name
+    n = len(world.spec.sensors)
+    n_max = trained.get("n_max")
+    sites = trained.get("sites")
+    if sites is None:  # trained on one site
+        if trained.get("layout") == name and trained.get("sha256") == file_sha256(world.source):
+            return None
+        return (f"note: set policy {label!r} (trained on layout {trained.get('layout')!r}) runs zero-shot on layout "
+                f"{name!r} ({n} sensors, n_max {n_max})")
+    if name in sites:
+        return (f"note: set policy {label!r}: layout {name!r} is one of its {len(sites)} training sites "
+                "(in distribution, not held out)")
+    if name in (trained.get("val_sites") or []):
+        return (f"note: set policy {label!r}: layout {name!r} is one of its validation sites (used to pick the "
+                "checkpoint, not held out)")
+    return (f"note: set policy {label!r} (trained on {len(sites)} sites of {trained.get('layouts')}) runs zero-shot "
+            f"on layout {name!r} ({n} sensors, n_max {n_max}): expected for a set policy")
 
 
 @dataclass(frozen=True)
@@ -517,6 +595,9 @@ class SelectorSpec:
         if self.kind == "eig":
             return ExpectedInformationGain(eig_draws)
         sel = PolicySelector.load(self.path, label=self.name)
+        if isinstance(sel, SetPolicySelector):  # any site with N <= n_max: the tokens are built for it
+            sel.check_site(n_sensors, self.path)
+            return sel
         if sel.observation_size != obs_size:
             raise ValueError(f"policy {self.path}: trained for observations of size {sel.observation_size}, "
                              f"but this layout gives {obs_size} ({N_GLOBAL} + {N_PER_SENSOR} x {n_sensors} sensors)")

@@ -52,9 +52,59 @@ class NetArch:
     """Critic hidden layer sizes."""
 
 
+ARCHITECTURES = ("paper", "set")
+"""``TrainConfig.architecture``: the paper's flat MLP over the 11 + 9N observation (one site), or the
+sensor-set policy (:class:`~marinabench.set_policy.SensorSetPolicy`) over the site-invariant token
+observation (any site with N <= n_max sensors)."""
+
+
+@dataclass(frozen=True)
+class SetPolicyConfig:
+    """The set policy's network (``architecture: set``; :mod:`marinabench.set_policy` documents each)."""
+
+    n_max: int = 8
+    """Sensor slots of the token observation and actions: the policy runs on any site with N <= n_max."""
+    encoder_arch: list[int] = field(default_factory=lambda: [64, 64])
+    """Per-sensor encoder φ(token ⊕ global) hidden sizes (the last is the embedding size)."""
+    head_arch: list[int] = field(default_factory=lambda: [64])
+    """Per-sensor logit head ψ(embedding ⊕ pooled) hidden sizes."""
+    value_arch: list[int] = field(default_factory=lambda: [64])
+    """Value head ρ(pooled ⊕ global) hidden sizes."""
+    pooling: str = "mean"
+    """Masked pooling over the present sensors: 'mean', 'max' or 'meanmax'."""
+    n_attention_layers: int = 0
+    """Masked self-attention blocks between encoder and pooling."""
+    n_heads: int = 2
+    """Attention heads (with n_attention_layers > 0)."""
+    share_encoder: bool = False
+    """One encoder for actor and critic (False: the critic has its own copy)."""
+
+    def validate(self) -> None:
+        check(1 <= self.n_max <= 64, "n_max", "must be in [1, 64]")
+        check(len(self.encoder_arch) >= 1 and all(h > 0 for h in self.encoder_arch), "encoder_arch",
+              "needs at least one layer, sizes > 0")
+        check(all(h > 0 for h in self.head_arch) and all(h > 0 for h in self.value_arch), "head_arch",
+              "sizes must be > 0")
+        check(self.pooling in ("mean", "max", "meanmax"), "pooling", "must be 'mean', 'max' or 'meanmax'")
+        check(self.n_attention_layers >= 0 and self.n_heads >= 1, "n_attention_layers",
+              "need n_attention_layers >= 0 and n_heads >= 1")
+
+    def policy_kwargs(self, activation_fn) -> dict:
+        """``policy_kwargs`` of :class:`~marinabench.set_policy.SensorSetPolicy` for the token observation."""
+        from .features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL
+
+        return {"n_global": N_TOKEN_GLOBAL, "n_token_features": N_TOKEN_FEATURES, "n_max": self.n_max,
+                "encoder_arch": list(self.encoder_arch), "head_arch": list(self.head_arch),
+                "value_arch": list(self.value_arch), "pooling": self.pooling,
+                "n_attention_layers": self.n_attention_layers, "n_heads": self.n_heads,
+                "share_encoder": self.share_encoder, "activation_fn": activation_fn}
+
+
 @dataclass(frozen=True)
 class TrainConfig:
     """PPO hyperparameters and the run's budget (RL-Zoo style YAML; defaults = the paper's table)."""
+
+    OMIT_IF_DEFAULT = ("architecture", "set_policy", "sites")  # records of paper runs as before (resume)
 
     total_timesteps: int = 20_000_000
     """Environment steps (decisions) in all."""
@@ -118,6 +168,15 @@ class TrainConfig:
     vec env with worker processes); beside the in-process MarinaVecEnv it is slower (ppo_pipeline)."""
     device: str = "cpu"
     """torch device."""
+    architecture: str = "paper"
+    """'paper': the flat MLP (``net_arch``) over the 11 + 9N observation, tied to the training site;
+    'set': the sensor-set policy (``set_policy``) over the site-invariant token observation, which
+    runs on any site with N <= ``set_policy.n_max`` (``normalize_obs`` must be false: VecNormalize
+    would rescale the mask and give each slot its own statistics; the token features are in [0, 1])."""
+    set_policy: SetPolicyConfig = field(default_factory=SetPolicyConfig)
+    """The set policy's network (``architecture: set``)."""
+    sites: SitesConfig = field(default_factory=lambda: SitesConfig())
+    """Training on many sites (``train --layouts DIR``): slot groups, site switching, routes per site."""
 
     def validate(self) -> None:
         for name in ("total_timesteps", "n_envs", "env_workers", "n_steps", "batch_size", "n_epochs",
@@ -129,6 +188,38 @@ class TrainConfig:
         check(self.activation in ("tanh", "relu"), "activation", "must be 'tanh' or 'relu'")
         check(self.batch_size <= self.n_steps * self.n_envs, "batch_size", "must be <= n_steps * n_envs")
         check(self.learning_rate.initial > 0 and self.learning_rate.final > 0, "learning_rate", "must be > 0")
+        check(self.architecture in ARCHITECTURES, "architecture", f"must be one of {', '.join(ARCHITECTURES)}")
+        check(not (self.architecture == "set" and self.normalize_obs), "normalize_obs",
+              "must be false with architecture 'set' (VecNormalize would rescale the slot mask and give each "
+              "sensor slot its own statistics, breaking the policy's permutation equivariance; the token "
+              "features are already in [0, 1])")
+
+
+@dataclass(frozen=True)
+class SitesConfig:
+    """Training across many sites (``marinabench train --layouts DIR``, :mod:`marinabench.multisite`)."""
+
+    groups: int = 5
+    """The ``n_envs`` slots are split into this many contiguous groups; each group's episodes run on
+    one site at a time (one batched simulation per site)."""
+    site_episodes: int = 20
+    """Episodes a group starts on a site before it moves to a new random training site (its slots
+    move one by one as their episodes end: nothing is cut short)."""
+    train_routes: int = 40
+    """Train-split routes per site, generated on first use and cached (``ROUTES/<site>/``)."""
+    val_routes: int = 10
+    """Val-split routes per site (cached with the train split)."""
+    route_seed: int = 0
+    """Seed of every site's route splits."""
+    eval_sites: int = 20
+    """Validation: the first this many validation sites of the manifest ..."""
+    eval_routes_per_site: int = 5
+    """... with the first this many val routes of each."""
+
+    def validate(self) -> None:
+        for name in ("groups", "site_episodes", "train_routes", "val_routes", "eval_sites", "eval_routes_per_site"):
+            check(getattr(self, name) > 0, name, "must be > 0")
+        check(self.eval_routes_per_site <= self.val_routes, "eval_routes_per_site", "must be <= val_routes")
 
 
 def phase_threads(cfg: TrainConfig) -> tuple[int, int]:
@@ -263,9 +354,9 @@ class Evaluator:
     def __call__(self, model, obs_rms, clip_obs: float) -> dict:
         from .metrics import observable_rmse_m
         from .rollout import run_episodes
-        from .selectors import PolicySelector
+        from .selectors import policy_selector
 
-        sel = PolicySelector(model, obs_rms, clip_obs)
+        sel = policy_selector(model, obs_rms, clip_obs)
         table = run_episodes(self.world, self.episodes, sel, batch_size=len(self.episodes),
                              meta={"layout": self.world.spec.name, "selector": "policy", "split": "val"})
         df = table.to_pandas()
@@ -274,12 +365,14 @@ class Evaluator:
 
 
 def _save(model, venv, run: Path, stem: str) -> None:
+    from stable_baselines3.common.vec_env import VecNormalize
+
     from .io import atomic_write_bytes
 
     tmp = run / f".{stem}.tmp.zip"
     model.save(tmp)
     tmp.replace(run / f"{stem}.zip")
-    if venv is not None:
+    if isinstance(venv, VecNormalize):  # a set policy has none (TrainConfig.architecture)
         atomic_write_bytes(run / f"{stem}_vecnormalize.pkl", pickle.dumps(venv))
 
 
@@ -323,13 +416,19 @@ def make_ppo(cfg: TrainConfig, env, seed: int, tensorboard_log: str | None = Non
     import torch
 
     act = {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU}[cfg.activation]
+    if cfg.architecture == "set":
+        from .set_policy import SensorSetPolicy
+
+        policy, policy_kwargs = SensorSetPolicy, cfg.set_policy.policy_kwargs(act)
+    else:
+        policy = "MlpPolicy"
+        policy_kwargs = {"net_arch": {"pi": list(cfg.net_arch.pi), "vf": list(cfg.net_arch.vf)}, "activation_fn": act}
     return (cls or ppo_class(cfg))(
-        "MlpPolicy", env, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps, batch_size=cfg.batch_size,
+        policy, env, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps, batch_size=cfg.batch_size,
         n_epochs=cfg.n_epochs, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range,
         ent_coef=cfg.ent_coef.initial, vf_coef=cfg.vf_coef, max_grad_norm=cfg.max_grad_norm,
         target_kl=cfg.target_kl, seed=seed, device=cfg.device, tensorboard_log=tensorboard_log,
-        policy_kwargs={"net_arch": {"pi": list(cfg.net_arch.pi), "vf": list(cfg.net_arch.vf)},
-                       "activation_fn": act},
+        policy_kwargs=policy_kwargs,
     )
 
 
@@ -339,6 +438,8 @@ def make_training_env(cfg: TrainConfig, layout: str, routes: str, config=None):
     from .env import MarinaVecEnv, MarinaWorkerVecEnv
 
     kwargs = {"layout": layout, "routes": routes, "split": "train", "config": config}
+    if cfg.architecture == "set":
+        kwargs.update(observation="tokens", n_max=cfg.set_policy.n_max)
     if cfg.env_workers > 1:
         return MarinaWorkerVecEnv(cfg.n_envs, n_workers=cfg.env_workers, **kwargs)
     return MarinaVecEnv(cfg.n_envs, **kwargs)
@@ -404,17 +505,23 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     state = {"next_eval": cfg.eval_every_steps, "quiet": quiet}
     if resume:
         state.update(json.loads((out / "state.json").read_text()))
-        norm = load_normalizer(out / "last_model_vecnormalize.pkl")
-        norm.set_venv(venv)
+        if cfg.architecture == "set":  # no normaliser (see TrainConfig.architecture)
+            norm = venv
+        else:
+            norm = load_normalizer(out / "last_model_vecnormalize.pkl")
+            norm.set_venv(venv)
         model = load_ppo(out / "last_model.zip", env=norm, device=cfg.device, cls=ppo_class(cfg),
                          custom_objects={"learning_rate": cfg.learning_rate, "lr_schedule": cfg.learning_rate})
         state["next_eval"] = (model.num_timesteps // cfg.eval_every_steps + 1) * cfg.eval_every_steps
     else:
         venv.seed(seed)
-        norm = VecNormalize(venv, norm_obs=cfg.normalize_obs, norm_reward=False, clip_obs=cfg.clip_obs,
-                            gamma=cfg.gamma)
+        norm = venv if cfg.architecture == "set" else VecNormalize(
+            venv, norm_obs=cfg.normalize_obs, norm_reward=False, clip_obs=cfg.clip_obs, gamma=cfg.gamma)
         model = make_ppo(cfg, norm, seed, tensorboard_log=str(out / "tb"))
-    manifest = {"kind": "marinabench.train", "config": full_config, "trained_on": training_site(world),
+    trained_on = training_site(world)
+    if cfg.architecture == "set":  # compare then notes (never warns) when it runs on another site
+        trained_on.update(architecture="set", n_max=cfg.set_policy.n_max)
+    manifest = {"kind": "marinabench.train", "config": full_config, "trained_on": trained_on,
                 "resumed": bool(resume), **run_metadata()}
     atomic_write_json(out / ("manifest.json" if not resume else f"manifest_resume_{int(time.time())}.json"),
                       manifest)
