@@ -402,6 +402,13 @@ def evaluate_and_checkpoint(model, run: Path, evaluator, state: dict, logger) ->
         if new:
             w.writeheader()
         w.writerow({k: res[k] for k in w.fieldnames})
+    if res.get("per_site"):  # many-site validation: each validation site's observable-region RMSE
+        new = not (run / "eval_sites.csv").exists()
+        with open(run / "eval_sites.csv", "a", newline="") as fh:
+            w = csv.writer(fh)
+            if new:
+                w.writerow(["timesteps", "site", "rmse_m"])
+            w.writerows([res["timesteps"], name, rmse] for name, rmse in res["per_site"].items())
     state["last_timesteps"] = res["timesteps"]
     atomic_write_json(run / "state.json", {k: v for k, v in state.items() if k != "quiet"})
     return res
@@ -447,21 +454,111 @@ def make_training_env(cfg: TrainConfig, layout: str, routes: str, config=None):
 
 # ----------------------------------------------------------------------------- entry point
 def train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int = 0, resume: bool = False,
-          overwrite: bool = False, quiet: bool = False) -> dict:
+          overwrite: bool = False, quiet: bool = False, layouts: str | Path | None = None) -> dict:
     """Train (or resume) a PPO policy; returns the final state (best RMSE, timesteps, wall time).
 
     Holds ``out/.lock`` throughout (a second process on the same run folder is refused). On
     Ctrl-C the current model is saved as the last checkpoint and
     :class:`~marinabench.io.Interrupted` says how to resume.
+
+    With ``layouts`` (a ``layout generate`` folder; ``layout`` is then not used) the policy trains on
+    the folder's training sites (:class:`~marinabench.multisite.MultiSiteVecEnv`, ``cfg.sites``), each
+    site's route splits generated on first use into ``routes/<site>/``, and is validated on its
+    validation sites (:class:`MultiSiteEvaluator`); it needs ``architecture: set``.
     """
     from .io import folder_lock
 
     with folder_lock(out):
-        return _train(layout, routes, cfg, Path(out), seed, resume, overwrite, quiet)
+        return _train(layout, routes, cfg, Path(out), seed, resume, overwrite, quiet, layouts)
+
+
+@dataclass
+class SitesPlan:
+    """The sites of a many-site run (:func:`plan_sites`)."""
+
+    layouts: str
+    routes: str
+    train: list[tuple[str, str]]
+    """(layout file, route folder) of every training site."""
+    val: list[tuple[str, str]]
+    """The validation sites used (``cfg.sites.eval_sites`` of them)."""
+    train_names: list[str]
+    val_names: list[str]
+
+
+def plan_sites(layouts: str | Path, routes: str | Path, cfg: TrainConfig, quiet: bool = False,
+               workers: int | None = None) -> SitesPlan:
+    """Check a many-site run's sites (every one with at most ``n_max`` sensors) and make sure their
+    route splits exist (:func:`~marinabench.multisite.ensure_site_routes`: generated on first use)."""
+    from .config import load_layout_spec
+    from .multisite import ensure_site_routes, site_split
+    from .routes import default_workers
+
+    if cfg.architecture != "set":
+        raise ConfigError("training config", "architecture", "training on many sites (--layouts) needs "
+                          "architecture: set (the paper MLP's observation is tied to one site's sensors)")
+    if cfg.sites.groups > cfg.n_envs:
+        raise ConfigError("training config", "sites.groups", f"must be <= n_envs ({cfg.n_envs})")
+    if cfg.env_workers > 1:
+        raise ConfigError("training config", "env_workers", "must be 1 when training on many sites")
+    split = site_split(layouts)
+    val = split["val"][: cfg.sites.eval_sites]
+    if not val:
+        raise ConfigError(layouts, "splits.val", "no validation sites (layout generate --val N)")
+    names = {}
+    for path in split["train"] + val:
+        spec = load_layout_spec(path)[0]
+        if len(spec.sensors) > cfg.set_policy.n_max:
+            raise ConfigError(path, "sensors", f"{len(spec.sensors)} sensors, more than set_policy.n_max = "
+                              f"{cfg.set_policy.n_max}")
+        names[str(path)] = spec.name
+    sc = cfg.sites
+    folders = ensure_site_routes(split["train"] + val, routes, {"train": sc.train_routes, "val": sc.val_routes},
+                                 seed=sc.route_seed, workers=workers or default_workers(), progress=not quiet)
+    pairs = [(str(p), str(folders[names[str(p)]])) for p in split["train"] + val]
+    n = len(split["train"])
+    return SitesPlan(str(layouts), str(routes), pairs[:n], pairs[n:], [names[str(p)] for p in split["train"]],
+                     [names[str(p)] for p in val])
+
+
+class MultiSiteEvaluator:
+    """Deterministic validation rollouts on the validation sites (the first ``eval_routes_per_site``
+    val routes of each, fixed seed): the observable-region RMSE over all their steps pooled (the
+    checkpoint criterion), the lost share and non-lost RMSE pooled, and per site in ``per_site``."""
+
+    def __init__(self, plan: SitesPlan, cfg: TrainConfig):
+        from .geo import World
+        from .routes import RouteSplit
+        from .simulation import Episode
+
+        self.sites = []
+        for layout, routes in plan.val:
+            world = World.load(layout)
+            split = RouteSplit(routes, "val")
+            ids = split.route_ids[: cfg.sites.eval_routes_per_site]
+            self.sites.append((world, [Episode.from_split(split, int(r), cfg.eval_seed, world) for r in ids]))
+
+    def __call__(self, model, obs_rms, clip_obs: float) -> dict:
+        import pandas as pd
+
+        from .metrics import observable_rmse_m
+        from .rollout import run_episodes
+        from .selectors import policy_selector
+
+        sel = policy_selector(model, obs_rms, clip_obs)
+        frames, per_site = [], {}
+        for world, episodes in self.sites:
+            df = run_episodes(world, episodes, sel, batch_size=len(episodes),
+                              meta={"layout": world.spec.name, "selector": "policy", "split": "val"}).to_pandas()
+            per_site[world.spec.name] = float(observable_rmse_m(df))
+            frames.append(df)
+        df = pd.concat(frames, ignore_index=True)
+        return {"rmse_m": float(observable_rmse_m(df)), "lost_pct": float(100 * df["lost"].mean()),
+                "non_lost_rmse_m": float(np.sqrt(np.nanmean(df.loc[~df.lost, "err_m"] ** 2))), "per_site": per_site}
 
 
 def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, resume: bool, overwrite: bool,
-           quiet: bool) -> dict:
+           quiet: bool, layouts: str | Path | None = None) -> dict:
     import shutil
 
     import torch
@@ -487,6 +584,9 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
         if saved != cfg:
             raise ConfigError(cfg_path, "train", "the run was started with a different training config; "
                               "resume with the same --config / --total-steps / --n-envs")
+        if saved_run.get("layouts") != (None if layouts is None else str(layouts)):
+            raise ConfigError(cfg_path, "layouts", f"the run was started on {saved_run.get('layouts') or 'one layout'}"
+                              f", not {layouts or 'one layout'}; resume with the same --layout / --layouts")
         finished = json.loads((out / "state.json").read_text()) if (out / "state.json").exists() else {}
         if finished.get("timesteps", 0) >= cfg.total_timesteps:  # nothing to do: leave the run as it is
             return {**finished, "already_complete": True}
@@ -497,11 +597,28 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     out.mkdir(parents=True, exist_ok=True)
     collect_threads, update_threads = phase_threads(cfg)
     torch.set_num_threads(update_threads)
-    world = World.load(layout)
-    full_config = {"layout": str(layout), "routes": str(routes), "seed": int(seed), "sim_version": SIM_VERSION,
-                   "train": to_mapping(cfg)}
+    if layouts is None:
+        world = World.load(layout)
+        full_config = {"layout": str(layout), "routes": str(routes), "seed": int(seed), "sim_version": SIM_VERSION,
+                       "train": to_mapping(cfg)}
+        trained_on = training_site(world)
+        if cfg.architecture == "set":  # compare then notes (never warns) when it runs on another site
+            trained_on.update(architecture="set", n_max=cfg.set_policy.n_max)
+    else:
+        from .multisite import MultiSiteVecEnv
+
+        plan = plan_sites(layouts, routes, cfg, quiet)
+        full_config = {"layouts": str(layouts), "routes": str(routes), "seed": int(seed), "sim_version": SIM_VERSION,
+                       "train": to_mapping(cfg)}
+        trained_on = {"architecture": "set", "n_max": cfg.set_policy.n_max, "layouts": str(layouts),
+                      "sites": plan.train_names, "val_sites": plan.val_names}
     atomic_write_bytes(cfg_path, yaml.safe_dump(full_config, sort_keys=False).encode())
-    venv = VecMonitor(make_training_env(cfg, str(world.source), str(routes)))
+    if layouts is None:
+        venv = VecMonitor(make_training_env(cfg, str(world.source), str(routes)))
+    else:
+        sc = cfg.sites
+        venv = VecMonitor(MultiSiteVecEnv(cfg.n_envs, plan.train, n_max=cfg.set_policy.n_max, groups=sc.groups,
+                                          site_episodes=sc.site_episodes))
     state = {"next_eval": cfg.eval_every_steps, "quiet": quiet}
     if resume:
         state.update(json.loads((out / "state.json").read_text()))
@@ -518,14 +635,11 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
         norm = venv if cfg.architecture == "set" else VecNormalize(
             venv, norm_obs=cfg.normalize_obs, norm_reward=False, clip_obs=cfg.clip_obs, gamma=cfg.gamma)
         model = make_ppo(cfg, norm, seed, tensorboard_log=str(out / "tb"))
-    trained_on = training_site(world)
-    if cfg.architecture == "set":  # compare then notes (never warns) when it runs on another site
-        trained_on.update(architecture="set", n_max=cfg.set_policy.n_max)
     manifest = {"kind": "marinabench.train", "config": full_config, "trained_on": trained_on,
                 "resumed": bool(resume), **run_metadata()}
     atomic_write_json(out / ("manifest.json" if not resume else f"manifest_resume_{int(time.time())}.json"),
                       manifest)
-    evaluator = Evaluator(world, str(routes), cfg)
+    evaluator = Evaluator(world, str(routes), cfg) if layouts is None else MultiSiteEvaluator(plan, cfg)
     remaining = cfg.total_timesteps - model.num_timesteps
     start = time.perf_counter()
     start_steps = model.num_timesteps

@@ -8,7 +8,6 @@ import click
 
 from .common import (
     InputError,
-    _layout_option,
     _overwrite_option,
     _quiet_option,
     on_interrupt,
@@ -17,8 +16,14 @@ from .common import (
 
 
 @click.command("train")
-@_layout_option()
-@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), required=True, help="Route folder.")
+@click.option("--layout", "layout", default=None, metavar="NAME|PATH",
+              help="Layout name (looked up in ./layouts) or path to a layout YAML file (required unless --layouts).")
+@click.option("--layouts", "layouts_dir", type=click.Path(file_okay=False), default=None, metavar="DIR",
+              help="Train on many sites: a `layout generate` folder (its train sites; validation on its val "
+                   "sites); needs architecture: set (e.g. --config anysite). --layout is then not used.")
+@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default=None,
+              help="Route folder; with --layouts the root of the per-site route folders ROUTES/<site>/, generated on "
+                   "first use [default: routes/<name of the --layouts folder>].")
 @click.option("--config", "config", default="paper", show_default=True, metavar="NAME|PATH",
               help="Training preset (paper, quick) or a YAML file of TrainConfig fields.")
 @click.option("--total-steps", type=click.IntRange(min=1), default=None, help="Override total_timesteps.")
@@ -35,8 +40,8 @@ from .common import (
 @_quiet_option()
 @on_interrupt("interrupted before training started; nothing new saved in {out_dir}")
 @translate_errors
-def train_cmd(layout, routes_dir, config, total_steps, n_envs, seed, seeds_text, scheduler, out_dir, resume, overwrite,
-              quiet):
+def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, seed, seeds_text, scheduler, out_dir, resume,
+              overwrite, quiet):
     """Train a PPO sensor-selection policy on the batched vector env.
 
     Validation rollouts (fixed routes and seeds) every eval_every_steps keep the model with the
@@ -48,6 +53,7 @@ def train_cmd(layout, routes_dir, config, total_steps, n_envs, seed, seeds_text,
       marinabench train --layout nominal --routes routes/nominal --config paper --out results/runs/paper
       marinabench train --layout nominal --routes demo/routes --config quick --out demo/run   # smoke test
       marinabench train --layout nominal --routes routes/nominal --config paper --seeds 0-4 --out results/runs/paper
+      marinabench train --layouts layouts/generated --config anysite --out results/runs/anysite   # many sites
     """
     import dataclasses
 
@@ -63,6 +69,20 @@ def train_cmd(layout, routes_dir, config, total_steps, n_envs, seed, seeds_text,
         cfg.validate()
     except Exception as exc:  # FieldError from an override
         raise InputError(f"training config: {exc}") from None
+    if layouts_dir is not None:
+        if layout is not None:
+            raise InputError("give --layout or --layouts, not both")
+        if seeds_text is not None or scheduler is not None:
+            raise InputError("--seeds / --scheduler are for one layout; train many sites one seed at a time (--seed)")
+        routes_dir = routes_dir or str(Path("routes") / Path(layouts_dir).name)
+        state = train(None, routes_dir, cfg, Path(out_dir), seed=0 if seed is None else seed, resume=resume,
+                      overwrite=overwrite, quiet=quiet, layouts=layouts_dir)
+        _report(state, out_dir)
+        return
+    if layout is None:
+        raise InputError("Missing option '--layout' (or --layouts DIR to train on many sites)")
+    if routes_dir is None:
+        raise InputError("Missing option '--routes' (required with --layout)")
     RouteSplit(routes_dir, "train")
     RouteSplit(routes_dir, "val")
     if seeds_text is not None or scheduler is not None:
@@ -83,6 +103,10 @@ def train_cmd(layout, routes_dir, config, total_steps, n_envs, seed, seeds_text,
         return
     seed = 0 if seed is None else seed
     state = train(layout, routes_dir, cfg, Path(out_dir), seed=seed, resume=resume, overwrite=overwrite, quiet=quiet)
+    _report(state, out_dir)
+
+
+def _report(state: dict, out_dir) -> None:
     if state.get("already_complete"):
         click.echo(f"{out_dir}: the run is already complete ({state['timesteps']} steps); nothing to resume")
         return

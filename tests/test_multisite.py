@@ -1,0 +1,148 @@
+"""Training on many sites (issue 19, step 3): per-site route caches, the slot-group vec env that
+moves between sites, `train --layouts`, validation on held-out sites, and compare on a test site."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from marinabench.cli import main
+from marinabench.config import ConfigError
+from marinabench.features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL
+from marinabench.multisite import MultiSiteVecEnv, ensure_site_routes, site_split
+from marinabench.set_policy import unpack_observation
+from marinabench.sitegen import write_generated_sites
+
+COUNTS = {"train": 6, "val": 2}
+
+
+@pytest.fixture(scope="module")
+def sites(tmp_path_factory):
+    """Five generated sites (3 train, 1 val, 1 test) and their cached routes."""
+    root = tmp_path_factory.mktemp("sites")
+    write_generated_sites(5, 7, root / "layouts", n_val=1, n_test=1, progress=False)
+    split = site_split(root / "layouts")
+    folders = ensure_site_routes(split["train"] + split["val"], root / "routes", COUNTS, seed=0, progress=False)
+    return root, split, folders
+
+
+def test_site_routes_are_generated_once_and_checked(sites, tmp_path):
+    root, split, folders = sites
+    assert sorted(folders) == sorted(p.stem for p in split["train"] + split["val"])
+    for name, folder in folders.items():
+        m = json.loads((folder / "manifest.json").read_text())
+        assert m["layout"] == name and {s: v["n_routes"] for s, v in m["splits"].items()} == COUNTS
+    stamp = {n: (f / "manifest.json").stat().st_mtime_ns for n, f in folders.items()}
+    again = ensure_site_routes(split["train"] + split["val"], root / "routes", COUNTS, seed=0, progress=False)
+    assert again == folders and {n: (f / "manifest.json").stat().st_mtime_ns for n, f in again.items()} == stamp
+    with pytest.raises(ConfigError, match="holds other routes"):
+        ensure_site_routes(split["train"][:1], root / "routes", {"train": 7, "val": 2}, seed=0, progress=False)
+    with pytest.raises(ConfigError, match="no manifest.json"):
+        site_split(tmp_path)
+
+
+def _n_sensors(env, b):
+    return next(len(s.site.world.spec.sensors) for s in env._group_sims[env._group_of(b)]
+                if s.site.name == env.site_of_slot(b))
+
+
+def test_groups_move_between_sites_without_cutting_episodes(sites):
+    root, split, folders = sites
+    pairs = [(str(p), str(folders[p.stem])) for p in split["train"]]
+    env = MultiSiteVecEnv(6, pairs, n_max=8, groups=2, site_episodes=2)
+    env.seed(3)
+    obs = env.reset()
+    assert obs.shape == (6, N_TOKEN_GLOBAL + 8 * (N_TOKEN_FEATURES + 1))
+    rng = np.random.default_rng(0)
+    ends, sites_seen = 0, set()
+    for _ in range(1500):
+        n = np.array([_n_sensors(env, b) for b in range(6)])
+        _, _, m = unpack_observation(obs, N_TOKEN_GLOBAL, N_TOKEN_FEATURES, 8)
+        assert (m.sum(1) == n).all()  # the mask holds each slot's own site's sensors
+        before = [env.site_of_slot(b) for b in range(6)]
+        obs, rew, done, infos = env.step((rng.random(6) * n).astype(int))
+        for b in np.flatnonzero(done):
+            ends += 1
+            assert infos[b]["TimeLimit.truncated"] is False and infos[b]["terminal_observation"].shape == obs[b].shape
+        for b in np.flatnonzero(~done):  # a running episode never changes site
+            assert env.site_of_slot(b) == before[b]
+        sites_seen |= {env.site_of_slot(b) for b in range(6)}
+        assert all(1 <= len(g) <= 2 for g in env._group_sims)
+    assert ends > 6 and len(env.visits) > 2 and len(sites_seen) >= 2
+    assert {g for g, _ in env.visits} == {0, 1}
+    with pytest.raises(ValueError, match="padded slot"):
+        env.step(np.full(6, 7))
+
+
+def test_one_site_one_group_is_the_single_site_env(sites):
+    """Moving to a fresh simulation of the same site changes nothing: episodes are keyed."""
+    from marinabench.env import MarinaVecEnv
+
+    root, split, folders = sites
+    layout, routes = str(split["train"][0]), str(folders[split["train"][0].stem])
+    multi = MultiSiteVecEnv(4, [(layout, routes)], n_max=8, groups=1, site_episodes=3)
+    single = MarinaVecEnv(4, layout, routes, "train", observation="tokens", n_max=8)
+    multi.seed(5)
+    single.seed(5)
+    a, b = multi.reset(), single.reset()
+    np.testing.assert_array_equal(a, b)
+    n = single.sim.n_sensors
+    for t in range(800):
+        act = np.full(4, t % n)
+        ra, rb = multi.step(act), single.step(act)
+        for x, y in zip(ra[:3], rb[:3]):
+            np.testing.assert_array_equal(x, y)
+    assert len(multi.visits) > 1  # it did move (to a new simulation of the same site)
+
+
+def test_train_on_many_sites_and_compare_zero_shot(sites, tmp_path):
+    from marinabench.train import SetPolicyConfig, SitesConfig, load_train_config, train
+
+    root, split, folders = sites
+    cfg = dataclasses.replace(
+        load_train_config("anysite"), total_timesteps=1200, n_envs=6, n_steps=200, batch_size=400, n_epochs=1,
+        eval_every_steps=1200, set_policy=SetPolicyConfig(n_max=8, encoder_arch=[16], head_arch=[16], value_arch=[16]),
+        sites=SitesConfig(groups=2, site_episodes=2, train_routes=6, val_routes=2, eval_sites=1,
+                          eval_routes_per_site=2))
+    run = tmp_path / "run"
+    state = train(None, str(root / "routes"), cfg, run, seed=0, quiet=True, layouts=str(root / "layouts"))
+    assert state["timesteps"] == 1200
+    manifest = json.loads((run / "manifest.json").read_text())
+    site = manifest["trained_on"]
+    assert site["architecture"] == "set" and site["sites"] == [p.stem for p in split["train"]]
+    assert site["val_sites"] == [split["val"][0].stem] and manifest["config"]["layouts"] == str(root / "layouts")
+    rows = (run / "eval_sites.csv").read_text().splitlines()
+    assert rows[0] == "timesteps,site,rmse_m" and rows[1].startswith(f"1200,{split['val'][0].stem},")
+    with pytest.raises(ConfigError, match="layouts"):  # resume on one layout refused
+        train("nominal", str(root / "routes"), cfg, run, resume=True, quiet=True)
+    # a held-out test site: its own routes, the policy zero-shot beside EIG-SS
+    test = split["test"][0]
+    tr = ensure_site_routes([test], root / "routes", {"test": 2}, seed=0, progress=False)[test.stem]
+    out = tmp_path / "cmp"
+    res = CliRunner().invoke(main, ["compare", "--layout", str(test), "--routes", str(tr), "--n-routes", "2",
+                                    "--selectors", f"eig,set={run}", "--workers", "1", "--out", str(out), "--quiet"])
+    assert res.exit_code == 0, res.output
+    assert "warning" not in res.output and f"runs zero-shot on layout '{test.stem}'" in res.output
+    assert "expected for a set policy" in res.output
+    # on a training site it says so
+    t0 = split["train"][0]
+    res = CliRunner().invoke(main, ["compare", "--layout", str(t0), "--routes", str(folders[t0.stem]), "--split", "val",
+                                    "--selectors", f"set={run}", "--workers", "1", "--out", str(tmp_path / "c2"),
+                                    "--quiet"])
+    assert res.exit_code == 0 and "one of its 3 training sites" in res.output, res.output
+
+
+def test_cli_train_layouts_refusals(sites, tmp_path):
+    root, _, _ = sites
+    res = CliRunner().invoke(main, ["train", "--layouts", str(root / "layouts"), "--config", "paper", "--out",
+                                    str(tmp_path / "r"), "--quiet"])
+    assert res.exit_code == 2 and "needs architecture: set" in res.output, res.output
+    res = CliRunner().invoke(main, ["train", "--layouts", str(root / "layouts"), "--layout", "nominal", "--config",
+                                    "anysite", "--out", str(tmp_path / "r"), "--quiet"])
+    assert res.exit_code == 2 and "not both" in res.output
+    res = CliRunner().invoke(main, ["train", "--layout", "nominal", "--out", str(tmp_path / "r"), "--quiet"])
+    assert res.exit_code == 2 and "Missing option '--routes'" in res.output
