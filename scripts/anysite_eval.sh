@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Zero-shot evaluation of an any-site set policy (issue 19): `compare` and `stats report` on
+#   (a) held-out generated test sites (the first two of each harbour kind in the manifest's test split),
+#   (b) the nominal site and its perturbed copy nominal-p01 (the only sites where the nominal-trained
+#       paper policy can also run: it needs exactly N = 5 sensors),
+#   (c) the estuary site (4 cameras + 2 LiDARs),
+# each on the first N_ROUTES test routes with matched seeds, then the summary tables.
+# Usage: scripts/anysite_eval.sh [RUN_DIR]   (env: N_ROUTES=100, WORKERS=2, OUT=results/compare/anysite)
+set -euo pipefail
+RUN=${1:-results/runs/anysite}
+N=${N_ROUTES:-100}
+W=${WORKERS:-2}
+OUT=${OUT:-results/compare/anysite}
+MB=(env PYTHONPATH="$PWD" .venv/bin/python -m marinabench.cli)
+SITES=(gen-s0-180 gen-s0-181 gen-s0-183 gen-s0-184 gen-s0-186 gen-s0-188)
+BASE="always-on,random,eig,myopic"
+POL="set=$RUN,set-last=$RUN/last_model.zip"   # the checkpoint chosen on the val sites, and the final one
+t() { local what=$1 s=$SECONDS; shift; "$@"; echo "  $what: $(( SECONDS - s )) s"; }
+
+# test routes of the generated test sites (cached; 100 test routes each)
+"${MB[@]:0:3}" -c "
+from pathlib import Path
+from marinabench.multisite import ensure_site_routes
+ensure_site_routes([Path('layouts/generated/' + s + '.yaml') for s in '${SITES[*]}'.split()], 'routes/generated',
+                   {'test': 100}, seed=0, progress=False)"
+
+t "compare nominal" "${MB[@]}" compare --layout nominal --layout layouts/perturbed/nominal-p01.yaml --routes routes/nominal --split test \
+    --n-routes "$N" --selectors "$BASE,ig-rlss=results/paper/policy,$POL" --seed 0 --workers "$W" --quiet \
+    --out "$OUT/nominal"
+t "compare estuary" "${MB[@]}" compare --layout estuary --routes routes/estuary --split test --n-routes "$N" \
+    --selectors "$BASE,$POL" --seed 0 --workers "$W" --quiet --out "$OUT/estuary"
+for s in "${SITES[@]}"; do
+  t "compare $s" "${MB[@]}" compare --layout "layouts/generated/$s.yaml" --routes "routes/generated/$s" --split test --n-routes "$N" \
+      --selectors "$BASE,$POL" --seed 0 --workers "$W" --quiet --out "$OUT/$s"
+done
+for d in nominal estuary "${SITES[@]}"; do
+  t "report $d" "${MB[@]}" stats report "$OUT/$d" --candidate set --out "$OUT/$d/report" --overwrite > /dev/null
+done
+"${MB[@]:0:3}" scripts/anysite_summary.py --compare "$OUT" --run "$RUN" --out results/anysite
