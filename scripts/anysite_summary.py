@@ -25,7 +25,7 @@ from marinabench.config import load_layout_spec
 from marinabench.metrics import summarise
 
 KEEP = ("report.md", "zone_summary.csv", "comparisons.csv", "flops.csv", "wall_time.csv", "coverage.csv",
-        "sensor_usage.csv", "episodes.csv")
+        "sensor_usage.csv", "episodes.csv", "map.png", "zone_summary.png")
 METRICS = {"rmse_m": "non-lost RMSE (m)", "lost_pct": "lost track (%)"}
 CANDIDATES = ("set", "set-last")
 """The set policy's checkpoint chosen on the validation sites, and its final one."""
