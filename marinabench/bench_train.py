@@ -359,6 +359,7 @@ def summary(run: dict) -> dict:
 def format_profile(result: dict) -> str:
     """The printed report of :func:`bench_train`'s result."""
     from .bench_env import header
+    from .train import simulation_workers
 
     cfg, run = result["cfg"], result["median"]
     prof, s = run["prof"], summary(run)
@@ -372,7 +373,8 @@ def format_profile(result: dict) -> str:
         f"{cfg.n_epochs} epochs, target_kl {cfg.target_kl}; net pi {list(cfg.net_arch.pi)} vf "
         f"{list(cfg.net_arch.vf)} {cfg.activation}",
         f"threads: torch {result['collect_threads']} in collection, {result['update_threads']} in the update; "
-        f"tracker parallel kernels {'on' if result['tracker_parallel'] else 'off'}; env workers {cfg.env_workers}",
+        f"tracker parallel kernels {'on' if result['tracker_parallel'] else 'off'}; simulation worker processes "
+        f"{simulation_workers(cfg) or 'none (in this process)'}",
         *(["pipelined: each rollout's update runs in a thread while the next rollout is collected (policy lag 1); "
            "the parts and their CPU % are the main thread's, 'PPO update' is its wait for the update thread"]
           if s["pipeline"] else []),
@@ -413,9 +415,9 @@ def format_profile(result: dict) -> str:
         f"(200 % = two cores busy)",
         "",
     ]
-    if cfg.env_workers > 1:
+    if simulation_workers(cfg):
         lines += [
-            f"simulation in {cfg.env_workers} worker processes: the part above is this process's wall time in "
+            f"simulation in {simulation_workers(cfg)} worker process(es): the part above is this process's wall time in "
             "step_wait and reset (waiting for the workers, IPC included); its CPU % and the process CPU are "
             f"this process's only; the workers used {run['workers_cpu_s']:.2f} s CPU "
             f"({100 * run['workers_cpu_s'] / wall:.0f} % of wall). No simulation split with workers.",

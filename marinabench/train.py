@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import contextlib
 import csv
+import dataclasses
 import json
 import math
 import pickle
@@ -100,6 +101,12 @@ class SetPolicyConfig:
                 "share_encoder": self.share_encoder, "activation_fn": activation_fn}
 
 
+SPEED_FIELDS = ("env_workers", "collect_torch_threads")
+"""TrainConfig fields that change only where and how fast the work runs, never the result (each
+tested bit-identical; not ``torch_threads``: the update's sums may be ordered differently): a run may
+be resumed with other values (another machine)."""
+
+
 @dataclass(frozen=True)
 class TrainConfig:
     """PPO hyperparameters and the run's budget (RL-Zoo style YAML; defaults = the paper's table)."""
@@ -112,7 +119,8 @@ class TrainConfig:
     """Parallel environments, stepped as one batch."""
     env_workers: int = 1
     """Processes the ``n_envs`` environments are split over (contiguous shares, stepped concurrently:
-    :class:`~marinabench.env.MarinaWorkerVecEnv`); 1 = in this process. A speed setting: results are
+    :class:`~marinabench.env.MarinaWorkerVecEnv`); 1 = in this process, or in one worker process
+    when ``pipeline_update`` is on (:func:`simulation_workers`). A speed setting: results are
     identical for any value (every environment's episode is independent and keyed; tested)."""
     learning_rate: LinearSchedule = field(default_factory=lambda: LinearSchedule(1e-3, 5e-5))
     """Adam step size, linear over training."""
@@ -164,8 +172,9 @@ class TrainConfig:
     rollouts are collected by the policy before the last update, a lag of one update; a different result
     from the plain loop, deterministic for a seed). torch then runs 1 intra-op thread in both phases
     (``torch_threads`` and ``collect_torch_threads`` are not used): the phases run at once, one core
-    each, and the thread count is process-wide. Faster only when the simulation leaves the GIL (a
-    vec env with worker processes); beside the in-process MarinaVecEnv it is slower (ppo_pipeline)."""
+    each, and the thread count is process-wide. The simulation then runs in worker process(es)
+    (:func:`simulation_workers`): beside the in-process MarinaVecEnv, which holds the GIL, the
+    overlap was slower than the plain loop (ppo_pipeline)."""
     device: str = "cpu"
     """torch device."""
     architecture: str = "paper"
@@ -447,9 +456,21 @@ def make_training_env(cfg: TrainConfig, layout: str, routes: str, config=None):
     kwargs = {"layout": layout, "routes": routes, "split": "train", "config": config}
     if cfg.architecture == "set":
         kwargs.update(observation="tokens", n_max=cfg.set_policy.n_max)
-    if cfg.env_workers > 1:
-        return MarinaWorkerVecEnv(cfg.n_envs, n_workers=cfg.env_workers, **kwargs)
+    if simulation_workers(cfg):
+        return MarinaWorkerVecEnv(cfg.n_envs, n_workers=simulation_workers(cfg), **kwargs)
     return MarinaVecEnv(cfg.n_envs, **kwargs)
+
+
+def simulation_workers(cfg: TrainConfig) -> int:
+    """Worker processes the training simulation runs in; 0 = in this process.
+
+    ``env_workers`` > 1 splits the envs over that many workers. A pipelined update
+    (``pipeline_update``) always runs the simulation out of this process, in ``env_workers``
+    workers (one at the default): the update thread and an in-process simulation would take turns
+    on the GIL, which made the overlap slower than the plain loop (:mod:`~marinabench.ppo_pipeline`)."""
+    if cfg.pipeline_update:
+        return cfg.env_workers
+    return cfg.env_workers if cfg.env_workers > 1 else 0
 
 
 # ----------------------------------------------------------------------------- entry point
@@ -581,7 +602,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
             raise ConfigError(out, "", "nothing to resume (no last_model.zip); start without --resume")
         saved_run = yaml.safe_load(cfg_path.read_text())
         saved = from_mapping(TrainConfig, saved_run["train"], source=cfg_path, path="train")
-        if saved != cfg:
+        if dataclasses.replace(saved, **{f: getattr(cfg, f) for f in SPEED_FIELDS}) != cfg:
             raise ConfigError(cfg_path, "train", "the run was started with a different training config; "
                               "resume with the same --config / --total-steps / --n-envs")
         if saved_run.get("layouts") != (None if layouts is None else str(layouts)):
@@ -783,5 +804,5 @@ def train_seeds(layout: str, routes: str, cfg: TrainConfig, out: Path, seeds: li
 
 
 __all__ = ["FieldError", "LinearSchedule", "SEEDS_KIND", "TrainConfig", "load_train_config", "make_ppo",
-           "make_training_env", "parse_seeds", "phase_threads", "ppo_class", "read_seed_run", "seed_dir", "train",
+           "make_training_env", "parse_seeds", "simulation_workers", "phase_threads", "ppo_class", "read_seed_run", "seed_dir", "train",
            "train_seeds", "unchecked_distributions"]

@@ -277,7 +277,9 @@ def test_pipelined_interrupt_and_resume(tiny_routes, tmp_path, monkeypatch):
     monkeypatch.setattr(tr, "_callbacks", real)
     saved = PPO.load(run / "last_model.zip", device="cpu")
     assert saved.num_timesteps == 1000 and saved._n_updates == 2 * cfg.n_epochs  # rollouts 1 and 2's updates
-    state = train("nominal", str(tiny_routes), cfg, run, seed=1, resume=True, quiet=True)
+    # a speed setting may differ on resume (another machine): 2 simulation workers instead of 1
+    state = train("nominal", str(tiny_routes), dataclasses.replace(cfg, env_workers=2), run, seed=1, resume=True,
+                  quiet=True)
     assert state["timesteps"] == 2000
     log = (run / "eval_log.csv").read_text().splitlines()
     assert [int(line.split(",")[0]) for line in log[1:]] == [1000, 2000]
@@ -479,3 +481,15 @@ def test_seed_run_record_compares_settings_not_text(tmp_path):
     other = dataclasses.replace(cfg, total_timesteps=2000)
     with pytest.raises(ConfigError, match="other settings"):
         train_seeds("nominal", "r", other, out, [], resume=True, log=lambda _: None)
+
+
+def test_simulation_workers_pipelined_runs_out_of_process():
+    """The pipelined update runs the simulation in worker processes (in-process it holds the GIL against
+    the update thread); the plain loop keeps it in this process unless env_workers > 1."""
+    from marinabench.train import SPEED_FIELDS, TrainConfig, simulation_workers
+
+    assert simulation_workers(TrainConfig()) == 0
+    assert simulation_workers(TrainConfig(env_workers=2)) == 2
+    assert simulation_workers(TrainConfig(pipeline_update=True)) == 1
+    assert simulation_workers(TrainConfig(pipeline_update=True, env_workers=2)) == 2
+    assert "pipeline_update" not in SPEED_FIELDS and "torch_threads" not in SPEED_FIELDS
