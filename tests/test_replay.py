@@ -132,7 +132,7 @@ def test_replay_refuses_a_changed_policy_model(comparison, policy_run, tmp_path)
     _one_line_error(res, "best_model.zip", "not the model selector 'pol' ran with")
 
 
-def test_write_frames_is_atomic(tmp_path, monkeypatch):
+def test_write_frames_is_atomic(tmp_path):
     from marinabench.cli.replay import write_frames
 
     frame = np.zeros((8, 8, 3), np.uint8)
@@ -151,27 +151,108 @@ def test_write_frames_is_atomic(tmp_path, monkeypatch):
         write_frames(out, broken(), 4, ".gif")
     assert out.read_bytes() == b"old" and [p.name for p in tmp_path.iterdir()] == ["r.gif"]
 
-    written = {}
 
-    class FakeWriter:  # stands in for imageio-ffmpeg's writer (not installed here)
-        def __init__(self, path, **kwargs):
-            self.path, written["kwargs"], written["n"] = Path(path), kwargs, 0
+def _mp4_frames(path) -> np.ndarray:
+    """Every frame of an MP4, decoded by imageio's ffmpeg plugin, as float (N, H, W, 3)."""
+    import imageio.v2 as iio2
 
-        def append_data(self, f):
-            written["n"] += 1
+    reader = iio2.get_reader(path, format="FFMPEG")
+    try:
+        return np.stack(list(reader.iter_data())).astype(float)
+    finally:
+        reader.close()
 
-        def close(self):
-            self.path.write_bytes(b"mp4")
-            written["name"] = self.path.name
 
+def test_write_frames_mp4_is_atomic_and_pads_to_even(tmp_path, monkeypatch):
+    pytest.importorskip("imageio_ffmpeg")
     import imageio.v2
 
-    monkeypatch.setattr(imageio.v2, "get_writer", FakeWriter)
-    mp4 = tmp_path / "r.mp4"
-    assert write_frames(mp4, iter([frame] * 3), 5, ".mp4") == 3
-    assert mp4.read_bytes() == b"mp4" and written["n"] == 3 and written["kwargs"]["fps"] == 5
-    assert written["name"].startswith(".r.") and written["name"].endswith(".mp4")  # a temporary name, then renamed
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["r.gif", "r.mp4"]
+    from marinabench.cli.replay import write_frames
+
+    rng = np.random.default_rng(0)
+    frame = np.zeros((37, 51, 3), np.uint8)  # odd both ways: yuv420p needs even sizes
+    stripes = (np.arange(51) // 4) % 2 == 0  # 4 px stripes: scaling to even instead would shift them
+    frame[:, stripes] = (200, 30, 30)
+    frame[:, ~stripes] = (20, 40, 220)
+    frame[-1] = (0, 200, 0)
+
+    def broken():
+        yield frame
+        yield frame
+        raise RuntimeError("drawing failed")
+
+    names = []
+    real = imageio.v2.get_writer
+
+    def spy(path, *a, **kw):
+        names.append(Path(path).name)
+        return real(path, *a, **kw)
+
+    monkeypatch.setattr(imageio.v2, "get_writer", spy)
+    out = tmp_path / "r.mp4"
+    with pytest.raises(RuntimeError):
+        write_frames(out, broken(), 4, ".mp4")
+    assert list(tmp_path.iterdir()) == []  # the partial file is removed
+    out.write_bytes(b"old")
+    with pytest.raises(RuntimeError):
+        write_frames(out, broken(), 4, ".mp4")
+    assert out.read_bytes() == b"old" and [p.name for p in tmp_path.iterdir()] == ["r.mp4"]
+    frames = [np.clip(frame.astype(int) + rng.integers(-3, 4, frame.shape), 0, 255).astype(np.uint8)
+              for _ in range(5)]
+    assert write_frames(out, iter(frames), 5, ".mp4") == 5  # replaces the old file
+    assert all(n.startswith(".r.") and n.endswith(".tmp.mp4") for n in names) and len(set(names)) == 3
+    assert [p.name for p in tmp_path.iterdir()] == ["r.mp4"]
+    back = _mp4_frames(out)
+    assert back.shape == (5, 38, 52, 3)  # padded by one row and one column, not scaled
+    assert np.abs(back[:, :37, :51] - frame).mean() < 6  # about 2 (lossy); scaled to 52 x 38: about 22
+    assert np.abs(back[:, 37, 1:50] - (0, 200, 0)).mean() < 20  # the padding repeats the last row
+    assert np.abs(back[:, 2:34, 51] - (200, 30, 30)).mean() < 20  # ... and the last column
+    with pytest.raises(Exception, match="no frames"):
+        write_frames(out, iter([]), 5, ".mp4")
+    assert [p.name for p in tmp_path.iterdir()] == ["r.mp4"] and _mp4_frames(out).shape[0] == 5
+
+
+def test_replay_mp4_reads_back_as_the_stills(comparison, tmp_path):
+    """An MP4 from `replay` has the window's frames, the renderer's size, and each frame is the
+    still of its step up to the lossy compression; only what moved tells frames apart, so that is
+    where the order is checked."""
+    pytest.importorskip("imageio_ffmpeg")
+    import imageio.v3 as iio
+
+    rid, t_end = _route(comparison)
+    start, end = 2.0, min(7.0, t_end)
+    window = ["--route", rid, "--selectors", "eig,random", "--start-s", start, "--end-s", end, "--width", 321,
+              "--view", "track"]
+    stills = {}
+    for t in (start, end):
+        png = tmp_path / f"still{t:g}.png"
+        res = _replay(comparison, *window, "--still", t, "--out", png)
+        assert res.exit_code == 0, res.output
+        stills[t] = iio.imread(png)[..., :3].astype(float)
+    h, w = stills[start].shape[:2]
+    assert w == 320 and h % 2 == 0  # the renderer rounds the width down to even; its height is even
+
+    mp4 = tmp_path / "v" / "replay.mp4"
+    res = _replay(comparison, *window, "--fps", 4, "--out", mp4)
+    assert res.exit_code == 0, res.output
+    n = int(end - start) + 1
+    assert f"{w}x{h} px, {n} frames" in res.output
+    frames = _mp4_frames(mp4)
+    assert frames.shape == (n, h, w, 3)
+    assert sorted(p.name for p in mp4.parent.iterdir()) == ["replay.mp4"]  # no temporary file left
+    moved = np.abs(stills[start] - stills[end]).max(-1) > 64
+    assert moved.sum() > 50
+    for frame, t, other in ((frames[0], start, end), (frames[-1], end, start)):
+        assert np.abs(frame - stills[t]).mean() < 4  # lossy H.264, yuv420p: about 2 here
+        assert np.abs(frame - stills[t])[moved].mean() < 0.5 * np.abs(frame - stills[other])[moved].mean()
+
+    res = _replay(comparison, *window, "--out", mp4)
+    _one_line_error(res, mp4, "--overwrite")
+    res = _replay(comparison, *window, "--every", int(end - start), "--out", mp4, "--overwrite")
+    assert res.exit_code == 0, res.output
+    frames = _mp4_frames(mp4)
+    assert frames.shape == (2, h, w, 3) and np.abs(frames[1] - stills[end]).mean() < 4
+    assert sorted(p.name for p in mp4.parent.iterdir()) == ["replay.mp4"]
 
 
 def _tamper(comparison: Path, dest: Path, column: str, step: int, change) -> tuple[Path, int]:
@@ -257,6 +338,7 @@ def test_replay_mp4_needs_the_video_extra(comparison, tmp_path, monkeypatch):
     (["--start-s", "99999"], ["--start-s 99999", "ends at"]),
     (["--still", "99999", "--out", "{tmp}/r.png"], ["--still 99999", "runs from 0 to"]),
     (["--width", "170"], ["too small for 3 column(s)", "at least 264 px"]),
+    (["--start-s", "2.3", "--end-s", "2.6"], ["--start-s 2.3 --end-s 2.6", "no step of route"]),
 ])
 def test_replay_bad_input_is_one_line(comparison, tmp_path, args, words):
     rid, _ = _route(comparison)

@@ -83,11 +83,31 @@ def _on_palette(frames, probe, key_colours):
         yield np.asarray(Image.fromarray(frame).quantize(palette=palette, dither=Image.Dither.NONE).convert("RGB"))
 
 
+MP4_QUALITY = 7
+"""imageio's ffmpeg ``quality`` (0–10) of an MP4: libx264 at a variable bit rate, yuv420p."""
+
+
+def even_size(frame):
+    """``frame`` padded to an even height and width by repeating its last row / column: H.264 in
+    yuv420p (what players expect) stores colour at half resolution and needs both even. The
+    :class:`~marinabench.render.Renderer` makes even frames already, so this is a no-op for them;
+    padding, not scaling, keeps every other pixel where it was."""
+    import numpy as np
+
+    h, w = frame.shape[:2]
+    if h % 2 == 0 and w % 2 == 0:
+        return frame
+    return np.pad(frame, ((0, h % 2), (0, w % 2), (0, 0)), mode="edge")
+
+
 def write_frames(out: Path, frames, fps: float, fmt: str, palette_probe=None, key_colours=None) -> int:
     """Write ``frames`` (an iterable of (H, W, 3) uint8) to ``out`` atomically: to a temporary file
-    in the same folder, renamed when complete; returns the frame count. A GIF's frames share one
-    palette, made from the first frame, ``palette_probe`` (an RGB image of other colours to expect)
-    and ``key_colours`` (kept exact), and are kept in memory until written (use .mp4 for long clips)."""
+    in the same folder (keeping ``out``'s suffix, from which the writers pick the format), renamed
+    when complete; returns the frame count. A GIF's frames share one palette, made from the first
+    frame, ``palette_probe`` (an RGB image of other colours to expect) and ``key_colours`` (kept
+    exact), and are kept in memory until written (use .mp4 for long clips). An MP4 is H.264
+    (libx264, yuv420p, :data:`MP4_QUALITY`) through imageio's ffmpeg plugin and the ffmpeg binary
+    of imageio-ffmpeg, frames streamed to it; odd sizes are padded to even (:func:`even_size`)."""
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = _temp_name(out)
     n = 0
@@ -108,14 +128,16 @@ def write_frames(out: Path, frames, fps: float, fmt: str, palette_probe=None, ke
         else:
             import imageio.v2 as iio2
 
-            writer = iio2.get_writer(tmp, format="FFMPEG", mode="I", fps=fps, codec="libx264", quality=7,
-                                     macro_block_size=2, pixelformat="yuv420p")
+            writer = iio2.get_writer(tmp, format="FFMPEG", mode="I", fps=fps, codec="libx264", quality=MP4_QUALITY,
+                                     macro_block_size=1, pixelformat="yuv420p")
             try:
                 for frame in frames:
-                    writer.append_data(frame)
+                    writer.append_data(even_size(frame))
                     n += 1
             finally:
                 writer.close()
+        if n == 0:
+            raise InputError(f"--out {out}: no frames to write")
         os.replace(tmp, out)
     finally:
         tmp.unlink(missing_ok=True)
@@ -212,6 +234,8 @@ def replay(comparison, route_id, selectors_text, layout, routes_dir, start_s, en
         indices = [traces[0].index_of(still_s)]
     else:
         indices = list(range(lo, hi, every))
+        if not indices:
+            raise InputError(f"--start-s {lo_t:g} --end-s {hi_t:g}: no step of route {route_id} in this window")
     map_view = None if view == "site" else track_view(source.world, traces, lo, hi)
     try:
         renderer = Renderer(source.world, build_sim_sensors(source), len(traces), width_px, view=map_view,
