@@ -258,7 +258,9 @@ class MarinaEnv(gym.Env):
 
 
 class _SlotsVecEnv(VecEnv):
-    """What both batched vec envs share: no wrapped per-env objects, SB3's ``indices`` convention."""
+    """What the batched vec envs share: no wrapped per-env objects, SB3's ``indices`` convention,
+    attributes of the vec env itself (:class:`MarinaWorkerVecEnv` forwards them to its workers)
+    and the automatic reset of the in-process ones (:meth:`_auto_reset`)."""
 
     def env_is_wrapped(self, wrapper_class, indices=None) -> list[bool]:
         return [False for _ in self._get_indices(indices)]
@@ -269,6 +271,31 @@ class _SlotsVecEnv(VecEnv):
         if isinstance(indices, int):
             return [indices]
         return indices
+
+    def close(self) -> None:
+        pass
+
+    def get_attr(self, attr_name: str, indices=None) -> list[Any]:
+        return [getattr(self, attr_name) for _ in self._get_indices(indices)]
+
+    def set_attr(self, attr_name: str, value: Any, indices=None) -> None:
+        setattr(self, attr_name, value)
+
+    def env_method(self, method_name: str, *method_args, indices=None, **method_kwargs) -> list[Any]:
+        raise NotImplementedError(f"{type(self).__name__} has no per-env objects; call methods on the vec env")
+
+    def _auto_reset(self, obs: np.ndarray, dones: np.ndarray) -> list[dict[str, Any]]:
+        """The infos of a step; the slots that are done start new episodes (``_start``), their final
+        observation kept in ``info["terminal_observation"]`` and ``obs`` given their first."""
+        infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
+        done = np.flatnonzero(dones)
+        if done.size:
+            for b in done:
+                infos[b]["terminal_observation"] = obs[b].copy()
+                infos[b]["TimeLimit.truncated"] = False
+            self._start(done, {})
+            obs[done] = self._observe(done)
+        return infos
 
 
 class MarinaVecEnv(_SlotsVecEnv):
@@ -334,30 +361,8 @@ class MarinaVecEnv(_SlotsVecEnv):
         obs = self._observe(self._rows).copy()
         dones = self.sim.done.copy()
         rewards = rec.reward.astype(np.float32)
-        infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
-        done_rows = np.flatnonzero(dones)
-        if done_rows.size:
-            for b in done_rows:
-                infos[b]["terminal_observation"] = obs[b].copy()
-                infos[b]["TimeLimit.truncated"] = False
-            self._start(done_rows, {})
-            obs[done_rows] = self._observe(done_rows)
+        infos = self._auto_reset(obs, dones)
         return obs, rewards, dones, infos
-
-    # ----------------------------------------------------------------- VecEnv API
-    def close(self) -> None:
-        pass
-
-    def get_attr(self, attr_name: str, indices=None) -> list[Any]:
-        return [getattr(self, attr_name) for _ in self._get_indices(indices)]
-
-    def set_attr(self, attr_name: str, value: Any, indices=None) -> None:
-        setattr(self, attr_name, value)
-
-    def env_method(self, method_name: str, *method_args, indices=None, **method_kwargs) -> list[Any]:
-        raise NotImplementedError("MarinaVecEnv has no per-env objects; call methods on the vec env")
-
-
 
 
 def token_slots(observation: str, n_max: int | None, n_sensors: int) -> int | None:
@@ -684,7 +689,3 @@ class MarinaWorkerVecEnv(_SlotsVecEnv):
     def set_attr(self, attr_name: str, value: Any, indices=None) -> None:
         workers = sorted({self._worker_of(int(i)) for i in self._get_indices(indices)})
         self._request("set_attr", {w: (attr_name, value) for w in workers})
-
-    def env_method(self, method_name: str, *method_args, indices=None, **method_kwargs) -> list[Any]:
-        raise NotImplementedError("MarinaWorkerVecEnv has no per-env objects; call methods on the vec env")
-

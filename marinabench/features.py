@@ -123,6 +123,7 @@ class FeatureHistory:
 
 
 _JIT = {"cache": True, "error_model": "numpy", "nogil": True}
+_JIT_INLINE = {**_JIT, "inline": "always"}  # shared pieces of both observation kernels
 _FLOAT_MAX = float(np.finfo(np.float64).max)
 
 
@@ -171,6 +172,29 @@ def _clip01(x):  # pragma: no cover - numba
     return x
 
 
+@njit(**_JIT_INLINE)
+def _estimate_row(estimate, spread_m, j, ini, spread_scale):  # pragma: no cover - numba
+    """Row j's estimate (ex, ey, evx, evy) and spread, NaN guarded; zeros and ``spread_scale``
+    where the filter is not initialised (``ini`` False)."""
+    if not ini:
+        return 0.0, 0.0, 0.0, 0.0, spread_scale
+    return (_nan_to_num(estimate[j, 0], 0.0), _nan_to_num(estimate[j, 1], 0.0), _nan_to_num(estimate[j, 2], 0.0),
+            _nan_to_num(estimate[j, 3], 0.0), _nan_to_num(spread_m[j], spread_scale))
+
+
+@njit(**_JIT_INLINE)
+def _detection_rate(h_rate_hits, h_rate_used, e, k):  # pragma: no cover - numba
+    """Sensor k's detections / activations over its recent activations (0.5 if none)."""
+    used = 0
+    hits = 0
+    for w in range(h_rate_hits.shape[2]):
+        if h_rate_used[e, k, w]:
+            used += 1
+            if h_rate_hits[e, k, w]:
+                hits += 1
+    return hits / max(used, 1) if used > 0 else 0.5
+
+
 @njit(**_JIT)
 def _observation_kernel(rows, bounds, sensor_xy, initialized, estimate, spread_m, t_s, coverage,
                         expected_pd, ig_norm_bits, max_speed, spread_scale, time_scale, age_scale,
@@ -178,21 +202,13 @@ def _observation_kernel(rows, bounds, sensor_xy, initialized, estimate, spread_m
                         h_t_last_k, h_prev_ig, h_rate_hits, h_rate_used, out):  # pragma: no cover
     E = rows.size
     N = sensor_xy.shape[0]
-    W = h_rate_hits.shape[2]
     xmin, ymin, xmax, ymax = bounds[0], bounds[1], bounds[2], bounds[3]
     g = np.empty(11)
     for j in range(E):
         e = rows[j]
         ini = initialized[j]
         init = 1.0 if ini else 0.0
-        ex = ey = evx = evy = 0.0
-        spread = spread_scale
-        if ini:
-            ex = _nan_to_num(estimate[j, 0], 0.0)
-            ey = _nan_to_num(estimate[j, 1], 0.0)
-            evx = _nan_to_num(estimate[j, 2], 0.0)
-            evy = _nan_to_num(estimate[j, 3], 0.0)
-            spread = _nan_to_num(spread_m[j], spread_scale)
+        ex, ey, evx, evy, spread = _estimate_row(estimate, spread_m, j, ini, spread_scale)
         since = t_s[j] - h_t_last[e]
         lock = ini and spread <= lock_spread and since <= lock_timeout
         g[0] = init
@@ -209,16 +225,9 @@ def _observation_kernel(rows, bounds, sensor_xy, initialized, estimate, spread_m
         for i in range(11):
             out[j, i] = np.float32(_clip01(g[i]))
         for k in range(N):
-            used = 0
-            hits = 0
-            for w in range(W):
-                if h_rate_used[e, k, w]:
-                    used += 1
-                    if h_rate_hits[e, k, w]:
-                        hits += 1
             o = 11 + 9 * k
             age = t_s[j] - h_t_last_k[e, k]
-            s1 = hits / max(used, 1) if used > 0 else 0.5
+            s1 = _detection_rate(h_rate_hits, h_rate_used, e, k)
             if ini:
                 dx = ex - sensor_xy[k, 0]
                 dy = ey - sensor_xy[k, 1]
@@ -368,7 +377,6 @@ def _token_observation_kernel(rows, tokens, sensing, initialized, estimate, spre
                               h_t_last, h_t_last_k, h_prev_ig, h_rate_hits, h_rate_used, out):  # pragma: no cover
     E = rows.size
     N = tokens.shape[0]
-    W = h_rate_hits.shape[2]
     G = N_TOKEN_GLOBAL
     F = N_TOKEN_FEATURES
     n_max = (out.shape[1] - G) // (F + 1)
@@ -378,14 +386,7 @@ def _token_observation_kernel(rows, tokens, sensing, initialized, estimate, spre
         e = rows[j]
         ini = initialized[j]
         init = 1.0 if ini else 0.0
-        ex = ey = evx = evy = 0.0
-        spread = spread_scale
-        if ini:
-            ex = _nan_to_num(estimate[j, 0], 0.0)
-            ey = _nan_to_num(estimate[j, 1], 0.0)
-            evx = _nan_to_num(estimate[j, 2], 0.0)
-            evy = _nan_to_num(estimate[j, 3], 0.0)
-            spread = _nan_to_num(spread_m[j], spread_scale)
+        ex, ey, evx, evy, spread = _estimate_row(estimate, spread_m, j, ini, spread_scale)
         since = t_s[j] - h_t_last[e]
         lock = ini and spread <= lock_spread and since <= lock_timeout
         g[0] = init
@@ -401,16 +402,9 @@ def _token_observation_kernel(rows, tokens, sensing, initialized, estimate, spre
         for i in range(G, out.shape[1]):
             out[j, i] = np.float32(0.0)
         for k in range(N):
-            used = 0
-            hits = 0
-            for w in range(W):
-                if h_rate_used[e, k, w]:
-                    used += 1
-                    if h_rate_hits[e, k, w]:
-                        hits += 1
             camera = tokens[k, TK_KIND] == 0.0
             reach = tokens[k, TK_REACH]
-            rate = hits / max(used, 1) if used > 0 else 0.5
+            rate = _detection_rate(h_rate_hits, h_rate_used, e, k)
             age = t_s[j] - h_t_last_k[e, k]
             if ini:
                 dx = ex - tokens[k, TK_PX]

@@ -586,6 +586,24 @@ def policy_flops(n_sensors: int, hidden: Sequence[int] = (128, 128), model=None)
     )
 
 
+def _belief_mass_items(prefix: str, kinds: list[str], n_particles: int, in_fov: bool = False) -> list[FlopItem]:
+    """The belief part of an observation (items named ``prefix: …``): the weights, every sensor's
+    coverage of every particle (and, ``in_fov``, at the estimate), the coverage mass and p_d."""
+    P = int(n_particles)
+    it = [FlopItem("features", f"{prefix}: belief weights exp(log w)", 1, exp_weights_flops(P), "P")]
+    for kind in SENSOR_KINDS:
+        n_k = kinds.count(kind)
+        if n_k:
+            it.append(FlopItem("features", f"{prefix}: coverage of every particle ({kind})", n_k,
+                               covers_flops(kind) * P, f"{covers_flops(kind)} P"))
+            if in_fov:
+                it.append(FlopItem("features", f"{prefix}: in_fov, coverage test at the estimate ({kind})", n_k,
+                                   covers_flops(kind), str(covers_flops(kind))))
+    it.append(FlopItem("features", f"{prefix}: belief coverage Σ w covers, expected p_d", len(kinds),
+                       FMA_FLOPS * P + 1, "2 P + 1"))
+    return it
+
+
 def feature_items(n_sensors: int | Sequence[str], n_particles: int) -> list[FlopItem]:
     """Building the observation (``Simulation.observe`` + ``features.build_observation``).
 
@@ -597,16 +615,9 @@ def feature_items(n_sensors: int | Sequence[str], n_particles: int) -> list[Flop
     exp (P); the final clip to [0, 1] (2 per entry).
     """
     kinds = _kinds(n_sensors)
-    N, P = len(kinds), int(n_particles)
-    it = [FlopItem("features", "features: belief weights exp(log w)", 1, exp_weights_flops(P), "P")]
-    for kind in SENSOR_KINDS:
-        n_k = kinds.count(kind)
-        if n_k:
-            it.append(FlopItem("features", f"features: coverage of every particle ({kind})", n_k,
-                               covers_flops(kind) * P, f"{covers_flops(kind)} P"))
+    N = len(kinds)
+    it = _belief_mass_items("features", kinds, n_particles)
     it += [
-        FlopItem("features", "features: belief coverage Σ w covers, expected p_d", N,
-                 FMA_FLOPS * P + 1, "2 P + 1"),
         FlopItem("features", "features: per-sensor range, bearing, ages, rates", N, 21, "21"),
         FlopItem("features", "features: global (estimate, spread, times, lock, IG)", 1, 36, "36"),
         FlopItem("features", "features: clip to [0, 1]", N_GLOBAL + N_PER_SENSOR * N, 2, "2"),
@@ -630,17 +641,9 @@ def token_feature_items(n_sensors: int | Sequence[str], n_particles: int) -> lis
     from .features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL
 
     kinds = _kinds(n_sensors)
-    N, P = len(kinds), int(n_particles)
-    it = [FlopItem("features", "tokens: belief weights exp(log w)", 1, exp_weights_flops(P), "P")]
-    for kind in SENSOR_KINDS:
-        n_k = kinds.count(kind)
-        if n_k:
-            it.append(FlopItem("features", f"tokens: coverage of every particle ({kind})", n_k,
-                               covers_flops(kind) * P, f"{covers_flops(kind)} P"))
-            it.append(FlopItem("features", f"tokens: in_fov, coverage test at the estimate ({kind})", n_k,
-                               covers_flops(kind), str(covers_flops(kind))))
+    N = len(kinds)
+    it = _belief_mass_items("tokens", kinds, n_particles, in_fov=True)
     it += [
-        FlopItem("features", "tokens: belief coverage Σ w covers, expected p_d", N, FMA_FLOPS * P + 1, "2 P + 1"),
         FlopItem("features", "tokens: per-sensor range, reach, line of sight, speeds, ages, rates", N, 34, "34"),
     ]
     if kinds.count("camera"):

@@ -56,6 +56,34 @@ def file_sha256(path: str | Path) -> str:
     return h.hexdigest()
 
 
+def resolve_recorded_path(path: str | None, folder: Path) -> Path | None:
+    """A path recorded in a comparison's manifest: as written (relative to the working directory),
+    else relative to the comparison ``folder``, one of its parents, or the source checkout."""
+    if not path:
+        return None
+    p = Path(path)
+    if p.exists():
+        return p
+    if not p.is_absolute():
+        repo = Path(__file__).resolve().parents[1]  # a source checkout's root (layouts/, routes/)
+        for base in (folder, *folder.resolve().parents, repo):
+            if (base / p).exists():
+                return base / p
+    return None
+
+
+def pick_recorded(value, options, what: str, folder, error: type[ConfigError] = ConfigError) -> str:
+    """``value`` if it is one of a comparison's ``options`` (its layouts, selectors …), the only one
+    if ``value`` is None; otherwise an ``error`` naming them (the option to pass is ``--{what}``)."""
+    if value is None:
+        if len(options) != 1:
+            raise error(folder, "", f"several {what}s here ({', '.join(options)}): pass --{what}")
+        return options[0]
+    if value not in options:
+        raise error(folder, "", f"no {what} {value!r} in this comparison ({', '.join(options)})")
+    return value
+
+
 LOCK_NAME = ".lock"
 """The lock file a command holds in its output folder (``compare``, ``train``)."""
 

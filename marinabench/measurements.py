@@ -159,6 +159,7 @@ def read_measurements(out_dir, layout: str | None = None, selector: str | None =
     import pyarrow.parquet as pq
 
     from .config import ConfigError
+    from .io import pick_recorded
     from .rollout import expected_chunks, measurements_path, read_steps, verify_chunk
 
     out_dir = Path(out_dir)
@@ -170,17 +171,8 @@ def read_measurements(out_dir, layout: str | None = None, selector: str | None =
     except (ValueError, KeyError) as exc:
         raise ConfigError(manifest_path, "", f"not a comparison manifest ({exc})") from None
     layouts, selectors = list(config["layouts"]), [s["name"] for s in config["selectors"]]
-
-    def pick(value, options, what):
-        if value is None:
-            if len(options) != 1:
-                raise ConfigError(out_dir, "", f"several {what}s here ({', '.join(options)}): pass --{what}")
-            return options[0]
-        if value not in options:
-            raise ConfigError(out_dir, "", f"no {what} {value!r} in this comparison ({', '.join(options)})")
-        return value
-
-    layout, selector = pick(layout, layouts, "layout"), pick(selector, selectors, "selector")
+    layout = pick_recorded(layout, layouts, "layout", out_dir)
+    selector = pick_recorded(selector, selectors, "selector", out_dir)
     chunks = expected_chunks(out_dir, config, [layout], [selector])
     if route_ids is not None:
         wanted = {int(r) for r in route_ids}

@@ -35,7 +35,6 @@ import json
 from collections import OrderedDict
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
@@ -229,11 +228,11 @@ class MultiSiteVecEnv(_SlotsVecEnv):
         return int(np.searchsorted(self.bounds, b, side="right") - 1)
 
     # ----------------------------------------------------------------- episodes
-    def _start(self, slots: list[int], options: dict[int, dict | None]) -> None:
+    def _start(self, slots, options: dict[int, dict | None]) -> None:
         """Start new episodes in ``slots`` (global indices) on their groups' current sites."""
         by_group: dict[int, list[int]] = {}
         for b in slots:
-            by_group.setdefault(self._group_of(b), []).append(b)
+            by_group.setdefault(self._group_of(b), []).append(int(b))
         for g, members in by_group.items():
             if self._started[g] >= self.site_episodes and len(self._group_sims[g]) == 1:
                 self._move(g)
@@ -313,27 +312,8 @@ class MultiSiteVecEnv(_SlotsVecEnv):
             rewards[idx] = rec.reward
             dones[idx] = sim.done[local]
         obs = self._observe(slots)
-        infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
-        done_slots = np.flatnonzero(dones)
-        if done_slots.size:
-            for b in done_slots:
-                infos[b]["terminal_observation"] = obs[b].copy()
-                infos[b]["TimeLimit.truncated"] = False
-            self._start([int(b) for b in done_slots], {})
-            obs[done_slots] = self._observe(done_slots)
+        infos = self._auto_reset(obs, dones)
         return obs, rewards, dones, infos
-
-    def close(self) -> None:
-        pass
-
-    def get_attr(self, attr_name: str, indices=None) -> list[Any]:
-        return [getattr(self, attr_name) for _ in self._get_indices(indices)]
-
-    def set_attr(self, attr_name: str, value: Any, indices=None) -> None:
-        setattr(self, attr_name, value)
-
-    def env_method(self, method_name: str, *method_args, indices=None, **method_kwargs) -> list[Any]:
-        raise NotImplementedError("MultiSiteVecEnv has no per-env objects; call methods on the vec env")
 
     def site_of_slot(self, b: int) -> str:
         """The name of the site slot ``b``'s current episode runs on."""

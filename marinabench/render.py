@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .figures import SENSOR_COLOURS, ZONE_COLOURS, selector_label
+from .figures import SENSOR_COLOURS, ZONE_COLOURS
 
 __all__ = ["EpisodeTrace", "FrameState", "Renderer", "TRAIL_S", "ellipse_params", "show_human"]
 
@@ -631,11 +631,6 @@ def show_human(window: _HumanWindow | None, frame: np.ndarray, fps: float) -> _H
     window = window or _HumanWindow()
     window.show(frame, fps)
     return window
-
-
-def column_title(label: str) -> str:
-    """A column's title: the selector's display name (``eig`` → ``EIG-SS``)."""
-    return selector_label(label) if label else ""
 
 
 class EnvView:

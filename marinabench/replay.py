@@ -25,6 +25,7 @@ import pyarrow as pa
 import pyarrow.compute as pc
 
 from .config import ConfigError, from_mapping
+from .io import pick_recorded, resolve_recorded_path
 from .render import EpisodeTrace
 
 FLOAT_RTOL = 1e-7
@@ -51,32 +52,6 @@ class ComparisonSource:
     sim_config: object
     selectors: dict
     """Selector name → its manifest record."""
-
-
-def _resolve(path: str | None, folder: Path) -> Path | None:
-    """A path recorded in a manifest: as written, else relative to the comparison folder, one of its
-    parents, or the source checkout (as the report resolves them)."""
-    if not path:
-        return None
-    p = Path(path)
-    if p.exists():
-        return p
-    if not p.is_absolute():
-        repo = Path(__file__).resolve().parents[1]
-        for base in (folder, *folder.resolve().parents, repo):
-            if (base / p).exists():
-                return base / p
-    return None
-
-
-def _pick(value, options, what: str, folder) -> str:
-    if value is None:
-        if len(options) != 1:
-            raise ReplayError(folder, "", f"several {what}s here ({', '.join(options)}): pass --{what}")
-        return options[0]
-    if value not in options:
-        raise ReplayError(folder, "", f"no {what} {value!r} in this comparison ({', '.join(options)})")
-    return value
 
 
 def sim_config_of(record: dict, source) -> object:
@@ -117,15 +92,15 @@ def open_comparison(folder, layout: str | None = None, routes_dir=None) -> Compa
         raise ReplayError(path, "config.sim_version", f"this comparison was made with simulator version {version}, "
                           f"this marinabench simulates version {SIM_VERSION}: its episodes cannot be re-run exactly "
                           "(rerun `marinabench compare` with this version to replay them)")
-    layout = _pick(layout, list(config["layouts"]), "layout", folder)
+    layout = pick_recorded(layout, list(config["layouts"]), "layout", folder, ReplayError)
     info = config["layouts"][layout]
-    layout_path = _resolve(info.get("path"), folder)
+    layout_path = resolve_recorded_path(info.get("path"), folder)
     if layout_path is None:
         raise ReplayError(path, f"config.layouts.{layout}.path", f"layout file {info.get('path')!r} not found")
     if file_sha256(layout_path) != info.get("sha256"):
         raise ReplayError(layout_path, "", f"not the layout this comparison ran on (checksum differs from {path}'s)")
     world = World.load(layout_path)
-    routes = Path(routes_dir) if routes_dir is not None else _resolve(config.get("routes_dir"), folder)
+    routes = Path(routes_dir) if routes_dir is not None else resolve_recorded_path(config.get("routes_dir"), folder)
     if routes is None:
         raise ReplayError(path, "config.routes_dir", f"route folder {config.get('routes_dir')!r} not found "
                           "(pass --routes)")
@@ -150,7 +125,7 @@ def selector_spec(source: ComparisonSource, name: str):
     kind = rec["kind"]
     where = source.folder / "manifest.json"
     if kind == "policy":
-        path = _resolve(rec.get("path"), source.folder)
+        path = resolve_recorded_path(rec.get("path"), source.folder)
         if path is None:
             raise ReplayError(where, f"selector {name}", f"policy model {rec.get('path')!r} not found")
         if rec.get("sha256") and file_sha256(model_file(path)) != rec["sha256"]:

@@ -61,6 +61,7 @@ import pandas as pd
 from marinabench import figures, flops, metrics, stats
 from marinabench.config import ConfigError
 from marinabench.io import atomic_write_bytes, atomic_write_json, run_metadata
+from marinabench.io import resolve_recorded_path as _resolve
 from marinabench.rollout import check_chunks, describe_problems, read_steps, route_steps
 
 __all__ = ["REPORT_FILES", "Comparison", "build_report", "comparison_flops", "load_comparison"]
@@ -226,22 +227,6 @@ def _read_manifest(compare_dir: Path) -> dict:
         return json.loads(path.read_text())
     except json.JSONDecodeError as exc:
         raise ConfigError(path, "", f"not valid JSON ({exc})") from None
-
-
-def _resolve(path: str | None, compare_dir: Path) -> Path | None:
-    """A path recorded in the manifest: as written (relative to the working directory), else
-    relative to the comparison folder, one of its parents, or the source checkout."""
-    if not path:
-        return None
-    p = Path(path)
-    if p.exists():
-        return p
-    if not p.is_absolute():
-        repo = Path(__file__).resolve().parents[1]  # a source checkout's root (layouts/, routes/)
-        for base in (compare_dir, *compare_dir.resolve().parents, repo):
-            if (base / p).exists():
-                return base / p
-    return None
 
 
 def _load_world(name: str, info: Mapping | None, compare_dir: Path):
@@ -1118,7 +1103,7 @@ def _sensor_usage_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
 # ------------------------------------------------------------------------------------------------
 # Reading guide and statistical settings
 # ------------------------------------------------------------------------------------------------
-def _family_sizes(d: pd.DataFrame, family: str, m: _Measured) -> str:
+def _family_sizes(d: pd.DataFrame, family: str) -> str:
     """The families of a decided table in words, with their sizes."""
     if d is None or d.empty:
         return "none"
@@ -1184,9 +1169,9 @@ def _settings_section(w: _Writer, comp: Comparison, m: _Measured, a: _Analysis, 
         alt = a.variants["family"]
         lines += [
             f"- Multiplicity family (option `--family {st.family}`): "
-            + _family_sizes(a.ref, st.family, m) + ".",
+            + _family_sizes(a.ref, st.family) + ".",
             f"- The other choice (`--family {stats.other_family(st.family)}`): "
-            + _family_sizes(alt, stats.other_family(st.family), m)
+            + _family_sizes(alt, stats.other_family(st.family))
             + f"; {int((a.changes['analysis'] == 'family').sum())} decision(s) change, listed below.",
         ]
         eq = (f"TOST equivalence vs {figures.selector_label(a.eq_to)}" if a.eq_to else "")

@@ -405,23 +405,30 @@ class Simulation:
         self.done[rows] = self.t[rows] >= self.n_steps[rows]
         return rec
 
-    def observe(self, rows: np.ndarray) -> np.ndarray:
-        """Observation (R, 11 + 9N) of ``rows`` from their current belief and history."""
+    def _belief_features(self, rows: np.ndarray) -> tuple:
+        """The belief arguments both observations take for ``rows``: initialised, estimate, spread,
+        time, belief coverage and expected p_d of each sensor."""
         mass = np.empty((rows.size, self.n_sensors))
         points, log_w = self.tracker.points(self.belief)
         belief_mass_kernel(self.sensing_table, points, log_w, np.asarray(rows, np.int64), mass)
-        obs = build_observation(
-            self.config.features,
-            self.history,
-            rows,
-            self.bounds_m,
-            self.world.sensor_xy_m,
+        return (
             self.belief.initialized[rows],
             self.estimate[rows],
             self.spread_m[rows],
             np.minimum(self.t[rows], self.n_steps[rows] - 1) * self.tc.dt_s,
             mass,
             mass * self._p_detect,
+        )
+
+    def observe(self, rows: np.ndarray) -> np.ndarray:
+        """Observation (R, 11 + 9N) of ``rows`` from their current belief and history."""
+        obs = build_observation(
+            self.config.features,
+            self.history,
+            rows,
+            self.bounds_m,
+            self.world.sensor_xy_m,
+            *self._belief_features(rows),
             self.ig_norm_bits,
             self.tc.max_speed_mps,
             self.tc.diverge_spread_m,
@@ -433,9 +440,6 @@ class Simulation:
         """The site-invariant token observation (R, G + N_max (F + 1)) of ``rows`` for a set policy
         (:func:`~marinabench.features.build_token_observation`); the flat one (:meth:`observe`) and
         its buffer ``obs`` are left as they are."""
-        mass = np.empty((rows.size, self.n_sensors))
-        points, log_w = self.tracker.points(self.belief)
-        belief_mass_kernel(self.sensing_table, points, log_w, np.asarray(rows, np.int64), mass)
         return build_token_observation(
             self.config.features,
             self.history,
@@ -443,12 +447,7 @@ class Simulation:
             n_max,
             self.token_table,
             self.sensing_table,
-            self.belief.initialized[rows],
-            self.estimate[rows],
-            self.spread_m[rows],
-            np.minimum(self.t[rows], self.n_steps[rows] - 1) * self.tc.dt_s,
-            mass,
-            mass * self._p_detect,
+            *self._belief_features(rows),
             self.ig_norm_bits,
             self.tc.max_speed_mps,
             self.tc.diverge_spread_m,

@@ -46,6 +46,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
+from typing import Self
 
 import numpy as np
 from numba import njit, prange
@@ -322,8 +323,39 @@ SLOT_BOOTSTRAP = 3  # fed the bootstrap (the row was not initialised)
 # =================================================================================================
 # Containers
 # =================================================================================================
+class _RowBelief:
+    """Row operations of a belief batched over episode rows: every attribute is an array whose
+    first axis is the row (:class:`ParticleBelief`, the EKF's ``GaussianBelief``), and the
+    bootstrap fields ``initialized``, ``boot_count``, ``consecutive_gated``, ``gated_steps``."""
+
+    def copy(self) -> Self:
+        """A deep copy (every array copied)."""
+        return type(self)(**{k: v.copy() for k, v in vars(self).items()})
+
+    def select(self, index) -> Self:
+        """A new belief holding rows ``index`` (bool mask (E,) or integer indices, repeats allowed).
+
+        Use it to clone episodes, e.g. ``belief.select(np.repeat(np.arange(E), n_sensors))`` for
+        counterfactual updates.
+        """
+        return type(self)(**{k: np.ascontiguousarray(v[index]) for k, v in vars(self).items()})
+
+    def assign(self, index, other: Self) -> None:
+        """Write ``other``'s rows into rows ``index`` of this belief (in place)."""
+        for k, v in vars(self).items():
+            v[index] = getattr(other, k)
+
+    def reset(self, mask) -> None:
+        """Return rows ``mask`` to the bootstrap: un-initialised, empty buffer, counters cleared."""
+        mask = np.asarray(mask)
+        self.initialized[mask] = False
+        self.boot_count[mask] = 0
+        self.consecutive_gated[mask] = 0
+        self.gated_steps[mask] = 0
+
+
 @dataclass
-class ParticleBelief:
+class ParticleBelief(_RowBelief):
     """Per-episode filter state, batched over ``E`` episodes (mutated in place by :func:`step`).
 
     Attributes
@@ -401,31 +433,10 @@ class ParticleBelief:
         """(E, P) normalised weights ``exp(log_w)``."""
         return np.exp(self.log_w)
 
-    def copy(self) -> ParticleBelief:
-        """A deep copy (every array copied)."""
-        return ParticleBelief(**{k: v.copy() for k, v in vars(self).items()})
-
-    def select(self, index) -> ParticleBelief:
-        """A new belief holding rows ``index`` (bool mask (E,) or integer indices, repeats allowed).
-
-        Use it to clone episodes, e.g. ``belief.select(np.repeat(np.arange(E), n_sensors))`` for
-        counterfactual updates.
-        """
-        return ParticleBelief(**{k: np.ascontiguousarray(v[index]) for k, v in vars(self).items()})
-
-    def assign(self, index, other: ParticleBelief) -> None:
-        """Write ``other``'s rows into rows ``index`` of this belief (in place)."""
-        for k, v in vars(self).items():
-            v[index] = getattr(other, k)
-
     def reset(self, mask) -> None:
         """Return rows ``mask`` to the bootstrap: un-initialised, empty buffer, uniform weights."""
-        mask = np.asarray(mask)
-        self.initialized[mask] = False
-        self.boot_count[mask] = 0
-        self.consecutive_gated[mask] = 0
-        self.gated_steps[mask] = 0
-        self.log_w[mask] = -math.log(self.n_particles)
+        super().reset(mask)
+        self.log_w[np.asarray(mask)] = -math.log(self.n_particles)
 
 
 @dataclass
@@ -743,6 +754,22 @@ def _camera_pixel(cam, x, y):
     return True, u, v, sig
 
 
+@njit(**_JIT_INLINE)
+def _pixel_jacobian(cam, x, y):
+    """(h00, h01, h10, h11): H = d pi / d(x, y) of the camera row ``cam``'s pixel model at sea
+    point (x, y) (where :func:`_camera_pixel` has it usable)."""
+    dx = x - cam[IMG_PX]
+    dy = y - cam[IMG_PY]
+    xc = cam[IMG_R0] * dx + cam[IMG_R1] * dy
+    yc = cam[IMG_D0] * dx + cam[IMG_D1] * dy + cam[IMG_Y0]
+    zc = cam[IMG_F0] * dx + cam[IMG_F1] * dy + cam[IMG_Z0]
+    iz2 = 1.0 / (zc * zc)
+    return (cam[IMG_FX] * (cam[IMG_R0] * zc - xc * cam[IMG_F0]) * iz2,
+            cam[IMG_FX] * (cam[IMG_R1] * zc - xc * cam[IMG_F1]) * iz2,
+            cam[IMG_FY] * (cam[IMG_D0] * zc - yc * cam[IMG_F0]) * iz2,
+            cam[IMG_FY] * (cam[IMG_D1] * zc - yc * cam[IMG_F1]) * iz2)
+
+
 @njit(**_JIT)
 def _camera_gate_d2_row(mean, cov, um, vm, cam):
     """Pixel-space gate: r^T (H Sigma_pos H^T + sigma_px(mu)^2 I)^-1 r, r = (um, vm) - pi(mu),
@@ -750,16 +777,7 @@ def _camera_gate_d2_row(mean, cov, um, vm, cam):
     ok, u, v, sig = _camera_pixel(cam, mean[0], mean[1])
     if not ok:
         return np.inf
-    dx = mean[0] - cam[IMG_PX]
-    dy = mean[1] - cam[IMG_PY]
-    xc = cam[IMG_R0] * dx + cam[IMG_R1] * dy
-    yc = cam[IMG_D0] * dx + cam[IMG_D1] * dy + cam[IMG_Y0]
-    zc = cam[IMG_F0] * dx + cam[IMG_F1] * dy + cam[IMG_Z0]
-    iz2 = 1.0 / (zc * zc)
-    h00 = cam[IMG_FX] * (cam[IMG_R0] * zc - xc * cam[IMG_F0]) * iz2
-    h01 = cam[IMG_FX] * (cam[IMG_R1] * zc - xc * cam[IMG_F1]) * iz2
-    h10 = cam[IMG_FY] * (cam[IMG_D0] * zc - yc * cam[IMG_F0]) * iz2
-    h11 = cam[IMG_FY] * (cam[IMG_D1] * zc - yc * cam[IMG_F1]) * iz2
+    h00, h01, h10, h11 = _pixel_jacobian(cam, mean[0], mean[1])
     c00 = cov[0, 0]
     c01 = 0.5 * (cov[0, 1] + cov[1, 0])
     c11 = cov[1, 1]
@@ -855,9 +873,10 @@ def _chol2(a00, a01, a11):
     return l00, l10, l11
 
 
-@njit(**_JIT)
-def _init_row(x, log_w, w, bz, bR, bt, seed, dt, pos_scale, vel_sigma, v_max):
-    """Initialise one cloud from K buffered detections (least-squares velocity), in place."""
+@njit(**_JIT_INLINE)
+def _ls_velocity(bz, bR, bt, dt):
+    """Least-squares velocity of the K buffered detections bz (K, 2) at steps bt (K,) and its
+    covariance from their bR (K, 2, 2): (v0, v1, q00, q01, q11)."""
     K = bz.shape[0]
     tau_mean = 0.0
     for k in range(K):
@@ -876,6 +895,14 @@ def _init_row(x, log_w, w, bz, bR, bt, seed, dt, pos_scale, vel_sigma, v_max):
         q00 += ck * ck * bR[k, 0, 0]
         q01 += ck * ck * 0.5 * (bR[k, 0, 1] + bR[k, 1, 0])
         q11 += ck * ck * bR[k, 1, 1]
+    return v0, v1, q00, q01, q11
+
+
+@njit(**_JIT)
+def _init_row(x, log_w, w, bz, bR, bt, seed, dt, pos_scale, vel_sigma, v_max):
+    """Initialise one cloud from K buffered detections (least-squares velocity), in place."""
+    K = bz.shape[0]
+    v0, v1, q00, q01, q11 = _ls_velocity(bz, bR, bt, dt)
     var_v = vel_sigma * vel_sigma
     lv00, lv10, lv11 = _chol2(q00 + var_v, q01, q11 + var_v)
     s2 = pos_scale * pos_scale
@@ -928,6 +955,32 @@ def _fuse_row(z, R, has_z):
     f01 = -l01 / det
     f11 = l00 / det
     return True, f00 * e0 + f01 * e1, f01 * e0 + f11 * e1, f00, f01, f11
+
+
+@njit(**_JIT_INLINE)
+def _buffer_detection(e, boot_z, boot_R, boot_t, boot_count, t, z, R, has_z, K):
+    """The bootstrap buffer of row e: add the fused detection of its valid slots (a step without
+    one empties the buffer; one after a gap restarts it). True when it holds K detections on
+    consecutive steps (boot_count is then left for the caller to clear as the row initialises)."""
+    ok, f0, f1, f00, f01, f11 = _fuse_row(z[e], R[e], has_z[e])
+    if not ok:
+        boot_count[e] = 0
+        return False
+    c = boot_count[e]
+    if c > 0 and boot_t[e, c - 1] != t[e] - 1:
+        c = 0
+    boot_z[e, c, 0] = f0
+    boot_z[e, c, 1] = f1
+    boot_R[e, c, 0, 0] = f00
+    boot_R[e, c, 0, 1] = f01
+    boot_R[e, c, 1, 0] = f01
+    boot_R[e, c, 1, 1] = f11
+    boot_t[e, c] = t[e]
+    c += 1
+    if c < K:
+        boot_count[e] = c
+        return False
+    return True
 
 
 # =================================================================================================
@@ -1020,23 +1073,7 @@ def _bootstrap_one(
 ):  # fmt: skip
     """Un-initialised row e: buffer the fused detection of its valid slots; K detections on
     consecutive steps initialise the cloud (then mean[e], cov[e] hold its moments)."""
-    ok, f0, f1, f00, f01, f11 = _fuse_row(z[e], R[e], has_z[e])
-    if not ok:
-        boot_count[e] = 0
-        return
-    c = boot_count[e]
-    if c > 0 and boot_t[e, c - 1] != t[e] - 1:
-        c = 0
-    boot_z[e, c, 0] = f0
-    boot_z[e, c, 1] = f1
-    boot_R[e, c, 0, 0] = f00
-    boot_R[e, c, 0, 1] = f01
-    boot_R[e, c, 1, 0] = f01
-    boot_R[e, c, 1, 1] = f11
-    boot_t[e, c] = t[e]
-    c += 1
-    if c < ip[IP_BOOTSTRAP_K]:
-        boot_count[e] = c
+    if not _buffer_detection(e, boot_z, boot_R, boot_t, boot_count, t, z, R, has_z, ip[IP_BOOTSTRAP_K]):
         return
     seed = rng.stream_seed(keys[e], t[e], SUBSTREAM_INIT)
     _init_row(

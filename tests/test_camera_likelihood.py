@@ -15,16 +15,11 @@ from marinabench import tracker as tr
 from marinabench.bench_consistency import passes, sensor_nees
 from marinabench.cli import main
 from marinabench.reference import tracker as npref
-from marinabench.sensors import build_sensors, likelihood_table
+from marinabench.sensors import likelihood_table
 from marinabench.simulation import SimConfig
 
 IMG = tr.TrackerConfig(camera_likelihood="image")
 FO = tr.TrackerConfig(camera_likelihood="first_order")
-
-
-@pytest.fixture(scope="module")
-def sensors(world):
-    return build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
 
 
 def _cloud(sensor, E, P, spread, g):

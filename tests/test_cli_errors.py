@@ -20,16 +20,7 @@ from marinabench.cli import main
 from marinabench.config import LAYOUTS_DIR, ConfigError
 from marinabench.rollout import plan_comparison
 from marinabench.selectors import PolicySelector, SelectorSpec, training_site
-
-
-def _one_line_error(res, *words):
-    """Exit code 2, a single line 'Error: ...' (no doubled prefix), no traceback, naming ``words``."""
-    assert res.exit_code == 2, res.output
-    lines = res.output.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("Error: "), res.output
-    assert len(re.findall(r"(?<![A-Za-z])Error:", lines[0])) == 1 and "Traceback" not in res.output
-    for w in words:
-        assert str(w) in lines[0], res.output
+from tests.conftest import one_line_error
 
 
 @pytest.fixture(scope="module")
@@ -97,9 +88,9 @@ def test_bad_policy_files_are_refused(fake_run, tiny_routes, tmp_path, fault):
     with pytest.raises(ConfigError, match=words):
         PolicySelector.load(run)
     res = _compare(tiny_routes, f"ppo={run}", tmp_path / "cmp")
-    _one_line_error(res, named, words)
+    one_line_error(res, named, words)
     # a model zip given directly is checked the same way
-    _one_line_error(_compare(tiny_routes, f"ppo={model}", tmp_path / "cmp2"), named, words)
+    one_line_error(_compare(tiny_routes, f"ppo={model}", tmp_path / "cmp2"), named, words)
 
 
 def _layout_copy(tmp_path: Path, name: str, rename_sensor: bool) -> Path:
@@ -164,7 +155,7 @@ def test_paper_policy_still_loads():
 def test_bad_selector_labels_refused(text, tmp_path, tiny_routes):
     with pytest.raises(ValueError):
         SelectorSpec.parse_list(text)
-    _one_line_error(_compare(tiny_routes, text, tmp_path / "cmp"), "--selectors")
+    one_line_error(_compare(tiny_routes, text, tmp_path / "cmp"), "--selectors")
     assert not (tmp_path / "cmp").exists()
 
 
@@ -177,9 +168,9 @@ def test_good_selector_labels():
 def test_out_below_a_file(tmp_path):
     blocker = tmp_path / "file"
     blocker.write_text("x")
-    _one_line_error(CliRunner().invoke(main, ["map", "--layout", "nominal", "--out", str(blocker / "m.png")]),
+    one_line_error(CliRunner().invoke(main, ["map", "--layout", "nominal", "--out", str(blocker / "m.png")]),
                     blocker, "not a folder")
-    _one_line_error(CliRunner().invoke(main, ["map", "--layout", "nominal", "--out",
+    one_line_error(CliRunner().invoke(main, ["map", "--layout", "nominal", "--out",
                                               str(blocker / "sub" / "m.png")]), blocker, "Not a directory")
 
 
@@ -209,7 +200,7 @@ def test_expected_errors_become_one_line(monkeypatch, exc):
         return
     res = CliRunner().invoke(main, ["gen-routes", "--layout", "nominal", "--train", "1", "--val", "0", "--test",
                                     "0", "--out", "/data/out/routes", "--quiet"])
-    _one_line_error(res, "/data/out/routes")
+    one_line_error(res, "/data/out/routes")
 
 
 def test_read_only_output_folder(tmp_path):
@@ -226,7 +217,7 @@ def test_read_only_output_folder(tmp_path):
     res = CliRunner().invoke(main, ["gen-routes", "--layout", "nominal", "--train", "1", "--val", "0", "--test",
                                     "0", "--workers", "1", "--out", str(ro / "r"), "--quiet"])
     ro.chmod(0o755)
-    _one_line_error(res, ro, "Permission denied")
+    one_line_error(res, ro, "Permission denied")
 
 
 @pytest.fixture(scope="module")
@@ -243,14 +234,14 @@ def test_corrupt_parquet_and_schema_errors(small_comparison, tmp_path):
     part = sorted((bad / "steps").rglob("*.parquet"))[0]
     part.write_bytes(b"junk")
     # the completeness check (issue 12) names the damaged chunk before anything reads it
-    _one_line_error(CliRunner().invoke(main, ["stats", "report", str(bad)]), bad, part.stem, "damaged")
+    one_line_error(CliRunner().invoke(main, ["stats", "report", str(bad)]), bad, part.stem, "damaged")
     schema = tmp_path / "schema"
     shutil.copytree(small_comparison, schema)
     for part in (schema / "steps").rglob("*.parquet"):
         pq.write_table(pq.read_table(part).drop(["err_m"]), part)
     for record in (schema / "steps").rglob("_part-*.json"):  # as if written before chunk records
         record.unlink()
-    _one_line_error(CliRunner().invoke(main, ["stats", "report", str(schema)]), "part-00000.parquet",
+    one_line_error(CliRunner().invoke(main, ["stats", "report", str(schema)]), "part-00000.parquet",
                     "missing columns ['err_m']")
 
 
@@ -319,7 +310,7 @@ def _check(path: Path, *extra):
 def test_layout_check_refuses_implausible_values(tmp_path, mutate, field, words):
     """Each used to pass (or be blamed on the zones): now one line naming file, field and value."""
     path = _site(tmp_path, mutate)
-    _one_line_error(_check(path), f"{path}: {field}: ", *words)
+    one_line_error(_check(path), f"{path}: {field}: ", *words)
 
 
 def test_a_lat_lon_zone_fails_fast(tmp_path):
@@ -337,7 +328,7 @@ def test_a_lat_lon_zone_fails_fast(tmp_path):
     elapsed = time.perf_counter() - t0
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
-    _one_line_error(res, f"{path}: zones[2].polygon: ", "km x ", "M cells", "limits 20 km a side",
+    one_line_error(res, f"{path}: zones[2].polygon: ", "km x ", "M cells", "limits 20 km a side",
                     "zone 3 ('far field offshore') reaches", "a polygon written as [lat, lon]?")
     assert elapsed < 1.0 and peak < 50e6, (elapsed, peak)
 
@@ -352,7 +343,7 @@ def test_a_domain_too_large_is_refused(tmp_path):
         d["zones"][2]["polygon"] = [[float(a), float(b)] for a, b in zip(lon, lat)]
 
     path = _site(tmp_path, mutate)
-    _one_line_error(_check(path), f"{path}: zones: ", "30.0 km x 29.4 km", "limits 20 km a side")
+    one_line_error(_check(path), f"{path}: zones: ", "30.0 km x 29.4 km", "limits 20 km a side")
 
 
 def _local_polygon(xy):
@@ -375,7 +366,7 @@ def test_layout_check_reports_water_cut_off_from_the_sea(tmp_path):
     assert re.search(r"cut off from the sea: 0\.1\d+ km2 of water around lon [\d.]+, lat [\d.]+ \(zones 1\)", res.output)
     assert re.search(r"warning: zone 1 \('marina basin and entrance'\): \d+% of its water \(0\.1\d+ of 0\.\d+ km2\) "
                      r"is cut off from the open sea", res.output), res.output
-    _one_line_error(_check(path, "--strict"), f"{path}: 2 warning(s) (--strict)", "zone 1")
+    one_line_error(_check(path, "--strict"), f"{path}: 2 warning(s) (--strict)", "zone 1")
 
 
 def test_layout_check_warns_about_the_domain(tmp_path):

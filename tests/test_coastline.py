@@ -14,6 +14,7 @@ from shapely.ops import unary_union
 from marinabench.cli import main
 from marinabench.coastline import CoastFeature, build_land, read_coastline
 from marinabench.config import ConfigError
+from tests.conftest import one_line_error
 
 BOX = (10.0, 55.0, 10.02, 55.01)
 BBOX = "10.0,55.0,10.02,55.01"
@@ -114,15 +115,6 @@ def test_coastline_pieces_drawn_opposite_ways_are_refused():
         build_land(feats, BOX)
 
 
-def _one_line_error(res, *words):
-    assert res.exit_code == 2, res.output
-    lines = res.output.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("Error: ") and "Traceback" not in res.output, res.output
-    assert len(re.findall(r"(?<![A-Za-z])Error:", lines[0])) == 1
-    for w in words:
-        assert str(w) in lines[0], res.output
-
-
 def _import(coast, out, *extra, bbox=BBOX):
     return CliRunner().invoke(main, ["layout", "import", "--coastline", str(coast), "--bbox", bbox,
                                      "--out", str(out), *extra])
@@ -157,9 +149,9 @@ def test_layout_import_refuses_to_overwrite(tmp_path):
     coast = _geojson(tmp_path, ("LineString", SHORE, {}))
     out = tmp_path / "mysite.yaml"
     assert _import(coast, out).exit_code == 0
-    _one_line_error(_import(coast, out), str(out), "exists (pass --overwrite")
+    one_line_error(_import(coast, out), str(out), "exists (pass --overwrite")
     out.unlink()  # the land file alone also blocks
-    _one_line_error(_import(coast, out), "mysite_land.geojson exists")
+    one_line_error(_import(coast, out), "mysite_land.geojson exists")
     assert _import(coast, out, "--overwrite").exit_code == 0
 
 
@@ -197,5 +189,5 @@ def test_layout_import_errors_are_one_line(tmp_path, case, words):
         coast = _geojson(tmp_path, ("LineString", [(11.0, 55.0), (11.1, 55.0)], {"name": "far"}))
     else:
         coast = _geojson(tmp_path, ("LineString", [(10.01, 55.005), (10.03, 55.005)], {}))
-    _one_line_error(_import(coast, tmp_path / "x.yaml", bbox=bbox), *words)
+    one_line_error(_import(coast, tmp_path / "x.yaml", bbox=bbox), *words)
     assert not (tmp_path / "x.yaml").exists()

@@ -4,7 +4,6 @@ measurement logs and their export; every failure one line and exit code 2."""
 from __future__ import annotations
 
 import json
-import re
 from pathlib import Path
 
 import numpy as np
@@ -14,19 +13,11 @@ import pytest
 from click.testing import CliRunner
 
 from marinabench.cli import main
+from tests.conftest import one_line_error
 
 REPO = Path(__file__).resolve().parent.parent
 EXAMPLE_SELECTOR = f"{REPO / 'examples' / 'nearest_selector.py'}:NearestSensor"
 EXAMPLE_TRACKER = f"{REPO / 'examples' / 'cartesian_kf.py'}:CartesianKF"
-
-
-def _one_line_error(res, *words):
-    assert res.exit_code == 2, res.output
-    lines = res.output.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("Error: "), res.output
-    assert len(re.findall(r"(?<![A-Za-z])Error:", lines[0])) == 1 and "Traceback" not in res.output
-    for w in words:
-        assert str(w) in lines[0], res.output
 
 
 def _compare(routes, out, *extra, selectors="always-on", n_routes=2):
@@ -92,7 +83,7 @@ def test_bad_selector_plugins_are_one_line(tiny_routes, tmp_path, value, words):
     bad = tmp_path / "bad_selectors.py"
     bad.write_text(BAD_SELECTOR)
     value = value.replace("BAD", str(bad))
-    _one_line_error(_compare(tiny_routes, tmp_path / "out", selectors=value, n_routes=1), *words)
+    one_line_error(_compare(tiny_routes, tmp_path / "out", selectors=value, n_routes=1), *words)
 
 
 def _install_entry_points(root: Path, group_entries: dict[str, dict[str, str]], modules: dict[str, str]) -> None:
@@ -124,7 +115,7 @@ def test_entry_point_plugins(tiny_routes, tmp_path, monkeypatch):
     assert set(df.selector) == {"always-on", "nearest-ep"} and df.pf_initialized.any()
     meta = pq.read_schema(sorted((out / "steps").rglob("part-*.parquet"))[0]).metadata
     assert meta[b"marinabench.tracker"] == b"cartesian-kf"
-    _one_line_error(_compare(tiny_routes, tmp_path / "x", "--tracker", "kalman-nope"), "kalman-nope",
+    one_line_error(_compare(tiny_routes, tmp_path / "x", "--tracker", "kalman-nope"), "kalman-nope",
                     "no tracker plug-in", "cartesian-kf")
 
 
@@ -134,9 +125,9 @@ def test_tracker_plugin_by_file_and_bad_trackers(tiny_routes, tmp_path):
     bad = tmp_path / "bad_trackers.py"
     bad.write_text("class Half:\n    def __init__(self, sensors, config):\n        pass\n"
                    "    def predict(self, belief, keys, t):\n        pass\n")
-    _one_line_error(_compare(tiny_routes, tmp_path / "b", "--tracker", f"{bad}:Half"), "not a tracker",
+    one_line_error(_compare(tiny_routes, tmp_path / "b", "--tracker", f"{bad}:Half"), "not a tracker",
                     "lacks new_belief")
-    _one_line_error(_compare(tiny_routes, tmp_path / "c", "--tracker", "mypkg.nope:T"), "mypkg.nope:T",
+    one_line_error(_compare(tiny_routes, tmp_path / "c", "--tracker", "mypkg.nope:T"), "mypkg.nope:T",
                     "cannot import")
 
 
@@ -158,7 +149,7 @@ def test_tracker_plugin_by_file_and_bad_trackers(tiny_routes, tmp_path):
 def test_bad_sim_config_files_are_one_line(tiny_routes, tmp_path, text, words):
     path = tmp_path / "sim.yaml"
     path.write_text(text)
-    _one_line_error(_compare(tiny_routes, tmp_path / "o", "--sim-config", str(path), n_routes=1), str(path), *words)
+    one_line_error(_compare(tiny_routes, tmp_path / "o", "--sim-config", str(path), n_routes=1), str(path), *words)
 
 
 def test_sim_config_is_applied_recorded_and_guards_resume(tiny_routes, tmp_path):
@@ -178,10 +169,10 @@ def test_sim_config_is_applied_recorded_and_guards_resume(tiny_routes, tmp_path)
     assert meas[meas.sensor_name == "cam_marina"].detected.mean() < 0.01 < meas.detected.mean()
     # resuming with other settings is refused, naming what differs; --tracker overrides the file
     res = _compare(tiny_routes, out, "--sim-config", str(path), "--tracker", "pf")
-    _one_line_error(res, "manifest.json", "sim_config", "tracker_name: 'ekf' -> 'pf'")
+    one_line_error(res, "manifest.json", "sim_config", "tracker_name: 'ekf' -> 'pf'")
     path.write_text("tracker_name: ekf\nd_lost_m: 40\n")
-    _one_line_error(_compare(tiny_routes, out, "--sim-config", str(path)), "d_lost_m: 30.0 -> 40.0")
-    _one_line_error(_compare(tiny_routes, out), "sim_config")
+    one_line_error(_compare(tiny_routes, out, "--sim-config", str(path)), "d_lost_m: 30.0 -> 40.0")
+    one_line_error(_compare(tiny_routes, out), "sim_config")
 
 
 def test_default_settings_record_as_before():
@@ -220,7 +211,7 @@ def test_trackers_see_the_same_measurements(tiny_routes, world):
 
 
 @pytest.mark.parametrize("tracker_name", ["pf", "ekf"])
-def test_exported_measurements_replay_to_the_logged_estimates(tiny_routes, world, tmp_path, tracker_name):
+def test_exported_measurements_replay_to_the_logged_estimates(tiny_routes, world, sensors, tmp_path, tracker_name):
     from marinabench import rng
     from marinabench.measurements import replay
     from marinabench.simulation import SimConfig
@@ -247,7 +238,7 @@ def test_exported_measurements_replay_to_the_logged_estimates(tiny_routes, world
     assert (per_step.gat.to_numpy() == steps.gated.to_numpy()).all()
     # the PF (or EKF) fed the exported data reproduces the logged estimates exactly
     keys = {int(r): int(rng.tracker_key(0, world.spec.stream_name, "val", int(r))) for r in df.route_id.unique()}
-    sim_tracker = build_tracker(SimConfig(tracker_name=tracker_name), _sensors(world))
+    sim_tracker = build_tracker(SimConfig(tracker_name=tracker_name), sensors)
     again = replay(df, sim_tracker, keys)
     assert len(again) == len(steps)
     np.testing.assert_array_equal(again.est_x_m.to_numpy(), steps.est_x_m.to_numpy())
@@ -258,27 +249,21 @@ def test_exported_measurements_replay_to_the_logged_estimates(tiny_routes, world
                                      "--out", str(csv)]).exit_code == 0
     back = pd.read_csv(csv)
     assert set(back.route_id) == {1} and len(back) == (df.route_id == 1).sum()
-    _one_line_error(CliRunner().invoke(main, ["export", "measurements", str(out), "--selector", "eig", "--out",
+    one_line_error(CliRunner().invoke(main, ["export", "measurements", str(out), "--selector", "eig", "--out",
                                               str(csv)]), "exists", "--overwrite")
-
-
-def _sensors(world):
-    from marinabench.sensors import build_sensors
-
-    return build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
 
 
 def test_export_errors_and_measurements_added_on_resume(tiny_routes, tmp_path):
     out = tmp_path / "plain"
     assert _compare(tiny_routes, out, selectors="always-on,random").exit_code == 0
     dest = str(tmp_path / "m.parquet")
-    _one_line_error(CliRunner().invoke(main, ["export", "measurements", str(out), "--out", dest]),
+    one_line_error(CliRunner().invoke(main, ["export", "measurements", str(out), "--out", dest]),
                     "several selectors", "--selector")
-    _one_line_error(CliRunner().invoke(main, ["export", "measurements", str(out), "--selector", "eig", "--out", dest]),
+    one_line_error(CliRunner().invoke(main, ["export", "measurements", str(out), "--selector", "eig", "--out", dest]),
                     "no selector 'eig'")
-    _one_line_error(CliRunner().invoke(main, ["export", "measurements", str(out), "--selector", "random", "--out",
+    one_line_error(CliRunner().invoke(main, ["export", "measurements", str(out), "--selector", "random", "--out",
                                               dest]), "missing", "--log-measurements")
-    _one_line_error(CliRunner().invoke(main, ["export", "measurements", str(tmp_path), "--out", dest]),
+    one_line_error(CliRunner().invoke(main, ["export", "measurements", str(tmp_path), "--out", dest]),
                     "not a comparison folder")
     before = _steps(out)
     assert _compare(tiny_routes, out, "--log-measurements", selectors="always-on,random").exit_code == 0
@@ -290,7 +275,7 @@ def test_export_errors_and_measurements_added_on_resume(tiny_routes, tmp_path):
     assert len(list((out / "measurements" / "layout=nominal" / "selector=eig").glob("part-*.parquet"))) == 1
     part = sorted((out / "measurements").rglob("part-*.parquet"))[0]
     part.write_bytes(b"junk")
-    _one_line_error(CliRunner().invoke(main, ["export", "measurements", str(out), "--selector", part.parent.name[9:],
+    one_line_error(CliRunner().invoke(main, ["export", "measurements", str(out), "--selector", part.parent.name[9:],
                                               "--out", dest, "--overwrite"]), "damaged")
 
 

@@ -13,17 +13,7 @@ from click.testing import CliRunner
 
 from marinabench.cli import main
 from marinabench.env import MarinaEnv
-
-
-def _one_line_error(res, *words):
-    """Exit code 2, a single 'Error: ...' line, no traceback, naming ``words``."""
-    assert res.exit_code == 2, res.output
-    lines = res.output.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("Error: "), res.output
-    assert "Traceback" not in res.output
-    for w in words:
-        assert str(w) in lines[0], res.output
-    return lines[0]
+from tests.conftest import one_line_error
 
 
 @pytest.fixture(scope="module")
@@ -86,7 +76,7 @@ def test_replay_still_and_gif(comparison, tmp_path):
     assert frames.shape[0] == int(end - start) + 1 and frames.shape[2] == 320
     assert sorted(p.name for p in gif.parent.iterdir()) == ["replay.gif"]  # no temporary file left
     res = _replay(comparison, "--route", rid, "--still", 1, "--out", png)
-    _one_line_error(res, png, "--overwrite")
+    one_line_error(res, png, "--overwrite")
     res = _replay(comparison, "--route", rid, "--still", 1, "--out", png, "--overwrite")
     assert res.exit_code == 0, res.output
 
@@ -129,7 +119,7 @@ def test_replay_refuses_a_changed_policy_model(comparison, policy_run, tmp_path)
     (moved / "best_model.zip").write_bytes((moved / "best_model.zip").read_bytes() + b"\0")
     rid, _ = _route(comparison)
     res = _replay(cmp, "--route", rid, "--selectors", "pol", "--still", 1, "--out", tmp_path / "x.png")
-    _one_line_error(res, "best_model.zip", "not the model selector 'pol' ran with")
+    one_line_error(res, "best_model.zip", "not the model selector 'pol' ran with")
 
 
 def test_write_frames_is_atomic(tmp_path, monkeypatch):
@@ -207,7 +197,7 @@ def test_replay_refuses_a_log_it_does_not_reproduce(comparison, tmp_path, column
     rid, _ = _route(comparison)
     bad, step = _tamper(comparison, tmp_path / "bad", column, step, change)
     res = _replay(bad, "--route", rid, "--selectors", "eig", "--still", 1, "--out", tmp_path / "x.png")
-    line = _one_line_error(res, f"column {column!r}", f"step {step} ", "refusing")
+    line = one_line_error(res, f"column {column!r}", f"step {step} ", "refusing")
     assert re.search(rf"route {rid}, selector 'eig'", line)
     if column == "err_m":
         assert "tolerance 1e-07" in line
@@ -233,7 +223,7 @@ def test_replay_refuses_another_simulator_version(comparison, tmp_path):
     (old / "manifest.json").write_text(json.dumps(manifest))
     rid, _ = _route(comparison)
     res = _replay(old, "--route", rid, "--still", 1, "--out", tmp_path / "x.png")
-    _one_line_error(res, f"simulator version {SIM_VERSION - 1}", f"version {SIM_VERSION}", "cannot be re-run exactly")
+    one_line_error(res, f"simulator version {SIM_VERSION - 1}", f"version {SIM_VERSION}", "cannot be re-run exactly")
 
 
 def test_replay_mp4_needs_the_video_extra(comparison, tmp_path, monkeypatch):
@@ -243,7 +233,7 @@ def test_replay_mp4_needs_the_video_extra(comparison, tmp_path, monkeypatch):
     monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None if name == "imageio_ffmpeg" else real(name, *a))
     rid, _ = _route(comparison)
     res = _replay(comparison, "--route", rid, "--out", tmp_path / "r.mp4")
-    _one_line_error(res, "imageio-ffmpeg", "pip install 'marinabench[video]'")
+    one_line_error(res, "imageio-ffmpeg", "pip install 'marinabench[video]'")
 
 
 @pytest.mark.parametrize("args, words", [
@@ -266,9 +256,9 @@ def test_replay_bad_input_is_one_line(comparison, tmp_path, args, words):
         if k in args:
             del base[k]
     res = _replay(comparison, *[x for kv in base.items() for x in kv], *args)
-    _one_line_error(res, *words)
+    one_line_error(res, *words)
 
 
 def test_replay_needs_a_comparison(tmp_path):
     res = _replay(tmp_path, "--route", 0, "--out", tmp_path / "r.gif")
-    _one_line_error(res, "not a comparison folder")
+    one_line_error(res, "not a comparison folder")

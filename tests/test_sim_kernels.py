@@ -3,20 +3,13 @@
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
-from marinabench.sensors import build_sensors
 from marinabench.sim_kernels import (
     belief_mass_kernel,
     missed_pd_kernel,
     sense_kernel,
     sensing_table,
 )
-
-
-@pytest.fixture(scope="module")
-def sensors(world):
-    return build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
 
 
 def _sea_points(world, n, seed):

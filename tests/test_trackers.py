@@ -3,9 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
-from marinabench.sensors import build_sensors
 from marinabench.simulation import SimConfig
 from marinabench.tracker import SLOT_ACCEPTED, TrackerConfig
 from marinabench.trackers import (
@@ -16,11 +14,6 @@ from marinabench.trackers import (
     build_tracker,
     check_tracker,
 )
-
-
-@pytest.fixture(scope="module")
-def sensors(world):
-    return build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
 
 
 def _meas(n_rows, N, slot=None, z=None, R=None, pix=None, active=None):

@@ -41,6 +41,21 @@ def record_reference(history: FeatureHistory, rows, t_s, active, detected, decis
         history.rate_pos[rr, k] = (pos + 1) % history.config.rate_window
 
 
+def _belief_reference(config: FeatureConfig, history: FeatureHistory, rows, initialized, estimate, spread_m, t_s,
+                      spread_scale_m):
+    """What both observations read of the belief: (init 0/1, estimate (zeros where not initialised),
+    spread, time since the latest detection, tracking lock), and each sensor's detection rate."""
+    init = initialized.astype(np.float64)
+    est = np.where(initialized[:, None], np.nan_to_num(estimate), 0.0)
+    spread = np.where(initialized, np.nan_to_num(spread_m, nan=spread_scale_m), spread_scale_m)
+    since = t_s - history.t_last_detection[rows]
+    lock = initialized & (spread <= config.lock_spread_m) & (since <= config.lock_timeout_s)
+    used = history.rate_used[rows].sum(-1)
+    hits = (history.rate_hits[rows] & history.rate_used[rows]).sum(-1)
+    rate = np.where(used > 0, hits / np.maximum(used, 1), 0.5)
+    return init, est, spread, since, lock, rate
+
+
 def build_observation_reference(
     config: FeatureConfig,
     history: FeatureHistory,
@@ -74,12 +89,9 @@ def build_observation_reference(
     c = config
     E = initialized.shape[0]
     N = sensor_xy_m.shape[0]
-    init = initialized.astype(np.float64)
-    est = np.where(initialized[:, None], np.nan_to_num(estimate), 0.0)
+    init, est, spread, since, lock, rate = _belief_reference(c, history, rows, initialized, estimate, spread_m, t_s,
+                                                             spread_scale_m)
     xmin, ymin, xmax, ymax = bounds_m
-    spread = np.where(initialized, np.nan_to_num(spread_m, nan=spread_scale_m), spread_scale_m)
-    since = t_s - history.t_last_detection[rows]
-    lock = initialized & (spread <= c.lock_spread_m) & (since <= c.lock_timeout_s)
     g = np.empty((E, N_GLOBAL))
     g[:, 0] = init
     g[:, 1] = (est[:, 0] - xmin) / (xmax - xmin)
@@ -94,10 +106,8 @@ def build_observation_reference(
     g[:, 10] = 0.5 * (1.0 + np.clip(history.prev_ig_bits[rows] / ig_norm_bits, -1.0, 1.0))
     g[:, 1:3] *= init[:, None]  # an uninitialised filter has no position: report 0
     s = np.empty((E, N, N_PER_SENSOR))
-    used = history.rate_used[rows].sum(-1)
-    hits = (history.rate_hits[rows] & history.rate_used[rows]).sum(-1)
     s[..., 0] = history.active[rows]
-    s[..., 1] = np.where(used > 0, hits / np.maximum(used, 1), 0.5)
+    s[..., 1] = rate
     age = t_s[:, None] - history.t_last_detection_k[rows]
     s[..., 2] = np.minimum(age, c.detection_age_scale_s) / c.detection_age_scale_s
     s[..., 3] = belief_coverage * init[:, None]
@@ -135,11 +145,8 @@ def build_token_observation_reference(
     kernel's tables: the packed (E, G + N_max (F + 1)) float32 ``[global | tokens | mask]``."""
     c = config
     E, N = initialized.shape[0], len(sensors)
-    init = initialized.astype(np.float64)
-    est = np.where(initialized[:, None], np.nan_to_num(estimate), 0.0)
-    spread = np.where(initialized, np.nan_to_num(spread_m, nan=spread_scale_m), spread_scale_m)
-    since = t_s - history.t_last_detection[rows]
-    lock = initialized & (spread <= c.lock_spread_m) & (since <= c.lock_timeout_s)
+    init, est, spread, since, lock, rate = _belief_reference(c, history, rows, initialized, estimate, spread_m, t_s,
+                                                             spread_scale_m)
     g = np.empty((E, N_TOKEN_GLOBAL))
     g[:, 0] = init
     g[:, 1] = np.hypot(est[:, 2], est[:, 3]) / max_speed_mps
@@ -157,12 +164,10 @@ def build_token_observation_reference(
                                 + np.arctan((s.spec.width_px - s.spec.cx_px) / s.spec.fx_px))
                          if s.kind == "camera" else np.pi for s in sensors])
     tok = np.empty((E, N, N_TOKEN_FEATURES))
-    used = history.rate_used[rows].sum(-1)
-    hits = (history.rate_hits[rows] & history.rate_used[rows]).sum(-1)
     tok[..., 0] = is_cam
     tok[..., 1] = ~is_cam
     tok[..., 2] = history.active[rows]
-    tok[..., 3] = np.where(used > 0, hits / np.maximum(used, 1), 0.5)
+    tok[..., 3] = rate
     age = t_s[:, None] - history.t_last_detection_k[rows]
     tok[..., 4] = np.minimum(age, c.detection_age_scale_s) / c.detection_age_scale_s
     tok[..., 5] = belief_coverage * init[:, None]

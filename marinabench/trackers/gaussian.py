@@ -48,23 +48,7 @@ import numpy as np
 from numba import njit
 
 from ..config import check
-from ..sensors import (
-    IMAGE_PARAMS_SIZE,
-    IMG_D0,
-    IMG_D1,
-    IMG_F0,
-    IMG_F1,
-    IMG_FLAG,
-    IMG_FX,
-    IMG_FY,
-    IMG_PX,
-    IMG_PY,
-    IMG_R0,
-    IMG_R1,
-    IMG_Y0,
-    IMG_Z0,
-    likelihood_table,
-)
+from ..sensors import IMAGE_PARAMS_SIZE, IMG_FLAG, likelihood_table
 from ..sim_kernels import missed_pd_kernel, sensing_table
 from ..tracker import (
     OUT_F_H_POST,
@@ -83,11 +67,14 @@ from ..tracker import (
     TrackerConfig,
     _as_keys,
     _as_steps,
+    _buffer_detection,
     _camera_gate_d2_row,
     _camera_pixel,
     _entropy_bits_row,
-    _fuse_row,
+    _ls_velocity,
     _make_result,
+    _pixel_jacobian,
+    _RowBelief,
     _stuck_one,
 )
 from .base import Measurements
@@ -116,7 +103,7 @@ class EKFConfig:
 
 
 @dataclass
-class GaussianBelief:
+class GaussianBelief(_RowBelief):
     """Per-episode Gaussian state, batched over E rows (the bootstrap fields are the PF's).
 
     mean (E, 4), cov (E, 4, 4); initialized (E,); boot_z (E, K, 2), boot_R (E, K, 2, 2),
@@ -143,23 +130,6 @@ class GaussianBelief:
     @property
     def n_episodes(self) -> int:
         return self.mean.shape[0]
-
-    def copy(self) -> GaussianBelief:
-        return GaussianBelief(**{k: v.copy() for k, v in vars(self).items()})
-
-    def select(self, index) -> GaussianBelief:
-        return GaussianBelief(**{k: np.ascontiguousarray(v[index]) for k, v in vars(self).items()})
-
-    def assign(self, index, other: GaussianBelief) -> None:
-        for k, v in vars(self).items():
-            v[index] = getattr(other, k)
-
-    def reset(self, mask) -> None:
-        mask = np.asarray(mask)
-        self.initialized[mask] = False
-        self.boot_count[mask] = 0
-        self.consecutive_gated[mask] = 0
-        self.gated_steps[mask] = 0
 
 
 # ------------------------------------------------------------------------------------------ kernels
@@ -259,16 +229,7 @@ def _camera_jacobian(cam, x, y):
     H = np.zeros((2, 2))
     if not ok:
         return False, u, v, sig, H
-    dx = x - cam[IMG_PX]
-    dy = y - cam[IMG_PY]
-    xc = cam[IMG_R0] * dx + cam[IMG_R1] * dy
-    yc = cam[IMG_D0] * dx + cam[IMG_D1] * dy + cam[IMG_Y0]
-    zc = cam[IMG_F0] * dx + cam[IMG_F1] * dy + cam[IMG_Z0]
-    iz2 = 1.0 / (zc * zc)
-    H[0, 0] = cam[IMG_FX] * (cam[IMG_R0] * zc - xc * cam[IMG_F0]) * iz2
-    H[0, 1] = cam[IMG_FX] * (cam[IMG_R1] * zc - xc * cam[IMG_F1]) * iz2
-    H[1, 0] = cam[IMG_FY] * (cam[IMG_D0] * zc - yc * cam[IMG_F0]) * iz2
-    H[1, 1] = cam[IMG_FY] * (cam[IMG_D1] * zc - yc * cam[IMG_F1]) * iz2
+    H[0, 0], H[0, 1], H[1, 0], H[1, 1] = _pixel_jacobian(cam, x, y)
     return True, u, v, sig, H
 
 
@@ -338,41 +299,10 @@ def _bootstrap_row(e, mean, cov, initialized, boot_z, boot_R, boot_t, boot_count
                    gated_steps, t, z, R, has_z, K, dt, pos_scale, vel_sigma, v_max):
     """The PF's bootstrap buffer; at K detection steps in a row the row starts as the Gaussian the
     PF samples its cloud from. Returns True when it initialised."""
-    ok, f0, f1, f00, f01, f11 = _fuse_row(z[e], R[e], has_z[e])
-    if not ok:
-        boot_count[e] = 0
+    if not _buffer_detection(e, boot_z, boot_R, boot_t, boot_count, t, z, R, has_z, K):
         return False
-    c = boot_count[e]
-    if c > 0 and boot_t[e, c - 1] != t[e] - 1:
-        c = 0
-    boot_z[e, c, 0] = f0
-    boot_z[e, c, 1] = f1
-    boot_R[e, c, 0, 0] = f00
-    boot_R[e, c, 0, 1] = f01
-    boot_R[e, c, 1, 0] = f01
-    boot_R[e, c, 1, 1] = f11
-    boot_t[e, c] = t[e]
-    c += 1
-    if c < K:
-        boot_count[e] = c
-        return False
-    bz, bR, bt = boot_z[e], boot_R[e], boot_t[e]
-    tau_mean = 0.0
-    for k in range(K):
-        tau_mean += bt[k] * dt
-    tau_mean /= K
-    den = 0.0
-    for k in range(K):
-        d = bt[k] * dt - tau_mean
-        den += d * d
-    v0 = v1 = q00 = q01 = q11 = 0.0
-    for k in range(K):
-        ck = (bt[k] * dt - tau_mean) / den
-        v0 += ck * bz[k, 0]
-        v1 += ck * bz[k, 1]
-        q00 += ck * ck * bR[k, 0, 0]
-        q01 += ck * ck * 0.5 * (bR[k, 0, 1] + bR[k, 1, 0])
-        q11 += ck * ck * bR[k, 1, 1]
+    bz, bR = boot_z[e], boot_R[e]
+    v0, v1, q00, q01, q11 = _ls_velocity(bz, bR, boot_t[e], dt)
     sp = math.sqrt(v0 * v0 + v1 * v1)
     scale = v_max / sp if sp > v_max else 1.0
     last = K - 1
@@ -587,10 +517,7 @@ class GaussianTracker:
             out_i[rows, OUT_I_MISSED] = 1
         rows = np.flatnonzero(tracked)
         if rows.size:
-            h = np.empty(rows.size)
-            _entropies(np.ascontiguousarray(belief.cov[rows]), c.entropy_position_scale_m,
-                       c.entropy_velocity_scale_mps, c.entropy_jitter, h)
-            out_f[rows, OUT_F_H_POST] = h
+            out_f[rows, OUT_F_H_POST] = self._entropy_of(belief.cov[rows])
             spread = np.sqrt(np.maximum(belief.cov[rows, 0, 0] + belief.cov[rows, 1, 1], 0.0))
             out_f[rows, OUT_F_SPREAD] = spread
             bad = rows[stuck[rows] | ~(spread <= c.diverge_spread_m)]
@@ -603,6 +530,14 @@ class GaussianTracker:
         return result
 
     # -- belief queries -------------------------------------------------------------------------
+    def _entropy_of(self, cov: np.ndarray) -> np.ndarray:
+        """The scaled Gaussian entropy (bits) of each covariance in ``cov`` (M, 4, 4)."""
+        c = self.config
+        h = np.empty(cov.shape[0])
+        _entropies(np.ascontiguousarray(cov), c.entropy_position_scale_m, c.entropy_velocity_scale_mps,
+                   c.entropy_jitter, h)
+        return h
+
     def _points_of(self, mean: np.ndarray, cov: np.ndarray) -> np.ndarray:
         out = np.empty((mean.shape[0], self.unit.shape[0], 4))
         _points_rows(np.ascontiguousarray(mean, float), np.ascontiguousarray(cov, float), self.unit, out)
@@ -629,22 +564,14 @@ class GaussianTracker:
         return belief.mean.copy(), belief.cov.copy()
 
     def entropy_bits(self, belief: GaussianBelief) -> np.ndarray:
-        c = self.config
-        h = np.empty(belief.n_episodes)
-        _entropies(np.ascontiguousarray(belief.cov), c.entropy_position_scale_m, c.entropy_velocity_scale_mps,
-                   c.entropy_jitter, h)
-        return h
+        return self._entropy_of(belief.cov)
 
     def entropy_after_miss(self, belief: GaussianBelief, rows, p_d) -> np.ndarray:
         rows = np.asarray(rows)
-        c = self.config
         if self.ekf.missed_detections == "ignore":
             return self.entropy_bits(belief.select(rows))
         _, cov = self._moment_match(belief, rows, p_d=p_d)
-        h = np.empty(rows.size)
-        _entropies(np.ascontiguousarray(cov), c.entropy_position_scale_m, c.entropy_velocity_scale_mps,
-                   c.entropy_jitter, h)
-        return h
+        return self._entropy_of(cov)
 
     def entropy_after_detection(self, belief: GaussianBelief, rows, z, R, valid, pix=None,
                                 sensor_params=None) -> np.ndarray:
@@ -658,9 +585,7 @@ class GaussianTracker:
         _single_updates(mean, cov, np.ascontiguousarray(z, float), np.ascontiguousarray(R, float),
                         np.ascontiguousarray(valid, bool), pix, cam, self._image() and sensor_params is not None,
                         c.gate_d2, self.ekf.iterations)
-        h = np.empty(M)
-        _entropies(cov, c.entropy_position_scale_m, c.entropy_velocity_scale_mps, c.entropy_jitter, h)
-        return h
+        return self._entropy_of(cov)
 
 
 __all__ = ["EKFConfig", "GaussianBelief", "GaussianTracker", "unit_points"]

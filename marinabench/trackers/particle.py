@@ -52,21 +52,20 @@ class ParticleTracker:
     def moments(self, belief: ParticleBelief) -> tuple[np.ndarray, np.ndarray]:
         return tracker.estimate(belief.particles, belief.log_w)
 
-    def entropy_bits(self, belief: ParticleBelief) -> np.ndarray:
+    def _entropy(self, particles: np.ndarray, log_w: np.ndarray) -> np.ndarray:
         c = self.config
-        return tracker.gaussian_entropy_bits(belief.particles, belief.log_w, c.entropy_position_scale_m,
+        return tracker.gaussian_entropy_bits(particles, log_w, c.entropy_position_scale_m,
                                              c.entropy_velocity_scale_mps, c.entropy_jitter)
 
+    def entropy_bits(self, belief: ParticleBelief) -> np.ndarray:
+        return self._entropy(belief.particles, belief.log_w)
+
     def entropy_after_miss(self, belief: ParticleBelief, rows, p_d) -> np.ndarray:
-        c = self.config
-        lw = tracker.missed_detection_update(belief.log_w[rows], p_d, np.ones(len(rows), bool), c)
-        return tracker.gaussian_entropy_bits(belief.particles[rows], lw, c.entropy_position_scale_m,
-                                             c.entropy_velocity_scale_mps, c.entropy_jitter)
+        lw = tracker.missed_detection_update(belief.log_w[rows], p_d, np.ones(len(rows), bool), self.config)
+        return self._entropy(belief.particles[rows], lw)
 
     def entropy_after_detection(self, belief: ParticleBelief, rows, z, R, valid, pix=None,
                                 sensor_params=None) -> np.ndarray:
-        c = self.config
-        lw, _ = tracker.detection_update(belief.particles[rows], belief.log_w[rows], z, R, valid, c,
+        lw, _ = tracker.detection_update(belief.particles[rows], belief.log_w[rows], z, R, valid, self.config,
                                          pix=pix, sensor_params=sensor_params)
-        return tracker.gaussian_entropy_bits(belief.particles[rows], lw, c.entropy_position_scale_m,
-                                             c.entropy_velocity_scale_mps, c.entropy_jitter)
+        return self._entropy(belief.particles[rows], lw)
