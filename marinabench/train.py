@@ -107,6 +107,11 @@ tested bit-identical; not ``torch_threads``: the update's sums may be ordered di
 be resumed with other values (another machine)."""
 
 
+def same_training(saved: TrainConfig, cfg: TrainConfig) -> bool:
+    """Whether ``cfg`` continues the run ``saved`` started: equal but for :data:`SPEED_FIELDS`."""
+    return dataclasses.replace(saved, **{f: getattr(cfg, f) for f in SPEED_FIELDS}) == cfg
+
+
 @dataclass(frozen=True)
 class TrainConfig:
     """PPO hyperparameters and the run's budget (RL-Zoo style YAML; defaults = the paper's table)."""
@@ -602,7 +607,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
             raise ConfigError(out, "", "nothing to resume (no last_model.zip); start without --resume")
         saved_run = yaml.safe_load(cfg_path.read_text())
         saved = from_mapping(TrainConfig, saved_run["train"], source=cfg_path, path="train")
-        if dataclasses.replace(saved, **{f: getattr(cfg, f) for f in SPEED_FIELDS}) != cfg:
+        if not same_training(saved, cfg):
             raise ConfigError(cfg_path, "train", "the run was started with a different training config; "
                               "resume with the same --config / --total-steps / --n-envs")
         if saved_run.get("layouts") != (None if layouts is None else str(layouts)):
@@ -764,7 +769,7 @@ def train_seeds(layout: str, routes: str, cfg: TrainConfig, out: Path, seeds: li
         except ConfigError:
             saved_cfg = None
         same = {k: existing.get(k) for k in ("layout", "routes", "sim_version")}
-        if same != {k: record[k] for k in same} or saved_cfg != cfg:
+        if same != {k: record[k] for k in same} or saved_cfg is None or not same_training(saved_cfg, cfg):
             raise ConfigError(out / "seeds.json", "train", "this multi-seed run was started with other settings "
                               "(layout, routes, simulator or training config); use another --out or --overwrite")
     held = [s for s in seeds if seed_dir(out, s).exists() and any(seed_dir(out, s).iterdir())]

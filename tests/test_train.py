@@ -407,6 +407,12 @@ def test_train_several_seeds_resume_and_refusals(tiny_routes, tmp_path):
     assert read_seed_run(out)["seeds"] == [0, 1, 2]
     res = CliRunner().invoke(main, args + ["--seeds", "0-1", "--resume", "--total-steps", "2000"])
     assert res.exit_code == 2 and "other settings" in res.output
+    # a speed setting is not another run: resuming with 2 simulation workers is accepted
+    fast = tmp_path / "tiny_fast.yaml"
+    fast.write_text(yaml.safe_dump(to_mapping(dataclasses.replace(_quick(), total_timesteps=1000, env_workers=2))))
+    res = CliRunner().invoke(main, [*args[:5], "--config", str(fast), "--quiet", "--out", str(out), "--seeds", "0-2",
+                                    "--resume"])
+    assert res.exit_code == 0 and res.output.count("(already complete)") == 3, res.output
     # compare takes the multi-seed run as one selector, one policy per training seed, recorded.
     cmp_args = ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val", "--n-routes", "2",
                 "--selectors", f"eig,ig={out}", "--workers", "1", "--quiet"]
