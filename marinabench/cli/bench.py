@@ -155,39 +155,111 @@ def bench_selectors_cmd(layout, routes_dir, episodes, steps, eig_draws, policy):
 @click.option("--episodes", type=click.IntRange(min=1), default=50, show_default=True,
               help="Episodes batched in one simulation.")
 @click.option("--steps", type=click.IntRange(min=3), default=30, show_default=True, help="Decision steps timed.")
+@click.option("--repeats", type=click.IntRange(min=1), default=3, show_default=True,
+              help="Timings of every path per decision step (rotating order); medians over steps x repeats.")
 @click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
               help="Simulated detections per candidate sensor in EIG-SS.")
+@click.option("--set-policy", "set_policy_path", type=click.Path(), default=None, metavar="PATH",
+              help="A trained set policy (architecture: set; run folder or zip): the same model timed and "
+                   "counted at every N, beside the per-N MLP and EIG-SS.")
+@click.option("--set-n-max", type=click.IntRange(min=1), default=None, metavar="M",
+              help="Let the set policy serve up to M sensors by widening its padding at load time (same "
+                   "weights; zero-shot beyond its trained n_max). Default: its trained n_max; a larger N is refused.")
+@click.option("--accuracy-routes", type=click.IntRange(min=0), default=0, show_default=True,
+              help="With --set-policy: also roll out always-on, EIG-SS and the set policy on this many test "
+                   "routes (matched seeds) of every N-sensor layout; prints set - EIG-SS per zone.")
+@click.option("--seed", type=int, default=0, show_default=True, help="Episode seed (and layout jitter seed).")
 @click.option("--out", "out_path", type=click.Path(dir_okay=False), default=None, help="PNG plot to write.")
 @click.option("--csv", "csv_path", type=click.Path(dir_okay=False), default=None, help="CSV table to write.")
+@click.option("--accuracy-csv", "accuracy_csv", type=click.Path(dir_okay=False), default=None,
+              help="With --accuracy-routes: CSV of the per-zone accuracy table.")
 @translate_errors
-def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, eig_draws, out_path, csv_path):
+def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, repeats, eig_draws, set_policy_path, set_n_max,
+                      accuracy_routes, seed, out_path, csv_path, accuracy_csv):
     """Policy inference vs EIG-SS per decision step for N = 5, 10, 20, 40 sensors: FLOPs and time.
+
+    With --set-policy, ONE trained set policy serves every N (each N runs with max(n_max, N) token
+    slots); with --accuracy-routes, its zero-shot accuracy against EIG-SS on every N-sensor layout.
 
     \b
     Example:
       marinabench bench scaling --episodes 50 --steps 20 --out scaling.png --csv scaling.csv
+      marinabench bench scaling --set-policy results/anysite/policy --set-n-max 40 --accuracy-routes 50
     """
+    import os
+
     from ..bench_env import header
-    from ..bench_scaling import bench_scaling, plot_scaling
+    from ..bench_scaling import bench_scaling, load_set_policy, plot_scaling, scaling_accuracy
 
     try:
         ns = [int(v) for v in counts.split(",")]
     except ValueError:
         raise InputError(f"--sensors: expected comma-separated integers, got {counts!r}") from None
+    if min(ns) < 1:
+        raise InputError(f"--sensors: counts must be >= 1, got {counts!r}")
+    if set_policy_path is None:
+        for name, value in (("--set-n-max", set_n_max), ("--accuracy-routes", accuracy_routes or None),
+                            ("--accuracy-csv", accuracy_csv)):
+            if value is not None:
+                raise InputError(f"{name} needs --set-policy")
+    if accuracy_csv and not accuracy_routes:
+        raise InputError("--accuracy-csv needs --accuracy-routes")
+    set_policy = None
+    if set_policy_path is not None:
+        set_policy = load_set_policy(set_policy_path)
+        limit = max(set_policy.n_max, set_n_max or 0)
+        if max(ns) > limit:
+            raise InputError(f"--sensors {max(ns)}: the set policy {set_policy_path} serves at most {limit} sensors "
+                             f"(trained n_max {set_policy.n_max}); --set-n-max {max(ns)} widens its padding "
+                             "(same weights, zero-shot beyond the trained n_max)")
     click.echo(header())
-    rows = bench_scaling(routes_dir, layout=layout, counts=ns, n_episodes=episodes, steps=steps, n_draws=eig_draws)
-    click.echo(f"{'N':>4}{'obs':>6}{'policy FLOPs':>15}{'(features)':>13}{'EIG FLOPs':>14}"
-               f"{'policy µs':>11}{'EIG µs':>10}{'EIG/policy µs':>15}")
-    for r in rows:
-        click.echo(f"{r['n_sensors']:>4}{r['obs_size']:>6}{r['policy_path_flops']:>15.3g}{r['feature_flops']:>13.3g}"
-                   f"{r['eig_flops']:>14.3g}{r['policy_path_us']:>11.1f}{r['eig_us']:>10.1f}"
-                   f"{r['eig_us'] / r['policy_path_us']:>15.1f}")
+    click.echo(f"load average (1, 5, 15 min): {', '.join(f'{v:.2f}' for v in os.getloadavg())}")
+    rows = bench_scaling(routes_dir, layout=layout, counts=ns, n_episodes=episodes, steps=steps, n_draws=eig_draws,
+                         seed=seed, set_policy=set_policy, repeats=repeats)
+    if set_policy is None:
+        click.echo(f"{'N':>4}{'obs':>6}{'policy FLOPs':>15}{'(features)':>13}{'EIG FLOPs':>14}"
+                   f"{'policy µs':>11}{'EIG µs':>10}{'EIG/policy µs':>15}")
+        for r in rows:
+            click.echo(f"{r['n_sensors']:>4}{r['obs_size']:>6}{r['policy_path_flops']:>15.3g}"
+                       f"{r['feature_flops']:>13.3g}{r['eig_flops']:>14.3g}{r['policy_path_us']:>11.1f}"
+                       f"{r['eig_us']:>10.1f}{r['eig_us'] / r['policy_path_us']:>15.1f}")
+    else:
+        click.echo(f"set policy {set_policy_path}: trained n_max {set_policy.n_max}; FLOPs include the observation "
+                   "features (MLP: flat 11 + 9N; set: tokens)")
+        click.echo("µs per episode-step, medians: wall time, then [process CPU time]")
+        click.echo(f"{'N':>4}{'slots':>6}{'MLP FLOPs':>11}{'set FLOPs':>11}{'EIG FLOPs':>11}{'MLP µs':>15}"
+                   f"{'set µs':>15}{'EIG µs':>17}{'EIG/set µs':>16}{'EIG/set FLOPs':>15}")
+
+        def us(r, key):
+            return f"{r[key + '_us']:.1f} [{r[key + '_cpu_us']:.1f}]"
+
+        for r in rows:
+            ratio = f"{r['eig_over_set_us']:.1f} [{r['eig_over_set_cpu_us']:.1f}]"
+            click.echo(f"{r['n_sensors']:>4}{r['set_slots']:>6}{r['policy_path_flops']:>11.3g}"
+                       f"{r['set_path_flops']:>11.3g}{r['eig_flops']:>11.3g}{us(r, 'policy_path'):>15}"
+                       f"{us(r, 'set_path'):>15}{us(r, 'eig'):>17}{ratio:>16}{r['eig_over_set_flops']:>15.1f}")
+    click.echo(f"load average after timing (1 min): {os.getloadavg()[0]:.2f}")
     if csv_path:
         import pandas as pd
 
         pd.DataFrame(rows).to_csv(csv_path, index=False)
+    accuracy = None
+    if accuracy_routes:
+        _, accuracy = scaling_accuracy(routes_dir, set_policy, layout=layout, counts=ns, n_routes=accuracy_routes,
+                                       seed=seed, n_draws=eig_draws, log=lambda line: click.echo(line, err=True))
+        click.echo(f"accuracy, {accuracy_routes} test routes, seed {seed}: Δ = set − EIG-SS, paired over episodes "
+                   "[90 % CI]; eq. = TOST-equivalent (±2 m, ±2 pp)")
+        click.echo(f"{'N':>4}{'zone':>5}  {'metric':<9}{'always-on':>10}{'EIG-SS':>8}{'set':>8}"
+                   f"{'Δ set−EIG [90 % CI]':>26}  TOST")
+        for r in accuracy.to_dict("records"):
+            eq = "eq." if r["equivalent"] is True else "not eq."
+            delta = f"{r['mean_delta']:+.2f} [{r['tost_ci_low']:+.2f}, {r['tost_ci_high']:+.2f}]"
+            click.echo(f"{r['n_sensors']:>4}{r['zone']:>5}  {r['metric']:<9}{r['mean_always-on']:>10.2f}"
+                       f"{r['mean_eig']:>8.2f}{r['mean_set']:>8.2f}{delta:>26}  {eq}")
+        if accuracy_csv:
+            accuracy.to_csv(accuracy_csv, index=False)
     if out_path:
-        click.echo(f"wrote {plot_scaling(rows, out_path)}")
+        click.echo(f"wrote {plot_scaling(rows, out_path, accuracy)}")
 
 
 @bench.command("train")
@@ -203,7 +275,7 @@ def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, eig_draws, ou
                    "clipped to one rollout.")
 @click.option("--rollouts", type=click.IntRange(min=1), default=2, show_default=True,
               help="Rollouts collected, each followed by its PPO update.")
-@click.option("--repeats", type=click.IntRange(min=1), default=1, show_default=True,
+@click.option("--repeats", type=click.IntRange(min=1), default=3, show_default=True,
               help="Fresh timed runs (same seed); the profile printed is the median one.")
 @click.option("--torch-threads", type=click.IntRange(min=1), default=None,
               help="torch intra-op threads in the PPO update (default: the preset's torch_threads).")
