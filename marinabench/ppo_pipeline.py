@@ -28,9 +28,11 @@ When it pays: the overlap needs the collecting thread to leave the GIL most of t
 in-process MarinaVecEnv holds it (numba kernels without ``nogil``, Python glue): beside it, an
 update minibatch step took ~44 ms instead of ~10 and a 50-env step 11-15 ms instead of 7, and a
 pipelined paper-size run was slower than the plain loop (2 rollouts, quiet 2-core machine:
-25.5-29.1 s vs 19.9 s). With a stand-in env whose step waits 7 ms without the GIL, as a vec env
-whose simulation runs in worker processes does, it hides most of the update (5 rollouts: 55.1 s
-vs 70.5 s; 3 rollouts: 37.9 s vs 43.7-46.8 s; a run's last update has nothing to overlap). Issue 14.
+25.5-29.1 s vs 19.9 s). So ``train`` runs the simulation of a pipelined run in worker processes
+(:func:`marinabench.train.simulation_workers`): the main thread then waits for the workers without
+the GIL, and the overlap pays (`bench train`, paper sizes, 2-core VM, alternating rounds: 8.5-10.5 k
+vs 4.5-8.8 k steps/s plain over 3 rollouts; 9.8 k at 5 rollouts, 87 % of the update overlapped).
+Issue 14.
 
 A Ctrl-C while the main thread waits for an update is held until the update is in (seconds); one
 during collection is raised at once, and the update running then is waited for before the

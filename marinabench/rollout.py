@@ -75,6 +75,19 @@ TASK_RETRIES = 2
 PARTITION_COLUMNS = ("layout", "selector")
 """Step-log columns stored in the hive folder names, not inside the part files."""
 FILE_SCHEMA = pa.schema([f for f in STEP_SCHEMA if f.name not in PARTITION_COLUMNS])
+MAX_LOGGED_SENSORS = 63
+"""Sensors the int64 bitmask columns ``action``/``detected`` hold (bit k = sensor k)."""
+LEGACY_BITMASK_COLUMNS = ("action", "detected")
+"""int32 in logs written before the bitmasks were widened to int64 (31 sensors at most); read as int64."""
+
+
+def _legacy_widened(schema: pa.Schema) -> pa.Schema:
+    """``schema`` with a legacy int32 bitmask column read as the int64 it is now."""
+    for name in LEGACY_BITMASK_COLUMNS:
+        i = schema.get_field_index(name)
+        if i >= 0 and schema.field(i).type == pa.int32():
+            schema = schema.set(i, schema.field(i).with_type(pa.int64()))
+    return schema
 TIMING_METADATA_KEY = b"marinabench.timing"
 """Parquet schema-metadata key of a step part file: JSON ``{"wall_s", "tracker_s"}``, the task's wall
 time and the time spent in the tracker (beside ``marinabench.tracker``, the tracker's name)."""
@@ -112,6 +125,9 @@ def _record_columns(rec: StepRecord, sim: Simulation, meta: dict, select_time_s:
     err = np.hypot(est[:, 0] - rec.truth_xy_m[:, 0], est[:, 1] - rec.truth_xy_m[:, 1])
     init = res.initialized
     err = np.where(init, err, np.nan)
+    if sim.n_sensors > MAX_LOGGED_SENSORS:
+        raise ValueError(f"the step log's bitmask columns 'action' and 'detected' hold at most {MAX_LOGGED_SENSORS} "
+                         f"sensors; this layout has {sim.n_sensors}")
     bits = 1 << np.arange(sim.n_sensors, dtype=np.int64)
     return {
         "route_id": np.array([sim.episodes[b].route_id for b in rec.rows], np.int32),
@@ -127,8 +143,8 @@ def _record_columns(rec: StepRecord, sim: Simulation, meta: dict, select_time_s:
         "decision": rec.decision,
         "covered": rec.covered,
         "observable": rec.observable,
-        "action": (rec.action * bits).sum(1).astype(np.int32),
-        "detected": (rec.detected * bits).sum(1).astype(np.int32),
+        "action": (rec.action * bits).sum(1),
+        "detected": (rec.detected * bits).sum(1),
         "n_measurements": res.n_detections_applied.astype(np.int16),
         "n_missed": np.where(res.tracked, rec.n_missed, 0).astype(np.int16),
         "gated": res.n_gated.astype(np.int16),
@@ -684,6 +700,7 @@ def _unreadable(files: Sequence[str | Path]) -> ConfigError | None:
             schema = pq.read_schema(f)
         except (pa.ArrowException, OSError) as err:
             return ConfigError(f, "", f"not a readable parquet file ({str(err).splitlines()[0]})")
+        schema = _legacy_widened(schema)
         if not schema.equals(FILE_SCHEMA):
             return ConfigError(f, "", f"not a step log of this version ({_schema_difference(schema)})")
         name = (schema.metadata or {}).get(TRACKER_METADATA_KEY, b"pf").decode()  # older logs: the PF's

@@ -62,10 +62,10 @@ STEP_SCHEMA = pa.schema(
             metadata={"doc": "M_t: some sensor (any) geometrically covers the truth"},
         ),
         pa.field(
-            "action", pa.int32(), metadata={"doc": "bitmask of active sensors (bit k = sensor k)"}
+            "action", pa.int64(), metadata={"doc": "bitmask of active sensors (bit k = sensor k; up to 63 sensors)"}
         ),
         pa.field(
-            "detected", pa.int32(), metadata={"doc": "bitmask of active sensors that detected"}
+            "detected", pa.int64(), metadata={"doc": "bitmask of active sensors that detected"}
         ),
         pa.field("n_measurements", pa.int16(), metadata={"doc": "detections passed to the filter"}),
         pa.field("n_missed", pa.int16(), metadata={"doc": "missed-detection updates applied"}),

@@ -301,3 +301,38 @@ def test_manifest_records_the_tracker_derived_observation_scales_as_before():
     new = config_record(SimConfig())
     assert list(new["features"].items()) == list(old["features"].items())  # same keys, order, values
     assert new["d_lost_m"] == old["d_lost_m"] == 50.0
+
+
+def test_bitmasks_of_many_sensors_and_legacy_int32_logs(tiny_routes, world, tmp_path):
+    """The action/detected bitmasks hold 40 sensors exactly (they were int32 and wrapped past 31
+    without a word); logs written with int32 bitmasks still read, as int64."""
+    import pyarrow as pa
+
+    from marinabench.bench_scaling import synthetic_layout
+    from marinabench.geo import World
+    from marinabench.rollout import run_episodes
+    from marinabench.routes import RouteSplit
+    from marinabench.selectors import AlwaysOn
+    from marinabench.simulation import Episode, SimConfig
+
+    big = World.load(synthetic_layout(world, 40, 0, tmp_path))
+    split = RouteSplit(tiny_routes, "train")
+    eps = [Episode.from_split(split, 0, 1, big)]
+    steps = run_episodes(big, eps, AlwaysOn(40), batch_size=1, config=SimConfig(),
+                         meta={"layout": "synthetic40", "selector": "always-on", "split": "train", "seed": 1})
+    action = np.asarray(steps["action"])
+    assert action.dtype == np.int64 and (action == (1 << 40) - 1).all()  # every sensor on, every bit kept
+    detected = np.asarray(steps["detected"])
+    assert ((detected & ~action) == 0).all() and (detected >> 32).any()  # sensors past bit 31 detect, and show
+    # an older comparison's part file, bitmasks int32: read as int64, values unchanged
+    out = tmp_path / "old"
+    execute(_plan(out, tiny_routes, "always-on", n_routes=2, chunk=2)[0], workers=1, progress=False)
+    part = next((out / "steps").rglob("part-*.parquet"))
+    table = pq.read_table(part)
+    for name in ("action", "detected"):
+        i = table.schema.get_field_index(name)
+        table = table.set_column(i, name, table[name].cast(pa.int32()))
+    pq.write_table(table.replace_schema_metadata(pq.read_schema(part).metadata), part)
+    assert pq.read_schema(part).field("action").type == pa.int32()
+    df = _table(out)
+    assert df.action.dtype == np.int64 and (df.action == 0b11111).all()
