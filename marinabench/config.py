@@ -9,6 +9,7 @@ file and the field (``layouts/x.yaml: sensors[2].fx_px: expected a number, got '
 from __future__ import annotations
 
 import dataclasses
+import datetime
 import math
 import types
 from dataclasses import dataclass, field
@@ -132,6 +133,8 @@ def _convert(tp: Any, value: Any, source: str, path: str) -> Any:
             raise ConfigError(source, path, "expected a finite number")
         return value
     if tp is str:
+        if isinstance(value, datetime.date):  # YAML reads an unquoted 2026-06-21 as a date
+            return value.isoformat()
         if not isinstance(value, str):
             raise ConfigError(source, path, f"expected a string, got {_describe(value)}")
         return value
@@ -402,6 +405,9 @@ class CameraSpec:
     ``pitch_deg`` the depression of the optical axis below the horizontal (positive = down).
     """
 
+    #: Fields :func:`to_mapping` leaves out while they hold their default (layout records as before).
+    OMIT_IF_DEFAULT = ("night_pd_factor", "night_sigma_factor")
+
     type: Literal["camera"]
     """Sensor kind tag."""
     name: str
@@ -453,10 +459,22 @@ class CameraSpec:
     beyond the hull-length limit, so for realistic layouts it only matters for very low cameras.
     The same margin decides whether a noisy measured pixel is still a usable sea pixel (else: a
     missed detection), and the filter's image-space likelihood uses it."""
+    night_pd_factor: float | None = None
+    """Day/night (``SimConfig.daynight``, issue 20): this camera's p_d multiplier at night, in
+    [0, 1] (e.g. near 1 for a thermal or IR-lit camera); None: the simulation's
+    ``daynight.night_pd_factor``. Unused while day/night is off."""
+    night_sigma_factor: float | None = None
+    """Day/night: this camera's pixel-noise σ multiplier at night, >= 1; None: the simulation's
+    ``daynight.night_sigma_factor``. Unused while day/night is off."""
 
     def validate(self) -> None:
         _check_lonlat(self.lon_deg, self.lat_deg)
         check(self.height_m > 0, "height_m", "camera must be above the sea surface (> 0 m)")
+        if self.night_pd_factor is not None:
+            check(0.0 <= self.night_pd_factor <= 1.0, "night_pd_factor", "must be in [0, 1]")
+        if self.night_sigma_factor is not None:
+            check(self.night_sigma_factor >= 1.0, "night_sigma_factor",
+                  "must be >= 1 (noise does not fall at night)")
         check(self.power_w >= 0, "power_w", f"{self.power_w:g} W: power cannot be negative")
         check(0.0 <= self.yaw_deg <= 360.0, "yaw_deg",
               f"{self.yaw_deg:g} outside [0, 360]: the compass bearing of the optical axis, degrees "

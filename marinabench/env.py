@@ -119,6 +119,18 @@ class MarinaEnv(gym.Env):
 
     Every entry is clipped to [0, 1].
 
+    **Day and night** (``config.daynight``, issue 20; off by default, and then the table above is
+    the whole observation): ``Box(0, 1, (11 + 9N + 2,))`` (58 for N = 5) — the same 11 + 9N entries,
+    then the local solar hour angle h (0 at solar noon) at the coming step:
+
+    | idx | feature | meaning | normalisation |
+    |-----|---------|---------|---------------|
+    | 11 + 9N | solar_hour_sin | sin h: > 0 afternoon (light going), < 0 morning | ½(1 + sin h) |
+    | 12 + 9N | solar_hour_cos | cos h: affine in sin(sun elevation) for a site and date | ½(1 + cos h) |
+
+    and ``expected_pd`` then includes the cameras' illumination factor (p_d × factor at the coming
+    step). Why the hour angle: :data:`marinabench.features.TIME_FEATURES`.
+
     ## Rewards
     ``r_t = M_t · clip(I_t / log₂ N_p, −1, 1)``, with I_t = H(prior) − H(posterior) the realised
     information gain (bits) of the normalised (s_p = 20 m, s_v = 5 m/s) Gaussian entropy, and
@@ -153,10 +165,13 @@ class MarinaEnv(gym.Env):
 
     ## Info
     ``t_s, zone, truth_xy_m, est_xy_m, err_m, observable, detected, pf_initialized, ig_bits,
-    route_id, episode_seed, bootstrap_steps`` — evaluation quantities, never in the observation.
+    route_id, episode_seed, bootstrap_steps`` — evaluation quantities, never in the observation; with
+    day/night on also ``sun_elevation_deg`` and ``illumination`` (day / twilight / night) of the step.
 
     ## Version History
-    * v0: initial version (IG-RLSS reproduction).
+    * v0: initial version (IG-RLSS reproduction). Issue 20 added day and night as an option
+      (``config.daynight``, off by default): with it off, dynamics, rewards and observations are
+      unchanged (tested bit for bit), so the id stays v0.
     """
 
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 4}
@@ -175,7 +190,7 @@ class MarinaEnv(gym.Env):
         N = self.sim.n_sensors
         self.action_space = spaces.Discrete(N)
         self.observation_space = spaces.Box(0.0, 1.0, (self.sim.obs_size,), np.float32)
-        self.feature_names = feature_names(self.sim.sensor_names)
+        self.feature_names = feature_names(self.sim.sensor_names, self.sim.daynight_on)
         self._rows = np.zeros(1, np.int64)
         self._bootstrap_steps = 0
 
@@ -221,6 +236,11 @@ class MarinaEnv(gym.Env):
             "ig_bits": float(np.nan_to_num(res.ig_bits[0])),
             "bootstrap_steps": len(boot),
         }
+        if self.sim.daynight_on:
+            from .daylight import illumination
+
+            elev = float(self.sim.sun_elevation_deg(rec.rows, rec.t_index)[0])
+            info.update(sun_elevation_deg=elev, illumination=str(illumination(elev)))
         return obs, float(rec.reward[0]), bool(self.sim.done[0]), False, info
 
     # ----------------------------------------------------------------- rendering
@@ -387,7 +407,7 @@ def observation_spaces(sim: Simulation, token_n_max: int | None) -> tuple[spaces
         return spaces.Box(0.0, 1.0, (sim.obs_size,), np.float32), spaces.Discrete(sim.n_sensors)
     from .features import token_observation_size
 
-    return (spaces.Box(0.0, 1.0, (token_observation_size(token_n_max),), np.float32),
+    return (spaces.Box(0.0, 1.0, (token_observation_size(token_n_max, sim.daynight_on),), np.float32),
             spaces.Discrete(token_n_max))
 
 

@@ -44,16 +44,38 @@ SENSOR_FEATURES = (
 )
 N_GLOBAL = len(GLOBAL_FEATURES)
 N_PER_SENSOR = len(SENSOR_FEATURES)
+TIME_FEATURES = (
+    "solar_hour_sin",  # ½ (1 + sin h), h = local solar hour angle (0 at solar noon): > ½ afternoon (sun setting)
+    "solar_hour_cos",  # ½ (1 + cos h): 1 at solar noon, 0 at solar midnight
+)
+"""Day/night only (``SimConfig.daynight``, issue 20): appended to the flat observation (after the
+11 + 9N, so every other index keeps its meaning) and to the token observation's global block.
+
+Why the solar hour angle h, and not the clock or the sun's elevation: the sun's elevation e obeys
+``sin e = sin φ sin δ + cos φ cos δ cos h`` (latitude φ, declination δ), so on a given date and site
+``cos h`` is an increasing affine function of ``sin e`` — it carries the elevation, and with it the
+cameras' illumination, exactly — while ``sin h`` tells morning (light coming) from evening (light
+going), which the elevation alone cannot. The pair is periodic (no jump at midnight), and solar time
+(not UTC or a time zone) is what the sun follows at any longitude."""
+N_TIME_FEATURES = len(TIME_FEATURES)
 
 
-def observation_size(n_sensors: int) -> int:
-    """11 + 9 N."""
-    return N_GLOBAL + N_PER_SENSOR * n_sensors
+def observation_size(n_sensors: int, time_features: bool = False) -> int:
+    """11 + 9 N, plus :data:`N_TIME_FEATURES` with day/night on."""
+    return N_GLOBAL + N_PER_SENSOR * n_sensors + (N_TIME_FEATURES if time_features else 0)
 
 
-def feature_names(sensor_names: list[str]) -> list[str]:
+def feature_names(sensor_names: list[str], time_features: bool = False) -> list[str]:
     """Names of every observation entry, in order (``cam_west/expected_pd`` …)."""
-    return list(GLOBAL_FEATURES) + [f"{s}/{f}" for s in sensor_names for f in SENSOR_FEATURES]
+    return (list(GLOBAL_FEATURES) + [f"{s}/{f}" for s in sensor_names for f in SENSOR_FEATURES]
+            + (list(TIME_FEATURES) if time_features else []))
+
+
+def time_features(solar_time_min) -> np.ndarray:
+    """(..., 2) float32 :data:`TIME_FEATURES` for local true solar times (minutes, 720 = solar noon;
+    :func:`marinabench.daylight.solar_time_minutes`)."""
+    h = 2.0 * np.pi * (np.asarray(solar_time_min, float) - 720.0) / 1440.0
+    return (0.5 * (1.0 + np.stack([np.sin(h), np.cos(h)], axis=-1))).astype(np.float32)
 
 
 @dataclass(frozen=True)
@@ -340,9 +362,10 @@ TK_REACH = 6  #: reach (m): camera depth where the hull is min_length_px long; L
 TK_SIZE = 7
 
 
-def token_observation_size(n_max: int) -> int:
-    """G + N_max (F + 1): the packed layout of :mod:`marinabench.set_policy`."""
-    return N_TOKEN_GLOBAL + int(n_max) * (N_TOKEN_FEATURES + 1)
+def token_observation_size(n_max: int, time_features: bool = False) -> int:
+    """G + N_max (F + 1): the packed layout of :mod:`marinabench.set_policy` (G = 8, or 8 + 2 with
+    day/night's :data:`TIME_FEATURES` in the global block)."""
+    return N_TOKEN_GLOBAL + (N_TIME_FEATURES if time_features else 0) + int(n_max) * (N_TOKEN_FEATURES + 1)
 
 
 def token_sensor_table(sensors) -> np.ndarray:

@@ -177,7 +177,7 @@ def replay_episode(source: ComparisonSource, spec, route_id: int, progress=None)
 
     world, config = source.world, source.config
     n = len(world.spec.sensors)
-    selector = spec.build(n, observation_size(n), int(config["eig_draws"]))
+    selector = spec.build(n, observation_size(n, source.sim_config.daynight.enabled), int(config["eig_draws"]))
     episode = Episode.from_split(source.split, int(route_id), int(config["seed"]), world)
     sim = Simulation(world, 1, source.sim_config)
     sim.selector_label = spec.name

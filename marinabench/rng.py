@@ -11,6 +11,7 @@ Every random draw of the simulation is a pure function of ``(key, counter, subst
   sensor     ``(seed, site, split, route_id, "sensor", sensor_name)``
   tracker    ``(seed, site, split, route_id, "tracker")``
   selector   ``(seed, site, split, route_id, "selector")``
+  clock      ``(seed, site, split, route_id, "clock")`` (day/night start times)
   ========== ====================================================================
 
   (see :func:`sensor_key`, :func:`tracker_key` and :func:`selector_key`), so every selector sees
@@ -66,6 +67,7 @@ __all__ = [
     "fill_uniforms",
     "keyed_normals",
     "keyed_uniforms",
+    "clock_key",
     "log_positive",
     "normal_pair_at",
     "selector_key",
@@ -171,6 +173,13 @@ def selector_key(seed: int, site: str, split: str, route_id: int) -> np.uint64:
     """Key of the selector's stream (random choice, EIG-SS draws): ``(seed, site, split, route_id,
     "selector")``."""
     return stream_key(seed, site, split, route_id, "selector")
+
+
+def clock_key(seed: int, site: str, split: str, route_id: int) -> np.uint64:
+    """Key of the episode's clock stream (its start time under day/night, issue 20): ``(seed, site,
+    split, route_id, "clock")`` — independent of the selector, so every selector starts the episode
+    at the same time."""
+    return stream_key(seed, site, split, route_id, "clock")
 
 
 # --- numba core ----------------------------------------------------------------------------------

@@ -47,7 +47,7 @@ from .io import Interrupted, atomic_write_bytes, atomic_write_json, file_sha256,
 from .measurements import MEASUREMENT_FILE_SCHEMA, TRACKER_METADATA_KEY, measurement_columns
 from .procs import ignore_sigint, sigint_ignored, stop_pool
 from .routes import RouteSplit, cached_split, default_workers
-from .schema import STEP_SCHEMA, check_steps
+from .schema import STEP_SCHEMA, STEP_SCHEMA_DAYNIGHT, check_steps
 from .selectors import (
     SelectorSpec,
     sim_version_check,
@@ -75,6 +75,8 @@ TASK_RETRIES = 2
 PARTITION_COLUMNS = ("layout", "selector")
 """Step-log columns stored in the hive folder names, not inside the part files."""
 FILE_SCHEMA = pa.schema([f for f in STEP_SCHEMA if f.name not in PARTITION_COLUMNS])
+FILE_SCHEMA_DAYNIGHT = pa.schema([f for f in STEP_SCHEMA_DAYNIGHT if f.name not in PARTITION_COLUMNS])
+"""A part file's schema with day/night on (:data:`marinabench.schema.DAYNIGHT_FIELDS` added)."""
 TIMING_METADATA_KEY = b"marinabench.timing"
 """Parquet schema-metadata key of a step part file: JSON ``{"wall_s", "tracker_s"}``, the task's wall
 time and the time spent in the tracker (beside ``marinabench.tracker``, the tracker's name)."""
@@ -105,6 +107,15 @@ class RolloutTask:
 
 
 
+def _daynight_columns(rec: StepRecord, sim: Simulation) -> dict:
+    """The day/night columns of a step record (:data:`marinabench.schema.DAYNIGHT_FIELDS`)."""
+    from .daylight import ILLUMINATION_CLASSES, illumination_codes
+
+    elev = sim.sun_elevation_deg(rec.rows, rec.t_index)
+    return {"start_utc_s": sim.start_utc_s[rec.rows].copy(), "sun_elevation_deg": elev,
+            "illumination": np.asarray(ILLUMINATION_CLASSES, object)[illumination_codes(elev)]}
+
+
 def _record_columns(rec: StepRecord, sim: Simulation, meta: dict, select_time_s: float, d_lost_m: float) -> dict:
     res = rec.result
     n = rec.rows.size
@@ -113,6 +124,7 @@ def _record_columns(rec: StepRecord, sim: Simulation, meta: dict, select_time_s:
     init = res.initialized
     err = np.where(init, err, np.nan)
     bits = 1 << np.arange(sim.n_sensors, dtype=np.int64)
+    extra = _daynight_columns(rec, sim) if sim.daynight_on else {}
     return {
         "route_id": np.array([sim.episodes[b].route_id for b in rec.rows], np.int32),
         "t_s": rec.t_index * sim.tc.dt_s,
@@ -139,6 +151,7 @@ def _record_columns(rec: StepRecord, sim: Simulation, meta: dict, select_time_s:
         "ig_bits": res.ig_bits,
         "reward": rec.reward,
         "select_time_s": np.full(n, select_time_s),
+        **extra,
     }
 
 
@@ -190,7 +203,8 @@ def run_episodes(world: World, episodes: list[Episode], selector, batch_size: in
     if timing is not None:
         timing["tracker_s"] = sim.tracker_time_s
     tracker_meta = {TRACKER_METADATA_KEY: sim.tracker.name.encode()}
-    out = _as_table(cols, FILE_SCHEMA, meta, episodes).replace_schema_metadata(tracker_meta)
+    schema = FILE_SCHEMA_DAYNIGHT if sim.daynight_on else FILE_SCHEMA
+    out = _as_table(cols, schema, meta, episodes).replace_schema_metadata(tracker_meta)
     out = out.sort_by([("route_id", "ascending"), ("t_s", "ascending")])
     if not with_measurements:
         return out
@@ -222,8 +236,8 @@ def run_task(task: RolloutTask) -> dict:
         torch.set_num_threads(1)  # one process per core: torch's own threads would oversubscribe
     world = cached_world(task.layout_path)
     split = cached_split(task.routes_dir, task.split)
-    selector = task.selector.build(len(world.spec.sensors), observation_size(len(world.spec.sensors)),
-                                   task.eig_draws)
+    n = len(world.spec.sensors)
+    selector = task.selector.build(n, observation_size(n, task.sim_config.daynight.enabled), task.eig_draws)
     episodes = [Episode.from_split(split, rid, task.seed, world) for rid in task.route_ids]
     meta = {"layout": task.layout_name, "selector": task.selector.name, "split": task.split, "seed": task.seed}
     timing: dict = {}
@@ -497,24 +511,34 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
     if len(set(names)) != len(names):
         raise ConfigError(out_dir, "", f"duplicate layout names {names}")
     sites = {}  # policy name -> where it was trained, and a note / warning per layout (or None)
+    timed = sim_config.daynight.enabled
+
+    def obs_size(n: int) -> int:
+        return observation_size(n, timed)
+
     for s in selectors:  # fail early on bad policies (missing file, wrong observation size) and plug-ins
         if s.kind == "plugin":
             for n in sorted({len(w.spec.sensors) for w in worlds}):
-                s.build(n, observation_size(n), eig_draws)
+                s.build(n, obs_size(n), eig_draws)
         if s.k != 1:  # a k-of-N baseline: k must fit every layout's sensor count
             for w in worlds:
                 try:
-                    s.build(len(w.spec.sensors), observation_size(len(w.spec.sensors)), eig_draws)
+                    s.build(len(w.spec.sensors), obs_size(len(w.spec.sensors)), eig_draws)
                 except ValueError as exc:
                     raise ConfigError(w.source, "sensors", f"selector {s.name!r}: {exc}") from None
         if s.kind == "policy":
             for n in sorted({len(w.spec.sensors) for w in worlds}):
                 try:
-                    s.build(n, observation_size(n), eig_draws)
+                    s.build(n, obs_size(n), eig_draws)
                 except ConfigError:
                     raise
                 except (ValueError, FileNotFoundError) as exc:
-                    raise ConfigError(s.path, "", str(exc)) from None
+                    note = ""
+                    if timed and "observations of size" in str(exc):
+                        note = (f"; with --time-of-day {sim_config.daynight.time_of_day} the observation has "
+                                f"{obs_size(n)} entries (2 time-of-day features after the {observation_size(n)}): "
+                                "a policy trained with day/night off cannot run here")
+                    raise ConfigError(s.path, "", str(exc) + note) from None
             trained = trained_on(s.path)
             trained_version = trained_sim_version(s.path)
             sites[s.name] = {"trained_on": trained,
@@ -618,9 +642,11 @@ def _difference(old, new, prefix: str = "") -> str:
     """The first few leaf paths where two records differ: ``tracker_name: 'pf' -> 'ekf'``."""
     out = []
     from .config import to_mapping
+    from .daylight import DayNight
     from .trackers import EKFConfig
 
-    omitted = {"tracker_name": "pf", "ekf": to_mapping(EKFConfig()), "sensor_noise": {}}  # recorded only if not default
+    omitted = {"tracker_name": "pf", "ekf": to_mapping(EKFConfig()), "sensor_noise": {},  # recorded only if not default
+               "daynight": to_mapping(DayNight())}
     old = {**omitted, **(old or {})} if prefix == "" else old
     new = {**omitted, **(new or {})} if prefix == "" else new
 
@@ -679,13 +705,21 @@ def _unreadable(files: Sequence[str | Path]) -> ConfigError | None:
     """A ConfigError naming the first file that is no parquet or has another schema, or the first
     whose tracker differs from the others' (never mixed silently), else None."""
     trackers: dict[str, str] = {}
+    clocks: dict[bool, str] = {}
     for f in files:
         try:
             schema = pq.read_schema(f)
         except (pa.ArrowException, OSError) as err:
             return ConfigError(f, "", f"not a readable parquet file ({str(err).splitlines()[0]})")
-        if not schema.equals(FILE_SCHEMA):
+        timed = schema.equals(FILE_SCHEMA_DAYNIGHT)
+        if not (timed or schema.equals(FILE_SCHEMA)):
             return ConfigError(f, "", f"not a step log of this version ({_schema_difference(schema)})")
+        if clocks and timed not in clocks:
+            (other, where), = list(clocks.items())[:1]
+            on_off = {True: "with day/night on", False: "with day/night off"}
+            return ConfigError(f, "", f"step log {on_off[timed]}, but {where} is {on_off[other]}; logs of "
+                               "different --time-of-day settings are never read together")
+        clocks.setdefault(timed, str(f))
         name = (schema.metadata or {}).get(TRACKER_METADATA_KEY, b"pf").decode()  # older logs: the PF's
         if trackers and name not in trackers:
             (other, where), = list(trackers.items())[:1]

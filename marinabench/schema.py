@@ -100,6 +100,19 @@ STEP_SCHEMA = pa.schema(
     ]
 )
 
+DAYNIGHT_FIELDS = (
+    pa.field("start_utc_s", pa.float64(), metadata={"doc": "day/night: episode start, POSIX seconds UTC"}),
+    pa.field("sun_elevation_deg", pa.float64(),
+             metadata={"doc": "day/night: geometric solar elevation at the layout's anchor at this step, deg"}),
+    pa.field("illumination", pa.string(), metadata={"doc": "day/night: 'day', 'twilight' (civil) or 'night'"}),
+)
+"""The columns a step log has *only* with day/night on (``SimConfig.daynight``, issue 20), after the
+others. Only then, so the paper configuration's logs stay what they were (same files, same
+checksums) and a log without them reads as day/night off; a comparison never mixes the two
+(:func:`marinabench.rollout.read_steps`)."""
+STEP_SCHEMA_DAYNIGHT = pa.schema([*STEP_SCHEMA, *DAYNIGHT_FIELDS])
+DAYNIGHT_COLUMNS = tuple(f.name for f in DAYNIGHT_FIELDS)
+
 STEP_COLUMNS = tuple(STEP_SCHEMA.names)
 EPISODE_KEYS = ("layout", "selector", "split", "route_id", "seed")
 """Columns that identify an episode; with ``t_s`` they identify a row."""
@@ -112,14 +125,17 @@ class SchemaError(ValueError):
 def check_steps(table: pa.Table, source: str = "<steps>") -> pa.Table:
     """Validate that ``table`` has every column of :data:`STEP_SCHEMA` with a compatible type.
 
-    Returns the table cast to the schema's types and column order (extra columns are dropped);
-    raises :class:`SchemaError` naming ``source`` and the offending column.
+    Returns the table cast to the schema's types and column order (extra columns are dropped, but
+    the day/night columns :data:`DAYNIGHT_COLUMNS` are kept when the table has all of them: the
+    schema is then :data:`STEP_SCHEMA_DAYNIGHT`); raises :class:`SchemaError` naming ``source`` and
+    the offending column.
     """
     missing = [n for n in STEP_COLUMNS if n not in table.column_names]
     if missing:
         raise SchemaError(f"{source}: missing step-log columns {missing}")
+    schema = STEP_SCHEMA_DAYNIGHT if all(c in table.column_names for c in DAYNIGHT_COLUMNS) else STEP_SCHEMA
     cols = []
-    for f in STEP_SCHEMA:
+    for f in schema:
         col = table[f.name]
         if col.type != f.type:  # e.g. hive partition columns come back dictionary-encoded
             try:
@@ -129,4 +145,4 @@ def check_steps(table: pa.Table, source: str = "<steps>") -> pa.Table:
                     f"{source}: column {f.name!r} has type {col.type}, expected {f.type}"
                 ) from None
         cols.append(col)
-    return pa.table(cols, schema=STEP_SCHEMA)
+    return pa.table(cols, schema=schema)

@@ -14,6 +14,12 @@ arithmetic in one numba pass each, from one table of sensor constants:
 * :func:`belief_mass_kernel` — per sensor the particle mass inside its coverage, ``Σ_i w_i
   covers_k(x_i)`` (the observation's ``belief_coverage``; ``expected_pd`` is ``p_detect`` times it).
 
+Day and night (issue 20): :func:`sense_scaled_kernel` and :func:`missed_pd_scaled_kernel` take
+per-row, per-sensor multipliers of p_d and σ_px (``scale`` (M, N, 2); :mod:`marinabench.daylight`);
+:func:`sense_kernel` and :func:`missed_pd_kernel` are the same code with every multiplier 1, and
+``x · 1.0 == x`` exactly in IEEE-754 arithmetic (numba compiles without fast-math, so nothing is
+contracted or reordered): with day/night off the results are bit-identical to the kernels before.
+
 The scalar coverage tests are the sensors' own kernels (:func:`~marinabench.sensors._camera_visible`
 and the LiDAR annulus), so coverage is decided by one piece of code everywhere.
 
@@ -113,15 +119,17 @@ def _covers(row, x, y):  # pragma: no cover - numba
 
 
 @njit(**_JIT)
-def _pixel_sigma(row, range_m, v):  # pragma: no cover - numba
+def _pixel_sigma(row, range_m, v, sigma_scale):  # pragma: no cover - numba
+    """σ_px of Camera.pixel_sigma with the base σ scaled first: (σ0 · s) · (range term) · (horizon term)."""
     rows = max(v - row[ST_HORIZON_ROW], 0.0)
-    return (row[ST_SIGMA_PX] * (1.0 + range_m / row[ST_SIGMA_RANGE_SCALE])
+    return (row[ST_SIGMA_PX] * sigma_scale * (1.0 + range_m / row[ST_SIGMA_RANGE_SCALE])
             * (1.0 + row[ST_HORIZON_GAIN] * math.exp(-rows / row[ST_HORIZON_SCALE])))
 
 
 @njit(**_JIT)
-def _camera_measure(row, x, y, u_det, n0, n1, out_z, out_r, out_pix):  # pragma: no cover - numba
-    """One camera draw (Camera.measure for one row); writes z, R, pixel; returns detected."""
+def _camera_measure(row, x, y, u_det, n0, n1, out_z, out_r, out_pix, pd_scale, sigma_scale):  # pragma: no cover
+    """One camera draw (Camera.measure for one row, p_d × ``pd_scale``, σ_px × ``sigma_scale``);
+    writes z, R, pixel; returns detected."""
     px, py = row[ST_PX], row[ST_PY]
     covered = _camera_visible(x, y, row[ST_CV: ST_CV + CV_SIZE])
     dx = x - px
@@ -135,7 +143,7 @@ def _camera_measure(row, x, y, u_det, n0, n1, out_z, out_r, out_pix):  # pragma:
     cx, cy, fx, fy = row[ST_CX], row[ST_CY], row[ST_FX], row[ST_FY]
     u = cx + fx * (xc / zc)
     v = cy + fy * (yc / zc)
-    sigma = _pixel_sigma(row, math.hypot(dx, dy), v)
+    sigma = _pixel_sigma(row, math.hypot(dx, dy), v, sigma_scale)
     un = u + sigma * n0
     vn = v + sigma * n1
     # back-projection of the measured pixel onto the sea plane
@@ -155,9 +163,9 @@ def _camera_measure(row, x, y, u_det, n0, n1, out_z, out_r, out_pix):  # pragma:
     ddy = zy - py
     usable = ((un >= 0.0) & (un < row[ST_W]) & (vn >= 0.0) & (vn < row[ST_HPX])
               & (g[CV_H2] > (ddx * ddx + ddy * ddy) * g[CV_TAN2_MARGIN]))
-    if not (usable and u_det < row[ST_PD]):
+    if not (usable and u_det < row[ST_PD] * pd_scale):
         return False
-    sigma_m = _pixel_sigma(row, math.hypot(ddx, ddy), vn)
+    sigma_m = _pixel_sigma(row, math.hypot(ddx, ddy), vn, sigma_scale)
     inv = 1.0 / down
     j00 = h * cp * inv / fx
     j10 = -h * sp * inv / fx
@@ -175,12 +183,12 @@ def _camera_measure(row, x, y, u_det, n0, n1, out_z, out_r, out_pix):  # pragma:
 
 
 @njit(**_JIT)
-def _lidar_measure(row, x, y, u_det, n0, n1, out_z, out_r):  # pragma: no cover - numba
-    """One LiDAR draw (Lidar.measure for one row); writes z, R; returns detected."""
+def _lidar_measure(row, x, y, u_det, n0, n1, out_z, out_r, pd_scale):  # pragma: no cover - numba
+    """One LiDAR draw (Lidar.measure for one row, p_d × ``pd_scale``); writes z, R; returns detected."""
     px, py = row[ST_PX], row[ST_PY]
     dx = x - px
     dy = y - py
-    if not (_lidar_test(dx, dy, row[ST_RMIN2], row[ST_RMAX2]) and u_det < row[ST_PD]):
+    if not (_lidar_test(dx, dy, row[ST_RMIN2], row[ST_RMAX2]) and u_det < row[ST_PD] * pd_scale):
         return False
     rm = math.hypot(dx, dy) + row[ST_SIGMA_R] * n0
     bm = math.atan2(dy, dx) + row[ST_SIGMA_B] * n1
@@ -198,8 +206,9 @@ def _lidar_measure(row, x, y, u_det, n0, n1, out_z, out_r):  # pragma: no cover 
 
 
 @njit(**_JIT)
-def sense_kernel(table, truth, action, u, nrm, covers_truth, detected, z, R, pix):  # pragma: no cover
-    """Every sensor's draw at truth (M, 2) with detection uniforms u (M, N) and normals (M, N, 2).
+def sense_scaled_kernel(table, truth, action, u, nrm, scale, covers_truth, detected, z, R, pix):  # pragma: no cover
+    """Every sensor's draw at truth (M, 2) with detection uniforms u (M, N) and normals (M, N, 2),
+    sensor k of row m with p_d × ``scale[m, k, 0]`` and (cameras) σ_px × ``scale[m, k, 1]``.
 
     Fills covers_truth (M, N) for every sensor, and for the active ones (``action`` (M, N)) the
     detection flags ``detected``, ``z`` (M, N, 2), ``R`` (M, N, 2, 2) and camera pixels ``pix``
@@ -216,10 +225,17 @@ def sense_kernel(table, truth, action, u, nrm, covers_truth, detected, z, R, pix
                 continue
             if row[ST_KIND] == KIND_CAMERA:
                 detected[m, k] = _camera_measure(row, x, y, u[m, k], nrm[m, k, 0], nrm[m, k, 1],
-                                                 z[m, k], R[m, k], pix[m, k])
+                                                 z[m, k], R[m, k], pix[m, k], scale[m, k, 0], scale[m, k, 1])
             else:
                 detected[m, k] = _lidar_measure(row, x, y, u[m, k], nrm[m, k, 0], nrm[m, k, 1],
-                                                z[m, k], R[m, k])
+                                                z[m, k], R[m, k], scale[m, k, 0])
+
+
+@njit(**_JIT)
+def sense_kernel(table, truth, action, u, nrm, covers_truth, detected, z, R, pix):  # pragma: no cover
+    """:func:`sense_scaled_kernel` with every multiplier 1 (day/night off: the paper's sensors)."""
+    scale = np.ones((action.shape[0], action.shape[1], 2))
+    sense_scaled_kernel(table, truth, action, u, nrm, scale, covers_truth, detected, z, R, pix)
 
 
 @njit(**_JIT)
@@ -242,11 +258,12 @@ def _positions(particles, e, x, y):  # pragma: no cover - numba
 
 
 @njit(**_JIT)
-def missed_pd_kernel(table, particles, missing, rows_missed, p_d):  # pragma: no cover - numba
-    """p_d[r, i] = 1 − Π_{k: missing[r, k]} (1 − p_d,k(x_ri)) for rows ``rows_missed``.
+def missed_pd_scaled_kernel(table, particles, missing, rows_missed, pd_scale, p_d):  # pragma: no cover - numba
+    """p_d[r, i] = 1 − Π_{k: missing[r, k]} (1 − p_d,k(x_ri) · pd_scale[r, k]) for rows ``rows_missed``.
 
-    ``particles`` (R, P, 4); ``p_d`` (R, P) is written only in those rows. Sensors are applied in
-    index order, as the numpy loop this replaces did (bit-identical).
+    ``particles`` (R, P, 4); ``pd_scale`` (R, N) (day/night; all ones: :func:`missed_pd_kernel`);
+    ``p_d`` (R, P) is written only in those rows. Sensors are applied in index order, as the numpy
+    loop this replaces did (bit-identical).
     """
     P = particles.shape[1]
     N = missing.shape[1]
@@ -261,11 +278,17 @@ def missed_pd_kernel(table, particles, missing, rows_missed, p_d):  # pragma: no
             if not missing[r, k]:
                 continue
             _coverage_row(table[k], x, y, covered)
-            q = 1.0 - table[k, ST_PD]
+            q = 1.0 - table[k, ST_PD] * pd_scale[r, k]
             for i in range(P):
                 p_d[r, i] *= q if covered[i] else 1.0
         for i in range(P):
             p_d[r, i] = 1.0 - p_d[r, i]
+
+
+@njit(**_JIT)
+def missed_pd_kernel(table, particles, missing, rows_missed, p_d):  # pragma: no cover - numba
+    """:func:`missed_pd_scaled_kernel` with every multiplier 1 (day/night off)."""
+    missed_pd_scaled_kernel(table, particles, missing, rows_missed, np.ones(missing.shape), p_d)
 
 
 @njit(**_JIT)
@@ -305,4 +328,5 @@ def belief_mass_kernel(table, particles, log_w, rows, mass):  # pragma: no cover
             mass[j, k] = s
 
 
-__all__ = ["ST_SIZE", "belief_mass_kernel", "missed_pd_kernel", "sense_kernel", "sensing_table"]
+__all__ = ["ST_SIZE", "belief_mass_kernel", "missed_pd_kernel", "missed_pd_scaled_kernel", "sense_kernel",
+           "sense_scaled_kernel", "sensing_table"]

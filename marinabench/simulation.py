@@ -26,6 +26,16 @@ Step order at time index ``t`` (truth sample ``t``, ``t_s = t · dt``):
 The episode ends after the last truth sample. Slots whose filter is not initialised (episode start,
 or after divergence) are stepped by the simulator with all sensors on until three consecutive
 detection steps initialise it; the selector is asked only when a slot is initialised.
+
+Day and night (``SimConfig.daynight``, issue 20; off by default, and then nothing here changes): an
+episode starts at a UTC instant (:class:`~marinabench.daylight.DayNight`: fixed, or uniform from the
+episode's keyed clock stream) and step ``t`` is ``start + t·dt``. At every step the sun's elevation at
+the layout's anchor gives each camera a p_d and a σ_px multiplier (:func:`~marinabench.daylight.
+camera_factors`, per camera night values from the layout, else the settings'); LiDARs keep 1. The
+same multipliers drive the sensor draws, the tracker's missed-detection and camera likelihood
+(:attr:`~marinabench.trackers.base.Measurements.scale`), the observation's expected p_d and the
+sensor models a belief-based selector is given (rows of one illumination at a time), and the
+observation gains the sin/cos of the local solar hour angle (:mod:`marinabench.features`).
 """
 
 from __future__ import annotations
@@ -36,22 +46,25 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import rng, tracker
+from . import daylight, rng, tracker
 from .config import ConfigError, FieldError, to_mapping
+from .daylight import DayNight
 from .features import (
+    N_TOKEN_GLOBAL,
     FeatureConfig,
     FeatureHistory,
     build_observation,
     build_token_observation,
     observation_size,
+    time_features,
     token_sensor_table,
 )
 from .geo import World
 from .protocols import BeliefContext, as_action_mask
 from .routes import RouteSplit
 from .schema import D_LOST_M
-from .sensors import build_sensors
-from .sim_kernels import ST_PD, belief_mass_kernel, sense_kernel, sensing_table
+from .sensors import build_sensors, make_sensor
+from .sim_kernels import ST_PD, belief_mass_kernel, sense_kernel, sense_scaled_kernel, sensing_table
 from .tracker import SLOT_BOOTSTRAP, SLOT_NONE, TrackerConfig
 from .trackers import EKFConfig, Measurements, build_tracker
 
@@ -127,7 +140,7 @@ class SimConfig:
     features' scales and the step records' loss threshold. ``compare --sim-config FILE.yaml``
     reads this (strictly); the comparison's manifest records it."""
 
-    OMIT_IF_DEFAULT = ("tracker_name", "ekf", "sensor_noise")  # records of default settings as before
+    OMIT_IF_DEFAULT = ("tracker_name", "ekf", "sensor_noise", "daynight")  # records of default settings as before
 
     d_lost_m: float = D_LOST_M
     """Position error above which a step counts as lost (m), for the step records."""
@@ -148,6 +161,9 @@ class SimConfig:
     steps (identical results to stepping them one by one; tested)."""
     bootstrap_scan_steps: int = 32
     """Time window the fast bootstrap scans ahead per pass, steps."""
+    daynight: DayNight = field(default_factory=DayNight)
+    """Day and night (issue 20): episode start times and the cameras' illumination; off by default
+    (:class:`~marinabench.daylight.DayNight`)."""
 
     def __hash__(self) -> int:  # the dict field is not hashable; the record is
         import json
@@ -201,6 +217,9 @@ class Episode:
     zone: np.ndarray
     """(T,) zone ids."""
     dt_s: float = 1.0
+    start_utc_s: float | None = None
+    """Day/night: the episode's start (POSIX seconds, UTC); None: drawn by ``SimConfig.daynight``
+    from the episode's clock stream. Unused while day/night is off."""
 
     @property
     def n_steps(self) -> int:
@@ -225,6 +244,19 @@ def information_reward(ig_bits: np.ndarray, observable: np.ndarray, n_particles:
     """r = M_t · clip(I / log2 N_p, −1, 1); NaN IG (filter not tracking) gives 0."""
     ig = np.nan_to_num(np.asarray(ig_bits, float), nan=0.0)
     return np.asarray(observable, float) * np.clip(ig / math.log2(n_particles), -1.0, 1.0)
+
+
+def night_factors(specs, settings: DayNight) -> np.ndarray:
+    """(N, 2) night multipliers of p_d and σ_px per sensor: a camera's own (``CameraSpec.night_*``)
+    or the settings'; (1, 1) for a LiDAR."""
+    out = np.ones((len(specs), 2))
+    for k, spec in enumerate(specs):
+        if spec.type == "camera":
+            pd = spec.night_pd_factor
+            sg = spec.night_sigma_factor
+            out[k, 0] = settings.night_pd_factor if pd is None else pd
+            out[k, 1] = settings.night_sigma_factor if sg is None else sg
+    return out
 
 
 def episode_keys(ep: Episode, site: str, sensor_names: list[str]) -> tuple[np.uint64, np.ndarray, np.uint64]:
@@ -278,7 +310,17 @@ class Simulation:
         self._p_detect = self.sensing_table[:, ST_PD].copy()
         self.token_table = token_sensor_table(self.sensors)  # the token observation's static facts
         self.n_slots = B = int(n_slots)
-        self.obs_size = observation_size(N)
+        self.daynight = self.config.daynight
+        self.daynight_on = self.daynight.enabled
+        """Whether episodes have a clock and the cameras an illumination (``SimConfig.daynight``)."""
+        self._specs = specs
+        self._night = night_factors(specs, self.daynight)
+        self.site_lonlat = (float(world.spec.anchor.lon_deg), float(world.spec.anchor.lat_deg))
+        self.start_utc_s = np.full(B, np.nan)
+        """(B,) day/night: each slot's episode start (POSIX s, UTC); NaN while off."""
+        self._elev = np.zeros((B, 1))
+        self._sensors_by_light: dict[bytes, list] = {}
+        self.obs_size = observation_size(N, self.daynight_on)
         self.ig_norm_bits = math.log2(self.tc.n_particles)
         self.bounds_m = world.grid.bounds
         self.tracker = build_tracker(self.config, self.sensors)
@@ -314,6 +356,10 @@ class Simulation:
             truth[:, : self._truth.shape[1]] = self._truth
             zone[:, : self._zone.shape[1]] = self._zone
             self._truth, self._zone = truth, zone
+            if self.daynight_on:
+                elev = np.zeros((self.n_slots, grow))
+                elev[:, : self._elev.shape[1]] = self._elev
+                self._elev = elev
         for b, ep in zip(slots, episodes):
             self._truth[b, : ep.n_steps] = ep.truth_xy_m
             self._zone[b, : ep.n_steps] = ep.zone
@@ -323,6 +369,8 @@ class Simulation:
             )
             self.n_steps[b] = ep.n_steps
             self.episodes[b] = ep
+            if self.daynight_on:
+                self._load_clock(b, ep)
         self.t[slots] = 0
         self.loaded[slots] = True
         self.done[slots] = False
@@ -331,7 +379,53 @@ class Simulation:
         self.estimate[slots] = np.nan
         self.spread_m[slots] = np.nan
 
+    def _load_clock(self, b: int, ep: Episode) -> None:
+        """Slot ``b``'s start time and the sun's elevation at each of its steps (day/night)."""
+        start = ep.start_utc_s
+        if start is None:
+            key = rng.clock_key(ep.seed, self.world.spec.stream_name, ep.split, ep.route_id)
+            start = float(self.daynight.start_utc_s([key])[0])
+        self.start_utc_s[b] = start
+        lon, lat = self.site_lonlat
+        steps = np.arange(self._elev.shape[1], dtype=float)
+        steps[ep.n_steps:] = ep.n_steps - 1
+        self._elev[b] = daylight.solar_elevation_deg(lon, lat, start + steps * self.tc.dt_s)
+
     # ------------------------------------------------------------------ queries
+    def sun_elevation_deg(self, rows: np.ndarray, t: np.ndarray) -> np.ndarray:
+        """(M,) the sun's geometric elevation at the site for (rows[m], step t[m]) (day/night on)."""
+        return self._elev[rows, t]
+
+    def light(self, rows: np.ndarray, t: np.ndarray) -> np.ndarray | None:
+        """(M, N, 2) multipliers of each sensor's p_d and σ_px at (rows[m], step t[m]); None while
+        day/night is off (every multiplier 1)."""
+        if not self.daynight_on:
+            return None
+        dark = daylight.darkness(self._elev[rows, t])[:, None]
+        scale = 1.0 + dark[:, :, None] * (self._night[None] - 1.0)
+        return np.ascontiguousarray(scale)
+
+    def sensors_at(self, scale_row: np.ndarray) -> list:
+        """The sensor models with p_d and σ_px multiplied by ``scale_row`` (N, 2) (cached; the
+        simulation's own sensors where every multiplier is 1) — what a belief-based selector sees."""
+        if np.all(scale_row == 1.0):
+            return self.sensors
+        key = np.ascontiguousarray(scale_row).tobytes()
+        found = self._sensors_by_light.get(key)
+        if found is None:
+            if len(self._sensors_by_light) > 256:
+                self._sensors_by_light.clear()
+            import dataclasses
+
+            found = []
+            for s, spec, (pd, sg) in zip(self.sensors, self._specs, scale_row):
+                if spec.type == "camera" and (pd != 1.0 or sg != 1.0):
+                    spec = dataclasses.replace(spec, p_detect=spec.p_detect * pd, pixel_sigma_px=spec.pixel_sigma_px * sg)
+                    s = make_sensor(spec, s.position_xy_m, s.vessel)
+                found.append(s)
+            self._sensors_by_light[key] = found
+        return found
+
     @property
     def needs_decision(self) -> np.ndarray:
         """(B,) slots waiting for the selector: loaded, not done, filter initialised."""
@@ -371,9 +465,10 @@ class Simulation:
     ) -> StepRecord:
         """Phase 2 for ``rows``: sensing with ``action`` (R, N) bool, update, reward, features."""
         t = self.t[rows]
-        truth, covers_truth, detected, z, Rm, pix = self.sense(rows, t, action, with_pixels=True)
+        scale = self.light(rows, t)
+        truth, covers_truth, detected, z, Rm, pix = self.sense(rows, t, action, with_pixels=True, scale=scale)
         missing = action & ~detected
-        meas = Measurements(action, detected, z, Rm, pix)
+        meas = Measurements(action, detected, z, Rm, pix, scale)
         start = time.perf_counter()
         res = self.tracker.update(belief, self.tracker_keys[rows], t, meas, h_prior)
         self.tracker_time_s += time.perf_counter() - start
@@ -411,14 +506,22 @@ class Simulation:
         mass = np.empty((rows.size, self.n_sensors))
         points, log_w = self.tracker.points(self.belief)
         belief_mass_kernel(self.sensing_table, points, log_w, np.asarray(rows, np.int64), mass)
+        t_now = np.minimum(self.t[rows], self.n_steps[rows] - 1)
+        p_detect = self._p_detect if not self.daynight_on else self._p_detect * self.light(rows, t_now)[..., 0]
         return (
             self.belief.initialized[rows],
             self.estimate[rows],
             self.spread_m[rows],
-            np.minimum(self.t[rows], self.n_steps[rows] - 1) * self.tc.dt_s,
+            t_now * self.tc.dt_s,
             mass,
-            mass * self._p_detect,
+            mass * p_detect,
         )
+
+    def _time_features(self, rows: np.ndarray) -> np.ndarray:
+        """(R, 2) day/night: sin/cos of the local solar hour angle at the rows' next step."""
+        t_now = np.minimum(self.t[rows], self.n_steps[rows] - 1)
+        utc = self.start_utc_s[rows] + t_now * self.tc.dt_s
+        return time_features(daylight.solar_time_minutes(self.site_lonlat[0], utc))
 
     def observe(self, rows: np.ndarray) -> np.ndarray:
         """Observation (R, 11 + 9N) of ``rows`` from their current belief and history."""
@@ -433,14 +536,17 @@ class Simulation:
             self.tc.max_speed_mps,
             self.tc.diverge_spread_m,
         )
+        if self.daynight_on:  # the time features after the 11 + 9N (every per-sensor index unchanged)
+            obs = np.concatenate([obs, self._time_features(rows)], axis=1)
         self.obs[rows] = obs
         return obs
 
     def observe_tokens(self, rows: np.ndarray, n_max: int) -> np.ndarray:
         """The site-invariant token observation (R, G + N_max (F + 1)) of ``rows`` for a set policy
         (:func:`~marinabench.features.build_token_observation`); the flat one (:meth:`observe`) and
-        its buffer ``obs`` are left as they are."""
-        return build_token_observation(
+        its buffer ``obs`` are left as they are. With day/night on the two time features join the
+        global block (G = 8 + 2: the packed layout's globals are its prefix)."""
+        obs = build_token_observation(
             self.config.features,
             self.history,
             rows,
@@ -452,6 +558,10 @@ class Simulation:
             self.tc.max_speed_mps,
             self.tc.diverge_spread_m,
         )
+        if self.daynight_on:
+            G = N_TOKEN_GLOBAL
+            obs = np.concatenate([obs[:, :G], self._time_features(rows), obs[:, G:]], axis=1)
+        return obs
 
     def observe_for(self, selector, rows: np.ndarray) -> np.ndarray:
         """The observation ``selector`` reads: the token observation for ``token_n_max`` slots when
@@ -474,15 +584,37 @@ class Simulation:
         if observation is None:
             observation = np.zeros((rows.size, 0), np.float32)
         start = time.perf_counter()
-        if getattr(selector, "needs_belief", False):
-            selector.bind(BeliefContext(belief, h_prior, self.selector_keys[rows], self.t[rows], self.sensors,
-                                        self.tc, self.tracker))
-        actions, _ = selector.predict(observation, deterministic=True)
         who = self.selector_label or getattr(selector, "name", type(selector).__name__)
-        action = as_action_mask(actions, self.n_sensors, rows.size, who)
+        if self.daynight_on and getattr(selector, "needs_belief", False):
+            action = self._decide_by_light(rows, selector, belief, h_prior, observation, who)
+        else:
+            if getattr(selector, "needs_belief", False):
+                selector.bind(BeliefContext(belief, h_prior, self.selector_keys[rows], self.t[rows], self.sensors,
+                                            self.tc, self.tracker))
+            actions, _ = selector.predict(observation, deterministic=True)
+            action = as_action_mask(actions, self.n_sensors, rows.size, who)
         select_s = time.perf_counter() - start
         rec = self.update(rows, belief, is_copy, h_prior, action, np.ones(rows.size, bool))
         return rec, select_s
+
+    def _decide_by_light(self, rows, selector, belief, h_prior, observation, who) -> np.ndarray:
+        """A belief-based selector's (R, N) action under day/night: the rows of each illumination
+        (equal multipliers) together, with the sensor models at that illumination (:meth:`sensors_at`).
+        Its keyed stream is per row, so grouping the rows changes no draw."""
+        scale = self.light(rows, self.t[rows])
+        keys = [scale[r].tobytes() for r in range(rows.size)]
+        groups: dict[bytes, list[int]] = {}
+        for r, k in enumerate(keys):
+            groups.setdefault(k, []).append(r)
+        action = np.zeros((rows.size, self.n_sensors), bool)
+        for idx in groups.values():
+            idx = np.asarray(idx, np.int64)
+            sub = belief if idx.size == rows.size else belief.select(idx)
+            selector.bind(BeliefContext(sub, h_prior[idx], self.selector_keys[rows[idx]], self.t[rows[idx]],
+                                        self.sensors_at(scale[idx[0]]), self.tc, self.tracker))
+            actions, _ = selector.predict(observation[idx], deterministic=True)
+            action[idx] = as_action_mask(actions, self.n_sensors, idx.size, who)
+        return action
 
     def run_bootstrap(self) -> list[StepRecord]:
         """Step every bootstrap slot with all sensors on until it initialises or its route ends."""
@@ -503,14 +635,18 @@ class Simulation:
             action = np.ones((rows.size, self.n_sensors), bool)
             records.append(self.step_rows(rows, action, np.zeros(rows.size, bool)))
 
-    def sense(self, rows: np.ndarray, t: np.ndarray, action: np.ndarray, with_pixels: bool = False):
+    def sense(self, rows: np.ndarray, t: np.ndarray, action: np.ndarray, with_pixels: bool = False,
+              scale: np.ndarray | None = None):
         """Sensor draws at (rows[m], t[m]) from the keyed streams, for the active sensors ``action``.
 
         Returns truth (M, 2), covers_truth (M, N), detected (M, N), z (M, N, 2) and R (M, N, 2, 2)
         (identity where there is no detection), and with ``with_pixels`` the measured pixels
         pix (M, N, 2) (camera detections; zeros elsewhere). The draws exist whether or not a sensor is
-        active, so every selector sees the same draw for the same sensor and step.
+        active, so every selector sees the same draw for the same sensor and step. Under day/night
+        the sensors' p_d and σ_px are multiplied by ``scale`` (M, N, 2) (default :meth:`light`).
         """
+        if scale is None:
+            scale = self.light(rows, t)
         M, N = rows.size, self.n_sensors
         truth = self._truth[rows, t]
         keys = self.sensor_keys[rows].reshape(-1)
@@ -523,8 +659,12 @@ class Simulation:
         pix = np.zeros((M, N, 2))
         detected = np.zeros((M, N), bool)
         covers_truth = np.zeros((M, N), bool)
-        sense_kernel(self.sensing_table, np.ascontiguousarray(truth), np.ascontiguousarray(action, bool),
-                     u, nrm, covers_truth, detected, z, Rm, pix)
+        if scale is None:  # day/night off: the paper's sensors
+            sense_kernel(self.sensing_table, np.ascontiguousarray(truth), np.ascontiguousarray(action, bool),
+                         u, nrm, covers_truth, detected, z, Rm, pix)
+        else:
+            sense_scaled_kernel(self.sensing_table, np.ascontiguousarray(truth), np.ascontiguousarray(action, bool),
+                                u, nrm, scale, covers_truth, detected, z, Rm, pix)
         if with_pixels:
             return truth, covers_truth, detected, z, Rm, pix
         return truth, covers_truth, detected, z, Rm

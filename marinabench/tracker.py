@@ -1190,8 +1190,8 @@ def _update_one(
     if not have_moments:
         _moments_one(e, particles, log_w, w, mean, cov)
     n_applied, n_gated = _detection_slots_one(
-        e, particles, log_w, w, consecutive_gated, z, R, has_z, pix, cam, mean, cov, up[UP_GATE_D2],
-        slot_status,
+        e, particles, log_w, w, consecutive_gated, z, R, has_z, pix, cam[e % cam.shape[0]], mean,
+        cov, up[UP_GATE_D2], slot_status,
     )
     _posterior_one(
         e, particles, log_w, w, initialized, boot_count, consecutive_gated, gated_steps, keys, t,
@@ -1463,10 +1463,11 @@ def update_step(
 
     pix : (E, S, 2) measured pixels (u_m, v_m) of the camera slots (anything elsewhere).
     sensor_params : (S, 22) per-slot sensor table (:func:`marinabench.sensors.likelihood_table`;
-        slot s = sensor s). Under ``config.camera_likelihood == "image"`` a valid slot whose row
-        has the camera flag set is applied in image space (:func:`detection_update`); every other
-        slot, and every slot under ``"first_order"`` or without a table, uses the Cartesian
-        ``N(z; x_i, R)``.
+        slot s = sensor s), or (E, S, 22) one table per row (day/night: each row's cameras with
+        their σ_px at that row's illumination). Under ``config.camera_likelihood == "image"`` a
+        valid slot whose row has the camera flag set is applied in image space
+        (:func:`detection_update`); every other slot, and every slot under ``"first_order"`` or
+        without a table, uses the Cartesian ``N(z; x_i, R)``.
 
     Un-initialised rows feed the bootstrap with the information-weighted fusion of their valid
     slots' Cartesian (z, R) (the simulator runs all sensors during the bootstrap).
@@ -1512,13 +1513,17 @@ def update_step(
 
 
 def _image_inputs(pix, sensor_params, has_z, config: TrackerConfig):
-    """pix (E, S, 2) and the table (S, 22) for the kernels; camera flags cleared unless "image"."""
+    """pix (E, S, 2) and the table (1 or E, S, 22) for the kernels (a per-slot table (S, 22) is
+    shared by every row); camera flags cleared unless "image"."""
     E, S = has_z.shape
     if sensor_params is None or config.camera_likelihood != "image":
-        return np.zeros((E, S, _POS_DIM)), np.zeros((S, IMAGE_PARAMS_SIZE))
+        return np.zeros((E, S, _POS_DIM)), np.zeros((1, S, IMAGE_PARAMS_SIZE))
     cam = np.ascontiguousarray(sensor_params, dtype=np.float64)
-    if cam.shape != (S, IMAGE_PARAMS_SIZE):
-        raise ValueError(f"sensor_params must have shape ({S}, {IMAGE_PARAMS_SIZE}), got {cam.shape}")
+    if cam.shape == (S, IMAGE_PARAMS_SIZE):
+        cam = cam[None]
+    if cam.shape not in ((1, S, IMAGE_PARAMS_SIZE), (E, S, IMAGE_PARAMS_SIZE)):
+        raise ValueError(f"sensor_params must have shape ({S}, {IMAGE_PARAMS_SIZE}) or ({E}, {S}, "
+                         f"{IMAGE_PARAMS_SIZE}), got {cam.shape}")
     if pix is None:
         raise ValueError("pix is required with sensor_params under camera_likelihood='image'")
     pix = np.ascontiguousarray(pix, dtype=np.float64)
@@ -1526,7 +1531,7 @@ def _image_inputs(pix, sensor_params, has_z, config: TrackerConfig):
         pix = pix[:, None]
     if pix.shape != (E, S, _POS_DIM):
         raise ValueError(f"pix must have shape ({E}, {S}, 2), got {pix.shape}")
-    use = has_z & (cam[None, :, IMG_FLAG] > 0.0)
+    use = has_z & (cam[:, :, IMG_FLAG] > 0.0)
     if not np.isfinite(pix[use]).all():
         raise ValueError("pix must be finite in the camera slots that hold a detection")
     return pix, cam

@@ -23,6 +23,7 @@ import numpy as np
 import yaml
 
 from .config import ConfigError, FieldError, check, from_mapping, load_settings, to_mapping
+from .daylight import DayNight
 from .simulation import SIM_VERSION, recorded_sim_version
 
 CONFIGS_DIR = Path(__file__).resolve().parent.parent / "configs"
@@ -111,7 +112,7 @@ be resumed with other values (another machine)."""
 class TrainConfig:
     """PPO hyperparameters and the run's budget (RL-Zoo style YAML; defaults = the paper's table)."""
 
-    OMIT_IF_DEFAULT = ("architecture", "set_policy", "sites")  # records of paper runs as before (resume)
+    OMIT_IF_DEFAULT = ("architecture", "set_policy", "sites", "daynight")  # records of paper runs as before (resume)
 
     total_timesteps: int = 20_000_000
     """Environment steps (decisions) in all."""
@@ -186,6 +187,10 @@ class TrainConfig:
     """The set policy's network (``architecture: set``)."""
     sites: SitesConfig = field(default_factory=lambda: SitesConfig())
     """Training on many sites (``train --layouts DIR``): slot groups, site switching, routes per site."""
+    daynight: DayNight = field(default_factory=DayNight)
+    """Day and night in training and validation (issue 20; :class:`~marinabench.daylight.DayNight`,
+    e.g. ``daynight: {time_of_day: uniform}``): the observation then has the two time-of-day
+    features and the policy runs only in comparisons with day/night on. Off by default."""
 
     def validate(self) -> None:
         for name in ("total_timesteps", "n_envs", "env_workers", "n_steps", "batch_size", "n_epochs",
@@ -359,6 +364,7 @@ class Evaluator:
         ids = split.route_ids[: cfg.eval_routes]
         self.world = world
         self.episodes = [Episode.from_split(split, int(r), cfg.eval_seed, world) for r in ids]
+        self.sim_config = sim_config_of(cfg)
 
     def __call__(self, model, obs_rms, clip_obs: float) -> dict:
         from .metrics import observable_rmse_m
@@ -366,7 +372,7 @@ class Evaluator:
         from .selectors import policy_selector
 
         sel = policy_selector(model, obs_rms, clip_obs)
-        table = run_episodes(self.world, self.episodes, sel, batch_size=len(self.episodes),
+        table = run_episodes(self.world, self.episodes, sel, batch_size=len(self.episodes), config=self.sim_config,
                              meta={"layout": self.world.spec.name, "selector": "policy", "split": "val"})
         df = table.to_pandas()
         return {"rmse_m": float(observable_rmse_m(df)), "lost_pct": float(100 * df["lost"].mean()),
@@ -436,6 +442,10 @@ def make_ppo(cfg: TrainConfig, env, seed: int, tensorboard_log: str | None = Non
         from .set_policy import SensorSetPolicy
 
         policy, policy_kwargs = SensorSetPolicy, cfg.set_policy.policy_kwargs(act)
+        if cfg.daynight.enabled:  # the time features join the token observation's global block
+            from .features import N_TIME_FEATURES
+
+            policy_kwargs["n_global"] += N_TIME_FEATURES
     else:
         policy = "MlpPolicy"
         policy_kwargs = {"net_arch": {"pi": list(cfg.net_arch.pi), "vf": list(cfg.net_arch.vf)}, "activation_fn": act}
@@ -448,11 +458,21 @@ def make_ppo(cfg: TrainConfig, env, seed: int, tensorboard_log: str | None = Non
     )
 
 
+def sim_config_of(cfg: TrainConfig):
+    """The :class:`~marinabench.simulation.SimConfig` training and validation run under: the
+    defaults, with the training config's day/night."""
+    from .simulation import SimConfig
+
+    return SimConfig(daynight=cfg.daynight)
+
+
 def make_training_env(cfg: TrainConfig, layout: str, routes: str, config=None):
     """The training vec env of ``cfg.n_envs`` train-split episodes: in this process, or split over
-    ``cfg.env_workers`` worker processes (same trajectories). ``config``: a :class:`SimConfig`."""
+    ``cfg.env_workers`` worker processes (same trajectories). ``config``: a :class:`SimConfig`
+    (default :func:`sim_config_of`)."""
     from .env import MarinaVecEnv, MarinaWorkerVecEnv
 
+    config = sim_config_of(cfg) if config is None else config
     kwargs = {"layout": layout, "routes": routes, "split": "train", "config": config}
     if cfg.architecture == "set":
         kwargs.update(observation="tokens", n_max=cfg.set_policy.n_max)
@@ -628,6 +648,9 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     else:
         from .multisite import MultiSiteVecEnv
 
+        if cfg.daynight.enabled:
+            raise ConfigError("--config", "daynight", "day/night is not built for training on many sites "
+                              "(--layouts) yet; train on one --layout")
         plan = plan_sites(layouts, routes, cfg, quiet)
         full_config = {"layouts": str(layouts), "routes": str(routes), "seed": int(seed), "sim_version": SIM_VERSION,
                        "train": to_mapping(cfg)}

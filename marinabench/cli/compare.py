@@ -43,8 +43,16 @@ from .common import (
               help="Tracker: pf (particle filter), ekf (extended Kalman filter), an installed plug-in's name "
                    "(entry points 'marinabench.trackers') or module:attr [default: the --sim-config file's, else pf].")
 @click.option("--sim-config", "sim_config_path", type=click.Path(dir_okay=False), default=None,
-              help="YAML file of simulation settings (tracker_name, tracker, ekf, sensor_noise, d_lost_m, features); "
-                   "strict, recorded in the manifest.")
+              help="YAML file of simulation settings (tracker_name, tracker, ekf, sensor_noise, d_lost_m, features, "
+                   "daynight); strict, recorded in the manifest.")
+@click.option("--time-of-day", "time_of_day", default=None, metavar="off|fixed:HH:MM|uniform",
+              help="Day and night: off (the paper's cameras), fixed:HH:MM (every episode starts at HH:MM UTC) or "
+                   "uniform (start uniform over 24 h UTC, per episode from its keyed stream: the same for every "
+                   "selector); cameras lose p_d and gain pixel noise with the sun's elevation at the site "
+                   "[default: the --sim-config file's daynight.time_of_day, else off].")
+@click.option("--date", "date_text", default=None, metavar="YYYY-MM-DD",
+              help="UTC date of the episodes' start with --time-of-day [default: the --sim-config file's, else "
+                   "2026-03-20, the March equinox].")
 @click.option("--log-measurements", is_flag=True,
               help="Also write OUT/measurements/layout=L/selector=S/part-*.parquet: per step and sensor the "
                    "detection, z, R, pixel and what the tracker did with it (see `marinabench export`).")
@@ -55,7 +63,7 @@ from .common import (
 @on_interrupt("interrupted: finished chunks are kept in {out_dir}; rerun the same command to resume")
 @translate_errors
 def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws, chunk_size, workers, scheduler,
-            tracker_name, sim_config_path, log_measurements, out_dir, overwrite, quiet):
+            tracker_name, sim_config_path, time_of_day, date_text, log_measurements, out_dir, overwrite, quiet):
     """Run selectors on the same episodes (matched seeds) and log every step to parquet.
 
     Writes OUT/steps/layout=L/selector=S/part-*.parquet (each with a _part-*.json record: rows,
@@ -70,6 +78,7 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
       marinabench compare --layout nominal --layout layouts/perturbed/nominal-p01.yaml ... (zero-shot)
       marinabench compare ... --selectors always-on,mine=examples/nearest_selector.py:NearestSensor \\
           --tracker ekf --sim-config settings.yaml --log-measurements --out results/compare/mine
+      marinabench compare ... --time-of-day uniform --date 2026-06-21 --out results/compare/daynight
     """
     from ..io import Interrupted, folder_lock
     from ..plugins import normalise_target
@@ -86,6 +95,7 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
         if not tracker_name.strip():
             raise InputError("--tracker: empty name")
         sim_config = dataclasses.replace(sim_config, tracker_name=normalise_target(tracker_name.strip()))
+    sim_config = _with_time_of_day(sim_config, time_of_day, date_text)
     start = time.perf_counter()
     with folder_lock(out_dir):
         tasks, manifest = plan_comparison(Path(out_dir), list(layout), routes_dir, split, n_routes, specs, seed,
@@ -112,3 +122,25 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
     rows = sum(d["rows"] for d in done)
     click.echo(f"wrote {len(done)} chunk(s), {rows} step rows, to {out_dir}/steps in "
                f"{time.perf_counter() - start:.1f} s")
+
+
+def _with_time_of_day(sim_config, time_of_day: str | None, date_text: str | None):
+    """``sim_config`` with ``--time-of-day`` / ``--date`` applied (checked: one line naming the option)."""
+    from ..daylight import parse_date, parse_time_of_day
+
+    day = sim_config.daynight
+    if time_of_day is not None:
+        try:
+            parse_time_of_day(time_of_day)
+        except ValueError as exc:
+            raise InputError(f"--time-of-day: {exc}") from None
+        day = dataclasses.replace(day, time_of_day=time_of_day.strip())
+    if date_text is not None:
+        try:
+            parse_date(date_text)
+        except ValueError as exc:
+            raise InputError(f"--date: {exc}") from None
+        if not day.enabled:
+            raise InputError(f"--date {date_text}: needs --time-of-day fixed:HH:MM or uniform (day/night is off)")
+        day = dataclasses.replace(day, date=date_text.strip())
+    return dataclasses.replace(sim_config, daynight=day)

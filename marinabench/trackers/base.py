@@ -62,6 +62,10 @@ class Measurements:
     """(R, N, 2, 2) their covariances (m²); identity where not detected."""
     pix: np.ndarray
     """(R, N, 2) measured pixels (u, v) of camera detections; zeros elsewhere."""
+    scale: np.ndarray | None = None
+    """(R, N, 2) per-row multipliers of each sensor's p_d (``[..., 0]``) and camera σ_px
+    (``[..., 1]``) under day/night (:mod:`marinabench.daylight`); None: all 1. A tracker models its
+    missed detections and camera likelihood with them (it knows the illumination as it knows p_d)."""
 
     @property
     def missing(self) -> np.ndarray:

@@ -49,7 +49,7 @@ from numba import njit
 
 from ..config import check
 from ..sensors import IMAGE_PARAMS_SIZE, IMG_FLAG, likelihood_table
-from ..sim_kernels import missed_pd_kernel, sensing_table
+from ..sim_kernels import missed_pd_scaled_kernel, sensing_table
 from ..tracker import (
     OUT_F_H_POST,
     OUT_F_SIZE,
@@ -342,8 +342,9 @@ def _update_rows(mean, cov, initialized, boot_z, boot_R, boot_t, boot_count, con
         for s in range(has_z.shape[1]):
             if not has_z[e, s]:
                 continue
-            use_image = image and cam[s, IMG_FLAG] > 0.0
-            gated = _slot_update(mean[e], cov[e], z[e, s], R[e, s], pix[e, s], cam[s], use_image, gate_d2,
+            ce = e % cam.shape[0]  # one table for all rows, or one per row (day/night)
+            use_image = image and cam[ce, s, IMG_FLAG] > 0.0
+            gated = _slot_update(mean[e], cov[e], z[e, s], R[e, s], pix[e, s], cam[ce, s], use_image, gate_d2,
                                  iterations)
             if gated:
                 n_gated += 1
@@ -413,10 +414,11 @@ def _points_rows(mean, cov, unit, out):
 
 
 @njit(**_JIT)
-def _miss_rows(mean, cov, rows, unit, table, missing, floor, p_d_in, out_mean, out_cov):
+def _miss_rows(mean, cov, rows, unit, table, missing, pd_scale, floor, p_d_in, out_mean, out_cov):
     """Moment-matched missed-detection update of rows ``rows`` (module docstring): the points
     reweighted by max(1 - p_d, floor); p_d from the sensors ``missing[r]`` (the simulator's
-    kernel), or given in ``p_d_in`` (R, P) when it has rows. Results in out_mean/out_cov (R, ...)."""
+    kernel, p_d × ``pd_scale[r]``: day/night), or given in ``p_d_in`` (R, P) when it has rows.
+    Results in out_mean/out_cov (R, ...)."""
     P = unit.shape[0]
     L = np.empty((4, 4))
     pts = np.empty((1, P, 4))
@@ -429,7 +431,7 @@ def _miss_rows(mean, cov, rows, unit, table, missing, floor, p_d_in, out_mean, o
             for p in range(P):
                 pd[0, p] = p_d_in[j, p]
         else:
-            missed_pd_kernel(table, pts, missing[j:j + 1], zero, pd)
+            missed_pd_scaled_kernel(table, pts, missing[j:j + 1], zero, pd_scale[j:j + 1], pd)
         wsum = 0.0
         for p in range(P):
             wp = max(1.0 - pd[0, p], floor)
@@ -506,14 +508,15 @@ class GaussianTracker:
         _update_rows(belief.mean, belief.cov, belief.initialized, belief.boot_z, belief.boot_R, belief.boot_t,
                      belief.boot_count, belief.consecutive_gated, belief.gated_steps, t,
                      np.ascontiguousarray(meas.z, float), np.ascontiguousarray(meas.R, float), has_z,
-                     np.ascontiguousarray(meas.pix, float), self.sensor_table, self._image(), c.gate_d2,
+                     np.ascontiguousarray(meas.pix, float), self._table(meas), self._image(), c.gate_d2,
                      self.ekf.iterations, c.diverge_consecutive_gated, c.bootstrap_detections, c.dt_s,
                      c.init_position_scale, c.init_velocity_sigma_mps, c.max_speed_mps, out_i, stuck, slot_status)
         missing = meas.missing
         missed = missing.any(axis=1) & tracked
         if missed.any() and self.ekf.missed_detections == "moment_match":
             rows = np.flatnonzero(missed)
-            belief.mean[rows], belief.cov[rows] = self._moment_match(belief, rows, missing[rows])
+            scale = None if meas.scale is None else meas.scale[rows, :, 0]
+            belief.mean[rows], belief.cov[rows] = self._moment_match(belief, rows, missing[rows], pd_scale=scale)
             out_i[rows, OUT_I_MISSED] = 1
         rows = np.flatnonzero(tracked)
         if rows.size:
@@ -543,17 +546,27 @@ class GaussianTracker:
         _points_rows(np.ascontiguousarray(mean, float), np.ascontiguousarray(cov, float), self.unit, out)
         return out
 
-    def _moment_match(self, belief: GaussianBelief, rows: np.ndarray, missing=None, p_d=None):
+    def _moment_match(self, belief: GaussianBelief, rows: np.ndarray, missing=None, p_d=None, pd_scale=None):
         """Mean (M, 4) and covariance (M, 4, 4) of rows ``rows`` after a miss of the sensors
-        ``missing`` (M, N), or with the detection probabilities ``p_d`` (M, P) at the points."""
+        ``missing`` (M, N) (their p_d × ``pd_scale`` (M, N), day/night; default 1), or with the
+        detection probabilities ``p_d`` (M, P) at the points."""
         M = rows.size
         mean, cov = np.empty((M, 4)), np.empty((M, 4, 4))
         p_d_in = np.zeros((0, self.unit.shape[0])) if p_d is None else np.ascontiguousarray(p_d, float)
         missing = np.zeros((M, self.n_sensors), bool) if missing is None else np.ascontiguousarray(missing, bool)
+        scale = np.ones(missing.shape) if pd_scale is None else np.ascontiguousarray(pd_scale, float)
         table = self.sensing_table if self.sensors is not None else np.zeros((0, 1))
-        _miss_rows(belief.mean, belief.cov, np.asarray(rows, np.int64), self.unit, table, missing,
+        _miss_rows(belief.mean, belief.cov, np.asarray(rows, np.int64), self.unit, table, missing, scale,
                    self.config.missed_weight_floor, p_d_in, mean, cov)
         return mean, cov
+
+    def _table(self, meas: Measurements) -> np.ndarray:
+        """The likelihood table(s) of this step: (1, N, 22) shared, or (R, N, 22) under day/night."""
+        if meas.scale is None:
+            return self.sensor_table[None]
+        from .particle import scaled_likelihood_table
+
+        return scaled_likelihood_table(self.sensor_table, meas.scale)
 
     def points(self, belief: GaussianBelief) -> tuple[np.ndarray, np.ndarray]:
         n = self.unit.shape[0]

@@ -9,10 +9,18 @@ from __future__ import annotations
 import numpy as np
 
 from .. import tracker
-from ..sensors import likelihood_table
-from ..sim_kernels import missed_pd_kernel, sensing_table
+from ..sensors import IMG_SIGMA_PX, likelihood_table
+from ..sim_kernels import missed_pd_kernel, missed_pd_scaled_kernel, sensing_table
 from ..tracker import ParticleBelief, StepResult, TrackerConfig
 from .base import Measurements
+
+
+def scaled_likelihood_table(table: np.ndarray, scale: np.ndarray) -> np.ndarray:
+    """One likelihood table per row (R, N, 22) from the per-sensor ``table`` (N, 22): each
+    camera's base σ_px times that row's ``scale[..., 1]`` (day/night; a LiDAR row has no σ_px)."""
+    out = np.repeat(table[None], scale.shape[0], axis=0)
+    out[:, :, IMG_SIGMA_PX] *= scale[..., 1]
+    return out
 
 
 class ParticleTracker:
@@ -41,10 +49,15 @@ class ParticleTracker:
         p_d = None
         if missed.any():
             p_d = np.zeros((missing.shape[0], belief.n_particles))
-            missed_pd_kernel(self.sensing_table, belief.particles, missing,
-                             np.flatnonzero(missing.any(axis=1)), p_d)
+            rows = np.flatnonzero(missing.any(axis=1))
+            if meas.scale is None:
+                missed_pd_kernel(self.sensing_table, belief.particles, missing, rows, p_d)
+            else:
+                missed_pd_scaled_kernel(self.sensing_table, belief.particles, missing, rows,
+                                        np.ascontiguousarray(meas.scale[..., 0]), p_d)
+        table = self.sensor_table if meas.scale is None else scaled_likelihood_table(self.sensor_table, meas.scale)
         return tracker.update_step(belief, keys, t, meas.z, meas.R, meas.detected, self.config, h_prior,
-                                   p_d=p_d, missed=missed, pix=meas.pix, sensor_params=self.sensor_table)
+                                   p_d=p_d, missed=missed, pix=meas.pix, sensor_params=table)
 
     def points(self, belief: ParticleBelief) -> tuple[np.ndarray, np.ndarray]:
         return belief.particles, belief.log_w
