@@ -550,3 +550,50 @@ def plot_energy_front(points: pd.DataFrame, out_path, zones, zone_names=None) ->
         fig.legend(handles, labels, loc="outside lower center", ncol=min(len(labels), 4 if len(zones) > 2 else 3),
                    frameon=False)
     return save_figure(fig, out_path)
+
+
+def plot_daynight(summary, out_path, selectors, zones) -> Path:
+    """Day, twilight and night side by side: non-lost RMSE (top) and lost track (bottom) per zone
+    (columns), the mean over episodes [95 % CI] per illumination and selector (dodged markers).
+
+    ``summary``: rows ``selector, illumination, zone, metric ('rmse_m' | 'lost_pct'), mean,
+    ci_low, ci_high`` of one layout.
+    """
+    plt = _pyplot()
+    import matplotlib as mpl
+
+    from .daylight import ILLUMINATION_CLASSES
+
+    styles = selector_styles(selectors)
+    offsets = _dodge(len(selectors), 0.6 if len(selectors) > 2 else 0.3)
+    light = [c for c in ILLUMINATION_CLASSES if c in set(summary["illumination"])]
+    with mpl.rc_context(_report_rc()):
+        fig, axes = plt.subplots(2, len(zones), figsize=(3.4 * len(zones), 6.0), squeeze=False)
+        for row, (metric, ylabel) in enumerate((("rmse_m", "non-lost RMSE (m)"), ("lost_pct", "lost track (%)"))):
+            for col, zone in enumerate(zones):
+                ax = axes[row][col]
+                rows = summary[(summary["metric"] == metric) & (summary["zone"] == zone)]
+                for j, sel in enumerate(selectors):
+                    r = rows[rows["selector"] == sel].set_index("illumination").reindex(light)
+                    mean = r["mean"].to_numpy(dtype=float)
+                    lo, hi = r["ci_low"].to_numpy(dtype=float), r["ci_high"].to_numpy(dtype=float)
+                    err = np.vstack([np.where(np.isfinite(lo), mean - lo, 0.0), np.where(np.isfinite(hi), hi - mean, 0.0)])
+                    colour, marker = styles[sel]
+                    ax.errorbar(np.arange(len(light)) + offsets[j], mean, yerr=err, fmt=marker, color=colour, ms=6,
+                                capsize=2.5, elinewidth=1.1, mec="k", mew=0.4, label=selector_label(sel), zorder=3)
+                top = max(ax.get_ylim()[1], 1e-9)
+                if metric == "lost_pct":
+                    top = min(top, 105.0)
+                ax.set_ylim(-0.03 * top, top)
+                ax.set_xticks(np.arange(len(light)), light)
+                ax.set_xlim(-0.6, len(light) - 0.4)
+                ax.grid(axis="y", lw=0.5, alpha=0.4)
+                if row == 0:
+                    ax.set_title(f"Zone {zone}", fontsize=REPORT_FONT_PT)
+                if col == 0:
+                    ax.set_ylabel(ylabel)
+        handles, labels = axes[0][0].get_legend_handles_labels()
+        fig.legend(handles, labels, loc="upper center", ncol=min(len(selectors), 5), frameon=False,
+                   bbox_to_anchor=(0.5, 1.0), handletextpad=0.3, columnspacing=1.2)
+        fig.tight_layout(rect=(0, 0, 1, 0.93), h_pad=0.8, w_pad=1.0)
+    return save_figure(fig, out_path)

@@ -52,6 +52,7 @@ __all__ = [
     "coverage_analysis",
     "episode_energy",
     "episode_zone_metrics",
+    "illumination_zone_metrics",
     "lost_mask",
     "observable_rmse_m",
     "pf_event_ratios",
@@ -431,6 +432,39 @@ def episode_energy(steps: pd.DataFrame, power_w: Sequence[float], dt_s: float = 
     with np.errstate(divide="ignore", invalid="ignore"):
         out["bits_per_joule"] = np.where(out["energy_j"] > 0, out["info_bits"] / out["energy_j"], np.nan)
     return out
+
+
+ILLUMINATION_ZONE_COLUMNS: tuple[str, ...] = (*EPISODE_KEYS, "illumination", "zone", "n_steps", "n_lost", "rmse_m",
+                                              "lost_pct")
+"""Columns of :func:`illumination_zone_metrics`, in order."""
+
+
+def illumination_zone_metrics(steps: pd.DataFrame, d_lost_m: float = D_LOST_M) -> pd.DataFrame:
+    """Per episode × illumination × zone: non-lost RMSE and lost-track percentage over only the
+    steps of that illumination (day/night logs, issue 20).
+
+    ``steps`` needs the ``illumination`` column (:data:`marinabench.schema.DAYNIGHT_FIELDS`)
+    beside those of :func:`episode_zone_metrics`. ``rmse_m`` and ``lost_pct`` are step sums, so
+    they keep their meaning on any subset of an episode's steps; the duration and interruption
+    metrics do not (a run is cut where the light changes) and are left out. One row per (episode,
+    illumination, zone ≥ 1) with steps; columns :data:`ILLUMINATION_ZONE_COLUMNS`, rows in
+    :data:`~marinabench.daylight.ILLUMINATION_CLASSES` order within the keys' order.
+    """
+    from marinabench.daylight import ILLUMINATION_CLASSES
+
+    _require(steps, ["illumination"])
+    light = steps["illumination"].astype(str).to_numpy()
+    parts = []
+    for c in ILLUMINATION_CLASSES:
+        sub = steps[light == c]
+        if sub.empty:
+            continue
+        ep = episode_zone_metrics(sub, d_lost_m)
+        ep.insert(len(EPISODE_KEYS), "illumination", c)
+        parts.append(ep)
+    if not parts:
+        return pd.DataFrame(columns=list(ILLUMINATION_ZONE_COLUMNS))
+    return pd.concat(parts, ignore_index=True)[list(ILLUMINATION_ZONE_COLUMNS)]
 
 
 def observable_rmse_m(

@@ -36,6 +36,11 @@ Decisions
   Headline lost track counts them (SPEC §9).
 * **d_lost** for the fully-lost sensitivity analysis: the comparison manifest's
   ``sim_config.d_lost_m``, else :data:`marinabench.metrics.D_LOST_M` (said in the report).
+* **Day and night** (comparisons run with ``--time-of-day``, whose step logs have the
+  ``illumination`` column): per selector × illumination × zone, non-lost RMSE and lost track over
+  each episode's steps of that illumination (:func:`marinabench.metrics.illumination_zone_metrics`;
+  the unit stays the episode, an episode counting in every class it has steps in), and sensor usage
+  by illumination (``daynight.png``, ``daynight_*.csv``). Absent for logs without the column.
 * **Intervals shown** (:func:`marinabench.stats.add_bounded_intervals`): Student-t, or a percentile
   bootstrap (seed :data:`REPORT_SEED`) where n < 30 or t leaves the metric's range; the CSVs keep
   both. Wall time: pooled median / p95 / mean with an episode bootstrap (:func:`wall_time_table`).
@@ -768,6 +773,8 @@ def _build(stage: Path, comp: Comparison, candidate, baselines, settings: _Setti
     _bootstrap_section(w, comp, m)
     _coverage_section(w, comp, m)
     _sensor_usage_section(w, comp, m)
+    if "illumination" in comp.steps.columns:
+        _daynight_section(w, comp, m)
     _comparisons_section(w, comp, m, analysis, settings)
     _seeds_section(w, comp, m)
     _energy_section(w, comp, m)
@@ -1098,6 +1105,95 @@ def _sensor_usage_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
          "Zone": [str(int(z)) for z in piv["zone"]],
          **{s: [_num(v, 1) for v in piv[s]] for s in comp.sensor_names if s in piv}}),
         f"Share of decision steps (%) on which each sensor was active, layout {ref}")
+
+
+def _daynight_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
+    """Day, twilight and night apart: zone metrics per illumination with intervals, sensor usage by
+    illumination (all zones, and the LiDARs' share per zone)."""
+    from marinabench.daylight import ILLUMINATION_CLASSES
+
+    ref, names = comp.reference, comp.names
+    steps = m.ref_steps
+    day = comp.config.get("sim_config", {}).get("daynight", {})
+    ep = metrics.illumination_zone_metrics(steps, m.d_lost_m)
+    by = ["layout", "selector", "illumination", "zone"]
+    summary = metrics.summarise(ep, by=by, metrics=["rmse_m", "lost_pct"])
+    summary = stats.add_bounded_intervals(summary, ep, by, np.random.default_rng(REPORT_SEED))
+    w.csv("daynight_episode_metrics", ep)
+    w.csv("daynight_summary", summary)
+    light = [c for c in ILLUMINATION_CLASSES if c in set(ep["illumination"])]
+    share = steps.groupby("illumination", observed=True).size() / len(steps) * 100.0
+    w.text(f"## Day, twilight and night (layout `{ref}`)",
+           f"Episodes start at `{day.get('time_of_day', '?')}` on {day.get('date', '?')} (UTC); each step's "
+           "illumination comes from the sun's geometric elevation at the layout's anchor: day above −0.833° "
+           "(sunrise), civil twilight down to −6°, night below. Cameras' p_d × "
+           f"{day.get('night_pd_factor', '?')} and pixel σ × {day.get('night_sigma_factor', '?')} at night "
+           "(1 in daylight, linear across twilight; the layout may set a camera's own), LiDARs unchanged; the "
+           "tracker, the observation and EIG-SS / myopic use the same factors. Steps (all selectors): "
+           + ", ".join(f"{c} {_num(share.get(c, 0.0), 1)} %" for c in ILLUMINATION_CLASSES) + ". "
+           "Per episode × zone × illumination over that illumination's steps, then the mean over episodes "
+           "[95 % CI]; an episode counts in each class it has steps in (n: episodes with such steps).")
+    s_ref = summary[summary["layout"] == ref]
+    disp = []
+    for z in m.zones:
+        for c in light:
+            for n in names:
+                lost = _row(s_ref, selector=n, zone=z, illumination=c, metric="lost_pct")
+                rmse = _row(s_ref, selector=n, zone=z, illumination=c, metric="rmse_m")
+                if lost is None:
+                    continue
+                disp.append({"Zone": str(z), "Light": c, "Selector": figures.selector_label(n),
+                             "n": str(int(lost["n"])), "Non-lost RMSE (m)": _shown(rmse, 1),
+                             "Lost track (%)": _shown(lost, 1)})
+    w.table("daynight", pd.DataFrame(disp), f"Tracking by illumination and zone, layout {ref}: mean over "
+            "episodes of the per-episode values over that illumination's steps [95 % CI]")
+    w.text(*_interval_note(s_ref))
+    if len(m.zones):
+        figures.plot_daynight(s_ref.assign(ci_low=s_ref["shown_ci_low"], ci_high=s_ref["shown_ci_high"]),
+                              w.folder / "daynight.png", names, m.zones)
+        w.figure("daynight.png", "Non-lost RMSE (top) and lost track (bottom) by illumination, per zone: "
+                 "means over episodes [95 % CI]")
+    sensors, kinds = comp.sensor_names, comp.sensor_kinds
+    usage = metrics.sensor_usage(steps, sensors, by=("layout", "selector", "illumination", "zone"))
+    w.csv("daynight_sensor_usage", usage)
+    lidars = [s for s, k in zip(sensors, kinds) if k == "lidar"]
+    rows = []
+    for n in names:
+        for z in m.zones:
+            for c in light:
+                u = usage[(usage["selector"] == n) & (usage["illumination"] == c) & (usage["zone"] == z)]
+                if u.empty:
+                    continue
+                total = u["active_pct"].sum()
+                lid = u[u["sensor"].isin(lidars)]["active_pct"].sum()
+                row = {"Selector": figures.selector_label(n), "Zone": str(z), "Light": c,
+                       "Decisions": str(int(u["n_decisions"].iloc[0]))}
+                row.update({s: _num(float(u.loc[u["sensor"] == s, "active_pct"].iloc[0]), 1) for s in sensors})
+                row["LiDARs (% of activations)"] = _num(100.0 * lid / total if total else math.nan, 1)
+                rows.append(row)
+    w.table("daynight_sensor_usage", pd.DataFrame(rows),
+            f"Sensor usage by illumination and zone, layout {ref}: share of decision steps (%) on which each "
+            "sensor was active, and the LiDARs' share of all activations (per zone: the zones' mix differs "
+            "between day and night, and the LiDARs cover only the basin and the entrance)")
+    w.text(*_daynight_lines(rows, names, light))
+
+
+def _daynight_lines(rows: list[dict], names, light) -> list[str]:
+    """One line per selector that chooses: how its LiDAR share moves from day to night, per zone."""
+    out = []
+    by = {(r["Selector"], r["Zone"], r["Light"]): r["LiDARs (% of activations)"] for r in rows}
+    if "day" not in light or "night" not in light:
+        return out
+    for n in names:
+        if n == "always-on":
+            continue
+        lab = figures.selector_label(n)
+        zones = sorted({z for (sel, z, _) in by if sel == lab and (sel, z, "day") in by and (sel, z, "night") in by})
+        if zones:
+            out.append(f"- {lab}: LiDARs' share of activations by day → at night: "
+                       + "; ".join(f"Zone {z} {by[(lab, z, 'day')]} % → {by[(lab, z, 'night')]} %" for z in zones)
+                       + ".")
+    return out
 
 
 # ------------------------------------------------------------------------------------------------
