@@ -117,7 +117,8 @@ class ZoneTimedTracker:
         h_prior = np.asarray(h_prior)
         for idx in groups:
             sub = belief.select(idx)
-            sub_meas = type(meas)(*(getattr(meas, f.name)[idx] for f in dataclasses.fields(meas)))
+            sub_meas = type(meas)(*(None if (v := getattr(meas, f.name)) is None else v[idx]  # scale: None when
+                                    for f in dataclasses.fields(meas)))                       # day/night is off
             start = self.clock()
             parts.append(self.inner.update(sub, keys[idx], tt[idx], sub_meas, h_prior[idx]))
             self._charge("update_s", eps, tt, idx, self.clock() - start)

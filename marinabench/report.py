@@ -897,6 +897,10 @@ def _provenance_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
                              "stable-baselines3") and v),
         f"- report generated {datetime.now(UTC).isoformat(timespec='seconds')}",
     ]
+    day = cfg.get("sim_config", {}).get("daynight")
+    if day:  # recorded only when not the default (off)
+        prov.insert(-1, f"- day/night: `--time-of-day {day.get('time_of_day')}`, date {day.get('date')} (UTC); "
+                        f"camera night factors p_d × {day.get('night_pd_factor')}, σ × {day.get('night_sigma_factor')}")
     w.text("## Provenance", *prov)
     if comp.notes:
         w.text(*[f"> Note: {n}." for n in comp.notes])

@@ -466,7 +466,8 @@ class Simulation:
         """Phase 2 for ``rows``: sensing with ``action`` (R, N) bool, update, reward, features."""
         t = self.t[rows]
         scale = self.light(rows, t)
-        truth, covers_truth, detected, z, Rm, pix = self.sense(rows, t, action, with_pixels=True, scale=scale)
+        with_scale = {} if scale is None else {"scale": scale}  # off: sense called exactly as before
+        truth, covers_truth, detected, z, Rm, pix = self.sense(rows, t, action, with_pixels=True, **with_scale)
         missing = action & ~detected
         meas = Measurements(action, detected, z, Rm, pix, scale)
         start = time.perf_counter()

@@ -355,6 +355,7 @@ def test_report_has_the_day_night_section(tiny_routes, tmp_path):
     build_report(out, out / "report")
     md = (out / "report" / "report.md").read_text()
     assert "## Day, twilight and night" in md and "daynight.png" in md
+    assert "- day/night: `--time-of-day uniform`, date 2026-06-21 (UTC)" in md
     assert (out / "report" / "daynight.png").exists()
     import pandas as pd
 
