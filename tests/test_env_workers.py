@@ -206,6 +206,6 @@ def test_env_workers_train_the_same_policy(tiny_routes):
     assert runs[2]["cfg"].env_workers == 2
     assert runs[1]["median"]["policy_digest"] == runs[2]["median"]["policy_digest"]
     out = format_profile(runs[2])
-    assert "simulation in 2 worker processes" in out and "simulation split (seconds)" not in out
+    assert "simulation in 2 worker process(es)" in out and "simulation split (seconds)" not in out
     assert runs[2]["median"]["workers_cpu_s"] > 0
 
