@@ -237,7 +237,7 @@ def test_replay_mp4_reads_back_as_the_stills(comparison, tmp_path):
         assert np.abs(frame - stills[t])[moved].mean() < 0.5 * np.abs(frame - stills[other])[moved].mean()
 
     res = _replay(comparison, *window, "--out", mp4)
-    _one_line_error(res, mp4, "--overwrite")
+    one_line_error(res, mp4, "--overwrite")
     res = _replay(comparison, *window, "--every", int(end - start), "--out", mp4, "--overwrite")
     assert res.exit_code == 0, res.output
     frames = _mp4_frames(mp4)
