@@ -27,6 +27,12 @@ Belief queries (used by the observation features, EIG-SS and myopic):
   valid, pix, sensor_params)``: the posterior entropy of rows ``rows`` (repeats allowed) after one
   hypothetical miss (``p_d`` (M, P) at the points) or one hypothetical detection, without changing
   ``belief`` — EIG-SS's counterfactuals.
+* Optional, for the joint EIG of a sensor *subset* (``eigx-*`` selectors, :mod:`marinabench.subsets`):
+  ``entropy_after_outcomes(belief, rows, meas)`` — the posterior entropy of rows ``rows`` after a
+  whole step's outcome ``meas`` (:class:`Measurements` of M rows: the active sensors' detections in
+  slot order, then one missed-detection update of the active sensors that did not detect), as
+  ``update`` would leave it before its bookkeeping; ``belief`` unchanged. Both built-in trackers
+  have it (:data:`OPTIONAL_TRACKER_METHODS`); a plug-in without it cannot run ``eigx``.
 
 The belief object must have ``initialized`` (E,) bool and the row methods ``select(index)`` (a new
 belief of those rows), ``assign(index, other)`` and ``reset(rows)`` (back to un-initialised).
@@ -45,7 +51,7 @@ import numpy as np
 
 from ..tracker import StepResult
 
-__all__ = ["Measurements", "Tracker", "TRACKER_METHODS"]
+__all__ = ["Measurements", "OPTIONAL_TRACKER_METHODS", "Tracker", "TRACKER_METHODS", "check_outcomes"]
 
 
 @dataclass
@@ -72,6 +78,24 @@ class Measurements:
 TRACKER_METHODS = ("new_belief", "predict", "update", "points", "moments", "entropy_bits",
                    "entropy_after_miss", "entropy_after_detection")
 """What an object must have to be used as a tracker (checked when a plug-in is loaded)."""
+
+OPTIONAL_TRACKER_METHODS = ("entropy_after_outcomes",)
+"""Methods some selectors need beyond :data:`TRACKER_METHODS` (the joint subset EIG, ``eigx``)."""
+
+
+def check_outcomes(meas: Measurements, n_rows: int, n_sensors: int) -> tuple[np.ndarray, np.ndarray]:
+    """``(detected, missing)`` (M, N) bool of an ``entropy_after_outcomes`` query, shapes checked
+    (ValueError naming the field); a detection counts only where its sensor is active."""
+    active = np.asarray(meas.active, bool)
+    detected = np.asarray(meas.detected, bool)
+    for name, a, shape in (("active", active, (n_rows, n_sensors)), ("detected", detected, (n_rows, n_sensors)),
+                           ("z", np.asarray(meas.z), (n_rows, n_sensors, 2)),
+                           ("R", np.asarray(meas.R), (n_rows, n_sensors, 2, 2)),
+                           ("pix", np.asarray(meas.pix), (n_rows, n_sensors, 2))):
+        if a.shape != shape:
+            raise ValueError(f"outcomes: {name} must have shape {shape}, got {a.shape}")
+    detected = np.ascontiguousarray(detected & active)
+    return detected, np.ascontiguousarray(active & ~detected)
 
 
 @runtime_checkable

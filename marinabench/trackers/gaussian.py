@@ -77,7 +77,7 @@ from ..tracker import (
     _RowBelief,
     _stuck_one,
 )
-from .base import Measurements
+from .base import Measurements, check_outcomes
 
 _JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 POINTS_SEED = 20250917
@@ -368,6 +368,17 @@ def _single_updates(mean, cov, z, R, valid, pix, cam, image, gate_d2, iterations
 
 
 @njit(**_JIT)
+def _slot_sequences(mean, cov, z, R, has_z, pix, cam, image, gate_d2, iterations):
+    """Row e's detections has_z[e] applied in slot order to (mean[e], cov[e]) in place, gated as in
+    :func:`_update_rows` (no counters)."""
+    for e in range(mean.shape[0]):
+        for s in range(has_z.shape[1]):
+            if has_z[e, s]:
+                _slot_update(mean[e], cov[e], z[e, s], R[e, s], pix[e, s], cam[s], image and cam[s, IMG_FLAG] > 0.0,
+                             gate_d2, iterations)
+
+
+@njit(**_JIT)
 def _entropies(cov, s_p, s_v, jitter, h):
     a = np.empty((4, 4))
     for e in range(cov.shape[0]):
@@ -585,6 +596,30 @@ class GaussianTracker:
         _single_updates(mean, cov, np.ascontiguousarray(z, float), np.ascontiguousarray(R, float),
                         np.ascontiguousarray(valid, bool), pix, cam, self._image() and sensor_params is not None,
                         c.gate_d2, self.ekf.iterations)
+        return self._entropy_of(cov)
+
+    def entropy_after_outcomes(self, belief: GaussianBelief, rows, meas: Measurements) -> np.ndarray:
+        """(M,) posterior entropy of rows ``rows`` after each row's whole sensing outcome ``meas``: its
+        detections in slot order (gated), then the moment-matched miss of its active sensors that did
+        not detect at the updated Gaussian's points — what :meth:`update` does, on copies (the
+        protocol's optional counterfactual for the joint-subset EIG, :mod:`marinabench.subsets`)."""
+        if self.sensors is None:
+            raise ValueError("entropy_after_outcomes needs the tracker built with its sensors")
+        rows = np.ascontiguousarray(rows, np.int64)
+        has_z, missing = check_outcomes(meas, rows.size, self.n_sensors)
+        c = self.config
+        mean = np.ascontiguousarray(belief.mean[rows])
+        cov = np.ascontiguousarray(belief.cov[rows])
+        _slot_sequences(mean, cov, np.ascontiguousarray(meas.z, float), np.ascontiguousarray(meas.R, float), has_z,
+                        np.ascontiguousarray(meas.pix, float), self.sensor_table, self._image(), c.gate_d2,
+                        self.ekf.iterations)
+        missed = missing.any(axis=1)
+        if missed.any() and self.ekf.missed_detections == "moment_match":
+            m = np.flatnonzero(missed)
+            out_mean, out_cov = np.empty((m.size, 4)), np.empty((m.size, 4, 4))
+            _miss_rows(mean, cov, m, self.unit, self.sensing_table, np.ascontiguousarray(missing[m]),
+                       c.missed_weight_floor, np.zeros((0, self.unit.shape[0])), out_mean, out_cov)
+            cov[m] = out_cov
         return self._entropy_of(cov)
 
 

@@ -7,12 +7,63 @@ protocol existed (the simulator's digest test pins it), so the default path is b
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 from .. import tracker
 from ..sensors import likelihood_table
 from ..sim_kernels import missed_pd_kernel, sensing_table
-from ..tracker import ParticleBelief, StepResult, TrackerConfig
-from .base import Measurements
+from ..tracker import (
+    _JIT,
+    ParticleBelief,
+    StepResult,
+    TrackerConfig,
+    _detection_slot_row,
+    _entropy_bits_row,
+    _exp_weights_row,
+    _missed_row,
+    _moments_row,
+)
+from .base import Measurements, check_outcomes
+
+
+@njit(**_JIT)
+def _outcomes_entropy_kernel(particles, log_w, rows, z, R, has_z, pix, cam, missing, table, gate_d2, floor,
+                             s_p, s_v, jitter, out_h):  # pragma: no cover - numba
+    """out_h[j] = H(row rows[j] after its detections has_z[j] (slot order, gated, moments refreshed
+    after each accepted one, as the filter's update does) and then one missed-detection update of the
+    sensors missing[j] (p_d = 1 − Π(1 − p_d,k), the simulator's kernel)); the belief is not changed."""
+    P = particles.shape[1]
+    lw = np.empty(P)
+    w = np.empty(P)
+    mean = np.empty(4)
+    cov = np.empty((4, 4))
+    a = np.empty((4, 4))
+    pd = np.empty((1, P))
+    zero = np.zeros(1, np.int64)
+    for j in range(rows.shape[0]):
+        e = rows[j]
+        x = particles[e]
+        for i in range(P):
+            lw[i] = log_w[e, i]
+        _exp_weights_row(lw, w)
+        _moments_row(x, w, mean, cov)
+        n_applied = 0
+        for s in range(has_z.shape[1]):
+            if not has_z[j, s]:
+                continue
+            if n_applied > 0:  # a later slot's gate sees the cloud updated by the earlier ones
+                _moments_row(x, w, mean, cov)
+            if not _detection_slot_row(x, lw, w, mean, cov, z[j, s], R[j, s], pix[j, s], cam[s], gate_d2):
+                n_applied += 1
+        any_miss = False
+        for s in range(missing.shape[1]):
+            any_miss = any_miss or missing[j, s]
+        if any_miss:
+            missed_pd_kernel(table, particles[e:e + 1], missing[j:j + 1], zero, pd)
+            _missed_row(lw, w, pd[0], floor)
+        _exp_weights_row(lw, w)  # the entropy of exp(log_w), as entropy_after_detection / _miss compute it
+        _moments_row(x, w, mean, cov)
+        out_h[j] = _entropy_bits_row(cov, s_p, s_v, jitter, a)
 
 
 class ParticleTracker:
@@ -69,3 +120,24 @@ class ParticleTracker:
         lw, _ = tracker.detection_update(belief.particles[rows], belief.log_w[rows], z, R, valid, self.config,
                                          pix=pix, sensor_params=sensor_params)
         return self._entropy(belief.particles[rows], lw)
+
+    def entropy_after_outcomes(self, belief: ParticleBelief, rows, meas: Measurements) -> np.ndarray:
+        """(M,) posterior entropy of rows ``rows`` after each row's whole sensing outcome ``meas``
+        (M rows, N slots): its detections in slot order (gated as :meth:`update` gates them), then one
+        missed-detection update of its active sensors that did not detect — the filter's update without
+        its bookkeeping (counters, divergence, resampling). ``belief`` is not changed; the particles are
+        read in place (no copies of the rows). The joint-subset EIG's counterfactual
+        (:mod:`marinabench.subsets`); needs the tracker built with its sensors."""
+        if self.sensors is None:
+            raise ValueError("entropy_after_outcomes needs the tracker built with its sensors")
+        rows = np.ascontiguousarray(rows, np.int64)
+        has_z, missing = check_outcomes(meas, rows.size, self.n_sensors)
+        z = np.ascontiguousarray(meas.z, np.float64)
+        R = np.ascontiguousarray(meas.R, np.float64)
+        pix, cam = tracker._image_inputs(meas.pix, self.sensor_table, has_z, self.config)
+        c = self.config
+        out = np.empty(rows.size)
+        _outcomes_entropy_kernel(belief.particles, belief.log_w, rows, z, R, has_z, pix, cam, missing,
+                                 self.sensing_table, c.gate_d2, c.missed_weight_floor, c.entropy_position_scale_m,
+                                 c.entropy_velocity_scale_mps, c.entropy_jitter, out)
+        return out
