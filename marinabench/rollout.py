@@ -501,10 +501,11 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
         if s.kind == "plugin":
             for n in sorted({len(w.spec.sensors) for w in worlds}):
                 s.build(n, observation_size(n), eig_draws)
-        if s.k != 1:  # a k-of-N baseline: k must fit every layout's sensor count
+        if s.k != 1 or s.has_subset_options:  # k-of-N / budgets: k and the budgets must fit every layout
             for w in worlds:
                 try:
                     s.build(len(w.spec.sensors), observation_size(len(w.spec.sensors)), eig_draws)
+                    s.check_layout(w.spec.sensors, sim_config.tracker.dt_s)
                 except ValueError as exc:
                     raise ConfigError(w.source, "sensors", f"selector {s.name!r}: {exc}") from None
         if s.kind == "policy":

@@ -13,6 +13,7 @@ to need it); the others are spared building it.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import pickle
 import re
@@ -260,9 +261,31 @@ class PolicySelector(Selector):
         return np.clip((obs - self.obs_rms.mean) / np.sqrt(self.obs_rms.var + self.epsilon),
                        -self.clip_obs, self.clip_obs).astype(np.float32)
 
+    power_budget_w: float | None = None
+    """A subset policy's per-step power budget (its run's ``train.power_budget_w``): the budget mask."""
+
+    @property
+    def is_subset(self) -> bool:
+        """A subset policy (``action: subset``: ``MultiBinary(N)``, issue 20)."""
+        from gymnasium import spaces
+
+        return isinstance(getattr(self.model, "action_space", None), spaces.MultiBinary)
+
+    @property
+    def needs_belief(self) -> bool:  # the budget mask reads the sensors' power from the context
+        return self.is_subset and self.power_budget_w is not None
+
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         actions, state = self.model.predict(self.normalize(np.atleast_2d(observation)), state=state,
                                             episode_start=episode_start, deterministic=deterministic)
+        if self.is_subset:  # (R, N) subsets, projected onto the budget as in training (subset_env)
+            act = np.asarray(actions).reshape(np.atleast_2d(observation).shape[0], -1).astype(bool)
+            if self.power_budget_w is not None:
+                from .subsets import drop_to_afford, sensor_power_w
+
+                act = drop_to_afford(act, sensor_power_w(self.context.sensors),
+                                     np.full(act.shape[0], float(self.power_budget_w)))
+            return act, state
         return np.asarray(actions, np.int64).reshape(-1), state
 
     @classmethod
@@ -284,7 +307,10 @@ class PolicySelector(Selector):
                               f"{path.stem}_vecnormalize.pkl); refusing to run the policy on "
                               "unnormalised observations")
         vn = load_normalizer(norm_path)
-        return cls(model, vn.obs_rms if vn.norm_obs else None, vn.clip_obs, vn.epsilon, label)
+        sel = cls(model, vn.obs_rms if vn.norm_obs else None, vn.clip_obs, vn.epsilon, label)
+        if sel.is_subset:
+            sel.power_budget_w = trained_power_budget(path)
+        return sel
 
 
 def is_set_policy(model) -> bool:
@@ -419,6 +445,21 @@ def trained_on(model_path: str | Path) -> dict | None:
     return {"layout": name, "path": None, "sha256": None, "sensors": None}
 
 
+def trained_power_budget(model_path: str | Path) -> float | None:
+    """The per-step power budget a subset policy was trained under (``train.power_budget_w`` of the run's
+    ``config.yaml``; None without one)."""
+    import yaml
+
+    path = model_file(model_path).with_name("config.yaml")
+    if not path.is_file():
+        return None
+    try:
+        value = ((yaml.safe_load(path.read_text()) or {}).get("train") or {}).get("power_budget_w")
+    except yaml.YAMLError as exc:
+        raise ConfigError(path, "train.power_budget_w", f"unreadable ({exc})") from None
+    return None if value is None else float(value)
+
+
 def trained_sim_version(model_path: str | Path) -> int | None:
     """The simulator version a policy was trained under (its run's ``config.yaml``; runs from
     before the record are version 1), or None when there is no run config beside the model."""
@@ -502,6 +543,12 @@ def set_site_check(label: str, trained: dict, world) -> str | None:
             f"on layout {name!r} ({n} sensors, n_max {n_max}): expected for a set policy")
 
 
+def _parse_subset(item: str) -> dict | None:
+    from .subsets import parse_subset_name
+
+    return parse_subset_name(item)
+
+
 @dataclass(frozen=True)
 class SelectorSpec:
     """A parsed ``--selectors`` entry: a baseline name, ``policy=PATH`` (optionally NAME=PATH), a
@@ -519,6 +566,22 @@ class SelectorSpec:
     """The training seed of that policy."""
     k: int = 1
     """Sensors per step of a k-of-N baseline (``random-k2``, ``eig-k3``, ``myopic-k2``)."""
+    power_budget_w: float | None = None
+    """Per-step power budget of a subset selector (``eigx-b30w``; :mod:`marinabench.subsets`)."""
+    energy_budget_kj: float | None = None
+    """Per-episode energy budget of the selector's decisions (``eigx-k2-e5kj``, ``random-e3kj``)."""
+
+    @property
+    def has_subset_options(self) -> bool:
+        """A joint-EIG selector (``eigx``/``eigg``) or a budget: needs the layout checked (issue 20)."""
+        return self.kind in ("eigx", "eigg") or self.power_budget_w is not None or self.energy_budget_kj is not None
+
+    def check_layout(self, sensor_specs, dt_s: float = 1.0) -> None:
+        """ValueError unless k fits the layout's sensors and each budget pays for its cheapest sensor."""
+        from .subsets import check_budgets
+
+        check_k(self.k, len(sensor_specs))
+        check_budgets(self.name, self.power_budget_w, self.energy_budget_kj, sensor_specs, dt_s)
 
     @classmethod
     def parse_list(cls, text: str) -> list[SelectorSpec]:
@@ -544,6 +607,9 @@ class SelectorSpec:
             elif K_OF_N_RE.fullmatch(item):
                 base, k = K_OF_N_RE.fullmatch(item).groups()
                 specs.append(cls(item, base, k=check_k(int(k))))
+            elif (sub := _parse_subset(item)) is not None:  # eigx-k2, eigx-b30w, random-k2-e5kj (issue 20)
+                specs.append(cls(item, sub["family"], k=sub["k"] or 1, power_budget_w=sub["power_budget_w"],
+                                 energy_budget_kj=sub["energy_budget_kj"]))
             elif is_target(item):
                 raise ValueError(f"selector plug-in {item!r} needs a label: LABEL={item}")
             elif LABEL_RE.fullmatch(item) and item in entry_points(SELECTOR_GROUP):
@@ -551,7 +617,9 @@ class SelectorSpec:
             else:
                 installed = sorted(entry_points(SELECTOR_GROUP))
                 raise ValueError(f"unknown selector {item!r}; choose from {', '.join(BASELINE_NAMES)}, "
-                                 "random-kK / eig-kK / myopic-kK (K sensors per step), policy=PATH, "
+                                 "random-kK / eig-kK / myopic-kK (K sensors per step), eigx-kK / eigg-kK (joint "
+                                 "subset EIG), eigx-bWw (per-step power budget), any baseline with -eEkj (episode "
+                                 "energy budget), policy=PATH, "
                                  "LABEL=module:attr" + (f" or an installed plug-in ({', '.join(installed)})"
                                                         if installed else ""))
         names = [s.name for s in specs]
@@ -592,6 +660,14 @@ class SelectorSpec:
             out.update(group=self.group, train_seed=self.train_seed)
         if self.k != 1:
             out["k"] = self.k
+        if self.power_budget_w is not None:
+            out["power_budget_w"] = self.power_budget_w
+        if self.energy_budget_kj is not None:
+            out["energy_budget_kj"] = self.energy_budget_kj
+        if self.kind in ("eigx", "eigg"):
+            from .subsets import EXACT_MAX_PATTERNS
+
+            out["search"] = "greedy" if self.kind == "eigg" else f"exhaustive up to {EXACT_MAX_PATTERNS} patterns, else greedy"
         if self.kind == "plugin":
             out = {"name": self.name, "kind": "plugin", "path": None,
                    "sha256": target_sha256(self.path) if self.path else None,
@@ -628,6 +704,21 @@ class SelectorSpec:
 
     def build(self, n_sensors: int, obs_size: int, eig_draws: int = 4) -> Selector:
         """Instantiate the selector (loads a policy model and checks its observation size)."""
+        if self.energy_budget_kj is not None:  # the family's selector under an episode energy budget
+            from .subsets import EpisodeBudget, SubsetEIG
+
+            inner = dataclasses.replace(self, energy_budget_kj=None).build(n_sensors, obs_size, eig_draws)
+            if isinstance(inner, SubsetEIG):  # re-optimises over the affordable subsets itself
+                inner.energy.budget_j = self.energy_budget_kj * 1000.0
+                inner.name = self.name
+                return inner
+            return EpisodeBudget(inner, self.energy_budget_kj * 1000.0, name=self.name)
+        if self.kind in ("eigx", "eigg"):
+            from .subsets import SubsetEIG
+
+            k = None if self.power_budget_w is not None else check_k(self.k, n_sensors)
+            return SubsetEIG(eig_draws, k=k, power_budget_w=self.power_budget_w, greedy=self.kind == "eigg",
+                             name=self.name)
         if self.kind == "plugin":
             return self._build_plugin(n_sensors, obs_size)
         if self.kind == "always-on":

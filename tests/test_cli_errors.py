@@ -409,3 +409,34 @@ def test_layout_check_prints_camera_reach(tmp_path):
 def test_shipped_layouts_check_without_warnings(path):
     res = _check(path, "--strict")
     assert res.exit_code == 0 and "is valid\n" in res.output, res.output
+
+
+# ------------------------------------------------------------------------------ k-of-N and energy (issue 20)
+@pytest.mark.parametrize("selector, words", [
+    ("eigx-k6", ("k = 6 sensors per step", "need 1 <= k <= 5")),
+    ("eigg-k9", ("k = 9",)),
+    ("eigx-b4w", ("eigx-b4w", "per-step power budget 4 W is below the cheapest sensor", "cam_marina 6 W")),
+    ("eigx-b0w", ("eigx-b0w", "0 W must be > 0")),
+    ("eigx-k2-e0.001kj", ("episode energy budget 0.001 kJ is below one step of the cheapest sensor", "6 J")),
+    ("always-on-e0.005kj", ("0.005 kJ",)),
+    ("eigx-k2-b30w", ("eigx-k2-b30w", "not both")),
+    ("random-b30w", ("random-b30w", "eigx-b30w")),
+    ("always-on-k2", ("always-on-k2", "takes no -kK")),
+])
+def test_subset_selector_errors(tiny_routes, tmp_path, selector, words):
+    one_line_error(_compare(tiny_routes, selector, tmp_path / "out"), *words)
+
+
+@pytest.mark.parametrize("fields, words", [
+    ({"action": "subset", "energy_lambda_bits_per_j": -0.5}, ("energy_lambda_bits_per_j", "-0.5 bits/J", ">= 0")),
+    ({"energy_lambda_bits_per_j": 0.1}, ("energy_lambda_bits_per_j", "needs action: subset")),
+    ({"action": "subset", "power_budget_w": 3.0}, ("power_budget_w", "3 W is below the cheapest sensor")),
+    ({"action": "subsets"}, ("action", "'subsets'")),
+])
+def test_subset_training_config_errors(tiny_routes, tmp_path, fields, words):
+    cfg = yaml.safe_load((Path(__file__).resolve().parent.parent / "configs" / "quick.yaml").read_text())
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump({**cfg, **fields, "total_timesteps": 500}))
+    res = CliRunner().invoke(main, ["train", "--layout", "nominal", "--routes", str(tiny_routes), "--config", str(path),
+                                    "--out", str(tmp_path / "run"), "--quiet"])
+    one_line_error(res, *words)
