@@ -111,7 +111,8 @@ be resumed with other values (another machine)."""
 class TrainConfig:
     """PPO hyperparameters and the run's budget (RL-Zoo style YAML; defaults = the paper's table)."""
 
-    OMIT_IF_DEFAULT = ("architecture", "set_policy", "sites")  # records of paper runs as before (resume)
+    OMIT_IF_DEFAULT = ("architecture", "set_policy", "sites", "action", "energy_lambda_bits_per_j",
+                       "power_budget_w")  # records of paper runs as before (resume)
 
     total_timesteps: int = 20_000_000
     """Environment steps (decisions) in all."""
@@ -186,6 +187,16 @@ class TrainConfig:
     """The set policy's network (``architecture: set``)."""
     sites: SitesConfig = field(default_factory=lambda: SitesConfig())
     """Training on many sites (``train --layouts DIR``): slot groups, site switching, routes per site."""
+    action: str = "sensor"
+    """'sensor': the paper's ``Discrete(N)``, one sensor per step, reward = information; 'subset': any set of
+    sensors per step (``MultiBinary(N)``, independent per-sensor Bernoulli; reward = information − λ·energy;
+    :mod:`marinabench.subset_env`, issue 20). Subset runs keep the checkpoint with the highest validation mean
+    reward (the objective they are trained for; the RMSE criterion would favour the checkpoint that spends most)."""
+    energy_lambda_bits_per_j: float = 0.0
+    """λ of a subset run: the price of sensor energy in bits per joule (reward − λ · E_t / log₂ N_p)."""
+    power_budget_w: float | None = None
+    """A subset run's per-step power budget (W): a sampled subset above it loses its most expensive sensors
+    until it fits (the budget mask; the same rule when the policy runs in ``compare``). None: no budget."""
 
     def validate(self) -> None:
         for name in ("total_timesteps", "n_envs", "env_workers", "n_steps", "batch_size", "n_epochs",
@@ -198,6 +209,20 @@ class TrainConfig:
         check(self.batch_size <= self.n_steps * self.n_envs, "batch_size", "must be <= n_steps * n_envs")
         check(self.learning_rate.initial > 0 and self.learning_rate.final > 0, "learning_rate", "must be > 0")
         check(self.architecture in ARCHITECTURES, "architecture", f"must be one of {', '.join(ARCHITECTURES)}")
+        check(self.action in ("sensor", "subset"), "action", f"{self.action!r}: must be 'sensor' or 'subset'")
+        check(self.energy_lambda_bits_per_j >= 0, "energy_lambda_bits_per_j",
+              f"{self.energy_lambda_bits_per_j:g} bits/J: must be >= 0 (a price of energy)")
+        check(self.power_budget_w is None or self.power_budget_w > 0, "power_budget_w",
+              f"{self.power_budget_w} W: must be > 0")
+        if self.action == "sensor":
+            check(self.energy_lambda_bits_per_j == 0, "energy_lambda_bits_per_j",
+                  f"{self.energy_lambda_bits_per_j:g} bits/J needs action: subset (the paper's one-sensor reward has no "
+                  "energy term)")
+            check(self.power_budget_w is None, "power_budget_w", f"{self.power_budget_w} W needs action: subset")
+        else:
+            check(self.architecture == "paper", "action", "'subset' needs architecture: paper")
+            check(self.env_workers == 1 and not self.pipeline_update, "action",
+                  "'subset' runs in-process: needs env_workers: 1 and pipeline_update: false")
         check(not (self.architecture == "set" and self.normalize_obs), "normalize_obs",
               "must be false with architecture 'set' (VecNormalize would rescale the slot mask and give each "
               "sensor slot its own statistics, breaking the policy's permutation equivariance; the token "
@@ -359,6 +384,7 @@ class Evaluator:
         ids = split.route_ids[: cfg.eval_routes]
         self.world = world
         self.episodes = [Episode.from_split(split, int(r), cfg.eval_seed, world) for r in ids]
+        self.cfg = cfg
 
     def __call__(self, model, obs_rms, clip_obs: float) -> dict:
         from .metrics import observable_rmse_m
@@ -366,11 +392,35 @@ class Evaluator:
         from .selectors import policy_selector
 
         sel = policy_selector(model, obs_rms, clip_obs)
+        if self.cfg.action == "subset":
+            sel.power_budget_w = self.cfg.power_budget_w
         table = run_episodes(self.world, self.episodes, sel, batch_size=len(self.episodes),
                              meta={"layout": self.world.spec.name, "selector": "policy", "split": "val"})
         df = table.to_pandas()
-        return {"rmse_m": float(observable_rmse_m(df)), "lost_pct": float(100 * df["lost"].mean()),
-                "non_lost_rmse_m": float(np.sqrt(np.nanmean(df.loc[~df.lost, "err_m"] ** 2)))}
+        out = {"rmse_m": float(observable_rmse_m(df)), "lost_pct": float(100 * df["lost"].mean()),
+               "non_lost_rmse_m": float(np.sqrt(np.nanmean(df.loc[~df.lost, "err_m"] ** 2)))}
+        if self.cfg.action == "subset":
+            out.update(subset_validation(df, self.world, self.cfg))
+        return out
+
+
+def subset_validation(df, world, cfg: TrainConfig) -> dict:
+    """A subset run's validation: mean decision-step reward (information − λ·energy; its negative is the
+    checkpoint ``criterion``, lower is better) and mean decision power (W); the default simulation settings
+    (the evaluator's)."""
+    from .simulation import SimConfig
+    from .subset_env import energy_reward
+    from .subsets import mask_bits, sensor_power_w
+
+    tc = SimConfig().tracker
+    dec = df[df["decision"]]
+    power = sensor_power_w(world.spec.sensors)
+    act = mask_bits(dec["action"].to_numpy(np.int64), power.size)
+    reward = energy_reward(dec["reward"].to_numpy(float), act, power, tc.dt_s, cfg.energy_lambda_bits_per_j,
+                           tc.n_particles)
+    mean_reward = float(reward.mean()) if reward.size else float("nan")
+    return {"mean_reward": mean_reward, "mean_power_w": float((act @ power).mean()) if act.size else float("nan"),
+            "criterion": -mean_reward}
 
 
 def _save(model, venv, run: Path, stem: str) -> None:
@@ -399,15 +449,19 @@ def evaluate_and_checkpoint(model, run: Path, evaluator, state: dict, logger) ->
     res["timesteps"] = int(model.num_timesteps)
     for k in ("rmse_m", "lost_pct", "non_lost_rmse_m"):
         logger.record(f"eval/{k}", res[k])
-    best = state.get("best_rmse_m")
-    if best is None or res["rmse_m"] < best:
+    crit = res.get("criterion", res["rmse_m"])  # subset runs: -(mean reward); else the RMSE (SPEC §7)
+    best = state.get("best_criterion", state.get("best_rmse_m"))
+    if best is None or crit < best:
         state["best_rmse_m"] = res["rmse_m"]
+        if "criterion" in res:
+            state["best_criterion"] = crit
         state["best_timesteps"] = res["timesteps"]
         _save(model, norm, run, "best_model")
     _save(model, norm, run, "last_model")
     new = not (run / "eval_log.csv").exists()
+    extra = ["mean_reward", "mean_power_w"] if "mean_reward" in res else []
     with open(run / "eval_log.csv", "a", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=["timesteps", "rmse_m", "lost_pct", "non_lost_rmse_m", "eval_wall_s"])
+        w = csv.DictWriter(fh, fieldnames=["timesteps", "rmse_m", "lost_pct", "non_lost_rmse_m", "eval_wall_s", *extra])
         if new:
             w.writeheader()
         w.writerow({k: res[k] for k in w.fieldnames})
@@ -454,6 +508,11 @@ def make_training_env(cfg: TrainConfig, layout: str, routes: str, config=None):
     from .env import MarinaVecEnv, MarinaWorkerVecEnv
 
     kwargs = {"layout": layout, "routes": routes, "split": "train", "config": config}
+    if cfg.action == "subset":
+        from .subset_env import MarinaSubsetVecEnv
+
+        return MarinaSubsetVecEnv(cfg.n_envs, energy_lambda=cfg.energy_lambda_bits_per_j,
+                                  power_budget_w=cfg.power_budget_w, **kwargs)
     if cfg.architecture == "set":
         kwargs.update(observation="tokens", n_max=cfg.set_policy.n_max)
     if simulation_workers(cfg):
@@ -620,6 +679,13 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     torch.set_num_threads(update_threads)
     if layouts is None:
         world = World.load(layout)
+        if cfg.action == "subset" and cfg.power_budget_w is not None:
+            from .subsets import check_budgets
+
+            try:
+                check_budgets("policy", cfg.power_budget_w, None, world.spec.sensors)
+            except ValueError as exc:
+                raise ConfigError("training config", "power_budget_w", str(exc)) from None
         full_config = {"layout": str(layout), "routes": str(routes), "seed": int(seed), "sim_version": SIM_VERSION,
                        "train": to_mapping(cfg)}
         trained_on = training_site(world)
