@@ -139,11 +139,27 @@ def _k_of_n(name: str):
 
 
 def selector_label(name: str) -> str:
-    """Display name of a selector (``eig`` → ``EIG-SS``, ``eig-k2`` → ``EIG-SS k=2``)."""
+    """Display name of a selector (``eig`` → ``EIG-SS``, ``eig-k2`` → ``EIG-SS k=2``, ``eigx-b30w`` →
+    ``Joint EIG ≤30 W``)."""
     kn = _k_of_n(name)
     if kn is not None:
         return f"{SELECTOR_LABELS.get(kn[0], kn[0])} k={kn[1]}"
-    return SELECTOR_LABELS.get(name, name)
+    from .subsets import subset_label
+
+    return subset_label(name) or SELECTOR_LABELS.get(name, name)
+
+
+_SUBSET_STYLE = {"eigx": ("#17becf", "d"), "eigg": ("#bcbd22", "p")}
+"""Colour (and first marker) of the joint-EIG families (issue 20)."""
+
+
+def selector_family(name: str) -> str | None:
+    """The baseline family of a selector name with k-of-N or budget options (``eigx-k2`` → ``eigx``;
+    ``random-e5kj`` → ``random``), the name itself for a plain baseline, None for anything else."""
+    from .subsets import SUBSET_RE
+
+    m = SUBSET_RE.fullmatch(name)
+    return m.group(1) if m else None
 
 
 def selector_styles(names) -> dict[str, tuple[str, str]]:
@@ -152,10 +168,15 @@ def selector_styles(names) -> dict[str, tuple[str, str]]:
     styles, k = {}, 0
     for n in names:
         kn = _k_of_n(n)
+        fam = selector_family(n)
         if n in _BASELINE_STYLE:
             styles[n] = _BASELINE_STYLE[n]
         elif kn is not None:
             styles[n] = (_BASELINE_STYLE[kn[0]][0], _K_MARKERS[(kn[1] - 2) % len(_K_MARKERS)])
+        elif fam is not None:  # joint EIG, budgets: the family's colour, a marker per variant
+            colour = {**_BASELINE_STYLE, **_SUBSET_STYLE}[fam][0]
+            j = sum(1 for m in styles if selector_family(m) == fam and m not in _BASELINE_STYLE)
+            styles[n] = (colour, _K_MARKERS[j % len(_K_MARKERS)])
         else:
             styles[n] = _POLICY_STYLE[k % len(_POLICY_STYLE)]
             k += 1
@@ -549,4 +570,34 @@ def plot_energy_front(points: pd.DataFrame, out_path, zones, zone_names=None) ->
         handles, labels = axes[0][0].get_legend_handles_labels()
         fig.legend(handles, labels, loc="outside lower center", ncol=min(len(labels), 4 if len(zones) > 2 else 3),
                    frameon=False)
+    return save_figure(fig, out_path)
+
+
+def plot_pareto(points: pd.DataFrame, out_path, x_label: str = "energy per episode (kJ)",
+                y_label: str = "observable-region RMSE (m)") -> Path:
+    """One point per selector (``selector, family, x, y, x_low, x_high, y_low, y_high, on_front``):
+    each family's points joined in order of x (a k = 1…N or λ or budget sweep), the Pareto front as a
+    grey step line, 95 % intervals as bars."""
+    plt = _pyplot()
+    names = list(dict.fromkeys(points["selector"]))
+    styles = selector_styles(names)
+    with plt.rc_context(_report_rc()):
+        fig, ax = plt.subplots(figsize=REPORT_FIGSIZE_IN, constrained_layout=True)
+        for _, part in points.groupby("family", sort=False):
+            part = part.sort_values("x")
+            if len(part) > 1:
+                ax.plot(part["x"], part["y"], color=styles[part["selector"].iloc[0]][0], lw=0.8, alpha=0.5, zorder=1)
+        for r in points.itertuples():
+            colour, marker = styles[r.selector]
+            ax.errorbar(r.x, r.y, xerr=[[r.x - r.x_low], [r.x_high - r.x]], yerr=[[r.y - r.y_low], [r.y_high - r.y]],
+                        fmt=marker, color=colour, ms=7, lw=0.8, capsize=2, zorder=3,
+                        mec="black" if r.on_front else colour, label=selector_label(r.selector))
+        front = points[points["on_front"]].sort_values("x")
+        if len(front) > 1:
+            ax.step(front["x"], front["y"], where="post", color="0.35", lw=1.2, ls="--", zorder=2,
+                    label="Pareto front")
+        ax.set_xlabel(x_label)
+        ax.set_ylabel(y_label)
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=REPORT_FONT_PT - 5, ncol=2, frameon=False)
     return save_figure(fig, out_path)

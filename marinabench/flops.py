@@ -59,6 +59,7 @@ not logged, so :func:`flops_table` reports none for it.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -97,6 +98,7 @@ __all__ = [
     "likelihood_flops",
     "load_policy",
     "policy_flops",
+    "joint_eig_items",
     "selection_items",
     "simulated_pixel_flops",
     "tracking_flops",
@@ -415,6 +417,77 @@ def eig_items(
         FlopItem("selection", "EIG-SS: argmax", 1, N - 1, "N − 1 compares"),
     ]
     return it
+
+
+def joint_eig_items(
+    n_sensors: int | Sequence[str], n_particles: int, n_draws: int, record: Mapping[str, Any] | None = None,
+    camera_likelihood: str = DEFAULT_CAMERA_LIKELIHOOD,
+) -> list[FlopItem]:
+    """FLOP items of one joint-subset-EIG decision (``eigx`` / ``eigg``, :mod:`marinabench.subsets`), an
+    **upper bound**: every candidate subset's every detection pattern is costed, although the code skips
+    the sensors that cannot detect anywhere in the belief and the patterns of probability 0 (most of
+    them on most steps). ``record``: the selector's manifest entry (``k``, ``power_budget_w``, kind
+    ``eigg`` = greedy). Exhaustive: each candidate once; greedy: its rounds' candidates (k rounds of
+    N − i subsets of size i + 1; a budget: two runs up to the largest subset that fits), their sensors
+    costed as cameras (the dearer kind) where the subsets are not known in advance.
+    """
+    from .subsets import EXACT_MAX_PATTERNS, candidate_subsets, mask_bits, n_patterns, popcount
+
+    kinds = _kinds(n_sensors)
+    N, P, M = len(kinds), int(n_particles), int(n_draws)
+    rec = dict(record or {})
+    k = None if rec.get("power_budget_w") is not None else int(rec.get("k", 1))
+    budget = rec.get("power_budget_w")
+    if rec.get("power_w") is not None:  # the layout's (the report adds them), else the defaults by kind
+        power = np.asarray(rec["power_w"], float)
+    else:
+        from .config import CameraSpec, LidarSpec
+
+        default = {f.name: f.default for f in dataclasses.fields(CameraSpec)}["power_w"], \
+            {f.name: f.default for f in dataclasses.fields(LidarSpec)}["power_w"]
+        power = np.array([default[0] if kd == "camera" else default[1] for kd in kinds])
+    cand = candidate_subsets(N, k, power, budget)
+    greedy = rec.get("kind") == "eigg" or n_patterns(cand) > EXACT_MAX_PATTERNS
+    if greedy:
+        top = int(popcount(cand).max()) if cand.size else 1
+        sizes = [i + 1 for i in range(top) for _ in range(N - i)] * (1 if k is not None else 2)
+        subsets = [["camera"] * s for s in sizes]
+    else:
+        subsets = [[kinds[j] for j in np.flatnonzero(row)] for row in mask_bits(cand, N)]
+    lik = camera_likelihood
+    n_pat = n_nonempty = n_det = 0
+    weights = draws_sim = det_upd = miss = ent = 0
+    for sub in subsets:
+        size = len(sub)
+        for d in range(2 ** size):
+            det = [sub[i] for i in range(size) if (d >> i) & 1]
+            weights += size * P + P  # q = w Π p / (1 − p), Σq
+            n_pat += 1
+            rows = 1 if not det else M
+            if det:
+                n_nonempty += 1
+                draws_sim += M * sum(expected_covariance_flops(kd) + NORMAL_PAIR_FLOPS + 17
+                                     + (simulated_pixel_flops() if _image_space(kd, lik) else 0) for kd in det)
+                det_upd += M * sum(moments_flops(P) + detection_update_flops(P, kd, lik) for kd in det)
+                n_det += M * len(det)
+            if len(det) < size:
+                miss += rows * (missed_update_flops(P) + P * (size - len(det)))
+            ent += rows * belief_entropy_flops(P)
+    cov = sum(covers_flops(kd) * P for kd in kinds)
+    search = "greedy" if greedy else "exhaustive"
+    return [
+        FlopItem("selection", f"joint EIG ({search}): p_d of every point, every sensor", 1, cov, "Σ_k covers_k P"),
+        FlopItem("selection", f"joint EIG: pattern weights w Π p_d Π (1 − p_d) and sums ({n_pat} patterns)", 1,
+                 weights, "(|S| + 1) P each"),
+        FlopItem("selection", f"joint EIG: inverse-CDF draws ({n_nonempty} patterns × {M})", 1,
+                 n_nonempty * (2 * P + M * (UNIFORM_FLOPS + int(np.ceil(np.log2(max(P, 2)))))), "2 P + M log P"),
+        FlopItem("selection", f"joint EIG: simulated measurements ({n_det} sensor-draws)", 1, draws_sim, "per draw"),
+        FlopItem("selection", f"joint EIG: counterfactual detection updates ({n_det})", 1, det_upd,
+                 "moments + update"),
+        FlopItem("selection", "joint EIG: counterfactual missed-detection updates", 1, miss, "p_d product + update"),
+        FlopItem("selection", "joint EIG: posterior entropies", 1, ent, _lin(belief_entropy_flops)),
+        FlopItem("selection", "joint EIG: Σ P(D) IG, argmax", 1, 4 * n_pat + len(subsets), "4 per pattern"),
+    ]
 
 
 def eig_flops(n_sensors: int | Sequence[str], n_particles: int, n_draws: int,
@@ -906,7 +979,11 @@ def flops_breakdown(
         if r.empty:
             raise ValueError(f"no decision steps (event ratios) for selector {name!r}")
         policy = _policy_for(name, policy_model, len(kinds)) if kind == "policy" else None
-        items = selection_items(kind, kinds, n_particles, n_draws, policy, camera_likelihood)
+        if kind in ("eigx", "eigg"):  # the joint subset EIG: its options are in the manifest entry
+            rec = next((s for s in selectors if isinstance(s, Mapping) and s.get("name") == name), {"kind": kind})
+            items = joint_eig_items(kinds, n_particles, n_draws, rec, camera_likelihood)
+        else:
+            items = selection_items(kind, kinds, n_particles, n_draws, policy, camera_likelihood)
         if kind == "policy":
             from .set_policy import SetPolicyFlops
 

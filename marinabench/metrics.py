@@ -51,6 +51,7 @@ __all__ = [
     "EPISODE_ZONE_COLUMNS",
     "coverage_analysis",
     "episode_energy",
+    "pareto_front",
     "episode_zone_metrics",
     "lost_mask",
     "observable_rmse_m",
@@ -431,6 +432,17 @@ def episode_energy(steps: pd.DataFrame, power_w: Sequence[float], dt_s: float = 
     with np.errstate(divide="ignore", invalid="ignore"):
         out["bits_per_joule"] = np.where(out["energy_j"] > 0, out["info_bits"] / out["energy_j"], np.nan)
     return out
+
+
+def pareto_front(cost: Sequence[float], loss: Sequence[float]) -> np.ndarray:
+    """(n,) bool: the points no other point beats on both (lower-or-equal ``cost`` and ``loss``, one
+    strictly lower). NaN points are never on the front."""
+    c, y = np.asarray(cost, float), np.asarray(loss, float)
+    ok = np.isfinite(c) & np.isfinite(y)
+    le = (c[None, :] <= c[:, None]) & (y[None, :] <= y[:, None])
+    lt = (c[None, :] < c[:, None]) | (y[None, :] < y[:, None])
+    dominated = (le & lt & ok[None, :]).any(axis=1)
+    return ok & ~dominated
 
 
 def observable_rmse_m(

@@ -443,7 +443,11 @@ def comparison_flops(comparison: Comparison | str | Path, nominal: str = "nomina
                 notes.append(f"policy `{s['name']}`: model file `{s.get('path')}` not found, "
                              "the [128, 128] tanh actor is counted")
     ref_steps = c.steps[c.steps["layout"] == c.reference]
-    args = (ref_steps, c.selectors, c.sensor_kinds, c.n_particles, c.n_draws)
+    selectors = c.selectors
+    if c.world is not None:  # the joint-EIG selectors' candidate subsets depend on the sensors' power
+        power = [float(s.power_w) for s in c.world.spec.sensors]
+        selectors = [{**s, "power_w": power} if s["kind"] in ("eigx", "eigg") else s for s in selectors]
+    args = (ref_steps, selectors, c.sensor_kinds, c.n_particles, c.n_draws)
     lik = c.camera_likelihood
     return (flops.flops_table(*args, policy_model=models, camera_likelihood=lik),
             flops.flops_breakdown(*args, policy_model=models, camera_likelihood=lik), notes)
@@ -1428,6 +1432,71 @@ def _energy_section(w: _Writer, comp: Comparison, m: _Measured) -> None:
         w.figure("energy_front.png", "Non-lost RMSE against mean sensor power per selector and zone; the line "
                  "joins the selectors no other beats on both (the Pareto front). Run `compare` with k-of-N "
                  "baselines (random-kK, eig-kK, myopic-kK) to fill the front in")
+    _pareto_section(w, comp, m, en)
+
+
+def _pareto_family(name: str, kind: str) -> str:
+    """The sweep a selector belongs to in the Pareto figure: its family and option (k = 1…N, per-step
+    power budgets, episode budgets); every policy one sweep (a λ sweep)."""
+    from .subsets import SUBSET_RE
+
+    mt = SUBSET_RE.fullmatch(name)
+    if mt is None:
+        return "policy" if kind == "policy" else name
+    family, _, bw, ekj = mt.groups()
+    return family + (" episode budget" if ekj else " power budget" if bw else "")
+
+
+def _pareto_section(w: _Writer, comp: Comparison, m: _Measured, en: pd.DataFrame) -> None:
+    """RMSE–energy Pareto front over every selector (issue 20): energy per episode against the
+    observable-region RMSE (SPEC §7: a lost step counts at d_lost, so no selector gains by losing the track)."""
+    ref = comp.reference
+    steps = m.ref_steps
+    keys = [k for k in ("layout", "selector", "split", "route_id", "seed") if k in steps.columns]
+    rmse = metrics.observable_rmse_m(steps, m.d_lost_m, by=keys).reset_index()
+    per = en.merge(rmse, on=keys, how="left")
+    rows = []
+    for name in comp.names:
+        e = per[per["selector"] == name]
+        if e.empty:
+            continue
+        x = stats.t_interval(e["energy_j"].to_numpy() / 1000.0)
+        y = stats.t_interval(e["observable_rmse_m"].dropna().to_numpy())
+        p = stats.t_interval(e["mean_power_w"].to_numpy())
+        b = stats.t_interval(e["bits_per_joule"].dropna().to_numpy())
+        rows.append({"selector": name, "family": _pareto_family(name, m.kinds.get(name, "")), "x": x.mean,
+                     "x_low": x.low, "x_high": x.high, "y": y.mean, "y_low": y.low, "y_high": y.high,
+                     "mean_power_w": p.mean, "bits_per_joule": b.mean, "sensors_per_step": e["mean_active"].mean(),
+                     "n": len(e)})
+    if len(rows) < 2:
+        return
+    pts = pd.DataFrame(rows)
+    pts["on_front"] = metrics.pareto_front(pts["x"], pts["y"])
+    w.csv("pareto", pts.rename(columns={"x": "energy_kj", "x_low": "energy_kj_low", "x_high": "energy_kj_high",
+                                        "y": "observable_rmse_m", "y_low": "observable_rmse_m_low",
+                                        "y_high": "observable_rmse_m_high"}))
+    w.text(f"## RMSE–energy Pareto front (layout `{ref}`)",
+           "Every selector's mean energy per episode (every step, the initial bootstrap included) against its "
+           f"observable-region RMSE (per episode: steps where a sensor covers the vessel, error capped at d_lost = "
+           f"{m.d_lost_m:g} m, an uninitialised step counted at d_lost; then the mean over episodes), 95 % Student-t "
+           "intervals. A selector is on the front when no other has lower-or-equal energy and RMSE with one of them "
+           "strictly lower (a descriptive front of the means: the intervals overlap). Lines join each family's "
+           "sweep (k = 1…N, budgets, the PPO policies' λ).")
+    order = pts.sort_values("x")
+    w.table("pareto", pd.DataFrame({
+        "Selector": [figures.selector_label(n) for n in order["selector"]],
+        "Energy per episode (kJ)": [_ci(a, lo, hi, 2) for a, lo, hi in zip(order["x"], order["x_low"], order["x_high"])],
+        "Mean power (W)": [_num(v, 1) for v in order["mean_power_w"]],
+        "Sensors per step": [_num(v, 2) for v in order["sensors_per_step"]],
+        "Information (bits/J)": [_num(v, 3) for v in order["bits_per_joule"]],
+        "Observable-region RMSE (m)": [_ci(a, lo, hi, 2) for a, lo, hi in zip(order["y"], order["y_low"], order["y_high"])],
+        "On the front": ["yes" if f else "" for f in order["on_front"]],
+    }), f"Energy per episode and observable-region RMSE of every selector on layout {ref}, ascending energy; "
+        "on the front: no other selector is at least as good on both")
+    figures.plot_pareto(pts, w.folder / "pareto.png")
+    w.figure("pareto.png", "Observable-region RMSE against energy per episode, one point per selector with 95 % "
+             "intervals; lines join a family's sweep (k = 1…N, per-step or per-episode budgets, PPO λ); dashed: the "
+             "Pareto front (black-edged points)")
 
 
 def _seed_curves(comp: Comparison, members) -> dict[int, pd.DataFrame]:
