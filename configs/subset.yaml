@@ -1,7 +1,7 @@
 # The PPO subset policy (issue 20): any set of sensors per step (MultiBinary(N), independent per-sensor
 # Bernoulli), reward = information − λ·energy (marinabench/subset_env.py). The paper's PPO settings
-# (configs/paper.yaml) on a short budget for a 2-core machine: 10^6 steps, a rollout of 50 envs × 200 steps.
-total_timesteps: 1000000
+# (configs/paper.yaml) on a short budget for a 2-core machine: 6×10^5 steps, a rollout of 50 envs × 200 steps.
+total_timesteps: 600000
 n_envs: 50
 learning_rate: {initial: 1.0e-3, final: 5.0e-5}
 ent_coef: {initial: 2.0e-2, final: 2.0e-3}

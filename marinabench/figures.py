@@ -574,30 +574,39 @@ def plot_energy_front(points: pd.DataFrame, out_path, zones, zone_names=None) ->
 
 
 def plot_pareto(points: pd.DataFrame, out_path, x_label: str = "energy per episode (kJ)",
-                y_label: str = "observable-region RMSE (m)") -> Path:
+                y_label: str = "observable-region RMSE (m)", zoom_m: float = 1.5) -> Path:
     """One point per selector (``selector, family, x, y, x_low, x_high, y_low, y_high, on_front``):
     each family's points joined in order of x (a k = 1…N or λ or budget sweep), the Pareto front as a
-    grey step line, 95 % intervals as bars."""
+    dashed step line, 95 % intervals as bars; (A) every selector, (B) the selectors within ``zoom_m``
+    of the lowest RMSE."""
     plt = _pyplot()
     names = list(dict.fromkeys(points["selector"]))
     styles = selector_styles(names)
     with plt.rc_context(_report_rc()):
-        fig, ax = plt.subplots(figsize=REPORT_FIGSIZE_IN, constrained_layout=True)
-        for _, part in points.groupby("family", sort=False):
-            part = part.sort_values("x")
-            if len(part) > 1:
-                ax.plot(part["x"], part["y"], color=styles[part["selector"].iloc[0]][0], lw=0.8, alpha=0.5, zorder=1)
-        for r in points.itertuples():
-            colour, marker = styles[r.selector]
-            ax.errorbar(r.x, r.y, xerr=[[r.x - r.x_low], [r.x_high - r.x]], yerr=[[r.y - r.y_low], [r.y_high - r.y]],
-                        fmt=marker, color=colour, ms=7, lw=0.8, capsize=2, zorder=3,
-                        mec="black" if r.on_front else colour, label=selector_label(r.selector))
-        front = points[points["on_front"]].sort_values("x")
-        if len(front) > 1:
-            ax.step(front["x"], front["y"], where="post", color="0.35", lw=1.2, ls="--", zorder=2,
-                    label="Pareto front")
-        ax.set_xlabel(x_label)
-        ax.set_ylabel(y_label)
-        ax.grid(alpha=0.3)
-        ax.legend(loc="upper right", fontsize=REPORT_FONT_PT - 5, ncol=2, frameon=False)
+        fig, axes = plt.subplots(2, 1, figsize=(REPORT_FIGSIZE_IN[0], 1.6 * REPORT_FIGSIZE_IN[1]),
+                                 constrained_layout=True, height_ratios=[3, 2])
+        lo = float(points["y"].min())
+        for ax, part_pts in ((axes[0], points), (axes[1], points[points["y"] <= lo + zoom_m])):
+            for _, part in part_pts.groupby("family", sort=False):
+                part = part.sort_values("x")
+                if len(part) > 1:
+                    ax.plot(part["x"], part["y"], color=styles[part["selector"].iloc[0]][0], lw=0.8, alpha=0.5,
+                            zorder=1)
+            for r in part_pts.itertuples():
+                colour, marker = styles[r.selector]
+                ax.errorbar(r.x, r.y, xerr=[[r.x - r.x_low], [r.x_high - r.x]],
+                            yerr=[[r.y - r.y_low], [r.y_high - r.y]] if ax is axes[0] else None,
+                            fmt=marker, color=colour, ms=7, lw=0.8, capsize=2, zorder=3,
+                            mec="black" if r.on_front else colour, label=selector_label(r.selector))
+            front = part_pts[part_pts["on_front"]].sort_values("x")
+            if len(front) > 1:
+                ax.step(front["x"], front["y"], where="post", color="0.35", lw=1.2, ls="--", zorder=2,
+                        label="Pareto front")
+            ax.set_xlabel(x_label)
+            ax.set_ylabel(y_label)
+            ax.grid(alpha=0.3)
+        axes[0].set_title("(A) every selector", fontsize=REPORT_FONT_PT - 1, loc="left")
+        axes[1].set_title(f"(B) within {zoom_m:g} m of the lowest RMSE (RMSE intervals left out: they "
+                          "overlap)", fontsize=REPORT_FONT_PT - 3, loc="left")
+        axes[0].legend(loc="upper right", fontsize=REPORT_FONT_PT - 5, ncol=2, frameon=False)
     return save_figure(fig, out_path)

@@ -1496,7 +1496,7 @@ def _pareto_section(w: _Writer, comp: Comparison, m: _Measured, en: pd.DataFrame
     figures.plot_pareto(pts, w.folder / "pareto.png")
     w.figure("pareto.png", "Observable-region RMSE against energy per episode, one point per selector with 95 % "
              "intervals; lines join a family's sweep (k = 1…N, per-step or per-episode budgets, PPO λ); dashed: the "
-             "Pareto front (black-edged points)")
+             "Pareto front (black-edged points). (B): the selectors within 1.5 m of the lowest RMSE")
 
 
 def _seed_curves(comp: Comparison, members) -> dict[int, pd.DataFrame]:

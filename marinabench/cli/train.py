@@ -110,6 +110,9 @@ def _report(state: dict, out_dir) -> None:
     if state.get("already_complete"):
         click.echo(f"{out_dir}: the run is already complete ({state['timesteps']} steps); nothing to resume")
         return
+    best = (f"best validation mean reward {-state['best_criterion']:.4f} (observable-region RMSE "
+            f"{state['best_rmse_m']:.2f} m)" if "best_criterion" in state else  # a subset run (issue 20)
+            f"best validation observable-region RMSE {state['best_rmse_m']:.2f} m")
     click.echo(f"trained {state['timesteps']} steps in {state['train_wall_s']:.0f} s "
-               f"({state['steps_per_s']:.0f} steps/s); best validation observable-region RMSE "
-               f"{state['best_rmse_m']:.2f} m at {state['best_timesteps']} steps -> {out_dir}/best_model.zip")
+               f"({state['steps_per_s']:.0f} steps/s); {best} at {state['best_timesteps']} steps -> "
+               f"{out_dir}/best_model.zip")
