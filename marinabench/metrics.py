@@ -51,6 +51,7 @@ __all__ = [
     "EPISODE_ZONE_COLUMNS",
     "coverage_analysis",
     "episode_energy",
+    "pareto_front",
     "episode_zone_metrics",
     "illumination_zone_metrics",
     "lost_mask",
@@ -465,6 +466,17 @@ def illumination_zone_metrics(steps: pd.DataFrame, d_lost_m: float = D_LOST_M) -
     if not parts:
         return pd.DataFrame(columns=list(ILLUMINATION_ZONE_COLUMNS))
     return pd.concat(parts, ignore_index=True)[list(ILLUMINATION_ZONE_COLUMNS)]
+
+
+def pareto_front(cost: Sequence[float], loss: Sequence[float]) -> np.ndarray:
+    """(n,) bool: the points no other point beats on both (lower-or-equal ``cost`` and ``loss``, one
+    strictly lower). NaN points are never on the front."""
+    c, y = np.asarray(cost, float), np.asarray(loss, float)
+    ok = np.isfinite(c) & np.isfinite(y)
+    le = (c[None, :] <= c[:, None]) & (y[None, :] <= y[:, None])
+    lt = (c[None, :] < c[:, None]) | (y[None, :] < y[:, None])
+    dominated = (le & lt & ok[None, :]).any(axis=1)
+    return ok & ~dominated
 
 
 def observable_rmse_m(

@@ -536,10 +536,15 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
         if s.kind == "plugin":
             for n in sorted({len(w.spec.sensors) for w in worlds}):
                 s.build(n, obs_size(n), eig_draws)
-        if s.k != 1:  # a k-of-N baseline: k must fit every layout's sensor count
+        if s.kind in ("eigx", "eigg") and sim_config.daynight.enabled:
+            # the joint-outcome counterfactual (entropy_after_outcomes) uses the tracker's daylight p_d
+            raise ConfigError("--selectors", s.name, "the joint-EIG selectors (eigx, eigg) do not model day and "
+                              "night yet; run them with --time-of-day off, or use eig-kK")
+        if s.k != 1 or s.has_subset_options:  # k-of-N / budgets: k and the budgets must fit every layout
             for w in worlds:
                 try:
                     s.build(len(w.spec.sensors), obs_size(len(w.spec.sensors)), eig_draws)
+                    s.check_layout(w.spec.sensors, sim_config.tracker.dt_s)
                 except ValueError as exc:
                     raise ConfigError(w.source, "sensors", f"selector {s.name!r}: {exc}") from None
         if s.kind == "policy":
