@@ -631,7 +631,7 @@ class GaussianTracker:
             m = np.flatnonzero(missed)
             out_mean, out_cov = np.empty((m.size, 4)), np.empty((m.size, 4, 4))
             _miss_rows(mean, cov, m, self.unit, self.sensing_table, np.ascontiguousarray(missing[m]),
-                       c.missed_weight_floor, np.zeros((0, self.unit.shape[0])), out_mean, out_cov)
+                       np.ones(missing[m].shape), c.missed_weight_floor, np.zeros((0, self.unit.shape[0])), out_mean, out_cov)
             cov[m] = out_cov
         return self._entropy_of(cov)
 

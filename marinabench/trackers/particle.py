@@ -53,7 +53,8 @@ def _outcomes_entropy_kernel(particles, log_w, rows, z, R, has_z, pix, cam, miss
                 continue
             if n_applied > 0:  # a later slot's gate sees the cloud updated by the earlier ones
                 _moments_row(x, w, mean, cov)
-            if not _detection_slot_row(x, lw, w, mean, cov, z[j, s], R[j, s], pix[j, s], cam[s], gate_d2):
+            if not _detection_slot_row(x, lw, w, mean, cov, z[j, s], R[j, s], pix[j, s],
+                                       cam[j if cam.shape[0] > 1 else 0, s], gate_d2):
                 n_applied += 1
         any_miss = False
         for s in range(missing.shape[1]):
