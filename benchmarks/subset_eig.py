@@ -29,7 +29,6 @@ import pandas as pd
 
 from marinabench.geo import World
 from marinabench.io import machine_info
-from marinabench.protocols import BeliefContext
 from marinabench.rollout import run_episodes
 from marinabench.routes import RouteSplit
 from marinabench.selectors import ExpectedInformationGain, Selector
@@ -59,8 +58,7 @@ class Keep(Selector):
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         c = self.context
         if self.n % self.every == 0:
-            self.contexts.append(BeliefContext(c.belief.copy(), c.h_prior_bits.copy(), c.selector_keys.copy(),
-                                               c.t_index.copy(), c.sensors, c.tracker_config, c.tracker))
+            self.contexts.append(c.snapshot())
         self.n += 1
         self.inner.bind(c)
         return self.inner.predict(observation)

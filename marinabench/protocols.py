@@ -64,6 +64,12 @@ class BeliefContext:
         """(R, 4) mean and (R, 4, 4) covariance of the belief."""
         return self.tracker.moments(self.belief)
 
+    def snapshot(self) -> BeliefContext:
+        """A copy that later steps do not change (belief and per-row arrays copied; sensors,
+        config and tracker shared): for keeping the contexts of an episode's decisions."""
+        return BeliefContext(self.belief.copy(), self.h_prior_bits.copy(), self.selector_keys.copy(),
+                             self.t_index.copy(), self.sensors, self.tracker_config, self.tracker)
+
 
 def as_action_mask(actions, n_sensors: int, n_rows: int | None = None, who: str = "selector") -> np.ndarray:
     """(R,) indices or (R, N) masks → (R, N) bool mask; with ``n_rows``, anything else (another

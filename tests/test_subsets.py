@@ -50,8 +50,7 @@ class _Capture(Selector):
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         c = self.context
         if self.n % self.every == 0:
-            self.contexts.append(BeliefContext(c.belief.copy(), c.h_prior_bits.copy(), c.selector_keys.copy(),
-                                               c.t_index.copy(), c.sensors, c.tracker_config, c.tracker))
+            self.contexts.append(c.snapshot())
         self.n += 1
         self.inner.bind(c)
         return self.inner.predict(observation)
@@ -230,6 +229,10 @@ def test_closed_form_joint_eig_on_a_gaussian_belief_in_both_lidars(sensors):
     b.initialized[:] = True
     keys, t = np.array([rng.selector_key(0, "nominal", "test", 7)], np.uint64), np.array([11])
     ctx = BeliefContext(b, ekf.entropy_bits(b), keys, t, sensors, tc, ekf)
+    snap = ctx.snapshot()  # a kept context: later writes to the live belief do not reach it
+    b.mean[0, 0] += 1.0
+    assert snap.belief.mean[0, 0] == 65.0 and snap.tracker is ekf and snap.t_index is not ctx.t_index
+    b.mean[0, 0] -= 1.0
     g = JointEIG(ctx, 4)
     assert np.allclose(g.pd[0, 3], 0.99) and np.allclose(g.pd[0, 4], 0.99)
     got = g(np.array([[0b11000, 0b01000, 0b10000]]))[0]
