@@ -31,7 +31,7 @@ from marinabench.geo import World
 from marinabench.io import machine_info
 from marinabench.rollout import run_episodes
 from marinabench.routes import RouteSplit
-from marinabench.selectors import ExpectedInformationGain, Selector
+from marinabench.selectors import ContextRecorder, ExpectedInformationGain
 from marinabench.simulation import Episode, SimConfig
 from marinabench.subsets import (
     JointEIG,
@@ -44,24 +44,6 @@ from marinabench.subsets import (
 )
 
 MIN_BITS = 0.01
-
-
-class Keep(Selector):
-    """EIG-SS, keeping every ``every``-th decision step's belief context."""
-
-    needs_belief = True
-
-    def __init__(self, every: int, draws: int):
-        super().__init__()
-        self.inner, self.every, self.n, self.contexts = ExpectedInformationGain(draws), every, 0, []
-
-    def predict(self, observation, state=None, episode_start=None, deterministic=True):
-        c = self.context
-        if self.n % self.every == 0:
-            self.contexts.append(c.snapshot())
-        self.n += 1
-        self.inner.bind(c)
-        return self.inner.predict(observation)
 
 
 def submodularity_checks(g: JointEIG, n: int) -> tuple[int, int]:
@@ -105,7 +87,7 @@ def main() -> None:
     world = World.load(a.layout)
     split = RouteSplit(a.routes, a.split)
     eps = [Episode.from_split(split, int(r), a.seed, world) for r in split.route_ids[: a.n_routes]]
-    keep = Keep(a.every, a.draws)
+    keep = ContextRecorder(ExpectedInformationGain(a.draws), a.every)
     start = time.process_time()
     run_episodes(world, eps, keep, batch_size=min(50, len(eps)), config=SimConfig(tracker_name=a.tracker))
     n = len(world.spec.sensors)

@@ -237,6 +237,27 @@ class ExpectedInformationGain(Selector):
         return np.argmax(eig, axis=1), state
 
 
+class ContextRecorder(Selector):
+    """A belief-based selector that also keeps a snapshot of every ``every``-th decision step's
+    :class:`BeliefContext` in :attr:`contexts` (for analysing decisions offline, e.g. the joint-EIG
+    benchmarks); it decides exactly as ``inner`` does."""
+
+    needs_belief = True
+
+    def __init__(self, inner: Selector, every: int = 1):
+        super().__init__()
+        self.inner, self.every, self.n, self.name = inner, every, 0, inner.name
+        self.contexts: list[BeliefContext] = []
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        c = self.context
+        if self.n % self.every == 0:
+            self.contexts.append(c.snapshot())
+        self.n += 1
+        self.inner.bind(c)
+        return self.inner.predict(observation)
+
+
 class PolicySelector(Selector):
     """A PPO model saved by ``marinabench train`` (zip + observation normaliser)."""
 

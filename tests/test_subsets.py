@@ -11,7 +11,7 @@ import pytest
 from marinabench.protocols import BeliefContext
 from marinabench.rollout import run_episodes
 from marinabench.routes import RouteSplit
-from marinabench.selectors import ExpectedInformationGain, Selector, SelectorSpec
+from marinabench.selectors import ContextRecorder, ExpectedInformationGain, SelectorSpec
 from marinabench.simulation import Episode, SimConfig
 from marinabench.subsets import (
     EXACT_MAX_PATTERNS,
@@ -38,26 +38,8 @@ def _episodes(world, tiny_routes, n=3, steps=80):
     return [dataclasses.replace(e, truth_xy_m=e.truth_xy_m[:steps], zone=e.zone[:steps]) for e in eps]
 
 
-class _Capture(Selector):
-    """EIG-SS, keeping a copy of every decision step's belief context."""
-
-    needs_belief = True
-
-    def __init__(self, every=4):
-        super().__init__()
-        self.inner, self.every, self.contexts, self.n = ExpectedInformationGain(4), every, [], 0
-
-    def predict(self, observation, state=None, episode_start=None, deterministic=True):
-        c = self.context
-        if self.n % self.every == 0:
-            self.contexts.append(c.snapshot())
-        self.n += 1
-        self.inner.bind(c)
-        return self.inner.predict(observation)
-
-
 def _contexts(world, tiny_routes, tracker="pf"):
-    cap = _Capture()
+    cap = ContextRecorder(ExpectedInformationGain(4), every=4)
     run_episodes(world, _episodes(world, tiny_routes), cap, batch_size=3, config=SimConfig(tracker_name=tracker))
     return cap.contexts
 
