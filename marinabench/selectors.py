@@ -570,6 +570,23 @@ def _parse_subset(item: str) -> dict | None:
     return parse_subset_name(item)
 
 
+K_FAMILIES = ("random", "eig", "myopic", "eigx", "eigg")
+"""Selector families that pick k sensors per step (``NAME-kK``)."""
+
+
+def with_k(text: str, k: int) -> str:
+    """``compare --k K``: the ``--selectors`` list with every bare k-capable name (random, eig,
+    myopic, eigx, eigg) as its k-of-N form ``NAME-kK``; other items unchanged. ValueError when no
+    item can take k (k = 1 leaves the list as it is)."""
+    items = [t.strip() for t in text.split(",") if t.strip()]
+    if k == 1:
+        return text
+    if not any(t in K_FAMILIES for t in items):
+        raise ValueError(f"--k {k}: none of the selectors takes k sensors per step (those that do: "
+                         f"{', '.join(K_FAMILIES)})")
+    return ",".join(f"{t}-k{k}" if t in K_FAMILIES else t for t in items)
+
+
 @dataclass(frozen=True)
 class SelectorSpec:
     """A parsed ``--selectors`` entry: a baseline name, ``policy=PATH`` (optionally NAME=PATH), a

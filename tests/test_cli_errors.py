@@ -451,3 +451,21 @@ def test_joint_eig_with_day_and_night_is_refused(tiny_routes, tmp_path):
         res = CliRunner().invoke(main, [*args, "--selectors", sel, "--out", str(tmp_path / sel)])
         one_line_error(res, sel, "do not model day and night", "--time-of-day off")
         assert not (tmp_path / sel).exists()
+
+
+def test_compare_k_option_names_the_k_of_n_selectors(tiny_routes, tmp_path):
+    """`compare --k 2` (issue 20's wording) = the explicit NAME-k2 selectors; nothing k-capable: refused."""
+    import json
+
+    from marinabench.selectors import with_k
+
+    assert with_k("always-on,random,eig,policy=x,eigx", 2) == "always-on,random-k2,eig-k2,policy=x,eigx-k2"
+    assert with_k("random,eig", 1) == "random,eig"
+    args = ["compare", "--routes", str(tiny_routes), "--split", "val", "--n-routes", "1", "--workers", "1",
+            "--layout", "nominal", "--quiet"]
+    res = CliRunner().invoke(main, [*args, "--selectors", "always-on,random", "--k", "2", "--out", str(tmp_path / "a")])
+    assert res.exit_code == 0, res.output
+    names = [s["name"] for s in json.loads((tmp_path / "a" / "manifest.json").read_text())["config"]["selectors"]]
+    assert names == ["always-on", "random-k2"]
+    res = CliRunner().invoke(main, [*args, "--selectors", "always-on", "--k", "2", "--out", str(tmp_path / "b")])
+    one_line_error(res, "--k 2", "none of the selectors takes k sensors per step")

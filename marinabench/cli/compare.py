@@ -31,6 +31,9 @@ from .common import (
                    "has letters, digits, '-' and '_'). PATH: a run folder or a model zip. Plug-ins: "
                    "LABEL=module:attr, LABEL=file.py:attr, or an installed plug-in's name (entry points "
                    "'marinabench.selectors').")
+@click.option("--k", "k", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Sensors per step for the k-capable selectors (random, eig, myopic, eigx, eigg): "
+                   "--selectors random,eig --k 2 is random-k2,eig-k2; other selectors unchanged.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Episode seed shared by all selectors.")
 @click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
               help="Simulated detections per candidate sensor in EIG-SS.")
@@ -62,7 +65,7 @@ from .common import (
 @_quiet_option()
 @on_interrupt("interrupted: finished chunks are kept in {out_dir}; rerun the same command to resume")
 @translate_errors
-def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws, chunk_size, workers, scheduler,
+def compare(layout, routes_dir, split, n_routes, selectors_text, k, seed, eig_draws, chunk_size, workers, scheduler,
             tracker_name, sim_config_path, time_of_day, date_text, log_measurements, out_dir, overwrite, quiet):
     """Run selectors on the same episodes (matched seeds) and log every step to parquet.
 
@@ -83,9 +86,13 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, seed, eig_draws
     from ..io import Interrupted, folder_lock
     from ..plugins import normalise_target
     from ..rollout import default_workers, execute, plan_comparison
-    from ..selectors import SelectorSpec
+    from ..selectors import SelectorSpec, with_k
     from ..simulation import SimConfig, load_sim_config
 
+    try:
+        selectors_text = with_k(selectors_text, k)
+    except ValueError as exc:
+        raise InputError(str(exc)) from None
     try:
         specs = SelectorSpec.parse_list(selectors_text)
     except ValueError as exc:
