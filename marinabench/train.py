@@ -557,6 +557,15 @@ def simulation_workers(cfg: TrainConfig) -> int:
     return cfg.env_workers if cfg.env_workers > 1 else 0
 
 
+def job_cpu_demand(cfg: TrainConfig) -> int:
+    """Threads one training process keeps busy at once (for ``train --seeds --jobs``): the PPO update's
+    torch threads, or the simulation workers while they step; pipelined, the update thread beside the
+    simulation worker(s)."""
+    if cfg.pipeline_update:
+        return 1 + max(1, cfg.env_workers)
+    return max(cfg.torch_threads, cfg.collect_torch_threads, simulation_workers(cfg))
+
+
 # ----------------------------------------------------------------------------- entry point
 def train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int = 0, resume: bool = False,
           overwrite: bool = False, quiet: bool = False, layouts: str | Path | None = None) -> dict:
@@ -839,9 +848,10 @@ def _train_one_seed(args: tuple) -> dict:
 
 def train_seeds(layout: str, routes: str, cfg: TrainConfig, out: Path, seeds: list[int], resume: bool = False,
                 overwrite: bool = False, quiet: bool = False, scheduler: str | None = None,
-                log=print) -> list[dict]:
-    """Train one policy per seed into ``OUT/seed-N`` (each a normal run folder), one after another
-    or as tasks on a Dask scheduler; ``OUT/seeds.json`` lists the seeds and the shared settings.
+                log=print, jobs: int = 1) -> list[dict]:
+    """Train one policy per seed into ``OUT/seed-N`` (each a normal run folder), one after another,
+    ``jobs`` at a time in local processes, or as tasks on a Dask scheduler; ``OUT/seeds.json`` lists
+    the seeds and the shared settings. A seed's result does not depend on how it was scheduled.
 
     With ``resume``, finished seeds are skipped, an interrupted one continues from its checkpoint
     and seeds not started yet start. Without it, any seed folder holding a run is refused up front
@@ -877,7 +887,9 @@ def train_seeds(layout: str, routes: str, cfg: TrainConfig, out: Path, seeds: li
     atomic_write_json(out / "seeds.json", {**record, "seeds": all_seeds})
     tasks = [(str(layout), str(routes), cfg, out, int(s), resume, quiet) for s in seeds]
     results = []
-    if scheduler:
+    if jobs > 1:
+        results = _train_seeds_in_processes(tasks, jobs, log)
+    elif scheduler:
         from distributed import Client
         from distributed import as_completed as dask_completed
 
@@ -897,6 +909,34 @@ def train_seeds(layout: str, routes: str, cfg: TrainConfig, out: Path, seeds: li
     return sorted(results, key=lambda r: r["seed"])
 
 
-__all__ = ["FieldError", "LinearSchedule", "SEEDS_KIND", "TrainConfig", "load_train_config", "make_ppo",
+def _train_seeds_in_processes(tasks: list[tuple], jobs: int, log) -> list[dict]:
+    """``jobs`` seeds at once, each in a fresh (spawned) process, quietly; a failed seed stops the
+    ones not started yet and is raised once the running ones end."""
+    import multiprocessing as mp
+    from concurrent.futures import FIRST_EXCEPTION, ProcessPoolExecutor, wait
+
+    quiet_tasks = [t[:-1] + (True,) for t in tasks]
+    results = []
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"), max_tasks_per_child=1) as pool:
+        futures = {}
+        for t in quiet_tasks:
+            futures[pool.submit(_train_one_seed, t)] = t[4]
+        log(f"training seeds {[t[4] for t in quiet_tasks]}, {jobs} at a time (progress: OUT/seed-N/eval_log.csv)")
+        pending = set(futures)
+        while pending:
+            done, pending = wait(pending, return_when=FIRST_EXCEPTION)
+            for fut in done:
+                if fut.exception() is not None:
+                    for other in pending:
+                        other.cancel()
+                    raise fut.exception()
+                r = fut.result()
+                log(f"seed {r['seed']}: {r['timesteps']} steps, best validation RMSE {r['best_rmse_m']:.2f} m"
+                    + (" (already complete)" if r.get("already_complete") else ""))
+                results.append(r)
+    return results
+
+
+__all__ = ["FieldError", "job_cpu_demand", "LinearSchedule", "SEEDS_KIND", "TrainConfig", "load_train_config", "make_ppo",
            "make_training_env", "parse_seeds", "simulation_workers", "phase_threads", "ppo_class", "read_seed_run", "seed_dir", "train",
            "train_seeds", "unchecked_distributions"]

@@ -470,6 +470,40 @@ def test_train_seeds_on_a_dask_cluster_match_local(tiny_routes, tmp_path):
         assert len(local) >= 2 and local == dask  # same validation results per seed, wherever it trained
 
 
+def test_train_seeds_in_parallel_jobs_match_one_after_another(tiny_routes, tmp_path, monkeypatch):
+    """``--jobs 2`` trains the same policies as one seed after another (a seed's result does not
+    depend on how it was scheduled), and the CLI refuses --jobs that oversubscribe the cores."""
+    import yaml
+    from click.testing import CliRunner
+
+    from marinabench.cli import main
+    from marinabench.config import to_mapping
+    from marinabench.train import job_cpu_demand, train_seeds
+
+    cfg = dataclasses.replace(_quick(), total_timesteps=1000, torch_threads=1)
+    train_seeds("nominal", str(tiny_routes), cfg, tmp_path / "serial", [0, 1], quiet=True, log=lambda _: None)
+    lines = []
+    train_seeds("nominal", str(tiny_routes), cfg, tmp_path / "jobs", [0, 1], quiet=True, log=lines.append, jobs=2)
+    assert any("2 at a time" in ln for ln in lines) and sum("best validation RMSE" in ln for ln in lines) == 2
+    for s in (0, 1):
+        serial, jobs = ((tmp_path / where / f"seed-{s}" / "eval_log.csv").read_text() for where in ("serial", "jobs"))
+        assert len(serial.splitlines()) >= 2 and [ln.split(",")[:4] for ln in serial.splitlines()] == [
+            ln.split(",")[:4] for ln in jobs.splitlines()]
+    assert job_cpu_demand(dataclasses.replace(cfg, torch_threads=2)) == 2
+    assert job_cpu_demand(dataclasses.replace(cfg, pipeline_update=True)) == 2
+    cfg_file = tmp_path / "tiny.yaml"
+    cfg_file.write_text(yaml.safe_dump(to_mapping(dataclasses.replace(cfg, torch_threads=2))))
+    args = ["train", "--layout", "nominal", "--routes", str(tiny_routes), "--config", str(cfg_file), "--quiet",
+            "--out", str(tmp_path / "cli")]
+    monkeypatch.setattr("os.cpu_count", lambda: 2)
+    for extra, words in ((["--seeds", "0-1", "--jobs", "2"], "oversubscribed"),
+                         (["--jobs", "2"], "needs --seeds"),
+                         (["--seeds", "0-1", "--jobs", "2", "--scheduler", "tcp://127.0.0.1:1"], "not both")):
+        res = CliRunner().invoke(main, args + extra)
+        assert res.exit_code == 2 and words in res.output and "Traceback" not in res.output, res.output
+    assert not (tmp_path / "cli").exists()
+
+
 def test_seed_run_record_compares_settings_not_text(tmp_path):
     """A multi-seed run recorded before a TrainConfig field existed resumes (the field at its default)."""
     from marinabench.config import to_mapping

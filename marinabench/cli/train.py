@@ -28,20 +28,27 @@ from .common import (
               help="Training preset (paper, quick) or a YAML file of TrainConfig fields.")
 @click.option("--total-steps", type=click.IntRange(min=1), default=None, help="Override total_timesteps.")
 @click.option("--n-envs", type=click.IntRange(min=1), default=None, help="Override n_envs.")
+@click.option("--torch-threads", type=click.IntRange(min=1), default=None,
+              help="Override torch_threads: torch threads in the PPO update (part of the run's identity: the "
+                   "update's sums are ordered by it).")
 @click.option("--seed", type=int, default=None, help="Seed of PPO and the training envs [default: 0].")
 @click.option("--seeds", "seeds_text", default=None, metavar="0-4|0,2,7",
               help="Train one policy per seed into OUT/seed-N (one after another, or on --scheduler); "
                    "OUT/seeds.json lists them. compare takes OUT as one selector.")
 @click.option("--scheduler", default=None, metavar="tcp://HOST:PORT",
               help="With --seeds: train the seeds as tasks on this Dask scheduler (shared filesystem).")
+@click.option("--jobs", type=click.IntRange(min=1), default=1, show_default=True,
+              help="With --seeds: train this many seeds at once, each in its own process (no progress bars; each "
+                   "seed's eval_log.csv grows every validation). Each job must fit its cores: jobs x torch_threads "
+                   "<= CPUs (on 2 cores: --jobs 2 --torch-threads 1 trained 2.1x the steps/s of one such job; bench train --concurrent 2 measures it).")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True, help="Run folder.")
 @click.option("--resume", is_flag=True, help="Continue an interrupted run from its last checkpoint.")
 @_overwrite_option()
 @_quiet_option()
 @on_interrupt("interrupted before training started; nothing new saved in {out_dir}")
 @translate_errors
-def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, seed, seeds_text, scheduler, out_dir, resume,
-              overwrite, quiet):
+def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torch_threads, seed, seeds_text, scheduler,
+              jobs, out_dir, resume, overwrite, quiet):
     """Train a PPO sensor-selection policy on the batched vector env.
 
     Validation rollouts (fixed routes and seeds) every eval_every_steps keep the model with the
@@ -53,6 +60,8 @@ def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, seed
       marinabench train --layout nominal --routes routes/nominal --config paper --out results/runs/paper
       marinabench train --layout nominal --routes demo/routes --config quick --out demo/run   # smoke test
       marinabench train --layout nominal --routes routes/nominal --config paper --seeds 0-4 --out results/runs/paper
+      marinabench train --layout nominal --routes routes/nominal --config paper --seeds 0-4 --jobs 2 --torch-threads 1 \\
+          --out results/runs/paper-seeds   # two seeds at a time on a 2-core machine
       marinabench train --layouts layouts/generated --config anysite --out results/runs/anysite   # many sites
     """
     import dataclasses
@@ -65,6 +74,8 @@ def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, seed
         cfg = dataclasses.replace(cfg, total_timesteps=total_steps)
     if n_envs is not None:
         cfg = dataclasses.replace(cfg, n_envs=n_envs)
+    if torch_threads is not None:
+        cfg = dataclasses.replace(cfg, torch_threads=torch_threads)
     try:
         cfg.validate()
     except Exception as exc:  # FieldError from an override
@@ -74,6 +85,10 @@ def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, seed
             raise InputError("give --layout or --layouts, not both")
         if seeds_text is not None or scheduler is not None:
             raise InputError("--seeds / --scheduler are for one layout; train many sites one seed at a time (--seed)")
+    if jobs > 1 and seeds_text is None:
+        raise InputError(f"--jobs {jobs} needs --seeds (it trains that many seeds at once)")
+    if jobs > 1 and scheduler is not None:
+        raise InputError("give --jobs (local processes) or --scheduler (a Dask cluster), not both")
         routes_dir = routes_dir or str(Path("routes") / Path(layouts_dir).name)
         state = train(None, routes_dir, cfg, Path(out_dir), seed=0 if seed is None else seed, resume=resume,
                       overwrite=overwrite, quiet=quiet, layouts=layouts_dir)
@@ -96,8 +111,20 @@ def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, seed
             seeds = parse_seeds(seeds_text)
         except ValueError as exc:
             raise InputError(str(exc)) from None
+        if jobs > 1:
+            import os
+
+            from ..train import job_cpu_demand
+
+            demand, cpus = job_cpu_demand(cfg), os.cpu_count() or 1
+            if jobs * demand > cpus:
+                raise InputError(f"--jobs {jobs}: each job runs {demand} busy thread(s) (torch_threads "
+                                 f"{cfg.torch_threads}{', pipelined' if cfg.pipeline_update else ''}), "
+                                 f"{jobs * demand} in all on {cpus} CPU(s); oversubscribed jobs train slower than one "
+                                 f"(measured on 2 cores: 2 jobs x 2 threads = 0.8x one job). Pass --torch-threads 1 or "
+                                 f"fewer --jobs")
         results = train_seeds(layout, routes_dir, cfg, Path(out_dir), seeds, resume=resume, overwrite=overwrite,
-                              quiet=quiet, scheduler=scheduler, log=click.echo)
+                              quiet=quiet, scheduler=scheduler, log=click.echo, jobs=jobs)
         best = ", ".join(f"seed {r['seed']} {r['best_rmse_m']:.2f} m" for r in results)
         click.echo(f"trained {len(results)} seed(s) -> {out_dir}/seed-N; best validation RMSE: {best}")
         return
