@@ -202,7 +202,8 @@ def _instrument_model(prof: Profiler, model, norm, counts: dict) -> None:
         prof.wrap_method(model, "train", "PPO train()")
 
 
-def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config) -> dict:
+def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config, barrier=None) -> dict:
+    """One fresh timed run; with ``barrier`` (concurrent runs) the timed part starts when all are ready."""
     import tempfile
 
     import torch
@@ -237,6 +238,8 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
             prof.wrap_method(raw, "step_wait", "env step")
             prof.wrap_method(raw, "reset", "env reset")
             timers = contextlib.nullcontext()
+        if barrier is not None:
+            barrier.wait()
         with timers, unchecked_distributions():  # as train does
             wall0, cpu0, main0, wcpu0 = time.perf_counter(), time.process_time(), time.thread_time(), _workers_cpu_s(raw)
             model.learn(total_timesteps=rollouts * cfg.n_steps * cfg.n_envs, callback=callbacks,
@@ -249,6 +252,36 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
             "timesteps": int(model.num_timesteps), "gradient_steps": counts["gradient_steps"],
             "max_gradient_steps": rollouts * cfg.n_epochs * -(-cfg.n_steps * cfg.n_envs // cfg.batch_size),
             "pipeline": dict(model.pipeline_stats) if cfg.pipeline_update else None}
+
+
+def _concurrent_child(args: tuple, barrier, results) -> None:
+    """A spawned process of :func:`concurrent_round`: one run, its wall, CPU and steps put on ``results``."""
+    cfg, layout, routes, rollouts, seed, sim_config = args
+    _warm_up(layout, routes, sim_config)
+    run = _one_run(cfg, layout, routes, rollouts, seed, sim_config, barrier=barrier)
+    results.put({"seed": seed, "wall_s": run["wall_s"], "cpu_s": run["cpu_s"] + run["workers_cpu_s"],
+                 "timesteps": run["timesteps"], "policy_digest": run["policy_digest"]})
+
+
+def concurrent_round(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config, jobs: int) -> dict:
+    """``jobs`` fresh runs at once in spawned processes (seeds ``seed``…), their timed parts started
+    together (a barrier after each one's set-up): per-job steps/s and the aggregate, all steps over
+    the wall time until the last one ends. What ``train --seeds --jobs`` gets from the cores."""
+    import multiprocessing as mp
+
+    ctx = mp.get_context("spawn")
+    barrier, results = ctx.Barrier(jobs), ctx.Queue()
+    procs = [ctx.Process(target=_concurrent_child, args=((cfg, layout, routes, rollouts, seed + j, sim_config),
+                                                         barrier, results)) for j in range(jobs)]
+    for p in procs:
+        p.start()
+    rows = [results.get() for _ in procs]
+    for p in procs:
+        p.join()
+    rows.sort(key=lambda r: r["seed"])
+    wall = max(r["wall_s"] for r in rows)
+    return {"jobs": rows, "wall_s": wall, "steps_per_s": sum(r["timesteps"] for r in rows) / wall,
+            "cpu_pct": 100 * sum(r["cpu_s"] for r in rows) / wall}
 
 
 def _workers_cpu_s(venv) -> float:
@@ -289,8 +322,11 @@ def _warm_up(layout: str, routes: str, sim_config) -> None:
 def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config: str = "paper",
                 n_envs: int | None = None, n_steps: int | None = None, rollouts: int = 2, repeats: int = 1,
                 torch_threads: int | None = None, collect_threads: int | None = None, tracker_parallel: bool = False,
-                seed: int = 0, env_workers: int | None = None, pipeline: bool = False) -> dict:
+                seed: int = 0, env_workers: int | None = None, pipeline: bool = False, concurrent: int = 1) -> dict:
     """Time ``repeats`` fresh short PPO runs; returns the runs and the one with the median wall time.
+
+    ``concurrent`` > 1: each repeat is followed by a :func:`concurrent_round` of that many runs at
+    once (rounds interleaved with the single runs, so both see the same machine load).
 
     ``n_envs``/``n_steps``/``torch_threads`` (the update's) default to the preset's; the batch size
     is clipped to one rollout when ``n_steps × n_envs`` is smaller. ``collect_threads`` (torch
@@ -322,12 +358,16 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
     t0 = time.perf_counter()
     _warm_up(layout, routes, sim_config)
     warm_up_s = time.perf_counter() - t0
-    runs = [_one_run(cfg, layout, routes, rollouts, seed, sim_config) for _ in range(repeats)]
+    runs, rounds = [], []
+    for _ in range(repeats):
+        runs.append(_one_run(cfg, layout, routes, rollouts, seed, sim_config))
+        if concurrent > 1:
+            rounds.append(concurrent_round(cfg, layout, routes, rollouts, seed, sim_config, concurrent))
     order = sorted(range(repeats), key=lambda i: runs[i]["wall_s"])
     collect, update = phase_threads(cfg)
     return {"cfg": cfg, "runs": runs, "median": runs[order[(repeats - 1) // 2]], "rollouts": rollouts,
             "collect_threads": collect, "update_threads": update, "tracker_parallel": tracker_parallel,
-            "warm_up_s": warm_up_s}
+            "warm_up_s": warm_up_s, "concurrent": rounds}
 
 
 def summary(run: dict) -> dict:
@@ -354,6 +394,25 @@ def summary(run: dict) -> dict:
         "collect_steps_per_s": run["timesteps"] / collect_w if collect_w > 0 else float("nan"),
         "sim_steps_per_s": run["timesteps"] / sim_w if sim_w > 0 else float("nan"),
     }
+
+
+def _concurrent_lines(result: dict) -> list[str]:
+    """The concurrent rounds against the single runs they were interleaved with."""
+    rounds = result.get("concurrent") or []
+    if not rounds:
+        return []
+    single = float(np.median([r["timesteps"] / r["wall_s"] for r in result["runs"]]))
+    agg = [r["steps_per_s"] for r in rounds]
+    jobs = len(rounds[0]["jobs"])
+    lines = [f"concurrent: {jobs} runs at once (spawned processes, seeds "
+             f"{', '.join(str(j['seed']) for j in rounds[0]['jobs'])}; timed parts started together), {len(rounds)} round(s) interleaved with the single runs"]
+    for i, r in enumerate(rounds):
+        per = ", ".join(f"{j['timesteps'] / j['wall_s']:,.0f}" for j in r["jobs"])
+        lines.append(f"  round {i + 1}: per run {per} steps/s; aggregate {r['steps_per_s']:,.0f} steps/s; "
+                     f"CPU {r['cpu_pct']:.0f} %")
+    lines.append(f"  aggregate median {np.median(agg):,.0f} steps/s = {np.median(agg) / single:.2f}x the single "
+                 f"runs' median {single:,.0f} (what train --seeds --jobs {jobs} gains over one seed at a time)")
+    return lines
 
 
 def format_profile(result: dict) -> str:
@@ -413,6 +472,7 @@ def format_profile(result: dict) -> str:
         f"steps/s: overall {s['steps_per_s']:,.0f}; collection only {s['collect_steps_per_s']:,.0f}; "
         f"simulation only {s['sim_steps_per_s']:,.0f} env-steps/s; process CPU {s['cpu_pct']:.0f} % "
         f"(200 % = two cores busy)",
+        *_concurrent_lines(result),
         "",
     ]
     if simulation_workers(cfg):

@@ -134,3 +134,19 @@ def test_cli_pipelined(tiny_routes):
         assert label in res.output, label
     res = CliRunner().invoke(main, [*args, "--pipeline", "--torch-threads", "2"])
     assert res.exit_code == 2 and "1 thread" in res.output, res.output
+
+
+def test_concurrent_runs_reproduce_the_single_run_per_seed(tiny_routes, result):
+    """``--concurrent 2``: two spawned runs, seeds 0 and 1; seed 0's policy is the single run's
+    (a run's result does not depend on what runs beside it), seed 1's differs; the report prints
+    the aggregate against the single runs."""
+    from marinabench.bench_train import concurrent_round, format_profile
+
+    cfg = result["cfg"]
+    rnd = concurrent_round(cfg, "nominal", str(tiny_routes), 1, 0, None, 2)
+    assert [j["seed"] for j in rnd["jobs"]] == [0, 1]
+    assert rnd["jobs"][0]["policy_digest"] == result["median"]["policy_digest"] != rnd["jobs"][1]["policy_digest"]
+    assert all(j["timesteps"] == N_ENVS * N_STEPS for j in rnd["jobs"])
+    assert rnd["steps_per_s"] == pytest.approx(2 * N_ENVS * N_STEPS / rnd["wall_s"])
+    text = format_profile({**result, "concurrent": [rnd]})
+    assert "2 runs at once" in text and "x the single runs' median" in text

@@ -291,9 +291,12 @@ def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, repeats, eig_
 @click.option("--pipeline", is_flag=True,
               help="Pipelined PPO (TrainConfig.pipeline_update): each update runs in a thread while the next "
                    "rollout is collected; torch 1 thread. Reports the update's own time and the overlap.")
+@click.option("--concurrent", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Also time this many runs at once (spawned processes, one round after each single run): "
+                   "the aggregate steps/s that train --seeds --jobs gets, against the single runs.")
 @translate_errors
 def bench_train_cmd(layout, routes_dir, config, n_envs, n_steps, rollouts, repeats, torch_threads, collect_threads,
-                    tracker_parallel, env_workers, seed, pipeline):
+                    tracker_parallel, env_workers, seed, pipeline, concurrent):
     """Steps/s of a short PPO training, split into simulation, policy inference, PPO update, other.
 
     Builds the run as `marinabench train` does (no validation, no checkpoints), times
@@ -314,7 +317,7 @@ def bench_train_cmd(layout, routes_dir, config, n_envs, n_steps, rollouts, repea
         result = bench_train(layout=layout, routes=routes_dir, config=config, n_envs=n_envs, n_steps=n_steps,
                              rollouts=rollouts, repeats=repeats, torch_threads=torch_threads,
                              collect_threads=collect_threads, tracker_parallel=tracker_parallel, seed=seed,
-                             env_workers=env_workers, pipeline=pipeline)
+                             env_workers=env_workers, pipeline=pipeline, concurrent=concurrent)
     except FieldError as exc:  # from an override
         raise InputError(f"training config: {exc}") from None
     cfg = result["cfg"]
@@ -322,5 +325,6 @@ def bench_train_cmd(layout, routes_dir, config, n_envs, n_steps, rollouts, repea
                f"--n-envs {cfg.n_envs} --n-steps {cfg.n_steps} --rollouts {rollouts} --repeats {repeats} "
                + ("--pipeline" if cfg.pipeline_update else
                   f"--torch-threads {cfg.torch_threads} --collect-threads {result['collect_threads']}")
-               + f"{' --tracker-parallel' if tracker_parallel else ''} --env-workers {cfg.env_workers} --seed {seed}")
+               + f"{' --tracker-parallel' if tracker_parallel else ''} --env-workers {cfg.env_workers} --seed {seed}"
+               + (f" --concurrent {concurrent}" if concurrent > 1 else ""))
     click.echo(format_profile(result))
