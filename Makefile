@@ -42,17 +42,17 @@ demo: $(VENV)/.installed
 	@echo "demo report: $(DEMO_DIR)/report/report.md"
 
 # The paper's experiment at full scale (hours on 2 cores). Every step resumes or skips what is done:
-# committed routes and perturbed layouts are reused, training resumes, compare skips finished chunks.
-PAPER_RUN := results/paper/policy
+# committed routes and perturbed layouts are reused, the five training seeds resume (two at a time,
+# each on one torch thread: issue 14's measurement), compare skips finished chunks.
+PAPER_RUN := results/runs/paper-v4
 PAPER_CMP := results/compare/paper
 PERTURBED := $(sort $(wildcard layouts/perturbed/nominal-p*.yaml))
 reproduce: $(VENV)/.installed
 	test -f routes/nominal/manifest.json || $(VENV)/bin/marinabench gen-routes --layout nominal --train 8000 --val 1000 --test 1000 --seed 0 --out routes/nominal
 	test -f layouts/perturbed/manifest.json || $(VENV)/bin/marinabench layout perturb --layout nominal --n 10 --seed 0 --out layouts/perturbed
-	if [ -f $(PAPER_RUN)/last_model.zip ]; then $(VENV)/bin/marinabench train --layout nominal --routes routes/nominal --config paper --seed 0 --out $(PAPER_RUN) --resume; \
-	else $(VENV)/bin/marinabench train --layout nominal --routes routes/nominal --config paper --seed 0 --out $(PAPER_RUN); fi
+	$(VENV)/bin/marinabench train --layout nominal --routes routes/nominal --config paper --torch-threads 1 --seeds 0-4 --jobs 2 --out $(PAPER_RUN) --resume
 	$(VENV)/bin/marinabench compare --layout nominal $(foreach L,$(PERTURBED),--layout $(L)) --routes routes/nominal --split test --n-routes 1000 --selectors always-on,random,eig,myopic,ig-rlss=$(PAPER_RUN) --seed 0 --out $(PAPER_CMP)
-	$(VENV)/bin/marinabench stats report $(PAPER_CMP) --out results/paper/report --candidate ig-rlss --overwrite
+	$(VENV)/bin/marinabench stats report $(PAPER_CMP) --out results/paper/report --candidate ig-rlss-s0 --overwrite
 	gzip -9 -k -n -f results/paper/report/episode_metrics.csv  # the per-episode table, committed compressed
 	cp $(PAPER_CMP)/manifest.json results/paper/compare_manifest.json
 	$(VENV)/bin/marinabench bench scaling --layout nominal --out results/paper/scaling.png --csv results/paper/scaling.csv

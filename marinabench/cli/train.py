@@ -40,7 +40,7 @@ from .common import (
 @click.option("--jobs", type=click.IntRange(min=1), default=1, show_default=True,
               help="With --seeds: train this many seeds at once, each in its own process (no progress bars; each "
                    "seed's eval_log.csv grows every validation). Each job must fit its cores: jobs x torch_threads "
-                   "<= CPUs (on 2 cores: --jobs 2 --torch-threads 1 trained 2.1x the steps/s of one such job; bench train --concurrent 2 measures it).")
+                   "<= CPUs (on 2 cores: --jobs 2 --torch-threads 1 trained 1.9-2.1x the steps/s of one such job; bench train --concurrent 2 measures it).")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True, help="Run folder.")
 @click.option("--resume", is_flag=True, help="Continue an interrupted run from its last checkpoint.")
 @_overwrite_option()

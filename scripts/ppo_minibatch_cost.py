@@ -1,0 +1,68 @@
+"""Cost of one PPO minibatch step at the paper's sizes in plain torch (issue 14: the update's floor).
+
+The paper policy: two separate 56 → 128 → 128 tanh MLPs (actor with 5 logits, critic with 1 value);
+a minibatch of 2500 through both, forward + backward + gradient clipping + Adam, as SB3's
+``PPO.train`` does per minibatch (without its Python bookkeeping). FLOPs per minibatch: forward
+2 · 2500 · (56·128 + 128·128 + 128·5 + 56·128 + 128·128 + 128) ≈ 0.24 GFLOP, backward ≈ 2× that,
+0.72 GFLOP in all. A paper update is 10 epochs × 20 minibatches = 200 of them per 50,000 steps.
+
+    python scripts/ppo_minibatch_cost.py [--steps 200]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import time
+
+import torch
+import torch.nn as nn
+
+GFLOP_PER_MINIBATCH = 0.72
+
+
+def mlp(n_out: int) -> nn.Sequential:
+    return nn.Sequential(nn.Linear(56, 128), nn.Tanh(), nn.Linear(128, 128), nn.Tanh(), nn.Linear(128, n_out))
+
+
+def time_steps(threads: int, steps: int) -> tuple[float, float]:
+    """(wall ms, CPU ms) per minibatch step on ``threads`` torch threads."""
+    torch.set_num_threads(threads)
+    torch.manual_seed(0)
+    pi, vf = mlp(5), mlp(1)
+    params = list(pi.parameters()) + list(vf.parameters())
+    opt = torch.optim.Adam(params, lr=1e-3)
+    x, a = torch.randn(2500, 56), torch.randint(0, 5, (2500,))
+
+    def step():
+        dist = torch.distributions.Categorical(logits=pi(x), validate_args=False)
+        loss = -dist.log_prob(a).mean() - 0.01 * dist.entropy().mean() + vf(x).pow(2).mean()
+        opt.zero_grad()
+        loss.backward()
+        nn.utils.clip_grad_norm_(params, 0.5)
+        opt.step()
+
+    for _ in range(20):
+        step()
+    wall0, cpu0 = time.perf_counter(), time.process_time()
+    for _ in range(steps):
+        step()
+    return 1e3 * (time.perf_counter() - wall0) / steps, 1e3 * (time.process_time() - cpu0) / steps
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--steps", type=int, default=200)
+    args = ap.parse_args()
+    print(f"machine: {platform.machine()}, cpu_count={os.cpu_count()}, torch {torch.__version__}, "
+          f"{platform.processor() or platform.platform()}")
+    for threads in (1, 2):
+        wall, cpu = time_steps(threads, args.steps)
+        print(f"torch threads {threads}: {wall:.2f} ms per minibatch (CPU {cpu:.2f} ms), "
+              f"{GFLOP_PER_MINIBATCH / (wall / 1e3):.1f} GFLOP/s; a paper update (200 minibatches) "
+              f"{0.2 * wall:.2f} s")
+
+
+if __name__ == "__main__":
+    main()
