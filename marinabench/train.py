@@ -909,31 +909,81 @@ def train_seeds(layout: str, routes: str, cfg: TrainConfig, out: Path, seeds: li
     return sorted(results, key=lambda r: r["seed"])
 
 
-def _train_seeds_in_processes(tasks: list[tuple], jobs: int, log) -> list[dict]:
-    """``jobs`` seeds at once, each in a fresh (spawned) process, quietly; a failed seed stops the
-    ones not started yet and is raised once the running ones end."""
-    import multiprocessing as mp
-    from concurrent.futures import FIRST_EXCEPTION, ProcessPoolExecutor, wait
+def _seed_process(task: tuple, results) -> None:
+    """A seed's spawned process: trains it and puts ``(seed, result, error)`` on ``results``. Ctrl-C
+    raises KeyboardInterrupt here (a background parent's ignored SIGINT would be inherited otherwise,
+    and the seed could not save its checkpoint when asked to stop)."""
+    import signal
 
-    quiet_tasks = [t[:-1] + (True,) for t in tasks]
-    results = []
-    with ProcessPoolExecutor(max_workers=jobs, mp_context=mp.get_context("spawn"), max_tasks_per_child=1) as pool:
-        futures = {}
-        for t in quiet_tasks:
-            futures[pool.submit(_train_one_seed, t)] = t[4]
-        log(f"training seeds {[t[4] for t in quiet_tasks]}, {jobs} at a time (progress: OUT/seed-N/eval_log.csv)")
-        pending = set(futures)
-        while pending:
-            done, pending = wait(pending, return_when=FIRST_EXCEPTION)
-            for fut in done:
-                if fut.exception() is not None:
-                    for other in pending:
-                        other.cancel()
-                    raise fut.exception()
-                r = fut.result()
-                log(f"seed {r['seed']}: {r['timesteps']} steps, best validation RMSE {r['best_rmse_m']:.2f} m"
-                    + (" (already complete)" if r.get("already_complete") else ""))
-                results.append(r)
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        results.put((task[4], _train_one_seed(task), None))
+    except BaseException as exc:  # noqa: BLE001 - reported to the parent, which re-raises it
+        results.put((task[4], None, exc))
+
+
+def _train_seeds_in_processes(tasks: list[tuple], jobs: int, log) -> list[dict]:
+    """``jobs`` seeds at once, each in its own spawned process, quietly. A failed seed stops new
+    ones from starting and is raised once the running ones end. Ctrl-C: no new seed starts, the
+    running ones save their checkpoints (a terminal's Ctrl-C reaches them; otherwise they are sent
+    one) and :class:`~marinabench.io.Interrupted` names them."""
+    import multiprocessing as mp
+    import os
+    import queue
+    import signal
+
+    from .io import Interrupted
+
+    ctx = mp.get_context("spawn")
+    inbox = ctx.Queue()
+    waiting = [t[:-1] + (True,) for t in tasks]
+    log(f"training seeds {[t[4] for t in waiting]}, {jobs} at a time (progress: OUT/seed-N/eval_log.csv)")
+    running: dict[int, mp.process.BaseProcess] = {}
+    results, failed, interrupted = [], None, []
+
+    def collect(timeout_s: float) -> None:
+        nonlocal failed
+        try:
+            seed, result, error = inbox.get(timeout=timeout_s)
+        except queue.Empty:
+            for seed, proc in list(running.items()):  # a process that died without a word
+                if not proc.is_alive() and inbox.empty():
+                    proc.join()
+                    del running[seed]
+                    failed = failed or RuntimeError(f"the process training seed {seed} ended with exit code "
+                                                    f"{proc.exitcode} before reporting; rerun with --resume")
+            return
+        running.pop(seed).join()
+        if isinstance(error, KeyboardInterrupt):
+            interrupted.append(f"seed {seed}: {error or 'stopped before it saved anything new'}")
+        elif error is not None:
+            failed = failed or error
+        else:
+            log(f"seed {result['seed']}: {result['timesteps']} steps, best validation RMSE "
+                f"{result['best_rmse_m']:.2f} m" + (" (already complete)" if result.get("already_complete") else ""))
+            results.append(result)
+
+    try:
+        while (waiting and failed is None) or running:
+            while waiting and failed is None and len(running) < jobs:
+                task = waiting.pop(0)
+                proc = ctx.Process(target=_seed_process, args=(task, inbox), name=f"seed-{task[4]}")
+                proc.start()
+                running[task[4]] = proc
+            collect(1.0)
+    except KeyboardInterrupt:
+        deadline = time.monotonic() + 10.0  # a terminal's Ctrl-C reached the seeds too: they are saving
+        while running and time.monotonic() < deadline:
+            collect(0.5)
+        for proc in running.values():
+            with contextlib.suppress(ProcessLookupError, OSError):
+                os.kill(proc.pid, signal.SIGINT)
+        while running:
+            collect(1.0)
+        raise Interrupted("; ".join(interrupted) if interrupted else
+                          "interrupted between seeds; rerun the same command with --resume") from None
+    if failed is not None:
+        raise failed
     return results
 
 

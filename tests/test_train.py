@@ -504,6 +504,43 @@ def test_train_seeds_in_parallel_jobs_match_one_after_another(tiny_routes, tmp_p
     assert not (tmp_path / "cli").exists()
 
 
+@pytest.mark.slow
+def test_ctrl_c_stops_parallel_seeds_with_their_checkpoints(tiny_routes, tmp_path):
+    """``--jobs 2`` started in the background (SIGINT ignored, as nohup's shells do) and sent one
+    SIGINT: the running seeds save their checkpoints, the command names them and exits 130, and
+    the seed not started yet does not start."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    import yaml
+
+    from marinabench.config import to_mapping
+
+    cfg_file = tmp_path / "long.yaml"
+    cfg_file.write_text(yaml.safe_dump(to_mapping(dataclasses.replace(_quick(), total_timesteps=400_000,
+                                                                        torch_threads=1))))
+    out = tmp_path / "multi"
+    cmd = [sys.executable, "-m", "marinabench.cli", "train", "--layout", "nominal", "--routes", str(tiny_routes),
+           "--config", str(cfg_file), "--seeds", "0-2", "--jobs", "2", "--out", str(out)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
+    deadline = time.monotonic() + 240
+    while not all((out / f"seed-{s}" / "last_model.zip").exists() for s in (0, 1)):
+        assert proc.poll() is None and time.monotonic() < deadline, proc.communicate()[0]
+        time.sleep(0.5)
+    os.kill(proc.pid, signal.SIGINT)
+    text = proc.communicate(timeout=180)[0]
+    assert proc.returncode == 130, text
+    assert "seed 0: interrupted at" in text and "seed 1: interrupted at" in text and "Traceback" not in text, text
+    assert not (out / "seed-2").exists()  # never started
+    for s in (0, 1):
+        state = json.loads((out / f"seed-{s}" / "state.json").read_text())
+        assert 0 < state["last_timesteps"] < 400_000
+
+
 def test_seed_run_record_compares_settings_not_text(tmp_path):
     """A multi-seed run recorded before a TrainConfig field existed resumes (the field at its default)."""
     from marinabench.config import to_mapping
