@@ -266,6 +266,8 @@ def _check(path: Path, min_zone_sea_km2: float = 0.03) -> World:
         world = World.load(path)
     except ConfigError as exc:
         raise _Redraw(exc.detail) from None
+    except shapely.errors.GEOSException as exc:  # e.g. land and a mole that GEOS cannot union (seed 1, site 0)
+        raise _Redraw(f"GEOS: {exc}") from None
     if world.warnings():
         raise _Redraw(world.warnings()[0])
     small = {z: a for z, a in world.zone_sea_area_km2().items() if a < min_zone_sea_km2}
