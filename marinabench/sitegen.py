@@ -34,7 +34,7 @@ import yaml
 from shapely.geometry import LineString, Point, Polygon, box, mapping
 from shapely.ops import unary_union
 
-from .config import ConfigError
+from .config import ConfigError, FieldError, check
 from .geo import LocalFrame, World
 from .io import atomic_write_bytes, atomic_write_json, run_metadata
 
@@ -43,6 +43,8 @@ __all__ = ["HARBOUR_KINDS", "SiteSettings", "draw_site", "write_generated_sites"
 HARBOUR_KINDS = ("basin", "estuary", "open")
 #: Redraws allowed per site before giving up (a draw that fails the layout check is redrawn).
 MAX_DRAWS = 50
+#: Sensors a site may have (``rollout.MAX_LOGGED_SENSORS``: the step log's int64 bitmasks).
+MAX_SITE_SENSORS = 63
 
 
 @dataclass(frozen=True)
@@ -63,6 +65,49 @@ class SiteSettings:
     lidar_height_m: tuple[float, float] = (4.0, 8.0)
     zone2_ring_m: tuple[float, float] = (350.0, 600.0)
     """Width of zone 2's ring round zone 1."""
+    lidar_share: tuple[float, float] | None = None
+    """Share of a site's N sensors that are LiDARs, drawn per site (rounded, then kept within
+    1 … N − 1). None: the original rule, 1 … max(1, N // 3) LiDARs uniformly (the committed
+    ``layouts/generated``); (0.25, 0.40) gives about a third at any N."""
+    cluster_share: float = 0.0
+    """Share of each type's sensors placed in clusters (0: none, the original sites). A cluster is a
+    seed sensor drawn as any other plus ``cluster_size - 1`` of the same type within
+    ``cluster_radius_m`` of it, with jittered settings: near-identical sensors."""
+    cluster_size: tuple[int, int] = (2, 4)
+    """Sensors per cluster (the seed included), inclusive."""
+    cluster_radius_m: tuple[float, float] = (10.0, 80.0)
+    """A cluster's radius, drawn per cluster; its members lie uniformly in that disc round the seed,
+    on land or a breakwater."""
+    cluster_yaw_jitter_deg: tuple[float, float] = (10.0, 25.0)
+    """A camera cluster's yaw jitter J, drawn per cluster: each member looks along the seed's yaw
+    ± U(0, J) (folded back into the seaward normal ± ``camera_yaw_spread_deg``)."""
+    cluster_hfov_jitter_deg: float = 10.0
+    """A clustered camera's hfov: the seed's ± this (kept within ``camera_hfov_deg``)."""
+    cluster_pitch_jitter_deg: float = 1.0
+    """A clustered camera's pitch: the seed's ± this (kept within ``camera_pitch_deg``)."""
+    cluster_height_jitter_m: float = 3.0
+    """A clustered camera's height: the seed's ± this (kept within ``camera_height_m``); a clustered
+    LiDAR's: the seed's ± a third of it (kept within ``lidar_height_m``)."""
+
+    def validate(self) -> None:
+        """FieldError naming the first bad field (the message does not repeat its value)."""
+        lo, hi = (int(v) for v in self.n_sensors)
+        check(lo >= 2, "n_sensors", "at least 2 sensors per site (one camera and one LiDAR)")
+        check(lo <= hi, "n_sensors", "the low end is above the high end")
+        check(hi <= MAX_SITE_SENSORS, "n_sensors", f"at most {MAX_SITE_SENSORS} sensors per site (the step log's "
+              "int64 bitmask columns)")
+        if self.lidar_share is not None:
+            a, b = (float(v) for v in self.lidar_share)
+            check(0.0 <= a <= b <= 1.0, "lidar_share", "expected 0 <= LOW <= HIGH <= 1")
+        check(0.0 <= float(self.cluster_share) <= 1.0, "cluster_share", "must be in [0, 1]")
+        a, b = (int(v) for v in self.cluster_size)
+        check(2 <= a <= b, "cluster_size", "expected 2 <= LOW <= HIGH")
+        a, b = (float(v) for v in self.cluster_radius_m)
+        check(0.0 < a <= b, "cluster_radius_m", "expected 0 < LOW <= HIGH")
+        a, b = (float(v) for v in self.cluster_yaw_jitter_deg)
+        check(0.0 <= a <= b <= 90.0, "cluster_yaw_jitter_deg", "expected 0 <= LOW <= HIGH <= 90")
+        for name in ("cluster_hfov_jitter_deg", "cluster_pitch_jitter_deg", "cluster_height_jitter_m"):
+            check(float(getattr(self, name)) >= 0.0, name, "must be >= 0")
 
 
 def _uniform(rng: np.random.Generator, lo_hi) -> float:
@@ -160,12 +205,17 @@ def draw_site(rng: np.random.Generator, settings: SiteSettings, kind: str) -> di
     ]
     # Sensors: at least one of each type.
     n_total = int(rng.integers(settings.n_sensors[0], settings.n_sensors[1] + 1))
-    n_lidar = int(rng.integers(1, max(1, n_total // 3) + 1))
+    if settings.lidar_share is None:
+        n_lidar = int(rng.integers(1, max(1, n_total // 3) + 1))
+    else:
+        n_lidar = min(max(int(round(_uniform(rng, settings.lidar_share) * n_total)), 1), n_total - 1)
     n_cam = n_total - n_lidar
+    cam_clusters = _cluster_sizes(rng, settings, n_cam)
+    lidar_clusters = _cluster_sizes(rng, settings, n_lidar)
     solid = unary_union([land] + bws)
-    sensors = []
     span = 0.45 * min(w, h) / max(abs(t[0]), abs(t[1]), 1e-9) / 1.2
-    for k in range(n_cam):
+    cams = []  # (xy, yaw, hfov, height, pitch), unrounded yaw and hfov
+    for _k in range(n_cam - sum(k - 1 for k in cam_clusters)):
         for _ in range(100):
             u = _uniform(rng, (-span, span))
             xy = _shore_point(centre, n, t, offset, u, _uniform(rng, (5.0, 25.0)))
@@ -175,17 +225,38 @@ def draw_site(rng: np.random.Generator, settings: SiteSettings, kind: str) -> di
             raise _Redraw("no shore point for a camera inside the box")
         yaw = (bearing + _uniform(rng, (-settings.camera_yaw_spread_deg, settings.camera_yaw_spread_deg))) % 360
         hfov = _uniform(rng, settings.camera_hfov_deg)
-        wide = hfov > 80.0
-        wpx, hpx = (1280, 720) if wide else (1920, 1080)
-        fx = wpx / (2 * math.tan(math.radians(hfov) / 2))
-        sensors.append({"type": "camera", "name": f"cam_{k + 1}", "xy": xy,
-                        "height_m": round(_uniform(rng, settings.camera_height_m), 1), "yaw_deg": round(yaw, 1),
-                        "pitch_deg": round(_uniform(rng, settings.camera_pitch_deg), 1), "fx_px": round(fx, 1),
-                        "fy_px": round(fx, 1), "cx_px": wpx / 2, "cy_px": hpx / 2, "width_px": wpx,
-                        "height_px": hpx, "min_length_px": 6.0})
+        height = round(_uniform(rng, settings.camera_height_m), 1)
+        cams.append([(xy, yaw, hfov, height, round(_uniform(rng, settings.camera_pitch_deg), 1))])
+    for group, size in zip(cams, cam_clusters):  # the first independent cameras seed the clusters
+        xy0, yaw0, hfov0, height0, pitch0 = group[0]
+        jitter = _uniform(rng, settings.cluster_yaw_jitter_deg)
+        for _ in range(size - 1):
+            xy = _near(rng, xy0, _uniform(rng, settings.cluster_radius_m), domain, solid, "camera")
+            off = (yaw0 + _uniform(rng, (-jitter, jitter)) - bearing + 180.0) % 360.0 - 180.0
+            spread = settings.camera_yaw_spread_deg
+            off = 2 * spread - off if off > spread else -2 * spread - off if off < -spread else off
+            hfov = _clip(hfov0 + _uniform(rng, (-1, 1)) * settings.cluster_hfov_jitter_deg, settings.camera_hfov_deg)
+            height = _clip(height0 + _uniform(rng, (-1, 1)) * settings.cluster_height_jitter_m, settings.camera_height_m)
+            pitch = _clip(pitch0 + _uniform(rng, (-1, 1)) * settings.cluster_pitch_jitter_deg, settings.camera_pitch_deg)
+            group.append((xy, (bearing + off) % 360, hfov, round(height, 1), round(pitch, 1)))
+    sensors, clusters = [], []
+    for group in cams:
+        names = []
+        for xy, yaw, hfov, height, pitch in group:
+            wide = hfov > 80.0
+            wpx, hpx = (1280, 720) if wide else (1920, 1080)
+            fx = wpx / (2 * math.tan(math.radians(hfov) / 2))
+            names.append(f"cam_{len(sensors) + 1}")
+            sensors.append({"type": "camera", "name": names[-1], "xy": xy, "height_m": height,
+                            "yaw_deg": round(yaw, 1), "pitch_deg": pitch, "fx_px": round(fx, 1),
+                            "fy_px": round(fx, 1), "cx_px": wpx / 2, "cy_px": hpx / 2, "width_px": wpx,
+                            "height_px": hpx, "min_length_px": 6.0})
+        if len(names) > 1:
+            clusters.append(names)
     spots = list(lidar_spots)
     rng.shuffle(spots)
-    for k in range(n_lidar):
+    lidars = []  # (xy, height)
+    for k in range(n_lidar - sum(k - 1 for k in lidar_clusters)):
         if k < len(spots) and solid.buffer(1.0).contains(Point(spots[k])) and domain.contains(Point(spots[k])):
             xy = spots[k]
         else:
@@ -195,10 +266,55 @@ def draw_site(rng: np.random.Generator, settings: SiteSettings, kind: str) -> di
                     break
             else:
                 raise _Redraw("no shore point for a LiDAR inside the box")
-        sensors.append({"type": "lidar", "name": f"lidar_{k + 1}", "xy": xy,
-                        "height_m": round(_uniform(rng, settings.lidar_height_m), 1)})
+        lidars.append([(xy, round(_uniform(rng, settings.lidar_height_m), 1))])
+    seeds = rng.permutation(len(lidars))[:len(lidar_clusters)] if lidar_clusters else []
+    for i, size in zip(seeds, lidar_clusters):  # seeds anywhere: on mole heads or jetties or the shore
+        group = lidars[i]
+        xy0, height0 = group[0]
+        radius = _uniform(rng, settings.cluster_radius_m)
+        for _ in range(size - 1):
+            xy = _near(rng, xy0, radius, domain, solid.buffer(1.0), "LiDAR")
+            height = _clip(height0 + _uniform(rng, (-1, 1)) * settings.cluster_height_jitter_m / 3,
+                           settings.lidar_height_m)
+            group.append((xy, round(height, 1)))
+    n_cams = len(sensors)
+    for group in lidars:
+        names = []
+        for xy, height in group:
+            names.append(f"lidar_{len(sensors) - n_cams + 1}")
+            sensors.append({"type": "lidar", "name": names[-1], "xy": xy, "height_m": height})
+        if len(names) > 1:
+            clusters.append(names)
     return {"kind": kind, "bearing_deg": bearing, "domain": domain, "land": land, "breakwaters": bws,
-            "zones": zones, "sensors": sensors}
+            "zones": zones, "sensors": sensors, "clusters": clusters}
+
+
+def _cluster_sizes(rng: np.random.Generator, settings: SiteSettings, n: int) -> list[int]:
+    """Sizes of the clusters of a type with ``n`` sensors: ``round(cluster_share * n)`` of them in
+    clusters of ``cluster_size`` (a remainder below the smallest size stays unclustered). No draw
+    when ``cluster_share`` is 0, so the original sites are unchanged."""
+    if settings.cluster_share <= 0.0:
+        return []
+    lo, hi = (int(v) for v in settings.cluster_size)
+    left, sizes = int(round(settings.cluster_share * n)), []
+    while left >= lo:
+        sizes.append(int(rng.integers(lo, min(hi, left) + 1)))
+        left -= sizes[-1]
+    return sizes
+
+
+def _near(rng: np.random.Generator, xy0, radius_m: float, domain, solid, what: str) -> np.ndarray:
+    """A point uniform in the disc of ``radius_m`` round ``xy0``, inside the box and on ``solid``."""
+    for _ in range(100):
+        a, r = _uniform(rng, (0.0, 2 * np.pi)), radius_m * math.sqrt(float(rng.uniform()))
+        xy = np.asarray(xy0, float) + r * np.array([math.cos(a), math.sin(a)])
+        if domain.contains(Point(xy)) and solid.contains(Point(xy)):
+            return xy
+    raise _Redraw(f"no point on land within {radius_m:.0f} m of a clustered {what}'s seed")
+
+
+def _clip(v: float, lo_hi) -> float:
+    return float(min(max(v, lo_hi[0]), lo_hi[1]))
 
 
 class _Redraw(Exception):
@@ -247,8 +363,9 @@ def _site_files(site: dict, name: str, frame: LocalFrame, index: int, seed: int)
         sensors.append({"type": s.pop("type"), "name": s.pop("name"), "lon_deg": lon, "lat_deg": lat, **s})
     n_cam = sum(s["type"] == "camera" for s in sensors)
     desc = (f"Generated site {index} (seed {seed}): {site['kind']} harbour, coast facing "
-            f"{site['bearing_deg']:.0f} deg, {n_cam} camera(s) and {len(sensors) - n_cam} LiDAR(s); "
-            "drawn by marinabench layout generate (fictional).")
+            f"{site['bearing_deg']:.0f} deg, {n_cam} camera(s) and {len(sensors) - n_cam} LiDAR(s)"
+            + (f" ({len(site['clusters'])} cluster(s) of similar sensors)" if site.get("clusters") else "")
+            + "; drawn by marinabench layout generate (fictional).")
     layout = {"name": name, "description": desc,
               "anchor": {"lon_deg": round(frame.anchor_lon_deg, 7), "lat_deg": round(frame.anchor_lat_deg, 7)},
               "land_file": f"{name}_land.geojson",
@@ -288,6 +405,10 @@ def write_generated_sites(n: int, seed: int, out_dir: Path, n_val: int = 0, n_te
     from tqdm.auto import tqdm
 
     settings = settings or SiteSettings()
+    try:
+        settings.validate()
+    except FieldError as exc:
+        raise ValueError(f"SiteSettings.{exc.field_name} = {getattr(settings, exc.field_name)!r}: {exc}") from None
     out_dir = Path(out_dir)
     manifest_path = out_dir / "manifest.json"
     if manifest_path.exists() and not overwrite:
@@ -318,7 +439,7 @@ def write_generated_sites(n: int, seed: int, out_dir: Path, n_val: int = 0, n_te
         sites.append({"name": name, "file": f"{name}.yaml", "split": split, "kind": site["kind"],
                       "draws": draw, "coast_bearing_deg": round(site["bearing_deg"], 1),
                       "n_cameras": kinds.count("camera"), "n_lidars": kinds.count("lidar"),
-                      "sea_km2": round(world.sea_area_km2, 4),
+                      "clusters": site["clusters"], "sea_km2": round(world.sea_area_km2, 4),
                       "zone_sea_km2": {str(z): round(a, 4) for z, a in world.zone_sea_area_km2().items()}})
     from .config import to_mapping
 

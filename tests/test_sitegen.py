@@ -10,7 +10,8 @@ from click.testing import CliRunner
 
 from marinabench.cli import main
 from marinabench.geo import World
-from marinabench.sitegen import HARBOUR_KINDS, write_generated_sites
+from marinabench.sitegen import HARBOUR_KINDS, SiteSettings, draw_site, write_generated_sites
+from tests.conftest import one_line_error
 
 
 @pytest.fixture(scope="module")
@@ -73,3 +74,140 @@ def test_cli_generate_and_refusals(tmp_path):
     res = CliRunner().invoke(main, ["layout", "generate", "--n", "3", "--val", "2", "--test", "1",
                                     "--out", str(tmp_path / "h"), "--quiet"])
     assert res.exit_code == 2 and "leave no training sites" in res.output and "Traceback" not in res.output
+
+
+# ----------------------------------------------------------------------------- large sites, clusters
+def test_default_settings_reproduce_the_committed_sites(tmp_path):
+    """With the large-site options off, the first sites of the committed layouts/generated are drawn
+    byte for byte (the new settings draw nothing when off)."""
+    from marinabench.config import LAYOUTS_DIR
+
+    m = write_generated_sites(3, 0, tmp_path, progress=False)
+    for s in m["sites"]:
+        for suffix in (".yaml", "_land.geojson"):
+            name = s["name"] + suffix
+            assert (tmp_path / name).read_bytes() == (LAYOUTS_DIR / "generated" / name).read_bytes(), name
+        assert s["clusters"] == []
+    assert m["settings"]["cluster_share"] == 0.0 and m["settings"]["lidar_share"] is None
+
+
+LARGE = SiteSettings(n_sensors=(5, 40), lidar_share=(0.25, 0.40), cluster_share=0.5)
+
+
+def _draw(seed: int, index: int, settings: SiteSettings) -> dict:
+    """One draw of ``draw_site`` from the stream ``write_generated_sites`` gives site ``index``
+    (its first draw: no layout check, no redraw)."""
+    rng = np.random.default_rng(np.random.SeedSequence([seed, index]))
+    kind = HARBOUR_KINDS[int(rng.integers(len(HARBOUR_KINDS)))]
+    rng.uniform(-180.0, 180.0), rng.uniform(-60.0, 60.0)  # the anchor
+    return draw_site(rng, settings, kind)
+
+
+def test_large_draws_have_both_types_and_real_clusters():
+    from shapely.geometry import Point
+    from shapely.ops import unary_union
+
+    counts, n_clusters = [], 0
+    for i in range(40):
+        site = _draw(5, i, LARGE)
+        sensors = {s["name"]: s for s in site["sensors"]}
+        assert len(sensors) == len(site["sensors"])  # unique names
+        types = [s["type"] for s in site["sensors"]]
+        n = len(types)
+        counts.append(n)
+        assert 5 <= n <= 40 and "camera" in types and "lidar" in types
+        assert 0.15 <= types.count("lidar") / n <= 0.5
+        cams = [s["name"] for s in site["sensors"] if s["type"] == "camera"]
+        assert cams == [f"cam_{k + 1}" for k in range(len(cams))]
+        solid = unary_union([site["land"], *site["breakwaters"]])
+        for names in site["clusters"]:
+            n_clusters += 1
+            assert 2 <= len(names) <= 4
+            group = [sensors[x] for x in names]
+            assert len({s["type"] for s in group}) == 1
+            seed_xy = np.asarray(group[0]["xy"])
+            for s in group[1:]:
+                assert np.hypot(*(np.asarray(s["xy"]) - seed_xy)) <= 80.0 + 1e-6
+                assert site["domain"].contains(Point(s["xy"]))
+                if s["type"] == "camera":
+                    assert solid.contains(Point(s["xy"]))
+                    off = (s["yaw_deg"] - group[0]["yaw_deg"] + 180.0) % 360.0 - 180.0
+                    assert abs(off) <= 25.0 + 0.1 and abs(s["height_m"] - group[0]["height_m"]) <= 3.0 + 0.06
+                    assert abs((s["yaw_deg"] - site["bearing_deg"] + 180.0) % 360.0 - 180.0) <= 35.0 + 0.1
+                else:
+                    assert abs(s["height_m"] - group[0]["height_m"]) <= 1.0 + 0.06
+        in_clusters = sum(len(c) for c in site["clusters"])
+        assert in_clusters <= round(0.5 * types.count("camera")) + round(0.5 * types.count("lidar"))
+        assert in_clusters >= round(0.5 * n) - 4  # at most a left-over sensor per type short of the share
+    assert min(counts) <= 12 and max(counts) >= 33 and n_clusters >= 100
+    # Deterministic for (seed, index, settings).
+    a, b = _draw(5, 3, LARGE), _draw(5, 3, LARGE)
+    assert [(s["name"], tuple(s["xy"]), s["height_m"]) for s in a["sensors"]] == \
+        [(s["name"], tuple(s["xy"]), s["height_m"]) for s in b["sensors"]]
+    assert a["clusters"] == b["clusters"]
+
+
+def test_large_sites_pass_the_layout_check_and_are_reproducible(tmp_path):
+    settings = SiteSettings(n_sensors=(30, 40), lidar_share=(0.25, 0.40), cluster_share=1.0)
+    m = write_generated_sites(4, 2, tmp_path / "a", n_val=1, settings=settings, progress=False)
+    again = write_generated_sites(2, 2, tmp_path / "b", settings=settings, progress=False)
+    assert m["settings"]["cluster_share"] == 1.0 and m["settings"]["n_sensors"] == [30, 40]
+    for s in m["sites"]:
+        world = World.load(tmp_path / "a" / s["file"])  # write_generated_sites checked it; loads as any layout
+        assert world.warnings() == [] and 30 <= len(world.spec.sensors) <= 40
+        assert s["clusters"] and all(len(c) >= 2 for c in s["clusters"])
+        xy = dict(zip([x.name for x in world.spec.sensors], world.sensor_xy_m))
+        for c in s["clusters"]:
+            assert max(np.hypot(*(xy[x] - xy[c[0]])) for x in c) <= 80.0 + 0.1
+        assert f"{len(s['clusters'])} cluster(s) of similar sensors" in (tmp_path / "a" / s["file"]).read_text()
+    for a, b in zip(m["sites"], again["sites"]):
+        assert (tmp_path / "a" / a["file"]).read_bytes() == (tmp_path / "b" / b["file"]).read_bytes()
+
+
+def test_a_site_that_geos_cannot_union_is_redrawn(tmp_path):
+    m = write_generated_sites(1, 1, tmp_path, progress=False)  # its first draw: TopologyException in World.load
+    assert m["sites"][0]["draws"] == 2
+
+
+def test_site_settings_refusals():
+    from marinabench.rollout import MAX_LOGGED_SENSORS
+    from marinabench.sitegen import MAX_SITE_SENSORS
+
+    assert MAX_SITE_SENSORS == MAX_LOGGED_SENSORS
+    for bad, field in ((dict(n_sensors=(1, 3)), "n_sensors"), (dict(n_sensors=(40, 5)), "n_sensors"),
+                       (dict(n_sensors=(5, 64)), "n_sensors"), (dict(cluster_share=1.5), "cluster_share"),
+                       (dict(cluster_size=(1, 3)), "cluster_size"), (dict(lidar_share=(0.5, 0.2)), "lidar_share")):
+        with pytest.raises(ValueError, match=rf"SiteSettings\.{field} = "):
+            write_generated_sites(2, 0, "/nonexistent/never-written", settings=SiteSettings(**bad), progress=False)
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--n-sensors", "40-5"], ["--n-sensors 40-5", "low end"]),
+    (["--n-sensors", "1-3"], ["--n-sensors 1-3", "at least 2"]),
+    (["--n-sensors", "5-70"], ["--n-sensors 5-70", "at most 63"]),
+    (["--n-sensors", "five"], ["--n-sensors 'five'", "LO-HI"]),
+    (["--cluster-share", "1.5"], ["--cluster-share 1.5", "[0, 1]"]),
+    (["--cluster-share", "-0.2"], ["--cluster-share -0.2", "[0, 1]"]),
+    (["--cluster-size", "1-4"], ["--cluster-size 1-4"]),
+    (["--lidar-share", "0.6-0.2"], ["--lidar-share 0.6-0.2"]),
+    (["--cluster-radius-m", "0-50"], ["--cluster-radius-m 0-50"]),
+])
+def test_cli_generate_refuses_bad_large_site_options(tmp_path, args, words):
+    res = CliRunner().invoke(main, ["layout", "generate", "--n", "3", "--val", "1", "--test", "1",
+                                    "--out", str(tmp_path / "g"), "--quiet", *args])
+    one_line_error(res, *words)
+    assert not (tmp_path / "g").exists()
+
+
+def test_cli_generate_large_sites(tmp_path):
+    out = tmp_path / "g"
+    res = CliRunner().invoke(main, ["layout", "generate", "--n", "3", "--val", "1", "--test", "1", "--seed", "4",
+                                    "--n-sensors", "12-16", "--lidar-share", "0.3-0.4", "--cluster-share", "0.5",
+                                    "--cluster-size", "3-3", "--out", str(out), "--quiet"])
+    assert res.exit_code == 0, res.output
+    assert "sensors per site" in res.output and "cluster(s) in all" in res.output
+    m = json.loads((out / "manifest.json").read_text())
+    assert m["settings"]["n_sensors"] == [12, 16] and m["settings"]["cluster_size"] == [3, 3]
+    assert m["settings"]["lidar_share"] == [0.3, 0.4] and m["settings"]["cluster_share"] == 0.5
+    for s in m["sites"]:
+        assert 12 <= s["n_cameras"] + s["n_lidars"] <= 16 and all(len(c) == 3 for c in s["clusters"])

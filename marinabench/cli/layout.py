@@ -144,33 +144,76 @@ def layout_perturb(layout, n_layouts, seed, out_dir, overwrite):
               help="Seed; site i depends only on (seed, i), so a larger --n keeps the first sites.")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True,
               help="Output folder, e.g. layouts/generated.")
+@click.option("--n-sensors", "n_sensors", default="3-8", show_default=True, metavar="LO-HI",
+              help="Sensors per site, drawn uniformly in LO..HI (2 <= LO <= HI <= 63).")
+@click.option("--lidar-share", "lidar_share", default=None, metavar="LO-HI",
+              help="Share of a site's sensors that are LiDARs, drawn in LO..HI (e.g. 0.25-0.4: about a third at "
+                   "any N) [default: 1..max(1, N // 3) LiDARs, the original rule].")
+@click.option("--cluster-share", type=float, default=0.0, show_default=True,
+              help="Share of each type's sensors placed in clusters of near-identical sensors (0..1).")
+@click.option("--cluster-size", "cluster_size", default="2-4", show_default=True, metavar="LO-HI",
+              help="Sensors per cluster, its seed included (2 <= LO <= HI).")
+@click.option("--cluster-radius-m", "cluster_radius", default="10-80", show_default=True, metavar="LO-HI",
+              help="A cluster's radius in metres, drawn per cluster: its members lie within it of the seed.")
 @_overwrite_option()
 @_quiet_option()
 @translate_errors
-def layout_generate(n_sites, n_val, n_test, seed, out_dir, overwrite, quiet):
+def layout_generate(n_sites, n_val, n_test, seed, out_dir, n_sensors, lidar_share, cluster_share, cluster_size,
+                    cluster_radius, overwrite, quiet):
     """Draw plausible random sites (for training and testing one policy on many sites).
 
     Each site: a wavy coast facing any direction, a harbour (a basin behind two moles, an estuary
     between two jetties, or an open coast with a pier), zones by rule (the harbour, a ring round it,
-    the rest of the box) and 3-8 sensors of both types on land looking out to sea. Every site is
-    checked as a layout (no errors, no warnings, every sensor sees sea) and redrawn if not.
-    OUT/manifest.json lists the sites, their splits and what was drawn.
+    the rest of the box) and 3-8 sensors (--n-sensors) of both types on land looking out to sea.
+    With --cluster-share some of them come in clusters: cameras on one mast or a few metres apart
+    aimed a little differently (yaw, hfov, height, pitch jittered), LiDARs close together. Every
+    site is checked as a layout (no errors, no warnings, every sensor sees sea) and redrawn if not.
+    OUT/manifest.json lists the sites, their splits, their clusters and the settings drawn from.
 
     \b
     Example:
       marinabench layout generate --n 200 --val 20 --test 20 --seed 0 --out layouts/generated
+      marinabench layout generate --n 120 --val 12 --test 12 --seed 1 --n-sensors 5-40 \\
+          --lidar-share 0.25-0.4 --cluster-share 0.5 --out layouts/generated-large
     """
-    from ..sitegen import write_generated_sites
+    from ..config import FieldError
+    from ..sitegen import SiteSettings, write_generated_sites
 
     if n_val + n_test >= n_sites:
         raise InputError(f"--val {n_val} + --test {n_test} leave no training sites of --n {n_sites}")
-    m = write_generated_sites(n_sites, seed, Path(out_dir), n_val=n_val, n_test=n_test, overwrite=overwrite,
-                              progress=not quiet)
+    fields = {"n_sensors": ("--n-sensors", n_sensors), "lidar_share": ("--lidar-share", lidar_share),
+              "cluster_share": ("--cluster-share", cluster_share), "cluster_size": ("--cluster-size", cluster_size),
+              "cluster_radius_m": ("--cluster-radius-m", cluster_radius)}
+    settings = SiteSettings(n_sensors=_range_option("--n-sensors", n_sensors, int),
+                            lidar_share=None if lidar_share is None else _range_option("--lidar-share", lidar_share),
+                            cluster_share=cluster_share, cluster_size=_range_option("--cluster-size", cluster_size, int),
+                            cluster_radius_m=_range_option("--cluster-radius-m", cluster_radius))
+    try:
+        settings.validate()
+    except FieldError as exc:
+        option, text = fields[exc.field_name]
+        raise InputError(f"{option} {text}: {exc}") from None
+    m = write_generated_sites(n_sites, seed, Path(out_dir), n_val=n_val, n_test=n_test, settings=settings,
+                              overwrite=overwrite, progress=not quiet)
     kinds = {k: sum(s["kind"] == k for s in m["sites"]) for k in ("basin", "estuary", "open")}
     sensors = [s["n_cameras"] + s["n_lidars"] for s in m["sites"]]
     click.echo(f"wrote {n_sites} site(s) to {out_dir} ({len(m['splits']['train'])} train, {len(m['splits']['val'])} "
                f"val, {len(m['splits']['test'])} test): " + ", ".join(f"{v} {k}" for k, v in kinds.items())
-               + f"; {min(sensors)}-{max(sensors)} sensors per site")
+               + f"; {min(sensors)}-{max(sensors)} sensors per site"
+               + (f", {sum(len(s['clusters']) for s in m['sites'])} cluster(s) in all" if cluster_share > 0 else ""))
+
+
+def _range_option(option: str, text: str, kind=float) -> tuple:
+    """``'5-40'`` → (5, 40) (``'40'`` → (40, 40)); InputError naming ``option`` if malformed."""
+    lo, sep, hi = str(text).strip().partition("-")
+    try:
+        a = kind(lo)
+        b = kind(hi) if sep else a
+    except ValueError:
+        what = "integers" if kind is int else "numbers"
+        raise InputError(f"{option} {text!r}: expected LO-HI ({what}, e.g. "
+                         f"{'5-40' if kind is int else '0.25-0.4'})") from None
+    return (a, b)
 
 
 @layout.command("import")
