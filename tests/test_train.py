@@ -70,7 +70,7 @@ def test_config_errors(tmp_path):
     bad.write_text("batch_size: 999999\n")
     with pytest.raises(ConfigError, match=r"batch_size: must be <= n_steps \* n_envs"):
         load_train_config(bad)
-    with pytest.raises(ConfigError, match="presets: anysite, daynight, paper, quick"):
+    with pytest.raises(ConfigError, match="presets: anysite, anysite-large, daynight, paper, quick"):
         load_train_config("nonexistent")
 
 

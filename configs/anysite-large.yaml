@@ -1,0 +1,29 @@
+# One policy for any site, up to 40 sensors (issue 19): configs/anysite.yaml with set_policy.n_max: 40,
+# for training on sites of 5-40 sensors with clusters of near-identical ones (layouts/generated-large,
+# `layout generate --n-sensors 5-40 --lidar-share 0.25-0.4 --cluster-share 0.5`), so that the policy has
+# to rank many similar sensors (the 3-8-sensor anysite policy leaves the extra ones unused at N = 10-40).
+# A site with more than n_max sensors is refused in one line, by `train --layouts` and by `compare`.
+#   marinabench train --layouts layouts/generated-large --config anysite-large --out results/runs/anysite-large
+# Fields: marinabench/train.py (TrainConfig, SetPolicyConfig, SitesConfig).
+total_timesteps: 20000000
+n_envs: 50
+learning_rate: {initial: 1.0e-3, final: 5.0e-5}   # linear
+ent_coef: {initial: 2.0e-2, final: 2.0e-3}        # linear, via a callback
+gamma: 0.995
+gae_lambda: 0.95
+clip_range: 0.2
+n_steps: 1000
+batch_size: 2500
+n_epochs: 10
+vf_coef: 0.5
+max_grad_norm: 0.5
+target_kl: 0.03
+activation: tanh
+normalize_obs: false      # required for `set`: the token features are in [0, 1]; VecNormalize would break equivariance
+eval_every_steps: 500000
+eval_seed: 0
+architecture: set
+set_policy: {n_max: 40, encoder_arch: [64, 64], head_arch: [64], value_arch: [64], pooling: mean,
+             n_attention_layers: 0, share_encoder: false}
+sites: {groups: 5, site_episodes: 20, train_routes: 40, val_routes: 10, route_seed: 0,
+        eval_sites: 20, eval_routes_per_site: 5}
