@@ -80,15 +80,15 @@ def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torc
         cfg.validate()
     except Exception as exc:  # FieldError from an override
         raise InputError(f"training config: {exc}") from None
+    if jobs > 1 and seeds_text is None:
+        raise InputError(f"--jobs {jobs} needs --seeds (it trains that many seeds at once)")
+    if jobs > 1 and scheduler is not None:
+        raise InputError("give --jobs (local processes) or --scheduler (a Dask cluster), not both")
     if layouts_dir is not None:
         if layout is not None:
             raise InputError("give --layout or --layouts, not both")
         if seeds_text is not None or scheduler is not None:
             raise InputError("--seeds / --scheduler are for one layout; train many sites one seed at a time (--seed)")
-    if jobs > 1 and seeds_text is None:
-        raise InputError(f"--jobs {jobs} needs --seeds (it trains that many seeds at once)")
-    if jobs > 1 and scheduler is not None:
-        raise InputError("give --jobs (local processes) or --scheduler (a Dask cluster), not both")
         routes_dir = routes_dir or str(Path("routes") / Path(layouts_dir).name)
         state = train(None, routes_dir, cfg, Path(out_dir), seed=0 if seed is None else seed, resume=resume,
                       overwrite=overwrite, quiet=quiet, layouts=layouts_dir)
