@@ -211,3 +211,19 @@ def test_cli_generate_large_sites(tmp_path):
     assert m["settings"]["lidar_share"] == [0.3, 0.4] and m["settings"]["cluster_share"] == 0.5
     for s in m["sites"]:
         assert 12 <= s["n_cameras"] + s["n_lidars"] <= 16 and all(len(c) == 3 for c in s["clusters"])
+
+
+def test_the_committed_large_sites_are_drawn_from_their_manifest_settings(tmp_path):
+    """layouts/generated-large: its manifest's settings and seed redraw its first sites byte for byte."""
+    from marinabench.config import LAYOUTS_DIR
+
+    folder = LAYOUTS_DIR / "generated-large"
+    m = json.loads((folder / "manifest.json").read_text())
+    settings = SiteSettings(**{k: tuple(v) if isinstance(v, list) else v for k, v in m["settings"].items()})
+    assert settings.n_sensors == (5, 40) and settings.cluster_share == 0.5
+    again = write_generated_sites(2, m["seed"], tmp_path, settings=settings, progress=False)
+    for s, t in zip(m["sites"], again["sites"]):
+        assert (folder / s["file"]).read_bytes() == (tmp_path / t["file"]).read_bytes()
+        assert s["clusters"] == t["clusters"]
+    n = [s["n_cameras"] + s["n_lidars"] for s in m["sites"]]
+    assert min(n) == 5 and max(n) == 40 and all(s["n_lidars"] >= 1 and s["n_cameras"] >= 1 for s in m["sites"])
