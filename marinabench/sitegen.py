@@ -19,6 +19,13 @@ What is drawn (:class:`SiteSettings` holds the ranges):
 * **3–8 sensors, both types**: cameras on the shore (5–25 m inland) looking out to sea (the seaward
   normal ± 35°, 8–35 m high, hfov 40–110°, 1–8° down); LiDARs on mole heads, jetties or the shore
   near the harbour.
+* **Large sites** (off by default, so the committed ``layouts/generated`` is unchanged): any
+  ``n_sensors`` range up to 63, ``lidar_share`` (e.g. a third LiDARs at any N) and clusters of
+  near-identical sensors (``cluster_share`` of each type's sensors, ``cluster_size`` 2–4 per cluster):
+  a seed sensor drawn as any other, the others of its type within 10–80 m of it on land, cameras
+  with the seed's yaw ± 10–25°, hfov ± 10°, height ± 3 m, pitch ± 1°, LiDARs with its height ± 1 m.
+  The manifest lists each site's clusters (sensor names, seed first). ``layouts/generated-large``:
+  5–40 sensors, half of them in clusters.
 """
 
 from __future__ import annotations
