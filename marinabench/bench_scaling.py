@@ -71,13 +71,14 @@ def load_set_policy(path: str | Path):
     """The :class:`~marinabench.set_policy.SensorSetPolicy` of a saved PPO model (a zip or a run folder:
     its ``best_model.zip``), on CPU, in evaluation mode. :class:`ConfigError` (naming the file) for a
     missing, corrupt or non-PPO zip and for a PPO model whose policy is not a set policy."""
-    from .selectors import is_set_policy, load_ppo, model_file
+    from .selectors import check_set_policy_record, is_set_policy, load_ppo, model_file
 
     model_path = model_file(path)
     model = load_ppo(model_path)
     if not is_set_policy(model):
         raise ConfigError(model_path, "", f"not a set policy (architecture: set): its policy is a "
                           f"{type(model.policy).__name__}, which is tied to one sensor count")
+    check_set_policy_record(model_path, model.policy.n_token_features)  # gauss_info: the run config = the model
     model.policy.set_training_mode(False)
     return model.policy
 
@@ -191,7 +192,7 @@ def bench_scaling(routes: str, layout: str = "nominal", counts=SENSOR_COUNTS, n_
                         elif name == "eig":
                             eig.expected_ig(ctx)
                         else:
-                            check_actions(one.predict(sim.observe_tokens(live, slots))[0], n)
+                            check_actions(one.predict(sim.observe_tokens(live, slots, one.token_gauss_info))[0], n)
                         if k >= 3:
                             times[name].append((time.perf_counter() - start) / live.size * 1e6)
                             cpu[name].append((time.process_time() - start_cpu) / live.size * 1e6)
@@ -210,7 +211,7 @@ def bench_scaling(routes: str, layout: str = "nominal", counts=SENSOR_COUNTS, n_
             }
             if one is not None:
                 sf = one.model.policy.count_flops_per_decision(n)
-                tf = _total(token_feature_items(kinds, P))
+                tf = _total(token_feature_items(kinds, P, gauss_info=one.token_gauss_info))
                 row.update({
                     "set_slots": int(slots), "set_flops": float(sf.total), "token_feature_flops": float(tf),
                     "set_path_flops": float(sf.total + tf), "set_path_us": float(np.median(times["set"])),
@@ -294,6 +295,7 @@ class _CheckedSelector:
         self.inner, self.n_sensors = inner, int(n_sensors)
         self.name = inner.name
         self.token_n_max = inner.token_n_max
+        self.token_gauss_info = inner.token_gauss_info
         self.needs_observation = True
         self.decisions = 0
 

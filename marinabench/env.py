@@ -329,14 +329,18 @@ class MarinaVecEnv(_SlotsVecEnv):
 
     def __init__(self, n_envs: int, layout: str = "nominal", routes: str | Path = "routes/nominal",
                  split: str = "train", config: SimConfig | None = None, observation: str = "flat",
-                 n_max: int | None = None):
+                 n_max: int | None = None, gauss_info: bool = False):
         self.world = cached_world(str(layout))
         self.sim = Simulation(self.world, n_envs, config)
         self.sampler = _EpisodeSampler(self.world, str(routes), split)
         self.token_n_max = token_slots(observation, n_max, self.sim.n_sensors)
         """None: the flat 11 + 9N observation and Discrete(N); else the site-invariant token observation
         of a set policy packed for this many slots, and Discrete(token_n_max) (issue 19)."""
-        obs_space, act_space = observation_spaces(self.sim, self.token_n_max)
+        if gauss_info and self.token_n_max is None:
+            raise ValueError("gauss_info is a token feature: it needs observation='tokens'")
+        self.token_gauss_info = bool(gauss_info)
+        """The tokens carry the optional ``gauss_info`` feature (``SetPolicyConfig.gauss_info``)."""
+        obs_space, act_space = observation_spaces(self.sim, self.token_n_max, self.token_gauss_info)
         self.render_mode = None
         super().__init__(n_envs, obs_space, act_space)
         self._np_random = [np.random.default_rng() for _ in range(n_envs)]
@@ -368,7 +372,7 @@ class MarinaVecEnv(_SlotsVecEnv):
     def _observe(self, rows: np.ndarray) -> np.ndarray:
         if self.token_n_max is None:
             return self.sim.observe(rows)
-        return self.sim.observe_tokens(np.asarray(rows, np.int64), self.token_n_max)
+        return self.sim.observe_tokens(np.asarray(rows, np.int64), self.token_n_max, self.token_gauss_info)
 
     def step_async(self, actions) -> None:
         self._actions = np.asarray(actions).reshape(self.num_envs)
@@ -400,15 +404,17 @@ def token_slots(observation: str, n_max: int | None, n_sensors: int) -> int | No
     return n_max
 
 
-def observation_spaces(sim: Simulation, token_n_max: int | None) -> tuple[spaces.Box, spaces.Discrete]:
+def observation_spaces(sim: Simulation, token_n_max: int | None,
+                       gauss_info: bool = False) -> tuple[spaces.Box, spaces.Discrete]:
     """The observation and action spaces of a vec env over ``sim``: flat, or tokens for ``token_n_max``
-    slots (:func:`marinabench.set_policy.set_observation_space` with the token feature counts)."""
+    slots (:func:`marinabench.set_policy.set_observation_space` with the token feature counts; 19 per
+    sensor with ``gauss_info``)."""
     if token_n_max is None:
         return spaces.Box(0.0, 1.0, (sim.obs_size,), np.float32), spaces.Discrete(sim.n_sensors)
     from .features import token_observation_size
 
-    return (spaces.Box(0.0, 1.0, (token_observation_size(token_n_max, sim.daynight_on),), np.float32),
-            spaces.Discrete(token_n_max))
+    size = token_observation_size(token_n_max, sim.daynight_on, gauss_info)
+    return spaces.Box(0.0, 1.0, (size,), np.float32), spaces.Discrete(token_n_max)
 
 
 # ----------------------------------------------------------------------------- shares of the slots
@@ -569,7 +575,7 @@ class MarinaWorkerVecEnv(_SlotsVecEnv):
 
     def __init__(self, n_envs: int, layout: str = "nominal", routes: str | Path = "routes/nominal",
                  split: str = "train", config: SimConfig | None = None, n_workers: int = 2,
-                 observation: str = "flat", n_max: int | None = None):
+                 observation: str = "flat", n_max: int | None = None, gauss_info: bool = False):
         if not 1 <= n_workers <= n_envs:
             raise ValueError(f"n_workers must be in [1, n_envs = {n_envs}], got {n_workers}")
         self.bounds = split_slots(n_envs, n_workers)
@@ -584,6 +590,8 @@ class MarinaWorkerVecEnv(_SlotsVecEnv):
         kwargs = {"layout": str(layout), "routes": str(routes), "split": split, "config": config}
         if observation != "flat":  # as before for the flat observation (no new keys)
             kwargs.update(observation=observation, n_max=n_max)
+        if gauss_info:
+            kwargs.update(gauss_info=True)
         ctx = mp.get_context(WORKER_START_METHOD)
         ctx.set_forkserver_preload(WORKER_PRELOAD)  # used when this process's fork server starts
         start = time.perf_counter()

@@ -16,7 +16,8 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from .sim_kernels import _covers
+from .sim_kernels import KIND_CAMERA, ST_KIND, ST_PX, ST_PY, ST_SIGMA_B, ST_SIGMA_R, _covers
+from .tracker import _camera_pixel, _pixel_jacobian
 
 GLOBAL_FEATURES = (
     "pf_initialized",  # 1 when the filter is initialised, else 0
@@ -350,6 +351,28 @@ TOKEN_FEATURES = (
 )
 N_TOKEN_GLOBAL = len(TOKEN_GLOBAL_FEATURES)
 N_TOKEN_FEATURES = len(TOKEN_FEATURES)
+GAUSS_INFO_FEATURE = "gauss_info"
+"""The optional 19th token feature (``SetPolicyConfig.gauss_info``, off by default): the linear-Gaussian
+expected information gain of the sensor at the estimate, ``p̂_d,k · ½ log2 det(I + Σ_pos H_kᵀ R_k⁻¹ H_k)``
+bits over ``log2 N_p``, clipped to [0, 1] (:func:`gauss_info_bits`). With it on, every token has
+``N_TOKEN_FEATURES + 1`` features, this one last (every other index keeps its meaning).
+
+Why over ``log2 N_p``: it is the scale of the reward (``clip(IG / log2 N_p, −1, 1)``) and of
+``prev_ig``, so the feature is the linear-Gaussian prediction of the step's reward if the sensor is
+chosen (times p̂_d); a gain beyond ``log2 N_p`` earns no more reward, so nothing is lost where it clips
+(README: on the scaling study's layouts it does so in a small share of the decisions)."""
+
+
+def token_feature_names(gauss_info: bool = False) -> tuple[str, ...]:
+    """The per-sensor token features in order: :data:`TOKEN_FEATURES`, then ``gauss_info`` if on."""
+    return TOKEN_FEATURES + ((GAUSS_INFO_FEATURE,) if gauss_info else ())
+
+
+def n_token_features(gauss_info: bool = False) -> int:
+    """F: 18, or 19 with ``gauss_info``."""
+    return N_TOKEN_FEATURES + (1 if gauss_info else 0)
+
+
 TOKEN_COUNT_SCALE = 16.0
 """Sensor count that maps to 1 in ``sensor_count``."""
 
@@ -362,10 +385,11 @@ TK_REACH = 6  #: reach (m): camera depth where the hull is min_length_px long; L
 TK_SIZE = 7
 
 
-def token_observation_size(n_max: int, time_features: bool = False) -> int:
+def token_observation_size(n_max: int, time_features: bool = False, gauss_info: bool = False) -> int:
     """G + N_max (F + 1): the packed layout of :mod:`marinabench.set_policy` (G = 8, or 8 + 2 with
-    day/night's :data:`TIME_FEATURES` in the global block)."""
-    return N_TOKEN_GLOBAL + (N_TIME_FEATURES if time_features else 0) + int(n_max) * (N_TOKEN_FEATURES + 1)
+    day/night's :data:`TIME_FEATURES` in the global block; F = 18, or 19 with ``gauss_info``)."""
+    return (N_TOKEN_GLOBAL + (N_TIME_FEATURES if time_features else 0)
+            + int(n_max) * (n_token_features(gauss_info) + 1))
 
 
 def token_sensor_table(sensors) -> np.ndarray:
@@ -397,11 +421,12 @@ def token_sensor_table(sensors) -> np.ndarray:
 def _token_observation_kernel(rows, tokens, sensing, initialized, estimate, spread_m, t_s, coverage,
                               expected_pd, ig_norm_bits, max_speed, spread_scale, time_scale, age_scale,
                               range_scale, lock_spread, lock_timeout, count_scale, h_active, h_prev_selected,
-                              h_t_last, h_t_last_k, h_prev_ig, h_rate_hits, h_rate_used, out):  # pragma: no cover
+                              h_t_last, h_t_last_k, h_prev_ig, h_rate_hits, h_rate_used, with_info, info_bits,
+                              out):  # pragma: no cover
     E = rows.size
     N = tokens.shape[0]
     G = N_TOKEN_GLOBAL
-    F = N_TOKEN_FEATURES
+    F = N_TOKEN_FEATURES + 1 if with_info else N_TOKEN_FEATURES
     n_max = (out.shape[1] - G) // (F + 1)
     mask0 = G + n_max * F
     g = np.empty(G)
@@ -482,6 +507,8 @@ def _token_observation_kernel(rows, tokens, sensing, initialized, estimate, spre
             out[j, o + 15] = np.float32(_clip01(f_vr))
             out[j, o + 16] = np.float32(_clip01(f_vl))
             out[j, o + 17] = np.float32(1.0 if h_prev_selected[e, k] else 0.0)
+            if with_info:  # gauss_info (GAUSS_INFO_FEATURE): bits over log2 N_p, 0 if uninitialised
+                out[j, o + 18] = np.float32(_clip01(info_bits[j, k] / ig_norm_bits * init))
             out[j, mask0 + k] = np.float32(1.0)
 
 
@@ -501,6 +528,7 @@ def build_token_observation(
     ig_norm_bits: float,
     max_speed_mps: float,
     spread_scale_m: float,
+    gauss_info_bits: np.ndarray | None = None,
 ) -> np.ndarray:
     """The (E, G + N_max (F + 1)) float32 packed token observation ``[global | tokens | mask]``
     of :mod:`marinabench.set_policy` (G = 8 :data:`TOKEN_GLOBAL_FEATURES`, F = 18
@@ -512,12 +540,24 @@ def build_token_observation(
     :func:`~marinabench.sim_kernels.sensing_table` (for ``in_fov``, the one coverage test). The other
     arguments are those of :func:`build_observation` (without the map bounds: positions in the
     site's frame are not part of this observation).
+
+    ``gauss_info_bits`` (E, N) (:func:`gauss_info_bits`; None: off, the default and the observation
+    as before): F = 19, the last token feature :data:`GAUSS_INFO_FEATURE` = bits / ``ig_norm_bits``
+    clipped to [0, 1] (0 where the filter is not initialised).
     """
     c = config
     N = token_table.shape[0]
     if not 1 <= N <= n_max:
         raise ValueError(f"{N} sensors do not fit a token observation of N_max = {n_max} slots")
-    out = np.empty((initialized.shape[0], token_observation_size(n_max)), np.float32)
+    with_info = gauss_info_bits is not None
+    E = initialized.shape[0]
+    if with_info:
+        info = np.asarray(gauss_info_bits, np.float64)
+        if info.shape != (E, N):
+            raise ValueError(f"gauss_info_bits must have shape ({E}, {N}), got {info.shape}")
+    else:
+        info = np.zeros((0, 0))
+    out = np.empty((E, token_observation_size(n_max, gauss_info=with_info)), np.float32)
     _token_observation_kernel(
         np.asarray(rows, np.int64), np.ascontiguousarray(token_table, np.float64),
         np.ascontiguousarray(sensing_table, np.float64), np.asarray(initialized, np.bool_),
@@ -526,5 +566,106 @@ def build_token_observation(
         float(max_speed_mps), float(spread_scale_m), c.episode_time_scale_s, c.detection_age_scale_s,
         c.range_scale_m, c.lock_spread_m, c.lock_timeout_s, TOKEN_COUNT_SCALE, history.active,
         history.prev_selected, history.t_last_detection, history.t_last_detection_k, history.prev_ig_bits,
-        history.rate_hits, history.rate_used, out)
+        history.rate_hits, history.rate_used, with_info, info, out)
+    return out
+
+
+# ----------------------------------------------------------------------------- gauss_info
+@njit(**_JIT_INLINE)
+def _gauss_info_one(cam, st, ex, ey, c00, c01, c11, sigma_scale):  # pragma: no cover - numba
+    """½ log2 det(I + Σ Hᵀ R⁻¹ H) = ½ log2 (det S / det R), S = H Σ Hᵀ + R, of one sensor at the
+    estimate (ex, ey) with position covariance [[c00, c01], [c01, c11]]: the trackers' measurement
+    models and the innovation covariance S of their gates. Camera (``cam``: its likelihood-table
+    row, ``st``: its sensing-table row): the image-space model ``N(pix; π(x), σ_px(x)² I)`` with H =
+    ∂π/∂(x, y) (``tracker._camera_pixel`` / ``_pixel_jacobian``, ``_camera_gate_d2_row``'s S), σ_px ×
+    ``sigma_scale`` (day/night); 0 where the estimate is behind the camera or above its horizon
+    margin. LiDAR: the Cartesian N(z; x, R), H = I, R = J diag(σ_r², (r σ_b)²) Jᵀ at the estimate's
+    range and bearing (``sim_kernels._lidar_measure`` at the noise-free point); +inf at r = 0."""
+    if st[ST_KIND] == KIND_CAMERA:
+        ok, u, v, sig = _camera_pixel(cam, ex, ey)
+        if not ok:
+            return 0.0
+        sig = sig * sigma_scale
+        h00, h01, h10, h11 = _pixel_jacobian(cam, ex, ey)
+        a0 = h00 * c00 + h01 * c01  # rows of H Σ
+        a1 = h00 * c01 + h01 * c11
+        b0 = h10 * c00 + h11 * c01
+        b1 = h10 * c01 + h11 * c11
+        s2 = sig * sig
+        s00 = a0 * h00 + a1 * h01 + s2
+        s01 = a0 * h10 + a1 * h11
+        s11 = b0 * h10 + b1 * h11 + s2
+        det_r = s2 * s2
+    else:
+        dx = ex - st[ST_PX]
+        dy = ey - st[ST_PY]
+        rng = math.hypot(dx, dy)
+        if not rng > 0.0:
+            return math.inf
+        b = math.atan2(dy, dx)
+        c = math.cos(b)
+        s = math.sin(b)
+        vr = st[ST_SIGMA_R] * st[ST_SIGMA_R]
+        rb = rng * st[ST_SIGMA_B]
+        vb = rb * rb
+        r00 = vr * c * c + vb * s * s
+        r11 = vr * s * s + vb * c * c
+        r01 = (vr - vb) * c * s
+        s00 = c00 + r00
+        s01 = c01 + r01
+        s11 = c11 + r11
+        det_r = r00 * r11 - r01 * r01
+    return 0.5 * math.log2(max((s00 * s11 - s01 * s01) / det_r, 1.0))
+
+
+@njit(**_JIT)
+def _gauss_info_kernel(cam_table, sensing, initialized, estimate, cov_pos, expected_pd, sigma_scale,
+                       out):  # pragma: no cover - numba
+    E = initialized.shape[0]
+    N = sensing.shape[0]
+    scaled = sigma_scale.shape[0] > 0
+    for j in range(E):
+        ex = estimate[j, 0]
+        ey = estimate[j, 1]
+        c00 = cov_pos[j, 0, 0]
+        c01 = 0.5 * (cov_pos[j, 0, 1] + cov_pos[j, 1, 0])
+        c11 = cov_pos[j, 1, 1]
+        live = (initialized[j] and math.isfinite(ex) and math.isfinite(ey) and math.isfinite(c00)
+                and math.isfinite(c01) and math.isfinite(c11))
+        for k in range(N):
+            pd = expected_pd[j, k]
+            if not (live and pd > 0.0):
+                out[j, k] = 0.0
+                continue
+            gain = _gauss_info_one(cam_table[k], sensing[k], ex, ey, c00, c01, c11,
+                                   sigma_scale[j, k] if scaled else 1.0)
+            out[j, k] = pd * gain
+
+
+def gauss_info_bits(likelihood_table: np.ndarray, sensing_table: np.ndarray, initialized: np.ndarray,
+                    estimate: np.ndarray, cov_pos: np.ndarray, expected_pd: np.ndarray,
+                    sigma_scale: np.ndarray | None = None) -> np.ndarray:
+    """(E, N) float64 linear-Gaussian expected information gain of every sensor, bits:
+    ``p̂_d,k · ½ log2 det(I + Σ_pos H_kᵀ R_k⁻¹ H_k)`` (EKF-style, at the estimate; one numba pass).
+
+    By Sylvester's determinant identity this is ``p̂_d,k · ½ log2 (det S_k / det R_k)`` with
+    ``S_k = H_k Σ_pos H_kᵀ + R_k``, the innovation covariance the trackers' gates use: cameras in
+    image space (H_k = ∂π/∂(x, y), R_k = σ_px(x̂)² I, exactly ``tracker._camera_pixel`` and
+    ``_pixel_jacobian``; under ``camera_likelihood: first_order`` the Cartesian R = J σ_px² Jᵀ with J =
+    H_k⁻¹ gives the same information at the noise-free pixel), LiDARs Cartesian (H = I, R from range and
+    bearing noise at x̂). 0 where the filter is not initialised, a covariance or the estimate is not
+    finite, p̂_d = 0, or the estimate is no usable pixel of a camera.
+
+    ``likelihood_table``: :func:`~marinabench.sensors.likelihood_table`; ``sensing_table``:
+    :func:`~marinabench.sim_kernels.sensing_table`; ``estimate`` (E, ≥ 2), ``cov_pos`` (E, 2, 2) the
+    belief's position covariance; ``expected_pd`` (E, N) p̂_d (the observation's ``expected_pd``);
+    ``sigma_scale`` (E, N): day/night multipliers of each camera's σ_px (None: 1).
+    The numpy version is :func:`marinabench.reference.features.gauss_info_bits_reference`."""
+    E, N = expected_pd.shape
+    out = np.empty((E, N))
+    scale = np.zeros((0, 0)) if sigma_scale is None else np.ascontiguousarray(sigma_scale, np.float64)
+    _gauss_info_kernel(np.ascontiguousarray(likelihood_table, np.float64), np.ascontiguousarray(sensing_table, np.float64),
+                       np.asarray(initialized, np.bool_), np.ascontiguousarray(estimate, np.float64),
+                       np.ascontiguousarray(cov_pos, np.float64), np.ascontiguousarray(expected_pd, np.float64),
+                       scale, out)
     return out

@@ -91,6 +91,7 @@ __all__ = [
     "event_ratios",
     "feature_flops",
     "feature_items",
+    "gauss_info_items",
     "token_feature_items",
     "flops_breakdown",
     "flops_table",
@@ -698,7 +699,39 @@ def feature_items(n_sensors: int | Sequence[str], n_particles: int) -> list[Flop
     return it
 
 
-def token_feature_items(n_sensors: int | Sequence[str], n_particles: int) -> list[FlopItem]:
+GAUSS_INFO_CAMERA_FLOPS = CAMERA_PIXEL_FLOPS + 70
+"""The ``gauss_info`` token of one camera (``features._gauss_info_one``): π(x̂) and σ_px(x̂)
+(``_camera_pixel``, :data:`CAMERA_PIXEL_FLOPS` 37); σ_px × the day/night factor (1); H = ∂π/∂(x, y)
+(``_pixel_jacobian``: dx, dy 2; x_c 3, y_c 4, z_c 4; 1/z_c² 2; four entries 5 each 20 = 35); rows of
+H Σ (4 × 3 = 12); σ² (1); S = H Σ Hᵀ + σ² I (4 + 3 + 4 = 11); det R = σ⁴ (1); det S 3, det S / det R 1,
+max(·, 1) 1, log2 1, × ½ 1 (7); the p̂_d > 0 test and × p̂_d (2) = 107."""
+
+GAUSS_INFO_LIDAR_FLOPS = 41
+"""The ``gauss_info`` token of one LiDAR (``features._gauss_info_one``): dx, dy 2; range hypot 4; r > 0
+test 1; bearing atan2 1; cos, sin 2; σ_r², r σ_b, (r σ_b)² 3; R's three entries 5 + 5 + 3 = 13 (as
+``sim_kernels._lidar_measure``); S = Σ + R 3; det R 3; det S 3, divide 1, max 1, log2 1, × ½ 1 (7); the
+p̂_d > 0 test and × p̂_d (2) = 41."""
+
+
+def gauss_info_items(n_sensors: int | Sequence[str]) -> list[FlopItem]:
+    """The optional ``gauss_info`` token feature (``SetPolicyConfig.gauss_info``;
+    ``features.gauss_info_bits`` and its encoding in ``_token_observation_kernel``): per decision the
+    Σ_pos symmetrisation (2) and finiteness tests of x̂, ŷ and Σ (5); per sensor
+    :data:`GAUSS_INFO_CAMERA_FLOPS` (107) or :data:`GAUSS_INFO_LIDAR_FLOPS` (41), then bits / log2 N_p
+    and the initialised mask (2). Its clip to [0, 1] is in the tokens' clip item (F = 19). Nothing
+    per particle: it reads the posterior covariance the tracker's update already computed."""
+    kinds = _kinds(n_sensors)
+    it = [FlopItem("features", "tokens: gauss_info, Σ_pos symmetrisation and finiteness", 1, 7, "7")]
+    for kind, each, note in (("camera", GAUSS_INFO_CAMERA_FLOPS, "pixel model, H Σ Hᵀ + σ² I, ½ log2 det S/det R"),
+                             ("lidar", GAUSS_INFO_LIDAR_FLOPS, "R at x̂, Σ + R, ½ log2 det S/det R")):
+        if kinds.count(kind):
+            it.append(FlopItem("features", f"tokens: gauss_info, {note} ({kind})", kinds.count(kind), each, str(each)))
+    it.append(FlopItem("features", "tokens: gauss_info / log2 N_p, initialised mask", len(kinds), 2, "2"))
+    return it
+
+
+def token_feature_items(n_sensors: int | Sequence[str], n_particles: int,
+                        gauss_info: bool = False) -> list[FlopItem]:
     """Building a set policy's token observation (``Simulation.observe_tokens`` +
     ``features.build_token_observation``).
 
@@ -710,8 +743,9 @@ def token_feature_items(n_sensors: int | Sequence[str], n_particles: int) -> lis
     kind); a camera adds 18 (bearing off its axis: two dot products 8, sin/cos encodings 4, atan2,
     abs, divide by the half FOV, min, ½: 5; FOV scale 1). Global features 24 (NaN guards 5, speed
     hypot 4 + scale 1, spread 1, time 1, time since detection 3, lock tests 2, previous-IG encoding
-    5, sensor count 1, masking 1); weights exp (P); the clip to [0, 1] (2 per entry: 8 + 18 N)."""
-    from .features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL
+    5, sensor count 1, masking 1); weights exp (P); the clip to [0, 1] (2 per entry: 8 + 18 N).
+    ``gauss_info``: the optional 19th token feature too (:func:`gauss_info_items`; the clip then 8 + 19 N)."""
+    from .features import N_TOKEN_GLOBAL, n_token_features
 
     kinds = _kinds(n_sensors)
     N = len(kinds)
@@ -724,8 +758,10 @@ def token_feature_items(n_sensors: int | Sequence[str], n_particles: int) -> lis
                            kinds.count("camera"), 18, "18"))
     it += [
         FlopItem("features", "tokens: global (speed, spread, times, lock, IG, count)", 1, 24, "24"),
-        FlopItem("features", "tokens: clip to [0, 1]", N_TOKEN_GLOBAL + N_TOKEN_FEATURES * N, 2, "2"),
     ]
+    if gauss_info:
+        it += gauss_info_items(kinds)
+    it.append(FlopItem("features", "tokens: clip to [0, 1]", N_TOKEN_GLOBAL + n_token_features(gauss_info) * N, 2, "2"))
     return it
 
 
@@ -987,8 +1023,13 @@ def flops_breakdown(
         if kind == "policy":
             from .set_policy import SetPolicyFlops
 
-            items += (token_feature_items(kinds, n_particles) if isinstance(policy, SetPolicyFlops)
-                      else feature_items(kinds, n_particles))
+            if isinstance(policy, SetPolicyFlops):
+                from .features import N_TOKEN_FEATURES
+
+                info = policy.n_token_features == N_TOKEN_FEATURES + 1  # the gauss_info token (19 features)
+                items += token_feature_items(kinds, n_particles, gauss_info=info)
+            else:
+                items += feature_items(kinds, n_particles)
         items += tracking_items(r.iloc[0], n_particles, kinds, camera_likelihood)
         rows += [{"selector": name, "kind": kind, "stage": i.stage, "item": i.item,
                   "count": float(i.count), "flops_each": float(i.flops_each), "flops": i.flops,

@@ -165,11 +165,13 @@ class MultiSiteVecEnv(_SlotsVecEnv):
     ``info["terminal_observation"]``).
 
     ``sites``: ``[(layout path, route folder), ...]`` — the training sites, each with a ``split`` of
-    routes; every site must have at most ``n_max`` sensors.
+    routes; every site must have at most ``n_max`` sensors. ``gauss_info``: the tokens carry the optional
+    ``gauss_info`` feature (``SetPolicyConfig.gauss_info``).
     """
 
     def __init__(self, n_envs: int, sites: list[tuple[str, str]], n_max: int = 8, groups: int = 5,
-                 site_episodes: int = 20, split: str = "train", config: SimConfig | None = None):
+                 site_episodes: int = 20, split: str = "train", config: SimConfig | None = None,
+                 gauss_info: bool = False):
         if not sites:
             raise ValueError("no training sites")
         if not 1 <= groups <= n_envs:
@@ -182,7 +184,9 @@ class MultiSiteVecEnv(_SlotsVecEnv):
         self.bounds = split_slots(n_envs, groups)
         self.n_groups = groups
         self._cache: OrderedDict[int, _Site] = OrderedDict()
-        obs_space, act_space = observation_spaces(Simulation(self._site(0).world, 1, config), self.n_max)
+        self.token_gauss_info = bool(gauss_info)
+        obs_space, act_space = observation_spaces(Simulation(self._site(0).world, 1, config), self.n_max,
+                                                  self.token_gauss_info)
         self.render_mode = None
         super().__init__(n_envs, obs_space, act_space)
         self._np_random = [np.random.default_rng() for _ in range(n_envs)]
@@ -259,7 +263,7 @@ class MultiSiteVecEnv(_SlotsVecEnv):
     def _observe(self, slots: np.ndarray) -> np.ndarray:
         obs = np.empty((len(slots), self.observation_space.shape[0]), np.float32)
         for ss, idx, local in self._by_sim(slots):
-            obs[idx] = ss.sim.observe_tokens(local, self.n_max)
+            obs[idx] = ss.sim.observe_tokens(local, self.n_max, self.token_gauss_info)
         return obs
 
     def _by_sim(self, slots: np.ndarray):

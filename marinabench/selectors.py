@@ -321,7 +321,9 @@ class PolicySelector(Selector):
         path = model_file(path)
         model = load_ppo(path)
         if is_set_policy(model):
-            return SetPolicySelector(model, label)
+            sel = SetPolicySelector(model, label)
+            check_set_policy_record(path, sel.n_token_features)
+            return sel
         norm_path = normalizer_file(path)
         if norm_path is None:
             raise ConfigError(path, "", f"no observation normaliser beside the model (expected "
@@ -354,21 +356,27 @@ class SetPolicySelector(PolicySelector):
         policy = model.policy
         self.token_n_max = int(policy.n_max)
         self.n_global, self.n_token_features = int(policy.n_global), int(policy.n_token_features)
+        from .features import N_TOKEN_FEATURES
+
+        self.token_gauss_info = self.n_token_features == N_TOKEN_FEATURES + 1
+        """The policy reads the optional ``gauss_info`` token feature (``SetPolicyConfig.gauss_info``: 19
+        per-sensor features instead of 18); the simulation then builds it (``observe_for``)."""
 
     @property
     def observation_size(self) -> int:
         from .features import token_observation_size
 
-        return token_observation_size(self.token_n_max)
+        return token_observation_size(self.token_n_max, gauss_info=self.token_gauss_info)
 
     def check_site(self, n_sensors: int, path: str | None = None) -> None:
         """ValueError unless the policy can run on a site of ``n_sensors`` sensors with this code's tokens."""
         from .features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL
 
         where = f"set policy {path}" if path else f"set policy {self.name!r}"
-        if (self.n_global, self.n_token_features) != (N_TOKEN_GLOBAL, N_TOKEN_FEATURES):
+        if self.n_global != N_TOKEN_GLOBAL or self.n_token_features not in (N_TOKEN_FEATURES, N_TOKEN_FEATURES + 1):
             raise ValueError(f"{where}: trained on tokens of {self.n_global} global + {self.n_token_features} "
-                             f"per-sensor features, this version builds {N_TOKEN_GLOBAL} + {N_TOKEN_FEATURES}")
+                             f"per-sensor features, this version builds {N_TOKEN_GLOBAL} + {N_TOKEN_FEATURES} "
+                             f"(+ 1 with set_policy.gauss_info)")
         if not 1 <= n_sensors <= self.token_n_max:
             raise ValueError(f"{where}: trained for at most n_max = {self.token_n_max} sensors, this layout has "
                              f"{n_sensors}")
@@ -479,6 +487,41 @@ def trained_power_budget(model_path: str | Path) -> float | None:
     except yaml.YAMLError as exc:
         raise ConfigError(path, "train.power_budget_w", f"unreadable ({exc})") from None
     return None if value is None else float(value)
+
+
+def trained_gauss_info(model_path: str | Path) -> bool | None:
+    """Whether a set policy was trained with the ``gauss_info`` token feature (``train.set_policy.gauss_info``
+    of the run's ``config.yaml``; False when the record has no such field, i.e. off), or None when there is
+    no run config beside the model."""
+    import yaml
+
+    path = model_file(model_path).with_name("config.yaml")
+    if not path.is_file():
+        return None
+    try:
+        value = (((yaml.safe_load(path.read_text()) or {}).get("train") or {}).get("set_policy") or {}).get(
+            "gauss_info", False)
+    except (yaml.YAMLError, AttributeError) as exc:
+        raise ConfigError(path, "train.set_policy.gauss_info", f"unreadable ({exc})") from None
+    if not isinstance(value, bool):
+        raise ConfigError(path, "train.set_policy.gauss_info", f"{value!r}: must be true or false")
+    return value
+
+
+def check_set_policy_record(model_path: str | Path, n_token_features: int) -> None:
+    """ConfigError (one line) when the run config beside a set policy's model records a ``gauss_info``
+    setting its model does not read (19 per-sensor token features with it, 18 without): the policy would
+    be given tokens it was not trained on. Nothing to check without a run config."""
+    from .features import n_token_features as features_with
+
+    recorded = trained_gauss_info(model_path)
+    if recorded is None or int(n_token_features) == features_with(recorded):
+        return
+    path = model_file(model_path)
+    raise ConfigError(path.with_name("config.yaml"), "train.set_policy.gauss_info",
+                      f"{str(recorded).lower()}, so its policy should read {features_with(recorded)} per-sensor token "
+                      f"features, but {path} reads {int(n_token_features)}: refusing to run it on tokens it was not "
+                      "trained on")
 
 
 def trained_sim_version(model_path: str | Path) -> int | None:

@@ -507,6 +507,8 @@ class SetPolicyFlops:
     critic: int = 0
     layers: tuple[tuple[str, int, int, int], ...] = field(default=())
     """(name, rows, in, out) of every linear layer of the actor."""
+    n_token_features: int | None = None
+    """F of the policy counted (which token features its observation has to be built with; None: unknown)."""
 
     @property
     def total(self) -> int:
@@ -607,7 +609,7 @@ def count_flops_per_decision(policy: SensorSetPolicy, n_sensors: int,
                 critic += act * _last_width(policy.value_net, lin)
     return SetPolicyFlops(n_sensors=n, matmul=matmul, bias=bias, activation=activation,
                           pooling=pooling, attention=attention, argmax=n - 1, critic=critic,
-                          layers=tuple(layers))
+                          layers=tuple(layers), n_token_features=int(policy.n_token_features))
 
 
 def _last_width(seq: nn.Sequential, module: nn.Module) -> int:

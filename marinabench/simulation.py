@@ -55,6 +55,7 @@ from .features import (
     FeatureHistory,
     build_observation,
     build_token_observation,
+    gauss_info_bits,
     observation_size,
     time_features,
     token_sensor_table,
@@ -63,7 +64,7 @@ from .geo import World
 from .protocols import BeliefContext, as_action_mask
 from .routes import RouteSplit
 from .schema import D_LOST_M
-from .sensors import build_sensors, make_sensor
+from .sensors import build_sensors, likelihood_table, make_sensor
 from .sim_kernels import ST_PD, belief_mass_kernel, sense_kernel, sense_scaled_kernel, sensing_table
 from .tracker import SLOT_BOOTSTRAP, SLOT_NONE, TrackerConfig
 from .trackers import EKFConfig, Measurements, build_tracker
@@ -309,6 +310,7 @@ class Simulation:
         self.sensing_table = sensing_table(self.sensors)  # the fused kernels' constants (sim_kernels)
         self._p_detect = self.sensing_table[:, ST_PD].copy()
         self.token_table = token_sensor_table(self.sensors)  # the token observation's static facts
+        self.likelihood_table = likelihood_table(self.sensors)  # the pixel model of the gauss_info token
         self.n_slots = B = int(n_slots)
         self.daynight = self.config.daynight
         self.daynight_on = self.daynight.enabled
@@ -338,6 +340,8 @@ class Simulation:
         self._zone = np.zeros((B, 1), np.int16)
         self.estimate = np.full((B, 4), np.nan)
         self.spread_m = np.full(B, np.nan)
+        self.cov_pos = np.full((B, 2, 2), np.nan)
+        """(B, 2, 2) the belief's position covariance after the latest update (the ``gauss_info`` token)."""
         self.obs = np.zeros((B, self.obs_size), np.float32)
         self.tracker_time_s = 0.0
         """Wall time spent in the tracker's predict and update so far (s)."""
@@ -378,6 +382,7 @@ class Simulation:
         self.history.reset(slots)
         self.estimate[slots] = np.nan
         self.spread_m[slots] = np.nan
+        self.cov_pos[slots] = np.nan
 
     def _load_clock(self, b: int, ep: Episode) -> None:
         """Slot ``b``'s start time and the sun's elevation at each of its steps (day/night)."""
@@ -481,6 +486,7 @@ class Simulation:
         self.history.record(rows, t_s, action, detected, decision, res.ig_bits)
         self.estimate[rows] = res.estimate
         self.spread_m[rows] = res.spread_m
+        self.cov_pos[rows] = res.covariance[:, :2, :2]
         rec = StepRecord(
             rows=rows,
             t_index=t.copy(),
@@ -542,11 +548,28 @@ class Simulation:
         self.obs[rows] = obs
         return obs
 
-    def observe_tokens(self, rows: np.ndarray, n_max: int) -> np.ndarray:
+    def gauss_info_bits(self, rows: np.ndarray, belief_features: tuple | None = None) -> np.ndarray:
+        """(R, N) the linear-Gaussian expected information gain of every sensor for ``rows`` (bits;
+        :func:`~marinabench.features.gauss_info_bits`) from their current estimate, position covariance
+        and expected p_d (``belief_features``: :meth:`_belief_features` of ``rows`` if already built);
+        under day/night with each camera's σ_px at the rows' illumination."""
+        initialized, estimate, _, _, _, expected_pd = (self._belief_features(rows) if belief_features is None
+                                                       else belief_features)
+        scale = None
+        if self.daynight_on:
+            t_now = np.minimum(self.t[rows], self.n_steps[rows] - 1)
+            scale = self.light(rows, t_now)[..., 1]
+        return gauss_info_bits(self.likelihood_table, self.sensing_table, initialized, estimate, self.cov_pos[rows],
+                               expected_pd, scale)
+
+    def observe_tokens(self, rows: np.ndarray, n_max: int, gauss_info: bool = False) -> np.ndarray:
         """The site-invariant token observation (R, G + N_max (F + 1)) of ``rows`` for a set policy
         (:func:`~marinabench.features.build_token_observation`); the flat one (:meth:`observe`) and
         its buffer ``obs`` are left as they are. With day/night on the two time features join the
-        global block (G = 8 + 2: the packed layout's globals are its prefix)."""
+        global block (G = 8 + 2: the packed layout's globals are its prefix). ``gauss_info``: the
+        optional 19th token feature (:data:`~marinabench.features.GAUSS_INFO_FEATURE`,
+        ``SetPolicyConfig.gauss_info``); off, the observation is what it was."""
+        belief = self._belief_features(rows)
         obs = build_token_observation(
             self.config.features,
             self.history,
@@ -554,10 +577,11 @@ class Simulation:
             n_max,
             self.token_table,
             self.sensing_table,
-            *self._belief_features(rows),
+            *belief,
             self.ig_norm_bits,
             self.tc.max_speed_mps,
             self.tc.diverge_spread_m,
+            gauss_info_bits=self.gauss_info_bits(rows, belief) if gauss_info else None,
         )
         if self.daynight_on:
             G = N_TOKEN_GLOBAL
@@ -566,9 +590,12 @@ class Simulation:
 
     def observe_for(self, selector, rows: np.ndarray) -> np.ndarray:
         """The observation ``selector`` reads: the token observation for ``token_n_max`` slots when
-        it has that attribute (a set policy), else the flat 11 + 9N one (:meth:`observe`)."""
+        it has that attribute (a set policy; with the ``gauss_info`` token when its ``token_gauss_info``
+        is true), else the flat 11 + 9N one (:meth:`observe`)."""
         n_max = getattr(selector, "token_n_max", None)
-        return self.observe(rows) if n_max is None else self.observe_tokens(rows, int(n_max))
+        if n_max is None:
+            return self.observe(rows)
+        return self.observe_tokens(rows, int(n_max), bool(getattr(selector, "token_gauss_info", False)))
 
     def step_rows(self, rows: np.ndarray, action: np.ndarray, decision: np.ndarray) -> StepRecord:
         """Both phases for ``rows`` with a fixed ``action`` (R, N) bool."""

@@ -64,6 +64,8 @@ observation (any site with N <= n_max sensors)."""
 class SetPolicyConfig:
     """The set policy's network (``architecture: set``; :mod:`marinabench.set_policy` documents each)."""
 
+    OMIT_IF_DEFAULT = ("gauss_info",)  # records of set runs as before while it is off
+
     n_max: int = 8
     """Sensor slots of the token observation and actions: the policy runs on any site with N <= n_max."""
     encoder_arch: list[int] = field(default_factory=lambda: [64, 64])
@@ -80,6 +82,14 @@ class SetPolicyConfig:
     """Attention heads (with n_attention_layers > 0)."""
     share_encoder: bool = False
     """One encoder for actor and critic (False: the critic has its own copy)."""
+    gauss_info: bool = False
+    """Add the ``gauss_info`` token feature (:data:`~marinabench.features.GAUSS_INFO_FEATURE`): each
+    sensor's linear-Gaussian expected information gain at the estimate, p̂_d · ½ log2 det(I + Σ_pos Hᵀ
+    R⁻¹ H) over log2 N_p, so the policy can rank near-identical sensors by their precision (issue 19,
+    README "Scaling beyond five sensors"). Off by default (the tokens are then the 18 they were). It
+    changes the observation (19 features per sensor), so a policy trained with it is loaded with it
+    (its model reads 19; the run's config.yaml records it, and a record that contradicts the model is
+    refused)."""
 
     def validate(self) -> None:
         check(1 <= self.n_max <= 64, "n_max", "must be in [1, 64]")
@@ -93,9 +103,9 @@ class SetPolicyConfig:
 
     def policy_kwargs(self, activation_fn) -> dict:
         """``policy_kwargs`` of :class:`~marinabench.set_policy.SensorSetPolicy` for the token observation."""
-        from .features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL
+        from .features import N_TOKEN_GLOBAL, n_token_features
 
-        return {"n_global": N_TOKEN_GLOBAL, "n_token_features": N_TOKEN_FEATURES, "n_max": self.n_max,
+        return {"n_global": N_TOKEN_GLOBAL, "n_token_features": n_token_features(self.gauss_info), "n_max": self.n_max,
                 "encoder_arch": list(self.encoder_arch), "head_arch": list(self.head_arch),
                 "value_arch": list(self.value_arch), "pooling": self.pooling,
                 "n_attention_layers": self.n_attention_layers, "n_heads": self.n_heads,
@@ -233,6 +243,8 @@ class TrainConfig:
             check(self.architecture == "paper", "action", "'subset' needs architecture: paper")
             check(self.env_workers == 1 and not self.pipeline_update, "action",
                   "'subset' runs in-process: needs env_workers: 1 and pipeline_update: false")
+        check(not self.set_policy.gauss_info or self.architecture == "set", "set_policy",
+              "gauss_info is a token feature of the set policy: it needs architecture: set")
         check(not (self.architecture == "set" and self.normalize_obs), "normalize_obs",
               "must be false with architecture 'set' (VecNormalize would rescale the slot mask and give each "
               "sensor slot its own statistics, breaking the policy's permutation equivariance; the token "
@@ -540,6 +552,8 @@ def make_training_env(cfg: TrainConfig, layout: str, routes: str, config=None):
                                   power_budget_w=cfg.power_budget_w, **kwargs)
     if cfg.architecture == "set":
         kwargs.update(observation="tokens", n_max=cfg.set_policy.n_max)
+        if cfg.set_policy.gauss_info:
+            kwargs.update(gauss_info=True)
     if simulation_workers(cfg):
         return MarinaWorkerVecEnv(cfg.n_envs, n_workers=simulation_workers(cfg), **kwargs)
     return MarinaVecEnv(cfg.n_envs, **kwargs)
@@ -742,7 +756,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     else:
         sc = cfg.sites
         venv = VecMonitor(MultiSiteVecEnv(cfg.n_envs, plan.train, n_max=cfg.set_policy.n_max, groups=sc.groups,
-                                          site_episodes=sc.site_episodes))
+                                          site_episodes=sc.site_episodes, gauss_info=cfg.set_policy.gauss_info))
     state = {"next_eval": cfg.eval_every_steps, "quiet": quiet}
     if resume:
         state.update(json.loads((out / "state.json").read_text()))

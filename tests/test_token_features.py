@@ -179,3 +179,217 @@ def test_simulation_builds_both_observations_and_the_flat_one_is_unchanged(tiny_
         np.testing.assert_array_equal(flat_a, flat_b)
         assert tok.shape == (4, token_observation_size(8))
         np.testing.assert_array_equal(a.obs, b.obs)
+
+
+# ----------------------------------------------------------------------------- gauss_info (optional token)
+def _covariances(E, rng):
+    """Random position covariances, 1 m to 60 m, any orientation (symmetric positive definite)."""
+    A = rng.normal(0.0, 1.0, (E, 2, 2)) * rng.uniform(1.0, 60.0, (E, 1, 1))
+    return A @ np.swapaxes(A, -1, -2) + 1e-3 * np.eye(2)
+
+
+@pytest.mark.parametrize("layout", ["nominal", "estuary"])
+def test_gauss_info_kernel_matches_the_numpy_reference(layout):
+    """The token observation with gauss_info on (F = 19) equals the numpy reference, which computes the
+    gain from the formula as written (np.linalg det/inv, H from the inverse back-projection Jacobian)."""
+    from marinabench.features import GAUSS_INFO_FEATURE, gauss_info_bits, token_feature_names
+    from marinabench.reference.features import gauss_info_bits_reference
+    from marinabench.sensors import likelihood_table
+
+    world = World.load(layout)
+    sensors = build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
+    E, N, n_max = 80, len(sensors), 8
+    rng = np.random.default_rng(12)
+    cfg, hist = _history(E, N, rng)
+    initialized, est, spread, cov = _beliefs(sensors, E, rng)
+    cov_pos = _covariances(E, rng)
+    cov_pos[3] = np.nan  # a covariance that is not finite: gain 0
+    head, tail = _args(sensors, cfg, hist, np.arange(E), n_max, initialized, est, spread, cov)
+    pd = tail[5]
+    bits = gauss_info_bits(likelihood_table(sensors), sensing_table(sensors), initialized, est, cov_pos, pd)
+    ref_bits = gauss_info_bits_reference(sensors, initialized, est, cov_pos, pd)
+    np.testing.assert_allclose(bits, ref_bits, rtol=1e-5, atol=1e-9)
+    assert (bits[~initialized] == 0).all() and (bits[3] == 0).all() and (bits >= 0).all()
+    live = bits[initialized] > 0
+    assert 0.3 < live.mean() < 1 and np.unique(bits[initialized][live]).size > 100
+    obs = build_token_observation(*head, token_sensor_table(sensors), sensing_table(sensors), *tail,
+                                  gauss_info_bits=bits)
+    ref = build_token_observation_reference(*head, sensors, *tail, cov_pos=cov_pos)
+    F = N_TOKEN_FEATURES + 1
+    assert obs.shape == ref.shape == (E, token_observation_size(n_max, gauss_info=True))
+    assert token_observation_size(n_max, gauss_info=True) == N_TOKEN_GLOBAL + n_max * (F + 1)
+    g, x, m = unpack_observation(obs, N_TOKEN_GLOBAL, F, n_max)
+    gr, xr, mr = unpack_observation(ref, N_TOKEN_GLOBAL, F, n_max)
+    np.testing.assert_array_equal(m, mr)
+    np.testing.assert_allclose(obs, ref, rtol=0, atol=2e-6)  # the gain's two formulas round differently
+    np.testing.assert_allclose(x[..., :-1], xr[..., :-1], rtol=0, atol=2.5e-7)  # the 18 as before
+    assert token_feature_names(True)[-1] == GAUSS_INFO_FEATURE and len(token_feature_names(True)) == F
+    info = x[:, :N, -1]
+    np.testing.assert_allclose(info, np.clip(bits / np.log2(500) * initialized[:, None], 0, 1), rtol=1e-6, atol=1e-7)
+    assert ((0 <= obs) & (obs <= 1)).all() and (x[:, N:] == 0).all()
+    # day/night: σ_px × the illumination factor (cameras), in both
+    scale = rng.uniform(1.0, 3.0, (E, N))
+    np.testing.assert_allclose(
+        gauss_info_bits(likelihood_table(sensors), sensing_table(sensors), initialized, est, cov_pos, pd, scale),
+        gauss_info_bits_reference(sensors, initialized, est, cov_pos, pd, scale), rtol=1e-5, atol=1e-9)
+
+
+def test_gauss_info_off_leaves_the_token_observation_as_it_was():
+    """Off (the default, or gauss_info_bits=None) the kernel gives the 18-feature tokens; on, the same 18
+    features per token, bit for bit, plus the 19th."""
+    from marinabench.features import gauss_info_bits
+    from marinabench.sensors import likelihood_table
+
+    world = World.load("nominal")
+    sensors = build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
+    E, N, n_max = 40, len(sensors), 7
+    rng = np.random.default_rng(4)
+    cfg, hist = _history(E, N, rng)
+    initialized, est, spread, cov = _beliefs(sensors, E, rng)
+    head, tail = _args(sensors, cfg, hist, np.arange(E), n_max, initialized, est, spread, cov)
+    tables = (token_sensor_table(sensors), sensing_table(sensors))
+    off = build_token_observation(*head, *tables, *tail)
+    np.testing.assert_array_equal(off, build_token_observation(*head, *tables, *tail, gauss_info_bits=None))
+    bits = gauss_info_bits(likelihood_table(sensors), tables[1], initialized, est, _covariances(E, rng), tail[5])
+    on = build_token_observation(*head, *tables, *tail, gauss_info_bits=bits)
+    g0, x0, m0 = unpack_observation(off, N_TOKEN_GLOBAL, N_TOKEN_FEATURES, n_max)
+    g1, x1, m1 = unpack_observation(on, N_TOKEN_GLOBAL, N_TOKEN_FEATURES + 1, n_max)
+    np.testing.assert_array_equal(g0, g1)
+    np.testing.assert_array_equal(x0, x1[..., :-1])
+    np.testing.assert_array_equal(m0, m1)
+    with pytest.raises(ValueError, match="gauss_info_bits must have shape"):
+        build_token_observation(*head, *tables, *tail, gauss_info_bits=bits[:, :2])
+
+
+def _lidar_and_camera(world):
+    sensors = build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
+    return (next(s for s in sensors if s.kind == "lidar"), next(s for s in sensors if s.kind == "camera"))
+
+
+def _bits_both(sensors, est, cov, pd):
+    from marinabench.features import gauss_info_bits
+    from marinabench.reference.features import gauss_info_bits_reference
+    from marinabench.sensors import likelihood_table
+
+    ini = np.ones(len(est), bool)
+    a = gauss_info_bits(likelihood_table(sensors), sensing_table(sensors), ini, est, cov, pd)
+    b = gauss_info_bits_reference(sensors, ini, est, cov, pd)
+    return a, b
+
+
+def test_gauss_info_closed_form_lidar_isotropic():
+    """LiDAR with r σ_b = σ_r (R = σ_r² I) and Σ = s² I: p_d · ½ log2 (1 + s²/σ_r²)², i.e.
+    p_d · ½ log2(1 + s²/σ_r²) · 2, before the scaling."""
+    from marinabench.sensors import make_sensor
+
+    world = World.load("nominal")
+    lidar, _ = _lidar_and_camera(world)
+    r0, sigma_r = 80.0, 0.6
+    spec = dataclasses.replace(lidar.spec, sigma_range_m=sigma_r, sigma_bearing_deg=math.degrees(sigma_r / r0))
+    s = make_sensor(spec, lidar.position_xy_m, lidar.vessel)
+    angles = np.radians([0.0, 33.0, 145.0, 260.0])
+    est = s.position_xy_m + r0 * np.column_stack([np.cos(angles), np.sin(angles)])
+    sd = np.array([0.5, 3.0, 10.0, 40.0])
+    cov = sd[:, None, None] ** 2 * np.eye(2)
+    pd = np.array([[0.9], [0.5], [1.0], [0.25]])
+    a, b = _bits_both([s], est, cov, pd)
+    expected = pd[:, 0] * 0.5 * np.log2(1.0 + sd**2 / sigma_r**2) * 2
+    np.testing.assert_allclose(a[:, 0], expected, rtol=1e-10)
+    np.testing.assert_allclose(b[:, 0], expected, rtol=1e-10)
+
+
+def test_gauss_info_camera_against_a_finite_difference_jacobian():
+    """A camera: p_d · ½ log2 det(I + Σ Hᵀ H / σ_px²) with H the central-difference Jacobian of
+    Camera.project at the estimate and σ_px = Camera.pixel_sigma there; a point behind the camera has
+    no pixel (0); a noisier copy of the camera (σ_px × 2) gives less, one at a closer range more."""
+    from marinabench.sensors import make_sensor
+
+    world = World.load("nominal")
+    _, cam = _lidar_and_camera(world)
+    yaw = math.radians(cam.spec.yaw_deg)
+    axis = np.array([math.sin(yaw), math.cos(yaw)])
+    right = np.array([math.cos(yaw), -math.sin(yaw)])
+    est = np.stack([cam.position_xy_m + d * axis + o * right for d, o in
+                    ((300.0, 0.0), (600.0, 80.0), (1200.0, -150.0), (-200.0, 0.0))])
+    rng = np.random.default_rng(1)
+    cov = _covariances(4, rng)
+    pd = np.full((4, 1), 0.8)
+    a, b = _bits_both([cam], est, cov, pd)
+    h = 1e-3
+    expected = np.zeros(4)
+    for i in range(3):
+        cols = []
+        for d in np.eye(2):
+            up, vp, _ = cam.project(est[i] + h * d)
+            um, vm, _ = cam.project(est[i] - h * d)
+            cols.append([(up - um) / (2 * h), (vp - vm) / (2 * h)])
+        H = np.array(cols).T
+        _, v, _ = cam.project(est[i])
+        sig = cam.pixel_sigma(np.hypot(*(est[i] - cam.position_xy_m)), v)
+        expected[i] = 0.8 * 0.5 * np.log2(np.linalg.det(np.eye(2) + cov[i] @ H.T @ H / sig**2))
+    assert (expected[:3] > 0.05).all()
+    np.testing.assert_allclose(a[:, 0], expected, rtol=1e-6)
+    np.testing.assert_allclose(b[:, 0], expected, rtol=1e-6)
+    assert a[3, 0] == b[3, 0] == 0.0  # behind the camera
+    noisy = make_sensor(dataclasses.replace(cam.spec, pixel_sigma_px=2 * cam.spec.pixel_sigma_px), cam.position_xy_m,
+                        cam.vessel)
+    a2, _ = _bits_both([noisy], est, cov, pd)
+    assert (a2[:3, 0] < a[:3, 0]).all()
+    near = np.repeat(est[:1], 2, axis=0)
+    near[1] = cam.position_xy_m + 900.0 * axis
+    a3, _ = _bits_both([cam], near, np.repeat(cov[:1], 2, axis=0), pd[:2])
+    assert a3[0, 0] > a3[1, 0]
+
+
+TOKEN_DIGESTS = {"pf": "f781552eee0f6a56", "ekf": "aa5dd066272f00a6"}
+"""Digests of 60 steps of flat and (default) token observations, recorded with the code before the
+gauss_info token existed: the default observations are bit-identical to it."""
+
+
+@pytest.mark.parametrize("tracker_name", ["pf", "ekf"])
+def test_default_observations_are_bit_identical_and_gauss_info_matches_the_reference(tiny_routes, world,
+                                                                                    tracker_name):
+    """Both trackers: the default flat and token observations hash as before the feature; with
+    ``gauss_info`` the simulation's tokens equal the numpy reference on its stored belief (estimate,
+    the update's position covariance); the first 18 features of each token are the default ones."""
+    import hashlib
+
+    from marinabench.features import N_TOKEN_FEATURES as F
+    from marinabench.routes import RouteSplit
+    from marinabench.simulation import Episode, SimConfig, Simulation
+
+    split = RouteSplit(tiny_routes, "train")
+    eps = [Episode.from_split(split, r, 3, world) for r in split.route_ids[:4]]
+    sim = Simulation(world, 4, SimConfig(tracker_name=tracker_name))
+    rows = np.arange(4)
+    sim.load(rows, eps)
+    sim.run_bootstrap()
+    h = hashlib.sha256()
+    compared = 0
+    for t in range(60):
+        live = rows[sim.needs_decision]
+        if live.size == 0:
+            break
+        act = np.zeros((live.size, 5), bool)
+        act[np.arange(live.size), (t + live) % 5] = True
+        rec = sim.step_rows(live, act, np.ones(live.size, bool))
+        ok = rec.result.initialized
+        np.testing.assert_array_equal(sim.cov_pos[live[ok]], rec.result.covariance[ok, :2, :2])
+        if tracker_name == "ekf":
+            np.testing.assert_array_equal(sim.cov_pos[live[ok]], sim.belief.cov[live[ok], :2, :2])
+        sim.run_bootstrap()
+        tok = sim.observe_tokens(rows, 8)
+        h.update(tok.tobytes())
+        h.update(sim.observe(rows).tobytes())
+        on = sim.observe_tokens(rows, 8, gauss_info=True)
+        bf = sim._belief_features(rows)
+        ref = build_token_observation_reference(sim.config.features, sim.history, rows, 8, sim.sensors, *bf,
+                                                sim.ig_norm_bits, sim.tc.max_speed_mps, sim.tc.diverge_spread_m,
+                                                cov_pos=sim.cov_pos[rows])
+        np.testing.assert_allclose(on, ref, rtol=0, atol=2e-6)
+        _, x0, _ = unpack_observation(tok, N_TOKEN_GLOBAL, F, 8)
+        _, x1, _ = unpack_observation(on, N_TOKEN_GLOBAL, F + 1, 8)
+        np.testing.assert_array_equal(x0, x1[..., :F])
+        compared += int((x1[:, :5, F] > 0).sum())
+    assert h.hexdigest()[:16] == TOKEN_DIGESTS[tracker_name]
+    assert compared > 50  # the gain is there on most steps

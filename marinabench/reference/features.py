@@ -19,7 +19,8 @@ from marinabench.features import (
     FeatureHistory,
 )
 
-__all__ = ["build_observation_reference", "build_token_observation_reference", "record_reference"]
+__all__ = ["build_observation_reference", "build_token_observation_reference", "gauss_info_bits_reference",
+           "record_reference"]
 
 
 def record_reference(history: FeatureHistory, rows, t_s, active, detected, decision, ig_bits) -> None:
@@ -138,11 +139,16 @@ def build_token_observation_reference(
     ig_norm_bits: float,
     max_speed_mps: float,
     spread_scale_m: float,
+    cov_pos: np.ndarray | None = None,
+    sigma_scale: np.ndarray | None = None,
 ) -> np.ndarray:
     """:func:`marinabench.features.build_token_observation` in numpy, from the sensor objects
     themselves (``sensors``: :class:`~marinabench.sensors.Camera` / ``Lidar``; their specs give yaw,
     FOV and reach, :meth:`~marinabench.sensors.Sensor.covers` gives ``in_fov``), not from the
-    kernel's tables: the packed (E, G + N_max (F + 1)) float32 ``[global | tokens | mask]``."""
+    kernel's tables: the packed (E, G + N_max (F + 1)) float32 ``[global | tokens | mask]``.
+
+    ``cov_pos`` (E, 2, 2) given: the optional ``gauss_info`` feature is on (F = 19), from
+    :func:`gauss_info_bits_reference` (``sigma_scale``: day/night σ_px multipliers (E, N))."""
     c = config
     E, N = initialized.shape[0], len(sensors)
     init, est, spread, since, lock, rate = _belief_reference(c, history, rows, initialized, estimate, spread_m, t_s,
@@ -199,9 +205,55 @@ def build_token_observation_reference(
     tok[..., 15] = np.where(ini & (rng_m > 0), 0.5 * (1.0 + v_rad / max_speed_mps), 0.5)
     tok[..., 16] = np.where(ini & (rng_m > 0), 0.5 * (1.0 + v_lat / max_speed_mps), 0.5)
     tok[..., 17] = history.prev_selected[rows]
+    if cov_pos is not None:
+        bits = gauss_info_bits_reference(sensors, initialized, estimate, cov_pos, expected_pd, sigma_scale)
+        tok = np.concatenate([tok, (bits / ig_norm_bits * init[:, None])[..., None]], axis=-1)
+    F = tok.shape[-1]
     tok = np.clip(tok, 0.0, 1.0)
-    out = np.zeros((E, N_TOKEN_GLOBAL + n_max * (N_TOKEN_FEATURES + 1)))
+    out = np.zeros((E, N_TOKEN_GLOBAL + n_max * (F + 1)))
     out[:, :N_TOKEN_GLOBAL] = np.clip(g, 0.0, 1.0)
-    out[:, N_TOKEN_GLOBAL:N_TOKEN_GLOBAL + N * N_TOKEN_FEATURES] = tok.reshape(E, N * N_TOKEN_FEATURES)
-    out[:, N_TOKEN_GLOBAL + n_max * N_TOKEN_FEATURES:][:, :N] = 1.0
+    out[:, N_TOKEN_GLOBAL:N_TOKEN_GLOBAL + N * F] = tok.reshape(E, N * F)
+    out[:, N_TOKEN_GLOBAL + n_max * F:][:, :N] = 1.0
     return out.astype(np.float32)
+
+
+def gauss_info_bits_reference(sensors, initialized, estimate, cov_pos, expected_pd, sigma_scale=None) -> np.ndarray:
+    """:func:`marinabench.features.gauss_info_bits` in numpy, from the sensor objects and the formula as
+    written, ``p̂_d,k · ½ log2 det(I + Σ Hᵀ R⁻¹ H)`` (np.linalg, no Sylvester identity): a camera's H is
+    the inverse of :meth:`~marinabench.sensors.Camera.back_project_jacobian` at the estimate's pixel
+    (:meth:`~marinabench.sensors.Camera.project`; back-projection inverts the projection on the sea
+    plane) and R = σ_px² I (:meth:`~marinabench.sensors.Camera.pixel_sigma` × ``sigma_scale``), 0 where
+    the estimate is behind the camera or not ``horizon_margin_deg`` below the horizon; a LiDAR's H = I
+    and R = :meth:`~marinabench.sensors.Lidar.expected_covariance`. 0 where not initialised, not finite
+    or p̂_d = 0."""
+    E, N = np.asarray(expected_pd).shape
+    est = np.asarray(estimate, float)[:, :2]
+    cov = np.asarray(cov_pos, float)
+    cov = 0.5 * (cov + np.swapaxes(cov, -1, -2))
+    scale = np.ones((E, N)) if sigma_scale is None else np.asarray(sigma_scale, float)
+    live = (np.asarray(initialized, bool) & np.isfinite(est).all(-1) & np.isfinite(cov).all((-1, -2)))
+    cov = np.where(live[:, None, None], cov, 0.0)
+    pd = np.asarray(expected_pd, float)
+    out = np.zeros((E, N))
+    eye = np.eye(2)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        for k, s in enumerate(sensors):
+            ok = live & (pd[:, k] > 0)
+            x = np.where(ok[:, None], est, 0.0)
+            if s.kind == "camera":
+                u, v, depth = s.project(x)
+                rho = np.hypot(*(x - s.position_xy_m).T)
+                ok &= (depth > 0) & (np.degrees(np.arctan2(s.height_m, rho)) > s.spec.horizon_margin_deg)
+                H = np.linalg.inv(np.where(ok[:, None, None], s.back_project_jacobian(u, v), eye))
+                sig = s.pixel_sigma(rho, v) * scale[:, k]
+                Rinv = np.where(ok, 1.0 / sig**2, 1.0)[:, None, None] * eye
+                info = np.swapaxes(H, -1, -2) @ Rinv @ H
+            else:  # an estimate on the mast: R is singular (no bearing noise at r = 0), an infinite gain
+                on_mast = ok & (np.hypot(*(x - s.position_xy_m).T) == 0)
+                R = s.expected_covariance(x)
+                info = np.linalg.inv(np.where((ok & ~on_mast)[:, None, None], R, eye))
+            gain = 0.5 * np.log2(np.linalg.det(eye + cov @ info))
+            if s.kind != "camera":
+                gain = np.where(on_mast, np.inf, gain)
+            out[:, k] = np.where(ok, pd[:, k] * gain, 0.0)
+    return out
