@@ -354,13 +354,16 @@ N_TOKEN_FEATURES = len(TOKEN_FEATURES)
 GAUSS_INFO_FEATURE = "gauss_info"
 """The optional 19th token feature (``SetPolicyConfig.gauss_info``, off by default): the linear-Gaussian
 expected information gain of the sensor at the estimate, ``p̂_d,k · ½ log2 det(I + Σ_pos H_kᵀ R_k⁻¹ H_k)``
-bits over ``log2 N_p``, clipped to [0, 1] (:func:`gauss_info_bits`). With it on, every token has
-``N_TOKEN_FEATURES + 1`` features, this one last (every other index keeps its meaning).
-
-Why over ``log2 N_p``: it is the scale of the reward (``clip(IG / log2 N_p, −1, 1)``) and of
-``prev_ig``, so the feature is the linear-Gaussian prediction of the step's reward if the sensor is
-chosen (times p̂_d); a gain beyond ``log2 N_p`` earns no more reward, so nothing is lost where it clips
-(README: on the scaling study's layouts it does so in a small share of the decisions)."""
+bits (:func:`gauss_info_bits`) over :data:`GAUSS_INFO_SCALE_BITS`, clipped to [0, 1]. With it on, every
+token has ``N_TOKEN_FEATURES + 1`` features, this one last (every other index keeps its meaning)."""
+GAUSS_INFO_SCALE_BITS = 2.0
+"""Gain (bits) that maps ``gauss_info`` to 1. Why a fixed 2 bits and not ``log2 N_p`` (the scale of the
+reward and ``prev_ig``): the linear-Gaussian gain does not depend on the particle count, and it is small —
+on the scaling study's copied layouts (``benchmarks/token_info_agreement.py``, N = 5-40, 20 test routes,
+EIG-SS episodes) the best sensor's gain is 0.5-0.65 bits at the median and 1.1-2.0 bits at the 99th
+percentile, so over log2 500 ≈ 9 bits 99 % of the values would sit in [0, 0.1] where the other token
+features span [0, 1]. Over 2 bits the best sensor of 0.3-1.0 % of the decisions (0.05-0.25 % of all
+(decision, sensor) values) clips at 1; those are decisions one sensor dominates anyway."""
 
 
 def token_feature_names(gauss_info: bool = False) -> tuple[str, ...]:
@@ -507,8 +510,8 @@ def _token_observation_kernel(rows, tokens, sensing, initialized, estimate, spre
             out[j, o + 15] = np.float32(_clip01(f_vr))
             out[j, o + 16] = np.float32(_clip01(f_vl))
             out[j, o + 17] = np.float32(1.0 if h_prev_selected[e, k] else 0.0)
-            if with_info:  # gauss_info (GAUSS_INFO_FEATURE): bits over log2 N_p, 0 if uninitialised
-                out[j, o + 18] = np.float32(_clip01(info_bits[j, k] / ig_norm_bits * init))
+            if with_info:  # gauss_info (GAUSS_INFO_FEATURE): bits / GAUSS_INFO_SCALE_BITS, 0 if uninitialised
+                out[j, o + 18] = np.float32(_clip01(info_bits[j, k] / GAUSS_INFO_SCALE_BITS * init))
             out[j, mask0 + k] = np.float32(1.0)
 
 
@@ -542,8 +545,8 @@ def build_token_observation(
     site's frame are not part of this observation).
 
     ``gauss_info_bits`` (E, N) (:func:`gauss_info_bits`; None: off, the default and the observation
-    as before): F = 19, the last token feature :data:`GAUSS_INFO_FEATURE` = bits / ``ig_norm_bits``
-    clipped to [0, 1] (0 where the filter is not initialised).
+    as before): F = 19, the last token feature :data:`GAUSS_INFO_FEATURE` = bits /
+    :data:`GAUSS_INFO_SCALE_BITS` clipped to [0, 1] (0 where the filter is not initialised).
     """
     c = config
     N = token_table.shape[0]

@@ -717,8 +717,8 @@ def gauss_info_items(n_sensors: int | Sequence[str]) -> list[FlopItem]:
     """The optional ``gauss_info`` token feature (``SetPolicyConfig.gauss_info``;
     ``features.gauss_info_bits`` and its encoding in ``_token_observation_kernel``): per decision the
     Σ_pos symmetrisation (2) and finiteness tests of x̂, ŷ and Σ (5); per sensor
-    :data:`GAUSS_INFO_CAMERA_FLOPS` (107) or :data:`GAUSS_INFO_LIDAR_FLOPS` (41), then bits / log2 N_p
-    and the initialised mask (2). Its clip to [0, 1] is in the tokens' clip item (F = 19). Nothing
+    :data:`GAUSS_INFO_CAMERA_FLOPS` (107) or :data:`GAUSS_INFO_LIDAR_FLOPS` (41), then bits / 2 bits
+    (``GAUSS_INFO_SCALE_BITS``) and the initialised mask (2). Its clip to [0, 1] is in the tokens' clip item (F = 19). Nothing
     per particle: it reads the posterior covariance the tracker's update already computed."""
     kinds = _kinds(n_sensors)
     it = [FlopItem("features", "tokens: gauss_info, Σ_pos symmetrisation and finiteness", 1, 7, "7")]
@@ -726,7 +726,7 @@ def gauss_info_items(n_sensors: int | Sequence[str]) -> list[FlopItem]:
                              ("lidar", GAUSS_INFO_LIDAR_FLOPS, "R at x̂, Σ + R, ½ log2 det S/det R")):
         if kinds.count(kind):
             it.append(FlopItem("features", f"tokens: gauss_info, {note} ({kind})", kinds.count(kind), each, str(each)))
-    it.append(FlopItem("features", "tokens: gauss_info / log2 N_p, initialised mask", len(kinds), 2, "2"))
+    it.append(FlopItem("features", "tokens: gauss_info / scale, initialised mask", len(kinds), 2, "2"))
     return it
 
 

@@ -85,7 +85,7 @@ class SetPolicyConfig:
     gauss_info: bool = False
     """Add the ``gauss_info`` token feature (:data:`~marinabench.features.GAUSS_INFO_FEATURE`): each
     sensor's linear-Gaussian expected information gain at the estimate, p̂_d · ½ log2 det(I + Σ_pos Hᵀ
-    R⁻¹ H) over log2 N_p, so the policy can rank near-identical sensors by their precision (issue 19,
+    R⁻¹ H) over 2 bits, so the policy can rank near-identical sensors by their precision (issue 19,
     README "Scaling beyond five sensors"). Off by default (the tokens are then the 18 they were). It
     changes the observation (19 features per sensor), so a policy trained with it is loaded with it
     (its model reads 19; the run's config.yaml records it, and a record that contradicts the model is

@@ -192,7 +192,12 @@ def _covariances(E, rng):
 def test_gauss_info_kernel_matches_the_numpy_reference(layout):
     """The token observation with gauss_info on (F = 19) equals the numpy reference, which computes the
     gain from the formula as written (np.linalg det/inv, H from the inverse back-projection Jacobian)."""
-    from marinabench.features import GAUSS_INFO_FEATURE, gauss_info_bits, token_feature_names
+    from marinabench.features import (
+        GAUSS_INFO_FEATURE,
+        GAUSS_INFO_SCALE_BITS,
+        gauss_info_bits,
+        token_feature_names,
+    )
     from marinabench.reference.features import gauss_info_bits_reference
     from marinabench.sensors import likelihood_table
 
@@ -225,7 +230,9 @@ def test_gauss_info_kernel_matches_the_numpy_reference(layout):
     np.testing.assert_allclose(x[..., :-1], xr[..., :-1], rtol=0, atol=2.5e-7)  # the 18 as before
     assert token_feature_names(True)[-1] == GAUSS_INFO_FEATURE and len(token_feature_names(True)) == F
     info = x[:, :N, -1]
-    np.testing.assert_allclose(info, np.clip(bits / np.log2(500) * initialized[:, None], 0, 1), rtol=1e-6, atol=1e-7)
+    np.testing.assert_allclose(info, np.clip(bits / GAUSS_INFO_SCALE_BITS * initialized[:, None], 0, 1), rtol=1e-6,
+                               atol=1e-7)
+    assert (info == 1).any() and ((0 < info) & (info < 1)).any()  # the scale: some clip, most do not
     assert ((0 <= obs) & (obs <= 1)).all() and (x[:, N:] == 0).all()
     # day/night: σ_px × the illumination factor (cameras), in both
     scale = rng.uniform(1.0, 3.0, (E, N))

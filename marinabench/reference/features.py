@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from marinabench.features import (
+    GAUSS_INFO_SCALE_BITS,
     N_GLOBAL,
     N_PER_SENSOR,
     N_TOKEN_FEATURES,
@@ -207,7 +208,7 @@ def build_token_observation_reference(
     tok[..., 17] = history.prev_selected[rows]
     if cov_pos is not None:
         bits = gauss_info_bits_reference(sensors, initialized, estimate, cov_pos, expected_pd, sigma_scale)
-        tok = np.concatenate([tok, (bits / ig_norm_bits * init[:, None])[..., None]], axis=-1)
+        tok = np.concatenate([tok, (bits / GAUSS_INFO_SCALE_BITS * init[:, None])[..., None]], axis=-1)
     F = tok.shape[-1]
     tok = np.clip(tok, 0.0, 1.0)
     out = np.zeros((E, N_TOKEN_GLOBAL + n_max * (F + 1)))
