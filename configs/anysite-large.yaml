@@ -23,7 +23,10 @@ normalize_obs: false      # required for `set`: the token features are in [0, 1]
 eval_every_steps: 500000
 eval_seed: 0
 architecture: set
+torch_threads: 1          # runs beside another training job on a 2-core machine (issue 14: no oversubscription)
+# gauss_info: each token's linear-Gaussian expected information gain (README "A precision token"), the
+# feature that ranks near-identical sensors as EIG-SS does.
 set_policy: {n_max: 40, encoder_arch: [64, 64], head_arch: [64], value_arch: [64], pooling: mean,
-             n_attention_layers: 0, share_encoder: false}
+             n_attention_layers: 0, share_encoder: false, gauss_info: true}
 sites: {groups: 5, site_episodes: 20, train_routes: 40, val_routes: 10, route_seed: 0,
         eval_sites: 20, eval_routes_per_site: 5}
