@@ -17,7 +17,7 @@ import numpy as np
 from numba import njit
 
 from .sim_kernels import KIND_CAMERA, ST_KIND, ST_PX, ST_PY, ST_SIGMA_B, ST_SIGMA_R, _covers
-from .tracker import _camera_pixel, _pixel_jacobian
+from .tracker import _camera_innovation_cov
 
 GLOBAL_FEATURES = (
     "pf_initialized",  # 1 when the filter is initialised, else 0
@@ -585,19 +585,10 @@ def _gauss_info_one(cam, st, ex, ey, c00, c01, c11, sigma_scale):  # pragma: no 
     margin. LiDAR: the Cartesian N(z; x, R), H = I, R = J diag(σ_r², (r σ_b)²) Jᵀ at the estimate's
     range and bearing (``sim_kernels._lidar_measure`` at the noise-free point); +inf at r = 0."""
     if st[ST_KIND] == KIND_CAMERA:
-        ok, u, v, sig = _camera_pixel(cam, ex, ey)
+        ok, u, v, sig, s00, s01, s11 = _camera_innovation_cov(cam, ex, ey, c00, c01, c11, sigma_scale)
         if not ok:
             return 0.0
-        sig = sig * sigma_scale
-        h00, h01, h10, h11 = _pixel_jacobian(cam, ex, ey)
-        a0 = h00 * c00 + h01 * c01  # rows of H Σ
-        a1 = h00 * c01 + h01 * c11
-        b0 = h10 * c00 + h11 * c01
-        b1 = h10 * c01 + h11 * c11
         s2 = sig * sig
-        s00 = a0 * h00 + a1 * h01 + s2
-        s01 = a0 * h10 + a1 * h11
-        s11 = b0 * h10 + b1 * h11 + s2
         det_r = s2 * s2
     else:
         dx = ex - st[ST_PX]

@@ -770,17 +770,16 @@ def _pixel_jacobian(cam, x, y):
             cam[IMG_FY] * (cam[IMG_D1] * zc - yc * cam[IMG_F1]) * iz2)
 
 
-@njit(**_JIT)
-def _camera_gate_d2_row(mean, cov, um, vm, cam):
-    """Pixel-space gate: r^T (H Sigma_pos H^T + sigma_px(mu)^2 I)^-1 r, r = (um, vm) - pi(mu),
-    H = d pi / d(x, y) at mu; inf where mu is not a usable sea pixel."""
-    ok, u, v, sig = _camera_pixel(cam, mean[0], mean[1])
+@njit(**_JIT_INLINE)
+def _camera_innovation_cov(cam, x, y, c00, c01, c11, sigma_scale):
+    """Image-space innovation covariance S = H Sigma_pos H^T + (sigma_scale sigma_px)^2 I at (x, y),
+    H = d pi / d(x, y), Sigma_pos = [[c00, c01], [c01, c11]]: (ok, u, v, sigma_px scaled, s00, s01,
+    s11); ok False where (x, y) is not a usable sea pixel. The camera gate's S and ``gauss_info``'s."""
+    ok, u, v, sig = _camera_pixel(cam, x, y)
     if not ok:
-        return np.inf
-    h00, h01, h10, h11 = _pixel_jacobian(cam, mean[0], mean[1])
-    c00 = cov[0, 0]
-    c01 = 0.5 * (cov[0, 1] + cov[1, 0])
-    c11 = cov[1, 1]
+        return False, u, v, sig, 0.0, 0.0, 0.0
+    sig = sig * sigma_scale
+    h00, h01, h10, h11 = _pixel_jacobian(cam, x, y)
     a0 = h00 * c00 + h01 * c01  # rows of H Sigma
     a1 = h00 * c01 + h01 * c11
     b0 = h10 * c00 + h11 * c01
@@ -789,6 +788,17 @@ def _camera_gate_d2_row(mean, cov, um, vm, cam):
     s00 = a0 * h00 + a1 * h01 + s2
     s01 = a0 * h10 + a1 * h11
     s11 = b0 * h10 + b1 * h11 + s2
+    return True, u, v, sig, s00, s01, s11
+
+
+@njit(**_JIT)
+def _camera_gate_d2_row(mean, cov, um, vm, cam):
+    """Pixel-space gate: r^T (H Sigma_pos H^T + sigma_px(mu)^2 I)^-1 r, r = (um, vm) - pi(mu),
+    H = d pi / d(x, y) at mu; inf where mu is not a usable sea pixel."""
+    ok, u, v, sig, s00, s01, s11 = _camera_innovation_cov(cam, mean[0], mean[1], cov[0, 0],
+                                                          0.5 * (cov[0, 1] + cov[1, 0]), cov[1, 1], 1.0)
+    if not ok:
+        return np.inf
     n0 = um - u
     n1 = vm - v
     return (s11 * n0 * n0 - 2.0 * s01 * n0 * n1 + s00 * n1 * n1) / (s00 * s11 - s01 * s01)
