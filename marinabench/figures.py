@@ -657,3 +657,64 @@ def plot_pareto(points: pd.DataFrame, out_path, x_label: str = "energy per episo
                           "overlap)", fontsize=REPORT_FONT_PT - 3, loc="left")
         axes[0].legend(loc="upper right", fontsize=REPORT_FONT_PT - 5, ncol=2, frameon=False)
     return save_figure(fig, out_path)
+
+
+def plot_site_deltas(tost: pd.DataFrame, out_path, margins: Mapping[str, float] | None = None,
+                     candidate: str | None = None, baseline_label: str = "EIG-SS") -> Path:
+    """Per-site paired differences of a candidate against a baseline (issue 19's zero-shot sites).
+
+    ``tost``: :func:`marinabench.stats.compare` rows (columns ``layout, zone, metric, mean_delta,
+    tost_ci_low, tost_ci_high``; ``candidate`` picks one where several are present), optionally
+    ``n_sensors``; the sites are drawn in the order they come. One panel per metric (ΔRMSE, Δ lost
+    track): per site and zone the mean difference with its 90 % interval (the TOST interval), the
+    ±margin band shaded; a filled marker is an equivalence shown, an open one is not.
+    """
+    plt = _pyplot()
+    margins = {"rmse_m": 2.0, "lost_pct": 2.0} if margins is None else dict(margins)
+    rows = tost if candidate is None else tost[tost["candidate"] == candidate]
+    metrics = [m for m in ("rmse_m", "lost_pct") if m in set(rows["metric"])]
+    if rows.empty or not metrics:
+        raise ValueError("plot_site_deltas: no rmse_m / lost_pct rows to draw")
+    sites = list(dict.fromkeys(rows["layout"]))
+    zones = sorted(rows["zone"].unique())
+    offsets = _dodge(len(zones), 0.5)
+    labels = {"rmse_m": f"Δ RMSE vs {baseline_label} (m)", "lost_pct": f"Δ lost track vs {baseline_label} (pp)"}
+    colours = ["#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e"]
+    with plt.rc_context(_report_rc()):
+        fig, axes = plt.subplots(len(metrics), 1, figsize=(max(REPORT_FIGSIZE_IN[0], 0.5 * len(sites) + 3.0),
+                                                           0.55 * REPORT_FIGSIZE_IN[1] * len(metrics) + 1.5),
+                                 sharex=True, constrained_layout=True, squeeze=False)
+        for ax, metric in zip(axes[:, 0], metrics):
+            m = margins.get(metric, 0.0)
+            ax.axhspan(-m, m, color="0.85", lw=0, zorder=0, label=f"±{m:g} equivalence margin")
+            ax.axhline(0.0, color="0.4", lw=0.8, zorder=1)
+            part = rows[rows["metric"] == metric]
+            for j, zone in enumerate(zones):
+                z = part[part["zone"] == zone].set_index("layout").reindex(sites)
+                x = np.arange(len(sites)) + offsets[j]
+                mean = z["mean_delta"].to_numpy(dtype=float)
+                lo, hi = z["tost_ci_low"].to_numpy(dtype=float), z["tost_ci_high"].to_numpy(dtype=float)
+                ok = np.isfinite(mean)
+                err = np.vstack([mean - lo, hi - mean])[:, ok]
+                eq = ((lo >= -m) & (hi <= m))[ok]
+                c = colours[j % len(colours)]
+                ax.errorbar(x[ok], mean[ok], yerr=err, fmt="none", ecolor=c, elinewidth=1.0, capsize=2, zorder=2)
+                ax.scatter(x[ok][eq], mean[ok][eq], color=c, edgecolor="k", lw=0.4, s=26, zorder=3)
+                ax.scatter(x[ok][~eq], mean[ok][~eq], facecolor="white", edgecolor=c, lw=1.2, s=26, zorder=3)
+            ax.set_ylabel(labels[metric])
+            ax.grid(axis="y", alpha=0.3)
+        tick = [f"{s} ({int(n)})" if "n_sensors" in rows else s
+                for s, n in zip(sites, rows.drop_duplicates("layout").set_index("layout")
+                                .reindex(sites).get("n_sensors", pd.Series(np.nan, index=sites)))]
+        axes[-1, 0].set_xticks(np.arange(len(sites)), tick, rotation=45, ha="right")
+        axes[-1, 0].set_xlim(-0.6, len(sites) - 0.4)
+        from matplotlib.lines import Line2D
+        from matplotlib.patches import Patch
+
+        handles = [Line2D([], [], ls="none", marker="o", color=colours[j % len(colours)], mec="k", mew=0.4,
+                          label=f"Zone {zone}") for j, zone in enumerate(zones)]
+        handles += [Line2D([], [], ls="none", marker="o", mfc="white", mec="0.3", label="open: not equivalent"),
+                    Patch(color="0.85", label="± margin")]
+        fig.legend(handles=handles, loc="outside upper center", ncol=len(handles), fontsize=REPORT_FONT_PT - 3,
+                   frameon=False, handletextpad=0.2, columnspacing=1.0)
+    return save_figure(fig, out_path)

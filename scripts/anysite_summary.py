@@ -46,14 +46,41 @@ def _site_class(name: str) -> str:
     return "generated (held out)" if name.startswith("gen-") else name
 
 
+def site_sensor_counts(layout_paths: dict[str, str]) -> dict[str, int]:
+    """Number of sensors of each layout (name -> path or layout name)."""
+    return {name: len(load_layout_spec(path)[0].sensors) for name, path in layout_paths.items()}
+
+
+def site_delta_figure(tost: pd.DataFrame, n_sensors: dict[str, int], out_png: Path,
+                      candidate: str = "set") -> Path:
+    """The per-site ΔRMSE / Δ lost figure (set − EIG-SS, 90 % TOST intervals): the named sites first
+    (nominal, its perturbed copy, estuary), then the generated test sites by sensor count."""
+    from marinabench.figures import plot_site_deltas
+
+    rows = tost[tost.candidate == candidate].copy()
+    rows["n_sensors"] = rows.layout.map(n_sensors)
+    order = sorted(dict.fromkeys(rows.layout), key=lambda s: (s.startswith("gen-"), n_sensors.get(s, 0), s))
+    rows = rows.set_index("layout").loc[order].reset_index()
+    return plot_site_deltas(rows, out_png, candidate=candidate)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--compare", default="results/compare/anysite")
     ap.add_argument("--run", default="results/runs/anysite")
     ap.add_argument("--out", default="results/anysite")
+    ap.add_argument("--gen", default="layouts/generated", help="the generated-sites folder (for --figure-only)")
+    ap.add_argument("--figure-only", action="store_true",
+                    help="only redraw OUT/site_deltas.png from OUT/tost_set_vs_eig.csv (no comparison needed)")
     args = ap.parse_args()
     root, out = Path(args.compare), Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    if args.figure_only:
+        tost = pd.read_csv(out / "tost_set_vs_eig.csv")
+        paths = {s: (f"{args.gen}/{s}.yaml" if s.startswith("gen-") else
+                     "layouts/perturbed/nominal-p01.yaml" if s == "nominal-p01" else s) for s in set(tost.layout)}
+        print(f"wrote {site_delta_figure(tost, site_sensor_counts(paths), out / 'site_deltas.png')}")
+        return
     dirs = sorted([d for d in root.iterdir() if (d / "report" / "zone_summary.csv").is_file()],
                   key=lambda d: (d.name.startswith("gen-"), d.name))
     zone_rows, tost_rows, cost_rows, eps = [], [], [], []
@@ -84,6 +111,9 @@ def main() -> None:
     costs = pd.concat(cost_rows, ignore_index=True)
     zones.to_csv(out / "zone_summary_all.csv", index=False)
     tost.to_csv(out / "tost_set_vs_eig.csv", index=False)
+    layout_paths = {name: v["path"] for d in dirs
+                    for name, v in json.loads((d / "manifest.json").read_text())["config"]["layouts"].items()}
+    site_delta_figure(tost, site_sensor_counts(layout_paths), out / "site_deltas.png")
     costs.to_csv(out / "cost_per_decision.csv", index=False)
 
     # pooled over the generated test sites: episodes paired within their site
@@ -136,6 +166,9 @@ def main() -> None:
     for r in tost.sort_values(["site", "layout", "candidate", "zone", "metric"]).itertuples():
         lines.append(f"| {r.layout} | {r.candidate} | {r.zone} | {METRICS[r.metric]} | {r.n} | {r.mean_delta:+.2f} | "
                      f"[{r.tost_ci_low:+.2f}, {r.tost_ci_high:+.2f}] | {_yn(r.equivalent)} |")
+    lines += ["", "![set − EIG-SS per site](site_deltas.png)", "",
+              "Per site and zone: the paired mean difference of the chosen checkpoint with its 90 % interval; "
+              "shaded: the ±2 margin; open markers: equivalence not shown; in brackets: the site's sensors."]
     if pooled is not None:
         lines += ["", "Pooled over the generated test sites (episodes paired within their site):", "",
                   "| Policy | Zone | Metric | n | Δ mean | 90 % CI | equivalent |", "|---|---|---|---|---|---|---|"]
