@@ -26,7 +26,9 @@ So at any time the 50 slots are spread over about ``groups`` sites, every site v
 ``np_random`` (route and episode-seed draws, ``seed + i`` as in :class:`~marinabench.env.MarinaVecEnv`);
 group ``g``'s site draws come from ``SeedSequence([seed, g])``. The observation is the site-invariant
 token observation for ``n_max`` slots and the action space ``Discrete(n_max)`` (a set policy never
-picks a padded slot: its probability is exactly 0).
+picks a padded slot: its probability is exactly 0). With ``n_max=None`` it is instead the paper's flat
+11 + 9N observation and ``Discrete(N)``, for sites that all have the same N: the ablation "the paper's
+architecture trained on randomised sites", where slot k means "the k-th sensor listed" on every site.
 """
 
 from __future__ import annotations
@@ -166,10 +168,11 @@ class MultiSiteVecEnv(_SlotsVecEnv):
 
     ``sites``: ``[(layout path, route folder), ...]`` — the training sites, each with a ``split`` of
     routes; every site must have at most ``n_max`` sensors. ``gauss_info``: the tokens carry the optional
-    ``gauss_info`` feature (``SetPolicyConfig.gauss_info``).
+    ``gauss_info`` feature (``SetPolicyConfig.gauss_info``). ``n_max=None``: the flat observation of the
+    paper architecture; every site must then have as many sensors as the first.
     """
 
-    def __init__(self, n_envs: int, sites: list[tuple[str, str]], n_max: int = 8, groups: int = 5,
+    def __init__(self, n_envs: int, sites: list[tuple[str, str]], n_max: int | None = 8, groups: int = 5,
                  site_episodes: int = 20, split: str = "train", config: SimConfig | None = None,
                  gauss_info: bool = False):
         if not sites:
@@ -179,7 +182,8 @@ class MultiSiteVecEnv(_SlotsVecEnv):
         if site_episodes < 1:
             raise ValueError("site_episodes must be >= 1")
         self.sites = [(str(a), str(b)) for a, b in sites]
-        self.n_max, self.split, self.config = int(n_max), split, config
+        self.n_max, self.split, self.config = None if n_max is None else int(n_max), split, config
+        self.flat_n_sensors: int | None = None  # with n_max None: the sensor count every site must have
         self.site_episodes = int(site_episodes)
         self.bounds = split_slots(n_envs, groups)
         self.n_groups = groups
@@ -207,7 +211,12 @@ class MultiSiteVecEnv(_SlotsVecEnv):
         layout, routes = self.sites[i]
         site = _Site(layout, routes, self.split)
         n = len(site.world.spec.sensors)
-        if n > self.n_max:
+        if self.n_max is None:
+            self.flat_n_sensors = n if self.flat_n_sensors is None else self.flat_n_sensors
+            if n != self.flat_n_sensors:
+                raise ValueError(f"site {site.name!r} has {n} sensors, the first site {self.flat_n_sensors}: the "
+                                 "flat observation (architecture paper) needs the same number on every site")
+        elif n > self.n_max:
             raise ValueError(f"site {site.name!r} has {n} sensors, more than n_max = {self.n_max}")
         self._cache[i] = site
         while len(self._cache) > SITE_CACHE:
@@ -263,7 +272,8 @@ class MultiSiteVecEnv(_SlotsVecEnv):
     def _observe(self, slots: np.ndarray) -> np.ndarray:
         obs = np.empty((len(slots), self.observation_space.shape[0]), np.float32)
         for ss, idx, local in self._by_sim(slots):
-            obs[idx] = ss.sim.observe_tokens(local, self.n_max, self.token_gauss_info)
+            obs[idx] = (ss.sim.observe(local) if self.n_max is None
+                        else ss.sim.observe_tokens(local, self.n_max, self.token_gauss_info))
         return obs
 
     def _by_sim(self, slots: np.ndarray):

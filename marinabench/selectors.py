@@ -558,6 +558,14 @@ def site_check(label: str, trained: dict | None, world) -> str | None:
     name = here["layout"]
     if trained is not None and trained.get("architecture") == "set":
         return set_site_check(label, trained, world)
+    if trained is not None and trained.get("sites") is not None:  # the paper architecture on many sites
+        sites, n = trained["sites"], len(world.spec.sensors)
+        where = (f"layout {name!r} is one of its {len(sites)} training sites" if name in sites else
+                 f"layout {name!r} is one of its validation sites" if name in (trained.get("val_sites") or []) else
+                 f"runs zero-shot on layout {name!r}")
+        return (f"note: policy {label!r} (paper architecture, trained on {len(sites)} sites of "
+                f"{trained.get('layouts')} with {trained.get('n_sensors')} sensors each): {where} ({n} sensors; "
+                "observation slot k is the k-th sensor listed)")
     if trained is None:
         return (f"warning: policy {label!r}: training site unknown (no run manifest beside the model); "
                 f"cannot check it was trained on layout {name!r}")

@@ -616,15 +616,19 @@ class SitesPlan:
 
 def plan_sites(layouts: str | Path, routes: str | Path, cfg: TrainConfig, quiet: bool = False,
                workers: int | None = None) -> SitesPlan:
-    """Check a many-site run's sites (every one with at most ``n_max`` sensors) and make sure their
-    route splits exist (:func:`~marinabench.multisite.ensure_site_routes`: generated on first use)."""
+    """Check a many-site run's sites (every one with at most ``n_max`` sensors; for the paper
+    architecture, every one with the same number) and make sure their route splits exist
+    (:func:`~marinabench.multisite.ensure_site_routes`: generated on first use)."""
     from .config import load_layout_spec
     from .multisite import ensure_site_routes, site_split
     from .routes import default_workers
 
-    if cfg.architecture != "set":
+    if cfg.architecture not in ("set", "paper"):
         raise ConfigError("training config", "architecture", "training on many sites (--layouts) needs "
-                          "architecture: set (the paper MLP's observation is tied to one site's sensors)")
+                          "architecture: set, or paper on sites that all have the same number of sensors")
+    if cfg.action != "sensor":
+        raise ConfigError("training config", "action", "training on many sites (--layouts) picks one sensor "
+                          "per step (action: sensor)")
     if cfg.sites.groups > cfg.n_envs:
         raise ConfigError("training config", "sites.groups", f"must be <= n_envs ({cfg.n_envs})")
     if cfg.env_workers > 1:
@@ -636,9 +640,13 @@ def plan_sites(layouts: str | Path, routes: str | Path, cfg: TrainConfig, quiet:
     names = {}
     for path in split["train"] + val:
         spec = load_layout_spec(path)[0]
-        if len(spec.sensors) > cfg.set_policy.n_max:
-            raise ConfigError(path, "sensors", f"{len(spec.sensors)} sensors, more than set_policy.n_max = "
-                              f"{cfg.set_policy.n_max}")
+        n = len(spec.sensors)
+        if cfg.architecture == "set" and n > cfg.set_policy.n_max:
+            raise ConfigError(path, "sensors", f"{n} sensors, more than set_policy.n_max = {cfg.set_policy.n_max}")
+        if cfg.architecture == "paper" and n != (first := len(load_layout_spec(split["train"][0])[0].sensors)):
+            raise ConfigError(path, "sensors", f"{n} sensors, but {split['train'][0].name} has {first}: the paper "
+                              "architecture's flat observation needs the same number on every site (architecture: "
+                              "set runs on any number; `layout generate --n-sensors N-N` draws sites of N)")
         names[str(path)] = spec.name
     sc = cfg.sites
     folders = ensure_site_routes(split["train"] + val, routes, {"train": sc.train_routes, "val": sc.val_routes},
@@ -748,14 +756,19 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
         plan = plan_sites(layouts, routes, cfg, quiet)
         full_config = {"layouts": str(layouts), "routes": str(routes), "seed": int(seed), "sim_version": SIM_VERSION,
                        "train": to_mapping(cfg)}
-        trained_on = {"architecture": "set", "n_max": cfg.set_policy.n_max, "layouts": str(layouts),
-                      "sites": plan.train_names, "val_sites": plan.val_names}
+        trained_on = {"architecture": cfg.architecture, "layouts": str(layouts), "sites": plan.train_names,
+                      "val_sites": plan.val_names}
+        if cfg.architecture == "set":
+            trained_on["n_max"] = cfg.set_policy.n_max
+        else:  # the flat observation's size: what compare checks a site against
+            trained_on["n_sensors"] = len(World.load(plan.train[0][0]).spec.sensors)
     atomic_write_bytes(cfg_path, yaml.safe_dump(full_config, sort_keys=False).encode())
     if layouts is None:
         venv = VecMonitor(make_training_env(cfg, str(world.source), str(routes)))
     else:
         sc = cfg.sites
-        venv = VecMonitor(MultiSiteVecEnv(cfg.n_envs, plan.train, n_max=cfg.set_policy.n_max, groups=sc.groups,
+        n_max = cfg.set_policy.n_max if cfg.architecture == "set" else None  # None: the flat observation
+        venv = VecMonitor(MultiSiteVecEnv(cfg.n_envs, plan.train, n_max=n_max, groups=sc.groups,
                                           site_episodes=sc.site_episodes, gauss_info=cfg.set_policy.gauss_info))
     state = {"next_eval": cfg.eval_every_steps, "quiet": quiet}
     if resume:

@@ -139,10 +139,86 @@ def test_train_on_many_sites_and_compare_zero_shot(sites, tmp_path):
 def test_cli_train_layouts_refusals(sites, tmp_path):
     root, _, _ = sites
     res = CliRunner().invoke(main, ["train", "--layouts", str(root / "layouts"), "--config", "paper", "--out",
-                                    str(tmp_path / "r"), "--quiet"])
-    assert res.exit_code == 2 and "needs architecture: set" in res.output, res.output
+                                    str(tmp_path / "r"), "--quiet"])  # these sites have 3-8 sensors
+    assert res.exit_code == 2 and "needs the same number on every site" in res.output, res.output
+    assert "sensors, but gen-s7-000.yaml has" in res.output
     res = CliRunner().invoke(main, ["train", "--layouts", str(root / "layouts"), "--layout", "nominal", "--config",
                                     "anysite", "--out", str(tmp_path / "r"), "--quiet"])
     assert res.exit_code == 2 and "not both" in res.output
     res = CliRunner().invoke(main, ["train", "--layout", "nominal", "--out", str(tmp_path / "r"), "--quiet"])
     assert res.exit_code == 2 and "Missing option '--routes'" in res.output
+
+
+@pytest.fixture(scope="module")
+def five_sensor_sites(tmp_path_factory):
+    """Four generated sites of exactly 5 sensors (2 train, 1 val, 1 test) and their cached routes."""
+    from marinabench.sitegen import SiteSettings
+
+    root = tmp_path_factory.mktemp("sites5")
+    write_generated_sites(4, 3, root / "layouts", n_val=1, n_test=1, progress=False,
+                          settings=SiteSettings(n_sensors=(5, 5)))
+    split = site_split(root / "layouts")
+    folders = ensure_site_routes(split["train"] + split["val"], root / "routes", COUNTS, seed=0, progress=False)
+    return root, split, folders
+
+
+def test_flat_observation_on_many_sites_is_the_single_site_env(five_sensor_sites):
+    """n_max=None (the paper architecture): the flat 11 + 9N observation, as on one site."""
+    from marinabench.env import MarinaVecEnv
+
+    root, split, folders = five_sensor_sites
+    layout, routes = str(split["train"][0]), str(folders[split["train"][0].stem])
+    multi = MultiSiteVecEnv(4, [(layout, routes)], n_max=None, groups=1, site_episodes=3)
+    single = MarinaVecEnv(4, layout, routes, "train")
+    assert multi.observation_space == single.observation_space and multi.action_space.n == 5
+    multi.seed(2)
+    single.seed(2)
+    np.testing.assert_array_equal(multi.reset(), single.reset())
+    for t in range(600):
+        act = np.full(4, t % 5)
+        for x, y in zip(multi.step(act)[:3], single.step(act)[:3]):
+            np.testing.assert_array_equal(x, y)
+    assert len(multi.visits) > 1
+    pairs = [(str(p), str(folders[p.stem])) for p in split["train"]]
+    env = MultiSiteVecEnv(4, pairs, n_max=None, groups=2, site_episodes=1)
+    env.seed(0)
+    assert env.reset().shape == (4, 11 + 9 * 5)
+
+
+def test_flat_observation_refuses_a_site_with_another_sensor_count(sites, five_sensor_sites):
+    _, split5, folders5 = five_sensor_sites
+    _, split, folders = sites
+    other = next(p for p in split["train"] if len(__import__("yaml").safe_load(p.read_text())["sensors"]) != 5)
+    pairs = [(str(split5["train"][0]), str(folders5[split5["train"][0].stem])), (str(other), str(folders[other.stem]))]
+    env = MultiSiteVecEnv(2, pairs, n_max=None, groups=2, site_episodes=1)
+    env.seed(0)
+    with pytest.raises(ValueError, match="same number on every site"):
+        for _ in range(50):  # each group draws a site at reset; one of the two draws the other site
+            env.reset()
+
+
+def test_paper_architecture_trains_on_many_sites(five_sensor_sites, tmp_path):
+    """The ablation of issue 19: the paper MLP (flat observation, VecNormalize) trained on randomised sites of
+    the same size, validated on a held-out one, then run by compare with a note (not a warning)."""
+    from marinabench.train import NetArch, SitesConfig, load_train_config, train
+
+    root, split, folders = five_sensor_sites
+    cfg = dataclasses.replace(
+        load_train_config("paper"), total_timesteps=800, n_envs=4, n_steps=200, batch_size=400, n_epochs=1,
+        eval_every_steps=800, net_arch=NetArch(pi=[16], vf=[16]), torch_threads=1,
+        sites=SitesConfig(groups=2, site_episodes=2, train_routes=6, val_routes=2, eval_sites=1,
+                          eval_routes_per_site=2))
+    run = tmp_path / "run"
+    state = train(None, str(root / "routes"), cfg, run, seed=0, quiet=True, layouts=str(root / "layouts"))
+    assert state["timesteps"] == 800 and (run / "best_model_vecnormalize.pkl").is_file()
+    site = json.loads((run / "manifest.json").read_text())["trained_on"]
+    assert site["architecture"] == "paper" and site["n_sensors"] == 5 and "n_max" not in site
+    assert site["sites"] == [p.stem for p in split["train"]]
+    test = split["test"][0]
+    tr = ensure_site_routes([test], root / "routes", {"test": 2}, seed=0, progress=False)[test.stem]
+    res = CliRunner().invoke(main, ["compare", "--layout", str(test), "--routes", str(tr), "--n-routes", "2",
+                                    "--selectors", f"always-on,flat={run}", "--workers", "1",
+                                    "--out", str(tmp_path / "cmp"), "--quiet"])
+    assert res.exit_code == 0, res.output
+    assert "warning" not in res.output and f"runs zero-shot on layout '{test.stem}'" in res.output, res.output
+    assert "paper architecture, trained on 2 sites" in res.output

@@ -20,7 +20,8 @@ from .common import (
               help="Layout name (looked up in ./layouts) or path to a layout YAML file (required unless --layouts).")
 @click.option("--layouts", "layouts_dir", type=click.Path(file_okay=False), default=None, metavar="DIR",
               help="Train on many sites: a `layout generate` folder (its train sites; validation on its val "
-                   "sites); needs architecture: set (e.g. --config anysite). --layout is then not used.")
+                   "sites); architecture: set (e.g. --config anysite), or paper on sites that all have the "
+                   "same number of sensors. --layout is then not used.")
 @click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default=None,
               help="Route folder; with --layouts the root of the per-site route folders ROUTES/<site>/, generated on "
                    "first use [default: routes/<name of the --layouts folder>].")
