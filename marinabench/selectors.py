@@ -689,6 +689,8 @@ class SelectorSpec:
                     specs.append(cls(label, "plugin", normalise_target(path)))
                 elif (Path(path) / "seeds.json").exists():
                     specs.extend(cls._expand_seeds(label, Path(path)))
+                elif (member := cls._seed_member(label, Path(path))) is not None:
+                    specs.append(member)
                 else:
                     specs.append(cls(label, "policy", path))
             elif item in BASELINE_NAMES:
@@ -717,6 +719,18 @@ class SelectorSpec:
         if not specs:
             raise ValueError("no selectors given")
         return specs
+
+    @classmethod
+    def _seed_member(cls, label: str, path: Path) -> SelectorSpec | None:
+        """``GROUP-sN=RUN_DIR/seed-N``, one finished seed of a multi-seed run given on its own: the same
+        selector (group, training seed) as ``GROUP=RUN_DIR`` expands to, so a comparison of the seeds
+        finished so far is completed later by ``GROUP=RUN_DIR`` in the same folder. None otherwise."""
+        m_dir = re.fullmatch(r"seed-(\d+)", path.name)
+        m_label = re.fullmatch(r"(.+)-s(\d+)", label)
+        if not (m_dir and m_label and int(m_dir.group(1)) == int(m_label.group(2))
+                and (path.parent / "seeds.json").is_file()):
+            return None
+        return cls(label, "policy", str(path), group=m_label.group(1), train_seed=int(m_dir.group(1)))
 
     @classmethod
     def _expand_seeds(cls, label: str, run: Path) -> list[SelectorSpec]:

@@ -448,6 +448,22 @@ def test_train_several_seeds_resume_and_refusals(tiny_routes, tmp_path):
     (out / "seed-2" / "state.json").write_text(json.dumps({**state, "timesteps": 500}))
     res = CliRunner().invoke(main, cmp_args + ["--out", str(tmp_path / "cmp2")])
     assert res.exit_code == 2 and "unfinished seeds: seed 2 (500 of 1000 steps)" in res.output, res.output
+    # the finished seeds one by one (as the message suggests) are the same selectors as the expanded run,
+    # so the comparison is completed later by the whole run in the same folder (only seed 2 is new)
+    one_by_one = ",".join(f"ig-s{k}={out / f'seed-{k}'}" for k in (0, 1))
+    res = CliRunner().invoke(main, cmp_args[:-5] + ["--selectors", f"eig,{one_by_one}", "--workers", "1", "--quiet",
+                                                    "--out", str(tmp_path / "cmp2")])
+    assert res.exit_code == 0, res.output
+    sel = {s["name"]: s for s in json.loads((tmp_path / "cmp2" / "manifest.json").read_text())["config"]["selectors"]}
+    assert (sel["ig-s1"]["group"], sel["ig-s1"]["train_seed"]) == ("ig", 1)
+    (out / "seed-2" / "state.json").write_text(json.dumps(state))
+    res = CliRunner().invoke(main, cmp_args + ["--out", str(tmp_path / "cmp2")])
+    assert res.exit_code == 0 and "differ" not in res.output, res.output
+    assert {p.name for p in (tmp_path / "cmp2" / "steps" / "layout=nominal").iterdir()} == {
+        "selector=eig", "selector=ig-s0", "selector=ig-s1", "selector=ig-s2"}
+    a, b = (read_steps(tmp_path / c).to_pandas().query("selector == 'ig-s1'").reset_index(drop=True)
+            .drop(columns=["select_time_s"]) for c in ("cmp", "cmp2"))
+    pd.testing.assert_frame_equal(a, b)  # the same episodes, whichever way the seed was named
     for extra, words in ((["--seeds", "0-1", "--seed", "3"], "not both"), (["--seeds", "2-1"], "--seeds"),
                          (["--scheduler", "tcp://127.0.0.1:1"], "needs --seeds")):
         res = CliRunner().invoke(main, args + extra)
