@@ -52,26 +52,29 @@ def tost_table(rep: Path, group: str) -> list[str]:
     seeds = sorted(s for s in t.train_seed.unique() if s >= 0)
     lines = ["| Zone | Metric | " + " | ".join(f"seed {s}" for s in seeds) + " | seeds equivalent | over seeds (n = "
              f"{len(seeds)}) |", "|---|---|" + "---|" * (len(seeds) + 2)]
-    for (zone, metric), g in t.groupby(["zone", "metric"], sort=True):
-        if metric not in METRICS:
-            continue
-        cells = []
-        for s in seeds:
-            r = g[g.train_seed == s].iloc[0]
-            mark = "" if r.equivalent else " **not eq.**"
-            cells.append(_ci(r.mean_delta, r.ci90_low, r.ci90_high, 2, signed=True) + mark)
-        per = g[g.train_seed >= 0]
-        lvl = g[g.train_seed == -1].iloc[0]
-        lines.append(f"| {zone} | {METRICS[metric]} | " + " | ".join(cells)
-                     + f" | {int(per.equivalent.sum())} of {len(per)} | "
-                     + _ci(lvl.mean_delta, lvl.ci90_low, lvl.ci90_high, 2, signed=True)
-                     + (" eq." if lvl.equivalent else " **not eq.**") + " |")
+    for zone in sorted(t.zone.unique()):
+        for metric in METRICS:
+            g = t[(t.zone == zone) & (t.metric == metric)]
+            if g.empty:
+                continue
+            cells = []
+            for s in seeds:
+                r = g[g.train_seed == s].iloc[0]
+                mark = "" if r.equivalent else " **not eq.**"
+                cells.append(_ci(r.mean_delta, r.ci90_low, r.ci90_high, 2, signed=True) + mark)
+            per = g[g.train_seed >= 0]
+            lvl = g[g.train_seed == -1].iloc[0]
+            lines.append(f"| {zone} | {METRICS[metric]} | " + " | ".join(cells)
+                         + f" | {int(per.equivalent.sum())} of {len(per)} | "
+                         + _ci(lvl.mean_delta, lvl.ci90_low, lvl.ci90_high, 2, signed=True)
+                         + (" eq." if lvl.equivalent else " **not eq.**") + " |")
     return lines
 
 
 def layout_table(rep: Path) -> list[str]:
     ls = pd.read_csv(rep / "layout_sensitivity.csv")
     sels = list(dict.fromkeys(ls.selector))
+    sels = [b for b in BASELINES if b in sels] + sorted(s for s in sels if s not in BASELINES)
     lines = ["| Zone | " + " | ".join(sels) + " |", "|---|" + "---|" * len(sels)]
     for zone in sorted(ls.zone.unique()):
         cells = []
