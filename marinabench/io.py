@@ -93,8 +93,12 @@ class FolderInUseError(ConfigError):
 
     def __init__(self, folder: Path, pid: str, option: str):
         super().__init__(folder, "", "in use")
+        self.folder, self.pid, self.option = folder, pid, option
         self.args = (f"{folder} is in use by another marinabench process (pid {pid}); "
                      f"wait for it or use another {option}",)
+
+    def __reduce__(self):  # rebuilt from its own fields in another process (train --jobs), not from args
+        return type(self), (self.folder, self.pid, self.option)
 
     def __str__(self) -> str:
         return self.args[0]

@@ -318,3 +318,16 @@ def test_read_only_output_folder_is_one_line(tiny_routes, copy, tmp_path, fresh)
     assert code == 2
     line = _one_line(text)
     assert str(out) in line and ("permitted" in line.lower() or "denied" in line.lower())
+
+
+def test_folder_in_use_error_survives_another_process(tmp_path):
+    """`train --jobs` reports a seed process's error in the parent: the pickled error keeps its message
+    (it was rebuilt from its one-string args: 'pid ' empty and 'use another in use')."""
+    import pickle
+
+    from marinabench.io import FolderInUseError
+
+    err = pickle.loads(pickle.dumps(FolderInUseError(tmp_path / "seed-4", "20554", "--out")))
+    assert isinstance(err, FolderInUseError)
+    assert str(err) == (f"{tmp_path / 'seed-4'} is in use by another marinabench process (pid 20554); "
+                        "wait for it or use another --out")
