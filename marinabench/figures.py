@@ -703,9 +703,8 @@ def plot_site_deltas(tost: pd.DataFrame, out_path, margins: Mapping[str, float] 
                 ax.scatter(x[ok][~eq], mean[ok][~eq], facecolor="white", edgecolor=c, lw=1.2, s=26, zorder=3)
             ax.set_ylabel(labels[metric])
             ax.grid(axis="y", alpha=0.3)
-        tick = [f"{s} ({int(n)})" if "n_sensors" in rows else s
-                for s, n in zip(sites, rows.drop_duplicates("layout").set_index("layout")
-                                .reindex(sites).get("n_sensors", pd.Series(np.nan, index=sites)))]
+        counts = dict(zip(rows["layout"], rows["n_sensors"])) if "n_sensors" in rows else {}
+        tick = [f"{s} ({int(counts[s])})" if s in counts else s for s in sites]
         axes[-1, 0].set_xticks(np.arange(len(sites)), tick, rotation=45, ha="right")
         axes[-1, 0].set_xlim(-0.6, len(sites) - 0.4)
         from matplotlib.lines import Line2D

@@ -212,7 +212,8 @@ class MultiSiteVecEnv(_SlotsVecEnv):
         site = _Site(layout, routes, self.split)
         n = len(site.world.spec.sensors)
         if self.n_max is None:
-            self.flat_n_sensors = n if self.flat_n_sensors is None else self.flat_n_sensors
+            if self.flat_n_sensors is None:
+                self.flat_n_sensors = n
             if n != self.flat_n_sensors:
                 raise ValueError(f"site {site.name!r} has {n} sensors, the first site {self.flat_n_sensors}: the "
                                  "flat observation (architecture paper) needs the same number on every site")

@@ -638,12 +638,13 @@ def plan_sites(layouts: str | Path, routes: str | Path, cfg: TrainConfig, quiet:
     if not val:
         raise ConfigError(layouts, "splits.val", "no validation sites (layout generate --val N)")
     names = {}
+    first = len(load_layout_spec(split["train"][0])[0].sensors)  # the paper architecture's N on every site
     for path in split["train"] + val:
         spec = load_layout_spec(path)[0]
         n = len(spec.sensors)
         if cfg.architecture == "set" and n > cfg.set_policy.n_max:
             raise ConfigError(path, "sensors", f"{n} sensors, more than set_policy.n_max = {cfg.set_policy.n_max}")
-        if cfg.architecture == "paper" and n != (first := len(load_layout_spec(split["train"][0])[0].sensors)):
+        if cfg.architecture == "paper" and n != first:
             raise ConfigError(path, "sensors", f"{n} sensors, but {split['train'][0].name} has {first}: the paper "
                               "architecture's flat observation needs the same number on every site (architecture: "
                               "set runs on any number; `layout generate --n-sensors N-N` draws sites of N)")
@@ -761,7 +762,9 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
         if cfg.architecture == "set":
             trained_on["n_max"] = cfg.set_policy.n_max
         else:  # the flat observation's size: what compare checks a site against
-            trained_on["n_sensors"] = len(World.load(plan.train[0][0]).spec.sensors)
+            from .config import load_layout_spec
+
+            trained_on["n_sensors"] = len(load_layout_spec(plan.train[0][0])[0].sensors)  # no world needed
     atomic_write_bytes(cfg_path, yaml.safe_dump(full_config, sort_keys=False).encode())
     if layouts is None:
         venv = VecMonitor(make_training_env(cfg, str(world.source), str(routes)))

@@ -113,7 +113,8 @@ def main() -> None:
     tost.to_csv(out / "tost_set_vs_eig.csv", index=False)
     layout_paths = {name: v["path"] for d in dirs
                     for name, v in json.loads((d / "manifest.json").read_text())["config"]["layouts"].items()}
-    site_delta_figure(tost, site_sensor_counts(layout_paths), out / "site_deltas.png")
+    n_by_layout = site_sensor_counts(layout_paths)
+    site_delta_figure(tost, n_by_layout, out / "site_deltas.png")
     costs.to_csv(out / "cost_per_decision.csv", index=False)
 
     # pooled over the generated test sites: episodes paired within their site
@@ -205,7 +206,7 @@ def main() -> None:
         s, e = c.loc["set"], c.loc["eig"]
         sf = s.selection_flops + s.feature_flops
         layouts = json.loads((root / site / "manifest.json").read_text())["config"]["layouts"]
-        n_sensors = "/".join(str(len(load_layout_spec(v["path"])[0].sensors)) for v in layouts.values())
+        n_sensors = "/".join(str(n_by_layout[name]) for name in layouts)
         lines.append(f"| {site} | {n_sensors} | {sf:.3g} | {e.selection_flops:.3g} | {e.selection_flops / sf:.1f}× | "
                      f"{s.median_us:.0f} [{s.median_us_low:.0f}, {s.median_us_high:.0f}] ({s.p95_us:.0f}) | "
                      f"{e.median_us:.0f} [{e.median_us_low:.0f}, {e.median_us_high:.0f}] ({e.p95_us:.0f}) |")
