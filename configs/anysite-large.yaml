@@ -26,7 +26,10 @@ architecture: set
 torch_threads: 1          # runs beside another training job on a 2-core machine (issue 14: no oversubscription)
 # gauss_info: each token's linear-Gaussian expected information gain (README "A precision token"), the
 # feature that ranks near-identical sensors as EIG-SS does.
-set_policy: {n_max: 40, encoder_arch: [64, 64], head_arch: [64], value_arch: [64], pooling: mean,
+# 32-wide (as results/anysite's first run): with the packed forward pass (present sensors only) a PPO
+# update of 50,000 samples on sites of 5-40 sensors takes about 14 s on one thread against 35 s for the
+# 64-wide network (60 s before packing), so 2e7 steps fit in about 2.5 h instead of 10-11 h.
+set_policy: {n_max: 40, encoder_arch: [32, 32], head_arch: [32], value_arch: [32], pooling: mean,
              n_attention_layers: 0, share_encoder: false, gauss_info: true}
 sites: {groups: 5, site_episodes: 20, train_routes: 40, val_routes: 10, route_seed: 0,
         eval_sites: 20, eval_routes_per_site: 5}

@@ -314,6 +314,27 @@ class _SetEncoder(nn.Module):
             pooled.append(th.where(m.any(-1, keepdim=True), top, th.zeros_like(top)))
         return h, th.cat(pooled, dim=-1)
 
+    def forward_packed(self, g: th.Tensor, x: th.Tensor, m: th.Tensor):
+        """:meth:`forward` on the present sensors only: ``(h (T, H), pooled (B, P), rows (T,),
+        slots (T,))`` for the T = Σ m present tokens, sensor t being slot ``slots[t]`` of sample
+        ``rows[t]``. The same numbers as :meth:`forward` (up to float summation order) without
+        computing padded slots: on sites of 5–40 sensors in 40 slots, half the work. No attention
+        (its padded form is :meth:`forward`)."""
+        if len(self.attention):
+            raise ValueError("forward_packed has no attention layers; use forward")
+        rows, slots = m.nonzero(as_tuple=True)
+        h = self.rest(self.first_act(self.first.per_sensor(x[rows, slots])
+                                     + self.first.per_decision(g)[rows]))
+        batch = (g.shape[0], h.shape[-1])
+        pooled = []
+        if self.pooling in ("mean", "meanmax"):
+            count = m.sum(-1, keepdim=True).clamp(min=1).to(h.dtype)
+            pooled.append(h.new_zeros(batch).index_add(0, rows, h) / count)
+        if self.pooling in ("max", "meanmax"):  # rows without a sensor stay 0, as in forward
+            index = rows[:, None].expand(-1, h.shape[-1])
+            pooled.append(h.new_zeros(batch).scatter_reduce(0, index, h, "amax", include_self=False))
+        return h, th.cat(pooled, dim=-1), rows, slots
+
 
 class SetActor(nn.Module):
     """Encoder + per-sensor logit head: ``(g, x, m) → logits (B, N)`` (−1e8 where m is False).
@@ -333,6 +354,15 @@ class SetActor(nn.Module):
     def logits_from(self, h: th.Tensor, pooled: th.Tensor, m: th.Tensor) -> th.Tensor:
         logits = self.head_rest(self.head_first_act(self.head_first(h, pooled))).squeeze(-1)
         return logits.masked_fill(~m, MASKED_LOGIT)
+
+    def logits_packed(self, h: th.Tensor, pooled: th.Tensor, rows: th.Tensor, slots: th.Tensor,
+                      m: th.Tensor) -> th.Tensor:
+        """:meth:`logits_from` for the packed tokens of :meth:`_SetEncoder.forward_packed`: (B, N)
+        logits, −1e8 where m is False."""
+        hf = self.head_first
+        per_token = self.head_rest(self.head_first_act(hf.per_sensor(h) + hf.per_decision(pooled)[rows]))
+        return th.full(m.shape, MASKED_LOGIT, dtype=h.dtype, device=h.device).index_put(
+            (rows, slots), per_token.squeeze(-1))
 
     def forward(self, g: th.Tensor, x: th.Tensor, m: th.Tensor) -> th.Tensor:
         h, pooled = self.encoder(g, x, m)
@@ -434,8 +464,14 @@ class SensorSetPolicy(ActorCriticPolicy):
         features = super(ActorCriticPolicy, self).extract_features(obs, self.features_extractor)
         return unpack_observation(features, self.n_global, self.n_token_features, self.n_max)
 
+    packed = True
+    """Compute only the present sensors (:meth:`_SetEncoder.forward_packed`; without attention
+    layers). False: the padded reference path over all N_max slots (tests compare the two)."""
+
     def _logits_values(self, obs, need_values: bool = True, need_logits: bool = True):
         g, x, m = self.unpack(obs)
+        if self.packed and not self.n_attention_layers:
+            return self._logits_values_packed(g, x, m, need_values, need_logits)
         logits = values = None
         h, pooled = self.actor.encoder(g, x, m) if (need_logits or self.share_encoder) else (None, None)
         if need_logits:
@@ -443,6 +479,18 @@ class SensorSetPolicy(ActorCriticPolicy):
         if need_values:
             if not self.share_encoder:
                 _, pooled = self.critic_encoder(g, x, m)
+            values = self.value_net(th.cat([pooled, g], dim=-1))
+        return logits, values
+
+    def _logits_values_packed(self, g, x, m, need_values: bool, need_logits: bool):
+        logits = values = None
+        if need_logits or self.share_encoder:
+            h, pooled, rows, slots = self.actor.encoder.forward_packed(g, x, m)
+        if need_logits:
+            logits = self.actor.logits_packed(h, pooled, rows, slots, m)
+        if need_values:
+            if not self.share_encoder:
+                _, pooled, _, _ = self.critic_encoder.forward_packed(g, x, m)
             values = self.value_net(th.cat([pooled, g], dim=-1))
         return logits, values
 

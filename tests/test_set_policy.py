@@ -171,6 +171,41 @@ def test_masking(variant):
     assert (logits[~th.as_tensor(mask)] == MASKED_LOGIT).all()
 
 
+@pytest.mark.parametrize("variant", ["default", "meanmax", "max", "relu_deep", "shared"])
+def test_packed_path_equals_the_padded_reference(variant):
+    """The packed forward (present sensors only, the default) gives the padded path's logits,
+    values, log-probabilities, entropies and gradients; a sample with no sensor too."""
+    kw = dict(share_encoder=True) if variant == "shared" else VARIANTS[variant]
+    rng = np.random.default_rng(5)
+    obs = random_obs(rng, 48)
+    obs[0, -N_MAX:] = 0  # no sensor present: pooled context 0 and uniform logits in both paths
+    t = th.as_tensor(obs)
+    actions = th.as_tensor(rng.integers(0, N_MAX, 48))
+    out, grads = {}, {}
+    for packed in (True, False):
+        policy = make_policy(sharp=True, **kw)
+        policy.packed = packed
+        logits = policy.action_logits(t)
+        values, log_prob, entropy = policy.evaluate_actions(t, actions)
+        (log_prob.mean() + 0.1 * entropy.mean() + values.square().mean()).backward()
+        out[packed] = [a.detach().numpy() for a in (logits, values, log_prob, entropy)]
+        grads[packed] = [q.grad.numpy().copy() for q in policy.parameters() if q.grad is not None]
+    for a, b in zip(out[True], out[False]):
+        np.testing.assert_allclose(a, b, rtol=1e-5, atol=1e-5)
+    assert len(grads[True]) == len(grads[False]) > 4
+    for a, b in zip(grads[True], grads[False]):
+        np.testing.assert_allclose(a, b, rtol=1e-4, atol=1e-6)
+    assert (out[True][0][~(obs[:, -N_MAX:] > 0.5)] == MASKED_LOGIT).all()
+
+
+def test_packed_path_skips_attention():
+    policy = make_policy(n_attention_layers=1)
+    with pytest.raises(ValueError, match="attention"):
+        policy.actor.encoder.forward_packed(*unpack_observation(th.as_tensor(random_obs(
+            np.random.default_rng(0), 4)), G, F, N_MAX))
+    assert policy.action_logits(th.as_tensor(random_obs(np.random.default_rng(0), 4))).shape == (4, N_MAX)
+
+
 @pytest.mark.parametrize("n", [1, 3, 8, N_MAX])
 def test_any_number_of_sensors(n):
     policy = make_policy(n_attention_layers=1)
