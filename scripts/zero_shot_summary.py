@@ -1,0 +1,242 @@
+"""The zero-shot table of issue 19, from the comparisons of scripts/zero_shot_eval.sh.
+
+Reads ``COMPARE/<class>/<site>/<batch>/`` (one ``marinabench compare`` folder per selector batch),
+merges the batches of each site after checking that they ran the same episodes (routes folder, split,
+route ids, seed, layouts, simulator settings: episodes are keyed by route and seed), and writes to OUT:
+
+* ``tost_vs_eig.csv`` — every policy against EIG-SS per *site class* (nominal, nominal-p01, estuary, and
+  each generated class pooled over its sites, episodes paired within their site), zone and metric: the
+  paired mean difference, its 90 % interval and the TOST decision at ±2 m / ±2 pp;
+* ``tost_vs_eig_per_site.csv`` — the same per site; ``site_deltas_<policy>.png`` its figure;
+* ``zone_summary.csv`` — mean [95 % CI] over episodes per class, selector, zone and metric;
+* ``cost.csv`` — FLOPs per decision (selection, and token features for a set policy) and the median
+  selection wall time per class and selector;
+* ``summary.md`` — the tables.
+
+    python scripts/zero_shot_summary.py --compare results/compare/zero-shot --out results/zero-shot
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from marinabench import metrics, stats
+from marinabench.config import ConfigError
+from marinabench.report import _d_lost, comparison_flops, load_comparison
+
+METRICS = {"rmse_m": "RMSE (m)", "lost_pct": "lost (%)"}
+BASELINES = ("always-on", "random", "eig", "myopic")
+SAME_EPISODES = ("routes_dir", "split", "route_ids", "seed", "sim_config")
+"""Manifest config fields two batches of one site must share (their episodes are then the same)."""
+CLASS_ORDER = ("nominal", "nominal-p01", "estuary", "generated", "generated-n5", "generated-large")
+
+
+def load_site(site_dir: Path) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame, list[str]]:
+    """Episode × zone metrics, FLOPs rows and decision wall times of every batch of one site, merged.
+
+    A selector found in two batches is kept from the first (alphabetical); batches whose episodes differ
+    are refused (ConfigError naming the field)."""
+    eps, flops_rows, times, notes = [], [], [], []
+    ref_cfg, ref_name, seen = None, None, set()
+    for batch in sorted(p for p in site_dir.iterdir() if (p / "manifest.json").is_file()):
+        comp = load_comparison(batch, allow_incomplete=False)
+        cfg = comp.config
+        layouts = {k: v.get("path") if isinstance(v, dict) else v for k, v in cfg.get("layouts", {}).items()}
+        key = {f: cfg.get(f) for f in SAME_EPISODES} | {"layouts": layouts}
+        if ref_cfg is None:
+            ref_cfg, ref_name = key, batch.name
+        else:
+            for f, v in key.items():
+                if v != ref_cfg[f]:
+                    raise ConfigError(batch / "manifest.json", f"config.{f}",
+                                      f"differs from batch {ref_name!r} of the same site: the batches ran "
+                                      "different episodes and cannot be paired")
+        new = [s for s in comp.names if s not in seen]
+        dup = [s for s in comp.names if s in seen]
+        if dup:
+            notes.append(f"{site_dir.name}: {', '.join(dup)} also in batch {batch.name}; the first batch's kept")
+        seen.update(new)
+        steps = comp.steps[comp.steps["selector"].isin(new)]
+        ep = metrics.episode_zone_metrics(steps, d_lost_m=_d_lost(comp)[0])
+        eps.append(ep)
+        table, _, fnotes = comparison_flops(comp)
+        flops_rows.append(table[table["selector"].isin(new)].assign(batch=batch.name))
+        notes += [f"{site_dir.name}/{batch.name}: {n}" for n in fnotes]
+        dec = steps[steps["decision"].to_numpy(dtype=bool)]
+        if "select_time_s" in dec:
+            times.append(dec[["layout", "selector", "select_time_s"]].assign(batch=batch.name))
+    if ref_cfg is None:
+        raise ConfigError(site_dir, "", "no comparison folder (with a manifest.json) inside")
+    return (pd.concat(eps, ignore_index=True), pd.concat(flops_rows, ignore_index=True),
+            pd.concat(times, ignore_index=True) if times else pd.DataFrame(), notes)
+
+
+def class_of(cls_dir: str, layout: str) -> str:
+    """The row a layout's episodes count in: the named sites by name, generated sites by their class."""
+    return layout if cls_dir in ("nominal", "estuary") else cls_dir
+
+
+def tost(ep: pd.DataFrame, candidates: list[str]) -> pd.DataFrame:
+    rows = [stats.compare(ep, c, ["eig"], equivalence_to="eig", noninferiority_to=None, metrics=list(METRICS))
+            for c in candidates if c in set(ep["selector"])]
+    return pd.concat(rows, ignore_index=True) if rows else pd.DataFrame()
+
+
+def _fmt(m, lo, hi, d=1, signed=False):
+    if not np.isfinite(m):
+        return "–"
+    f = f"{{:+.{d}f}}" if signed else f"{{:.{d}f}}"
+    return f"{f.format(m)} [{f.format(lo)}, {f.format(hi)}]"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--compare", default="results/compare/zero-shot")
+    ap.add_argument("--out", default="results/zero-shot")
+    args = ap.parse_args()
+    root, out = Path(args.compare), Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+
+    per_class: dict[str, list[pd.DataFrame]] = {}
+    per_site_tost, flops_all, times_all, notes, n_sites = [], [], [], [], {}
+    n_sensors: dict[str, int] = {}
+    for cls_dir in sorted(p for p in root.iterdir() if p.is_dir()):
+        for site_dir in sorted(p for p in cls_dir.iterdir() if p.is_dir()):
+            ep, fl, tm, nt = load_site(site_dir)
+            notes += nt
+            cands = [s for s in dict.fromkeys(ep["selector"]) if s not in BASELINES]
+            t = tost(ep, cands)
+            if not t.empty:
+                per_site_tost.append(t.assign(site_class=cls_dir.name, site=site_dir.name))
+            for layout, part in ep.groupby("layout", sort=False):
+                row = class_of(cls_dir.name, str(layout))
+                n_sites[row] = n_sites.get(row, 0) + 1
+                part = part.copy()
+                part["route_id"] = part["route_id"].astype(np.int64) + 100_000 * n_sites[row]  # paired within site
+                part["layout"] = row
+                per_class.setdefault(row, []).append(part)
+            flops_all.append(fl.assign(site_class=cls_dir.name, site=site_dir.name))
+            if not tm.empty:
+                times_all.append(tm.assign(site_class=cls_dir.name))
+            cfg = json.loads((next(p for p in site_dir.iterdir() if (p / "manifest.json").is_file())
+                              / "manifest.json").read_text())["config"]
+            from marinabench.config import load_layout_spec
+
+            for name, v in cfg["layouts"].items():
+                n_sensors[name] = len(load_layout_spec(v["path"] if isinstance(v, dict) else v)[0].sensors)
+    rows = [r for r in CLASS_ORDER if r in per_class] + [r for r in per_class if r not in CLASS_ORDER]
+    eps = {r: pd.concat(per_class[r], ignore_index=True) for r in rows}
+    selectors = list(dict.fromkeys(s for r in rows for s in eps[r]["selector"]))
+    policies = [s for s in selectors if s not in BASELINES]
+
+    t_class = pd.concat([tost(eps[r], policies) for r in rows], ignore_index=True)
+    t_class.to_csv(out / "tost_vs_eig.csv", index=False)
+    t_site = pd.concat(per_site_tost, ignore_index=True)
+    t_site.to_csv(out / "tost_vs_eig_per_site.csv", index=False)
+    zs = pd.concat([metrics.summarise(eps[r], by=("layout", "selector", "zone"), metrics=list(METRICS))
+                    for r in rows], ignore_index=True)
+    zs.to_csv(out / "zone_summary.csv", index=False)
+
+    # cost per decision: FLOPs (mean over a class's sites) and the median selection wall time
+    fl = pd.concat(flops_all, ignore_index=True)
+    fl["features"] = fl["feature_flops"] if "feature_flops" in fl else 0.0
+    cost = fl.groupby(["site_class", "selector"], sort=False).agg(
+        selection_flops=("selection_flops", "mean"), feature_flops=("features", "mean"),
+        n_sites=("site", "nunique")).reset_index()
+    if times_all:
+        tm = pd.concat(times_all, ignore_index=True)
+        med = (tm.groupby(["site_class", "selector"], sort=False)["select_time_s"].median() * 1e6).rename(
+            "median_select_us")
+        batch = tm.groupby(["site_class", "selector"], sort=False)["batch"].first()
+        cost = cost.merge(med.reset_index(), how="left").merge(batch.reset_index(), how="left")
+    cost.to_csv(out / "cost.csv", index=False)
+
+    from marinabench.figures import plot_site_deltas
+
+    figures = []
+    for cand in policies:
+        rows_c = t_site[t_site["candidate"] == cand].copy()
+        if rows_c.empty:
+            continue
+        rows_c["n_sensors"] = rows_c["layout"].map(n_sensors)
+        order = sorted(dict.fromkeys(rows_c["layout"]),
+                       key=lambda s: (s.startswith("gen-"), n_sensors.get(s, 0), s))
+        rows_c = rows_c.set_index("layout").loc[order].reset_index()
+        png = out / f"site_deltas_{cand}.png"
+        plot_site_deltas(rows_c, png, candidate=cand)
+        figures.append((cand, png.name))
+
+    # ---------------------------------------------------------------- summary.md
+    lines = ["# Zero-shot evaluation: one policy for any site (issue 19)", "",
+             f"Comparisons: `{root}` (scripts/zero_shot_eval.sh); every selector of a site ran the same episodes "
+             "(matched seeds). Generated classes pool their sites' episodes, paired within each site. "
+             "Δ = policy − EIG-SS, paired over episodes; 90 % interval; **eq.**: TOST-equivalent at ±2 m / ±2 pp.",
+             "", "## Policies against EIG-SS, per site class", "",
+             "| class (sites, episodes) | policy | " + " | ".join(
+                 f"Z{z} Δ{'RMSE' if m == 'rmse_m' else 'lost'}" for z in (1, 2, 3) for m in METRICS) + " | equivalent |",
+             "|---|---|" + "---|" * 7]
+    for r in rows:
+        n_ep = eps[r][eps[r]["selector"] == "eig"].groupby(["route_id", "seed"]).ngroups
+        for cand in policies:
+            part = t_class[(t_class["layout"] == r) & (t_class["candidate"] == cand)]
+            if part.empty:
+                continue
+            cells, n_eq, n_tests = [], 0, 0
+            for z in (1, 2, 3):
+                for m in METRICS:
+                    x = part[(part["zone"] == z) & (part["metric"] == m)]
+                    if x.empty:
+                        cells.append("–")
+                        continue
+                    x = x.iloc[0]
+                    eq = bool(x["equivalent"]) if isinstance(x["equivalent"], (bool, np.bool_)) else False
+                    n_eq += eq
+                    n_tests += 1
+                    cells.append(_fmt(x["mean_delta"], x["tost_ci_low"], x["tost_ci_high"], 2, True)
+                                 + (" eq." if eq else " **not**"))
+            lines.append(f"| {r} ({n_sites[r]}, {n_ep}) | {cand} | " + " | ".join(cells) + f" | {n_eq}/{n_tests} |")
+    lines += ["", "## Means per class (95 % CI over episodes)", ""]
+    for r in rows:
+        z = zs[zs["layout"] == r]
+        sels = [s for s in selectors if s in set(z["selector"])]
+        lines += [f"### {r}", "", "| zone | metric | " + " | ".join(sels) + " |", "|---|---|" + "---|" * len(sels)]
+        for zone in sorted(z["zone"].unique()):
+            for m, label in METRICS.items():
+                cells = []
+                for s in sels:
+                    x = z[(z["selector"] == s) & (z["zone"] == zone) & (z["metric"] == m)]
+                    cells.append(_fmt(x["mean"].iloc[0], x["ci_low"].iloc[0], x["ci_high"].iloc[0]) if len(x) else "–")
+                lines.append(f"| {zone} | {label} | " + " | ".join(cells) + " |")
+        lines.append("")
+    lines += ["## Cost per decision step", "",
+              "FLOPs (1 multiply-add = 2; selection, plus the token features of a set policy), mean over the class's "
+              "sites; median selection wall time over all decision steps of the class (2-core development machine, "
+              "beside training jobs; `batch` says which comparison run timed it).", "",
+              "| class | selector | FLOPs selection | FLOPs token features | ÷ EIG-SS FLOPs | median µs | ÷ EIG-SS time | batch |",
+              "|---|---|---|---|---|---|---|---|"]
+    for cls in dict.fromkeys(cost["site_class"]):
+        c = cost[cost["site_class"] == cls].set_index("selector")
+        if "eig" not in c.index:
+            continue
+        e = c.loc["eig"]
+        for s, x in c.iterrows():
+            total = x.selection_flops + (x.feature_flops or 0)
+            lines.append(f"| {cls} | {s} | {x.selection_flops:.3g} | {x.feature_flops:.3g} | "
+                         f"{total / e.selection_flops:.3f} | {x.get('median_select_us', np.nan):.0f} | "
+                         f"{x.get('median_select_us', np.nan) / e.get('median_select_us', np.nan):.3f} | "
+                         f"{x.get('batch', '')} |")
+    for cand, png in figures:
+        lines += ["", f"![{cand} − EIG-SS per site]({png})"]
+    if notes:
+        lines += ["", "## Notes", ""] + [f"- {n}" for n in notes]
+    (out / "summary.md").write_text("\n".join(lines) + "\n")
+    print(f"wrote {out / 'summary.md'}")
+
+
+if __name__ == "__main__":
+    main()
