@@ -33,6 +33,8 @@ METRICS = {"rmse_m": "RMSE (m)", "lost_pct": "lost (%)"}
 BASELINES = ("always-on", "random", "eig", "myopic")
 SAME_EPISODES = ("routes_dir", "split", "route_ids", "seed", "sim_config")
 """Manifest config fields two batches of one site must share (their episodes are then the same)."""
+TAIL_PP = 10.0
+"""A paired episode-zone whose lost-track share differs by more than this (pp) counts as a tail event."""
 CLASS_ORDER = ("nominal", "nominal-p01", "estuary", "generated", "generated-n5", "generated-large")
 
 
@@ -164,8 +166,10 @@ def main() -> None:
         if rows_c.empty:
             continue
         rows_c["n_sensors"] = rows_c["layout"].map(n_sensors)
-        order = sorted(dict.fromkeys(rows_c["layout"]),
-                       key=lambda s: (s.startswith("gen-"), n_sensors.get(s, 0), s))
+        cls_of = dict(zip(rows_c["layout"], rows_c["site_class"]))
+        rank = {c: i for i, c in enumerate(CLASS_ORDER)}  # named sites, then each generated class by N
+        order = sorted(cls_of, key=lambda s: (rank.get(class_of(cls_of[s], s), len(rank)),
+                                              n_sensors.get(s, 0), s))
         rows_c = rows_c.set_index("layout").loc[order].reset_index()
         png = out / f"site_deltas_{cand}.png"
         plot_site_deltas(rows_c, png, candidate=cand)
@@ -200,6 +204,26 @@ def main() -> None:
                     cells.append(_fmt(x["mean_delta"], x["tost_ci_low"], x["tost_ci_high"], 2, True)
                                  + (" eq." if eq else " **not**"))
             lines.append(f"| {r} ({n_sites[r]}, {n_ep}) | {cand} | " + " | ".join(cells) + f" | {n_eq}/{n_tests} |")
+    # is a lost-track difference a shift or a tail? episodes where one side loses > 10 pp more of the zone
+    lines += ["", "## Where the lost-track differences come from", "",
+              f"Episode-zones in which the policy loses more than {TAIL_PP:g} pp more of the zone than EIG-SS "
+              "(worse), and the reverse (better), of all paired episode-zones:", "",
+              "| class | policy | Zone 1 worse / better / pairs | Zone 2 | Zone 3 |", "|---|---|---|---|---|"]
+    tails = []
+    for r in rows:
+        e = eps[r]
+        for cand in policies:
+            if cand not in set(e["selector"]):
+                continue
+            cells = []
+            for z in (1, 2, 3):
+                w = e[e["zone"] == z].pivot_table(index=["route_id", "seed"], columns="selector", values="lost_pct")
+                d = (w[cand] - w["eig"]).dropna()
+                worse, better = int((d > TAIL_PP).sum()), int((d < -TAIL_PP).sum())
+                tails.append({"class": r, "candidate": cand, "zone": z, "worse": worse, "better": better, "n": len(d)})
+                cells.append(f"{worse} / {better} / {len(d)}")
+            lines.append(f"| {r} | {cand} | " + " | ".join(cells) + " |")
+    pd.DataFrame(tails).to_csv(out / "lost_tails.csv", index=False)
     lines += ["", "## Means per class (95 % CI over episodes)", ""]
     for r in rows:
         z = zs[zs["layout"] == r]
