@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -204,6 +205,25 @@ def main() -> None:
                     cells.append(_fmt(x["mean_delta"], x["tost_ci_low"], x["tost_ci_high"], 2, True)
                                  + (" eq." if eq else " **not**"))
             lines.append(f"| {r} ({n_sites[r]}, {n_ep}) | {cand} | " + " | ".join(cells) + f" | {n_eq}/{n_tests} |")
+    # the compact table: TOST-equivalent tests (of zones x metrics) per class and policy; the seeds of a
+    # multi-seed group (LABEL-sN) in one column
+    groups = list(dict.fromkeys(re.sub(r"-s\d+$", "", c) for c in policies))
+    lines += ["", "## TOST-equivalent tests per class (of 3 zones × 2 metrics)", "",
+              "A multi-seed policy shows one count per training seed.", "",
+              "| class (sites, episodes) | " + " | ".join(groups) + " |", "|---|" + "---|" * len(groups)]
+    for r in rows:
+        n_ep = eps[r][eps[r]["selector"] == "eig"].groupby(["route_id", "seed"]).ngroups
+        cells = []
+        for g in groups:
+            members = [c for c in policies if c == g or re.fullmatch(rf"{re.escape(g)}-s\d+", c)]
+            counts = []
+            for c in members:
+                part = t_class[(t_class["layout"] == r) & (t_class["candidate"] == c)]
+                if len(part):
+                    counts.append(str(int(part["equivalent"].eq(True).sum())))
+            cells.append(", ".join(counts) if counts else "–")
+        lines.append(f"| {r} ({n_sites[r]}, {n_ep}) | " + " | ".join(cells) + " |")
+
     # is a lost-track difference a shift or a tail? episodes where one side loses > 10 pp more of the zone
     lines += ["", "## Where the lost-track differences come from", "",
               f"Episode-zones in which the policy loses more than {TAIL_PP:g} pp more of the zone than EIG-SS "
