@@ -76,7 +76,12 @@ For present sensors k (mask m_k = 1), global g and tokens x_k::
 
 Concatenations followed by a linear layer are computed as sums of two products (W_x x_k + W_g g,
 W_h h_k + W_c c), so the global features and the pooled context are multiplied once per
-decision, not once per sensor. :func:`count_flops_per_decision` gives the FLOPs of one actor
+decision, not once per sensor. Without attention layers the policy computes only the present
+sensors (:meth:`_SetEncoder.forward_packed`: the T = Σ m present tokens of a batch in one (T, F)
+matrix, the pooled context by ``index_add``), so padding costs nothing: on sites of 5–40 sensors
+in 40 slots one PPO minibatch of 2,500 samples takes 173 ms instead of 301 ms (64-wide, one torch
+thread; ``SensorSetPolicy.packed = False`` gives the padded reference path, equal up to float
+summation order — tested, gradients included). :func:`count_flops_per_decision` gives the FLOPs of one actor
 decision for N sensors in the project's convention (``flops.py``: 1 multiply-add = 2 FLOPs, tanh 5,
 …). With the defaults and G = 11, F = 9: 104 137 FLOPs for N = 5, 765 007 for N = 40 (18 882 per
 sensor: 2 · (9·64 + 64·64 + 64·64 + 64) multiply-adds plus biases, tanh and pooling), against 50 153 and

@@ -4,7 +4,8 @@
 #   (b) the nominal site and its perturbed copy nominal-p01 (the only sites where the nominal-trained
 #       paper policy can also run: it needs exactly N = 5 sensors),
 #   (c) the estuary site (4 cameras + 2 LiDARs),
-# each on the first N_ROUTES test routes with matched seeds, then the summary tables.
+# each on the first N_ROUTES test routes with matched seeds, then the summary tables. The full zero-shot
+# table (every architecture and training set, all test sites): scripts/zero_shot_eval.sh.
 # Usage: scripts/anysite_eval.sh [RUN_DIR]
 #   env: N_ROUTES=100, WORKERS=2, OUT=results/compare/anysite, SUMMARY=results/anysite (the tables),
 #        GEN=layouts/generated (the generated-sites folder), SITES="gen-s0-180 ..." or SITES=all (every
@@ -39,7 +40,7 @@ ensure_site_routes([Path('$GEN/' + s + '.yaml') for s in '${SITES[*]}'.split()],
                    {'test': 100}, seed=0, progress=False)"
 
 t "compare nominal" "${MB[@]}" compare --layout nominal --layout layouts/perturbed/nominal-p01.yaml --routes routes/nominal --split test \
-    --n-routes "$N" --selectors "$BASE,ig-rlss=results/paper/policy,$POL" --seed 0 --workers "$W" --quiet \
+    --n-routes "$N" --selectors "$BASE,ig-rlss=results/runs/paper-v4/seed-0,$POL" --seed 0 --workers "$W" --quiet \
     --out "$OUT/nominal"
 t "compare estuary" "${MB[@]}" compare --layout estuary --routes routes/estuary --split test --n-routes "$N" \
     --selectors "$BASE,$POL" --seed 0 --workers "$W" --quiet --out "$OUT/estuary"

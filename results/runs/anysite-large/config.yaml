@@ -42,12 +42,12 @@ train:
   set_policy:
     n_max: 40
     encoder_arch:
-    - 64
-    - 64
+    - 32
+    - 32
     head_arch:
-    - 64
+    - 32
     value_arch:
-    - 64
+    - 32
     pooling: mean
     n_attention_layers: 0
     n_heads: 2
