@@ -163,6 +163,8 @@ def main() -> None:
 
     figures = []
     for cand in policies:
+        if re.fullmatch(r".+-s\d+", cand) and not cand.endswith("-s0"):
+            continue  # one figure per multi-seed group (its seed 0); every seed is in the CSVs
         rows_c = t_site[t_site["candidate"] == cand].copy()
         if rows_c.empty:
             continue
