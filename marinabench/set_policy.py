@@ -340,6 +340,15 @@ class _SetEncoder(nn.Module):
             pooled.append(h.new_zeros(batch).scatter_reduce(0, index, h, "amax", include_self=False))
         return h, th.cat(pooled, dim=-1), rows, slots
 
+    def encode(self, g: th.Tensor, x: th.Tensor, m: th.Tensor, packed: bool = True):
+        """``(h, pooled, index)``: :meth:`forward_packed` when ``packed`` and there is no attention
+        (``index`` = (rows, slots) of the packed tokens), else :meth:`forward` (``index`` None)."""
+        if packed and not len(self.attention):
+            h, pooled, rows, slots = self.forward_packed(g, x, m)
+            return h, pooled, (rows, slots)
+        h, pooled = self(g, x, m)
+        return h, pooled, None
+
 
 class SetActor(nn.Module):
     """Encoder + per-sensor logit head: ``(g, x, m) → logits (B, N)`` (−1e8 where m is False).
@@ -368,6 +377,10 @@ class SetActor(nn.Module):
         per_token = self.head_rest(self.head_first_act(hf.per_sensor(h) + hf.per_decision(pooled)[rows]))
         return th.full(m.shape, MASKED_LOGIT, dtype=h.dtype, device=h.device).index_put(
             (rows, slots), per_token.squeeze(-1))
+
+    def logits(self, h: th.Tensor, pooled: th.Tensor, m: th.Tensor, index) -> th.Tensor:
+        """(B, N) logits from :meth:`_SetEncoder.encode`'s output (packed when ``index`` is given)."""
+        return self.logits_from(h, pooled, m) if index is None else self.logits_packed(h, pooled, *index, m)
 
     def forward(self, g: th.Tensor, x: th.Tensor, m: th.Tensor) -> th.Tensor:
         h, pooled = self.encoder(g, x, m)
@@ -475,27 +488,14 @@ class SensorSetPolicy(ActorCriticPolicy):
 
     def _logits_values(self, obs, need_values: bool = True, need_logits: bool = True):
         g, x, m = self.unpack(obs)
-        if self.packed and not self.n_attention_layers:
-            return self._logits_values_packed(g, x, m, need_values, need_logits)
-        logits = values = None
-        h, pooled = self.actor.encoder(g, x, m) if (need_logits or self.share_encoder) else (None, None)
-        if need_logits:
-            logits = self.actor.logits_from(h, pooled, m)
-        if need_values:
-            if not self.share_encoder:
-                _, pooled = self.critic_encoder(g, x, m)
-            values = self.value_net(th.cat([pooled, g], dim=-1))
-        return logits, values
-
-    def _logits_values_packed(self, g, x, m, need_values: bool, need_logits: bool):
         logits = values = None
         if need_logits or self.share_encoder:
-            h, pooled, rows, slots = self.actor.encoder.forward_packed(g, x, m)
+            h, pooled, index = self.actor.encoder.encode(g, x, m, self.packed)
         if need_logits:
-            logits = self.actor.logits_packed(h, pooled, rows, slots, m)
+            logits = self.actor.logits(h, pooled, m, index)
         if need_values:
             if not self.share_encoder:
-                _, pooled, _, _ = self.critic_encoder.forward_packed(g, x, m)
+                _, pooled, _ = self.critic_encoder.encode(g, x, m, self.packed)
             values = self.value_net(th.cat([pooled, g], dim=-1))
         return logits, values
 

@@ -19,15 +19,15 @@ route ids, seed, layouts, simulator settings: episodes are keyed by route and se
 from __future__ import annotations
 
 import argparse
-import json
 import re
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import pandas as pd
 
 from marinabench import metrics, stats
-from marinabench.config import ConfigError
+from marinabench.config import ConfigError, load_layout_spec
 from marinabench.report import _d_lost, comparison_flops, load_comparison
 
 METRICS = {"rmse_m": "RMSE (m)", "lost_pct": "lost (%)"}
@@ -39,7 +39,21 @@ TAIL_PP = 10.0
 CLASS_ORDER = ("nominal", "nominal-p01", "estuary", "generated", "generated-n5", "generated-large")
 
 
-def load_site(site_dir: Path) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame, list[str]]:
+class Site(NamedTuple):
+    """The merged batches of one site."""
+
+    ep: pd.DataFrame
+    """Episode × zone metrics of every selector."""
+    flops: pd.DataFrame
+    """``comparison_flops`` rows of every selector (column ``batch``: the run that has it)."""
+    times: pd.DataFrame
+    """``layout, selector, select_time_s, batch`` of every decision step."""
+    notes: list[str]
+    layouts: dict[str, str]
+    """Layout name -> layout file, as the batches recorded it (the same in every batch)."""
+
+
+def load_site(site_dir: Path) -> Site:
     """Episode × zone metrics, FLOPs rows and decision wall times of every batch of one site, merged.
 
     A selector found in two batches is kept from the first (alphabetical); batches whose episodes differ
@@ -75,8 +89,8 @@ def load_site(site_dir: Path) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame,
             times.append(dec[["layout", "selector", "select_time_s"]].assign(batch=batch.name))
     if ref_cfg is None:
         raise ConfigError(site_dir, "", "no comparison folder (with a manifest.json) inside")
-    return (pd.concat(eps, ignore_index=True), pd.concat(flops_rows, ignore_index=True),
-            pd.concat(times, ignore_index=True) if times else pd.DataFrame(), notes)
+    return Site(pd.concat(eps, ignore_index=True), pd.concat(flops_rows, ignore_index=True),
+                pd.concat(times, ignore_index=True) if times else pd.DataFrame(), notes, ref_cfg["layouts"])
 
 
 def class_of(cls_dir: str, layout: str) -> str:
@@ -110,8 +124,9 @@ def main() -> None:
     n_sensors: dict[str, int] = {}
     for cls_dir in sorted(p for p in root.iterdir() if p.is_dir()):
         for site_dir in sorted(p for p in cls_dir.iterdir() if p.is_dir()):
-            ep, fl, tm, nt = load_site(site_dir)
-            notes += nt
+            site = load_site(site_dir)
+            ep, tm = site.ep, site.times
+            notes += site.notes
             cands = [s for s in dict.fromkeys(ep["selector"]) if s not in BASELINES]
             t = tost(ep, cands)
             if not t.empty:
@@ -123,17 +138,13 @@ def main() -> None:
                 part["route_id"] = part["route_id"].astype(np.int64) + 100_000 * n_sites[row]  # paired within site
                 part["layout"] = row
                 per_class.setdefault(row, []).append(part)
-            flops_all.append(fl.assign(site_class=cls_dir.name, site=site_dir.name))
+            flops_all.append(site.flops.assign(site_class=cls_dir.name, site=site_dir.name))
             if not tm.empty:
                 times_all.append(tm.assign(site_class=cls_dir.name))
-            cfg = json.loads((next(p for p in site_dir.iterdir() if (p / "manifest.json").is_file())
-                              / "manifest.json").read_text())["config"]
-            from marinabench.config import load_layout_spec
-
-            for name, v in cfg["layouts"].items():
-                n_sensors[name] = len(load_layout_spec(v["path"] if isinstance(v, dict) else v)[0].sensors)
+            n_sensors.update({name: len(load_layout_spec(path)[0].sensors) for name, path in site.layouts.items()})
     rows = [r for r in CLASS_ORDER if r in per_class] + [r for r in per_class if r not in CLASS_ORDER]
     eps = {r: pd.concat(per_class[r], ignore_index=True) for r in rows}
+    n_episodes = {r: eps[r][eps[r]["selector"] == "eig"].groupby(["route_id", "seed"]).ngroups for r in rows}
     selectors = list(dict.fromkeys(s for r in rows for s in eps[r]["selector"]))
     policies = [s for s in selectors if s not in BASELINES]
 
@@ -147,9 +158,8 @@ def main() -> None:
 
     # cost per decision: FLOPs (mean over a class's sites) and the median selection wall time
     fl = pd.concat(flops_all, ignore_index=True)
-    fl["features"] = fl["feature_flops"] if "feature_flops" in fl else 0.0
     cost = fl.groupby(["site_class", "selector"], sort=False).agg(
-        selection_flops=("selection_flops", "mean"), feature_flops=("features", "mean"),
+        selection_flops=("selection_flops", "mean"), feature_flops=("feature_flops", "mean"),
         n_sites=("site", "nunique")).reset_index()
     if times_all:
         tm = pd.concat(times_all, ignore_index=True)
@@ -188,7 +198,6 @@ def main() -> None:
                  f"Z{z} Δ{'RMSE' if m == 'rmse_m' else 'lost'}" for z in (1, 2, 3) for m in METRICS) + " | equivalent |",
              "|---|---|" + "---|" * 7]
     for r in rows:
-        n_ep = eps[r][eps[r]["selector"] == "eig"].groupby(["route_id", "seed"]).ngroups
         for cand in policies:
             part = t_class[(t_class["layout"] == r) & (t_class["candidate"] == cand)]
             if part.empty:
@@ -206,7 +215,7 @@ def main() -> None:
                     n_tests += 1
                     cells.append(_fmt(x["mean_delta"], x["tost_ci_low"], x["tost_ci_high"], 2, True)
                                  + (" eq." if eq else " **not**"))
-            lines.append(f"| {r} ({n_sites[r]}, {n_ep}) | {cand} | " + " | ".join(cells) + f" | {n_eq}/{n_tests} |")
+            lines.append(f"| {r} ({n_sites[r]}, {n_episodes[r]}) | {cand} | " + " | ".join(cells) + f" | {n_eq}/{n_tests} |")
     # the compact table: TOST-equivalent tests (of zones x metrics) per class and policy; the seeds of a
     # multi-seed group (LABEL-sN) in one column
     groups = list(dict.fromkeys(re.sub(r"-s\d+$", "", c) for c in policies))
@@ -214,7 +223,6 @@ def main() -> None:
               "A multi-seed policy shows one count per training seed.", "",
               "| class (sites, episodes) | " + " | ".join(groups) + " |", "|---|" + "---|" * len(groups)]
     for r in rows:
-        n_ep = eps[r][eps[r]["selector"] == "eig"].groupby(["route_id", "seed"]).ngroups
         cells = []
         for g in groups:
             members = [c for c in policies if c == g or re.fullmatch(rf"{re.escape(g)}-s\d+", c)]
@@ -224,7 +232,7 @@ def main() -> None:
                 if len(part):
                     counts.append(str(int(part["equivalent"].eq(True).sum())))
             cells.append(", ".join(counts) if counts else "–")
-        lines.append(f"| {r} ({n_sites[r]}, {n_ep}) | " + " | ".join(cells) + " |")
+        lines.append(f"| {r} ({n_sites[r]}, {n_episodes[r]}) | " + " | ".join(cells) + " |")
 
     # is a lost-track difference a shift or a tail? episodes where one side loses > 10 pp more of the zone
     lines += ["", "## Where the lost-track differences come from", "",

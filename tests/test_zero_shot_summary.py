@@ -36,7 +36,8 @@ def test_batches_merge_to_the_joint_run_and_mismatched_episodes_are_refused(tiny
     _compare(tiny_routes, site / "a", "always-on,eig")
     _compare(tiny_routes, site / "b", "random,always-on")  # always-on twice: the first batch's is kept
     _compare(tiny_routes, tmp_path / "joint", "always-on,eig,random")
-    ep, flops, times, notes = mod.load_site(site)
+    merged = mod.load_site(site)
+    ep, flops, times, notes = merged.ep, merged.flops, merged.times, merged.notes
     assert sorted(ep["selector"].unique()) == ["always-on", "eig", "random"]
     assert any("always-on also in batch b" in n for n in notes)
     from marinabench.metrics import episode_zone_metrics
