@@ -20,7 +20,7 @@
 # Usage: TAG=NAME ANY=SELECTORS FIVE=SELECTORS scripts/zero_shot_eval.sh
 #   ANY: selectors for every site (the baselines, the set policies); FIVE: selectors that need the nominal
 #   sensor list (the paper MLP), run on the nominal and generated-n5 classes only.
-#   env: OUT=results/compare/zero-shot  N_NAMED=100  N_GEN=50  WORKERS=2
+#   env: OUT=results/compare/zero-shot  N_NAMED=500  N_GEN=50  WORKERS=2
 #        CLASSES="nominal estuary generated generated-n5" (generated-large: add it for n_max-40 policies)
 # e.g.
 #   TAG=base ANY=always-on,random,eig,myopic,set-sites=results/anysite/policy scripts/zero_shot_eval.sh
@@ -29,7 +29,7 @@
 # then: python scripts/zero_shot_summary.py --compare results/compare/zero-shot --out results/zero-shot
 set -euo pipefail
 OUT=${OUT:-results/compare/zero-shot}
-N_NAMED=${N_NAMED:-100}
+N_NAMED=${N_NAMED:-500}
 N_GEN=${N_GEN:-50}
 W=${WORKERS:-2}
 TAG=${TAG:?set TAG, the batch name}
