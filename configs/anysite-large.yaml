@@ -22,6 +22,10 @@ activation: tanh
 normalize_obs: false      # required for `set`: the token features are in [0, 1]; VecNormalize would break equivariance
 eval_every_steps: 500000
 eval_seed: 0
+# also test each validation against EIG-SS per zone (TOST, as the zero-shot table) and keep the checkpoint
+# whose worst test is best in best_tost_model.zip (best_model.zip: lowest RMSE). Turned on at 1.2e7 steps of
+# results/runs/anysite-large (it is not part of the run's identity).
+checkpoint_reference: eig
 architecture: set
 torch_threads: 1          # runs beside another training job on a 2-core machine (issue 14: no oversubscription)
 # gauss_info: each token's linear-Gaussian expected information gain (README "A precision token"), the

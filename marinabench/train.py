@@ -118,9 +118,16 @@ tested bit-identical; not ``torch_threads``: the update's sums may be ordered di
 be resumed with other values (another machine)."""
 
 
+KEPT_CHECKPOINT_FIELDS = ("checkpoint_reference",)
+"""Fields that choose which checkpoints are *kept* besides the trained policy, never what is trained:
+they may change when a run is resumed."""
+
+
 def same_training(saved: TrainConfig, cfg: TrainConfig) -> bool:
-    """Whether ``cfg`` continues the run ``saved`` started: equal but for :data:`SPEED_FIELDS`."""
-    return dataclasses.replace(saved, **{f: getattr(cfg, f) for f in SPEED_FIELDS}) == cfg
+    """Whether ``cfg`` continues the run ``saved`` started: equal but for :data:`SPEED_FIELDS` and
+    :data:`KEPT_CHECKPOINT_FIELDS`."""
+    free = SPEED_FIELDS + KEPT_CHECKPOINT_FIELDS
+    return dataclasses.replace(saved, **{f: getattr(cfg, f) for f in free}) == cfg
 
 
 @dataclass(frozen=True)
@@ -128,7 +135,7 @@ class TrainConfig:
     """PPO hyperparameters and the run's budget (RL-Zoo style YAML; defaults = the paper's table)."""
 
     OMIT_IF_DEFAULT = ("architecture", "set_policy", "sites", "daynight", "action", "energy_lambda_bits_per_j",
-                       "power_budget_w")  # records of paper runs as before (resume)
+                       "power_budget_w", "checkpoint_reference")  # records of paper runs as before (resume)
 
     total_timesteps: int = 20_000_000
     """Environment steps (decisions) in all."""
@@ -214,6 +221,14 @@ class TrainConfig:
     reward (the objective they are trained for; the RMSE criterion would favour the checkpoint that spends most)."""
     energy_lambda_bits_per_j: float = 0.0
     """λ of a subset run: the price of sensor energy in bits per joule (reward − λ · E_t / log₂ N_p)."""
+    checkpoint_reference: str = "none"
+    """'eig': validation also runs EIG-SS once on the validation episodes, and every validation tests the
+    policy against it as the zero-shot table does (per zone, RMSE and lost track, paired over episodes, TOST
+    at ±2 m / ±2 pp, sites pooled with episodes paired within their site). ``eval_tost.csv`` logs each
+    validation's tests, and ``best_tost_model.zip`` keeps the checkpoint whose worst test is best: the
+    lowest max over tests of max(upper bound, −lower bound) / margin (below 1 = all six equivalent).
+    ``best_model.zip`` still keeps the RMSE criterion. Sensor-selection runs only; not part of the run's
+    identity (:data:`KEPT_CHECKPOINT_FIELDS`), so it can be turned on when resuming. 'none': off."""
     power_budget_w: float | None = None
     """A subset run's per-step power budget (W): a sampled subset above it loses its most expensive sensors
     until it fits (the budget mask; the same rule when the policy runs in ``compare``). None: no budget."""
@@ -227,6 +242,9 @@ class TrainConfig:
         check(0 <= self.gae_lambda <= 1, "gae_lambda", "must be in [0, 1]")
         check(self.activation in ("tanh", "relu"), "activation", "must be 'tanh' or 'relu'")
         check(self.batch_size <= self.n_steps * self.n_envs, "batch_size", "must be <= n_steps * n_envs")
+        check(self.checkpoint_reference in ("none", "eig"), "checkpoint_reference", "must be 'none' or 'eig'")
+        check(self.checkpoint_reference == "none" or self.action == "sensor", "checkpoint_reference",
+              "'eig' is for sensor-selection runs (action: sensor)")
         check(self.learning_rate.initial > 0 and self.learning_rate.final > 0, "learning_rate", "must be > 0")
         check(self.architecture in ARCHITECTURES, "architecture", f"must be one of {', '.join(ARCHITECTURES)}")
         check(self.action in ("sensor", "subset"), "action", f"{self.action!r}: must be 'sensor' or 'subset'")
@@ -408,6 +426,8 @@ class Evaluator:
         self.episodes = [Episode.from_split(split, int(r), cfg.eval_seed, world) for r in ids]
         self.sim_config = sim_config_of(cfg)
         self.cfg = cfg
+        self.reference = (reference_metrics([(world, self.episodes)], self.sim_config)
+                          if cfg.checkpoint_reference == "eig" else None)
 
     def __call__(self, model, obs_rms, clip_obs: float) -> dict:
         from .metrics import observable_rmse_m
@@ -424,7 +444,62 @@ class Evaluator:
                "non_lost_rmse_m": float(np.sqrt(np.nanmean(df.loc[~df.lost, "err_m"] ** 2)))}
         if self.cfg.action == "subset":
             out.update(subset_validation(df, self.world, self.cfg))
+        if self.reference is not None:
+            out.update(validation_tost([df], self.reference))
         return out
+
+
+TOST_METRICS = ("rmse_m", "lost_pct")
+"""The metrics of the checkpoint reference's tests (``TrainConfig.checkpoint_reference``), with
+:data:`marinabench.stats.DEFAULT_MARGINS` (±2 m, ±2 pp)."""
+
+
+def pooled_episode_metrics(frames: list, selector: str):
+    """Episode × zone metrics of validation step logs, one frame per site, pooled as one layout
+    ``"val"``: each site's route ids are offset (by 100,000 × its index) so episodes pair within their site."""
+    import pandas as pd
+
+    from .metrics import episode_zone_metrics
+
+    parts = []
+    for i, df in enumerate(frames):
+        ep = episode_zone_metrics(df.assign(layout="val", selector=selector))  # step logs carry neither column
+        ep["route_id"] = ep["route_id"].astype(np.int64) + 100_000 * i
+        parts.append(ep)
+    return pd.concat(parts, ignore_index=True)
+
+
+def reference_metrics(sites: list, config=None):
+    """EIG-SS (4 simulated detections, ``compare``'s default) on the validation episodes of every
+    ``(world, episodes)`` site, as :func:`pooled_episode_metrics`. Run once per training start."""
+    from .rollout import run_episodes
+    from .selectors import ExpectedInformationGain
+
+    frames = [run_episodes(world, episodes, ExpectedInformationGain(), batch_size=len(episodes), config=config,
+                           meta={"layout": world.spec.name, "selector": "eig", "split": "val"}).to_pandas()
+              for world, episodes in sites]
+    return pooled_episode_metrics(frames, "eig")
+
+
+def validation_tost(frames: list, reference) -> dict:
+    """The policy's validation step logs (one frame per site, in the reference's site order) against
+    the reference's episode metrics: per zone × metric the paired difference, its 90 % interval and the
+    TOST decision (``tost_rows``); ``tost_worst``, the largest max(upper, −lower) / margin over the tests
+    (< 1: all equivalent; NaN if no test has an interval); ``tost_equivalent`` of ``tost_tests``."""
+    import pandas as pd
+
+    from . import stats
+
+    ep = pd.concat([pooled_episode_metrics(frames, "policy"), reference], ignore_index=True)
+    t = stats.compare(ep, "policy", ["eig"], equivalence_to="eig", noninferiority_to=None,
+                      metrics=list(TOST_METRICS))
+    t = t[t["zone"].isin([1, 2, 3])].reset_index(drop=True)
+    margin = t["metric"].map(stats.DEFAULT_MARGINS).astype(float)
+    use = np.maximum(t["tost_ci_high"].astype(float), -t["tost_ci_low"].astype(float)) / margin
+    worst = float(np.nanmax(use)) if use.notna().any() else math.nan
+    rows = t[["zone", "metric", "mean_delta", "tost_ci_low", "tost_ci_high", "equivalent"]].assign(margin_use=use)
+    return {"tost_worst": worst, "tost_equivalent": int(t["equivalent"].eq(True).sum()), "tost_tests": len(t),
+            "tost_rows": rows}
 
 
 def subset_validation(df, world, cfg: TrainConfig) -> dict:
@@ -480,6 +555,17 @@ def evaluate_and_checkpoint(model, run: Path, evaluator, state: dict, logger) ->
             state["best_criterion"] = crit
         state["best_timesteps"] = res["timesteps"]
         _save(model, norm, run, "best_model")
+    if "tost_worst" in res:  # TrainConfig.checkpoint_reference: the zero-shot table's test on validation
+        worst = res["tost_worst"]
+        if math.isfinite(worst) and worst < state.get("best_tost_worst", math.inf):
+            state["best_tost_worst"] = worst
+            state["best_tost_timesteps"] = res["timesteps"]
+            _save(model, norm, run, "best_tost_model")
+        new = not (run / "eval_tost.csv").exists()
+        res["tost_rows"].assign(timesteps=res["timesteps"], worst=worst).to_csv(
+            run / "eval_tost.csv", mode="a", header=new, index=False,
+            columns=["timesteps", "zone", "metric", "mean_delta", "tost_ci_low", "tost_ci_high", "equivalent",
+                     "margin_use", "worst"])
     _save(model, norm, run, "last_model")
     new = not (run / "eval_log.csv").exists()
     extra = ["mean_reward", "mean_power_w"] if "mean_reward" in res else []
@@ -674,6 +760,7 @@ class MultiSiteEvaluator:
             split = RouteSplit(routes, "val")
             ids = split.route_ids[: cfg.sites.eval_routes_per_site]
             self.sites.append((world, [Episode.from_split(split, int(r), cfg.eval_seed, world) for r in ids]))
+        self.reference = reference_metrics(self.sites) if cfg.checkpoint_reference == "eig" else None
 
     def __call__(self, model, obs_rms, clip_obs: float) -> dict:
         import pandas as pd
@@ -689,9 +776,12 @@ class MultiSiteEvaluator:
                               meta={"layout": world.spec.name, "selector": "policy", "split": "val"}).to_pandas()
             per_site[world.spec.name] = float(observable_rmse_m(df))
             frames.append(df)
+        out = {"per_site": per_site}
+        if self.reference is not None:
+            out.update(validation_tost(frames, self.reference))
         df = pd.concat(frames, ignore_index=True)
         return {"rmse_m": float(observable_rmse_m(df)), "lost_pct": float(100 * df["lost"].mean()),
-                "non_lost_rmse_m": float(np.sqrt(np.nanmean(df.loc[~df.lost, "err_m"] ** 2))), "per_site": per_site}
+                "non_lost_rmse_m": float(np.sqrt(np.nanmean(df.loc[~df.lost, "err_m"] ** 2))), **out}
 
 
 def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, resume: bool, overwrite: bool,

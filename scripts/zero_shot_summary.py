@@ -53,11 +53,14 @@ class Site(NamedTuple):
     """Layout name -> layout file, as the batches recorded it (the same in every batch)."""
 
 
-def load_site(site_dir: Path) -> Site:
+def load_site(site_dir: Path, rename: dict[str, str] | None = None) -> Site:
     """Episode × zone metrics, FLOPs rows and decision wall times of every batch of one site, merged.
 
     A selector found in two batches is kept from the first (alphabetical); batches whose episodes differ
-    are refused (ConfigError naming the field)."""
+    are refused (ConfigError naming the field). ``rename`` maps a selector name, as a batch recorded it, to
+    the name it gets in the tables (before the duplicate check, so a name renamed onto one taken by an
+    earlier batch is dropped with a note)."""
+    rename = rename or {}
     eps, flops_rows, times, notes = [], [], [], []
     ref_cfg, ref_name, seen = None, None, set()
     for batch in sorted(p for p in site_dir.iterdir() if (p / "manifest.json").is_file()):
@@ -73,15 +76,19 @@ def load_site(site_dir: Path) -> Site:
                     raise ConfigError(batch / "manifest.json", f"config.{f}",
                                       f"differs from batch {ref_name!r} of the same site: the batches ran "
                                       "different episodes and cannot be paired")
-        new = [s for s in comp.names if s not in seen]
-        dup = [s for s in comp.names if s in seen]
+        table, _, fnotes = comparison_flops(comp)  # before renaming: it matches steps to the manifest's names
+        table["selector"] = table["selector"].map(lambda s: rename.get(s, s))
+        names = [rename.get(s, s) for s in comp.names]
+        all_steps = comp.steps.assign(selector=comp.steps["selector"].map(lambda s: rename.get(s, s))) \
+            if rename else comp.steps
+        new = [s for s in names if s not in seen]
+        dup = [s for s in names if s in seen]
         if dup:
             notes.append(f"{site_dir.name}: {', '.join(dup)} also in batch {batch.name}; the first batch's kept")
         seen.update(new)
-        steps = comp.steps[comp.steps["selector"].isin(new)]
+        steps = all_steps[all_steps["selector"].isin(new)]
         ep = metrics.episode_zone_metrics(steps, d_lost_m=_d_lost(comp)[0])
         eps.append(ep)
-        table, _, fnotes = comparison_flops(comp)
         flops_rows.append(table[table["selector"].isin(new)].assign(batch=batch.name))
         notes += [f"{site_dir.name}/{batch.name}: {n}" for n in fnotes]
         dec = steps[steps["decision"].to_numpy(dtype=bool)]
@@ -115,7 +122,15 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--compare", default="results/compare/zero-shot")
     ap.add_argument("--out", default="results/zero-shot")
+    ap.add_argument("--rename", action="append", default=[], metavar="OLD=NEW",
+                    help="show selector OLD (as its batch recorded it) as NEW in every table; repeatable")
     args = ap.parse_args()
+    rename = {}
+    for item in args.rename:
+        old, sep, new = item.partition("=")
+        if not (sep and old and new):
+            ap.error(f"--rename {item!r}: expected OLD=NEW")
+        rename[old] = new
     root, out = Path(args.compare), Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
 
@@ -124,7 +139,7 @@ def main() -> None:
     n_sensors: dict[str, int] = {}
     for cls_dir in sorted(p for p in root.iterdir() if p.is_dir()):
         for site_dir in sorted(p for p in cls_dir.iterdir() if p.is_dir()):
-            site = load_site(site_dir)
+            site = load_site(site_dir, rename)
             ep, tm = site.ep, site.times
             notes += site.notes
             cands = [s for s in dict.fromkeys(ep["selector"]) if s not in BASELINES]

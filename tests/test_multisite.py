@@ -107,10 +107,20 @@ def test_train_on_many_sites_and_compare_zero_shot(sites, tmp_path):
         load_train_config("anysite"), total_timesteps=1200, n_envs=6, n_steps=200, batch_size=400, n_epochs=1,
         eval_every_steps=1200, set_policy=SetPolicyConfig(n_max=8, encoder_arch=[16], head_arch=[16], value_arch=[16]),
         sites=SitesConfig(groups=2, site_episodes=2, train_routes=6, val_routes=2, eval_sites=1,
-                          eval_routes_per_site=2))
+                          eval_routes_per_site=2), checkpoint_reference="eig")
     run = tmp_path / "run"
     state = train(None, str(root / "routes"), cfg, run, seed=0, quiet=True, layouts=str(root / "layouts"))
     assert state["timesteps"] == 1200
+    # checkpoint_reference: the validation's tests against EIG-SS are logged, their best checkpoint kept
+    import pandas as pd
+
+    tost = pd.read_csv(run / "eval_tost.csv")
+    assert list(tost.columns) == ["timesteps", "zone", "metric", "mean_delta", "tost_ci_low", "tost_ci_high",
+                                  "equivalent", "margin_use", "worst"]
+    assert set(tost["timesteps"]) == {1200} and set(tost["metric"]) <= {"rmse_m", "lost_pct"} and len(tost) > 0
+    worst = tost["worst"].iloc[0]
+    assert np.isfinite(worst) and worst == pytest.approx(tost["margin_use"].max())
+    assert (run / "best_tost_model.zip").exists() and state["best_tost_timesteps"] == 1200
     manifest = json.loads((run / "manifest.json").read_text())
     site = manifest["trained_on"]
     assert site["architecture"] == "set" and site["sites"] == [p.stem for p in split["train"]]

@@ -52,6 +52,14 @@ def test_batches_merge_to_the_joint_run_and_mismatched_episodes_are_refused(tiny
     pd.testing.assert_frame_equal(a, b)  # separate batches = one run: the episodes are the same
     assert set(flops["selector"]) == {"always-on", "eig", "random"} and not times.empty
 
+    renamed = mod.load_site(site, {"random": "random-renamed"})  # a label chosen for the tables
+    assert sorted(renamed.ep["selector"].unique()) == ["always-on", "eig", "random-renamed"]
+    assert set(renamed.flops["selector"]) == {"always-on", "eig", "random-renamed"}
+    assert set(renamed.times["selector"]) == set(times["selector"]) - {"random"} | {"random-renamed"}
+    r = renamed.ep[renamed.ep["selector"] == "random-renamed"].drop(columns="selector").reset_index(drop=True)
+    o = ep[ep["selector"] == "random"].drop(columns="selector").reset_index(drop=True)
+    pd.testing.assert_frame_equal(r, o)
+
     _compare(tiny_routes, site / "c", "myopic", seed=1)  # other episodes: cannot be paired
     with pytest.raises(ConfigError, match="seed"):
         mod.load_site(site)
