@@ -53,3 +53,4 @@ train:
     n_heads: 2
     share_encoder: false
     gauss_info: true
+  checkpoint_reference: eig
