@@ -47,6 +47,7 @@ from marinabench.schema import D_LOST_M, EPISODE_KEYS
 from marinabench.stats import PAPER_METRICS, bootstrap_interval, t_interval_from_summary
 
 __all__ = [
+    "pool_site",
     "D_LOST_M",
     "EPISODE_ZONE_COLUMNS",
     "coverage_analysis",
@@ -477,6 +478,16 @@ def pareto_front(cost: Sequence[float], loss: Sequence[float]) -> np.ndarray:
     lt = (c[None, :] < c[:, None]) | (y[None, :] < y[:, None])
     dominated = (le & lt & ok[None, :]).any(axis=1)
     return ok & ~dominated
+
+
+SITE_ROUTE_OFFSET = 100_000
+"""Route-id offset per site when episodes of several sites are pooled as one layout (:func:`pool_site`)."""
+
+
+def pool_site(ep: pd.DataFrame, site_index: int, layout: str) -> pd.DataFrame:
+    """One site's episode × zone metrics relabelled to the pooled ``layout``, route ids offset by
+    :data:`SITE_ROUTE_OFFSET` × ``site_index`` so that paired tests pair episodes within their site."""
+    return ep.assign(route_id=ep["route_id"].astype(np.int64) + SITE_ROUTE_OFFSET * site_index, layout=layout)
 
 
 def observable_rmse_m(

@@ -456,17 +456,14 @@ TOST_METRICS = ("rmse_m", "lost_pct")
 
 def pooled_episode_metrics(frames: list, selector: str):
     """Episode × zone metrics of validation step logs, one frame per site, pooled as one layout
-    ``"val"``: each site's route ids are offset (by 100,000 × its index) so episodes pair within their site."""
+    ``"val"`` (:func:`~marinabench.metrics.pool_site`: episodes pair within their site)."""
     import pandas as pd
 
-    from .metrics import episode_zone_metrics
+    from .metrics import episode_zone_metrics, pool_site
 
-    parts = []
-    for i, df in enumerate(frames):
-        ep = episode_zone_metrics(df.assign(layout="val", selector=selector))  # step logs carry neither column
-        ep["route_id"] = ep["route_id"].astype(np.int64) + 100_000 * i
-        parts.append(ep)
-    return pd.concat(parts, ignore_index=True)
+    # step logs carry neither a layout nor a selector column
+    return pd.concat([pool_site(episode_zone_metrics(df.assign(layout="val", selector=selector)), i, "val")
+                      for i, df in enumerate(frames)], ignore_index=True)
 
 
 def reference_metrics(sites: list, config=None):

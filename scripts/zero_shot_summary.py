@@ -149,10 +149,7 @@ def main() -> None:
             for layout, part in ep.groupby("layout", sort=False):
                 row = class_of(cls_dir.name, str(layout))
                 n_sites[row] = n_sites.get(row, 0) + 1
-                part = part.copy()
-                part["route_id"] = part["route_id"].astype(np.int64) + 100_000 * n_sites[row]  # paired within site
-                part["layout"] = row
-                per_class.setdefault(row, []).append(part)
+                per_class.setdefault(row, []).append(metrics.pool_site(part, n_sites[row], row))  # paired within site
             flops_all.append(site.flops.assign(site_class=cls_dir.name, site=site_dir.name))
             if not tm.empty:
                 times_all.append(tm.assign(site_class=cls_dir.name))
