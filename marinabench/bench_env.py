@@ -59,8 +59,9 @@ def bench_env(routes: str, layout: str = "nominal", split: str = "train", steps:
 
     With ``workers`` > 1, also :class:`MarinaWorkerVecEnv` at the largest size, its blocks
     interleaved with the in-process env's (the same machine load for both); its row adds the
-    workers' start-up seconds, the IPC round trip per vec-step (µs, no simulation) and the
-    workers' peak RSS (the in-process rows give this process's).
+    workers' start-up seconds, the IPC round trip per vec-step (µs, no simulation), each worker's
+    own stepping time as a % of the block's wall time (medians over the blocks; 100 % = that worker
+    never waited) and the workers' peak RSS (the in-process rows give this process's).
     """
     from .env import MarinaEnv, MarinaVecEnv, MarinaWorkerVecEnv
 
@@ -73,18 +74,22 @@ def bench_env(routes: str, layout: str = "nominal", split: str = "train", steps:
         if workers > 1 and n == max(sizes):
             par = MarinaWorkerVecEnv(n, layout=layout, routes=routes, split=split, n_workers=workers)
             _warm(par, rng, seed)
-        rates, par_rates = [], []
+        rates, par_rates, busy_shares = [], [], []
         for _ in range(repeats):
             rates.append(_vec_rate(vec, steps, rng))
             if par is not None:
+                par.worker_busy_s()  # reset the workers' counters
                 par_rates.append(_vec_rate(par, steps, rng))
+                wall_s = n * steps / par_rates[-1]
+                busy_shares.append([b / wall_s for b, _ in par.worker_busy_s()])
         rows.append({"mode": "MarinaVecEnv", "n_envs": n, "env_steps_per_s": float(np.median(rates)),
                      "peak_rss_mb": peak_rss_mb()})
         if par is not None:
             ipc_s = par.ipc_round_trip_s()
             rows.append({"mode": f"MarinaWorkerVecEnv x{workers}", "n_envs": n, "workers": workers,
                          "env_steps_per_s": float(np.median(par_rates)), "peak_rss_mb": _workers_peak_rss_mb(par),
-                         "start_s": par.start_s, "ipc_us": ipc_s * 1e6})
+                         "start_s": par.start_s, "ipc_us": ipc_s * 1e6,
+                         "worker_busy_pct": [100 * float(x) for x in np.median(busy_shares, axis=0)]})
             par.close()
     n = max(sizes)
     envs = [MarinaEnv(layout=layout, routes=routes, split=split) for _ in range(n)]

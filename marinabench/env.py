@@ -493,6 +493,7 @@ def _worker_main(conn, n_envs: int, env_kwargs: dict) -> None:
     except Exception as exc:
         env, reply = None, _error_reply(exc)
     last_step = None
+    busy_s, busy_steps = 0.0, 0  # seconds spent in "step" since the last "busy" request, and their count
     while True:
         try:
             conn.send(reply)
@@ -509,8 +510,11 @@ def _worker_main(conn, n_envs: int, env_kwargs: dict) -> None:
             return
         try:
             if cmd == "step":
+                start = time.perf_counter()
                 env.step_async(data)
                 result = last_step = env.step_wait()
+                busy_s += time.perf_counter() - start
+                busy_steps += 1
             elif cmd == "reset":
                 env._seeds, env._options = list(data[0]), list(data[1])
                 result = env.reset()
@@ -520,6 +524,8 @@ def _worker_main(conn, n_envs: int, env_kwargs: dict) -> None:
                 result = setattr(env, *data)
             elif cmd == "echo":  # the IPC probe: the last step's results again, no simulation
                 result = last_step
+            elif cmd == "busy":  # the worker's own stepping time since the last "busy", then reset
+                result, busy_s, busy_steps = (busy_s, busy_steps), 0.0, 0
             elif cmd == "close":
                 return
             else:
@@ -702,6 +708,11 @@ class MarinaWorkerVecEnv(_SlotsVecEnv):
             self._request("echo", {w: actions[b[w]:b[w + 1]] for w in range(self.n_workers)})
             times.append(time.perf_counter() - start)
         return float(np.median(times))
+
+    def worker_busy_s(self) -> list[tuple[float, int]]:
+        """Per worker, (seconds spent stepping, steps) since the last call (or the start), and reset:
+        the worker's own simulation time, without the messages or the wait for the other worker."""
+        return [tuple(r) for r in self._request("busy", {w: None for w in range(self.n_workers)})]
 
     def close(self) -> None:
         """End the workers (idempotent; bounded: about ``STOP_TIMEOUT_S`` at most)."""

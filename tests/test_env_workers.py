@@ -107,6 +107,24 @@ def test_one_worker_and_close(env_kwargs):
         env.step(np.zeros(2, int))
 
 
+def test_worker_busy_time_counts_steps_and_resets(env_kwargs):
+    env = MarinaWorkerVecEnv(3, n_workers=2, **env_kwargs)
+    try:
+        env.seed(0)
+        env.reset()
+        env.worker_busy_s()  # reset after the warm-up and the reset
+        start = time.perf_counter()
+        for a in range(7):
+            env.step(np.full(3, a % env.action_space.n))
+        wall_s = time.perf_counter() - start
+        busy = env.worker_busy_s()
+        assert [n for _, n in busy] == [7, 7]  # one count per vec-step in each worker
+        assert all(0.0 < s <= wall_s for s, _ in busy)  # a worker's own time is inside the parent's wall
+        assert env.worker_busy_s() == [(0.0, 0), (0.0, 0)]  # reset by the read
+    finally:
+        env.close()
+
+
 def test_bad_worker_count(env_kwargs):
     with pytest.raises(ValueError, match="n_workers"):
         MarinaWorkerVecEnv(2, n_workers=3, **env_kwargs)

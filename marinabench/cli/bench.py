@@ -116,6 +116,9 @@ def bench_env_cmd(layout, routes_dir, steps, repeats, workers):
         click.echo(f"{par['workers']} workers vs in-process (50): {ratio:.2f}x; worker start-up {par['start_s']:.1f} s; "
                    f"IPC {par['ipc_us']:.0f} µs per vec-step (messages only, no simulation); the workers' row gives "
                    "their peak RSS together")
+        busy = ", ".join(f"{b:.0f} %" for b in par["worker_busy_pct"])
+        click.echo(f"workers' own stepping time, % of the wall time: {busy} (the rest: messages, and waiting for "
+                   "the parent or the other worker)")
 
 
 @bench.command("selectors")
