@@ -13,7 +13,7 @@ $(VENV)/.installed: pyproject.toml $(CONSTRAINTS)
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
 	$(PY) -m pip install -q -c $(CONSTRAINTS) torch==2.13.0
-	$(PY) -m pip install -q -c $(CONSTRAINTS) -e '.[dev,video]'  # video: MP4 replays (imageio-ffmpeg)
+	$(PY) -m pip install -q -c $(CONSTRAINTS) -e '.[dev,video,speed]'  # video: MP4 replays (imageio-ffmpeg); speed: numba's TBB layer
 	touch $@
 
 venv: $(VENV)/.installed

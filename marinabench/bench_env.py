@@ -54,7 +54,7 @@ def _workers_peak_rss_mb(vec) -> float:
 
 
 def bench_env(routes: str, layout: str = "nominal", split: str = "train", steps: int = 400, repeats: int = 3,
-              sizes=(1, 10, 50), seed: int = 0, workers: int = 1) -> list[dict]:
+              sizes=(1, 10, 50), seed: int = 0, workers: int = 1, tracker_parallel: bool = False) -> list[dict]:
     """Median env-steps/s over ``repeats`` blocks of ``steps`` vec-steps for each size, and the loop.
 
     With ``workers`` > 1, also :class:`MarinaWorkerVecEnv` at the largest size, its blocks
@@ -64,19 +64,30 @@ def bench_env(routes: str, layout: str = "nominal", split: str = "train", steps:
     never waited) and the workers' peak RSS (the in-process rows give this process's).
     """
     from .env import MarinaEnv, MarinaVecEnv, MarinaWorkerVecEnv
+    from .simulation import SimConfig
+    from .tracker import TrackerConfig
 
     rng = np.random.default_rng(seed)
     rows = []
     for n in sizes:
         vec = MarinaVecEnv(n, layout=layout, routes=routes, split=split)
         _warm(vec, rng, seed)
-        par = None
+        par = threaded = None
         if workers > 1 and n == max(sizes):
             par = MarinaWorkerVecEnv(n, layout=layout, routes=routes, split=split, n_workers=workers)
             _warm(par, rng, seed)
-        rates, par_rates, busy_shares = [], [], []
+        if tracker_parallel and n == max(sizes):
+            from .numba_threads import prefer_tbb
+
+            layer = prefer_tbb()  # before its first parallel kernel
+            threaded = MarinaVecEnv(n, layout=layout, routes=routes, split=split,
+                                    config=SimConfig(tracker=TrackerConfig(parallel=True)))
+            _warm(threaded, rng, seed)
+        rates, par_rates, busy_shares, threaded_rates = [], [], [], []
         for _ in range(repeats):
             rates.append(_vec_rate(vec, steps, rng))
+            if threaded is not None:
+                threaded_rates.append(_vec_rate(threaded, steps, rng))
             if par is not None:
                 par.worker_busy_s()  # reset the workers' counters
                 par_rates.append(_vec_rate(par, steps, rng))
@@ -84,6 +95,10 @@ def bench_env(routes: str, layout: str = "nominal", split: str = "train", steps:
                 busy_shares.append([b / wall_s for b, _ in par.worker_busy_s()])
         rows.append({"mode": "MarinaVecEnv", "n_envs": n, "env_steps_per_s": float(np.median(rates)),
                      "peak_rss_mb": peak_rss_mb()})
+        if threaded is not None:
+            rows.append({"mode": "MarinaVecEnv, PF parallel", "n_envs": n, "tracker_parallel": True,
+                         "threading_layer": layer,
+                         "env_steps_per_s": float(np.median(threaded_rates)), "peak_rss_mb": peak_rss_mb()})
         if par is not None:
             ipc_s = par.ipc_round_trip_s()
             rows.append({"mode": f"MarinaWorkerVecEnv x{workers}", "n_envs": n, "workers": workers,

@@ -226,6 +226,11 @@ def run(n_episodes: int = 50, n_particles: int = 500, repeats: int = 9, steps: i
 def report(n_episodes: int = 50, n_particles: int = 500, repeats: int = 9, steps: int = 20,
            parallel: bool = False, seed: int = 0) -> str:
     """The printed comparison: machine, command, sizes, timing table, ratios, accuracy."""
+    layer = None
+    if parallel:
+        from .numba_threads import prefer_tbb
+
+        layer = prefer_tbb()  # before the parallel kernels first run
     res = run(n_episodes, n_particles, repeats, steps, parallel, seed)
     rows = res["rows"]
     by = {r["filter"]: r for r in rows}
@@ -234,7 +239,8 @@ def report(n_episodes: int = 50, n_particles: int = 500, repeats: int = 9, steps
     if parallel:
         command.append("--parallel")
     out = [
-        f"machine: {machine_info()}, stonesoup {stonesoup.__version__}",
+        f"machine: {machine_info()}, stonesoup {stonesoup.__version__}"
+        + (f", numba threading layer {layer}" if layer else ""),
         f"command: {shlex.join(command)}",
         f"sizes: E={n_episodes} episodes x P={n_particles} particles; {repeats} rounds of {steps} steps "
         f"per filter (after {WARMUP_STEPS} warm-up steps); median (min) over rounds",

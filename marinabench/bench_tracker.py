@@ -146,6 +146,10 @@ def _table(rows: list[dict]) -> str:
 def report(repeats: int = 9, steps: int = 20, parallel: bool = False) -> str:
     """The printed benchmark: machine, one table per mode, and the batched/loop ratio."""
     out = [machine_info()]
+    if parallel:
+        from .numba_threads import prefer_tbb
+
+        out.append(f"numba threading layer for the parallel kernels: {prefer_tbb()}")
     for par in ([False, True] if parallel else [False]):
         rows = run(repeats, steps, par)
         out.append(_table(rows))

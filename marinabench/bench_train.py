@@ -354,7 +354,13 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
     cfg = dataclasses.replace(cfg, batch_size=min(cfg.batch_size, cfg.n_steps * cfg.n_envs),
                               total_timesteps=rollouts * cfg.n_steps * cfg.n_envs)
     cfg.validate()
+    tracker_parallel = tracker_parallel or cfg.tracker_parallel
     sim_config = SimConfig(tracker=TrackerConfig(parallel=True)) if tracker_parallel else None
+    threading_layer = None
+    if tracker_parallel:
+        from .numba_threads import prefer_tbb
+
+        threading_layer = prefer_tbb()
     t0 = time.perf_counter()
     _warm_up(layout, routes, sim_config)
     warm_up_s = time.perf_counter() - t0
@@ -367,6 +373,7 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
     collect, update = phase_threads(cfg)
     return {"cfg": cfg, "runs": runs, "median": runs[order[(repeats - 1) // 2]], "rollouts": rollouts,
             "collect_threads": collect, "update_threads": update, "tracker_parallel": tracker_parallel,
+            "threading_layer": threading_layer,
             "warm_up_s": warm_up_s, "concurrent": rounds}
 
 
@@ -432,7 +439,9 @@ def format_profile(result: dict) -> str:
         f"{cfg.n_epochs} epochs, target_kl {cfg.target_kl}; net pi {list(cfg.net_arch.pi)} vf "
         f"{list(cfg.net_arch.vf)} {cfg.activation}",
         f"threads: torch {result['collect_threads']} in collection, {result['update_threads']} in the update; "
-        f"tracker parallel kernels {'on' if result['tracker_parallel'] else 'off'}; simulation worker processes "
+        f"tracker parallel kernels "
+        f"{'on (numba layer ' + str(result.get('threading_layer')) + ')' if result['tracker_parallel'] else 'off'}; "
+        f"simulation worker processes "
         f"{simulation_workers(cfg) or 'none (in this process)'}",
         *(["pipelined: each rollout's update runs in a thread while the next rollout is collected (policy lag 1); "
            "the parts and their CPU % are the main thread's, 'PPO update' is its wait for the update thread"]

@@ -112,7 +112,7 @@ class SetPolicyConfig:
                 "share_encoder": self.share_encoder, "activation_fn": activation_fn}
 
 
-SPEED_FIELDS = ("env_workers", "collect_torch_threads")
+SPEED_FIELDS = ("env_workers", "collect_torch_threads", "tracker_parallel")
 """TrainConfig fields that change only where and how fast the work runs, never the result (each
 tested bit-identical; not ``torch_threads``: the update's sums may be ordered differently): a run may
 be resumed with other values (another machine)."""
@@ -191,6 +191,13 @@ class TrainConfig:
     ~140 % (a second thread's OpenMP worker spins beside the simulator), steps/s within noise on a
     quiet machine; with another process on the second core a 2-thread forward waited ~50 ms for
     its worker (~0.8 ms on one)."""
+    tracker_parallel: bool = False
+    """Run the tracker's numba-parallel kernels (``TrackerConfig.parallel``, bit-identical to the serial
+    ones; tested) in training and validation, on numba's TBB layer when ``tbb`` is installed
+    (``pip install 'marinabench[speed]'``; :mod:`~marinabench.numba_threads`). Issue 14, one session of
+    ``bench train`` (paper sizes, 2-core EPYC VM): 1.03-1.19x the serial kernels' steps/s on TBB,
+    process CPU 185 % against 143 %; 0.96-1.07x on OpenMP, whose idle threads spin. Worker processes
+    (``env_workers``, a pipelined update) run it on their one thread."""
     pipeline_update: bool = False
     """Overlap each PPO update with the next rollout's collection (:class:`~marinabench.ppo_pipeline.PipelinedPPO`:
     rollouts are collected by the policy before the last update, a lag of one update; a different result
@@ -616,7 +623,10 @@ def sim_config_of(cfg: TrainConfig):
     """The :class:`~marinabench.simulation.SimConfig` training and validation run under: the
     defaults, with the training config's day/night."""
     from .simulation import SimConfig
+    from .tracker import TrackerConfig
 
+    if cfg.tracker_parallel:
+        return SimConfig(daynight=cfg.daynight, tracker=TrackerConfig(parallel=True))
     return SimConfig(daynight=cfg.daynight)
 
 
@@ -660,7 +670,15 @@ def job_cpu_demand(cfg: TrainConfig) -> int:
     simulation worker(s)."""
     if cfg.pipeline_update:
         return 1 + max(1, cfg.env_workers)
-    return max(cfg.torch_threads, cfg.collect_torch_threads, simulation_workers(cfg))
+    parallel_tracker = numba_threads() if cfg.tracker_parallel and not simulation_workers(cfg) else 1
+    return max(cfg.torch_threads, cfg.collect_torch_threads, simulation_workers(cfg), parallel_tracker)
+
+
+def numba_threads() -> int:
+    """Threads numba's parallel kernels use in this process (``NUMBA_NUM_THREADS``, default the CPUs)."""
+    import numba
+
+    return int(numba.config.NUMBA_NUM_THREADS)
 
 
 # ----------------------------------------------------------------------------- entry point
@@ -821,6 +839,11 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     out.mkdir(parents=True, exist_ok=True)
     collect_threads, update_threads = phase_threads(cfg)
     torch.set_num_threads(update_threads)
+    threading_layer = None
+    if cfg.tracker_parallel:
+        from .numba_threads import prefer_tbb
+
+        threading_layer = prefer_tbb()  # before the first parallel kernel; recorded in the manifest
     if layouts is None:
         world = World.load(layout)
         if cfg.action == "subset" and cfg.power_budget_w is not None:
@@ -878,6 +901,8 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
         model = make_ppo(cfg, norm, seed, tensorboard_log=str(out / "tb"))
     manifest = {"kind": "marinabench.train", "config": full_config, "trained_on": trained_on,
                 "resumed": bool(resume), **run_metadata()}
+    if threading_layer is not None:
+        manifest["numba_threading_layer"] = threading_layer
     atomic_write_json(out / ("manifest.json" if not resume else f"manifest_resume_{int(time.time())}.json"),
                       manifest)
     evaluator = Evaluator(world, str(routes), cfg) if layouts is None else MultiSiteEvaluator(plan, cfg)

@@ -92,8 +92,11 @@ def bench_consistency_cmd(layout, n, seed):
 @click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True,
               help="Also time MarinaWorkerVecEnv at n = 50 over this many worker processes (blocks interleaved "
                    "with the in-process env's).")
+@click.option("--tracker-parallel", is_flag=True,
+              help="Also time MarinaVecEnv at n = 50 with the tracker's numba-parallel kernels (both cores in one "
+                   "process; blocks interleaved with the serial env's).")
 @translate_errors
-def bench_env_cmd(layout, routes_dir, steps, repeats, workers):
+def bench_env_cmd(layout, routes_dir, steps, repeats, workers, tracker_parallel):
     """Env-steps/s of MarinaVecEnv (n = 1, 10, 50) and of 50 MarinaEnv stepped one at a time.
 
     \b
@@ -103,11 +106,16 @@ def bench_env_cmd(layout, routes_dir, steps, repeats, workers):
     from ..bench_env import bench_env, header
 
     click.echo(header())
-    rows = bench_env(routes_dir, layout=layout, steps=steps, repeats=repeats, workers=workers)
+    rows = bench_env(routes_dir, layout=layout, steps=steps, repeats=repeats, workers=workers,
+                     tracker_parallel=tracker_parallel)
     click.echo(f"{'mode':<26}{'n_envs':>7}{'env-steps/s':>14}{'peak RSS MB':>13}")
     for r in rows:
         click.echo(f"{r['mode']:<26}{r['n_envs']:>7}{r['env_steps_per_s']:>14.0f}{r['peak_rss_mb']:>13.0f}")
     vec50 = next(r for r in rows if r["mode"] == "MarinaVecEnv" and r["n_envs"] == 50)
+    threaded = next((r for r in rows if r.get("tracker_parallel")), None)
+    if threaded:
+        click.echo(f"PF parallel vs serial (50): {threaded['env_steps_per_s'] / vec50['env_steps_per_s']:.2f}x "
+                   f"(numba threading layer {threaded['threading_layer']})")
     loop = rows[-1]
     click.echo(f"batched (50) vs one at a time: {vec50['env_steps_per_s'] / loop['env_steps_per_s']:.1f}x")
     par = next((r for r in rows if "workers" in r), None)

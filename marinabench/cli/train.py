@@ -32,6 +32,10 @@ from .common import (
 @click.option("--torch-threads", type=click.IntRange(min=1), default=None,
               help="Override torch_threads: torch threads in the PPO update (part of the run's identity: the "
                    "update's sums are ordered by it).")
+@click.option("--tracker-parallel", is_flag=True,
+              help="Set tracker_parallel: the particle filter's numba-parallel kernels (both cores during the "
+                   "simulation; the same trajectories), on numba's TBB layer with pip install 'marinabench[speed]'. "
+                   "Not part of the run's identity.")
 @click.option("--seed", type=int, default=None, help="Seed of PPO and the training envs [default: 0].")
 @click.option("--seeds", "seeds_text", default=None, metavar="0-4|0,2,7",
               help="Train one policy per seed into OUT/seed-N (one after another, or on --scheduler); "
@@ -48,8 +52,8 @@ from .common import (
 @_quiet_option()
 @on_interrupt("interrupted before training started; nothing new saved in {out_dir}")
 @translate_errors
-def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torch_threads, seed, seeds_text, scheduler,
-              jobs, out_dir, resume, overwrite, quiet):
+def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torch_threads, tracker_parallel, seed,
+              seeds_text, scheduler, jobs, out_dir, resume, overwrite, quiet):
     """Train a PPO sensor-selection policy on the batched vector env.
 
     Validation rollouts (fixed routes and seeds) every eval_every_steps keep the model with the
@@ -77,6 +81,8 @@ def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torc
         cfg = dataclasses.replace(cfg, n_envs=n_envs)
     if torch_threads is not None:
         cfg = dataclasses.replace(cfg, torch_threads=torch_threads)
+    if tracker_parallel:
+        cfg = dataclasses.replace(cfg, tracker_parallel=True)
     try:
         cfg.validate()
     except Exception as exc:  # FieldError from an override
@@ -120,7 +126,8 @@ def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torc
             demand, cpus = job_cpu_demand(cfg), os.cpu_count() or 1
             if jobs * demand > cpus:
                 raise InputError(f"--jobs {jobs}: each job runs {demand} busy thread(s) (torch_threads "
-                                 f"{cfg.torch_threads}{', pipelined' if cfg.pipeline_update else ''}), "
+                                 f"{cfg.torch_threads}{', pipelined' if cfg.pipeline_update else ''}"
+                                 f"{', tracker_parallel' if cfg.tracker_parallel else ''}), "
                                  f"{jobs * demand} in all on {cpus} CPU(s); oversubscribed jobs train slower than one "
                                  f"(measured on 2 cores: 2 jobs x 2 threads = 0.8x one job). Pass --torch-threads 1 or "
                                  f"fewer --jobs")

@@ -1,0 +1,67 @@
+"""numba's threading layer for the tracker's parallel kernels (``TrackerConfig.parallel``).
+
+numba's default layer here is OpenMP (the system's ``libgomp``), a second OpenMP runtime beside
+torch's own: its idle threads spin between the simulator's parallel regions while torch infers and
+updates. Intel TBB's layer composes with them better: in one ``bench train`` session on the 2-core
+machine (issue 14), the tracker's parallel kernels ran 1.03-1.19x the steps/s of the serial ones on TBB
+and 0.96-1.07x on OpenMP. The ``tbb`` wheel (``pip install 'marinabench[speed]'``) puts
+``libtbb.so.12`` in the environment's ``lib/``, which the loader does not search; :func:`prefer_tbb`
+loads it from there so numba can use it.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+import sys
+from pathlib import Path
+
+__all__ = ["MIN_TBB_INTERFACE", "prefer_tbb", "tbb_library"]
+
+MIN_TBB_INTERFACE = 12060
+"""The oldest TBB runtime interface numba's TBB layer accepts (``TBB_runtime_interface_version``)."""
+
+
+def tbb_library() -> Path | None:
+    """``libtbb.so.12`` of the ``tbb`` package installed in this environment, or None."""
+    candidates = [Path(sys.prefix) / "lib" / "libtbb.so.12"]
+    try:
+        from importlib.metadata import PackageNotFoundError, distribution
+
+        try:
+            dist = distribution("tbb")
+            candidates += [Path(dist.locate_file(f)) for f in (dist.files or []) if f.name == "libtbb.so.12"]
+        except PackageNotFoundError:
+            pass
+    except ImportError:  # pragma: no cover - importlib.metadata is in the standard library
+        pass
+    return next((p.resolve() for p in candidates if p.is_file()), None)
+
+
+def prefer_tbb() -> str:
+    """Ask numba for its TBB layer when a usable TBB is installed; returns the layer asked for.
+
+    A ``NUMBA_THREADING_LAYER`` in the environment is the user's choice and is kept (its value is
+    returned), and so is a layer numba has already started. Otherwise, with TBB found and new enough,
+    it is loaded globally and numba's layer set to ``"tbb"``; without it, numba's ``"default"`` stays
+    (OpenMP here). Call before the first parallel kernel runs.
+    """
+    import numba
+    from numba.np.ufunc import parallel
+
+    if os.environ.get("NUMBA_THREADING_LAYER"):
+        return os.environ["NUMBA_THREADING_LAYER"]
+    if parallel._is_initialized:
+        return numba.threading_layer()
+    lib = tbb_library()
+    if lib is None:
+        return str(numba.config.THREADING_LAYER)
+    try:
+        handle = ctypes.CDLL(str(lib), mode=ctypes.RTLD_GLOBAL)
+        version = handle.TBB_runtime_interface_version()
+    except (OSError, AttributeError):
+        return str(numba.config.THREADING_LAYER)
+    if version < MIN_TBB_INTERFACE:
+        return str(numba.config.THREADING_LAYER)
+    numba.config.THREADING_LAYER = "tbb"
+    return "tbb"
