@@ -126,7 +126,7 @@ def machine_info() -> str:
     return (
         f"{platform.processor() or platform.machine()}, cpu_count={os.cpu_count()}, "
         f"python {platform.python_version()}, numpy {np.__version__}, numba {numba.__version__}, "
-        f"numba threads {numba.get_num_threads()}"
+        f"numba threads {numba.config.NUMBA_NUM_THREADS}"  # the setting: get_num_threads() would start the layer
     )
 
 

@@ -84,3 +84,33 @@ def test_prefer_tbb_after_numba_started_reports_its_layer(monkeypatch):
     if not parallel._is_initialized:
         pytest.skip("numba's threading layer has not started in this process")
     assert numba_threads.prefer_tbb() == numba.threading_layer()
+
+
+def test_parallel_kernels_run_on_tbb_after_prefer_tbb():
+    """In a fresh process: the bench header does not start numba's layer, and after prefer_tbb the
+    tracker's parallel kernels really run on TBB (numba raises if an asked-for layer fails to load)."""
+    import subprocess
+    import sys
+    import textwrap
+
+    try:
+        from importlib.metadata import distribution
+
+        distribution("tbb")
+    except Exception:
+        pytest.skip("the tbb package is not installed (pip install 'marinabench[speed]')")
+    code = textwrap.dedent("""
+        import numba
+        from numba.np.ufunc import parallel
+        from marinabench.bench_tracker import _Case, machine_info
+        machine_info()
+        assert not parallel._is_initialized, "machine_info started numba's threading layer"
+        from marinabench.numba_threads import prefer_tbb
+        assert prefer_tbb() == "tbb"
+        _Case("batched", 3, 50, 2, True).timed(2)
+        print(numba.threading_layer())
+    """)
+    env = {k: v for k, v in __import__("os").environ.items() if k != "NUMBA_THREADING_LAYER"}
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=300)
+    assert res.returncode == 0, res.stderr
+    assert res.stdout.strip().splitlines()[-1] == "tbb"
