@@ -9,8 +9,14 @@ import pytest
 
 from marinabench import numba_threads
 from marinabench.bench_train import bench_train, format_profile
-from marinabench.train import SPEED_FIELDS, TrainConfig, job_cpu_demand, numba_threads as n_numba_threads
-from marinabench.train import same_training, sim_config_of
+from marinabench.train import (
+    SPEED_FIELDS,
+    TrainConfig,
+    job_cpu_demand,
+    same_training,
+    sim_config_of,
+)
+from marinabench.train import numba_threads as n_numba_threads
 
 
 def test_tracker_parallel_trains_the_same_policy(tiny_routes):
