@@ -257,6 +257,10 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
 def _concurrent_child(args: tuple, barrier, results) -> None:
     """A spawned process of :func:`concurrent_round`: one run, its wall, CPU and steps put on ``results``."""
     cfg, layout, routes, rollouts, seed, sim_config = args
+    if sim_config is not None and sim_config.tracker.parallel:
+        from .numba_threads import prefer_tbb
+
+        prefer_tbb()  # as the parent did: the same layer in every run
     _warm_up(layout, routes, sim_config)
     run = _one_run(cfg, layout, routes, rollouts, seed, sim_config, barrier=barrier)
     results.put({"seed": seed, "wall_s": run["wall_s"], "cpu_s": run["cpu_s"] + run["workers_cpu_s"],
@@ -337,9 +341,7 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
     torch on 1 thread (other thread counts refused).
     """
     from .config import FieldError
-    from .simulation import SimConfig
-    from .tracker import TrackerConfig
-    from .train import load_train_config, phase_threads
+    from .train import load_train_config, phase_threads, sim_config_of
 
     cfg = load_train_config(config)
     cfg = dataclasses.replace(cfg, pipeline_update=pipeline or cfg.pipeline_update)
@@ -355,7 +357,8 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
                               total_timesteps=rollouts * cfg.n_steps * cfg.n_envs)
     cfg.validate()
     tracker_parallel = tracker_parallel or cfg.tracker_parallel
-    sim_config = SimConfig(tracker=TrackerConfig(parallel=True)) if tracker_parallel else None
+    cfg = dataclasses.replace(cfg, tracker_parallel=tracker_parallel)
+    sim_config = sim_config_of(cfg) if tracker_parallel else None
     threading_layer = None
     if tracker_parallel:
         from .numba_threads import prefer_tbb

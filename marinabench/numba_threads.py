@@ -5,8 +5,8 @@ torch's own: its idle threads spin between the simulator's parallel regions whil
 updates. Intel TBB's layer composes with them better: in one ``bench train`` session on the 2-core
 machine (issue 14), the tracker's parallel kernels ran 1.03-1.19x the steps/s of the serial ones on TBB
 and 0.96-1.07x on OpenMP. The ``tbb`` wheel (``pip install 'marinabench[speed]'``) puts
-``libtbb.so.12`` in the environment's ``lib/``, which the loader does not search; :func:`prefer_tbb`
-loads it from there so numba can use it.
+``libtbb.so.12`` in the environment's ``lib/``, which the loader does not search; :func:`choose_layer`
+loads it from there so numba can use it, and :func:`prefer_tbb` starts the layer.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ import os
 import sys
 from pathlib import Path
 
-__all__ = ["MIN_TBB_INTERFACE", "prefer_tbb", "tbb_library"]
+__all__ = ["MIN_TBB_INTERFACE", "choose_layer", "prefer_tbb", "tbb_library"]
 
 MIN_TBB_INTERFACE = 12060
 """The oldest TBB runtime interface numba's TBB layer accepts (``TBB_runtime_interface_version``)."""
@@ -38,13 +38,13 @@ def tbb_library() -> Path | None:
     return next((p.resolve() for p in candidates if p.is_file()), None)
 
 
-def prefer_tbb() -> str:
+def choose_layer() -> str:
     """Ask numba for its TBB layer when a usable TBB is installed; returns the layer asked for.
 
     A ``NUMBA_THREADING_LAYER`` in the environment is the user's choice and is kept (its value is
-    returned), and so is a layer numba has already started. Otherwise, with TBB found and new enough,
-    it is loaded globally and numba's layer set to ``"tbb"``; without it, numba's ``"default"`` stays
-    (OpenMP here). Call before the first parallel kernel runs.
+    returned), and so is a layer numba has already started (its name is returned). Otherwise, with
+    TBB found and new enough, it is loaded globally and numba's layer set to ``"tbb"``; without it,
+    numba's ``"default"`` stays (OpenMP here). Nothing is started: see :func:`prefer_tbb`.
     """
     import numba
     from numba.np.ufunc import parallel
@@ -65,3 +65,18 @@ def prefer_tbb() -> str:
         return str(numba.config.THREADING_LAYER)
     numba.config.THREADING_LAYER = "tbb"
     return "tbb"
+
+
+def prefer_tbb() -> str:
+    """:func:`choose_layer`, then start numba's threading layer now; returns the layer that runs.
+
+    Starting it here fixes the choice (numba re-reads its settings when a ``NUMBA_*`` variable
+    changes) and makes the returned name the layer the parallel kernels use, not a request. Call it
+    only in a process that runs parallel kernels, before the first of them.
+    """
+    import numba
+    from numba.np.ufunc import parallel
+
+    choose_layer()
+    parallel._launch_threads()
+    return numba.threading_layer()

@@ -135,7 +135,8 @@ class TrainConfig:
     """PPO hyperparameters and the run's budget (RL-Zoo style YAML; defaults = the paper's table)."""
 
     OMIT_IF_DEFAULT = ("architecture", "set_policy", "sites", "daynight", "action", "energy_lambda_bits_per_j",
-                       "power_budget_w", "checkpoint_reference")  # records of paper runs as before (resume)
+                       "power_budget_w", "checkpoint_reference", "tracker_parallel")  # records of paper runs as
+    # before, so older code resumes them
 
     total_timesteps: int = 20_000_000
     """Environment steps (decisions) in all."""
@@ -195,9 +196,10 @@ class TrainConfig:
     """Run the tracker's numba-parallel kernels (``TrackerConfig.parallel``, bit-identical to the serial
     ones; tested) in training and validation, on numba's TBB layer when ``tbb`` is installed
     (``pip install 'marinabench[speed]'``; :mod:`~marinabench.numba_threads`). Issue 14, one session of
-    ``bench train`` (paper sizes, 2-core EPYC VM): 1.03-1.19x the serial kernels' steps/s on TBB,
-    process CPU 185 % against 143 %; 0.96-1.07x on OpenMP, whose idle threads spin. Worker processes
-    (``env_workers``, a pipelined update) run it on their one thread."""
+    ``bench train`` (paper sizes, 2-core EPYC VM): 0.94-1.20x (median 1.18x) the serial kernels' steps/s
+    on TBB, process CPU 174-188 % against 142-145 %; 0.96-1.07x on OpenMP, whose idle threads spin.
+    The manifest's ``numba_threading_layer`` is this process's; worker processes (``env_workers``, a
+    pipelined update) run the kernels on their one thread, on numba's default layer."""
     pipeline_update: bool = False
     """Overlap each PPO update with the next rollout's collection (:class:`~marinabench.ppo_pipeline.PipelinedPPO`:
     rollouts are collected by the policy before the last update, a lag of one update; a different result
@@ -620,8 +622,8 @@ def make_ppo(cfg: TrainConfig, env, seed: int, tensorboard_log: str | None = Non
 
 
 def sim_config_of(cfg: TrainConfig):
-    """The :class:`~marinabench.simulation.SimConfig` training and validation run under: the
-    defaults, with the training config's day/night."""
+    """The :class:`~marinabench.simulation.SimConfig` training and validation run under (one site or
+    many): the defaults, with the training config's day/night and ``tracker_parallel``."""
     from .simulation import SimConfig
     from .tracker import TrackerConfig
 
@@ -775,7 +777,9 @@ class MultiSiteEvaluator:
             split = RouteSplit(routes, "val")
             ids = split.route_ids[: cfg.sites.eval_routes_per_site]
             self.sites.append((world, [Episode.from_split(split, int(r), cfg.eval_seed, world) for r in ids]))
-        self.reference = reference_metrics(self.sites) if cfg.checkpoint_reference == "eig" else None
+        self.sim_config = sim_config_of(cfg)
+        self.reference = (reference_metrics(self.sites, self.sim_config)
+                          if cfg.checkpoint_reference == "eig" else None)
 
     def __call__(self, model, obs_rms, clip_obs: float) -> dict:
         import pandas as pd
@@ -787,7 +791,7 @@ class MultiSiteEvaluator:
         sel = policy_selector(model, obs_rms, clip_obs)
         frames, per_site = [], {}
         for world, episodes in self.sites:
-            df = run_episodes(world, episodes, sel, batch_size=len(episodes),
+            df = run_episodes(world, episodes, sel, batch_size=len(episodes), config=self.sim_config,
                               meta={"layout": world.spec.name, "selector": "policy", "split": "val"}).to_pandas()
             per_site[world.spec.name] = float(observable_rmse_m(df))
             frames.append(df)
@@ -843,7 +847,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     if cfg.tracker_parallel:
         from .numba_threads import prefer_tbb
 
-        threading_layer = prefer_tbb()  # before the first parallel kernel; recorded in the manifest
+        threading_layer = prefer_tbb()  # started here, before any parallel kernel; recorded in the manifest
     if layouts is None:
         world = World.load(layout)
         if cfg.action == "subset" and cfg.power_budget_w is not None:
@@ -882,7 +886,8 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
         sc = cfg.sites
         n_max = cfg.set_policy.n_max if cfg.architecture == "set" else None  # None: the flat observation
         venv = VecMonitor(MultiSiteVecEnv(cfg.n_envs, plan.train, n_max=n_max, groups=sc.groups,
-                                          site_episodes=sc.site_episodes, gauss_info=cfg.set_policy.gauss_info))
+                                          site_episodes=sc.site_episodes, config=sim_config_of(cfg),
+                                          gauss_info=cfg.set_policy.gauss_info))
     state = {"next_eval": cfg.eval_every_steps, "quiet": quiet}
     if resume:
         state.update(json.loads((out / "state.json").read_text()))

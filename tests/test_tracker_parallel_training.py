@@ -46,12 +46,12 @@ def test_job_cpu_demand_counts_the_tracker_threads():
     assert job_cpu_demand(workers) == 2
 
 
-def test_prefer_tbb_keeps_the_users_layer(monkeypatch):
+def test_choose_layer_keeps_the_users_layer(monkeypatch):
     monkeypatch.setenv("NUMBA_THREADING_LAYER", "workqueue")
-    assert numba_threads.prefer_tbb() == "workqueue"
+    assert numba_threads.choose_layer() == "workqueue"
 
 
-def test_prefer_tbb_without_tbb_keeps_numbas_default(monkeypatch):
+def test_choose_layer_without_tbb_keeps_numbas_default(monkeypatch):
     import numba
     from numba.np.ufunc import parallel
 
@@ -59,64 +59,96 @@ def test_prefer_tbb_without_tbb_keeps_numbas_default(monkeypatch):
     monkeypatch.setattr(parallel, "_is_initialized", False)  # as before the first parallel kernel
     monkeypatch.setattr(numba.config, "THREADING_LAYER", "default")
     monkeypatch.setattr(numba_threads, "tbb_library", lambda: None)
-    assert numba_threads.prefer_tbb() == "default"
+    assert numba_threads.choose_layer() == "default"
     assert numba.config.THREADING_LAYER == "default"
 
 
-def test_prefer_tbb_picks_an_installed_tbb(monkeypatch):
-    import numba
-    from numba.np.ufunc import parallel
-
+def _tbb_installed() -> bool:
     try:
         from importlib.metadata import distribution
 
         distribution("tbb")
+        return True
     except Exception:
+        return False
+
+
+def test_choose_layer_picks_an_installed_tbb(monkeypatch):
+    import numba
+    from numba.np.ufunc import parallel
+
+    if not _tbb_installed():
         pytest.skip("the tbb package is not installed (pip install 'marinabench[speed]')")
     lib = numba_threads.tbb_library()
     assert lib is not None and lib.name.startswith("libtbb.so.12")
     monkeypatch.delenv("NUMBA_THREADING_LAYER", raising=False)
     monkeypatch.setattr(parallel, "_is_initialized", False)
     monkeypatch.setattr(numba.config, "THREADING_LAYER", "default")
-    assert numba_threads.prefer_tbb() == "tbb"
+    assert numba_threads.choose_layer() == "tbb"
     assert numba.config.THREADING_LAYER == "tbb"
 
 
-def test_prefer_tbb_after_numba_started_reports_its_layer(monkeypatch):
-    import numba
-    from numba.np.ufunc import parallel
-
-    monkeypatch.delenv("NUMBA_THREADING_LAYER", raising=False)
-    if not parallel._is_initialized:
-        pytest.skip("numba's threading layer has not started in this process")
-    assert numba_threads.prefer_tbb() == numba.threading_layer()
-
-
-def test_parallel_kernels_run_on_tbb_after_prefer_tbb():
-    """In a fresh process: the bench header does not start numba's layer, and after prefer_tbb the
-    tracker's parallel kernels really run on TBB (numba raises if an asked-for layer fails to load)."""
+def _fresh_process(code: str, **env_overrides) -> str:
+    """Run ``code`` in a fresh interpreter (numba's layer not started); its last line of output."""
+    import os
     import subprocess
     import sys
     import textwrap
 
-    try:
-        from importlib.metadata import distribution
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_THREADING_LAYER"}
+    env.update(env_overrides)
+    res = subprocess.run([sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True, env=env,
+                         timeout=300)
+    assert res.returncode == 0, res.stderr
+    return res.stdout.strip().splitlines()[-1]
 
-        distribution("tbb")
-    except Exception:
-        pytest.skip("the tbb package is not installed (pip install 'marinabench[speed]')")
-    code = textwrap.dedent("""
+
+def test_prefer_tbb_reports_the_layer_the_kernels_run_on():
+    """The bench header does not start numba's layer; prefer_tbb starts it and names it; the tracker's
+    parallel kernels then run on it (TBB when installed, else numba's default here)."""
+    code = """
         import numba
         from numba.np.ufunc import parallel
         from marinabench.bench_tracker import _Case, machine_info
         machine_info()
         assert not parallel._is_initialized, "machine_info started numba's threading layer"
         from marinabench.numba_threads import prefer_tbb
-        assert prefer_tbb() == "tbb"
+        layer = prefer_tbb()
         _Case("batched", 3, 50, 2, True).timed(2)
-        print(numba.threading_layer())
-    """)
-    env = {k: v for k, v in __import__("os").environ.items() if k != "NUMBA_THREADING_LAYER"}
-    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=300)
-    assert res.returncode == 0, res.stderr
-    assert res.stdout.strip().splitlines()[-1] == "tbb"
+        assert numba.threading_layer() == layer, (numba.threading_layer(), layer)
+        print(layer)
+    """
+    layer = _fresh_process(code)
+    assert layer == "tbb" if _tbb_installed() else layer in ("omp", "workqueue", "tbb")
+
+
+def test_prefer_tbb_keeps_the_users_layer_and_starts_it():
+    assert _fresh_process("from marinabench.numba_threads import prefer_tbb; print(prefer_tbb())",
+                          NUMBA_THREADING_LAYER="workqueue") == "workqueue"
+
+
+def test_tracker_parallel_is_recorded_only_when_on():
+    from marinabench.config import to_mapping
+
+    assert "tracker_parallel" not in to_mapping(TrainConfig())  # records as before: older code resumes them
+    assert to_mapping(dataclasses.replace(TrainConfig(), tracker_parallel=True))["tracker_parallel"] is True
+
+
+def test_train_cli_tracker_parallel_records_the_layer(tiny_routes, tmp_path):
+    """A short `train --tracker-parallel` in a fresh process (numba's layer starts there, not in the test
+    process): the config keeps the setting, the manifest names the layer that ran."""
+    import json
+    import subprocess
+    import sys
+
+    import yaml
+
+    run = tmp_path / "run"
+    res = subprocess.run([sys.executable, "-m", "marinabench.cli", "train", "--layout", "nominal", "--routes",
+                          str(tiny_routes), "--config", "quick", "--total-steps", "600", "--tracker-parallel",
+                          "--out", str(run), "--quiet"], capture_output=True, text=True, timeout=600)
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert yaml.safe_load((run / "config.yaml").read_text())["train"]["tracker_parallel"] is True
+    manifest = json.loads((run / "manifest.json").read_text())
+    assert manifest["numba_threading_layer"] == ("tbb" if _tbb_installed() else manifest["numba_threading_layer"])
+    assert manifest["numba_threading_layer"] in ("tbb", "omp", "workqueue")

@@ -32,10 +32,10 @@ from .common import (
 @click.option("--torch-threads", type=click.IntRange(min=1), default=None,
               help="Override torch_threads: torch threads in the PPO update (part of the run's identity: the "
                    "update's sums are ordered by it).")
-@click.option("--tracker-parallel", is_flag=True,
-              help="Set tracker_parallel: the particle filter's numba-parallel kernels (both cores during the "
+@click.option("--tracker-parallel/--no-tracker-parallel", default=None,
+              help="Override tracker_parallel: the particle filter's numba-parallel kernels (both cores during the "
                    "simulation; the same trajectories), on numba's TBB layer with pip install 'marinabench[speed]'. "
-                   "Not part of the run's identity.")
+                   "Not part of the run's identity: may change at --resume.")
 @click.option("--seed", type=int, default=None, help="Seed of PPO and the training envs [default: 0].")
 @click.option("--seeds", "seeds_text", default=None, metavar="0-4|0,2,7",
               help="Train one policy per seed into OUT/seed-N (one after another, or on --scheduler); "
@@ -81,8 +81,8 @@ def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torc
         cfg = dataclasses.replace(cfg, n_envs=n_envs)
     if torch_threads is not None:
         cfg = dataclasses.replace(cfg, torch_threads=torch_threads)
-    if tracker_parallel:
-        cfg = dataclasses.replace(cfg, tracker_parallel=True)
+    if tracker_parallel is not None:
+        cfg = dataclasses.replace(cfg, tracker_parallel=tracker_parallel)
     try:
         cfg.validate()
     except Exception as exc:  # FieldError from an override
