@@ -3,7 +3,7 @@
 numba's default layer here is OpenMP (the system's ``libgomp``), a second OpenMP runtime beside
 torch's own: its idle threads spin between the simulator's parallel regions while torch infers and
 updates. Intel TBB's layer composes with them better: in one ``bench train`` session on the 2-core
-machine (issue 14), the tracker's parallel kernels ran 1.03-1.19x the steps/s of the serial ones on TBB
+machine (issue 14), the tracker's parallel kernels ran 0.94-1.24x (median 1.19x) the steps/s of the serial ones on TBB
 and 0.96-1.07x on OpenMP. The ``tbb`` wheel (``pip install 'marinabench[speed]'``) puts
 ``libtbb.so.12`` in the environment's ``lib/``, which the loader does not search; :func:`choose_layer`
 loads it from there so numba can use it, and :func:`prefer_tbb` starts the layer.

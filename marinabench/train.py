@@ -196,8 +196,8 @@ class TrainConfig:
     """Run the tracker's numba-parallel kernels (``TrackerConfig.parallel``, bit-identical to the serial
     ones; tested) in training and validation, on numba's TBB layer when ``tbb`` is installed
     (``pip install 'marinabench[speed]'``; :mod:`~marinabench.numba_threads`). Issue 14, one session of
-    ``bench train`` (paper sizes, 2-core EPYC VM): 0.94-1.20x (median 1.18x) the serial kernels' steps/s
-    on TBB, process CPU 174-188 % against 142-145 %; 0.96-1.07x on OpenMP, whose idle threads spin.
+    ``bench train`` (paper sizes, 2-core EPYC VM): 0.94-1.24x (median 1.19x) the serial kernels' steps/s
+    on TBB, process CPU 174-188 % against 138-145 %; 0.96-1.07x on OpenMP, whose idle threads spin.
     The manifest's ``numba_threading_layer`` is this process's; worker processes (``env_workers``, a
     pipelined update) run the kernels on their one thread, on numba's default layer."""
     pipeline_update: bool = False
