@@ -22,6 +22,7 @@ import numba
 import numpy as np
 
 from marinabench import tracker
+from marinabench.numba_threads import parallel_threads
 from marinabench.rng import tracker_key
 
 SPEED_MPS = 3.0
@@ -126,7 +127,7 @@ def machine_info() -> str:
     return (
         f"{platform.processor() or platform.machine()}, cpu_count={os.cpu_count()}, "
         f"python {platform.python_version()}, numpy {np.__version__}, numba {numba.__version__}, "
-        f"numba threads {numba.config.NUMBA_NUM_THREADS}"  # the setting: get_num_threads() would start the layer
+        f"numba threads {parallel_threads()}"  # the setting: get_num_threads() would start the layer
     )
 
 

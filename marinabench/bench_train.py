@@ -257,7 +257,7 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
 def _concurrent_child(args: tuple, barrier, results) -> None:
     """A spawned process of :func:`concurrent_round`: one run, its wall, CPU and steps put on ``results``."""
     cfg, layout, routes, rollouts, seed, sim_config = args
-    if sim_config is not None and sim_config.tracker.parallel:
+    if cfg.tracker_parallel:
         from .numba_threads import prefer_tbb
 
         prefer_tbb()  # as the parent did: the same layer in every run
@@ -358,7 +358,7 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
     cfg.validate()
     tracker_parallel = tracker_parallel or cfg.tracker_parallel
     cfg = dataclasses.replace(cfg, tracker_parallel=tracker_parallel)
-    sim_config = sim_config_of(cfg) if tracker_parallel else None
+    sim_config = sim_config_of(cfg)  # what train runs under (warm-up included)
     threading_layer = None
     if tracker_parallel:
         from .numba_threads import prefer_tbb

@@ -16,10 +16,18 @@ import os
 import sys
 from pathlib import Path
 
-__all__ = ["MIN_TBB_INTERFACE", "choose_layer", "prefer_tbb", "tbb_library"]
+__all__ = ["MIN_TBB_INTERFACE", "choose_layer", "parallel_threads", "prefer_tbb", "tbb_library"]
 
 MIN_TBB_INTERFACE = 12060
 """The oldest TBB runtime interface numba's TBB layer accepts (``TBB_runtime_interface_version``)."""
+
+
+def parallel_threads() -> int:
+    """Threads numba's parallel kernels use in this process (``NUMBA_NUM_THREADS``, default the CPUs;
+    read from the setting, which does not start the layer)."""
+    import numba
+
+    return int(numba.config.NUMBA_NUM_THREADS)
 
 
 def tbb_library() -> Path | None:

@@ -627,9 +627,7 @@ def sim_config_of(cfg: TrainConfig):
     from .simulation import SimConfig
     from .tracker import TrackerConfig
 
-    if cfg.tracker_parallel:
-        return SimConfig(daynight=cfg.daynight, tracker=TrackerConfig(parallel=True))
-    return SimConfig(daynight=cfg.daynight)
+    return SimConfig(daynight=cfg.daynight, tracker=TrackerConfig(parallel=cfg.tracker_parallel))
 
 
 def make_training_env(cfg: TrainConfig, layout: str, routes: str, config=None):
@@ -672,15 +670,10 @@ def job_cpu_demand(cfg: TrainConfig) -> int:
     simulation worker(s)."""
     if cfg.pipeline_update:
         return 1 + max(1, cfg.env_workers)
-    parallel_tracker = numba_threads() if cfg.tracker_parallel and not simulation_workers(cfg) else 1
+    from .numba_threads import parallel_threads
+
+    parallel_tracker = parallel_threads() if cfg.tracker_parallel and not simulation_workers(cfg) else 1
     return max(cfg.torch_threads, cfg.collect_torch_threads, simulation_workers(cfg), parallel_tracker)
-
-
-def numba_threads() -> int:
-    """Threads numba's parallel kernels use in this process (``NUMBA_NUM_THREADS``, default the CPUs)."""
-    import numba
-
-    return int(numba.config.NUMBA_NUM_THREADS)
 
 
 # ----------------------------------------------------------------------------- entry point

@@ -61,6 +61,10 @@ def load_site(site_dir: Path, rename: dict[str, str] | None = None) -> Site:
     the name it gets in the tables (before the duplicate check, so a name renamed onto one taken by an
     earlier batch is dropped with a note)."""
     rename = rename or {}
+
+    def renamed(selector: str) -> str:
+        return rename.get(selector, selector)
+
     eps, flops_rows, times, notes = [], [], [], []
     ref_cfg, ref_name, seen = None, None, set()
     for batch in sorted(p for p in site_dir.iterdir() if (p / "manifest.json").is_file()):
@@ -77,10 +81,9 @@ def load_site(site_dir: Path, rename: dict[str, str] | None = None) -> Site:
                                       f"differs from batch {ref_name!r} of the same site: the batches ran "
                                       "different episodes and cannot be paired")
         table, _, fnotes = comparison_flops(comp)  # before renaming: it matches steps to the manifest's names
-        table["selector"] = table["selector"].map(lambda s: rename.get(s, s))
-        names = [rename.get(s, s) for s in comp.names]
-        all_steps = comp.steps.assign(selector=comp.steps["selector"].map(lambda s: rename.get(s, s))) \
-            if rename else comp.steps
+        table["selector"] = table["selector"].map(renamed)
+        names = [renamed(s) for s in comp.names]
+        all_steps = comp.steps.assign(selector=comp.steps["selector"].map(renamed)) if rename else comp.steps
         new = [s for s in names if s not in seen]
         dup = [s for s in names if s in seen]
         if dup:

@@ -16,7 +16,6 @@ from marinabench.train import (
     same_training,
     sim_config_of,
 )
-from marinabench.train import numba_threads as n_numba_threads
 
 
 def test_tracker_parallel_trains_the_same_policy(tiny_routes):
@@ -40,7 +39,7 @@ def test_tracker_parallel_is_a_speed_field():
 def test_job_cpu_demand_counts_the_tracker_threads():
     cfg = dataclasses.replace(TrainConfig(), torch_threads=1)
     assert job_cpu_demand(cfg) == 1
-    assert job_cpu_demand(dataclasses.replace(cfg, tracker_parallel=True)) == max(1, n_numba_threads())
+    assert job_cpu_demand(dataclasses.replace(cfg, tracker_parallel=True)) == max(1, numba_threads.parallel_threads())
     # in worker processes the kernels run on the workers' one thread: the workers are what counts
     workers = dataclasses.replace(cfg, tracker_parallel=True, env_workers=2)
     assert job_cpu_demand(workers) == 2
