@@ -232,3 +232,37 @@ def test_paper_architecture_trains_on_many_sites(five_sensor_sites, tmp_path):
     assert res.exit_code == 0, res.output
     assert "warning" not in res.output and f"runs zero-shot on layout '{test.stem}'" in res.output, res.output
     assert "paper architecture, trained on 2 sites" in res.output
+
+
+def test_many_site_training_runs_under_the_training_sim_config(sites, tmp_path, monkeypatch):
+    """Regression: with --layouts the training env, the EIG-SS reference and the validation rollouts ran
+    the default SimConfig, so tracker_parallel was recorded in the manifest but not used."""
+    import marinabench.multisite as ms
+    import marinabench.numba_threads as nt
+    import marinabench.rollout as ro
+    from marinabench.train import SetPolicyConfig, SitesConfig, load_train_config, train
+
+    seen = {"env": [], "rollouts": []}
+    real_init, real_run = ms.MultiSiteVecEnv.__init__, ro.run_episodes
+
+    def init(self, *args, config=None, **kwargs):
+        seen["env"].append(config)
+        real_init(self, *args, config=config, **kwargs)
+
+    def run(*args, config=None, **kwargs):
+        seen["rollouts"].append(config)
+        return real_run(*args, config=config, **kwargs)
+
+    monkeypatch.setattr(ms.MultiSiteVecEnv, "__init__", init)
+    monkeypatch.setattr(ro, "run_episodes", run)
+    monkeypatch.setattr(nt, "prefer_tbb", lambda: "tbb")  # the layer is not this test's subject
+    root, _, _ = sites
+    cfg = dataclasses.replace(
+        load_train_config("anysite"), total_timesteps=400, n_envs=4, n_steps=100, batch_size=200, n_epochs=1,
+        eval_every_steps=400, set_policy=SetPolicyConfig(n_max=8, encoder_arch=[8], head_arch=[8], value_arch=[8]),
+        sites=SitesConfig(groups=2, site_episodes=2, train_routes=6, val_routes=2, eval_sites=1,
+                          eval_routes_per_site=2), checkpoint_reference="eig", tracker_parallel=True)
+    train(None, str(root / "routes"), cfg, tmp_path / "run", seed=0, quiet=True, layouts=str(root / "layouts"))
+    assert len(seen["env"]) == 1 and len(seen["rollouts"]) >= 2  # the reference, then a validation
+    for config in seen["env"] + seen["rollouts"]:
+        assert config is not None and config.tracker.parallel, config

@@ -151,3 +151,21 @@ def test_train_cli_tracker_parallel_records_the_layer(tiny_routes, tmp_path):
     manifest = json.loads((run / "manifest.json").read_text())
     assert manifest["numba_threading_layer"] == ("tbb" if _tbb_installed() else manifest["numba_threading_layer"])
     assert manifest["numba_threading_layer"] in ("tbb", "omp", "workqueue")
+
+
+def test_bench_train_keeps_the_configs_day_night_with_parallel_kernels(tmp_path, monkeypatch):
+    """Regression: bench train --tracker-parallel built SimConfig(tracker=parallel) and dropped the
+    config's day/night, timing another simulation than the one train runs."""
+    import marinabench.bench_train as bt
+
+    seen = []
+    monkeypatch.setattr(bt, "_warm_up", lambda layout, routes, sim_config: seen.append(sim_config))
+    monkeypatch.setattr(bt, "_one_run", lambda cfg, layout, routes, rollouts, seed, sim_config:
+                        seen.append(sim_config) or {"wall_s": 1.0, "timesteps": 100})
+    monkeypatch.setattr(numba_threads, "prefer_tbb", lambda: "tbb")
+    path = tmp_path / "dn.yaml"
+    path.write_text("n_envs: 2\nn_steps: 50\nbatch_size: 100\ndaynight: {time_of_day: uniform, date: 2026-06-21}\n")
+    res = bench_train(config=str(path), tracker_parallel=True)
+    assert res["threading_layer"] == "tbb" and len(seen) == 2
+    for config in seen:
+        assert config.daynight.enabled and config.tracker.parallel
