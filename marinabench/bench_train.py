@@ -326,7 +326,8 @@ def _warm_up(layout: str, routes: str, sim_config) -> None:
 def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config: str = "paper",
                 n_envs: int | None = None, n_steps: int | None = None, rollouts: int = 2, repeats: int = 1,
                 torch_threads: int | None = None, collect_threads: int | None = None, tracker_parallel: bool = False,
-                seed: int = 0, env_workers: int | None = None, pipeline: bool = False, concurrent: int = 1) -> dict:
+                seed: int = 0, env_workers: int | None = None, pipeline: bool = False, concurrent: int = 1,
+                update_kernels: str | None = None) -> dict:
     """Time ``repeats`` fresh short PPO runs; returns the runs and the one with the median wall time.
 
     ``concurrent`` > 1: each repeat is followed by a :func:`concurrent_round` of that many runs at
@@ -338,7 +339,8 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
     ``torch_threads`` when that is given. ``env_workers`` (processes the envs are split over)
     defaults to the preset's; with workers the simulation is one number (see :func:`format_profile`).
     ``pipeline`` (or the config's ``pipeline_update``): :class:`~marinabench.ppo_pipeline.PipelinedPPO`,
-    torch on 1 thread (other thread counts refused).
+    torch on 1 thread (other thread counts refused). ``update_kernels`` ('aten' or 'onednn') overrides the
+    preset's :attr:`~marinabench.train.TrainConfig.update_kernels`.
     """
     from .config import FieldError
     from .train import load_train_config, phase_threads, sim_config_of
@@ -350,7 +352,8 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
                          "(no other --torch-threads / --collect-threads)")
     cfg = dataclasses.replace(cfg, n_envs=n_envs or cfg.n_envs, n_steps=n_steps or cfg.n_steps,
                               torch_threads=torch_threads or cfg.torch_threads,
-                              env_workers=env_workers or cfg.env_workers)
+                              env_workers=env_workers or cfg.env_workers,
+                              update_kernels=update_kernels or cfg.update_kernels)
     cfg = dataclasses.replace(cfg, collect_torch_threads=collect_threads or (
         cfg.torch_threads if torch_threads else cfg.collect_torch_threads))
     cfg = dataclasses.replace(cfg, batch_size=min(cfg.batch_size, cfg.n_steps * cfg.n_envs),
@@ -442,7 +445,7 @@ def format_profile(result: dict) -> str:
         f"{cfg.n_epochs} epochs, target_kl {cfg.target_kl}; net pi {list(cfg.net_arch.pi)} vf "
         f"{list(cfg.net_arch.vf)} {cfg.activation}",
         f"threads: torch {result['collect_threads']} in collection, {result['update_threads']} in the update; "
-        f"tracker parallel kernels "
+        f"update kernels {cfg.update_kernels}; tracker parallel kernels "
         f"{'on (numba layer ' + str(result.get('threading_layer')) + ')' if result['tracker_parallel'] else 'off'}; "
         f"simulation worker processes "
         f"{simulation_workers(cfg) or 'none (in this process)'}",

@@ -135,7 +135,7 @@ class TrainConfig:
     """PPO hyperparameters and the run's budget (RL-Zoo style YAML; defaults = the paper's table)."""
 
     OMIT_IF_DEFAULT = ("architecture", "set_policy", "sites", "daynight", "action", "energy_lambda_bits_per_j",
-                       "power_budget_w", "checkpoint_reference", "tracker_parallel")  # records of paper runs as
+                       "power_budget_w", "checkpoint_reference", "tracker_parallel", "update_kernels")  # records of paper runs as
     # before, so older code resumes them
 
     total_timesteps: int = 20_000_000
@@ -200,6 +200,13 @@ class TrainConfig:
     on TBB, process CPU 174-188 % against 138-145 %; 0.96-1.07x on OpenMP, whose idle threads spin.
     The manifest's ``numba_threading_layer`` is this process's; worker processes (``env_workers``, a
     pipelined update) run the kernels on their one thread, on numba's default layer."""
+    update_kernels: str = "aten"
+    """The PPO update's MLP arithmetic: 'aten', torch's default CPU kernels (MKL on x86); 'onednn', each
+    Linear + activation of the policy's MLPs as one oneDNN call in the update's forward and backward
+    (:mod:`~marinabench.update_kernels`; acting, validation and ``compare`` stay on torch's kernels). MKL runs
+    AMD's CPUs on its AVX2 GEMM and a scalar tanh; oneDNN runs AVX-512. Issue 14, paper sizes, 2-core EPYC VM:
+    a minibatch 1.3-1.4x faster (``scripts/ppo_minibatch_cost.py``). The update's sums are rounded
+    differently, so this is part of a run's identity (like ``torch_threads``)."""
     pipeline_update: bool = False
     """Overlap each PPO update with the next rollout's collection (:class:`~marinabench.ppo_pipeline.PipelinedPPO`:
     rollouts are collected by the policy before the last update, a lag of one update; a different result
@@ -250,6 +257,10 @@ class TrainConfig:
         check(0 < self.gamma <= 1, "gamma", "must be in (0, 1]")
         check(0 <= self.gae_lambda <= 1, "gae_lambda", "must be in [0, 1]")
         check(self.activation in ("tanh", "relu"), "activation", "must be 'tanh' or 'relu'")
+        check(self.update_kernels in ("aten", "onednn"), "update_kernels",
+              f"{self.update_kernels!r}: must be 'aten' or 'onednn'")
+        check(self.update_kernels == "aten" or self.device == "cpu", "update_kernels",
+              "'onednn' runs on the CPU (device: cpu)")
         check(self.batch_size <= self.n_steps * self.n_envs, "batch_size", "must be <= n_steps * n_envs")
         check(self.checkpoint_reference in ("none", "eig"), "checkpoint_reference", "must be 'none' or 'eig'")
         check(self.checkpoint_reference == "none" or self.action == "sensor", "checkpoint_reference",
@@ -612,13 +623,27 @@ def make_ppo(cfg: TrainConfig, env, seed: int, tensorboard_log: str | None = Non
     else:
         policy = "MlpPolicy"
         policy_kwargs = {"net_arch": {"pi": list(cfg.net_arch.pi), "vf": list(cfg.net_arch.vf)}, "activation_fn": act}
-    return (cls or ppo_class(cfg))(
+    model = (cls or ppo_class(cfg))(
         policy, env, learning_rate=cfg.learning_rate, n_steps=cfg.n_steps, batch_size=cfg.batch_size,
         n_epochs=cfg.n_epochs, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda, clip_range=cfg.clip_range,
         ent_coef=cfg.ent_coef.initial, vf_coef=cfg.vf_coef, max_grad_norm=cfg.max_grad_norm,
         target_kl=cfg.target_kl, seed=seed, device=cfg.device, tensorboard_log=tensorboard_log,
         policy_kwargs=policy_kwargs,
     )
+    return use_update_kernels(model, cfg)
+
+
+def use_update_kernels(model, cfg: TrainConfig):
+    """``model`` with its policy's MLPs on ``cfg.update_kernels`` (:mod:`~marinabench.update_kernels`): the
+    one place a built or resumed training model gets them. FieldError if oneDNN is asked for and missing."""
+    if cfg.update_kernels == "onednn":
+        from . import update_kernels
+
+        if not update_kernels.onednn_available():
+            raise FieldError("update_kernels", "'onednn': this torch has no usable oneDNN "
+                             "(torch.ops.mkldnn._linear_pointwise); use 'aten'")
+        update_kernels.install(model.policy)
+    return model
 
 
 def sim_config_of(cfg: TrainConfig):
@@ -889,8 +914,9 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
         else:
             norm = load_normalizer(out / "last_model_vecnormalize.pkl")
             norm.set_venv(venv)
-        model = load_ppo(out / "last_model.zip", env=norm, device=cfg.device, cls=ppo_class(cfg),
-                         custom_objects={"learning_rate": cfg.learning_rate, "lr_schedule": cfg.learning_rate})
+        model = use_update_kernels(
+            load_ppo(out / "last_model.zip", env=norm, device=cfg.device, cls=ppo_class(cfg),
+                     custom_objects={"learning_rate": cfg.learning_rate, "lr_schedule": cfg.learning_rate}), cfg)
         state["next_eval"] = (model.num_timesteps // cfg.eval_every_steps + 1) * cfg.eval_every_steps
     else:
         venv.seed(seed)

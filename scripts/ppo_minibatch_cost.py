@@ -6,7 +6,10 @@ a minibatch of 2500 through both, forward + backward + gradient clipping + Adam,
 2 · 2500 · (56·128 + 128·128 + 128·5 + 56·128 + 128·128 + 128) ≈ 0.24 GFLOP, backward ≈ 2× that,
 0.72 GFLOP in all. A paper update is 10 epochs × 20 minibatches = 200 of them per 50,000 steps.
 
-    python scripts/ppo_minibatch_cost.py [--steps 200]
+    python scripts/ppo_minibatch_cost.py [--steps 200] [--kernels aten onednn]
+
+``--kernels``: the MLPs on torch's default CPU kernels ('aten': MKL here) or on oneDNN
+(:mod:`marinabench.update_kernels`, as ``TrainConfig.update_kernels: onednn`` runs the update).
 """
 
 from __future__ import annotations
@@ -26,11 +29,15 @@ def mlp(n_out: int) -> nn.Sequential:
     return nn.Sequential(nn.Linear(56, 128), nn.Tanh(), nn.Linear(128, 128), nn.Tanh(), nn.Linear(128, n_out))
 
 
-def time_steps(threads: int, steps: int) -> tuple[float, float]:
+def time_steps(threads: int, steps: int, kernels: str = "aten") -> tuple[float, float]:
     """(wall ms, CPU ms) per minibatch step on ``threads`` torch threads."""
     torch.set_num_threads(threads)
     torch.manual_seed(0)
     pi, vf = mlp(5), mlp(1)
+    if kernels == "onednn":
+        from marinabench import update_kernels
+
+        update_kernels.install(pi), update_kernels.install(vf)
     params = list(pi.parameters()) + list(vf.parameters())
     opt = torch.optim.Adam(params, lr=1e-3)
     x, a = torch.randn(2500, 56), torch.randint(0, 5, (2500,))
@@ -51,17 +58,47 @@ def time_steps(threads: int, steps: int) -> tuple[float, float]:
     return 1e3 * (time.perf_counter() - wall0) / steps, 1e3 * (time.process_time() - cpu0) / steps
 
 
+def op_costs(repeats: int = 300) -> dict[str, float]:
+    """Median µs of the hidden layer's operations at the minibatch size (2500 × 128 × 128), one thread."""
+    import statistics
+
+    torch.set_num_threads(1)
+    gen = torch.Generator().manual_seed(0)
+    x, w, b = torch.randn(2500, 128, generator=gen), torch.randn(128, 128, generator=gen), torch.randn(128)
+    ops = {"torch addmm (MKL sgemm)": lambda: torch.addmm(b, x, w.t()),
+           "torch.tanh (MKL vector maths)": lambda: torch.tanh(x)}
+    if hasattr(torch.ops.mkldnn, "_linear_pointwise"):
+        lin = torch.ops.mkldnn._linear_pointwise
+        ops["oneDNN linear"] = lambda: lin(x, w, b, "none", [], "")
+        ops["oneDNN linear + tanh, fused"] = lambda: lin(x, w, b, "tanh", [], "")
+    out = {}
+    for name, op in ops.items():
+        for _ in range(10):
+            op()
+        times = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            op()
+            times.append(time.perf_counter() - t0)
+        out[name] = 1e6 * statistics.median(times)
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps", type=int, default=200)
+    ap.add_argument("--kernels", nargs="+", default=["aten", "onednn"], choices=["aten", "onednn"])
     args = ap.parse_args()
     print(f"machine: {platform.machine()}, cpu_count={os.cpu_count()}, torch {torch.__version__}, "
           f"{platform.processor() or platform.platform()}")
-    for threads in (1, 2):
-        wall, cpu = time_steps(threads, args.steps)
-        print(f"torch threads {threads}: {wall:.2f} ms per minibatch (CPU {cpu:.2f} ms), "
-              f"{GFLOP_PER_MINIBATCH / (wall / 1e3):.1f} GFLOP/s; a paper update (200 minibatches) "
-              f"{0.2 * wall:.2f} s")
+    for name, us in op_costs().items():
+        print(f"one thread, {name}: {us:.0f} µs")
+    for kernels in args.kernels:
+        for threads in (1, 2):
+            wall, cpu = time_steps(threads, args.steps, kernels)
+            print(f"{kernels:6s} torch threads {threads}: {wall:.2f} ms per minibatch (CPU {cpu:.2f} ms), "
+                  f"{GFLOP_PER_MINIBATCH / (wall / 1e3):.1f} GFLOP/s; a paper update (200 minibatches) "
+                  f"{0.2 * wall:.2f} s")
 
 
 if __name__ == "__main__":

@@ -295,6 +295,9 @@ def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, repeats, eig_
                    "collect_torch_threads, or --torch-threads when given).")
 @click.option("--tracker-parallel", is_flag=True,
               help="Run the tracker's numba-parallel kernels (TrackerConfig.parallel) in the training env.")
+@click.option("--update-kernels", type=click.Choice(["aten", "onednn"]), default=None,
+              help="The PPO update's MLP kernels (TrainConfig.update_kernels; default: the preset's): torch's "
+                   "default CPU kernels or oneDNN.")
 @click.option("--env-workers", type=click.IntRange(min=1), default=None,
               help="Processes the envs are split over (default: the preset's env_workers); with more than 1 the "
                    "simulation is timed as one number (the wait for the workers), without its split.")
@@ -307,7 +310,7 @@ def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, repeats, eig_
                    "the aggregate steps/s that train --seeds --jobs gets, against the single runs.")
 @translate_errors
 def bench_train_cmd(layout, routes_dir, config, n_envs, n_steps, rollouts, repeats, torch_threads, collect_threads,
-                    tracker_parallel, env_workers, seed, pipeline, concurrent):
+                    tracker_parallel, update_kernels, env_workers, seed, pipeline, concurrent):
     """Steps/s of a short PPO training, split into simulation, policy inference, PPO update, other.
 
     Builds the run as `marinabench train` does (no validation, no checkpoints), times
@@ -328,7 +331,8 @@ def bench_train_cmd(layout, routes_dir, config, n_envs, n_steps, rollouts, repea
         result = bench_train(layout=layout, routes=routes_dir, config=config, n_envs=n_envs, n_steps=n_steps,
                              rollouts=rollouts, repeats=repeats, torch_threads=torch_threads,
                              collect_threads=collect_threads, tracker_parallel=tracker_parallel, seed=seed,
-                             env_workers=env_workers, pipeline=pipeline, concurrent=concurrent)
+                             env_workers=env_workers, pipeline=pipeline, concurrent=concurrent,
+                             update_kernels=update_kernels)
     except FieldError as exc:  # from an override
         raise InputError(f"training config: {exc}") from None
     cfg = result["cfg"]
@@ -336,6 +340,7 @@ def bench_train_cmd(layout, routes_dir, config, n_envs, n_steps, rollouts, repea
                f"--n-envs {cfg.n_envs} --n-steps {cfg.n_steps} --rollouts {rollouts} --repeats {repeats} "
                + ("--pipeline" if cfg.pipeline_update else
                   f"--torch-threads {cfg.torch_threads} --collect-threads {result['collect_threads']}")
-               + f"{' --tracker-parallel' if tracker_parallel else ''} --env-workers {cfg.env_workers} --seed {seed}"
+               + f"{' --tracker-parallel' if tracker_parallel else ''} --update-kernels {cfg.update_kernels}"
+               + f" --env-workers {cfg.env_workers} --seed {seed}"
                + (f" --concurrent {concurrent}" if concurrent > 1 else ""))
     click.echo(format_profile(result))

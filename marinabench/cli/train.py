@@ -36,6 +36,9 @@ from .common import (
               help="Override tracker_parallel: the particle filter's numba-parallel kernels (both cores during the "
                    "simulation; the same trajectories), on numba's TBB layer with pip install 'marinabench[speed]'. "
                    "Not part of the run's identity: may change at --resume.")
+@click.option("--update-kernels", type=click.Choice(["aten", "onednn"]), default=None,
+              help="Override update_kernels: the PPO update's MLP arithmetic on torch's default CPU kernels (aten) or "
+                   "on oneDNN (AVX-512 where MKL runs AVX2; part of the run's identity: its round-off differs).")
 @click.option("--seed", type=int, default=None, help="Seed of PPO and the training envs [default: 0].")
 @click.option("--seeds", "seeds_text", default=None, metavar="0-4|0,2,7",
               help="Train one policy per seed into OUT/seed-N (one after another, or on --scheduler); "
@@ -52,7 +55,8 @@ from .common import (
 @_quiet_option()
 @on_interrupt("interrupted before training started; nothing new saved in {out_dir}")
 @translate_errors
-def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torch_threads, tracker_parallel, seed,
+def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torch_threads, tracker_parallel,
+              update_kernels, seed,
               seeds_text, scheduler, jobs, out_dir, resume, overwrite, quiet):
     """Train a PPO sensor-selection policy on the batched vector env.
 
@@ -83,6 +87,8 @@ def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torc
         cfg = dataclasses.replace(cfg, torch_threads=torch_threads)
     if tracker_parallel is not None:
         cfg = dataclasses.replace(cfg, tracker_parallel=tracker_parallel)
+    if update_kernels is not None:
+        cfg = dataclasses.replace(cfg, update_kernels=update_kernels)
     try:
         cfg.validate()
     except Exception as exc:  # FieldError from an override

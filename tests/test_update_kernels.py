@@ -1,0 +1,175 @@
+"""``update_kernels: onednn``: the PPO update's MLPs on oneDNN. Checked against torch's own autograd (values
+and gradients), acting unchanged bit for bit, the modules and state_dict unchanged, the config field's
+validation and record, and a training run that uses it (fresh and resumed)."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import pytest
+import torch
+from torch import nn
+
+from marinabench import update_kernels
+from marinabench.config import ConfigError, FieldError, to_mapping
+from marinabench.train import SPEED_FIELDS, TrainConfig, make_ppo, same_training
+
+pytestmark = pytest.mark.skipif(not update_kernels.onednn_available(), reason="this torch has no oneDNN")
+
+
+def _mlp(act=nn.Tanh, n_in=56, n_out=5, seed=0):
+    torch.manual_seed(seed)
+    return nn.Sequential(nn.Linear(n_in, 128), act(), nn.Linear(128, 128), act(), nn.Linear(128, n_out))
+
+
+@pytest.mark.parametrize("act", [nn.Tanh, nn.ReLU])
+def test_values_and_gradients_match_torchs_autograd(act):
+    plain, fast = _mlp(act), _mlp(act)
+    assert update_kernels.install(fast) == 1 and type(fast) is update_kernels.KernelMLP
+    x = torch.randn(300, 56, generator=torch.Generator().manual_seed(1)).requires_grad_()
+    x2 = x.detach().clone().requires_grad_()
+    y_plain, y_fast = plain(x), fast(x2)
+    torch.testing.assert_close(y_fast, y_plain, rtol=1e-5, atol=1e-5)
+    weights = torch.randn(300, 5, generator=torch.Generator().manual_seed(2))
+    (y_plain * weights).sum().backward()
+    (y_fast * weights).sum().backward()
+    torch.testing.assert_close(x2.grad, x.grad, rtol=1e-4, atol=1e-5)
+    for (name, p), (_, q) in zip(plain.named_parameters(), fast.named_parameters()):
+        assert q.grad is not None, name
+        torch.testing.assert_close(q.grad, p.grad, rtol=1e-4, atol=1e-4, msg=name)
+
+
+def test_linear_act_against_a_closed_form():
+    """tanh(x Wᵀ + b) and its gradients, written out by hand in float64."""
+    gen = torch.Generator().manual_seed(3)
+    x, w, b = torch.randn(40, 7, generator=gen), torch.randn(3, 7, generator=gen), torch.randn(3, generator=gen)
+    lin = nn.Linear(7, 3)
+    with torch.no_grad():
+        lin.weight.copy_(w), lin.bias.copy_(b)
+    xg = x.clone().requires_grad_()
+    y = update_kernels.linear_act(xg, lin, "tanh")
+    g = torch.randn(40, 3, generator=gen)
+    (y * g).sum().backward()
+    x64, w64, b64, g64 = x.double(), w.double(), b.double(), g.double()
+    y64 = torch.tanh(x64 @ w64.T + b64)
+    dz = g64 * (1 - y64**2)
+    torch.testing.assert_close(y.double(), y64, rtol=1e-5, atol=1e-6)
+    torch.testing.assert_close(xg.grad.double(), dz @ w64, rtol=1e-4, atol=1e-5)
+    torch.testing.assert_close(lin.weight.grad.double(), dz.T @ x64, rtol=1e-4, atol=1e-5)
+    torch.testing.assert_close(lin.bias.grad.double(), dz.sum(0), rtol=1e-4, atol=1e-5)
+
+
+def test_acting_is_unchanged_bit_for_bit_and_the_modules_are_the_same():
+    plain, fast = _mlp(), _mlp()
+    params_before = [id(p) for p in fast.parameters()]
+    keys_before = list(fast.state_dict())
+    update_kernels.install(fast)
+    assert [id(p) for p in fast.parameters()] == params_before  # an optimiser built before is unaffected
+    assert list(fast.state_dict()) == keys_before
+    x = torch.rand(50, 56)
+    with torch.no_grad():
+        assert torch.equal(fast(x), plain(x))  # no autograd: torch's own kernels, as acting runs
+    assert torch.equal(fast(x[None]).detach(), plain(x[None]).detach())  # inputs oneDNN does not take here (3-D)
+
+
+def test_install_turns_only_plain_mlps():
+    odd = nn.Sequential(nn.Tanh(), nn.Linear(3, 3))  # starts with an activation
+    double_act = nn.Sequential(nn.Linear(3, 3), nn.Tanh(), nn.Tanh())
+    other = nn.Sequential(nn.Linear(3, 3), nn.LayerNorm(3))
+    holder = nn.ModuleDict({"a": odd, "b": double_act, "c": other, "d": _mlp(), "e": nn.Linear(3, 3)})
+    assert update_kernels.install(holder) == 1
+    assert [type(m).__name__ for m in holder.values()] == ["Sequential"] * 3 + ["KernelMLP", "Linear"]
+
+
+def test_sb3_policy_gets_its_two_mlps_and_trains_deterministically(tiny_routes):
+    from marinabench.bench_train import bench_train
+
+    run = dict(routes=str(tiny_routes), n_envs=3, n_steps=64, rollouts=1, torch_threads=1)
+    a = bench_train(**run, update_kernels="onednn")
+    b = bench_train(**run, update_kernels="onednn")
+    plain = bench_train(**run, update_kernels="aten")
+    assert a["cfg"].update_kernels == "onednn" and plain["cfg"].update_kernels == "aten"
+    assert a["median"]["policy_digest"] == b["median"]["policy_digest"]  # deterministic for a seed
+    assert a["median"]["gradient_steps"] == plain["median"]["gradient_steps"] > 0
+
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    env = DummyVecEnv([lambda: gym.make("CartPole-v1")])
+    cfg = dataclasses.replace(TrainConfig(), update_kernels="onednn", n_steps=16, batch_size=16, n_envs=1)
+    model = make_ppo(cfg, env, seed=0)
+    turned = [name for name, m in model.policy.named_modules() if type(m) is update_kernels.KernelMLP]
+    assert turned == ["mlp_extractor.policy_net", "mlp_extractor.value_net"]
+
+
+def test_update_kernels_field():
+    cfg = TrainConfig()
+    assert cfg.update_kernels == "aten" and "update_kernels" not in to_mapping(cfg)  # older records as before
+    on = dataclasses.replace(cfg, update_kernels="onednn")
+    assert to_mapping(on)["update_kernels"] == "onednn"
+    assert "update_kernels" not in SPEED_FIELDS and not same_training(cfg, on)  # round-off differs: a new run
+    with pytest.raises(FieldError, match="'mkl': must be 'aten' or 'onednn'") as exc:
+        dataclasses.replace(cfg, update_kernels="mkl").validate()
+    assert exc.value.field_name == "update_kernels"
+    with pytest.raises(FieldError, match="device: cpu") as exc:
+        dataclasses.replace(cfg, update_kernels="onednn", device="cuda").validate()
+    assert exc.value.field_name == "update_kernels"
+
+
+def test_paper_preset_runs_the_update_on_onednn():
+    from marinabench.train import load_train_config
+
+    assert load_train_config("paper").update_kernels == "onednn"
+
+
+def test_cli_refuses_an_unknown_kernel(tmp_path):
+    from click.testing import CliRunner
+
+    from marinabench.cli import main
+
+    res = CliRunner().invoke(main, ["train", "--layout", "nominal", "--routes", "routes/nominal",
+                                    "--update-kernels", "mkl", "--out", str(tmp_path / "r")])
+    assert res.exit_code == 2 and "'mkl' is not one of 'aten', 'onednn'" in res.output, res.output
+    res = CliRunner().invoke(main, ["bench", "train", "--update-kernels", "fast"])
+    assert res.exit_code == 2 and "--update-kernels" in res.output
+
+
+def test_training_with_onednn_fresh_and_resumed(tiny_routes, tmp_path, monkeypatch):
+    """The field reaches the trained model when the run starts and again when it is resumed."""
+    import marinabench.train as tr
+
+    cfg = dataclasses.replace(tr.load_train_config("quick"), update_kernels="onednn", total_timesteps=2000, n_envs=4,
+                              n_steps=250, batch_size=500, n_epochs=2, eval_every_steps=1000, eval_routes=2)
+    seen = []
+    real = tr.use_update_kernels
+
+    def spy(model, c):
+        out = real(model, c)
+        seen.append(sorted(n for n, m in out.policy.named_modules() if type(m) is update_kernels.KernelMLP))
+        return out
+
+    monkeypatch.setattr(tr, "use_update_kernels", spy)
+    real_eval, calls = tr.evaluate_and_checkpoint, {"n": 0}
+
+    def interrupt_after_first(*args, **kwargs):
+        out = real_eval(*args, **kwargs)
+        calls["n"] += 1
+        if calls["n"] == 1:
+            raise KeyboardInterrupt
+        return out
+
+    monkeypatch.setattr(tr, "evaluate_and_checkpoint", interrupt_after_first)
+    run = tmp_path / "run"
+    with pytest.raises(KeyboardInterrupt):
+        tr.train("nominal", str(tiny_routes), cfg, run, seed=0, quiet=True)
+    monkeypatch.setattr(tr, "evaluate_and_checkpoint", real_eval)
+    with pytest.raises(ConfigError, match="different training config"):  # another kernel is another run
+        tr.train("nominal", str(tiny_routes), dataclasses.replace(cfg, update_kernels="aten"), run, resume=True,
+                 quiet=True)
+    state = tr.train("nominal", str(tiny_routes), cfg, run, seed=0, resume=True, quiet=True)
+    assert state["timesteps"] == 2000
+    want = ["mlp_extractor.policy_net", "mlp_extractor.value_net"]
+    assert seen == [want, want]  # fresh, then resumed
+    assert "update_kernels: onednn" in (run / "config.yaml").read_text()
+    assert json.loads((run / "manifest.json").read_text())["config"]["train"]["update_kernels"] == "onednn"
