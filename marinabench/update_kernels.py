@@ -5,13 +5,13 @@ On this project's x86 machines torch's CPU wheels run ``nn.Linear`` on MKL's ``s
 EPYC (Zen 5) it runs ``mkl_blas_def_sgemm_kernel_0_zen`` (AVX2) and ``mkl_vml_kernel_sTanh_EXHAynn``
 (generic, not vectorised; ``perf``). The same torch carries oneDNN, which dispatches on the CPU's
 features: its fp32 inner product runs AVX-512. At the paper's minibatch (2500 × 128 × 128, one
-thread): ``addmm`` 885 µs, oneDNN 386 µs; ``torch.tanh`` of 2500 × 128 740 µs, oneDNN's fused
-tanh post-op a few µs more than the matmul (``python scripts/ppo_minibatch_cost.py``).
+thread, ``python scripts/ppo_minibatch_cost.py``): ``addmm`` 866 µs, oneDNN's linear 378 µs;
+``torch.tanh`` of 2500 × 128 775 µs, oneDNN's linear with the tanh fused 464 µs.
 
 :func:`install` turns a policy's MLPs (``nn.Sequential`` of ``nn.Linear`` and ``nn.Tanh``/``nn.ReLU``)
 into :class:`KernelMLP`: the same modules, parameters and ``state_dict``; a forward *with autograd on*
-(the PPO update) runs each Linear and its activation as one oneDNN call (:func:`linear_act`), with the
-backward on oneDNN too. Forwards without autograd (acting while collecting, validating, ``compare``)
+(the PPO update) runs each Linear and its activation as one oneDNN call (:func:`linear_act`), and its
+backward's dL/dx on oneDNN (dL/dW on MKL, which takes the transposed operand in place). Forwards without autograd (acting while collecting, validating, ``compare``)
 stay on torch's own kernels, so every action is computed as before. The update's sums are ordered
 differently from MKL's (round-off differs, like ``torch_threads``), so this changes a run's bits:
 ``update_kernels`` is part of a run's identity, not a speed field.
@@ -51,7 +51,7 @@ def _linear(x: torch.Tensor, w: torch.Tensor, b: torch.Tensor | None, act: str =
 
 
 class _LinearAct(torch.autograd.Function):
-    """y = act(x Wᵀ + b) and its gradients, each product one oneDNN inner product."""
+    """y = act(x Wᵀ + b) and its gradients: the forward and dL/dx on oneDNN, dL/dW on MKL (:func:`_weight_grads`)."""
 
     @staticmethod
     def forward(ctx, x, w, b, act: str):
@@ -67,10 +67,21 @@ class _LinearAct(torch.autograd.Function):
             grad_y = torch.ops.aten.tanh_backward(grad_y, y)
         elif ctx.act == "relu":
             grad_y = torch.ops.aten.threshold_backward(grad_y, y, 0)
+        grad_y = grad_y.contiguous()
         grad_x = _linear(grad_y, w.t().contiguous(), None) if ctx.needs_input_grad[0] else None
-        grad_w = _linear(grad_y.t(), x.t(), None) if ctx.needs_input_grad[1] else None
-        grad_b = grad_y.sum(0) if ctx.needs_input_grad[2] else None
-        return grad_x, grad_w, grad_b, None
+        grad_w = grad_b = None
+        if ctx.needs_input_grad[1] or ctx.needs_input_grad[2]:
+            grad_w, grad_b = _weight_grads(grad_y, x, w, ctx.needs_input_grad[2])
+        return grad_x, grad_w if ctx.needs_input_grad[1] else None, grad_b, None
+
+
+def _weight_grads(grad_y, x, w, with_bias: bool):
+    """(dL/dW, dL/db or None). dL/dW = grad_yᵀ x is a reduction over the batch: MKL's sgemm takes the
+    transposed view as it is, where oneDNN's inner product wants both operands transposed into new
+    memory. Within a whole minibatch step (paper sizes, two threads) this was the fastest of three:
+    8.3-9.7 ms per step against 10.7-12.8 ms (oneDNN on transposed views) and 12.6-13.5 ms (oneDNN's
+    backward-weights primitive, whose two conversions to its layout allocate 1.3 MB each)."""
+    return grad_y.t() @ x, grad_y.sum(0) if with_bias else None
 
 
 def linear_act(x: torch.Tensor, linear: nn.Linear, act: str = "none") -> torch.Tensor:
