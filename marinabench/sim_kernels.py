@@ -35,7 +35,7 @@ import math
 from collections.abc import Sequence
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from .sensors import (
     CV_D0,
@@ -258,6 +258,24 @@ def _positions(particles, e, x, y):  # pragma: no cover - numba
 
 
 @njit(**_JIT)
+def _missed_pd_row(table, particles, missing, r, pd_scale, p_d, covered, x, y):  # pragma: no cover - numba
+    """Row ``r`` of :func:`missed_pd_scaled_kernel` (``covered``, ``x``, ``y``: scratch of P)."""
+    P = particles.shape[1]
+    _positions(particles, r, x, y)
+    for i in range(P):
+        p_d[r, i] = 1.0
+    for k in range(missing.shape[1]):
+        if not missing[r, k]:
+            continue
+        _coverage_row(table[k], x, y, covered)
+        q = 1.0 - table[k, ST_PD] * pd_scale[r, k]
+        for i in range(P):
+            p_d[r, i] *= q if covered[i] else 1.0
+    for i in range(P):
+        p_d[r, i] = 1.0 - p_d[r, i]
+
+
+@njit(**_JIT)
 def missed_pd_scaled_kernel(table, particles, missing, rows_missed, pd_scale, p_d):  # pragma: no cover - numba
     """p_d[r, i] = 1 − Π_{k: missing[r, k]} (1 − p_d,k(x_ri) · pd_scale[r, k]) for rows ``rows_missed``.
 
@@ -266,29 +284,53 @@ def missed_pd_scaled_kernel(table, particles, missing, rows_missed, pd_scale, p_
     loop this replaces did (bit-identical).
     """
     P = particles.shape[1]
-    N = missing.shape[1]
     covered = np.empty(P, np.bool_)
     x = np.empty(P)
     y = np.empty(P)
     for r in rows_missed:
-        _positions(particles, r, x, y)
-        for i in range(P):
-            p_d[r, i] = 1.0
-        for k in range(N):
-            if not missing[r, k]:
-                continue
-            _coverage_row(table[k], x, y, covered)
-            q = 1.0 - table[k, ST_PD] * pd_scale[r, k]
-            for i in range(P):
-                p_d[r, i] *= q if covered[i] else 1.0
-        for i in range(P):
-            p_d[r, i] = 1.0 - p_d[r, i]
+        _missed_pd_row(table, particles, missing, r, pd_scale, p_d, covered, x, y)
+
+
+@njit(parallel=True, **_JIT)
+def missed_pd_scaled_kernel_parallel(table, particles, missing, rows_missed, pd_scale, p_d):  # pragma: no cover
+    """:func:`missed_pd_scaled_kernel` with the rows spread over numba's threads (each row as in the serial
+    kernel: the same bits; tested)."""
+    P = particles.shape[1]
+    for j in prange(rows_missed.size):
+        _missed_pd_row(table, particles, missing, rows_missed[j], pd_scale, p_d, np.empty(P, np.bool_),
+                       np.empty(P), np.empty(P))
 
 
 @njit(**_JIT)
 def missed_pd_kernel(table, particles, missing, rows_missed, p_d):  # pragma: no cover - numba
     """:func:`missed_pd_scaled_kernel` with every multiplier 1 (day/night off)."""
     missed_pd_scaled_kernel(table, particles, missing, rows_missed, np.ones(missing.shape), p_d)
+
+
+@njit(**_JIT)
+def _belief_mass_row(table, particles, log_w, e, w, x, y, covered, out):  # pragma: no cover - numba
+    """out[k] = Σ_i exp(log_w[e, i]) covers_k(particles[e, i]) (``w``, ``x``, ``y``, ``covered``: scratch of P)."""
+    P = particles.shape[1]
+    _positions(particles, e, x, y)
+    uniform = True
+    for i in range(P):
+        if log_w[e, i] != log_w[e, 0]:
+            uniform = False
+            break
+    if uniform:
+        w0 = math.exp(log_w[e, 0])
+        for i in range(P):
+            w[i] = w0
+    else:
+        for i in range(P):
+            w[i] = math.exp(log_w[e, i])
+    for k in range(table.shape[0]):
+        _coverage_row(table[k], x, y, covered)
+        s = 0.0
+        for i in range(P):
+            if covered[i]:
+                s += w[i]
+        out[k] = s
 
 
 @njit(**_JIT)
@@ -299,34 +341,24 @@ def belief_mass_kernel(table, particles, log_w, rows, mass):  # pragma: no cover
     ``exp`` is taken once (the same value as taking it per particle).
     """
     P = particles.shape[1]
-    N = table.shape[0]
     w = np.empty(P)
     x = np.empty(P)
     y = np.empty(P)
     covered = np.empty(P, np.bool_)
     for j in range(rows.size):
-        e = rows[j]
-        _positions(particles, e, x, y)
-        uniform = True
-        for i in range(P):
-            if log_w[e, i] != log_w[e, 0]:
-                uniform = False
-                break
-        if uniform:
-            w0 = math.exp(log_w[e, 0])
-            for i in range(P):
-                w[i] = w0
-        else:
-            for i in range(P):
-                w[i] = math.exp(log_w[e, i])
-        for k in range(N):
-            _coverage_row(table[k], x, y, covered)
-            s = 0.0
-            for i in range(P):
-                if covered[i]:
-                    s += w[i]
-            mass[j, k] = s
+        _belief_mass_row(table, particles, log_w, rows[j], w, x, y, covered, mass[j])
 
 
-__all__ = ["ST_SIZE", "belief_mass_kernel", "missed_pd_kernel", "missed_pd_scaled_kernel", "sense_kernel",
+@njit(parallel=True, **_JIT)
+def belief_mass_kernel_parallel(table, particles, log_w, rows, mass):  # pragma: no cover - numba
+    """:func:`belief_mass_kernel` with the rows spread over numba's threads (each row's sums as in the
+    serial kernel, so the same bits; tested)."""
+    P = particles.shape[1]
+    for j in prange(rows.size):
+        _belief_mass_row(table, particles, log_w, rows[j], np.empty(P), np.empty(P), np.empty(P),
+                         np.empty(P, np.bool_), mass[j])
+
+
+__all__ = ["ST_SIZE", "belief_mass_kernel", "belief_mass_kernel_parallel", "missed_pd_kernel", "missed_pd_scaled_kernel",
+           "missed_pd_scaled_kernel_parallel", "sense_kernel",
            "sense_scaled_kernel", "sensing_table"]

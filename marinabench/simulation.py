@@ -65,7 +65,14 @@ from .protocols import BeliefContext, as_action_mask
 from .routes import RouteSplit
 from .schema import D_LOST_M
 from .sensors import build_sensors, likelihood_table, make_sensor
-from .sim_kernels import ST_PD, belief_mass_kernel, sense_kernel, sense_scaled_kernel, sensing_table
+from .sim_kernels import (
+    ST_PD,
+    belief_mass_kernel,
+    belief_mass_kernel_parallel,
+    sense_kernel,
+    sense_scaled_kernel,
+    sensing_table,
+)
 from .tracker import SLOT_BOOTSTRAP, SLOT_NONE, TrackerConfig
 from .trackers import EKFConfig, Measurements, build_tracker
 
@@ -512,7 +519,8 @@ class Simulation:
         time, belief coverage and expected p_d of each sensor."""
         mass = np.empty((rows.size, self.n_sensors))
         points, log_w = self.tracker.points(self.belief)
-        belief_mass_kernel(self.sensing_table, points, log_w, np.asarray(rows, np.int64), mass)
+        kernel = belief_mass_kernel_parallel if self.tc.parallel else belief_mass_kernel  # the same bits
+        kernel(self.sensing_table, points, log_w, np.asarray(rows, np.int64), mass)
         t_now = np.minimum(self.t[rows], self.n_steps[rows] - 1)
         p_detect = self._p_detect if not self.daynight_on else self._p_detect * self.light(rows, t_now)[..., 0]
         return (

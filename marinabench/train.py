@@ -130,6 +130,13 @@ def same_training(saved: TrainConfig, cfg: TrainConfig) -> bool:
     return dataclasses.replace(saved, **{f: getattr(cfg, f) for f in free}) == cfg
 
 
+def config_changes(saved: TrainConfig, cfg: TrainConfig) -> list[tuple[str, object, object]]:
+    """(field, saved value, new value) of every field that keeps ``cfg`` from continuing ``saved``'s run."""
+    free = set(SPEED_FIELDS + KEPT_CHECKPOINT_FIELDS)
+    return [(f.name, getattr(saved, f.name), getattr(cfg, f.name)) for f in dataclasses.fields(saved)
+            if f.name not in free and getattr(saved, f.name) != getattr(cfg, f.name)]
+
+
 @dataclass(frozen=True)
 class TrainConfig:
     """PPO hyperparameters and the run's budget (RL-Zoo style YAML; defaults = the paper's table)."""
@@ -846,8 +853,10 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
         saved_run = yaml.safe_load(cfg_path.read_text())
         saved = from_mapping(TrainConfig, saved_run["train"], source=cfg_path, path="train")
         if not same_training(saved, cfg):
-            raise ConfigError(cfg_path, "train", "the run was started with a different training config; "
-                              "resume with the same --config / --total-steps / --n-envs")
+            raise ConfigError(cfg_path, "train", "the run was started with a different training config ("
+                              + "; ".join(f"{f}: {a!r} in the run, {b!r} here" for f, a, b in config_changes(saved, cfg))
+                              + "); resume with the same --config / --total-steps / --n-envs / --torch-threads / "
+                              "--update-kernels")
         if saved_run.get("layouts") != (None if layouts is None else str(layouts)):
             raise ConfigError(cfg_path, "layouts", f"the run was started on {saved_run.get('layouts') or 'one layout'}"
                               f", not {layouts or 'one layout'}; resume with the same --layout / --layouts")

@@ -6,7 +6,10 @@ import numpy as np
 
 from marinabench.sim_kernels import (
     belief_mass_kernel,
+    belief_mass_kernel_parallel,
     missed_pd_kernel,
+    missed_pd_scaled_kernel,
+    missed_pd_scaled_kernel_parallel,
     sense_kernel,
     sensing_table,
 )
@@ -67,6 +70,14 @@ def test_missed_pd_kernel_is_the_numpy_product_bit_for_bit(world, sensors):
         keep *= np.where(missing[:, k, None], 1.0 - pk, 1.0)
     np.testing.assert_array_equal(p_d, 1.0 - keep)
     assert (p_d[rows] > 0).any() and not p_d[0].any()
+    # the parallel kernel (tracker_parallel), with and without day/night multipliers: the same bits
+    for scale in (np.ones((R, N)), rng.uniform(0.2, 1.0, (R, N))):
+        serial, parallel = np.zeros((R, P)), np.zeros((R, P))
+        missed_pd_scaled_kernel(sensing_table(sensors), particles, missing, rows, scale, serial)
+        missed_pd_scaled_kernel_parallel(sensing_table(sensors), particles, missing, rows, scale, parallel)
+        np.testing.assert_array_equal(parallel, serial)
+        if (scale == 1).all():
+            np.testing.assert_array_equal(parallel, p_d)  # what the tracker's parallel path gives day/night off
 
 
 def test_belief_mass_kernel_matches_weighted_coverage(world, sensors):
@@ -84,6 +95,12 @@ def test_belief_mass_kernel_matches_weighted_coverage(world, sensors):
     ref = np.stack([np.einsum("ep,ep->e", w, s.covers(particles[rows, :, :2])) for s in sensors], axis=1)
     np.testing.assert_allclose(mass, ref, rtol=1e-12, atol=1e-15)
     assert ((ref > 0) & (ref < 1)).any()
+    log_w[7] = -np.log(P)  # a resampled row (uniform weights) beside weighted ones
+    rows = np.arange(E)[::-1].copy()
+    serial, parallel = np.empty((E, len(sensors))), np.empty((E, len(sensors)))
+    belief_mass_kernel(sensing_table(sensors), particles, log_w, rows, serial)
+    belief_mass_kernel_parallel(sensing_table(sensors), particles, log_w, rows, parallel)
+    np.testing.assert_array_equal(parallel, serial)  # tracker_parallel: the same bits
 
 
 def test_feature_kernels_match_the_numpy_reference(world):

@@ -164,7 +164,7 @@ def test_training_with_onednn_fresh_and_resumed(tiny_routes, tmp_path, monkeypat
     with pytest.raises(KeyboardInterrupt):
         tr.train("nominal", str(tiny_routes), cfg, run, seed=0, quiet=True)
     monkeypatch.setattr(tr, "evaluate_and_checkpoint", real_eval)
-    with pytest.raises(ConfigError, match="different training config"):  # another kernel is another run
+    with pytest.raises(ConfigError, match="update_kernels: 'onednn' in the run, 'aten' here"):  # another run
         tr.train("nominal", str(tiny_routes), dataclasses.replace(cfg, update_kernels="aten"), run, resume=True,
                  quiet=True)
     state = tr.train("nominal", str(tiny_routes), cfg, run, seed=0, resume=True, quiet=True)

@@ -11,7 +11,7 @@ from numba import njit
 
 from .. import tracker
 from ..sensors import IMG_SIGMA_PX, likelihood_table
-from ..sim_kernels import missed_pd_kernel, missed_pd_scaled_kernel, sensing_table
+from ..sim_kernels import missed_pd_kernel, missed_pd_scaled_kernel, missed_pd_scaled_kernel_parallel, sensing_table
 from ..tracker import (
     _JIT,
     ParticleBelief,
@@ -102,7 +102,10 @@ class ParticleTracker:
         if missed.any():
             p_d = np.zeros((missing.shape[0], belief.n_particles))
             rows = np.flatnonzero(missing.any(axis=1))
-            if meas.scale is None:
+            if self.config.parallel:  # rows over numba's threads: the same bits (tested)
+                scale = np.ones(missing.shape) if meas.scale is None else np.ascontiguousarray(meas.scale[..., 0])
+                missed_pd_scaled_kernel_parallel(self.sensing_table, belief.particles, missing, rows, scale, p_d)
+            elif meas.scale is None:
                 missed_pd_kernel(self.sensing_table, belief.particles, missing, rows, p_d)
             else:
                 missed_pd_scaled_kernel(self.sensing_table, belief.particles, missing, rows,
