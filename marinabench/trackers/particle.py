@@ -11,7 +11,12 @@ from numba import njit
 
 from .. import tracker
 from ..sensors import IMG_SIGMA_PX, likelihood_table
-from ..sim_kernels import missed_pd_kernel, missed_pd_scaled_kernel, missed_pd_scaled_kernel_parallel, sensing_table
+from ..sim_kernels import (
+    missed_pd_kernel,
+    missed_pd_scaled_kernel,
+    missed_pd_scaled_kernel_parallel,
+    sensing_table,
+)
 from ..tracker import (
     _JIT,
     ParticleBelief,
