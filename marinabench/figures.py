@@ -530,10 +530,11 @@ def plot_seed_curves(curves: Mapping[str, Mapping[int, pd.DataFrame]], out_path,
             if len(full):
                 ax.fill_between(full.index, full.min(axis=1), full.max(axis=1), color=colour, alpha=0.18, lw=0)
                 ax.plot(full.index, full.median(axis=1), color=colour, lw=2.0,
-                        label=f"{group}: median of {table.shape[1]} seed(s), min–max band")
+                        label=group if table.shape[1] == 1 else
+                        f"{group}: median of {table.shape[1]} seeds, min–max band")
         ax.set_xlabel("training steps")
         ax.set_ylabel(label)
-        ax.legend(loc="upper right", frameon=False)
+        ax.legend(loc="upper right", frameon=False, fontsize="small")
         ax.grid(alpha=0.3)
     return save_figure(fig, out_path)
 

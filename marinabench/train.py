@@ -118,6 +118,10 @@ tested bit-identical; not ``torch_threads``: the update's sums may be ordered di
 be resumed with other values (another machine)."""
 
 
+UPDATE_KERNELS = ("aten", "onednn")
+"""``TrainConfig.update_kernels``: 'aten', torch's default CPU kernels; 'onednn', :func:`marinabench.update_kernels.install`."""
+
+
 KEPT_CHECKPOINT_FIELDS = ("checkpoint_reference",)
 """Fields that choose which checkpoints are *kept* besides the trained policy, never what is trained:
 they may change when a run is resumed."""
@@ -264,7 +268,7 @@ class TrainConfig:
         check(0 < self.gamma <= 1, "gamma", "must be in (0, 1]")
         check(0 <= self.gae_lambda <= 1, "gae_lambda", "must be in [0, 1]")
         check(self.activation in ("tanh", "relu"), "activation", "must be 'tanh' or 'relu'")
-        check(self.update_kernels in ("aten", "onednn"), "update_kernels",
+        check(self.update_kernels in UPDATE_KERNELS, "update_kernels",
               f"{self.update_kernels!r}: must be 'aten' or 'onednn'")
         check(self.update_kernels == "aten" or self.device == "cpu", "update_kernels",
               "'onednn' runs on the CPU (device: cpu)")

@@ -24,9 +24,6 @@ import functools
 import torch
 from torch import nn
 
-KERNELS = ("aten", "onednn")
-"""``TrainConfig.update_kernels``: 'aten' = torch's default CPU kernels; 'onednn' = :func:`install`."""
-
 _ACTIVATIONS = {nn.Tanh: "tanh", nn.ReLU: "relu"}
 
 
@@ -132,4 +129,4 @@ def install(policy: nn.Module) -> int:
     return turned
 
 
-__all__ = ["KERNELS", "KernelMLP", "install", "linear_act", "onednn_available"]
+__all__ = ["KernelMLP", "install", "linear_act", "onednn_available"]
