@@ -294,7 +294,8 @@ def missed_pd_scaled_kernel(table, particles, missing, rows_missed, pd_scale, p_
 @njit(parallel=True, **_JIT)
 def missed_pd_scaled_kernel_parallel(table, particles, missing, rows_missed, pd_scale, p_d):  # pragma: no cover
     """:func:`missed_pd_scaled_kernel` with the rows spread over numba's threads (each row as in the serial
-    kernel: the same bits; tested)."""
+    kernel: the same bits; tested). ``rows_missed`` must hold each row once (two threads would build the
+    same row of ``p_d`` in place at once); the tracker passes ``np.flatnonzero``'s."""
     P = particles.shape[1]
     for j in prange(rows_missed.size):
         _missed_pd_row(table, particles, missing, rows_missed[j], pd_scale, p_d, np.empty(P, np.bool_),

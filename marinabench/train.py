@@ -644,15 +644,24 @@ def make_ppo(cfg: TrainConfig, env, seed: int, tensorboard_log: str | None = Non
     return use_update_kernels(model, cfg)
 
 
+def check_update_kernels(cfg: TrainConfig, source: str | Path = "training config") -> None:
+    """ConfigError (exit 2 in the CLI) if ``cfg.update_kernels`` cannot run on this torch: called before a run
+    writes anything (not in ``validate``, which also reads the records of finished runs elsewhere)."""
+    if cfg.update_kernels == "onednn":
+        from .update_kernels import onednn_available
+
+        if not onednn_available():
+            raise ConfigError(source, "update_kernels", "'onednn': this torch has no usable oneDNN "
+                              "(torch.ops.mkldnn._linear_pointwise); use 'aten' (--update-kernels aten)")
+
+
 def use_update_kernels(model, cfg: TrainConfig):
     """``model`` with its policy's MLPs on ``cfg.update_kernels`` (:mod:`~marinabench.update_kernels`): the
-    one place a built or resumed training model gets them. FieldError if oneDNN is asked for and missing."""
+    one place a built or resumed training model gets them."""
     if cfg.update_kernels == "onednn":
         from . import update_kernels
 
-        if not update_kernels.onednn_available():
-            raise FieldError("update_kernels", "'onednn': this torch has no usable oneDNN "
-                             "(torch.ops.mkldnn._linear_pointwise); use 'aten'")
+        check_update_kernels(cfg)
         update_kernels.install(model.policy)
     return model
 
@@ -728,6 +737,7 @@ def train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int = 0, 
     """
     from .io import folder_lock
 
+    check_update_kernels(cfg)  # before the lock and config.yaml are written
     with folder_lock(out):
         return _train(layout, routes, cfg, Path(out), seed, resume, overwrite, quiet, layouts)
 
@@ -1037,6 +1047,7 @@ def train_seeds(layout: str, routes: str, cfg: TrainConfig, out: Path, seeds: li
     (before anything trains) unless ``overwrite``.
     """
     out = Path(out)
+    check_update_kernels(cfg)
     existing = read_seed_run(out)
     record = {"kind": SEEDS_KIND, "format_version": 1, "layout": str(layout), "routes": str(routes),
               "sim_version": SIM_VERSION, "train": to_mapping(cfg)}
@@ -1048,8 +1059,13 @@ def train_seeds(layout: str, routes: str, cfg: TrainConfig, out: Path, seeds: li
             saved_cfg = None
         same = {k: existing.get(k) for k in ("layout", "routes", "sim_version")}
         if same != {k: record[k] for k in same} or saved_cfg is None or not same_training(saved_cfg, cfg):
-            raise ConfigError(out / "seeds.json", "train", "this multi-seed run was started with other settings "
-                              "(layout, routes, simulator or training config); use another --out or --overwrite")
+            changes = [] if saved_cfg is None else config_changes(saved_cfg, cfg)
+            changes += [(k, v, record[k]) for k, v in same.items() if v != record[k]]
+            raise ConfigError(out / "seeds.json", "train", "this multi-seed run was started with other settings ("
+                              + ("; ".join(f"{f}: {a!r} in the run, {b!r} here" for f, a, b in changes)
+                                 or "an unreadable training config") + "); pass the same settings to continue it "
+                              "(e.g. --update-kernels aten for a run started before the paper preset moved to onednn), "
+                              "or use another --out (--overwrite deletes its seeds)")
     held = [s for s in seeds if seed_dir(out, s).exists() and any(seed_dir(out, s).iterdir())]
     if held and not resume and not overwrite:
         raise FileExistsError(f"{out}: seed(s) {held} already hold runs (pass --resume to continue them, "

@@ -58,6 +58,7 @@ class _LinearAct(torch.autograd.Function):
         return y
 
     @staticmethod
+    @torch.autograd.function.once_differentiable  # the oneDNN op has no autograd: a second derivative is refused
     def backward(ctx, grad_y):
         x, w, y = ctx.saved_tensors
         if ctx.act == "tanh":
@@ -88,12 +89,17 @@ def linear_act(x: torch.Tensor, linear: nn.Linear, act: str = "none") -> torch.T
 
 class KernelMLP(nn.Sequential):
     """An ``nn.Sequential`` of Linear and Tanh/ReLU layers whose forward with autograd on runs on oneDNN
-    (:func:`linear_act`, a Linear and the activation after it in one call); without autograd, or for
-    inputs oneDNN does not take here (not 2-D float32 on the CPU), the plain ``nn.Sequential`` forward."""
+    (:func:`linear_act`, a Linear and the activation after it in one call; inputs of more than two dimensions,
+    such as a set policy's (batch, sensors, features), as their rows); without autograd, or for inputs
+    oneDNN does not take here (not float32 on the CPU), the plain ``nn.Sequential`` forward."""
 
     def forward(self, x):
-        if not (torch.is_grad_enabled() and x.dim() == 2 and x.dtype == torch.float32 and x.device.type == "cpu"):
+        if not (torch.is_grad_enabled() and x.dim() >= 1 and x.dtype == torch.float32 and x.device.type == "cpu"):
             return super().forward(x)
+        if x.dim() != 2:
+            lead = x.shape[:-1]
+            y = self.forward(x.reshape(-1, x.shape[-1]))
+            return y.reshape(*lead, y.shape[-1])
         layers = list(self)
         i = 0
         while i < len(layers):

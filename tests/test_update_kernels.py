@@ -30,6 +30,7 @@ def test_values_and_gradients_match_torchs_autograd(act):
     x = torch.randn(300, 56, generator=torch.Generator().manual_seed(1)).requires_grad_()
     x2 = x.detach().clone().requires_grad_()
     y_plain, y_fast = plain(x), fast(x2)
+    assert "_LinearAct" in y_fast.grad_fn.name() and "_LinearAct" not in y_plain.grad_fn.name()  # oneDNN ran
     torch.testing.assert_close(y_fast, y_plain, rtol=1e-5, atol=1e-5)
     weights = torch.randn(300, 5, generator=torch.Generator().manual_seed(2))
     (y_plain * weights).sum().backward()
@@ -38,6 +39,31 @@ def test_values_and_gradients_match_torchs_autograd(act):
     for (name, p), (_, q) in zip(plain.named_parameters(), fast.named_parameters()):
         assert q.grad is not None, name
         torch.testing.assert_close(q.grad, p.grad, rtol=1e-4, atol=1e-4, msg=name)
+
+
+def test_inputs_with_leading_dimensions_run_as_rows():
+    """A set policy's MLPs see (batch, sensors, features): the same values and gradients, on oneDNN."""
+    plain, fast = _mlp(), _mlp()
+    update_kernels.install(fast)
+    x = torch.randn(4, 7, 56, generator=torch.Generator().manual_seed(5))
+    xp, xf = x.clone().requires_grad_(), x.clone().requires_grad_()
+    y_plain, y_fast = plain(xp), fast(xf)
+    assert y_fast.shape == (4, 7, 5) and "_LinearAct" in y_fast.grad_fn.next_functions[0][0].name()
+    torch.testing.assert_close(y_fast, y_plain, rtol=1e-5, atol=1e-5)
+    y_plain.square().sum().backward()
+    y_fast.square().sum().backward()
+    torch.testing.assert_close(xf.grad, xp.grad, rtol=1e-4, atol=1e-5)
+    for p, q in zip(plain.parameters(), fast.parameters()):
+        torch.testing.assert_close(q.grad, p.grad, rtol=1e-4, atol=1e-4)
+
+
+def test_a_second_derivative_is_refused_not_wrong():
+    fast = _mlp()
+    update_kernels.install(fast)
+    x = torch.randn(8, 56, requires_grad=True)
+    (g,) = torch.autograd.grad(fast(x).sum(), x, create_graph=True)
+    with pytest.raises(RuntimeError, match="once_differentiable|does not require grad"):
+        torch.autograd.grad(g.sum(), fast[0].weight)
 
 
 def test_linear_act_against_a_closed_form():
@@ -70,7 +96,10 @@ def test_acting_is_unchanged_bit_for_bit_and_the_modules_are_the_same():
     x = torch.rand(50, 56)
     with torch.no_grad():
         assert torch.equal(fast(x), plain(x))  # no autograd: torch's own kernels, as acting runs
-    assert torch.equal(fast(x[None]).detach(), plain(x[None]).detach())  # inputs oneDNN does not take here (3-D)
+    fast64, plain64 = _mlp().double(), _mlp().double()
+    update_kernels.install(fast64)
+    y = fast64(x.double())  # inputs oneDNN does not take here (float64): torch's own kernels, with autograd too
+    assert "_LinearAct" not in y.grad_fn.name() and torch.equal(y.detach(), plain64(x.double()).detach())
 
 
 def test_install_turns_only_plain_mlps():
@@ -91,6 +120,7 @@ def test_sb3_policy_gets_its_two_mlps_and_trains_deterministically(tiny_routes):
     plain = bench_train(**run, update_kernels="aten")
     assert a["cfg"].update_kernels == "onednn" and plain["cfg"].update_kernels == "aten"
     assert a["median"]["policy_digest"] == b["median"]["policy_digest"]  # deterministic for a seed
+    assert a["median"]["policy_digest"] != plain["median"]["policy_digest"]  # the update did run on other kernels
     assert a["median"]["gradient_steps"] == plain["median"]["gradient_steps"] > 0
 
     import gymnasium as gym
@@ -173,3 +203,35 @@ def test_training_with_onednn_fresh_and_resumed(tiny_routes, tmp_path, monkeypat
     assert seen == [want, want]  # fresh, then resumed
     assert "update_kernels: onednn" in (run / "config.yaml").read_text()
     assert json.loads((run / "manifest.json").read_text())["config"]["train"]["update_kernels"] == "onednn"
+
+
+def test_train_without_onednn_refuses_before_writing(tmp_path, monkeypatch):
+    """On a torch without oneDNN: exit 2 with the reason, and no run folder left to block a retry."""
+    from click.testing import CliRunner
+
+    from marinabench.cli import main
+
+    monkeypatch.setattr(update_kernels, "onednn_available", lambda: False)
+    out = tmp_path / "run"
+    res = CliRunner().invoke(main, ["train", "--layout", "nominal", "--routes", "routes/nominal", "--config", "quick",
+                                    "--update-kernels", "onednn", "--out", str(out)])
+    assert res.exit_code == 2, res.output
+    assert "update_kernels" in res.output and "no usable oneDNN" in res.output and "Traceback" not in res.output
+    assert not out.exists()
+
+
+def test_seeds_refusal_names_the_changed_field(tmp_path):
+    """A five-seed run started before the paper preset moved to onednn: resuming it with the preset names
+    the field and the flag that continues it."""
+    from marinabench.simulation import SIM_VERSION
+    from marinabench.train import SEEDS_KIND, load_train_config, train_seeds
+
+    paper = load_train_config("paper")
+    old = dataclasses.replace(paper, update_kernels="aten")
+    out = tmp_path / "seeds"
+    out.mkdir()
+    (out / "seeds.json").write_text(json.dumps({"kind": SEEDS_KIND, "format_version": 1, "layout": "nominal",
+                                                "routes": "routes/nominal", "sim_version": SIM_VERSION,
+                                                "train": to_mapping(old)}))
+    with pytest.raises(ConfigError, match=r"update_kernels: 'aten' in the run, 'onednn' here.*--update-kernels aten"):
+        train_seeds("nominal", "routes/nominal", paper, out, [0], resume=True, quiet=True)
