@@ -954,7 +954,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
                       manifest)
     evaluator = Evaluator(world, str(routes), cfg) if layouts is None else MultiSiteEvaluator(plan, cfg)
     remaining = cfg.total_timesteps - model.num_timesteps
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()  # process_time: this process's threads
     start_steps = model.num_timesteps
     if remaining > 0:
         try:
@@ -968,20 +968,24 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
                     model.num_timesteps = state["rollout_start_timesteps"]  # a half-collected rollout: again
                 _save(model, norm, out, "last_model")
                 state["train_wall_s"] = state.get("train_wall_s", 0.0) + time.perf_counter() - start
+                state["train_cpu_s"] = state.get("train_cpu_s", 0.0) + time.process_time() - cpu_start
                 atomic_write_json(out / "state.json", {k: v for k, v in state.items() if k != "quiet"})
             raise Interrupted(f"interrupted at {seen} steps; checkpoint at {model.num_timesteps} steps (the last "
                               f"update) saved to {out}/last_model.zip; rerun the same command with --resume "
                               "to continue") from None
         finally:
             venv.close()  # ends the env's worker processes, if any (validation does not use the env)
-    wall = time.perf_counter() - start
+    wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
     if state.get("last_timesteps") != model.num_timesteps:
         torch.set_num_threads(collect_threads)
         evaluate_and_checkpoint(model, out, evaluator, state, model.logger)
     elif remaining > 0:  # the last rollout's checkpoint came before its update: keep the final policy
         _save(model, norm, out, "last_model")
     state["train_wall_s"] = state.get("train_wall_s", 0.0) + wall
+    state["train_cpu_s"] = state.get("train_cpu_s", 0.0) + cpu
     state["steps_per_s"] = (model.num_timesteps - start_steps) / wall if wall > 0 else math.nan
+    state["process_cpu_pct"] = 100 * cpu / wall if wall > 0 else math.nan  # this leg; 200 % = two cores busy;
+    # worker processes (env_workers > 1, a pipelined update's simulation) are not in it
     state["timesteps"] = int(model.num_timesteps)
     atomic_write_json(out / "state.json", {k: v for k, v in state.items() if k != "quiet"})
     return state

@@ -147,6 +147,7 @@ def test_train_cli_tracker_parallel_records_the_layer(tiny_routes, tmp_path):
                           str(tiny_routes), "--config", "quick", "--total-steps", "600", "--tracker-parallel",
                           "--out", str(run), "--quiet"], capture_output=True, text=True, timeout=600)
     assert res.returncode == 0, res.stdout + res.stderr
+    assert "steps/s, process CPU " in res.stdout and "% of " in res.stdout  # the run's CPU use is reported
     assert yaml.safe_load((run / "config.yaml").read_text())["train"]["tracker_parallel"] is True
     manifest = json.loads((run / "manifest.json").read_text())
     assert manifest["numba_threading_layer"] == ("tbb" if _tbb_installed() else manifest["numba_threading_layer"])

@@ -102,6 +102,10 @@ def test_quick_training_end_to_end_and_resume(tiny_routes, tmp_path, monkeypatch
         train("nominal", str(tiny_routes), dataclasses.replace(cfg, gamma=0.9), run, resume=True, quiet=True)
     state = train("nominal", str(tiny_routes), cfg, run, seed=1, resume=True, quiet=True)
     assert state["timesteps"] == 2000
+    import os
+
+    saved = json.loads((run / "state.json").read_text())  # the process's CPU, both legs (200 % = two cores)
+    assert saved["train_cpu_s"] > 0 and 0 < saved["process_cpu_pct"] <= 100 * (os.cpu_count() or 1) + 5
     for name in ("config.yaml", "manifest.json", "best_model.zip", "best_model_vecnormalize.pkl",
                  "last_model.zip", "last_model_vecnormalize.pkl", "eval_log.csv", "state.json"):
         assert (run / name).exists(), name

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import click
@@ -154,6 +155,8 @@ def _report(state: dict, out_dir) -> None:
     best = (f"best validation mean reward {-state['best_criterion']:.4f} (observable-region RMSE "
             f"{state['best_rmse_m']:.2f} m)" if "best_criterion" in state else  # a subset run (issue 20)
             f"best validation observable-region RMSE {state['best_rmse_m']:.2f} m")
+    cpu = (f", process CPU {state['process_cpu_pct']:.0f} % of {100 * (os.cpu_count() or 1)} %"
+           if "process_cpu_pct" in state else "")
     click.echo(f"trained {state['timesteps']} steps in {state['train_wall_s']:.0f} s "
-               f"({state['steps_per_s']:.0f} steps/s); {best} at {state['best_timesteps']} steps -> "
+               f"({state['steps_per_s']:.0f} steps/s{cpu}); {best} at {state['best_timesteps']} steps -> "
                f"{out_dir}/best_model.zip")
