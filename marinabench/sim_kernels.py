@@ -360,6 +360,6 @@ def belief_mass_kernel_parallel(table, particles, log_w, rows, mass):  # pragma:
                          np.empty(P, np.bool_), mass[j])
 
 
-__all__ = ["ST_SIZE", "belief_mass_kernel", "belief_mass_kernel_parallel", "missed_pd_kernel", "missed_pd_scaled_kernel",
-           "missed_pd_scaled_kernel_parallel", "sense_kernel",
-           "sense_scaled_kernel", "sensing_table"]
+__all__ = ["ST_SIZE", "belief_mass_kernel", "belief_mass_kernel_parallel", "missed_pd_kernel",
+           "missed_pd_scaled_kernel", "missed_pd_scaled_kernel_parallel", "sense_kernel", "sense_scaled_kernel",
+           "sensing_table"]

@@ -127,18 +127,22 @@ KEPT_CHECKPOINT_FIELDS = ("checkpoint_reference",)
 they may change when a run is resumed."""
 
 
-def same_training(saved: TrainConfig, cfg: TrainConfig) -> bool:
-    """Whether ``cfg`` continues the run ``saved`` started: equal but for :data:`SPEED_FIELDS` and
-    :data:`KEPT_CHECKPOINT_FIELDS`."""
-    free = SPEED_FIELDS + KEPT_CHECKPOINT_FIELDS
-    return dataclasses.replace(saved, **{f: getattr(cfg, f) for f in free}) == cfg
-
-
 def config_changes(saved: TrainConfig, cfg: TrainConfig) -> list[tuple[str, object, object]]:
-    """(field, saved value, new value) of every field that keeps ``cfg`` from continuing ``saved``'s run."""
+    """(field, saved value, new value) of every field that keeps ``cfg`` from continuing ``saved``'s run:
+    all but :data:`SPEED_FIELDS` and :data:`KEPT_CHECKPOINT_FIELDS`."""
     free = set(SPEED_FIELDS + KEPT_CHECKPOINT_FIELDS)
     return [(f.name, getattr(saved, f.name), getattr(cfg, f.name)) for f in dataclasses.fields(saved)
             if f.name not in free and getattr(saved, f.name) != getattr(cfg, f.name)]
+
+
+def same_training(saved: TrainConfig, cfg: TrainConfig) -> bool:
+    """Whether ``cfg`` continues the run ``saved`` started (no :func:`config_changes`)."""
+    return not config_changes(saved, cfg)
+
+
+def describe_changes(changes: list[tuple[str, object, object]]) -> str:
+    """``field: old in the run, new here; ...`` for a refusal message."""
+    return "; ".join(f"{name}: {old!r} in the run, {new!r} here" for name, old, new in changes)
 
 
 @dataclass(frozen=True)
@@ -146,8 +150,8 @@ class TrainConfig:
     """PPO hyperparameters and the run's budget (RL-Zoo style YAML; defaults = the paper's table)."""
 
     OMIT_IF_DEFAULT = ("architecture", "set_policy", "sites", "daynight", "action", "energy_lambda_bits_per_j",
-                       "power_budget_w", "checkpoint_reference", "tracker_parallel", "update_kernels")  # records of paper runs as
-    # before, so older code resumes them
+                       "power_budget_w", "checkpoint_reference", "tracker_parallel", "update_kernels")
+    # ^ records of paper runs as before, so older code resumes them
 
     total_timesteps: int = 20_000_000
     """Environment steps (decisions) in all."""
@@ -868,8 +872,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
         saved = from_mapping(TrainConfig, saved_run["train"], source=cfg_path, path="train")
         if not same_training(saved, cfg):
             raise ConfigError(cfg_path, "train", "the run was started with a different training config ("
-                              + "; ".join(f"{f}: {a!r} in the run, {b!r} here" for f, a, b in config_changes(saved, cfg))
-                              + "); resume with the same --config / --total-steps / --n-envs / --torch-threads / "
+                              + describe_changes(config_changes(saved, cfg)) + "); resume with the same --config / --total-steps / --n-envs / --torch-threads / "
                               "--update-kernels")
         if saved_run.get("layouts") != (None if layouts is None else str(layouts)):
             raise ConfigError(cfg_path, "layouts", f"the run was started on {saved_run.get('layouts') or 'one layout'}"
@@ -1066,8 +1069,7 @@ def train_seeds(layout: str, routes: str, cfg: TrainConfig, out: Path, seeds: li
             changes = [] if saved_cfg is None else config_changes(saved_cfg, cfg)
             changes += [(k, v, record[k]) for k, v in same.items() if v != record[k]]
             raise ConfigError(out / "seeds.json", "train", "this multi-seed run was started with other settings ("
-                              + ("; ".join(f"{f}: {a!r} in the run, {b!r} here" for f, a, b in changes)
-                                 or "an unreadable training config") + "); pass the same settings to continue it "
+                              + (describe_changes(changes) or "an unreadable training config") + "); pass the same settings to continue it "
                               "(e.g. --update-kernels aten for a run started before the paper preset moved to onednn), "
                               "or use another --out (--overwrite deletes its seeds)")
     held = [s for s in seeds if seed_dir(out, s).exists() and any(seed_dir(out, s).iterdir())]

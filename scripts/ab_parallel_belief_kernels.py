@@ -19,11 +19,9 @@ from marinabench.numba_threads import prefer_tbb
 
 print("layer", prefer_tbb())
 par = (simm.belief_mass_kernel_parallel, part.missed_pd_scaled_kernel_parallel)
-def serial_missed(table, particles, missing, rows, scale, p_d):
-    sk.missed_pd_scaled_kernel(table, particles, missing, rows, scale, p_d)
 def set_mode(new):
     simm.belief_mass_kernel_parallel = par[0] if new else simm.belief_mass_kernel
-    part.missed_pd_scaled_kernel_parallel = par[1] if new else serial_missed
+    part.missed_pd_scaled_kernel_parallel = par[1] if new else sk.missed_pd_scaled_kernel
 res = {True: [], False: []}
 for r in range(int(sys.argv[1])):
     for new in (False, True):

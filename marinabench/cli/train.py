@@ -57,8 +57,7 @@ from .common import (
 @on_interrupt("interrupted before training started; nothing new saved in {out_dir}")
 @translate_errors
 def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torch_threads, tracker_parallel,
-              update_kernels, seed,
-              seeds_text, scheduler, jobs, out_dir, resume, overwrite, quiet):
+              update_kernels, seed, seeds_text, scheduler, jobs, out_dir, resume, overwrite, quiet):
     """Train a PPO sensor-selection policy on the batched vector env.
 
     Validation rollouts (fixed routes and seeds) every eval_every_steps keep the model with the

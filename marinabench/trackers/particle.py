@@ -107,14 +107,10 @@ class ParticleTracker:
         if missed.any():
             p_d = np.zeros((missing.shape[0], belief.n_particles))
             rows = np.flatnonzero(missing.any(axis=1))
-            if self.config.parallel:  # rows over numba's threads: the same bits (tested)
-                scale = np.ones(missing.shape) if meas.scale is None else np.ascontiguousarray(meas.scale[..., 0])
-                missed_pd_scaled_kernel_parallel(self.sensing_table, belief.particles, missing, rows, scale, p_d)
-            elif meas.scale is None:
-                missed_pd_kernel(self.sensing_table, belief.particles, missing, rows, p_d)
-            else:
-                missed_pd_scaled_kernel(self.sensing_table, belief.particles, missing, rows,
-                                        np.ascontiguousarray(meas.scale[..., 0]), p_d)
+            scale = np.ones(missing.shape) if meas.scale is None else np.ascontiguousarray(meas.scale[..., 0])
+            # rows over numba's threads when parallel: the same bits (tested)
+            kernel = missed_pd_scaled_kernel_parallel if self.config.parallel else missed_pd_scaled_kernel
+            kernel(self.sensing_table, belief.particles, missing, rows, scale, p_d)
         table = self.sensor_table if meas.scale is None else scaled_likelihood_table(self.sensor_table, meas.scale)
         return tracker.update_step(belief, keys, t, meas.z, meas.R, meas.detected, self.config, h_prior,
                                    p_d=p_d, missed=missed, pix=meas.pix, sensor_params=table)
