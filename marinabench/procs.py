@@ -40,6 +40,7 @@ def stop_pool(pool: ProcessPoolExecutor, timeout_s: float = STOP_TIMEOUT_S) -> N
     """Cancel ``pool``'s queued work and end its workers now; returns within about ``2 * timeout_s``."""
     with sigint_ignored():  # a second Ctrl-C must not interrupt the cleanup half-way
         procs = list((getattr(pool, "_processes", None) or {}).values())
+        _quiet_wakeup(pool)
         pool.shutdown(wait=False, cancel_futures=True)
         for p in procs:
             p.terminate()
@@ -53,6 +54,28 @@ def stop_pool(pool: ProcessPoolExecutor, timeout_s: float = STOP_TIMEOUT_S) -> N
             manager.join(timeout_s)
             if not manager.is_alive():
                 _forget_wakeup(manager)
+
+
+def _quiet_wakeup(pool: ProcessPoolExecutor) -> None:
+    """Make the pool's wake-up pipe ignore a write after it was closed.
+
+    At interpreter exit ``concurrent.futures.process`` writes to the wake-up pipe of every pool whose manager
+    thread is still registered. If the manager had not ended within :func:`stop_pool`'s join (a loaded
+    machine), that pipe may be closed by then, and CPython 3.11 prints an ``OSError: [Errno 9] Bad file
+    descriptor`` traceback after our one-line message. 3.12 checks for a closed pipe itself; this does the same.
+    """
+    wakeup = getattr(pool, "_executor_manager_thread_wakeup", None)  # CPython's private attribute
+    if wakeup is None or getattr(wakeup, "_quiet", False):
+        return
+    send = wakeup.wakeup
+
+    def quiet_send() -> None:
+        try:
+            send()
+        except (OSError, ValueError):  # closed pipe: the manager has nothing left to be woken for
+            pass
+
+    wakeup.wakeup, wakeup._quiet = quiet_send, True
 
 
 def _forget_wakeup(manager: threading.Thread) -> None:
