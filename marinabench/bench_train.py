@@ -12,8 +12,8 @@ wall time of ``model.learn`` is split into
   and ``policy.predict_values``);
 * **PPO update** — SB3's ``train()``;
 * **other** — the SB3 wrappers and bookkeeping that have their own timer: VecNormalize and
-  VecMonitor, the rollout buffer (``add``, returns and advantages), the callbacks, log dumps and
-  ``learn``'s setup;
+  VecMonitor, the rollout buffer (``add``, returns and advantages), the callbacks, log dumps,
+  ``learn``'s setup and (pipelined) the start of the update process;
 
 and the **unattributed** residual (wall − the four parts): SB3's own collection loop (tensor
 conversion, info buffer), which has no method to time. Each part is exclusive (a timer's nested
@@ -21,11 +21,12 @@ timers are subtracted), so the parts plus the residual are the wall time and a n
 would mean double counting.
 
 Pipelined (``pipeline=True``, :class:`~marinabench.ppo_pipeline.PipelinedPPO`): the parts are the
-main thread's, and its **PPO update** part is the time it waits for the update thread (at each
+main thread's, and its **PPO update** part is the time it waits for the update process (at each
 rollout's end, and the whole last update); the update's own wall and CPU time (the update
-thread's) and the overlap achieved (its wall minus the wait) are reported beside them. Per-part
+process's) and the overlap achieved (its wall minus the wait) are reported beside them. Per-part
 CPU % is then the main thread's CPU (``time.thread_time``; threads it starts, e.g. the
-tracker's parallel kernels, not counted); the overall CPU % is still the process's.
+tracker's parallel kernels, not counted); the overall CPU % is still the process's, and the
+last line adds the worker and update processes' CPU.
 
 The timers wrap methods *on the instances* of this run (and, for the duration of the run only,
 ``marinabench.tracker.update_step``); no class is changed, so other processes and an
@@ -60,7 +61,7 @@ _PART_OF = {
     "policy forward": "policy inference", "value forward": "policy inference",
     "PPO train()": "PPO update", "update wait": "PPO update",
     "VecNormalize+VecMonitor": "other", "rollout buffer": "other", "callbacks": "other",
-    "log dump": "other", "learn setup": "other",
+    "log dump": "other", "learn setup": "other", "update process start": "other",
 }
 
 _SIM_ROWS = (
@@ -75,7 +76,8 @@ _SIM_ROWS = (
     ("env reset", "reset glue"),
 )
 
-_OTHER_ROWS = ("VecNormalize+VecMonitor", "rollout buffer", "callbacks", "log dump", "learn setup")
+_OTHER_ROWS = ("VecNormalize+VecMonitor", "rollout buffer", "callbacks", "log dump", "learn setup",
+               "update process start")
 
 
 class Profiler:
@@ -165,7 +167,7 @@ def instrument_simulation(prof: Profiler, venv) -> contextlib.AbstractContextMan
 
 
 def _instrument_model(prof: Profiler, model, norm, counts: dict) -> None:
-    """Timers on this run's instances, all in the main thread (pipelined: nothing the update thread calls)."""
+    """Timers on this run's instances, all in the main thread (pipelined: nothing the update calls)."""
     pipelined = hasattr(model, "behaviour_policy")
     prof.wrap_method(norm, "step_wait", "VecNormalize+VecMonitor")
     collector = model.behaviour_policy if pipelined else model.policy
@@ -198,6 +200,7 @@ def _instrument_model(prof: Profiler, model, norm, counts: dict) -> None:
     model.collect_rollouts = prof.wrap("collect", collect_rollouts)
     if pipelined:
         prof.wrap_method(model, "_join_update", "update wait")
+        prof.wrap_method(model, "_update_runner", "update process start")  # the fork server's first start: seconds
     else:
         prof.wrap_method(model, "train", "PPO train()")
 
@@ -249,9 +252,13 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
     raw.close()
     return {"prof": prof, "workers_cpu_s": workers_cpu, "policy_digest": policy_digest(model), "wall_s": wall,
             "cpu_s": cpu, "main_cpu_s": main_cpu, "startup_s": startup,
-            "timesteps": int(model.num_timesteps), "gradient_steps": counts["gradient_steps"],
+            "timesteps": int(model.num_timesteps),
+            "gradient_steps": counts["gradient_steps"]  # this process's optimizer, or the update process's:
+            + (model.pipeline_stats["process_gradient_steps"] if cfg.pipeline_update else 0),
             "max_gradient_steps": rollouts * cfg.n_epochs * -(-cfg.n_steps * cfg.n_envs // cfg.batch_size),
-            "pipeline": dict(model.pipeline_stats) if cfg.pipeline_update else None}
+            "pipeline": dict(model.pipeline_stats) if cfg.pipeline_update else None,
+            "update_process_cpu_s": model.pipeline_stats["update_cpu_s"]
+            if cfg.pipeline_update and model.update_in == "process" else 0.0}
 
 
 def _concurrent_child(args: tuple, barrier, results) -> None:
@@ -403,7 +410,9 @@ def summary(run: dict) -> dict:
                   for p, (w, c) in parts.items()},
         "residual_s": wall - measured,
         "residual_cpu_s": run["main_cpu_s" if pipe else "cpu_s"] - measured_cpu,  # the parts' clock
-        "wall_s": wall, "cpu_pct": 100 * run["cpu_s"] / wall, "steps_per_s": run["timesteps"] / wall,
+        "wall_s": wall, "cpu_pct": 100 * run["cpu_s"] / wall,
+        "tree_cpu_pct": 100 * (run["cpu_s"] + run["workers_cpu_s"] + run.get("update_process_cpu_s", 0.0)) / wall,
+        "steps_per_s": run["timesteps"] / wall,
         "collect_steps_per_s": run["timesteps"] / collect_w if collect_w > 0 else float("nan"),
         "sim_steps_per_s": run["timesteps"] / sim_w if sim_w > 0 else float("nan"),
     }
@@ -449,8 +458,8 @@ def format_profile(result: dict) -> str:
         f"{'on (numba layer ' + str(result.get('threading_layer')) + ')' if result['tracker_parallel'] else 'off'}; "
         f"simulation worker processes "
         f"{simulation_workers(cfg) or 'none (in this process)'}",
-        *(["pipelined: each rollout's update runs in a thread while the next rollout is collected (policy lag 1); "
-           "the parts and their CPU % are the main thread's, 'PPO update' is its wait for the update thread"]
+        *(["pipelined: each rollout's update runs in its own process while the next rollout is collected (policy "
+           "lag 1); the parts and their CPU % are the main thread's, 'PPO update' is its wait for the update process"]
           if s["pipeline"] else []),
         f"not in the wall time: warm-up {result['warm_up_s']:.1f} s (world, splits, numba kernels), then per run "
         f"{run['startup_s']:.2f} s (env, model); gradient steps {run['gradient_steps']} of at most "
@@ -475,7 +484,7 @@ def format_profile(result: dict) -> str:
     if s["pipeline"]:
         pp = s["pipeline"]
         lines += [
-            f"{'PPO update, own time (update thread)':<44}{pp['update_wall_s']:>9.2f}"
+            f"{'PPO update, own time (update process)':<44}{pp['update_wall_s']:>9.2f}"
             f"{100 * pp['update_wall_s'] / wall:>8.1f}"
             f"{(100 * pp['update_cpu_s'] / pp['update_wall_s'] if pp['update_wall_s'] else 0):>7.0f}",
             f"  overlapped with collection: {pp['overlap_s']:.2f} s = {pp['overlap_pct']:.0f} % of the update's wall "
@@ -486,7 +495,9 @@ def format_profile(result: dict) -> str:
         "",
         f"steps/s: overall {s['steps_per_s']:,.0f}; collection only {s['collect_steps_per_s']:,.0f}; "
         f"simulation only {s['sim_steps_per_s']:,.0f} env-steps/s; process CPU {s['cpu_pct']:.0f} % "
-        f"(200 % = two cores busy)",
+        f"(200 % = two cores busy)"
+        + (f"; with its worker and update processes {s['tree_cpu_pct']:.0f} %"
+           if s["tree_cpu_pct"] - s["cpu_pct"] > 0.5 else ""),
         *_concurrent_lines(result),
         "",
     ]

@@ -1,12 +1,12 @@
-"""Pipelined PPO: the update of rollout k runs in a thread while rollout k+1 is collected.
+"""Pipelined PPO: the update of rollout k runs in its own process while rollout k+1 is collected.
 
 :class:`PipelinedPPO` is SB3's PPO with a different ``learn`` loop (SB3's ``collect_rollouts``
 and ``PPO.train`` are used unchanged)::
 
     collect R0 with θ0
-    update on R0: θ0 → θ1   (thread)   |  collect R1 with θ0   (main thread)
+    update on R0: θ0 → θ1   (update process)   |  collect R1 with θ0   (main thread)
     join; θ1 into the collection copy; rollout-end callbacks (validation sees θ1)
-    update on R1: θ1 → θ2   (thread)   |  collect R2 with θ1
+    update on R1: θ1 → θ2   (update process)   |  collect R2 with θ1
     ...
 
 Rollout k+1 is collected by a frozen copy of the policy that collected rollout k: a policy lag
@@ -15,32 +15,36 @@ policy's), so the clipped objective is still the importance-weighted one; the fi
 update starts with the KL of one update already behind it, which ``target_kl`` counts (no early
 stop in either loop over the first 6 paper-size updates: 200 of 200 gradient steps each).
 
-Isolation: the update runs on an :class:`_UpdateView` of the model that owns the live policy, the
-buffer being trained, ``ent_coef`` and the progress as they were at the start of the update, and a
-logger that keeps its records; its writes (``_n_updates``) and records reach the model at the join,
-in the main thread. The main thread meanwhile acts with the copy (``model.policy`` is the copy
-while an update runs), fills the other buffer and updates VecNormalize's ``obs_rms``; neither
-thread reads what the other writes. The global numpy RNG (minibatch permutations) is drawn only by
-the update and the torch RNG (action sampling) only by collection, so a run is deterministic for a
-seed whatever the thread timing.
+The update process (:class:`_UpdateProcess`, started by the fork server like the simulation
+workers) gets the policy and optimizer once per ``learn`` call; each update it gets the rollout
+buffer's arrays, ``ent_coef``, the progress, ``_n_updates`` and numpy's global RNG state (the
+minibatch permutations), runs ``PPO.train`` on one torch thread and sends back the policy's and
+optimizer's states, its log records, ``_n_updates`` and the RNG state; the join loads them into
+the live policy and the model, in the main thread. The main thread meanwhile acts with the copy
+(``model.policy`` is the copy while an update runs), fills the other buffer and updates
+VecNormalize's ``obs_rms``. The global numpy RNG is drawn only by the update and the torch RNG
+(action sampling) only by collection, so a run is deterministic for a seed whatever the timing,
+and :class:`ThreadPipelinedPPO` (the update in a thread of this process, sharing the model's
+memory) gives the same bits: the reference the process is tested against.
 
-When it pays: the overlap needs the collecting thread to leave the GIL most of the time. The
-in-process MarinaVecEnv holds it (numba kernels without ``nogil``, Python glue): beside it, an
-update minibatch step took ~44 ms instead of ~10 and a 50-env step 11-15 ms instead of 7, and a
-pipelined paper-size run was slower than the plain loop (2 rollouts, quiet 2-core machine:
-25.5-29.1 s vs 19.9 s). So ``train`` runs the simulation of a pipelined run in worker processes
-(:func:`marinabench.train.simulation_workers`): the main thread then waits for the workers without
-the GIL, and the overlap pays (`bench train`, paper sizes, 2-core VM, alternating rounds: 8.5-10.5 k
-vs 4.5-8.8 k steps/s plain over 3 rollouts; 9.8 k at 5 rollouts, 87 % of the update overlapped).
-Issue 14.
+While an update runs, numba's parallel kernels in the main process (the tracker's, with
+``tracker_parallel``) run on one thread, since the update has the other core; at the first
+collection step after it is done they get their threads back (bit-identical either way).
+
+Why a process (issue 14): the collecting thread holds the GIL most of the time (Python glue, SB3's
+loop), so beside it an update thread took turns with it: an update minibatch took ~44 ms instead of
+~10 and a 50-env step 11-15 ms instead of 7, and a thread-pipelined run was slower than the plain
+loop unless the simulation went to worker processes, whose messages cost most of the gain. The
+update's own process shares nothing with collection but the cores; on a 2-core Zen 3 EPYC VM
+(`bench train --pipeline`, paper sizes, 6 rollouts) it trained 7,553 steps/s against 7,024 with
+the update thread and its simulation worker (README, "Training speed").
 
 A Ctrl-C while the main thread waits for an update is held until the update is in (seconds); one
 during collection is raised at once, and the update running then is waited for before the
 caller saves a checkpoint.
 
-torch runs one intra-op thread while pipelined (set by the caller; ``train`` does): the update
-and collection each have a core of a 2-core machine, and ``torch.set_num_threads`` is
-process-wide, so a per-phase setting cannot be made while the phases overlap.
+torch runs one intra-op thread while pipelined (set by the caller; ``train`` does, and the update
+process sets its own): the update and collection each have a core of a 2-core machine.
 """
 
 from __future__ import annotations
@@ -56,7 +60,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 from stable_baselines3 import PPO
 
-__all__ = ["PipelinedPPO"]
+__all__ = ["PipelinedPPO", "ThreadPipelinedPPO", "UpdateProcessError"]
 
 
 @contextlib.contextmanager
@@ -120,9 +124,15 @@ class _JoinAtRolloutEnd:
     """The learn callback, with the running update joined before the rollout-end callbacks
     (validation and checkpoints see the updated policy)."""
 
-    def __init__(self, callback, join) -> None:
+    def __init__(self, callback, join, poll=None) -> None:
         self._callback = callback
         self._join = join
+        self._poll = poll
+
+    def on_step(self) -> bool:
+        if self._poll is not None:
+            self._poll()
+        return self._callback.on_step()
 
     def on_rollout_end(self) -> None:
         self._join()
@@ -132,14 +142,190 @@ class _JoinAtRolloutEnd:
         return getattr(self._callback, name)
 
 
+# ----------------------------------------------------------------------------- the update process
+UPDATE_CONSTANTS = ("n_epochs", "batch_size", "clip_range", "clip_range_vf", "normalize_advantage", "vf_coef",
+                    "max_grad_norm", "target_kl", "lr_schedule", "action_space", "verbose", "device")
+"""The model attributes ``PPO.train`` reads that stay fixed over a ``learn`` call (sent to the update
+process once); the ones that change per update (``ent_coef``, the progress, ``_n_updates``, the buffer)
+travel with each update."""
+
+
+class _ChildModel:
+    """What ``PPO.train`` sees in the update process: the policy, the constants and one update's inputs."""
+
+    _update_learning_rate = PPO._update_learning_rate
+
+    def __init__(self, policy, constants: dict) -> None:
+        self.__dict__.update(constants, policy=policy)
+
+
+def _count_calls(obj, name: str) -> list[int]:
+    """Count the calls of ``obj.name`` (on the instance) into the returned one-element list."""
+    count, method = [0], getattr(obj, name)
+
+    def counted(*args, **kwargs):
+        count[0] += 1
+        return method(*args, **kwargs)
+
+    setattr(obj, name, counted)
+    return count
+
+
+def _update_process_main(conn) -> None:
+    """The update process: receive the policy once, then run ``PPO.train`` on each rollout sent and send
+    back the policy's and optimizer's states, the log records, ``_n_updates`` and numpy's global RNG state."""
+    import pickle
+    import traceback
+
+    import cloudpickle
+    import numpy as np
+    import torch
+    from torch.distributions import Distribution
+
+    torch.set_num_threads(1)
+    Distribution.set_default_validate_args(False)  # as train's collection does; the same bits, faster
+    model = None
+    while True:
+        try:
+            msg = conn.recv()
+        except EOFError:  # the parent is gone
+            return
+        if msg[0] == "stop":
+            return
+        try:
+            if msg[0] == "setup":
+                policy, constants = cloudpickle.loads(msg[1])
+                model = _ChildModel(policy, constants)
+                steps = _count_calls(policy.optimizer, "step")  # gradient steps (target_kl may stop early)
+                continue
+            _, (buffer_cls, buffer_state), ent_coef, progress, n_updates, np_state = msg
+            buffer = buffer_cls.__new__(buffer_cls)
+            buffer.__dict__.update(buffer_state)
+            np.random.set_state(np_state)  # noqa: NPY002 - SB3 draws from the global RNG
+            model.rollout_buffer, model.ent_coef = buffer, ent_coef
+            model._current_progress_remaining, model._n_updates = progress, n_updates
+            model.logger = _Records()
+            wall0, cpu0, steps[0] = time.perf_counter(), time.process_time(), 0
+            PPO.train(model)
+            wall_s, cpu_s = time.perf_counter() - wall0, time.process_time() - cpu0
+            conn.send(("done", model.policy.state_dict(), model.policy.optimizer.state_dict(), model.logger.calls,
+                       model._n_updates, np.random.get_state(), wall_s, cpu_s, steps[0]))  # noqa: NPY002
+        except Exception as exc:  # noqa: BLE001 - handed to the parent, which raises it
+            try:
+                payload = pickle.dumps(exc)
+            except Exception:  # noqa: BLE001
+                payload = None
+            conn.send(("error", payload, traceback.format_exc()))
+
+
+class UpdateProcessError(RuntimeError):
+    """The update process failed or exited; the message carries its traceback or exit code."""
+
+
+class _ProcessFuture:
+    """The running update of an :class:`_UpdateProcess`, as a ``concurrent.futures.Future`` is used here."""
+
+    def __init__(self, runner: _UpdateProcess, view: _UpdateView) -> None:
+        self._runner, self._view, self._result = runner, view, None
+        self.gradient_steps = 0
+        """Optimizer steps the update made (known once it is done)."""
+
+    def done(self) -> bool:
+        return self._result is not None or self._runner.conn.poll()
+
+    def result(self) -> tuple[float, float]:
+        """Wait; then the live policy and its optimizer hold the update's result, numpy's global RNG
+        is where the update left it, and the view holds the log records and ``_n_updates``."""
+        import numpy as np
+
+        if self._result is None:
+            msg = self._runner.receive()
+            if msg[0] == "error":
+                _, payload, tb = msg
+                import pickle
+
+                cause = pickle.loads(payload) if payload is not None else None
+                raise UpdateProcessError(f"the PPO update failed in its process:\n{tb}") from cause
+            _, policy_state, optimizer_state, records, n_updates, np_state, wall_s, cpu_s, steps = msg
+            self.gradient_steps = steps
+            view = self._view
+            view.policy.load_state_dict(policy_state)
+            view.policy.optimizer.load_state_dict(optimizer_state)
+            view.logger.calls = records
+            view._n_updates = n_updates
+            np.random.set_state(np_state)  # noqa: NPY002 - SB3 draws from the global RNG
+            self._result = (wall_s, cpu_s)
+        return self._result
+
+
+class _UpdateProcess:
+    """A process that runs the PPO updates on its own copy of the policy (used like a one-worker
+    executor: ``submit`` returns a future). Started by the fork server as the simulation workers are,
+    with Ctrl-C ignored (the main process handles it) and one torch thread."""
+
+    def __init__(self, model) -> None:
+        import multiprocessing as mp
+
+        import cloudpickle
+
+        from .env import WORKER_PRELOAD, WORKER_START_METHOD, _worker_environ
+        from .procs import sigint_ignored
+
+        ctx = mp.get_context(WORKER_START_METHOD)
+        ctx.set_forkserver_preload(WORKER_PRELOAD)
+        self.conn, child = ctx.Pipe()
+        with _worker_environ(), sigint_ignored():
+            self.proc = ctx.Process(target=_update_process_main, args=(child,), name="ppo-update", daemon=True)
+            self.proc.start()
+        child.close()
+        constants = {name: getattr(model, name) for name in UPDATE_CONSTANTS}
+        self.conn.send(("setup", cloudpickle.dumps((model.policy, constants))))
+
+    def submit(self, _fn, view: _UpdateView) -> _ProcessFuture:
+        import numpy as np
+
+        buffer = view.rollout_buffer  # its data, without methods a profiler may have wrapped on the instance
+        state = {k: v for k, v in vars(buffer).items() if not callable(v)}
+        self.conn.send(("update", (type(buffer), state), view.ent_coef, view._current_progress_remaining,
+                        view._model._n_updates, np.random.get_state()))  # noqa: NPY002
+        return _ProcessFuture(self, view)
+
+    def receive(self):
+        try:
+            return self.conn.recv()
+        except (EOFError, OSError):
+            self.proc.join(1.0)
+            raise UpdateProcessError(f"the PPO update process exited unexpectedly (exit code {self.proc.exitcode})") \
+                from None
+
+    def __enter__(self) -> _UpdateProcess:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        with contextlib.suppress(OSError):
+            self.conn.send(("stop",))
+        self.proc.join(3.0)
+        if self.proc.is_alive():
+            self.proc.terminate()
+            self.proc.join(3.0)
+        self.conn.close()
+
+
 class PipelinedPPO(PPO):
     """PPO whose update of one rollout overlaps the collection of the next (policy lag 1).
 
     Same constructor, hyperparameters, callbacks, logs and checkpoints as ``PPO`` (a saved model
-    loads as either class). ``pipeline_stats`` sums the updates' own times: ``update_wall_s``,
-    ``update_cpu_s`` (the update thread's CPU) and ``wait_s`` (the main thread waiting for them);
-    the overlap achieved is ``update_wall_s - wait_s``.
+    loads as either class). The update runs in a process of its own (:class:`_UpdateProcess`), so
+    the two phases never share the GIL; :class:`ThreadPipelinedPPO` runs it in a thread and gives the
+    same bits (tested). While an update runs, numba's parallel kernels in this process run on one
+    thread (the update has the other core); once it is done they get all their threads back
+    (bit-identical either way). ``pipeline_stats`` sums the updates' own times: ``update_wall_s``,
+    ``update_cpu_s`` (the update's CPU: its process's, or its thread's) and ``wait_s`` (the main
+    thread waiting for them); the overlap achieved is ``update_wall_s - wait_s``.
     """
+
+    update_in = "process"
+    """Where the update runs: 'process' (this class) or 'thread' (:class:`ThreadPipelinedPPO`)."""
 
     def _setup_model(self) -> None:
         super()._setup_model()
@@ -147,12 +333,13 @@ class PipelinedPPO(PPO):
         """Frozen copy that collects while the live policy is updated (weights synced at each join)."""
         self.spare_rollout_buffer = copy.deepcopy(self.rollout_buffer)
         """The second buffer: one is collected while the other is trained on."""
-        self.pipeline_stats = {"updates": 0, "update_wall_s": 0.0, "update_cpu_s": 0.0, "wait_s": 0.0}
+        self.pipeline_stats = {"updates": 0, "update_wall_s": 0.0, "update_cpu_s": 0.0, "wait_s": 0.0,
+                               "process_gradient_steps": 0}
         self._update = None  # (future, view) of the running update
 
     def _excluded_save_params(self) -> list[str]:
         return [*super()._excluded_save_params(), "behaviour_policy", "spare_rollout_buffer", "pipeline_stats",
-                "_update", "_pool", "_live_policy"]
+                "_update", "_pool", "_live_policy", "_numba_threads"]
 
     @property
     def rollout_buffers(self) -> tuple:
@@ -165,11 +352,40 @@ class PipelinedPPO(PPO):
         PPO.train(view)
         return time.perf_counter() - wall0, time.thread_time() - cpu0
 
+    def _update_runner(self):
+        """The executor the updates run on, for one ``learn`` call."""
+        if self.update_in == "thread":
+            return ThreadPoolExecutor(1, thread_name_prefix="ppo-update")
+        return _UpdateProcess(self)
+
     def _start_update(self, buffer) -> None:
+        """Start the update on ``buffer``; a Ctrl-C meanwhile is held until the update is on record (so the
+        caller's ``finally`` waits for it before a checkpoint)."""
         view = _UpdateView(self, policy=self._live_policy, rollout_buffer=buffer, ent_coef=self.ent_coef,
                            _current_progress_remaining=self._current_progress_remaining, logger=_Records())
-        self.policy = self.behaviour_policy  # the main thread acts with the frozen copy meanwhile
-        self._update = (self._pool.submit(self._run_update, view), view)
+        with _sigint_deferred():
+            self.policy = self.behaviour_policy  # the main thread acts with the frozen copy meanwhile
+            self._update = (self._pool.submit(self._run_update, view), view)
+            if self.update_in == "process":
+                self._numba_threads_while_updating()
+
+    def _numba_threads_while_updating(self) -> None:
+        import numba
+
+        self._numba_threads = numba.get_num_threads()
+        numba.set_num_threads(1)
+
+    def _restore_numba_threads(self) -> None:
+        if getattr(self, "_numba_threads", None) is not None:
+            import numba
+
+            numba.set_num_threads(self._numba_threads)
+            self._numba_threads = None
+
+    def _poll_update(self) -> None:
+        """At each collection step: once the running update is done, numba's kernels get their threads back."""
+        if self._update is not None and getattr(self, "_numba_threads", None) is not None and self._update[0].done():
+            self._restore_numba_threads()
 
     def _join_update(self) -> None:
         """Wait for the running update (if any); then ``policy`` is the live policy again and the copy
@@ -185,12 +401,14 @@ class PipelinedPPO(PPO):
             finally:
                 self._update = None
                 self.policy = self._live_policy
+                self._restore_numba_threads()
             self.pipeline_stats["wait_s"] += time.perf_counter() - wall0
             view.commit()
             self.behaviour_policy.load_state_dict(self.policy.state_dict())
             self.pipeline_stats["updates"] += 1
             self.pipeline_stats["update_wall_s"] += wall_s
             self.pipeline_stats["update_cpu_s"] += cpu_s
+            self.pipeline_stats["process_gradient_steps"] += getattr(future, "gradient_steps", 0)
 
     def learn(self, total_timesteps: int, callback=None, log_interval: int = 1, tb_log_name: str = "PPO",
               reset_num_timesteps: bool = True, progress_bar: bool = False):
@@ -203,9 +421,9 @@ class PipelinedPPO(PPO):
         assert self.env is not None
         self._live_policy = self.policy
         self.behaviour_policy.load_state_dict(self.policy.state_dict())
-        collect_callback = _JoinAtRolloutEnd(callback, self._join_update)
+        collect_callback = _JoinAtRolloutEnd(callback, self._join_update, self._poll_update)
         try:
-            with ThreadPoolExecutor(1, thread_name_prefix="ppo-update") as self._pool:
+            with self._update_runner() as self._pool:
                 try:
                     while self.num_timesteps < total_timesteps:
                         # collect into the buffer the running update does not train on, with the copy
@@ -228,3 +446,11 @@ class PipelinedPPO(PPO):
             del self._pool, self._live_policy
         callback.on_training_end()
         return self
+
+
+class ThreadPipelinedPPO(PipelinedPPO):
+    """:class:`PipelinedPPO` with the update in a thread of this process: the reference the update
+    process is tested against (the same bits). Slower beside an in-process simulation, which holds the
+    GIL (module docstring)."""
+
+    update_in = "thread"

@@ -159,9 +159,9 @@ class TrainConfig:
     """Parallel environments, stepped as one batch."""
     env_workers: int = 1
     """Processes the ``n_envs`` environments are split over (contiguous shares, stepped concurrently:
-    :class:`~marinabench.env.MarinaWorkerVecEnv`); 1 = in this process, or in one worker process
-    when ``pipeline_update`` is on (:func:`simulation_workers`). A speed setting: results are
-    identical for any value (every environment's episode is independent and keyed; tested)."""
+    :class:`~marinabench.env.MarinaWorkerVecEnv`); 1 = in this process (:func:`simulation_workers`).
+    A speed setting: results are identical for any value (every environment's episode is independent
+    and keyed; tested)."""
     learning_rate: LinearSchedule = field(default_factory=lambda: LinearSchedule(1e-3, 5e-5))
     """Adam step size, linear over training."""
     ent_coef: LinearSchedule = field(default_factory=lambda: LinearSchedule(2e-2, 2e-3))
@@ -213,8 +213,9 @@ class TrainConfig:
     (``pip install 'marinabench[speed]'``; :mod:`~marinabench.numba_threads`). Issue 14, one session of
     ``bench train`` (paper sizes, 2-core EPYC VM): 0.94-1.24x (median 1.19x) the serial kernels' steps/s
     on TBB, process CPU 174-188 % against 138-145 %; 0.96-1.07x on OpenMP, whose idle threads spin.
-    The manifest's ``numba_threading_layer`` is this process's; worker processes (``env_workers``, a
-    pipelined update) run the kernels on their one thread, on numba's default layer."""
+    The manifest's ``numba_threading_layer`` is this process's; simulation worker processes
+    (``env_workers`` > 1) run the kernels on their one thread, on numba's default layer. Pipelined, the
+    kernels run on one thread while an update runs (``pipeline_update``)."""
     update_kernels: str = "aten"
     """The PPO update's MLP arithmetic: 'aten', torch's default CPU kernels (MKL on x86); 'onednn', each
     Linear + activation of the policy's MLPs as one oneDNN call in the update's forward and backward
@@ -225,11 +226,11 @@ class TrainConfig:
     pipeline_update: bool = False
     """Overlap each PPO update with the next rollout's collection (:class:`~marinabench.ppo_pipeline.PipelinedPPO`:
     rollouts are collected by the policy before the last update, a lag of one update; a different result
-    from the plain loop, deterministic for a seed). torch then runs 1 intra-op thread in both phases
-    (``torch_threads`` and ``collect_torch_threads`` are not used): the phases run at once, one core
-    each, and the thread count is process-wide. The simulation then runs in worker process(es)
-    (:func:`simulation_workers`): beside the in-process MarinaVecEnv, which holds the GIL, the
-    overlap was slower than the plain loop (ppo_pipeline)."""
+    from the plain loop, deterministic for a seed). The update runs in a process of its own, so it never
+    shares the GIL with collection. torch then runs 1 intra-op thread in both phases (``torch_threads``
+    and ``collect_torch_threads`` are not used): the phases run at once, one core each. With
+    ``tracker_parallel`` the tracker's kernels use one thread while an update runs and all of them once
+    it is done (bit-identical)."""
     device: str = "cpu"
     """torch device."""
     architecture: str = "paper"
@@ -704,19 +705,17 @@ def make_training_env(cfg: TrainConfig, layout: str, routes: str, config=None):
 def simulation_workers(cfg: TrainConfig) -> int:
     """Worker processes the training simulation runs in; 0 = in this process.
 
-    ``env_workers`` > 1 splits the envs over that many workers. A pipelined update
-    (``pipeline_update``) always runs the simulation out of this process, in ``env_workers``
-    workers (one at the default): the update thread and an in-process simulation would take turns
-    on the GIL, which made the overlap slower than the plain loop (:mod:`~marinabench.ppo_pipeline`)."""
-    if cfg.pipeline_update:
-        return cfg.env_workers
+    ``env_workers`` > 1 splits the envs over that many workers, pipelined or not: the pipelined
+    update runs in a process of its own (:mod:`~marinabench.ppo_pipeline`), so an in-process
+    simulation no longer shares the GIL with it (before, the pipeline needed the simulation in a
+    worker)."""
     return cfg.env_workers if cfg.env_workers > 1 else 0
 
 
 def job_cpu_demand(cfg: TrainConfig) -> int:
     """Threads one training process keeps busy at once (for ``train --seeds --jobs``): the PPO update's
-    torch threads, or the simulation workers while they step; pipelined, the update thread beside the
-    simulation worker(s)."""
+    torch threads, or the simulation workers while they step; pipelined, the update process beside the
+    collection (in this process, or in its simulation workers)."""
     if cfg.pipeline_update:
         return 1 + max(1, cfg.env_workers)
     from .numba_threads import parallel_threads
@@ -988,7 +987,11 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     state["train_cpu_s"] = state.get("train_cpu_s", 0.0) + cpu
     state["steps_per_s"] = (model.num_timesteps - start_steps) / wall if wall > 0 else math.nan
     state["process_cpu_pct"] = 100 * cpu / wall if wall > 0 else math.nan  # this leg; 200 % = two cores busy;
-    # worker processes (env_workers > 1, a pipelined update's simulation) are not in it
+    # simulation worker processes (env_workers > 1) are not in it; a pipelined update's process is, next:
+    if getattr(model, "update_in", None) == "process":
+        update_cpu = model.pipeline_stats["update_cpu_s"]  # this leg's (the stats start with the model)
+        state["update_process_cpu_s"] = state.get("update_process_cpu_s", 0.0) + update_cpu
+        state["update_process_cpu_pct"] = 100 * update_cpu / wall if wall > 0 else math.nan
     state["timesteps"] = int(model.num_timesteps)
     atomic_write_json(out / "state.json", {k: v for k, v in state.items() if k != "quiet"})
     return state

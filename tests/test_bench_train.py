@@ -104,8 +104,8 @@ def test_distribution_checks_off_give_the_same_training_result(tiny_routes, monk
 
 
 def test_pipelined_bench_is_deterministic_and_reports_the_overlap(tiny_routes):
-    # the data flow is fixed (update k in a thread, rollout k+1 by the copy of the policy before it):
-    # the same seed gives the same policy whatever the thread timing
+    # the data flow is fixed (update k in its process, rollout k+1 by the copy of the policy before it):
+    # the same seed gives the same policy whatever the timing
     runs = [bench_train(routes=str(tiny_routes), n_envs=N_ENVS, n_steps=N_STEPS, rollouts=3, pipeline=True)
             for _ in range(2)]
     assert runs[0]["median"]["policy_digest"] == runs[1]["median"]["policy_digest"]
@@ -129,8 +129,8 @@ def test_cli_pipelined(tiny_routes):
     args = ["bench", "train", "--routes", str(tiny_routes), "--n-envs", "2", "--n-steps", "16", "--rollouts", "2"]
     res = CliRunner().invoke(main, [*args, "--pipeline"])
     assert res.exit_code == 0, res.output
-    for label in (*PARTS, "--pipeline", "pipelined:", "PPO update, own time (update thread)",
-                  "overlapped with collection", "serial equivalent"):
+    for label in (*PARTS, "--pipeline", "pipelined:", "PPO update, own time (update process)",
+                  "with its worker and update processes", "overlapped with collection", "serial equivalent"):
         assert label in res.output, label
     res = CliRunner().invoke(main, [*args, "--pipeline", "--torch-threads", "2"])
     assert res.exit_code == 2 and "1 thread" in res.output, res.output

@@ -170,3 +170,25 @@ def test_bench_train_keeps_the_configs_day_night_with_parallel_kernels(tmp_path,
     assert res["threading_layer"] == "tbb" and len(seen) == 2
     for config in seen:
         assert config.daynight.enabled and config.tracker.parallel
+
+
+def test_train_cli_pipelined_with_parallel_kernels(tiny_routes, tmp_path):
+    """`train --pipeline --tracker-parallel` in a fresh process: the update runs in its own process beside the
+    parallel kernels, the config records both, and the report adds the update process's CPU."""
+    import json
+    import subprocess
+    import sys
+
+    import yaml
+
+    run = tmp_path / "run"
+    res = subprocess.run([sys.executable, "-m", "marinabench.cli", "train", "--layout", "nominal", "--routes",
+                          str(tiny_routes), "--config", "quick", "--total-steps", "3000", "--n-envs", "4",
+                          "--tracker-parallel", "--pipeline", "--out", str(run), "--quiet"],
+                         capture_output=True, text=True, timeout=600)
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert "trained 3000 steps" in res.stdout and "+ update process " in res.stdout, res.stdout
+    train_cfg = yaml.safe_load((run / "config.yaml").read_text())["train"]
+    assert train_cfg["pipeline_update"] is True and train_cfg["tracker_parallel"] is True
+    state = json.loads((run / "state.json").read_text())
+    assert state["timesteps"] == 3000 and state["update_process_cpu_s"] > 0

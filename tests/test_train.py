@@ -255,6 +255,38 @@ def test_pipelined_first_update_is_the_plain_one(tiny_routes, tmp_path, monkeypa
     assert len({d for _, d in pipe}) == len({d for _, d in plain}) == 4
 
 
+def test_pipelined_update_process_trains_the_update_threads_bits(tiny_routes, tmp_path, monkeypatch):
+    """train with the update in its process and the tracker's parallel kernels (one thread while an update
+    runs, all once it is done) gives the bits of the update in a thread with the serial kernels: the same
+    validated policies and the same validation log."""
+    import marinabench.train as tr
+    from marinabench.bench_train import policy_digest
+    from marinabench.ppo_pipeline import PipelinedPPO, ThreadPipelinedPPO
+
+    cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, eval_every_steps=500, pipeline_update=True)
+    real = tr.evaluate_and_checkpoint
+    validated = {}
+
+    def record(model, *args, **kwargs):
+        validated.setdefault(type(model).__name__, []).append((model.num_timesteps, policy_digest(model)))
+        return real(model, *args, **kwargs)
+
+    monkeypatch.setattr(tr, "evaluate_and_checkpoint", record)
+    for cls, parallel in ((PipelinedPPO, True), (ThreadPipelinedPPO, False)):
+        monkeypatch.setattr(tr, "ppo_class", lambda cfg, cls=cls: cls)
+        train("nominal", str(tiny_routes), dataclasses.replace(cfg, tracker_parallel=parallel),
+              tmp_path / cls.update_in, seed=2, quiet=True)
+    assert validated["PipelinedPPO"] == validated["ThreadPipelinedPPO"]
+    assert [t for t, _ in validated["PipelinedPPO"]] == [500, 1000, 1500, 2000]
+    logs = {m: [line.rsplit(",", 1)[0] for line in (tmp_path / m / "eval_log.csv").read_text().splitlines()]
+            for m in ("process", "thread")}  # without the last column, eval_wall_s
+    assert logs["process"] == logs["thread"] and logs["process"][0] == "timesteps,rmse_m,lost_pct,non_lost_rmse_m"
+    # the update process's CPU is reported beside this process's (the update thread's is inside it)
+    state = {m: json.loads((tmp_path / m / "state.json").read_text()) for m in ("process", "thread")}
+    assert state["process"]["update_process_cpu_s"] > 0 and 0 < state["process"]["update_process_cpu_pct"] <= 105
+    assert "update_process_cpu_s" not in state["thread"]
+
+
 def test_pipelined_interrupt_and_resume(tiny_routes, tmp_path, monkeypatch):
     """A Ctrl-C while an update runs: the update is waited for, the checkpoint holds it at the start of the
     half-collected rollout; --resume finishes the run; the models load as plain PPO."""
@@ -328,10 +360,30 @@ def test_pipelined_ctrl_c_waits_for_the_running_update(tiny_routes, tmp_path, mo
 
     from stable_baselines3 import PPO
 
+    import marinabench.ppo_pipeline as pp
+    import marinabench.train as tr
     from marinabench.io import Interrupted
     from marinabench.ppo_pipeline import PipelinedPPO
 
     cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, pipeline_update=True)
+    # the update in its process: the signal comes as the second update is sent (held until it is on record)
+    real_submit = pp._UpdateProcess.submit
+    submits = []
+
+    def submit(self, fn, view):
+        future = real_submit(self, fn, view)
+        submits.append(1)
+        if len(submits) == 2:
+            signal.raise_signal(signal.SIGINT)
+        return future
+
+    monkeypatch.setattr(pp._UpdateProcess, "submit", submit)
+    with pytest.raises(Interrupted):
+        train("nominal", str(tiny_routes), cfg, tmp_path / "run", seed=1, quiet=True)
+    saved = PPO.load(tmp_path / "run" / "last_model.zip", device="cpu")
+    assert saved._n_updates == 2 * cfg.n_epochs and saved.num_timesteps == 1000
+    # the update in a thread: the signal comes from the update thread while it runs
+    monkeypatch.setattr(tr, "ppo_class", lambda cfg: pp.ThreadPipelinedPPO)
     real = PipelinedPPO._run_update
     calls = []
 
@@ -343,8 +395,8 @@ def test_pipelined_ctrl_c_waits_for_the_running_update(tiny_routes, tmp_path, mo
 
     monkeypatch.setattr(PipelinedPPO, "_run_update", run_update)
     with pytest.raises(Interrupted):
-        train("nominal", str(tiny_routes), cfg, tmp_path / "run", seed=1, quiet=True)
-    saved = PPO.load(tmp_path / "run" / "last_model.zip", device="cpu")
+        train("nominal", str(tiny_routes), cfg, tmp_path / "run2", seed=1, quiet=True)
+    saved = PPO.load(tmp_path / "run2" / "last_model.zip", device="cpu")
     assert saved._n_updates == 2 * cfg.n_epochs and saved.num_timesteps in (1000, 1500)
 
 
@@ -580,13 +632,13 @@ def test_seed_run_record_compares_settings_not_text(tmp_path):
         train_seeds("nominal", "r", other, out, [], resume=True, log=lambda _: None)
 
 
-def test_simulation_workers_pipelined_runs_out_of_process():
-    """The pipelined update runs the simulation in worker processes (in-process it holds the GIL against
-    the update thread); the plain loop keeps it in this process unless env_workers > 1."""
+def test_simulation_workers_stay_in_process_unless_split():
+    """The simulation runs in this process unless env_workers > 1, pipelined or not (the pipelined update
+    runs in a process of its own, so it no longer shares the GIL with an in-process simulation)."""
     from marinabench.train import SPEED_FIELDS, TrainConfig, simulation_workers
 
     assert simulation_workers(TrainConfig()) == 0
     assert simulation_workers(TrainConfig(env_workers=2)) == 2
-    assert simulation_workers(TrainConfig(pipeline_update=True)) == 1
+    assert simulation_workers(TrainConfig(pipeline_update=True)) == 0
     assert simulation_workers(TrainConfig(pipeline_update=True, env_workers=2)) == 2
     assert "pipeline_update" not in SPEED_FIELDS and "torch_threads" not in SPEED_FIELDS

@@ -303,8 +303,8 @@ def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, repeats, eig_
                    "simulation is timed as one number (the wait for the workers), without its split.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of PPO and the training envs.")
 @click.option("--pipeline", is_flag=True,
-              help="Pipelined PPO (TrainConfig.pipeline_update): each update runs in a thread while the next "
-                   "rollout is collected; torch 1 thread. Reports the update's own time and the overlap.")
+              help="Pipelined PPO (TrainConfig.pipeline_update): each update runs in its own process while the "
+                   "next rollout is collected; torch 1 thread. Reports the update's own time and the overlap.")
 @click.option("--concurrent", type=click.IntRange(min=1), default=1, show_default=True,
               help="Also time this many runs at once (spawned processes, one round after each single run): "
                    "the aggregate steps/s that train --seeds --jobs gets, against the single runs.")

@@ -40,6 +40,9 @@ from .common import (
 @click.option("--update-kernels", type=click.Choice(["aten", "onednn"]), default=None,
               help="Override update_kernels: the PPO update's MLP arithmetic on torch's default CPU kernels (aten) or "
                    "on oneDNN (AVX-512 where MKL runs AVX2; part of the run's identity: its round-off differs).")
+@click.option("--pipeline/--no-pipeline", default=None,
+              help="Override pipeline_update: each PPO update runs in its own process while the next rollout "
+                   "is collected (a policy lag of one update; torch 1 thread). Part of the run's identity.")
 @click.option("--seed", type=int, default=None, help="Seed of PPO and the training envs [default: 0].")
 @click.option("--seeds", "seeds_text", default=None, metavar="0-4|0,2,7",
               help="Train one policy per seed into OUT/seed-N (one after another, or on --scheduler); "
@@ -57,7 +60,7 @@ from .common import (
 @on_interrupt("interrupted before training started; nothing new saved in {out_dir}")
 @translate_errors
 def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torch_threads, tracker_parallel,
-              update_kernels, seed, seeds_text, scheduler, jobs, out_dir, resume, overwrite, quiet):
+              update_kernels, pipeline, seed, seeds_text, scheduler, jobs, out_dir, resume, overwrite, quiet):
     """Train a PPO sensor-selection policy on the batched vector env.
 
     Validation rollouts (fixed routes and seeds) every eval_every_steps keep the model with the
@@ -89,6 +92,8 @@ def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torc
         cfg = dataclasses.replace(cfg, tracker_parallel=tracker_parallel)
     if update_kernels is not None:
         cfg = dataclasses.replace(cfg, update_kernels=update_kernels)
+    if pipeline is not None:
+        cfg = dataclasses.replace(cfg, pipeline_update=pipeline)
     try:
         cfg.validate()
     except Exception as exc:  # FieldError from an override
@@ -154,8 +159,12 @@ def _report(state: dict, out_dir) -> None:
     best = (f"best validation mean reward {-state['best_criterion']:.4f} (observable-region RMSE "
             f"{state['best_rmse_m']:.2f} m)" if "best_criterion" in state else  # a subset run (issue 20)
             f"best validation observable-region RMSE {state['best_rmse_m']:.2f} m")
-    cpu = (f", process CPU {state['process_cpu_pct']:.0f} % of {100 * (os.cpu_count() or 1)} %"
-           if "process_cpu_pct" in state else "")
+    cpu = ""
+    if "process_cpu_pct" in state:
+        update = state.get("update_process_cpu_pct")  # a pipelined update's own process
+        cpu = (f", process CPU {state['process_cpu_pct']:.0f} %"
+               + (f" + update process {update:.0f} %" if update is not None else "")
+               + f" of {100 * (os.cpu_count() or 1)} %")
     click.echo(f"trained {state['timesteps']} steps in {state['train_wall_s']:.0f} s "
                f"({state['steps_per_s']:.0f} steps/s{cpu}); {best} at {state['best_timesteps']} steps -> "
                f"{out_dir}/best_model.zip")
