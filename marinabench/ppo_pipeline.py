@@ -182,6 +182,7 @@ def _update_process_main(conn) -> None:
     import torch
     from torch.distributions import Distribution
 
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's: it waits for this update
     torch.set_num_threads(1)
     Distribution.set_default_validate_args(False)  # as train's collection does; the same bits, faster
     model = None

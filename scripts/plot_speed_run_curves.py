@@ -2,7 +2,8 @@
 
 Each group is a list of run folders holding ``eval_log.csv`` (validation RMSE every 10⁶ steps on the
 same 200 validation routes); the figure is :func:`marinabench.figures.plot_seed_curves` (thin line
-per run, median bold, min–max band shaded), and a table of the final and last-five-mean RMSE is printed.
+per run, median bold, min–max band shaded), and a table is printed: the final, last-five-mean and mean
+RMSE, and how many validations lie inside the first group's min–max band.
 
     python scripts/plot_speed_run_curves.py --out results/runs/paper-speed-onednn/validation_curves.png \\
         --group "issue 18, aten, torch 1 thread" results/runs/paper-v4/seed-{0,1,2,3,4} \\
@@ -29,11 +30,19 @@ def main() -> None:
     curves = {}
     for name, *runs in args.group:
         curves[name] = {i: pd.read_csv(Path(r) / "eval_log.csv") for i, r in enumerate(runs)}
-    print(f"{'group':<40}{'run':<40}{'final RMSE (m)':>16}{'mean of last 5':>16}")
+    # the first group's min-max band at each validation step
+    band = pd.concat([df.set_index("timesteps").rmse_m for df in next(iter(curves.values())).values()], axis=1)
+    lo, hi = band.min(axis=1), band.max(axis=1)
+    print(f"{'group':<40}{'run':<40}{'final RMSE (m)':>16}{'mean of last 5':>16}{'mean of all':>13}"
+          f"{'inside band':>13}")
     for name, runs in curves.items():
         for i, df in runs.items():
+            r = df.set_index("timesteps").rmse_m
+            common = r.index.intersection(band.index)
+            inside = int(((r[common] >= lo[common]) & (r[common] <= hi[common])).sum())
             print(f"{name:<40}{args.group[list(curves).index(name)][1 + i]:<40}"
-                  f"{df.rmse_m.iloc[-1]:>16.2f}{df.rmse_m.tail(5).mean():>16.2f}")
+                  f"{df.rmse_m.iloc[-1]:>16.2f}{df.rmse_m.tail(5).mean():>16.2f}{df.rmse_m.mean():>13.2f}"
+                  f"{f'{inside} of {len(common)}':>13}")
     print(plot_seed_curves(curves, args.out))
 
 

@@ -140,8 +140,8 @@ def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torc
                                  f"{cfg.torch_threads}{', pipelined' if cfg.pipeline_update else ''}"
                                  f"{', tracker_parallel' if cfg.tracker_parallel else ''}), "
                                  f"{jobs * demand} in all on {cpus} CPU(s); oversubscribed jobs train slower than one "
-                                 f"(measured on 2 cores: 2 jobs x 2 threads = 0.8x one job). Pass --torch-threads 1 or "
-                                 f"fewer --jobs")
+                                 f"(measured on 2 cores: 2 jobs x 2 threads = 0.8x one job). Pass "
+                                 f"{'--no-pipeline ' if cfg.pipeline_update else ''}--torch-threads 1 or fewer --jobs")
         results = train_seeds(layout, routes_dir, cfg, Path(out_dir), seeds, resume=resume, overwrite=overwrite,
                               quiet=quiet, scheduler=scheduler, log=click.echo, jobs=jobs)
         best = ", ".join(f"seed {r['seed']} {r['best_rmse_m']:.2f} m" for r in results)
