@@ -497,7 +497,7 @@ def format_profile(result: dict) -> str:
         f"simulation only {s['sim_steps_per_s']:,.0f} env-steps/s; process CPU {s['cpu_pct']:.0f} % "
         f"(200 % = two cores busy)"
         + (f"; with its worker and update processes {s['tree_cpu_pct']:.0f} %"
-           if s["tree_cpu_pct"] - s["cpu_pct"] > 0.5 else ""),
+           if cfg.pipeline_update or simulation_workers(cfg) else ""),
         *_concurrent_lines(result),
         "",
     ]

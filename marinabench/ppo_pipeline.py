@@ -80,7 +80,7 @@ def _sigint_deferred():
 
 
 class _Records:
-    """Logger stand-in for the update thread: ``record`` calls kept, replayed after the join."""
+    """Logger stand-in for the update (thread or process): ``record`` calls kept, replayed after the join."""
 
     def __init__(self) -> None:
         self.calls: list[tuple] = []
@@ -90,7 +90,8 @@ class _Records:
 
 
 class _UpdateView:
-    """The model as ``PPO.train`` sees it in the update thread.
+    """The model as ``PPO.train`` sees it in the update thread (the update process gets what it reads
+    from the view, and its results are written into the view at the join).
 
     Owns ``policy`` (the live one), ``rollout_buffer``, ``ent_coef``,
     ``_current_progress_remaining`` and ``logger``; other reads go to the model, except that the
@@ -146,8 +147,9 @@ class _JoinAtRolloutEnd:
 UPDATE_CONSTANTS = ("n_epochs", "batch_size", "clip_range", "clip_range_vf", "normalize_advantage", "vf_coef",
                     "max_grad_norm", "target_kl", "lr_schedule", "action_space", "verbose", "device")
 """The model attributes ``PPO.train`` reads that stay fixed over a ``learn`` call (sent to the update
-process once); the ones that change per update (``ent_coef``, the progress, ``_n_updates``, the buffer)
-travel with each update."""
+process once, at its start: a callback that changed one mid-run would not reach the update, which
+marinabench's callbacks never do); the ones that change per update (``ent_coef``, the progress,
+``_n_updates``, the buffer) travel with each update."""
 
 
 class _ChildModel:
@@ -184,7 +186,6 @@ def _update_process_main(conn) -> None:
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's: it waits for this update
     torch.set_num_threads(1)
-    Distribution.set_default_validate_args(False)  # as train's collection does; the same bits, faster
     model = None
     while True:
         try:
@@ -195,7 +196,8 @@ def _update_process_main(conn) -> None:
             return
         try:
             if msg[0] == "setup":
-                policy, constants = cloudpickle.loads(msg[1])
+                policy, constants, validate_args = cloudpickle.loads(msg[1])
+                Distribution.set_default_validate_args(validate_args)  # the caller's (train: off; the same bits)
                 model = _ChildModel(policy, constants)
                 steps = _count_calls(policy.optimizer, "step")  # gradient steps (target_kl may stop early)
                 continue
@@ -216,7 +218,8 @@ def _update_process_main(conn) -> None:
                 payload = pickle.dumps(exc)
             except Exception:  # noqa: BLE001
                 payload = None
-            conn.send(("error", payload, traceback.format_exc()))
+            with contextlib.suppress(OSError):  # the parent may be gone
+                conn.send(("error", payload, traceback.format_exc()))
 
 
 class UpdateProcessError(RuntimeError):
@@ -245,7 +248,10 @@ class _ProcessFuture:
                 _, payload, tb = msg
                 import pickle
 
-                cause = pickle.loads(payload) if payload is not None else None
+                try:
+                    cause = pickle.loads(payload) if payload is not None else None
+                except Exception:  # noqa: BLE001 - an exception that pickles but does not unpickle
+                    cause = None
                 raise UpdateProcessError(f"the PPO update failed in its process:\n{tb}") from cause
             _, policy_state, optimizer_state, records, n_updates, np_state, wall_s, cpu_s, steps = msg
             self.gradient_steps = steps
@@ -254,6 +260,12 @@ class _ProcessFuture:
             view.policy.optimizer.load_state_dict(optimizer_state)
             view.logger.calls = records
             view._n_updates = n_updates
+            now, sent = np.random.get_state(), self._runner.sent_np_state  # noqa: NPY002
+            if not (np.array_equal(now[1], sent[1]) and now[2:] == sent[2:]):
+                raise UpdateProcessError(
+                    "numpy's global RNG was drawn in this process while the update ran in its process: the update "
+                    "owns it (SB3's minibatch permutations), so that draw would repeat the update's numbers and the "
+                    "run would differ from the thread version; use a numpy Generator for that draw")
             np.random.set_state(np_state)  # noqa: NPY002 - SB3 draws from the global RNG
             self._result = (wall_s, cpu_s)
         return self._result
@@ -279,25 +291,40 @@ class _UpdateProcess:
             self.proc = ctx.Process(target=_update_process_main, args=(child,), name="ppo-update", daemon=True)
             self.proc.start()
         child.close()
-        constants = {name: getattr(model, name) for name in UPDATE_CONSTANTS}
-        self.conn.send(("setup", cloudpickle.dumps((model.policy, constants))))
+        try:
+            from torch.distributions import Distribution
+
+            constants = {name: getattr(model, name) for name in UPDATE_CONSTANTS}
+            self._send(("setup", cloudpickle.dumps((model.policy, constants, Distribution._validate_args))))
+        except BaseException:
+            self.__exit__(None, None, None)
+            raise
 
     def submit(self, _fn, view: _UpdateView) -> _ProcessFuture:
         import numpy as np
 
         buffer = view.rollout_buffer  # its data, without methods a profiler may have wrapped on the instance
         state = {k: v for k, v in vars(buffer).items() if not callable(v)}
-        self.conn.send(("update", (type(buffer), state), view.ent_coef, view._current_progress_remaining,
-                        view._model._n_updates, np.random.get_state()))  # noqa: NPY002
+        self.sent_np_state = np.random.get_state()  # noqa: NPY002
+        self._send(("update", (type(buffer), state), view.ent_coef, view._current_progress_remaining,
+                    view._model._n_updates, self.sent_np_state))
         return _ProcessFuture(self, view)
+
+    def _exited(self) -> UpdateProcessError:
+        self.proc.join(1.0)
+        return UpdateProcessError(f"the PPO update process exited unexpectedly (exit code {self.proc.exitcode})")
+
+    def _send(self, msg) -> None:
+        try:
+            self.conn.send(msg)
+        except OSError:  # a broken pipe: the process is gone
+            raise self._exited() from None
 
     def receive(self):
         try:
             return self.conn.recv()
         except (EOFError, OSError):
-            self.proc.join(1.0)
-            raise UpdateProcessError(f"the PPO update process exited unexpectedly (exit code {self.proc.exitcode})") \
-                from None
+            raise self._exited() from None
 
     def __enter__(self) -> _UpdateProcess:
         return self
@@ -353,6 +380,13 @@ class PipelinedPPO(PPO):
         PPO.train(view)
         return time.perf_counter() - wall0, time.thread_time() - cpu0
 
+    def save(self, *args, **kwargs) -> None:
+        """SB3's ``save``, refused while an update runs (``policy`` is then the frozen copy, whose optimizer
+        and ``_n_updates`` are not the run's)."""
+        if self._update is not None:
+            raise RuntimeError("PipelinedPPO.save while an update runs: save at a rollout's end (after the join)")
+        super().save(*args, **kwargs)
+
     def _update_runner(self):
         """The executor the updates run on, for one ``learn`` call."""
         if self.update_in == "thread":
@@ -371,6 +405,12 @@ class PipelinedPPO(PPO):
                 self._numba_threads_while_updating()
 
     def _numba_threads_while_updating(self) -> None:
+        """numba's kernels in this thread to one thread, if its parallel layer runs (asking would start it:
+        a run without parallel kernels keeps it off, and TBB can still be chosen later)."""
+        from numba.np.ufunc import parallel
+
+        if not parallel._is_initialized:
+            return
         import numba
 
         self._numba_threads = numba.get_num_threads()

@@ -296,7 +296,7 @@ class TrainConfig:
         else:
             check(self.architecture == "paper", "action", "'subset' needs architecture: paper")
             check(self.env_workers == 1 and not self.pipeline_update, "action",
-                  "'subset' runs in-process: needs env_workers: 1 and pipeline_update: false")
+                  "'subset' needs env_workers: 1 and pipeline_update: false (its env and PPO loop are the plain ones)")
         check(not self.set_policy.gauss_info or self.architecture == "set", "set_policy",
               "gauss_info is a token feature of the set policy: it needs architecture: set")
         check(not (self.architecture == "set" and self.normalize_obs), "normalize_obs",
@@ -716,11 +716,11 @@ def job_cpu_demand(cfg: TrainConfig) -> int:
     """Threads one training process keeps busy at once (for ``train --seeds --jobs``): the PPO update's
     torch threads, or the simulation workers while they step; pipelined, the update process beside the
     collection (in this process, or in its simulation workers)."""
-    if cfg.pipeline_update:
-        return 1 + max(1, cfg.env_workers)
     from .numba_threads import parallel_threads
 
     parallel_tracker = parallel_threads() if cfg.tracker_parallel and not simulation_workers(cfg) else 1
+    if cfg.pipeline_update:  # the update process, beside collection; the kernels get all threads between updates
+        return max(1 + max(1, simulation_workers(cfg)), parallel_tracker)
     return max(cfg.torch_threads, cfg.collect_torch_threads, simulation_workers(cfg), parallel_tracker)
 
 
@@ -872,7 +872,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
         if not same_training(saved, cfg):
             raise ConfigError(cfg_path, "train", "the run was started with a different training config ("
                               + describe_changes(config_changes(saved, cfg)) + "); resume with the same --config / --total-steps / --n-envs / --torch-threads / "
-                              "--update-kernels")
+                              "--update-kernels / --pipeline")
         if saved_run.get("layouts") != (None if layouts is None else str(layouts)):
             raise ConfigError(cfg_path, "layouts", f"the run was started on {saved_run.get('layouts') or 'one layout'}"
                               f", not {layouts or 'one layout'}; resume with the same --layout / --layouts")
@@ -971,6 +971,9 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
                 _save(model, norm, out, "last_model")
                 state["train_wall_s"] = state.get("train_wall_s", 0.0) + time.perf_counter() - start
                 state["train_cpu_s"] = state.get("train_cpu_s", 0.0) + time.process_time() - cpu_start
+                if getattr(model, "update_in", None) == "process":
+                    state["update_process_cpu_s"] = (state.get("update_process_cpu_s", 0.0)
+                                                     + model.pipeline_stats["update_cpu_s"])
                 atomic_write_json(out / "state.json", {k: v for k, v in state.items() if k != "quiet"})
             raise Interrupted(f"interrupted at {seen} steps; checkpoint at {model.num_timesteps} steps (the last "
                               f"update) saved to {out}/last_model.zip; rerun the same command with --resume "

@@ -563,6 +563,13 @@ def test_train_seeds_in_parallel_jobs_match_one_after_another(tiny_routes, tmp_p
             ln.split(",")[:4] for ln in jobs.splitlines()]
     assert job_cpu_demand(dataclasses.replace(cfg, torch_threads=2)) == 2
     assert job_cpu_demand(dataclasses.replace(cfg, pipeline_update=True)) == 2
+    # pipelined with the parallel kernels in-process: they use every numba thread between updates
+    import marinabench.numba_threads as nt
+
+    monkeypatch.setattr(nt, "parallel_threads", lambda: 4)
+    assert job_cpu_demand(dataclasses.replace(cfg, pipeline_update=True, tracker_parallel=True)) == 4
+    assert job_cpu_demand(dataclasses.replace(cfg, pipeline_update=True, env_workers=2)) == 3
+    monkeypatch.undo()
     cfg_file = tmp_path / "tiny.yaml"
     cfg_file.write_text(yaml.safe_dump(to_mapping(dataclasses.replace(cfg, torch_threads=2))))
     args = ["train", "--layout", "nominal", "--routes", str(tiny_routes), "--config", str(cfg_file), "--quiet",

@@ -94,6 +94,9 @@ def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torc
         cfg = dataclasses.replace(cfg, update_kernels=update_kernels)
     if pipeline is not None:
         cfg = dataclasses.replace(cfg, pipeline_update=pipeline)
+    if cfg.pipeline_update and torch_threads not in (None, 1):
+        raise InputError(f"--torch-threads {torch_threads}: the pipelined update runs torch on 1 thread (the update and "
+                         "collection each have a core); drop --torch-threads or pass --no-pipeline")
     try:
         cfg.validate()
     except Exception as exc:  # FieldError from an override
