@@ -84,7 +84,7 @@ def test_config_fields_default_off_and_refusals():
     for kw, words in (({"action": "subset", "energy_lambda_bits_per_j": -0.1}, "-0.1 bits/J: must be >= 0"),
                       ({"energy_lambda_bits_per_j": 0.1}, "needs action: subset"),
                       ({"action": "sets"}, "'sets'"),
-                      ({"action": "subset", "env_workers": 2}, "in-process")):
+                      ({"action": "subset", "env_workers": 2}, "needs env_workers: 1")):
         with pytest.raises(Exception, match=words):
             dataclasses.replace(cfg, **kw).validate()
 
