@@ -228,23 +228,29 @@ def _digest(path) -> str:
     return policy_digest(load_ppo(path))
 
 
-def test_pipelined_first_update_is_the_plain_one(tiny_routes, tmp_path, monkeypatch):
-    """Both loops make the same first update (same data, ent_coef, learning rate): the policy validated at
-    the end of rollout 2 (after one update) is bit-identical; then the pipelined rollouts are collected one
-    update behind, and the runs differ (both train: the policy moves at every update)."""
+def _record_validated(monkeypatch) -> dict:
+    """{model class name: [(timesteps, policy digest)]} of every policy train validates (patched in)."""
     import marinabench.train as tr
     from marinabench.bench_train import policy_digest
 
-    cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, eval_every_steps=500, torch_threads=1,
-                              collect_torch_threads=1)
-    real = tr.evaluate_and_checkpoint
-    validated = {}
+    real, validated = tr.evaluate_and_checkpoint, {}
 
     def record(model, *args, **kwargs):
         validated.setdefault(type(model).__name__, []).append((model.num_timesteps, policy_digest(model)))
         return real(model, *args, **kwargs)
 
     monkeypatch.setattr(tr, "evaluate_and_checkpoint", record)
+    return validated
+
+
+def test_pipelined_first_update_is_the_plain_one(tiny_routes, tmp_path, monkeypatch):
+    """Both loops make the same first update (same data, ent_coef, learning rate): the policy validated at
+    the end of rollout 2 (after one update) is bit-identical; then the pipelined rollouts are collected one
+    update behind, and the runs differ (both train: the policy moves at every update)."""
+
+    cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, eval_every_steps=500, torch_threads=1,
+                              collect_torch_threads=1)
+    validated = _record_validated(monkeypatch)
     for pipelined in (False, True):
         train("nominal", str(tiny_routes), dataclasses.replace(cfg, pipeline_update=pipelined),
               tmp_path / f"run_{pipelined}", seed=3, quiet=True)
@@ -260,18 +266,10 @@ def test_pipelined_update_process_trains_the_update_threads_bits(tiny_routes, tm
     runs, all once it is done) gives the bits of the update in a thread with the serial kernels: the same
     validated policies and the same validation log."""
     import marinabench.train as tr
-    from marinabench.bench_train import policy_digest
     from marinabench.ppo_pipeline import PipelinedPPO, ThreadPipelinedPPO
 
     cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, eval_every_steps=500, pipeline_update=True)
-    real = tr.evaluate_and_checkpoint
-    validated = {}
-
-    def record(model, *args, **kwargs):
-        validated.setdefault(type(model).__name__, []).append((model.num_timesteps, policy_digest(model)))
-        return real(model, *args, **kwargs)
-
-    monkeypatch.setattr(tr, "evaluate_and_checkpoint", record)
+    validated = _record_validated(monkeypatch)
     for cls, parallel in ((PipelinedPPO, True), (ThreadPipelinedPPO, False)):
         monkeypatch.setattr(tr, "ppo_class", lambda cfg, cls=cls: cls)
         train("nominal", str(tiny_routes), dataclasses.replace(cfg, tracker_parallel=parallel),
