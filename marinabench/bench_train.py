@@ -166,8 +166,11 @@ def instrument_simulation(prof: Profiler, venv) -> contextlib.AbstractContextMan
     return patched()
 
 
-def _instrument_model(prof: Profiler, model, norm, counts: dict) -> None:
-    """Timers on this run's instances, all in the main thread (pipelined: nothing the update calls)."""
+def _instrument_model(prof: Profiler, model, norm) -> list[int]:
+    """Timers on this run's instances, all in the main thread (pipelined: nothing the update calls); returns
+    the counter of this process's optimizer steps."""
+    from .ppo_pipeline import count_calls
+
     pipelined = hasattr(model, "behaviour_policy")
     prof.wrap_method(norm, "step_wait", "VecNormalize+VecMonitor")
     collector = model.behaviour_policy if pipelined else model.policy
@@ -179,14 +182,7 @@ def _instrument_model(prof: Profiler, model, norm, counts: dict) -> None:
     prof.wrap_method(model, "dump_logs", "log dump")
     prof.wrap_method(model, "_setup_learn", "learn setup")
 
-    opt_step = model.policy.optimizer.step
-
-    def counted_step(*a, **kw):
-        counts["gradient_steps"] += 1
-        return opt_step(*a, **kw)
-
-    model.policy.optimizer.step = counted_step
-
+    gradient_steps = count_calls(model.policy.optimizer, "step")
     collect = model.collect_rollouts
     wrapped_callbacks = set()
 
@@ -203,6 +199,7 @@ def _instrument_model(prof: Profiler, model, norm, counts: dict) -> None:
         prof.wrap_method(model, "_update_runner", "update process start")  # the fork server's first start: seconds
     else:
         prof.wrap_method(model, "train", "PPO train()")
+    return gradient_steps
 
 
 def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config, barrier=None) -> dict:
@@ -228,10 +225,9 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
     venv.seed(seed)
     norm = VecNormalize(venv, norm_obs=cfg.normalize_obs, norm_reward=False, clip_obs=cfg.clip_obs, gamma=cfg.gamma)
     prof = Profiler(time.thread_time if cfg.pipeline_update else time.process_time)
-    counts = {"gradient_steps": 0}
     with tempfile.TemporaryDirectory() as tmp:
         model = make_ppo(cfg, norm, seed, tensorboard_log=tmp)
-        _instrument_model(prof, model, norm, counts)
+        gradient_steps = _instrument_model(prof, model, norm)
         state = {"next_eval": float("inf"), "quiet": True}  # no validation rollouts in the bench
         callbacks = _callbacks(cfg, None, None, state)
         startup = time.perf_counter() - t0
@@ -253,12 +249,11 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
     return {"prof": prof, "workers_cpu_s": workers_cpu, "policy_digest": policy_digest(model), "wall_s": wall,
             "cpu_s": cpu, "main_cpu_s": main_cpu, "startup_s": startup,
             "timesteps": int(model.num_timesteps),
-            "gradient_steps": counts["gradient_steps"]  # this process's optimizer, or the update process's:
+            "gradient_steps": gradient_steps[0]  # this process's optimizer, or the update process's:
             + (model.pipeline_stats["process_gradient_steps"] if cfg.pipeline_update else 0),
             "max_gradient_steps": rollouts * cfg.n_epochs * -(-cfg.n_steps * cfg.n_envs // cfg.batch_size),
             "pipeline": dict(model.pipeline_stats) if cfg.pipeline_update else None,
-            "update_process_cpu_s": model.pipeline_stats["update_cpu_s"]
-            if cfg.pipeline_update and model.update_in == "process" else 0.0}
+            "update_process_cpu_s": getattr(model, "update_process_cpu_s", None) or 0.0}
 
 
 def _concurrent_child(args: tuple, barrier, results) -> None:

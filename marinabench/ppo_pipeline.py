@@ -52,12 +52,16 @@ from __future__ import annotations
 import contextlib
 import copy
 import inspect
+import pickle
 import signal
 import threading
 import time
+import traceback
 import types
 from concurrent.futures import ThreadPoolExecutor
 
+import cloudpickle
+import numpy as np
 from stable_baselines3 import PPO
 
 __all__ = ["PipelinedPPO", "ThreadPipelinedPPO", "UpdateProcessError"]
@@ -161,7 +165,7 @@ class _ChildModel:
         self.__dict__.update(constants, policy=policy)
 
 
-def _count_calls(obj, name: str) -> list[int]:
+def count_calls(obj, name: str) -> list[int]:
     """Count the calls of ``obj.name`` (on the instance) into the returned one-element list."""
     count, method = [0], getattr(obj, name)
 
@@ -176,11 +180,6 @@ def _count_calls(obj, name: str) -> list[int]:
 def _update_process_main(conn) -> None:
     """The update process: receive the policy once, then run ``PPO.train`` on each rollout sent and send
     back the policy's and optimizer's states, the log records, ``_n_updates`` and numpy's global RNG state."""
-    import pickle
-    import traceback
-
-    import cloudpickle
-    import numpy as np
     import torch
     from torch.distributions import Distribution
 
@@ -199,7 +198,7 @@ def _update_process_main(conn) -> None:
                 policy, constants, validate_args = cloudpickle.loads(msg[1])
                 Distribution.set_default_validate_args(validate_args)  # the caller's (train: off; the same bits)
                 model = _ChildModel(policy, constants)
-                steps = _count_calls(policy.optimizer, "step")  # gradient steps (target_kl may stop early)
+                steps = count_calls(policy.optimizer, "step")  # gradient steps (target_kl may stop early)
                 continue
             _, (buffer_cls, buffer_state), ent_coef, progress, n_updates, np_state = msg
             buffer = buffer_cls.__new__(buffer_cls)
@@ -240,14 +239,10 @@ class _ProcessFuture:
     def result(self) -> tuple[float, float]:
         """Wait; then the live policy and its optimizer hold the update's result, numpy's global RNG
         is where the update left it, and the view holds the log records and ``_n_updates``."""
-        import numpy as np
-
         if self._result is None:
             msg = self._runner.receive()
             if msg[0] == "error":
                 _, payload, tb = msg
-                import pickle
-
                 try:
                     cause = pickle.loads(payload) if payload is not None else None
                 except Exception:  # noqa: BLE001 - an exception that pickles but does not unpickle
@@ -279,8 +274,6 @@ class _UpdateProcess:
     def __init__(self, model) -> None:
         import multiprocessing as mp
 
-        import cloudpickle
-
         from .env import WORKER_PRELOAD, WORKER_START_METHOD, _worker_environ
         from .procs import sigint_ignored
 
@@ -301,8 +294,6 @@ class _UpdateProcess:
             raise
 
     def submit(self, _fn, view: _UpdateView) -> _ProcessFuture:
-        import numpy as np
-
         buffer = view.rollout_buffer  # its data, without methods a profiler may have wrapped on the instance
         state = {k: v for k, v in vars(buffer).items() if not callable(v)}
         self.sent_np_state = np.random.get_state()  # noqa: NPY002
@@ -364,6 +355,7 @@ class PipelinedPPO(PPO):
         self.pipeline_stats = {"updates": 0, "update_wall_s": 0.0, "update_cpu_s": 0.0, "wait_s": 0.0,
                                "process_gradient_steps": 0}
         self._update = None  # (future, view) of the running update
+        self._numba_threads = None  # numba's thread count before the running update lowered it
 
     def _excluded_save_params(self) -> list[str]:
         return [*super()._excluded_save_params(), "behaviour_policy", "spare_rollout_buffer", "pipeline_stats",
@@ -416,8 +408,14 @@ class PipelinedPPO(PPO):
         self._numba_threads = numba.get_num_threads()
         numba.set_num_threads(1)
 
+    @property
+    def update_process_cpu_s(self) -> float | None:
+        """CPU seconds of the update process over this model's ``learn`` calls; None with the update in a thread
+        (its CPU is then this process's)."""
+        return self.pipeline_stats["update_cpu_s"] if self.update_in == "process" else None
+
     def _restore_numba_threads(self) -> None:
-        if getattr(self, "_numba_threads", None) is not None:
+        if self._numba_threads is not None:
             import numba
 
             numba.set_num_threads(self._numba_threads)
@@ -425,7 +423,7 @@ class PipelinedPPO(PPO):
 
     def _poll_update(self) -> None:
         """At each collection step: once the running update is done, numba's kernels get their threads back."""
-        if self._update is not None and getattr(self, "_numba_threads", None) is not None and self._update[0].done():
+        if self._update is not None and self._numba_threads is not None and self._update[0].done():
             self._restore_numba_threads()
 
     def _join_update(self) -> None:

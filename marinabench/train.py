@@ -971,9 +971,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
                 _save(model, norm, out, "last_model")
                 state["train_wall_s"] = state.get("train_wall_s", 0.0) + time.perf_counter() - start
                 state["train_cpu_s"] = state.get("train_cpu_s", 0.0) + time.process_time() - cpu_start
-                if getattr(model, "update_in", None) == "process":
-                    state["update_process_cpu_s"] = (state.get("update_process_cpu_s", 0.0)
-                                                     + model.pipeline_stats["update_cpu_s"])
+                _add_update_process_cpu(state, model)
                 atomic_write_json(out / "state.json", {k: v for k, v in state.items() if k != "quiet"})
             raise Interrupted(f"interrupted at {seen} steps; checkpoint at {model.num_timesteps} steps (the last "
                               f"update) saved to {out}/last_model.zip; rerun the same command with --resume "
@@ -991,13 +989,20 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     state["steps_per_s"] = (model.num_timesteps - start_steps) / wall if wall > 0 else math.nan
     state["process_cpu_pct"] = 100 * cpu / wall if wall > 0 else math.nan  # this leg; 200 % = two cores busy;
     # simulation worker processes (env_workers > 1) are not in it; a pipelined update's process is, next:
-    if getattr(model, "update_in", None) == "process":
-        update_cpu = model.pipeline_stats["update_cpu_s"]  # this leg's (the stats start with the model)
-        state["update_process_cpu_s"] = state.get("update_process_cpu_s", 0.0) + update_cpu
+    if (update_cpu := _add_update_process_cpu(state, model)) is not None:
         state["update_process_cpu_pct"] = 100 * update_cpu / wall if wall > 0 else math.nan
     state["timesteps"] = int(model.num_timesteps)
     atomic_write_json(out / "state.json", {k: v for k, v in state.items() if k != "quiet"})
     return state
+
+
+def _add_update_process_cpu(state: dict, model) -> float | None:
+    """Add this leg's update-process CPU seconds (a pipelined run's; the stats start with the model) to
+    ``state["update_process_cpu_s"]``; returns them, or None when the update has no process of its own."""
+    update_cpu = getattr(model, "update_process_cpu_s", None)
+    if update_cpu is not None:
+        state["update_process_cpu_s"] = state.get("update_process_cpu_s", 0.0) + update_cpu
+    return update_cpu
 
 
 # ----------------------------------------------------------------------------- several seeds
