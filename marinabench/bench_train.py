@@ -341,7 +341,7 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
     ``torch_threads`` when that is given. ``env_workers`` (processes the envs are split over)
     defaults to the preset's; with workers the simulation is one number (see :func:`format_profile`).
     ``pipeline`` (or the config's ``pipeline_update``): :class:`~marinabench.ppo_pipeline.PipelinedPPO`,
-    torch on 1 thread (other thread counts refused). ``update_kernels`` ('aten' or 'onednn') overrides the
+    torch on 1 thread (other thread counts refused). ``update_kernels`` ('aten', 'onednn', 'onednn-fast-tanh') overrides the
     preset's :attr:`~marinabench.train.TrainConfig.update_kernels`.
     """
     from .config import FieldError

@@ -118,8 +118,9 @@ tested bit-identical; not ``torch_threads``: the update's sums may be ordered di
 be resumed with other values (another machine)."""
 
 
-UPDATE_KERNELS = ("aten", "onednn")
-"""``TrainConfig.update_kernels``: 'aten', torch's default CPU kernels; 'onednn', :func:`marinabench.update_kernels.install`."""
+UPDATE_KERNELS = ("aten", "onednn", "onednn-fast-tanh")
+"""``TrainConfig.update_kernels``: 'aten', torch's default CPU kernels; 'onednn' and 'onednn-fast-tanh',
+:func:`marinabench.update_kernels.install`."""
 
 
 KEPT_CHECKPOINT_FIELDS = ("checkpoint_reference",)
@@ -221,8 +222,11 @@ class TrainConfig:
     Linear + activation of the policy's MLPs as one oneDNN call in the update's forward and backward
     (:mod:`~marinabench.update_kernels`; acting, validation and ``compare`` stay on torch's kernels). MKL runs
     AMD's CPUs on its AVX2 GEMM and a scalar tanh; oneDNN runs AVX-512. Issue 14, paper sizes, 2-core EPYC VM:
-    a minibatch 1.3-1.4x faster (``scripts/ppo_minibatch_cost.py``). The update's sums are rounded
-    differently, so this is part of a run's identity (like ``torch_threads``)."""
+    a minibatch 1.3-1.4x faster (``scripts/ppo_minibatch_cost.py``). On an AVX2-only CPU (the Zen 3 VM)
+    oneDNN's fused tanh is slower than MKL's, and 'onednn-fast-tanh' runs the Linears on oneDNN and tanh as
+    a float32 rational approximation (:func:`~marinabench.update_kernels.fast_tanh_`, at most 4.5 ULP; its
+    backward uses the approximated output). The update's sums are rounded differently, so this is part of a
+    run's identity (like ``torch_threads``)."""
     pipeline_update: bool = False
     """Overlap each PPO update with the next rollout's collection (:class:`~marinabench.ppo_pipeline.PipelinedPPO`:
     rollouts are collected by the policy before the last update, a lag of one update; a different result
@@ -274,9 +278,9 @@ class TrainConfig:
         check(0 <= self.gae_lambda <= 1, "gae_lambda", "must be in [0, 1]")
         check(self.activation in ("tanh", "relu"), "activation", "must be 'tanh' or 'relu'")
         check(self.update_kernels in UPDATE_KERNELS, "update_kernels",
-              f"{self.update_kernels!r}: must be 'aten' or 'onednn'")
+              f"{self.update_kernels!r}: must be one of " + ", ".join(repr(k) for k in UPDATE_KERNELS))
         check(self.update_kernels == "aten" or self.device == "cpu", "update_kernels",
-              "'onednn' runs on the CPU (device: cpu)")
+              f"{self.update_kernels!r} runs on the CPU (device: cpu)")
         check(self.batch_size <= self.n_steps * self.n_envs, "batch_size", "must be <= n_steps * n_envs")
         check(self.checkpoint_reference in ("none", "eig"), "checkpoint_reference", "must be 'none' or 'eig'")
         check(self.checkpoint_reference == "none" or self.action == "sensor", "checkpoint_reference",
@@ -652,22 +656,28 @@ def make_ppo(cfg: TrainConfig, env, seed: int, tensorboard_log: str | None = Non
 def check_update_kernels(cfg: TrainConfig, source: str | Path = "training config") -> None:
     """ConfigError (exit 2 in the CLI) if ``cfg.update_kernels`` cannot run on this torch: called before a run
     writes anything (not in ``validate``, which also reads the records of finished runs elsewhere)."""
-    if cfg.update_kernels == "onednn":
+    if cfg.update_kernels != "aten":
         from .update_kernels import onednn_available
 
         if not onednn_available():
-            raise ConfigError(source, "update_kernels", "'onednn': this torch has no usable oneDNN "
+            raise ConfigError(source, "update_kernels", f"{cfg.update_kernels!r}: this torch has no usable oneDNN "
                               "(torch.ops.mkldnn._linear_pointwise); use 'aten' (--update-kernels aten)")
 
 
 def use_update_kernels(model, cfg: TrainConfig):
-    """``model`` with its policy's MLPs on ``cfg.update_kernels`` (:mod:`~marinabench.update_kernels`): the
-    one place a built or resumed training model gets them."""
-    if cfg.update_kernels == "onednn":
+    """``model`` with its policy's MLPs on ``cfg.update_kernels`` (:mod:`~marinabench.update_kernels`) and its
+    acting policies (the live one and a pipelined run's frozen copy) on the lean forward
+    (:mod:`~marinabench.lean_forward`, bit-identical): the one place a built or resumed training model gets them."""
+    from . import lean_forward
+
+    for policy in (model.policy, getattr(model, "behaviour_policy", None)):
+        if policy is not None:
+            lean_forward.install(policy)
+    if cfg.update_kernels != "aten":
         from . import update_kernels
 
         check_update_kernels(cfg)
-        update_kernels.install(model.policy)
+        update_kernels.install(model.policy, cfg.update_kernels)
     return model
 
 

@@ -21,10 +21,47 @@ from __future__ import annotations
 
 import functools
 
+import numpy as np
 import torch
+from numba import njit
 from torch import nn
 
 _ACTIVATIONS = {nn.Tanh: "tanh", nn.ReLU: "relu"}
+
+# tanh(x) ≈ x·P(x²)/Q(x²) with x clamped to ±7.905, x itself for |x| < 4e-4 and ±1 for |x| ≥ 9: the float32
+# rational approximation of Eigen's ``ptanh`` (also XLA's). Against float64 tanh on a 2·10⁶-point grid
+# over [-12, 12]: at most 4.5 ULP, 2.7e-7 absolute (torch.tanh: 0.51 ULP); tested.
+_TANH_CLAMP = np.float32(7.90531110763549805)
+_TANH_LINEAR_BELOW = np.float32(0.0004)
+_TANH_ONE_FROM = np.float32(9.0)  # float32 tanh(x) rounds to ±1 from |x| ≈ 9.01; the rational gives 1 - 4 ULP
+_TANH_P = tuple(np.float32(c) for c in (4.89352455891786e-03, 6.37261928875436e-04, 1.48572235717979e-05,
+                                         5.12229709037114e-08, -8.60467152213735e-11, 2.00018790482477e-13,
+                                         -2.76076847742355e-16))
+_TANH_Q = tuple(np.float32(c) for c in (4.89352518554385e-03, 2.26843463243900e-03, 1.18534705686654e-04,
+                                         1.19825839466702e-06))
+
+
+@njit(cache=True, fastmath={"contract"}, error_model="numpy")
+def _fast_tanh_kernel(flat):
+    p1, p3, p5, p7, p9, p11, p13 = _TANH_P
+    q0, q2, q4, q6 = _TANH_Q
+    for i in range(flat.size):
+        x = flat[i]
+        v = min(max(x, -_TANH_CLAMP), _TANH_CLAMP)
+        v2 = v * v
+        p = v2 * (v2 * (v2 * (v2 * (v2 * (v2 * p13 + p11) + p9) + p7) + p5) + p3) + p1
+        q = v2 * (v2 * (v2 * q6 + q4) + q2) + q0
+        r = x if abs(x) < _TANH_LINEAR_BELOW else v * p / q
+        flat[i] = (1.0 if x > 0 else -1.0) if abs(x) >= _TANH_ONE_FROM else r
+
+
+def fast_tanh_(x: torch.Tensor) -> torch.Tensor:
+    """tanh of a contiguous float32 CPU tensor, in place (no autograd): single-threaded and vectorised,
+    ~8x faster than ``torch.tanh`` where MKL runs its scalar tanh (AMD CPUs); NaN stays NaN."""
+    if not (x.dtype == torch.float32 and x.device.type == "cpu" and x.is_contiguous()):
+        raise ValueError("fast_tanh_ takes a contiguous float32 CPU tensor")
+    _fast_tanh_kernel(x.detach().view(-1).numpy())
+    return x
 
 
 @functools.cache
@@ -52,7 +89,11 @@ class _LinearAct(torch.autograd.Function):
 
     @staticmethod
     def forward(ctx, x, w, b, act: str):
-        y = _linear(x, w, b, act)
+        if act == "fast_tanh":
+            y = fast_tanh_(_linear(x, w, b))
+            act = "tanh"  # its backward: dtanh = 1 - y², from the output as computed
+        else:
+            y = _linear(x, w, b, act)
         ctx.act = act
         ctx.save_for_backward(x, w, y)
         return y
@@ -83,7 +124,8 @@ def _weight_grads(grad_y, x, w, with_bias: bool):
 
 
 def linear_act(x: torch.Tensor, linear: nn.Linear, act: str = "none") -> torch.Tensor:
-    """``act(linear(x))`` on oneDNN, differentiable (act: 'none', 'tanh' or 'relu')."""
+    """``act(linear(x))`` on oneDNN, differentiable (act: 'none', 'tanh', 'relu', or 'fast_tanh': the
+    Linear on oneDNN, then :func:`fast_tanh_`)."""
     return _LinearAct.apply(x, linear.weight, linear.bias, act)
 
 
@@ -92,6 +134,10 @@ class KernelMLP(nn.Sequential):
     (:func:`linear_act`, a Linear and the activation after it in one call; inputs of more than two dimensions,
     such as a set policy's (batch, sensors, features), as their rows); without autograd, or for inputs
     oneDNN does not take here (not float32 on the CPU), the plain ``nn.Sequential`` forward."""
+
+    fast_tanh_act = "tanh"
+    """The activation name a Tanh layer runs as: oneDNN's fused tanh here, :func:`fast_tanh_` in
+    :class:`FastTanhKernelMLP`."""
 
     def forward(self, x):
         if not (torch.is_grad_enabled() and x.dim() >= 1 and x.dtype == torch.float32 and x.device.type == "cpu"):
@@ -106,9 +152,17 @@ class KernelMLP(nn.Sequential):
             layer = layers[i]
             nxt = layers[i + 1] if i + 1 < len(layers) else None
             act = _ACTIVATIONS.get(type(nxt), "none")
-            x = linear_act(x, layer, act)
+            x = linear_act(x, layer, self.fast_tanh_act if act == "tanh" else act)
             i += 2 if act != "none" else 1
         return x
+
+
+class FastTanhKernelMLP(KernelMLP):
+    """:class:`KernelMLP` whose tanh layers run :func:`fast_tanh_` after oneDNN's Linear
+    (``update_kernels: onednn-fast-tanh``): on AVX2 CPUs oneDNN's fused tanh costs more than its Linear
+    (1.26 ms against 1.0 ms at 2500 × 128 × 128 on the Zen 3 VM), the fast tanh 0.13 ms."""
+
+    fast_tanh_act = "fast_tanh"
 
 
 def _eligible(module: nn.Module) -> bool:
@@ -120,19 +174,23 @@ def _eligible(module: nn.Module) -> bool:
             and not any(type(a) in _ACTIVATIONS and type(b) in _ACTIVATIONS for a, b in zip(layers, layers[1:])))
 
 
-def install(policy: nn.Module) -> int:
-    """Turn every eligible MLP in ``policy`` into a :class:`KernelMLP` in place (same modules and
-    parameters, so an optimiser built on them is unaffected); the number turned. Raises RuntimeError
-    if this torch has no usable oneDNN (:func:`onednn_available`)."""
+def install(policy: nn.Module, kernels: str = "onednn") -> int:
+    """Turn every eligible MLP in ``policy`` into a :class:`KernelMLP` ('onednn') or
+    :class:`FastTanhKernelMLP` ('onednn-fast-tanh') in place (same modules and parameters, so an optimiser
+    built on them is unaffected); the number turned. Raises RuntimeError if this torch has no usable
+    oneDNN (:func:`onednn_available`)."""
+    classes = {"onednn": KernelMLP, "onednn-fast-tanh": FastTanhKernelMLP}
+    if kernels not in classes:
+        raise ValueError(f"kernels must be one of {sorted(classes)}, got {kernels!r}")
     if not onednn_available():
-        raise RuntimeError("update_kernels 'onednn' needs a torch built with oneDNN "
+        raise RuntimeError(f"update_kernels {kernels!r} needs a torch built with oneDNN "
                            "(torch.ops.mkldnn._linear_pointwise); use 'aten'")
     turned = 0
     for module in policy.modules():
         if _eligible(module):
-            module.__class__ = KernelMLP
+            module.__class__ = classes[kernels]
             turned += 1
     return turned
 
 
-__all__ = ["KernelMLP", "install", "linear_act", "onednn_available"]
+__all__ = ["FastTanhKernelMLP", "KernelMLP", "fast_tanh_", "install", "linear_act", "onednn_available"]

@@ -1,26 +1,31 @@
-"""A/B in one process, alternating rounds: `bench train` plain (paper preset) vs pipelined (the update in its
-own process), both with the tracker's parallel kernels, paper sizes, ROLL rollouts per run (default 6).
-Usage: ROLL=6 python scripts/ab_train_pipeline.py ROUNDS (issue 14; README "Training speed").
+"""A/B in one process, alternating rounds: `bench train` in two or more modes, all with the tracker's parallel
+kernels, paper sizes, ROLL rollouts per run (default 6). Modes: 'plain' (the paper preset), 'pipe' (the update
+in its own process), 'pipe-fast' (pipe with update_kernels onednn-fast-tanh).
+Usage: ROLL=6 MODES="plain pipe" python scripts/ab_train_pipeline.py ROUNDS (issue 14; README "Training speed").
+Each round runs the modes in turn, reversed every other round.
 CPU % counts this process, its simulation workers (none by default) and the update process."""
 import os
 import sys
 
 from marinabench.bench_train import bench_train
 
+MODES = {"plain": {}, "pipe": {"pipeline": True},
+         "pipe-fast": {"pipeline": True, "update_kernels": "onednn-fast-tanh"}}
+
 
 def run(mode: str):
-    r = bench_train(rollouts=int(os.environ.get("ROLL", 6)), repeats=1, pipeline=(mode == "pipe"),
-                    tracker_parallel=True)
+    r = bench_train(rollouts=int(os.environ.get("ROLL", 6)), repeats=1, tracker_parallel=True, **MODES[mode])
     m = r["median"]
     cpu = 100 * (m["cpu_s"] + m["workers_cpu_s"] + m["update_process_cpu_s"]) / m["wall_s"]
     return m["timesteps"] / m["wall_s"], cpu, m["wall_s"], m["policy_digest"], m["pipeline"]
 
 
 if __name__ == "__main__":
+    modes = os.environ.get("MODES", "plain pipe").split()
     for rnd in range(int(sys.argv[1])):
-        for mode in (("plain", "pipe") if rnd % 2 == 0 else ("pipe", "plain")):
+        for mode in (modes if rnd % 2 == 0 else modes[::-1]):
             sps, cpu, wall, digest, pipe = run(mode)
             extra = "" if pipe is None else (f"  update {pipe['update_wall_s']:.1f} s wall, waited {pipe['wait_s']:.1f} s"
                                              f" ({pipe['updates']} updates)")
-            print(f"round {rnd} {mode:6s} {sps:7.0f} steps/s  CPU {cpu:4.0f} %  wall {wall:5.1f} s  digest {digest}"
+            print(f"round {rnd} {mode:9s} {sps:7.0f} steps/s  CPU {cpu:4.0f} %  wall {wall:5.1f} s  digest {digest}"
                   f"{extra}  load {os.getloadavg()[0]:.2f}", flush=True)

@@ -6,10 +6,11 @@ a minibatch of 2500 through both, forward + backward + gradient clipping + Adam,
 2 · 2500 · (56·128 + 128·128 + 128·5 + 56·128 + 128·128 + 128) ≈ 0.24 GFLOP, backward ≈ 2× that,
 0.72 GFLOP in all. A paper update is 10 epochs × 20 minibatches = 200 of them per 50,000 steps.
 
-    python scripts/ppo_minibatch_cost.py [--steps 200] [--kernels aten onednn]
+    python scripts/ppo_minibatch_cost.py [--steps 200] [--kernels aten onednn onednn-fast-tanh]
 
 ``--kernels``: the MLPs on torch's default CPU kernels ('aten': MKL here) or on oneDNN
-(:mod:`marinabench.update_kernels`, as ``TrainConfig.update_kernels: onednn`` runs the update).
+(:mod:`marinabench.update_kernels`, as ``TrainConfig.update_kernels: onednn`` runs the update), or on oneDNN
+with tanh as ``update_kernels.fast_tanh_`` (``onednn-fast-tanh``).
 """
 
 from __future__ import annotations
@@ -34,10 +35,10 @@ def time_steps(threads: int, steps: int, kernels: str = "aten") -> tuple[float, 
     torch.set_num_threads(threads)
     torch.manual_seed(0)
     pi, vf = mlp(5), mlp(1)
-    if kernels == "onednn":
+    if kernels != "aten":
         from marinabench import update_kernels
 
-        update_kernels.install(pi), update_kernels.install(vf)
+        update_kernels.install(pi, kernels), update_kernels.install(vf, kernels)
     params = list(pi.parameters()) + list(vf.parameters())
     opt = torch.optim.Adam(params, lr=1e-3)
     x, a = torch.randn(2500, 56), torch.randint(0, 5, (2500,))
@@ -71,6 +72,9 @@ def op_costs(repeats: int = 300) -> dict[str, float]:
         lin = torch.ops.mkldnn._linear_pointwise
         ops["oneDNN linear"] = lambda: lin(x, w, b, "none", [], "")
         ops["oneDNN linear + tanh, fused"] = lambda: lin(x, w, b, "tanh", [], "")
+    from marinabench.update_kernels import fast_tanh_
+
+    ops["fast_tanh_ (float32 rational, in place)"] = lambda: fast_tanh_(x)
     out = {}
     for name, op in ops.items():
         for _ in range(10):
@@ -87,7 +91,7 @@ def op_costs(repeats: int = 300) -> dict[str, float]:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps", type=int, default=200)
-    ap.add_argument("--kernels", nargs="+", default=["aten", "onednn"], choices=["aten", "onednn"])
+    ap.add_argument("--kernels", nargs="+", default=["aten", "onednn"], choices=["aten", "onednn", "onednn-fast-tanh"])
     args = ap.parse_args()
     print(f"machine: {platform.machine()}, cpu_count={os.cpu_count()}, torch {torch.__version__}, "
           f"{platform.processor() or platform.platform()}")

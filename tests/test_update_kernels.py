@@ -23,15 +23,24 @@ def _mlp(act=nn.Tanh, n_in=56, n_out=5, seed=0):
     return nn.Sequential(nn.Linear(n_in, 128), act(), nn.Linear(128, 128), act(), nn.Linear(128, n_out))
 
 
+KERNEL_CLASSES = {"onednn": update_kernels.KernelMLP, "onednn-fast-tanh": update_kernels.FastTanhKernelMLP}
+
+
+@pytest.mark.parametrize("kernels", sorted(KERNEL_CLASSES))
 @pytest.mark.parametrize("act", [nn.Tanh, nn.ReLU])
-def test_values_and_gradients_match_torchs_autograd(act):
+def test_values_and_gradients_match_torchs_autograd(act, kernels):
     plain, fast = _mlp(act), _mlp(act)
-    assert update_kernels.install(fast) == 1 and type(fast) is update_kernels.KernelMLP
+    assert update_kernels.install(fast, kernels) == 1 and type(fast) is KERNEL_CLASSES[kernels]
     x = torch.randn(300, 56, generator=torch.Generator().manual_seed(1)).requires_grad_()
     x2 = x.detach().clone().requires_grad_()
     y_plain, y_fast = plain(x), fast(x2)
     assert "_LinearAct" in y_fast.grad_fn.name() and "_LinearAct" not in y_plain.grad_fn.name()  # oneDNN ran
     torch.testing.assert_close(y_fast, y_plain, rtol=1e-5, atol=1e-5)
+    if kernels == "onednn-fast-tanh" and act is nn.Tanh:  # the rational tanh ran, not torch's or oneDNN's
+        with torch.no_grad():
+            h = update_kernels._linear(x.detach(), fast[0].weight, fast[0].bias)
+            first = update_kernels.linear_act(x.detach(), fast[0], "fast_tanh")
+            assert torch.equal(first, update_kernels.fast_tanh_(h.clone())) and not torch.equal(first, torch.tanh(h))
     weights = torch.randn(300, 5, generator=torch.Generator().manual_seed(2))
     (y_plain * weights).sum().backward()
     (y_fast * weights).sum().backward()
@@ -55,6 +64,27 @@ def test_inputs_with_leading_dimensions_run_as_rows():
     torch.testing.assert_close(xf.grad, xp.grad, rtol=1e-4, atol=1e-5)
     for p, q in zip(plain.parameters(), fast.parameters()):
         torch.testing.assert_close(q.grad, p.grad, rtol=1e-4, atol=1e-4)
+
+
+def test_fast_tanh_against_float64_tanh():
+    """At most 5 ULP from float64 tanh on a dense grid over [-12, 12] (4.5 measured), exact at 0, ±1 in the
+    tails, odd, NaN kept (a NaN policy must still stop training), in place, and only on what it can take."""
+    grid = torch.linspace(-12, 12, 400_001)
+    ref = torch.tanh(grid.double())
+    got = update_kernels.fast_tanh_(grid.clone())
+    ulp = (torch.nextafter(ref.float(), torch.tensor(2.0)) - ref.float()).double().abs()
+    assert ((got.double() - ref).abs() / ulp).max().item() <= 5.0
+    assert torch.equal(got, -update_kernels.fast_tanh_(-grid))
+    special = torch.tensor([0.0, float("inf"), -float("inf"), 30.0, -9.0, 1e-30, float("nan")])
+    out = update_kernels.fast_tanh_(special.clone())
+    assert torch.equal(out[:6], torch.tensor([0.0, 1.0, -1.0, 1.0, -1.0, 1e-30])) and torch.isnan(out[6])
+    x = torch.randn(10, 4)
+    assert update_kernels.fast_tanh_(x) is x
+    for bad in (torch.randn(4, 3).t(), torch.randn(3, dtype=torch.float64)):
+        with pytest.raises(ValueError, match="contiguous float32 CPU"):
+            update_kernels.fast_tanh_(bad)
+    with pytest.raises(ValueError, match="kernels must be one of"):
+        update_kernels.install(_mlp(), "fast")
 
 
 def test_a_second_derivative_is_refused_not_wrong():
@@ -139,12 +169,23 @@ def test_update_kernels_field():
     on = dataclasses.replace(cfg, update_kernels="onednn")
     assert to_mapping(on)["update_kernels"] == "onednn"
     assert "update_kernels" not in SPEED_FIELDS and not same_training(cfg, on)  # round-off differs: a new run
-    with pytest.raises(FieldError, match="'mkl': must be 'aten' or 'onednn'") as exc:
+    assert to_mapping(dataclasses.replace(cfg, update_kernels="onednn-fast-tanh"))["update_kernels"] == "onednn-fast-tanh"
+    with pytest.raises(FieldError, match="'mkl': must be one of 'aten', 'onednn', 'onednn-fast-tanh'") as exc:
         dataclasses.replace(cfg, update_kernels="mkl").validate()
     assert exc.value.field_name == "update_kernels"
     with pytest.raises(FieldError, match="device: cpu") as exc:
         dataclasses.replace(cfg, update_kernels="onednn", device="cuda").validate()
     assert exc.value.field_name == "update_kernels"
+
+
+def test_cli_offers_every_kernel_the_config_takes():
+    from marinabench.cli import main
+    from marinabench.train import UPDATE_KERNELS
+
+    for group, name in (("train", None), ("bench", "train")):
+        cmd = main.commands[group] if name is None else main.commands[group].commands[name]
+        (opt,) = [p for p in cmd.params if p.name == "update_kernels"]
+        assert tuple(opt.type.choices) == UPDATE_KERNELS, group
 
 
 def test_paper_preset_runs_the_update_on_onednn():
@@ -165,18 +206,22 @@ def test_cli_refuses_an_unknown_kernel(tmp_path):
     assert res.exit_code == 2 and "--update-kernels" in res.output
 
 
-def test_training_with_onednn_fresh_and_resumed(tiny_routes, tmp_path, monkeypatch):
-    """The field reaches the trained model when the run starts and again when it is resumed."""
+@pytest.mark.parametrize("kernels", sorted(KERNEL_CLASSES))
+def test_training_with_onednn_fresh_and_resumed(tiny_routes, tmp_path, monkeypatch, kernels):
+    """The field reaches the trained model when the run starts and again when it is resumed, and so does
+    the lean acting forward (``lean_forward``)."""
     import marinabench.train as tr
+    from marinabench import lean_forward
 
-    cfg = dataclasses.replace(tr.load_train_config("quick"), update_kernels="onednn", total_timesteps=2000, n_envs=4,
+    cfg = dataclasses.replace(tr.load_train_config("quick"), update_kernels=kernels, total_timesteps=2000, n_envs=4,
                               n_steps=250, batch_size=500, n_epochs=2, eval_every_steps=1000, eval_routes=2)
     seen = []
     real = tr.use_update_kernels
 
     def spy(model, c):
         out = real(model, c)
-        seen.append(sorted(n for n, m in out.policy.named_modules() if type(m) is update_kernels.KernelMLP))
+        seen.append(sorted(n for n, m in out.policy.named_modules() if type(m) is KERNEL_CLASSES[kernels]))
+        assert isinstance(out.policy.__dict__.get("forward"), lean_forward._LeanForward)
         return out
 
     monkeypatch.setattr(tr, "use_update_kernels", spy)
@@ -194,15 +239,15 @@ def test_training_with_onednn_fresh_and_resumed(tiny_routes, tmp_path, monkeypat
     with pytest.raises(KeyboardInterrupt):
         tr.train("nominal", str(tiny_routes), cfg, run, seed=0, quiet=True)
     monkeypatch.setattr(tr, "evaluate_and_checkpoint", real_eval)
-    with pytest.raises(ConfigError, match="update_kernels: 'onednn' in the run, 'aten' here"):  # another run
+    with pytest.raises(ConfigError, match=f"update_kernels: '{kernels}' in the run, 'aten' here"):  # another run
         tr.train("nominal", str(tiny_routes), dataclasses.replace(cfg, update_kernels="aten"), run, resume=True,
                  quiet=True)
     state = tr.train("nominal", str(tiny_routes), cfg, run, seed=0, resume=True, quiet=True)
     assert state["timesteps"] == 2000
     want = ["mlp_extractor.policy_net", "mlp_extractor.value_net"]
     assert seen == [want, want]  # fresh, then resumed
-    assert "update_kernels: onednn" in (run / "config.yaml").read_text()
-    assert json.loads((run / "manifest.json").read_text())["config"]["train"]["update_kernels"] == "onednn"
+    assert f"update_kernels: {kernels}\n" in (run / "config.yaml").read_text()
+    assert json.loads((run / "manifest.json").read_text())["config"]["train"]["update_kernels"] == kernels
 
 
 def test_train_without_onednn_refuses_before_writing(tmp_path, monkeypatch):

@@ -295,9 +295,9 @@ def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, repeats, eig_
                    "collect_torch_threads, or --torch-threads when given).")
 @click.option("--tracker-parallel", is_flag=True,
               help="Run the tracker's numba-parallel kernels (TrackerConfig.parallel) in the training env.")
-@click.option("--update-kernels", type=click.Choice(["aten", "onednn"]), default=None,
+@click.option("--update-kernels", type=click.Choice(["aten", "onednn", "onednn-fast-tanh"]), default=None,
               help="The PPO update's MLP kernels (TrainConfig.update_kernels; default: the preset's): torch's "
-                   "default CPU kernels or oneDNN.")
+                   "default CPU kernels, oneDNN, or oneDNN with a fast float32 tanh.")
 @click.option("--env-workers", type=click.IntRange(min=1), default=None,
               help="Processes the envs are split over (default: the preset's env_workers); with more than 1 the "
                    "simulation is timed as one number (the wait for the workers), without its split.")

@@ -37,9 +37,10 @@ from .common import (
               help="Override tracker_parallel: the particle filter's numba-parallel kernels (both cores during the "
                    "simulation; the same trajectories), on numba's TBB layer with pip install 'marinabench[speed]'. "
                    "Not part of the run's identity: may change at --resume.")
-@click.option("--update-kernels", type=click.Choice(["aten", "onednn"]), default=None,
-              help="Override update_kernels: the PPO update's MLP arithmetic on torch's default CPU kernels (aten) or "
-                   "on oneDNN (AVX-512 where MKL runs AVX2; part of the run's identity: its round-off differs).")
+@click.option("--update-kernels", type=click.Choice(["aten", "onednn", "onednn-fast-tanh"]), default=None,
+              help="Override update_kernels: the PPO update's MLP arithmetic on torch's default CPU kernels (aten), "
+                   "on oneDNN (AVX-512 where MKL runs AVX2), or on oneDNN with a fast float32 tanh (onednn-fast-tanh: "
+                   "AVX2-only CPUs). Part of the run's identity: its round-off differs.")
 @click.option("--pipeline/--no-pipeline", default=None,
               help="Override pipeline_update: each PPO update runs in its own process while the next rollout "
                    "is collected (a policy lag of one update; torch 1 thread). Part of the run's identity.")
