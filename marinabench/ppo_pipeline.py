@@ -522,8 +522,9 @@ class PipelinedPPO(PPO):
                             self._start_update(self.rollout_buffer)
                 finally:
                     self._join_update()  # the last update; on an error, the running one (then the error)
-        finally:
-            del self._pool, self._live_policy
+        finally:  # (a failed start of the update process leaves no _pool: its own error is raised)
+            self.__dict__.pop("_pool", None)
+            self.__dict__.pop("_live_policy", None)
         callback.on_training_end()
         return self
 

@@ -74,6 +74,15 @@ def test_an_error_in_the_update_process_is_raised_with_its_traceback():
     assert isinstance(err.value.__cause__, TypeError)
 
 
+def test_a_failed_start_of_the_update_process_raises_its_own_error(monkeypatch):
+    def fail(self):
+        raise RuntimeError("no process for you")
+
+    monkeypatch.setattr(PipelinedPPO, "_update_runner", fail)
+    with pytest.raises(RuntimeError, match="no process for you"):
+        _model(PipelinedPPO).learn(SIZES["n_steps"])
+
+
 def test_a_dead_update_process_is_named():
     """Killed during rollout 2: whether the first update was still running (the join finds the pipe closed)
     or already done (the next update cannot be sent), the error names the process and its exit code."""
