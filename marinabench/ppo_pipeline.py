@@ -127,15 +127,12 @@ class _UpdateView:
 
 class _JoinAtRolloutEnd:
     """The learn callback, with the running update joined before the rollout-end callbacks
-    (validation and checkpoints see the updated policy). With ``defer`` the rollout-end callbacks wait
-    for :meth:`run_deferred`, which ``learn`` calls once the next update is started."""
+    (validation and checkpoints see the updated policy)."""
 
-    def __init__(self, callback, join, poll=None, defer: bool = False) -> None:
+    def __init__(self, callback, join, poll=None) -> None:
         self._callback = callback
         self._join = join
         self._poll = poll
-        self._defer = defer
-        self._pending = False
 
     def on_step(self) -> bool:
         if self._poll is not None:
@@ -144,16 +141,7 @@ class _JoinAtRolloutEnd:
 
     def on_rollout_end(self) -> None:
         self._join()
-        if self._defer:
-            self._pending = True
-            return
         self._callback.on_rollout_end()
-
-    def run_deferred(self) -> None:
-        """The rollout-end callbacks held back by ``defer`` (none if the rollout did not end)."""
-        if self._pending:
-            self._pending = False
-            self._callback.on_rollout_end()
 
     def __getattr__(self, name):
         return getattr(self._callback, name)
@@ -358,13 +346,6 @@ class PipelinedPPO(PPO):
     update_in = "process"
     """Where the update runs: 'process' (this class) or 'thread' (:class:`ThreadPipelinedPPO`)."""
 
-    defer_rollout_end = True
-    """Run the rollout-end callbacks (validation, checkpoints) after the next update has started, so the update
-    process works meanwhile instead of waiting (~4 s per validation at paper sizes). They see the model as it
-    was at the rollout's end (:meth:`_as_at_rollout_end`): the live policy, which the update process does not
-    touch, and the progress before the update; so the validations and checkpoints are the same bits as
-    with it False (tested). Only with the update in a process: a thread's update changes the live policy."""
-
     def _setup_model(self) -> None:
         super()._setup_model()
         self.behaviour_policy = copy.deepcopy(self.policy)
@@ -375,11 +356,10 @@ class PipelinedPPO(PPO):
                                "process_gradient_steps": 0}
         self._update = None  # (future, view) of the running update
         self._numba_threads = None  # numba's thread count before the running update lowered it
-        self._at_rollout_end = False  # in the deferred rollout-end callbacks: save is allowed
 
     def _excluded_save_params(self) -> list[str]:
         return [*super()._excluded_save_params(), "behaviour_policy", "spare_rollout_buffer", "pipeline_stats",
-                "_update", "_pool", "_live_policy", "_numba_threads", "_at_rollout_end"]
+                "_update", "_pool", "_live_policy", "_numba_threads"]
 
     @property
     def rollout_buffers(self) -> tuple:
@@ -394,24 +374,10 @@ class PipelinedPPO(PPO):
 
     def save(self, *args, **kwargs) -> None:
         """SB3's ``save``, refused while an update runs (``policy`` is then the frozen copy, whose optimizer
-        and ``_n_updates`` are not the run's), except in the deferred rollout-end callbacks
-        (:attr:`defer_rollout_end`), which see the model as at the rollout's end."""
-        if self._update is not None and not self._at_rollout_end:
+        and ``_n_updates`` are not the run's)."""
+        if self._update is not None:
             raise RuntimeError("PipelinedPPO.save while an update runs: save at a rollout's end (after the join)")
         super().save(*args, **kwargs)
-
-    @contextlib.contextmanager
-    def _as_at_rollout_end(self, progress_remaining: float):
-        """The model as it was at the rollout's end, while the next update runs in its process: ``policy`` the
-        live one (the update process has its own copy; its result is loaded at the join),
-        ``_current_progress_remaining`` from before the update, and ``save`` allowed."""
-        assert self.update_in == "process"
-        policy, progress = self.policy, self._current_progress_remaining
-        self.policy, self._current_progress_remaining, self._at_rollout_end = self._live_policy, progress_remaining, True
-        try:
-            yield
-        finally:
-            self.policy, self._current_progress_remaining, self._at_rollout_end = policy, progress, False
 
     def _update_runner(self):
         """The executor the updates run on, for one ``learn`` call."""
@@ -494,8 +460,7 @@ class PipelinedPPO(PPO):
         assert self.env is not None
         self._live_policy = self.policy
         self.behaviour_policy.load_state_dict(self.policy.state_dict())
-        defer = self.defer_rollout_end and self.update_in == "process"
-        collect_callback = _JoinAtRolloutEnd(callback, self._join_update, self._poll_update, defer=defer)
+        collect_callback = _JoinAtRolloutEnd(callback, self._join_update, self._poll_update)
         try:
             with self._update_runner() as self._pool:
                 try:
@@ -509,17 +474,11 @@ class PipelinedPPO(PPO):
                         if not continue_training:
                             break
                         iteration += 1
-                        progress_at_rollout_end = self._current_progress_remaining
                         self._update_current_progress_remaining(self.num_timesteps, total_timesteps)
-                        if defer:  # the update works while the rollout-end callbacks (validation) run
-                            self._start_update(self.rollout_buffer)
-                            with self._as_at_rollout_end(progress_at_rollout_end):
-                                collect_callback.run_deferred()
                         if log_interval is not None and iteration % log_interval == 0:
                             assert self.ep_info_buffer is not None
                             self.dump_logs(iteration)
-                        if not defer:
-                            self._start_update(self.rollout_buffer)
+                        self._start_update(self.rollout_buffer)
                 finally:
                     self._join_update()  # the last update; on an error, the running one (then the error)
         finally:  # (a failed start of the update process leaves no _pool: its own error is raised)

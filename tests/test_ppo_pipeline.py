@@ -140,13 +140,10 @@ def test_save_is_refused_while_an_update_runs(tmp_path):
 
 
 @pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2, reason="needs numba threads >= 2")
-@pytest.mark.parametrize("defer", [False, True])
-def test_numba_kernels_run_on_one_thread_while_an_update_runs(monkeypatch, defer):
+def test_numba_kernels_run_on_one_thread_while_an_update_runs():
     """The update has its own core: this process's numba kernels drop to one thread while it runs and get
-    every thread back once it is done (polled at each step) or joined (before the rollout-end callbacks;
-    deferred, those run beside the next update, on one thread while it runs). Only once numba's parallel
-    layer runs (a run without parallel kernels does not start it)."""
-    monkeypatch.setattr(PipelinedPPO, "defer_rollout_end", defer)
+    every thread back once it is done (polled at each step) or joined (before the rollout-end callbacks).
+    Only once numba's parallel layer runs (a run without parallel kernels does not start it)."""
     from numba.np.ufunc import parallel
 
     from marinabench.numba_threads import prefer_tbb
@@ -170,10 +167,7 @@ def test_numba_kernels_run_on_one_thread_while_an_update_runs(monkeypatch, defer
     later = [k for t, k in seen if t > SIZES["n_steps"]]
     assert set(first) == {full}  # no update runs during the first rollout
     assert 1 in later and set(later) <= {1, full}
-    if defer:
-        assert len(at_rollout_end) == 3 and set(at_rollout_end) <= {1, full} and numba.get_num_threads() == full
-    else:
-        assert at_rollout_end == [full] * 3 and numba.get_num_threads() == full
+    assert at_rollout_end == [full] * 3 and numba.get_num_threads() == full
 
 
 def test_a_pipelined_run_without_parallel_kernels_leaves_numbas_layer_off():

@@ -285,63 +285,6 @@ def test_pipelined_update_process_trains_the_update_threads_bits(tiny_routes, tm
     assert "update_process_cpu_s" not in state["thread"]
 
 
-def _checkpoint(path):
-    """(params: {module: state dict}, data: dict) of an SB3 zip, for comparing two runs' checkpoints."""
-    from stable_baselines3.common.save_util import load_from_zip_file
-
-    data, params, _ = load_from_zip_file(path)
-    return params, data
-
-
-def _same_state(a, b) -> bool:
-    import torch
-
-    if isinstance(a, dict):
-        return a.keys() == b.keys() and all(_same_state(a[k], b[k]) for k in a)
-    if isinstance(a, (list, tuple)):
-        return len(a) == len(b) and all(_same_state(x, y) for x, y in zip(a, b))
-    if isinstance(a, torch.Tensor):
-        return torch.equal(a, b)
-    return a == b
-
-
-def test_deferred_rollout_end_overlaps_the_update_and_changes_no_bits(tiny_routes, tmp_path, monkeypatch):
-    """PipelinedPPO.defer_rollout_end: validation and checkpoints run while the next update works in its
-    process, and give the bits of running them before it: the same validated policies, validation log,
-    checkpoints (policy, optimizer, _n_updates, progress) and best-model record."""
-    import marinabench.train as tr
-    from marinabench.bench_train import policy_digest
-    from marinabench.ppo_pipeline import PipelinedPPO
-
-    cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, eval_every_steps=500, pipeline_update=True)
-    real, seen = tr.evaluate_and_checkpoint, {}
-
-    def record(model, *args, **kwargs):
-        seen.setdefault(model.defer_rollout_end, []).append(
-            (model.num_timesteps, policy_digest(model), model._update is not None))
-        return real(model, *args, **kwargs)
-
-    monkeypatch.setattr(tr, "evaluate_and_checkpoint", record)
-    for defer in (True, False):
-        monkeypatch.setattr(PipelinedPPO, "defer_rollout_end", defer)
-        train("nominal", str(tiny_routes), cfg, tmp_path / str(defer), seed=4, quiet=True)
-    overlapped = [running for *_, running in seen[True]]
-    assert overlapped == [True, True, True, True]  # each validation ran beside an update
-    assert not any(running for *_, running in seen[False])
-    assert [v[:2] for v in seen[True]] == [v[:2] for v in seen[False]]
-    logs = {d: [line.rsplit(",", 1)[0] for line in (tmp_path / str(d) / "eval_log.csv").read_text().splitlines()]
-            for d in (True, False)}
-    assert logs[True] == logs[False] and len(logs[True]) == 5
-    for stem in ("last_model", "best_model"):
-        (pa, da), (pb, db) = (_checkpoint(tmp_path / str(d) / f"{stem}.zip") for d in (True, False))
-        assert _same_state(pa, pb), stem  # policy and Adam's state
-        for key in ("num_timesteps", "_n_updates", "_current_progress_remaining", "ent_coef"):
-            assert da[key] == db[key], (stem, key)
-    state = {d: json.loads((tmp_path / str(d) / "state.json").read_text()) for d in (True, False)}
-    for key in ("best_rmse_m", "best_timesteps", "last_timesteps", "timesteps"):
-        assert state[True][key] == state[False][key], key
-
-
 def test_pipelined_interrupt_and_resume(tiny_routes, tmp_path, monkeypatch):
     """A Ctrl-C while an update runs: the update is waited for, the checkpoint holds it at the start of the
     half-collected rollout; --resume finishes the run; the models load as plain PPO."""
