@@ -65,11 +65,11 @@ def eligible(policy) -> bool:
 
 
 class _LeanForward:
-    """``policy.forward`` replaced on the instance (hooks and ``__call__`` unchanged); the original is
-    ``self.original``."""
+    """``policy.forward`` replaced on the instance (hooks and ``__call__`` unchanged); the class's forward
+    is the fallback (called through the class, so a copied or unpickled policy falls back to its own)."""
 
     def __init__(self, policy) -> None:
-        self.original = policy.forward
+        self.policy = policy
         self.pi = _layers(policy.mlp_extractor.policy_net) + [(policy.action_net, None)]
         self.vf = _layers(policy.mlp_extractor.value_net) + [(policy.value_net, None)]
         self.calls = 0  # lean calls (tests check the fast path ran)
@@ -78,7 +78,7 @@ class _LeanForward:
         from torch.distributions import Distribution
 
         if torch.is_grad_enabled() or Distribution._validate_args or obs.dim() != 2:
-            return self.original(obs, deterministic)
+            return type(self.policy).forward(self.policy, obs, deterministic)
         self.calls += 1
         features = obs.float()  # preprocess_obs of a Box; FlattenExtractor of 2-D rows is the identity
         values = _run(self.vf, features)

@@ -84,6 +84,33 @@ def test_falls_back_where_it_does_not_apply():
     assert lean.calls == 1
 
 
+@pytest.mark.parametrize("how", ["deepcopy", "cloudpickle"])
+def test_a_copied_policy_acts_with_its_own_weights(how):
+    """A deep copy (the pipelined run's frozen policy) or a pickled one (the update process's) keeps the lean
+    forward, on its own modules, and falls back to its own SB3 forward."""
+    import copy
+
+    import cloudpickle
+
+    policy = _policy()
+    assert lean_forward.install(policy)
+    twin = copy.deepcopy(policy) if how == "deepcopy" else cloudpickle.loads(cloudpickle.dumps(policy))
+    lean = twin.__dict__["forward"]
+    assert isinstance(lean, lean_forward._LeanForward) and lean.policy is twin and lean.pi[0][0] is not policy.mlp_extractor.policy_net[0]
+    with torch.no_grad():
+        for p in twin.parameters():
+            p.mul_(1.5)
+    obs = torch.randn(9, 56)
+    with unchecked_distributions():
+        got, _ = _outputs(twin, [obs], True)
+        del twin.__dict__["forward"]
+        want, _ = _outputs(twin, [obs], True)
+        twin.forward = lean
+        actions, values, log_prob = twin(obs)  # autograd on: the fallback, SB3's forward of the twin
+    assert all(torch.equal(a, b) for a, b in zip(got[0], want[0])) and lean.calls == 1
+    assert torch.equal(values, want[0][1])
+
+
 def test_installed_only_on_the_shape_it_reproduces():
     assert not lean_forward.install(_policy(env=_Box(gym.spaces.MultiDiscrete([3, 2]))))
     assert not lean_forward.install(_policy(env=_Box(gym.spaces.Box(-1, 1, (2,)))))
