@@ -17,26 +17,19 @@ from __future__ import annotations
 
 import torch
 from torch import nn
+from torch.distributions import Distribution
 from torch.nn import functional as F
+
+from .update_kernels import mlp_layers
 
 _ACTIVATIONS = {nn.Tanh: torch.tanh, nn.ReLU: torch.relu}
 
 
 def _layers(mlp: nn.Module) -> list[tuple[nn.Linear, object]] | None:
-    """``[(linear, activation or None), ...]`` of an ``nn.Sequential`` (or subclass) of Linear layers each
-    followed by at most one Tanh/ReLU; None for any other module. An empty Sequential (no hidden
-    layers) is ``[]``."""
-    if not isinstance(mlp, nn.Sequential):
-        return None
-    layers: list[tuple[nn.Linear, object]] = []
-    for module in mlp:
-        if type(module) is nn.Linear:
-            layers.append((module, None))
-        elif type(module) in _ACTIVATIONS and layers and layers[-1][1] is None:
-            layers[-1] = (layers[-1][0], _ACTIVATIONS[type(module)])
-        else:
-            return None
-    return layers
+    """``[(linear, activation function or None), ...]`` of a policy MLP (:func:`mlp_layers`), None if it is
+    not one."""
+    layers = mlp_layers(mlp)
+    return None if layers is None else [(linear, _ACTIVATIONS.get(act)) for linear, act in layers]
 
 
 def _run(layers, x: torch.Tensor) -> torch.Tensor:
@@ -75,8 +68,6 @@ class _LeanForward:
         self.calls = 0  # lean calls (tests check the fast path ran)
 
     def __call__(self, obs: torch.Tensor, deterministic: bool = False):
-        from torch.distributions import Distribution
-
         if torch.is_grad_enabled() or Distribution._validate_args or obs.dim() != 2:
             return type(self.policy).forward(self.policy, obs, deterministic)
         self.calls += 1
@@ -85,12 +76,10 @@ class _LeanForward:
         logits = _run(self.pi, features)
         logits = logits - logits.logsumexp(dim=-1, keepdim=True)  # Categorical(logits=...)
         probs = F.softmax(logits, dim=-1)  # its lazy .probs
-        if deterministic:
-            actions = torch.argmax(probs, dim=1)
-        else:
-            actions = torch.multinomial(probs.reshape(-1, probs.shape[-1]), 1, True).T.reshape(probs.shape[:-1])
-        log_prob = logits.gather(-1, actions.long().unsqueeze(-1)).squeeze(-1)
-        return actions.reshape(-1), values, log_prob
+        # its sample (one draw per row) or mode
+        actions = torch.argmax(probs, dim=1) if deterministic else torch.multinomial(probs, 1, True).reshape(-1)
+        log_prob = logits.gather(-1, actions.unsqueeze(-1)).squeeze(-1)
+        return actions, values, log_prob
 
 
 def install(policy) -> bool:

@@ -146,14 +146,9 @@ class KernelMLP(nn.Sequential):
             lead = x.shape[:-1]
             y = self.forward(x.reshape(-1, x.shape[-1]))
             return y.reshape(*lead, y.shape[-1])
-        layers = list(self)
-        i = 0
-        while i < len(layers):
-            layer = layers[i]
-            nxt = layers[i + 1] if i + 1 < len(layers) else None
-            act = _ACTIVATIONS.get(type(nxt), "none")
-            x = linear_act(x, layer, self.fast_tanh_act if act == "tanh" else act)
-            i += 2 if act != "none" else 1
+        for linear, act_type in mlp_layers(self):
+            act = _ACTIVATIONS.get(act_type, "none")
+            x = linear_act(x, linear, self.fast_tanh_act if act == "tanh" else act)
         return x
 
 
@@ -165,13 +160,27 @@ class FastTanhKernelMLP(KernelMLP):
     fast_tanh_act = "fast_tanh"
 
 
+def mlp_layers(module: nn.Module) -> list[tuple[nn.Linear, type | None]] | None:
+    """``[(linear, activation class or None), ...]`` of an ``nn.Sequential`` (or subclass) of Linear layers,
+    each followed by at most one Tanh/ReLU; None for any other module (``[]`` for an empty Sequential).
+    The one reading of a policy MLP's shape: these kernels and :mod:`~marinabench.lean_forward` use it."""
+    if not isinstance(module, nn.Sequential):
+        return None
+    layers: list[tuple[nn.Linear, type | None]] = []
+    for m in module:
+        if type(m) is nn.Linear:
+            layers.append((m, None))
+        elif type(m) in _ACTIVATIONS and layers and layers[-1][1] is None:
+            layers[-1] = (layers[-1][0], type(m))
+        else:
+            return None
+    return layers
+
+
 def _eligible(module: nn.Module) -> bool:
     """An ``nn.Sequential`` (exactly) that starts with a Linear and holds only Linears, each followed by at
     most one Tanh/ReLU."""
-    layers = list(module.children())
-    return (type(module) is nn.Sequential and bool(layers) and type(layers[0]) is nn.Linear
-            and all(type(m) is nn.Linear or type(m) in _ACTIVATIONS for m in layers)
-            and not any(type(a) in _ACTIVATIONS and type(b) in _ACTIVATIONS for a, b in zip(layers, layers[1:])))
+    return type(module) is nn.Sequential and bool(mlp_layers(module))
 
 
 def install(policy: nn.Module, kernels: str = "onednn") -> int:
@@ -193,4 +202,4 @@ def install(policy: nn.Module, kernels: str = "onednn") -> int:
     return turned
 
 
-__all__ = ["FastTanhKernelMLP", "KernelMLP", "fast_tanh_", "install", "linear_act", "onednn_available"]
+__all__ = ["FastTanhKernelMLP", "KernelMLP", "fast_tanh_", "install", "linear_act", "mlp_layers", "onednn_available"]
