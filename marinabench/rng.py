@@ -66,6 +66,7 @@ __all__ = [
     "fill_normals",
     "fill_uniforms",
     "keyed_normals",
+    "keyed_pair_draws",
     "keyed_uniforms",
     "clock_key",
     "log_positive",
@@ -156,7 +157,62 @@ def stream_key(*parts: int | str) -> np.uint64:
         else:
             raise TypeError(f"key parts must be int or str, got {type(part).__name__}")
         words.extend((value >> (_WORD_BITS * k)) & _WORD_MASK for k in range(n_words))
-    return np.random.SeedSequence(entropy=words).generate_state(1, np.uint64)[0]
+    return np.uint64(seed_sequence_key(np.array(words, np.uint32)))
+
+
+# numpy's SeedSequence (numpy/random/bit_generator.pyx, pool size 4), its constants and its order of
+# operations, in uint32 arithmetic carried in uint64 and masked after each product
+_SS_INIT_A, _SS_MULT_A = 0x43B0D7E5, 0x931E8875
+_SS_INIT_B, _SS_MULT_B = 0x8B51F9DD, 0x58F38DED
+_SS_MIX_L, _SS_MIX_R = 0xCA01F9DD, 0x4973F715
+_SS_POOL = 4
+_M32 = 0xFFFFFFFF
+
+
+@njit(cache=True, inline="always")
+def _ss_hashmix(value, hash_const):
+    """numpy's hashmix: (mixed value, next hash constant)."""
+    value = value ^ hash_const
+    hash_const = (hash_const * np.uint64(_SS_MULT_A)) & np.uint64(_M32)
+    value = (value * hash_const) & np.uint64(_M32)
+    return value ^ (value >> np.uint64(16)), hash_const
+
+
+@njit(cache=True, inline="always")
+def _ss_mix(x, y):
+    r = (np.uint64(_SS_MIX_L) * x - np.uint64(_SS_MIX_R) * y) & np.uint64(_M32)
+    return r ^ (r >> np.uint64(16))
+
+
+@njit(cache=True)
+def seed_sequence_key(words):
+    """``np.random.SeedSequence(entropy=list(words)).generate_state(1, np.uint64)[0]`` for ``words`` a
+    non-empty uint32 array (no spawn key), the same bits at ~1/20 of the cost (tested against numpy):
+    every episode derives seven stream keys."""
+    pool = np.zeros(_SS_POOL, np.uint64)
+    h = np.uint64(_SS_INIT_A)
+    n = words.shape[0]
+    for i in range(_SS_POOL):
+        v = np.uint64(words[i]) if i < n else np.uint64(0)
+        pool[i], h = _ss_hashmix(v, h)
+    for i_src in range(_SS_POOL):
+        for i_dst in range(_SS_POOL):
+            if i_src != i_dst:
+                m, h = _ss_hashmix(pool[i_src], h)
+                pool[i_dst] = _ss_mix(pool[i_dst], m)
+    for i_src in range(_SS_POOL, n):
+        for i_dst in range(_SS_POOL):
+            m, h = _ss_hashmix(np.uint64(words[i_src]), h)
+            pool[i_dst] = _ss_mix(pool[i_dst], m)
+    hb = np.uint64(_SS_INIT_B)
+    out = np.uint64(0)
+    for i_dst in range(2):  # two uint32 state words, little-endian into one uint64
+        v = pool[i_dst] ^ hb
+        hb = (hb * np.uint64(_SS_MULT_B)) & np.uint64(_M32)
+        v = (v * hb) & np.uint64(_M32)
+        v = v ^ (v >> np.uint64(16))
+        out |= v << np.uint64(32 * i_dst)
+    return out
 
 
 def sensor_key(seed: int, site: str, split: str, route_id: int, sensor_name: str) -> np.uint64:
@@ -379,6 +435,22 @@ def _batch_uniforms(keys, counters, substream, out):
 def _batch_normals(keys, counters, substream, out):
     for e in range(keys.shape[0]):
         fill_normals(keys[e], counters[e], substream, out[e])
+
+
+@njit(cache=True, error_model="numpy")
+def keyed_pair_draws(key_table, rows, counters, sub_u, sub_n, u, nrm):
+    """Per (row m, column k): ``u[m, k]`` = uniform 0 of stream ``(key_table[rows[m], k], counters[m],
+    sub_u)`` and ``nrm[m, k]`` = normals 0, 1 of ``(…, sub_n)`` — exactly
+    ``keyed_uniforms(keys, c, 1, sub_u)`` and ``keyed_normals(keys, c, 2, sub_n)`` on the flattened
+    keys, in one call and without their argument checks (the simulator's sensor draws: rows and
+    counters are its own, int64 and non-negative)."""
+    for m in range(rows.shape[0]):
+        for k in range(key_table.shape[1]):
+            key = key_table[rows[m], k]
+            u[m, k] = uniform_at(stream_seed(key, counters[m], sub_u), 0)
+            z0, z1 = normal_pair_at(stream_seed(key, counters[m], sub_n), 0)
+            nrm[m, k, 0] = z0
+            nrm[m, k, 1] = z1
 
 
 def _prepare(keys, counter, n: int, substream: int):

@@ -102,10 +102,21 @@ class Route:
     def n_samples(self) -> int:
         return int(math.floor(self.length_m / (self.speed_mps * self.dt_s) + 1e-9)) + 1
 
+    def _poses(self) -> tuple[np.ndarray, np.ndarray]:
+        """Sample times (s) and (T, 3) poses every ``dt_s``."""
+        t = np.arange(self.n_samples) * self.dt_s
+        return t, dubins.sample_chain(self.paths, s_m=t * self.speed_mps)
+
+    def truth(self, world: World) -> tuple[np.ndarray, np.ndarray]:
+        """(T, 2) positions (m, C-contiguous) and (T,) int16 zones every ``dt_s``: :meth:`sample`'s
+        ``x_m``, ``y_m`` and ``zone``, without the table."""
+        _, poses = self._poses()
+        xy = np.ascontiguousarray(poses[:, :2])
+        return xy, np.asarray(world.zone_of(xy), np.int16)
+
     def sample(self, world: World | None = None) -> pd.DataFrame:
         """Ground truth every ``dt_s``: t_s, x_m, y_m, vx_mps, vy_mps, heading_rad, zone."""
-        t = np.arange(self.n_samples) * self.dt_s
-        poses = dubins.sample_chain(self.paths, s_m=t * self.speed_mps)
+        t, poses = self._poses()
         heading = poses[:, 2]
         zone = world.zone_of(poses[:, :2]) if world is not None else np.zeros(len(t), np.int16)
         return pd.DataFrame(
@@ -408,8 +419,24 @@ class RouteSplit:
                 raise ConfigError(path, "", "checksum does not match manifest.json (file changed or corrupt)")
             tables[kind] = pq.read_table(path).to_pandas()
         self.routes = tables["routes"].set_index("route_id", drop=False)
-        segs = tables["segments"].sort_values(["route_id", "segment"])
-        self._segments = {rid: g for rid, g in segs.groupby("route_id", sort=True)}
+        segs = tables["segments"].sort_values(["route_id", "segment"], kind="stable")
+        # plain Python rows per route, read once: building a Route is then ~40x cheaper than
+        # through pandas (.loc and column zips cost ~0.3 ms a route; training draws thousands)
+        r = self.routes
+        self._route_rows: dict[int, tuple] = {
+            int(rid): (int(rid), int(seed), float(v), float(rad), int(z0), int(z1), int(nr))
+            for rid, seed, v, rad, z0, z1, nr in zip(
+                r["route_id"].to_numpy(), r["route_seed"].to_numpy(), r["speed_mps"].to_numpy(),
+                r["turn_radius_m"].to_numpy(), r["start_zone"].to_numpy(), r["end_zone"].to_numpy(),
+                r["n_redraws"].to_numpy())
+        }
+        self._segment_rows: dict[int, list[tuple]] = {}
+        for rid, x, y, h, w, a, b, c in zip(
+                segs["route_id"].to_numpy(), segs["x0_m"].to_numpy(float), segs["y0_m"].to_numpy(float),
+                segs["heading0_rad"].to_numpy(float), segs["word"].astype(str).to_numpy(),
+                segs["len1_m"].to_numpy(float), segs["len2_m"].to_numpy(float), segs["len3_m"].to_numpy(float)):
+            self._segment_rows.setdefault(int(rid), []).append(
+                ((float(x), float(y), float(h)), str(w), (float(a), float(b), float(c))))
 
     @property
     def layout(self) -> str:
@@ -424,21 +451,20 @@ class RouteSplit:
 
     def route(self, route_id: int) -> Route:
         """The stored :class:`Route` ``route_id``."""
-        row = self.routes.loc[int(route_id)]
-        g = self._segments[int(route_id)]
-        paths = [
-            dubins.DubinsPath(start=(float(x), float(y), float(h)), word=str(w),
-                              segment_lengths_m=(float(a), float(b), float(c)), radius_m=float(row["turn_radius_m"]))
-            for x, y, h, w, a, b, c in zip(g["x0_m"], g["y0_m"], g["heading0_rad"], g["word"],
-                                           g["len1_m"], g["len2_m"], g["len3_m"])
-        ]
-        return Route(int(row["route_id"]), int(row["route_seed"]), float(row["speed_mps"]),
-                     float(row["turn_radius_m"]), paths, int(row["start_zone"]), int(row["end_zone"]),
-                     int(row["n_redraws"]), self.settings.dt_s)
+        rid, seed, speed, radius, z0, z1, n_redraws = self._route_rows[int(route_id)]
+        paths = [dubins.DubinsPath(start=start, word=word, segment_lengths_m=lengths, radius_m=radius)
+                 for start, word, lengths in self._segment_rows[rid]]
+        return Route(rid, seed, speed, radius, paths, z0, z1, n_redraws, self.settings.dt_s)
 
     def samples(self, route_id: int, world: World | None = None) -> pd.DataFrame:
         """1 s ground truth of one route (see :data:`SAMPLE_COLUMNS`)."""
         return self.route(route_id).sample(world)
+
+    def truth(self, route_id: int, world: World) -> tuple[np.ndarray, np.ndarray]:
+        """(T, 2) true positions (m, C-contiguous float64) and (T,) int16 zones of one route: the
+        ``x_m``, ``y_m`` and ``zone`` columns of :meth:`samples`, the same numbers, without building
+        the table (an episode reads only these)."""
+        return self.route(route_id).truth(world)
 
 
 @lru_cache(maxsize=8)

@@ -56,6 +56,7 @@ from .sensors import (
     _camera_visible,
     _lidar_test,
 )
+from .tracker import equal_row
 
 # Columns of :func:`sensing_table` (one row per sensor).
 ST_KIND = 0  #: 0 camera, 1 LiDAR
@@ -313,12 +314,7 @@ def _belief_mass_row(table, particles, log_w, e, w, x, y, covered, out):  # prag
     """out[k] = Σ_i exp(log_w[e, i]) covers_k(particles[e, i]) (``w``, ``x``, ``y``, ``covered``: scratch of P)."""
     P = particles.shape[1]
     _positions(particles, e, x, y)
-    uniform = True
-    for i in range(P):
-        if log_w[e, i] != log_w[e, 0]:
-            uniform = False
-            break
-    if uniform:
+    if equal_row(log_w[e]):
         w0 = math.exp(log_w[e, 0])
         for i in range(P):
             w[i] = w0

@@ -236,21 +236,14 @@ class Episode:
     @classmethod
     def from_split(cls, split: RouteSplit, route_id: int, seed: int, world: World) -> Episode:
         """Episode for ``route_id`` of ``split`` (its truth sampled at the split's dt)."""
-        df = split.samples(route_id, world)
-        return cls(
-            split.layout,
-            split.split,
-            int(route_id),
-            int(seed),
-            np.ascontiguousarray(df[["x_m", "y_m"]].to_numpy()),
-            df["zone"].to_numpy(np.int16),
-            split.settings.dt_s,
-        )
+        truth_xy_m, zone = split.truth(route_id, world)
+        return cls(split.layout, split.split, int(route_id), int(seed), truth_xy_m, zone, split.settings.dt_s)
 
 
 def information_reward(ig_bits: np.ndarray, observable: np.ndarray, n_particles: int) -> np.ndarray:
     """r = M_t · clip(I / log2 N_p, −1, 1); NaN IG (filter not tracking) gives 0."""
-    ig = np.nan_to_num(np.asarray(ig_bits, float), nan=0.0)
+    ig = np.asarray(ig_bits, float)
+    ig = np.where(np.isnan(ig), 0.0, ig)  # not nan_to_num: ±inf clip to ±1 either way, at a fifth of the cost
     return np.asarray(observable, float) * np.clip(ig / math.log2(n_particles), -1.0, 1.0)
 
 
@@ -685,10 +678,9 @@ class Simulation:
             scale = self.light(rows, t)
         M, N = rows.size, self.n_sensors
         truth = self._truth[rows, t]
-        keys = self.sensor_keys[rows].reshape(-1)
-        counters = np.repeat(t, N)
-        u = rng.keyed_uniforms(keys, counters, 1, SENSOR_SUBSTREAM_DETECT).reshape(M, N)
-        nrm = rng.keyed_normals(keys, counters, 2, SENSOR_SUBSTREAM_NOISE).reshape(M, N, 2)
+        u, nrm = np.empty((M, N)), np.empty((M, N, 2))
+        rng.keyed_pair_draws(self.sensor_keys, np.asarray(rows, np.int64), np.asarray(t, np.int64),
+                             SENSOR_SUBSTREAM_DETECT, SENSOR_SUBSTREAM_NOISE, u, nrm)
         z = np.zeros((M, N, 2))
         Rm = np.zeros((M, N, 2, 2))
         Rm[:, :, 0, 0] = Rm[:, :, 1, 1] = 1.0
@@ -710,7 +702,10 @@ class Simulation:
 
         Steps before it cannot complete three consecutive detection steps, so the filter's only
         state — its bootstrap buffer — is empty again after them; they are logged and the
-        detection history is updated exactly as stepping them one by one would.
+        detection history is updated exactly as stepping them one by one would. With the tracker's
+        ``buffer_bootstrap`` hook the run's first K − 1 steps are jumped as well: their detections
+        go into the buffer as their updates would put them, and the step that completes it is
+        stepped.
         """
         W = self.config.bootstrap_scan_steps
         K = self.tracker.bootstrap_detections
@@ -741,6 +736,10 @@ class Simulation:
             trailing = np.where(ok & hit[np.arange(rows.size), idx], d, trailing)
         at_end = n_valid < W
         n_skip = np.where(has_run, first, np.where(at_end, n_valid, n_valid - trailing))
+        # with the tracker's hook, a found run's first K - 1 steps only fill the buffer: jump them too
+        buffer = getattr(self.tracker, "buffer_bootstrap", None)
+        n_buffer = np.where(has_run, K - 1, 0) if buffer is not None else np.zeros(rows.size, np.int64)
+        n_skip = n_skip + n_buffer  # the steps logged here: skipped, then buffered
         if not n_skip.any():
             return None
         skip = offs[None, :] < n_skip[:, None]
@@ -770,6 +769,11 @@ class Simulation:
         z_full, R_full, pix_full = np.zeros((rows.size, W, N, 2)), np.zeros((rows.size, W, N, 2, 2)), \
             np.zeros((rows.size, W, N, 2))
         z_full[valid], R_full[valid], pix_full[valid] = z_all, R_all, pix_all
+        if buffer is not None and K > 1 and has_run.any():
+            run_rows = np.repeat(np.flatnonzero(has_run), K - 1)
+            run_offs = (first[has_run][:, None] + np.arange(K - 1)[None, :]).reshape(-1)
+            buffer(self.belief, rows[run_rows], t[run_rows, run_offs], z_full[run_rows, run_offs],
+                   R_full[run_rows, run_offs], det[run_rows, run_offs])
         meas = Measurements(np.ones((n, N), bool), det[skip], z_full[skip], R_full[skip], pix_full[skip])
         t_index = t[skip]
         rec = StepRecord(rows=sel_rows, t_index=t_index, decision=false.copy(),

@@ -88,7 +88,9 @@ __all__ = [
     "ParticleBelief",
     "StepResult",
     "TrackerConfig",
+    "buffer_bootstrap",
     "detection_update",
+    "equal_row",
     "effective_sample_size",
     "estimate",
     "gaussian_entropy_bits",
@@ -565,8 +567,26 @@ def _predict_row(x, seed, soa, dt, w_max, sigma_w, sigma_s, sigma_pos, v_max, v_
 
 
 @njit(**_JIT)
+def equal_row(a):
+    """True when every entry of the 1-D ``a`` equals its first (or ``a`` is empty): a row's log-weights
+    after a resampling, whose exp is then taken once (the same value for each)."""
+    for i in range(1, a.shape[0]):
+        if a[i] != a[0]:
+            return False
+    return True
+
+
+@njit(**_JIT)
 def _exp_weights_row(log_w, w):
-    for i in range(log_w.shape[0]):
+    """w[i] = exp(log_w[i]), taken once for a row of equal log-weights (:func:`equal_row`; most rows at a
+    prediction)."""
+    n = log_w.shape[0]
+    if n > 0 and equal_row(log_w):
+        w0 = rng.exp_nonpositive(log_w[0])
+        for i in range(n):
+            w[i] = w0
+        return
+    for i in range(n):
         w[i] = rng.exp_nonpositive(log_w[i])
 
 
@@ -972,12 +992,18 @@ def _buffer_detection(e, boot_z, boot_R, boot_t, boot_count, t, z, R, has_z, K):
     """The bootstrap buffer of row e: add the fused detection of its valid slots (a step without
     one empties the buffer; one after a gap restarts it). True when it holds K detections on
     consecutive steps (boot_count is then left for the caller to clear as the row initialises)."""
-    ok, f0, f1, f00, f01, f11 = _fuse_row(z[e], R[e], has_z[e])
+    return _buffer_fused(e, boot_z, boot_R, boot_t, boot_count, t[e], z[e], R[e], has_z[e], K)
+
+
+@njit(**_JIT)
+def _buffer_fused(e, boot_z, boot_R, boot_t, boot_count, t_e, z_e, R_e, has_z_e, K):
+    """:func:`_buffer_detection` for row e with its step's measurements given as row arrays."""
+    ok, f0, f1, f00, f01, f11 = _fuse_row(z_e, R_e, has_z_e)
     if not ok:
         boot_count[e] = 0
         return False
     c = boot_count[e]
-    if c > 0 and boot_t[e, c - 1] != t[e] - 1:
+    if c > 0 and boot_t[e, c - 1] != t_e - 1:
         c = 0
     boot_z[e, c, 0] = f0
     boot_z[e, c, 1] = f1
@@ -985,12 +1011,41 @@ def _buffer_detection(e, boot_z, boot_R, boot_t, boot_count, t, z, R, has_z, K):
     boot_R[e, c, 0, 1] = f01
     boot_R[e, c, 1, 0] = f01
     boot_R[e, c, 1, 1] = f11
-    boot_t[e, c] = t[e]
+    boot_t[e, c] = t_e
     c += 1
     if c < K:
         boot_count[e] = c
         return False
     return True
+
+
+@njit(**_JIT)
+def buffer_bootstrap_kernel(boot_z, boot_R, boot_t, boot_count, rows, t, z, R, has_z, K):
+    """Feed the bootstrap buffer of belief row rows[m] with step t[m]'s measurements (z[m] (S, 2),
+    R[m], has_z[m]) for m in order (a row may recur, its steps in order), as an un-initialised row's
+    update does. Returns how many of them completed the buffer (the caller's steps must not)."""
+    completed = 0
+    for m in range(rows.shape[0]):
+        if _buffer_fused(rows[m], boot_z, boot_R, boot_t, boot_count, t[m], z[m], R[m], has_z[m], K):
+            completed += 1
+    return completed
+
+
+def buffer_bootstrap(belief, rows, t, z, R, has_z, bootstrap_detections: int) -> None:
+    """What the update of un-initialised ``rows`` at steps ``t`` does to their bootstrap buffer, for
+    steps known not to complete it (the simulator's fast bootstrap: the first K − 1 steps of a run of
+    detections). ``belief``: any belief with the particle filter's ``boot_*`` fields (PF, EKF)."""
+    rows = np.ascontiguousarray(rows, np.int64)
+    if rows.size == 0:
+        return
+    if belief.initialized[rows].any():
+        raise ValueError("buffer_bootstrap: rows must not be initialised")
+    done = buffer_bootstrap_kernel(belief.boot_z, belief.boot_R, belief.boot_t, belief.boot_count, rows,
+                                   np.ascontiguousarray(t, np.int64), np.ascontiguousarray(z, np.float64),
+                                   np.ascontiguousarray(R, np.float64), np.ascontiguousarray(has_z, np.bool_),
+                                   int(bootstrap_detections))
+    if done:
+        raise RuntimeError(f"buffer_bootstrap: {done} step(s) completed a bootstrap buffer")
 
 
 # =================================================================================================

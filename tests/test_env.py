@@ -35,6 +35,15 @@ def test_reward_formula_on_hand_set_values():
     assert np.allclose(information_reward(ig, m, n_p), expected, atol=0, rtol=1e-15)
 
 
+def test_reward_matches_the_nan_to_num_form_bit_for_bit_including_infinities():
+    rng = np.random.default_rng(3)
+    ig = rng.normal(0.0, 12.0, 400)
+    ig[::7], ig[1::11], ig[2::13] = np.nan, np.inf, -np.inf
+    m = rng.random(400) < 0.8
+    old = m.astype(float) * np.clip(np.nan_to_num(ig, nan=0.0) / math.log2(500), -1.0, 1.0)
+    assert np.array_equal(information_reward(ig, m, 500), old)
+
+
 def test_env_spaces_and_observation_bounds(env_kwargs):
     env = MarinaEnv(**env_kwargs)
     assert env.observation_space.shape == (56,) and env.action_space.n == 5
@@ -146,11 +155,12 @@ def test_bootstrap_needs_three_consecutive_detections(world, tiny_routes):
     sim = Simulation(world, 1)
     sim.load([0], [ep])
     assert not sim.needs_decision[0]
-    recs = sim.run_bootstrap()
-    assert len(recs) >= 3
-    assert all(not r.decision[0] and r.action[0].all() for r in recs)
-    det = [bool(r.detected[0].any()) for r in recs]
-    assert det[-3:] == [True, True, True]
+    recs = sim.run_bootstrap()  # a record may hold several steps (the fast bootstrap), in step order
+    assert all(not r.decision.any() and r.action.all() for r in recs)
+    t = np.concatenate([r.t_index for r in recs])
+    assert np.array_equal(t, np.arange(t[0], t[0] + t.size))  # every step logged once, in order
+    det = [bool(d) for r in recs for d in r.detected.any(axis=1)]
+    assert len(det) >= 3 and det[-3:] == [True, True, True]
     assert not any(det[i] and det[i + 1] and det[i + 2] for i in range(len(det) - 3))
     assert sim.needs_decision[0] or sim.done[0]
 

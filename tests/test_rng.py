@@ -214,3 +214,43 @@ def test_maths_helpers_match_numpy():
     np.testing.assert_allclose(cs[:, 1], np.sin(2 * np.pi * turns), rtol=0, atol=2e-15)
     _, ex_edge, _ = _maths(np.array([0.0, 745.0, 746.0, np.inf]), np.zeros(1))
     np.testing.assert_array_equal(ex_edge, [1.0, np.exp(-745.0), 0.0, 0.0])
+
+
+def test_keyed_pair_draws_are_the_flat_keyed_uniforms_and_normals():
+    # the simulator's sensor draws in one call: the same bits as the two checked batch calls
+    g = np.random.default_rng(11)
+    table = g.integers(0, 2**63, size=(7, 5), dtype=np.uint64) * np.uint64(2) + np.uint64(1)
+    rows = np.array([3, 0, 6, 3, 1], np.int64)
+    t = np.array([0, 5, 2**40, 17, 3], np.int64)
+    u, nrm = np.empty((5, 5)), np.empty((5, 5, 2))
+    rng.keyed_pair_draws(table, rows, t, 0, 1, u, nrm)
+    keys, counters = table[rows].reshape(-1), np.repeat(t, 5)
+    assert np.array_equal(u, rng.keyed_uniforms(keys, counters, 1, 0).reshape(5, 5))
+    assert np.array_equal(nrm, rng.keyed_normals(keys, counters, 2, 1).reshape(5, 5, 2))
+
+
+def test_seed_sequence_key_is_numpys_seed_sequence():
+    # stream keys come from a numba copy of SeedSequence's mixing: the same uint64 as numpy's, for
+    # entropy shorter and longer than its pool of 4 words, zeros and all-ones words included
+    g = np.random.default_rng(5)
+    for trial in range(400):
+        n = int(g.integers(1, 24))
+        w = g.integers(0, 2**32, size=n, dtype=np.uint64).astype(np.uint32)
+        if trial % 5 == 0:
+            w[g.integers(0, n)] = 0
+        if trial % 7 == 0:
+            w[:] = 0xFFFFFFFF
+        ref = np.random.SeedSequence(entropy=[int(x) for x in w]).generate_state(1, np.uint64)[0]
+        assert rng.seed_sequence_key(w) == ref, list(w)
+
+
+def test_stream_key_is_the_seed_sequence_of_its_words():
+    # the documented derivation, spelled out with numpy: tag word, then 32-bit words, little end first
+    import hashlib
+
+    digest = int.from_bytes(hashlib.blake2b(b"nominal", digest_size=16).digest(), "little")
+    value = 2**40 + 7
+    words = [0, value & 0xFFFFFFFF, value >> 32, 1] + [(digest >> (32 * k)) & 0xFFFFFFFF for k in range(4)]
+    ref = np.random.SeedSequence(entropy=words).generate_state(1, np.uint64)[0]
+    key = rng.stream_key(value, "nominal")
+    assert key == ref and isinstance(key, np.uint64)

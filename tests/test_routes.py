@@ -134,3 +134,47 @@ def test_checksum_mismatch_is_detected(tiny_routes, tmp_path):
 def test_refuses_to_overwrite(world, tiny_routes):
     with pytest.raises(FileExistsError, match="--overwrite"):
         write_splits(tiny_routes, world, RouteSettings(), {"train": 1}, seed=0, progress=False)
+
+
+def test_truth_is_the_sample_tables_positions_and_zones_exactly(world, splits):
+    # Episode.from_split reads RouteSplit.truth (no table); it must be the table's columns bit for bit
+    for name, split in splits.items():
+        for rid in split.route_ids:
+            table = split.samples(int(rid), world)
+            xy, zone = split.truth(int(rid), world)
+            assert xy.flags.c_contiguous and xy.dtype == np.float64 and zone.dtype == np.int16, name
+            assert np.array_equal(xy, table[["x_m", "y_m"]].to_numpy()), (name, rid)
+            assert np.array_equal(zone, table["zone"].to_numpy(np.int16)), (name, rid)
+
+
+def test_route_rows_read_once_rebuild_the_stored_routes(splits, tiny_routes):
+    # RouteSplit.route builds from rows read at load; check it against the parquet tables themselves
+    import pandas as pd
+
+    split = splits["train"]
+    segments = pd.read_parquet(tiny_routes / "train_segments.parquet")
+    for rid in split.route_ids:
+        route = split.route(int(rid))
+        row = split.routes.loc[int(rid)]  # a mixed row: floats (its uint64 seed rounded), so the seed by column
+        seed = int(split.routes["route_seed"].to_numpy()[split.routes.index.get_loc(int(rid))])
+        assert (route.route_id, route.route_seed, route.n_redraws) == (int(rid), seed, int(row["n_redraws"]))
+        assert route.speed_mps == float(row["speed_mps"]) and route.turn_radius_m == float(row["turn_radius_m"])
+        assert (route.start_zone, route.end_zone) == (int(row["start_zone"]), int(row["end_zone"]))
+        segs = segments[segments["route_id"] == rid].sort_values("segment")
+        assert len(route.paths) == len(segs) > 0
+        for path, (_, s) in zip(route.paths, segs.iterrows()):
+            assert path.start == (s["x0_m"], s["y0_m"], s["heading0_rad"]) and path.word == s["word"]
+            assert path.segment_lengths_m == (s["len1_m"], s["len2_m"], s["len3_m"])
+            assert path.radius_m == route.turn_radius_m
+
+
+def test_a_read_route_carries_its_exact_seed_which_regenerates_it(world, splits):
+    # the route seed is a uint64; read through a mixed pandas row it was rounded to a float64
+    gen = RouteGenerator(world, RouteSettings())
+    stored = splits["val"]
+    for rid in stored.route_ids[:2]:
+        route = stored.route(int(rid))
+        assert route.route_seed == route_seed(0, "val", int(rid))
+        fresh = gen.generate(int(rid), route.route_seed).sample(world)
+        assert np.allclose(fresh[["x_m", "y_m"]].to_numpy(), stored.samples(int(rid), world)[["x_m", "y_m"]].to_numpy(),
+                           atol=1e-9)

@@ -704,3 +704,19 @@ def test_tracking_rmse_with_missed_detections(kind, sigma):
     (it reaches ~1.3 m and ~4.4 m)."""
     bound = 1.2 * (math.sqrt(2) * sigma if sigma == 1.0 else sigma)
     assert _tracking_rmse(kind, sigma, miss_prob=0.2) < bound
+
+
+def test_exp_weights_take_one_exp_for_a_uniform_row_with_the_same_bits():
+    # _exp_weights_row's shortcut for rows of equal log-weights (after a resampling) against the
+    # element-wise exp, on uniform rows, mixed ±0, -inf, NaN and ordinary rows
+    from marinabench import rng
+    from marinabench.tracker import _exp_weights_row
+
+    rows = [np.full(500, -np.log(500.0)), np.array([0.0, -0.0, 0.0]), np.full(7, -np.inf),
+            np.array([np.nan, np.nan]), np.array([-1.0, np.nan]), np.random.default_rng(2).normal(-6, 1, 500),
+            np.array([-3.0]), np.zeros(0)]
+    for lw in rows:
+        w = np.empty_like(lw)
+        _exp_weights_row(lw, w)
+        ref = np.array([rng.exp_nonpositive(x) for x in lw])
+        assert np.array_equal(w, ref, equal_nan=True) and np.array_equal(np.signbit(w), np.signbit(ref)), lw[:3]

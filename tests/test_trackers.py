@@ -162,3 +162,88 @@ def test_ekf_fast_bootstrap_matches_stepping_one_by_one(tiny_routes, world):
             for fast in (True, False))
     cols = [c for c in a.columns if c != "select_time_s"]
     assert a[cols].equals(b[cols]) and a.pf_initialized.mean() > 0.5
+
+
+def test_particle_update_reuses_the_predicted_moments_with_the_same_bits(tiny_routes, world, monkeypatch):
+    # ParticleTracker.update takes predict's workspace (weights, moments) for the same belief; the
+    # result must equal recomputing them (a fresh workspace), and another belief must not get it
+    import copy
+    import pickle
+
+    from marinabench import tracker as tracker_module
+    from marinabench.simulation import Simulation
+    from tests.test_env import _episode
+
+    sim = Simulation(world, 4)
+    sim.load(np.arange(4), [_episode(tiny_routes, world, route_id=r, seed=5) for r in range(4)])
+    sim.run_bootstrap()
+    for _ in range(6):
+        sim.step_rows(np.arange(4), np.eye(5, dtype=bool)[[0, 2, 3, 4]], np.ones(4, bool))
+    assert sim.belief.initialized.any()
+    tr, rows = sim.tracker, np.arange(4)
+    t = sim.t[rows]
+    truth, covers, det, z, Rm, pix = sim.sense(rows, t, np.ones((4, 5), bool), with_pixels=True)
+    meas = Measurements(np.ones((4, 5), bool), det, z, Rm, pix)
+    keys = sim.tracker_keys[rows]
+    outs, seen = [], []
+    real = tracker_module.update_step
+
+    def spy(*args, _ws=None, **kwargs):
+        seen.append(_ws)
+        return real(*args, _ws=_ws, **kwargs)
+
+    monkeypatch.setattr(tracker_module, "update_step", spy)
+    for reuse in (True, False):
+        b = copy.deepcopy(sim.belief)
+        h = tr.predict(b, keys, t)
+        if not reuse:
+            tr._pending = None  # what update saw before: weights and moments recomputed
+        outs.append((tr.update(b, keys, t, meas, h), b))
+    assert seen[0] is not None and seen[0].have_moments and seen[1] is None
+    (ra, ba), (rb, bb) = outs
+    for f in ("h_post_bits", "ig_bits", "estimate", "covariance", "spread_m", "n_eff"):
+        assert np.array_equal(getattr(ra, f), getattr(rb, f), equal_nan=True), f
+    assert np.array_equal(ba.particles, bb.particles) and np.array_equal(ba.log_w, bb.log_w)
+    # a different belief (or a replaced particle array) does not get the workspace
+    b = copy.deepcopy(sim.belief)
+    tr.predict(b, keys, t)
+    assert tr._predicted_workspace(copy.deepcopy(b)) is None
+    tr.predict(b, keys, t)
+    b.particles = b.particles.copy()
+    assert tr._predicted_workspace(b) is None
+    tr.predict(b, keys, t)
+    assert pickle.loads(pickle.dumps(tr))._pending is None  # the pending workspace is not carried
+
+
+def test_buffer_bootstrap_is_what_updates_of_uninitialised_rows_do(sensors):
+    # the fast bootstrap's hook: K - 1 buffered steps then one update == K updates; it refuses a step
+    # that would complete the buffer, and initialised rows
+    import copy
+
+    import pytest
+
+    cfg = TrackerConfig()
+    K = cfg.bootstrap_detections
+    for tr in (ParticleTracker(cfg, sensors), GaussianTracker(cfg, EKFConfig(), sensors)):
+        keys = np.array([7, 9], np.uint64)
+        z = [np.array([[100.0 + 3 * k, 50.0 - k]] * 2) for k in range(K)]
+        meas = [_meas(2, 5, slot=3, z=z[k], R=np.tile(np.eye(2) * 4.0, (2, 1, 1))) for k in range(K)]
+        a, b = tr.new_belief(2), tr.new_belief(2)
+        for k in range(K):
+            t = np.full(2, 10 + k)
+            res_a = tr.update(a, keys, t, meas[k], tr.predict(a, keys, t))
+        for k in range(K - 1):
+            tr.buffer_bootstrap(b, np.arange(2), np.full(2, 10 + k), meas[k].z, meas[k].R, meas[k].detected)
+        t = np.full(2, 10 + K - 1)
+        res_b = tr.update(b, keys, t, meas[K - 1], tr.predict(b, keys, t))
+        assert a.initialized.all() and b.initialized.all(), tr.name
+        pa, pb = tr.points(a), tr.points(b)
+        assert all(np.array_equal(x, y) for x, y in zip(pa, pb)), tr.name
+        assert np.array_equal(res_a.estimate, res_b.estimate), tr.name
+        c = tr.new_belief(2)
+        with pytest.raises(RuntimeError, match="completed"):
+            tr.buffer_bootstrap(c, np.repeat(np.arange(2), K), np.tile(10 + np.arange(K), 2),
+                                np.repeat(meas[0].z, K, axis=0), np.repeat(meas[0].R, K, axis=0),
+                                np.repeat(meas[0].detected, K, axis=0))
+        with pytest.raises(ValueError, match="initialised"):
+            tr.buffer_bootstrap(copy.deepcopy(a), np.arange(2), t, meas[0].z, meas[0].R, meas[0].detected)

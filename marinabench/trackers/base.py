@@ -39,7 +39,11 @@ belief of those rows), ``assign(index, other)`` and ``reset(rows)`` (back to un-
 A tracker whose un-initialised rows follow the particle filter's bootstrap rule — ``K`` detection
 steps in a row initialise it, and a row with ``belief.boot_count == 0`` has no state — sets
 ``bootstrap_detections = K`` and the simulator may then skip steps that cannot start such a run
-(identical results); ``None`` makes it step every bootstrap step.
+(identical results); ``None`` makes it step every bootstrap step. Such a tracker may also have
+``buffer_bootstrap(belief, rows, t, z, R, has_z)``: what ``update`` does to un-initialised rows
+``rows`` (M,) at steps ``t`` (M,) with measurements z (M, N, 2), R (M, N, 2, 2), has_z (M, N) (in
+order; a row may recur), for steps that cannot complete the buffer; the simulator then also jumps
+the first K − 1 steps of the run it found (identical results; both built-in trackers have it).
 """
 
 from __future__ import annotations

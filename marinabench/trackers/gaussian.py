@@ -47,6 +47,7 @@ from typing import Literal
 import numpy as np
 from numba import njit
 
+from .. import tracker
 from ..config import check
 from ..sensors import IMAGE_PARAMS_SIZE, IMG_FLAG, likelihood_table
 from ..sim_kernels import missed_pd_scaled_kernel, sensing_table
@@ -578,6 +579,10 @@ class GaussianTracker:
         from .particle import scaled_likelihood_table
 
         return scaled_likelihood_table(self.sensor_table, meas.scale)
+
+    def buffer_bootstrap(self, belief: GaussianBelief, rows, t, z, R, has_z) -> None:
+        """The optional fast-bootstrap hook (see :mod:`.base`): the PF's bootstrap buffer, the same kernel."""
+        tracker.buffer_bootstrap(belief, rows, t, z, R, has_z, self.bootstrap_detections)
 
     def points(self, belief: GaussianBelief) -> tuple[np.ndarray, np.ndarray]:
         n = self.unit.shape[0]

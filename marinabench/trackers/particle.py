@@ -88,6 +88,7 @@ class ParticleTracker:
     def __init__(self, config: TrackerConfig, sensors=None):
         self.config = config
         self.bootstrap_detections = config.bootstrap_detections
+        self._pending = None  # (belief, its particles, its log_w, workspace) that predict left for update
         self.sensors = sensors
         if sensors is not None:
             self.n_sensors = len(sensors)
@@ -98,9 +99,30 @@ class ParticleTracker:
         return ParticleBelief.empty(n_episodes, self.config, n_slots=getattr(self, "n_sensors", 1))
 
     def predict(self, belief: ParticleBelief, keys, t) -> np.ndarray:
-        return tracker.predict_step(belief, keys, t, self.config)
+        ws = tracker._Workspace.new(belief.n_episodes, belief.n_particles)
+        h_prior = tracker.predict_step(belief, keys, t, self.config, _ws=ws)
+        # the predicted rows' weights and moments, for the update of this same belief (as
+        # tracker.step passes them): recomputing them was a third of the update kernel's time
+        self._pending = (belief, belief.particles, belief.log_w, ws)
+        return h_prior
+
+    def _predicted_workspace(self, belief: ParticleBelief):
+        """The workspace :meth:`predict` left for ``belief`` (its particle and weight arrays the same
+        objects), or None; consumed either way (the protocol: update follows predict on the
+        predicted belief, unchanged in between)."""
+        pending, self._pending = self._pending, None
+        if pending is None or pending[0] is not belief or pending[1] is not belief.particles \
+                or pending[2] is not belief.log_w:
+            return None
+        return pending[3]
+
+    def __getstate__(self) -> dict:
+        state = dict(self.__dict__)
+        state["_pending"] = None  # scratch of one step: never copied or pickled
+        return state
 
     def update(self, belief: ParticleBelief, keys, t, meas: Measurements, h_prior) -> StepResult:
+        ws = self._predicted_workspace(belief)
         missing = meas.missing
         missed = missing.any(axis=1) & belief.initialized
         p_d = None
@@ -113,7 +135,11 @@ class ParticleTracker:
             kernel(self.sensing_table, belief.particles, missing, rows, scale, p_d)
         table = self.sensor_table if meas.scale is None else scaled_likelihood_table(self.sensor_table, meas.scale)
         return tracker.update_step(belief, keys, t, meas.z, meas.R, meas.detected, self.config, h_prior,
-                                   p_d=p_d, missed=missed, pix=meas.pix, sensor_params=table)
+                                   p_d=p_d, missed=missed, pix=meas.pix, sensor_params=table, _ws=ws)
+
+    def buffer_bootstrap(self, belief: ParticleBelief, rows, t, z, R, has_z) -> None:
+        """The optional fast-bootstrap hook (see :mod:`.base`): :func:`marinabench.tracker.buffer_bootstrap`."""
+        tracker.buffer_bootstrap(belief, rows, t, z, R, has_z, self.bootstrap_detections)
 
     def points(self, belief: ParticleBelief) -> tuple[np.ndarray, np.ndarray]:
         return belief.particles, belief.log_w

@@ -1,0 +1,55 @@
+"""The tracker's predict phase at (50, 500) on a live MarinaVecEnv state: the whole kernel
+(`_predict_phase_serial`: the motion model, then each row's weights, moments and entropy) against the
+motion model alone (`_predict_batch`), medians of 200 calls, one thread; and how many rows have equal
+log-weights (rows resampled at their last update). Run it from two checkouts for a before/after::
+
+    for d in ../old ../new; do (cd $d && PYTHONPATH=$d python scripts/predict_kernel_cost.py); done
+"""
+
+import time
+
+import numpy as np
+
+from marinabench import tracker as T
+from marinabench.env import MarinaVecEnv
+
+env = MarinaVecEnv(50, routes="routes/nominal")
+env.seed(0)
+env.reset()
+rng = np.random.default_rng(0)
+for _ in range(80):
+    env.step(rng.integers(0, 5, 50))
+sim = env.sim
+b, cfg = sim.belief, sim.tracker.config
+E, P = b.n_episodes, b.n_particles
+keys, t = T._as_keys(sim.tracker_keys, E), T._as_steps(sim.t.astype(np.int64), E)
+ws, h = T._Workspace.new(E, P), np.full(E, np.nan)
+pp, ep = T._predict_params(cfg), T._entropy_params(cfg)
+p0 = b.particles.copy()
+
+
+def whole():
+    b.particles[:] = p0
+    T._predict_phase_serial(b.particles, b.log_w, ws.w, b.initialized, keys, t, ws.xtmp, ws.mean, ws.cov,
+                            ws.scratch, h, pp, ep)
+
+
+def motion_only():
+    b.particles[:] = p0
+    T._predict_batch(b.particles, keys, t, ws.xtmp, pp)
+
+
+def median_ms(f, n=200):
+    f()
+    times = []
+    for _ in range(n):
+        start = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - start)
+    return 1e3 * float(np.median(times))
+
+
+uniform = sum(bool(np.all(b.log_w[e] == b.log_w[e, 0])) for e in range(E))
+a, m = median_ms(whole), median_ms(motion_only)
+print(f"(E, P) = ({E}, {P}), rows with equal log-weights {uniform}: predict phase {a:.3f} ms, motion model "
+      f"{m:.3f} ms, weights + moments + entropy {a - m:.3f} ms")
