@@ -9,6 +9,11 @@ RMSE, and how many validations lie inside the first group's min–max band.
         --group "issue 18, aten, torch 1 thread" results/runs/paper-v4/seed-{0,1,2,3,4} \\
         --group "aten, torch 2 threads" results/runs/paper-speed-tbb \\
         --group "update_kernels onednn" results/runs/paper-speed-onednn
+
+``--test A B`` (group names) adds an exact two-sided permutation test of the difference in each run's
+mean of the last five and mean of all validations between groups A and B (every split of the pooled runs
+into groups of those sizes: ``scipy.stats.permutation_test``, ``n_resamples=inf``). Runs must be distinct
+trainings: two folders with bit-identical validation logs are one run counted twice, and are refused.
 """
 
 from __future__ import annotations
@@ -16,7 +21,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
+from scipy import stats
 
 from marinabench.figures import plot_seed_curves
 
@@ -26,6 +33,8 @@ def main() -> None:
     ap.add_argument("--out", required=True, type=Path)
     ap.add_argument("--group", nargs="+", action="append", required=True, metavar=("NAME", "RUN"),
                     help="a label and the run folders of one group")
+    ap.add_argument("--test", nargs=2, metavar=("A", "B"),
+                    help="exact permutation test of the per-run means between groups A and B")
     args = ap.parse_args()
     curves = {}
     for name, *runs in args.group:
@@ -43,7 +52,28 @@ def main() -> None:
             print(f"{name:<40}{args.group[list(curves).index(name)][1 + i]:<40}"
                   f"{df.rmse_m.iloc[-1]:>16.2f}{df.rmse_m.tail(5).mean():>16.2f}{df.rmse_m.mean():>13.2f}"
                   f"{f'{inside} of {len(common)}':>13}")
+    if args.test:
+        permutation_test(curves, *args.test)
     print(plot_seed_curves(curves, args.out))
+
+
+def permutation_test(curves: dict, a: str, b: str) -> None:
+    """Print the exact permutation test of group a against group b on two per-run statistics."""
+    for name in (a, b):
+        if name not in curves:
+            raise SystemExit(f"--test: no group named {name!r} (groups: {', '.join(curves)})")
+    runs = [df.rmse_m.to_numpy() for name in (a, b) for df in curves[name].values()]
+    for i in range(len(runs)):
+        for j in range(i):
+            if len(runs[i]) == len(runs[j]) and np.array_equal(runs[i], runs[j]):
+                raise SystemExit("--test: two runs have bit-identical validation logs (one training counted twice)")
+    for label, stat in (("mean of last 5", lambda r: r[-5:].mean()), ("mean of all", lambda r: r.mean())):
+        xa = np.array([stat(df.rmse_m.to_numpy()) for df in curves[a].values()])
+        xb = np.array([stat(df.rmse_m.to_numpy()) for df in curves[b].values()])
+        res = stats.permutation_test((xa, xb), lambda x, y: np.mean(x) - np.mean(y), permutation_type="independent",
+                                     alternative="two-sided", n_resamples=np.inf)
+        print(f"{label}: {a} (n={len(xa)}) {xa.mean():.2f} m, {b} (n={len(xb)}) {xb.mean():.2f} m, "
+              f"difference {xa.mean() - xb.mean():+.2f} m, exact permutation p = {res.pvalue:.4f}")
 
 
 if __name__ == "__main__":
