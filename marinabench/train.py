@@ -225,8 +225,9 @@ class TrainConfig:
     a minibatch 1.3-1.4x faster (``scripts/ppo_minibatch_cost.py``). On an AVX2-only CPU (the Zen 3 VM)
     oneDNN's fused tanh is slower than MKL's, and 'onednn-fast-tanh' runs the Linears on oneDNN and tanh as
     a float32 rational approximation (:func:`~marinabench.update_kernels.fast_tanh_`, at most 4.5 ULP; its
-    backward uses the approximated output). Experimental: both of its paper-scale runs (seeds 0, 1) ended above the
-    five seeds' band, where two ``onednn`` pipelined seeds ended inside it (README, issue 14). The update's sums
+    backward uses the approximated output). Experimental, not the same learning result: all four of its paper-scale
+    runs (seeds 0-3) ended with a mean of the last five validations above all nine other paper runs (+0.9 m,
+    exact permutation p = 0.0028; README, issue 14), for a cause not found. The update's sums
     are rounded differently, so this is part of a run's identity (like ``torch_threads``)."""
     pipeline_update: bool = False
     """Overlap each PPO update with the next rollout's collection (:class:`~marinabench.ppo_pipeline.PipelinedPPO`:
