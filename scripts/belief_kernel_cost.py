@@ -10,23 +10,16 @@ import statistics
 import time
 
 import numpy as np
+from _bench_helpers import live_vec_env
 
 from marinabench import sim_kernels as sk
-from marinabench.env import MarinaVecEnv
 from marinabench.numba_threads import prefer_tbb
-from marinabench.simulation import SimConfig
-from marinabench.tracker import TrackerConfig
 
 
 def main() -> None:
     print("numba threading layer", prefer_tbb())
-    env = MarinaVecEnv(50, "nominal", "routes/nominal", config=SimConfig(tracker=TrackerConfig(parallel=True)))
-    env.seed(0)
-    env.reset()
     g = np.random.default_rng(0)
-    for _ in range(60):
-        env.step(g.integers(0, 5, 50))
-    sim = env.sim
+    sim = live_vec_env(50, 60, g, parallel=True).sim
     table = sim.sensing_table
     pts, lw = sim.tracker.points(sim.belief)
     rows = np.arange(50, dtype=np.int64)

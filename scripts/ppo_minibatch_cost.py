@@ -22,6 +22,7 @@ import time
 
 import torch
 import torch.nn as nn
+from _bench_helpers import median_s
 
 GFLOP_PER_MINIBATCH = 0.72
 
@@ -61,8 +62,6 @@ def time_steps(threads: int, steps: int, kernels: str = "aten") -> tuple[float, 
 
 def op_costs(repeats: int = 300) -> dict[str, float]:
     """Median µs of the hidden layer's operations at the minibatch size (2500 × 128 × 128), one thread."""
-    import statistics
-
     torch.set_num_threads(1)
     gen = torch.Generator().manual_seed(0)
     x, w, b = torch.randn(2500, 128, generator=gen), torch.randn(128, 128, generator=gen), torch.randn(128)
@@ -75,17 +74,7 @@ def op_costs(repeats: int = 300) -> dict[str, float]:
     from marinabench.update_kernels import fast_tanh_
 
     ops["fast_tanh_ (float32 rational, in place)"] = lambda: fast_tanh_(x)
-    out = {}
-    for name, op in ops.items():
-        for _ in range(10):
-            op()
-        times = []
-        for _ in range(repeats):
-            t0 = time.perf_counter()
-            op()
-            times.append(time.perf_counter() - t0)
-        out[name] = 1e6 * statistics.median(times)
-    return out
+    return {name: 1e6 * median_s(op, repeats, warmup=10) for name, op in ops.items()}
 
 
 def main() -> None:

@@ -6,20 +6,12 @@ log-weights (rows resampled at their last update). Run it from two checkouts for
     for d in ../old ../new; do (cd $d && PYTHONPATH=$d python scripts/predict_kernel_cost.py); done
 """
 
-import time
-
 import numpy as np
+from _bench_helpers import live_vec_env, median_s
 
 from marinabench import tracker as T
-from marinabench.env import MarinaVecEnv
 
-env = MarinaVecEnv(50, routes="routes/nominal")
-env.seed(0)
-env.reset()
-rng = np.random.default_rng(0)
-for _ in range(80):
-    env.step(rng.integers(0, 5, 50))
-sim = env.sim
+sim = live_vec_env(50, 80, np.random.default_rng(0)).sim
 b, cfg = sim.belief, sim.tracker.config
 E, P = b.n_episodes, b.n_particles
 keys, t = T._as_keys(sim.tracker_keys, E), T._as_steps(sim.t.astype(np.int64), E)
@@ -40,13 +32,7 @@ def motion_only():
 
 
 def median_ms(f, n=200):
-    f()
-    times = []
-    for _ in range(n):
-        start = time.perf_counter()
-        f()
-        times.append(time.perf_counter() - start)
-    return 1e3 * float(np.median(times))
+    return 1e3 * median_s(f, n)
 
 
 uniform = sum(bool(np.all(b.log_w[e] == b.log_w[e, 0])) for e in range(E))

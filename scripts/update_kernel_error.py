@@ -30,7 +30,12 @@ import torch
 from torch import nn
 
 from marinabench import update_kernels
-from marinabench.train import load_train_config, make_ppo, make_training_env, unchecked_distributions
+from marinabench.train import (
+    load_train_config,
+    make_ppo,
+    make_training_env,
+    unchecked_distributions,
+)
 
 KERNELS = ("aten", "onednn", "onednn-fast-tanh")
 
@@ -98,7 +103,7 @@ def main() -> None:
         theta0 = flat_params(model.policy)
 
         # gradients on a few minibatches, against float64
-        np.random.seed(args.seed)
+        np.random.seed(args.seed)  # noqa: NPY002 - SB3's RolloutBuffer.get draws its minibatch order from the global RNG
         batches = [d for d, _ in zip(model.rollout_buffer.get(cfg.batch_size), range(args.minibatches))]
         clip = float(model.clip_range(progress))
         ref = copy.deepcopy(model.policy).double()
@@ -127,7 +132,7 @@ def main() -> None:
             model.policy.load_state_dict(state)
             model.policy.optimizer.load_state_dict(opt_state)
             set_kernels(model.policy, k)
-            np.random.seed(args.seed)
+            np.random.seed(args.seed)  # noqa: NPY002 - SB3's RolloutBuffer.get draws its minibatch order from the global RNG
             model._n_updates = 0
             t0 = time.process_time()
             model.train()
