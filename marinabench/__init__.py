@@ -2,10 +2,15 @@
 
 Importing the package registers the Gymnasium environment ``marinabench/Marina-v0`` (Gymnasium's
 convention: ``import marinabench; gymnasium.make("marinabench/Marina-v0", routes=...)``). Only
-gymnasium's registry is imported here; the environment module loads on the first ``make``.
+gymnasium's registry is imported here; the environment module loads on the first ``make``. numba's
+cache is pointed at a folder keyed by the kernels' sources (:mod:`marinabench._numba_cache`).
 """
 
 import gymnasium as _gym
+
+from . import _numba_cache
+
+_numba_cache.configure()  # before any kernel loads: a cache keyed by the kernels' sources (see the module)
 
 ENV_ID = "marinabench/Marina-v0"
 """The Gymnasium id of :class:`marinabench.env.MarinaEnv`."""

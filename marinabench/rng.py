@@ -44,7 +44,10 @@ Box–Muller on the uniforms ``(2j, 2j + 1)``: normal ``2j = r cos(2 pi u_{2j+1}
 ``ln``, ``sin`` and ``cos`` are evaluated here with arithmetic and ``sqrt`` only (fdlibm's log
 reduction; quadrant reduction, which is exact for ``2 pi u``, plus Taylor series), accurate to about
 1 ulp. That makes the loops vectorisable (about 6x faster than libm calls) and the numbers
-bit-identical on any IEEE-754 machine, not only across runs on one machine.
+bit-identical on any IEEE-754 machine, not only across runs on one machine. They convert between
+integers and floats through bit patterns, never with a conversion instruction: AVX2 (no AVX-512) has
+none for 64-bit lanes, and one scalarises the vectorised loop around it (the tracker's motion model ran
+15 % slower on a Zen 3 VM that way; ``tests/test_rng.py`` holds the old formulas and checks the bits).
 
 The ``@njit`` helpers (:func:`stream_seed`, :func:`uniform_at`, :func:`normal_pair_at`,
 :func:`fill_uniforms`, :func:`fill_normals`, and the maths helpers :func:`log_positive`,
@@ -105,6 +108,8 @@ _S31 = np.uint64(31)
 _S33 = np.uint64(33)
 _S52 = np.uint64(52)
 _ONE = np.uint64(1)
+_TWO = np.uint64(2)
+_THREE = np.uint64(3)
 _UNIFORM_BITS = 52
 _UNIFORM_SCALE = 2.0**-_UNIFORM_BITS
 
@@ -113,6 +118,11 @@ _UNIFORM_SCALE = 2.0**-_UNIFORM_BITS
 _F64_MANTISSA = np.uint64((1 << 52) - 1)
 _F64_EXP_ONE = np.uint64(1023 << 52)
 _F64_EXP_BIAS = 1023
+_F64_EXP_INT = np.uint64(0x433 << 52)  # the exponent field of 2**52: bits | this = 2**52 + bits (bits < 2**52)
+_INT_MAGIC_PLUS_BIAS = 2.0**52 + _F64_EXP_BIAS
+_ONE_LESS_HALF_ULP = 1.0 - 2.0**-53
+_ROUND_MAGIC = 1.5 * 2.0**52  # x + this holds the integral x (|x| < 2**51) in its low mantissa bits
+_ROUND_MAGIC_PLUS_BIAS = _ROUND_MAGIC + _F64_EXP_BIAS
 _SQRT2 = math.sqrt(2.0)
 _LN2_HI = 6.93147180369123816490e-01  # fdlibm split of ln 2: hi has trailing zero bits
 _LN2_LO = 1.90821492927058770002e-10
@@ -294,18 +304,22 @@ def uniform_at(seed, i):
     Every value is exact in float64 and lies strictly inside (0, 1): min 2**-53, max 1 - 2**-53.
     """
     bits = _mix64(np.uint64(seed) + (np.uint64(i) + _ONE) * _GAMMA)
-    return (np.float64(bits >> _S12) + 0.5) * _UNIFORM_SCALE
+    # 1 + k 2**-52 from its bit pattern, less 1 - 2**-53: exactly (k + 0.5) 2**-52 (Sterbenz), without an
+    # integer -> float conversion, which AVX2 lacks for 64-bit lanes (it would scalarise the loop)
+    return _bits_f64((bits >> _S12) | _F64_EXP_ONE) - _ONE_LESS_HALF_ULP
 
 
 @njit(cache=True, inline="always", error_model="numpy")
 def log_positive(x):
     """Natural log of a positive, normal float64 without libm (fdlibm's reduction, ~1 ulp)."""
     bits = _f64_bits(x)
-    e = np.int64(bits >> _S52) - _F64_EXP_BIAS
+    # the biased exponent n as the float 2**52 + n from its bit pattern, less 2**52 + 1023: exactly n - 1023
+    # (an integer -> float conversion would scalarise the loop on AVX2)
+    ef = _bits_f64((bits >> _S52) | _F64_EXP_INT) - _INT_MAGIC_PLUS_BIAS
     m = _bits_f64((bits & _F64_MANTISSA) | _F64_EXP_ONE)
     big = m > _SQRT2  # reduce m to [sqrt(1/2), sqrt(2)); ternaries keep the loop vectorisable
     m = 0.5 * m if big else m
-    e = e + 1 if big else e
+    ef = ef + 1.0 if big else ef
     f = m - 1.0
     s = f / (2.0 + f)
     z = s * s
@@ -320,16 +334,17 @@ def log_positive(x):
     r = _LG[1] + z * r
     r = _LG[0] + z * r
     r = z * r
-    ef = np.float64(e)
     return ef * _LN2_HI + ((f - s * (f - r)) + ef * _LN2_LO)
 
 
 @njit(cache=True, inline="always", error_model="numpy")
 def sincos_turns(u):
-    """``(cos 2 pi u, sin 2 pi u)`` without libm (quadrant reduction + Taylor, ~1 ulp on [-1, 1])."""
+    """``(cos 2 pi u, sin 2 pi u)`` without libm (quadrant reduction + Taylor, ~1 ulp on [-1, 1]; |u| < 2**49)."""
     qf = np.floor(4.0 * u + 0.5)
     phi = (u - _QUARTER * qf) * _TWO_PI  # the subtraction is exact; |phi| <= pi / 4
-    q = np.int64(qf)
+    # the integer qf's low bits, two's complement, from the bit pattern of qf + 1.5 * 2**52 (exact for
+    # |qf| < 2**51): no float -> integer conversion, which AVX2 lacks for 64-bit lanes
+    q = _f64_bits(qf + _ROUND_MAGIC)
     p2 = phi * phi
     s = _INV_FACT[17]
     s = _INV_FACT[15] - p2 * s
@@ -350,19 +365,21 @@ def sincos_turns(u):
     c = _INV_FACT[2] - p2 * c
     c = 1.0 - p2 * c
     # rotate (c, s) by q quarter turns, branch-free
-    swap = (q & 1) == 1
+    swap = (q & _ONE) == _ONE
     cq = s if swap else c
     sq = c if swap else s
-    quadrant = q & 3
-    cq = -cq if (quadrant == 1 or quadrant == 2) else cq
-    sq = -sq if quadrant >= 2 else sq
+    quadrant = q & _THREE
+    cq = -cq if (quadrant == _ONE or quadrant == _TWO) else cq
+    sq = -sq if quadrant >= _TWO else sq
     return cq, sq
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _pow2(k):
-    """2.0**k for integer -1022 <= k <= 1023, from its bit pattern."""
-    return _bits_f64(np.uint64(k + _F64_EXP_BIAS) << _S52)
+def _pow2_of_integral(kf):
+    """2.0**k for an integral float64 -1022 <= k <= 1023, from its bit pattern: k + 1023 + 1.5 * 2**52 holds
+    k + 1023 in its low bits (exact), and the shift keeps the low 12, the biased exponent (no float -> integer
+    conversion, which AVX2 lacks for 64-bit lanes)."""
+    return _bits_f64(_f64_bits(kf + _ROUND_MAGIC_PLUS_BIAS) << _S52)
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -384,9 +401,9 @@ def exp_nonpositive(x):
     p = _INV_FACT[2] + r * p
     p = _INV_FACT[1] + r * p
     p = 1.0 + r * p
-    k = np.int64(max(kf, -1100.0))
-    normal = k >= _EXP_NORMAL_MIN_K
-    scale = _pow2(k if normal else k + _EXP_SUBNORMAL_SHIFT)
+    kc = max(kf, -1100.0)
+    normal = kc >= _EXP_NORMAL_MIN_K
+    scale = _pow2_of_integral(kc if normal else kc + _EXP_SUBNORMAL_SHIFT)
     y = p * scale if normal else (p * scale) * _TWO_POW_MINUS_SHIFT
     return y if x >= _EXP_UNDERFLOW else 0.0
 

@@ -254,3 +254,94 @@ def test_stream_key_is_the_seed_sequence_of_its_words():
     ref = np.random.SeedSequence(entropy=words).generate_state(1, np.uint64)[0]
     key = rng.stream_key(value, "nominal")
     assert key == ref and isinstance(key, np.uint64)
+
+
+# The helpers once converted between integers and floats (np.float64(k), np.int64(x)); AVX2 has no such
+# instruction for 64-bit lanes, so each conversion scalarised the vectorised particle loops around it. They
+# now read and write the bit patterns instead (exact): these are the old formulas, to compare bits with.
+@njit(cache=True, error_model="numpy")
+def _conversion_reference(x, turns, seeds):
+    n = x.shape[0]
+    lg, ex, u, cs = np.empty(n), np.empty(n), np.empty(n), np.empty((turns.shape[0], 2))
+    for i in range(n):
+        u[i] = (np.float64((rng._mix64(np.uint64(seeds[i]) + (np.uint64(i) + rng._ONE) * rng._GAMMA))
+                           >> rng._S12) + 0.5) * rng._UNIFORM_SCALE
+        if x[i] > 0.0:  # log: the old exponent, an int64 converted to float
+            bits = rng._f64_bits(x[i])
+            e = np.int64(bits >> rng._S52) - rng._F64_EXP_BIAS
+            m = rng._bits_f64((bits & rng._F64_MANTISSA) | rng._F64_EXP_ONE)
+            big = m > rng._SQRT2
+            m = 0.5 * m if big else m
+            e = e + 1 if big else e
+            f = m - 1.0
+            s = f / (2.0 + f)
+            z = s * s
+            r = rng._LG[9]
+            for j in range(8, -1, -1):
+                r = rng._LG[j] + z * r
+            r = z * r
+            lg[i] = np.float64(e) * rng._LN2_HI + ((f - s * (f - r)) + np.float64(e) * rng._LN2_LO)
+        else:
+            lg[i] = 0.0
+        xe = -x[i]  # exp: the old scale 2**k from an int64 k
+        kf = np.floor(xe * rng._INV_LN2 + 0.5)
+        rr = (xe - kf * rng._LN2_HI) - kf * rng._LN2_LO
+        p = rng._INV_FACT[13]
+        for j in range(12, 0, -1):
+            p = rng._INV_FACT[j] + rr * p
+        p = 1.0 + rr * p
+        k = np.int64(max(kf, -1100.0))
+        normal = k >= rng._EXP_NORMAL_MIN_K
+        scale = rng._bits_f64(np.uint64((k if normal else k + rng._EXP_SUBNORMAL_SHIFT) + rng._F64_EXP_BIAS) << rng._S52)
+        y = p * scale if normal else (p * scale) * rng._TWO_POW_MINUS_SHIFT
+        ex[i] = y if xe >= rng._EXP_UNDERFLOW else 0.0
+    for i in range(turns.shape[0]):  # sincos: the old quadrant, an int64 from the float
+        qf = np.floor(4.0 * turns[i] + 0.5)
+        phi = (turns[i] - rng._QUARTER * qf) * rng._TWO_PI
+        q = np.int64(qf)
+        p2 = phi * phi
+        s = rng._INV_FACT[17]
+        for j in (15, 13, 11, 9, 7, 5, 3):
+            s = rng._INV_FACT[j] - p2 * s
+        s = phi - phi * p2 * s
+        c = rng._INV_FACT[16]
+        for j in (14, 12, 10, 8, 6, 4, 2):
+            c = rng._INV_FACT[j] - p2 * c
+        c = 1.0 - p2 * c
+        swap = (q & 1) == 1
+        cq = s if swap else c
+        sq = c if swap else s
+        quadrant = q & 3
+        cs[i, 0] = -cq if (quadrant == 1 or quadrant == 2) else cq
+        cs[i, 1] = -sq if quadrant >= 2 else sq
+    return lg, ex, u, cs
+
+
+@njit(cache=True, error_model="numpy")
+def _conversion_free(x, turns, seeds):
+    n = x.shape[0]
+    lg, ex, u, cs = np.empty(n), np.empty(n), np.empty(n), np.empty((turns.shape[0], 2))
+    for i in range(n):
+        u[i] = rng.uniform_at(seeds[i], i)
+        lg[i] = rng.log_positive(x[i]) if x[i] > 0.0 else 0.0
+        ex[i] = rng.exp_nonpositive(-x[i])
+    for i in range(turns.shape[0]):
+        cs[i, 0], cs[i, 1] = rng.sincos_turns(turns[i])
+    return lg, ex, u, cs
+
+
+def test_maths_helpers_give_the_bits_of_their_integer_converting_formulas():
+    g = np.random.default_rng(3)
+    n = 400_000
+    x = np.concatenate([
+        g.random(n), g.exponential(50.0, n), np.exp(g.uniform(-745.0, 709.0, n)), g.random(n) * 1e-300,
+        [0.0, 5e-324, 2.0**-1022, 2.0**-1022 * (1 - 2.0**-52), 2.0**-53, 0.5, 1.0, 2.0, np.sqrt(2.0),
+         np.nextafter(np.sqrt(2.0), 3.0), 707.7, 708.4, 744.4, 745.1, 745.2, 745.3, 1e308, np.inf],
+    ])
+    turns = np.concatenate([g.random(n), g.uniform(-1.0, 1.0, n), g.uniform(-2.0**40, 2.0**40, 1000),
+                            np.arange(-40, 41) / 8.0, np.nextafter(np.arange(-40, 41) / 8.0, 9.0),
+                            np.nextafter(np.arange(-40, 41) / 8.0, -9.0)])
+    seeds = g.integers(0, 2**64, size=x.size, dtype=np.uint64)
+    seeds[:4] = [0, 1, 2**63, 2**64 - 1]
+    for new, old in zip(_conversion_free(x, turns, seeds), _conversion_reference(x, turns, seeds), strict=True):
+        assert np.array_equal(new.view(np.uint64), old.view(np.uint64))
