@@ -381,7 +381,7 @@ def load_train_config(path_or_name: str | Path) -> TrainConfig:
 
 
 # ----------------------------------------------------------------------------- callbacks
-def _callbacks(cfg: TrainConfig, run: Path, evaluator, state: dict):
+def _callbacks(cfg: TrainConfig, run: Path, evaluator, state: dict, validator=None):
     import torch
     from stable_baselines3.common.callbacks import BaseCallback
     from tqdm.auto import tqdm
@@ -423,14 +423,21 @@ def _callbacks(cfg: TrainConfig, run: Path, evaluator, state: dict):
             self.bar.close()
 
     class Validate(BaseCallback):
-        """Every ``eval_every_steps``: validation rollouts, best-model and last-model checkpoints."""
+        """Every ``eval_every_steps``: validation rollouts, best-model and last-model checkpoints (with a
+        ``validator``, :class:`~marinabench.validation_process.ValidationProcess`, the rollouts run in its
+        process and each result is recorded at the first rollout end after it is in)."""
 
         def _on_step(self) -> bool:
             return True
 
         def _on_rollout_end(self) -> None:
+            if validator is not None:
+                record_validations(validator.ready(), run, state, self.logger)
             if self.model.num_timesteps >= state["next_eval"]:
-                evaluate_and_checkpoint(self.model, run, evaluator, state, self.logger)
+                if validator is None:
+                    evaluate_and_checkpoint(self.model, run, evaluator, state, self.logger)
+                else:
+                    submit_validation(self.model, run, validator)
                 while state["next_eval"] <= self.model.num_timesteps:
                     state["next_eval"] += cfg.eval_every_steps
 
@@ -573,17 +580,59 @@ def _save(model, venv, run: Path, stem: str) -> None:
 
 
 def evaluate_and_checkpoint(model, run: Path, evaluator, state: dict, logger) -> dict:
-    """Run validation, log ``eval/*``, save last (+ best) model, append to ``eval_log.csv``."""
-    from stable_baselines3.common.vec_env import VecNormalize
-
-    from .io import atomic_write_json
-
-    venv = model.get_env()
-    norm = venv if isinstance(venv, VecNormalize) else None
+    """Run validation here, then :func:`record_validation` (log ``eval/*``, save last (+ best) model, append to
+    ``eval_log.csv``)."""
+    norm = _normalizer(model)
     start = time.perf_counter()
     res = evaluator(model, norm.obs_rms if norm else None, norm.clip_obs if norm else 10.0)
     res["eval_wall_s"] = time.perf_counter() - start
     res["timesteps"] = int(model.num_timesteps)
+    return record_validation(res, run, state, logger, lambda stem: _save(model, norm, run, stem))
+
+
+def _normalizer(model):
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    venv = model.get_env()
+    return venv if isinstance(venv, VecNormalize) else None
+
+
+VALIDATE_BESIDE_PIPELINE = True
+"""A pipelined run on one site validates in a process of its own beside training
+(:mod:`marinabench.validation_process`; the same numbers, tested against False: validation in this process)."""
+
+CHECKPOINT_SUFFIXES = (".zip", "_vecnormalize.pkl")
+"""The files of a checkpoint STEM: the model zip and its observation normaliser (none for a set policy)."""
+
+
+def submit_validation(model, run: Path, validator) -> None:
+    """Hand this point's validation to ``validator``: the last-model checkpoint is written now and its bytes
+    kept as the candidate best model, which :func:`record_validations` writes if the result is the best."""
+    norm = _normalizer(model)
+    _save(model, norm, run, "last_model")
+    candidate = {sfx: (run / f"last_model{sfx}").read_bytes() for sfx in CHECKPOINT_SUFFIXES
+                 if (run / f"last_model{sfx}").exists()}
+    validator.submit(model.num_timesteps, model.policy, norm.obs_rms if norm else None,
+                     norm.clip_obs if norm else 10.0, token=candidate)
+
+
+def record_validations(results, run: Path, state: dict, logger) -> None:
+    """Record validations that came back from the validation process (each with its candidate checkpoint)."""
+    from .io import atomic_write_bytes
+
+    for res, candidate in results:
+        def save(stem: str, candidate=candidate) -> None:
+            for sfx, data in candidate.items():
+                atomic_write_bytes(run / f"{stem}{sfx}", data)
+
+        record_validation(res, run, state, logger, save, last_saved=True)
+
+
+def record_validation(res: dict, run: Path, state: dict, logger, save, last_saved: bool = False) -> dict:
+    """Log one validation's ``eval/*``, save the best (``save(stem)``) and last model, append to ``eval_log.csv``
+    and write ``state.json``. ``last_saved``: the last-model checkpoint was written at the validation point."""
+    from .io import atomic_write_json
+
     for k in ("rmse_m", "lost_pct", "non_lost_rmse_m"):
         logger.record(f"eval/{k}", res[k])
     crit = res.get("criterion", res["rmse_m"])  # subset runs: -(mean reward); else the RMSE (SPEC §7)
@@ -593,19 +642,20 @@ def evaluate_and_checkpoint(model, run: Path, evaluator, state: dict, logger) ->
         if "criterion" in res:
             state["best_criterion"] = crit
         state["best_timesteps"] = res["timesteps"]
-        _save(model, norm, run, "best_model")
+        save("best_model")
     if "tost_worst" in res:  # TrainConfig.checkpoint_reference: the zero-shot table's test on validation
         worst = res["tost_worst"]
         if math.isfinite(worst) and worst < state.get("best_tost_worst", math.inf):
             state["best_tost_worst"] = worst
             state["best_tost_timesteps"] = res["timesteps"]
-            _save(model, norm, run, "best_tost_model")
+            save("best_tost_model")
         new = not (run / "eval_tost.csv").exists()
         res["tost_rows"].assign(timesteps=res["timesteps"], worst=worst).to_csv(
             run / "eval_tost.csv", mode="a", header=new, index=False,
             columns=["timesteps", "zone", "metric", "mean_delta", "tost_ci_low", "tost_ci_high", "equivalent",
                      "margin_use", "worst"])
-    _save(model, norm, run, "last_model")
+    if not last_saved:
+        save("last_model")
     new = not (run / "eval_log.csv").exists()
     extra = ["mean_reward", "mean_power_w"] if "mean_reward" in res else []
     with open(run / "eval_log.csv", "a", newline="") as fh:
@@ -970,13 +1020,22 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     remaining = cfg.total_timesteps - model.num_timesteps
     start, cpu_start = time.perf_counter(), time.process_time()  # process_time: this process's threads
     start_steps = model.num_timesteps
+    validator = None
     if remaining > 0:
         try:
+            if cfg.pipeline_update and layouts is None and VALIDATE_BESIDE_PIPELINE:  # (validation_process)
+                from .validation_process import ValidationProcess
+
+                validator = ValidationProcess(str(world.source), str(routes), cfg, model.policy)
             with unchecked_distributions():
-                model.learn(total_timesteps=remaining, callback=_callbacks(cfg, out, evaluator, state),
+                model.learn(total_timesteps=remaining, callback=_callbacks(cfg, out, evaluator, state, validator),
                             reset_num_timesteps=not resume, tb_log_name="ppo", progress_bar=False)
+            if validator is not None:  # the run's last validations (before its wall time is taken)
+                record_validations(validator.drain(), out, state, model.logger)
         except KeyboardInterrupt:
             with sigint_ignored():  # save a checkpoint that --resume continues from
+                if validator is not None:  # the validations already under way are recorded (seconds)
+                    record_validations(validator.drain(), out, state, model.logger)
                 seen = model.num_timesteps
                 if not model.rollout_buffer.full and "rollout_start_timesteps" in state:
                     model.num_timesteps = state["rollout_start_timesteps"]  # a half-collected rollout: again
@@ -990,6 +1049,8 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
                               "to continue") from None
         finally:
             venv.close()  # ends the env's worker processes, if any (validation does not use the env)
+            if validator is not None:
+                validator.close()
     wall, cpu = time.perf_counter() - start, time.process_time() - cpu_start
     if state.get("last_timesteps") != model.num_timesteps:
         torch.set_num_threads(collect_threads)
@@ -1003,6 +1064,8 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     # simulation worker processes (env_workers > 1) are not in it; a pipelined update's process is, next:
     if (update_cpu := _add_update_process_cpu(state, model)) is not None:
         state["update_process_cpu_pct"] = 100 * update_cpu / wall if wall > 0 else math.nan
+    if validator is not None:
+        state["validation_process_s"] = state.get("validation_process_s", 0.0) + validator.busy_s  # its busy wall time
     state["timesteps"] = int(model.num_timesteps)
     atomic_write_json(out / "state.json", {k: v for k, v in state.items() if k != "quiet"})
     return state

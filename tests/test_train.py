@@ -233,13 +233,17 @@ def _record_validated(monkeypatch) -> dict:
     import marinabench.train as tr
     from marinabench.bench_train import policy_digest
 
-    real, validated = tr.evaluate_and_checkpoint, {}
+    validated = {}
 
-    def record(model, *args, **kwargs):
-        validated.setdefault(type(model).__name__, []).append((model.num_timesteps, policy_digest(model)))
-        return real(model, *args, **kwargs)
+    def recording(real):
+        def record(model, *args, **kwargs):
+            validated.setdefault(type(model).__name__, []).append((model.num_timesteps, policy_digest(model)))
+            return real(model, *args, **kwargs)
+        return record
 
-    monkeypatch.setattr(tr, "evaluate_and_checkpoint", record)
+    # validated here, or handed to the validation process (pipelined runs)
+    monkeypatch.setattr(tr, "evaluate_and_checkpoint", recording(tr.evaluate_and_checkpoint))
+    monkeypatch.setattr(tr, "submit_validation", recording(tr.submit_validation))
     return validated
 
 
@@ -283,6 +287,54 @@ def test_pipelined_update_process_trains_the_update_threads_bits(tiny_routes, tm
     state = {m: json.loads((tmp_path / m / "state.json").read_text()) for m in ("process", "thread")}
     assert state["process"]["update_process_cpu_s"] > 0 and 0 < state["process"]["update_process_cpu_pct"] <= 105
     assert "update_process_cpu_s" not in state["thread"]
+
+
+def test_validation_beside_a_pipelined_run_gives_the_numbers_of_validation_in_it(tiny_routes, tmp_path,
+                                                                                  monkeypatch):
+    """The validation process (marinabench.validation_process) against validating in the training process:
+    the same validation log, best and last models and state, for a run whose best comes before its end."""
+    import marinabench.train as tr
+
+    cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, eval_every_steps=500, pipeline_update=True,
+                              tracker_parallel=True)
+    validated = _record_validated(monkeypatch)
+    runs = {}
+    for beside in (True, False):
+        monkeypatch.setattr(tr, "VALIDATE_BESIDE_PIPELINE", beside)
+        runs[beside] = tmp_path / f"beside_{beside}"
+        train("nominal", str(tiny_routes), cfg, runs[beside], seed=4, quiet=True)
+    log = {b: [ln.rsplit(",", 1)[0] for ln in (runs[b] / "eval_log.csv").read_text().splitlines()] for b in runs}
+    assert log[True] == log[False] and len(log[True]) == 5  # header + 4 validations, without eval_wall_s
+    state = {b: json.loads((runs[b] / "state.json").read_text()) for b in runs}
+    for key in ("best_rmse_m", "best_timesteps", "last_timesteps", "timesteps"):
+        assert state[True][key] == state[False][key]
+    assert state[True]["validation_process_s"] > 0 and "validation_process_s" not in state[False]
+    for stem in ("best_model", "last_model"):
+        assert _digest(runs[True] / f"{stem}.zip") == _digest(runs[False] / f"{stem}.zip")
+        assert ((runs[True] / f"{stem}_vecnormalize.pkl").read_bytes()
+                == (runs[False] / f"{stem}_vecnormalize.pkl").read_bytes())
+    assert len(validated["PipelinedPPO"]) == 8  # 4 submitted, 4 validated here
+
+
+def test_validation_process_failures_are_loud(tiny_routes):
+    import os
+    import signal
+
+    from stable_baselines3 import PPO
+
+    from marinabench.validation_process import ValidationProcess, ValidationProcessError
+
+    policy = PPO("MlpPolicy", "CartPole-v1", device="cpu").policy
+    with ValidationProcess("no-such-layout", str(tiny_routes), _quick(), policy) as v:
+        v.submit(500, policy, None, 10.0)
+        with pytest.raises(ValidationProcessError, match="(?s)failed in its process.*no-such-layout"):
+            v.drain()
+    with ValidationProcess("nominal", str(tiny_routes), _quick(), policy) as v:
+        os.kill(v.proc.pid, signal.SIGKILL)
+        v.proc.join(5.0)
+        with pytest.raises(ValidationProcessError, match=r"exited unexpectedly \(exit code -9\)"):
+            v.submit(500, policy, None, 10.0)
+            v.drain()
 
 
 def test_pipelined_interrupt_and_resume(tiny_routes, tmp_path, monkeypatch):

@@ -1,0 +1,187 @@
+"""Validation in a process of its own, beside a pipelined training run (issue 14).
+
+A paper run validates every 10⁶ steps on 200 routes: about 4 s of the training process's time, 20 times,
+during which the collection stops and the update process has nothing to do. With ``pipeline_update`` the
+run hands each validation to :class:`ValidationProcess` instead and goes on collecting: at the
+validation point the policy's weights and the observation statistics are copied and sent, the last-model
+checkpoint is written as before and its bytes are kept as the candidate best model; the result comes back
+a rollout or two later and is recorded then (``eval_log.csv``, ``eval/*`` logs, ``state.json``, and the
+candidate written as ``best_model`` when it is the best so far).
+
+The same numbers as validating in the training process: a validation is a pure function of the weights,
+the observation statistics and the validation episodes (deterministic actions, keyed random streams), and
+it draws from no generator training uses; the process runs the tracker's serial kernels (bit-identical to
+the parallel ones) on one thread. Tested: a run with it gives the validation log and the models of a run
+without it.
+
+Failures are loud: an error in the validation process is raised in ``train`` with the child's traceback
+(:class:`ValidationProcessError`), and a dead one is named with its exit code.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import pickle
+import signal
+import time
+import traceback
+from collections import deque
+
+import cloudpickle
+
+__all__ = ["ValidationProcess", "ValidationProcessError"]
+
+
+class ValidationProcessError(RuntimeError):
+    """The validation process failed or exited; the message carries its traceback or exit code."""
+
+
+class _PolicyModel:
+    """What the evaluator reads of an SB3 model: ``predict`` (SB3's ``model.predict`` is the policy's) and the
+    spaces."""
+
+    def __init__(self, policy) -> None:
+        self.policy = policy
+        self.observation_space = policy.observation_space
+        self.action_space = policy.action_space
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=False):
+        return self.policy.predict(observation, state, episode_start, deterministic)
+
+
+def _validation_main(conn) -> None:
+    """The validation process: build the evaluator and the policy once, then validate each state sent."""
+    import dataclasses
+
+    import torch
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's
+    torch.set_num_threads(1)
+    evaluator = model = None
+    while True:
+        try:
+            msg = conn.recv()
+        except EOFError:  # the parent is gone
+            return
+        if msg[0] == "stop":
+            return
+        try:
+            if msg[0] == "setup":
+                from .geo import World
+                from .train import Evaluator, unchecked_distributions
+
+                layout, routes, cfg, policy = cloudpickle.loads(msg[1])
+                cfg = dataclasses.replace(cfg, tracker_parallel=False)  # serial kernels: the same bits, one core
+                evaluator = Evaluator(World.load(layout), routes, cfg)
+                model = _PolicyModel(policy)
+                checks_off = unchecked_distributions
+                continue
+            _, timesteps, policy_state, obs_rms, clip_obs = msg
+            model.policy.load_state_dict(policy_state)
+            wall0 = time.perf_counter()
+            with checks_off():  # as train validates (the same bits)
+                res = evaluator(model, obs_rms, clip_obs)
+            res["eval_wall_s"] = time.perf_counter() - wall0
+            res["timesteps"] = timesteps
+            conn.send(("done", res))
+        except Exception as exc:  # noqa: BLE001 - handed to the parent, which raises it
+            try:
+                payload = pickle.dumps(exc)
+            except Exception:  # noqa: BLE001
+                payload = None
+            with contextlib.suppress(OSError):
+                conn.send(("error", payload, traceback.format_exc()))
+
+
+class ValidationProcess:
+    """Validations in their own process, results in submission order.
+
+    ``submit`` sends one (the policy's state is copied at once); ``ready`` returns the results that are in,
+    without waiting; ``drain`` waits for all. Each result comes back with the ``token`` given at its submit
+    (the caller's candidate checkpoint).
+    """
+
+    def __init__(self, layout: str, routes: str, cfg, policy) -> None:
+        import multiprocessing as mp
+
+        from .env import WORKER_PRELOAD, WORKER_START_METHOD, _worker_environ
+        from .procs import sigint_ignored
+
+        ctx = mp.get_context(WORKER_START_METHOD)
+        ctx.set_forkserver_preload(WORKER_PRELOAD)
+        self.conn, child = ctx.Pipe()
+        with _worker_environ(), sigint_ignored():
+            self.proc = ctx.Process(target=_validation_main, args=(child,), name="validation", daemon=True)
+            self.proc.start()
+        child.close()
+        self.pending: deque = deque()
+        self.busy_s = 0.0
+        """Seconds the validation process spent validating (the results' ``eval_wall_s``)."""
+        try:
+            self._send(("setup", cloudpickle.dumps((str(layout), str(routes), cfg, policy))))
+        except BaseException:
+            self.close()
+            raise
+
+    def submit(self, timesteps: int, policy, obs_rms, clip_obs: float, token=None) -> None:
+        """Validate ``policy``'s current weights with ``obs_rms`` (both copied now: training goes on)."""
+        import copy
+
+        state = {k: v.detach().clone() for k, v in policy.state_dict().items()}
+        self._send(("validate", int(timesteps), state, copy.deepcopy(obs_rms), float(clip_obs)))
+        self.pending.append(token)
+
+    def _receive(self) -> tuple[dict, object]:
+        try:
+            msg = self.conn.recv()
+        except (EOFError, OSError):
+            raise self._exited() from None
+        if msg[0] == "error":
+            _, payload, tb = msg
+            try:
+                cause = pickle.loads(payload) if payload is not None else None
+            except Exception:  # noqa: BLE001
+                cause = None
+            raise ValidationProcessError(f"validation failed in its process:\n{tb}") from cause
+        res = msg[1]
+        self.busy_s += res["eval_wall_s"]
+        return res, self.pending.popleft()
+
+    def ready(self) -> list[tuple[dict, object]]:
+        """The results that are in (each with its token), without waiting."""
+        out = []
+        while self.pending and self.conn.poll():
+            out.append(self._receive())
+        return out
+
+    def drain(self) -> list[tuple[dict, object]]:
+        """Wait for every submitted validation; their results with their tokens."""
+        out = []
+        while self.pending:
+            out.append(self._receive())
+        return out
+
+    def _exited(self) -> ValidationProcessError:
+        self.proc.join(1.0)
+        return ValidationProcessError(f"the validation process exited unexpectedly (exit code {self.proc.exitcode})")
+
+    def _send(self, msg) -> None:
+        try:
+            self.conn.send(msg)
+        except OSError:
+            raise self._exited() from None
+
+    def close(self) -> None:
+        with contextlib.suppress(OSError):
+            self.conn.send(("stop",))
+        self.proc.join(3.0)
+        if self.proc.is_alive():
+            self.proc.terminate()
+            self.proc.join(3.0)
+        self.conn.close()
+
+    def __enter__(self) -> ValidationProcess:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
