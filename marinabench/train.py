@@ -14,6 +14,7 @@ import csv
 import dataclasses
 import json
 import math
+import os
 import pickle
 import time
 from dataclasses import dataclass, field
@@ -597,9 +598,23 @@ def _normalizer(model):
     return venv if isinstance(venv, VecNormalize) else None
 
 
-VALIDATE_BESIDE_PIPELINE = True
-"""A pipelined run on one site validates in a process of its own beside training
-(:mod:`marinabench.validation_process`; the same numbers, tested against False: validation in this process)."""
+VALIDATE_BESIDE_PIPELINE = "spare-core"
+"""Where a pipelined run on one site validates: ``"spare-core"``, in a process of its own beside training
+(:mod:`marinabench.validation_process`) when the machine has a core beyond the two the collection and the
+update use, else in the training process; True or False, always or never (the same numbers either way: tested).
+
+Why not on two cores (issue 14, ninth session): a paper run with it took 1,835 s against 1,983 s on the same
+Zen 3 VM, but the update process, the same work in both, also took 7 % less CPU: per CPU-second of the update
+the wall was 1.100 against 1.103 s. The third process raised the CPU in use (193.7 % against 190.4 %) and cost
+the collection as much (contention), so it is kept for machines where it has a core of its own."""
+
+
+def validate_beside_training(cfg: TrainConfig, layouts) -> bool:
+    """Whether this run validates in :class:`~marinabench.validation_process.ValidationProcess`
+    (:data:`VALIDATE_BESIDE_PIPELINE`)."""
+    if not cfg.pipeline_update or layouts is not None or not VALIDATE_BESIDE_PIPELINE:
+        return False
+    return VALIDATE_BESIDE_PIPELINE is True or (os.cpu_count() or 1) >= 3
 
 CHECKPOINT_SUFFIXES = (".zip", "_vecnormalize.pkl")
 """The files of a checkpoint STEM: the model zip and its observation normaliser (none for a set policy)."""
@@ -1023,7 +1038,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
     validator = None
     if remaining > 0:
         try:
-            if cfg.pipeline_update and layouts is None and VALIDATE_BESIDE_PIPELINE:  # (validation_process)
+            if validate_beside_training(cfg, layouts):  # (validation_process)
                 from .validation_process import ValidationProcess
 
                 validator = ValidationProcess(str(world.source), str(routes), cfg, model.policy)

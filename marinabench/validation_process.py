@@ -1,7 +1,8 @@
 """Validation in a process of its own, beside a pipelined training run (issue 14).
 
 A paper run validates every 10⁶ steps on 200 routes: about 4 s of the training process's time, 20 times,
-during which the collection stops and the update process has nothing to do. With ``pipeline_update`` the
+during which the collection stops and the update process has nothing to do. With ``pipeline_update``, on a
+machine with a third core (``marinabench.train.VALIDATE_BESIDE_PIPELINE``: on two cores it measured no gain), the
 run hands each validation to :class:`ValidationProcess` instead and goes on collecting: at the
 validation point the policy's weights and the observation statistics are copied and sent, the last-model
 checkpoint is written as before and its bytes are kept as the candidate best model; the result comes back

@@ -299,6 +299,14 @@ def test_validation_beside_a_pipelined_run_gives_the_numbers_of_validation_in_it
                               tracker_parallel=True)
     validated = _record_validated(monkeypatch)
     runs = {}
+    # "spare-core" (the default): beside training only with a third core
+    for cores, expected in ((2, False), (3, True)):
+        monkeypatch.setattr("os.cpu_count", lambda cores=cores: cores)
+        assert tr.validate_beside_training(cfg, None) is expected
+    assert not tr.validate_beside_training(dataclasses.replace(cfg, pipeline_update=False), None)
+    assert not tr.validate_beside_training(cfg, "some/layouts")
+    monkeypatch.undo()
+    validated = _record_validated(monkeypatch)
     for beside in (True, False):
         monkeypatch.setattr(tr, "VALIDATE_BESIDE_PIPELINE", beside)
         runs[beside] = tmp_path / f"beside_{beside}"
