@@ -52,17 +52,17 @@ from __future__ import annotations
 import contextlib
 import copy
 import inspect
-import pickle
 import signal
 import threading
 import time
-import traceback
 import types
 from concurrent.futures import ThreadPoolExecutor
 
 import cloudpickle
 import numpy as np
 from stable_baselines3 import PPO
+
+from .child_process import PipeChild, raise_error_reply, serve
 
 __all__ = ["PipelinedPPO", "ThreadPipelinedPPO", "UpdateProcessError"]
 
@@ -183,42 +183,31 @@ def _update_process_main(conn) -> None:
     import torch
     from torch.distributions import Distribution
 
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's: it waits for this update
     torch.set_num_threads(1)
-    model = None
-    while True:
-        try:
-            msg = conn.recv()
-        except EOFError:  # the parent is gone
-            return
-        if msg[0] == "stop":
-            return
-        try:
-            if msg[0] == "setup":
-                policy, constants, validate_args = cloudpickle.loads(msg[1])
-                Distribution.set_default_validate_args(validate_args)  # the caller's (train: off; the same bits)
-                model = _ChildModel(policy, constants)
-                steps = count_calls(policy.optimizer, "step")  # gradient steps (target_kl may stop early)
-                continue
-            _, (buffer_cls, buffer_state), ent_coef, progress, n_updates, np_state = msg
-            buffer = buffer_cls.__new__(buffer_cls)
-            buffer.__dict__.update(buffer_state)
-            np.random.set_state(np_state)  # noqa: NPY002 - SB3 draws from the global RNG
-            model.rollout_buffer, model.ent_coef = buffer, ent_coef
-            model._current_progress_remaining, model._n_updates = progress, n_updates
-            model.logger = _Records()
-            wall0, cpu0, steps[0] = time.perf_counter(), time.process_time(), 0
-            PPO.train(model)
-            wall_s, cpu_s = time.perf_counter() - wall0, time.process_time() - cpu0
-            conn.send(("done", model.policy.state_dict(), model.policy.optimizer.state_dict(), model.logger.calls,
-                       model._n_updates, np.random.get_state(), wall_s, cpu_s, steps[0]))  # noqa: NPY002
-        except Exception as exc:  # noqa: BLE001 - handed to the parent, which raises it
-            try:
-                payload = pickle.dumps(exc)
-            except Exception:  # noqa: BLE001
-                payload = None
-            with contextlib.suppress(OSError):  # the parent may be gone
-                conn.send(("error", payload, traceback.format_exc()))
+    held = {}
+
+    def handle(msg):
+        if msg[0] == "setup":
+            policy, constants, validate_args = cloudpickle.loads(msg[1])
+            Distribution.set_default_validate_args(validate_args)  # the caller's (train: off; the same bits)
+            held["model"] = _ChildModel(policy, constants)
+            held["steps"] = count_calls(policy.optimizer, "step")  # gradient steps (target_kl may stop early)
+            return None
+        model, steps = held["model"], held["steps"]
+        _, (buffer_cls, buffer_state), ent_coef, progress, n_updates, np_state = msg
+        buffer = buffer_cls.__new__(buffer_cls)
+        buffer.__dict__.update(buffer_state)
+        np.random.set_state(np_state)  # noqa: NPY002 - SB3 draws from the global RNG
+        model.rollout_buffer, model.ent_coef = buffer, ent_coef
+        model._current_progress_remaining, model._n_updates = progress, n_updates
+        model.logger = _Records()
+        wall0, cpu0, steps[0] = time.perf_counter(), time.process_time(), 0
+        PPO.train(model)
+        wall_s, cpu_s = time.perf_counter() - wall0, time.process_time() - cpu0
+        return ("done", model.policy.state_dict(), model.policy.optimizer.state_dict(), model.logger.calls,
+                model._n_updates, np.random.get_state(), wall_s, cpu_s, steps[0])  # noqa: NPY002
+
+    serve(conn, handle)  # Ctrl-C ignored: the main process's, which waits for this update
 
 
 class UpdateProcessError(RuntimeError):
@@ -241,13 +230,7 @@ class _ProcessFuture:
         is where the update left it, and the view holds the log records and ``_n_updates``."""
         if self._result is None:
             msg = self._runner.receive()
-            if msg[0] == "error":
-                _, payload, tb = msg
-                try:
-                    cause = pickle.loads(payload) if payload is not None else None
-                except Exception:  # noqa: BLE001 - an exception that pickles but does not unpickle
-                    cause = None
-                raise UpdateProcessError(f"the PPO update failed in its process:\n{tb}") from cause
+            raise_error_reply(msg, UpdateProcessError, "the PPO update failed in its process")
             _, policy_state, optimizer_state, records, n_updates, np_state, wall_s, cpu_s, steps = msg
             self.gradient_steps = steps
             view = self._view
@@ -266,68 +249,35 @@ class _ProcessFuture:
         return self._result
 
 
-class _UpdateProcess:
+class _UpdateProcess(PipeChild):
     """A process that runs the PPO updates on its own copy of the policy (used like a one-worker
     executor: ``submit`` returns a future). Started by the fork server as the simulation workers are,
     with Ctrl-C ignored (the main process handles it) and one torch thread."""
 
     def __init__(self, model) -> None:
-        import multiprocessing as mp
-
-        from .env import WORKER_PRELOAD, WORKER_START_METHOD, _worker_environ
-        from .procs import sigint_ignored
-
-        ctx = mp.get_context(WORKER_START_METHOD)
-        ctx.set_forkserver_preload(WORKER_PRELOAD)
-        self.conn, child = ctx.Pipe()
-        with _worker_environ(), sigint_ignored():
-            self.proc = ctx.Process(target=_update_process_main, args=(child,), name="ppo-update", daemon=True)
-            self.proc.start()
-        child.close()
+        super().__init__(_update_process_main, "PPO update", UpdateProcessError)
         try:
             from torch.distributions import Distribution
 
             constants = {name: getattr(model, name) for name in UPDATE_CONSTANTS}
-            self._send(("setup", cloudpickle.dumps((model.policy, constants, Distribution._validate_args))))
+            self.send(("setup", cloudpickle.dumps((model.policy, constants, Distribution._validate_args))))
         except BaseException:
-            self.__exit__(None, None, None)
+            self.close()
             raise
 
     def submit(self, _fn, view: _UpdateView) -> _ProcessFuture:
         buffer = view.rollout_buffer  # its data, without methods a profiler may have wrapped on the instance
         state = {k: v for k, v in vars(buffer).items() if not callable(v)}
         self.sent_np_state = np.random.get_state()  # noqa: NPY002
-        self._send(("update", (type(buffer), state), view.ent_coef, view._current_progress_remaining,
-                    view._model._n_updates, self.sent_np_state))
+        self.send(("update", (type(buffer), state), view.ent_coef, view._current_progress_remaining,
+                   view._model._n_updates, self.sent_np_state))
         return _ProcessFuture(self, view)
-
-    def _exited(self) -> UpdateProcessError:
-        self.proc.join(1.0)
-        return UpdateProcessError(f"the PPO update process exited unexpectedly (exit code {self.proc.exitcode})")
-
-    def _send(self, msg) -> None:
-        try:
-            self.conn.send(msg)
-        except OSError:  # a broken pipe: the process is gone
-            raise self._exited() from None
-
-    def receive(self):
-        try:
-            return self.conn.recv()
-        except (EOFError, OSError):
-            raise self._exited() from None
 
     def __enter__(self) -> _UpdateProcess:
         return self
 
     def __exit__(self, *exc) -> None:
-        with contextlib.suppress(OSError):
-            self.conn.send(("stop",))
-        self.proc.join(3.0)
-        if self.proc.is_alive():
-            self.proc.terminate()
-            self.proc.join(3.0)
-        self.conn.close()
+        self.close()
 
 
 class PipelinedPPO(PPO):

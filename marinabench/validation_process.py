@@ -21,14 +21,12 @@ Failures are loud: an error in the validation process is raised in ``train`` wit
 
 from __future__ import annotations
 
-import contextlib
-import pickle
-import signal
 import time
-import traceback
 from collections import deque
 
 import cloudpickle
+
+from .child_process import PipeChild, raise_error_reply, serve
 
 __all__ = ["ValidationProcess", "ValidationProcessError"]
 
@@ -56,45 +54,34 @@ def _validation_main(conn) -> None:
 
     import torch
 
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's
     torch.set_num_threads(1)
-    evaluator = model = None
-    while True:
-        try:
-            msg = conn.recv()
-        except EOFError:  # the parent is gone
-            return
-        if msg[0] == "stop":
-            return
-        try:
-            if msg[0] == "setup":
-                from .geo import World
-                from .train import Evaluator, unchecked_distributions
+    held = {}
 
-                layout, routes, cfg, policy = cloudpickle.loads(msg[1])
-                cfg = dataclasses.replace(cfg, tracker_parallel=False)  # serial kernels: the same bits, one core
-                evaluator = Evaluator(World.load(layout), routes, cfg)
-                model = _PolicyModel(policy)
-                checks_off = unchecked_distributions
-                continue
-            _, timesteps, policy_state, obs_rms, clip_obs = msg
-            model.policy.load_state_dict(policy_state)
-            wall0 = time.perf_counter()
-            with checks_off():  # as train validates (the same bits)
-                res = evaluator(model, obs_rms, clip_obs)
-            res["eval_wall_s"] = time.perf_counter() - wall0
-            res["timesteps"] = timesteps
-            conn.send(("done", res))
-        except Exception as exc:  # noqa: BLE001 - handed to the parent, which raises it
-            try:
-                payload = pickle.dumps(exc)
-            except Exception:  # noqa: BLE001
-                payload = None
-            with contextlib.suppress(OSError):
-                conn.send(("error", payload, traceback.format_exc()))
+    def handle(msg):
+        if msg[0] == "setup":
+            from .geo import World
+            from .train import Evaluator
+
+            layout, routes, cfg, policy = cloudpickle.loads(msg[1])
+            cfg = dataclasses.replace(cfg, tracker_parallel=False)  # serial kernels: the same bits, one core
+            held["evaluator"], held["model"] = Evaluator(World.load(layout), routes, cfg), _PolicyModel(policy)
+            return None
+        from .train import unchecked_distributions
+
+        _, timesteps, policy_state, obs_rms, clip_obs = msg
+        model = held["model"]
+        model.policy.load_state_dict(policy_state)
+        wall0 = time.perf_counter()
+        with unchecked_distributions():  # as train validates (the same bits)
+            res = held["evaluator"](model, obs_rms, clip_obs)
+        res["eval_wall_s"] = time.perf_counter() - wall0
+        res["timesteps"] = timesteps
+        return ("done", res)
+
+    serve(conn, handle)
 
 
-class ValidationProcess:
+class ValidationProcess(PipeChild):
     """Validations in their own process, results in submission order.
 
     ``submit`` sends one (the policy's state is copied at once); ``ready`` returns the results that are in,
@@ -103,23 +90,12 @@ class ValidationProcess:
     """
 
     def __init__(self, layout: str, routes: str, cfg, policy) -> None:
-        import multiprocessing as mp
-
-        from .env import WORKER_PRELOAD, WORKER_START_METHOD, _worker_environ
-        from .procs import sigint_ignored
-
-        ctx = mp.get_context(WORKER_START_METHOD)
-        ctx.set_forkserver_preload(WORKER_PRELOAD)
-        self.conn, child = ctx.Pipe()
-        with _worker_environ(), sigint_ignored():
-            self.proc = ctx.Process(target=_validation_main, args=(child,), name="validation", daemon=True)
-            self.proc.start()
-        child.close()
+        super().__init__(_validation_main, "validation", ValidationProcessError)
         self.pending: deque = deque()
         self.busy_s = 0.0
         """Seconds the validation process spent validating (the results' ``eval_wall_s``)."""
         try:
-            self._send(("setup", cloudpickle.dumps((str(layout), str(routes), cfg, policy))))
+            self.send(("setup", cloudpickle.dumps((str(layout), str(routes), cfg, policy))))
         except BaseException:
             self.close()
             raise
@@ -129,21 +105,12 @@ class ValidationProcess:
         import copy
 
         state = {k: v.detach().clone() for k, v in policy.state_dict().items()}
-        self._send(("validate", int(timesteps), state, copy.deepcopy(obs_rms), float(clip_obs)))
+        self.send(("validate", int(timesteps), state, copy.deepcopy(obs_rms), float(clip_obs)))
         self.pending.append(token)
 
-    def _receive(self) -> tuple[dict, object]:
-        try:
-            msg = self.conn.recv()
-        except (EOFError, OSError):
-            raise self._exited() from None
-        if msg[0] == "error":
-            _, payload, tb = msg
-            try:
-                cause = pickle.loads(payload) if payload is not None else None
-            except Exception:  # noqa: BLE001
-                cause = None
-            raise ValidationProcessError(f"validation failed in its process:\n{tb}") from cause
+    def _result(self) -> tuple[dict, object]:
+        msg = self.receive()
+        raise_error_reply(msg, ValidationProcessError, "validation failed in its process")
         res = msg[1]
         self.busy_s += res["eval_wall_s"]
         return res, self.pending.popleft()
@@ -152,34 +119,15 @@ class ValidationProcess:
         """The results that are in (each with its token), without waiting."""
         out = []
         while self.pending and self.conn.poll():
-            out.append(self._receive())
+            out.append(self._result())
         return out
 
     def drain(self) -> list[tuple[dict, object]]:
         """Wait for every submitted validation; their results with their tokens."""
         out = []
         while self.pending:
-            out.append(self._receive())
+            out.append(self._result())
         return out
-
-    def _exited(self) -> ValidationProcessError:
-        self.proc.join(1.0)
-        return ValidationProcessError(f"the validation process exited unexpectedly (exit code {self.proc.exitcode})")
-
-    def _send(self, msg) -> None:
-        try:
-            self.conn.send(msg)
-        except OSError:
-            raise self._exited() from None
-
-    def close(self) -> None:
-        with contextlib.suppress(OSError):
-            self.conn.send(("stop",))
-        self.proc.join(3.0)
-        if self.proc.is_alive():
-            self.proc.terminate()
-            self.proc.join(3.0)
-        self.conn.close()
 
     def __enter__(self) -> ValidationProcess:
         return self
