@@ -5,7 +5,9 @@ helper from another file (the tracker's kernels call :mod:`marinabench.rng`'s ge
 its cached machine code after that helper changes: a ``git pull`` or an edit of ``rng.py`` that leaves
 ``tracker.py`` untouched would go on running the old generator, without a word. So the package puts its
 kernels' cache in a folder named by a hash of all those sources: any change to any of them starts a
-fresh cache, and each version of the sources keeps its own (switching branches back reuses it).
+fresh cache, and each version of the sources keeps its own (switching branches back reuses it). The rule that
+keeps this whole: a kernel reads its constants only from modules that mention numba (they are in the hash; today
+the kernels' modules import constants only from one another).
 
 The folder is ``marinabench/__pycache__/numba-<hash>`` beside the sources (where numba keeps its cache by
 default), or, where that is not writable (an installed package), ``$XDG_CACHE_HOME/marinabench`` (default
