@@ -57,9 +57,10 @@ def raise_error_reply(msg: tuple, error_cls: type[Exception], what: str) -> None
 
 class PipeChild:
     """The main process's end: the child process running ``target(conn)`` (usually through :func:`serve`) and
-    the pipe to it. ``error_cls`` and ``name`` word the errors: "the NAME process exited unexpectedly"."""
+    the pipe to it. ``error_cls`` and ``name`` word the errors: "the NAME process exited unexpectedly".
+    ``setup``: sent first as ``("setup", setup)`` (the child is closed if that fails). A context manager."""
 
-    def __init__(self, target, name: str, error_cls: type[Exception]) -> None:
+    def __init__(self, target, name: str, error_cls: type[Exception], setup: bytes | None = None) -> None:
         import multiprocessing as mp
 
         from .env import WORKER_PRELOAD, WORKER_START_METHOD, _worker_environ
@@ -73,6 +74,12 @@ class PipeChild:
             self.proc = ctx.Process(target=target, args=(child,), name=name.replace(" ", "-"), daemon=True)
             self.proc.start()
         child.close()
+        if setup is not None:
+            try:
+                self.send(("setup", setup))
+            except BaseException:
+                self.close()
+                raise
 
     def exited(self) -> Exception:
         """The error for a child that is gone (its exit code)."""
@@ -100,3 +107,9 @@ class PipeChild:
             self.proc.terminate()
             self.proc.join(3.0)
         self.conn.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()

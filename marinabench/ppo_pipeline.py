@@ -255,15 +255,11 @@ class _UpdateProcess(PipeChild):
     with Ctrl-C ignored (the main process handles it) and one torch thread."""
 
     def __init__(self, model) -> None:
-        super().__init__(_update_process_main, "PPO update", UpdateProcessError)
-        try:
-            from torch.distributions import Distribution
+        from torch.distributions import Distribution
 
-            constants = {name: getattr(model, name) for name in UPDATE_CONSTANTS}
-            self.send(("setup", cloudpickle.dumps((model.policy, constants, Distribution._validate_args))))
-        except BaseException:
-            self.close()
-            raise
+        constants = {name: getattr(model, name) for name in UPDATE_CONSTANTS}
+        super().__init__(_update_process_main, "PPO update", UpdateProcessError,
+                         setup=cloudpickle.dumps((model.policy, constants, Distribution._validate_args)))
 
     def submit(self, _fn, view: _UpdateView) -> _ProcessFuture:
         buffer = view.rollout_buffer  # its data, without methods a profiler may have wrapped on the instance
@@ -272,12 +268,6 @@ class _UpdateProcess(PipeChild):
         self.send(("update", (type(buffer), state), view.ent_coef, view._current_progress_remaining,
                    view._model._n_updates, self.sent_np_state))
         return _ProcessFuture(self, view)
-
-    def __enter__(self) -> _UpdateProcess:
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()
 
 
 class PipelinedPPO(PPO):

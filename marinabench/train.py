@@ -12,6 +12,7 @@ from __future__ import annotations
 import contextlib
 import csv
 import dataclasses
+import io
 import json
 import math
 import os
@@ -568,16 +569,28 @@ def subset_validation(df, world, cfg: TrainConfig) -> dict:
             "criterion": -mean_reward}
 
 
-def _save(model, venv, run: Path, stem: str) -> None:
+def _checkpoint(model, venv) -> dict[str, bytes]:
+    """A checkpoint's files by suffix: ``.zip`` (the model) and, for a VecNormalize (a set policy has none,
+    TrainConfig.architecture), ``_vecnormalize.pkl``."""
     from stable_baselines3.common.vec_env import VecNormalize
 
+    buf = io.BytesIO()
+    model.save(buf)
+    files = {".zip": buf.getvalue()}
+    if isinstance(venv, VecNormalize):
+        files["_vecnormalize.pkl"] = pickle.dumps(venv)
+    return files
+
+
+def _write_checkpoint(run: Path, stem: str, files: dict[str, bytes]) -> None:
     from .io import atomic_write_bytes
 
-    tmp = run / f".{stem}.tmp.zip"
-    model.save(tmp)
-    tmp.replace(run / f"{stem}.zip")
-    if isinstance(venv, VecNormalize):  # a set policy has none (TrainConfig.architecture)
-        atomic_write_bytes(run / f"{stem}_vecnormalize.pkl", pickle.dumps(venv))
+    for suffix, data in files.items():
+        atomic_write_bytes(run / f"{stem}{suffix}", data)
+
+
+def _save(model, venv, run: Path, stem: str) -> None:
+    _write_checkpoint(run, stem, _checkpoint(model, venv))
 
 
 def evaluate_and_checkpoint(model, run: Path, evaluator, state: dict, logger) -> dict:
@@ -598,10 +611,10 @@ def _normalizer(model):
     return venv if isinstance(venv, VecNormalize) else None
 
 
-VALIDATE_BESIDE_PIPELINE = "spare-core"
-"""Where a pipelined run on one site validates: ``"spare-core"``, in a process of its own beside training
-(:mod:`marinabench.validation_process`) when the machine has a core beyond the two the collection and the
-update use, else in the training process; True or False, always or never (the same numbers either way: tested).
+VALIDATION_PROCESS_MIN_CORES = 3
+"""A pipelined run on one site validates in a process of its own beside training
+(:mod:`marinabench.validation_process`) on a machine with at least this many cores (a core beyond the two the
+collection and the update use), else in the training process: the same numbers either way (tested).
 
 Why not on two cores (issue 14, ninth session): a paper run with it took 1,835 s against 1,983 s on the same
 Zen 3 VM, but the update process, the same work in both, also took 7 % less CPU: per CPU-second of the update
@@ -611,36 +624,26 @@ the collection as much (contention), so it is kept for machines where it has a c
 
 def validate_beside_training(cfg: TrainConfig, layouts) -> bool:
     """Whether this run validates in :class:`~marinabench.validation_process.ValidationProcess`
-    (:data:`VALIDATE_BESIDE_PIPELINE`)."""
-    if not cfg.pipeline_update or layouts is not None or not VALIDATE_BESIDE_PIPELINE:
-        return False
-    return VALIDATE_BESIDE_PIPELINE is True or (os.cpu_count() or 1) >= 3
-
-CHECKPOINT_SUFFIXES = (".zip", "_vecnormalize.pkl")
-"""The files of a checkpoint STEM: the model zip and its observation normaliser (none for a set policy)."""
+    (:data:`VALIDATION_PROCESS_MIN_CORES`)."""
+    return (cfg.pipeline_update and layouts is None
+            and (os.cpu_count() or 1) >= VALIDATION_PROCESS_MIN_CORES)
 
 
 def submit_validation(model, run: Path, validator) -> None:
-    """Hand this point's validation to ``validator``: the last-model checkpoint is written now and its bytes
-    kept as the candidate best model, which :func:`record_validations` writes if the result is the best."""
+    """Hand this point's validation to ``validator``: the last-model checkpoint is written now and kept as the
+    candidate best model, which :func:`record_validations` writes if the result is the best."""
     norm = _normalizer(model)
-    _save(model, norm, run, "last_model")
-    candidate = {sfx: (run / f"last_model{sfx}").read_bytes() for sfx in CHECKPOINT_SUFFIXES
-                 if (run / f"last_model{sfx}").exists()}
+    files = _checkpoint(model, norm)
+    _write_checkpoint(run, "last_model", files)
     validator.submit(model.num_timesteps, model.policy, norm.obs_rms if norm else None,
-                     norm.clip_obs if norm else 10.0, token=candidate)
+                     norm.clip_obs if norm else 10.0, token=files)
 
 
 def record_validations(results, run: Path, state: dict, logger) -> None:
     """Record validations that came back from the validation process (each with its candidate checkpoint)."""
-    from .io import atomic_write_bytes
-
-    for res, candidate in results:
-        def save(stem: str, candidate=candidate) -> None:
-            for sfx, data in candidate.items():
-                atomic_write_bytes(run / f"{stem}{sfx}", data)
-
-        record_validation(res, run, state, logger, save, last_saved=True)
+    for res, files in results:
+        record_validation(res, run, state, logger, lambda stem, files=files: _write_checkpoint(run, stem, files),
+                          last_saved=True)
 
 
 def record_validation(res: dict, run: Path, state: dict, logger, save, last_saved: bool = False) -> dict:

@@ -2,7 +2,7 @@
 
 A paper run validates every 10⁶ steps on 200 routes: about 4 s of the training process's time, 20 times,
 during which the collection stops and the update process has nothing to do. With ``pipeline_update``, on a
-machine with a third core (``marinabench.train.VALIDATE_BESIDE_PIPELINE``: on two cores it measured no gain), the
+machine with a third core (``marinabench.train.VALIDATION_PROCESS_MIN_CORES``: on two cores it measured no gain), the
 run hands each validation to :class:`ValidationProcess` instead and goes on collecting: at the
 validation point the policy's weights and the observation statistics are copied and sent, the last-model
 checkpoint is written as before and its bytes are kept as the candidate best model; the result comes back
@@ -90,22 +90,19 @@ class ValidationProcess(PipeChild):
     """
 
     def __init__(self, layout: str, routes: str, cfg, policy) -> None:
-        super().__init__(_validation_main, "validation", ValidationProcessError)
+        super().__init__(_validation_main, "validation", ValidationProcessError,
+                         setup=cloudpickle.dumps((str(layout), str(routes), cfg, policy)))
         self.pending: deque = deque()
         self.busy_s = 0.0
         """Seconds the validation process spent validating (the results' ``eval_wall_s``)."""
-        try:
-            self.send(("setup", cloudpickle.dumps((str(layout), str(routes), cfg, policy))))
-        except BaseException:
-            self.close()
-            raise
 
     def submit(self, timesteps: int, policy, obs_rms, clip_obs: float, token=None) -> None:
-        """Validate ``policy``'s current weights with ``obs_rms`` (both copied now: training goes on)."""
-        import copy
-
+        """Validate ``policy``'s current weights with ``obs_rms``, both copied now, so training can go on. The
+        weights are cloned: torch pickles a tensor for another process as a handle to shared memory, not its
+        values, so the live parameters would be validated as the next update changes them (``obs_rms``'s numpy
+        arrays are pickled by value)."""
         state = {k: v.detach().clone() for k, v in policy.state_dict().items()}
-        self.send(("validate", int(timesteps), state, copy.deepcopy(obs_rms), float(clip_obs)))
+        self.send(("validate", int(timesteps), state, obs_rms, float(clip_obs)))
         self.pending.append(token)
 
     def _result(self) -> tuple[dict, object]:
@@ -128,9 +125,3 @@ class ValidationProcess(PipeChild):
         while self.pending:
             out.append(self._result())
         return out
-
-    def __enter__(self) -> ValidationProcess:
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()

@@ -299,7 +299,7 @@ def test_validation_beside_a_pipelined_run_gives_the_numbers_of_validation_in_it
                               tracker_parallel=True)
     validated = _record_validated(monkeypatch)
     runs = {}
-    # "spare-core" (the default): beside training only with a third core
+    # by default beside training only with a third core (VALIDATION_PROCESS_MIN_CORES)
     for cores, expected in ((2, False), (3, True)):
         monkeypatch.setattr("os.cpu_count", lambda cores=cores: cores)
         assert tr.validate_beside_training(cfg, None) is expected
@@ -308,7 +308,7 @@ def test_validation_beside_a_pipelined_run_gives_the_numbers_of_validation_in_it
     monkeypatch.undo()
     validated = _record_validated(monkeypatch)
     for beside in (True, False):
-        monkeypatch.setattr(tr, "VALIDATE_BESIDE_PIPELINE", beside)
+        monkeypatch.setattr(tr, "VALIDATION_PROCESS_MIN_CORES", 1 if beside else 10**6)
         runs[beside] = tmp_path / f"beside_{beside}"
         train("nominal", str(tiny_routes), cfg, runs[beside], seed=4, quiet=True)
     log = {b: [ln.rsplit(",", 1)[0] for ln in (runs[b] / "eval_log.csv").read_text().splitlines()] for b in runs}
