@@ -26,6 +26,8 @@ import torch
 from numba import njit
 from torch import nn
 
+from . import onednn_tanh
+
 _ACTIVATIONS = {nn.Tanh: "tanh", nn.ReLU: "relu"}
 
 # tanh(x) ≈ x·P(x²)/Q(x²) with x clamped to ±7.905, x itself for |x| < 4e-4 and ±1 for |x| ≥ 9: the float32
@@ -81,7 +83,32 @@ def onednn_available() -> bool:
 
 
 def _linear(x: torch.Tensor, w: torch.Tensor, b: torch.Tensor | None, act: str = "none") -> torch.Tensor:
+    if act == "tanh" and _split_tanh_gives_fused_bits(x, w, b):
+        return onednn_tanh.tanh_(torch.ops.mkldnn._linear_pointwise(x, w, b, "none", [], ""), onednn_tanh.verified())
     return torch.ops.mkldnn._linear_pointwise(x, w, b, act, [], "")
+
+
+_SPLIT_TANH_SHAPES: dict[tuple, bool] = {}
+"""Per (x shape, weight shape, bias, torch threads): whether oneDNN's Linear alone followed by
+:func:`onednn_tanh.tanh_` gives the fused call's bits (both sums must run in the same order)."""
+
+
+def _split_tanh_gives_fused_bits(x: torch.Tensor, w: torch.Tensor, b: torch.Tensor | None) -> bool:
+    """Whether a Linear + tanh of this shape may run as oneDNN's Linear and :func:`onednn_tanh.tanh_` (the same
+    bits, faster where oneDNN's tanh gathers; :mod:`~marinabench.onednn_tanh`). Decided once per shape by running
+    both ways on this call's operands (so a oneDNN that picks another kernel with the tanh fused is caught)."""
+    key = (tuple(x.shape), x.stride(), tuple(w.shape), b is None, torch.get_num_threads())
+    known = _SPLIT_TANH_SHAPES.get(key)
+    if known is None:
+        known = False
+        if onednn_tanh.verified() is not None:
+            with torch.no_grad():
+                fused = torch.ops.mkldnn._linear_pointwise(x, w, b, "tanh", [], "")
+                split = onednn_tanh.tanh_(torch.ops.mkldnn._linear_pointwise(x, w, b, "none", [], ""),
+                                          onednn_tanh.verified())
+            known = bool(torch.equal(fused.view(torch.int32), split.view(torch.int32)))
+        _SPLIT_TANH_SHAPES[key] = known
+    return known
 
 
 class _LinearAct(torch.autograd.Function):
