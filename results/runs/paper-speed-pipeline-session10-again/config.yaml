@@ -1,0 +1,42 @@
+layout: nominal
+routes: routes/nominal
+seed: 0
+sim_version: 4
+train:
+  total_timesteps: 20000000
+  n_envs: 50
+  env_workers: 1
+  learning_rate:
+    initial: 0.001
+    final: 5.0e-05
+  ent_coef:
+    initial: 0.02
+    final: 0.002
+  gamma: 0.995
+  gae_lambda: 0.95
+  clip_range: 0.2
+  n_steps: 1000
+  batch_size: 2500
+  n_epochs: 10
+  vf_coef: 0.5
+  max_grad_norm: 0.5
+  target_kl: 0.03
+  net_arch:
+    pi:
+    - 128
+    - 128
+    vf:
+    - 128
+    - 128
+  activation: tanh
+  normalize_obs: true
+  clip_obs: 10.0
+  eval_every_steps: 1000000
+  eval_routes: 200
+  eval_seed: 0
+  torch_threads: 2
+  collect_torch_threads: 1
+  tracker_parallel: true
+  update_kernels: onednn
+  pipeline_update: true
+  device: cpu
