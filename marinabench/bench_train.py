@@ -432,6 +432,15 @@ def _concurrent_lines(result: dict) -> list[str]:
     return lines
 
 
+def _tanh_note(cfg) -> str:
+    """' (how its Linear + tanh runs here)' for the 'onednn' kernels, else ''."""
+    if cfg.update_kernels != "onednn":
+        return ""
+    from . import update_kernels
+
+    return f" ({update_kernels.tanh_path()})"
+
+
 def format_profile(result: dict) -> str:
     """The printed report of :func:`bench_train`'s result."""
     from .bench_env import header
@@ -449,7 +458,7 @@ def format_profile(result: dict) -> str:
         f"{cfg.n_epochs} epochs, target_kl {cfg.target_kl}; net pi {list(cfg.net_arch.pi)} vf "
         f"{list(cfg.net_arch.vf)} {cfg.activation}",
         f"threads: torch {result['collect_threads']} in collection, {result['update_threads']} in the update; "
-        f"update kernels {cfg.update_kernels}; tracker parallel kernels "
+        f"update kernels {cfg.update_kernels}{_tanh_note(cfg)}; tracker parallel kernels "
         f"{'on (numba layer ' + str(result.get('threading_layer')) + ')' if result['tracker_parallel'] else 'off'}; "
         f"simulation worker processes "
         f"{simulation_workers(cfg) or 'none (in this process)'}",

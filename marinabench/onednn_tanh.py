@@ -17,14 +17,15 @@ The algorithm, as oneDNN's AVX2/AVX-512 code evaluates it (its ``jit_uni_eltwise
   degree from c₆ down;
 - the sign of x put back (an xor of the sign bit); NaN gives the polynomial's NaN.
 
-The 32 × 7 coefficients are oneDNN's, not this repository's: :func:`load_table` reads them once per torch
-build from a kernel oneDNN generates, dumped by oneDNN's own ``ONEDNN_JIT_DUMP`` in a child process, and
-finds the two bounds by probing oneDNN's fused tanh. Then :func:`verified` compares :func:`tanh_` with
-oneDNN's fused tanh on every one of the 2²³ floats of four whole half-binades and 2,000 values of each of the
-32 intervals, the bounds' neighbours and the special values; the kernel is used only if every bit agrees.
-Anything else (no oneDNN, a build whose dump or table differs, AVX-512, where oneDNN's own tanh is fast) leaves
+The 32 × 7 coefficients are oneDNN's, not this repository's: :func:`extract_table` reads them from a kernel
+oneDNN generates, dumped by oneDNN's own ``ONEDNN_JIT_DUMP`` in a child process, and finds the two bounds by
+probing oneDNN's fused tanh. Before a table is used, :func:`load_table` compares :func:`tanh_` with oneDNN's
+fused tanh on every float the polynomials evaluate (|x| in [2⁻¹³, 16), both signs: 2.9·10⁸ floats) and caches
+it beside numba's kernels, keyed by the torch build (about 11 s, once); each process then checks it again on
+327,000 values (:func:`verified`, 8 ms). Anything else (no oneDNN, a build whose dump holds no such table or
+whose tanh differs anywhere, AVX-512, where oneDNN's own tanh is fast, or ``MARINABENCH_ONEDNN_TANH=0``) leaves
 the fused call in place: this module can make the update faster, never different.
-``scripts/onednn_tanh_exhaustive.py`` compares all 2³² float32 bit patterns.
+``scripts/onednn_tanh_exhaustive.py`` compares all 2³² float32 bit patterns (0 differ on the Zen 3 VM).
 """
 
 from __future__ import annotations
@@ -120,15 +121,16 @@ def _tanh8(typingctx, x_addr, table_addr, linear_below, one_from):
 
 
 @njit(cache=True, error_model="numpy", boundscheck=False)
-def _tanh_kernel(flat, table, linear_below, one_from, tail):
-    """tanh of a contiguous float32 vector in place, 8 at a time; the last n % 8 through ``tail`` (8 floats)."""
+def _tanh_kernel(flat, table, linear_below, one_from):
+    """tanh of a contiguous float32 vector in place, 8 at a time (the last n % 8 through an 8-float copy)."""
     n = flat.size
-    x_addr, t_addr = flat.ctypes.data, table.ctypes.data
     full = n - n % 8
-    for i in range(0, full, 8):
-        _tanh8(x_addr + 4 * i, t_addr, linear_below, one_from)
+    addr, end, t_addr = flat.ctypes.data, flat.ctypes.data + np.uint64(4 * full), table.ctypes.data
+    while addr < end:  # addresses stay unsigned integers (uint + int would be a float in numba)
+        _tanh8(addr, t_addr, linear_below, one_from)
+        addr += np.uint64(32)
     if full < n:
-        tail[:] = 0.0
+        tail = np.zeros(8, dtype=np.float32)
         tail[: n - full] = flat[full:]
         _tanh8(tail.ctypes.data, t_addr, linear_below, one_from)
         flat[full:] = tail[: n - full]
@@ -144,7 +146,6 @@ class Table:
         self.rows = np.zeros((N_INTERVALS, 8), dtype=np.float32)
         self.rows[:, :N_COEFFS] = coeffs
         self.linear_below, self.one_from = np.float32(linear_below), np.float32(one_from)
-        self._tail = np.zeros(8, dtype=np.float32)
 
     @property
     def coeffs(self) -> np.ndarray:
@@ -156,7 +157,7 @@ def tanh_(x, table: Table):
     flat = x.detach().view(-1).numpy() if hasattr(x, "detach") else x.reshape(-1)
     if flat.dtype != np.float32 or not flat.flags.c_contiguous:
         raise ValueError("tanh_ takes a contiguous float32 tensor or array")
-    _tanh_kernel(flat, table.rows, table.linear_below, table.one_from, table._tail)
+    _tanh_kernel(flat, table.rows, table.linear_below, table.one_from)
     return x
 
 
@@ -237,8 +238,8 @@ POLYNOMIAL_RANGE_BITS = (0x39000000, 0x41800000)
 
 
 def mismatches_in_polynomial_range(table: Table, chunk: int = 1 << 23) -> int:
-    """How many floats with |x| in :data:`POLYNOMIAL_RANGE_BITS` (2 × 2.8e8, both signs) :func:`tanh_` and oneDNN's
-    fused tanh give different bits for (about 3 s)."""
+    """How many floats with |x| in :data:`POLYNOMIAL_RANGE_BITS` (2 × 1.4·10⁸, both signs) :func:`tanh_` and
+    oneDNN's fused tanh give different bits for (about 7 s on the Zen 3 VM)."""
     bad = 0
     for first in range(*POLYNOMIAL_RANGE_BITS, chunk):
         bits = np.arange(first, min(first + chunk, POLYNOMIAL_RANGE_BITS[1]), dtype=np.uint32)
@@ -266,7 +267,7 @@ def load_table(refresh: bool = False) -> Table:
         record = {"coeffs_bits": table.coeffs.view(np.uint32).ravel().tolist(),
                   "linear_below_bits": int(table.linear_below.view(np.uint32)),
                   "one_from_bits": int(table.one_from.view(np.uint32)),
-                  "checked": f"all floats with |x| in [2**-13, 16), both signs: 0 differ"}
+                  "checked": "all floats with |x| in [2**-13, 16), both signs: 0 differ"}
         tmp = path.with_suffix(f".tmp{os.getpid()}")
         tmp.write_text(json.dumps(record))
         os.replace(tmp, path)

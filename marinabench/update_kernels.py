@@ -15,6 +15,10 @@ backward's dL/dx on oneDNN (dL/dW on MKL, which takes the transposed operand in 
 stay on torch's own kernels, so every action is computed as before. The update's sums are ordered
 differently from MKL's (round-off differs, like ``torch_threads``), so this changes a run's bits:
 ``update_kernels`` is part of a run's identity, not a speed field.
+
+Where oneDNN's tanh gathers its coefficients (AVX2, no AVX-512: the Zen 3 VMs), a Linear + tanh runs as
+oneDNN's Linear followed by :func:`marinabench.onednn_tanh.tanh_`, which computes oneDNN's tanh bit for bit
+without the gathers, once a per-shape check has shown the fused call's bits (:func:`_split_tanh_gives_fused_bits`).
 """
 
 from __future__ import annotations
@@ -89,7 +93,7 @@ def _linear(x: torch.Tensor, w: torch.Tensor, b: torch.Tensor | None, act: str =
 
 
 _SPLIT_TANH_SHAPES: dict[tuple, bool] = {}
-"""Per (x shape, weight shape, bias, torch threads): whether oneDNN's Linear alone followed by
+"""Per (x shape and strides, weight shape, no bias, torch threads): whether oneDNN's Linear alone followed by
 :func:`onednn_tanh.tanh_` gives the fused call's bits (both sums must run in the same order)."""
 
 
@@ -148,6 +152,13 @@ def _weight_grads(grad_y, x, w, with_bias: bool):
     8.3-9.7 ms per step against 10.7-12.8 ms (oneDNN on transposed views) and 12.6-13.5 ms (oneDNN's
     backward-weights primitive, whose two conversions to its layout allocate 1.3 MB each)."""
     return grad_y.t() @ x, grad_y.sum(0) if with_bias else None
+
+
+def tanh_path() -> str:
+    """How ``update_kernels: onednn`` runs a Linear + tanh on this machine (for benchmark headers)."""
+    if onednn_tanh.verified() is not None:
+        return "oneDNN's Linear, then its tanh without gathers (onednn_tanh: the same bits as the fused call)"
+    return "oneDNN's fused Linear + tanh"
 
 
 def linear_act(x: torch.Tensor, linear: nn.Linear, act: str = "none") -> torch.Tensor:
@@ -229,4 +240,5 @@ def install(policy: nn.Module, kernels: str = "onednn") -> int:
     return turned
 
 
-__all__ = ["FastTanhKernelMLP", "KernelMLP", "fast_tanh_", "install", "linear_act", "mlp_layers", "onednn_available"]
+__all__ = ["FastTanhKernelMLP", "KernelMLP", "fast_tanh_", "install", "linear_act", "mlp_layers", "onednn_available",
+           "tanh_path"]
