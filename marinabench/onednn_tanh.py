@@ -250,15 +250,24 @@ def mismatches_in_polynomial_range(table: Table, chunk: int = 1 << 23) -> int:
     return bad
 
 
-def load_table(refresh: bool = False) -> Table:
-    """The table for this torch build: from the cache beside numba's, else extracted, checked on every float of
-    the polynomial range (RuntimeError if one differs) and cached."""
-    path = _cache_path()
-    if path is not None and path.exists() and not refresh:
+def _read_cached(path: Path) -> Table | None:
+    """The cached table, or None where there is none or it does not read as one."""
+    try:
         saved = json.loads(path.read_text())
         coeffs = np.array(saved["coeffs_bits"], dtype=np.uint32).view(np.float32).reshape(N_INTERVALS, N_COEFFS)
         return Table(coeffs, np.uint32(saved["linear_below_bits"]).view(np.float32),
                      np.uint32(saved["one_from_bits"]).view(np.float32))
+    except (OSError, ValueError, KeyError, TypeError, OverflowError):
+        return None
+
+
+def load_table(refresh: bool = False) -> Table:
+    """The table for this torch build: from the cache beside numba's (unless ``refresh``), else extracted, checked
+    on every float of the polynomial range (RuntimeError if one differs) and cached."""
+    path = _cache_path()
+    cached = None if path is None or refresh else _read_cached(path)
+    if cached is not None:
+        return cached
     table = extract_table()
     bad = mismatches_in_polynomial_range(table)
     if bad:

@@ -126,7 +126,7 @@ def test_a_table_that_differs_is_not_used_for_the_update(table, monkeypatch):
     assert torch.equal(y.detach(), fused)
 
 
-def test_a_cached_table_that_does_not_fit_is_read_again(table, tmp_path, monkeypatch):
+def test_a_cached_table_that_does_not_fit_or_read_is_read_again(table, tmp_path, monkeypatch):
     monkeypatch.setenv("MARINABENCH_NUMBA_CACHE", str(tmp_path))
     path = onednn_tanh._cache_path()
     coeffs = _mutated(table, interval=20, degree=0).coeffs
@@ -136,6 +136,10 @@ def test_a_cached_table_that_does_not_fit_is_read_again(table, tmp_path, monkeyp
     found = onednn_tanh.verified.__wrapped__()
     assert found is not None and np.array_equal(_bits(found.coeffs), _bits(table.coeffs))
     assert json.loads(path.read_text())["coeffs_bits"] == table.coeffs.view(np.uint32).ravel().tolist()
+    path.write_text('{"coeffs_bits": [1, 2')  # a cache that does not read (cut short, say) is read again too
+    assert onednn_tanh._read_cached(path) is None
+    found = onednn_tanh.verified.__wrapped__()
+    assert found is not None and np.array_equal(_bits(found.coeffs), _bits(table.coeffs))
 
 
 def test_no_table_in_a_dump_or_a_failed_read_leaves_the_fused_call(tmp_path, monkeypatch):
