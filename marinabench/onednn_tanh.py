@@ -62,6 +62,12 @@ def _splat_f(value: float) -> ir.Constant:
     return ir.Constant(_V8F, [float(value)] * 8)
 
 
+def _broadcast(builder, scalar) -> ir.Value:
+    """An 8-float vector of a float32 value."""
+    one_lane = builder.insert_element(ir.Constant(_V8F, ir.Undefined), scalar, ir.Constant(_I32, 0))
+    return builder.shuffle_vector(one_lane, one_lane, _lanes([0] * 8))
+
+
 def _lanes(order: list[int]) -> ir.Constant:
     return ir.Constant(ir.VectorType(_I32, len(order)), order)
 
@@ -108,12 +114,8 @@ def _tanh8(typingctx, x_addr, table_addr, linear_below, one_from):
         p = c[N_COEFFS - 1]
         for degree in range(N_COEFFS - 2, -1, -1):
             p = builder.call(fma, [p, r, c[degree]])
-        linear_v = builder.insert_element(ir.Constant(_V8F, ir.Undefined), linear, ir.Constant(_I32, 0))
-        linear_v = builder.shuffle_vector(linear_v, linear_v, _lanes([0] * 8))
-        one_v = builder.insert_element(ir.Constant(_V8F, ir.Undefined), one, ir.Constant(_I32, 0))
-        one_v = builder.shuffle_vector(one_v, one_v, _lanes([0] * 8))
-        y = builder.select(builder.fcmp_ordered(">=", a, one_v), _splat_f(1.0), p)
-        y = builder.select(builder.fcmp_ordered("<", a, linear_v), a, y)
+        y = builder.select(builder.fcmp_ordered(">=", a, _broadcast(builder, one)), _splat_f(1.0), p)
+        y = builder.select(builder.fcmp_ordered("<", a, _broadcast(builder, linear)), a, y)
         builder.store(builder.bitcast(builder.xor(builder.bitcast(y, _V8I), sign), _V8F), ptr, align=4)
         return context.get_dummy_value()
 
@@ -244,9 +246,7 @@ def mismatches_in_polynomial_range(table: Table, chunk: int = 1 << 23) -> int:
     for first in range(*POLYNOMIAL_RANGE_BITS, chunk):
         bits = np.arange(first, min(first + chunk, POLYNOMIAL_RANGE_BITS[1]), dtype=np.uint32)
         for signed in (bits, bits | np.uint32(0x80000000)):
-            values = signed.view(np.float32)
-            ours = tanh_(fused_tanh(values, "none"), table)
-            bad += int(np.count_nonzero(ours.view(np.uint32) != fused_tanh(values).view(np.uint32)))
+            bad += _mismatches(table, signed.view(np.float32))
     return bad
 
 
@@ -302,11 +302,16 @@ def verification_values(table: Table, whole_intervals: tuple[int, ...] = ()) -> 
     return np.concatenate([values, -values])
 
 
-def agrees(table: Table, values: np.ndarray) -> bool:
-    """Whether :func:`tanh_` of oneDNN's Linear output gives the bits of oneDNN's Linear with the tanh fused, on
-    every value (as the update uses it)."""
+def _mismatches(table: Table, values: np.ndarray) -> int:
+    """How many values :func:`tanh_` of oneDNN's Linear output and oneDNN's Linear with the tanh fused give
+    different bits for (as the update uses them)."""
     ours = tanh_(fused_tanh(values, "none"), table)
-    return bool(np.array_equal(ours.view(np.uint32), fused_tanh(values).view(np.uint32)))
+    return int(np.count_nonzero(ours.view(np.uint32) != fused_tanh(values).view(np.uint32)))
+
+
+def agrees(table: Table, values: np.ndarray) -> bool:
+    """Whether :func:`tanh_` gives oneDNN's fused tanh's bits on every value (:func:`_mismatches`)."""
+    return _mismatches(table, values) == 0
 
 
 def _wanted() -> bool:

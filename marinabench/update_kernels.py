@@ -18,7 +18,7 @@ differently from MKL's (round-off differs, like ``torch_threads``), so this chan
 
 Where oneDNN's tanh gathers its coefficients (AVX2, no AVX-512: the Zen 3 VMs), a Linear + tanh runs as
 oneDNN's Linear followed by :func:`marinabench.onednn_tanh.tanh_`, which computes oneDNN's tanh bit for bit
-without the gathers, once a per-shape check has shown the fused call's bits (:func:`_split_tanh_gives_fused_bits`).
+without the gathers, once a per-shape check has shown the fused call's bits (:data:`_SPLIT_TANH_SHAPES`).
 """
 
 from __future__ import annotations
@@ -87,32 +87,27 @@ def onednn_available() -> bool:
 
 
 def _linear(x: torch.Tensor, w: torch.Tensor, b: torch.Tensor | None, act: str = "none") -> torch.Tensor:
-    if act == "tanh" and _split_tanh_gives_fused_bits(x, w, b):
-        return onednn_tanh.tanh_(torch.ops.mkldnn._linear_pointwise(x, w, b, "none", [], ""), onednn_tanh.verified())
-    return torch.ops.mkldnn._linear_pointwise(x, w, b, act, [], "")
+    """``act(x Wᵀ + b)`` on oneDNN; a tanh as oneDNN's Linear + :func:`onednn_tanh.tanh_` where that gives the fused
+    call's bits (:data:`_SPLIT_TANH_SHAPES`)."""
+    op = torch.ops.mkldnn._linear_pointwise
+    table = onednn_tanh.verified() if act == "tanh" else None
+    if table is None:
+        return op(x, w, b, act, [], "")
+    key = (tuple(x.shape), x.stride(), tuple(w.shape), b is None, torch.get_num_threads())
+    split_ok = _SPLIT_TANH_SHAPES.get(key)
+    if split_ok is None:  # the first call of this shape runs both ways and keeps the verdict
+        fused = op(x, w, b, "tanh", [], "")
+        split = onednn_tanh.tanh_(op(x, w, b, "none", [], ""), table)
+        _SPLIT_TANH_SHAPES[key] = bool(torch.equal(fused.view(torch.int32), split.view(torch.int32)))
+        return fused
+    return onednn_tanh.tanh_(op(x, w, b, "none", [], ""), table) if split_ok else op(x, w, b, "tanh", [], "")
 
 
 _SPLIT_TANH_SHAPES: dict[tuple, bool] = {}
 """Per (x shape and strides, weight shape, no bias, torch threads): whether oneDNN's Linear alone followed by
-:func:`onednn_tanh.tanh_` gives the fused call's bits (both sums must run in the same order)."""
-
-
-def _split_tanh_gives_fused_bits(x: torch.Tensor, w: torch.Tensor, b: torch.Tensor | None) -> bool:
-    """Whether a Linear + tanh of this shape may run as oneDNN's Linear and :func:`onednn_tanh.tanh_` (the same
-    bits, faster where oneDNN's tanh gathers; :mod:`~marinabench.onednn_tanh`). Decided once per shape by running
-    both ways on this call's operands (so a oneDNN that picks another kernel with the tanh fused is caught)."""
-    key = (tuple(x.shape), x.stride(), tuple(w.shape), b is None, torch.get_num_threads())
-    known = _SPLIT_TANH_SHAPES.get(key)
-    if known is None:
-        known = False
-        if onednn_tanh.verified() is not None:
-            with torch.no_grad():
-                fused = torch.ops.mkldnn._linear_pointwise(x, w, b, "tanh", [], "")
-                split = onednn_tanh.tanh_(torch.ops.mkldnn._linear_pointwise(x, w, b, "none", [], ""),
-                                          onednn_tanh.verified())
-            known = bool(torch.equal(fused.view(torch.int32), split.view(torch.int32)))
-        _SPLIT_TANH_SHAPES[key] = known
-    return known
+:func:`onednn_tanh.tanh_` gives the bits of oneDNN's Linear with the tanh fused (both must sum in the same order:
+they are different oneDNN primitives, so a oneDNN that picks another kernel with the tanh fused is caught). Where
+oneDNN's tanh gathers its coefficients (:mod:`~marinabench.onednn_tanh`), the split call is the faster."""
 
 
 class _LinearAct(torch.autograd.Function):
