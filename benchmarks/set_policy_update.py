@@ -21,7 +21,11 @@ import numpy as np
 import torch as th
 from gymnasium import spaces
 
-from marinabench.set_policy import SensorSetPolicy, pack_observation, set_observation_space
+from marinabench.selection.set_policy import (
+    SensorSetPolicy,
+    pack_observation,
+    set_observation_space,
+)
 
 
 def minibatch_ms(policy: SensorSetPolicy, obs: th.Tensor, actions: th.Tensor, repeats: int) -> float:

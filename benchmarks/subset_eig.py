@@ -5,7 +5,7 @@
 
 Episodes run under EIG-SS (k = 1); at every ``--every``-th decision step the predicted belief is
 kept, and on it, for each constraint (k = 2…N−1 sensors; per-step power budgets), the script computes
-with the same keyed draws (:class:`marinabench.subsets.JointEIG`):
+with the same keyed draws (:class:`marinabench.selection.subsets.JointEIG`):
 
 * the exhaustive best joint EIG (the ``eigx`` choice on five sensors),
 * greedy's set and its joint EIG (``eigg``; under a budget the better of gain and gain-per-watt runs),
@@ -27,21 +27,14 @@ import time
 import numpy as np
 import pandas as pd
 
-from marinabench.geo import World
-from marinabench.io import machine_info
-from marinabench.rollout import run_episodes
-from marinabench.routes import RouteSplit
-from marinabench.selectors import ContextRecorder, ExpectedInformationGain
-from marinabench.simulation import Episode, SimConfig
-from marinabench.subsets import (
-    JointEIG,
-    best_of,
-    candidate_subsets,
-    exhaustive,
-    greedy,
-    mask_power,
-    sensor_power_w,
-)
+from marinabench.site.geo import World
+from marinabench.core.io import machine_info
+from marinabench.evaluation.rollout import run_episodes
+from marinabench.site.routes import RouteSplit
+from marinabench.selection.selectors import ContextRecorder, ExpectedInformationGain
+from marinabench.sim.simulation import Episode, SimConfig
+from marinabench.selection.subsets import JointEIG, best_of, candidate_subsets, exhaustive, greedy
+from marinabench.sensing.power import mask_power, sensor_power_w
 
 MIN_BITS = 0.01
 

@@ -5,10 +5,10 @@ scaling study's copied layouts (issue 19, README "Scaling beyond five sensors").
         --n-routes 20 --sensors 5,10,20,40 --steps 300 --every 5 --seed 0 [--tracker pf] [--csv out.csv]
 
 For every N, the synthetic layout of ``bench scaling`` (the nominal sensors plus jittered copies:
-:func:`marinabench.bench_scaling.synthetic_layout`) runs EIG-SS episodes on the first ``--n-routes``
+:func:`marinabench.bench.scaling.synthetic_layout`) runs EIG-SS episodes on the first ``--n-routes``
 routes of the split (seed ``--seed``, one batch). At every ``--every``-th of the first ``--steps``
 decision steps of each episode, *before* EIG-SS decides, the script takes what a set policy would be
-given — each sensor's ``gauss_info`` bits (:meth:`~marinabench.simulation.Simulation.gauss_info_bits`,
+given — each sensor's ``gauss_info`` bits (:meth:`~marinabench.sim.simulation.Simulation.gauss_info_bits`,
 from the posterior the observation is built from) and ``expected_pd`` — and then EIG-SS's own
 per-sensor expected gains on the predicted belief (``ExpectedInformationGain.last_eig_bits``) and its
 choice (their argmax). Over those decisions it reports:
@@ -28,7 +28,7 @@ choice (their argmax). Over those decisions it reports:
   and per decision among the *visible* sensors only (``expected_pd`` > 0, at least 3): over all N the
   many sensors that cannot see the target (all three near 0) inflate ρ;
 * the distribution of the gains in bits (all values and each decision's best: median, 99th percentile,
-  share above :data:`~marinabench.features.GAUSS_INFO_SCALE_BITS`, where the token feature clips at 1).
+  share above :data:`~marinabench.sim.features.GAUSS_INFO_SCALE_BITS`, where the token feature clips at 1).
 
 Decisions where EIG-SS's best gain is below 0.01 bits are left out (nothing to choose). The machine
 and its load average are printed.
@@ -48,13 +48,13 @@ import numpy as np
 import pandas as pd
 from scipy.stats import spearmanr
 
-from marinabench.bench_scaling import synthetic_layout
-from marinabench.features import GAUSS_INFO_SCALE_BITS
-from marinabench.geo import World
-from marinabench.io import machine_info
-from marinabench.routes import RouteSplit
-from marinabench.selectors import ExpectedInformationGain
-from marinabench.simulation import Episode, SimConfig, Simulation
+from marinabench.bench.scaling import synthetic_layout
+from marinabench.sim.features import GAUSS_INFO_SCALE_BITS
+from marinabench.site.geo import World
+from marinabench.core.io import machine_info
+from marinabench.site.routes import RouteSplit
+from marinabench.selection.selectors import ExpectedInformationGain
+from marinabench.sim.simulation import Episode, SimConfig, Simulation
 
 MIN_BITS = 0.01
 REDRAW_KEY = np.uint64(0x9E3779B97F4A7C15)

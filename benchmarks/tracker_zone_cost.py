@@ -14,7 +14,7 @@ step as well. With ``--batch B > 1`` (``compare`` batches 50) a call's rows are 
 and each zone's sub-call is timed on its own (a per-row share per episode-step; the tracker draws
 its randomness per episode key, so the results are unchanged — checked by the tests).
 
-Everything else per step comes from the step log's own columns (``marinabench.rollout``), so the
+Everything else per step comes from the step log's own columns (``marinabench.evaluation.rollout``), so the
 counts that explain the cost (detections applied, gated, missed-detection updates, resampling,
 bootstrap steps) are the logged ones. Routes run in blocks; in each block every selector runs every
 tracker, the trackers' order alternating from block to block, so a slow spell of a shared machine
@@ -32,15 +32,15 @@ from collections.abc import Callable
 import numpy as np
 import pandas as pd
 
-from marinabench.features import observation_size
-from marinabench.geo import World
-from marinabench.io import machine_info
-from marinabench.metrics import episode_zone_metrics, summarise
-from marinabench.rollout import _record_columns
-from marinabench.routes import RouteSplit
-from marinabench.selectors import SelectorSpec
-from marinabench.sensors import build_sensors
-from marinabench.simulation import Episode, SimConfig, Simulation, episode_keys
+from marinabench.sim.features import observation_size
+from marinabench.site.geo import World
+from marinabench.core.io import machine_info
+from marinabench.analysis.metrics import episode_zone_metrics, summarise
+from marinabench.evaluation.rollout import _record_columns
+from marinabench.site.routes import RouteSplit
+from marinabench.selection.selectors import SelectorSpec
+from marinabench.sensing.sensors import build_sensors
+from marinabench.sim.simulation import Episode, SimConfig, Simulation, episode_keys
 
 
 class ZoneTimedTracker:
@@ -144,7 +144,7 @@ def _merge_results(parts, groups, n: int):
 def run_block(world: World, episodes: list[Episode], selector, config: SimConfig, batch: int = 1,
               clock: Callable[[], float] = time.perf_counter, split_zones: bool | None = None,
               tracker_hook: Callable | None = None) -> pd.DataFrame:
-    """Run ``episodes`` as ``marinabench.rollout.run_episodes`` does (slots refilled as episodes
+    """Run ``episodes`` as ``marinabench.evaluation.rollout.run_episodes`` does (slots refilled as episodes
     end), the tracker wrapped in a :class:`ZoneTimedTracker`; one row per episode-step: the step
     log's columns plus ``tracker_s`` = ``tracker_predict_s`` + ``tracker_update_s`` (NaN where the
     tracker was not called: bootstrap steps skipped without it), ``tracker_calls``,

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from marinabench.tracker import SLOT_ACCEPTED, SLOT_BOOTSTRAP, SLOT_GATED, StepResult
+from marinabench.trackers.pf import SLOT_ACCEPTED, SLOT_BOOTSTRAP, SLOT_GATED, StepResult
 
 _UNIT = np.concatenate([np.eye(4), -np.eye(4)]) * 2.0  # 8 sigma-type points, mean 0, covariance I
 

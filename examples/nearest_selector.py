@@ -6,22 +6,22 @@ Run it beside the baselines (tiny sizes; `--workers 1` keeps it in one process):
         --selectors always-on,eig,nearest=examples/nearest_selector.py:NearestSensor --workers 1 \
         --out results/compare/nearest
 
-The selector protocol (:mod:`marinabench.protocols`), batched over the R episodes being decided:
+The selector protocol (:mod:`marinabench.sim.context`), batched over the R episodes being decided:
 
 * ``predict(observation, state=None, episode_start=None, deterministic=True) -> (actions, state)``
   (Stable-Baselines3's signature). ``observation`` is the (R, 11 + 9N) float32 feature matrix
-  (:mod:`marinabench.features`; a zero-width array unless ``needs_observation = True``).
+  (:mod:`marinabench.sim.features`; a zero-width array unless ``needs_observation = True``).
   ``actions`` are (R,) sensor indices (one sensor per episode) or an (R, N) bool mask (any subset);
   anything else is refused with a one-line message.
 * ``needs_belief = True`` asks for the belief: before each ``predict`` the simulation calls
-  ``bind(context)`` with a :class:`~marinabench.protocols.BeliefContext` — the *predicted* belief
+  ``bind(context)`` with a :class:`~marinabench.sim.context.BeliefContext` — the *predicted* belief
   of those R episodes (``context.points()``: weighted points; ``context.moments()``: mean and
   covariance; the same for every tracker), its entropy ``h_prior_bits``, the layout's ``sensors``
   (``detection_probability(xy)``, ``covers(xy)``, ``expected_covariance(xy)``, ``position_xy_m``),
-  and ``selector_keys``/``t_index`` for a matched random stream (:mod:`marinabench.rng`).
+  and ``selector_keys``/``t_index`` for a matched random stream (:mod:`marinabench.core.rng`).
 * The object named on the command line is a class or a function; it is called with the keyword
   arguments it names among ``n_sensors`` and ``observation_size``. An installed package can offer
-  it as an entry point in the group ``marinabench.selectors`` instead of ``module:attr``.
+  it as an entry point in the group ``marinabench.selection.selectors`` instead of ``module:attr``.
 """
 
 from __future__ import annotations

@@ -3,7 +3,7 @@
     python examples/tracker_zone_table.py results/compare/pf results/compare/ekf
 
 Prints a markdown table per zone and selector: non-lost RMSE (m) and lost share (%), each the mean
-over episodes with a 95 % t interval (:func:`marinabench.metrics.summarise`), and the cost per step
+over episodes with a 95 % t interval (:func:`marinabench.analysis.metrics.summarise`), and the cost per step
 from the step part files' metadata: the tracker's own time (predict + update) and the whole
 simulation's wall time (tracker, sensing, selector, features, logging), in ms per logged step.
 """
@@ -17,9 +17,9 @@ from pathlib import Path
 import pandas as pd
 import pyarrow.parquet as pq
 
-from marinabench.geo import World
-from marinabench.metrics import episode_zone_metrics, summarise
-from marinabench.rollout import TIMING_METADATA_KEY, read_steps
+from marinabench.site.geo import World
+from marinabench.analysis.metrics import episode_zone_metrics, summarise
+from marinabench.evaluation.rollout import TIMING_METADATA_KEY, read_steps
 
 
 def cost_per_step(folder: Path) -> pd.DataFrame:

@@ -8,9 +8,9 @@ import time
 
 import numpy as np
 
-from marinabench.env import MarinaVecEnv
-from marinabench.simulation import SimConfig
-from marinabench.tracker import TrackerConfig
+from marinabench.envs.marina import MarinaVecEnv
+from marinabench.sim.simulation import SimConfig
+from marinabench.trackers.pf import TrackerConfig
 
 
 def live_vec_env(n_envs: int, warm_steps: int, rng: np.random.Generator, parallel: bool = False) -> MarinaVecEnv:

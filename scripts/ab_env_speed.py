@@ -26,12 +26,12 @@ ap.add_argument("--routes", default="routes/nominal")
 args = ap.parse_args()
 
 if args.tracker_parallel and not os.environ.get("NUMBA_THREADING_LAYER"):
-    from marinabench.numba_threads import prefer_tbb
+    from marinabench.training.accel.numba_threads import prefer_tbb
 
     prefer_tbb()
-import marinabench.simulation as simulation  # noqa: E402
-from marinabench.env import MarinaVecEnv  # noqa: E402
-from marinabench.tracker import TrackerConfig  # noqa: E402
+import marinabench.sim.simulation as simulation  # noqa: E402
+from marinabench.envs.marina import MarinaVecEnv  # noqa: E402
+from marinabench.trackers.pf import TrackerConfig  # noqa: E402
 
 env = MarinaVecEnv(50, routes=args.routes,
                    config=simulation.SimConfig(tracker=TrackerConfig(parallel=args.tracker_parallel)))

@@ -11,11 +11,11 @@ are bit-identical) and the new/old ratio per round.
 import statistics
 import sys
 
-import marinabench.sim_kernels as sk
-import marinabench.simulation as simm
+import marinabench.sensing.kernels as sk
+import marinabench.sim.simulation as simm
 import marinabench.trackers.particle as part
-from marinabench.bench_train import bench_train
-from marinabench.numba_threads import prefer_tbb
+from marinabench.bench.train import bench_train
+from marinabench.training.accel.numba_threads import prefer_tbb
 
 print("layer", prefer_tbb())
 par = (simm.belief_mass_kernel_parallel, part.missed_pd_scaled_kernel_parallel)

@@ -1,6 +1,6 @@
 """A/B in one process, alternating rounds: `bench train` in two or more modes, all with the tracker's parallel
 kernels, paper sizes, ROLL rollouts per run (default 6). Modes: 'plain' (the paper preset), 'plain-sb3-forward'
-(plain, acting through SB3's own forward instead of marinabench.lean_forward: the same bits), 'pipe' (the update
+(plain, acting through SB3's own forward instead of marinabench.training.accel.lean_forward: the same bits), 'pipe' (the update
 in its own process), 'pipe-fast' (pipe with update_kernels onednn-fast-tanh).
 Usage: ROLL=6 MODES="plain pipe" python scripts/ab_train_pipeline.py ROUNDS (issue 14; README "Training speed").
 Each round runs the modes in turn, reversed every other round.
@@ -8,14 +8,14 @@ CPU % counts this process, its simulation workers (none by default) and the upda
 import os
 import sys
 
-from marinabench.bench_train import bench_train
+from marinabench.bench.train import bench_train
 
 MODES = {"plain": {}, "plain-sb3-forward": {}, "pipe": {"pipeline": True},
          "pipe-fast": {"pipeline": True, "update_kernels": "onednn-fast-tanh"}}
 
 
 def run(mode: str):
-    from marinabench import lean_forward
+    from marinabench.training.accel import lean_forward
 
     install = lean_forward.install
     if mode == "plain-sb3-forward":

@@ -35,7 +35,7 @@ t() { local what=$1 s=$SECONDS; shift; "$@"; echo "  $what: $(( SECONDS - s )) s
 # test routes of the generated test sites (cached; 100 test routes each)
 "${MB[@]:0:3}" -c "
 from pathlib import Path
-from marinabench.multisite import ensure_site_routes
+from marinabench.envs.multisite import ensure_site_routes
 ensure_site_routes([Path('$GEN/' + s + '.yaml') for s in '${SITES[*]}'.split()], '$GEN_ROUTES',
                    {'test': 100}, seed=0, progress=False)"
 

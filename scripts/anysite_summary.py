@@ -20,9 +20,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from marinabench import stats
-from marinabench.config import load_layout_spec
-from marinabench.metrics import summarise
+from marinabench.analysis import stats
+from marinabench.site.spec import load_layout_spec
+from marinabench.analysis.metrics import summarise
 
 KEEP = ("report.md", "zone_summary.csv", "comparisons.csv", "flops.csv", "wall_time.csv", "coverage.csv",
         "sensor_usage.csv", "episodes.csv", "map.png", "zone_summary.png")
@@ -55,7 +55,7 @@ def site_delta_figure(tost: pd.DataFrame, n_sensors: dict[str, int], out_png: Pa
                       candidate: str = "set") -> Path:
     """The per-site ΔRMSE / Δ lost figure (set − EIG-SS, 90 % TOST intervals): the named sites first
     (nominal, its perturbed copy, estuary), then the generated test sites by sensor count."""
-    from marinabench.figures import plot_site_deltas
+    from marinabench.analysis.figures import plot_site_deltas
 
     rows = tost[tost.candidate == candidate].copy()
     rows["n_sensors"] = rows.layout.map(n_sensors)
@@ -177,7 +177,7 @@ def main() -> None:
             lines.append(f"| {r.candidate} | {r.zone} | {METRICS[r.metric]} | {r.n} | {r.mean_delta:+.2f} | "
                          f"[{r.tost_ci_low:+.2f}, {r.tost_ci_high:+.2f}] | {_yn(r.equivalent)} |")
     # the training objective: mean reward per decision step (realised IG, clipped, on observable steps)
-    from marinabench.rollout import read_steps
+    from marinabench.evaluation.rollout import read_steps
 
     rew = []
     for d in dirs:

@@ -13,11 +13,11 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from marinabench.config import from_mapping
-from marinabench.metrics import observable_rmse_m
-from marinabench.rollout import run_episodes
-from marinabench.selectors import SelectorSpec
-from marinabench.train import MultiSiteEvaluator, TrainConfig, plan_sites
+from marinabench.core.settings import from_mapping
+from marinabench.analysis.metrics import observable_rmse_m
+from marinabench.evaluation.rollout import run_episodes
+from marinabench.selection.selectors import SelectorSpec
+from marinabench.training.train import MultiSiteEvaluator, TrainConfig, plan_sites
 
 
 def main(run: str) -> None:

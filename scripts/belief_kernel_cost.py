@@ -12,8 +12,8 @@ import time
 import numpy as np
 from _bench_helpers import live_vec_env
 
-from marinabench import sim_kernels as sk
-from marinabench.numba_threads import prefer_tbb
+from marinabench.sensing import kernels as sk
+from marinabench.training.accel.numba_threads import prefer_tbb
 
 
 def main() -> None:

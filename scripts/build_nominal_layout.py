@@ -18,7 +18,7 @@ import shapely
 import yaml
 from shapely.geometry import LineString, Polygon, box, mapping
 
-from marinabench.geo import LocalFrame
+from marinabench.site.geo import LocalFrame
 
 ROOT = Path(__file__).resolve().parent.parent
 ANCHOR_LON_DEG, ANCHOR_LAT_DEG = 33.9915, 34.9815  # approximate: the marina entrance area

@@ -11,10 +11,10 @@ import time
 
 import numpy as np
 
-from marinabench.env import MarinaVecEnv
-from marinabench.numba_threads import prefer_tbb
-from marinabench.simulation import SimConfig
-from marinabench.tracker import TrackerConfig
+from marinabench.envs.marina import MarinaVecEnv
+from marinabench.training.accel.numba_threads import prefer_tbb
+from marinabench.sim.simulation import SimConfig
+from marinabench.trackers.pf import TrackerConfig
 
 
 def main() -> None:

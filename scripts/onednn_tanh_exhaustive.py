@@ -16,8 +16,8 @@ import time
 
 import numpy as np
 
-from marinabench import onednn_tanh
-from marinabench.bench_env import header
+from marinabench.training.accel import onednn_tanh
+from marinabench.bench.env import header
 
 
 def main() -> None:

@@ -1,7 +1,7 @@
 """Validation curves of the issue-14 speed runs against the five issue-18 paper seeds (one figure).
 
 Each group is a list of run folders holding ``eval_log.csv`` (validation RMSE every 10⁶ steps on the
-same 200 validation routes); the figure is :func:`marinabench.figures.plot_seed_curves` (thin line
+same 200 validation routes); the figure is :func:`marinabench.analysis.figures.plot_seed_curves` (thin line
 per run, median bold, min–max band shaded), and a table is printed: the final, last-five-mean and mean
 RMSE, and how many validations lie inside the first group's min–max band.
 
@@ -25,7 +25,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from marinabench.figures import plot_seed_curves
+from marinabench.analysis.figures import plot_seed_curves
 
 
 def main() -> None:

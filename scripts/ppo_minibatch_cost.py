@@ -9,7 +9,7 @@ a minibatch of 2500 through both, forward + backward + gradient clipping + Adam,
     python scripts/ppo_minibatch_cost.py [--steps 200] [--kernels aten onednn onednn-fast-tanh]
 
 ``--kernels``: the MLPs on torch's default CPU kernels ('aten': MKL here) or on oneDNN
-(:mod:`marinabench.update_kernels`, as ``TrainConfig.update_kernels: onednn`` runs the update), or on oneDNN
+(:mod:`marinabench.training.accel.update_kernels`, as ``TrainConfig.update_kernels: onednn`` runs the update), or on oneDNN
 with tanh as ``update_kernels.fast_tanh_`` (``onednn-fast-tanh``).
 """
 
@@ -37,7 +37,7 @@ def time_steps(threads: int, steps: int, kernels: str = "aten") -> tuple[float, 
     torch.manual_seed(0)
     pi, vf = mlp(5), mlp(1)
     if kernels != "aten":
-        from marinabench import update_kernels
+        from marinabench.training.accel import update_kernels
 
         update_kernels.install(pi, kernels), update_kernels.install(vf, kernels)
     params = list(pi.parameters()) + list(vf.parameters())
@@ -71,7 +71,7 @@ def op_costs(repeats: int = 300) -> dict[str, float]:
         lin = torch.ops.mkldnn._linear_pointwise
         ops["oneDNN linear"] = lambda: lin(x, w, b, "none", [], "")
         ops["oneDNN linear + tanh, fused"] = lambda: lin(x, w, b, "tanh", [], "")
-    from marinabench.update_kernels import fast_tanh_
+    from marinabench.training.accel.update_kernels import fast_tanh_
 
     ops["fast_tanh_ (float32 rational, in place)"] = lambda: fast_tanh_(x)
     return {name: 1e6 * median_s(op, repeats, warmup=10) for name, op in ops.items()}

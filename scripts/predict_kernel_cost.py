@@ -9,7 +9,7 @@ log-weights (rows resampled at their last update). Run it from two checkouts for
 import numpy as np
 from _bench_helpers import live_vec_env, median_s
 
-from marinabench import tracker as T
+from marinabench.trackers import pf as T
 
 sim = live_vec_env(50, 80, np.random.default_rng(0)).sim
 b, cfg = sim.belief, sim.tracker.config

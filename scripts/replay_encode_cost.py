@@ -31,9 +31,9 @@ def main() -> None:
     a = ap.parse_args()
 
     from marinabench.cli.replay import build_sim_sensors, write_frames
-    from marinabench.figures import selector_label
-    from marinabench.render import Renderer, strip_limits_of, track_view
-    from marinabench.replay import (
+    from marinabench.analysis.figures import selector_label
+    from marinabench.envs.render import Renderer, strip_limits_of, track_view
+    from marinabench.evaluation.replay import (
         check_replay,
         logged_rows,
         open_comparison,

@@ -1,6 +1,6 @@
 """Toy-task comparison of sensor-set policy variants (issue 19), one CPU thread.
 
-PPO on :class:`marinabench.set_policy.ToySensorSetVecEnv` (one-step episodes, N ∈ [2, 5] sensors
+PPO on :class:`marinabench.selection.set_policy.ToySensorSetVecEnv` (one-step episodes, N ∈ [2, 5] sensors
 in random slots of N_max = 8, G = 11 global and F = 9 token features as in the project): for every
 (rule, variant, seed) the deterministic accuracy on 2000 fresh draws every ``--eval-every`` steps,
 with N drawn as in training ("train", N ∈ [2, 5]), with N = 8 (never seen in training), with N = 16
@@ -20,7 +20,7 @@ import time
 import torch as th
 from stable_baselines3 import PPO
 
-from marinabench.set_policy import SensorSetPolicy, ToySensorSetVecEnv, toy_accuracy
+from marinabench.selection.set_policy import SensorSetPolicy, ToySensorSetVecEnv, toy_accuracy
 
 VARIANTS = {
     "mean": dict(pooling="mean"),

@@ -29,8 +29,8 @@ import numpy as np
 import torch
 from torch import nn
 
-from marinabench import update_kernels
-from marinabench.train import (
+from marinabench.training.accel import update_kernels
+from marinabench.training.train import (
     load_train_config,
     make_ppo,
     make_training_env,

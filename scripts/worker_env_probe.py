@@ -12,7 +12,7 @@ import time
 
 import numpy as np
 
-from marinabench.env import MarinaWorkerVecEnv
+from marinabench.envs.marina import MarinaWorkerVecEnv
 
 
 def main(steps: int = 400) -> None:

@@ -54,7 +54,7 @@ generated_class() {  # generated_class CLASS FOLDER SELECTORS
   read -r -a sites <<< "$("${PY[@]}" -c "import json; print(' '.join(json.load(open('$gen/manifest.json'))['splits']['test']))")"
   "${PY[@]}" -c "
 from pathlib import Path
-from marinabench.multisite import ensure_site_routes
+from marinabench.envs.multisite import ensure_site_routes
 ensure_site_routes([Path('$gen/' + s + '.yaml') for s in '${sites[*]}'.split()], '$routes', {'test': 100},
                    seed=0, progress=False)"
   for s in "${sites[@]}"; do

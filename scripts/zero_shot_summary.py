@@ -26,9 +26,10 @@ from typing import NamedTuple
 import numpy as np
 import pandas as pd
 
-from marinabench import metrics, stats
-from marinabench.config import ConfigError, load_layout_spec
-from marinabench.report import _d_lost, comparison_flops, load_comparison
+from marinabench.analysis import metrics, stats
+from marinabench.core.settings import ConfigError
+from marinabench.site.spec import load_layout_spec
+from marinabench.analysis.report import _d_lost, comparison_flops, load_comparison
 
 METRICS = {"rmse_m": "RMSE (m)", "lost_pct": "lost (%)"}
 BASELINES = ("always-on", "random", "eig", "myopic")
@@ -184,7 +185,7 @@ def main() -> None:
         cost = cost.merge(med.reset_index(), how="left").merge(batch.reset_index(), how="left")
     cost.to_csv(out / "cost.csv", index=False)
 
-    from marinabench.figures import plot_site_deltas
+    from marinabench.analysis.figures import plot_site_deltas
 
     figures = []
     for cand in policies:

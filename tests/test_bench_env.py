@@ -6,7 +6,7 @@ import math
 
 from click.testing import CliRunner
 
-from marinabench.bench_env import bench_env
+from marinabench.bench.env import bench_env
 from marinabench.cli import main
 
 

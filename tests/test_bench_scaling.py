@@ -14,7 +14,7 @@ from gymnasium import spaces
 from stable_baselines3 import PPO
 from torch.utils.flop_counter import FlopCounterMode
 
-from marinabench.bench_scaling import (
+from marinabench.bench.scaling import (
     accuracy_table,
     bench_scaling,
     check_actions,
@@ -25,11 +25,11 @@ from marinabench.bench_scaling import (
     widen_set_policy,
 )
 from marinabench.cli import main
-from marinabench.features import N_TOKEN_FEATURES as F
-from marinabench.features import N_TOKEN_GLOBAL as G
-from marinabench.geo import World
-from marinabench.routes import RouteSplit
-from marinabench.set_policy import (
+from marinabench.sim.features import N_TOKEN_FEATURES as F
+from marinabench.sim.features import N_TOKEN_GLOBAL as G
+from marinabench.site.geo import World
+from marinabench.site.routes import RouteSplit
+from marinabench.selection.set_policy import (
     SensorSetPolicy,
     ToySensorSetVecEnv,
     count_flops_per_decision,
@@ -37,7 +37,7 @@ from marinabench.set_policy import (
     set_observation_space,
     unpack_observation,
 )
-from marinabench.simulation import Episode, Simulation
+from marinabench.sim.simulation import Episode, Simulation
 from tests.conftest import one_line_error
 
 th.set_num_threads(1)

@@ -14,7 +14,7 @@ from marinabench.cli import main
 
 def test_against_stonesoup_without_the_extra(monkeypatch):
     monkeypatch.setitem(sys.modules, "stonesoup", None)  # import stonesoup -> ModuleNotFoundError
-    monkeypatch.delitem(sys.modules, "marinabench.bench_stonesoup", raising=False)
+    monkeypatch.delitem(sys.modules, "marinabench.bench.stonesoup", raising=False)
     res = CliRunner().invoke(main, ["bench", "tracker", "--against", "stonesoup"])
     assert res.exit_code == 2, res.output
     lines = res.output.strip().splitlines()
@@ -29,7 +29,7 @@ def test_sizes_need_against():
 
 def test_against_stonesoup_tiny_run():
     pytest.importorskip("stonesoup")
-    from marinabench.bench_stonesoup import run
+    from marinabench.bench.stonesoup import run
 
     res = run(n_episodes=3, n_particles=100, repeats=2, steps=4)
     rows = {r["filter"]: r for r in res["rows"]}

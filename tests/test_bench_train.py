@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from marinabench import tracker
-from marinabench.bench_train import PARTS, Profiler, bench_train, instrument_simulation, summary
+from marinabench.trackers import pf as tracker
+from marinabench.bench.train import PARTS, Profiler, bench_train, instrument_simulation, summary
 from marinabench.cli import main
 
 N_ENVS, N_STEPS = 4, 32
@@ -45,7 +45,7 @@ def test_simulation_split_covers_the_simulation_part(result):
 
 
 def test_timers_change_no_result_and_are_removed(tiny_routes):
-    from marinabench.env import MarinaVecEnv
+    from marinabench.envs.marina import MarinaVecEnv
 
     original = tracker.update_step
     envs = [MarinaVecEnv(3, routes=str(tiny_routes)) for _ in range(2)]
@@ -93,7 +93,7 @@ def test_distribution_checks_off_give_the_same_training_result(tiny_routes, monk
     # raise on invalid parameters, the trained policy is bit-identical
     import torch
 
-    import marinabench.train as tr
+    import marinabench.training.train as tr
 
     before = torch.distributions.Distribution._validate_args
     run = dict(routes=str(tiny_routes), n_envs=N_ENVS, n_steps=N_STEPS, rollouts=2)
@@ -140,7 +140,7 @@ def test_concurrent_runs_reproduce_the_single_run_per_seed(tiny_routes, result):
     """``--concurrent 2``: two spawned runs, seeds 0 and 1; seed 0's policy is the single run's
     (a run's result does not depend on what runs beside it), seed 1's differs; the report prints
     the aggregate against the single runs."""
-    from marinabench.bench_train import concurrent_round, format_profile
+    from marinabench.bench.train import concurrent_round, format_profile
 
     cfg = result["cfg"]
     rnd = concurrent_round(cfg, "nominal", str(tiny_routes), 1, 0, None, 2)

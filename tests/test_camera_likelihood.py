@@ -11,12 +11,12 @@ import pandas as pd
 import pytest
 from click.testing import CliRunner
 
-from marinabench import tracker as tr
-from marinabench.bench_consistency import passes, sensor_nees
+from marinabench.trackers import pf as tr
+from marinabench.bench.consistency import passes, sensor_nees
 from marinabench.cli import main
-from marinabench.reference import tracker as npref
-from marinabench.sensors import likelihood_table
-from marinabench.simulation import SimConfig
+from marinabench.trackers import reference as npref
+from marinabench.sensing.sensors import likelihood_table
+from marinabench.sim.simulation import SimConfig
 
 IMG = tr.TrackerConfig(camera_likelihood="image")
 FO = tr.TrackerConfig(camera_likelihood="first_order")
@@ -85,7 +85,7 @@ def test_image_loglik_reference_is_the_simulators_noise_model(sensors):
 
 
 def test_camera_likelihood_setting_is_recorded_and_validated():
-    from marinabench.config import to_mapping
+    from marinabench.core.settings import to_mapping
 
     assert tr.TrackerConfig().camera_likelihood == "image"
     assert to_mapping(SimConfig())["tracker"]["camera_likelihood"] == "image"
@@ -103,10 +103,10 @@ FIRST_ORDER_RECORDS = Path(__file__).parent / "data" / "first_order_v2_records.p
 
 
 def _episode_records(world, cfg):
-    from marinabench.rollout import run_episodes
-    from marinabench.routes import RouteSplit
-    from marinabench.selectors import AlwaysOn, ExpectedInformationGain, RandomSelector
-    from marinabench.simulation import Episode
+    from marinabench.evaluation.rollout import run_episodes
+    from marinabench.site.routes import RouteSplit
+    from marinabench.selection.selectors import AlwaysOn, ExpectedInformationGain, RandomSelector
+    from marinabench.sim.simulation import Episode
 
     split = RouteSplit("routes/nominal", "test")
     eps = [Episode.from_split(split, rid, 0, world) for rid in (0, 1, 2, 3)]
@@ -133,8 +133,8 @@ def test_first_order_reproduces_the_previous_results(world):
 
 def test_first_order_step_equals_the_cartesian_path(world, sensors):
     """update_step with the sensor table under first_order = update_step without it (old path)."""
-    from marinabench.routes import RouteSplit
-    from marinabench.simulation import Episode, Simulation
+    from marinabench.site.routes import RouteSplit
+    from marinabench.sim.simulation import Episode, Simulation
 
     split = RouteSplit("routes/nominal", "test")
     eps = [dataclasses.replace(e, truth_xy_m=e.truth_xy_m[:60], zone=e.zone[:60])

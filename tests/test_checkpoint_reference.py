@@ -10,12 +10,12 @@ import pandas as pd
 import pytest
 from scipy import stats as sps
 
-from marinabench.metrics import episode_zone_metrics
-from marinabench.rollout import run_episodes
-from marinabench.routes import RouteSplit
-from marinabench.selectors import ExpectedInformationGain
-from marinabench.simulation import Episode
-from marinabench.train import (
+from marinabench.analysis.metrics import episode_zone_metrics
+from marinabench.evaluation.rollout import run_episodes
+from marinabench.site.routes import RouteSplit
+from marinabench.selection.selectors import ExpectedInformationGain
+from marinabench.sim.simulation import Episode
+from marinabench.training.train import (
     TrainConfig,
     load_train_config,
     pooled_episode_metrics,
@@ -80,7 +80,7 @@ def test_sites_are_pooled_with_episodes_paired_within_their_site(eig_frame):
 
 
 def test_the_reference_is_not_part_of_the_runs_identity_and_is_checked():
-    from marinabench.config import FieldError
+    from marinabench.core.settings import FieldError
 
     cfg = load_train_config("anysite-large")
     on = dataclasses.replace(cfg, checkpoint_reference="eig")

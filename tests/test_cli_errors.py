@@ -17,9 +17,11 @@ import yaml
 from click.testing import CliRunner
 
 from marinabench.cli import main
-from marinabench.config import LAYOUTS_DIR, ConfigError
-from marinabench.rollout import plan_comparison
-from marinabench.selectors import PolicySelector, SelectorSpec, training_site
+from marinabench.site.spec import LAYOUTS_DIR
+from marinabench.core.settings import ConfigError
+from marinabench.evaluation.rollout import plan_comparison
+from marinabench.selection.policies import PolicySelector, training_site
+from marinabench.selection.selectors import SelectorSpec
 from tests.conftest import one_line_error
 
 
@@ -29,14 +31,14 @@ def fake_run(tiny_routes, world, tmp_path_factory):
     from stable_baselines3 import PPO
     from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
-    from marinabench.env import MarinaEnv
+    from marinabench.envs.marina import MarinaEnv
 
     run = tmp_path_factory.mktemp("fake") / "run"
     run.mkdir()
     venv = VecNormalize(DummyVecEnv([lambda: MarinaEnv(routes=str(tiny_routes))]), norm_reward=False)
     PPO("MlpPolicy", venv, n_steps=16, batch_size=16, device="cpu").save(run / "best_model.zip")
     (run / "best_model_vecnormalize.pkl").write_bytes(pickle.dumps(venv))
-    (run / "manifest.json").write_text(json.dumps({"kind": "marinabench.train",
+    (run / "manifest.json").write_text(json.dumps({"kind": "marinabench.training.train",
                                                    "config": {"layout": "nominal", "train": {"total_timesteps": 6000}},
                                                    "trained_on": training_site(world)}))
     return run
@@ -186,7 +188,7 @@ def test_out_below_a_file(tmp_path):
 ])
 def test_expected_errors_become_one_line(monkeypatch, exc):
     import marinabench.cli as cli
-    import marinabench.routes as routes
+    import marinabench.site.routes as routes
 
     def fail(*args, **kwargs):
         raise exc
@@ -334,7 +336,7 @@ def test_a_lat_lon_zone_fails_fast(tmp_path):
 
 
 def test_a_domain_too_large_is_refused(tmp_path):
-    from marinabench.geo import LocalFrame
+    from marinabench.site.geo import LocalFrame
 
     frame = LocalFrame(33.9915, 34.9815)
 
@@ -347,7 +349,7 @@ def test_a_domain_too_large_is_refused(tmp_path):
 
 
 def _local_polygon(xy):
-    from marinabench.geo import LocalFrame
+    from marinabench.site.geo import LocalFrame
 
     frame = LocalFrame(33.9915, 34.9815)
     lon, lat = frame.to_wgs84(np.array([p[0] for p in xy]), np.array([p[1] for p in xy]))
@@ -457,7 +459,7 @@ def test_compare_k_option_names_the_k_of_n_selectors(tiny_routes, tmp_path):
     """`compare --k 2` (issue 20's wording) = the explicit NAME-k2 selectors; nothing k-capable: refused."""
     import json
 
-    from marinabench.selectors import with_k
+    from marinabench.selection.selectors import with_k
 
     assert with_k("always-on,random,eig,policy=x,eigx", 2) == "always-on,random-k2,eig-k2,policy=x,eigx-k2"
     assert with_k("random,eig", 1) == "random,eig"

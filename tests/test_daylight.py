@@ -7,7 +7,7 @@ from datetime import datetime, timedelta
 import numpy as np
 import pytest
 
-from marinabench import daylight as dl
+from marinabench.sensing import daylight as dl
 
 
 def test_declination_at_the_solstices_and_equinox():

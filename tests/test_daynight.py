@@ -18,14 +18,15 @@ import pytest
 import yaml
 from click.testing import CliRunner
 
-from marinabench import daylight as dl
-from marinabench import rng
+from marinabench.sensing import daylight as dl
+from marinabench.core import rng
 from marinabench.cli import main
-from marinabench.config import LAYOUTS_DIR, ConfigError, to_mapping
-from marinabench.daylight import DayNight
-from marinabench.features import N_TOKEN_GLOBAL, TIME_FEATURES, observation_size
-from marinabench.geo import World
-from marinabench.rollout import (
+from marinabench.site.spec import LAYOUTS_DIR
+from marinabench.core.settings import ConfigError, to_mapping
+from marinabench.sensing.daylight import DayNight
+from marinabench.sim.features import N_TOKEN_GLOBAL, TIME_FEATURES, observation_size
+from marinabench.site.geo import World
+from marinabench.evaluation.rollout import (
     FILE_SCHEMA,
     FILE_SCHEMA_DAYNIGHT,
     execute,
@@ -33,9 +34,9 @@ from marinabench.rollout import (
     read_steps,
     run_episodes,
 )
-from marinabench.routes import RouteSplit
-from marinabench.selectors import SelectorSpec
-from marinabench.simulation import (
+from marinabench.site.routes import RouteSplit
+from marinabench.selection.selectors import SelectorSpec
+from marinabench.sim.simulation import (
     SENSOR_SUBSTREAM_DETECT,
     Episode,
     SimConfig,
@@ -162,7 +163,7 @@ def test_twilight_interpolates_and_per_camera_factors_override(tiny_routes, worl
 def test_tracker_models_misses_and_camera_noise_with_the_factors(world, sensors):
     """A missed camera at factor f: the tracker's missed-detection p_d is p_detect · f inside the
     camera's coverage (closed form, fed to the filter's own update), for the PF and the EKF's table."""
-    from marinabench import tracker as tr
+    from marinabench.trackers import pf as tr
     from marinabench.trackers import ParticleTracker
     from marinabench.trackers.base import Measurements
     from marinabench.trackers.particle import scaled_likelihood_table
@@ -263,7 +264,7 @@ def test_start_times_are_keyed_matched_and_on_the_date(tiny_routes, world):
 
 
 def test_time_features_flat_and_tokens(tiny_routes, world):
-    from marinabench.set_policy import unpack_observation
+    from marinabench.selection.set_policy import unpack_observation
 
     sim = Simulation(world, 1, _cfg("uniform"))
     assert sim.obs_size == 58 and TIME_FEATURES == ("solar_hour_sin", "solar_hour_cos")
@@ -300,7 +301,7 @@ def test_cos_feature_is_affine_in_the_sine_of_the_elevation():
     lon, lat = 33.99, 34.98
     t = datetime(2026, 6, 21, tzinfo=UTC).timestamp() + np.arange(0, 86400, 60.0)
     e = dl.solar_elevation_deg(lon, lat, t)
-    from marinabench.features import time_features
+    from marinabench.sim.features import time_features
 
     c = time_features(dl.solar_time_minutes(lon, t))[:, 1].astype(float)
     fit = np.polyfit(c, np.sin(np.radians(e)), 1)
@@ -345,7 +346,7 @@ def test_paper_policy_is_refused_with_day_night_on(tmp_path, tiny_routes):
 
 
 def test_report_has_the_day_night_section(tiny_routes, tmp_path):
-    from marinabench.report import build_report
+    from marinabench.analysis.report import build_report
 
     out = tmp_path / "cmp"
     tasks, _ = plan_comparison(out, ["nominal"], str(tiny_routes), "train", 6,
@@ -375,7 +376,7 @@ def test_report_has_the_day_night_section(tiny_routes, tmp_path):
 
 
 def test_no_section_without_day_night(tiny_routes, tmp_path):
-    from marinabench.report import build_report
+    from marinabench.analysis.report import build_report
 
     out = tmp_path / "cmp"
     tasks, _ = plan_comparison(out, ["nominal"], str(tiny_routes), "train", 2, SelectorSpec.parse_list("random"),
@@ -387,8 +388,8 @@ def test_no_section_without_day_night(tiny_routes, tmp_path):
 
 # --------------------------------------------------------------------------------- training config
 def test_train_config_carries_day_night(tmp_path, tiny_routes):
-    from marinabench.config import load_settings
-    from marinabench.train import TrainConfig, make_training_env, sim_config_of
+    from marinabench.core.settings import load_settings
+    from marinabench.training.train import TrainConfig, make_training_env, sim_config_of
 
     assert "daynight" not in to_mapping(TrainConfig())
     path = tmp_path / "t.yaml"

@@ -1,4 +1,4 @@
-"""Tests for marinabench.dubins."""
+"""Tests for marinabench.site.dubins."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from marinabench.dubins import (
+from marinabench.site.dubins import (
     WORDS,
     DubinsPath,
     chain_length_m,

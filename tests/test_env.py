@@ -8,10 +8,10 @@ import warnings
 import numpy as np
 import pytest
 
-from marinabench.env import ENV_ID, MarinaEnv, MarinaVecEnv
-from marinabench.features import N_GLOBAL, N_PER_SENSOR, observation_size
-from marinabench.routes import RouteSplit
-from marinabench.simulation import Episode, Simulation, information_reward
+from marinabench.envs.marina import ENV_ID, MarinaEnv, MarinaVecEnv
+from marinabench.sim.features import N_GLOBAL, N_PER_SENSOR, observation_size
+from marinabench.site.routes import RouteSplit
+from marinabench.sim.simulation import Episode, Simulation, information_reward
 
 
 @pytest.fixture(scope="module")
@@ -236,9 +236,9 @@ def test_fast_bootstrap_matches_step_by_step(world):
     """Skipping idle bootstrap steps in one pass logs exactly what stepping them one by one does."""
     import dataclasses
 
-    from marinabench.rollout import run_episodes
-    from marinabench.selectors import RandomSelector
-    from marinabench.simulation import SimConfig
+    from marinabench.evaluation.rollout import run_episodes
+    from marinabench.selection.selectors import RandomSelector
+    from marinabench.sim.simulation import SimConfig
 
     split = RouteSplit("routes/nominal", "test")
     eps = [Episode.from_split(split, rid, 0, world) for rid in (2, 22, 90, 91, 0, 1)]  # long bootstraps
@@ -254,12 +254,12 @@ def test_fast_bootstrap_matches_step_by_step(world):
 
 
 def test_gym_make_after_package_import_in_fresh_interpreter(tiny_routes):
-    """Gymnasium's convention: importing the package registers the env (not only marinabench.env)."""
+    """Gymnasium's convention: importing the package registers the env (not only marinabench.envs.marina)."""
     import subprocess
     import sys
 
     code = ("import gymnasium as gym, marinabench, sys; "
-            "assert 'marinabench.env' not in sys.modules; "
+            "assert 'marinabench.envs.marina' not in sys.modules; "
             f"env = gym.make('marinabench/Marina-v0', routes={str(tiny_routes)!r}); "
             "obs, _ = env.reset(seed=0); print(obs.shape)")
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)

@@ -12,7 +12,7 @@ import time
 import numpy as np
 import pytest
 
-from marinabench.env import EnvWorkerError, MarinaVecEnv, MarinaWorkerVecEnv
+from marinabench.envs.marina import EnvWorkerError, MarinaVecEnv, MarinaWorkerVecEnv
 
 
 @pytest.fixture(scope="module")
@@ -167,7 +167,7 @@ def test_a_bad_env_argument_is_raised_at_construction(tmp_path):
 _SCRIPT = """
 import sys
 import numpy as np
-from marinabench.env import MarinaWorkerVecEnv
+from marinabench.envs.marina import MarinaWorkerVecEnv
 
 if __name__ == "__main__":
     idle = MarinaWorkerVecEnv(2, n_workers=2, routes={routes!r})  # never closed: must end at exit
@@ -203,8 +203,8 @@ def test_workers_end_on_ctrl_c_and_at_interpreter_exit(tiny_routes, tmp_path):
 def test_train_config_env_workers():
     import dataclasses
 
-    from marinabench.config import FieldError
-    from marinabench.train import TrainConfig, make_training_env
+    from marinabench.core.settings import FieldError
+    from marinabench.training.train import TrainConfig, make_training_env
 
     assert TrainConfig().env_workers == 1
     for bad in (0, 51):
@@ -217,7 +217,7 @@ def test_train_config_env_workers():
 
 def test_env_workers_train_the_same_policy(tiny_routes):
     """End to end: PPO on 2 workers trains the bit-identical policy of the in-process env."""
-    from marinabench.bench_train import bench_train, format_profile
+    from marinabench.bench.train import bench_train, format_profile
 
     runs = {w: bench_train(routes=str(tiny_routes), n_envs=4, n_steps=32, rollouts=1, torch_threads=1, env_workers=w)
             for w in (1, 2)}

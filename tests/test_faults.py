@@ -21,8 +21,8 @@ import pytest
 from click.testing import CliRunner
 
 from marinabench.cli import main
-from marinabench.io import folder_lock
-from marinabench.rollout import check_chunks, read_steps, record_path
+from marinabench.core.io import folder_lock
+from marinabench.evaluation.rollout import check_chunks, read_steps, record_path
 
 REPO = Path(__file__).resolve().parents[1]
 FAST = "always-on,random"
@@ -269,7 +269,7 @@ def test_sigint_during_gen_routes_leaves_no_folder(tmp_path):
 def test_ctrl_c_during_train_saves_a_resumable_checkpoint(tiny_routes, tmp_path, monkeypatch):
     from stable_baselines3.common.callbacks import BaseCallback
 
-    import marinabench.train as tr
+    import marinabench.training.train as tr
 
     cfg = tmp_path / "tiny.yaml"
     cfg.write_text("total_timesteps: 400\nn_envs: 2\nn_steps: 100\nbatch_size: 100\nn_epochs: 1\n"
@@ -325,7 +325,7 @@ def test_folder_in_use_error_survives_another_process(tmp_path):
     (it was rebuilt from its one-string args: 'pid ' empty and 'use another in use')."""
     import pickle
 
-    from marinabench.io import FolderInUseError
+    from marinabench.core.io import FolderInUseError
 
     err = pickle.loads(pickle.dumps(FolderInUseError(tmp_path / "seed-4", "20554", "--out")))
     assert isinstance(err, FolderInUseError)

@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from marinabench import flops
+from marinabench.analysis import flops
 
 N_SENSORS = 5
 OBS = 11 + 9 * N_SENSORS  # 56

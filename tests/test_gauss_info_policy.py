@@ -13,9 +13,9 @@ import yaml
 from click.testing import CliRunner
 
 from marinabench.cli import main
-from marinabench.config import ConfigError, to_mapping
-from marinabench.features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL, token_observation_size
-from marinabench.train import SetPolicyConfig, TrainConfig, load_train_config, train
+from marinabench.core.settings import ConfigError, to_mapping
+from marinabench.sim.features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL, token_observation_size
+from marinabench.training.train import SetPolicyConfig, TrainConfig, load_train_config, train
 from tests.conftest import one_line_error
 
 
@@ -52,8 +52,8 @@ def test_config_default_off_recorded_when_on_and_round_trips(tmp_path):
 
 
 def test_env_builds_the_19_feature_tokens():
-    from marinabench.env import MarinaVecEnv
-    from marinabench.set_policy import unpack_observation
+    from marinabench.envs.marina import MarinaVecEnv
+    from marinabench.selection.set_policy import unpack_observation
 
     env = MarinaVecEnv(3, "nominal", "routes/nominal", "val", observation="tokens", n_max=6, gauss_info=True)
     assert env.observation_space.shape == (token_observation_size(6, gauss_info=True),)
@@ -71,7 +71,7 @@ def test_env_builds_the_19_feature_tokens():
 
 
 def test_a_policy_trained_with_it_is_loaded_with_it(info_run):
-    from marinabench.selectors import PolicySelector, SetPolicySelector, trained_gauss_info
+    from marinabench.selection.policies import PolicySelector, SetPolicySelector, trained_gauss_info
 
     cfg = yaml.safe_load((info_run / "config.yaml").read_text())
     assert cfg["train"]["set_policy"]["gauss_info"] is True and trained_gauss_info(info_run) is True
@@ -82,8 +82,8 @@ def test_a_policy_trained_with_it_is_loaded_with_it(info_run):
 
 
 def test_compare_runs_it_and_counts_its_feature_flops(info_run, tiny_routes, tmp_path):
-    from marinabench import flops
-    from marinabench.report import comparison_flops
+    from marinabench.analysis import flops
+    from marinabench.analysis.report import comparison_flops
 
     out = tmp_path / "cmp"
     res = CliRunner().invoke(main, ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val",
@@ -107,7 +107,7 @@ def _write_record(run, gauss_info):
 def test_a_record_that_contradicts_the_model_is_refused_in_one_line(info_run, tiny_routes, tmp_path):
     import shutil
 
-    from marinabench.selectors import PolicySelector
+    from marinabench.selection.policies import PolicySelector
 
     run = tmp_path / "run"
     shutil.copytree(info_run, run)
@@ -141,8 +141,8 @@ def _untrained_set_policy(path, gauss_info=False):
     import torch
     from stable_baselines3 import PPO
 
-    from marinabench.env import MarinaVecEnv
-    from marinabench.set_policy import SensorSetPolicy
+    from marinabench.envs.marina import MarinaVecEnv
+    from marinabench.selection.set_policy import SensorSetPolicy
 
     env = MarinaVecEnv(1, "nominal", "routes/nominal", "val", observation="tokens", n_max=5, gauss_info=gauss_info)
     cfg = SetPolicyConfig(n_max=5, encoder_arch=[8], head_arch=[8], value_arch=[8], gauss_info=gauss_info)
@@ -155,10 +155,10 @@ def test_set_path_flops_with_it_stay_under_a_fifth_of_eig_ss(tmp_path):
     every N of the scaling study (the issue's goal); bench scaling's synthetic layouts (real kinds)."""
     from gymnasium import spaces
 
-    from marinabench import flops
-    from marinabench.bench_scaling import SENSOR_COUNTS, synthetic_layout
-    from marinabench.geo import World
-    from marinabench.set_policy import SensorSetPolicy, set_observation_space
+    from marinabench.analysis import flops
+    from marinabench.bench.scaling import SENSOR_COUNTS, synthetic_layout
+    from marinabench.site.geo import World
+    from marinabench.selection.set_policy import SensorSetPolicy, set_observation_space
 
     kinds = ["camera"] * 3 + ["lidar"] * 2
     off = flops._total(flops.token_feature_items(kinds, 500))

@@ -10,10 +10,15 @@ import pytest
 from click.testing import CliRunner
 
 from marinabench.cli import main
-from marinabench.rollout import run_episodes
-from marinabench.routes import RouteSplit
-from marinabench.selectors import ExpectedInformationGain, Myopic, RandomSelector, SelectorSpec
-from marinabench.simulation import Episode
+from marinabench.evaluation.rollout import run_episodes
+from marinabench.site.routes import RouteSplit
+from marinabench.selection.selectors import (
+    ExpectedInformationGain,
+    Myopic,
+    RandomSelector,
+    SelectorSpec,
+)
+from marinabench.sim.simulation import Episode
 
 
 def _episodes(world, tiny_routes, n=3, steps=80):
@@ -97,7 +102,7 @@ def test_compare_cli_with_k_of_n(tiny_routes, tmp_path):
 def test_episode_energy_by_hand():
     import pandas as pd
 
-    from marinabench.metrics import episode_energy
+    from marinabench.analysis.metrics import episode_energy
 
     steps = pd.DataFrame({"layout": "L", "selector": "s", "split": "test", "route_id": [0, 0, 0, 1], "seed": 0,
                           "action": [0b111, 0b001, 0b110, 0b000], "ig_bits": [1.0, np.nan, 0.5, 0.0]})
@@ -111,8 +116,8 @@ def test_episode_energy_by_hand():
 def test_report_energy_section(tiny_routes, tmp_path, world):
     import pandas as pd
 
-    from marinabench.report import build_report
-    from marinabench.rollout import read_steps
+    from marinabench.analysis.report import build_report
+    from marinabench.evaluation.rollout import read_steps
 
     out = tmp_path / "cmp"
     res = CliRunner().invoke(main, ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val",

@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 import yaml
 
-from marinabench.config import LAYOUTS_DIR, ConfigError, LayoutSpec, from_mapping, load_layout_spec
-from marinabench.geo import LocalFrame, World
+from marinabench.site.spec import LAYOUTS_DIR, LayoutSpec, load_layout_spec
+from marinabench.core.settings import ConfigError, from_mapping
+from marinabench.site.geo import LocalFrame, World
 
 
 def _copy_layout(tmp_path: Path, mutate=None, land_mutate=None) -> Path:
@@ -194,7 +195,7 @@ def test_shipped_layouts_folder_is_found_from_anywhere(tmp_path, monkeypatch):
 def test_perturbed_layouts_respect_bounds(world, tmp_path):
     import shapely
 
-    from marinabench.perturb import PerturbationSettings, write_perturbed_layouts
+    from marinabench.site.perturb import PerturbationSettings, write_perturbed_layouts
 
     paths = write_perturbed_layouts(world, 4, seed=3, out_dir=tmp_path / "p")
     again = write_perturbed_layouts(world, 4, seed=3, out_dir=tmp_path / "q")
@@ -242,7 +243,7 @@ def test_layout_check_prints_each_zones_share_seen_by_no_sensor(world):
     from click.testing import CliRunner
 
     from marinabench.cli import main
-    from marinabench.sensors import build_sensors, coverage_matrix
+    from marinabench.sensing.sensors import build_sensors, coverage_matrix
 
     result = CliRunner().invoke(main, ["layout", "check", "--layout", "nominal"])
     assert result.exit_code == 0, result.output

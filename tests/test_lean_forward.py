@@ -10,8 +10,8 @@ import pytest
 import torch
 from stable_baselines3 import PPO
 
-from marinabench import lean_forward
-from marinabench.train import unchecked_distributions
+from marinabench.training.accel import lean_forward
+from marinabench.training.train import unchecked_distributions
 
 
 class _Box(gym.Env):
@@ -46,7 +46,7 @@ def test_bit_identical_to_sb3s_forward(activation, kernels):
         for p in policy.parameters():
             p.add_(0.3 * torch.randn_like(p))
     if kernels:
-        from marinabench import update_kernels
+        from marinabench.training.accel import update_kernels
 
         if not update_kernels.onednn_available():
             pytest.skip("no oneDNN")
@@ -124,7 +124,7 @@ def test_installed_only_on_the_shape_it_reproduces():
 @pytest.mark.parametrize("pipeline", [False, True])
 def test_training_is_unchanged(tiny_routes, monkeypatch, pipeline):
     """The policy after two rollouts and their updates, with the lean forward and without it."""
-    from marinabench.bench_train import bench_train
+    from marinabench.bench.train import bench_train
 
     run = dict(routes=str(tiny_routes), n_envs=3, n_steps=64, rollouts=2, torch_threads=1, pipeline=pipeline)
     calls = []

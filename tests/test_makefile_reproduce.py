@@ -16,8 +16,13 @@ from pathlib import Path
 
 import pytest
 
-from marinabench.config import from_mapping
-from marinabench.train import TrainConfig, config_changes, describe_changes, load_train_config
+from marinabench.core.settings import from_mapping
+from marinabench.training.train import (
+    TrainConfig,
+    config_changes,
+    describe_changes,
+    load_train_config,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 from scipy import stats as sps
 
-from marinabench.metrics import (
+from marinabench.analysis.metrics import (
     D_LOST_M,
     EPISODE_ZONE_COLUMNS,
     coverage_analysis,
@@ -20,7 +20,7 @@ from marinabench.metrics import (
     sensor_usage,
     summarise,
 )
-from marinabench.schema import EPISODE_KEYS, STEP_COLUMNS, STEP_SCHEMA
+from marinabench.core.schema import EPISODE_KEYS, STEP_COLUMNS, STEP_SCHEMA
 
 SENSORS = ("cam0", "cam1", "cam2", "lidar0", "lidar1")
 NAN = math.nan

@@ -11,11 +11,11 @@ import pytest
 from click.testing import CliRunner
 
 from marinabench.cli import main
-from marinabench.config import ConfigError
-from marinabench.features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL
-from marinabench.multisite import MultiSiteVecEnv, ensure_site_routes, site_split
-from marinabench.set_policy import unpack_observation
-from marinabench.sitegen import write_generated_sites
+from marinabench.core.settings import ConfigError
+from marinabench.sim.features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL
+from marinabench.envs.multisite import MultiSiteVecEnv, ensure_site_routes, site_split
+from marinabench.selection.set_policy import unpack_observation
+from marinabench.site.sitegen import write_generated_sites
 
 COUNTS = {"train": 6, "val": 2}
 
@@ -80,7 +80,7 @@ def test_groups_move_between_sites_without_cutting_episodes(sites):
 
 def test_one_site_one_group_is_the_single_site_env(sites):
     """Moving to a fresh simulation of the same site changes nothing: episodes are keyed."""
-    from marinabench.env import MarinaVecEnv
+    from marinabench.envs.marina import MarinaVecEnv
 
     root, split, folders = sites
     layout, routes = str(split["train"][0]), str(folders[split["train"][0].stem])
@@ -100,7 +100,7 @@ def test_one_site_one_group_is_the_single_site_env(sites):
 
 
 def test_train_on_many_sites_and_compare_zero_shot(sites, tmp_path):
-    from marinabench.train import SetPolicyConfig, SitesConfig, load_train_config, train
+    from marinabench.training.train import SetPolicyConfig, SitesConfig, load_train_config, train
 
     root, split, folders = sites
     cfg = dataclasses.replace(
@@ -162,7 +162,7 @@ def test_cli_train_layouts_refusals(sites, tmp_path):
 @pytest.fixture(scope="module")
 def five_sensor_sites(tmp_path_factory):
     """Four generated sites of exactly 5 sensors (2 train, 1 val, 1 test) and their cached routes."""
-    from marinabench.sitegen import SiteSettings
+    from marinabench.site.sitegen import SiteSettings
 
     root = tmp_path_factory.mktemp("sites5")
     write_generated_sites(4, 3, root / "layouts", n_val=1, n_test=1, progress=False,
@@ -174,7 +174,7 @@ def five_sensor_sites(tmp_path_factory):
 
 def test_flat_observation_on_many_sites_is_the_single_site_env(five_sensor_sites):
     """n_max=None (the paper architecture): the flat 11 + 9N observation, as on one site."""
-    from marinabench.env import MarinaVecEnv
+    from marinabench.envs.marina import MarinaVecEnv
 
     root, split, folders = five_sensor_sites
     layout, routes = str(split["train"][0]), str(folders[split["train"][0].stem])
@@ -210,7 +210,7 @@ def test_flat_observation_refuses_a_site_with_another_sensor_count(sites, five_s
 def test_paper_architecture_trains_on_many_sites(five_sensor_sites, tmp_path):
     """The ablation of issue 19: the paper MLP (flat observation, VecNormalize) trained on randomised sites of
     the same size, validated on a held-out one, then run by compare with a note (not a warning)."""
-    from marinabench.train import NetArch, SitesConfig, load_train_config, train
+    from marinabench.training.train import NetArch, SitesConfig, load_train_config, train
 
     root, split, folders = five_sensor_sites
     cfg = dataclasses.replace(
@@ -237,10 +237,10 @@ def test_paper_architecture_trains_on_many_sites(five_sensor_sites, tmp_path):
 def test_many_site_training_runs_under_the_training_sim_config(sites, tmp_path, monkeypatch):
     """Regression: with --layouts the training env, the EIG-SS reference and the validation rollouts ran
     the default SimConfig, so tracker_parallel was recorded in the manifest but not used."""
-    import marinabench.multisite as ms
-    import marinabench.numba_threads as nt
-    import marinabench.rollout as ro
-    from marinabench.train import SetPolicyConfig, SitesConfig, load_train_config, train
+    import marinabench.envs.multisite as ms
+    import marinabench.training.accel.numba_threads as nt
+    import marinabench.evaluation.rollout as ro
+    from marinabench.training.train import SetPolicyConfig, SitesConfig, load_train_config, train
 
     seen = {"env": [], "rollouts": []}
     real_init, real_run = ms.MultiSiteVecEnv.__init__, ro.run_episodes

@@ -1,4 +1,4 @@
-"""numba's cache keyed by the kernels' sources (marinabench._numba_cache): a helper's change reaches
+"""numba's cache keyed by the kernels' sources (marinabench.core.numba_cache): a helper's change reaches
 the cached kernels that call it."""
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from marinabench import _numba_cache
+from marinabench.core import numba_cache as _numba_cache
 
 HELPER = "from numba import njit\n\n@njit(cache=True, inline='always')\ndef value():\n    return {}\n"
 KERNEL = "from numba import njit\nfrom .helper import value\n\n@njit(cache=True)\ndef kernel():\n    return value()\n"
@@ -28,7 +28,7 @@ def _package(tmp_path: Path) -> Path:
 
 def _run_kernel(pkg: Path, keyed: bool) -> int:
     """kernel() in a fresh process, numba's cache keyed by the sources (as marinabench does) or numba's own."""
-    setup = (f"from marinabench._numba_cache import cache_folder; os.environ['NUMBA_CACHE_DIR'] = "
+    setup = (f"from marinabench.core.numba_cache import cache_folder; os.environ['NUMBA_CACHE_DIR'] = "
              f"str(cache_folder(os.environ, pathlib.Path({str(pkg)!r})))") if keyed else "pass"
     code = textwrap.dedent(f"""
         import os, pathlib, sys

@@ -1,4 +1,4 @@
-"""oneDNN's tanh without its gathers (marinabench.onednn_tanh): the same bits as oneDNN's fused Linear + tanh,
+"""oneDNN's tanh without its gathers (marinabench.training.accel.onednn_tanh): the same bits as oneDNN's fused Linear + tanh,
 or not used at all."""
 
 from __future__ import annotations
@@ -10,7 +10,7 @@ import pytest
 import torch
 from torch import nn
 
-from marinabench import onednn_tanh, update_kernels
+from marinabench.training.accel import onednn_tanh, update_kernels
 
 pytestmark = pytest.mark.skipif(not update_kernels.onednn_available(), reason="this torch has no usable oneDNN")
 

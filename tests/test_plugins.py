@@ -27,7 +27,7 @@ def _compare(routes, out, *extra, selectors="always-on", n_routes=2):
 
 
 def _steps(out) -> pd.DataFrame:
-    from marinabench.rollout import read_steps
+    from marinabench.evaluation.rollout import read_steps
 
     df = read_steps(out).to_pandas()
     df["selector"] = df["selector"].astype(str)
@@ -99,7 +99,7 @@ def _install_entry_points(root: Path, group_entries: dict[str, dict[str, str]], 
 
 def test_entry_point_plugins(tiny_routes, tmp_path, monkeypatch):
     site = tmp_path / "site"
-    _install_entry_points(site, {"marinabench.selectors": {"nearest-ep": "mbplug_sel:NearestSensor"},
+    _install_entry_points(site, {"marinabench.selection.selectors": {"nearest-ep": "mbplug_sel:NearestSensor"},
                                  "marinabench.trackers": {"cartesian-kf": "mbplug_trk:CartesianKF"}},
                           {"mbplug_sel": (REPO / "examples" / "nearest_selector.py").read_text(),
                            "mbplug_trk": (REPO / "examples" / "cartesian_kf.py").read_text()})
@@ -114,7 +114,7 @@ def test_entry_point_plugins(tiny_routes, tmp_path, monkeypatch):
     df = _steps(out)
     assert set(df.selector) == {"always-on", "nearest-ep"} and df.pf_initialized.any()
     meta = pq.read_schema(sorted((out / "steps").rglob("part-*.parquet"))[0]).metadata
-    assert meta[b"marinabench.tracker"] == b"cartesian-kf"
+    assert meta[b"marinabench.trackers.pf"] == b"cartesian-kf"
     one_line_error(_compare(tiny_routes, tmp_path / "x", "--tracker", "kalman-nope"), "kalman-nope",
                     "no tracker plug-in", "cartesian-kf")
 
@@ -178,7 +178,7 @@ def test_sim_config_is_applied_recorded_and_guards_resume(tiny_routes, tmp_path)
 def test_default_settings_record_as_before():
     """Comparisons written before issue 17 (PF, default settings) still resume: the default record
     is unchanged (no tracker_name, ekf or sensor_noise keys)."""
-    from marinabench.simulation import SimConfig, config_record
+    from marinabench.sim.simulation import SimConfig, config_record
 
     old = json.loads((REPO / "results/paper/compare_manifest.json").read_text())["config"]["sim_config"]
     new = config_record(SimConfig())
@@ -189,10 +189,10 @@ def test_default_settings_record_as_before():
 # ------------------------------------------------------------------------------------ trackers + measurements
 def test_trackers_see_the_same_measurements(tiny_routes, world):
     """Matched seeds: the sensor draws do not depend on the tracker (always-on: every sensor active)."""
-    from marinabench.rollout import run_episodes
-    from marinabench.routes import RouteSplit
-    from marinabench.selectors import AlwaysOn
-    from marinabench.simulation import Episode, SimConfig
+    from marinabench.evaluation.rollout import run_episodes
+    from marinabench.site.routes import RouteSplit
+    from marinabench.selection.selectors import AlwaysOn
+    from marinabench.sim.simulation import Episode, SimConfig
 
     split = RouteSplit(tiny_routes, "train")
     eps = [Episode.from_split(split, r, 4, world) for r in (0, 1, 2)]
@@ -200,7 +200,7 @@ def test_trackers_see_the_same_measurements(tiny_routes, world):
     for name in ("pf", "ekf"):
         steps, meas = run_episodes(world, eps, AlwaysOn(5), config=SimConfig(tracker_name=name),
                                    with_measurements=True)
-        assert steps.schema.metadata[b"marinabench.tracker"] == name.encode()
+        assert steps.schema.metadata[b"marinabench.trackers.pf"] == name.encode()
         tables[name] = (steps.to_pandas(), meas.to_pandas())
     cols = ["route_id", "t_s", "sensor", "active", "detected", "z_x_m", "z_y_m", "R_xx_m2", "R_xy_m2", "R_yy_m2",
             "pix_u", "pix_v"]
@@ -212,9 +212,9 @@ def test_trackers_see_the_same_measurements(tiny_routes, world):
 
 @pytest.mark.parametrize("tracker_name", ["pf", "ekf"])
 def test_exported_measurements_replay_to_the_logged_estimates(tiny_routes, world, sensors, tmp_path, tracker_name):
-    from marinabench import rng
-    from marinabench.measurements import replay
-    from marinabench.simulation import SimConfig
+    from marinabench.core import rng
+    from marinabench.evaluation.measurement_log import replay
+    from marinabench.sim.simulation import SimConfig
     from marinabench.trackers import build_tracker
 
     out = tmp_path / "cmp"
@@ -282,8 +282,8 @@ def test_export_errors_and_measurements_added_on_resume(tiny_routes, tmp_path):
 def test_step_logs_of_different_trackers_are_never_read_together(tiny_routes, tmp_path):
     import shutil
 
-    from marinabench.config import ConfigError
-    from marinabench.rollout import read_steps
+    from marinabench.core.settings import ConfigError
+    from marinabench.evaluation.rollout import read_steps
 
     for name in ("pf", "ekf"):
         assert _compare(tiny_routes, tmp_path / name, "--tracker", name).exit_code == 0

@@ -1,4 +1,4 @@
-"""The pipelined PPO's update process (marinabench.ppo_pipeline), on a small Gymnasium task.
+"""The pipelined PPO's update process (marinabench.training.accel.ppo_pipeline), on a small Gymnasium task.
 
 The update of each rollout runs in a process of its own; the reference is the same loop with the
 update in a thread (:class:`ThreadPipelinedPPO`), which shares the model's memory. Both must give the
@@ -15,8 +15,12 @@ import numpy as np
 import pytest
 from stable_baselines3.common.callbacks import BaseCallback
 
-from marinabench.bench_train import policy_digest
-from marinabench.ppo_pipeline import PipelinedPPO, ThreadPipelinedPPO, UpdateProcessError
+from marinabench.bench.train import policy_digest
+from marinabench.training.accel.ppo_pipeline import (
+    PipelinedPPO,
+    ThreadPipelinedPPO,
+    UpdateProcessError,
+)
 
 SIZES = {"n_steps": 64, "batch_size": 32, "n_epochs": 4}
 
@@ -146,7 +150,7 @@ def test_numba_kernels_run_on_one_thread_while_an_update_runs():
     Only once numba's parallel layer runs (a run without parallel kernels does not start it)."""
     from numba.np.ufunc import parallel
 
-    from marinabench.numba_threads import prefer_tbb
+    from marinabench.training.accel.numba_threads import prefer_tbb
 
     prefer_tbb()  # starts the layer as train --tracker-parallel does (TBB where installed)
     full = numba.config.NUMBA_NUM_THREADS
@@ -176,7 +180,7 @@ def test_a_pipelined_run_without_parallel_kernels_leaves_numbas_layer_off():
     import subprocess
     import sys
 
-    code = ("from marinabench.ppo_pipeline import PipelinedPPO\n"
+    code = ("from marinabench.training.accel.ppo_pipeline import PipelinedPPO\n"
             "from numba.np.ufunc import parallel\n"
             "PipelinedPPO('MlpPolicy', 'CartPole-v1', n_steps=64, batch_size=32, n_epochs=1, device='cpu').learn(128)\n"
             "print('layer started:', parallel._is_initialized)\n")

@@ -17,7 +17,7 @@ def test_exit_after_stop_pool_prints_no_traceback_when_the_wakeup_pipe_is_closed
         import time
         from concurrent.futures import ProcessPoolExecutor
         from concurrent.futures import process as cf_process
-        from marinabench.procs import stop_pool
+        from marinabench.core.procs import stop_pool
 
         pool = ProcessPoolExecutor(2)
         pool.submit(time.sleep, 30)

@@ -1,4 +1,4 @@
-"""MarinaEnv's render modes (rgb_array, human) and the frames of marinabench.render."""
+"""MarinaEnv's render modes (rgb_array, human) and the frames of marinabench.envs.render."""
 
 from __future__ import annotations
 
@@ -8,8 +8,8 @@ import warnings
 import numpy as np
 import pytest
 
-import marinabench.render as render
-from marinabench.env import ENV_ID, MarinaEnv
+import marinabench.envs.render as render
+from marinabench.envs.marina import ENV_ID, MarinaEnv
 
 
 @pytest.fixture(scope="module")

@@ -12,7 +12,7 @@ import pytest
 from click.testing import CliRunner
 
 from marinabench.cli import main
-from marinabench.env import MarinaEnv
+from marinabench.envs.marina import MarinaEnv
 from tests.conftest import one_line_error
 
 
@@ -45,7 +45,7 @@ def comparison(tiny_routes, policy_run, tmp_path_factory):
 
 def _route(comparison) -> tuple[int, float]:
     """The comparison's first route and its last step time."""
-    from marinabench.rollout import read_steps
+    from marinabench.evaluation.rollout import read_steps
 
     t = read_steps(comparison, columns=["route_id", "t_s"]).to_pandas()
     rid = int(t["route_id"].min())
@@ -82,7 +82,7 @@ def test_replay_still_and_gif(comparison, tmp_path):
 
 
 def test_replay_traces_are_frame_synchronised_and_match_the_log(comparison):
-    from marinabench.replay import (
+    from marinabench.evaluation.replay import (
         check_replay,
         logged_rows,
         open_comparison,
@@ -251,7 +251,7 @@ def _tamper(comparison: Path, dest: Path, column: str, step: int, change) -> tup
     the re-run can notice); returns it and the step's index in the episode."""
     import shutil
 
-    from marinabench.rollout import chunk_path, write_chunk
+    from marinabench.evaluation.rollout import chunk_path, write_chunk
 
     shutil.copytree(comparison, dest)
     part = chunk_path(dest, "nominal", "eig", 0)
@@ -295,7 +295,7 @@ def test_replay_accepts_float_differences_within_tolerance(comparison, tmp_path)
 def test_replay_refuses_another_simulator_version(comparison, tmp_path):
     import shutil
 
-    from marinabench.simulation import SIM_VERSION
+    from marinabench.sim.simulation import SIM_VERSION
 
     old = tmp_path / "old"
     shutil.copytree(comparison, old)

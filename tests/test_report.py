@@ -12,11 +12,11 @@ import pandas as pd
 import pytest
 import yaml
 
-from marinabench import flops, metrics
-from marinabench.config import ConfigError
-from marinabench.report import build_report
-from marinabench.rollout import execute, plan_comparison, read_steps
-from marinabench.selectors import SelectorSpec
+from marinabench.analysis import flops, metrics
+from marinabench.core.settings import ConfigError
+from marinabench.analysis.report import build_report
+from marinabench.evaluation.rollout import execute, plan_comparison, read_steps
+from marinabench.selection.selectors import SelectorSpec
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 N_ROUTES = 3
@@ -158,7 +158,7 @@ def _plain_mean_ci(values: list[float]) -> tuple[int, float, float, float]:
 
 def test_csv_numbers_equal_a_recomputation_from_the_definitions(report, comparison):
     """RMSE, lost share and coverage recomputed row by row from SPEC §9's definitions, with plain
-    Python loops and scipy's t quantile — not through marinabench.metrics or stats."""
+    Python loops and scipy's t quantile — not through marinabench.analysis.metrics or stats."""
     steps = read_steps(comparison).to_pandas()
     for c in ("layout", "selector", "split"):
         steps[c] = steps[c].astype(str)
@@ -206,7 +206,7 @@ def test_csv_numbers_equal_a_recomputation_from_the_definitions(report, comparis
 
 
 def test_csv_numbers_are_the_metrics_modules_at_full_precision(report, comparison):
-    """The report writes what marinabench.metrics computes, unrounded, for every metric."""
+    """The report writes what marinabench.analysis.metrics computes, unrounded, for every metric."""
     steps = read_steps(comparison).to_pandas()
     for c in ("layout", "selector", "split"):
         steps[c] = steps[c].astype(str)
@@ -260,7 +260,7 @@ def test_fails_clearly_without_logs_or_with_bad_options(tmp_path, comparison):
 def test_report_warns_and_keeps_intervals_inside_the_bounds(report, comparison):
     """3 episodes: a warning box on top; every shown interval is a bootstrap one inside the metric's
     range, while the CSV keeps the raw Student-t bounds beside it."""
-    from marinabench.stats import METRIC_BOUNDS
+    from marinabench.analysis.stats import METRIC_BOUNDS
 
     text = (report / "report.md").read_text()
     head = text.split("## Provenance")[0]
@@ -285,7 +285,7 @@ def test_flops_use_the_manifests_camera_likelihood(comparison):
     manifest from before it was recorded (no key) is costed with the first-order model."""
     import copy
 
-    from marinabench.report import comparison_flops, load_comparison
+    from marinabench.analysis.report import comparison_flops, load_comparison
 
     kinds = ["camera"] * 3 + ["lidar"] * 2
     c = load_comparison(comparison)
@@ -372,7 +372,7 @@ def test_wall_time_is_summarised_over_episodes(report, comparison):
     load = json.loads((comparison / "manifest.json").read_text())["load_average"]
     assert len(load) == 3 and all(x >= 0 for x in load)  # compare records the load when it starts
     assert "resamples episodes" in md and f"load average {', '.join(f'{x:g}' for x in load)} (1, 5, 15 min)" in md
-    from marinabench.report import _run_machine
+    from marinabench.analysis.report import _run_machine
 
     assert "load average not recorded for this run (unknown)" in _run_machine({"cpu_count": 2})
     assert "CPU model not recorded" in _run_machine({}) and "CPU Xeon" in _run_machine({"cpu_model": "Xeon"})
@@ -411,7 +411,7 @@ def test_cli_family_all_and_wilcoxon_primary(comparison, report, tmp_path):
     from statsmodels.stats.multitest import multipletests
 
     from marinabench.cli import main
-    from marinabench.stats import decide
+    from marinabench.analysis.stats import decide
 
     out = tmp_path / "rep"
     res = CliRunner().invoke(main, ["stats", "report", str(comparison), "--out", str(out), "--family", "all",

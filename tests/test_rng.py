@@ -7,7 +7,7 @@ import pytest
 from numba import njit
 from scipy import stats
 
-from marinabench import rng
+from marinabench.core import rng
 
 N_DRAWS = 100_000
 P_MIN = 1e-3  # KS p-value floor; the draws are fixed by their keys, so this never flakes

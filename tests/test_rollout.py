@@ -9,11 +9,11 @@ import pytest
 from click.testing import CliRunner
 
 from marinabench.cli import main
-from marinabench.config import ConfigError
-from marinabench.rollout import execute, plan_comparison, read_steps
-from marinabench.schema import STEP_COLUMNS
-from marinabench.selectors import BeliefContext, ExpectedInformationGain, SelectorSpec
-from marinabench.tracker import ParticleBelief, TrackerConfig
+from marinabench.core.settings import ConfigError
+from marinabench.evaluation.rollout import execute, plan_comparison, read_steps
+from marinabench.core.schema import STEP_COLUMNS
+from marinabench.selection.selectors import BeliefContext, ExpectedInformationGain, SelectorSpec
+from marinabench.trackers.pf import ParticleBelief, TrackerConfig
 
 
 def _plan(out, routes, selectors="always-on,random", n_routes=4, chunk=2, **kw):
@@ -53,7 +53,7 @@ def test_compare_schema_determinism_and_resume(tiny_routes, tmp_path):
 
 
 def test_every_episode_and_step_logged(tiny_routes, world, tmp_path):
-    from marinabench.routes import RouteSplit
+    from marinabench.site.routes import RouteSplit
 
     out = tmp_path / "c"
     execute(_plan(out, tiny_routes, "always-on", n_routes=3, chunk=3)[0], workers=1, progress=False)
@@ -106,8 +106,8 @@ def _belief_at(xy, spread=5.0, n=400):
 
 
 def test_eig_zero_for_blind_sensor_and_largest_for_best(world):
-    from marinabench.sensors import build_sensors
-    from marinabench.tracker import gaussian_entropy_bits
+    from marinabench.sensing.sensors import build_sensors
+    from marinabench.trackers.pf import gaussian_entropy_bits
 
     sensors = build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
     lidar_k = [s.name for s in sensors].index("lidar_basin")
@@ -164,7 +164,7 @@ def test_compare_refuses_other_config_and_wrong_layout(tiny_routes, tmp_path):
 
     import yaml
 
-    from marinabench.config import LAYOUTS_DIR
+    from marinabench.site.spec import LAYOUTS_DIR
 
     data = yaml.safe_load((LAYOUTS_DIR / "nominal.yaml").read_text())
     land = (LAYOUTS_DIR / "nominal_land.geojson").read_text()
@@ -207,7 +207,7 @@ def _die_once(task):
     import os
     from pathlib import Path
 
-    from marinabench import rollout
+    from marinabench.evaluation import rollout
 
     marker = Path(task.out_file).parent.parent.parent / f"died-{task.chunk_index}"
     if not marker.exists():
@@ -218,7 +218,7 @@ def _die_once(task):
 
 
 def test_a_dead_worker_is_retried(tiny_routes, tmp_path, monkeypatch):
-    from marinabench import rollout
+    from marinabench.evaluation import rollout
 
     monkeypatch.setattr(rollout, "_real_run_task", rollout.run_task, raising=False)
     monkeypatch.setattr(rollout, "run_task", _die_once)
@@ -231,7 +231,7 @@ def test_a_dead_worker_is_retried(tiny_routes, tmp_path, monkeypatch):
 
 def test_sim_version_is_part_of_the_comparison_identity(tiny_routes, tmp_path, monkeypatch):
     """A comparison computed by one simulator version is never resumed by another (issue 11)."""
-    import marinabench.rollout as rollout_mod
+    import marinabench.evaluation.rollout as rollout_mod
 
     out = tmp_path / "v"
     _, manifest = _plan(out, tiny_routes)
@@ -242,7 +242,7 @@ def test_sim_version_is_part_of_the_comparison_identity(tiny_routes, tmp_path, m
 
 
 # Digest of a short always-on + EIG-SS + random rollout, per simulator version. If this test fails,
-# the simulator's behaviour changed: bump marinabench.simulation.SIM_VERSION (so no old comparison
+# the simulator's behaviour changed: bump marinabench.sim.simulation.SIM_VERSION (so no old comparison
 # or training run is resumed across the change) and record the new digest here.
 SIM_DIGESTS = {2: "fe97daedf59141e4", 3: "417de376b10cfd6a", 4: "d2f19ec03923cc3a"}
 
@@ -250,9 +250,9 @@ SIM_DIGESTS = {2: "fe97daedf59141e4", 3: "417de376b10cfd6a", 4: "d2f19ec03923cc3
 def _behaviour_digest(tiny_routes, world) -> str:
     import hashlib
 
-    from marinabench.rollout import run_episodes
-    from marinabench.routes import RouteSplit
-    from marinabench.simulation import Episode
+    from marinabench.evaluation.rollout import run_episodes
+    from marinabench.site.routes import RouteSplit
+    from marinabench.sim.simulation import Episode
 
     split = RouteSplit(tiny_routes, "train")
     h = hashlib.sha256()
@@ -269,7 +269,7 @@ def _behaviour_digest(tiny_routes, world) -> str:
 
 
 def test_behaviour_change_bumps_sim_version(tiny_routes, world):
-    from marinabench.simulation import SIM_VERSION
+    from marinabench.sim.simulation import SIM_VERSION
 
     digest = _behaviour_digest(tiny_routes, world)
     assert SIM_DIGESTS.get(SIM_VERSION) == digest, (
@@ -277,8 +277,8 @@ def test_behaviour_change_bumps_sim_version(tiny_routes, world):
 
 
 def test_policy_trained_under_another_simulator_version_is_noted(tmp_path):
-    from marinabench.selectors import sim_version_check, trained_sim_version
-    from marinabench.simulation import SIM_VERSION
+    from marinabench.selection.policies import sim_version_check, trained_sim_version
+    from marinabench.sim.simulation import SIM_VERSION
 
     assert trained_sim_version("results/paper/policy") == 1  # trained before the version was recorded
     note = sim_version_check("ig-rlss", 1, SIM_VERSION)
@@ -292,8 +292,8 @@ def test_manifest_records_the_tracker_derived_observation_scales_as_before():
     manifest still records them under ``features``, exactly as manifests written before did."""
     import json
 
-    from marinabench.simulation import SimConfig, config_record
-    from marinabench.tracker import TrackerConfig
+    from marinabench.sim.simulation import SimConfig, config_record
+    from marinabench.trackers.pf import TrackerConfig
 
     record = config_record(SimConfig(tracker=TrackerConfig(max_speed_mps=7.5, diverge_spread_m=250.0)))
     assert record["features"]["max_speed_mps"] == 7.5 and record["features"]["spread_scale_m"] == 250.0
@@ -308,12 +308,12 @@ def test_bitmasks_of_many_sensors_and_legacy_int32_logs(tiny_routes, world, tmp_
     without a word); logs written with int32 bitmasks still read, as int64."""
     import pyarrow as pa
 
-    from marinabench.bench_scaling import synthetic_layout
-    from marinabench.geo import World
-    from marinabench.rollout import run_episodes
-    from marinabench.routes import RouteSplit
-    from marinabench.selectors import AlwaysOn
-    from marinabench.simulation import Episode, SimConfig
+    from marinabench.bench.scaling import synthetic_layout
+    from marinabench.site.geo import World
+    from marinabench.evaluation.rollout import run_episodes
+    from marinabench.site.routes import RouteSplit
+    from marinabench.selection.selectors import AlwaysOn
+    from marinabench.sim.simulation import Episode, SimConfig
 
     big = World.load(synthetic_layout(world, 40, 0, tmp_path))
     split = RouteSplit(tiny_routes, "train")

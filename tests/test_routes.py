@@ -8,9 +8,9 @@ import math
 import numpy as np
 import pytest
 
-from marinabench import dubins
-from marinabench.config import RouteSettings
-from marinabench.routes import (
+from marinabench.site import dubins
+from marinabench.site.spec import RouteSettings
+from marinabench.site.routes import (
     SPLITS,
     RouteGenerator,
     RouteSplit,
@@ -119,7 +119,7 @@ def test_all_zones_represented(world, splits):
 def test_checksum_mismatch_is_detected(tiny_routes, tmp_path):
     import shutil
 
-    from marinabench.config import ConfigError
+    from marinabench.core.settings import ConfigError
 
     copy = tmp_path / "copy"
     shutil.copytree(tiny_routes, copy)

@@ -10,8 +10,8 @@ import yaml
 from click.testing import CliRunner
 
 from marinabench.cli import main
-from marinabench.config import load_layout_spec
-from marinabench.geo import LocalFrame
+from marinabench.site.spec import load_layout_spec
+from marinabench.site.geo import LocalFrame
 
 
 def _installer_rows():
@@ -81,7 +81,7 @@ def test_bad_sheet_rows_name_the_row_and_field(tmp_path, change, message):
 
 
 def test_into_writes_a_checked_copy_of_the_layout(tmp_path):
-    from marinabench.config import LAYOUTS_DIR
+    from marinabench.site.spec import LAYOUTS_DIR
 
     layout = tmp_path / "site.yaml"
     text = (LAYOUTS_DIR / "nominal.yaml").read_text()

@@ -1,4 +1,4 @@
-"""Tests for marinabench.sensors: camera and LiDAR geometry, noise models and numba kernels."""
+"""Tests for marinabench.sensing.sensors: camera and LiDAR geometry, noise models and numba kernels."""
 
 from __future__ import annotations
 
@@ -8,9 +8,9 @@ import math
 import numpy as np
 import pytest
 
-from marinabench.config import CameraSpec, LidarSpec, VesselSpec
-from marinabench.reference.sensors import covers_reference, detection_probability_reference
-from marinabench.sensors import (
+from marinabench.sensing.spec import CameraSpec, LidarSpec, VesselSpec
+from marinabench.sensing.reference import covers_reference, detection_probability_reference
+from marinabench.sensing.sensors import (
     IMG_TAN2_MARGIN,
     Camera,
     Lidar,

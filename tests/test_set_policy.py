@@ -11,7 +11,7 @@ from gymnasium import spaces
 from stable_baselines3 import PPO
 from torch.utils.flop_counter import FlopCounterMode
 
-from marinabench.set_policy import (
+from marinabench.selection.set_policy import (
     MASKED_LOGIT,
     SensorSetPolicy,
     ToySensorSetVecEnv,
@@ -101,7 +101,7 @@ def test_pack_unpack_round_trip():
 
 
 def test_from_the_projects_flat_observation():
-    from marinabench.features import N_GLOBAL, N_PER_SENSOR, observation_size
+    from marinabench.sim.features import N_GLOBAL, N_PER_SENSOR, observation_size
 
     rng = np.random.default_rng(4)
     flat = rng.random((5, observation_size(3))).astype(np.float32)  # 11 + 9 · 3

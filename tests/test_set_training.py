@@ -11,8 +11,8 @@ import pytest
 from click.testing import CliRunner
 
 from marinabench.cli import main
-from marinabench.config import ConfigError, to_mapping
-from marinabench.train import SetPolicyConfig, TrainConfig, load_train_config, train
+from marinabench.core.settings import ConfigError, to_mapping
+from marinabench.training.train import SetPolicyConfig, TrainConfig, load_train_config, train
 
 
 def _quick_set(n_max: int = 6, **kw) -> TrainConfig:
@@ -50,9 +50,9 @@ def test_architecture_config_defaults_and_refusals(tmp_path):
 
 
 def test_set_training_writes_a_set_policy_that_runs_on_its_tokens(set_run):
-    from marinabench.features import token_observation_size
-    from marinabench.selectors import PolicySelector, SetPolicySelector
-    from marinabench.set_policy import SensorSetPolicy
+    from marinabench.sim.features import token_observation_size
+    from marinabench.selection.policies import PolicySelector, SetPolicySelector
+    from marinabench.selection.set_policy import SensorSetPolicy
 
     sel = PolicySelector.load(set_run)
     assert isinstance(sel, SetPolicySelector) and isinstance(sel.model.policy, SensorSetPolicy)
@@ -71,7 +71,7 @@ def test_too_many_sensors_for_n_max_is_refused_in_training(tiny_routes, tmp_path
 
 def test_set_policy_in_compare_on_its_site_and_zero_shot_on_another(set_run, tiny_routes, tmp_path):
     """The same policy on the nominal site (5 sensors) and zero-shot on the estuary (6): a note, no warning."""
-    from marinabench.rollout import read_steps
+    from marinabench.evaluation.rollout import read_steps
 
     out = tmp_path / "cmp"
     res = CliRunner().invoke(main, ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val",
@@ -100,8 +100,8 @@ def test_set_policy_in_compare_on_its_site_and_zero_shot_on_another(set_run, tin
 def test_a_site_with_more_sensors_than_n_max_is_refused_in_compare(tmp_path):
     from stable_baselines3 import PPO
 
-    from marinabench.env import MarinaVecEnv
-    from marinabench.set_policy import SensorSetPolicy
+    from marinabench.envs.marina import MarinaVecEnv
+    from marinabench.selection.set_policy import SensorSetPolicy
 
     env = MarinaVecEnv(1, "nominal", "routes/nominal", "val", observation="tokens", n_max=5)
     cfg = SetPolicyConfig(n_max=5, encoder_arch=[8], head_arch=[8], value_arch=[8])
@@ -116,9 +116,9 @@ def test_a_site_with_more_sensors_than_n_max_is_refused_in_compare(tmp_path):
 
 
 def test_flops_of_a_set_policy(set_run, tiny_routes, tmp_path):
-    from marinabench import flops
-    from marinabench.report import comparison_flops
-    from marinabench.set_policy import SetPolicyFlops
+    from marinabench.analysis import flops
+    from marinabench.analysis.report import comparison_flops
+    from marinabench.selection.set_policy import SetPolicyFlops
 
     pf = flops.policy_flops(5, model=set_run)
     assert isinstance(pf, SetPolicyFlops) and pf.n_sensors == 5
@@ -142,7 +142,7 @@ def test_flops_of_a_set_policy(set_run, tiny_routes, tmp_path):
 
 def test_set_training_interrupted_and_resumed(tiny_routes, tmp_path, monkeypatch):
     """No normaliser is written or read for a set policy; --resume continues it."""
-    import marinabench.train as tr
+    import marinabench.training.train as tr
 
     cfg = dataclasses.replace(_quick_set(), total_timesteps=2000)
     run = tmp_path / "run"

@@ -1,12 +1,11 @@
-"""The simulator's fused numba passes (marinabench.sim_kernels) against the sensors' numpy models."""
+"""The simulator's fused numba passes (marinabench.sensing.kernels) against the sensors' numpy models."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from marinabench.sim_kernels import (
-    belief_mass_kernel,
-    belief_mass_kernel_parallel,
+from marinabench.sim.belief_mass import belief_mass_kernel, belief_mass_kernel_parallel
+from marinabench.sensing.kernels import (
     missed_pd_kernel,
     missed_pd_scaled_kernel,
     missed_pd_scaled_kernel_parallel,
@@ -105,9 +104,9 @@ def test_belief_mass_kernel_matches_weighted_coverage(world, sensors):
 
 def test_feature_kernels_match_the_numpy_reference(world):
     """History recording (exact) and the observation (float32, up to one rounding of atan2) against
-    marinabench.reference.features, over a random run with decisions, bootstraps and NaN estimates."""
-    from marinabench.features import FeatureConfig, FeatureHistory, build_observation
-    from marinabench.reference.features import build_observation_reference, record_reference
+    marinabench.sim.reference_features, over a random run with decisions, bootstraps and NaN estimates."""
+    from marinabench.sim.features import FeatureConfig, FeatureHistory, build_observation
+    from marinabench.sim.reference_features import build_observation_reference, record_reference
 
     E, N, cfg = 64, len(world.spec.sensors), FeatureConfig()
     fast, ref = FeatureHistory(E, N, cfg), FeatureHistory(E, N, cfg)

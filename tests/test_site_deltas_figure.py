@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from marinabench.figures import plot_site_deltas
+from marinabench.analysis.figures import plot_site_deltas
 
 
 def _tost(sites=("nominal", "gen-a", "gen-b")):

@@ -9,8 +9,8 @@ import pytest
 from click.testing import CliRunner
 
 from marinabench.cli import main
-from marinabench.geo import World
-from marinabench.sitegen import HARBOUR_KINDS, SiteSettings, draw_site, write_generated_sites
+from marinabench.site.geo import World
+from marinabench.site.sitegen import HARBOUR_KINDS, SiteSettings, draw_site, write_generated_sites
 from tests.conftest import one_line_error
 
 
@@ -80,7 +80,7 @@ def test_cli_generate_and_refusals(tmp_path):
 def test_default_settings_reproduce_the_committed_sites(tmp_path):
     """With the large-site options off, the first sites of the committed layouts/generated are drawn
     byte for byte (the new settings draw nothing when off)."""
-    from marinabench.config import LAYOUTS_DIR
+    from marinabench.site.spec import LAYOUTS_DIR
 
     m = write_generated_sites(3, 0, tmp_path, progress=False)
     for s in m["sites"]:
@@ -170,8 +170,8 @@ def test_a_site_that_geos_cannot_union_is_redrawn(tmp_path):
 
 
 def test_site_settings_refusals():
-    from marinabench.rollout import MAX_LOGGED_SENSORS
-    from marinabench.sitegen import MAX_SITE_SENSORS
+    from marinabench.evaluation.rollout import MAX_LOGGED_SENSORS
+    from marinabench.site.sitegen import MAX_SITE_SENSORS
 
     assert MAX_SITE_SENSORS == MAX_LOGGED_SENSORS
     for bad, field in ((dict(n_sensors=(1, 3)), "n_sensors"), (dict(n_sensors=(40, 5)), "n_sensors"),
@@ -215,7 +215,7 @@ def test_cli_generate_large_sites(tmp_path):
 
 def test_the_committed_large_sites_are_drawn_from_their_manifest_settings(tmp_path):
     """layouts/generated-large: its manifest's settings and seed redraw its first sites byte for byte."""
-    from marinabench.config import LAYOUTS_DIR
+    from marinabench.site.spec import LAYOUTS_DIR
 
     folder = LAYOUTS_DIR / "generated-large"
     m = json.loads((folder / "manifest.json").read_text())

@@ -11,7 +11,7 @@ from scipy import stats as sps
 from statsmodels.stats.multitest import multipletests
 from statsmodels.stats.weightstats import DescrStatsW, ttost_paired
 
-from marinabench.stats import (
+from marinabench.analysis.stats import (
     PAPER_METRICS,
     bootstrap_interval,
     compare,

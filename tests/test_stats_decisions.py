@@ -13,7 +13,7 @@ from scipy import stats as sps
 from statsmodels.stats.multitest import multipletests
 from statsmodels.stats.weightstats import DescrStatsW
 
-from marinabench.stats import (
+from marinabench.analysis.stats import (
     PAPER_METRICS,
     add_bounded_intervals,
     bounded_interval,
@@ -262,7 +262,7 @@ def test_cluster_bootstrap_resamples_episodes_not_steps():
 def test_holm_leaves_the_garbage_collector_as_it_was():
     import gc
 
-    from marinabench.stats import holm
+    from marinabench.analysis.stats import holm
 
     before = gc.get_freeze_count()
     p = [0.01, 0.04, 0.03, np.nan]

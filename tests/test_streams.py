@@ -11,12 +11,12 @@ import dataclasses
 import numpy as np
 import pytest
 
-from marinabench.geo import World
-from marinabench.perturb import PerturbationSettings, perturb_layout
-from marinabench.rollout import run_episodes
-from marinabench.routes import RouteSplit
-from marinabench.selectors import SelectorSpec
-from marinabench.simulation import Episode, Simulation, episode_keys
+from marinabench.site.geo import World
+from marinabench.site.perturb import PerturbationSettings, perturb_layout
+from marinabench.evaluation.rollout import run_episodes
+from marinabench.site.routes import RouteSplit
+from marinabench.selection.selectors import SelectorSpec
+from marinabench.sim.simulation import Episode, Simulation, episode_keys
 
 
 def _episodes(routes, world, seed, ids=(0, 1, 2, 3)):
@@ -87,7 +87,7 @@ def test_matched_noise_across_layouts_on_a_shared_sensor(tiny_routes, world, tmp
     path = tmp_path / "nominal-x.yaml"
     import yaml
 
-    from marinabench.config import to_mapping
+    from marinabench.core.settings import to_mapping
 
     data = to_mapping(spec)
     data["land_file"] = str(world.land_file.resolve())
@@ -107,7 +107,7 @@ def test_matched_noise_across_layouts_on_a_shared_sensor(tiny_routes, world, tmp
 
 @pytest.mark.parametrize("field", ["name", "stream_site"])
 def test_stream_site_is_validated(world, field):
-    from marinabench.config import FieldError
+    from marinabench.core.settings import FieldError
 
     spec = dataclasses.replace(world.spec, **{field: "bad site/../"})
     with pytest.raises(FieldError):

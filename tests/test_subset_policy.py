@@ -10,11 +10,11 @@ import numpy as np
 import pytest
 import yaml
 
-from marinabench.config import ConfigError
-from marinabench.env import MarinaVecEnv
-from marinabench.subset_env import MarinaSubsetVecEnv, energy_reward
-from marinabench.subsets import mask_bits
-from marinabench.train import TrainConfig, load_train_config, train
+from marinabench.core.settings import ConfigError
+from marinabench.envs.marina import MarinaVecEnv
+from marinabench.envs.subset import MarinaSubsetVecEnv, energy_reward
+from marinabench.sensing.power import mask_bits
+from marinabench.training.train import TrainConfig, load_train_config, train
 
 
 def _pair(tiny_routes, n=3, **kw):
@@ -78,7 +78,7 @@ def test_budget_mask_projects_onto_the_budget(tiny_routes):
 def test_config_fields_default_off_and_refusals():
     cfg = TrainConfig()
     assert cfg.action == "sensor" and cfg.energy_lambda_bits_per_j == 0 and cfg.power_budget_w is None
-    from marinabench.config import to_mapping
+    from marinabench.core.settings import to_mapping
 
     assert "action" not in to_mapping(cfg) and "energy_lambda_bits_per_j" not in to_mapping(load_train_config("paper"))
     for kw, words in (({"action": "subset", "energy_lambda_bits_per_j": -0.1}, "-0.1 bits/J: must be >= 0"),
@@ -93,8 +93,8 @@ def test_subset_policy_trains_and_runs_in_compare_within_its_budget(tiny_routes,
     from click.testing import CliRunner
 
     from marinabench.cli import main
-    from marinabench.rollout import read_steps
-    from marinabench.selectors import PolicySelector
+    from marinabench.evaluation.rollout import read_steps
+    from marinabench.selection.policies import PolicySelector
 
     cfg = dataclasses.replace(load_train_config("quick"), total_timesteps=1000, n_envs=4, n_steps=125,
                               batch_size=250, n_epochs=2, eval_every_steps=500, eval_routes=2, action="subset",

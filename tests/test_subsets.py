@@ -8,27 +8,24 @@ import itertools
 import numpy as np
 import pytest
 
-from marinabench.protocols import BeliefContext
-from marinabench.rollout import run_episodes
-from marinabench.routes import RouteSplit
-from marinabench.selectors import ContextRecorder, ExpectedInformationGain, SelectorSpec
-from marinabench.simulation import Episode, SimConfig
-from marinabench.subsets import (
+from marinabench.sim.context import BeliefContext
+from marinabench.evaluation.rollout import run_episodes
+from marinabench.site.routes import RouteSplit
+from marinabench.selection.selectors import ContextRecorder, ExpectedInformationGain, SelectorSpec
+from marinabench.sim.simulation import Episode, SimConfig
+from marinabench.selection.subsets import (
     EXACT_MAX_PATTERNS,
     JointEIG,
     SubsetEIG,
     _pattern_kernel,
     candidate_subsets,
-    drop_to_afford,
     exhaustive,
     greedy,
-    mask_bits,
-    mask_power,
     n_patterns,
-    parse_subset_name,
-    popcount,
 )
-from marinabench.tracker import ParticleBelief, TrackerConfig, gaussian_entropy_bits
+from marinabench.sensing.power import drop_to_afford, mask_bits, mask_power, popcount
+from marinabench.core.naming import parse_subset_name
+from marinabench.trackers.pf import ParticleBelief, TrackerConfig, gaussian_entropy_bits
 from marinabench.trackers import GaussianTracker, Measurements, ParticleTracker
 
 
@@ -61,8 +58,8 @@ ALL = np.arange(1, 32, dtype=np.int64)
 @pytest.mark.parametrize("tracker", ["pf", "ekf"])
 def test_entropy_after_outcomes_is_the_single_sensor_counterfactual(tracker, pf_contexts, ekf_contexts):
     """One detection → entropy_after_detection; misses only → entropy_after_miss with the combined p_d."""
-    from marinabench.selectors import detection_probabilities
-    from marinabench.sensors import likelihood_table
+    from marinabench.selection.base import detection_probabilities
+    from marinabench.sensing.sensors import likelihood_table
 
     ctx = (pf_contexts if tracker == "pf" else ekf_contexts)[5]
     t, b, S = ctx.tracker, ctx.belief, ctx.sensors
@@ -201,7 +198,7 @@ def test_closed_form_joint_eig_on_a_gaussian_belief_in_both_lidars(sensors):
     """EKF belief inside both LiDARs (p_d = 0.99 at every point): misses change nothing, a detection is a
     Kalman update whose covariance does not depend on z, so EIG({L1, L2}) = Σ_D P(D) (H0 − H(P_D)) with
     P(D) = Π 0.99 / 0.01 and P_D the information sum at each draw's R (closed form)."""
-    from marinabench import rng
+    from marinabench.core import rng
 
     tc = TrackerConfig()
     ekf = GaussianTracker(tc, sensors=sensors)
@@ -371,7 +368,7 @@ def test_parse_and_record_subset_names():
 
 # ----------------------------------------------------------------------------- the Pareto front
 def test_pareto_front_by_hand():
-    from marinabench.metrics import pareto_front
+    from marinabench.analysis.metrics import pareto_front
 
     cost = [1.0, 2.0, 2.0, 3.0, 0.5, np.nan, 4.0]
     loss = [5.0, 4.0, 4.5, 4.0, 9.0, 1.0, 1.0]
@@ -383,7 +380,7 @@ def test_report_pareto_section(tiny_routes, tmp_path):
     from click.testing import CliRunner
 
     from marinabench.cli import main
-    from marinabench.report import build_report
+    from marinabench.analysis.report import build_report
 
     out = tmp_path / "cmp"
     res = CliRunner().invoke(main, ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val",

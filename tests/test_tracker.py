@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from marinabench import tracker as tr
-from marinabench.reference import tracker as npref
-from marinabench.rng import tracker_key
+from marinabench.trackers import pf as tr
+from marinabench.trackers import reference as npref
+from marinabench.core.rng import tracker_key
 
 CFG = tr.TrackerConfig()
 P = CFG.n_particles
@@ -709,8 +709,8 @@ def test_tracking_rmse_with_missed_detections(kind, sigma):
 def test_exp_weights_take_one_exp_for_a_uniform_row_with_the_same_bits():
     # _exp_weights_row's shortcut for rows of equal log-weights (after a resampling) against the
     # element-wise exp, on uniform rows, mixed ±0, -inf, NaN and ordinary rows
-    from marinabench import rng
-    from marinabench.tracker import _exp_weights_row
+    from marinabench.core import rng
+    from marinabench.trackers.pf import _exp_weights_row
 
     rows = [np.full(500, -np.log(500.0)), np.array([0.0, -0.0, 0.0]), np.full(7, -np.inf),
             np.array([np.nan, np.nan]), np.array([-1.0, np.nan]), np.random.default_rng(2).normal(-6, 1, 500),

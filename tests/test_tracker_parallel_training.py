@@ -7,9 +7,9 @@ import dataclasses
 
 import pytest
 
-from marinabench import numba_threads
-from marinabench.bench_train import bench_train, format_profile
-from marinabench.train import (
+from marinabench.training.accel import numba_threads
+from marinabench.bench.train import bench_train, format_profile
+from marinabench.training.train import (
     SPEED_FIELDS,
     TrainConfig,
     job_cpu_demand,
@@ -108,10 +108,10 @@ def test_prefer_tbb_reports_the_layer_the_kernels_run_on():
     code = """
         import numba
         from numba.np.ufunc import parallel
-        from marinabench.bench_tracker import _Case, machine_info
+        from marinabench.bench.tracker import _Case, machine_info
         machine_info()
         assert not parallel._is_initialized, "machine_info started numba's threading layer"
-        from marinabench.numba_threads import prefer_tbb
+        from marinabench.training.accel.numba_threads import prefer_tbb
         layer = prefer_tbb()
         _Case("batched", 3, 50, 2, True).timed(2)
         assert numba.threading_layer() == layer, (numba.threading_layer(), layer)
@@ -122,12 +122,12 @@ def test_prefer_tbb_reports_the_layer_the_kernels_run_on():
 
 
 def test_prefer_tbb_keeps_the_users_layer_and_starts_it():
-    assert _fresh_process("from marinabench.numba_threads import prefer_tbb; print(prefer_tbb())",
+    assert _fresh_process("from marinabench.training.accel.numba_threads import prefer_tbb; print(prefer_tbb())",
                           NUMBA_THREADING_LAYER="workqueue") == "workqueue"
 
 
 def test_tracker_parallel_is_recorded_only_when_on():
-    from marinabench.config import to_mapping
+    from marinabench.core.settings import to_mapping
 
     assert "tracker_parallel" not in to_mapping(TrainConfig())  # records as before: older code resumes them
     assert to_mapping(dataclasses.replace(TrainConfig(), tracker_parallel=True))["tracker_parallel"] is True
@@ -157,7 +157,7 @@ def test_train_cli_tracker_parallel_records_the_layer(tiny_routes, tmp_path):
 def test_bench_train_keeps_the_configs_day_night_with_parallel_kernels(tmp_path, monkeypatch):
     """Regression: bench train --tracker-parallel built SimConfig(tracker=parallel) and dropped the
     config's day/night, timing another simulation than the one train runs."""
-    import marinabench.bench_train as bt
+    import marinabench.bench.train as bt
 
     seen = []
     monkeypatch.setattr(bt, "_warm_up", lambda layout, routes, sim_config: seen.append(sim_config))

@@ -10,10 +10,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from marinabench.rollout import run_episodes
-from marinabench.routes import RouteSplit
-from marinabench.selectors import AlwaysOn
-from marinabench.simulation import Episode, SimConfig, episode_keys
+from marinabench.evaluation.rollout import run_episodes
+from marinabench.site.routes import RouteSplit
+from marinabench.selection.selectors import AlwaysOn
+from marinabench.sim.simulation import Episode, SimConfig, episode_keys
 
 REPO = Path(__file__).resolve().parents[1]
 ROUTE_IDS = (57, 115, 77)

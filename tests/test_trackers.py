@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from marinabench.simulation import SimConfig
-from marinabench.tracker import SLOT_ACCEPTED, TrackerConfig
+from marinabench.sim.simulation import SimConfig
+from marinabench.trackers.pf import SLOT_ACCEPTED, TrackerConfig
 from marinabench.trackers import (
     EKFConfig,
     GaussianTracker,
@@ -150,10 +150,10 @@ def test_bootstrap_and_divergence_follow_the_particle_filter_rules(sensors):
 
 
 def test_ekf_fast_bootstrap_matches_stepping_one_by_one(tiny_routes, world):
-    from marinabench.rollout import run_episodes
-    from marinabench.routes import RouteSplit
-    from marinabench.selectors import ExpectedInformationGain
-    from marinabench.simulation import Episode
+    from marinabench.evaluation.rollout import run_episodes
+    from marinabench.site.routes import RouteSplit
+    from marinabench.selection.selectors import ExpectedInformationGain
+    from marinabench.sim.simulation import Episode
 
     split = RouteSplit(tiny_routes, "train")
     eps = [Episode.from_split(split, r, 2, world) for r in (3, 4)]
@@ -170,8 +170,8 @@ def test_particle_update_reuses_the_predicted_moments_with_the_same_bits(tiny_ro
     import copy
     import pickle
 
-    from marinabench import tracker as tracker_module
-    from marinabench.simulation import Simulation
+    from marinabench.trackers import pf as tracker_module
+    from marinabench.sim.simulation import Simulation
     from tests.test_env import _episode
 
     sim = Simulation(world, 4)

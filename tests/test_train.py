@@ -8,8 +8,8 @@ import json
 import numpy as np
 import pytest
 
-from marinabench.config import ConfigError
-from marinabench.train import TrainConfig, load_train_config, train
+from marinabench.core.settings import ConfigError
+from marinabench.training.train import TrainConfig, load_train_config, train
 
 
 def _quick(**kw) -> TrainConfig:
@@ -75,8 +75,8 @@ def test_config_errors(tmp_path):
 
 
 def test_quick_training_end_to_end_and_resume(tiny_routes, tmp_path, monkeypatch):
-    import marinabench.train as tr
-    from marinabench.selectors import PolicySelector
+    import marinabench.training.train as tr
+    from marinabench.selection.policies import PolicySelector
 
     cfg = _quick()
     run = tmp_path / "run"
@@ -141,7 +141,7 @@ def test_policy_in_compare_and_wrong_obs_size(tiny_routes, tmp_path):
     site = json.loads((run / "manifest.json").read_text())["trained_on"]
     assert site["layout"] == "nominal" and len(site["sha256"]) == 64
     assert [s["type"] for s in site["sensors"]] == ["camera"] * 3 + ["lidar"] * 2
-    from marinabench.rollout import read_steps
+    from marinabench.evaluation.rollout import read_steps
 
     df = read_steps(tmp_path / "cmp").to_pandas()
     assert set(df.selector.astype(str)) == {"random", "ppo"}
@@ -167,8 +167,8 @@ def test_resume_across_a_simulator_version_is_refused(tiny_routes, tmp_path):
     """A run trained by one simulator version must not be continued by another (issue 11)."""
     import yaml
 
-    from marinabench.config import to_mapping
-    from marinabench.simulation import SIM_VERSION
+    from marinabench.core.settings import to_mapping
+    from marinabench.sim.simulation import SIM_VERSION
 
     cfg = _quick()
     run = tmp_path / "run"
@@ -185,7 +185,7 @@ def test_resume_of_a_finished_run_changes_nothing(tiny_routes, tmp_path):
     (even one trained under an older simulator version)."""
     import yaml
 
-    from marinabench.config import to_mapping
+    from marinabench.core.settings import to_mapping
 
     cfg = _quick()
     run = tmp_path / "run"
@@ -201,7 +201,7 @@ def test_resume_of_a_finished_run_changes_nothing(tiny_routes, tmp_path):
 def test_torch_threads_per_phase_collection_then_update():
     import torch
 
-    from marinabench.train import _callbacks
+    from marinabench.training.train import _callbacks
 
     before = torch.get_num_threads()
     cfg = dataclasses.replace(_quick(), torch_threads=2, collect_torch_threads=1)
@@ -214,7 +214,7 @@ def test_torch_threads_per_phase_collection_then_update():
         assert torch.get_num_threads() == 2
     finally:
         torch.set_num_threads(before)
-    from marinabench.config import FieldError
+    from marinabench.core.settings import FieldError
 
     with pytest.raises(FieldError) as err:
         dataclasses.replace(cfg, collect_torch_threads=0).validate()
@@ -222,16 +222,16 @@ def test_torch_threads_per_phase_collection_then_update():
 
 
 def _digest(path) -> str:
-    from marinabench.bench_train import policy_digest
-    from marinabench.selectors import load_ppo
+    from marinabench.bench.train import policy_digest
+    from marinabench.selection.policies import load_ppo
 
     return policy_digest(load_ppo(path))
 
 
 def _record_validated(monkeypatch) -> dict:
     """{model class name: [(timesteps, policy digest)]} of every policy train validates (patched in)."""
-    import marinabench.train as tr
-    from marinabench.bench_train import policy_digest
+    import marinabench.training.train as tr
+    from marinabench.bench.train import policy_digest
 
     validated = {}
 
@@ -269,8 +269,8 @@ def test_pipelined_update_process_trains_the_update_threads_bits(tiny_routes, tm
     """train with the update in its process and the tracker's parallel kernels (one thread while an update
     runs, all once it is done) gives the bits of the update in a thread with the serial kernels: the same
     validated policies and the same validation log."""
-    import marinabench.train as tr
-    from marinabench.ppo_pipeline import PipelinedPPO, ThreadPipelinedPPO
+    import marinabench.training.train as tr
+    from marinabench.training.accel.ppo_pipeline import PipelinedPPO, ThreadPipelinedPPO
 
     cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, eval_every_steps=500, pipeline_update=True)
     validated = _record_validated(monkeypatch)
@@ -291,9 +291,9 @@ def test_pipelined_update_process_trains_the_update_threads_bits(tiny_routes, tm
 
 def test_validation_beside_a_pipelined_run_gives_the_numbers_of_validation_in_it(tiny_routes, tmp_path,
                                                                                   monkeypatch):
-    """The validation process (marinabench.validation_process) against validating in the training process:
+    """The validation process (marinabench.training.accel.validation_process) against validating in the training process:
     the same validation log, best and last models and state, for a run whose best comes before its end."""
-    import marinabench.train as tr
+    import marinabench.training.train as tr
 
     cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, eval_every_steps=500, pipeline_update=True,
                               tracker_parallel=True)
@@ -330,7 +330,10 @@ def test_validation_process_failures_are_loud(tiny_routes):
 
     from stable_baselines3 import PPO
 
-    from marinabench.validation_process import ValidationProcess, ValidationProcessError
+    from marinabench.training.accel.validation_process import (
+        ValidationProcess,
+        ValidationProcessError,
+    )
 
     policy = PPO("MlpPolicy", "CartPole-v1", device="cpu").policy
     with ValidationProcess("no-such-layout", str(tiny_routes), _quick(), policy) as v:
@@ -351,9 +354,9 @@ def test_pipelined_interrupt_and_resume(tiny_routes, tmp_path, monkeypatch):
     from stable_baselines3 import PPO
     from stable_baselines3.common.callbacks import BaseCallback
 
-    import marinabench.train as tr
-    from marinabench.io import Interrupted
-    from marinabench.selectors import PolicySelector
+    import marinabench.training.train as tr
+    from marinabench.core.io import Interrupted
+    from marinabench.selection.policies import PolicySelector
 
     cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, pipeline_update=True)
     run = tmp_path / "run"
@@ -390,7 +393,7 @@ def test_pipelined_interrupt_and_resume(tiny_routes, tmp_path, monkeypatch):
 def test_update_view_keeps_its_writes_until_the_join():
     from types import SimpleNamespace
 
-    from marinabench.ppo_pipeline import _Records, _UpdateView
+    from marinabench.training.accel.ppo_pipeline import _Records, _UpdateView
 
     class Model:
         def __init__(self):
@@ -418,10 +421,10 @@ def test_pipelined_ctrl_c_waits_for_the_running_update(tiny_routes, tmp_path, mo
 
     from stable_baselines3 import PPO
 
-    import marinabench.ppo_pipeline as pp
-    import marinabench.train as tr
-    from marinabench.io import Interrupted
-    from marinabench.ppo_pipeline import PipelinedPPO
+    import marinabench.training.accel.ppo_pipeline as pp
+    import marinabench.training.train as tr
+    from marinabench.core.io import Interrupted
+    from marinabench.training.accel.ppo_pipeline import PipelinedPPO
 
     cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, pipeline_update=True)
     # the update in its process: the signal comes as the second update is sent (held until it is on record)
@@ -461,7 +464,7 @@ def test_pipelined_ctrl_c_waits_for_the_running_update(tiny_routes, tmp_path, mo
 def test_ctrl_c_is_held_while_waiting_for_an_update():
     import signal
 
-    from marinabench.ppo_pipeline import _sigint_deferred
+    from marinabench.training.accel.ppo_pipeline import _sigint_deferred
 
     done = []
     with pytest.raises(KeyboardInterrupt):
@@ -474,7 +477,7 @@ def test_ctrl_c_is_held_while_waiting_for_an_update():
 def test_last_model_holds_the_final_update(tiny_routes, tmp_path):
     """The last rollout's validation checkpoint comes before that rollout's PPO update; the saved
     last model must still be the final policy (2 rollouts x 2 epochs = 4 updates, not 2)."""
-    from marinabench.selectors import load_ppo
+    from marinabench.selection.policies import load_ppo
 
     run = tmp_path / "run"
     train("nominal", str(tiny_routes), _quick(), run, seed=3, quiet=True)
@@ -483,7 +486,7 @@ def test_last_model_holds_the_final_update(tiny_routes, tmp_path):
 
 
 def test_parse_seeds():
-    from marinabench.train import parse_seeds
+    from marinabench.training.train import parse_seeds
 
     assert parse_seeds("0-4") == [0, 1, 2, 3, 4]
     assert parse_seeds("3") == [3] and parse_seeds("1-2,7") == [1, 2, 7]
@@ -497,8 +500,8 @@ def test_train_several_seeds_resume_and_refusals(tiny_routes, tmp_path):
     from click.testing import CliRunner
 
     from marinabench.cli import main
-    from marinabench.config import to_mapping
-    from marinabench.train import read_seed_run
+    from marinabench.core.settings import to_mapping
+    from marinabench.core.run_folder import read_seed_run
 
     cfg_file = tmp_path / "tiny.yaml"
     cfg_file.write_text(yaml.safe_dump(to_mapping(dataclasses.replace(_quick(), total_timesteps=1000))))
@@ -540,9 +543,9 @@ def test_train_several_seeds_resume_and_refusals(tiny_routes, tmp_path):
     # The report aggregates the group across its seeds (recomputed here from the step log).
     import pandas as pd
 
-    from marinabench import metrics
-    from marinabench.report import build_report
-    from marinabench.rollout import read_steps
+    from marinabench.analysis import metrics
+    from marinabench.analysis.report import build_report
+    from marinabench.evaluation.rollout import read_steps
 
     rep = build_report(tmp_path / "cmp", tmp_path / "cmp" / "report")
     md = (rep / "report.md").read_text()
@@ -587,7 +590,7 @@ def test_train_several_seeds_resume_and_refusals(tiny_routes, tmp_path):
 @pytest.mark.slow
 def test_train_seeds_on_a_dask_cluster_match_local(tiny_routes, tmp_path):
     distributed = pytest.importorskip("distributed")
-    from marinabench.train import train_seeds
+    from marinabench.training.train import train_seeds
 
     cfg = dataclasses.replace(_quick(), total_timesteps=1000)
     train_seeds("nominal", str(tiny_routes), cfg, tmp_path / "local", [0, 1], quiet=True, log=lambda _: None)
@@ -607,8 +610,8 @@ def test_train_seeds_in_parallel_jobs_match_one_after_another(tiny_routes, tmp_p
     from click.testing import CliRunner
 
     from marinabench.cli import main
-    from marinabench.config import to_mapping
-    from marinabench.train import job_cpu_demand, train_seeds
+    from marinabench.core.settings import to_mapping
+    from marinabench.training.train import job_cpu_demand, train_seeds
 
     cfg = dataclasses.replace(_quick(), total_timesteps=1000, torch_threads=1)
     train_seeds("nominal", str(tiny_routes), cfg, tmp_path / "serial", [0, 1], quiet=True, log=lambda _: None)
@@ -622,7 +625,7 @@ def test_train_seeds_in_parallel_jobs_match_one_after_another(tiny_routes, tmp_p
     assert job_cpu_demand(dataclasses.replace(cfg, torch_threads=2)) == 2
     assert job_cpu_demand(dataclasses.replace(cfg, pipeline_update=True)) == 2
     # pipelined with the parallel kernels in-process: they use every numba thread between updates
-    import marinabench.numba_threads as nt
+    import marinabench.training.accel.numba_threads as nt
 
     monkeypatch.setattr(nt, "parallel_threads", lambda: 4)
     assert job_cpu_demand(dataclasses.replace(cfg, pipeline_update=True, tracker_parallel=True)) == 4
@@ -654,7 +657,7 @@ def test_ctrl_c_stops_parallel_seeds_with_their_checkpoints(tiny_routes, tmp_pat
 
     import yaml
 
-    from marinabench.config import to_mapping
+    from marinabench.core.settings import to_mapping
 
     cfg_file = tmp_path / "long.yaml"
     cfg_file.write_text(yaml.safe_dump(to_mapping(dataclasses.replace(_quick(), total_timesteps=400_000,
@@ -680,9 +683,10 @@ def test_ctrl_c_stops_parallel_seeds_with_their_checkpoints(tiny_routes, tmp_pat
 
 def test_seed_run_record_compares_settings_not_text(tmp_path):
     """A multi-seed run recorded before a TrainConfig field existed resumes (the field at its default)."""
-    from marinabench.config import to_mapping
-    from marinabench.simulation import SIM_VERSION
-    from marinabench.train import SEEDS_KIND, train_seeds
+    from marinabench.core.settings import to_mapping
+    from marinabench.sim.simulation import SIM_VERSION
+    from marinabench.core.run_folder import SEEDS_KIND
+    from marinabench.training.train import train_seeds
 
     cfg = dataclasses.replace(_quick(), total_timesteps=1000)
     old = to_mapping(cfg)
@@ -700,7 +704,7 @@ def test_seed_run_record_compares_settings_not_text(tmp_path):
 def test_simulation_workers_stay_in_process_unless_split():
     """The simulation runs in this process unless env_workers > 1, pipelined or not (the pipelined update
     runs in a process of its own, so it no longer shares the GIL with an in-process simulation)."""
-    from marinabench.train import SPEED_FIELDS, TrainConfig, simulation_workers
+    from marinabench.training.train import SPEED_FIELDS, TrainConfig, simulation_workers
 
     assert simulation_workers(TrainConfig()) == 0
     assert simulation_workers(TrainConfig(env_workers=2)) == 2

@@ -11,9 +11,9 @@ import pytest
 import torch
 from torch import nn
 
-from marinabench import update_kernels
-from marinabench.config import ConfigError, FieldError, to_mapping
-from marinabench.train import SPEED_FIELDS, TrainConfig, make_ppo, same_training
+from marinabench.training.accel import update_kernels
+from marinabench.core.settings import ConfigError, FieldError, to_mapping
+from marinabench.training.train import SPEED_FIELDS, TrainConfig, make_ppo, same_training
 
 pytestmark = pytest.mark.skipif(not update_kernels.onednn_available(), reason="this torch has no oneDNN")
 
@@ -142,7 +142,7 @@ def test_install_turns_only_plain_mlps():
 
 
 def test_sb3_policy_gets_its_two_mlps_and_trains_deterministically(tiny_routes):
-    from marinabench.bench_train import bench_train
+    from marinabench.bench.train import bench_train
 
     run = dict(routes=str(tiny_routes), n_envs=3, n_steps=64, rollouts=1, torch_threads=1)
     a = bench_train(**run, update_kernels="onednn")
@@ -180,7 +180,7 @@ def test_update_kernels_field():
 
 def test_cli_offers_every_kernel_the_config_takes():
     from marinabench.cli import main
-    from marinabench.train import UPDATE_KERNELS
+    from marinabench.training.train import UPDATE_KERNELS
 
     for group, name in (("train", None), ("bench", "train")):
         cmd = main.commands[group] if name is None else main.commands[group].commands[name]
@@ -189,7 +189,7 @@ def test_cli_offers_every_kernel_the_config_takes():
 
 
 def test_paper_preset_runs_the_update_on_onednn():
-    from marinabench.train import load_train_config
+    from marinabench.training.train import load_train_config
 
     assert load_train_config("paper").update_kernels == "onednn"
 
@@ -210,8 +210,8 @@ def test_cli_refuses_an_unknown_kernel(tmp_path):
 def test_training_with_onednn_fresh_and_resumed(tiny_routes, tmp_path, monkeypatch, kernels):
     """The field reaches the trained model when the run starts and again when it is resumed, and so does
     the lean acting forward (``lean_forward``)."""
-    import marinabench.train as tr
-    from marinabench import lean_forward
+    import marinabench.training.train as tr
+    from marinabench.training.accel import lean_forward
 
     cfg = dataclasses.replace(tr.load_train_config("quick"), update_kernels=kernels, total_timesteps=2000, n_envs=4,
                               n_steps=250, batch_size=500, n_epochs=2, eval_every_steps=1000, eval_routes=2)
@@ -268,8 +268,9 @@ def test_train_without_onednn_refuses_before_writing(tmp_path, monkeypatch):
 def test_seeds_refusal_names_the_changed_field(tmp_path):
     """A five-seed run started before the paper preset moved to onednn: resuming it with the preset names
     the field and the flag that continues it."""
-    from marinabench.simulation import SIM_VERSION
-    from marinabench.train import SEEDS_KIND, load_train_config, train_seeds
+    from marinabench.sim.simulation import SIM_VERSION
+    from marinabench.core.run_folder import SEEDS_KIND
+    from marinabench.training.train import load_train_config, train_seeds
 
     paper = load_train_config("paper")
     old = dataclasses.replace(paper, update_kernels="aten")

@@ -11,7 +11,7 @@ import pytest
 from click.testing import CliRunner
 
 from marinabench.cli import main
-from marinabench.config import ConfigError
+from marinabench.core.settings import ConfigError
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -40,8 +40,8 @@ def test_batches_merge_to_the_joint_run_and_mismatched_episodes_are_refused(tiny
     ep, flops, times, notes = merged.ep, merged.flops, merged.times, merged.notes
     assert sorted(ep["selector"].unique()) == ["always-on", "eig", "random"]
     assert any("always-on also in batch b" in n for n in notes)
-    from marinabench.metrics import episode_zone_metrics
-    from marinabench.report import load_comparison
+    from marinabench.analysis.metrics import episode_zone_metrics
+    from marinabench.analysis.report import load_comparison
 
     comp = load_comparison(tmp_path / "joint")
     joint = episode_zone_metrics(comp.steps)

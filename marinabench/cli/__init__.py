@@ -15,8 +15,8 @@ import sys
 
 import click
 
-from . import bench, compare, export, layout, map, replay, routes, stats, train
-from .common import (
+from marinabench.cli import bench, compare, export, layout, map, replay, routes, stats, train
+from marinabench.cli.common import (
     EXPECTED_ERRORS,
     INTERRUPTED_EXIT_CODE,
     InputError,

@@ -1,5 +1,5 @@
 """``python -m marinabench.cli``: the same as the ``marinabench`` console script."""
 
-from . import main
+from marinabench.cli import main
 
 main()

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from .common import InputError, _layout_option, translate_errors
+from marinabench.cli.common import InputError, _layout_option, translate_errors
 
 
 @click.group()
@@ -47,12 +47,12 @@ def bench_tracker_cmd(repeats, steps, parallel, against, episodes, particles):
     if against is None:
         if episodes is not None or particles is not None:
             raise InputError("--episodes and --particles apply with --against only")
-        from ..bench_tracker import report
+        from marinabench.bench.tracker import report
 
         click.echo(report(repeats=repeats, steps=steps, parallel=parallel))
         return
     try:
-        from ..bench_stonesoup import report as against_report
+        from marinabench.bench.stonesoup import report as against_report
     except ImportError as exc:
         if (exc.name or "").startswith("marinabench"):
             raise
@@ -78,7 +78,7 @@ def bench_consistency_cmd(layout, n, seed):
     Example:
       marinabench bench consistency --layout nominal --n 200000 --seed 0
     """
-    from ..bench_consistency import report
+    from marinabench.bench.consistency import report
 
     click.echo(report(layout=layout, n=n, seed=seed))
 
@@ -103,7 +103,7 @@ def bench_env_cmd(layout, routes_dir, steps, repeats, workers, tracker_parallel)
     Example:
       marinabench bench env --routes routes/nominal --workers 2
     """
-    from ..bench_env import bench_env, header
+    from marinabench.bench.env import bench_env, header
 
     click.echo(header())
     rows = bench_env(routes_dir, layout=layout, steps=steps, repeats=repeats, workers=workers,
@@ -147,7 +147,7 @@ def bench_selectors_cmd(layout, routes_dir, episodes, steps, eig_draws, policy):
     Example:
       marinabench bench selectors --policy results/paper/policy
     """
-    from ..bench_env import bench_selectors, header
+    from marinabench.bench.env import bench_selectors, header
 
     click.echo(header())
     rows = bench_selectors(routes_dir, layout=layout, n_episodes=episodes, steps=steps, eig_draws=eig_draws,
@@ -199,8 +199,13 @@ def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, repeats, eig_
     """
     import os
 
-    from ..bench_env import header
-    from ..bench_scaling import bench_scaling, load_set_policy, plot_scaling, scaling_accuracy
+    from marinabench.bench.env import header
+    from marinabench.bench.scaling import (
+        bench_scaling,
+        load_set_policy,
+        plot_scaling,
+        scaling_accuracy,
+    )
 
     try:
         ns = [int(v) for v in counts.split(",")]
@@ -322,9 +327,9 @@ def bench_train_cmd(layout, routes_dir, config, n_envs, n_steps, rollouts, repea
     Example:
       marinabench bench train --routes routes/nominal --n-envs 50 --rollouts 2 --repeats 3
     """
-    from ..bench_train import bench_train, format_profile
-    from ..config import FieldError
-    from ..routes import RouteSplit
+    from marinabench.bench.train import bench_train, format_profile
+    from marinabench.core.settings import FieldError
+    from marinabench.site.routes import RouteSplit
 
     RouteSplit(routes_dir, "train")
     try:

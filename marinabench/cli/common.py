@@ -15,7 +15,7 @@ from pathlib import Path
 
 import click
 
-from ..config import ConfigError
+from marinabench.core.settings import ConfigError
 
 
 class InputError(click.ClickException):
@@ -31,7 +31,7 @@ EXPECTED_ERRORS = (ConfigError, OSError, EOFError, pickle.UnpicklingError, zipfi
 def _is_expected(exc: BaseException) -> bool:
     if isinstance(exc, EXPECTED_ERRORS):
         return True
-    pa, schema = sys.modules.get("pyarrow"), sys.modules.get("marinabench.schema")  # loaded if raised
+    pa, schema = sys.modules.get("pyarrow"), sys.modules.get("marinabench.core.schema")  # loaded if raised
     return (pa is not None and isinstance(exc, pa.ArrowInvalid)) or (
         schema is not None and isinstance(exc, schema.SchemaError))
 
@@ -83,7 +83,7 @@ def on_interrupt(fallback: str):
             import signal
             import threading
 
-            from ..io import Interrupted
+            from marinabench.core.io import Interrupted
 
             def first_sigint(signum, frame):
                 signal.signal(signal.SIGINT, signal.SIG_IGN)

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import click
 
-from .common import (
+from marinabench.cli.common import (
     InputError,
     _layout_option,
     _overwrite_option,
@@ -30,7 +30,7 @@ from .common import (
               help="Comma-separated: always-on, random, eig, myopic, policy=PATH (or LABEL=PATH; a label "
                    "has letters, digits, '-' and '_'). PATH: a run folder or a model zip. Plug-ins: "
                    "LABEL=module:attr, LABEL=file.py:attr, or an installed plug-in's name (entry points "
-                   "'marinabench.selectors').")
+                   "'marinabench.selection.selectors').")
 @click.option("--k", "k", type=click.IntRange(min=1), default=1, show_default=True,
               help="Sensors per step for the k-capable selectors (random, eig, myopic, eigx, eigg): "
                    "--selectors random,eig --k 2 is random-k2,eig-k2; other selectors unchanged.")
@@ -83,11 +83,11 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, k, seed, eig_dr
           --tracker ekf --sim-config settings.yaml --log-measurements --out results/compare/mine
       marinabench compare ... --time-of-day uniform --date 2026-06-21 --out results/compare/daynight
     """
-    from ..io import Interrupted, folder_lock
-    from ..plugins import normalise_target
-    from ..rollout import default_workers, execute, plan_comparison
-    from ..selectors import SelectorSpec, with_k
-    from ..simulation import SimConfig, load_sim_config
+    from marinabench.core.io import Interrupted, folder_lock
+    from marinabench.core.plugins import normalise_target
+    from marinabench.evaluation.rollout import default_workers, execute, plan_comparison
+    from marinabench.selection.selectors import SelectorSpec, with_k
+    from marinabench.sim.simulation import SimConfig, load_sim_config
 
     try:
         selectors_text = with_k(selectors_text, k)
@@ -133,7 +133,7 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, k, seed, eig_dr
 
 def _with_time_of_day(sim_config, time_of_day: str | None, date_text: str | None):
     """``sim_config`` with ``--time-of-day`` / ``--date`` applied (checked: one line naming the option)."""
-    from ..daylight import parse_date, parse_time_of_day
+    from marinabench.sensing.daylight import parse_date, parse_time_of_day
 
     day = sim_config.daynight
     if time_of_day is not None:

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from .common import InputError, _overwrite_option, refuse_existing, translate_errors
+from marinabench.cli.common import InputError, _overwrite_option, refuse_existing, translate_errors
 
 
 @click.group("export")
@@ -40,7 +40,7 @@ def measurements(comparison, layout, selector, routes_text, fmt, out_path, overw
     Example:
       marinabench export measurements results/compare/mine --selector always-on --out meas.parquet
     """
-    from ..measurements import read_measurements, write_table
+    from marinabench.evaluation.measurement_log import read_measurements, write_table
 
     out = Path(out_path)
     refuse_existing(out, overwrite)

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from .common import (
+from marinabench.cli.common import (
     InputError,
     _layout_option,
     _overwrite_option,
@@ -52,8 +52,8 @@ def layout_check(layout, strict):
 
     import numpy as np
 
-    from ..geo import World
-    from ..sensors import build_sensors
+    from marinabench.site.geo import World
+    from marinabench.sensing.sensors import build_sensors
 
     world = World.load(layout)
     g = world.grid
@@ -126,8 +126,8 @@ def layout_perturb(layout, n_layouts, seed, out_dir, overwrite):
     Example:
       marinabench layout perturb --layout nominal --n 10 --seed 0 --out layouts/perturbed
     """
-    from ..geo import World
-    from ..perturb import write_perturbed_layouts
+    from marinabench.site.geo import World
+    from marinabench.site.perturb import write_perturbed_layouts
 
     world = World.load(layout)
     for path in write_perturbed_layouts(world, n_layouts, seed, Path(out_dir), overwrite=overwrite):
@@ -176,8 +176,8 @@ def layout_generate(n_sites, n_val, n_test, seed, out_dir, n_sensors, lidar_shar
       marinabench layout generate --n 120 --val 12 --test 12 --seed 1 --n-sensors 5-40 \\
           --lidar-share 0.25-0.4 --cluster-share 0.5 --out layouts/generated-large
     """
-    from ..config import FieldError
-    from ..sitegen import SiteSettings, write_generated_sites
+    from marinabench.core.settings import FieldError
+    from marinabench.site.sitegen import SiteSettings, write_generated_sites
 
     if n_val + n_test >= n_sites:
         raise InputError(f"--val {n_val} + --test {n_test} leave no training sites of --n {n_sites}")
@@ -242,8 +242,14 @@ def layout_import(coastline, bbox, breakwater_width_m, out, overwrite):
     """
     import json
 
-    from ..coastline import build_land, land_geojson, layout_skeleton, parse_bbox, read_coastline
-    from ..geo import World
+    from marinabench.site.coastline import (
+        build_land,
+        land_geojson,
+        layout_skeleton,
+        parse_bbox,
+        read_coastline,
+    )
+    from marinabench.site.geo import World
 
     try:
         box_deg = parse_bbox(bbox)
@@ -306,9 +312,9 @@ def layout_sensors(layout, sheet, out, into, overwrite):
     """
     import yaml
 
-    from ..config import load_layout_spec
-    from ..io import atomic_write_bytes
-    from ..sensor_sheet import convert_sheet, read_sheet
+    from marinabench.site.spec import load_layout_spec
+    from marinabench.core.io import atomic_write_bytes
+    from marinabench.site.sensor_sheet import convert_sheet, read_sheet
 
     spec, layout_path = load_layout_spec(layout)
     sensors, notes = convert_sheet(read_sheet(sheet), spec, source=sheet)
@@ -334,9 +340,9 @@ def _write_layout_with_sensors(layout_path: Path, sensors: list[dict], into: Pat
 
     import yaml
 
-    from ..config import ConfigError
-    from ..geo import World
-    from ..io import atomic_write_bytes
+    from marinabench.core.settings import ConfigError
+    from marinabench.site.geo import World
+    from marinabench.core.io import atomic_write_bytes
 
     refuse_existing(into, overwrite)
     lines = layout_path.read_text(encoding="utf-8").splitlines(keepends=True)

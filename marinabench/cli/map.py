@@ -6,7 +6,13 @@ from pathlib import Path
 
 import click
 
-from .common import InputError, _layout_option, _overwrite_option, refuse_existing, translate_errors
+from marinabench.cli.common import (
+    InputError,
+    _layout_option,
+    _overwrite_option,
+    refuse_existing,
+    translate_errors,
+)
 
 
 @click.command("map")
@@ -26,9 +32,9 @@ def map_cmd(layout, routes_dir, split, route_id, out_path, overwrite):
     Example:
       marinabench map --layout nominal --routes routes/nominal --route 0 --out map.png
     """
-    from ..figures import plot_map
-    from ..geo import World
-    from ..routes import RouteSplit
+    from marinabench.analysis.figures import plot_map
+    from marinabench.site.geo import World
+    from marinabench.site.routes import RouteSplit
 
     out = Path(out_path)
     refuse_existing(out, overwrite)

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import click
 
-from .common import (
+from marinabench.cli.common import (
     InputError,
     _overwrite_option,
     _quiet_option,
@@ -90,7 +90,7 @@ MP4_QUALITY = 7
 def even_size(frame):
     """``frame`` padded to an even height and width by repeating its last row / column: H.264 in
     yuv420p (what players expect) stores colour at half resolution and needs both even. The
-    :class:`~marinabench.render.Renderer` makes even frames already, so this is a no-op for them;
+    :class:`~marinabench.envs.render.Renderer` makes even frames already, so this is a no-op for them;
     padding, not scaling, keeps every other pixel where it was."""
     import numpy as np
 
@@ -197,9 +197,15 @@ def replay(comparison, route_id, selectors_text, layout, routes_dir, start_s, en
         raise InputError(f"--end-s {end_s:g} must be after --start-s {start_s:g}")
     from tqdm.auto import tqdm
 
-    from ..figures import selector_label
-    from ..render import Renderer, strip_limits_of, track_view
-    from ..replay import check_replay, logged_rows, open_comparison, replay_episode, selector_spec
+    from marinabench.analysis.figures import selector_label
+    from marinabench.envs.render import Renderer, strip_limits_of, track_view
+    from marinabench.evaluation.replay import (
+        check_replay,
+        logged_rows,
+        open_comparison,
+        replay_episode,
+        selector_spec,
+    )
 
     source = open_comparison(comparison, layout, routes_dir)
     names = ([s.strip() for s in selectors_text.split(",") if s.strip()] if selectors_text
@@ -261,8 +267,8 @@ def replay(comparison, route_id, selectors_text, layout, routes_dir, start_s, en
 
 def build_sim_sensors(source):
     """The sensor models of the comparison's layout with its recorded noise overrides (as simulated)."""
-    from ..sensors import build_sensors
-    from ..simulation import apply_sensor_noise
+    from marinabench.sensing.sensors import build_sensors
+    from marinabench.sim.simulation import apply_sensor_noise
 
     world = source.world
     specs = apply_sensor_noise(world.spec.sensors, source.sim_config.sensor_noise)

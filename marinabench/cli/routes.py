@@ -7,7 +7,7 @@ from pathlib import Path
 
 import click
 
-from .common import (
+from marinabench.cli.common import (
     InputError,
     _layout_option,
     _overwrite_option,
@@ -48,9 +48,10 @@ def gen_routes(layout, n_train, n_val, n_test, seed, settings_path, workers, out
       marinabench gen-routes --layout nominal --train 8000 --val 1000 --test 1000 --out routes/nominal
       marinabench gen-routes --layout nominal --train 40 --val 10 --test 10 --out demo/routes
     """
-    from ..config import RouteSettings, load_settings
-    from ..geo import World
-    from ..routes import default_workers, write_splits
+    from marinabench.site.spec import RouteSettings
+    from marinabench.core.settings import load_settings
+    from marinabench.site.geo import World
+    from marinabench.site.routes import default_workers, write_splits
 
     world = World.load(layout)
     settings = load_settings(RouteSettings, settings_path) if settings_path else RouteSettings()
@@ -81,8 +82,8 @@ def routes_info(routes_dir, split, layout):
     Example:
       marinabench routes-info --routes routes/nominal --split test --layout nominal
     """
-    from ..geo import World
-    from ..routes import RouteSplit, zone_time_shares
+    from marinabench.site.geo import World
+    from marinabench.site.routes import RouteSplit, zone_time_shares
 
     world = World.load(layout)
     rs = RouteSplit(routes_dir, split)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from .common import _overwrite_option, translate_errors
+from marinabench.cli.common import _overwrite_option, translate_errors
 
 
 @click.group()
@@ -56,7 +56,7 @@ def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_m
       marinabench stats report results/compare/main --out results/compare/main/report --candidate policy
       marinabench stats report results/compare/main --primary-test wilcoxon --family all --overwrite
     """
-    from ..report import build_report
+    from marinabench.analysis.report import build_report
 
     path = build_report(compare_dir, out_dir, candidate=candidate,
                         baselines=[b.strip() for b in baselines.split(",")] if baselines else None,
@@ -82,7 +82,7 @@ def stats_flops(compare_dir, nominal, breakdown):
     """
     import pandas as pd
 
-    from ..report import comparison_flops
+    from marinabench.analysis.report import comparison_flops
 
     table, items, notes = comparison_flops(compare_dir, nominal=nominal)
     with pd.option_context("display.width", 160, "display.max_columns", 20, "display.max_rows", 200):
@@ -91,6 +91,6 @@ def stats_flops(compare_dir, nominal, breakdown):
         click.echo(table[cols].to_string(index=False, float_format=lambda v: f"{v:,.1f}"))
         if breakdown:
             click.echo(items[["selector", "stage", "item", "count", "flops_each", "flops"]].to_string(index=False))
-    click.echo("convention: 1 multiply-add = 2 FLOPs; exp/log/sqrt/sin/cos = 1 FLOP each (see marinabench/flops.py)")
+    click.echo("convention: 1 multiply-add = 2 FLOPs; exp/log/sqrt/sin/cos = 1 FLOP each (see marinabench/analysis/flops.py)")
     for n in notes:
         click.echo(f"note: {n}")

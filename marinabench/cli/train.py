@@ -7,7 +7,7 @@ from pathlib import Path
 
 import click
 
-from .common import (
+from marinabench.cli.common import (
     InputError,
     _overwrite_option,
     _quiet_option,
@@ -79,8 +79,8 @@ def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torc
     """
     import dataclasses
 
-    from ..routes import RouteSplit
-    from ..train import load_train_config, train
+    from marinabench.site.routes import RouteSplit
+    from marinabench.training.train import load_train_config, train
 
     cfg = load_train_config(config)
     if total_steps is not None:
@@ -123,7 +123,7 @@ def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torc
     RouteSplit(routes_dir, "train")
     RouteSplit(routes_dir, "val")
     if seeds_text is not None or scheduler is not None:
-        from ..train import parse_seeds, train_seeds
+        from marinabench.training.train import parse_seeds, train_seeds
 
         if seeds_text is None:
             raise InputError("--scheduler needs --seeds (it runs one task per training seed)")
@@ -136,7 +136,7 @@ def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torc
         if jobs > 1:
             import os
 
-            from ..train import job_cpu_demand
+            from marinabench.training.train import job_cpu_demand
 
             demand, cpus = job_cpu_demand(cfg), os.cpu_count() or 1
             if jobs * demand > cpus:

@@ -1,20 +1,26 @@
 """Trackers behind one batched protocol (:mod:`marinabench.trackers.base`).
 
-Built in: ``pf`` — the SIR particle filter of :mod:`marinabench.tracker` (the default, the
+Built in: ``pf`` — the SIR particle filter of :mod:`marinabench.trackers.pf` (the default, the
 paper's); ``ekf`` — an extended Kalman filter on the same measurement models
 (:mod:`marinabench.trackers.gaussian`). Others plug in by ``module:attr`` or by an entry point
-in the group ``marinabench.trackers`` (:mod:`marinabench.plugins`): the object is called as
+in the group ``marinabench.trackers`` (:mod:`marinabench.core.plugins`): the object is called as
 ``factory(sensors=sensors, config=sim_config)`` (``sensors``: the layout's sensor models, in slot
-order; ``config``: the :class:`~marinabench.simulation.SimConfig`) and must return a tracker.
+order; ``config``: the :class:`~marinabench.sim.simulation.SimConfig`) and must return a tracker.
 """
 
 from __future__ import annotations
 
-from ..config import ConfigError
-from ..plugins import TRACKER_GROUP, entry_point_version, is_target, resolve, target_sha256
-from .base import TRACKER_METHODS, Measurements, Tracker
-from .gaussian import EKFConfig, GaussianBelief, GaussianTracker
-from .particle import ParticleTracker
+from marinabench.core.settings import ConfigError
+from marinabench.core.plugins import (
+    TRACKER_GROUP,
+    entry_point_version,
+    is_target,
+    resolve,
+    target_sha256,
+)
+from marinabench.trackers.base import TRACKER_METHODS, Measurements, Tracker
+from marinabench.trackers.gaussian import EKFConfig, GaussianBelief, GaussianTracker
+from marinabench.trackers.particle import ParticleTracker
 
 BUILTIN_TRACKERS = ("pf", "ekf")
 

@@ -3,18 +3,18 @@ filter.
 
 A tracker is batched over ``E`` episode rows and holds no per-episode state itself: the state lives
 in its *belief* object (``new_belief``), which the simulator slices and writes back by rows. Step
-order per time index ``t`` (the simulator drives it; see :mod:`marinabench.simulation`)::
+order per time index ``t`` (the simulator drives it; see :mod:`marinabench.sim.simulation`)::
 
     h_prior = tracker.predict(belief, keys, t)              # in place, initialised rows only
     ... the selector may look at the predicted belief ...
     result = tracker.update(belief, keys, t, meas, h_prior) # detections, misses, bootstrap, reset
 
-``keys`` are the episodes' tracker-stream keys (:func:`marinabench.rng.tracker_key`): a tracker
+``keys`` are the episodes' tracker-stream keys (:func:`marinabench.core.rng.tracker_key`): a tracker
 that needs randomness draws it from ``(key, t, substream)`` so a run is reproducible and does not
 depend on the batch. ``meas`` (:class:`Measurements`) holds, per sensor, whether it was active,
 whether it detected, its Cartesian ``z``/``R`` and, for cameras, the measured pixel; slot ``k`` is
 sensor ``k`` of the layout, and detections are meant to be applied in slot order. ``result`` is a
-:class:`~marinabench.tracker.StepResult` (estimate, covariance, entropies, counts, per-slot
+:class:`~marinabench.trackers.pf.StepResult` (estimate, covariance, entropies, counts, per-slot
 ``slot_status``: accepted / gated / bootstrap).
 
 Belief queries (used by the observation features, EIG-SS and myopic):
@@ -27,7 +27,7 @@ Belief queries (used by the observation features, EIG-SS and myopic):
   valid, pix, sensor_params)``: the posterior entropy of rows ``rows`` (repeats allowed) after one
   hypothetical miss (``p_d`` (M, P) at the points) or one hypothetical detection, without changing
   ``belief`` — EIG-SS's counterfactuals.
-* Optional, for the joint EIG of a sensor *subset* (``eigx-*`` selectors, :mod:`marinabench.subsets`):
+* Optional, for the joint EIG of a sensor *subset* (``eigx-*`` selectors, :mod:`marinabench.selection.subsets`):
   ``entropy_after_outcomes(belief, rows, meas)`` — the posterior entropy of rows ``rows`` after a
   whole step's outcome ``meas`` (:class:`Measurements` of M rows: the active sensors' detections in
   slot order, then one missed-detection update of the active sensors that did not detect), as
@@ -53,7 +53,7 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from ..tracker import StepResult
+from marinabench.trackers.pf import StepResult
 
 __all__ = ["Measurements", "OPTIONAL_TRACKER_METHODS", "Tracker", "TRACKER_METHODS", "check_outcomes"]
 
@@ -74,7 +74,7 @@ class Measurements:
     """(R, N, 2) measured pixels (u, v) of camera detections; zeros elsewhere."""
     scale: np.ndarray | None = None
     """(R, N, 2) per-row multipliers of each sensor's p_d (``[..., 0]``) and camera σ_px
-    (``[..., 1]``) under day/night (:mod:`marinabench.daylight`); None: all 1. A tracker models its
+    (``[..., 1]``) under day/night (:mod:`marinabench.sensing.daylight`); None: all 1. A tracker models its
     missed detections and camera likelihood with them (it knows the illumination as it knows p_d)."""
 
     @property

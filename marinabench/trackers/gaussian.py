@@ -2,7 +2,7 @@
 camera pixels if asked, on the particle filter's measurement models.
 
 State ``x = [x, y, vx, vy]`` with covariance ``P``, batched over episode rows. What it shares with
-the particle filter (:mod:`marinabench.tracker`), setting for setting (``TrackerConfig``):
+the particle filter (:mod:`marinabench.trackers.pf`), setting for setting (``TrackerConfig``):
 
 * **motion** — the PF's coordinated-turn model in second moments: constant velocity plus white
   acceleration with covariance ``A = σ_s² u uᵀ + (|v| σ_ω)² n nᵀ`` (``u`` along the mean velocity,
@@ -47,11 +47,11 @@ from typing import Literal
 import numpy as np
 from numba import njit
 
-from .. import tracker
-from ..config import check
-from ..sensors import IMAGE_PARAMS_SIZE, IMG_FLAG, likelihood_table
-from ..sim_kernels import missed_pd_scaled_kernel, sensing_table
-from ..tracker import (
+from marinabench.trackers import pf as tracker
+from marinabench.core.settings import check
+from marinabench.sensing.sensors import IMAGE_PARAMS_SIZE, IMG_FLAG, likelihood_table
+from marinabench.sensing.kernels import missed_pd_scaled_kernel, sensing_table
+from marinabench.trackers.pf import (
     OUT_F_H_POST,
     OUT_F_SIZE,
     OUT_F_SPREAD,
@@ -78,7 +78,7 @@ from ..tracker import (
     _RowBelief,
     _stuck_one,
 )
-from .base import Measurements, check_outcomes
+from marinabench.trackers.base import Measurements, check_outcomes
 
 _JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 POINTS_SEED = 20250917
@@ -576,7 +576,7 @@ class GaussianTracker:
         """The likelihood table(s) of this step: (1, N, 22) shared, or (R, N, 22) under day/night."""
         if meas.scale is None:
             return self.sensor_table[None]
-        from .particle import scaled_likelihood_table
+        from marinabench.trackers.particle import scaled_likelihood_table
 
         return scaled_likelihood_table(self.sensor_table, meas.scale)
 
@@ -620,7 +620,7 @@ class GaussianTracker:
         """(M,) posterior entropy of rows ``rows`` after each row's whole sensing outcome ``meas``: its
         detections in slot order (gated), then the moment-matched miss of its active sensors that did
         not detect at the updated Gaussian's points — what :meth:`update` does, on copies (the
-        protocol's optional counterfactual for the joint-subset EIG, :mod:`marinabench.subsets`)."""
+        protocol's optional counterfactual for the joint-subset EIG, :mod:`marinabench.selection.subsets`)."""
         if self.sensors is None:
             raise ValueError("entropy_after_outcomes needs the tracker built with its sensors")
         rows = np.ascontiguousarray(rows, np.int64)

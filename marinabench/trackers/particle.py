@@ -1,4 +1,4 @@
-"""The particle filter of :mod:`marinabench.tracker` behind the tracker protocol (``pf``).
+"""The particle filter of :mod:`marinabench.trackers.pf` behind the tracker protocol (``pf``).
 
 A thin adapter: every call is the same arithmetic the simulator and the selectors ran before the
 protocol existed (the simulator's digest test pins it), so the default path is bit-identical.
@@ -9,15 +9,15 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from .. import tracker
-from ..sensors import IMG_SIGMA_PX, likelihood_table
-from ..sim_kernels import (
+from marinabench.trackers import pf as tracker
+from marinabench.sensing.sensors import IMG_SIGMA_PX, likelihood_table
+from marinabench.sensing.kernels import (
     missed_pd_kernel,
     missed_pd_scaled_kernel,
     missed_pd_scaled_kernel_parallel,
     sensing_table,
 )
-from ..tracker import (
+from marinabench.trackers.pf import (
     _JIT,
     ParticleBelief,
     StepResult,
@@ -28,7 +28,7 @@ from ..tracker import (
     _missed_row,
     _moments_row,
 )
-from .base import Measurements, check_outcomes
+from marinabench.trackers.base import Measurements, check_outcomes
 
 
 @njit(**_JIT)
@@ -138,7 +138,7 @@ class ParticleTracker:
                                    p_d=p_d, missed=missed, pix=meas.pix, sensor_params=table, _ws=ws)
 
     def buffer_bootstrap(self, belief: ParticleBelief, rows, t, z, R, has_z) -> None:
-        """The optional fast-bootstrap hook (see :mod:`.base`): :func:`marinabench.tracker.buffer_bootstrap`."""
+        """The optional fast-bootstrap hook (see :mod:`.base`): :func:`marinabench.trackers.pf.buffer_bootstrap`."""
         tracker.buffer_bootstrap(belief, rows, t, z, R, has_z, self.bootstrap_detections)
 
     def points(self, belief: ParticleBelief) -> tuple[np.ndarray, np.ndarray]:
@@ -171,7 +171,7 @@ class ParticleTracker:
         missed-detection update of its active sensors that did not detect — the filter's update without
         its bookkeeping (counters, divergence, resampling). ``belief`` is not changed; the particles are
         read in place (no copies of the rows). The joint-subset EIG's counterfactual
-        (:mod:`marinabench.subsets`); needs the tracker built with its sensors."""
+        (:mod:`marinabench.selection.subsets`); needs the tracker built with its sensors."""
         if self.sensors is None:
             raise ValueError("entropy_after_outcomes needs the tracker built with its sensors")
         rows = np.ascontiguousarray(rows, np.int64)

@@ -3,7 +3,7 @@
 # first try), a smaller set network (32-wide encoder, head and value head: a PPO minibatch of 2500 took
 # 105 ms instead of 196 ms on one thread), torch on one thread in the update too (two threads beside the
 # other job: 1560 ms per minibatch against 212 ms), and validation on 10 of the 20 val sites, 4 routes each.
-# Fields: marinabench/train.py (TrainConfig, SetPolicyConfig, SitesConfig).
+# Fields: marinabench/training/train.py (TrainConfig, SetPolicyConfig, SitesConfig).
 total_timesteps: 7000000
 n_envs: 50
 learning_rate: {initial: 1.0e-3, final: 5.0e-5}   # linear

@@ -18,13 +18,13 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from marinabench.bench_scaling import load_set_policy, set_selector, synthetic_layout
-from marinabench.geo import World
-from marinabench.metrics import episode_zone_metrics
-from marinabench.rollout import run_episodes
-from marinabench.routes import RouteSplit
-from marinabench.selectors import ExpectedInformationGain
-from marinabench.simulation import Episode, SimConfig
+from marinabench.bench.scaling import load_set_policy, set_selector, synthetic_layout
+from marinabench.site.geo import World
+from marinabench.analysis.metrics import episode_zone_metrics
+from marinabench.evaluation.rollout import run_episodes
+from marinabench.site.routes import RouteSplit
+from marinabench.selection.selectors import ExpectedInformationGain
+from marinabench.sim.simulation import Episode, SimConfig
 
 COUNT = 7  # index of sensor_count in the token observation's global features
 

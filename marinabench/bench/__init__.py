@@ -1,0 +1,1 @@
+"""The code behind ``marinabench bench ...``: commands that print numbers, never tests."""

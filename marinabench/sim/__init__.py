@@ -1,0 +1,1 @@
+"""The batched simulator: truth playback, matched sensor draws, the tracker, reward, observation features."""

@@ -1,0 +1,1 @@
+"""PPO training of sensor-selection policies: presets, callbacks, validation checkpoint selection."""

@@ -1,0 +1,1 @@
+"""Speed-only parts of training, off unless asked for."""
