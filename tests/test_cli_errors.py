@@ -38,7 +38,7 @@ def fake_run(tiny_routes, world, tmp_path_factory):
     venv = VecNormalize(DummyVecEnv([lambda: MarinaEnv(routes=str(tiny_routes))]), norm_reward=False)
     PPO("MlpPolicy", venv, n_steps=16, batch_size=16, device="cpu").save(run / "best_model.zip")
     (run / "best_model_vecnormalize.pkl").write_bytes(pickle.dumps(venv))
-    (run / "manifest.json").write_text(json.dumps({"kind": "marinabench.training.train",
+    (run / "manifest.json").write_text(json.dumps({"kind": "marinabench.train",
                                                    "config": {"layout": "nominal", "train": {"total_timesteps": 6000}},
                                                    "trained_on": training_site(world)}))
     return run

@@ -99,7 +99,7 @@ def _install_entry_points(root: Path, group_entries: dict[str, dict[str, str]], 
 
 def test_entry_point_plugins(tiny_routes, tmp_path, monkeypatch):
     site = tmp_path / "site"
-    _install_entry_points(site, {"marinabench.selection.selectors": {"nearest-ep": "mbplug_sel:NearestSensor"},
+    _install_entry_points(site, {"marinabench.selectors": {"nearest-ep": "mbplug_sel:NearestSensor"},
                                  "marinabench.trackers": {"cartesian-kf": "mbplug_trk:CartesianKF"}},
                           {"mbplug_sel": (REPO / "examples" / "nearest_selector.py").read_text(),
                            "mbplug_trk": (REPO / "examples" / "cartesian_kf.py").read_text()})
@@ -114,7 +114,7 @@ def test_entry_point_plugins(tiny_routes, tmp_path, monkeypatch):
     df = _steps(out)
     assert set(df.selector) == {"always-on", "nearest-ep"} and df.pf_initialized.any()
     meta = pq.read_schema(sorted((out / "steps").rglob("part-*.parquet"))[0]).metadata
-    assert meta[b"marinabench.trackers.pf"] == b"cartesian-kf"
+    assert meta[b"marinabench.tracker"] == b"cartesian-kf"
     one_line_error(_compare(tiny_routes, tmp_path / "x", "--tracker", "kalman-nope"), "kalman-nope",
                     "no tracker plug-in", "cartesian-kf")
 
@@ -200,7 +200,7 @@ def test_trackers_see_the_same_measurements(tiny_routes, world):
     for name in ("pf", "ekf"):
         steps, meas = run_episodes(world, eps, AlwaysOn(5), config=SimConfig(tracker_name=name),
                                    with_measurements=True)
-        assert steps.schema.metadata[b"marinabench.trackers.pf"] == name.encode()
+        assert steps.schema.metadata[b"marinabench.tracker"] == name.encode()
         tables[name] = (steps.to_pandas(), meas.to_pandas())
     cols = ["route_id", "t_s", "sensor", "active", "detected", "z_x_m", "z_y_m", "R_xx_m2", "R_xy_m2", "R_yy_m2",
             "pix_u", "pix_v"]

@@ -30,7 +30,7 @@ from marinabench.cli.common import (
               help="Comma-separated: always-on, random, eig, myopic, policy=PATH (or LABEL=PATH; a label "
                    "has letters, digits, '-' and '_'). PATH: a run folder or a model zip. Plug-ins: "
                    "LABEL=module:attr, LABEL=file.py:attr, or an installed plug-in's name (entry points "
-                   "'marinabench.selection.selectors').")
+                   "'marinabench.selectors').")
 @click.option("--k", "k", type=click.IntRange(min=1), default=1, show_default=True,
               help="Sensors per step for the k-capable selectors (random, eig, myopic, eigx, eigg): "
                    "--selectors random,eig --k 2 is random-k2,eig-k2; other selectors unchanged.")

@@ -6,7 +6,7 @@ is imported with the current folder on ``sys.path``, as ``python -m`` would) or 
 the group ``marinabench.selection.selectors`` / ``marinabench.trackers``::
 
     # pyproject.toml of your package
-    [project.entry-points."marinabench.selection.selectors"]
+    [project.entry-points."marinabench.selectors"]
     mine = "mypkg.selectors:MySelector"
 
 Every failure — a module that does not import, a missing attribute, an unknown name, an object that
@@ -27,7 +27,7 @@ from pathlib import Path
 
 from marinabench.core.settings import ConfigError
 
-SELECTOR_GROUP = "marinabench.selection.selectors"
+SELECTOR_GROUP = "marinabench.selectors"
 TRACKER_GROUP = "marinabench.trackers"
 TARGET_RE = re.compile(r"^(?P<module>[^:=,\s]+):(?P<attr>[A-Za-z_][\w.]*)$")
 """``module:attr`` or ``file.py:attr``."""

@@ -50,7 +50,7 @@ MEASUREMENT_SCHEMA = pa.schema([
     pa.field("bootstrap", pa.bool_(), metadata={"doc": "fed the initialisation of an un-initialised track"}),
 ])
 MEASUREMENT_FILE_SCHEMA = pa.schema([f for f in MEASUREMENT_SCHEMA if f.name not in ("layout", "selector")])
-TRACKER_METADATA_KEY = b"marinabench.trackers.pf"
+TRACKER_METADATA_KEY = b"marinabench.tracker"
 """Parquet schema-metadata key holding the tracker's name in step and measurement part files."""
 
 

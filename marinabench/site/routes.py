@@ -368,7 +368,7 @@ def _write_splits(out_dir: Path, world: World, settings: RouteSettings, counts: 
                           "total_samples": int(pc_sum(rt, "n_samples")),
                           "redraws": int(pc_sum(rt, "n_redraws"))}
     manifest = {
-        "kind": "marinabench.site.routes",
+        "kind": "marinabench.routes",
         "format_version": 1,
         "layout": world.spec.name,
         "layout_file": str(world.source),

@@ -1029,7 +1029,7 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
         norm = venv if cfg.architecture == "set" else VecNormalize(
             venv, norm_obs=cfg.normalize_obs, norm_reward=False, clip_obs=cfg.clip_obs, gamma=cfg.gamma)
         model = make_ppo(cfg, norm, seed, tensorboard_log=str(out / "tb"))
-    manifest = {"kind": "marinabench.training.train", "config": full_config, "trained_on": trained_on,
+    manifest = {"kind": "marinabench.train", "config": full_config, "trained_on": trained_on,
                 "resumed": bool(resume), **run_metadata()}
     if threading_layer is not None:
         manifest["numba_threading_layer"] = threading_layer
