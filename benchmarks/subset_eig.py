@@ -27,14 +27,14 @@ import time
 import numpy as np
 import pandas as pd
 
-from marinabench.site.geo import World
 from marinabench.core.io import machine_info
 from marinabench.evaluation.rollout import run_episodes
-from marinabench.site.routes import RouteSplit
 from marinabench.selection.selectors import ContextRecorder, ExpectedInformationGain
-from marinabench.sim.simulation import Episode, SimConfig
 from marinabench.selection.subsets import JointEIG, best_of, candidate_subsets, exhaustive, greedy
 from marinabench.sensing.power import mask_power, sensor_power_w
+from marinabench.sim.simulation import Episode, SimConfig
+from marinabench.site.geo import World
+from marinabench.site.routes import RouteSplit
 
 MIN_BITS = 0.01
 

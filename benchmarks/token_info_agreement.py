@@ -49,12 +49,12 @@ import pandas as pd
 from scipy.stats import spearmanr
 
 from marinabench.bench.scaling import synthetic_layout
-from marinabench.sim.features import GAUSS_INFO_SCALE_BITS
-from marinabench.site.geo import World
 from marinabench.core.io import machine_info
-from marinabench.site.routes import RouteSplit
 from marinabench.selection.selectors import ExpectedInformationGain
+from marinabench.sim.features import GAUSS_INFO_SCALE_BITS
 from marinabench.sim.simulation import Episode, SimConfig, Simulation
+from marinabench.site.geo import World
+from marinabench.site.routes import RouteSplit
 
 MIN_BITS = 0.01
 REDRAW_KEY = np.uint64(0x9E3779B97F4A7C15)

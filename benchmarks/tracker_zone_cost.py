@@ -32,15 +32,15 @@ from collections.abc import Callable
 import numpy as np
 import pandas as pd
 
-from marinabench.sim.features import observation_size
-from marinabench.site.geo import World
-from marinabench.core.io import machine_info
 from marinabench.analysis.metrics import episode_zone_metrics, summarise
+from marinabench.core.io import machine_info
 from marinabench.evaluation.rollout import _record_columns
-from marinabench.site.routes import RouteSplit
 from marinabench.selection.selectors import SelectorSpec
 from marinabench.sensing.sensors import build_sensors
+from marinabench.sim.features import observation_size
 from marinabench.sim.simulation import Episode, SimConfig, Simulation, episode_keys
+from marinabench.site.geo import World
+from marinabench.site.routes import RouteSplit
 
 
 class ZoneTimedTracker:

@@ -17,9 +17,9 @@ from pathlib import Path
 import pandas as pd
 import pyarrow.parquet as pq
 
-from marinabench.site.geo import World
 from marinabench.analysis.metrics import episode_zone_metrics, summarise
-from marinabench.evaluation.rollout import TIMING_METADATA_KEY, read_steps
+from marinabench.evaluation.step_log import TIMING_METADATA_KEY, read_steps
+from marinabench.site.geo import World
 
 
 def cost_per_step(folder: Path) -> pd.DataFrame:

@@ -21,8 +21,8 @@ import numpy as np
 import pandas as pd
 
 from marinabench.analysis import stats
-from marinabench.site.spec import load_layout_spec
 from marinabench.analysis.metrics import summarise
+from marinabench.site.spec import load_layout_spec
 
 KEEP = ("report.md", "zone_summary.csv", "comparisons.csv", "flops.csv", "wall_time.csv", "coverage.csv",
         "sensor_usage.csv", "episodes.csv", "map.png", "zone_summary.png")
@@ -177,7 +177,7 @@ def main() -> None:
             lines.append(f"| {r.candidate} | {r.zone} | {METRICS[r.metric]} | {r.n} | {r.mean_delta:+.2f} | "
                          f"[{r.tost_ci_low:+.2f}, {r.tost_ci_high:+.2f}] | {_yn(r.equivalent)} |")
     # the training objective: mean reward per decision step (realised IG, clipped, on observable steps)
-    from marinabench.evaluation.rollout import read_steps
+    from marinabench.evaluation.step_log import read_steps
 
     rew = []
     for d in dirs:

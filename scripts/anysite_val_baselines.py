@@ -13,8 +13,8 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from marinabench.core.settings import from_mapping
 from marinabench.analysis.metrics import observable_rmse_m
+from marinabench.core.settings import from_mapping
 from marinabench.evaluation.rollout import run_episodes
 from marinabench.selection.selectors import SelectorSpec
 from marinabench.training.train import MultiSiteEvaluator, TrainConfig, plan_sites

@@ -33,8 +33,8 @@ from pathlib import Path
 
 import numpy as np
 
-from marinabench.site.spec import load_layout_spec
 from marinabench.site.geo import LocalFrame
+from marinabench.site.spec import load_layout_spec
 
 ROOT = Path(__file__).resolve().parent.parent
 SOURCES = ROOT / "layouts" / "sources"

@@ -12,9 +12,9 @@ import time
 import numpy as np
 
 from marinabench.envs.marina import MarinaVecEnv
-from marinabench.training.accel.numba_threads import prefer_tbb
 from marinabench.sim.simulation import SimConfig
 from marinabench.trackers.pf import TrackerConfig
+from marinabench.training.accel.numba_threads import prefer_tbb
 
 
 def main() -> None:

@@ -16,8 +16,8 @@ import time
 
 import numpy as np
 
-from marinabench.training.accel import onednn_tanh
 from marinabench.bench.env import header
+from marinabench.training.accel import onednn_tanh
 
 
 def main() -> None:

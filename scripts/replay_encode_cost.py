@@ -30,8 +30,8 @@ def main() -> None:
     ap.add_argument("--out", type=Path, required=True, help="folder for the written files")
     a = ap.parse_args()
 
-    from marinabench.cli.replay import build_sim_sensors, write_frames
     from marinabench.analysis.figures import selector_label
+    from marinabench.cli.replay import build_sim_sensors, write_frames
     from marinabench.envs.render import Renderer, strip_limits_of, track_view
     from marinabench.evaluation.replay import (
         check_replay,

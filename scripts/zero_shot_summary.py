@@ -27,9 +27,9 @@ import numpy as np
 import pandas as pd
 
 from marinabench.analysis import metrics, stats
+from marinabench.analysis.report import _d_lost, comparison_flops, load_comparison
 from marinabench.core.settings import ConfigError
 from marinabench.site.spec import load_layout_spec
-from marinabench.analysis.report import _d_lost, comparison_flops, load_comparison
 
 METRICS = {"rmse_m": "RMSE (m)", "lost_pct": "lost (%)"}
 BASELINES = ("always-on", "random", "eig", "myopic")

@@ -8,10 +8,10 @@ import signal
 
 import pytest
 
-from marinabench.site.spec import RouteSettings
+from marinabench.sensing.sensors import build_sensors
 from marinabench.site.geo import World
 from marinabench.site.routes import write_splits
-from marinabench.sensing.sensors import build_sensors
+from marinabench.site.spec import RouteSettings
 
 TINY_COUNTS = {"train": 12, "val": 4, "test": 4}
 

@@ -25,10 +25,6 @@ from marinabench.bench.scaling import (
     widen_set_policy,
 )
 from marinabench.cli import main
-from marinabench.sim.features import N_TOKEN_FEATURES as F
-from marinabench.sim.features import N_TOKEN_GLOBAL as G
-from marinabench.site.geo import World
-from marinabench.site.routes import RouteSplit
 from marinabench.selection.set_policy import (
     SensorSetPolicy,
     ToySensorSetVecEnv,
@@ -37,7 +33,11 @@ from marinabench.selection.set_policy import (
     set_observation_space,
     unpack_observation,
 )
+from marinabench.sim.features import N_TOKEN_FEATURES as F
+from marinabench.sim.features import N_TOKEN_GLOBAL as G
 from marinabench.sim.simulation import Episode, Simulation
+from marinabench.site.geo import World
+from marinabench.site.routes import RouteSplit
 from tests.conftest import one_line_error
 
 th.set_num_threads(1)

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from marinabench.trackers import pf as tracker
 from marinabench.bench.train import PARTS, Profiler, bench_train, instrument_simulation, summary
 from marinabench.cli import main
+from marinabench.trackers import pf as tracker
 
 N_ENVS, N_STEPS = 4, 32
 

@@ -11,12 +11,12 @@ import pandas as pd
 import pytest
 from click.testing import CliRunner
 
-from marinabench.trackers import pf as tr
 from marinabench.bench.consistency import passes, sensor_nees
 from marinabench.cli import main
-from marinabench.trackers import reference as npref
 from marinabench.sensing.sensors import likelihood_table
 from marinabench.sim.simulation import SimConfig
+from marinabench.trackers import pf as tr
+from marinabench.trackers import reference as npref
 
 IMG = tr.TrackerConfig(camera_likelihood="image")
 FO = tr.TrackerConfig(camera_likelihood="first_order")
@@ -104,9 +104,9 @@ FIRST_ORDER_RECORDS = Path(__file__).parent / "data" / "first_order_v2_records.p
 
 def _episode_records(world, cfg):
     from marinabench.evaluation.rollout import run_episodes
-    from marinabench.site.routes import RouteSplit
     from marinabench.selection.selectors import AlwaysOn, ExpectedInformationGain, RandomSelector
     from marinabench.sim.simulation import Episode
+    from marinabench.site.routes import RouteSplit
 
     split = RouteSplit("routes/nominal", "test")
     eps = [Episode.from_split(split, rid, 0, world) for rid in (0, 1, 2, 3)]
@@ -133,8 +133,8 @@ def test_first_order_reproduces_the_previous_results(world):
 
 def test_first_order_step_equals_the_cartesian_path(world, sensors):
     """update_step with the sensor table under first_order = update_step without it (old path)."""
-    from marinabench.site.routes import RouteSplit
     from marinabench.sim.simulation import Episode, Simulation
+    from marinabench.site.routes import RouteSplit
 
     split = RouteSplit("routes/nominal", "test")
     eps = [dataclasses.replace(e, truth_xy_m=e.truth_xy_m[:60], zone=e.zone[:60])

@@ -12,9 +12,9 @@ from scipy import stats as sps
 
 from marinabench.analysis.metrics import episode_zone_metrics
 from marinabench.evaluation.rollout import run_episodes
-from marinabench.site.routes import RouteSplit
 from marinabench.selection.selectors import ExpectedInformationGain
 from marinabench.sim.simulation import Episode
+from marinabench.site.routes import RouteSplit
 from marinabench.training.train import (
     TrainConfig,
     load_train_config,

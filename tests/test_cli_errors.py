@@ -17,11 +17,11 @@ import yaml
 from click.testing import CliRunner
 
 from marinabench.cli import main
-from marinabench.site.spec import LAYOUTS_DIR
 from marinabench.core.settings import ConfigError
 from marinabench.evaluation.rollout import plan_comparison
 from marinabench.selection.policies import PolicySelector, training_site
 from marinabench.selection.selectors import SelectorSpec
+from marinabench.site.spec import LAYOUTS_DIR
 from tests.conftest import one_line_error
 
 

@@ -12,8 +12,8 @@ from shapely.geometry import LineString, Point, Polygon
 from shapely.ops import unary_union
 
 from marinabench.cli import main
-from marinabench.site.coastline import CoastFeature, build_land, read_coastline
 from marinabench.core.settings import ConfigError
+from marinabench.site.coastline import CoastFeature, build_land, read_coastline
 from tests.conftest import one_line_error
 
 BOX = (10.0, 55.0, 10.02, 55.01)

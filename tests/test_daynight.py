@@ -18,24 +18,15 @@ import pytest
 import yaml
 from click.testing import CliRunner
 
-from marinabench.sensing import daylight as dl
-from marinabench.core import rng
 from marinabench.cli import main
-from marinabench.site.spec import LAYOUTS_DIR
+from marinabench.core import rng
 from marinabench.core.settings import ConfigError, to_mapping
+from marinabench.evaluation.rollout import execute, plan_comparison, run_episodes
+from marinabench.evaluation.step_log import FILE_SCHEMA, FILE_SCHEMA_DAYNIGHT, read_steps
+from marinabench.selection.selectors import SelectorSpec
+from marinabench.sensing import daylight as dl
 from marinabench.sensing.daylight import DayNight
 from marinabench.sim.features import N_TOKEN_GLOBAL, TIME_FEATURES, observation_size
-from marinabench.site.geo import World
-from marinabench.evaluation.rollout import (
-    FILE_SCHEMA,
-    FILE_SCHEMA_DAYNIGHT,
-    execute,
-    plan_comparison,
-    read_steps,
-    run_episodes,
-)
-from marinabench.site.routes import RouteSplit
-from marinabench.selection.selectors import SelectorSpec
 from marinabench.sim.simulation import (
     SENSOR_SUBSTREAM_DETECT,
     Episode,
@@ -43,6 +34,9 @@ from marinabench.sim.simulation import (
     Simulation,
     config_record,
 )
+from marinabench.site.geo import World
+from marinabench.site.routes import RouteSplit
+from marinabench.site.spec import LAYOUTS_DIR
 from tests.conftest import one_line_error
 
 DAY, NIGHT = "fixed:10:00", "fixed:22:00"  # nominal site (34.0 E, 35.0 N) on 2026-03-20: ~12:15 / ~00:15 solar
@@ -163,8 +157,8 @@ def test_twilight_interpolates_and_per_camera_factors_override(tiny_routes, worl
 def test_tracker_models_misses_and_camera_noise_with_the_factors(world, sensors):
     """A missed camera at factor f: the tracker's missed-detection p_d is p_detect · f inside the
     camera's coverage (closed form, fed to the filter's own update), for the PF and the EKF's table."""
-    from marinabench.trackers import pf as tr
     from marinabench.trackers import ParticleTracker
+    from marinabench.trackers import pf as tr
     from marinabench.trackers.base import Measurements
     from marinabench.trackers.particle import scaled_likelihood_table
 

@@ -10,8 +10,8 @@ import pytest
 
 from marinabench.envs.marina import ENV_ID, MarinaEnv, MarinaVecEnv
 from marinabench.sim.features import N_GLOBAL, N_PER_SENSOR, observation_size
-from marinabench.site.routes import RouteSplit
 from marinabench.sim.simulation import Episode, Simulation, information_reward
+from marinabench.site.routes import RouteSplit
 
 
 @pytest.fixture(scope="module")

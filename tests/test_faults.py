@@ -22,7 +22,7 @@ from click.testing import CliRunner
 
 from marinabench.cli import main
 from marinabench.core.io import folder_lock
-from marinabench.evaluation.rollout import check_chunks, read_steps, record_path
+from marinabench.evaluation.step_log import check_chunks, read_steps, record_path
 
 REPO = Path(__file__).resolve().parents[1]
 FAST = "always-on,random"

@@ -157,8 +157,8 @@ def test_set_path_flops_with_it_stay_under_a_fifth_of_eig_ss(tmp_path):
 
     from marinabench.analysis import flops
     from marinabench.bench.scaling import SENSOR_COUNTS, synthetic_layout
-    from marinabench.site.geo import World
     from marinabench.selection.set_policy import SensorSetPolicy, set_observation_space
+    from marinabench.site.geo import World
 
     kinds = ["camera"] * 3 + ["lidar"] * 2
     off = flops._total(flops.token_feature_items(kinds, 500))

@@ -11,7 +11,6 @@ from click.testing import CliRunner
 
 from marinabench.cli import main
 from marinabench.evaluation.rollout import run_episodes
-from marinabench.site.routes import RouteSplit
 from marinabench.selection.selectors import (
     ExpectedInformationGain,
     Myopic,
@@ -19,6 +18,7 @@ from marinabench.selection.selectors import (
     SelectorSpec,
 )
 from marinabench.sim.simulation import Episode
+from marinabench.site.routes import RouteSplit
 
 
 def _episodes(world, tiny_routes, n=3, steps=80):
@@ -117,7 +117,7 @@ def test_report_energy_section(tiny_routes, tmp_path, world):
     import pandas as pd
 
     from marinabench.analysis.report import build_report
-    from marinabench.evaluation.rollout import read_steps
+    from marinabench.evaluation.step_log import read_steps
 
     out = tmp_path / "cmp"
     res = CliRunner().invoke(main, ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val",

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 import yaml
 
-from marinabench.site.spec import LAYOUTS_DIR, LayoutSpec, load_layout_spec
 from marinabench.core.settings import ConfigError, from_mapping
 from marinabench.site.geo import LocalFrame, World
+from marinabench.site.spec import LAYOUTS_DIR, LayoutSpec, load_layout_spec
 
 
 def _copy_layout(tmp_path: Path, mutate=None, land_mutate=None) -> Path:

@@ -12,9 +12,9 @@ from click.testing import CliRunner
 
 from marinabench.cli import main
 from marinabench.core.settings import ConfigError
-from marinabench.sim.features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL
 from marinabench.envs.multisite import MultiSiteVecEnv, ensure_site_routes, site_split
 from marinabench.selection.set_policy import unpack_observation
+from marinabench.sim.features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL
 from marinabench.site.sitegen import write_generated_sites
 
 COUNTS = {"train": 6, "val": 2}
@@ -238,8 +238,8 @@ def test_many_site_training_runs_under_the_training_sim_config(sites, tmp_path, 
     """Regression: with --layouts the training env, the EIG-SS reference and the validation rollouts ran
     the default SimConfig, so tracker_parallel was recorded in the manifest but not used."""
     import marinabench.envs.multisite as ms
-    import marinabench.training.accel.numba_threads as nt
     import marinabench.evaluation.rollout as ro
+    import marinabench.training.accel.numba_threads as nt
     from marinabench.training.train import SetPolicyConfig, SitesConfig, load_train_config, train
 
     seen = {"env": [], "rollouts": []}

@@ -27,7 +27,7 @@ def _compare(routes, out, *extra, selectors="always-on", n_routes=2):
 
 
 def _steps(out) -> pd.DataFrame:
-    from marinabench.evaluation.rollout import read_steps
+    from marinabench.evaluation.step_log import read_steps
 
     df = read_steps(out).to_pandas()
     df["selector"] = df["selector"].astype(str)
@@ -190,9 +190,9 @@ def test_default_settings_record_as_before():
 def test_trackers_see_the_same_measurements(tiny_routes, world):
     """Matched seeds: the sensor draws do not depend on the tracker (always-on: every sensor active)."""
     from marinabench.evaluation.rollout import run_episodes
-    from marinabench.site.routes import RouteSplit
     from marinabench.selection.selectors import AlwaysOn
     from marinabench.sim.simulation import Episode, SimConfig
+    from marinabench.site.routes import RouteSplit
 
     split = RouteSplit(tiny_routes, "train")
     eps = [Episode.from_split(split, r, 4, world) for r in (0, 1, 2)]
@@ -283,7 +283,7 @@ def test_step_logs_of_different_trackers_are_never_read_together(tiny_routes, tm
     import shutil
 
     from marinabench.core.settings import ConfigError
-    from marinabench.evaluation.rollout import read_steps
+    from marinabench.evaluation.step_log import read_steps
 
     for name in ("pf", "ekf"):
         assert _compare(tiny_routes, tmp_path / name, "--tracker", name).exit_code == 0

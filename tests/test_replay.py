@@ -45,7 +45,7 @@ def comparison(tiny_routes, policy_run, tmp_path_factory):
 
 def _route(comparison) -> tuple[int, float]:
     """The comparison's first route and its last step time."""
-    from marinabench.evaluation.rollout import read_steps
+    from marinabench.evaluation.step_log import read_steps
 
     t = read_steps(comparison, columns=["route_id", "t_s"]).to_pandas()
     rid = int(t["route_id"].min())
@@ -251,7 +251,7 @@ def _tamper(comparison: Path, dest: Path, column: str, step: int, change) -> tup
     the re-run can notice); returns it and the step's index in the episode."""
     import shutil
 
-    from marinabench.evaluation.rollout import chunk_path, write_chunk
+    from marinabench.evaluation.step_log import chunk_path, write_chunk
 
     shutil.copytree(comparison, dest)
     part = chunk_path(dest, "nominal", "eig", 0)

@@ -13,9 +13,10 @@ import pytest
 import yaml
 
 from marinabench.analysis import flops, metrics
-from marinabench.core.settings import ConfigError
 from marinabench.analysis.report import build_report
-from marinabench.evaluation.rollout import execute, plan_comparison, read_steps
+from marinabench.core.settings import ConfigError
+from marinabench.evaluation.rollout import execute, plan_comparison
+from marinabench.evaluation.step_log import read_steps
 from marinabench.selection.selectors import SelectorSpec
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
@@ -410,8 +411,8 @@ def test_cli_family_all_and_wilcoxon_primary(comparison, report, tmp_path):
     from click.testing import CliRunner
     from statsmodels.stats.multitest import multipletests
 
-    from marinabench.cli import main
     from marinabench.analysis.stats import decide
+    from marinabench.cli import main
 
     out = tmp_path / "rep"
     res = CliRunner().invoke(main, ["stats", "report", str(comparison), "--out", str(out), "--family", "all",

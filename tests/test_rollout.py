@@ -9,9 +9,10 @@ import pytest
 from click.testing import CliRunner
 
 from marinabench.cli import main
-from marinabench.core.settings import ConfigError
-from marinabench.evaluation.rollout import execute, plan_comparison, read_steps
 from marinabench.core.schema import STEP_COLUMNS
+from marinabench.core.settings import ConfigError
+from marinabench.evaluation.rollout import execute, plan_comparison
+from marinabench.evaluation.step_log import read_steps
 from marinabench.selection.selectors import BeliefContext, ExpectedInformationGain, SelectorSpec
 from marinabench.trackers.pf import ParticleBelief, TrackerConfig
 
@@ -251,8 +252,8 @@ def _behaviour_digest(tiny_routes, world) -> str:
     import hashlib
 
     from marinabench.evaluation.rollout import run_episodes
-    from marinabench.site.routes import RouteSplit
     from marinabench.sim.simulation import Episode
+    from marinabench.site.routes import RouteSplit
 
     split = RouteSplit(tiny_routes, "train")
     h = hashlib.sha256()
@@ -309,11 +310,11 @@ def test_bitmasks_of_many_sensors_and_legacy_int32_logs(tiny_routes, world, tmp_
     import pyarrow as pa
 
     from marinabench.bench.scaling import synthetic_layout
-    from marinabench.site.geo import World
     from marinabench.evaluation.rollout import run_episodes
-    from marinabench.site.routes import RouteSplit
     from marinabench.selection.selectors import AlwaysOn
     from marinabench.sim.simulation import Episode, SimConfig
+    from marinabench.site.geo import World
+    from marinabench.site.routes import RouteSplit
 
     big = World.load(synthetic_layout(world, 40, 0, tmp_path))
     split = RouteSplit(tiny_routes, "train")

@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 
 from marinabench.site import dubins
-from marinabench.site.spec import RouteSettings
 from marinabench.site.routes import (
     SPLITS,
     RouteGenerator,
@@ -18,6 +17,7 @@ from marinabench.site.routes import (
     write_splits,
     zone_time_shares,
 )
+from marinabench.site.spec import RouteSettings
 from tests.conftest import TINY_COUNTS
 
 

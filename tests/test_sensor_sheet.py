@@ -10,8 +10,8 @@ import yaml
 from click.testing import CliRunner
 
 from marinabench.cli import main
-from marinabench.site.spec import load_layout_spec
 from marinabench.site.geo import LocalFrame
+from marinabench.site.spec import load_layout_spec
 
 
 def _installer_rows():

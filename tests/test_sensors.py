@@ -8,7 +8,6 @@ import math
 import numpy as np
 import pytest
 
-from marinabench.sensing.spec import CameraSpec, LidarSpec, VesselSpec
 from marinabench.sensing.reference import covers_reference, detection_probability_reference
 from marinabench.sensing.sensors import (
     IMG_TAN2_MARGIN,
@@ -19,6 +18,7 @@ from marinabench.sensing.sensors import (
     coverage_matrix,
     make_sensor,
 )
+from marinabench.sensing.spec import CameraSpec, LidarSpec, VesselSpec
 
 HORIZON_MARGIN_DEG = CameraSpec.horizon_margin_deg  # the default margin
 CAM_POS = (120.0, -35.0)

@@ -50,9 +50,9 @@ def test_architecture_config_defaults_and_refusals(tmp_path):
 
 
 def test_set_training_writes_a_set_policy_that_runs_on_its_tokens(set_run):
-    from marinabench.sim.features import token_observation_size
     from marinabench.selection.policies import PolicySelector, SetPolicySelector
     from marinabench.selection.set_policy import SensorSetPolicy
+    from marinabench.sim.features import token_observation_size
 
     sel = PolicySelector.load(set_run)
     assert isinstance(sel, SetPolicySelector) and isinstance(sel.model.policy, SensorSetPolicy)
@@ -71,7 +71,7 @@ def test_too_many_sensors_for_n_max_is_refused_in_training(tiny_routes, tmp_path
 
 def test_set_policy_in_compare_on_its_site_and_zero_shot_on_another(set_run, tiny_routes, tmp_path):
     """The same policy on the nominal site (5 sensors) and zero-shot on the estuary (6): a note, no warning."""
-    from marinabench.evaluation.rollout import read_steps
+    from marinabench.evaluation.step_log import read_steps
 
     out = tmp_path / "cmp"
     res = CliRunner().invoke(main, ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val",

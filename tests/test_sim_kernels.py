@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from marinabench.sim.belief_mass import belief_mass_kernel, belief_mass_kernel_parallel
 from marinabench.sensing.kernels import (
     missed_pd_kernel,
     missed_pd_scaled_kernel,
@@ -12,6 +11,7 @@ from marinabench.sensing.kernels import (
     sense_kernel,
     sensing_table,
 )
+from marinabench.sim.belief_mass import belief_mass_kernel, belief_mass_kernel_parallel
 
 
 def _sea_points(world, n, seed):

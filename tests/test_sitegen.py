@@ -170,7 +170,7 @@ def test_a_site_that_geos_cannot_union_is_redrawn(tmp_path):
 
 
 def test_site_settings_refusals():
-    from marinabench.evaluation.rollout import MAX_LOGGED_SENSORS
+    from marinabench.evaluation.step_log import MAX_LOGGED_SENSORS
     from marinabench.site.sitegen import MAX_SITE_SENSORS
 
     assert MAX_SITE_SENSORS == MAX_LOGGED_SENSORS

@@ -11,12 +11,12 @@ import dataclasses
 import numpy as np
 import pytest
 
-from marinabench.site.geo import World
-from marinabench.site.perturb import PerturbationSettings, perturb_layout
 from marinabench.evaluation.rollout import run_episodes
-from marinabench.site.routes import RouteSplit
 from marinabench.selection.selectors import SelectorSpec
 from marinabench.sim.simulation import Episode, Simulation, episode_keys
+from marinabench.site.geo import World
+from marinabench.site.perturb import PerturbationSettings, perturb_layout
+from marinabench.site.routes import RouteSplit
 
 
 def _episodes(routes, world, seed, ids=(0, 1, 2, 3)):

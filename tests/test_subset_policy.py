@@ -93,7 +93,7 @@ def test_subset_policy_trains_and_runs_in_compare_within_its_budget(tiny_routes,
     from click.testing import CliRunner
 
     from marinabench.cli import main
-    from marinabench.evaluation.rollout import read_steps
+    from marinabench.evaluation.step_log import read_steps
     from marinabench.selection.policies import PolicySelector
 
     cfg = dataclasses.replace(load_train_config("quick"), total_timesteps=1000, n_envs=4, n_steps=125,

@@ -8,11 +8,9 @@ import itertools
 import numpy as np
 import pytest
 
-from marinabench.sim.context import BeliefContext
+from marinabench.core.naming import parse_subset_name
 from marinabench.evaluation.rollout import run_episodes
-from marinabench.site.routes import RouteSplit
 from marinabench.selection.selectors import ContextRecorder, ExpectedInformationGain, SelectorSpec
-from marinabench.sim.simulation import Episode, SimConfig
 from marinabench.selection.subsets import (
     EXACT_MAX_PATTERNS,
     JointEIG,
@@ -24,9 +22,11 @@ from marinabench.selection.subsets import (
     n_patterns,
 )
 from marinabench.sensing.power import drop_to_afford, mask_bits, mask_power, popcount
-from marinabench.core.naming import parse_subset_name
-from marinabench.trackers.pf import ParticleBelief, TrackerConfig, gaussian_entropy_bits
+from marinabench.sim.context import BeliefContext
+from marinabench.sim.simulation import Episode, SimConfig
+from marinabench.site.routes import RouteSplit
 from marinabench.trackers import GaussianTracker, Measurements, ParticleTracker
+from marinabench.trackers.pf import ParticleBelief, TrackerConfig, gaussian_entropy_bits
 
 
 def _episodes(world, tiny_routes, n=3, steps=80):
@@ -379,8 +379,8 @@ def test_report_pareto_section(tiny_routes, tmp_path):
     import pandas as pd
     from click.testing import CliRunner
 
-    from marinabench.cli import main
     from marinabench.analysis.report import build_report
+    from marinabench.cli import main
 
     out = tmp_path / "cmp"
     res = CliRunner().invoke(main, ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val",

@@ -9,6 +9,9 @@ import math
 import numpy as np
 import pytest
 
+from marinabench.selection.set_policy import unpack_observation
+from marinabench.sensing.kernels import sensing_table
+from marinabench.sensing.sensors import build_sensors
 from marinabench.sim.features import (
     N_TOKEN_FEATURES,
     N_TOKEN_GLOBAL,
@@ -20,11 +23,8 @@ from marinabench.sim.features import (
     token_observation_size,
     token_sensor_table,
 )
-from marinabench.site.geo import World
 from marinabench.sim.reference_features import build_token_observation_reference, record_reference
-from marinabench.sensing.sensors import build_sensors
-from marinabench.selection.set_policy import unpack_observation
-from marinabench.sensing.kernels import sensing_table
+from marinabench.site.geo import World
 
 
 def _history(E, N, rng, steps=40):
@@ -154,8 +154,8 @@ def test_too_many_sensors_for_n_max_is_refused():
 
 def test_simulation_builds_both_observations_and_the_flat_one_is_unchanged(tiny_routes, world):
     """observe_tokens beside observe: the flat observation (and its buffer) are what they were."""
-    from marinabench.site.routes import RouteSplit
     from marinabench.sim.simulation import Episode, Simulation
+    from marinabench.site.routes import RouteSplit
 
     split = RouteSplit(tiny_routes, "train")
     eps = [Episode.from_split(split, r, 2, world) for r in split.route_ids[:4]]
@@ -192,6 +192,7 @@ def _covariances(E, rng):
 def test_gauss_info_kernel_matches_the_numpy_reference(layout):
     """The token observation with gauss_info on (F = 19) equals the numpy reference, which computes the
     gain from the formula as written (np.linalg det/inv, H from the inverse back-projection Jacobian)."""
+    from marinabench.sensing.sensors import likelihood_table
     from marinabench.sim.features import (
         GAUSS_INFO_FEATURE,
         GAUSS_INFO_SCALE_BITS,
@@ -199,7 +200,6 @@ def test_gauss_info_kernel_matches_the_numpy_reference(layout):
         token_feature_names,
     )
     from marinabench.sim.reference_features import gauss_info_bits_reference
-    from marinabench.sensing.sensors import likelihood_table
 
     world = World.load(layout)
     sensors = build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
@@ -244,8 +244,8 @@ def test_gauss_info_kernel_matches_the_numpy_reference(layout):
 def test_gauss_info_off_leaves_the_token_observation_as_it_was():
     """Off (the default, or gauss_info_bits=None) the kernel gives the 18-feature tokens; on, the same 18
     features per token, bit for bit, plus the 19th."""
-    from marinabench.sim.features import gauss_info_bits
     from marinabench.sensing.sensors import likelihood_table
+    from marinabench.sim.features import gauss_info_bits
 
     world = World.load("nominal")
     sensors = build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
@@ -274,9 +274,9 @@ def _lidar_and_camera(world):
 
 
 def _bits_both(sensors, est, cov, pd):
+    from marinabench.sensing.sensors import likelihood_table
     from marinabench.sim.features import gauss_info_bits
     from marinabench.sim.reference_features import gauss_info_bits_reference
-    from marinabench.sensing.sensors import likelihood_table
 
     ini = np.ones(len(est), bool)
     a = gauss_info_bits(likelihood_table(sensors), sensing_table(sensors), ini, est, cov, pd)
@@ -362,8 +362,8 @@ def test_default_observations_are_bit_identical_and_gauss_info_matches_the_refer
     import hashlib
 
     from marinabench.sim.features import N_TOKEN_FEATURES as F
-    from marinabench.site.routes import RouteSplit
     from marinabench.sim.simulation import Episode, SimConfig, Simulation
+    from marinabench.site.routes import RouteSplit
 
     split = RouteSplit(tiny_routes, "train")
     eps = [Episode.from_split(split, r, 3, world) for r in split.route_ids[:4]]

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 from scipy import stats
 
+from marinabench.core.rng import tracker_key
 from marinabench.trackers import pf as tr
 from marinabench.trackers import reference as npref
-from marinabench.core.rng import tracker_key
 
 CFG = tr.TrackerConfig()
 P = CFG.n_particles

@@ -7,8 +7,8 @@ import dataclasses
 
 import pytest
 
-from marinabench.training.accel import numba_threads
 from marinabench.bench.train import bench_train, format_profile
+from marinabench.training.accel import numba_threads
 from marinabench.training.train import (
     SPEED_FIELDS,
     TrainConfig,

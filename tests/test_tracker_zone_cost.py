@@ -11,9 +11,9 @@ import pandas as pd
 import pytest
 
 from marinabench.evaluation.rollout import run_episodes
-from marinabench.site.routes import RouteSplit
 from marinabench.selection.selectors import AlwaysOn
 from marinabench.sim.simulation import Episode, SimConfig, episode_keys
+from marinabench.site.routes import RouteSplit
 
 REPO = Path(__file__).resolve().parents[1]
 ROUTE_IDS = (57, 115, 77)

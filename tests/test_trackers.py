@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 
 from marinabench.sim.simulation import SimConfig
-from marinabench.trackers.pf import SLOT_ACCEPTED, TrackerConfig
 from marinabench.trackers import (
     EKFConfig,
     GaussianTracker,
@@ -14,6 +13,7 @@ from marinabench.trackers import (
     build_tracker,
     check_tracker,
 )
+from marinabench.trackers.pf import SLOT_ACCEPTED, TrackerConfig
 
 
 def _meas(n_rows, N, slot=None, z=None, R=None, pix=None, active=None):
@@ -151,9 +151,9 @@ def test_bootstrap_and_divergence_follow_the_particle_filter_rules(sensors):
 
 def test_ekf_fast_bootstrap_matches_stepping_one_by_one(tiny_routes, world):
     from marinabench.evaluation.rollout import run_episodes
-    from marinabench.site.routes import RouteSplit
     from marinabench.selection.selectors import ExpectedInformationGain
     from marinabench.sim.simulation import Episode
+    from marinabench.site.routes import RouteSplit
 
     split = RouteSplit(tiny_routes, "train")
     eps = [Episode.from_split(split, r, 2, world) for r in (3, 4)]
@@ -170,8 +170,8 @@ def test_particle_update_reuses_the_predicted_moments_with_the_same_bits(tiny_ro
     import copy
     import pickle
 
-    from marinabench.trackers import pf as tracker_module
     from marinabench.sim.simulation import Simulation
+    from marinabench.trackers import pf as tracker_module
     from tests.test_env import _episode
 
     sim = Simulation(world, 4)

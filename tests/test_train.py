@@ -141,7 +141,7 @@ def test_policy_in_compare_and_wrong_obs_size(tiny_routes, tmp_path):
     site = json.loads((run / "manifest.json").read_text())["trained_on"]
     assert site["layout"] == "nominal" and len(site["sha256"]) == 64
     assert [s["type"] for s in site["sensors"]] == ["camera"] * 3 + ["lidar"] * 2
-    from marinabench.evaluation.rollout import read_steps
+    from marinabench.evaluation.step_log import read_steps
 
     df = read_steps(tmp_path / "cmp").to_pandas()
     assert set(df.selector.astype(str)) == {"random", "ppo"}
@@ -500,8 +500,8 @@ def test_train_several_seeds_resume_and_refusals(tiny_routes, tmp_path):
     from click.testing import CliRunner
 
     from marinabench.cli import main
-    from marinabench.core.settings import to_mapping
     from marinabench.core.run_folder import read_seed_run
+    from marinabench.core.settings import to_mapping
 
     cfg_file = tmp_path / "tiny.yaml"
     cfg_file.write_text(yaml.safe_dump(to_mapping(dataclasses.replace(_quick(), total_timesteps=1000))))
@@ -545,7 +545,7 @@ def test_train_several_seeds_resume_and_refusals(tiny_routes, tmp_path):
 
     from marinabench.analysis import metrics
     from marinabench.analysis.report import build_report
-    from marinabench.evaluation.rollout import read_steps
+    from marinabench.evaluation.step_log import read_steps
 
     rep = build_report(tmp_path / "cmp", tmp_path / "cmp" / "report")
     md = (rep / "report.md").read_text()
@@ -683,9 +683,9 @@ def test_ctrl_c_stops_parallel_seeds_with_their_checkpoints(tiny_routes, tmp_pat
 
 def test_seed_run_record_compares_settings_not_text(tmp_path):
     """A multi-seed run recorded before a TrainConfig field existed resumes (the field at its default)."""
+    from marinabench.core.run_folder import SEEDS_KIND
     from marinabench.core.settings import to_mapping
     from marinabench.sim.simulation import SIM_VERSION
-    from marinabench.core.run_folder import SEEDS_KIND
     from marinabench.training.train import train_seeds
 
     cfg = dataclasses.replace(_quick(), total_timesteps=1000)

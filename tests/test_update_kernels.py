@@ -11,8 +11,8 @@ import pytest
 import torch
 from torch import nn
 
-from marinabench.training.accel import update_kernels
 from marinabench.core.settings import ConfigError, FieldError, to_mapping
+from marinabench.training.accel import update_kernels
 from marinabench.training.train import SPEED_FIELDS, TrainConfig, make_ppo, same_training
 
 pytestmark = pytest.mark.skipif(not update_kernels.onednn_available(), reason="this torch has no oneDNN")
@@ -268,8 +268,8 @@ def test_train_without_onednn_refuses_before_writing(tmp_path, monkeypatch):
 def test_seeds_refusal_names_the_changed_field(tmp_path):
     """A five-seed run started before the paper preset moved to onednn: resuming it with the preset names
     the field and the flag that continues it."""
-    from marinabench.sim.simulation import SIM_VERSION
     from marinabench.core.run_folder import SEEDS_KIND
+    from marinabench.sim.simulation import SIM_VERSION
     from marinabench.training.train import load_train_config, train_seeds
 
     paper = load_train_config("paper")

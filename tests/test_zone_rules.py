@@ -13,9 +13,9 @@ from click.testing import CliRunner
 from shapely.ops import unary_union
 
 from marinabench.cli import main
-from marinabench.site.spec import LAYOUTS_DIR, LayoutSpec, load_layout_spec
 from marinabench.core.settings import ConfigError, from_mapping, to_mapping
 from marinabench.site.geo import World
+from marinabench.site.spec import LAYOUTS_DIR, LayoutSpec, load_layout_spec
 
 ENTRANCE = [33.99336, 34.98024]  # the nominal basin's entrance, lon/lat
 DOMAIN = {"lon_min_deg": 33.9805, "lat_min_deg": 34.9712, "lon_max_deg": 34.0024, "lat_max_deg": 34.9846}

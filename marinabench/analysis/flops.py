@@ -68,8 +68,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from marinabench.sim.features import N_GLOBAL, N_PER_SENSOR, observation_size
 from marinabench.analysis.metrics import pf_event_ratios
+from marinabench.sim.features import N_GLOBAL, N_PER_SENSOR, observation_size
 
 __all__ = [
     "FMA_FLOPS",

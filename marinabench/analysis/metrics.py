@@ -43,8 +43,8 @@ from collections.abc import Sequence
 import numpy as np
 import pandas as pd
 
-from marinabench.core.schema import D_LOST_M, EPISODE_KEYS
 from marinabench.analysis.stats import PAPER_METRICS, bootstrap_interval, t_interval_from_summary
+from marinabench.core.schema import D_LOST_M, EPISODE_KEYS
 
 __all__ = [
     "pool_site",

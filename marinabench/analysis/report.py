@@ -64,10 +64,10 @@ import numpy as np
 import pandas as pd
 
 from marinabench.analysis import figures, flops, metrics, stats
-from marinabench.core.settings import ConfigError
 from marinabench.core.io import atomic_write_bytes, atomic_write_json, run_metadata
 from marinabench.core.io import resolve_recorded_path as _resolve
-from marinabench.evaluation.rollout import check_chunks, describe_problems, read_steps, route_steps
+from marinabench.core.settings import ConfigError
+from marinabench.evaluation.step_log import check_chunks, describe_problems, read_steps, route_steps
 
 __all__ = ["REPORT_FILES", "Comparison", "build_report", "comparison_flops", "load_comparison"]
 

@@ -27,8 +27,8 @@ import numpy as np
 from scipy.stats import chi2
 
 from marinabench.bench.env import machine_info
-from marinabench.site.geo import World
 from marinabench.sensing.sensors import build_sensors
+from marinabench.site.geo import World
 
 GATE_PROBABILITY = 0.999
 GOAL_TAIL = 0.003

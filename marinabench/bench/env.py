@@ -128,11 +128,11 @@ def bench_selectors(routes: str, layout: str = "nominal", split: str = "test", n
                     steps: int = 60, selectors=("always-on", "random", "myopic", "eig"), eig_draws: int = 4,
                     policy: str | None = None) -> list[dict]:
     """Per selector: µs per episode-step for selection and for the whole decision step (median of steps)."""
+    from marinabench.selection.selectors import SelectorSpec
     from marinabench.sim.features import observation_size
+    from marinabench.sim.simulation import Episode, Simulation
     from marinabench.site.geo import World
     from marinabench.site.routes import RouteSplit
-    from marinabench.selection.selectors import SelectorSpec
-    from marinabench.sim.simulation import Episode, Simulation
 
     world = World.load(layout)
     split_obj = RouteSplit(routes, split)

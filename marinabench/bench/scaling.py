@@ -148,7 +148,6 @@ def bench_scaling(routes: str, layout: str = "nominal", counts=SENSOR_COUNTS, n_
     actions are checked to be real sensors."""
     import torch
 
-    from marinabench.sim.features import observation_size
     from marinabench.analysis.flops import (
         _total,
         build_actor,
@@ -157,10 +156,11 @@ def bench_scaling(routes: str, layout: str = "nominal", counts=SENSOR_COUNTS, n_
         policy_flops,
         token_feature_items,
     )
-    from marinabench.site.routes import RouteSplit
-    from marinabench.selection.selectors import BeliefContext, ExpectedInformationGain
     from marinabench.selection.policies import PolicySelector
+    from marinabench.selection.selectors import BeliefContext, ExpectedInformationGain
+    from marinabench.sim.features import observation_size
     from marinabench.sim.simulation import Episode, Simulation
+    from marinabench.site.routes import RouteSplit
 
     torch.set_num_threads(1)
     base = World.load(layout)
@@ -260,9 +260,9 @@ def scaling_accuracy(routes: str, set_policy, layout: str = "nominal", counts=SE
 
     from marinabench.analysis.metrics import episode_zone_metrics
     from marinabench.evaluation.rollout import run_episodes
-    from marinabench.site.routes import RouteSplit
     from marinabench.selection.selectors import AlwaysOn, ExpectedInformationGain
     from marinabench.sim.simulation import Episode, SimConfig
+    from marinabench.site.routes import RouteSplit
 
     torch.set_num_threads(1)
     base = World.load(layout)

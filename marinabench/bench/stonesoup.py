@@ -54,8 +54,8 @@ from stonesoup.types.state import ParticleState
 from stonesoup.types.update import Update
 from stonesoup.updater.particle import ParticleUpdater
 
-from marinabench.trackers import pf as tracker
 from marinabench.bench.tracker import WARMUP_STEPS, _Case, _run_steps, _Scenario, machine_info
+from marinabench.trackers import pf as tracker
 from marinabench.trackers.reference import predict_reference
 
 GOAL_RATIO = 30.0

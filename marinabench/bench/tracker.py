@@ -21,9 +21,9 @@ import time
 import numba
 import numpy as np
 
+from marinabench.core.rng import tracker_key
 from marinabench.trackers import pf as tracker
 from marinabench.training.accel.numba_threads import parallel_threads
-from marinabench.core.rng import tracker_key
 
 SPEED_MPS = 3.0
 SIGMA_M = 2.0

@@ -52,8 +52,8 @@ def layout_check(layout, strict):
 
     import numpy as np
 
-    from marinabench.site.geo import World
     from marinabench.sensing.sensors import build_sensors
+    from marinabench.site.geo import World
 
     world = World.load(layout)
     g = world.grid
@@ -312,9 +312,9 @@ def layout_sensors(layout, sheet, out, into, overwrite):
     """
     import yaml
 
-    from marinabench.site.spec import load_layout_spec
     from marinabench.core.io import atomic_write_bytes
     from marinabench.site.sensor_sheet import convert_sheet, read_sheet
+    from marinabench.site.spec import load_layout_spec
 
     spec, layout_path = load_layout_spec(layout)
     sensors, notes = convert_sheet(read_sheet(sheet), spec, source=sheet)
@@ -340,9 +340,9 @@ def _write_layout_with_sensors(layout_path: Path, sensors: list[dict], into: Pat
 
     import yaml
 
+    from marinabench.core.io import atomic_write_bytes
     from marinabench.core.settings import ConfigError
     from marinabench.site.geo import World
-    from marinabench.core.io import atomic_write_bytes
 
     refuse_existing(into, overwrite)
     lines = layout_path.read_text(encoding="utf-8").splitlines(keepends=True)

@@ -48,10 +48,10 @@ def gen_routes(layout, n_train, n_val, n_test, seed, settings_path, workers, out
       marinabench gen-routes --layout nominal --train 8000 --val 1000 --test 1000 --out routes/nominal
       marinabench gen-routes --layout nominal --train 40 --val 10 --test 10 --out demo/routes
     """
-    from marinabench.site.spec import RouteSettings
     from marinabench.core.settings import load_settings
     from marinabench.site.geo import World
     from marinabench.site.routes import default_workers, write_splits
+    from marinabench.site.spec import RouteSettings
 
     world = World.load(layout)
     settings = load_settings(RouteSettings, settings_path) if settings_path else RouteSettings()

@@ -14,7 +14,6 @@ import signal
 import threading
 from concurrent.futures import ProcessPoolExecutor
 
-
 STOP_TIMEOUT_S = 3.0
 """How long :func:`stop_pool` waits for terminated workers before killing them."""
 

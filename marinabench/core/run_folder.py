@@ -5,9 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from marinabench.core.settings import (
-    ConfigError,
-)
+from marinabench.core.settings import ConfigError
 
 # ----------------------------------------------------------------------------- several seeds
 #: ``kind`` of the file that marks a multi-seed run folder (``OUT/seeds.json``).

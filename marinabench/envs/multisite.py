@@ -48,8 +48,8 @@ from marinabench.envs.marina import (
     observation_spaces,
     split_slots,
 )
-from marinabench.site.geo import World
 from marinabench.sim.simulation import SimConfig, Simulation
+from marinabench.site.geo import World
 
 SITES_KIND = "marinabench.generated_layouts"
 SITE_CACHE = 48
@@ -98,8 +98,8 @@ def _routes_ok(folder: Path, world: World, counts: dict[str, int], seed: int) ->
 
 
 def _make_routes(args) -> str:
-    from marinabench.site.spec import RouteSettings
     from marinabench.site.routes import write_splits
+    from marinabench.site.spec import RouteSettings
 
     layout, folder, counts, seed = args
     world = World.load(layout)

@@ -29,8 +29,8 @@ import numpy as np
 from gymnasium import spaces
 
 from marinabench.envs.marina import MarinaVecEnv
-from marinabench.sim.simulation import SimConfig
 from marinabench.sensing.power import drop_to_afford, sensor_power_w
+from marinabench.sim.simulation import SimConfig
 
 
 def energy_reward(base_reward: np.ndarray, action: np.ndarray, power_w, dt_s: float, energy_lambda: float,

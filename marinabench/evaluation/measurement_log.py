@@ -22,6 +22,7 @@ from __future__ import annotations
 import numpy as np
 import pyarrow as pa
 
+from marinabench.evaluation.step_log import TRACKER_METADATA_KEY
 from marinabench.trackers.pf import SLOT_ACCEPTED, SLOT_BOOTSTRAP, SLOT_GATED
 
 MEASUREMENT_SCHEMA = pa.schema([
@@ -50,8 +51,6 @@ MEASUREMENT_SCHEMA = pa.schema([
     pa.field("bootstrap", pa.bool_(), metadata={"doc": "fed the initialisation of an un-initialised track"}),
 ])
 MEASUREMENT_FILE_SCHEMA = pa.schema([f for f in MEASUREMENT_SCHEMA if f.name not in ("layout", "selector")])
-TRACKER_METADATA_KEY = b"marinabench.tracker"
-"""Parquet schema-metadata key holding the tracker's name in step and measurement part files."""
 
 
 def measurement_columns(rec, sim, route_ids: np.ndarray, t_index: np.ndarray) -> dict:
@@ -158,9 +157,9 @@ def read_measurements(out_dir, layout: str | None = None, selector: str | None =
     import pyarrow.compute as pc
     import pyarrow.parquet as pq
 
-    from marinabench.core.settings import ConfigError
     from marinabench.core.io import pick_recorded
-    from marinabench.evaluation.rollout import (
+    from marinabench.core.settings import ConfigError
+    from marinabench.evaluation.step_log import (
         expected_chunks,
         measurements_path,
         read_steps,
@@ -235,5 +234,5 @@ def write_table(table: pa.Table, path, fmt: str, info: dict | None = None) -> No
     atomic_write_bytes(path, sink.getvalue().to_pybytes())
 
 
-__all__ = ["MEASUREMENT_FILE_SCHEMA", "MEASUREMENT_SCHEMA", "TRACKER_METADATA_KEY", "measurement_columns", "read_measurements",
+__all__ = ["MEASUREMENT_FILE_SCHEMA", "MEASUREMENT_SCHEMA", "measurement_columns", "read_measurements",
            "replay", "write_table"]

@@ -24,8 +24,8 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.compute as pc
 
-from marinabench.core.settings import ConfigError, from_mapping
 from marinabench.core.io import pick_recorded, resolve_recorded_path
+from marinabench.core.settings import ConfigError, from_mapping
 from marinabench.envs.render import EpisodeTrace
 
 FLOAT_RTOL = 1e-7
@@ -73,10 +73,10 @@ def sim_config_of(record: dict, source) -> object:
 
 def open_comparison(folder, layout: str | None = None, routes_dir=None) -> ComparisonSource:
     """Read and check a comparison folder's manifest for re-running its episodes on ``layout``."""
-    from marinabench.site.geo import World
     from marinabench.core.io import file_sha256
-    from marinabench.site.routes import RouteSplit
     from marinabench.sim.simulation import SIM_VERSION, recorded_sim_version
+    from marinabench.site.geo import World
+    from marinabench.site.routes import RouteSplit
 
     folder = Path(folder)
     path = folder / "manifest.json"
@@ -116,8 +116,8 @@ def selector_spec(source: ComparisonSource, name: str):
     """The :class:`~marinabench.selection.selectors.SelectorSpec` of a selector of the comparison; a policy's
     model must be where the manifest says (or below the comparison folder's parents) and unchanged."""
     from marinabench.core.io import file_sha256
-    from marinabench.selection.selectors import SelectorSpec
     from marinabench.selection.policies import model_file
+    from marinabench.selection.selectors import SelectorSpec
 
     if name not in source.selectors:
         raise ReplayError(source.folder, "", f"no selector {name!r} in this comparison "
@@ -141,7 +141,7 @@ def selector_spec(source: ComparisonSource, name: str):
 
 def logged_rows(source: ComparisonSource, selector: str, route_id: int) -> pa.Table:
     """The step-log rows of ``route_id`` for ``selector`` (its chunk verified first), by time."""
-    from marinabench.evaluation.rollout import expected_chunks, read_steps, verify_chunk
+    from marinabench.evaluation.step_log import expected_chunks, read_steps, verify_chunk
 
     if int(route_id) not in {int(r) for r in source.config["route_ids"]}:
         ids = source.config["route_ids"]
@@ -172,8 +172,8 @@ def replay_episode(source: ComparisonSource, spec, route_id: int, progress=None)
     the step-log columns the comparison would have logged (as :func:`marinabench.evaluation.rollout.run_episodes`
     builds them), by time. ``progress(n)`` is called with the steps done after each decision.
     """
-    from marinabench.sim.features import observation_size
     from marinabench.evaluation.rollout import _record_columns
+    from marinabench.sim.features import observation_size
     from marinabench.sim.simulation import Episode, Simulation
 
     world, config = source.world, source.config

@@ -15,9 +15,7 @@ import numpy as np
 
 from marinabench.core.io import file_sha256
 from marinabench.core.settings import ConfigError
-from marinabench.selection.base import (
-    Selector,
-)
+from marinabench.selection.base import Selector
 
 
 class PolicySelector(Selector):

@@ -7,12 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
-from marinabench.core.settings import (
-    FieldError,
-    check,
-    check_lonlat,
-    convert_tagged,
-)
+from marinabench.core.settings import FieldError, check, check_lonlat, convert_tagged
 
 #: Plausible camera pitch (depression below horizontal), degrees: [min, max).
 CAMERA_PITCH_RANGE_DEG = (-30.0, 90.0)

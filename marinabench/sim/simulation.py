@@ -46,11 +46,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from marinabench.sensing import daylight
 from marinabench.core import rng
-from marinabench.trackers import pf as tracker
+from marinabench.core.schema import D_LOST_M
 from marinabench.core.settings import ConfigError, FieldError, to_mapping
+from marinabench.sensing import daylight
 from marinabench.sensing.daylight import DayNight
+from marinabench.sensing.kernels import ST_PD, sense_kernel, sense_scaled_kernel, sensing_table
+from marinabench.sensing.sensors import build_sensors, likelihood_table, make_sensor
+from marinabench.sim.belief_mass import belief_mass_kernel, belief_mass_kernel_parallel
+from marinabench.sim.context import BeliefContext, as_action_mask
 from marinabench.sim.features import (
     N_TOKEN_GLOBAL,
     FeatureConfig,
@@ -63,14 +67,10 @@ from marinabench.sim.features import (
     token_sensor_table,
 )
 from marinabench.site.geo import World
-from marinabench.sim.context import BeliefContext, as_action_mask
 from marinabench.site.routes import RouteSplit
-from marinabench.core.schema import D_LOST_M
-from marinabench.sensing.sensors import build_sensors, likelihood_table, make_sensor
-from marinabench.sensing.kernels import ST_PD, sense_kernel, sense_scaled_kernel, sensing_table
-from marinabench.sim.belief_mass import belief_mass_kernel, belief_mass_kernel_parallel
-from marinabench.trackers.pf import SLOT_BOOTSTRAP, SLOT_NONE, TrackerConfig
 from marinabench.trackers import EKFConfig, Measurements, build_tracker
+from marinabench.trackers import pf as tracker
+from marinabench.trackers.pf import SLOT_BOOTSTRAP, SLOT_NONE, TrackerConfig
 
 SIM_VERSION = 4
 """Version of the simulator's behaviour: bump it on every change that alters what an episode

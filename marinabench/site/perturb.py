@@ -18,10 +18,10 @@ import numpy as np
 import shapely
 import yaml
 
-from marinabench.site.spec import LayoutSpec
+from marinabench.core.io import atomic_write_bytes, atomic_write_json, run_metadata
 from marinabench.core.settings import to_mapping
 from marinabench.site.geo import World
-from marinabench.core.io import atomic_write_bytes, atomic_write_json, run_metadata
+from marinabench.site.spec import LayoutSpec
 
 
 @dataclass(frozen=True)

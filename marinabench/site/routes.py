@@ -30,11 +30,11 @@ import pyarrow.parquet as pq
 from shapely.geometry import LineString
 from skimage.graph import MCP_Geometric
 
-from marinabench.site import dubins
-from marinabench.core.settings import ConfigError, from_mapping, to_mapping
-from marinabench.site.spec import RouteSettings
-from marinabench.site.geo import World
 from marinabench.core.io import atomic_write_bytes, atomic_write_json, file_sha256, run_metadata
+from marinabench.core.settings import ConfigError, from_mapping, to_mapping
+from marinabench.site import dubins
+from marinabench.site.geo import World
+from marinabench.site.spec import RouteSettings
 
 #: Split names in a fixed order; the index enters every route seed, so splits never share seeds.
 SPLITS = ("train", "val", "test")

@@ -26,9 +26,9 @@ from pathlib import Path
 from typing import Any
 
 from marinabench.core.settings import ConfigError, read_yaml, to_mapping
-from marinabench.site.spec import LayoutSpec
 from marinabench.sensing.spec import parse_sensor
 from marinabench.site.geo import LocalFrame
+from marinabench.site.spec import LayoutSpec
 
 __all__ = ["convert_sheet", "read_sheet"]
 

@@ -41,9 +41,9 @@ import yaml
 from shapely.geometry import LineString, Point, Polygon, box, mapping
 from shapely.ops import unary_union
 
+from marinabench.core.io import atomic_write_bytes, atomic_write_json, run_metadata
 from marinabench.core.settings import ConfigError, FieldError, check
 from marinabench.site.geo import LocalFrame, World
-from marinabench.core.io import atomic_write_bytes, atomic_write_json, run_metadata
 
 __all__ = ["HARBOUR_KINDS", "SiteSettings", "draw_site", "write_generated_sites"]
 

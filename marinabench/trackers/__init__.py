@@ -10,7 +10,6 @@ order; ``config``: the :class:`~marinabench.sim.simulation.SimConfig`) and must 
 
 from __future__ import annotations
 
-from marinabench.core.settings import ConfigError
 from marinabench.core.plugins import (
     TRACKER_GROUP,
     entry_point_version,
@@ -18,6 +17,7 @@ from marinabench.core.plugins import (
     resolve,
     target_sha256,
 )
+from marinabench.core.settings import ConfigError
 from marinabench.trackers.base import TRACKER_METHODS, Measurements, Tracker
 from marinabench.trackers.gaussian import EKFConfig, GaussianBelief, GaussianTracker
 from marinabench.trackers.particle import ParticleTracker

@@ -47,10 +47,11 @@ from typing import Literal
 import numpy as np
 from numba import njit
 
-from marinabench.trackers import pf as tracker
 from marinabench.core.settings import check
-from marinabench.sensing.sensors import IMAGE_PARAMS_SIZE, IMG_FLAG, likelihood_table
 from marinabench.sensing.kernels import missed_pd_scaled_kernel, sensing_table
+from marinabench.sensing.sensors import IMAGE_PARAMS_SIZE, IMG_FLAG, likelihood_table
+from marinabench.trackers import pf as tracker
+from marinabench.trackers.base import Measurements, check_outcomes
 from marinabench.trackers.pf import (
     OUT_F_H_POST,
     OUT_F_SIZE,
@@ -78,7 +79,6 @@ from marinabench.trackers.pf import (
     _RowBelief,
     _stuck_one,
 )
-from marinabench.trackers.base import Measurements, check_outcomes
 
 _JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 POINTS_SEED = 20250917

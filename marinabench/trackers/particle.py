@@ -9,14 +9,15 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from marinabench.trackers import pf as tracker
-from marinabench.sensing.sensors import IMG_SIGMA_PX, likelihood_table
 from marinabench.sensing.kernels import (
     missed_pd_kernel,
     missed_pd_scaled_kernel,
     missed_pd_scaled_kernel_parallel,
     sensing_table,
 )
+from marinabench.sensing.sensors import IMG_SIGMA_PX, likelihood_table
+from marinabench.trackers import pf as tracker
+from marinabench.trackers.base import Measurements, check_outcomes
 from marinabench.trackers.pf import (
     _JIT,
     ParticleBelief,
@@ -28,7 +29,6 @@ from marinabench.trackers.pf import (
     _missed_row,
     _moments_row,
 )
-from marinabench.trackers.base import Measurements, check_outcomes
 
 
 @njit(**_JIT)

@@ -63,9 +63,8 @@ class PipeChild:
     def __init__(self, target, name: str, error_cls: type[Exception], setup: bytes | None = None) -> None:
         import multiprocessing as mp
 
+        from marinabench.core.procs import WORKER_START_METHOD, sigint_ignored, worker_environ
         from marinabench.envs.marina import WORKER_PRELOAD
-        from marinabench.core.procs import WORKER_START_METHOD, worker_environ
-        from marinabench.core.procs import sigint_ignored
 
         self.name, self.error_cls = name, error_cls
         ctx = mp.get_context(WORKER_START_METHOD)

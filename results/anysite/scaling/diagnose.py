@@ -18,13 +18,13 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from marinabench.bench.scaling import load_set_policy, set_selector, synthetic_layout
-from marinabench.site.geo import World
 from marinabench.analysis.metrics import episode_zone_metrics
+from marinabench.bench.scaling import load_set_policy, set_selector, synthetic_layout
 from marinabench.evaluation.rollout import run_episodes
-from marinabench.site.routes import RouteSplit
 from marinabench.selection.selectors import ExpectedInformationGain
 from marinabench.sim.simulation import Episode, SimConfig
+from marinabench.site.geo import World
+from marinabench.site.routes import RouteSplit
 
 COUNT = 7  # index of sensor_count in the token observation's global features
 
