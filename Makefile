@@ -18,14 +18,17 @@ $(VENV)/.installed: pyproject.toml $(CONSTRAINTS)
 
 venv: $(VENV)/.installed
 
+# Tests run in parallel (pytest-xdist, one worker per core); `make test-all` adds the slow ones.
 test: $(VENV)/.installed
-	$(PY) -m pytest -q -m "not slow"
+	$(PY) -m pytest -q -n auto -m "not slow"
 
 test-all: $(VENV)/.installed
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n auto
 
+# ruff, then the stage contracts in pyproject.toml (import-linter; docs/architecture.md).
 lint: $(VENV)/.installed
-	$(VENV)/bin/ruff check $(wildcard marinabench tests benchmarks)
+	$(VENV)/bin/ruff check marinabench tests scripts examples
+	$(VENV)/bin/lint-imports
 
 # About 1.5-2 min after the install on 2 cores (README: "What `make demo` does"); each step says what it does.
 demo: $(VENV)/.installed
