@@ -101,3 +101,16 @@ def test_seed_groups_from_manifest_records():
     recs = [{"name": "eig"}, {"name": "ig-s1", "group": "ig", "train_seed": 1},
             {"name": "ig-s0", "group": "ig", "train_seed": 0}, {"name": "x-s4", "group": "x", "train_seed": 4}]
     assert seed_stats.seed_groups(recs) == {"ig": [(0, "ig-s0"), (1, "ig-s1")], "x": [(4, "x-s4")]}
+
+
+def test_seed_aggregates_draw_only_from_the_generator_passed_in():
+    scores = _scores({1: [5.0, 1.0, 9.0, 3.0], 2: [2.0, 4.0, 6.0, 8.0]})
+    base = _scores({1: [4.0], 2: [5.0]}).assign(selector="eig")
+    state = np.random.get_state()[1].copy()  # noqa: NPY002 (the legacy global state, on purpose)
+    runs = [seed_stats.aggregate_across_seeds(scores, np.random.default_rng(4), reps=300),
+            seed_stats.overall_aggregates(scores, base, np.random.default_rng(4), reps=300)]
+    again = [seed_stats.aggregate_across_seeds(scores, np.random.default_rng(4), reps=300),
+             seed_stats.overall_aggregates(scores, base, np.random.default_rng(4), reps=300)]
+    for a, b in zip(runs, again):
+        pd.testing.assert_frame_equal(a, b)
+    assert np.array_equal(np.random.get_state()[1], state)  # noqa: NPY002 (global state untouched)

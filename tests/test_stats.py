@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import ast
+import importlib
 import math
+import pkgutil
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -11,9 +15,13 @@ from scipy import stats as sps
 from statsmodels.stats.multitest import multipletests
 from statsmodels.stats.weightstats import DescrStatsW, ttost_paired
 
+from marinabench.analysis import stats
 from marinabench.analysis.stats import (
     PAPER_METRICS,
+    add_bounded_intervals,
     bootstrap_interval,
+    bounded_interval,
+    cluster_bootstrap,
     compare,
     holm,
     layout_sensitivity,
@@ -348,7 +356,7 @@ def test_layout_sensitivity_known_shift():
 
 
 def test_rounding_noise_is_a_tie():
-    """Issue 11: identical trajectories give Δ of 1e-16…1e-13, not 0; they must count as ties."""
+    """Identical trajectories give Δ of 1e-16…1e-13, not 0; they must count as ties."""
     delta = np.array([0, 0, 0, 0, 1, 2, -1, 3, 4, 0, 5, -2, 6, 2, 1, 0, 3, 7, -1, 2], dtype=float)
     noisy = delta.copy()
     noisy[delta == 0] = np.array([1e-16, -3e-15, 2e-13, -1e-14, 4e-16, -2e-13])
@@ -359,3 +367,50 @@ def test_rounding_noise_is_a_tie():
     # a real difference, however small in absolute terms, is not a tie
     real = paired_tests(_delta_frame(np.full(20, 1e-6)), "policy", "eig").set_index("metric")
     assert real.loc["interruptions", "n_zero"] == 0
+
+
+def test_resampling_draws_only_from_the_generator_passed_in():
+    rng = np.random.default_rng(5)
+    x = rng.exponential(5.0, 12)
+    state = np.random.get_state()[1].copy()  # noqa: NPY002 (the legacy global state, on purpose)
+    ci, method = bounded_interval(x, (0.0, math.inf), np.random.default_rng(1), n_resamples=200)
+    again, _ = bounded_interval(x, (0.0, math.inf), np.random.default_rng(1), n_resamples=200)
+    assert method == "percentile bootstrap" and ci == again
+    ep = pd.DataFrame({"g": "a", "rmse_m": x})
+    summary = pd.DataFrame({"g": ["a"], "metric": ["rmse_m"], "n": [x.size], "mean": [x.mean()],
+                            "ci_low": [-1.0], "ci_high": [1.0]})
+    shown = add_bounded_intervals(summary, ep, ["g"], np.random.default_rng(1), n_resamples=200)
+    assert (shown.loc[0, "shown_ci_low"], shown.loc[0, "shown_ci_high"]) == (ci.low, ci.high)
+    a = cluster_bootstrap(x, np.arange(12) // 3, np.random.default_rng(2), n_resamples=50)
+    b = cluster_bootstrap(x, np.arange(12) // 3, np.random.default_rng(2), n_resamples=50)
+    assert a == b
+    assert np.array_equal(np.random.get_state()[1], state)  # noqa: NPY002 (global state untouched)
+
+
+def _stats_modules() -> list[str]:
+    return [f"{stats.__name__}.{m.name}" for m in pkgutil.iter_modules(stats.__path__)]
+
+
+def test_the_package_face_exports_every_public_name_of_its_modules():
+    assert len(_stats_modules()) >= 8
+    for name in _stats_modules():
+        mod = importlib.import_module(name)
+        for attr in mod.__all__:
+            assert attr in stats.__all__, f"{name}.{attr} is not re-exported"
+            assert getattr(stats, attr) is getattr(mod, attr)
+
+
+def test_stats_imports_nothing_of_the_project_outside_core():
+    allowed = (stats.__name__, "marinabench.core")
+    for path in Path(stats.__file__).parent.glob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ImportFrom):
+                assert node.level == 0, f"{path.name}: relative import"
+                names = [node.module or ""]
+            elif isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            else:
+                continue
+            for n in names:
+                if n.split(".")[0] == "marinabench":
+                    assert n.startswith(allowed), f"{path.name} imports {n}"

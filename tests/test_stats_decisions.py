@@ -1,9 +1,10 @@
-"""Issue 16: the statistics a reader signs — effect sizes, declared primary test and families,
+"""The statistics a reader signs — effect sizes, declared primary test and families,
 fully lost visits, bounded intervals, pooled view, clustered quantiles. Each against a closed form
 or a direct scipy / statsmodels call on synthetic data with a known answer."""
 
 from __future__ import annotations
 
+import gc
 import math
 
 import numpy as np
@@ -23,6 +24,7 @@ from marinabench.analysis.stats import (
     count_fully_lost,
     decide,
     decision_changes,
+    holm,
     paired_tests,
     pooled_zone_metrics,
 )
@@ -260,10 +262,6 @@ def test_cluster_bootstrap_resamples_episodes_not_steps():
 
 
 def test_holm_leaves_the_garbage_collector_as_it_was():
-    import gc
-
-    from marinabench.analysis.stats import holm
-
     before = gc.get_freeze_count()
     p = [0.01, 0.04, 0.03, np.nan]
     adj = holm(p)

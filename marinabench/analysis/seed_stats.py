@@ -1,4 +1,4 @@
-"""Statistics across training seeds (issue 18): a learned selector is several policies, one per seed.
+"""Statistics across training seeds: a learned selector is several policies, one per seed.
 
 A multi-seed run (``train --seeds``) given to ``compare`` as ``LABEL=RUN_DIR`` becomes one
 selector per seed, ``LABEL-sN``, whose manifest entry carries ``group: LABEL`` and
@@ -8,12 +8,13 @@ selector per seed, ``LABEL-sN``, whose manifest entry carries ``group: LABEL`` a
   (:func:`seed_level_scores`); the spread across seeds is the training variance the paired
   per-episode tests of one seed cannot see;
 * **aggregates** (:func:`aggregate_across_seeds`): mean, SD, min–max and the interquartile mean
-  (IQM, ``rliable.metrics.aggregate_iqm``) over seeds, each with a 95 % percentile bootstrap over
-  seeds; over all zones at once, the IQM with rliable's *stratified* bootstrap (seeds resampled
-  within each zone, the zones being rliable's "tasks");
-* **probability of improvement** over a baseline (``rliable.metrics.probability_of_improvement``:
-  P(seed's score better than the baseline's), averaged over zones; a deterministic baseline is one
-  "run"), with a stratified-bootstrap interval;
+  (IQM, as ``rliable.metrics.aggregate_iqm``) over seeds, each with a 95 % percentile bootstrap
+  over seeds; over all zones at once (:func:`overall_aggregates`), the IQM with rliable's
+  *stratified* bootstrap (seeds resampled within each zone, the zones being rliable's "tasks");
+* **probability of improvement** over a baseline (:func:`probability_of_improvement`, as
+  ``rliable.metrics.probability_of_improvement``: P(seed's score better than the baseline's),
+  averaged over zones; a deterministic baseline is one "run"), with a stratified-bootstrap
+  interval;
 * **TOST per seed and on the seed-level means** (:func:`seed_tost`): each seed's paired TOST over
   episodes, and a TOST over the seeds' mean paired differences (n = number of seeds), which
   counts training variance.
@@ -21,8 +22,9 @@ selector per seed, ``LABEL-sN``, whose manifest entry carries ``group: LABEL`` a
 rliable's own bootstrap (``rliable.library.StratifiedBootstrap``) needs ``arch < 8``, which does
 not import under pandas 3 (and arch 8 drops the ``random_state`` argument rliable passes), so
 :func:`stratified_bootstrap` re-implements it (percentile intervals, runs resampled with
-replacement within each task); it is tested against a direct enumeration. rliable's metric
-functions are used as they are.
+replacement within each task); it is tested against a direct enumeration. The IQM and the
+probability of improvement are written vectorised over resamples and tested against rliable's
+functions. Every resample is drawn from the :class:`numpy.random.Generator` the caller passes.
 """
 
 from __future__ import annotations
@@ -31,18 +33,27 @@ from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
 import pandas as pd
+from scipy.stats import trim_mean
 
-from marinabench.analysis import stats
+from marinabench.analysis.stats import (
+    DEFAULT_MARGINS,
+    HIGHER_IS_WORSE,
+    PAPER_METRICS,
+    paired_differences,
+    tost_equivalence,
+)
 
-__all__ = ["aggregate_across_seeds", "overall_aggregates", "probability_of_improvement", "seed_groups",
-           "seed_level_scores", "seed_tost", "stratified_bootstrap"]
+__all__ = ["SEED_BOOTSTRAP_REPS", "aggregate_across_seeds", "iqm_rows", "overall_aggregates",
+           "probability_of_improvement", "seed_groups", "seed_level_scores", "seed_tost",
+           "stratified_bootstrap"]
 
 SEED_BOOTSTRAP_REPS = 9999
 """Bootstrap resamples of the across-seed intervals."""
 
 
 def seed_groups(selectors: Sequence[Mapping]) -> dict[str, list[tuple[int, str]]]:
-    """Group → [(training seed, selector name)] from a comparison manifest's selector records."""
+    """Group → [(training seed, selector name)], sorted by seed, from a comparison manifest's
+    selector records (the records with a ``group`` key; the others are not multi-seed)."""
     out: dict[str, list[tuple[int, str]]] = {}
     for s in selectors:
         if s.get("group") is not None:
@@ -51,9 +62,26 @@ def seed_groups(selectors: Sequence[Mapping]) -> dict[str, list[tuple[int, str]]
 
 
 def seed_level_scores(ep: pd.DataFrame, members: Sequence[tuple[int, str]], layout: str,
-                      metrics: Sequence[str] = stats.PAPER_METRICS) -> pd.DataFrame:
-    """Per seed × zone × metric: the mean over episodes (columns ``train_seed, selector, zone,
-    metric, score, n``)."""
+                      metrics: Sequence[str] = PAPER_METRICS) -> pd.DataFrame:
+    """Per seed × zone × metric: the score ``x̄_{s,z} = mean over episodes`` of one layout.
+
+    Parameters
+    ----------
+    ep : pandas.DataFrame, one row per selector × episode × zone
+        Columns ``layout, selector, zone`` and ``metrics``.
+    members : sequence of (int, str)
+        The group's (training seed, selector name) pairs (:func:`seed_groups`).
+    layout : str
+        Layout whose episodes are scored.
+    metrics : sequence of str
+        Metric columns; NaN values are left out of each mean.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``train_seed, selector, zone, metric, score, n`` (``n``: non-NaN episodes),
+        sorted by metric, zone, train_seed; ``score`` NaN where ``n = 0``.
+    """
     rows = []
     names = {name: seed for seed, name in members}
     part = ep[(ep["layout"] == layout) & ep["selector"].isin(list(names))]
@@ -69,11 +97,30 @@ def seed_level_scores(ep: pd.DataFrame, members: Sequence[tuple[int, str]], layo
 def stratified_bootstrap(scores: Sequence[np.ndarray], statistic: Callable[[list[np.ndarray]], np.ndarray],
                          rng: np.random.Generator, reps: int = SEED_BOOTSTRAP_REPS,
                          confidence: float = 0.95) -> tuple[float, float, float]:
-    """Point estimate and percentile interval of a statistic of several tasks' runs: ``scores[t]``
-    holds task ``t``'s runs; every resample draws, within each task, as many runs with replacement.
+    """Point estimate and percentile interval of a statistic of several tasks' runs.
 
-    ``statistic`` is vectorised: it takes one array per task shaped (R, runs of the task) and
-    returns R values (the point estimate is its value on the data itself, R = 1).
+    Procedure: ``scores[t]`` holds task t's ``m_t`` runs; each of the ``R = reps`` resamples
+    draws, within each task, ``m_t`` runs with replacement (``rng.integers(0, m_t, (R, m_t))``,
+    task by task), so tasks are never mixed; the interval is the ``(1 ∓ confidence)/2``
+    quantiles of the R resampled statistics.
+
+    Parameters
+    ----------
+    scores : sequence of array_like, task t of shape ``(m_t,)``
+        The runs of each task.
+    statistic : callable
+        Vectorised: takes one array per task, shaped ``(R, m_t)``, and returns ``R`` values
+        (the point estimate is its value on the data itself, ``R = 1``).
+    rng : numpy.random.Generator
+        Resampling source.
+    reps : int
+        Resamples R.
+    confidence : float
+        Two-sided level.
+
+    Returns
+    -------
+    (point, low, high) : (float, float, float)
     """
     data = [np.asarray(x, float) for x in scores]
     point = float(statistic([x[None, :] for x in data])[0])
@@ -85,23 +132,53 @@ def stratified_bootstrap(scores: Sequence[np.ndarray], statistic: Callable[[list
 
 
 def iqm_rows(runs: np.ndarray) -> np.ndarray:
-    """Interquartile mean of each row (25 % trimmed mean: ``rliable.metrics.aggregate_iqm`` per row)."""
-    from scipy.stats import trim_mean
+    """Interquartile mean of each row: the mean of the middle 50 % of its values (25 % trimmed
+    from each end, ``scipy.stats.trim_mean``; ``rliable.metrics.aggregate_iqm`` per row).
 
+    Parameters
+    ----------
+    runs : ndarray, shape ``(R, m)``
+
+    Returns
+    -------
+    ndarray, shape ``(R,)``
+    """
     return np.asarray(trim_mean(runs, proportiontocut=0.25, axis=1), float)
 
 
 def _mean_rows(tasks: list[np.ndarray]) -> np.ndarray:
+    """:func:`stratified_bootstrap` statistic of one task: the mean of each resample (row)."""
     return tasks[0].mean(axis=1)
 
 
 def _iqm_rows(tasks: list[np.ndarray]) -> np.ndarray:
+    """:func:`stratified_bootstrap` statistic: the IQM of each resample pooled over tasks."""
     return iqm_rows(np.concatenate(tasks, axis=1))
 
 
 def aggregate_across_seeds(scores: pd.DataFrame, rng: np.random.Generator,
                            reps: int = SEED_BOOTSTRAP_REPS) -> pd.DataFrame:
-    """Per zone × metric over seeds: n_seeds, mean [bootstrap CI], SD, min, max, IQM [CI]."""
+    """Per zone × metric over seeds: n_seeds, mean [bootstrap CI], SD, min, max, IQM [CI].
+
+    The intervals are percentile bootstraps over seeds (:func:`stratified_bootstrap` with one
+    task), drawn from ``rng`` in row order, the mean's before the IQM's.
+
+    Parameters
+    ----------
+    scores : pandas.DataFrame, one row per seed × zone × metric
+        :func:`seed_level_scores` (columns ``zone, metric, score``); NaN scores are left out.
+    rng : numpy.random.Generator
+        Resampling source.
+    reps : int
+        Bootstrap resamples.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``zone, metric, n_seeds, per_seed`` (the scores as text) and, where a seed has a
+        score, ``mean, mean_ci_low, mean_ci_high, sd`` (``ddof=1``; NaN for one seed), ``min,
+        max, iqm, iqm_ci_low, iqm_ci_high``.
+    """
     rows = []
     for (metric, zone), g in scores.groupby(["metric", "zone"], sort=False):
         x = g["score"].to_numpy(dtype=float)
@@ -120,10 +197,26 @@ def aggregate_across_seeds(scores: pd.DataFrame, rng: np.random.Generator,
 
 def probability_of_improvement(group: Sequence[np.ndarray], baseline: Sequence[np.ndarray],
                                higher_is_worse: bool) -> np.ndarray:
-    """P(a run of the group scores better than a run of the baseline), ties counting 1/2, averaged
-    over tasks: rliable's ``probability_of_improvement`` (Mann-Whitney U / (n_x n_y)), oriented so
-    that a lower RMSE counts as better when ``higher_is_worse``. Vectorised: ``group[t]`` may be
-    (R, runs) and the result has R values (a 1-d input gives one)."""
+    """P(a run of the group scores better than a run of the baseline), averaged over tasks.
+
+    Per task t with group runs ``x_i`` and baseline runs ``y_j``:
+    ``P_t = (1 / (m n)) Σ_i Σ_j [1(x_i better than y_j) + ½ · 1(x_i = y_j)]`` (the Mann–Whitney
+    U / (m n) of rliable's ``probability_of_improvement``), "better" meaning lower when
+    ``higher_is_worse``; the result is ``mean_t P_t``.
+
+    Parameters
+    ----------
+    group : sequence of array_like, task t of shape ``(R, m_t)`` or ``(m_t,)``
+        The group's runs per task, optionally one row per bootstrap resample.
+    baseline : sequence of array_like, task t of shape ``(n_t,)``
+        The baseline's runs per task (one run for a deterministic baseline).
+    higher_is_worse : bool
+        Orientation of the metric.
+
+    Returns
+    -------
+    ndarray, shape ``(R,)`` (``(1,)`` for 1-d input)
+    """
     per_task = []
     for x, y in zip(group, baseline):
         x, y = np.atleast_2d(np.asarray(x, float)), np.asarray(y, float).ravel()
@@ -139,7 +232,26 @@ def probability_of_improvement(group: Sequence[np.ndarray], baseline: Sequence[n
 def overall_aggregates(scores: pd.DataFrame, baseline_scores: pd.DataFrame | None, rng: np.random.Generator,
                        reps: int = SEED_BOOTSTRAP_REPS) -> pd.DataFrame:
     """Per metric over all zones (rliable's tasks): the IQM of the seeds' scores and the
-    probability of improvement over the baseline, each with a stratified-bootstrap 95 % interval."""
+    probability of improvement over the baseline, each with a stratified-bootstrap 95 % interval.
+
+    Parameters
+    ----------
+    scores : pandas.DataFrame, one row per seed × zone × metric
+        The group's :func:`seed_level_scores`; a metric with a zone without scores is skipped.
+    baseline_scores : pandas.DataFrame or None
+        The baseline's scores in the same layout (one "seed" for a deterministic baseline); no
+        probability of improvement without it.
+    rng : numpy.random.Generator
+        Resampling source, drawn from metric by metric, the IQM's resamples first.
+    reps : int
+        Bootstrap resamples.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``metric, zones, n_seeds, iqm, iqm_ci_low, iqm_ci_high`` and, with a baseline,
+        ``p_improve, p_improve_ci_low, p_improve_ci_high``.
+    """
     rows = []
     for metric, g in scores.groupby("metric", sort=False):
         zones = sorted(g["zone"].unique())
@@ -153,7 +265,7 @@ def overall_aggregates(scores: pd.DataFrame, baseline_scores: pd.DataFrame | Non
             b = baseline_scores[baseline_scores["metric"] == metric]
             base = [b.loc[b["zone"] == z, "score"].dropna().to_numpy() for z in zones]
             if all(len(x) for x in base):
-                worse_up = stats.HIGHER_IS_WORSE.get(metric, True)
+                worse_up = HIGHER_IS_WORSE.get(metric, True)
                 p, p_lo, p_hi = stratified_bootstrap(
                     tasks, lambda t, b=base, up=worse_up: probability_of_improvement(t, b, up), rng, reps)
                 row.update(p_improve=p, p_improve_ci_low=p_lo, p_improve_ci_high=p_hi)
@@ -161,28 +273,54 @@ def overall_aggregates(scores: pd.DataFrame, baseline_scores: pd.DataFrame | Non
     return pd.DataFrame(rows)
 
 
+def _tost_row(seed: int, zone: int, metric: str, delta, margin: float, alpha: float) -> dict:
+    """One :func:`seed_tost` row: the ±``margin`` TOST of ``delta`` (shape ``(n,)``) and its
+    ``1 − 2α`` interval."""
+    r = tost_equivalence(delta, -margin, margin, alpha)
+    return {"train_seed": seed, "zone": zone, "metric": metric, "n": r.n, "mean_delta": r.mean,
+            "ci90_low": r.ci_low, "ci90_high": r.ci_high, "p_tost": r.p, "equivalent": r.equivalent}
+
+
 def seed_tost(ep: pd.DataFrame, members: Sequence[tuple[int, str]], baseline: str, layout: str,
-              margins: Mapping[str, float] = stats.DEFAULT_MARGINS, alpha: float = 0.05) -> pd.DataFrame:
-    """TOST (±margin) of each seed vs ``baseline`` over its paired episodes, and over the seeds'
-    mean paired differences. One row per seed and zone × metric (``train_seed`` −1: the seed-level
-    test), columns ``n, mean_delta, ci90_low, ci90_high, p_tost, equivalent``."""
+              margins: Mapping[str, float] = DEFAULT_MARGINS, alpha: float = 0.05) -> pd.DataFrame:
+    """TOST (±margin) of each seed against ``baseline``, and of the seeds' mean differences.
+
+    Per seed s, zone and metric: the paired Δ over episodes (:func:`paired_differences`) and its
+    TOST (:func:`tost_equivalence`, n = episodes). Then the seed-level test: the seeds' means
+    ``Δ̄_s`` as the sample (n = number of seeds), which counts training variance.
+
+    Parameters
+    ----------
+    ep : pandas.DataFrame, one row per selector × episode × zone
+        Episode × zone metrics (:func:`paired_differences`'s columns).
+    members : sequence of (int, str)
+        The group's (training seed, selector name) pairs.
+    baseline : str
+        Selector compared against.
+    layout : str
+        Layout whose episodes are paired.
+    margins : mapping metric → float
+        Symmetric equivalence margin of each metric tested.
+    alpha : float
+        Level of each one-sided test (the interval is the ``1 − 2α`` one).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per seed and zone × metric (``train_seed`` −1: the seed-level test), columns
+        ``train_seed, zone, metric, n, mean_delta, ci90_low, ci90_high, p_tost, equivalent``.
+    """
     part = ep[ep["layout"] == layout]
     rows = []
     for metric, margin in margins.items():
         per_seed: dict[int, pd.DataFrame] = {}
         for seed, name in members:
-            d = stats.paired_differences(part, name, baseline, metrics=[metric])
+            d = paired_differences(part, name, baseline, metrics=[metric])
             per_seed[seed] = d
             for zone, g in d.groupby("zone"):
-                r = stats.tost_equivalence(g["delta"].to_numpy(), -margin, margin, alpha)
-                rows.append({"train_seed": seed, "zone": int(zone), "metric": metric, "n": r.n,
-                             "mean_delta": r.mean, "ci90_low": r.ci_low, "ci90_high": r.ci_high,
-                             "p_tost": r.p, "equivalent": r.equivalent})
+                rows.append(_tost_row(seed, int(zone), metric, g["delta"].to_numpy(), margin, alpha))
         zones = sorted({int(z) for d in per_seed.values() for z in d["zone"].unique()})
         for zone in zones:
             means = np.array([d.loc[d["zone"] == zone, "delta"].mean() for d in per_seed.values()])
-            r = stats.tost_equivalence(means, -margin, margin, alpha)
-            rows.append({"train_seed": -1, "zone": zone, "metric": metric, "n": r.n, "mean_delta": r.mean,
-                         "ci90_low": r.ci_low, "ci90_high": r.ci_high, "p_tost": r.p,
-                         "equivalent": r.equivalent})
+            rows.append(_tost_row(-1, zone, metric, means, margin, alpha))
     return pd.DataFrame(rows)
