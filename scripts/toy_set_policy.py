@@ -20,7 +20,8 @@ import time
 import torch as th
 from stable_baselines3 import PPO
 
-from marinabench.selection.set_policy import SensorSetPolicy, ToySensorSetVecEnv, toy_accuracy
+from marinabench.selection.set_policy import SensorSetPolicy
+from marinabench.selection.set_policy_toy import ToySensorSetVecEnv, toy_accuracy
 
 VARIANTS = {
     "mean": dict(pooling="mean"),

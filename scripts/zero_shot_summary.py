@@ -27,8 +27,10 @@ import numpy as np
 import pandas as pd
 
 from marinabench.analysis import metrics, stats
-from marinabench.analysis.report import _d_lost, comparison_flops, load_comparison
+from marinabench.analysis.report import comparison_flops, load_comparison
+from marinabench.analysis.report.measure import d_lost_of as _d_lost
 from marinabench.core.settings import ConfigError
+from marinabench.selection.cost import selector_cost
 from marinabench.site.spec import load_layout_spec
 
 METRICS = {"rmse_m": "RMSE (m)", "lost_pct": "lost (%)"}
@@ -81,7 +83,7 @@ def load_site(site_dir: Path, rename: dict[str, str] | None = None) -> Site:
                     raise ConfigError(batch / "manifest.json", f"config.{f}",
                                       f"differs from batch {ref_name!r} of the same site: the batches ran "
                                       "different episodes and cannot be paired")
-        table, _, fnotes = comparison_flops(comp)  # before renaming: it matches steps to the manifest's names
+        table, _, fnotes = comparison_flops(comp, selector_cost)  # before renaming: it matches steps to the manifest's names
         table["selector"] = table["selector"].map(renamed)
         names = [renamed(s) for s in comp.names]
         all_steps = comp.steps.assign(selector=comp.steps["selector"].map(renamed)) if rename else comp.steps

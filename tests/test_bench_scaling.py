@@ -27,12 +27,12 @@ from marinabench.bench.scaling import (
 from marinabench.cli import main
 from marinabench.selection.set_policy import (
     SensorSetPolicy,
-    ToySensorSetVecEnv,
     count_flops_per_decision,
     pack_observation,
     set_observation_space,
     unpack_observation,
 )
+from marinabench.selection.set_policy_toy import ToySensorSetVecEnv
 from marinabench.sim.features import N_TOKEN_FEATURES as F
 from marinabench.sim.features import N_TOKEN_GLOBAL as G
 from marinabench.sim.simulation import Episode, Simulation

@@ -82,18 +82,20 @@ def test_a_policy_trained_with_it_is_loaded_with_it(info_run):
 
 
 def test_compare_runs_it_and_counts_its_feature_flops(info_run, tiny_routes, tmp_path):
-    from marinabench.analysis import flops
     from marinabench.analysis.report import comparison_flops
+    from marinabench.core.flop_count import total_flops
+    from marinabench.selection import cost as flops
+    from marinabench.selection.cost import selector_cost
 
     out = tmp_path / "cmp"
     res = CliRunner().invoke(main, ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val",
                                     "--n-routes", "2", "--selectors", f"eig,set={info_run}", "--workers", "1",
                                     "--out", str(out), "--quiet"])
     assert res.exit_code == 0, res.output
-    table, items, _ = comparison_flops(out)
+    table, items, _ = comparison_flops(out, selector_cost)
     kinds = ["camera"] * 3 + ["lidar"] * 2
     row = table.set_index("selector").loc["set"]
-    assert row["feature_flops"] == pytest.approx(flops._total(flops.token_feature_items(kinds, 500, gauss_info=True)))
+    assert row["feature_flops"] == pytest.approx(total_flops(flops.token_feature_items(kinds, 500, gauss_info=True)))
     assert items.loc[items.selector == "set", "item"].str.startswith("tokens: gauss_info").any()
 
 
@@ -155,14 +157,15 @@ def test_set_path_flops_with_it_stay_under_a_fifth_of_eig_ss(tmp_path):
     every N of the scaling study (the issue's goal); bench scaling's synthetic layouts (real kinds)."""
     from gymnasium import spaces
 
-    from marinabench.analysis import flops
     from marinabench.bench.scaling import SENSOR_COUNTS, synthetic_layout
+    from marinabench.core.flop_count import total_flops
+    from marinabench.selection import cost as flops
     from marinabench.selection.set_policy import SensorSetPolicy, set_observation_space
     from marinabench.site.geo import World
 
     kinds = ["camera"] * 3 + ["lidar"] * 2
-    off = flops._total(flops.token_feature_items(kinds, 500))
-    on = flops._total(flops.token_feature_items(kinds, 500, gauss_info=True))
+    off = total_flops(flops.token_feature_items(kinds, 500))
+    on = total_flops(flops.token_feature_items(kinds, 500, gauss_info=True))
     assert on - off == 7 + 3 * 107 + 2 * 41 + 5 * 2 + 5 * 2  # the items + the 19th clip
     assert flops.GAUSS_INFO_CAMERA_FLOPS == 107 and flops.GAUSS_INFO_LIDAR_FLOPS == 41
     F = N_TOKEN_FEATURES + 1
@@ -175,5 +178,5 @@ def test_set_path_flops_with_it_stay_under_a_fifth_of_eig_ss(tmp_path):
         assert sf.n_token_features == F
         world = World.load(synthetic_layout(base, n, 0, tmp_path))
         k = [s.type for s in world.spec.sensors]
-        path = sf.total + flops._total(flops.token_feature_items(k, 500, gauss_info=True))
+        path = sf.total + total_flops(flops.token_feature_items(k, 500, gauss_info=True))
         assert path <= flops.eig_flops(k, 500, 4) / 5, n

@@ -3,20 +3,35 @@ definitions."""
 
 from __future__ import annotations
 
+import copy
 import json
 import math
+import pickle
 import shutil
+import subprocess
+import sys
 
+import gymnasium as gym
 import numpy as np
 import pandas as pd
 import pytest
+import torch
 import yaml
+from click.testing import CliRunner
+from stable_baselines3 import PPO
+from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+from statsmodels.stats.multitest import multipletests
 
-from marinabench.analysis import flops, metrics
-from marinabench.analysis.report import build_report
+from marinabench.analysis import metrics
+from marinabench.analysis.report import build_report, comparison_flops, load_comparison
+from marinabench.analysis.report.cost import run_machine
+from marinabench.analysis.stats import METRIC_BOUNDS, decide
+from marinabench.cli import main
 from marinabench.core.settings import ConfigError
 from marinabench.evaluation.rollout import execute, plan_comparison
 from marinabench.evaluation.step_log import read_steps
+from marinabench.selection import cost
+from marinabench.selection.cost import selector_cost
 from marinabench.selection.selectors import SelectorSpec
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
@@ -26,12 +41,6 @@ N_ROUTES = 3
 def _untrained_ppo(path):
     """Save an untrained PPO of the paper's architecture (56-d observation, 5 actions) and its
     observation normaliser (``PATH_vecnormalize.pkl``, as ``marinabench train`` writes)."""
-    import pickle
-
-    import gymnasium as gym
-    from stable_baselines3 import PPO
-    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
-
     class Dummy(gym.Env):
         observation_space = gym.spaces.Box(0.0, 1.0, (56,), np.float32)
         action_space = gym.spaces.Discrete(5)
@@ -77,8 +86,6 @@ def comparison(tiny_routes, world, tmp_path_factory):
     selectors = SelectorSpec.parse_list(f"always-on,eig,ppo={model}")
     tasks, _ = plan_comparison(root / "cmp", ["nominal", str(layout)], str(tiny_routes), "val",
                                N_ROUTES, selectors, seed=0)
-    import torch
-
     threads = torch.get_num_threads()
     torch.set_num_threads(1)  # one-observation MLP calls: intra-op threads only add overhead
     try:
@@ -90,7 +97,7 @@ def comparison(tiny_routes, world, tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def report(comparison):
-    return build_report(comparison, comparison / "report")
+    return build_report(comparison, comparison / "report", selector_cost=selector_cost)
 
 
 def test_report_writes_every_file(report):
@@ -134,11 +141,11 @@ def test_report_text_is_generated_from_the_numbers(report, comparison):
     assert "ppo vs EIG-SS" in md and "ppo vs Always-on" in md
     assert "equivalent to EIG-SS" in md and "non-inferior to Always-on" in md
     f = pd.read_csv(report / "flops.csv").set_index("selector")
-    assert f.loc["ppo", "selection_flops"] == flops.policy_flops(5).total
+    assert f.loc["ppo", "selection_flops"] == cost.policy_flops(5).total
     assert f.loc["ppo", "feature_flops"] > 0 and f.loc["always-on", "selection_flops"] == 0
     lik = src["config"]["sim_config"]["tracker"]["camera_likelihood"]
     assert lik == "image"  # the tracker's default, recorded in the manifest
-    assert f.loc["eig", "selection_flops"] == flops.eig_flops(
+    assert f.loc["eig", "selection_flops"] == cost.eig_flops(
         ["camera"] * 3 + ["lidar"] * 2, 500, src["config"]["eig_draws"], lik)
     assert f"camera likelihood `{lik}`" in md
 
@@ -261,8 +268,6 @@ def test_fails_clearly_without_logs_or_with_bad_options(tmp_path, comparison):
 def test_report_warns_and_keeps_intervals_inside_the_bounds(report, comparison):
     """3 episodes: a warning box on top; every shown interval is a bootstrap one inside the metric's
     range, while the CSV keeps the raw Student-t bounds beside it."""
-    from marinabench.analysis.stats import METRIC_BOUNDS
-
     text = (report / "report.md").read_text()
     head = text.split("## Provenance")[0]
     assert "> **Warning: not a result to quote.**" in head and "only 3 episode(s)" in head
@@ -284,25 +289,21 @@ def test_report_warns_and_keeps_intervals_inside_the_bounds(report, comparison):
 def test_flops_use_the_manifests_camera_likelihood(comparison):
     """comparison_flops costs camera detections with the run's recorded camera_likelihood; a
     manifest from before it was recorded (no key) is costed with the first-order model."""
-    import copy
-
-    from marinabench.analysis.report import comparison_flops, load_comparison
-
     kinds = ["camera"] * 3 + ["lidar"] * 2
     c = load_comparison(comparison)
     draws = c.n_draws
-    tab, br, _ = comparison_flops(c)
+    tab, br, _ = comparison_flops(c, selector_cost)
     eig = tab.set_index("selector").loc["eig"]
     assert c.camera_likelihood == "image"
-    assert eig["selection_flops"] == flops.eig_flops(kinds, 500, draws, "image")
+    assert eig["selection_flops"] == cost.eig_flops(kinds, 500, draws, "image")
     assert br["item"].str.contains("image-space").any()
     old = copy.copy(c)
     old.manifest = copy.deepcopy(c.manifest)
     del old.manifest["config"]["sim_config"]["tracker"]["camera_likelihood"]
     assert old.camera_likelihood == "first_order"
-    tab_old, br_old, _ = comparison_flops(old)
+    tab_old, br_old, _ = comparison_flops(old, selector_cost)
     eig_old = tab_old.set_index("selector").loc["eig"]
-    assert eig_old["selection_flops"] == flops.eig_flops(kinds, 500, draws, "first_order")
+    assert eig_old["selection_flops"] == cost.eig_flops(kinds, 500, draws, "first_order")
     assert not br_old["item"].str.contains("image-space").any()
     assert (tab_old["tracking_flops"].to_numpy() <= tab["tracking_flops"].to_numpy()).all()
     assert eig_old["selection_flops"] < eig["selection_flops"]
@@ -373,16 +374,12 @@ def test_wall_time_is_summarised_over_episodes(report, comparison):
     load = json.loads((comparison / "manifest.json").read_text())["load_average"]
     assert len(load) == 3 and all(x >= 0 for x in load)  # compare records the load when it starts
     assert "resamples episodes" in md and f"load average {', '.join(f'{x:g}' for x in load)} (1, 5, 15 min)" in md
-    from marinabench.analysis.report import _run_machine
-
-    assert "load average not recorded for this run (unknown)" in _run_machine({"cpu_count": 2})
-    assert "CPU model not recorded" in _run_machine({}) and "CPU Xeon" in _run_machine({"cpu_model": "Xeon"})
+    assert "load average not recorded for this run (unknown)" in run_machine({"cpu_count": 2})
+    assert "CPU model not recorded" in run_machine({}) and "CPU Xeon" in run_machine({"cpu_model": "Xeon"})
     assert "select_time_us" not in pd.read_csv(report / "flops.csv").columns  # no step-level CI
 
 
 def test_report_declares_the_primary_test_and_the_families(report):
-    from statsmodels.stats.multitest import multipletests
-
     md = (report / "report.md").read_text()
     assert "## How to read this report" in md and "## Statistical settings" in md
     assert "Primary test: **paired t-test**" in md and "Sensitivity analysis: the Wilcoxon" in md
@@ -408,12 +405,6 @@ def test_report_declares_the_primary_test_and_the_families(report):
 
 
 def test_cli_family_all_and_wilcoxon_primary(comparison, report, tmp_path):
-    from click.testing import CliRunner
-    from statsmodels.stats.multitest import multipletests
-
-    from marinabench.analysis.stats import decide
-    from marinabench.cli import main
-
     out = tmp_path / "rep"
     res = CliRunner().invoke(main, ["stats", "report", str(comparison), "--out", str(out), "--family", "all",
                                     "--primary-test", "wilcoxon"])
@@ -439,3 +430,21 @@ def test_cli_family_all_and_wilcoxon_primary(comparison, report, tmp_path):
         "Error: Invalid value for '--family': 'everything' is not one of 'baseline', 'all'."]
     with pytest.raises(ConfigError, match="primary test"):
         build_report(comparison, tmp_path / "y", primary_test="z")
+
+
+def test_without_cost_statements_the_report_says_so_and_keeps_the_time(comparison, tmp_path):
+    out = build_report(comparison, tmp_path / "r", candidate="eig", baselines=["always-on"])
+    md = (out / "report.md").read_text()
+    assert "the selectors' cost statements were not given" in md and "### Selection wall time" in md
+    assert not (out / "flops.csv").exists() and not (out / "flops.png").exists()
+    assert (out / "wall_time.csv").exists() and (out / "pf_event_ratios.csv").exists()
+
+
+def test_the_report_imports_no_simulator_selector_or_trainer():
+    code = ("import sys, marinabench.analysis.report, marinabench.analysis.flops; "
+            "bad = ('marinabench.sim', 'marinabench.envs', 'marinabench.training', 'marinabench.trackers', "
+            "'marinabench.selection', 'marinabench.evaluation.rollout'); "
+            "print(sorted(m for m in sys.modules if m.startswith(bad)))")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert res.stdout.strip() == "[]", res.stdout
+

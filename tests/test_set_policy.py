@@ -14,15 +14,16 @@ from torch.utils.flop_counter import FlopCounterMode
 from marinabench.selection.set_policy import (
     MASKED_LOGIT,
     SensorSetPolicy,
-    ToySensorSetVecEnv,
+    SetNetworkConfig,
     count_flops_per_decision,
     from_flat_observation,
     pack_observation,
     set_observation_size,
     set_observation_space,
-    toy_accuracy,
     unpack_observation,
 )
+from marinabench.selection.set_policy_toy import ToySensorSetVecEnv, toy_accuracy
+from marinabench.sim.features import N_GLOBAL, N_PER_SENSOR, observation_size
 
 th.set_num_threads(1)
 
@@ -101,8 +102,6 @@ def test_pack_unpack_round_trip():
 
 
 def test_from_the_projects_flat_observation():
-    from marinabench.sim.features import N_GLOBAL, N_PER_SENSOR, observation_size
-
     rng = np.random.default_rng(4)
     flat = rng.random((5, observation_size(3))).astype(np.float32)  # 11 + 9 · 3
     obs = from_flat_observation(flat, n_max=8)
@@ -262,6 +261,27 @@ def test_save_load_round_trip(tmp_path):
     model.policy.save(tmp_path / "policy.pt")
     alone = SensorSetPolicy.load(tmp_path / "policy.pt", device="cpu")
     np.testing.assert_array_equal(probs_values(alone, obs)[0], p1)
+
+
+def test_network_options_as_a_config_or_as_keywords():
+    """``network=SetNetworkConfig(...)`` builds the same network as its fields given one by one (SB3's
+    saved ``policy_kwargs``), a keyword replaces the config's field, and the constructor parameters
+    stay the flat fields (so a saved policy loads and a widened one can be rebuilt)."""
+    space, act = set_observation_space(G, F, 6), spaces.Discrete(6)
+    net = SetNetworkConfig(n_global=G, n_token_features=F, encoder_arch=(16, 8), pooling="meanmax")
+    th.manual_seed(0)
+    a = SensorSetPolicy(space, act, lambda _: 3e-4, network=net)
+    th.manual_seed(0)
+    b = SensorSetPolicy(space, act, lambda _: 3e-4, n_global=G, n_token_features=F, encoder_arch=(16, 8),
+                        pooling="meanmax")
+    assert a.encoder_arch == b.encoder_arch == (16, 8) and a.pooling == b.pooling == "meanmax"
+    for (ka, va), (kb, vb) in zip(a.state_dict().items(), b.state_dict().items()):
+        assert ka == kb and th.equal(va, vb)
+    c = SensorSetPolicy(space, act, lambda _: 3e-4, network=net, pooling="max")
+    assert c.pooling == "max" and c.encoder_arch == (16, 8)
+    params = a._get_constructor_parameters()
+    assert "network" not in params and params["encoder_arch"] == (16, 8) and params["n_max"] == 6
+    assert type(a)(**params).pooling == "meanmax"
 
 
 # ------------------------------------------------------------------------------------------------

@@ -116,21 +116,23 @@ def test_a_site_with_more_sensors_than_n_max_is_refused_in_compare(tmp_path):
 
 
 def test_flops_of_a_set_policy(set_run, tiny_routes, tmp_path):
-    from marinabench.analysis import flops
     from marinabench.analysis.report import comparison_flops
+    from marinabench.core.flop_count import total_flops
+    from marinabench.selection import cost as flops
+    from marinabench.selection.cost import selector_cost
     from marinabench.selection.set_policy import SetPolicyFlops
 
     pf = flops.policy_flops(5, model=set_run)
     assert isinstance(pf, SetPolicyFlops) and pf.n_sensors == 5
     assert flops.policy_flops(3, model=set_run).total < pf.total < flops.policy_flops(6, model=set_run).total
-    tok = flops._total(flops.token_feature_items(["camera"] * 3 + ["lidar"] * 2, 500))
+    tok = total_flops(flops.token_feature_items(["camera"] * 3 + ["lidar"] * 2, 500))
     assert tok > flops.feature_flops(["camera"] * 3 + ["lidar"] * 2, 500)  # in_fov and the axis bearings
     out = tmp_path / "cmp"
     res = CliRunner().invoke(main, ["compare", "--layout", "nominal", "--routes", str(tiny_routes), "--split", "val",
                                     "--n-routes", "2", "--selectors", f"eig,set={set_run}", "--workers", "1",
                                     "--out", str(out), "--quiet"])
     assert res.exit_code == 0, res.output
-    table, items, _ = comparison_flops(out)
+    table, items, _ = comparison_flops(out, selector_cost)
     row = table.set_index("selector").loc["set"]
     assert row["selection_flops"] == pytest.approx(pf.total)
     assert row["feature_flops"] == pytest.approx(tok)

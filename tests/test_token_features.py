@@ -4,6 +4,7 @@ rigid motion of the whole site and to the sensors' order, and the flat observati
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import math
 
 import numpy as np
@@ -11,20 +12,31 @@ import pytest
 
 from marinabench.selection.set_policy import unpack_observation
 from marinabench.sensing.kernels import sensing_table
-from marinabench.sensing.sensors import build_sensors
+from marinabench.sensing.sensors import build_sensors, likelihood_table, make_sensor
 from marinabench.sim.features import (
+    GAUSS_INFO_FEATURE,
+    GAUSS_INFO_SCALE_BITS,
     N_TOKEN_FEATURES,
     N_TOKEN_GLOBAL,
     TOKEN_FEATURES,
     TOKEN_GLOBAL_FEATURES,
     FeatureConfig,
     FeatureHistory,
+    build_observation,
     build_token_observation,
+    gauss_info_bits,
+    token_feature_names,
     token_observation_size,
     token_sensor_table,
 )
-from marinabench.sim.reference_features import build_token_observation_reference, record_reference
+from marinabench.sim.reference_features import (
+    build_token_observation_reference,
+    gauss_info_bits_reference,
+    record_reference,
+)
+from marinabench.sim.simulation import Episode, SimConfig, Simulation
 from marinabench.site.geo import World
+from marinabench.site.routes import RouteSplit
 
 
 def _history(E, N, rng, steps=40):
@@ -119,7 +131,6 @@ def test_tokens_are_invariant_to_a_rigid_motion_of_the_site_and_follow_the_senso
     # equal up to the rounding of the rotation (in_fov may flip exactly at a FOV edge: none here)
     np.testing.assert_allclose(a, b, rtol=0, atol=2e-5)
     # the flat observation is not invariant (ENU bearings; positions in the domain box)
-    from marinabench.sim.features import build_observation
 
     bounds = (-5000.0, -5000.0, 5000.0, 5000.0)
     flat = [build_observation(cfg, hist, np.arange(E), bounds, xy, initialized, e, spread, np.full(E, 41.0), cov,
@@ -154,8 +165,6 @@ def test_too_many_sensors_for_n_max_is_refused():
 
 def test_simulation_builds_both_observations_and_the_flat_one_is_unchanged(tiny_routes, world):
     """observe_tokens beside observe: the flat observation (and its buffer) are what they were."""
-    from marinabench.sim.simulation import Episode, Simulation
-    from marinabench.site.routes import RouteSplit
 
     split = RouteSplit(tiny_routes, "train")
     eps = [Episode.from_split(split, r, 2, world) for r in split.route_ids[:4]]
@@ -192,14 +201,6 @@ def _covariances(E, rng):
 def test_gauss_info_kernel_matches_the_numpy_reference(layout):
     """The token observation with gauss_info on (F = 19) equals the numpy reference, which computes the
     gain from the formula as written (np.linalg det/inv, H from the inverse back-projection Jacobian)."""
-    from marinabench.sensing.sensors import likelihood_table
-    from marinabench.sim.features import (
-        GAUSS_INFO_FEATURE,
-        GAUSS_INFO_SCALE_BITS,
-        gauss_info_bits,
-        token_feature_names,
-    )
-    from marinabench.sim.reference_features import gauss_info_bits_reference
 
     world = World.load(layout)
     sensors = build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
@@ -244,8 +245,6 @@ def test_gauss_info_kernel_matches_the_numpy_reference(layout):
 def test_gauss_info_off_leaves_the_token_observation_as_it_was():
     """Off (the default, or gauss_info_bits=None) the kernel gives the 18-feature tokens; on, the same 18
     features per token, bit for bit, plus the 19th."""
-    from marinabench.sensing.sensors import likelihood_table
-    from marinabench.sim.features import gauss_info_bits
 
     world = World.load("nominal")
     sensors = build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
@@ -274,9 +273,6 @@ def _lidar_and_camera(world):
 
 
 def _bits_both(sensors, est, cov, pd):
-    from marinabench.sensing.sensors import likelihood_table
-    from marinabench.sim.features import gauss_info_bits
-    from marinabench.sim.reference_features import gauss_info_bits_reference
 
     ini = np.ones(len(est), bool)
     a = gauss_info_bits(likelihood_table(sensors), sensing_table(sensors), ini, est, cov, pd)
@@ -287,7 +283,6 @@ def _bits_both(sensors, est, cov, pd):
 def test_gauss_info_closed_form_lidar_isotropic():
     """LiDAR with r σ_b = σ_r (R = σ_r² I) and Σ = s² I: p_d · ½ log2 (1 + s²/σ_r²)², i.e.
     p_d · ½ log2(1 + s²/σ_r²) · 2, before the scaling."""
-    from marinabench.sensing.sensors import make_sensor
 
     world = World.load("nominal")
     lidar, _ = _lidar_and_camera(world)
@@ -309,7 +304,6 @@ def test_gauss_info_camera_against_a_finite_difference_jacobian():
     """A camera: p_d · ½ log2 det(I + Σ Hᵀ H / σ_px²) with H the central-difference Jacobian of
     Camera.project at the estimate and σ_px = Camera.pixel_sigma there; a point behind the camera has
     no pixel (0); a noisier copy of the camera (σ_px × 2) gives less, one at a closer range more."""
-    from marinabench.sensing.sensors import make_sensor
 
     world = World.load("nominal")
     _, cam = _lidar_and_camera(world)
@@ -359,12 +353,7 @@ def test_default_observations_are_bit_identical_and_gauss_info_matches_the_refer
     """Both trackers: the default flat and token observations hash as before the feature; with
     ``gauss_info`` the simulation's tokens equal the numpy reference on its stored belief (estimate,
     the update's position covariance); the first 18 features of each token are the default ones."""
-    import hashlib
-
-    from marinabench.sim.features import N_TOKEN_FEATURES as F
-    from marinabench.sim.simulation import Episode, SimConfig, Simulation
-    from marinabench.site.routes import RouteSplit
-
+    F = N_TOKEN_FEATURES
     split = RouteSplit(tiny_routes, "train")
     eps = [Episode.from_split(split, r, 3, world) for r in split.route_ids[:4]]
     sim = Simulation(world, 4, SimConfig(tracker_name=tracker_name))

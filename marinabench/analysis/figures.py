@@ -2,14 +2,18 @@
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from shapely.geometry import box
 
-from marinabench.core.naming import SELECTOR_LABELS
+from marinabench.core.naming import SELECTOR_LABELS, SUBSET_RE, subset_label
 from marinabench.core.palette import SENSOR_COLOURS, ZONE_COLOURS
+from marinabench.sensing.daylight import ILLUMINATION_CLASSES
+from marinabench.sensing.sensors import build_sensors
 from marinabench.site.geo import World
 
 MAP_FIGSIZE_IN = (7.0, 5.6)
@@ -19,7 +23,8 @@ COVERAGE_GRID_M = 5.0
 
 
 def _pyplot():
-    import matplotlib
+    """matplotlib's pyplot on the Agg backend."""
+    import matplotlib  # matplotlib: loaded only to draw
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -28,7 +33,7 @@ def _pyplot():
 
 
 def _draw_polygon(ax, poly, **kw):
-    from matplotlib.patches import Polygon as MplPolygon
+    from matplotlib.patches import Polygon as MplPolygon  # matplotlib: loaded only to draw
 
     geoms = getattr(poly, "geoms", [poly])
     for g in geoms:
@@ -50,8 +55,6 @@ def sensor_coverage(world: World, sensors, cell_m: float = COVERAGE_GRID_M) -> t
 
 def plot_map(world: World, out_path: str | Path, route_samples=None) -> Path:
     """Land, breakwaters, zones, sensors with their sea coverage, and an optional example route."""
-    from marinabench.sensing.sensors import build_sensors
-
     plt = _pyplot()
     sensors = build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
     fig, ax = plt.subplots(figsize=MAP_FIGSIZE_IN, dpi=200)
@@ -101,8 +104,6 @@ def plot_map(world: World, out_path: str | Path, route_samples=None) -> Path:
 
 
 def _box(world: World):
-    from shapely.geometry import box
-
     return box(*world.grid.bounds)
 
 
@@ -130,8 +131,6 @@ _K_MARKERS = ("o", "P", "X", "*", "h", "p", "8")
 
 
 def _k_of_n(name: str):
-    import re
-
     m = re.fullmatch(r"(random|eig|myopic)-k([0-9]+)", name)
     return (m.group(1), int(m.group(2))) if m else None
 
@@ -142,20 +141,16 @@ def selector_label(name: str) -> str:
     kn = _k_of_n(name)
     if kn is not None:
         return f"{SELECTOR_LABELS.get(kn[0], kn[0])} k={kn[1]}"
-    from marinabench.core.naming import subset_label
-
     return subset_label(name) or SELECTOR_LABELS.get(name, name)
 
 
 _SUBSET_STYLE = {"eigx": ("#17becf", "d"), "eigg": ("#bcbd22", "p")}
-"""Colour (and first marker) of the joint-EIG families (issue 20)."""
+"""Colour (and first marker) of the joint-EIG families."""
 
 
 def selector_family(name: str) -> str | None:
     """The baseline family of a selector name with k-of-N or budget options (``eigx-k2`` → ``eigx``;
     ``random-e5kj`` → ``random``), the name itself for a plain baseline, None for anything else."""
-    from marinabench.core.naming import SUBSET_RE
-
     m = SUBSET_RE.fullmatch(name)
     return m.group(1) if m else None
 
@@ -216,7 +211,7 @@ def plot_zone_summary(summary, out_path, selectors, zones=None, title: str | Non
     zone, metric, mean, ci_low, ci_high``); ``selectors``: order of the legend.
     """
     plt = _pyplot()
-    import matplotlib as mpl
+    import matplotlib as mpl  # matplotlib: loaded only to draw
 
     zones = sorted(summary["zone"].unique()) if zones is None else list(zones)
     styles = selector_styles(selectors)
@@ -264,7 +259,7 @@ def plot_layout_sensitivity(per_layout, summary, out_path, selectors, margin_m: 
     ``per_layout`` / ``summary``: :func:`marinabench.analysis.stats.layout_sensitivity`'s two tables.
     """
     plt = _pyplot()
-    import matplotlib as mpl
+    import matplotlib as mpl  # matplotlib: loaded only to draw
     from matplotlib.lines import Line2D
 
     zones = sorted(per_layout["zone"].unique()) if zones is None else list(zones)
@@ -338,8 +333,7 @@ def plot_forest(rows, out_path, baselines, zones=None, margins=None, candidate: 
     ``margins``: metric → ``(low, high)``.
     """
     plt = _pyplot()
-    import matplotlib as mpl
-    import pandas as pd
+    import matplotlib as mpl  # matplotlib: loaded only to draw
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
 
@@ -353,7 +347,6 @@ def plot_forest(rows, out_path, baselines, zones=None, margins=None, candidate: 
     for i, z in enumerate(zones):  # Zone 1 at the top
         for j, b in enumerate(baselines):
             ypos[(z, b)] = -(i * (nb + gap) + j)
-    centres = [np.mean([ypos[(z, b)] for b in baselines]) for z in zones]
     metrics = [m for m in DELTA_LABELS if m in set(rows["metric"])]
     ncols = 2 if len(metrics) > 1 else 1
     nrows = int(np.ceil(len(metrics) / ncols))
@@ -362,51 +355,12 @@ def plot_forest(rows, out_path, baselines, zones=None, margins=None, candidate: 
     with mpl.rc_context(_report_rc()):
         fig, axes = plt.subplots(nrows, ncols, figsize=(REPORT_FIGSIZE_IN[0], height), sharey=True,
                                  squeeze=False)
+        between = [ypos[(zones[k - 1], baselines[-1])] - (1 + gap) / 2 for k in range(1, len(zones))]
         for ax, metric in zip(axes.flat, metrics):
-            d = rows[rows["metric"] == metric]
-            if metric in margins:
-                lo_m, hi_m = margins[metric]
-                ax.axvspan(lo_m, hi_m, color="#fdd49e", alpha=0.45, lw=0, zorder=0)
-                for v in (lo_m, hi_m):
-                    ax.axvline(v, color="#d94801", lw=0.9, ls="--", zorder=1)
-            ax.axvline(0.0, color="0.35", lw=0.9, zorder=1)
-            for k in range(1, len(zones)):  # between the zone groups
-                ax.axhline(ypos[(zones[k - 1], baselines[-1])] - (1 + gap) / 2, color="0.8", lw=0.8,
-                           zorder=0)
-            for r in d.itertuples():
-                key = (r.zone, r.baseline)
-                if key not in ypos or not np.isfinite(r.mean_delta):
-                    continue
-                y = ypos[key]
-                colour, marker = styles[r.baseline]
-                if np.isfinite(r.ci_low) and np.isfinite(r.ci_high):
-                    ax.errorbar([r.mean_delta], [y], xerr=[[r.mean_delta - r.ci_low], [r.ci_high - r.mean_delta]],
-                                fmt="none", ecolor=colour, elinewidth=1.2, capsize=3.0, capthick=1.2,
-                                zorder=2)
-                if np.isfinite(r.ci_equiv_low) and np.isfinite(r.ci_equiv_high):
-                    ax.plot([r.ci_equiv_low, r.ci_equiv_high], [y, y], color=colour, lw=5.0,
-                            solid_capstyle="butt", alpha=0.55, zorder=3)
-                sig = r.significant is not pd.NA and bool(r.significant)
-                ax.plot([r.mean_delta], [y], marker, ms=4.5, mec="k" if sig else colour,
-                        mew=0.6 if sig else 1.2, mfc=colour if sig else "white", zorder=4)
-            ax.set_xlabel(DELTA_LABELS[metric])
-            ax.grid(axis="x", lw=0.5, alpha=0.4)
-            ax.tick_params(axis="y", length=0)
-            ax.margins(x=0.08)
+            _forest_panel(ax, rows[rows["metric"] == metric], metric, margins.get(metric), ypos, styles, between)
         for ax in axes.flat[len(metrics):]:
             ax.set_visible(False)
-        import matplotlib.transforms as mtransforms
-
-        ticks = sorted(ypos.items(), key=lambda kv: kv[1])
-        for ax in axes[:, 0]:  # a row label per baseline, a zone label per group
-            ax.set_yticks([v for _, v in ticks], [selector_label(b) for (_, b), _ in ticks],
-                          fontsize=REPORT_FONT_PT - 3)
-            trans = mtransforms.blended_transform_factory(ax.transAxes, ax.transData)
-            for z, c in zip(zones, centres):
-                ax.text(-0.36, c, f"Zone {z}", rotation=90, ha="center", va="center",
-                        transform=trans, fontsize=REPORT_FONT_PT - 1)
-        lo_y = min(ypos.values()) - 0.8 if ypos else -1
-        axes.flat[0].set_ylim(lo_y, 0.8)
+        _forest_rows(axes, ypos, zones, baselines)
         handles = [Line2D([], [], ls="none", marker=styles[b][1], color=styles[b][0], mec="k", mew=0.6,
                           ms=6, label=f"vs {selector_label(b)}") for b in baselines]
         keys = [Line2D([], [], color="0.3", lw=5.0, alpha=0.55, label=f"{100 * level_inner:g} % CI"),
@@ -426,6 +380,57 @@ def plot_forest(rows, out_path, baselines, zones=None, margins=None, candidate: 
     return save_figure(fig, out_path)
 
 
+def _forest_panel(ax, d: pd.DataFrame, metric: str, margin, ypos: dict, styles: dict, between) -> None:
+    """One metric's panel of :func:`plot_forest`: the ±margin band, the zero line, the lines
+    ``between`` the zone groups, and per row its 95 % CI (thin, capped), inner CI (thick) and mean
+    (filled where declared)."""
+    if margin is not None:
+        lo_m, hi_m = margin
+        ax.axvspan(lo_m, hi_m, color="#fdd49e", alpha=0.45, lw=0, zorder=0)
+        for v in (lo_m, hi_m):
+            ax.axvline(v, color="#d94801", lw=0.9, ls="--", zorder=1)
+    ax.axvline(0.0, color="0.35", lw=0.9, zorder=1)
+    for y in between:
+        ax.axhline(y, color="0.8", lw=0.8, zorder=0)
+    for r in d.itertuples():
+        key = (r.zone, r.baseline)
+        if key not in ypos or not np.isfinite(r.mean_delta):
+            continue
+        y = ypos[key]
+        colour, marker = styles[r.baseline]
+        if np.isfinite(r.ci_low) and np.isfinite(r.ci_high):
+            ax.errorbar([r.mean_delta], [y], xerr=[[r.mean_delta - r.ci_low], [r.ci_high - r.mean_delta]],
+                        fmt="none", ecolor=colour, elinewidth=1.2, capsize=3.0, capthick=1.2,
+                        zorder=2)
+        if np.isfinite(r.ci_equiv_low) and np.isfinite(r.ci_equiv_high):
+            ax.plot([r.ci_equiv_low, r.ci_equiv_high], [y, y], color=colour, lw=5.0,
+                    solid_capstyle="butt", alpha=0.55, zorder=3)
+        sig = r.significant is not pd.NA and bool(r.significant)
+        ax.plot([r.mean_delta], [y], marker, ms=4.5, mec="k" if sig else colour,
+                mew=0.6 if sig else 1.2, mfc=colour if sig else "white", zorder=4)
+    ax.set_xlabel(DELTA_LABELS[metric])
+    ax.grid(axis="x", lw=0.5, alpha=0.4)
+    ax.tick_params(axis="y", length=0)
+    ax.margins(x=0.08)
+
+
+def _forest_rows(axes, ypos: dict, zones, baselines) -> None:
+    """:func:`plot_forest`'s row labels: a baseline per row, a zone per group, on the left column."""
+    import matplotlib.transforms as mtransforms  # matplotlib: loaded only to draw
+
+    centres = [np.mean([ypos[(z, b)] for b in baselines]) for z in zones]
+    ticks = sorted(ypos.items(), key=lambda kv: kv[1])
+    for ax in axes[:, 0]:  # a row label per baseline, a zone label per group
+        ax.set_yticks([v for _, v in ticks], [selector_label(b) for (_, b), _ in ticks],
+                      fontsize=REPORT_FONT_PT - 3)
+        trans = mtransforms.blended_transform_factory(ax.transAxes, ax.transData)
+        for z, c in zip(zones, centres):
+            ax.text(-0.36, c, f"Zone {z}", rotation=90, ha="center", va="center",
+                    transform=trans, fontsize=REPORT_FONT_PT - 1)
+    lo_y = min(ypos.values()) - 0.8 if ypos else -1
+    axes.flat[0].set_ylim(lo_y, 0.8)
+
+
 def _si(x: float) -> str:
     """FLOP count with an SI prefix: 1.4e6 → '1.40 M'."""
     for scale, prefix in ((1e9, "G"), (1e6, "M"), (1e3, "k")):
@@ -443,7 +448,7 @@ def plot_flops(table, out_path) -> Path:
     ``table``: :func:`marinabench.analysis.flops.flops_table`, rows in display order.
     """
     plt = _pyplot()
-    import matplotlib as mpl
+    import matplotlib as mpl  # matplotlib: loaded only to draw
     from matplotlib.ticker import FuncFormatter, LogLocator, MaxNLocator
 
     names = table["selector"].astype(str).tolist()
@@ -580,9 +585,7 @@ def plot_daynight(summary, out_path, selectors, zones) -> Path:
     ci_low, ci_high`` of one layout.
     """
     plt = _pyplot()
-    import matplotlib as mpl
-
-    from marinabench.sensing.daylight import ILLUMINATION_CLASSES
+    import matplotlib as mpl  # matplotlib: loaded only to draw
 
     styles = selector_styles(selectors)
     offsets = _dodge(len(selectors), 0.6 if len(selectors) > 2 else 0.3)
@@ -660,7 +663,7 @@ def plot_pareto(points: pd.DataFrame, out_path, x_label: str = "energy per episo
 
 def plot_site_deltas(tost: pd.DataFrame, out_path, margins: Mapping[str, float] | None = None,
                      candidate: str | None = None, baseline_label: str = "EIG-SS") -> Path:
-    """Per-site paired differences of a candidate against a baseline (issue 19's zero-shot sites).
+    """Per-site paired differences of a candidate against a baseline (the zero-shot sites).
 
     ``tost``: :func:`marinabench.analysis.stats.compare` rows (columns ``layout, zone, metric, mean_delta,
     tost_ci_low, tost_ci_high``; ``candidate`` picks one where several are present), optionally
@@ -706,7 +709,7 @@ def plot_site_deltas(tost: pd.DataFrame, out_path, margins: Mapping[str, float] 
         tick = [f"{s} ({int(counts[s])})" if s in counts else s for s in sites]
         axes[-1, 0].set_xticks(np.arange(len(sites)), tick, rotation=45, ha="right")
         axes[-1, 0].set_xlim(-0.6, len(sites) - 0.4)
-        from matplotlib.lines import Line2D
+        from matplotlib.lines import Line2D  # matplotlib: loaded only to draw
         from matplotlib.patches import Patch
 
         handles = [Line2D([], [], ls="none", marker="o", color=colours[j % len(colours)], mec="k", mew=0.4,

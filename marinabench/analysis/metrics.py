@@ -45,6 +45,7 @@ import pandas as pd
 
 from marinabench.analysis.stats import PAPER_METRICS, bootstrap_interval, t_interval_from_summary
 from marinabench.core.schema import D_LOST_M, EPISODE_KEYS
+from marinabench.sensing.daylight import ILLUMINATION_CLASSES
 
 __all__ = [
     "pool_site",
@@ -112,7 +113,7 @@ def lost_mask(steps: pd.DataFrame, d_lost_m: float = D_LOST_M) -> np.ndarray:
         return ~init | ~(err <= d_lost_m)
 
 
-def _episode_order(steps: pd.DataFrame) -> tuple[np.ndarray, np.ndarray, pd.DataFrame]:
+def episode_order(steps: pd.DataFrame) -> tuple[np.ndarray, np.ndarray, pd.DataFrame]:
     """Episode codes and a row order that sorts by (episode, t_s).
 
     Returns
@@ -167,7 +168,7 @@ def episode_zone_metrics(
     _require(steps, [*EPISODE_KEYS, "t_s", "zone", "pf_initialized", "err_m", "observable"])
     if steps.empty:
         return pd.DataFrame(columns=list(EPISODE_ZONE_COLUMNS))
-    order, ep, keys = _episode_order(steps)
+    order, ep, keys = episode_order(steps)
     t = steps["t_s"].to_numpy(dtype=float)[order]
     zone = steps["zone"].to_numpy()[order]
     lost = lost_mask(steps, d_lost_m)[order]
@@ -181,18 +182,7 @@ def episode_zone_metrics(
     run_start = ok & (~same_zone_prev | prev_lost)
     interruption = lost & same_zone_prev & ~prev_lost
 
-    # Step length per episode: median spacing of t_s within the episode.
-    if dt_s is None:
-        gaps = pd.Series(np.diff(t)[~new_ep[1:]], index=ep[1:][~new_ep[1:]])
-        ep_dt = (
-            gaps.groupby(level=0)
-            .median()
-            .reindex(np.arange(len(keys)))
-            .fillna(DEFAULT_DT_S)
-            .to_numpy()
-        )
-    else:
-        ep_dt = np.full(len(keys), float(dt_s))
+    ep_dt = _episode_step_s(t, ep, new_ep, len(keys)) if dt_s is None else np.full(len(keys), float(dt_s))
 
     sel = zone >= 1
     frame = pd.DataFrame(
@@ -209,6 +199,25 @@ def episode_zone_metrics(
         }
     )
     g = frame.groupby(["_ep", "zone"], sort=True).sum().reset_index()
+    return _zone_rows(g, keys, ep_dt)
+
+
+def _episode_step_s(t: np.ndarray, ep: np.ndarray, new_ep: np.ndarray, n_episodes: int) -> np.ndarray:
+    """Step length per episode, s: the median spacing of ``t_s`` within it (:data:`DEFAULT_DT_S` for
+    a one-step episode); rows sorted by (episode, t_s)."""
+    gaps = pd.Series(np.diff(t)[~new_ep[1:]], index=ep[1:][~new_ep[1:]])
+    return (
+        gaps.groupby(level=0)
+        .median()
+        .reindex(np.arange(n_episodes))
+        .fillna(DEFAULT_DT_S)
+        .to_numpy()
+    )
+
+
+def _zone_rows(g: pd.DataFrame, keys: pd.DataFrame, ep_dt: np.ndarray) -> pd.DataFrame:
+    """The rows of :func:`episode_zone_metrics` from the per (episode, zone) sums ``g``:
+    RMSE = sqrt(Σ err² / n_ok), lost % = 100 n_lost / n, duration = n_ok / n_runs · dt."""
     n_ok = g["_ok"].to_numpy(dtype=float)
     n_runs = g["n_runs"].to_numpy(dtype=float)
     n_steps = g["n_steps"].to_numpy(dtype=float)
@@ -411,7 +420,7 @@ def sensor_usage(
 
 
 def episode_energy(steps: pd.DataFrame, power_w: Sequence[float], dt_s: float = DEFAULT_DT_S) -> pd.DataFrame:
-    """Energy the active sensors used in each episode, and the information it bought (issue 20).
+    """Energy the active sensors used in each episode, and the information it bought.
 
     Every step counts (the initial bootstrap too: its sensors draw power); a step's energy is
     Σ_k [sensor k active] · ``power_w[k]`` · ``dt_s`` (bit k of ``action``). Returns one row per
@@ -443,7 +452,7 @@ ILLUMINATION_ZONE_COLUMNS: tuple[str, ...] = (*EPISODE_KEYS, "illumination", "zo
 
 def illumination_zone_metrics(steps: pd.DataFrame, d_lost_m: float = D_LOST_M) -> pd.DataFrame:
     """Per episode × illumination × zone: non-lost RMSE and lost-track percentage over only the
-    steps of that illumination (day/night logs, issue 20).
+    steps of that illumination (day/night logs).
 
     ``steps`` needs the ``illumination`` column (:data:`marinabench.core.schema.DAYNIGHT_FIELDS`)
     beside those of :func:`episode_zone_metrics`. ``rmse_m`` and ``lost_pct`` are step sums, so
@@ -452,8 +461,6 @@ def illumination_zone_metrics(steps: pd.DataFrame, d_lost_m: float = D_LOST_M) -
     illumination, zone ≥ 1) with steps; columns :data:`ILLUMINATION_ZONE_COLUMNS`, rows in
     :data:`~marinabench.sensing.daylight.ILLUMINATION_CLASSES` order within the keys' order.
     """
-    from marinabench.sensing.daylight import ILLUMINATION_CLASSES
-
     _require(steps, ["illumination"])
     light = steps["illumination"].astype(str).to_numpy()
     parts = []

@@ -148,8 +148,8 @@ def bench_scaling(routes: str, layout: str = "nominal", counts=SENSOR_COUNTS, n_
     actions are checked to be real sensors."""
     import torch
 
-    from marinabench.analysis.flops import (
-        _total,
+    from marinabench.core.flop_count import total_flops as _total
+    from marinabench.selection.cost import (
         build_actor,
         eig_flops,
         feature_flops,

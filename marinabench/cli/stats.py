@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import click
+import pandas as pd
 
+from marinabench.analysis.report import ReportOptions, build_report, comparison_flops
 from marinabench.cli.common import _overwrite_option, translate_errors
+from marinabench.selection.cost import selector_cost
 
 
 @click.group()
@@ -56,13 +59,12 @@ def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_m
       marinabench stats report results/compare/main --out results/compare/main/report --candidate policy
       marinabench stats report results/compare/main --primary-test wilcoxon --family all --overwrite
     """
-    from marinabench.analysis.report import build_report
-
-    path = build_report(compare_dir, out_dir, candidate=candidate,
-                        baselines=[b.strip() for b in baselines.split(",")] if baselines else None,
-                        margins={"rmse_m": rmse_margin, "lost_pct": lost_margin}, nominal=nominal,
-                        overwrite=overwrite, layout_margin_m=layout_margin, allow_incomplete=allow_incomplete,
-                        primary_test=primary_test, family=family)
+    options = ReportOptions(candidate=candidate,
+                            baselines=[b.strip() for b in baselines.split(",")] if baselines else None,
+                            margins={"rmse_m": rmse_margin, "lost_pct": lost_margin}, nominal=nominal,
+                            layout_margin_m=layout_margin, allow_incomplete=allow_incomplete,
+                            primary_test=primary_test, family=family)
+    path = build_report(compare_dir, out_dir, options, overwrite=overwrite, selector_cost=selector_cost)
     click.echo(f"wrote {path / 'report.md'}" if path.is_dir() else f"wrote {path}")
 
 
@@ -80,17 +82,13 @@ def stats_flops(compare_dir, nominal, breakdown):
     Example:
       marinabench stats flops results/compare/main --breakdown
     """
-    import pandas as pd
-
-    from marinabench.analysis.report import comparison_flops
-
-    table, items, notes = comparison_flops(compare_dir, nominal=nominal)
+    table, items, notes = comparison_flops(compare_dir, selector_cost, nominal=nominal)
     with pd.option_context("display.width", 160, "display.max_columns", 20, "display.max_rows", 200):
         cols = [c for c in ("selector", "selection_flops", "feature_flops", "tracking_flops", "total_flops",
                             "select_time_us") if c in table.columns]
         click.echo(table[cols].to_string(index=False, float_format=lambda v: f"{v:,.1f}"))
         if breakdown:
             click.echo(items[["selector", "stage", "item", "count", "flops_each", "flops"]].to_string(index=False))
-    click.echo("convention: 1 multiply-add = 2 FLOPs; exp/log/sqrt/sin/cos = 1 FLOP each (see marinabench/analysis/flops.py)")
+    click.echo("convention: 1 multiply-add = 2 FLOPs; exp/log/sqrt/sin/cos = 1 FLOP each (see marinabench/core/flop_count.py)")
     for n in notes:
         click.echo(f"note: {n}")

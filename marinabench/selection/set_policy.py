@@ -1,4 +1,4 @@
-"""A sensor-set PPO policy: one network for any site (issue 19).
+"""A sensor-set PPO policy: one network for any site.
 
 The flat MLP policy reads ``11 + 9 N`` features, so it is tied to one site's sensor count and
 order. :class:`SensorSetPolicy` instead treats the sensors as a *set* of tokens: a shared encoder
@@ -47,7 +47,8 @@ Using it with PPO
     model = PPO.load("policy.zip")          # the class is stored by reference; kwargs are saved
     action, _ = model.predict(obs, deterministic=True)
 
-(There is no string alias such as ``"MlpPolicy"``; pass the class.) ``policy_kwargs``:
+(There is no string alias such as ``"MlpPolicy"``; pass the class.) ``policy_kwargs``: the fields of
+:class:`SetNetworkConfig` one by one (as here; SB3 saves them so), or ``network=SetNetworkConfig(...)``:
 
 * ``n_global`` (G, default 11), ``n_token_features`` (F, default 9), ``n_max`` (N_max, default
   ``action_space.n``; the observation size must be ``G + N_max (F + 1)``);
@@ -82,16 +83,16 @@ matrix, the pooled context by ``index_add``), so padding costs nothing: on sites
 in 40 slots one PPO minibatch of 2,500 samples takes 173 ms instead of 301 ms (64-wide, one torch
 thread; ``SensorSetPolicy.packed = False`` gives the padded reference path, equal up to float
 summation order — tested, gradients included). :func:`count_flops_per_decision` gives the FLOPs of one actor
-decision for N sensors in the project's convention (``flops.py``: 1 multiply-add = 2 FLOPs, tanh 5,
+decision for N sensors in the project's convention (:mod:`marinabench.core.flop_count`: 1 multiply-add = 2 FLOPs, tanh 5,
 …). With the defaults and G = 11, F = 9: 104 137 FLOPs for N = 5, 765 007 for N = 40 (18 882 per
 sensor: 2 · (9·64 + 64·64 + 64·64 + 64) multiply-adds plus biases, tanh and pooling), against 50 153 and
-141 083 for the flat [128, 128] MLP of ``flops.policy_flops``. One attention layer multiplies this by
+141 083 for the flat [128, 128] MLP of ``marinabench.selection.cost.policy_flops``. One attention layer multiplies this by
 2.5 (N = 5) to 3.3 (N = 40); encoder_arch=(32, 32), head_arch=(32,) divides it by 3.5.
 
 Toy-task results
 ----------------
-:class:`ToySensorSetVecEnv` (``scripts/toy_set_policy.py``; PPO, 16 envs, n_steps 64, batch 256,
-4 epochs, lr 1e-3; trained on N ∈ [2, 5] in random slots of N_max = 8, G = 11, F = 9;
+:class:`~marinabench.selection.set_policy_toy.ToySensorSetVecEnv` (``scripts/toy_set_policy.py``; PPO, 16 envs,
+n_steps 64, batch 256, 4 epochs, lr 1e-3; trained on N ∈ [2, 5] in random slots of N_max = 8, G = 11, F = 9;
 deterministic accuracy after 61 440 steps, mean over seeds 0-3, about 15 s of one core each):
 
 ==============  ============  ==========  ===========  ===========  ============
@@ -117,6 +118,7 @@ trained on N ∈ [2, 40] reaches 0.877 (flag) and 0.624 (mean) at N = 40.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -127,24 +129,23 @@ import torch as th
 from gymnasium import spaces
 from stable_baselines3.common.distributions import CategoricalDistribution, Distribution
 from stable_baselines3.common.policies import ActorCriticPolicy
-from stable_baselines3.common.vec_env import VecEnv
 from torch import nn
 
+from marinabench.core.flop_count import RELU_FLOPS, TANH_FLOPS, FlopItem
 from marinabench.sim.features import N_GLOBAL, N_PER_SENSOR
 
 __all__ = [
     "MASKED_LOGIT",
     "POOLINGS",
+    "SetNetworkConfig",
     "SetPolicyFlops",
     "SensorSetPolicy",
     "SetActor",
-    "ToySensorSetVecEnv",
     "count_flops_per_decision",
     "from_flat_observation",
     "pack_observation",
     "set_observation_size",
     "set_observation_space",
-    "toy_accuracy",
     "unpack_observation",
 ]
 
@@ -387,6 +388,39 @@ class SetActor(nn.Module):
         return self.logits_from(h, pooled, m)
 
 
+@dataclass(frozen=True)
+class SetNetworkConfig:
+    """The set network's options (``policy_kwargs`` of :class:`SensorSetPolicy`; the module docstring
+    documents each)."""
+
+    n_global: int = N_GLOBAL
+    """G, global features."""
+    n_token_features: int = N_PER_SENSOR
+    """F, features per sensor token."""
+    n_max: int | None = None
+    """N_max, sensor slots (None: the action space's size)."""
+    encoder_arch: Sequence[int] = (64, 64)
+    """Hidden sizes of the per-sensor encoder φ(token ⊕ global); the last is the embedding size H."""
+    head_arch: Sequence[int] = (64,)
+    """Hidden sizes of the per-sensor logit head ψ(h_k ⊕ pooled)."""
+    value_arch: Sequence[int] = (64,)
+    """Hidden sizes of the value head on (pooled ⊕ global)."""
+    pooling: str = "mean"
+    """Masked pooling over the present sensors: one of :data:`POOLINGS`."""
+    n_attention_layers: int = 0
+    """Masked self-attention blocks between encoder and pooling."""
+    n_heads: int = 2
+    """Attention heads."""
+    share_encoder: bool = False
+    """One encoder (and attention) for actor and critic; False: the critic has its own copy."""
+
+    @classmethod
+    def take(cls, network: SetNetworkConfig | None, kwargs: dict) -> SetNetworkConfig:
+        """``network`` (default: the defaults) with the fields that ``kwargs`` names, popped from it."""
+        given = {f.name: kwargs.pop(f.name) for f in dataclasses.fields(cls) if f.name in kwargs}
+        return dataclasses.replace(network if network is not None else cls(), **given)
+
+
 class SensorSetPolicy(ActorCriticPolicy):
     """SB3 actor-critic policy over a set of sensor tokens (see the module docstring for the
     observation layout and ``policy_kwargs``). Overrides ``_build`` (networks, init, optimizer),
@@ -399,42 +433,38 @@ class SensorSetPolicy(ActorCriticPolicy):
         observation_space: spaces.Space,
         action_space: spaces.Space,
         lr_schedule,
-        n_global: int = N_GLOBAL,
-        n_token_features: int = N_PER_SENSOR,
-        n_max: int | None = None,
-        encoder_arch: Sequence[int] = (64, 64),
-        head_arch: Sequence[int] = (64,),
-        value_arch: Sequence[int] = (64,),
-        pooling: str = "mean",
-        n_attention_layers: int = 0,
-        n_heads: int = 2,
-        share_encoder: bool = False,
+        network: SetNetworkConfig | None = None,
         activation_fn: type[nn.Module] = nn.Tanh,
         ortho_init: bool = True,
         use_sde: bool = False,
         **kwargs: Any,
     ):
+        """``network``: the set network's options; each may also be given as a keyword (``policy_kwargs``
+        name them one by one, and SB3 saves them so); the rest of ``kwargs`` goes to SB3's
+        ``ActorCriticPolicy``."""
+        net = SetNetworkConfig.take(network, kwargs)
         if use_sde:
             raise ValueError("SensorSetPolicy has a discrete action space: use_sde must be False")
         if not isinstance(action_space, spaces.Discrete):
             raise ValueError(f"SensorSetPolicy needs a Discrete(N_max) action space, got {action_space}")
-        n_max = int(action_space.n) if n_max is None else int(n_max)
+        n_max = int(action_space.n) if net.n_max is None else int(net.n_max)
         if int(action_space.n) != n_max:
             raise ValueError(f"action space has {action_space.n} actions, n_max = {n_max}")
+        n_global, n_token_features = net.n_global, net.n_token_features
         size = set_observation_size(n_global, n_token_features, n_max)
         if observation_space.shape != (size,):
             raise ValueError(f"observation shape {observation_space.shape} != ({size},) = "
                              f"G + N_max (F + 1) with G={n_global}, F={n_token_features}, N_max={n_max}")
-        if n_attention_layers < 0:
+        if net.n_attention_layers < 0:
             raise ValueError("n_attention_layers must be >= 0")
         # set before super().__init__, which calls _build
         self.n_global, self.n_token_features, self.n_max = int(n_global), int(n_token_features), n_max
-        self.encoder_arch = tuple(int(s) for s in encoder_arch)
-        self.head_arch = tuple(int(s) for s in head_arch)
-        self.value_arch = tuple(int(s) for s in value_arch)
-        self.pooling = pooling
-        self.n_attention_layers, self.n_heads = int(n_attention_layers), int(n_heads)
-        self.share_encoder = bool(share_encoder)
+        self.encoder_arch = tuple(int(s) for s in net.encoder_arch)
+        self.head_arch = tuple(int(s) for s in net.head_arch)
+        self.value_arch = tuple(int(s) for s in net.value_arch)
+        self.pooling = net.pooling
+        self.n_attention_layers, self.n_heads = int(net.n_attention_layers), int(net.n_heads)
+        self.share_encoder = bool(net.share_encoder)
         if kwargs.pop("net_arch", None):
             raise ValueError("SensorSetPolicy takes encoder_arch / head_arch / value_arch, not net_arch")
         super().__init__(observation_space, action_space, lr_schedule, net_arch=[],
@@ -532,15 +562,15 @@ class SensorSetPolicy(ActorCriticPolicy):
 # ------------------------------------------------------------------------------------------------
 # FLOPs per decision
 # ------------------------------------------------------------------------------------------------
-_ACTIVATION_FLOPS = {nn.Tanh: 5, nn.ReLU: 1}
-"""Per element, after ``flops.py`` (tanh: TANH_FLOPS = 5; ReLU: one compare)."""
+_ACTIVATION_FLOPS = {nn.Tanh: TANH_FLOPS, nn.ReLU: RELU_FLOPS}
+"""Per element, in the convention of :mod:`marinabench.core.flop_count` (tanh 5; ReLU: one compare)."""
 
 
 @dataclass(frozen=True)
 class SetPolicyFlops:
     """FLOPs of one deterministic actor decision for N present sensors (no padding computed).
 
-    Convention of ``marinabench.analysis.flops``: 1 multiply-add = 2 FLOPs; add / compare / divide / exp =
+    Convention of :mod:`marinabench.core.flop_count`: 1 multiply-add = 2 FLOPs; add / compare / divide / exp =
     1; tanh = 5; ReLU = 1; selects (masking, ``where``) and concatenations = 0. The critic is not
     run at deployment and is not counted (``critic`` holds its count apart)."""
 
@@ -568,11 +598,9 @@ class SetPolicyFlops:
         return self.matmul + self.bias + self.activation + self.pooling + self.attention + self.argmax
 
     def items(self):
-        """The count as ``marinabench.analysis.flops.FlopItem`` lines (stage "selection"), like
+        """The count as :class:`~marinabench.core.flop_count.FlopItem` lines (stage "selection"), like
         ``PolicyFlops.items``. Observation normalisation is not part of this policy; a pipeline
         that normalises adds ``NORMALISATION_FLOPS_PER_INPUT`` × (G + N F) itself."""
-        from marinabench.analysis.flops import FlopItem
-
         n = self.n_sensors
         rows = [FlopItem("selection", "set policy: matrix products", 1, self.matmul,
                          f"2 · rows · in · out over {len(self.layers)} layers, N = {n}"),
@@ -676,110 +704,3 @@ def _last_width(seq: nn.Sequential, module: nn.Module) -> int:
     raise ValueError("module not in sequence")
 
 
-# ------------------------------------------------------------------------------------------------
-# Toy task: a vectorised contextual bandit over random sensor sets
-# ------------------------------------------------------------------------------------------------
-TOY_RULES = ("argmax", "flag", "mean")
-
-
-class ToySensorSetVecEnv(VecEnv):
-    """One-step episodes: each step draws, per env, N ~ U{n_min … n_max_train} sensors in random
-    slots of ``n_max``, uniform token features in [0, 1] and global features in [0, 1] (global
-    0 is a 0/1 flag). Reward 1 when the chosen slot is the target, else 0:
-
-    * ``"argmax"``: the sensor with the largest token feature 0;
-    * ``"flag"``: largest feature 0 if the global flag is 1, else largest feature 1 (needs the
-      global context);
-    * ``"mean"``: the sensor whose feature 0 is closest to the mean of feature 1 over the set
-      (needs the pooled set context; unambiguous for any N ≥ 1, unlike "closest to the mean of
-      feature 0", which is a tie for N = 2).
-
-    ``infos[i]["target"]`` holds the target slot. Every step ends an episode (``dones`` all True,
-    not truncated) and returns a fresh draw."""
-
-    def __init__(self, num_envs: int = 16, n_max: int = 8, n_range: tuple[int, int] = (2, 5),
-                 rule: str = "flag", n_global: int = 3, n_token_features: int = 4, seed: int = 0):
-        if rule not in TOY_RULES:
-            raise ValueError(f"rule must be one of {TOY_RULES}")
-        lo, hi = n_range
-        if not 1 <= lo <= hi <= n_max:
-            raise ValueError(f"need 1 <= n_min <= n_max_train <= n_max, got {n_range}, {n_max}")
-        self.n_max, self.n_range, self.rule = n_max, (int(lo), int(hi)), rule
-        self.n_global, self.n_token_features = n_global, n_token_features
-        self.rng = np.random.default_rng(seed)
-        self.render_mode = None
-        super().__init__(num_envs, set_observation_space(n_global, n_token_features, n_max),
-                         spaces.Discrete(n_max))
-        self._obs, self._target = self.draw(num_envs)
-        self._actions = np.zeros(num_envs, dtype=np.int64)
-
-    def draw(self, count: int, n_sensors: int | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """``count`` packed observations and their target slots (N fixed if ``n_sensors``)."""
-        rng = self.rng
-        lo, hi = self.n_range
-        n = np.full(count, n_sensors) if n_sensors else rng.integers(lo, hi + 1, size=count)
-        ranks = np.argsort(rng.random((count, self.n_max)), axis=1).argsort(axis=1)
-        mask = ranks < n[:, None]  # N random slots
-        g = rng.random((count, self.n_global)).astype(np.float32)
-        g[:, 0] = rng.random(count) < 0.5
-        x = rng.random((count, self.n_max, self.n_token_features)).astype(np.float32)
-        if self.rule == "argmax":
-            score = x[..., 0]
-        elif self.rule == "flag":
-            score = np.where(g[:, :1] > 0.5, x[..., 0], x[..., 1])
-        else:
-            mean = np.where(mask, x[..., 1], 0).sum(1, keepdims=True) / n[:, None]
-            score = -np.abs(x[..., 0] - mean)
-        target = np.where(mask, score, -np.inf).argmax(1)
-        x = np.where(mask[..., None], x, rng.random(x.shape).astype(np.float32))  # junk padding
-        obs = pack_observation(g, x, np.ones_like(mask), n_max=self.n_max)
-        obs[:, -self.n_max:] = mask
-        return obs, target
-
-    def seed(self, seed: int | None = None):
-        self.rng = np.random.default_rng(seed)
-        return [seed] * self.num_envs
-
-    def reset(self):
-        self._obs, self._target = self.draw(self.num_envs)
-        return self._obs.copy()
-
-    def step_async(self, actions: np.ndarray) -> None:
-        self._actions = np.asarray(actions).reshape(-1)
-
-    def step_wait(self):
-        rewards = (self._actions == self._target).astype(np.float32)
-        infos = [{"target": int(t)} for t in self._target]
-        self._obs, self._target = self.draw(self.num_envs)
-        return self._obs.copy(), rewards, np.ones(self.num_envs, dtype=bool), infos
-
-    def close(self) -> None:
-        pass
-
-    def get_attr(self, attr_name: str, indices=None) -> list[Any]:
-        return [getattr(self, attr_name)] * len(self._indices(indices))
-
-    def set_attr(self, attr_name: str, value: Any, indices=None) -> None:
-        setattr(self, attr_name, value)
-
-    def env_method(self, method_name: str, *method_args, indices=None, **method_kwargs) -> list[Any]:
-        return [getattr(self, method_name)(*method_args, **method_kwargs)
-                for _ in self._indices(indices)]
-
-    def env_is_wrapped(self, wrapper_class, indices=None) -> list[bool]:
-        return [False] * len(self._indices(indices))
-
-    def _indices(self, indices) -> list[int]:
-        if indices is None:
-            return list(range(self.num_envs))
-        return [indices] if isinstance(indices, int) else list(indices)
-
-
-def toy_accuracy(policy: SensorSetPolicy, env: ToySensorSetVecEnv, n_sensors: int | None = None,
-                 count: int = 2000) -> float:
-    """Share of ``count`` fresh draws (N fixed if ``n_sensors``) where the policy's deterministic
-    action is the target."""
-    obs, target = env.draw(count, n_sensors)
-    with th.no_grad():
-        logits = policy.action_logits(th.as_tensor(obs, device=policy.device))
-    return float((logits.argmax(-1).cpu().numpy() == target).mean())
