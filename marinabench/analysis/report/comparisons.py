@@ -105,7 +105,7 @@ def comparisons_section(w: Writer, comp: Comparison, m: Measured, a: Analysis, s
 def _forest(w: Writer, comp: Comparison, m: Measured, a: Analysis, st: StatSettings) -> None:
     """The forest plot of the paired differences on the reference layout."""
     cand = figures.selector_label(a.candidate)
-    margins = {k: stats._margin_pair(v) for k, v in st.margins.items()}
+    margins = {k: stats.margin_pair(v) for k, v in st.margins.items()}
     figures.plot_forest(a.ref, w.folder / "forest.png", a.baselines, m.zones, margins, cand,
                         level_inner=1 - 2 * st.alpha)
     w.figure("forest.png", f"Paired differences {cand} − baseline per zone and metric (layout "

@@ -104,9 +104,6 @@ from marinabench.analysis.stats.sensitivity import (
     layout_sensitivity,
 )
 
-_margin_pair = margin_pair
-"""Former private name of :func:`margin_pair`, kept until its last caller (the report) uses the
-public one."""
 
 __all__ = [
     "CI_BOOT",
