@@ -104,7 +104,6 @@ from marinabench.analysis.stats.sensitivity import (
     layout_sensitivity,
 )
 
-
 __all__ = [
     "CI_BOOT",
     "CI_NONE",
