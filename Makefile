@@ -25,7 +25,7 @@ test-all: $(VENV)/.installed
 	$(PY) -m pytest -q
 
 lint: $(VENV)/.installed
-	$(VENV)/bin/ruff check $(wildcard marinabench tests benchmarks)
+	$(VENV)/bin/ruff check $(wildcard marinabench tests scripts)
 
 # About 1.5-2 min after the install on 2 cores (README: "What `make demo` does"); each step says what it does.
 demo: $(VENV)/.installed

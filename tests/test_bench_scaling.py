@@ -1,9 +1,10 @@
-"""One set policy for every N in the scaling study (issue 19): widening its padding keeps its outputs,
+"""One set policy for every N in the scaling study: widening its padding keeps its outputs,
 its actions are real sensors at N = 5 … 40, its FLOPs match an independent count, permuting the
 sensors permutes its choices, and the CLI refuses what it cannot serve."""
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
@@ -238,3 +239,28 @@ def test_a_freshly_trained_tiny_set_policy_is_served(tmp_path, tiny_routes):
     assert "trained n_max 4" in res.output and "load average" in res.output
     lines = [ln.split() for ln in res.output.splitlines() if ln.split()[:1] in (["5"], ["6"])]
     assert [ln[:2] for ln in lines] == [["5", "5"], ["6", "6"]]  # N, slots
+
+
+def test_scaling_picks_prints_accuracy_and_pick_shares(tiny_routes, tmp_path):
+    res = CliRunner().invoke(main, ["bench", "scaling-picks", "--set-policy", str(TRAINED), "--routes",
+                                    str(tiny_routes), "--n-routes", "2", "--sensors", "5,10",
+                                    "--out", str(tmp_path / "picks.txt")])
+    assert res.exit_code == 0, res.output
+    lines = (tmp_path / "picks.txt").read_text().splitlines()
+    assert [ln.split(":")[0] for ln in lines] == ["N=5 set", "N=5 set-cap8", "N=10 set", "N=10 set-cap8", "N=10 eig"]
+    for ln in lines:
+        assert ln in res.stdout
+        nominal = [float(v) for v in re.search(r"per nominal sensor \[([^]]*)\]", ln)[1].split(",")]
+        copies = [float(v) for v in re.search(r"per copy \[([^]]*)\]", ln)[1].split(",")]
+        assert len(nominal) == 5 and sum(nominal) == pytest.approx(1, abs=0.01)
+        assert len(copies) == (1 if ln.startswith("N=5 ") else 2) and sum(copies) == pytest.approx(1, abs=0.01)
+        rmse = [float(v) for v in re.search(r"rmse_m by zone \[([^]]*)\]", ln)[1].split(",")]
+        assert all(v > 0 for v in rmse)
+    # at N = 5 the count (5/16) is below the cap (8/16): capping changes nothing
+    assert lines[0].split(": ", 1)[1].rsplit(" (", 1)[0] == lines[1].split(": ", 1)[1].rsplit(" (", 1)[0]
+
+
+def test_scaling_picks_refuses_bad_counts_and_policies(tmp_path):
+    one_line_error(CliRunner().invoke(main, ["bench", "scaling-picks", "--sensors", "5,x"]), "--sensors")
+    one_line_error(CliRunner().invoke(main, ["bench", "scaling-picks", "--set-policy",
+                                             str(REPO / "results" / "paper" / "policy")]), "not a set policy")

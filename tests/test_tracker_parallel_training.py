@@ -108,12 +108,12 @@ def test_prefer_tbb_reports_the_layer_the_kernels_run_on():
     code = """
         import numba
         from numba.np.ufunc import parallel
-        from marinabench.bench.tracker import _Case, machine_info
+        from marinabench.bench.tracker import TimingCase, machine_info
         machine_info()
         assert not parallel._is_initialized, "machine_info started numba's threading layer"
         from marinabench.training.accel.numba_threads import prefer_tbb
         layer = prefer_tbb()
-        _Case("batched", 3, 50, 2, True).timed(2)
+        TimingCase("batched", 3, 50, 2, True).timed(2)
         assert numba.threading_layer() == layer, (numba.threading_layer(), layer)
         print(layer)
     """

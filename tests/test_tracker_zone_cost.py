@@ -1,33 +1,27 @@
-"""benchmarks/tracker_zone_cost.py: the tracker's time is charged to the right episode-steps and
-zones, and timing it changes nothing in the simulation (issue 17, cost per zone)."""
+"""``bench tracker-zones`` (:mod:`marinabench.bench.tracker_zones`): the tracker's time is charged to the
+right episode-steps and zones, timing it changes nothing in the simulation, and the command prints its
+tables (or refuses bad input in one line)."""
 
 from __future__ import annotations
 
-import importlib.util
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
+from click.testing import CliRunner
 
+from marinabench.bench import tracker_zones as zc
+from marinabench.cli import main
 from marinabench.evaluation.rollout import run_episodes
 from marinabench.selection.selectors import AlwaysOn
 from marinabench.sim.simulation import Episode, SimConfig, episode_keys
 from marinabench.site.routes import RouteSplit
+from tests.conftest import one_line_error
 
 REPO = Path(__file__).resolve().parents[1]
 ROUTE_IDS = (57, 115, 77)
 """Three short test routes of routes/nominal (95, 113, 89 steps) in zones 2-3, 1-2 and 1."""
-
-
-def _load_example():
-    spec = importlib.util.spec_from_file_location("tracker_zone_cost", REPO / "benchmarks" / "tracker_zone_cost.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
-zc = _load_example()
 
 
 @pytest.fixture(scope="module")
@@ -53,7 +47,7 @@ class _Clock:
 
 class _ZoneCostTracker:
     """The real tracker, but each call advances a fake clock by 10**zone per row, the zone taken
-    from the logged step table (not from the example's own lookup)."""
+    from the logged step table (not from the benchmark's own lookup)."""
 
     def __init__(self, inner, clock, zone_of):
         self.inner, self.clock, self.zone_of = inner, clock, zone_of
@@ -119,3 +113,44 @@ def test_timed_run_is_the_logged_run_and_zone_counts_add_up(world, episodes, tra
     ran = steps["tracker_calls"] > 0
     assert (steps.loc[ran, "tracker_s"] > 0).all()
     assert (summary["trk_med_us"] > 0).all() and (summary["trk_p90_us"] >= summary["trk_med_us"]).all()
+
+
+# ------------------------------------------------------------------------------------------------ CLI
+def _table_rows(text: str, first_column: str) -> list[dict]:
+    """The rows of the Markdown table whose header starts with ``| first_column |``."""
+    lines = text.splitlines()
+    start = next(i for i, ln in enumerate(lines) if ln.startswith(f"| {first_column} |"))
+    header = [c.strip() for c in lines[start].strip("|").split("|")]
+    rows = []
+    for ln in lines[start + 2:]:
+        if not ln.startswith("|"):
+            break
+        rows.append(dict(zip(header, (c.strip() for c in ln.strip("|").split("|")))))
+    return rows
+
+
+def test_cli_prints_the_cost_per_zone(tiny_routes, tmp_path):
+    res = CliRunner().invoke(main, ["bench", "tracker-zones", "--routes", str(tiny_routes), "--n-routes", "2",
+                                    "--block", "1", "--trackers", "ekf", "--selectors", "always-on",
+                                    "--csv", str(tmp_path / "steps.csv")])
+    assert res.exit_code == 0, res.output
+    assert res.stdout.startswith("machine: ") and "machine (after): " in res.stdout
+    rows = _table_rows(res.stdout, "tracker")
+    assert rows and {r["tracker"] for r in rows} == {"ekf"} and {r["selector"] for r in rows} == {"always-on"}
+    assert {int(r["zone"]) for r in rows} <= {1, 2, 3}
+    for r in rows:
+        assert int(r["steps"]) > 0 and 0 < float(r["trk_med_us"]) <= float(r["trk_p90_us"])
+        assert float(r["active"]) == 5.0  # always-on: every sensor of the nominal site
+        assert 0 <= float(r["skipped_pct"]) <= 100
+    steps = pd.read_csv(tmp_path / "steps.csv")
+    assert sum(int(r["steps"]) for r in rows) == len(steps) and steps["route_id"].nunique() == 2
+    assert f"2 routes of {tiny_routes} (test), seed 0, batch 1, {len(steps)} steps per tracker x selector" \
+        in res.stdout
+    drivers = _table_rows(res.stdout.split("cost drivers", 1)[1], "tracker")
+    assert [d["tracker"] for d in drivers] == ["ekf"] and float(drivers[0]["base_us"]) > 0
+
+
+def test_cli_refuses_an_unknown_tracker_before_running():
+    one_line_error(CliRunner().invoke(main, ["bench", "tracker-zones", "--trackers", "pf,nope"]), "nope")
+    one_line_error(CliRunner().invoke(main, ["bench", "tracker-zones", "--selectors", "bogus"]), "--selectors",
+                   "bogus")

@@ -146,20 +146,8 @@ def bench_scaling(routes: str, layout: str = "nominal", counts=SENSOR_COUNTS, n_
     not the time other jobs hold the cores — the steadier number on a loaded machine). The set path is
     ``Simulation.observe_tokens`` for ``max(n_max, N)`` slots plus ``SetPolicySelector.predict``; its
     actions are checked to be real sensors."""
-    import torch
+    import torch  # heavy (torch): the policies' forward passes, on one thread
 
-    from marinabench.analysis.flops import (
-        _total,
-        build_actor,
-        eig_flops,
-        feature_flops,
-        policy_flops,
-        token_feature_items,
-    )
-    from marinabench.selection.policies import PolicySelector
-    from marinabench.selection.selectors import BeliefContext, ExpectedInformationGain
-    from marinabench.sim.features import observation_size
-    from marinabench.sim.simulation import Episode, Simulation
     from marinabench.site.routes import RouteSplit
 
     torch.set_num_threads(1)
@@ -169,67 +157,106 @@ def bench_scaling(routes: str, layout: str = "nominal", counts=SENSOR_COUNTS, n_
     with tempfile.TemporaryDirectory() as tmp:
         for n in counts:
             world = World.load(synthetic_layout(base, n, seed, Path(tmp)))
-            pf = policy_flops(n)
-            P = TrackerConfig().n_particles
-            policy = PolicySelector(_ModelShim(build_actor(n)))
-            eig = ExpectedInformationGain(n_draws)
-            one = set_selector(set_policy, n) if set_policy is not None else None
-            slots = one.token_n_max if one is not None else None
-            eps = [Episode.from_split(split, int(r), seed, world) for r in split.route_ids[:n_episodes]]
-            sim = Simulation(world, len(eps))
-            kinds = [str(sen.kind) for sen in sim.sensors]  # the layout's kinds, not all cameras
-            sim.load(np.arange(len(eps)), eps)
-            sim.run_bootstrap()
-            rng = np.random.default_rng(seed)
-            times: dict[str, list[float]] = {"mlp": [], "eig": [], "set": []}
-            cpu: dict[str, list[float]] = {"mlp": [], "eig": [], "set": []}
-            for k in range(steps + 3):
-                live = np.flatnonzero(sim.needs_decision)
-                if live.size == 0:
-                    break
-                belief, is_copy, h_prior = sim.predict(live)
-                ctx = BeliefContext(belief, h_prior, sim.selector_keys[live], sim.t[live], sim.sensors, sim.tc)
-                names = ["mlp", "eig"] + (["set"] if one is not None else [])
-                for r in range(repeats):
-                    for name in names[r % len(names):] + names[:r % len(names)]:
-                        start, start_cpu = time.perf_counter(), time.process_time()
-                        if name == "mlp":
-                            policy.predict(sim.observe(live))
-                        elif name == "eig":
-                            eig.expected_ig(ctx)
-                        else:
-                            check_actions(one.predict(sim.observe_tokens(live, slots, one.token_gauss_info))[0], n)
-                        if k >= 3:
-                            times[name].append((time.perf_counter() - start) / live.size * 1e6)
-                            cpu[name].append((time.process_time() - start_cpu) / live.size * 1e6)
-                act = np.zeros((live.size, n), bool)
-                act[np.arange(live.size), rng.integers(0, n, live.size)] = True
-                sim.update(live, belief, is_copy, h_prior, act, np.ones(live.size, bool))
-                sim.run_bootstrap()
-            row = {
-                "n_sensors": n, "obs_size": observation_size(n),
-                "policy_flops": float(pf.total), "feature_flops": float(feature_flops(kinds, P)),
-                "policy_path_flops": float(pf.total + feature_flops(kinds, P)),
-                "eig_flops": float(eig_flops(kinds, P, n_draws, sim.tc.camera_likelihood)),
-                "policy_path_us": float(np.median(times["mlp"])), "eig_us": float(np.median(times["eig"])),
-                "policy_path_cpu_us": float(np.median(cpu["mlp"])), "eig_cpu_us": float(np.median(cpu["eig"])),
-                "episodes": len(eps),
-            }
-            if one is not None:
-                sf = one.model.policy.count_flops_per_decision(n)
-                tf = _total(token_feature_items(kinds, P, gauss_info=one.token_gauss_info))
-                row.update({
-                    "set_slots": int(slots), "set_flops": float(sf.total), "token_feature_flops": float(tf),
-                    "set_path_flops": float(sf.total + tf), "set_path_us": float(np.median(times["set"])),
-                    "set_path_cpu_us": float(np.median(cpu["set"])),
-                    "eig_over_set_us": float(np.median(times["eig"]) / np.median(times["set"])),
-                    "eig_over_set_cpu_us": float(np.median(cpu["eig"]) / np.median(cpu["set"])),
-                    "eig_over_set_flops": float(row["eig_flops"] / (sf.total + tf)),
-                })
-            row["timed_samples"] = len(times["eig"])
-            row["load_1min"] = float(os.getloadavg()[0])
-            rows.append(row)
+            rows.append(_scaling_row(world, split, n, n_episodes, steps, n_draws, seed, set_policy, repeats))
     return rows
+
+
+WARMUP_DECISIONS = 3
+"""Decision steps of :func:`bench_scaling` run but not timed."""
+
+
+def _time_paths(sim, paths: dict, n_sensors: int, steps: int, repeats: int, seed: int) -> tuple[dict, dict]:
+    """Wall and CPU µs per episode-step of every ``paths[name](live, ctx)`` call, per timed decision
+    step × repeat (rotating order); between decisions random single sensors are switched on."""
+    from marinabench.selection.selectors import BeliefContext
+
+    rng = np.random.default_rng(seed)
+    names = list(paths)
+    times: dict[str, list[float]] = {"mlp": [], "eig": [], "set": []}
+    cpu: dict[str, list[float]] = {"mlp": [], "eig": [], "set": []}
+    for k in range(steps + WARMUP_DECISIONS):
+        live = np.flatnonzero(sim.needs_decision)
+        if live.size == 0:
+            break
+        belief, is_copy, h_prior = sim.predict(live)
+        ctx = BeliefContext(belief, h_prior, sim.selector_keys[live], sim.t[live], sim.sensors, sim.tc)
+        for r in range(repeats):
+            for name in names[r % len(names):] + names[:r % len(names)]:
+                start, start_cpu = time.perf_counter(), time.process_time()
+                paths[name](live, ctx)
+                if k >= WARMUP_DECISIONS:
+                    times[name].append((time.perf_counter() - start) / live.size * 1e6)
+                    cpu[name].append((time.process_time() - start_cpu) / live.size * 1e6)
+        act = np.zeros((live.size, n_sensors), bool)
+        act[np.arange(live.size), rng.integers(0, n_sensors, live.size)] = True
+        sim.update(live, belief, is_copy, h_prior, act, np.ones(live.size, bool))
+        sim.run_bootstrap()
+    return times, cpu
+
+
+def _scaling_row(world: World, split, n: int, n_episodes: int, steps: int, n_draws: int, seed: int, set_policy,
+                 repeats: int) -> dict:
+    """:func:`bench_scaling`'s row of the N-sensor layout ``world``."""
+    from marinabench.analysis.flops import build_actor
+    from marinabench.selection.policies import PolicySelector
+    from marinabench.selection.selectors import ExpectedInformationGain
+    from marinabench.sim.simulation import Episode, Simulation
+
+    policy = PolicySelector(_ModelShim(build_actor(n)))
+    eig = ExpectedInformationGain(n_draws)
+    one = set_selector(set_policy, n) if set_policy is not None else None
+    slots = one.token_n_max if one is not None else None
+    eps = [Episode.from_split(split, int(r), seed, world) for r in split.route_ids[:n_episodes]]
+    sim = Simulation(world, len(eps))
+    kinds = [str(sen.kind) for sen in sim.sensors]  # the layout's kinds, not all cameras
+    sim.load(np.arange(len(eps)), eps)
+    sim.run_bootstrap()
+    paths = {"mlp": lambda live, ctx: policy.predict(sim.observe(live)),
+             "eig": lambda live, ctx: eig.expected_ig(ctx)}
+    if one is not None:
+        paths["set"] = lambda live, ctx: check_actions(
+            one.predict(sim.observe_tokens(live, slots, one.token_gauss_info))[0], n)
+    times, cpu = _time_paths(sim, paths, n, steps, repeats, seed)
+    row = _cost_row(n, kinds, n_draws, sim.tc.camera_likelihood, times, cpu) | {"episodes": len(eps)}
+    if one is not None:
+        row.update(_set_cost(one, n, kinds, slots, times, cpu, row["eig_flops"]))
+    row["timed_samples"] = len(times["eig"])
+    row["load_1min"] = float(os.getloadavg()[0])
+    return row
+
+
+def _cost_row(n: int, kinds: list[str], n_draws: int, camera_likelihood, times: dict, cpu: dict) -> dict:
+    """FLOPs and median µs of the MLP policy path and of EIG-SS at N sensors of ``kinds``."""
+    from marinabench.analysis.flops import eig_flops, feature_flops, policy_flops
+    from marinabench.sim.features import observation_size
+
+    pf = policy_flops(n)
+    P = TrackerConfig().n_particles
+    return {
+        "n_sensors": n, "obs_size": observation_size(n),
+        "policy_flops": float(pf.total), "feature_flops": float(feature_flops(kinds, P)),
+        "policy_path_flops": float(pf.total + feature_flops(kinds, P)),
+        "eig_flops": float(eig_flops(kinds, P, n_draws, camera_likelihood)),
+        "policy_path_us": float(np.median(times["mlp"])), "eig_us": float(np.median(times["eig"])),
+        "policy_path_cpu_us": float(np.median(cpu["mlp"])), "eig_cpu_us": float(np.median(cpu["eig"])),
+    }
+
+
+def _set_cost(one, n: int, kinds: list[str], slots: int, times: dict, cpu: dict, eig_flops: float) -> dict:
+    """FLOPs and median µs of the set path (token features + the set policy) and EIG-SS's ratios to it."""
+    from marinabench.analysis.flops import token_feature_items
+
+    sf = one.model.policy.count_flops_per_decision(n)
+    items = token_feature_items(kinds, TrackerConfig().n_particles, gauss_info=one.token_gauss_info)
+    tf = float(sum(i.flops for i in items))  # the token features' FLOPs: Σ of their items
+    return {
+        "set_slots": int(slots), "set_flops": float(sf.total), "token_feature_flops": float(tf),
+        "set_path_flops": float(sf.total + tf), "set_path_us": float(np.median(times["set"])),
+        "set_path_cpu_us": float(np.median(cpu["set"])),
+        "eig_over_set_us": float(np.median(times["eig"]) / np.median(times["set"])),
+        "eig_over_set_cpu_us": float(np.median(cpu["eig"]) / np.median(cpu["set"])),
+        "eig_over_set_flops": float(eig_flops / (sf.total + tf)),
+    }
 
 
 class _ModelShim:
@@ -338,15 +365,64 @@ def accuracy_table(ep_metrics, candidate: str = "set", baseline: str = "eig",
 
 
 # ------------------------------------------------------------------------------------------------
+# Printed tables
+# ------------------------------------------------------------------------------------------------
+def format_cost_rows(rows: list[dict], set_policy_path=None, trained_n_max: int | None = None) -> str:
+    """:func:`bench_scaling`'s rows as printed: FLOPs and µs per N of the MLP path and EIG-SS, and with a
+    set policy (``set_policy_path``, its ``trained_n_max``) of the set path too, wall [CPU] µs."""
+    if set_policy_path is None:
+        lines = [f"{'N':>4}{'obs':>6}{'policy FLOPs':>15}{'(features)':>13}{'EIG FLOPs':>14}"
+                 f"{'policy µs':>11}{'EIG µs':>10}{'EIG/policy µs':>15}"]
+        for r in rows:
+            lines.append(f"{r['n_sensors']:>4}{r['obs_size']:>6}{r['policy_path_flops']:>15.3g}"
+                         f"{r['feature_flops']:>13.3g}{r['eig_flops']:>14.3g}{r['policy_path_us']:>11.1f}"
+                         f"{r['eig_us']:>10.1f}{r['eig_us'] / r['policy_path_us']:>15.1f}")
+        return "\n".join(lines)
+    lines = [f"set policy {set_policy_path}: trained n_max {trained_n_max}; FLOPs include the observation "
+             "features (MLP: flat 11 + 9N; set: tokens)",
+             "µs per episode-step, medians: wall time, then [process CPU time]",
+             f"{'N':>4}{'slots':>6}{'MLP FLOPs':>11}{'set FLOPs':>11}{'EIG FLOPs':>11}{'MLP µs':>15}"
+             f"{'set µs':>15}{'EIG µs':>17}{'EIG/set µs':>16}{'EIG/set FLOPs':>15}"]
+
+    def us(r, key):
+        return f"{r[key + '_us']:.1f} [{r[key + '_cpu_us']:.1f}]"
+
+    for r in rows:
+        ratio = f"{r['eig_over_set_us']:.1f} [{r['eig_over_set_cpu_us']:.1f}]"
+        lines.append(f"{r['n_sensors']:>4}{r['set_slots']:>6}{r['policy_path_flops']:>11.3g}"
+                     f"{r['set_path_flops']:>11.3g}{r['eig_flops']:>11.3g}{us(r, 'policy_path'):>15}"
+                     f"{us(r, 'set_path'):>15}{us(r, 'eig'):>17}{ratio:>16}{r['eig_over_set_flops']:>15.1f}")
+    return "\n".join(lines)
+
+
+def format_accuracy(accuracy, n_routes: int, seed: int) -> str:
+    """:func:`accuracy_table` as printed: per N, zone and metric the three selectors' means, Δ set − EIG-SS
+    with its 90 % interval and the TOST decision."""
+    lines = [f"accuracy, {n_routes} test routes, seed {seed}: Δ = set − EIG-SS, paired over episodes "
+             "[90 % CI]; eq. = TOST-equivalent (±2 m, ±2 pp)",
+             f"{'N':>4}{'zone':>5}  {'metric':<9}{'always-on':>10}{'EIG-SS':>8}{'set':>8}"
+             f"{'Δ set−EIG [90 % CI]':>26}  TOST"]
+    for r in accuracy.to_dict("records"):
+        eq = "eq." if r["equivalent"] is True else "not eq."
+        delta = f"{r['mean_delta']:+.2f} [{r['tost_ci_low']:+.2f}, {r['tost_ci_high']:+.2f}]"
+        lines.append(f"{r['n_sensors']:>4}{r['zone']:>5}  {r['metric']:<9}{r['mean_always-on']:>10.2f}"
+                     f"{r['mean_eig']:>8.2f}{r['mean_set']:>8.2f}{delta:>26}  {eq}")
+    return "\n".join(lines)
+
+
+# ------------------------------------------------------------------------------------------------
 # Figure
 # ------------------------------------------------------------------------------------------------
 def plot_scaling(rows: list[dict], out_path: str | Path, accuracy=None) -> Path:
     """FLOPs and measured µs per decision step vs N: the MLP policy path, the set policy (when the rows
     have it) and EIG-SS; with ``accuracy`` (:func:`accuracy_table`) a third panel, ΔRMSE set − EIG-SS
     per zone with its 90 % interval and the ±2 m margin."""
-    from marinabench.analysis.figures import _pyplot, save_figure
+    import matplotlib  # heavy (matplotlib): only for the figure
 
-    plt = _pyplot()
+    from marinabench.analysis.figures import save_figure
+
+    matplotlib.use("Agg")  # files only, no display
+    import matplotlib.pyplot as plt
     n = [r["n_sensors"] for r in rows]
     has_set = all("set_path_us" in r for r in rows)
     panels = 2 + (accuracy is not None)

@@ -54,7 +54,7 @@ from stonesoup.types.state import ParticleState
 from stonesoup.types.update import Update
 from stonesoup.updater.particle import ParticleUpdater
 
-from marinabench.bench.tracker import WARMUP_STEPS, _Case, _run_steps, _Scenario, machine_info
+from marinabench.bench.tracker import WARMUP_STEPS, Scenario, TimingCase, machine_info, run_steps
 from marinabench.trackers import pf as tracker
 from marinabench.trackers.reference import predict_reference
 
@@ -95,8 +95,8 @@ class TurnRateTransition(TransitionModel):
         raise NotImplementedError("TurnRateTransition has no closed-form transition density")
 
 
-class _OursCase(_Case):
-    """A :class:`~marinabench.bench.tracker._Case` that keeps each step's position estimate."""
+class _OursCase(TimingCase):
+    """A :class:`~marinabench.bench.tracker.TimingCase` that keeps each step's position estimate."""
 
     def __init__(self, mode, n_episodes, n_particles, total_steps, parallel=False) -> None:
         self.est = np.full((WARMUP_STEPS + total_steps, n_episodes, 2), np.nan)
@@ -107,7 +107,7 @@ class _OursCase(_Case):
         for k in range(n_steps):
             t = self.t + k
             for b, rows in zip(self.beliefs, self.rows, strict=True):
-                res = _run_steps(b, self.sc, rows, t, 1, self.config)
+                res = run_steps(b, self.sc, rows, t, 1, self.config)
                 self.est[t, rows] = res.estimate[:, :2]
         self.t += n_steps
 
@@ -127,7 +127,7 @@ class _StoneSoupCase:
     """Stone Soup's particle filter, one episode at a time, from our bootstrapped clouds."""
 
     def __init__(self, n_episodes: int, n_particles: int, total_steps: int, seed: int = 0) -> None:
-        ours = _Case("one at a time", n_episodes, n_particles, total_steps, False)  # warm-up
+        ours = TimingCase("one at a time", n_episodes, n_particles, total_steps, False)  # warm-up
         if not all(b.initialized.all() for b in ours.beliefs):
             raise RuntimeError("the warm-up left an episode without a bootstrapped cloud")
         self.label, self.E, self.P = "Stone Soup one at a time", n_episodes, n_particles
@@ -169,7 +169,7 @@ class _StoneSoupCase:
                 post = self.updater.update(SingleHypothesis(pred, det))
         else:
             xy = np.asarray(pred.state_vector, dtype=np.float64)[:2].T[None]
-            q = np.maximum(1.0 - _Scenario.p_d_fn(xy)[0], self.config.missed_weight_floor)
+            q = np.maximum(1.0 - Scenario.p_d_fn(xy)[0], self.config.missed_weight_floor)
             lw = pred.log_weight + np.log(q)
             post = Update.from_state(
                 pred, log_weight=lw - logsumexp(lw),

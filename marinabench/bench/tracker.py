@@ -32,7 +32,7 @@ P_D_MISSED = 0.9
 WARMUP_STEPS = 5
 
 
-class _Scenario:
+class Scenario:
     """E straight-line vessels with pre-drawn detections for ``n_steps`` steps."""
 
     def __init__(self, n_episodes: int, n_steps: int, seed: int = 0) -> None:
@@ -54,24 +54,24 @@ class _Scenario:
         return np.full(xy.shape[:2], P_D_MISSED)
 
 
-def _run_steps(belief, sc: _Scenario, rows, t0: int, n_steps: int, config) -> tracker.StepResult:
+def run_steps(belief, sc: Scenario, rows, t0: int, n_steps: int, config) -> tracker.StepResult:
     """Step ``belief`` (episodes ``rows``) through steps ``t0 ..``; the last step's result."""
     for t in range(t0, t0 + n_steps):
         has = sc.has_z[t, rows]
         res = tracker.step(
             belief, sc.keys[rows], t, sc.z[t, rows], sc.R[rows], has, config,
-            p_d_fn=_Scenario.p_d_fn, missed=~has,
+            p_d_fn=Scenario.p_d_fn, missed=~has,
         )  # fmt: skip
     return res
 
 
-class _Case:
+class TimingCase:
     """One timed configuration: its scenario, beliefs (one batch, or E single-episode beliefs)."""
 
     def __init__(self, mode, n_episodes, n_particles, total_steps, parallel) -> None:
         self.mode, self.E, self.P, self.parallel = mode, n_episodes, n_particles, parallel
         self.config = tracker.TrackerConfig(n_particles=n_particles, parallel=parallel)
-        self.sc = _Scenario(n_episodes, WARMUP_STEPS + total_steps)
+        self.sc = Scenario(n_episodes, WARMUP_STEPS + total_steps)
         if mode == "one at a time":
             self.beliefs = [tracker.ParticleBelief.empty(1, self.config) for _ in range(n_episodes)]
             self.rows = [np.array([e]) for e in range(n_episodes)]
@@ -85,7 +85,7 @@ class _Case:
     def advance(self, n_steps: int) -> None:
         for k in range(n_steps):
             for b, rows in zip(self.beliefs, self.rows, strict=True):
-                _run_steps(b, self.sc, rows, self.t + k, 1, self.config)
+                run_steps(b, self.sc, rows, self.t + k, 1, self.config)
         self.t += n_steps
 
     def timed(self, n_steps: int) -> None:
@@ -106,7 +106,7 @@ def run(repeats: int = 9, steps: int = 20, parallel: bool = False) -> list[dict]
         ("batched", 50, 2000),
         ("one at a time", 50, 500),
     ]
-    cases = [_Case(m, E, P, steps * repeats, parallel) for m, E, P in specs]
+    cases = [TimingCase(m, E, P, steps * repeats, parallel) for m, E, P in specs]
     for _ in range(repeats):
         for case in cases:
             case.timed(steps)

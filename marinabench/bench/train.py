@@ -47,7 +47,10 @@ from collections import defaultdict
 
 import numpy as np
 
-__all__ = ["PARTS", "Profiler", "bench_train", "format_profile", "instrument_simulation", "policy_digest"]
+from marinabench.bench.env import header
+
+__all__ = ["PARTS", "Profiler", "TrainBenchOptions", "bench_config", "bench_train", "format_profile",
+           "instrument_simulation", "policy_digest"]
 
 PARTS = ("simulation", "policy inference", "PPO update", "other")
 """The four parts of the wall time, in report order (the residual is printed after them)."""
@@ -325,15 +328,9 @@ def _warm_up(layout: str, routes: str, sim_config) -> None:
         env.step(g.integers(0, env.action_space.n, 2))
 
 
-def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config: str = "paper",
-                n_envs: int | None = None, n_steps: int | None = None, rollouts: int = 2, repeats: int = 1,
-                torch_threads: int | None = None, collect_threads: int | None = None, tracker_parallel: bool = False,
-                seed: int = 0, env_workers: int | None = None, pipeline: bool = False, concurrent: int = 1,
-                update_kernels: str | None = None) -> dict:
-    """Time ``repeats`` fresh short PPO runs; returns the runs and the one with the median wall time.
-
-    ``concurrent`` > 1: each repeat is followed by a :func:`concurrent_round` of that many runs at
-    once (rounds interleaved with the single runs, so both see the same machine load).
+@dataclasses.dataclass(frozen=True)
+class TrainBenchOptions:
+    """What :func:`bench_train` times: the site and routes, the preset and its overrides, the repeats.
 
     ``n_envs``/``n_steps``/``torch_threads`` (the update's) default to the preset's; the batch size
     is clipped to one rollout when ``n_steps × n_envs`` is smaller. ``collect_threads`` (torch
@@ -342,30 +339,66 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
     defaults to the preset's; with workers the simulation is one number (see :func:`format_profile`).
     ``pipeline`` (or the config's ``pipeline_update``): :class:`~marinabench.training.accel.ppo_pipeline.PipelinedPPO`,
     torch on 1 thread (other thread counts refused). ``update_kernels`` ('aten', 'onednn', 'onednn-fast-tanh') overrides the
-    preset's :attr:`~marinabench.training.train.TrainConfig.update_kernels`.
+    preset's :attr:`~marinabench.training.train.TrainConfig.update_kernels`. ``concurrent`` > 1: each repeat is
+    followed by a :func:`concurrent_round` of that many runs at once.
     """
-    from marinabench.core.settings import FieldError
-    from marinabench.training.train import load_train_config, phase_threads, sim_config_of
 
-    cfg = load_train_config(config)
-    cfg = dataclasses.replace(cfg, pipeline_update=pipeline or cfg.pipeline_update)
-    if cfg.pipeline_update and {torch_threads, collect_threads} - {None, 1}:
+    layout: str = "nominal"
+    routes: str = "routes/nominal"
+    config: str = "paper"
+    """Training preset (paper, quick) or a YAML file of TrainConfig fields."""
+    n_envs: int | None = None
+    n_steps: int | None = None
+    rollouts: int = 2
+    repeats: int = 1
+    torch_threads: int | None = None
+    collect_threads: int | None = None
+    tracker_parallel: bool = False
+    seed: int = 0
+    env_workers: int | None = None
+    pipeline: bool = False
+    concurrent: int = 1
+    update_kernels: str | None = None
+
+
+def bench_config(opts: TrainBenchOptions):
+    """The :class:`~marinabench.training.train.TrainConfig` a bench run trains with: the preset with
+    ``opts``' overrides, ``total_timesteps`` = ``rollouts`` rollouts; FieldError for a bad override."""
+    from marinabench.core.settings import FieldError
+    from marinabench.training.train import load_train_config
+
+    cfg = load_train_config(opts.config)
+    cfg = dataclasses.replace(cfg, pipeline_update=opts.pipeline or cfg.pipeline_update)
+    if cfg.pipeline_update and {opts.torch_threads, opts.collect_threads} - {None, 1}:
         raise FieldError("torch_threads", "the pipelined update runs torch on 1 thread in both phases "
                          "(no other --torch-threads / --collect-threads)")
-    cfg = dataclasses.replace(cfg, n_envs=n_envs or cfg.n_envs, n_steps=n_steps or cfg.n_steps,
-                              torch_threads=torch_threads or cfg.torch_threads,
-                              env_workers=env_workers or cfg.env_workers,
-                              update_kernels=update_kernels or cfg.update_kernels)
-    cfg = dataclasses.replace(cfg, collect_torch_threads=collect_threads or (
-        cfg.torch_threads if torch_threads else cfg.collect_torch_threads))
+    cfg = dataclasses.replace(cfg, n_envs=opts.n_envs or cfg.n_envs, n_steps=opts.n_steps or cfg.n_steps,
+                              torch_threads=opts.torch_threads or cfg.torch_threads,
+                              env_workers=opts.env_workers or cfg.env_workers,
+                              update_kernels=opts.update_kernels or cfg.update_kernels)
+    cfg = dataclasses.replace(cfg, collect_torch_threads=opts.collect_threads or (
+        cfg.torch_threads if opts.torch_threads else cfg.collect_torch_threads))
     cfg = dataclasses.replace(cfg, batch_size=min(cfg.batch_size, cfg.n_steps * cfg.n_envs),
-                              total_timesteps=rollouts * cfg.n_steps * cfg.n_envs)
+                              total_timesteps=opts.rollouts * cfg.n_steps * cfg.n_envs)
     cfg.validate()
-    tracker_parallel = tracker_parallel or cfg.tracker_parallel
-    cfg = dataclasses.replace(cfg, tracker_parallel=tracker_parallel)
+    return dataclasses.replace(cfg, tracker_parallel=opts.tracker_parallel or cfg.tracker_parallel)
+
+
+def bench_train(**options) -> dict:
+    """Time ``repeats`` fresh short PPO runs; returns the runs and the one with the median wall time.
+
+    ``options`` are the fields of :class:`TrainBenchOptions` (an unknown one is a TypeError). With
+    ``concurrent`` > 1 each repeat is followed by a :func:`concurrent_round` of that many runs at
+    once (rounds interleaved with the single runs, so both see the same machine load).
+    """
+    from marinabench.training.train import phase_threads, sim_config_of
+
+    opts = TrainBenchOptions(**options)
+    layout, routes, rollouts, seed, repeats = opts.layout, opts.routes, opts.rollouts, opts.seed, opts.repeats
+    cfg = bench_config(opts)
     sim_config = sim_config_of(cfg)  # what train runs under (warm-up included)
     threading_layer = None
-    if tracker_parallel:
+    if cfg.tracker_parallel:
         from marinabench.training.accel.numba_threads import prefer_tbb
 
         threading_layer = prefer_tbb()
@@ -375,12 +408,12 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
     runs, rounds = [], []
     for _ in range(repeats):
         runs.append(_one_run(cfg, layout, routes, rollouts, seed, sim_config))
-        if concurrent > 1:
-            rounds.append(concurrent_round(cfg, layout, routes, rollouts, seed, sim_config, concurrent))
+        if opts.concurrent > 1:
+            rounds.append(concurrent_round(cfg, layout, routes, rollouts, seed, sim_config, opts.concurrent))
     order = sorted(range(repeats), key=lambda i: runs[i]["wall_s"])
     collect, update = phase_threads(cfg)
     return {"cfg": cfg, "runs": runs, "median": runs[order[(repeats - 1) // 2]], "rollouts": rollouts,
-            "collect_threads": collect, "update_threads": update, "tracker_parallel": tracker_parallel,
+            "collect_threads": collect, "update_threads": update, "tracker_parallel": cfg.tracker_parallel,
             "threading_layer": threading_layer,
             "warm_up_s": warm_up_s, "concurrent": rounds}
 
@@ -443,15 +476,30 @@ def _tanh_note(cfg) -> str:
 
 def format_profile(result: dict) -> str:
     """The printed report of :func:`bench_train`'s result."""
-    from marinabench.bench.env import header
-    from marinabench.training.train import simulation_workers
+    from marinabench.training.train import simulation_workers  # heavy (torch, stable_baselines3)
 
     cfg, run = result["cfg"], result["median"]
-    prof, s = run["prof"], summary(run)
-    wall = s["wall_s"]
+    s = summary(run)
+    workers = simulation_workers(cfg)
+    lines = [*_profile_header(result, s, workers), "", *_parts_lines(run["prof"], s), "",
+             *_rate_lines(result, s, workers), ""]
+    if workers:
+        lines.append(
+            f"simulation in {workers} worker process(es): the part above is this process's wall time in "
+            "step_wait and reset (waiting for the workers, IPC included); its CPU % and the process CPU are "
+            f"this process's only; the workers used {run['workers_cpu_s']:.2f} s CPU "
+            f"({100 * run['workers_cpu_s'] / s['wall_s']:.0f} % of wall). No simulation split with workers.")
+        return "\n".join(lines)
+    return "\n".join(lines + _simulation_split_lines(run["prof"], s))
+
+
+def _profile_header(result: dict, s: dict, workers: int) -> list[str]:
+    """The machine, sizes, threads and kernels (``workers``: simulation worker processes), what the wall
+    time leaves out, and the repeats' rates."""
+    cfg, run = result["cfg"], result["median"]
     per_rollout = cfg.n_steps * cfg.n_envs
     rates = [r["timesteps"] / r["wall_s"] for r in result["runs"]]
-    lines = [
+    return [
         header(),
         f"sizes: n_envs {cfg.n_envs} x n_steps {cfg.n_steps} = {per_rollout:,} steps per rollout, "
         f"{result['rollouts']} rollouts = {run['timesteps']:,} steps; PPO batch {cfg.batch_size}, "
@@ -461,7 +509,7 @@ def format_profile(result: dict) -> str:
         f"update kernels {cfg.update_kernels}{_tanh_note(cfg)}; tracker parallel kernels "
         f"{'on (numba layer ' + str(result.get('threading_layer')) + ')' if result['tracker_parallel'] else 'off'}; "
         f"simulation worker processes "
-        f"{simulation_workers(cfg) or 'none (in this process)'}",
+        f"{workers or 'none (in this process)'}",
         *(["pipelined: each rollout's update runs in its own process while the next rollout is collected (policy "
            "lag 1); the parts and their CPU % are the main thread's, 'PPO update' is its wait for the update process"]
           if s["pipeline"] else []),
@@ -471,9 +519,14 @@ def format_profile(result: dict) -> str:
         + ("" if len({r["policy_digest"] for r in result["runs"]}) == 1 else " (differs between repeats)"),
         f"repeats: {len(rates)}; steps/s " + ", ".join(f"{r:,.0f}" for r in rates) +
         f" -> median {statistics.median(rates):,.0f} (the profile below is the median run)",
-        "",
-        f"{'part':<44}{'seconds':>9}{'% wall':>8}{'CPU %':>7}",
     ]
+
+
+def _parts_lines(prof: Profiler, s: dict) -> list[str]:
+    """The table of the parts (seconds, % of wall, CPU %), the residual, the wall and, pipelined, the
+    update process's own time and its overlap with collection."""
+    wall = s["wall_s"]
+    lines = [f"{'part':<44}{'seconds':>9}{'% wall':>8}{'CPU %':>7}"]
     for p in PARTS:
         d = s["parts"][p]
         lines.append(f"{p:<44}{d['s']:>9.2f}{d['pct']:>8.1f}{d['cpu_pct']:>7.0f}")
@@ -495,25 +548,26 @@ def format_profile(result: dict) -> str:
             f"({pp['updates']} updates; the last one has no collection to overlap); waited for: {pp['wait_s']:.2f} s; "
             f"serial equivalent {wall + pp['overlap_s']:.2f} s",
         ]
-    lines += [
-        "",
+    return lines
+
+
+def _rate_lines(result: dict, s: dict, workers: int) -> list[str]:
+    """Steps/s overall, of collection and of the simulation, the CPU use (with the ``workers`` simulation
+    processes' and the update process's), and the concurrent rounds."""
+    cfg = result["cfg"]
+    return [
         f"steps/s: overall {s['steps_per_s']:,.0f}; collection only {s['collect_steps_per_s']:,.0f}; "
         f"simulation only {s['sim_steps_per_s']:,.0f} env-steps/s; process CPU {s['cpu_pct']:.0f} % "
         f"(200 % = two cores busy)"
         + (f"; with its worker and update processes {s['tree_cpu_pct']:.0f} %"
-           if cfg.pipeline_update or simulation_workers(cfg) else ""),
+           if cfg.pipeline_update or workers else ""),
         *_concurrent_lines(result),
-        "",
     ]
-    if simulation_workers(cfg):
-        lines += [
-            f"simulation in {simulation_workers(cfg)} worker process(es): the part above is this process's wall time in "
-            "step_wait and reset (waiting for the workers, IPC included); its CPU % and the process CPU are "
-            f"this process's only; the workers used {run['workers_cpu_s']:.2f} s CPU "
-            f"({100 * run['workers_cpu_s'] / wall:.0f} % of wall). No simulation split with workers.",
-        ]
-        return "\n".join(lines)
-    lines += [
+
+
+def _simulation_split_lines(prof: Profiler, s: dict) -> list[str]:
+    """The simulation part split by timer: in decision steps, in re-bootstraps and in episode starts."""
+    lines = [
         f"{'simulation split (seconds)':<44}{'step':>7}{'re-boot':>8}{'ep start':>9}{'total':>8}{'% sim':>7}"
         f"{'CPU %':>7}",
     ]
@@ -534,4 +588,4 @@ def format_profile(result: dict) -> str:
                      f"{100 * w / sim_total:>7.1f}{(100 * c / w if w else 0):>7.0f}")
     lines.append("  (step: in decision steps; re-boot: all-on bootstraps after a divergence; ep start: "
                  "route draws, loads and first bootstraps of new episodes)")
-    return "\n".join(lines)
+    return lines

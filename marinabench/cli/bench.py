@@ -1,10 +1,39 @@
-"""Benchmark commands: ``marinabench bench tracker|consistency|env|selectors|scaling|train``."""
+"""Benchmark commands: ``marinabench bench tracker|consistency|env|selectors|scaling|train`` and the
+studies ``tracker-zones|subset-eig|token-info|set-policy-update|scaling-picks``.
+
+Each command parses and checks its options and prints what :mod:`marinabench.bench` measures; the
+benchmark modules are imported inside the commands (they load numba kernels, torch and
+stable_baselines3), so ``marinabench --help`` stays instant. docs/benchmarks.md lists them all.
+"""
 
 from __future__ import annotations
+
+import dataclasses
+import os
+import time
+from pathlib import Path
 
 import click
 
 from marinabench.cli.common import InputError, _layout_option, translate_errors
+from marinabench.core.io import machine_info
+
+
+def int_list(option: str, text: str, minimum: int = 1) -> list[int]:
+    """``text`` ("5,10,20") as integers, each at least ``minimum``; :class:`InputError` naming ``option``."""
+    try:
+        values = [int(v) for v in text.split(",")]
+    except ValueError:
+        raise InputError(f"{option}: expected comma-separated integers, got {text!r}") from None
+    if min(values) < minimum:
+        raise InputError(f"{option}: values must be >= {minimum}, got {text!r}")
+    return values
+
+
+def _routes_option(help_text: str = "Route folder the timed episodes come from."):
+    """``--routes DIR`` (default routes/nominal), into the parameter ``routes``."""
+    return click.option("--routes", "routes", type=click.Path(file_okay=False), default="routes/nominal",
+                        show_default=True, help=help_text)
 
 
 @click.group()
@@ -47,11 +76,11 @@ def bench_tracker_cmd(repeats, steps, parallel, against, episodes, particles):
     if against is None:
         if episodes is not None or particles is not None:
             raise InputError("--episodes and --particles apply with --against only")
-        from marinabench.bench.tracker import report
+        from marinabench.bench.tracker import report  # heavy (numba kernels)
 
         click.echo(report(repeats=repeats, steps=steps, parallel=parallel))
         return
-    try:
+    try:  # stonesoup: an optional extra
         from marinabench.bench.stonesoup import report as against_report
     except ImportError as exc:
         if (exc.name or "").startswith("marinabench"):
@@ -78,7 +107,7 @@ def bench_consistency_cmd(layout, n, seed):
     Example:
       marinabench bench consistency --layout nominal --n 200000 --seed 0
     """
-    from marinabench.bench.consistency import report
+    from marinabench.bench.consistency import report  # heavy (numba kernels)
 
     click.echo(report(layout=layout, n=n, seed=seed))
 
@@ -103,7 +132,7 @@ def bench_env_cmd(layout, routes_dir, steps, repeats, workers, tracker_parallel)
     Example:
       marinabench bench env --routes routes/nominal --workers 2
     """
-    from marinabench.bench.env import bench_env, header
+    from marinabench.bench.env import bench_env, header  # heavy (numba kernels, torch)
 
     click.echo(header())
     rows = bench_env(routes_dir, layout=layout, steps=steps, repeats=repeats, workers=workers,
@@ -147,7 +176,7 @@ def bench_selectors_cmd(layout, routes_dir, episodes, steps, eig_draws, policy):
     Example:
       marinabench bench selectors --policy results/paper/policy
     """
-    from marinabench.bench.env import bench_selectors, header
+    from marinabench.bench.env import bench_selectors, header  # heavy (numba kernels, torch)
 
     click.echo(header())
     rows = bench_selectors(routes_dir, layout=layout, n_episodes=episodes, steps=steps, eig_draws=eig_draws,
@@ -158,10 +187,57 @@ def bench_selectors_cmd(layout, routes_dir, episodes, steps, eig_draws, policy):
                    f"{r['vs_random_step']:>10.2f}")
 
 
+@dataclasses.dataclass(frozen=True)
+class ScalingOptions:
+    """The options of ``bench scaling`` as click parses them (see the command's help)."""
+
+    layout: str
+    routes: str
+    counts: str
+    episodes: int
+    steps: int
+    repeats: int
+    eig_draws: int
+    set_policy_path: str | None
+    set_n_max: int | None
+    accuracy_routes: int
+    seed: int
+    out_path: str | None
+    csv_path: str | None
+    accuracy_csv: str | None
+
+
+def _check_scaling(o: ScalingOptions) -> list[int]:
+    """The sensor counts of ``o``; :class:`InputError` for set-policy options without a set policy."""
+    ns = int_list("--sensors", o.counts)
+    if o.set_policy_path is None:
+        for name, value in (("--set-n-max", o.set_n_max), ("--accuracy-routes", o.accuracy_routes or None),
+                            ("--accuracy-csv", o.accuracy_csv)):
+            if value is not None:
+                raise InputError(f"{name} needs --set-policy")
+    if o.accuracy_csv and not o.accuracy_routes:
+        raise InputError("--accuracy-csv needs --accuracy-routes")
+    return ns
+
+
+def _serving_set_policy(o: ScalingOptions, ns: list[int]):
+    """The set policy of ``--set-policy`` (None without), refused if it cannot serve max(N) sensors."""
+    from marinabench.bench.scaling import load_set_policy  # heavy (torch, stable_baselines3)
+
+    if o.set_policy_path is None:
+        return None
+    set_policy = load_set_policy(o.set_policy_path)
+    limit = max(set_policy.n_max, o.set_n_max or 0)
+    if max(ns) > limit:
+        raise InputError(f"--sensors {max(ns)}: the set policy {o.set_policy_path} serves at most {limit} sensors "
+                         f"(trained n_max {set_policy.n_max}); --set-n-max {max(ns)} widens its padding "
+                         "(same weights, zero-shot beyond the trained n_max)")
+    return set_policy
+
+
 @bench.command("scaling")
 @_layout_option(default="nominal")
-@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True,
-              help="Route folder the timed episodes come from.")
+@_routes_option()
 @click.option("--sensors", "counts", default="5,10,20,40", show_default=True, help="Sensor counts N.")
 @click.option("--episodes", type=click.IntRange(min=1), default=50, show_default=True,
               help="Episodes batched in one simulation.")
@@ -185,8 +261,7 @@ def bench_selectors_cmd(layout, routes_dir, episodes, steps, eig_draws, policy):
 @click.option("--accuracy-csv", "accuracy_csv", type=click.Path(dir_okay=False), default=None,
               help="With --accuracy-routes: CSV of the per-zone accuracy table.")
 @translate_errors
-def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, repeats, eig_draws, set_policy_path, set_n_max,
-                      accuracy_routes, seed, out_path, csv_path, accuracy_csv):
+def bench_scaling_cmd(**options):
     """Policy inference vs EIG-SS per decision step for N = 5, 10, 20, 40 sensors: FLOPs and time.
 
     With --set-policy, ONE trained set policy serves every N (each N runs with max(n_max, N) token
@@ -197,91 +272,54 @@ def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, repeats, eig_
       marinabench bench scaling --episodes 50 --steps 20 --out scaling.png --csv scaling.csv
       marinabench bench scaling --set-policy results/anysite/policy --set-n-max 40 --accuracy-routes 50
     """
-    import os
+    import pandas as pd  # heavy import, only here
 
-    from marinabench.bench.env import header
-    from marinabench.bench.scaling import (
+    from marinabench.bench.env import header  # heavy (numba kernels, torch)
+    from marinabench.bench.scaling import (  # heavy (numba kernels, torch)
         bench_scaling,
-        load_set_policy,
+        format_accuracy,
+        format_cost_rows,
         plot_scaling,
         scaling_accuracy,
     )
 
-    try:
-        ns = [int(v) for v in counts.split(",")]
-    except ValueError:
-        raise InputError(f"--sensors: expected comma-separated integers, got {counts!r}") from None
-    if min(ns) < 1:
-        raise InputError(f"--sensors: counts must be >= 1, got {counts!r}")
-    if set_policy_path is None:
-        for name, value in (("--set-n-max", set_n_max), ("--accuracy-routes", accuracy_routes or None),
-                            ("--accuracy-csv", accuracy_csv)):
-            if value is not None:
-                raise InputError(f"{name} needs --set-policy")
-    if accuracy_csv and not accuracy_routes:
-        raise InputError("--accuracy-csv needs --accuracy-routes")
-    set_policy = None
-    if set_policy_path is not None:
-        set_policy = load_set_policy(set_policy_path)
-        limit = max(set_policy.n_max, set_n_max or 0)
-        if max(ns) > limit:
-            raise InputError(f"--sensors {max(ns)}: the set policy {set_policy_path} serves at most {limit} sensors "
-                             f"(trained n_max {set_policy.n_max}); --set-n-max {max(ns)} widens its padding "
-                             "(same weights, zero-shot beyond the trained n_max)")
+    o = ScalingOptions(**options)
+    ns = _check_scaling(o)
+    set_policy = _serving_set_policy(o, ns)
     click.echo(header())
     click.echo(f"load average (1, 5, 15 min): {', '.join(f'{v:.2f}' for v in os.getloadavg())}")
-    rows = bench_scaling(routes_dir, layout=layout, counts=ns, n_episodes=episodes, steps=steps, n_draws=eig_draws,
-                         seed=seed, set_policy=set_policy, repeats=repeats)
-    if set_policy is None:
-        click.echo(f"{'N':>4}{'obs':>6}{'policy FLOPs':>15}{'(features)':>13}{'EIG FLOPs':>14}"
-                   f"{'policy µs':>11}{'EIG µs':>10}{'EIG/policy µs':>15}")
-        for r in rows:
-            click.echo(f"{r['n_sensors']:>4}{r['obs_size']:>6}{r['policy_path_flops']:>15.3g}"
-                       f"{r['feature_flops']:>13.3g}{r['eig_flops']:>14.3g}{r['policy_path_us']:>11.1f}"
-                       f"{r['eig_us']:>10.1f}{r['eig_us'] / r['policy_path_us']:>15.1f}")
-    else:
-        click.echo(f"set policy {set_policy_path}: trained n_max {set_policy.n_max}; FLOPs include the observation "
-                   "features (MLP: flat 11 + 9N; set: tokens)")
-        click.echo("µs per episode-step, medians: wall time, then [process CPU time]")
-        click.echo(f"{'N':>4}{'slots':>6}{'MLP FLOPs':>11}{'set FLOPs':>11}{'EIG FLOPs':>11}{'MLP µs':>15}"
-                   f"{'set µs':>15}{'EIG µs':>17}{'EIG/set µs':>16}{'EIG/set FLOPs':>15}")
-
-        def us(r, key):
-            return f"{r[key + '_us']:.1f} [{r[key + '_cpu_us']:.1f}]"
-
-        for r in rows:
-            ratio = f"{r['eig_over_set_us']:.1f} [{r['eig_over_set_cpu_us']:.1f}]"
-            click.echo(f"{r['n_sensors']:>4}{r['set_slots']:>6}{r['policy_path_flops']:>11.3g}"
-                       f"{r['set_path_flops']:>11.3g}{r['eig_flops']:>11.3g}{us(r, 'policy_path'):>15}"
-                       f"{us(r, 'set_path'):>15}{us(r, 'eig'):>17}{ratio:>16}{r['eig_over_set_flops']:>15.1f}")
+    rows = bench_scaling(o.routes, layout=o.layout, counts=ns, n_episodes=o.episodes, steps=o.steps,
+                         n_draws=o.eig_draws, seed=o.seed, set_policy=set_policy, repeats=o.repeats)
+    click.echo(format_cost_rows(rows, o.set_policy_path, None if set_policy is None else set_policy.n_max))
     click.echo(f"load average after timing (1 min): {os.getloadavg()[0]:.2f}")
-    if csv_path:
-        import pandas as pd
-
-        pd.DataFrame(rows).to_csv(csv_path, index=False)
+    if o.csv_path:
+        pd.DataFrame(rows).to_csv(o.csv_path, index=False)
     accuracy = None
-    if accuracy_routes:
-        _, accuracy = scaling_accuracy(routes_dir, set_policy, layout=layout, counts=ns, n_routes=accuracy_routes,
-                                       seed=seed, n_draws=eig_draws, log=lambda line: click.echo(line, err=True))
-        click.echo(f"accuracy, {accuracy_routes} test routes, seed {seed}: Δ = set − EIG-SS, paired over episodes "
-                   "[90 % CI]; eq. = TOST-equivalent (±2 m, ±2 pp)")
-        click.echo(f"{'N':>4}{'zone':>5}  {'metric':<9}{'always-on':>10}{'EIG-SS':>8}{'set':>8}"
-                   f"{'Δ set−EIG [90 % CI]':>26}  TOST")
-        for r in accuracy.to_dict("records"):
-            eq = "eq." if r["equivalent"] is True else "not eq."
-            delta = f"{r['mean_delta']:+.2f} [{r['tost_ci_low']:+.2f}, {r['tost_ci_high']:+.2f}]"
-            click.echo(f"{r['n_sensors']:>4}{r['zone']:>5}  {r['metric']:<9}{r['mean_always-on']:>10.2f}"
-                       f"{r['mean_eig']:>8.2f}{r['mean_set']:>8.2f}{delta:>26}  {eq}")
-        if accuracy_csv:
-            accuracy.to_csv(accuracy_csv, index=False)
-    if out_path:
-        click.echo(f"wrote {plot_scaling(rows, out_path, accuracy)}")
+    if o.accuracy_routes:
+        _, accuracy = scaling_accuracy(o.routes, set_policy, layout=o.layout, counts=ns, n_routes=o.accuracy_routes,
+                                       seed=o.seed, n_draws=o.eig_draws, log=lambda line: click.echo(line, err=True))
+        click.echo(format_accuracy(accuracy, o.accuracy_routes, o.seed))
+        if o.accuracy_csv:
+            accuracy.to_csv(o.accuracy_csv, index=False)
+    if o.out_path:
+        click.echo(f"wrote {plot_scaling(rows, o.out_path, accuracy)}")
+
+
+def _train_command_line(opts, result: dict) -> str:
+    """The ``bench train`` command that reproduces ``result``, every default made explicit."""
+    cfg = result["cfg"]
+    return (f"command: marinabench bench train --layout {opts.layout} --routes {opts.routes} --config {opts.config} "
+            f"--n-envs {cfg.n_envs} --n-steps {cfg.n_steps} --rollouts {opts.rollouts} --repeats {opts.repeats} "
+            + ("--pipeline" if cfg.pipeline_update else
+               f"--torch-threads {cfg.torch_threads} --collect-threads {result['collect_threads']}")
+            + f"{' --tracker-parallel' if opts.tracker_parallel else ''} --update-kernels {cfg.update_kernels}"
+            + f" --env-workers {cfg.env_workers} --seed {opts.seed}"
+            + (f" --concurrent {opts.concurrent}" if opts.concurrent > 1 else ""))
 
 
 @bench.command("train")
 @_layout_option(default="nominal")
-@click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True,
-              help="Route folder whose train split the training episodes come from.")
+@_routes_option("Route folder whose train split the training episodes come from.")
 @click.option("--config", "config", default="paper", show_default=True, metavar="NAME|PATH",
               help="Training preset (paper, quick) or a YAML file of TrainConfig fields: network, PPO sizes.")
 @click.option("--n-envs", type=click.IntRange(min=1), default=None,
@@ -314,8 +352,7 @@ def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, repeats, eig_
               help="Also time this many runs at once (spawned processes, one round after each single run): "
                    "the aggregate steps/s that train --seeds --jobs gets, against the single runs.")
 @translate_errors
-def bench_train_cmd(layout, routes_dir, config, n_envs, n_steps, rollouts, repeats, torch_threads, collect_threads,
-                    tracker_parallel, update_kernels, env_workers, seed, pipeline, concurrent):
+def bench_train_cmd(**options):
     """Steps/s of a short PPO training, split into simulation, policy inference, PPO update, other.
 
     Builds the run as `marinabench train` does (no validation, no checkpoints), times
@@ -327,25 +364,233 @@ def bench_train_cmd(layout, routes_dir, config, n_envs, n_steps, rollouts, repea
     Example:
       marinabench bench train --routes routes/nominal --n-envs 50 --rollouts 2 --repeats 3
     """
-    from marinabench.bench.train import bench_train, format_profile
+    from marinabench.bench.train import (  # heavy (torch, SB3)
+        TrainBenchOptions,
+        bench_train,
+        format_profile,
+    )
     from marinabench.core.settings import FieldError
-    from marinabench.site.routes import RouteSplit
+    from marinabench.site.routes import RouteSplit  # heavy (pandas, pyarrow)
 
-    RouteSplit(routes_dir, "train")
+    opts = TrainBenchOptions(**options)
+    RouteSplit(opts.routes, "train")
     try:
-        result = bench_train(layout=layout, routes=routes_dir, config=config, n_envs=n_envs, n_steps=n_steps,
-                             rollouts=rollouts, repeats=repeats, torch_threads=torch_threads,
-                             collect_threads=collect_threads, tracker_parallel=tracker_parallel, seed=seed,
-                             env_workers=env_workers, pipeline=pipeline, concurrent=concurrent,
-                             update_kernels=update_kernels)
+        result = bench_train(**dataclasses.asdict(opts))
     except FieldError as exc:  # from an override
         raise InputError(f"training config: {exc}") from None
-    cfg = result["cfg"]
-    click.echo(f"command: marinabench bench train --layout {layout} --routes {routes_dir} --config {config} "
-               f"--n-envs {cfg.n_envs} --n-steps {cfg.n_steps} --rollouts {rollouts} --repeats {repeats} "
-               + ("--pipeline" if cfg.pipeline_update else
-                  f"--torch-threads {cfg.torch_threads} --collect-threads {result['collect_threads']}")
-               + f"{' --tracker-parallel' if tracker_parallel else ''} --update-kernels {cfg.update_kernels}"
-               + f" --env-workers {cfg.env_workers} --seed {seed}"
-               + (f" --concurrent {concurrent}" if concurrent > 1 else ""))
+    click.echo(_train_command_line(opts, result))
     click.echo(format_profile(result))
+
+
+# ------------------------------------------------------------------------------------------------ studies
+@bench.command("tracker-zones")
+@_layout_option(default="nominal")
+@_routes_option()
+@click.option("--split", default="test", show_default=True, help="Split the routes come from.")
+@click.option("--n-routes", type=click.IntRange(min=1), default=100, show_default=True,
+              help="The first this-many routes of the split.")
+@click.option("--trackers", default="pf,ekf", show_default=True, metavar="NAME,...",
+              help="Trackers timed (built in: pf, ekf; or a plug-in name).")
+@click.option("--selectors", default="always-on,eig", show_default=True, help="Selectors, as compare takes them.")
+@click.option("--seed", type=int, default=0, show_default=True, help="Episode seed.")
+@click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
+              help="Simulated detections per candidate sensor in EIG-SS.")
+@click.option("--batch", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Episodes per simulation (compare uses 50); above 1 a call's rows are regrouped by zone.")
+@click.option("--block", type=click.IntRange(min=1), default=10, show_default=True,
+              help="Routes per block (the trackers' order alternates per block); at least --batch.")
+@click.option("--csv", "csv_path", type=click.Path(dir_okay=False), default=None, help="Also write the per-step table.")
+@translate_errors
+def bench_tracker_zones_cmd(csv_path, **fields):
+    """Tracker µs per episode-step of predict + update, per zone of the true vessel, with the counts that
+    explain it, the cost drivers and each tracker's accuracy per zone.
+
+    \b
+    Example:
+      marinabench bench tracker-zones --n-routes 200 --trackers pf,ekf --selectors always-on,eig
+      marinabench bench tracker-zones --n-routes 200 --batch 50
+    """
+    from marinabench.bench.tracker_zones import (  # heavy (numba kernels)
+        ZoneCostStudy,
+        format_report,
+        run_study,
+    )
+    from marinabench.selection.selectors import SelectorSpec  # heavy (numba kernels)
+    from marinabench.trackers import tracker_factory  # heavy (numba kernels)
+
+    trackers = [t.strip() for t in fields.pop("trackers").split(",")]
+    if not all(trackers) or len(set(trackers)) < len(trackers):
+        raise InputError(f"--trackers: expected distinct comma-separated names, got {','.join(trackers)!r}")
+    for name in trackers:
+        tracker_factory(name)  # an unknown tracker: one line, before any run
+    try:
+        SelectorSpec.parse_list(fields["selectors"])
+    except ValueError as exc:
+        raise InputError(f"--selectors: {exc}") from None
+    study = ZoneCostStudy(trackers=tuple(trackers), **fields)
+    click.echo(f"machine: {machine_info()}")
+    start = time.perf_counter()
+    steps = run_study(study, log=lambda line: click.echo(line, err=True))
+    if csv_path:
+        steps.to_csv(csv_path, index=False)
+    click.echo(format_report(study, steps, time.perf_counter() - start))
+
+
+@bench.command("subset-eig")
+@_layout_option(default="nominal")
+@_routes_option()
+@click.option("--split", default="test", show_default=True, help="Split the routes come from.")
+@click.option("--n-routes", type=click.IntRange(min=1), default=40, show_default=True,
+              help="The first this-many routes of the split.")
+@click.option("--every", type=click.IntRange(min=1), default=5, show_default=True,
+              help="Keep every this-many-th decision step's belief.")
+@click.option("--seed", type=int, default=0, show_default=True, help="Episode seed.")
+@click.option("--draws", type=click.IntRange(min=1), default=4, show_default=True,
+              help="Simulated detections per sensor (EIG-SS and the joint EIG).")
+@click.option("--tracker", default="pf", show_default=True, help="Tracker of the episodes (pf, ekf, plug-in).")
+@click.option("--budgets", default="12,24,30,36", show_default=True, metavar="W,...",
+              help="Per-step power budgets (W), each a constraint beside k = 2 … N−1 sensors; '' for none.")
+@click.option("--csv", "csv_path", type=click.Path(dir_okay=False), default=None, help="Also write the table.")
+@translate_errors
+def bench_subset_eig_cmd(budgets, csv_path, **fields):
+    """Greedy against exhaustive joint-subset EIG per constraint, the top-k marginal EIG's shortfall, and
+    how often diminishing returns fail, on beliefs kept from EIG-SS episodes.
+
+    \b
+    Example:
+      marinabench bench subset-eig --n-routes 40 --every 5 --csv results/k-of-n/subset_eig.csv
+    """
+    from marinabench.bench.subset_eig import (  # heavy (numba kernels)
+        SubsetStudy,
+        format_report,
+        kept_contexts,
+        measure,
+        summary_table,
+    )
+    from marinabench.trackers import tracker_factory  # heavy (numba kernels)
+
+    try:
+        budgets_w = tuple(float(b) for b in budgets.split(",") if b)
+    except ValueError:
+        raise InputError(f"--budgets: expected comma-separated watts, got {budgets!r}") from None
+    if any(b <= 0 for b in budgets_w):
+        raise InputError(f"--budgets: budgets must be > 0 W, got {budgets!r}")
+    tracker_factory(fields["tracker"])
+    study = SubsetStudy(budgets_w=budgets_w, **fields)
+    click.echo(f"machine: {machine_info()}")
+    start = time.process_time()
+    world, contexts = kept_contexts(study)
+    result = measure(study, world, contexts)
+    table = summary_table(result)
+    click.echo(format_report(study, len(contexts), result, table, time.process_time() - start))
+    if csv_path:
+        table.assign(submodularity_failed=result["failed"], submodularity_checked=result["checked"]).to_csv(
+            csv_path, index=False)
+        click.echo(f"wrote {csv_path}")
+    click.echo(f"machine: {machine_info()}")
+
+
+@bench.command("token-info")
+@_layout_option(default="nominal")
+@_routes_option()
+@click.option("--split", default="test", show_default=True, help="Split the routes come from.")
+@click.option("--n-routes", type=click.IntRange(min=1), default=20, show_default=True,
+              help="The first this-many routes of the split.")
+@click.option("--sensors", default="5,10,20,40", show_default=True, help="Sensor counts N of the copied layouts.")
+@click.option("--steps", type=click.IntRange(min=1), default=300, show_default=True,
+              help="Decision steps per episode (the first ones).")
+@click.option("--every", type=click.IntRange(min=1), default=5, show_default=True,
+              help="Record every this-many decision steps.")
+@click.option("--seed", type=int, default=0, show_default=True, help="Episode seed (and layout jitter seed).")
+@click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
+              help="Simulated detections per candidate sensor in EIG-SS.")
+@click.option("--tracker", default="pf", show_default=True, help="Tracker of the episodes (pf, ekf, plug-in).")
+@click.option("--csv", "csv_path", type=click.Path(dir_okay=False), default=None,
+              help="Also write the per-(decision, sensor) records.")
+@translate_errors
+def bench_token_info_cmd(sensors, csv_path, **fields):
+    """How often the highest gauss_info token feature is EIG-SS's choice, against expected_pd, a random
+    sensor and EIG-SS redrawn, on the scaling study's copied layouts.
+
+    \b
+    Example:
+      marinabench bench token-info --n-routes 20 --sensors 5,10,20,40 --steps 300 --every 5 --tracker ekf
+    """
+    from marinabench.bench.token_info import (  # heavy (numba kernels)
+        AgreementStudy,
+        agreement,
+        format_table,
+    )
+    from marinabench.trackers import tracker_factory  # heavy (numba kernels)
+
+    study = AgreementStudy(sensors=tuple(int_list("--sensors", sensors)), **fields)
+    tracker_factory(study.tracker)
+    click.echo(machine_info())
+    click.echo(f"load average before: {os.getloadavg()}")
+    records, table = agreement(study, log=click.echo)
+    click.echo(format_table(table))
+    click.echo(f"load average after: {os.getloadavg()}")
+    if csv_path:
+        records.to_csv(csv_path, index=False)
+
+
+@bench.command("set-policy-update")
+@click.option("--batch", type=click.IntRange(min=2), default=2500, show_default=True, help="Minibatch size.")
+@click.option("--n-max", type=click.IntRange(min=1), default=40, show_default=True, help="Token slots.")
+@click.option("--n-range", default="5-40", show_default=True, metavar="LO-HI",
+              help="Present sensors per sample, uniform in LO … HI (1 <= LO <= HI <= --n-max).")
+@click.option("--repeats", type=click.IntRange(min=1), default=8, show_default=True,
+              help="Minibatches timed per network (the first two are warm-up when more than three).")
+def bench_set_policy_update_cmd(batch, n_max, n_range, repeats):
+    """ms per PPO minibatch (forward, backward, Adam) of the set policy, padded against packed, for 64-
+    and 32-wide networks with separate or shared encoders; torch on one thread.
+
+    \b
+    Example:
+      marinabench bench set-policy-update --batch 2500 --n-max 40 --n-range 5-40 --repeats 8
+    """
+    from marinabench.bench.set_policy_update import format_rows, packed_vs_padded  # heavy (torch)
+
+    try:
+        lo, hi = (int(v) for v in n_range.split("-"))
+    except ValueError:
+        raise InputError(f"--n-range: expected LO-HI (two integers), got {n_range!r}") from None
+    if not 1 <= lo <= hi <= n_max:
+        raise InputError(f"--n-range {n_range}: need 1 <= LO <= HI <= --n-max ({n_max})")
+    click.echo(format_rows(*packed_vs_padded(batch, n_max, (lo, hi), repeats)))
+
+
+@bench.command("scaling-picks")
+@click.option("--set-policy", "set_policy_path", type=click.Path(), default="results/anysite/policy",
+              show_default=True, metavar="PATH", help="A trained set policy (run folder or zip).")
+@_layout_option(default="nominal")
+@_routes_option()
+@click.option("--split", default="test", show_default=True, help="Split the routes come from.")
+@click.option("--n-routes", type=click.IntRange(min=1), default=50, show_default=True,
+              help="The first this-many routes of the split (as bench scaling --accuracy-routes).")
+@click.option("--sensors", default="5,10,40", show_default=True, help="Sensor counts N of the copied layouts.")
+@click.option("--seed", type=int, default=0, show_default=True, help="Episode seed (and layout jitter seed).")
+@click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
+              help="Simulated detections per candidate sensor in EIG-SS.")
+@click.option("--cap", type=click.IntRange(min=1), default=8, show_default=True,
+              help="Sensor count the capped set policy's token sensor_count is held at.")
+@click.option("--out", "out_path", type=click.Path(dir_okay=False), default=None,
+              help="Also write the lines to this text file.")
+@translate_errors
+def bench_scaling_picks_cmd(set_policy_path, sensors, out_path, **fields):
+    """The set policy's accuracy and picks per nominal sensor and per copy at N sensors, with its token
+    sensor_count capped and not, beside EIG-SS's picks.
+
+    \b
+    Example:
+      marinabench bench scaling-picks --set-policy results/anysite/policy --sensors 5,10,40 --n-routes 50
+    """
+    from marinabench.bench.scaling import load_set_policy  # heavy (torch, stable_baselines3)
+    from marinabench.bench.scaling_picks import PicksStudy, scaling_picks
+
+    study = PicksStudy(sensors=tuple(int_list("--sensors", sensors)), **fields)
+    set_policy = load_set_policy(set_policy_path)  # widened to each N's slots, as bench scaling --set-n-max N
+    lines = scaling_picks(study, set_policy, log=click.echo)
+    if out_path:
+        Path(out_path).write_text("\n".join(lines) + "\n")
+        click.echo(f"wrote {out_path}")

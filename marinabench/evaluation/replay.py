@@ -172,7 +172,7 @@ def replay_episode(source: ComparisonSource, spec, route_id: int, progress=None)
     the step-log columns the comparison would have logged (as :func:`marinabench.evaluation.rollout.run_episodes`
     builds them), by time. ``progress(n)`` is called with the steps done after each decision.
     """
-    from marinabench.evaluation.rollout import _record_columns
+    from marinabench.evaluation.rollout import record_columns
     from marinabench.sim.features import observation_size
     from marinabench.sim.simulation import Episode, Simulation
 
@@ -189,7 +189,7 @@ def replay_episode(source: ComparisonSource, spec, route_id: int, progress=None)
     def keep(records):
         trace.add(sim, records)
         for r in records:
-            cols.append(_record_columns(r, sim, None, 0.0, d_lost))
+            cols.append(record_columns(r, sim, None, 0.0, d_lost))
         if progress is not None and records:
             progress(sum(r.rows.size for r in records))
 

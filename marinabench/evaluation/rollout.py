@@ -118,7 +118,8 @@ def _daynight_columns(rec: StepRecord, sim: Simulation) -> dict:
             "illumination": np.asarray(ILLUMINATION_CLASSES, object)[illumination_codes(elev)]}
 
 
-def _record_columns(rec: StepRecord, sim: Simulation, meta: dict, select_time_s: float, d_lost_m: float) -> dict:
+def record_columns(rec: StepRecord, sim: Simulation, meta: dict, select_time_s: float, d_lost_m: float) -> dict:
+    """The step log's columns (:mod:`marinabench.core.schema`) of one step record: one array per column."""
     res = rec.result
     n = rec.rows.size
     est = res.estimate[:, :2]
@@ -180,7 +181,7 @@ def run_episodes(world: World, episodes: list[Episode], selector, batch_size: in
 
     def keep(recs, select_s=0.0):
         for r in recs:
-            c = _record_columns(r, sim, meta, select_s, config.d_lost_m)
+            c = record_columns(r, sim, meta, select_s, config.d_lost_m)
             cols.append(c)
             if with_measurements:
                 mcols.append(measurement_columns(r, sim, c["route_id"], r.t_index))

@@ -36,7 +36,7 @@ at least (1 − 1/e) ≈ 63 % of the best k-subset's, and the better of the two 
 Gaussian entropy of the weighted particle covariance, the gate throws away measurements that
 disagree with the cloud (order-dependent, non-Bayesian), the belief is a finite particle set, and
 the expectation is an M-draw estimate — so the bound is a guide, not a theorem, and the
-greedy/exact ratio is measured (``benchmarks/subset_eig.py``). Ties (within :data:`TIE_BITS`) go
+greedy/exact ratio is measured (``marinabench bench subset-eig``). Ties (within :data:`TIE_BITS`) go
 to the lower power, then to the lower sensor indices.
 
 **Energy.** A sensor draws its layout ``power_w`` while active; a decision step's energy is

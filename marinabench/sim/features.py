@@ -367,7 +367,7 @@ token has ``N_TOKEN_FEATURES + 1`` features, this one last (every other index ke
 GAUSS_INFO_SCALE_BITS = 2.0
 """Gain (bits) that maps ``gauss_info`` to 1. Why a fixed 2 bits and not ``log2 N_p`` (the scale of the
 reward and ``prev_ig``): the linear-Gaussian gain does not depend on the particle count, and it is small —
-on the scaling study's copied layouts (``benchmarks/token_info_agreement.py``, N = 5-40, 20 test routes,
+on the scaling study's copied layouts (``marinabench bench token-info``, N = 5-40, 20 test routes,
 EIG-SS episodes) the best sensor's gain is 0.5-0.65 bits at the median and 1.1-2.0 bits at the 99th
 percentile, so over log2 500 ≈ 9 bits 99 % of the values would sit in [0, 0.1] where the other token
 features span [0, 1]. Over 2 bits the best sensor of 0.3-1.0 % of the decisions (0.05-0.25 % of all

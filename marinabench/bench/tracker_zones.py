@@ -1,10 +1,10 @@
 """Cost of the tracker per zone: µs per episode-step of predict + update, split by the true vessel's zone.
 
-    python benchmarks/tracker_zone_cost.py --layout nominal --routes routes/nominal --split test \
+    marinabench bench tracker-zones --layout nominal --routes routes/nominal --split test \
         --n-routes 200 --trackers pf,ekf --selectors always-on,eig --seed 0 [--batch 50]
 
 The step log's cost is one number per part file (``tracker_s``: the whole batched chunk); this
-script splits it by zone. The simulation's tracker is wrapped (:class:`ZoneTimedTracker`, any
+benchmark splits it by zone. The simulation's tracker is wrapped (:class:`ZoneTimedTracker`, any
 tracker of :mod:`marinabench.trackers.base`): each ``predict``/``update`` call is timed with
 ``time.perf_counter`` and charged to the episode-steps it served, each of which is in the zone of
 its episode's truth at that step (looked up from the call's tracker keys and step indices). With
@@ -23,18 +23,16 @@ hits all of them. The machine and its load average are printed before and after.
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
-import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 import numpy as np
 import pandas as pd
 
 from marinabench.analysis.metrics import episode_zone_metrics, summarise
 from marinabench.core.io import machine_info
-from marinabench.evaluation.rollout import _record_columns
+from marinabench.evaluation.rollout import record_columns
 from marinabench.selection.selectors import SelectorSpec
 from marinabench.sensing.sensors import build_sensors
 from marinabench.sim.features import observation_size
@@ -69,6 +67,7 @@ class ZoneTimedTracker:
         return getattr(self.inner, name)
 
     def register(self, key, index: int, zone: np.ndarray) -> None:
+        """Tracker key ``key`` is episode ``index``, whose truth is in ``zone[t]`` at step ``t``."""
         self._index[int(key)] = index
         self.zone[index] = np.asarray(zone)
         for f, dtype in self.FIELDS.items():
@@ -168,7 +167,7 @@ def run_block(world: World, episodes: list[Episode], selector, config: SimConfig
 
     def keep(recs, select_s=0.0):
         for r in recs:
-            c = _record_columns(r, sim, meta, select_s, config.d_lost_m)
+            c = record_columns(r, sim, meta, select_s, config.d_lost_m)
             c["missed_applied"] = np.asarray(r.result.missed_applied, bool)
             c["bootstrap_step"] = ~r.decision
             cols.append(c)
@@ -210,6 +209,7 @@ def run_block(world: World, episodes: list[Episode], selector, config: SimConfig
 
 
 def popcount(x: np.ndarray) -> np.ndarray:
+    """Set bits of each integer of ``x`` (the sensors of a step log's ``action``/``detected`` bitmask)."""
     x = np.asarray(x, np.int64)
     return np.array([bin(int(v)).count("1") for v in x])
 
@@ -311,6 +311,7 @@ def accuracy(steps: pd.DataFrame, layout: str, split: str, seed: int) -> pd.Data
 
 
 def markdown(df: pd.DataFrame, floatfmt: dict[str, str]) -> str:
+    """``df`` as a Markdown table, float cells formatted by ``floatfmt[column]`` (format spec)."""
     lines = ["| " + " | ".join(df.columns) + " |", "|" + "---|" * len(df.columns)]
     for row in df.itertuples(index=False):
         cells = [format(v, floatfmt.get(c, "")) if isinstance(v, float) else str(v)
@@ -319,69 +320,79 @@ def markdown(df: pd.DataFrame, floatfmt: dict[str, str]) -> str:
     return "\n".join(lines)
 
 
-def main(argv: list[str] | None = None) -> pd.DataFrame:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--layout", default="nominal")
-    ap.add_argument("--routes", default="routes/nominal")
-    ap.add_argument("--split", default="test")
-    ap.add_argument("--n-routes", type=int, default=100)
-    ap.add_argument("--trackers", default="pf,ekf")
-    ap.add_argument("--selectors", default="always-on,eig")
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--eig-draws", type=int, default=4)
-    ap.add_argument("--batch", type=int, default=1, help="episodes per simulation (compare uses 50)")
-    ap.add_argument("--block", type=int, default=10,
-                    help="routes per block (trackers alternate per block); at least --batch")
-    ap.add_argument("--csv", default=None, help="also write the per-step table here")
-    args = ap.parse_args(argv)
-    args.block = max(args.block, args.batch)
 
-    print(f"machine: {machine_info()}", flush=True)
-    world = World.load(args.layout)
-    split = RouteSplit(args.routes, args.split)
-    ids = [int(r) for r in split.route_ids[: args.n_routes]]
-    trackers = args.trackers.split(",")
-    specs = SelectorSpec.parse_list(args.selectors)
+
+@dataclasses.dataclass(frozen=True)
+class ZoneCostStudy:
+    """What one ``bench tracker-zones`` run times: the episodes, trackers, selectors and batching."""
+
+    layout: str = "nominal"
+    routes: str = "routes/nominal"
+    split: str = "test"
+    n_routes: int = 100
+    """The first this-many routes of the split."""
+    trackers: Sequence[str] = ("pf", "ekf")
+    selectors: str = "always-on,eig"
+    """Selector list as ``compare --selectors`` takes it."""
+    seed: int = 0
+    eig_draws: int = 4
+    batch: int = 1
+    """Episodes per simulation (``compare`` uses 50)."""
+    block: int = 10
+    """Routes per block (the trackers' order alternates per block); raised to ``batch`` when smaller."""
+
+
+def run_study(study: ZoneCostStudy, log: Callable[[str], None] = lambda line: None) -> pd.DataFrame:
+    """The per-step table of every (block, selector, tracker) run (:func:`run_block` plus columns
+    ``tracker``, ``selector``, ``block``), after one untimed warm-up route per selector and tracker
+    (JIT, caches). ``log`` gets one line per block."""
+    block = max(study.block, study.batch)
+    world = World.load(study.layout)
+    split = RouteSplit(study.routes, study.split)
+    ids = [int(r) for r in split.route_ids[: study.n_routes]]
+    trackers = list(study.trackers)
+    specs = SelectorSpec.parse_list(study.selectors)
     N = len(world.spec.sensors)
     configs = {t: SimConfig(tracker_name=t) for t in trackers}
-    # warm-up (JIT, caches): one short route per tracker and selector, not timed
-    warm = [Episode.from_split(split, ids[0], args.seed, world)]
+    warm = [Episode.from_split(split, ids[0], study.seed, world)]
     for spec in specs:
         for t in trackers:
-            run_block(world, warm, spec.build(N, observation_size(N), args.eig_draws), configs[t], args.batch)
+            run_block(world, warm, spec.build(N, observation_size(N), study.eig_draws), configs[t], study.batch)
     out = []
     t0 = time.perf_counter()
-    for b, lo in enumerate(range(0, len(ids), args.block)):
-        eps = [Episode.from_split(split, r, args.seed, world) for r in ids[lo: lo + args.block]]
+    for b, lo in enumerate(range(0, len(ids), block)):
+        eps = [Episode.from_split(split, r, study.seed, world) for r in ids[lo: lo + block]]
         order = trackers if b % 2 == 0 else trackers[::-1]
         for spec in specs:
             for t in order:
-                sel = spec.build(N, observation_size(N), args.eig_draws)
-                df = run_block(world, eps, sel, configs[t], args.batch)
+                sel = spec.build(N, observation_size(N), study.eig_draws)
+                df = run_block(world, eps, sel, configs[t], study.batch)
                 df["tracker"], df["selector"], df["block"] = t, spec.name, b
                 out.append(df)
-        print(f"block {b}: routes {lo}-{lo + len(eps) - 1} done, {time.perf_counter() - t0:.0f} s", file=sys.stderr,
-              flush=True)
-    steps = pd.concat(out, ignore_index=True)
-    if args.csv:
-        steps.to_csv(args.csv, index=False)
+        log(f"block {b}: routes {lo}-{lo + len(eps) - 1} done, {time.perf_counter() - t0:.0f} s")
+    return pd.concat(out, ignore_index=True)
+
+
+def format_report(study: ZoneCostStudy, steps: pd.DataFrame, elapsed_s: float) -> str:
+    """The printed report of :func:`run_study`'s table: the machine after the run, the sizes, the cost
+    and accuracy table per tracker, selector and zone, the cost drivers and the per-zone ratios."""
+    world = World.load(study.layout)
     sensors = build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
-    summary = summarise_cost(steps, [sn.kind == "camera" for sn in sensors])
-    acc = accuracy(steps, args.layout, args.split, args.seed)
-    print(f"machine (after): {machine_info()}")
-    print(f"{len(ids)} routes of {args.routes} ({args.split}), seed {args.seed}, batch {args.batch}, "
-          f"{len(steps) // (len(trackers) * len(specs))} steps per tracker x selector; "
-          f"{time.perf_counter() - t0:.0f} s")
+    is_camera = [sn.kind == "camera" for sn in sensors]
+    summary = summarise_cost(steps, is_camera)
+    acc = accuracy(steps, study.layout, study.split, study.seed)
+    n_routes = steps["route_id"].nunique()
+    runs = len(study.trackers) * len(SelectorSpec.parse_list(study.selectors))
     fmt = {c: ".1f" for c in summary.columns} | {c: ".2f" for c in ("active", "detected", "applied", "gated")}
     fmt |= {c: ".0f" for c in summary.columns if c.endswith("_us")} | {"by_camera": ".2f"}
-    print(markdown(summary.merge(acc, on=["tracker", "selector", "zone"]), fmt))
-    print("\ncost drivers (µs per count per step; block intercepts' median as base):")
-    drivers = cost_drivers(steps, [sn.kind == "camera" for sn in sensors])
-    print(markdown(drivers, {c: ".1f" for c in drivers.columns}))
-    print("\ntracker median per zone / zone 1's, within each block (min, median, max over blocks):")
-    print(markdown(zone_ratios(steps), {c: ".3f" for c in ("min", "median", "max")}))
-    return steps
-
-
-if __name__ == "__main__":
-    main()
+    drivers = cost_drivers(steps, is_camera)
+    return "\n".join([
+        f"machine (after): {machine_info()}",
+        f"{n_routes} routes of {study.routes} ({study.split}), seed {study.seed}, batch {study.batch}, "
+        f"{len(steps) // runs} steps per tracker x selector; {elapsed_s:.0f} s",
+        markdown(summary.merge(acc, on=["tracker", "selector", "zone"]), fmt),
+        "\ncost drivers (µs per count per step; block intercepts' median as base):",
+        markdown(drivers, {c: ".1f" for c in drivers.columns}),
+        "\ntracker median per zone / zone 1's, within each block (min, median, max over blocks):",
+        markdown(zone_ratios(steps), {c: ".3f" for c in ("min", "median", "max")}),
+    ])

@@ -1,13 +1,13 @@
 """Does the ``gauss_info`` token feature carry EIG-SS's signal? Agreement with EIG-SS's choice on the
-scaling study's copied layouts (issue 19, README "Scaling beyond five sensors").
+scaling study's copied layouts (README "A precision token for near-identical sensors").
 
-    python benchmarks/token_info_agreement.py --layout nominal --routes routes/nominal --split test \
+    marinabench bench token-info --layout nominal --routes routes/nominal --split test \
         --n-routes 20 --sensors 5,10,20,40 --steps 300 --every 5 --seed 0 [--tracker pf] [--csv out.csv]
 
 For every N, the synthetic layout of ``bench scaling`` (the nominal sensors plus jittered copies:
 :func:`marinabench.bench.scaling.synthetic_layout`) runs EIG-SS episodes on the first ``--n-routes``
 routes of the split (seed ``--seed``, one batch). At every ``--every``-th of the first ``--steps``
-decision steps of each episode, *before* EIG-SS decides, the script takes what a set policy would be
+decision steps of each episode, *before* EIG-SS decides, the benchmark takes what a set policy would be
 given — each sensor's ``gauss_info`` bits (:meth:`~marinabench.sim.simulation.Simulation.gauss_info_bits`,
 from the posterior the observation is built from) and ``expected_pd`` — and then EIG-SS's own
 per-sensor expected gains on the predicted belief (``ExpectedInformationGain.last_eig_bits``) and its
@@ -36,12 +36,11 @@ and its load average are printed.
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
-import os
 import re
 import tempfile
 import time
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -49,7 +48,6 @@ import pandas as pd
 from scipy.stats import spearmanr
 
 from marinabench.bench.scaling import synthetic_layout
-from marinabench.core.io import machine_info
 from marinabench.selection.selectors import ExpectedInformationGain
 from marinabench.sim.features import GAUSS_INFO_SCALE_BITS
 from marinabench.sim.simulation import Episode, SimConfig, Simulation
@@ -188,41 +186,44 @@ def summarise(df: pd.DataFrame, scale_bits: float = GAUSS_INFO_SCALE_BITS) -> di
     }
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--layout", default="nominal")
-    ap.add_argument("--routes", default="routes/nominal")
-    ap.add_argument("--split", default="test")
-    ap.add_argument("--n-routes", type=int, default=20)
-    ap.add_argument("--sensors", default="5,10,20,40")
-    ap.add_argument("--steps", type=int, default=300, help="decision steps per episode (the first ones)")
-    ap.add_argument("--every", type=int, default=5, help="record every this-many decision steps")
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--eig-draws", type=int, default=4)
-    ap.add_argument("--tracker", default="pf")
-    ap.add_argument("--csv", help="write the per-(decision, sensor) records here")
-    args = ap.parse_args()
-    print(machine_info())
-    print(f"load average before: {os.getloadavg()}")
-    base = World.load(args.layout)
-    split = RouteSplit(args.routes, args.split)
+@dataclasses.dataclass(frozen=True)
+class AgreementStudy:
+    """The EIG-SS episodes recorded on every N-sensor synthetic layout."""
+
+    layout: str = "nominal"
+    routes: str = "routes/nominal"
+    split: str = "test"
+    n_routes: int = 20
+    sensors: Sequence[int] = (5, 10, 20, 40)
+    """Sensor counts N of the synthetic layouts."""
+    steps: int = 300
+    """Decision steps per episode (the first ones)."""
+    every: int = 5
+    """Record every this-many decision steps."""
+    seed: int = 0
+    eig_draws: int = 4
+    tracker: str = "pf"
+
+
+def agreement(study: AgreementStudy, log: Callable[[str], None] = print) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(records, table): the per-(decision, sensor) records of every N (:func:`record`) and one row of
+    :func:`summarise` per N (index ``N``). ``log`` gets one line per N."""
+    base = World.load(study.layout)
+    split = RouteSplit(study.routes, study.split)
     frames, rows = [], []
     with tempfile.TemporaryDirectory() as tmp:
-        for n in [int(v) for v in args.sensors.split(",")]:
+        for n in study.sensors:
             start, cpu = time.perf_counter(), time.process_time()
-            df = record(n, base, split, args.n_routes, args.steps, args.every, args.seed, args.eig_draws,
-                        args.tracker, Path(tmp))
+            df = record(n, base, split, study.n_routes, study.steps, study.every, study.seed, study.eig_draws,
+                        study.tracker, Path(tmp))
             frames.append(df)
             rows.append(summarise(df))
-            print(f"N = {n}: {rows[-1]['decisions']} decisions in {time.perf_counter() - start:.0f} s "
-                  f"({time.process_time() - cpu:.0f} s CPU)", flush=True)
-    table = pd.DataFrame(rows).set_index("N")
+            log(f"N = {n}: {rows[-1]['decisions']} decisions in {time.perf_counter() - start:.0f} s "
+                f"({time.process_time() - cpu:.0f} s CPU)")
+    return pd.concat(frames, ignore_index=True), pd.DataFrame(rows).set_index("N")
+
+
+def format_table(table: pd.DataFrame) -> str:
+    """:func:`agreement`'s table transposed (one column per N), as printed."""
     with pd.option_context("display.width", 200, "display.max_columns", 40, "display.precision", 3):
-        print(table.T.to_string())
-    print(f"load average after: {os.getloadavg()}")
-    if args.csv:
-        pd.concat(frames, ignore_index=True).to_csv(args.csv, index=False)
-
-
-if __name__ == "__main__":
-    main()
+        return table.T.to_string()
