@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Zero-shot evaluation of an any-site set policy (issue 19): `compare` and `stats report` on
+# Zero-shot evaluation of an any-site set policy: `compare` and `stats report` on
 #   (a) held-out generated test sites (the first two of each harbour kind in the manifest's test split),
 #   (b) the nominal site and its perturbed copy nominal-p01 (the only sites where the nominal-trained
 #       paper policy can also run: it needs exactly N = 5 sensors),
@@ -9,7 +9,7 @@
 # Usage: scripts/anysite_eval.sh [RUN_DIR]
 #   env: N_ROUTES=100, WORKERS=2, OUT=results/compare/anysite, SUMMARY=results/anysite (the tables),
 #        GEN=layouts/generated (the generated-sites folder), SITES="gen-s0-180 ..." or SITES=all (every
-#        test site of GEN's manifest). The large-site run (issue 19):
+#        test site of GEN's manifest). The large-site run:
 #   GEN=layouts/generated-large SITES=all OUT=results/compare/anysite-large SUMMARY=results/anysite-large \
 #       scripts/anysite_eval.sh results/runs/anysite-large
 set -euo pipefail

@@ -1,4 +1,4 @@
-"""Summary tables of the any-site zero-shot evaluation (issue 19; run by scripts/anysite_eval.sh).
+"""Summary tables of the any-site zero-shot evaluation (run by scripts/anysite_eval.sh).
 
 Reads the `stats report` folders of each comparison (``COMPARE/<site>/report``) and writes
 ``OUT/summary.md`` and CSVs: per site the zone table (mean [95 % CI] over episodes), the TOST of

@@ -1,4 +1,4 @@
-"""The baselines on the validation episodes of a many-site run (issue 19): what its eval_log.csv
+"""The baselines on the validation episodes of a many-site run: what its eval_log.csv
 RMSE compares with. Same sites, routes and seed as the run's MultiSiteEvaluator.
 
     python scripts/anysite_val_baselines.py results/runs/anysite > results/anysite/val_baselines.csv

@@ -1,4 +1,5 @@
-"""Every float32 bit pattern through marinabench's gather-free tanh and oneDNN's fused Linear + tanh (issue 14).
+"""Every float32 bit pattern through marinabench's gather-free tanh and oneDNN's fused Linear + tanh:
+the only check of all 2³² inputs of that kernel (the tests and ``train`` check intervals).
 
     python scripts/onednn_tanh_exhaustive.py [--chunk-bits 24]
 

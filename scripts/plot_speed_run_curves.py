@@ -1,4 +1,5 @@
-"""Validation curves of the issue-14 speed runs against the five issue-18 paper seeds (one figure).
+"""Validation curves of training runs in groups, against the first group's min–max band (one figure):
+how the speed runs' learning compares with the five paper seeds'.
 
 Each group is a list of run folders holding ``eval_log.csv`` (validation RMSE every 10⁶ steps on the
 same 200 validation routes); the figure is :func:`marinabench.analysis.figures.plot_seed_curves` (thin line
@@ -6,7 +7,7 @@ per run, median bold, min–max band shaded), and a table is printed: the final,
 RMSE, and how many validations lie inside the first group's min–max band.
 
     python scripts/plot_speed_run_curves.py --out results/runs/paper-speed-onednn/validation_curves.png \\
-        --group "issue 18, aten, torch 1 thread" results/runs/paper-v4/seed-{0,1,2,3,4} \\
+        --group "paper seeds, aten, torch 1 thread" results/runs/paper-v4/seed-{0,1,2,3,4} \\
         --group "aten, torch 2 threads" results/runs/paper-speed-tbb \\
         --group "update_kernels onednn" results/runs/paper-speed-onednn
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The zero-shot table of issue 19: every architecture x training set against the baselines, on matched
+# The zero-shot table: every architecture x training set against the baselines, on matched
 # seeds, per site class. Resumable: rerunning skips finished chunks (compare resumes) and reports.
 #
 #   class          sites                                        routes   policies that can run there

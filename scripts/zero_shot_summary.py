@@ -1,4 +1,4 @@
-"""The zero-shot table of issue 19, from the comparisons of scripts/zero_shot_eval.sh.
+"""The zero-shot table, from the comparisons of scripts/zero_shot_eval.sh.
 
 Reads ``COMPARE/<class>/<site>/<batch>/`` (one ``marinabench compare`` folder per selector batch),
 merges the batches of each site after checking that they ran the same episodes (routes folder, split,
@@ -27,7 +27,7 @@ import numpy as np
 import pandas as pd
 
 from marinabench.analysis import metrics, stats
-from marinabench.analysis.report import _d_lost, comparison_flops, load_comparison
+from marinabench.analysis.report import comparison_flops, load_comparison
 from marinabench.core.settings import ConfigError
 from marinabench.site.spec import load_layout_spec
 
@@ -52,6 +52,13 @@ class Site(NamedTuple):
     notes: list[str]
     layouts: dict[str, str]
     """Layout name -> layout file, as the batches recorded it (the same in every batch)."""
+
+
+def d_lost_m(comp) -> float:
+    """The lost-track distance (m) the comparison ran with: its manifest's ``sim_config.d_lost_m``, or
+    the default :data:`marinabench.analysis.metrics.D_LOST_M` where the manifest does not record it."""
+    value = comp.config.get("sim_config", {}).get("d_lost_m")
+    return metrics.D_LOST_M if value is None else float(value)
 
 
 def load_site(site_dir: Path, rename: dict[str, str] | None = None) -> Site:
@@ -91,7 +98,7 @@ def load_site(site_dir: Path, rename: dict[str, str] | None = None) -> Site:
             notes.append(f"{site_dir.name}: {', '.join(dup)} also in batch {batch.name}; the first batch's kept")
         seen.update(new)
         steps = all_steps[all_steps["selector"].isin(new)]
-        ep = metrics.episode_zone_metrics(steps, d_lost_m=_d_lost(comp)[0])
+        ep = metrics.episode_zone_metrics(steps, d_lost_m=d_lost_m(comp))
         eps.append(ep)
         flops_rows.append(table[table["selector"].isin(new)].assign(batch=batch.name))
         notes += [f"{site_dir.name}/{batch.name}: {n}" for n in fnotes]

@@ -1,4 +1,4 @@
-"""scripts/zero_shot_summary.py (issue 19): selector batches of one site compared in separate runs are
+"""scripts/zero_shot_summary.py: selector batches of one site compared in separate runs are
 merged only when they ran the same episodes, and a merged batch gives exactly the numbers of one joint run."""
 
 from __future__ import annotations

@@ -90,7 +90,7 @@ sensor: 2 · (9·64 + 64·64 + 64·64 + 64) multiply-adds plus biases, tanh and 
 
 Toy-task results
 ----------------
-:class:`ToySensorSetVecEnv` (``scripts/toy_set_policy.py``; PPO, 16 envs, n_steps 64, batch 256,
+:class:`ToySensorSetVecEnv` (docs/benchmarks.md: ``toy_set_policy``; PPO, 16 envs, n_steps 64, batch 256,
 4 epochs, lr 1e-3; trained on N ∈ [2, 5] in random slots of N_max = 8, G = 11, F = 9;
 deterministic accuracy after 61 440 steps, mean over seeds 0-3, about 15 s of one core each):
 
