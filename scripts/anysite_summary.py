@@ -132,7 +132,7 @@ def main() -> None:
         pzs = summarise(ep, by=("layout", "selector", "zone"), metrics=list(METRICS))
         pzs.to_csv(out / "zone_summary_pooled_generated.csv", index=False)
 
-    lines = ["# Any-site set policy: zero-shot evaluation (issue 19)", ""]
+    lines = ["# Any-site set policy: zero-shot evaluation", ""]
     run = Path(args.run)
     state = json.loads((run / "state.json").read_text()) if (run / "state.json").is_file() else {}
     manifest = json.loads((run / "manifest.json").read_text()) if (run / "manifest.json").is_file() else {}

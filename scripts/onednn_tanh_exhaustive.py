@@ -27,7 +27,7 @@ def main() -> None:
     args = ap.parse_args()
     table = onednn_tanh.verified()
     if table is None:
-        raise SystemExit("the gather-free tanh is not in use on this machine (onednn_tanh.verified() is None)")
+        raise SystemExit("the gather-free tanh is not in use on this CPU (onednn_tanh.verified() is None)")
     print(f"{header()}; "
           f"linear below {table.linear_below!r}, 1 from {table.one_from!r}")
     chunk, t0 = 1 << args.chunk_bits, time.perf_counter()

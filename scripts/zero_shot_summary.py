@@ -213,7 +213,7 @@ def main() -> None:
         figures.append((cand, png.name))
 
     # ---------------------------------------------------------------- summary.md
-    lines = ["# Zero-shot evaluation: one policy for any site (issue 19)", "",
+    lines = ["# Zero-shot evaluation: one policy for any site", "",
              f"Comparisons: `{root}` (scripts/zero_shot_eval.sh); every selector of a site ran the same episodes "
              "(matched seeds). Generated classes pool their sites' episodes, paired within each site. "
              "Δ = policy − EIG-SS, paired over episodes; 90 % interval; **eq.**: TOST-equivalent at ±2 m / ±2 pp.",

@@ -23,8 +23,9 @@ INDEPENDENT = {frozenset({"envs", "selection"})}
 """Stages on one floor that know nothing of each other."""
 
 HEAVY_EXTERNAL = ("torch", "stable_baselines3", "matplotlib", "dask", "distributed", "stonesoup", "imageio",
-                  "tensorboard", "rliable")
-"""Optional or slow-to-import dependencies: the only reason to import inside a function."""
+                  "tensorboard", "rliable", "numba")
+"""Optional or slow-to-import dependencies, the only reason to import inside a function (numba: a module
+of kernels loads them from the cache at import, which ``marinabench --help`` should not wait for)."""
 
 MAX_ROOT_MODULES = 5
 MAX_MODULE_LINES = 800
