@@ -4,7 +4,7 @@
 # to rank many similar sensors (the 3-8-sensor anysite policy leaves the extra ones unused at N = 10-40).
 # A site with more than n_max sensors is refused in one line, by `train --layouts` and by `compare`.
 #   marinabench train --layouts layouts/generated-large --config anysite-large --out results/runs/anysite-large
-# Fields: marinabench/training/train.py (TrainConfig, SetPolicyConfig, SitesConfig).
+# Fields: marinabench/training/config.py (TrainConfig, SetPolicyConfig, SitesConfig).
 total_timesteps: 20000000
 n_envs: 50
 learning_rate: {initial: 1.0e-3, final: 5.0e-5}   # linear

@@ -1,6 +1,6 @@
 # One policy for any site (issue 19): the paper's PPO settings with the sensor-set network over the
 # site-invariant token observation, trained on many generated sites (`train --layouts DIR`).
-# Fields: marinabench/training/train.py (TrainConfig, SetPolicyConfig, SitesConfig).
+# Fields: marinabench/training/config.py (TrainConfig, SetPolicyConfig, SitesConfig).
 total_timesteps: 20000000
 n_envs: 50
 learning_rate: {initial: 1.0e-3, final: 5.0e-5}   # linear

@@ -1,4 +1,4 @@
-# PPO as in the paper's Table I (IG-RLSS). Fields: marinabench/training/train.py (TrainConfig).
+# PPO as in the paper's Table I (IG-RLSS). Fields: marinabench/training/config.py (TrainConfig).
 total_timesteps: 20000000
 n_envs: 50
 learning_rate: {initial: 1.0e-3, final: 5.0e-5}   # linear

@@ -17,7 +17,9 @@ from marinabench.analysis.metrics import observable_rmse_m
 from marinabench.core.settings import from_mapping
 from marinabench.evaluation.rollout import run_episodes
 from marinabench.selection.selectors import SelectorSpec
-from marinabench.training.train import MultiSiteEvaluator, TrainConfig, plan_sites
+from marinabench.training.config import TrainConfig
+from marinabench.training.sites import plan_sites
+from marinabench.training.validation import MultiSiteEvaluator
 
 
 def main(run: str) -> None:

@@ -30,12 +30,9 @@ import torch
 from torch import nn
 
 from marinabench.training.accel import update_kernels
-from marinabench.training.train import (
-    load_train_config,
-    make_ppo,
-    make_training_env,
-    unchecked_distributions,
-)
+from marinabench.training.accel.lean_forward import unchecked_distributions
+from marinabench.training.config import load_train_config
+from marinabench.training.ppo import make_ppo, make_training_env
 
 KERNELS = ("aten", "onednn", "onednn-fast-tanh")
 

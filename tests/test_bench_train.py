@@ -93,13 +93,13 @@ def test_distribution_checks_off_give_the_same_training_result(tiny_routes, monk
     # raise on invalid parameters, the trained policy is bit-identical
     import torch
 
-    import marinabench.training.train as tr
+    from marinabench.training.accel import lean_forward
 
     before = torch.distributions.Distribution._validate_args
     run = dict(routes=str(tiny_routes), n_envs=N_ENVS, n_steps=N_STEPS, rollouts=2)
     unchecked = bench_train(**run)["median"]["policy_digest"]
     assert torch.distributions.Distribution._validate_args == before  # restored
-    monkeypatch.setattr(tr, "unchecked_distributions", contextlib.nullcontext)
+    monkeypatch.setattr(lean_forward, "unchecked_distributions", contextlib.nullcontext)
     assert bench_train(**run)["median"]["policy_digest"] == unchecked
 
 

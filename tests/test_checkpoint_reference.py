@@ -15,12 +15,10 @@ from marinabench.evaluation.rollout import run_episodes
 from marinabench.selection.selectors import ExpectedInformationGain
 from marinabench.sim.simulation import Episode
 from marinabench.site.routes import RouteSplit
-from marinabench.training.train import (
-    TrainConfig,
-    load_train_config,
+from marinabench.training.config import TrainConfig, load_train_config, same_training
+from marinabench.training.validation import (
     pooled_episode_metrics,
     reference_metrics,
-    same_training,
     validation_tost,
 )
 

@@ -383,7 +383,8 @@ def test_no_section_without_day_night(tiny_routes, tmp_path):
 # --------------------------------------------------------------------------------- training config
 def test_train_config_carries_day_night(tmp_path, tiny_routes):
     from marinabench.core.settings import load_settings
-    from marinabench.training.train import TrainConfig, make_training_env, sim_config_of
+    from marinabench.training.config import TrainConfig, sim_config_of
+    from marinabench.training.ppo import make_training_env
 
     assert "daynight" not in to_mapping(TrainConfig())
     path = tmp_path / "t.yaml"

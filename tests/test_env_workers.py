@@ -204,7 +204,8 @@ def test_train_config_env_workers():
     import dataclasses
 
     from marinabench.core.settings import FieldError
-    from marinabench.training.train import TrainConfig, make_training_env
+    from marinabench.training.config import TrainConfig
+    from marinabench.training.ppo import make_training_env
 
     assert TrainConfig().env_workers == 1
     for bad in (0, 51):

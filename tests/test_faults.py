@@ -281,8 +281,8 @@ def test_ctrl_c_during_train_saves_a_resumable_checkpoint(tiny_routes, tmp_path,
                 raise KeyboardInterrupt
             return True
 
-    real = tr._callbacks
-    monkeypatch.setattr(tr, "_callbacks", lambda *a: [CtrlC(), *real(*a)])
+    real = tr.make_callbacks
+    monkeypatch.setattr(tr, "make_callbacks", lambda *a: [CtrlC(), *real(*a)])
     run = tmp_path / "run"
     args = ["train", "--layout", "nominal", "--routes", str(tiny_routes), "--config", str(cfg), "--out", str(run),
             "--quiet"]
@@ -290,7 +290,7 @@ def test_ctrl_c_during_train_saves_a_resumable_checkpoint(tiny_routes, tmp_path,
     assert code == 130
     assert _one_line(text) == (f"interrupted at 250 steps; checkpoint at 200 steps (the last update) saved to "
                                f"{run}/last_model.zip; rerun the same command with --resume to continue")
-    monkeypatch.setattr(tr, "_callbacks", real)
+    monkeypatch.setattr(tr, "make_callbacks", real)
     code, text = _invoke(args + ["--resume"])
     assert code == 0 and "trained 400 steps" in text, text
 

@@ -15,7 +15,8 @@ from click.testing import CliRunner
 from marinabench.cli import main
 from marinabench.core.settings import ConfigError, to_mapping
 from marinabench.sim.features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL, token_observation_size
-from marinabench.training.train import SetPolicyConfig, TrainConfig, load_train_config, train
+from marinabench.training.config import SetPolicyConfig, TrainConfig, load_train_config
+from marinabench.training.train import train
 from tests.conftest import one_line_error
 
 

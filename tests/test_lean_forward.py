@@ -11,7 +11,7 @@ import torch
 from stable_baselines3 import PPO
 
 from marinabench.training.accel import lean_forward
-from marinabench.training.train import unchecked_distributions
+from marinabench.training.accel.lean_forward import unchecked_distributions
 
 
 class _Box(gym.Env):

@@ -17,7 +17,7 @@ from pathlib import Path
 import pytest
 
 from marinabench.core.settings import from_mapping
-from marinabench.training.train import (
+from marinabench.training.config import (
     TrainConfig,
     config_changes,
     describe_changes,

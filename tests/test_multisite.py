@@ -100,7 +100,8 @@ def test_one_site_one_group_is_the_single_site_env(sites):
 
 
 def test_train_on_many_sites_and_compare_zero_shot(sites, tmp_path):
-    from marinabench.training.train import SetPolicyConfig, SitesConfig, load_train_config, train
+    from marinabench.training.config import SetPolicyConfig, SitesConfig, load_train_config
+    from marinabench.training.train import train
 
     root, split, folders = sites
     cfg = dataclasses.replace(
@@ -210,7 +211,8 @@ def test_flat_observation_refuses_a_site_with_another_sensor_count(sites, five_s
 def test_paper_architecture_trains_on_many_sites(five_sensor_sites, tmp_path):
     """The ablation of issue 19: the paper MLP (flat observation, VecNormalize) trained on randomised sites of
     the same size, validated on a held-out one, then run by compare with a note (not a warning)."""
-    from marinabench.training.train import NetArch, SitesConfig, load_train_config, train
+    from marinabench.training.config import NetArch, SitesConfig, load_train_config
+    from marinabench.training.train import train
 
     root, split, folders = five_sensor_sites
     cfg = dataclasses.replace(
@@ -238,9 +240,10 @@ def test_many_site_training_runs_under_the_training_sim_config(sites, tmp_path, 
     """Regression: with --layouts the training env, the EIG-SS reference and the validation rollouts ran
     the default SimConfig, so tracker_parallel was recorded in the manifest but not used."""
     import marinabench.envs.multisite as ms
-    import marinabench.evaluation.rollout as ro
     import marinabench.training.accel.numba_threads as nt
-    from marinabench.training.train import SetPolicyConfig, SitesConfig, load_train_config, train
+    import marinabench.training.validation as ro  # where the validation rollouts are run from
+    from marinabench.training.config import SetPolicyConfig, SitesConfig, load_train_config
+    from marinabench.training.train import train
 
     seen = {"env": [], "rollouts": []}
     real_init, real_run = ms.MultiSiteVecEnv.__init__, ro.run_episodes

@@ -12,7 +12,8 @@ from click.testing import CliRunner
 
 from marinabench.cli import main
 from marinabench.core.settings import ConfigError, to_mapping
-from marinabench.training.train import SetPolicyConfig, TrainConfig, load_train_config, train
+from marinabench.training.config import SetPolicyConfig, TrainConfig, load_train_config
+from marinabench.training.train import train
 
 
 def _quick_set(n_max: int = 6, **kw) -> TrainConfig:
@@ -142,20 +143,20 @@ def test_flops_of_a_set_policy(set_run, tiny_routes, tmp_path):
 
 def test_set_training_interrupted_and_resumed(tiny_routes, tmp_path, monkeypatch):
     """No normaliser is written or read for a set policy; --resume continues it."""
-    import marinabench.training.train as tr
+    from marinabench.training import checkpoints as ck
 
     cfg = dataclasses.replace(_quick_set(), total_timesteps=2000)
     run = tmp_path / "run"
-    real = tr.evaluate_and_checkpoint
+    real = ck.evaluate_and_checkpoint
 
     def interrupt(*args, **kwargs):
         real(*args, **kwargs)
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(tr, "evaluate_and_checkpoint", interrupt)
+    monkeypatch.setattr(ck, "evaluate_and_checkpoint", interrupt)
     with pytest.raises(KeyboardInterrupt):
         train("nominal", str(tiny_routes), cfg, run, seed=3, quiet=True)
-    monkeypatch.setattr(tr, "evaluate_and_checkpoint", real)
+    monkeypatch.setattr(ck, "evaluate_and_checkpoint", real)
     assert not list(run.glob("*_vecnormalize.pkl"))
     state = train("nominal", str(tiny_routes), cfg, run, seed=3, resume=True, quiet=True)
     assert state["timesteps"] == 2000 and not list(run.glob("*_vecnormalize.pkl"))

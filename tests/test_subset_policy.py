@@ -14,7 +14,8 @@ from marinabench.core.settings import ConfigError
 from marinabench.envs.marina import MarinaVecEnv
 from marinabench.envs.subset import MarinaSubsetVecEnv, energy_reward
 from marinabench.sensing.power import mask_bits
-from marinabench.training.train import TrainConfig, load_train_config, train
+from marinabench.training.config import TrainConfig, load_train_config
+from marinabench.training.train import train
 
 
 def _pair(tiny_routes, n=3, **kw):

@@ -9,13 +9,8 @@ import pytest
 
 from marinabench.bench.train import bench_train, format_profile
 from marinabench.training.accel import numba_threads
-from marinabench.training.train import (
-    SPEED_FIELDS,
-    TrainConfig,
-    job_cpu_demand,
-    same_training,
-    sim_config_of,
-)
+from marinabench.training.config import SPEED_FIELDS, TrainConfig, same_training, sim_config_of
+from marinabench.training.ppo import job_cpu_demand
 
 
 def test_tracker_parallel_trains_the_same_policy(tiny_routes):

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from marinabench.core.settings import ConfigError
-from marinabench.training.train import TrainConfig, load_train_config, train
+from marinabench.training.config import TrainConfig, load_train_config
+from marinabench.training.train import train
 
 
 def _quick(**kw) -> TrainConfig:
@@ -75,12 +76,12 @@ def test_config_errors(tmp_path):
 
 
 def test_quick_training_end_to_end_and_resume(tiny_routes, tmp_path, monkeypatch):
-    import marinabench.training.train as tr
     from marinabench.selection.policies import PolicySelector
+    from marinabench.training import checkpoints as ck
 
     cfg = _quick()
     run = tmp_path / "run"
-    real = tr.evaluate_and_checkpoint
+    real = ck.evaluate_and_checkpoint
     calls = {"n": 0}
 
     def interrupt_after_first(*args, **kwargs):
@@ -90,10 +91,10 @@ def test_quick_training_end_to_end_and_resume(tiny_routes, tmp_path, monkeypatch
             raise KeyboardInterrupt  # the run dies right after its first checkpoint
         return out
 
-    monkeypatch.setattr(tr, "evaluate_and_checkpoint", interrupt_after_first)
+    monkeypatch.setattr(ck, "evaluate_and_checkpoint", interrupt_after_first)
     with pytest.raises(KeyboardInterrupt):
         train("nominal", str(tiny_routes), cfg, run, seed=1, quiet=True)
-    monkeypatch.setattr(tr, "evaluate_and_checkpoint", real)
+    monkeypatch.setattr(ck, "evaluate_and_checkpoint", real)
     first = json.loads((run / "state.json").read_text())["last_timesteps"]
     assert 1000 <= first < 2000
     with pytest.raises(FileExistsError, match="--resume"):
@@ -201,11 +202,12 @@ def test_resume_of_a_finished_run_changes_nothing(tiny_routes, tmp_path):
 def test_torch_threads_per_phase_collection_then_update():
     import torch
 
-    from marinabench.training.train import _callbacks
+    from marinabench.training.callbacks import make_callbacks
+    from marinabench.training.ppo import speed_of
 
     before = torch.get_num_threads()
     cfg = dataclasses.replace(_quick(), torch_threads=2, collect_torch_threads=1)
-    threads = _callbacks(cfg, None, None, {"next_eval": float("inf"), "quiet": True})[-1]
+    threads = make_callbacks(cfg, None, None, {"next_eval": float("inf"), "quiet": True}, speed_of(cfg))[-1]
     assert type(threads).__name__ == "TorchThreads"  # last: validation at a rollout's end runs with the collect threads
     try:
         threads._on_rollout_start()
@@ -230,8 +232,8 @@ def _digest(path) -> str:
 
 def _record_validated(monkeypatch) -> dict:
     """{model class name: [(timesteps, policy digest)]} of every policy train validates (patched in)."""
-    import marinabench.training.train as tr
     from marinabench.bench.train import policy_digest
+    from marinabench.training import checkpoints as ck
 
     validated = {}
 
@@ -242,8 +244,8 @@ def _record_validated(monkeypatch) -> dict:
         return record
 
     # validated here, or handed to the validation process (pipelined runs)
-    monkeypatch.setattr(tr, "evaluate_and_checkpoint", recording(tr.evaluate_and_checkpoint))
-    monkeypatch.setattr(tr, "submit_validation", recording(tr.submit_validation))
+    monkeypatch.setattr(ck, "evaluate_and_checkpoint", recording(ck.evaluate_and_checkpoint))
+    monkeypatch.setattr(ck, "submit_validation", recording(ck.submit_validation))
     return validated
 
 
@@ -269,13 +271,13 @@ def test_pipelined_update_process_trains_the_update_threads_bits(tiny_routes, tm
     """train with the update in its process and the tracker's parallel kernels (one thread while an update
     runs, all once it is done) gives the bits of the update in a thread with the serial kernels: the same
     validated policies and the same validation log."""
-    import marinabench.training.train as tr
+    from marinabench.training.accel import Accel
     from marinabench.training.accel.ppo_pipeline import PipelinedPPO, ThreadPipelinedPPO
 
     cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, eval_every_steps=500, pipeline_update=True)
     validated = _record_validated(monkeypatch)
     for cls, parallel in ((PipelinedPPO, True), (ThreadPipelinedPPO, False)):
-        monkeypatch.setattr(tr, "ppo_class", lambda cfg, cls=cls: cls)
+        monkeypatch.setattr(Accel, "ppo_class", lambda self, cls=cls: cls)
         train("nominal", str(tiny_routes), dataclasses.replace(cfg, tracker_parallel=parallel),
               tmp_path / cls.update_in, seed=2, quiet=True)
     assert validated["PipelinedPPO"] == validated["ThreadPipelinedPPO"]
@@ -293,7 +295,7 @@ def test_validation_beside_a_pipelined_run_gives_the_numbers_of_validation_in_it
                                                                                   monkeypatch):
     """The validation process (marinabench.training.accel.validation_process) against validating in the training process:
     the same validation log, best and last models and state, for a run whose best comes before its end."""
-    import marinabench.training.train as tr
+    import marinabench.training.ppo as tr
 
     cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, eval_every_steps=500, pipeline_update=True,
                               tracker_parallel=True)
@@ -360,7 +362,7 @@ def test_pipelined_interrupt_and_resume(tiny_routes, tmp_path, monkeypatch):
 
     cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, pipeline_update=True)
     run = tmp_path / "run"
-    real = tr._callbacks
+    real = tr.make_callbacks
 
     class CtrlC(BaseCallback):
         def _on_step(self) -> bool:
@@ -368,10 +370,10 @@ def test_pipelined_interrupt_and_resume(tiny_routes, tmp_path, monkeypatch):
                 raise KeyboardInterrupt
             return True
 
-    monkeypatch.setattr(tr, "_callbacks", lambda *a: [*real(*a), CtrlC()])
+    monkeypatch.setattr(tr, "make_callbacks", lambda *a: [*real(*a), CtrlC()])
     with pytest.raises(Interrupted, match="checkpoint at 1000 steps"):
         train("nominal", str(tiny_routes), cfg, run, seed=1, quiet=True)
-    monkeypatch.setattr(tr, "_callbacks", real)
+    monkeypatch.setattr(tr, "make_callbacks", real)
     saved = PPO.load(run / "last_model.zip", device="cpu")
     assert saved.num_timesteps == 1000 and saved._n_updates == 2 * cfg.n_epochs  # rollouts 1 and 2's updates
     # a speed setting may differ on resume (another machine): 2 simulation workers instead of 1
@@ -422,8 +424,8 @@ def test_pipelined_ctrl_c_waits_for_the_running_update(tiny_routes, tmp_path, mo
     from stable_baselines3 import PPO
 
     import marinabench.training.accel.ppo_pipeline as pp
-    import marinabench.training.train as tr
     from marinabench.core.io import Interrupted
+    from marinabench.training.accel import Accel
     from marinabench.training.accel.ppo_pipeline import PipelinedPPO
 
     cfg = dataclasses.replace(_quick(), n_steps=125, batch_size=250, pipeline_update=True)
@@ -444,7 +446,7 @@ def test_pipelined_ctrl_c_waits_for_the_running_update(tiny_routes, tmp_path, mo
     saved = PPO.load(tmp_path / "run" / "last_model.zip", device="cpu")
     assert saved._n_updates == 2 * cfg.n_epochs and saved.num_timesteps == 1000
     # the update in a thread: the signal comes from the update thread while it runs
-    monkeypatch.setattr(tr, "ppo_class", lambda cfg: pp.ThreadPipelinedPPO)
+    monkeypatch.setattr(Accel, "ppo_class", lambda self: pp.ThreadPipelinedPPO)
     real = PipelinedPPO._run_update
     calls = []
 
@@ -486,7 +488,7 @@ def test_last_model_holds_the_final_update(tiny_routes, tmp_path):
 
 
 def test_parse_seeds():
-    from marinabench.training.train import parse_seeds
+    from marinabench.training.seeds import parse_seeds
 
     assert parse_seeds("0-4") == [0, 1, 2, 3, 4]
     assert parse_seeds("3") == [3] and parse_seeds("1-2,7") == [1, 2, 7]
@@ -590,7 +592,7 @@ def test_train_several_seeds_resume_and_refusals(tiny_routes, tmp_path):
 @pytest.mark.slow
 def test_train_seeds_on_a_dask_cluster_match_local(tiny_routes, tmp_path):
     distributed = pytest.importorskip("distributed")
-    from marinabench.training.train import train_seeds
+    from marinabench.training.seeds import train_seeds
 
     cfg = dataclasses.replace(_quick(), total_timesteps=1000)
     train_seeds("nominal", str(tiny_routes), cfg, tmp_path / "local", [0, 1], quiet=True, log=lambda _: None)
@@ -611,7 +613,8 @@ def test_train_seeds_in_parallel_jobs_match_one_after_another(tiny_routes, tmp_p
 
     from marinabench.cli import main
     from marinabench.core.settings import to_mapping
-    from marinabench.training.train import job_cpu_demand, train_seeds
+    from marinabench.training.ppo import job_cpu_demand
+    from marinabench.training.seeds import train_seeds
 
     cfg = dataclasses.replace(_quick(), total_timesteps=1000, torch_threads=1)
     train_seeds("nominal", str(tiny_routes), cfg, tmp_path / "serial", [0, 1], quiet=True, log=lambda _: None)
@@ -686,7 +689,7 @@ def test_seed_run_record_compares_settings_not_text(tmp_path):
     from marinabench.core.run_folder import SEEDS_KIND
     from marinabench.core.settings import to_mapping
     from marinabench.sim.simulation import SIM_VERSION
-    from marinabench.training.train import train_seeds
+    from marinabench.training.seeds import train_seeds
 
     cfg = dataclasses.replace(_quick(), total_timesteps=1000)
     old = to_mapping(cfg)
@@ -704,7 +707,7 @@ def test_seed_run_record_compares_settings_not_text(tmp_path):
 def test_simulation_workers_stay_in_process_unless_split():
     """The simulation runs in this process unless env_workers > 1, pipelined or not (the pipelined update
     runs in a process of its own, so it no longer shares the GIL with an in-process simulation)."""
-    from marinabench.training.train import SPEED_FIELDS, TrainConfig, simulation_workers
+    from marinabench.training.config import SPEED_FIELDS, TrainConfig, simulation_workers
 
     assert simulation_workers(TrainConfig()) == 0
     assert simulation_workers(TrainConfig(env_workers=2)) == 2

@@ -13,7 +13,8 @@ from torch import nn
 
 from marinabench.core.settings import ConfigError, FieldError, to_mapping
 from marinabench.training.accel import update_kernels
-from marinabench.training.train import SPEED_FIELDS, TrainConfig, make_ppo, same_training
+from marinabench.training.config import SPEED_FIELDS, TrainConfig, same_training
+from marinabench.training.ppo import make_ppo
 
 pytestmark = pytest.mark.skipif(not update_kernels.onednn_available(), reason="this torch has no oneDNN")
 
@@ -180,7 +181,7 @@ def test_update_kernels_field():
 
 def test_cli_offers_every_kernel_the_config_takes():
     from marinabench.cli import main
-    from marinabench.training.train import UPDATE_KERNELS
+    from marinabench.training.config import UPDATE_KERNELS
 
     for group, name in (("train", None), ("bench", "train")):
         cmd = main.commands[group] if name is None else main.commands[group].commands[name]
@@ -189,7 +190,7 @@ def test_cli_offers_every_kernel_the_config_takes():
 
 
 def test_paper_preset_runs_the_update_on_onednn():
-    from marinabench.training.train import load_train_config
+    from marinabench.training.config import load_train_config
 
     assert load_train_config("paper").update_kernels == "onednn"
 
@@ -211,21 +212,23 @@ def test_training_with_onednn_fresh_and_resumed(tiny_routes, tmp_path, monkeypat
     """The field reaches the trained model when the run starts and again when it is resumed, and so does
     the lean acting forward (``lean_forward``)."""
     import marinabench.training.train as tr
-    from marinabench.training.accel import lean_forward
+    from marinabench.training import checkpoints as ck
+    from marinabench.training.accel import Accel, lean_forward
+    from marinabench.training.config import load_train_config
 
-    cfg = dataclasses.replace(tr.load_train_config("quick"), update_kernels=kernels, total_timesteps=2000, n_envs=4,
+    cfg = dataclasses.replace(load_train_config("quick"), update_kernels=kernels, total_timesteps=2000, n_envs=4,
                               n_steps=250, batch_size=500, n_epochs=2, eval_every_steps=1000, eval_routes=2)
     seen = []
-    real = tr.use_update_kernels
+    real = Accel.install
 
-    def spy(model, c):
-        out = real(model, c)
+    def spy(self, model):
+        out = real(self, model)
         seen.append(sorted(n for n, m in out.policy.named_modules() if type(m) is KERNEL_CLASSES[kernels]))
         assert isinstance(out.policy.__dict__.get("forward"), lean_forward._LeanForward)
         return out
 
-    monkeypatch.setattr(tr, "use_update_kernels", spy)
-    real_eval, calls = tr.evaluate_and_checkpoint, {"n": 0}
+    monkeypatch.setattr(Accel, "install", spy)
+    real_eval, calls = ck.evaluate_and_checkpoint, {"n": 0}
 
     def interrupt_after_first(*args, **kwargs):
         out = real_eval(*args, **kwargs)
@@ -234,11 +237,11 @@ def test_training_with_onednn_fresh_and_resumed(tiny_routes, tmp_path, monkeypat
             raise KeyboardInterrupt
         return out
 
-    monkeypatch.setattr(tr, "evaluate_and_checkpoint", interrupt_after_first)
+    monkeypatch.setattr(ck, "evaluate_and_checkpoint", interrupt_after_first)
     run = tmp_path / "run"
     with pytest.raises(KeyboardInterrupt):
         tr.train("nominal", str(tiny_routes), cfg, run, seed=0, quiet=True)
-    monkeypatch.setattr(tr, "evaluate_and_checkpoint", real_eval)
+    monkeypatch.setattr(ck, "evaluate_and_checkpoint", real_eval)
     with pytest.raises(ConfigError, match=f"update_kernels: '{kernels}' in the run, 'aten' here"):  # another run
         tr.train("nominal", str(tiny_routes), dataclasses.replace(cfg, update_kernels="aten"), run, resume=True,
                  quiet=True)
@@ -270,7 +273,8 @@ def test_seeds_refusal_names_the_changed_field(tmp_path):
     the field and the flag that continues it."""
     from marinabench.core.run_folder import SEEDS_KIND
     from marinabench.sim.simulation import SIM_VERSION
-    from marinabench.training.train import load_train_config, train_seeds
+    from marinabench.training.config import load_train_config
+    from marinabench.training.seeds import train_seeds
 
     paper = load_train_config("paper")
     old = dataclasses.replace(paper, update_kernels="aten")

@@ -1,7 +1,7 @@
 """Where a PPO training step goes: ``marinabench bench train`` (a command that prints numbers, not a test).
 
 A short PPO run exactly as :func:`marinabench.training.train.train` builds it (MarinaVecEnv → VecMonitor →
-VecNormalize, :func:`~marinabench.training.train.make_ppo`, the training callbacks; no validation rollouts,
+VecNormalize, :func:`~marinabench.training.ppo.make_ppo`, the training callbacks; no validation rollouts,
 no checkpoints) for ``rollouts`` rollouts of ``n_steps × n_envs`` steps and their PPO updates. The
 wall time of ``model.learn`` is split into
 
@@ -169,7 +169,7 @@ def instrument_simulation(prof: Profiler, venv) -> contextlib.AbstractContextMan
 def _instrument_model(prof: Profiler, model, norm) -> list[int]:
     """Timers on this run's instances, all in the main thread (pipelined: nothing the update calls); returns
     the counter of this process's optimizer steps."""
-    from marinabench.training.accel.ppo_pipeline import count_calls
+    from marinabench.training.accel.ppo_pipeline import count_calls  # SB3 at import: heavy
 
     pipelined = hasattr(model, "behaviour_policy")
     prof.wrap_method(norm, "step_wait", "VecNormalize+VecMonitor")
@@ -206,30 +206,25 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
     """One fresh timed run; with ``barrier`` (concurrent runs) the timed part starts when all are ready."""
     import tempfile
 
-    import torch
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
     from marinabench.envs.marina import MarinaVecEnv
-    from marinabench.training.train import (
-        _callbacks,
-        make_ppo,
-        make_training_env,
-        phase_threads,
-        unchecked_distributions,
-    )
+    from marinabench.training.callbacks import make_callbacks
+    from marinabench.training.ppo import make_ppo, make_training_env, speed_of
 
     t0 = time.perf_counter()
-    torch.set_num_threads(phase_threads(cfg)[1])  # as train does; the callbacks set them per phase
+    speed = speed_of(cfg)
+    speed.start()  # as train does: the update's torch threads (the callbacks set them per phase)
     raw = make_training_env(cfg, layout, routes, sim_config)
     venv = VecMonitor(raw)
     venv.seed(seed)
     norm = VecNormalize(venv, norm_obs=cfg.normalize_obs, norm_reward=False, clip_obs=cfg.clip_obs, gamma=cfg.gamma)
     prof = Profiler(time.thread_time if cfg.pipeline_update else time.process_time)
     with tempfile.TemporaryDirectory() as tmp:
-        model = make_ppo(cfg, norm, seed, tensorboard_log=tmp)
+        model = make_ppo(cfg, norm, seed, tensorboard_log=tmp, speed=speed)
         gradient_steps = _instrument_model(prof, model, norm)
         state = {"next_eval": float("inf"), "quiet": True}  # no validation rollouts in the bench
-        callbacks = _callbacks(cfg, None, None, state)
+        callbacks = make_callbacks(cfg, None, None, state, speed)
         startup = time.perf_counter() - t0
         if isinstance(raw, MarinaVecEnv):
             timers = instrument_simulation(prof, raw)
@@ -239,7 +234,7 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
             timers = contextlib.nullcontext()
         if barrier is not None:
             barrier.wait()
-        with timers, unchecked_distributions():  # as train does
+        with timers, speed.acting():  # as train does
             wall0, cpu0, main0, wcpu0 = time.perf_counter(), time.process_time(), time.thread_time(), _workers_cpu_s(raw)
             model.learn(total_timesteps=rollouts * cfg.n_steps * cfg.n_envs, callback=callbacks,
                         tb_log_name="bench", progress_bar=False)
@@ -342,10 +337,11 @@ def bench_train(layout: str = "nominal", routes: str = "routes/nominal", config:
     defaults to the preset's; with workers the simulation is one number (see :func:`format_profile`).
     ``pipeline`` (or the config's ``pipeline_update``): :class:`~marinabench.training.accel.ppo_pipeline.PipelinedPPO`,
     torch on 1 thread (other thread counts refused). ``update_kernels`` ('aten', 'onednn', 'onednn-fast-tanh') overrides the
-    preset's :attr:`~marinabench.training.train.TrainConfig.update_kernels`.
+    preset's :attr:`~marinabench.training.config.TrainConfig.update_kernels`.
     """
     from marinabench.core.settings import FieldError
-    from marinabench.training.train import load_train_config, phase_threads, sim_config_of
+    from marinabench.training.config import load_train_config, sim_config_of
+    from marinabench.training.ppo import phase_threads
 
     cfg = load_train_config(config)
     cfg = dataclasses.replace(cfg, pipeline_update=pipeline or cfg.pipeline_update)
@@ -436,7 +432,7 @@ def _tanh_note(cfg) -> str:
     """' (how its Linear + tanh runs here)' for the 'onednn' kernels, else ''."""
     if cfg.update_kernels != "onednn":
         return ""
-    from marinabench.training.accel import update_kernels
+    from marinabench.training.accel import update_kernels  # torch at import: heavy
 
     return f" ({update_kernels.tanh_path()})"
 
@@ -444,7 +440,7 @@ def _tanh_note(cfg) -> str:
 def format_profile(result: dict) -> str:
     """The printed report of :func:`bench_train`'s result."""
     from marinabench.bench.env import header
-    from marinabench.training.train import simulation_workers
+    from marinabench.training.config import simulation_workers
 
     cfg, run = result["cfg"], result["median"]
     prof, s = run["prof"], summary(run)

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import dataclasses
 import os
+from dataclasses import dataclass
 from pathlib import Path
 
 import click
@@ -14,6 +16,34 @@ from marinabench.cli.common import (
     on_interrupt,
     translate_errors,
 )
+
+OVERRIDES = {"total_steps": "total_timesteps", "n_envs": "n_envs", "torch_threads": "torch_threads",
+             "tracker_parallel": "tracker_parallel", "update_kernels": "update_kernels", "pipeline": "pipeline_update"}
+"""Options that override a field of the training config (option name → TrainConfig field), when given."""
+
+
+@dataclass(frozen=True)
+class TrainOptions:
+    """``marinabench train``'s options as parsed (see the command's ``--help`` for each)."""
+
+    layout: str | None
+    layouts_dir: str | None
+    routes_dir: str | None
+    config: str
+    total_steps: int | None
+    n_envs: int | None
+    torch_threads: int | None
+    tracker_parallel: bool | None
+    update_kernels: str | None
+    pipeline: bool | None
+    seed: int | None
+    seeds_text: str | None
+    scheduler: str | None
+    jobs: int
+    out_dir: str
+    resume: bool
+    overwrite: bool
+    quiet: bool
 
 
 @click.command("train")
@@ -60,8 +90,7 @@ from marinabench.cli.common import (
 @_quiet_option()
 @on_interrupt("interrupted before training started; nothing new saved in {out_dir}")
 @translate_errors
-def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torch_threads, tracker_parallel,
-              update_kernels, pipeline, seed, seeds_text, scheduler, jobs, out_dir, resume, overwrite, quiet):
+def train_cmd(**options):
     """Train a PPO sensor-selection policy on the batched vector env.
 
     Validation rollouts (fixed routes and seeds) every eval_every_steps keep the model with the
@@ -77,83 +106,86 @@ def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torc
           --out results/runs/paper-seeds   # two seeds at a time on a 2-core machine
       marinabench train --layouts layouts/generated --config anysite --out results/runs/anysite   # many sites
     """
-    import dataclasses
+    run_train(TrainOptions(**options))
 
-    from marinabench.site.routes import RouteSplit
-    from marinabench.training.train import load_train_config, train
 
-    cfg = load_train_config(config)
-    if total_steps is not None:
-        cfg = dataclasses.replace(cfg, total_timesteps=total_steps)
-    if n_envs is not None:
-        cfg = dataclasses.replace(cfg, n_envs=n_envs)
-    if torch_threads is not None:
-        cfg = dataclasses.replace(cfg, torch_threads=torch_threads)
-    if tracker_parallel is not None:
-        cfg = dataclasses.replace(cfg, tracker_parallel=tracker_parallel)
-    if update_kernels is not None:
-        cfg = dataclasses.replace(cfg, update_kernels=update_kernels)
-    if pipeline is not None:
-        cfg = dataclasses.replace(cfg, pipeline_update=pipeline)
-    if cfg.pipeline_update and torch_threads not in (None, 1):
-        raise InputError(f"--torch-threads {torch_threads}: the pipelined update runs torch on 1 thread (the update and "
-                         "collection each have a core); drop --torch-threads or pass --no-pipeline")
+def run_train(o: TrainOptions) -> None:
+    """The command: the config with its overrides, the option checks, then one run, a run on many sites, or one
+    run per seed."""
+    from marinabench.training.train import check_route_folder, train  # torch at import: heavy
+
+    cfg = train_config(o)
+    if o.jobs > 1 and o.seeds_text is None:
+        raise InputError(f"--jobs {o.jobs} needs --seeds (it trains that many seeds at once)")
+    if o.jobs > 1 and o.scheduler is not None:
+        raise InputError("give --jobs (local processes) or --scheduler (a Dask cluster), not both")
+    if o.layouts_dir is not None:
+        if o.layout is not None:
+            raise InputError("give --layout or --layouts, not both")
+        if o.seeds_text is not None or o.scheduler is not None:
+            raise InputError("--seeds / --scheduler are for one layout; train many sites one seed at a time (--seed)")
+        routes_dir = o.routes_dir or str(Path("routes") / Path(o.layouts_dir).name)
+        state = train(None, routes_dir, cfg, Path(o.out_dir), seed=0 if o.seed is None else o.seed, resume=o.resume,
+                      overwrite=o.overwrite, quiet=o.quiet, layouts=o.layouts_dir)
+        _report(state, o.out_dir)
+        return
+    if o.layout is None:
+        raise InputError("Missing option '--layout' (or --layouts DIR to train on many sites)")
+    if o.routes_dir is None:
+        raise InputError("Missing option '--routes' (required with --layout)")
+    check_route_folder(o.routes_dir)
+    if o.seeds_text is not None or o.scheduler is not None:
+        run_seeds(o, cfg)
+        return
+    state = train(o.layout, o.routes_dir, cfg, Path(o.out_dir), seed=0 if o.seed is None else o.seed,
+                  resume=o.resume, overwrite=o.overwrite, quiet=o.quiet)
+    _report(state, o.out_dir)
+
+
+def train_config(o: TrainOptions):
+    """The ``--config`` preset or file with the given overrides, checked (an InputError names a bad override)."""
+    from marinabench.training.config import load_train_config  # training.*: heavy
+
+    cfg = load_train_config(o.config)
+    cfg = dataclasses.replace(cfg, **{field: getattr(o, name) for name, field in OVERRIDES.items()
+                                      if getattr(o, name) is not None})
+    if cfg.pipeline_update and o.torch_threads not in (None, 1):
+        raise InputError(f"--torch-threads {o.torch_threads}: the pipelined update runs torch on 1 thread (the update "
+                         "and collection each have a core); drop --torch-threads or pass --no-pipeline")
     try:
         cfg.validate()
     except Exception as exc:  # FieldError from an override
         raise InputError(f"training config: {exc}") from None
-    if jobs > 1 and seeds_text is None:
-        raise InputError(f"--jobs {jobs} needs --seeds (it trains that many seeds at once)")
-    if jobs > 1 and scheduler is not None:
-        raise InputError("give --jobs (local processes) or --scheduler (a Dask cluster), not both")
-    if layouts_dir is not None:
-        if layout is not None:
-            raise InputError("give --layout or --layouts, not both")
-        if seeds_text is not None or scheduler is not None:
-            raise InputError("--seeds / --scheduler are for one layout; train many sites one seed at a time (--seed)")
-        routes_dir = routes_dir or str(Path("routes") / Path(layouts_dir).name)
-        state = train(None, routes_dir, cfg, Path(out_dir), seed=0 if seed is None else seed, resume=resume,
-                      overwrite=overwrite, quiet=quiet, layouts=layouts_dir)
-        _report(state, out_dir)
-        return
-    if layout is None:
-        raise InputError("Missing option '--layout' (or --layouts DIR to train on many sites)")
-    if routes_dir is None:
-        raise InputError("Missing option '--routes' (required with --layout)")
-    RouteSplit(routes_dir, "train")
-    RouteSplit(routes_dir, "val")
-    if seeds_text is not None or scheduler is not None:
-        from marinabench.training.train import parse_seeds, train_seeds
+    return cfg
 
-        if seeds_text is None:
-            raise InputError("--scheduler needs --seeds (it runs one task per training seed)")
-        if seed is not None:
-            raise InputError("give --seed or --seeds, not both")
-        try:
-            seeds = parse_seeds(seeds_text)
-        except ValueError as exc:
-            raise InputError(str(exc)) from None
-        if jobs > 1:
-            import os
 
-            from marinabench.training.train import job_cpu_demand
+def run_seeds(o: TrainOptions, cfg) -> None:
+    """``--seeds`` (one after another, ``--jobs`` at a time, or on ``--scheduler``): refused where the jobs would
+    oversubscribe the CPUs."""
+    from marinabench.training.ppo import job_cpu_demand  # torch at import: heavy
+    from marinabench.training.seeds import parse_seeds, train_seeds
 
-            demand, cpus = job_cpu_demand(cfg), os.cpu_count() or 1
-            if jobs * demand > cpus:
-                raise InputError(f"--jobs {jobs}: each job runs {demand} busy thread(s) (torch_threads "
-                                 f"{cfg.torch_threads}{', pipelined' if cfg.pipeline_update else ''}"
-                                 f"{', tracker_parallel' if cfg.tracker_parallel else ''}), "
-                                 f"{jobs * demand} in all on {cpus} CPU(s); oversubscribed jobs train slower than one "
-                                 f"(measured on 2 cores: 2 jobs x 2 threads = 0.8x one job). Pass "
-                                 f"{'--no-pipeline ' if cfg.pipeline_update else ''}--torch-threads 1 or fewer --jobs")
-        results = train_seeds(layout, routes_dir, cfg, Path(out_dir), seeds, resume=resume, overwrite=overwrite,
-                              quiet=quiet, scheduler=scheduler, log=click.echo, jobs=jobs)
-        best = ", ".join(f"seed {r['seed']} {r['best_rmse_m']:.2f} m" for r in results)
-        click.echo(f"trained {len(results)} seed(s) -> {out_dir}/seed-N; best validation RMSE: {best}")
-        return
-    seed = 0 if seed is None else seed
-    state = train(layout, routes_dir, cfg, Path(out_dir), seed=seed, resume=resume, overwrite=overwrite, quiet=quiet)
-    _report(state, out_dir)
+    if o.seeds_text is None:
+        raise InputError("--scheduler needs --seeds (it runs one task per training seed)")
+    if o.seed is not None:
+        raise InputError("give --seed or --seeds, not both")
+    try:
+        seeds = parse_seeds(o.seeds_text)
+    except ValueError as exc:
+        raise InputError(str(exc)) from None
+    if o.jobs > 1:
+        demand, cpus = job_cpu_demand(cfg), os.cpu_count() or 1
+        if o.jobs * demand > cpus:
+            raise InputError(f"--jobs {o.jobs}: each job runs {demand} busy thread(s) (torch_threads "
+                             f"{cfg.torch_threads}{', pipelined' if cfg.pipeline_update else ''}"
+                             f"{', tracker_parallel' if cfg.tracker_parallel else ''}), "
+                             f"{o.jobs * demand} in all on {cpus} CPU(s); oversubscribed jobs train slower than one "
+                             f"(measured on 2 cores: 2 jobs x 2 threads = 0.8x one job). Pass "
+                             f"{'--no-pipeline ' if cfg.pipeline_update else ''}--torch-threads 1 or fewer --jobs")
+    results = train_seeds(o.layout, o.routes_dir, cfg, Path(o.out_dir), seeds, resume=o.resume, overwrite=o.overwrite,
+                          quiet=o.quiet, scheduler=o.scheduler, log=click.echo, jobs=o.jobs)
+    best = ", ".join(f"seed {r['seed']} {r['best_rmse_m']:.2f} m" for r in results)
+    click.echo(f"trained {len(results)} seed(s) -> {o.out_dir}/seed-N; best validation RMSE: {best}")
 
 
 def _report(state: dict, out_dir) -> None:

@@ -1,1 +1,3 @@
-"""PPO training of sensor-selection policies: presets, callbacks, validation checkpoint selection."""
+"""PPO training of sensor-selection policies, bottom to top: ``config`` (TrainConfig, presets), ``sites`` (many-site
+runs), ``validation``, ``accel`` (speed-ups, through its one entry), ``ppo`` (env and model), ``checkpoints``,
+``callbacks``, ``train`` (one run), ``seeds`` (one run per seed)."""

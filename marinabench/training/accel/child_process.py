@@ -10,9 +10,13 @@ child is named with its exit code (:meth:`PipeChild.exited`).
 from __future__ import annotations
 
 import contextlib
+import multiprocessing as mp
 import pickle
 import signal
 import traceback
+
+from marinabench.core.procs import WORKER_START_METHOD, sigint_ignored, worker_environ
+from marinabench.envs.marina import WORKER_PRELOAD
 
 __all__ = ["PipeChild", "raise_error_reply", "serve"]
 
@@ -61,11 +65,6 @@ class PipeChild:
     ``setup``: sent first as ``("setup", setup)`` (the child is closed if that fails). A context manager."""
 
     def __init__(self, target, name: str, error_cls: type[Exception], setup: bytes | None = None) -> None:
-        import multiprocessing as mp
-
-        from marinabench.core.procs import WORKER_START_METHOD, sigint_ignored, worker_environ
-        from marinabench.envs.marina import WORKER_PRELOAD
-
         self.name, self.error_cls = name, error_cls
         ctx = mp.get_context(WORKER_START_METHOD)
         ctx.set_forkserver_preload(WORKER_PRELOAD)

@@ -1,4 +1,4 @@
-"""The acting forward of SB3's ``MlpPolicy`` without its Python layers: the same torch ops, the same bits (issue 14).
+"""The acting forward of SB3's ``MlpPolicy`` without its Python layers: the same torch ops, the same bits.
 
 While collecting a rollout SB3 calls ``policy(obs)`` once per vector step: features extractor, MLP
 extractor, value head, action head, an SB3 ``CategoricalDistribution`` wrapping a torch ``Categorical``,
@@ -15,7 +15,13 @@ or a policy of another shape (not installed).
 
 from __future__ import annotations
 
+import contextlib
+
 import torch
+from gymnasium import spaces
+from stable_baselines3.common.distributions import CategoricalDistribution
+from stable_baselines3.common.policies import ActorCriticPolicy
+from stable_baselines3.common.torch_layers import FlattenExtractor, MlpExtractor
 from torch import nn
 from torch.distributions import Distribution
 from torch.nn import functional as F
@@ -43,11 +49,6 @@ def _run(layers, x: torch.Tensor) -> torch.Tensor:
 def eligible(policy) -> bool:
     """Whether ``policy`` is SB3's plain ``ActorCriticPolicy`` (``MlpPolicy``) on a Box observation with a
     flatten extractor shared by actor and critic, MLP actor and critic, and a Discrete action."""
-    from gymnasium import spaces
-    from stable_baselines3.common.distributions import CategoricalDistribution
-    from stable_baselines3.common.policies import ActorCriticPolicy
-    from stable_baselines3.common.torch_layers import FlattenExtractor, MlpExtractor
-
     return (type(policy) is ActorCriticPolicy and policy.share_features_extractor
             and type(policy.features_extractor) is FlattenExtractor
             and isinstance(policy.observation_space, spaces.Box) and isinstance(policy.action_space, spaces.Discrete)
@@ -82,6 +83,20 @@ class _LeanForward:
         return actions, values, log_prob
 
 
+@contextlib.contextmanager
+def unchecked_distributions():
+    """torch.distributions' argument checks off (restored after): they only raise on invalid parameters,
+    so results are bit-identical; ~15 % of a 50-row policy forward during collection, and the lean forward
+    runs only without them. A NaN policy output still stops training, one step later: the action sampling
+    refuses NaN probabilities."""
+    before = Distribution._validate_args
+    Distribution.set_default_validate_args(False)
+    try:
+        yield
+    finally:
+        Distribution.set_default_validate_args(before)
+
+
 def install(policy) -> bool:
     """Give ``policy`` the lean acting forward if it is :func:`eligible` (idempotent); whether it has it."""
     if isinstance(policy.__dict__.get("forward"), _LeanForward):
@@ -92,4 +107,4 @@ def install(policy) -> bool:
     return True
 
 
-__all__ = ["eligible", "install"]
+__all__ = ["eligible", "install", "unchecked_distributions"]

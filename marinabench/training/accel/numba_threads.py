@@ -2,8 +2,8 @@
 
 numba's default layer here is OpenMP (the system's ``libgomp``), a second OpenMP runtime beside
 torch's own: its idle threads spin between the simulator's parallel regions while torch infers and
-updates. Intel TBB's layer composes with them better: in one ``bench train`` session on the 2-core
-machine (issue 14), the tracker's parallel kernels ran 0.94-1.24x (median 1.19x) the steps/s of the serial ones on TBB
+updates. Intel TBB's layer composes with them better: in ``bench train`` runs on a 2-core
+VM, the tracker's parallel kernels ran 0.94-1.24x (median 1.19x) the steps/s of the serial ones on TBB
 and 0.96-1.07x on OpenMP. The ``tbb`` wheel (``pip install 'marinabench[speed]'``) puts
 ``libtbb.so.12`` in the environment's ``lib/``, which the loader does not search; :func:`choose_layer`
 loads it from there so numba can use it, and :func:`prefer_tbb` starts the layer.
@@ -14,7 +14,11 @@ from __future__ import annotations
 import ctypes
 import os
 import sys
+from importlib.metadata import PackageNotFoundError, distribution
 from pathlib import Path
+
+import numba
+from numba.np.ufunc import parallel
 
 __all__ = ["MIN_TBB_INTERFACE", "choose_layer", "parallel_threads", "prefer_tbb", "tbb_library"]
 
@@ -25,8 +29,6 @@ MIN_TBB_INTERFACE = 12060
 def parallel_threads() -> int:
     """Threads numba's parallel kernels use in this process (``NUMBA_NUM_THREADS``, default the CPUs;
     read from the setting, which does not start the layer)."""
-    import numba
-
     return int(numba.config.NUMBA_NUM_THREADS)
 
 
@@ -34,14 +36,9 @@ def tbb_library() -> Path | None:
     """``libtbb.so.12`` of the ``tbb`` package installed in this environment, or None."""
     candidates = [Path(sys.prefix) / "lib" / "libtbb.so.12"]
     try:
-        from importlib.metadata import PackageNotFoundError, distribution
-
-        try:
-            dist = distribution("tbb")
-            candidates += [Path(dist.locate_file(f)) for f in (dist.files or []) if f.name == "libtbb.so.12"]
-        except PackageNotFoundError:
-            pass
-    except ImportError:  # pragma: no cover - importlib.metadata is in the standard library
+        dist = distribution("tbb")
+        candidates += [Path(dist.locate_file(f)) for f in (dist.files or []) if f.name == "libtbb.so.12"]
+    except PackageNotFoundError:
         pass
     return next((p.resolve() for p in candidates if p.is_file()), None)
 
@@ -54,9 +51,6 @@ def choose_layer() -> str:
     TBB found and new enough, it is loaded globally and numba's layer set to ``"tbb"``; without it,
     numba's ``"default"`` stays (OpenMP here). Nothing is started: see :func:`prefer_tbb`.
     """
-    import numba
-    from numba.np.ufunc import parallel
-
     if os.environ.get("NUMBA_THREADING_LAYER"):
         return os.environ["NUMBA_THREADING_LAYER"]
     if parallel._is_initialized:
@@ -82,9 +76,6 @@ def prefer_tbb() -> str:
     changes) and makes the returned name the layer the parallel kernels use, not a request. Call it
     only in a process that runs parallel kernels, before the first of them.
     """
-    import numba
-    from numba.np.ufunc import parallel
-
     choose_layer()
     parallel._launch_threads()
     return numba.threading_layer()

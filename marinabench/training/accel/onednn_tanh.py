@@ -1,4 +1,4 @@
-"""oneDNN's float32 tanh, bit for bit, without its gathers (issue 14: the PPO update's cost).
+"""oneDNN's float32 tanh, bit for bit, without its gathers (the PPO update's cost).
 
 ``update_kernels: onednn`` runs each Linear + tanh of the PPO update as one oneDNN call. Where oneDNN runs
 AVX2 code (the Zen 3 VMs: no AVX-512), that tanh costs more than the Linear itself: at 2500 × 128 × 128 on
@@ -7,7 +7,7 @@ degree-6 polynomial per half-binade of |x| and fetches each lane's 7 coefficient
 which Zen 3 executes slowly. :func:`tanh_` evaluates the same polynomials with the same fused
 multiply-adds in the same order, and fetches each lane's coefficients as one 32-byte row load followed by
 an 8 × 8 transpose (0.34 ms for 2500 × 128 here). Same bits, so the run is the same run: ``update_kernels``
-is unchanged and a paper run's validations are bit-identical (README, tenth session).
+is unchanged and a paper run's validations are bit-identical (README, "The same polynomials, without gathers").
 
 The algorithm, as oneDNN's AVX2/AVX-512 code evaluates it (its ``jit_uni_eltwise_injector``): with a = |x|,
 - a below a linear bound (~4.2e-4): tanh = a;
@@ -40,7 +40,7 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-from llvmlite import ir
+from llvmlite import binding, ir
 from numba import njit, types
 from numba.extending import intrinsic
 
@@ -167,7 +167,7 @@ def tanh_(x, table: Table):
 def fused_tanh(values: np.ndarray, act: str = "tanh") -> np.ndarray:
     """oneDNN's fused tanh of each value (``act='none'``: the Linear alone), through a 1 x 1 Linear of weight 1
     and no bias: x·1 exactly, except that -0 comes out +0 (the sum starts at +0)."""
-    import torch
+    import torch  # heavy: the tanh itself runs without it
 
     x = torch.from_numpy(np.ascontiguousarray(values, dtype=np.float32).reshape(-1, 1))
     return torch.ops.mkldnn._linear_pointwise(x, torch.ones(1, 1), None, act, [], "").numpy().reshape(-1)
@@ -224,7 +224,7 @@ def extract_table() -> Table:
 
 
 def _build_key() -> str:
-    import torch
+    import torch  # heavy: the tanh itself runs without it
 
     return hashlib.sha256(f"{torch.__version__}\n{torch.__config__.show()}".encode()).hexdigest()[:16]
 
@@ -317,15 +317,13 @@ def agrees(table: Table, values: np.ndarray) -> bool:
 def _wanted() -> bool:
     if os.environ.get(ENV_SWITCH, "1") == "0":
         return False
-    from llvmlite import binding
-
     features = binding.get_host_cpu_features()
     return bool(features.get("avx2") and features.get("fma") and not features.get("avx512f"))
 
 
 @functools.cache
 def verified() -> Table | None:
-    """The table if this machine's oneDNN runs the gathered AVX2 tanh and :func:`tanh_` reproduces it on the
+    """The table if the host's oneDNN runs the gathered AVX2 tanh and :func:`tanh_` reproduces it on the
     verification values; None otherwise (then the fused call stays)."""
     if not _wanted():
         return None

@@ -31,7 +31,7 @@ While an update runs, numba's parallel kernels in the main process (the tracker'
 ``tracker_parallel``) run on one thread, since the update has the other core; at the first
 collection step after it is done they get their threads back (bit-identical either way).
 
-Why a process (issue 14): the collecting thread holds the GIL most of the time (Python glue, SB3's
+Why a process: the collecting thread holds the GIL most of the time (Python glue, SB3's
 loop), so beside it an update thread took turns with it: an update minibatch took ~44 ms instead of
 ~10 and a 50-env step 11-15 ms instead of 7, and a thread-pipelined run was slower than the plain
 loop unless the simulation went to worker processes, whose messages cost most of the gain. The
@@ -59,8 +59,12 @@ import types
 from concurrent.futures import ThreadPoolExecutor
 
 import cloudpickle
+import numba
 import numpy as np
+import torch
+from numba.np.ufunc import parallel
 from stable_baselines3 import PPO
+from torch.distributions import Distribution
 
 from marinabench.training.accel.child_process import PipeChild, raise_error_reply, serve
 
@@ -180,9 +184,6 @@ def count_calls(obj, name: str) -> list[int]:
 def _update_process_main(conn) -> None:
     """The update process: receive the policy once, then run ``PPO.train`` on each rollout sent and send
     back the policy's and optimizer's states, the log records, ``_n_updates`` and numpy's global RNG state."""
-    import torch
-    from torch.distributions import Distribution
-
     torch.set_num_threads(1)
     held = {}
 
@@ -255,8 +256,6 @@ class _UpdateProcess(PipeChild):
     with Ctrl-C ignored (the main process handles it) and one torch thread."""
 
     def __init__(self, model) -> None:
-        from torch.distributions import Distribution
-
         constants = {name: getattr(model, name) for name in UPDATE_CONSTANTS}
         super().__init__(_update_process_main, "PPO update", UpdateProcessError,
                          setup=cloudpickle.dumps((model.policy, constants, Distribution._validate_args)))
@@ -339,12 +338,8 @@ class PipelinedPPO(PPO):
     def _numba_threads_while_updating(self) -> None:
         """numba's kernels in this thread to one thread, if its parallel layer runs (asking would start it:
         a run without parallel kernels keeps it off, and TBB can still be chosen later)."""
-        from numba.np.ufunc import parallel
-
         if not parallel._is_initialized:
             return
-        import numba
-
         self._numba_threads = numba.get_num_threads()
         numba.set_num_threads(1)
 
@@ -356,8 +351,6 @@ class PipelinedPPO(PPO):
 
     def _restore_numba_threads(self) -> None:
         if self._numba_threads is not None:
-            import numba
-
             numba.set_num_threads(self._numba_threads)
             self._numba_threads = None
 

@@ -1,4 +1,4 @@
-"""The PPO update's MLP arithmetic on oneDNN (issue 14; ``TrainConfig.update_kernels``).
+"""The PPO update's MLP arithmetic on oneDNN (``TrainConfig.update_kernels``).
 
 On this project's x86 machines torch's CPU wheels run ``nn.Linear`` on MKL's ``sgemm`` and
 ``torch.tanh`` on MKL's vector maths library, and MKL picks its code path by CPU vendor: on the AMD
@@ -150,7 +150,7 @@ def _weight_grads(grad_y, x, w, with_bias: bool):
 
 
 def tanh_path() -> str:
-    """How ``update_kernels: onednn`` runs a Linear + tanh on this machine (for benchmark headers)."""
+    """How ``update_kernels: onednn`` runs a Linear + tanh on this host (for benchmark headers)."""
     if onednn_tanh.verified() is not None:
         return "oneDNN's Linear, then its tanh without gathers (onednn_tanh: the same bits as the fused call)"
     return "oneDNN's fused Linear + tanh"

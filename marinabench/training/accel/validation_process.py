@@ -1,8 +1,8 @@
-"""Validation in a process of its own, beside a pipelined training run (issue 14).
+"""Validation in a process of its own, beside a pipelined training run.
 
 A paper run validates every 10⁶ steps on 200 routes: about 4 s of the training process's time, 20 times,
 during which the collection stops and the update process has nothing to do. With ``pipeline_update``, on a
-machine with a third core (``marinabench.training.train.VALIDATION_PROCESS_MIN_CORES``: on two cores it measured no gain), the
+machine with a third core (``marinabench.training.ppo.VALIDATION_PROCESS_MIN_CORES``: on two cores it measured no gain), the
 run hands each validation to :class:`ValidationProcess` instead and goes on collecting: at the
 validation point the policy's weights and the observation statistics are copied and sent, the last-model
 checkpoint is written as before and its bytes are kept as the candidate best model; the result comes back
@@ -21,12 +21,17 @@ Failures are loud: an error in the validation process is raised in ``train`` wit
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections import deque
 
 import cloudpickle
+import torch
 
+from marinabench.site.geo import World
 from marinabench.training.accel.child_process import PipeChild, raise_error_reply, serve
+from marinabench.training.accel.lean_forward import unchecked_distributions
+from marinabench.training.validation import Evaluator
 
 __all__ = ["ValidationProcess", "ValidationProcessError"]
 
@@ -50,24 +55,15 @@ class _PolicyModel:
 
 def _validation_main(conn) -> None:
     """The validation process: build the evaluator and the policy once, then validate each state sent."""
-    import dataclasses
-
-    import torch
-
     torch.set_num_threads(1)
     held = {}
 
     def handle(msg):
         if msg[0] == "setup":
-            from marinabench.site.geo import World
-            from marinabench.training.train import Evaluator
-
             layout, routes, cfg, policy = cloudpickle.loads(msg[1])
             cfg = dataclasses.replace(cfg, tracker_parallel=False)  # serial kernels: the same bits, one core
             held["evaluator"], held["model"] = Evaluator(World.load(layout), routes, cfg), _PolicyModel(policy)
             return None
-        from marinabench.training.train import unchecked_distributions
-
         _, timesteps, policy_state, obs_rms, clip_obs = msg
         model = held["model"]
         model.policy.load_state_dict(policy_state)
