@@ -1,7 +1,7 @@
 """Where a PPO training step goes: ``marinabench bench train`` (a command that prints numbers, not a test).
 
 A short PPO run exactly as :func:`marinabench.training.train.train` builds it (MarinaVecEnv → VecMonitor →
-VecNormalize, :func:`~marinabench.training.train.make_ppo`, the training callbacks; no validation rollouts,
+VecNormalize, :func:`~marinabench.training.ppo.make_ppo`, the training callbacks; no validation rollouts,
 no checkpoints) for ``rollouts`` rollouts of ``n_steps × n_envs`` steps and their PPO updates. The
 wall time of ``model.learn`` is split into
 
@@ -172,7 +172,7 @@ def instrument_simulation(prof: Profiler, venv) -> contextlib.AbstractContextMan
 def _instrument_model(prof: Profiler, model, norm) -> list[int]:
     """Timers on this run's instances, all in the main thread (pipelined: nothing the update calls); returns
     the counter of this process's optimizer steps."""
-    from marinabench.training.accel.ppo_pipeline import count_calls
+    from marinabench.training.accel.ppo_pipeline import count_calls  # SB3 at import: heavy
 
     pipelined = hasattr(model, "behaviour_policy")
     prof.wrap_method(norm, "step_wait", "VecNormalize+VecMonitor")
@@ -209,30 +209,25 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
     """One fresh timed run; with ``barrier`` (concurrent runs) the timed part starts when all are ready."""
     import tempfile
 
-    import torch
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
     from marinabench.envs.marina import MarinaVecEnv
-    from marinabench.training.train import (
-        _callbacks,
-        make_ppo,
-        make_training_env,
-        phase_threads,
-        unchecked_distributions,
-    )
+    from marinabench.training.callbacks import make_callbacks
+    from marinabench.training.ppo import make_ppo, make_training_env, speed_of
 
     t0 = time.perf_counter()
-    torch.set_num_threads(phase_threads(cfg)[1])  # as train does; the callbacks set them per phase
+    speed = speed_of(cfg)
+    speed.start()  # as train does: the update's torch threads (the callbacks set them per phase)
     raw = make_training_env(cfg, layout, routes, sim_config)
     venv = VecMonitor(raw)
     venv.seed(seed)
     norm = VecNormalize(venv, norm_obs=cfg.normalize_obs, norm_reward=False, clip_obs=cfg.clip_obs, gamma=cfg.gamma)
     prof = Profiler(time.thread_time if cfg.pipeline_update else time.process_time)
     with tempfile.TemporaryDirectory() as tmp:
-        model = make_ppo(cfg, norm, seed, tensorboard_log=tmp)
+        model = make_ppo(cfg, norm, seed, tensorboard_log=tmp, speed=speed)
         gradient_steps = _instrument_model(prof, model, norm)
         state = {"next_eval": float("inf"), "quiet": True}  # no validation rollouts in the bench
-        callbacks = _callbacks(cfg, None, None, state)
+        callbacks = make_callbacks(cfg, None, None, state, speed)
         startup = time.perf_counter() - t0
         if isinstance(raw, MarinaVecEnv):
             timers = instrument_simulation(prof, raw)
@@ -242,7 +237,7 @@ def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config
             timers = contextlib.nullcontext()
         if barrier is not None:
             barrier.wait()
-        with timers, unchecked_distributions():  # as train does
+        with timers, speed.acting():  # as train does
             wall0, cpu0, main0, wcpu0 = time.perf_counter(), time.process_time(), time.thread_time(), _workers_cpu_s(raw)
             model.learn(total_timesteps=rollouts * cfg.n_steps * cfg.n_envs, callback=callbacks,
                         tb_log_name="bench", progress_bar=False)
@@ -339,7 +334,7 @@ class TrainBenchOptions:
     defaults to the preset's; with workers the simulation is one number (see :func:`format_profile`).
     ``pipeline`` (or the config's ``pipeline_update``): :class:`~marinabench.training.accel.ppo_pipeline.PipelinedPPO`,
     torch on 1 thread (other thread counts refused). ``update_kernels`` ('aten', 'onednn', 'onednn-fast-tanh') overrides the
-    preset's :attr:`~marinabench.training.train.TrainConfig.update_kernels`. ``concurrent`` > 1: each repeat is
+    preset's :attr:`~marinabench.training.config.TrainConfig.update_kernels`. ``concurrent`` > 1: each repeat is
     followed by a :func:`concurrent_round` of that many runs at once.
     """
 
@@ -362,10 +357,10 @@ class TrainBenchOptions:
 
 
 def bench_config(opts: TrainBenchOptions):
-    """The :class:`~marinabench.training.train.TrainConfig` a bench run trains with: the preset with
+    """The :class:`~marinabench.training.config.TrainConfig` a bench run trains with: the preset with
     ``opts``' overrides, ``total_timesteps`` = ``rollouts`` rollouts; FieldError for a bad override."""
     from marinabench.core.settings import FieldError
-    from marinabench.training.train import load_train_config
+    from marinabench.training.config import load_train_config  # heavy (torch, stable_baselines3)
 
     cfg = load_train_config(opts.config)
     cfg = dataclasses.replace(cfg, pipeline_update=opts.pipeline or cfg.pipeline_update)
@@ -391,7 +386,8 @@ def bench_train(**options) -> dict:
     ``concurrent`` > 1 each repeat is followed by a :func:`concurrent_round` of that many runs at
     once (rounds interleaved with the single runs, so both see the same machine load).
     """
-    from marinabench.training.train import phase_threads, sim_config_of
+    from marinabench.training.config import sim_config_of  # heavy (torch, stable_baselines3)
+    from marinabench.training.ppo import phase_threads
 
     opts = TrainBenchOptions(**options)
     layout, routes, rollouts, seed, repeats = opts.layout, opts.routes, opts.rollouts, opts.seed, opts.repeats
@@ -469,14 +465,14 @@ def _tanh_note(cfg) -> str:
     """' (how its Linear + tanh runs here)' for the 'onednn' kernels, else ''."""
     if cfg.update_kernels != "onednn":
         return ""
-    from marinabench.training.accel import update_kernels
+    from marinabench.training.accel import update_kernels  # torch at import: heavy
 
     return f" ({update_kernels.tanh_path()})"
 
 
 def format_profile(result: dict) -> str:
     """The printed report of :func:`bench_train`'s result."""
-    from marinabench.training.train import simulation_workers  # heavy (torch, stable_baselines3)
+    from marinabench.training.config import simulation_workers  # heavy (torch, stable_baselines3)
 
     cfg, run = result["cfg"], result["median"]
     s = summary(run)
