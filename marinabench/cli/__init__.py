@@ -6,16 +6,17 @@ module per command group — :mod:`.layout`, :mod:`.routes` (``gen-routes``, ``r
 in :mod:`.common` (error translation, Ctrl-C, the ``--layout`` / ``--overwrite`` options).
 
 Library errors (bad layouts, settings, files) become a one-line message and exit code 2; no
-traceback. Heavy imports happen inside the commands, so ``marinabench --help`` is instant.
+traceback. The root group loads a command's module only when that command runs (:class:`LazyGroup`),
+so ``marinabench --help`` is instant while each command module imports the library at its top.
 """
 
 from __future__ import annotations
 
+import importlib
 import sys
 
 import click
 
-from marinabench.cli import bench, compare, export, layout, map, replay, routes, stats, train
 from marinabench.cli.common import (
     EXPECTED_ERRORS,
     INTERRUPTED_EXIT_CODE,
@@ -25,11 +26,54 @@ from marinabench.cli.common import (
     translate_errors,
 )
 
-__all__ = ["EXPECTED_ERRORS", "INTERRUPTED_EXIT_CODE", "InputError", "error_line", "main", "on_interrupt",
+__all__ = ["COMMANDS", "EXPECTED_ERRORS", "LazyGroup", "INTERRUPTED_EXIT_CODE", "InputError", "error_line", "main", "on_interrupt",
            "translate_errors"]
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 100})
+COMMANDS = {
+    "layout": ("marinabench.cli.layout", "layout", "Inspect, validate and import layouts."),
+    "gen-routes": ("marinabench.cli.routes", "gen_routes",
+                   "Generate train/val/test route splits through the layout's open sea."),
+    "routes-info": ("marinabench.cli.routes", "routes_info",
+                    "Summarise a route split: counts, speeds, lengths and the time share in each zone."),
+    "map": ("marinabench.cli.map", "map_cmd",
+            "Draw the site: land, breakwaters, zones, sensors with their coverage, and an example route."),
+    "compare": ("marinabench.cli.compare", "compare",
+                "Run selectors on the same episodes (matched seeds) and log every step to parquet."),
+    "train": ("marinabench.cli.train", "train_cmd", "Train a PPO sensor-selection policy on the batched vector env."),
+    "stats": ("marinabench.cli.stats", "stats",
+              "Zone-wise metrics, paired tests, TOST and FLOPs from a comparison's step logs."),
+    "replay": ("marinabench.cli.replay", "replay",
+               "Re-run the logged episode ROUTE of COMPARISON and draw its selectors side by side."),
+    "export": ("marinabench.cli.export", "export", "Export what a comparison logged, for other tools."),
+    "bench": ("marinabench.cli.bench", "bench",
+              "Benchmarks that print numbers (medians over repeats; the machine is stated)."),
+}
+"""Command name -> (module, attribute, the short help ``marinabench --help`` lists). A test holds each
+short help to the command's own docstring."""
+
+
+class LazyGroup(click.Group):
+    """A click group that imports a command's module only when the command is looked up to run or to
+    show its own help; the root ``--help`` lists :data:`COMMANDS` without importing any of them."""
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return sorted(COMMANDS)
+
+    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+        if cmd_name not in COMMANDS:
+            return None
+        module, attr, _ = COMMANDS[cmd_name]
+        return getattr(importlib.import_module(module), attr)
+
+    def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        limit = formatter.width - 6 - max(len(name) for name in COMMANDS)
+        rows = [(name, click.utils.make_default_short_help(COMMANDS[name][2], limit)) for name in self.list_commands(ctx)]
+        with formatter.section("Commands"):
+            formatter.write_dl(rows)
+
+
+@click.group(cls=LazyGroup, context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 100})
 @click.version_option(package_name="marinabench")
 def main():
     """marinabench: benchmark learned sensor selection for maritime surveillance.
@@ -42,11 +86,6 @@ def main():
       marinabench gen-routes --layout nominal --out routes/nominal
       marinabench map --layout nominal --routes routes/nominal --out map.png
     """
-
-
-for _command in (layout.layout, routes.gen_routes, routes.routes_info, compare.compare, train.train_cmd,
-                 stats.stats, bench.bench, map.map_cmd, export.export, replay.replay):
-    main.add_command(_command)
 
 
 def run() -> None:  # pragma: no cover - console entry when run as a module
