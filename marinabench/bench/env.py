@@ -19,6 +19,8 @@ import time
 import numpy as np
 
 from marinabench.bench.tracker import machine_info
+from marinabench.site.geo import World
+from marinabench.site.routes import RouteSplit
 
 __all__ = ["bench_env", "bench_selectors", "machine_info", "peak_rss_mb"]
 
@@ -131,8 +133,6 @@ def bench_selectors(routes: str, layout: str = "nominal", split: str = "test", n
     from marinabench.selection.selectors import SelectorSpec
     from marinabench.sim.features import observation_size
     from marinabench.sim.simulation import Episode, Simulation
-    from marinabench.site.geo import World
-    from marinabench.site.routes import RouteSplit
 
     world = World.load(layout)
     split_obj = RouteSplit(routes, split)

@@ -35,9 +35,12 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from marinabench.analysis import stats
+from marinabench.analysis.metrics import episode_zone_metrics
 from marinabench.core.settings import ConfigError, to_mapping
 from marinabench.site.geo import World
 from marinabench.site.perturb import PerturbationSettings, perturb_layout
+from marinabench.site.routes import RouteSplit
 from marinabench.trackers.pf import TrackerConfig
 
 SENSOR_COUNTS = (5, 10, 20, 40)
@@ -148,7 +151,6 @@ def bench_scaling(routes: str, layout: str = "nominal", counts=SENSOR_COUNTS, n_
     actions are checked to be real sensors."""
     import torch  # heavy (torch): the policies' forward passes, on one thread
 
-    from marinabench.site.routes import RouteSplit
 
     torch.set_num_threads(1)
     base = World.load(layout)
@@ -285,11 +287,9 @@ def scaling_accuracy(routes: str, set_policy, layout: str = "nominal", counts=SE
     import pandas as pd
     import torch
 
-    from marinabench.analysis.metrics import episode_zone_metrics
     from marinabench.evaluation.rollout import run_episodes
     from marinabench.selection.selectors import AlwaysOn, ExpectedInformationGain
     from marinabench.sim.simulation import Episode, SimConfig
-    from marinabench.site.routes import RouteSplit
 
     torch.set_num_threads(1)
     base = World.load(layout)
@@ -345,7 +345,6 @@ def accuracy_table(ep_metrics, candidate: str = "set", baseline: str = "eig",
     :data:`marinabench.analysis.stats.DEFAULT_MARGINS`), Holm-adjusted paired t-test p and the pairs used."""
     import pandas as pd
 
-    from marinabench.analysis import stats
 
     comp = stats.compare(ep_metrics, candidate, [baseline], equivalence_to=baseline, noninferiority_to=None,
                          metrics=list(metrics))

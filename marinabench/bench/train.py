@@ -48,6 +48,7 @@ from collections import defaultdict
 import numpy as np
 
 from marinabench.bench.env import header
+from marinabench.core.settings import FieldError
 
 __all__ = ["PARTS", "Profiler", "TrainBenchOptions", "bench_config", "bench_train", "format_profile",
            "instrument_simulation", "policy_digest"]
@@ -359,7 +360,6 @@ class TrainBenchOptions:
 def bench_config(opts: TrainBenchOptions):
     """The :class:`~marinabench.training.config.TrainConfig` a bench run trains with: the preset with
     ``opts``' overrides, ``total_timesteps`` = ``rollouts`` rollouts; FieldError for a bad override."""
-    from marinabench.core.settings import FieldError
     from marinabench.training.config import load_train_config  # heavy (torch, stable_baselines3)
 
     cfg = load_train_config(opts.config)

@@ -17,6 +17,8 @@ import click
 
 from marinabench.cli.common import InputError, _layout_option, translate_errors
 from marinabench.core.io import machine_info
+from marinabench.core.settings import FieldError
+from marinabench.site.routes import RouteSplit
 
 
 def int_list(option: str, text: str, minimum: int = 1) -> list[int]:
@@ -369,8 +371,6 @@ def bench_train_cmd(**options):
         bench_train,
         format_profile,
     )
-    from marinabench.core.settings import FieldError
-    from marinabench.site.routes import RouteSplit  # heavy (pandas, pyarrow)
 
     opts = TrainBenchOptions(**options)
     RouteSplit(opts.routes, "train")
