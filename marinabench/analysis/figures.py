@@ -27,7 +27,7 @@ def _pyplot():
     import matplotlib  # matplotlib: loaded only to draw
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # heavy: matplotlib
 
     return plt
 
@@ -260,7 +260,7 @@ def plot_layout_sensitivity(per_layout, summary, out_path, selectors, margin_m: 
     """
     plt = _pyplot()
     import matplotlib as mpl  # matplotlib: loaded only to draw
-    from matplotlib.lines import Line2D
+    from matplotlib.lines import Line2D  # heavy: matplotlib
 
     zones = sorted(per_layout["zone"].unique()) if zones is None else list(zones)
     styles = selector_styles(selectors)
@@ -334,8 +334,8 @@ def plot_forest(rows, out_path, baselines, zones=None, margins=None, candidate: 
     """
     plt = _pyplot()
     import matplotlib as mpl  # matplotlib: loaded only to draw
-    from matplotlib.lines import Line2D
-    from matplotlib.patches import Patch
+    from matplotlib.lines import Line2D  # heavy: matplotlib
+    from matplotlib.patches import Patch  # heavy: matplotlib
 
     margins = dict(margins or {})
     zones = sorted(rows["zone"].unique()) if zones is None else list(zones)
@@ -449,7 +449,7 @@ def plot_flops(table, out_path) -> Path:
     """
     plt = _pyplot()
     import matplotlib as mpl  # matplotlib: loaded only to draw
-    from matplotlib.ticker import FuncFormatter, LogLocator, MaxNLocator
+    from matplotlib.ticker import FuncFormatter, LogLocator, MaxNLocator  # heavy: matplotlib
 
     names = table["selector"].astype(str).tolist()
     labels = [selector_label(n) for n in names]
@@ -710,7 +710,7 @@ def plot_site_deltas(tost: pd.DataFrame, out_path, margins: Mapping[str, float] 
         axes[-1, 0].set_xticks(np.arange(len(sites)), tick, rotation=45, ha="right")
         axes[-1, 0].set_xlim(-0.6, len(sites) - 0.4)
         from matplotlib.lines import Line2D  # matplotlib: loaded only to draw
-        from matplotlib.patches import Patch
+        from matplotlib.patches import Patch  # heavy: matplotlib
 
         handles = [Line2D([], [], ls="none", marker="o", color=colours[j % len(colours)], mec="k", mew=0.4,
                           label=f"Zone {zone}") for j, zone in enumerate(zones)]

@@ -65,9 +65,13 @@ def bench_env(routes: str, layout: str = "nominal", split: str = "train", steps:
     own stepping time as a % of the block's wall time (medians over the blocks; 100 % = that worker
     never waited) and the workers' peak RSS (the in-process rows give this process's).
     """
-    from marinabench.envs.marina import MarinaEnv, MarinaVecEnv, MarinaWorkerVecEnv
-    from marinabench.sim.simulation import SimConfig
-    from marinabench.trackers.pf import TrackerConfig
+    from marinabench.envs.marina import (  # heavy: Stable-Baselines3
+        MarinaEnv,
+        MarinaVecEnv,
+        MarinaWorkerVecEnv,
+    )
+    from marinabench.sim.simulation import SimConfig  # heavy: numba kernels
+    from marinabench.trackers.pf import TrackerConfig  # heavy: numba kernels
 
     rng = np.random.default_rng(seed)
     rows = []
@@ -79,7 +83,7 @@ def bench_env(routes: str, layout: str = "nominal", split: str = "train", steps:
             par = MarinaWorkerVecEnv(n, layout=layout, routes=routes, split=split, n_workers=workers)
             _warm(par, rng, seed)
         if tracker_parallel and n == max(sizes):
-            from marinabench.training.accel.numba_threads import prefer_tbb
+            from marinabench.training.accel.numba_threads import prefer_tbb  # heavy: numba kernels
 
             layer = prefer_tbb()  # before its first parallel kernel
             threaded = MarinaVecEnv(n, layout=layout, routes=routes, split=split,
@@ -130,9 +134,9 @@ def bench_selectors(routes: str, layout: str = "nominal", split: str = "test", n
                     steps: int = 60, selectors=("always-on", "random", "myopic", "eig"), eig_draws: int = 4,
                     policy: str | None = None) -> list[dict]:
     """Per selector: µs per episode-step for selection and for the whole decision step (median of steps)."""
-    from marinabench.selection.selectors import SelectorSpec
-    from marinabench.sim.features import observation_size
-    from marinabench.sim.simulation import Episode, Simulation
+    from marinabench.selection.selectors import SelectorSpec  # heavy: numba kernels
+    from marinabench.sim.features import observation_size  # heavy: numba kernels
+    from marinabench.sim.simulation import Episode, Simulation  # heavy: numba kernels
 
     world = World.load(layout)
     split_obj = RouteSplit(routes, split)

@@ -33,7 +33,9 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import yaml
+from gymnasium import spaces
 
 from marinabench.analysis import stats
 from marinabench.analysis.metrics import episode_zone_metrics
@@ -79,7 +81,7 @@ def load_set_policy(path: str | Path):
         is_set_policy,
         load_ppo,
         model_file,
-    )
+    )  # heavy: numba kernels
 
     model_path = model_file(path)
     model = load_ppo(model_path)
@@ -96,9 +98,8 @@ def widen_set_policy(policy, n_max: int):
     space ``Discrete(n_max)``), with the same weights (strict ``load_state_dict``: no weight depends on
     n_max). Outputs for the present sensors are those of the original for any sensors it could hold
     (tests/test_bench_scaling.py). ``n_max`` below the policy's own is refused; equal returns it."""
-    from gymnasium import spaces
 
-    from marinabench.selection.set_policy import set_observation_space
+    from marinabench.selection.set_policy import set_observation_space  # heavy: torch
 
     n_max = int(n_max)
     if n_max < policy.n_max:
@@ -118,7 +119,7 @@ def set_selector(policy, n_sensors: int, label: str = "set"):
     """A :class:`~marinabench.selection.selectors.SetPolicySelector` of ``policy`` for a site of ``n_sensors``
     sensors: widened to ``max(policy.n_max, n_sensors)`` slots when needed, checked against this
     version's token layout."""
-    from marinabench.selection.policies import SetPolicySelector
+    from marinabench.selection.policies import SetPolicySelector  # heavy: numba kernels
 
     sel = SetPolicySelector(_ModelShim(widen_set_policy(policy, max(policy.n_max, int(n_sensors)))), label)
     sel.check_site(int(n_sensors))
@@ -170,7 +171,7 @@ WARMUP_DECISIONS = 3
 def _time_paths(sim, paths: dict, n_sensors: int, steps: int, repeats: int, seed: int) -> tuple[dict, dict]:
     """Wall and CPU µs per episode-step of every ``paths[name](live, ctx)`` call, per timed decision
     step × repeat (rotating order); between decisions random single sensors are switched on."""
-    from marinabench.selection.selectors import BeliefContext
+    from marinabench.selection.selectors import BeliefContext  # heavy: numba kernels
 
     rng = np.random.default_rng(seed)
     names = list(paths)
@@ -199,10 +200,10 @@ def _time_paths(sim, paths: dict, n_sensors: int, steps: int, repeats: int, seed
 def _scaling_row(world: World, split, n: int, n_episodes: int, steps: int, n_draws: int, seed: int, set_policy,
                  repeats: int) -> dict:
     """:func:`bench_scaling`'s row of the N-sensor layout ``world``."""
-    from marinabench.selection.cost import build_actor
-    from marinabench.selection.policies import PolicySelector
-    from marinabench.selection.selectors import ExpectedInformationGain
-    from marinabench.sim.simulation import Episode, Simulation
+    from marinabench.selection.cost import build_actor  # heavy: numba kernels
+    from marinabench.selection.policies import PolicySelector  # heavy: numba kernels
+    from marinabench.selection.selectors import ExpectedInformationGain  # heavy: numba kernels
+    from marinabench.sim.simulation import Episode, Simulation  # heavy: numba kernels
 
     policy = PolicySelector(_ModelShim(build_actor(n)))
     eig = ExpectedInformationGain(n_draws)
@@ -229,8 +230,12 @@ def _scaling_row(world: World, split, n: int, n_episodes: int, steps: int, n_dra
 
 def _cost_row(n: int, kinds: list[str], n_draws: int, camera_likelihood, times: dict, cpu: dict) -> dict:
     """FLOPs and median µs of the MLP policy path and of EIG-SS at N sensors of ``kinds``."""
-    from marinabench.selection.cost import eig_flops, feature_flops, policy_flops
-    from marinabench.sim.features import observation_size
+    from marinabench.selection.cost import (  # heavy: numba kernels
+        eig_flops,
+        feature_flops,
+        policy_flops,
+    )
+    from marinabench.sim.features import observation_size  # heavy: numba kernels
 
     pf = policy_flops(n)
     P = TrackerConfig().n_particles
@@ -246,7 +251,7 @@ def _cost_row(n: int, kinds: list[str], n_draws: int, camera_likelihood, times: 
 
 def _set_cost(one, n: int, kinds: list[str], slots: int, times: dict, cpu: dict, eig_flops: float) -> dict:
     """FLOPs and median µs of the set path (token features + the set policy) and EIG-SS's ratios to it."""
-    from marinabench.selection.cost import token_feature_items
+    from marinabench.selection.cost import token_feature_items  # heavy: numba kernels
 
     sf = one.model.policy.count_flops_per_decision(n)
     items = token_feature_items(kinds, TrackerConfig().n_particles, gauss_info=one.token_gauss_info)
@@ -284,12 +289,14 @@ def scaling_accuracy(routes: str, set_policy, layout: str = "nominal", counts=SE
     batch per selector, as one ``compare`` chunk). Returns ``(episode_zone_metrics, table)``:
     the per-episode × zone metrics (``layout`` = ``syntheticN``, column ``n_sensors`` added) and
     :func:`accuracy_table`."""
-    import pandas as pd
-    import torch
+    import torch  # heavy: torch
 
-    from marinabench.evaluation.rollout import run_episodes
-    from marinabench.selection.selectors import AlwaysOn, ExpectedInformationGain
-    from marinabench.sim.simulation import Episode, SimConfig
+    from marinabench.evaluation.rollout import run_episodes  # heavy: numba kernels
+    from marinabench.selection.selectors import (  # heavy: numba kernels
+        AlwaysOn,
+        ExpectedInformationGain,
+    )
+    from marinabench.sim.simulation import Episode, SimConfig  # heavy: numba kernels
 
     torch.set_num_threads(1)
     base = World.load(layout)
@@ -343,7 +350,6 @@ def accuracy_table(ep_metrics, candidate: str = "set", baseline: str = "eig",
     """One row per (N, zone, metric): the means of every selector over the paired episodes, Δ =
     candidate − baseline with its 95 % and 90 % t-intervals, the TOST decision (±2 m, ±2 pp;
     :data:`marinabench.analysis.stats.DEFAULT_MARGINS`), Holm-adjusted paired t-test p and the pairs used."""
-    import pandas as pd
 
 
     comp = stats.compare(ep_metrics, candidate, [baseline], equivalence_to=baseline, noninferiority_to=None,
@@ -418,10 +424,10 @@ def plot_scaling(rows: list[dict], out_path: str | Path, accuracy=None) -> Path:
     per zone with its 90 % interval and the ±2 m margin."""
     import matplotlib  # heavy (matplotlib): only for the figure
 
-    from marinabench.analysis.figures import save_figure
+    from marinabench.analysis.figures import save_figure  # heavy: numba kernels
 
     matplotlib.use("Agg")  # files only, no display
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # heavy: matplotlib
     n = [r["n_sensors"] for r in rows]
     has_set = all("set_path_us" in r for r in rows)
     panels = 2 + (accuracy is not None)

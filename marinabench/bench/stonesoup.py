@@ -228,7 +228,7 @@ def report(n_episodes: int = 50, n_particles: int = 500, repeats: int = 9, steps
     """The printed comparison: machine, command, sizes, timing table, ratios, accuracy."""
     layer = None
     if parallel:
-        from marinabench.training.accel.numba_threads import prefer_tbb
+        from marinabench.training.accel.numba_threads import prefer_tbb  # heavy: numba kernels
 
         layer = prefer_tbb()  # before the parallel kernels first run
     res = run(n_episodes, n_particles, repeats, steps, parallel, seed)

@@ -148,7 +148,7 @@ def report(repeats: int = 9, steps: int = 20, parallel: bool = False) -> str:
     """The printed benchmark: machine, one table per mode, and the batched/loop ratio."""
     out = [machine_info()]
     if parallel:
-        from marinabench.training.accel.numba_threads import prefer_tbb
+        from marinabench.training.accel.numba_threads import prefer_tbb  # heavy: numba kernels
 
         out.append(f"numba threading layer for the parallel kernels: {prefer_tbb()}")
     for par in ([False, True] if parallel else [False]):

@@ -41,7 +41,11 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import functools
+import hashlib
+import multiprocessing as mp
+import os
 import statistics
+import tempfile
 import time
 from collections import defaultdict
 
@@ -146,7 +150,7 @@ class Profiler:
 def instrument_simulation(prof: Profiler, venv) -> contextlib.AbstractContextManager:
     """Timers on a MarinaVecEnv instance and its Simulation; a context that also times
     ``tracker.update_step`` (module attribute, restored on exit)."""
-    from marinabench.trackers import pf as tracker
+    from marinabench.trackers import pf as tracker  # heavy: numba kernels
 
     sim = venv.sim
     prof.wrap_method(venv, "step_wait", "env step")
@@ -208,13 +212,15 @@ def _instrument_model(prof: Profiler, model, norm) -> list[int]:
 
 def _one_run(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config, barrier=None) -> dict:
     """One fresh timed run; with ``barrier`` (concurrent runs) the timed part starts when all are ready."""
-    import tempfile
 
-    from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
+    from stable_baselines3.common.vec_env import (  # heavy: Stable-Baselines3
+        VecMonitor,
+        VecNormalize,
+    )
 
-    from marinabench.envs.marina import MarinaVecEnv
-    from marinabench.training.callbacks import make_callbacks
-    from marinabench.training.ppo import make_ppo, make_training_env, speed_of
+    from marinabench.envs.marina import MarinaVecEnv  # heavy: Stable-Baselines3
+    from marinabench.training.callbacks import make_callbacks  # heavy: Stable-Baselines3
+    from marinabench.training.ppo import make_ppo, make_training_env, speed_of  # heavy: torch
 
     t0 = time.perf_counter()
     speed = speed_of(cfg)
@@ -259,7 +265,7 @@ def _concurrent_child(args: tuple, barrier, results) -> None:
     """A spawned process of :func:`concurrent_round`: one run, its wall, CPU and steps put on ``results``."""
     cfg, layout, routes, rollouts, seed, sim_config = args
     if cfg.tracker_parallel:
-        from marinabench.training.accel.numba_threads import prefer_tbb
+        from marinabench.training.accel.numba_threads import prefer_tbb  # heavy: numba kernels
 
         prefer_tbb()  # as the parent did: the same layer in every run
     _warm_up(layout, routes, sim_config)
@@ -272,7 +278,6 @@ def concurrent_round(cfg, layout: str, routes: str, rollouts: int, seed: int, si
     """``jobs`` fresh runs at once in spawned processes (seeds ``seed``…), their timed parts started
     together (a barrier after each one's set-up): per-job steps/s and the aggregate, all steps over
     the wall time until the last one ends. What ``train --seeds --jobs`` gets from the cores."""
-    import multiprocessing as mp
 
     ctx = mp.get_context("spawn")
     barrier, results = ctx.Barrier(jobs), ctx.Queue()
@@ -291,7 +296,6 @@ def concurrent_round(cfg, layout: str, routes: str, rollouts: int, seed: int, si
 
 def _workers_cpu_s(venv) -> float:
     """CPU seconds (user + system) the env's worker processes used so far; 0 without workers."""
-    import os
 
     total = 0
     for p in getattr(venv, "_procs", ()):
@@ -303,7 +307,6 @@ def _workers_cpu_s(venv) -> float:
 
 def policy_digest(model) -> str:
     """SHA-256 (16 hex digits) of the policy's parameters: equal digests = the same training result."""
-    import hashlib
 
     h = hashlib.sha256()
     for name, tensor in sorted(model.policy.state_dict().items()):
@@ -314,7 +317,7 @@ def policy_digest(model) -> str:
 
 def _warm_up(layout: str, routes: str, sim_config) -> None:
     """Numba kernels loaded (from its cache or compiled) before any timed run."""
-    from marinabench.envs.marina import MarinaVecEnv
+    from marinabench.envs.marina import MarinaVecEnv  # heavy: Stable-Baselines3
 
     env = MarinaVecEnv(2, layout=layout, routes=routes, split="train", config=sim_config)
     env.seed(0)
@@ -387,7 +390,7 @@ def bench_train(**options) -> dict:
     once (rounds interleaved with the single runs, so both see the same machine load).
     """
     from marinabench.training.config import sim_config_of  # heavy (torch, stable_baselines3)
-    from marinabench.training.ppo import phase_threads
+    from marinabench.training.ppo import phase_threads  # heavy: torch
 
     opts = TrainBenchOptions(**options)
     layout, routes, rollouts, seed, repeats = opts.layout, opts.routes, opts.rollouts, opts.seed, opts.repeats
@@ -395,7 +398,7 @@ def bench_train(**options) -> dict:
     sim_config = sim_config_of(cfg)  # what train runs under (warm-up included)
     threading_layer = None
     if cfg.tracker_parallel:
-        from marinabench.training.accel.numba_threads import prefer_tbb
+        from marinabench.training.accel.numba_threads import prefer_tbb  # heavy: numba kernels
 
         threading_layer = prefer_tbb()
     t0 = time.perf_counter()

@@ -14,6 +14,7 @@ import time
 from pathlib import Path
 
 import click
+import pandas as pd
 
 from marinabench.cli.common import InputError, _layout_option, translate_errors
 from marinabench.core.io import machine_info
@@ -83,7 +84,7 @@ def bench_tracker_cmd(repeats, steps, parallel, against, episodes, particles):
         click.echo(report(repeats=repeats, steps=steps, parallel=parallel))
         return
     try:  # stonesoup: an optional extra
-        from marinabench.bench.stonesoup import report as against_report
+        from marinabench.bench.stonesoup import report as against_report  # heavy: Stone Soup
     except ImportError as exc:
         if (exc.name or "").startswith("marinabench"):
             raise
@@ -274,7 +275,6 @@ def bench_scaling_cmd(**options):
       marinabench bench scaling --episodes 50 --steps 20 --out scaling.png --csv scaling.csv
       marinabench bench scaling --set-policy results/anysite/policy --set-n-max 40 --accuracy-routes 50
     """
-    import pandas as pd  # heavy import, only here
 
     from marinabench.bench.env import header  # heavy (numba kernels, torch)
     from marinabench.bench.scaling import (  # heavy (numba kernels, torch)
@@ -586,7 +586,7 @@ def bench_scaling_picks_cmd(set_policy_path, sensors, out_path, **fields):
       marinabench bench scaling-picks --set-policy results/anysite/policy --sensors 5,10,40 --n-routes 50
     """
     from marinabench.bench.scaling import load_set_policy  # heavy (torch, stable_baselines3)
-    from marinabench.bench.scaling_picks import PicksStudy, scaling_picks
+    from marinabench.bench.scaling_picks import PicksStudy, scaling_picks  # heavy: numba kernels
 
     study = PicksStudy(sensors=tuple(int_list("--sensors", sensors)), **fields)
     set_policy = load_set_policy(set_policy_path)  # widened to each N's slots, as bench scaling --set-n-max N

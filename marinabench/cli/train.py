@@ -163,7 +163,7 @@ def run_seeds(o: TrainOptions, cfg) -> None:
     """``--seeds`` (one after another, ``--jobs`` at a time, or on ``--scheduler``): refused where the jobs would
     oversubscribe the CPUs."""
     from marinabench.training.ppo import job_cpu_demand  # torch at import: heavy
-    from marinabench.training.seeds import parse_seeds, train_seeds
+    from marinabench.training.seeds import parse_seeds, train_seeds  # heavy: torch
 
     if o.seeds_text is None:
         raise InputError("--scheduler needs --seeds (it runs one task per training seed)")

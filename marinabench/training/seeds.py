@@ -134,7 +134,7 @@ def check_same_seed_run(out: Path, existing: dict, record: dict, cfg: TrainConfi
 def train_seeds_on_dask(tasks: list[SeedTask], scheduler: str, log) -> list[dict]:
     """Each seed a task on the Dask scheduler at ``scheduler`` (a shared filesystem); their summaries as they end."""
     from distributed import Client  # dask: an optional heavy dependency
-    from distributed import as_completed as dask_completed
+    from distributed import as_completed as dask_completed  # heavy: Dask
 
     results = []
     with Client(scheduler, timeout="30s") as client:

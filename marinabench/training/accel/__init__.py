@@ -137,7 +137,7 @@ class Accel:
             return None
         from marinabench.training.accel.validation_process import (
             ValidationProcess,  # torch at import: heavy
-        )
+        )  # heavy: torch
 
         return ValidationProcess(layout, routes, cfg, policy)
 
