@@ -179,12 +179,37 @@ def _heavy_modules() -> set[str]:
     return heavy
 
 
+def _local_imports():
+    """(module, import node, source lines) of every import inside a function, outside try/except (an
+    optional dependency probed for) and ``if TYPE_CHECKING``."""
+    for name in _modules():
+        tree = _tree(name)
+        guarded = {id(s) for n in ast.walk(tree) if isinstance(n, ast.Try)
+                   or (isinstance(n, ast.If) and "TYPE_CHECKING" in ast.unparse(n.test)) for s in ast.walk(n)}
+        lines = _modules()[name].read_text().splitlines()
+        for f in _function_nodes(tree):
+            for s in ast.walk(f):
+                if isinstance(s, (ast.Import, ast.ImportFrom)) and id(s) not in guarded:
+                    yield name, s, lines
+
+
 def test_function_local_imports_are_for_heavy_dependencies_only():
-    """An import inside a function is for an optional heavy dependency, never to dodge a circle."""
+    """An import inside a function is for an optional heavy dependency, never to dodge a circle or for
+    a light one; it says which (a comment on its line)."""
     heavy = _heavy_modules()
-    bad = [f"{m}:{n.lineno} -> {t}" for m, imps in _imports().items() for t, n, local in imps
-           if local and t not in heavy]
-    assert bad == []
+    bad = set()
+    for module, node, lines in _local_imports():
+        project = _resolve(module, node)
+        if project:
+            ok = all(t in heavy for t in project)
+        else:
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else [node.module or ""]
+            ok = all(x.split(".")[0] in HEAVY_EXTERNAL for x in names)
+        commented = "#" in lines[node.lineno - 1] or "#" in lines[node.end_lineno - 1] or \
+            lines[node.lineno - 2].strip().startswith("#")
+        if not (ok and commented):
+            bad.add(f"{module}:{node.lineno}: {lines[node.lineno - 1].strip()}")
+    assert sorted(bad) == []
 
 
 def test_at_most_five_modules_at_the_package_root():
