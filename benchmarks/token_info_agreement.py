@@ -105,8 +105,8 @@ def record(n_sensors: int, base: World, split: RouteSplit, n_routes: int, steps:
             break
         keep = live[decisions[live] % every == 0]
         if keep.size:
-            bf = sim._belief_features(live)
-            info, pd_hat = sim.gauss_info_bits(live, bf), bf[5]
+            bf = sim.observation_inputs(live)
+            info, pd_hat = sim.gauss_info_bits(live, bf), bf.expected_pd
         eig.redraw = bool(keep.size)
         sim.decide(live, eig)
         if keep.size:

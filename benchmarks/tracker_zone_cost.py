@@ -34,7 +34,7 @@ import pandas as pd
 
 from marinabench.analysis.metrics import episode_zone_metrics, summarise
 from marinabench.core.io import machine_info
-from marinabench.evaluation.rollout import _record_columns
+from marinabench.evaluation.rollout import record_columns
 from marinabench.selection.selectors import SelectorSpec
 from marinabench.sensing.sensors import build_sensors
 from marinabench.sim.features import observation_size
@@ -161,14 +161,13 @@ def run_block(world: World, episodes: list[Episode], selector, config: SimConfig
     for i, ep in enumerate(episodes):
         timed.register(episode_keys(ep, world.spec.stream_name, sim.sensor_names)[0], i, ep.zone)
     sim_s = [np.full(ep.n_steps, np.nan) for ep in episodes]
-    meta = {"selector": "timed"}
     needs_obs = getattr(selector, "needs_observation", True)
     queue = list(episodes)
     cols: list[dict] = []
 
     def keep(recs, select_s=0.0):
         for r in recs:
-            c = _record_columns(r, sim, meta, select_s, config.d_lost_m)
+            c = record_columns(r, sim, select_s, config.d_lost_m)
             c["missed_applied"] = np.asarray(r.result.missed_applied, bool)
             c["bootstrap_step"] = ~r.decision
             cols.append(c)

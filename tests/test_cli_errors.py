@@ -18,7 +18,7 @@ from click.testing import CliRunner
 
 from marinabench.cli import main
 from marinabench.core.settings import ConfigError
-from marinabench.evaluation.rollout import plan_comparison
+from marinabench.evaluation.rollout import ComparisonSettings, plan_comparison
 from marinabench.selection.policies import PolicySelector, training_site
 from marinabench.selection.selectors import SelectorSpec
 from marinabench.site.spec import LAYOUTS_DIR
@@ -107,8 +107,9 @@ def _layout_copy(tmp_path: Path, name: str, rename_sensor: bool) -> Path:
 
 
 def _site_checks(tmp_path, routes, run, *layouts) -> dict:
-    _, manifest = plan_comparison(tmp_path / "cmp", list(layouts), str(routes), "val", 1,
-                                  [SelectorSpec("ppo", "policy", str(run))], 0, overwrite=True)
+    _, manifest = plan_comparison(tmp_path / "cmp", ComparisonSettings(list(layouts), str(routes), "val", 1,
+                                                                       [SelectorSpec("ppo", "policy", str(run))], 0),
+                                  overwrite=True)
     entry = manifest["config"]["selectors"][0]
     assert set(entry["site_checks"]) == {Path(str(x)).stem for x in layouts}
     return entry
@@ -235,7 +236,7 @@ def test_corrupt_parquet_and_schema_errors(small_comparison, tmp_path):
     shutil.copytree(small_comparison, bad)
     part = sorted((bad / "steps").rglob("*.parquet"))[0]
     part.write_bytes(b"junk")
-    # the completeness check (issue 12) names the damaged chunk before anything reads it
+    # the completeness check names the damaged chunk before anything reads it
     one_line_error(CliRunner().invoke(main, ["stats", "report", str(bad)]), bad, part.stem, "damaged")
     schema = tmp_path / "schema"
     shutil.copytree(small_comparison, schema)
@@ -271,7 +272,7 @@ def test_a_missing_layout_is_a_usage_error(command):
     assert not isinstance(result.exception, TypeError)
 
 
-# ------------------------------------------------------------------ layout check: silent or misleading checks (issue 15)
+# ------------------------------------------------------------------ layout check: silent or misleading checks
 
 
 def _site(tmp_path: Path, mutate=None, extra_land=None) -> Path:
@@ -413,7 +414,7 @@ def test_shipped_layouts_check_without_warnings(path):
     assert res.exit_code == 0 and "is valid\n" in res.output, res.output
 
 
-# ------------------------------------------------------------------------------ k-of-N and energy (issue 20)
+# ------------------------------------------------------------------------------ k-of-N and energy
 @pytest.mark.parametrize("selector, words", [
     ("eigx-k6", ("k = 6 sensors per step", "need 1 <= k <= 5")),
     ("eigg-k9", ("k = 9",)),
@@ -456,7 +457,7 @@ def test_joint_eig_with_day_and_night_is_refused(tiny_routes, tmp_path):
 
 
 def test_compare_k_option_names_the_k_of_n_selectors(tiny_routes, tmp_path):
-    """`compare --k 2` (issue 20's wording) = the explicit NAME-k2 selectors; nothing k-capable: refused."""
+    """`compare --k 2` = the explicit NAME-k2 selectors; nothing k-capable: refused."""
     import json
 
     from marinabench.selection.selectors import with_k

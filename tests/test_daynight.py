@@ -1,4 +1,4 @@
-"""Day and night in the simulator (issue 20): cameras lose p_d and gain noise with the sun, episodes
+"""Day and night in the simulator: cameras lose p_d and gain noise with the sun, episodes
 carry a start time, the observation gains time features, the report splits day / twilight / night.
 
 The off path is pinned elsewhere (``test_rollout.test_behaviour_change_bumps_sim_version``); here:
@@ -21,7 +21,12 @@ from click.testing import CliRunner
 from marinabench.cli import main
 from marinabench.core import rng
 from marinabench.core.settings import ConfigError, to_mapping
-from marinabench.evaluation.rollout import execute, plan_comparison, run_episodes
+from marinabench.evaluation.rollout import (
+    ComparisonSettings,
+    execute,
+    plan_comparison,
+    run_episodes,
+)
 from marinabench.evaluation.step_log import FILE_SCHEMA, FILE_SCHEMA_DAYNIGHT, read_steps
 from marinabench.selection.selectors import SelectorSpec
 from marinabench.sensing import daylight as dl
@@ -335,17 +340,18 @@ def test_paper_policy_is_refused_with_day_night_on(tmp_path, tiny_routes):
     if not (policy / "best_model.zip").exists():
         pytest.skip("no committed paper policy")
     with pytest.raises(ConfigError, match="2 time-of-day features"):
-        plan_comparison(tmp_path / "p", ["nominal"], str(tiny_routes), "val", 1,
-                        SelectorSpec.parse_list(f"ig-rlss={policy}"), 0, sim_config=_cfg("uniform"))
+        plan_comparison(tmp_path / "p", ComparisonSettings(["nominal"], str(tiny_routes), "val", 1,
+                                                           SelectorSpec.parse_list(f"ig-rlss={policy}"), 0,
+                                                           sim_config=_cfg("uniform")))
 
 
 def test_report_has_the_day_night_section(tiny_routes, tmp_path):
     from marinabench.analysis.report import build_report
 
     out = tmp_path / "cmp"
-    tasks, _ = plan_comparison(out, ["nominal"], str(tiny_routes), "train", 6,
-                               SelectorSpec.parse_list("always-on,eig"), 0, chunk_size=6,
-                               sim_config=_cfg("uniform", date="2026-06-21"))
+    tasks, _ = plan_comparison(out, ComparisonSettings(["nominal"], str(tiny_routes), "train", 6,
+                                                       SelectorSpec.parse_list("always-on,eig"), 0, chunk_size=6,
+                                                       sim_config=_cfg("uniform", date="2026-06-21")))
     execute(tasks, workers=1, progress=False)
     build_report(out, out / "report")
     md = (out / "report" / "report.md").read_text()
@@ -373,8 +379,8 @@ def test_no_section_without_day_night(tiny_routes, tmp_path):
     from marinabench.analysis.report import build_report
 
     out = tmp_path / "cmp"
-    tasks, _ = plan_comparison(out, ["nominal"], str(tiny_routes), "train", 2, SelectorSpec.parse_list("random"),
-                               0, chunk_size=2)
+    tasks, _ = plan_comparison(out, ComparisonSettings(["nominal"], str(tiny_routes), "train", 2,
+                                                       SelectorSpec.parse_list("random"), 0, chunk_size=2))
     execute(tasks, workers=1, progress=False)
     build_report(out, out / "report")
     assert "Day, twilight" not in (out / "report" / "report.md").read_text()

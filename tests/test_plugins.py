@@ -1,4 +1,4 @@
-"""Benchmark your own method (issue 17): selector and tracker plug-ins, settings from a file,
+"""Benchmark your own method: selector and tracker plug-ins, settings from a file,
 measurement logs and their export; every failure one line and exit code 2."""
 
 from __future__ import annotations
@@ -176,7 +176,7 @@ def test_sim_config_is_applied_recorded_and_guards_resume(tiny_routes, tmp_path)
 
 
 def test_default_settings_record_as_before():
-    """Comparisons written before issue 17 (PF, default settings) still resume: the default record
+    """Comparisons written before plug-ins existed (PF, default settings) still resume: the default record
     is unchanged (no tracker_name, ekf or sensor_noise keys)."""
     from marinabench.sim.simulation import SimConfig, config_record
 

@@ -15,7 +15,7 @@ import yaml
 from marinabench.analysis import flops, metrics
 from marinabench.analysis.report import build_report
 from marinabench.core.settings import ConfigError
-from marinabench.evaluation.rollout import execute, plan_comparison
+from marinabench.evaluation.rollout import ComparisonSettings, execute, plan_comparison
 from marinabench.evaluation.step_log import read_steps
 from marinabench.selection.selectors import SelectorSpec
 
@@ -75,8 +75,8 @@ def comparison(tiny_routes, world, tmp_path_factory):
     model = _untrained_ppo(root / "ppo.zip")
     layout = _perturbed_layout(world, root)
     selectors = SelectorSpec.parse_list(f"always-on,eig,ppo={model}")
-    tasks, _ = plan_comparison(root / "cmp", ["nominal", str(layout)], str(tiny_routes), "val",
-                               N_ROUTES, selectors, seed=0)
+    tasks, _ = plan_comparison(root / "cmp", ComparisonSettings(["nominal", str(layout)], str(tiny_routes), "val",
+                                                                N_ROUTES, selectors, seed=0))
     import torch
 
     threads = torch.get_num_threads()

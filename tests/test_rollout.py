@@ -11,15 +11,16 @@ from click.testing import CliRunner
 from marinabench.cli import main
 from marinabench.core.schema import STEP_COLUMNS
 from marinabench.core.settings import ConfigError
-from marinabench.evaluation.rollout import execute, plan_comparison
+from marinabench.evaluation.rollout import ComparisonSettings, execute, plan_comparison
 from marinabench.evaluation.step_log import read_steps
 from marinabench.selection.selectors import BeliefContext, ExpectedInformationGain, SelectorSpec
 from marinabench.trackers.pf import ParticleBelief, TrackerConfig
 
 
-def _plan(out, routes, selectors="always-on,random", n_routes=4, chunk=2, **kw):
-    return plan_comparison(out, ["nominal"], str(routes), "train", n_routes, SelectorSpec.parse_list(selectors),
-                           seed=3, chunk_size=chunk, **kw)
+def _plan(out, routes, selectors="always-on,random", n_routes=4, chunk=2, overwrite=False, log=None, **kw):
+    settings = ComparisonSettings(["nominal"], str(routes), "train", n_routes, SelectorSpec.parse_list(selectors),
+                                  seed=3, chunk_size=chunk, **kw)
+    return plan_comparison(out, settings, overwrite=overwrite, log=log)
 
 
 def _table(out, timing=False) -> pd.DataFrame:
@@ -88,8 +89,9 @@ def test_dask_local_cluster_matches_process_pool(tiny_routes, tmp_path):
 def test_sanity_ordering_of_lost_share(tmp_path):
     """On 40 test routes always-on loses the track no more than random, and EIG less than random."""
     out = tmp_path / "order"
-    tasks, _ = plan_comparison(out, ["nominal"], "routes/nominal", "test", 40,
-                               SelectorSpec.parse_list("always-on,random,eig"), seed=0, chunk_size=20)
+    tasks, _ = plan_comparison(out, ComparisonSettings(["nominal"], "routes/nominal", "test", 40,
+                                                       SelectorSpec.parse_list("always-on,random,eig"), seed=0,
+                                                       chunk_size=20))
     execute(tasks, workers=2, progress=False)
     lost = _table(out).groupby("selector").lost.mean()
     assert lost["always-on"] <= lost["random"]
@@ -231,7 +233,7 @@ def test_a_dead_worker_is_retried(tiny_routes, tmp_path, monkeypatch):
 
 
 def test_sim_version_is_part_of_the_comparison_identity(tiny_routes, tmp_path, monkeypatch):
-    """A comparison computed by one simulator version is never resumed by another (issue 11)."""
+    """A comparison computed by one simulator version is never resumed by another."""
     import marinabench.evaluation.rollout as rollout_mod
 
     out = tmp_path / "v"

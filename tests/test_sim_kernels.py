@@ -105,7 +105,12 @@ def test_belief_mass_kernel_matches_weighted_coverage(world, sensors):
 def test_feature_kernels_match_the_numpy_reference(world):
     """History recording (exact) and the observation (float32, up to one rounding of atan2) against
     marinabench.sim.reference_features, over a random run with decisions, bootstraps and NaN estimates."""
-    from marinabench.sim.features import FeatureConfig, FeatureHistory, build_observation
+    from marinabench.sim.features import (
+        FeatureConfig,
+        FeatureHistory,
+        ObservationInputs,
+        build_observation,
+    )
     from marinabench.sim.reference_features import build_observation_reference, record_reference
 
     E, N, cfg = 64, len(world.spec.sensors), FeatureConfig()
@@ -137,8 +142,8 @@ def test_feature_kernels_match_the_numpy_reference(world):
     spread = np.where(rng.uniform(size=E) < 0.1, np.nan, rng.uniform(0, 400, E))
     t_s = np.full(E, 61.0)
     cov = rng.uniform(size=(E, N))
-    args = (cfg, fast, rows, world.grid.bounds, world.sensor_xy_m, initialized, estimate, spread, t_s, cov,
-            0.9 * cov, np.log2(500), 6.0, 300.0)
+    inputs = ObservationInputs(rows, initialized, estimate, spread, t_s, cov, 0.9 * cov, np.log2(500), 6.0, 300.0)
+    args = (cfg, fast, inputs, world.grid.bounds, world.sensor_xy_m)
     obs = build_observation(*args)
     expected = build_observation_reference(*args)
     assert obs.dtype == np.float32 and obs.shape == expected.shape == (E, 11 + 9 * N)

@@ -1,6 +1,6 @@
 """Random streams of a comparison: per-episode selector draws, --seed, stream sites across layouts.
 
-Issue 11: the selector stream was never keyed (every episode drew the same "random" sensor at a
+Before SIM v2 the selector stream was not keyed (every episode drew the same "random" sensor at a
 given step, whatever the seed), and perturbed layouts drew other noise than their base layout.
 """
 

@@ -1,4 +1,4 @@
-"""Joint subset EIG, exhaustive / greedy subset choice and energy budgets (issue 20)."""
+"""Joint subset EIG, exhaustive / greedy subset choice and energy budgets."""
 
 from __future__ import annotations
 
@@ -15,11 +15,11 @@ from marinabench.selection.subsets import (
     EXACT_MAX_PATTERNS,
     JointEIG,
     SubsetEIG,
-    _pattern_kernel,
     candidate_subsets,
     exhaustive,
     greedy,
     n_patterns,
+    pattern_kernel,
 )
 from marinabench.sensing.power import drop_to_afford, mask_bits, mask_power, popcount
 from marinabench.sim.context import BeliefContext
@@ -163,7 +163,7 @@ def test_pattern_probabilities_sum_to_one_and_are_the_products(pf_contexts):
     cap = n_patterns(masks)
     pat_j, pat_d, pat_p = np.empty(cap, np.int64), np.empty(cap, np.int64), np.empty(cap)
     pat_idx, p_none = np.empty((cap, 3), np.int64), np.zeros(rows.size)
-    n = _pattern_kernel(rows, masks, g.w, g.pd, g.u, pat_j, pat_d, pat_p, pat_idx, p_none)
+    n = pattern_kernel(rows, masks, g.w, g.pd, g.u, pat_j, pat_d, pat_p, pat_idx, p_none)
     total = p_none.copy()
     np.add.at(total, pat_j[:n], pat_p[:n])
     assert np.allclose(total, 1.0, atol=1e-12)

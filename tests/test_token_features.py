@@ -19,6 +19,7 @@ from marinabench.sim.features import (
     TOKEN_GLOBAL_FEATURES,
     FeatureConfig,
     FeatureHistory,
+    ObservationInputs,
     build_token_observation,
     token_observation_size,
     token_sensor_table,
@@ -56,7 +57,8 @@ def _beliefs(sensors, E, rng, initialized_share=0.8):
 
 def _args(sensors, cfg, hist, rows, n_max, initialized, est, spread, cov):
     t_s = np.full(rows.size, 41.0)
-    return (cfg, hist, rows, n_max), (initialized, est, spread, t_s, cov, 0.9 * cov, np.log2(500), 6.0, 300.0)
+    return (cfg, hist, ObservationInputs(rows, initialized, est, spread, t_s, cov, 0.9 * cov, np.log2(500), 6.0, 300.0),
+            n_max)
 
 
 @pytest.mark.parametrize("layout", ["nominal", "estuary"])
@@ -67,9 +69,9 @@ def test_token_kernel_matches_the_numpy_reference(layout):
     rng = np.random.default_rng(11)
     cfg, hist = _history(E, N, rng)
     initialized, est, spread, cov = _beliefs(sensors, E, rng)
-    head, tail = _args(sensors, cfg, hist, np.arange(E), n_max, initialized, est, spread, cov)
-    obs = build_token_observation(*head, token_sensor_table(sensors), sensing_table(sensors), *tail)
-    ref = build_token_observation_reference(*head, sensors, *tail)
+    head = _args(sensors, cfg, hist, np.arange(E), n_max, initialized, est, spread, cov)
+    obs = build_token_observation(*head, token_sensor_table(sensors), sensing_table(sensors))
+    ref = build_token_observation_reference(*head, sensors)
     assert obs.dtype == np.float32 and obs.shape == ref.shape == (E, token_observation_size(n_max))
     assert token_observation_size(n_max) == N_TOKEN_GLOBAL + n_max * (N_TOKEN_FEATURES + 1)
     np.testing.assert_allclose(obs, ref, rtol=0, atol=2.5e-7)
@@ -112,18 +114,18 @@ def test_tokens_are_invariant_to_a_rigid_motion_of_the_site_and_follow_the_senso
     est_m = est.copy()
     est_m[:, :2] = est[:, :2] @ rot.T + [3500.0, -2200.0]
     est_m[:, 2:] = est[:, 2:] @ rot.T
-    head, tail = _args(sensors, cfg, hist, np.arange(E), n_max, initialized, est, spread, cov)
-    a = build_token_observation(*head, token_sensor_table(sensors), sensing_table(sensors), *tail)
-    _, tail_m = _args(moved, cfg, hist, np.arange(E), n_max, initialized, est_m, spread, cov)
-    b = build_token_observation(*head, token_sensor_table(moved), sensing_table(moved), *tail_m)
+    head = _args(sensors, cfg, hist, np.arange(E), n_max, initialized, est, spread, cov)
+    a = build_token_observation(*head, token_sensor_table(sensors), sensing_table(sensors))
+    head_m = _args(moved, cfg, hist, np.arange(E), n_max, initialized, est_m, spread, cov)
+    b = build_token_observation(*head_m, token_sensor_table(moved), sensing_table(moved))
     # equal up to the rounding of the rotation (in_fov may flip exactly at a FOV edge: none here)
     np.testing.assert_allclose(a, b, rtol=0, atol=2e-5)
     # the flat observation is not invariant (ENU bearings; positions in the domain box)
     from marinabench.sim.features import build_observation
 
     bounds = (-5000.0, -5000.0, 5000.0, 5000.0)
-    flat = [build_observation(cfg, hist, np.arange(E), bounds, xy, initialized, e, spread, np.full(E, 41.0), cov,
-                              0.9 * cov, np.log2(500), 6.0, 300.0)
+    flat = [build_observation(cfg, hist, ObservationInputs(np.arange(E), initialized, e, spread, np.full(E, 41.0), cov,
+                                                           0.9 * cov, np.log2(500), 6.0, 300.0), bounds, xy)
             for xy, e in ((world.sensor_xy_m, est), (np.stack([s.position_xy_m for s in moved]), est_m))]
     assert np.abs(flat[0] - flat[1]).max() > 0.1
     # permuting the sensors permutes the tokens (and their history)
@@ -134,8 +136,8 @@ def test_tokens_are_invariant_to_a_rigid_motion_of_the_site_and_follow_the_senso
     hist_p.t_last_detection[:] = hist.t_last_detection
     hist_p.prev_ig_bits[:] = hist.prev_ig_bits
     sp = [sensors[k] for k in perm]
-    _, tail_p = _args(sp, cfg, hist_p, np.arange(E), n_max, initialized, est, spread, cov[:, perm])
-    c = build_token_observation(cfg, hist_p, np.arange(E), n_max, token_sensor_table(sp), sensing_table(sp), *tail_p)
+    head_p = _args(sp, cfg, hist_p, np.arange(E), n_max, initialized, est, spread, cov[:, perm])
+    c = build_token_observation(*head_p, token_sensor_table(sp), sensing_table(sp))
     _, xa, _ = unpack_observation(a, N_TOKEN_GLOBAL, N_TOKEN_FEATURES, n_max)
     _, xc, _ = unpack_observation(c, N_TOKEN_GLOBAL, N_TOKEN_FEATURES, n_max)
     np.testing.assert_array_equal(xc[:, :N], xa[:, perm])
@@ -147,9 +149,9 @@ def test_too_many_sensors_for_n_max_is_refused():
     rng = np.random.default_rng(0)
     cfg, hist = _history(4, 5, rng, steps=2)
     initialized, est, spread, cov = _beliefs(sensors, 4, rng)
-    head, tail = _args(sensors, cfg, hist, np.arange(4), 4, initialized, est, spread, cov)
+    head = _args(sensors, cfg, hist, np.arange(4), 4, initialized, est, spread, cov)
     with pytest.raises(ValueError, match="do not fit"):
-        build_token_observation(*head, token_sensor_table(sensors), sensing_table(sensors), *tail)
+        build_token_observation(*head, token_sensor_table(sensors), sensing_table(sensors))
 
 
 def test_simulation_builds_both_observations_and_the_flat_one_is_unchanged(tiny_routes, world):
@@ -209,17 +211,16 @@ def test_gauss_info_kernel_matches_the_numpy_reference(layout):
     initialized, est, spread, cov = _beliefs(sensors, E, rng)
     cov_pos = _covariances(E, rng)
     cov_pos[3] = np.nan  # a covariance that is not finite: gain 0
-    head, tail = _args(sensors, cfg, hist, np.arange(E), n_max, initialized, est, spread, cov)
-    pd = tail[5]
+    head = _args(sensors, cfg, hist, np.arange(E), n_max, initialized, est, spread, cov)
+    pd = head[2].expected_pd
     bits = gauss_info_bits(likelihood_table(sensors), sensing_table(sensors), initialized, est, cov_pos, pd)
     ref_bits = gauss_info_bits_reference(sensors, initialized, est, cov_pos, pd)
     np.testing.assert_allclose(bits, ref_bits, rtol=1e-5, atol=1e-9)
     assert (bits[~initialized] == 0).all() and (bits[3] == 0).all() and (bits >= 0).all()
     live = bits[initialized] > 0
     assert 0.3 < live.mean() < 1 and np.unique(bits[initialized][live]).size > 100
-    obs = build_token_observation(*head, token_sensor_table(sensors), sensing_table(sensors), *tail,
-                                  gauss_info_bits=bits)
-    ref = build_token_observation_reference(*head, sensors, *tail, cov_pos=cov_pos)
+    obs = build_token_observation(*head, token_sensor_table(sensors), sensing_table(sensors), gauss_info_bits=bits)
+    ref = build_token_observation_reference(*head, sensors, cov_pos=cov_pos)
     F = N_TOKEN_FEATURES + 1
     assert obs.shape == ref.shape == (E, token_observation_size(n_max, gauss_info=True))
     assert token_observation_size(n_max, gauss_info=True) == N_TOKEN_GLOBAL + n_max * (F + 1)
@@ -253,19 +254,20 @@ def test_gauss_info_off_leaves_the_token_observation_as_it_was():
     rng = np.random.default_rng(4)
     cfg, hist = _history(E, N, rng)
     initialized, est, spread, cov = _beliefs(sensors, E, rng)
-    head, tail = _args(sensors, cfg, hist, np.arange(E), n_max, initialized, est, spread, cov)
+    head = _args(sensors, cfg, hist, np.arange(E), n_max, initialized, est, spread, cov)
     tables = (token_sensor_table(sensors), sensing_table(sensors))
-    off = build_token_observation(*head, *tables, *tail)
-    np.testing.assert_array_equal(off, build_token_observation(*head, *tables, *tail, gauss_info_bits=None))
-    bits = gauss_info_bits(likelihood_table(sensors), tables[1], initialized, est, _covariances(E, rng), tail[5])
-    on = build_token_observation(*head, *tables, *tail, gauss_info_bits=bits)
+    off = build_token_observation(*head, *tables)
+    np.testing.assert_array_equal(off, build_token_observation(*head, *tables, gauss_info_bits=None))
+    bits = gauss_info_bits(likelihood_table(sensors), tables[1], initialized, est, _covariances(E, rng),
+                           head[2].expected_pd)
+    on = build_token_observation(*head, *tables, gauss_info_bits=bits)
     g0, x0, m0 = unpack_observation(off, N_TOKEN_GLOBAL, N_TOKEN_FEATURES, n_max)
     g1, x1, m1 = unpack_observation(on, N_TOKEN_GLOBAL, N_TOKEN_FEATURES + 1, n_max)
     np.testing.assert_array_equal(g0, g1)
     np.testing.assert_array_equal(x0, x1[..., :-1])
     np.testing.assert_array_equal(m0, m1)
     with pytest.raises(ValueError, match="gauss_info_bits must have shape"):
-        build_token_observation(*head, *tables, *tail, gauss_info_bits=bits[:, :2])
+        build_token_observation(*head, *tables, gauss_info_bits=bits[:, :2])
 
 
 def _lidar_and_camera(world):
@@ -389,10 +391,8 @@ def test_default_observations_are_bit_identical_and_gauss_info_matches_the_refer
         h.update(tok.tobytes())
         h.update(sim.observe(rows).tobytes())
         on = sim.observe_tokens(rows, 8, gauss_info=True)
-        bf = sim._belief_features(rows)
-        ref = build_token_observation_reference(sim.config.features, sim.history, rows, 8, sim.sensors, *bf,
-                                                sim.ig_norm_bits, sim.tc.max_speed_mps, sim.tc.diverge_spread_m,
-                                                cov_pos=sim.cov_pos[rows])
+        ref = build_token_observation_reference(sim.config.features, sim.history, sim.observation_inputs(rows), 8,
+                                                sim.sensors, cov_pos=sim.cov_pos[rows])
         np.testing.assert_allclose(on, ref, rtol=0, atol=2e-6)
         _, x0, _ = unpack_observation(tok, N_TOKEN_GLOBAL, F, 8)
         _, x1, _ = unpack_observation(on, N_TOKEN_GLOBAL, F + 1, 8)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from marinabench.cli.common import InputError, _layout_option, translate_errors
+from marinabench.cli.common import InputError, layout_option, translate_errors
 
 
 @click.group()
@@ -62,7 +62,7 @@ def bench_tracker_cmd(repeats, steps, parallel, against, episodes, particles):
 
 
 @bench.command("consistency")
-@_layout_option(default="nominal")
+@layout_option(default="nominal")
 @click.option("--n", "n", type=click.IntRange(min=1), default=200_000, show_default=True,
               help="Candidate points per sensor (uniform over the layout; sea and covered ones are kept).")
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of the candidate points and noise.")
@@ -84,7 +84,7 @@ def bench_consistency_cmd(layout, n, seed):
 
 
 @bench.command("env")
-@_layout_option(default="nominal")
+@layout_option(default="nominal")
 @click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True,
               help="Route folder the timed episodes come from.")
 @click.option("--steps", type=click.IntRange(min=10), default=400, show_default=True, help="Vec-steps per timed block.")
@@ -130,7 +130,7 @@ def bench_env_cmd(layout, routes_dir, steps, repeats, workers, tracker_parallel)
 
 
 @bench.command("selectors")
-@_layout_option(default="nominal")
+@layout_option(default="nominal")
 @click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True,
               help="Route folder the timed episodes come from.")
 @click.option("--episodes", type=click.IntRange(min=1), default=50, show_default=True,
@@ -159,7 +159,7 @@ def bench_selectors_cmd(layout, routes_dir, episodes, steps, eig_draws, policy):
 
 
 @bench.command("scaling")
-@_layout_option(default="nominal")
+@layout_option(default="nominal")
 @click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True,
               help="Route folder the timed episodes come from.")
 @click.option("--sensors", "counts", default="5,10,20,40", show_default=True, help="Sensor counts N.")
@@ -279,7 +279,7 @@ def bench_scaling_cmd(layout, routes_dir, counts, episodes, steps, repeats, eig_
 
 
 @bench.command("train")
-@_layout_option(default="nominal")
+@layout_option(default="nominal")
 @click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True,
               help="Route folder whose train split the training episodes come from.")
 @click.option("--config", "config", default="paper", show_default=True, metavar="NAME|PATH",

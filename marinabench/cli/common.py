@@ -9,12 +9,15 @@ from __future__ import annotations
 
 import functools
 import pickle
+import signal
 import sys
+import threading
 import zipfile
 from pathlib import Path
 
 import click
 
+from marinabench.core.io import Interrupted
 from marinabench.core.settings import ConfigError
 
 
@@ -80,11 +83,6 @@ def on_interrupt(fallback: str):
     def decorate(func):
         @functools.wraps(func)
         def wrapper(*args, **kwargs):
-            import signal
-            import threading
-
-            from marinabench.core.io import Interrupted
-
             def first_sigint(signum, frame):
                 signal.signal(signal.SIGINT, signal.SIG_IGN)
                 raise KeyboardInterrupt
@@ -108,7 +106,7 @@ def on_interrupt(fallback: str):
     return decorate
 
 
-def _layout_option(multiple: bool = False, default: str | None = None):
+def layout_option(multiple: bool = False, default: str | None = None):
     """``--layout NAME|PATH`` (required unless it has a default; ``multiple``: repeatable)."""
     # Click >= 8.3 takes an explicit ``default=None`` as a value that satisfies ``required``: pass
     # a default only when there is one.
@@ -127,11 +125,11 @@ def refuse_existing(path, overwrite: bool) -> None:
         raise InputError(f"{path} exists (pass --overwrite to replace it)")
 
 
-def _quiet_option():
+def quiet_option():
     """``--quiet``: no progress bar."""
     return click.option("--quiet", is_flag=True, help="No progress bar.")
 
 
-def _overwrite_option():
+def overwrite_option():
     """``--overwrite``: replace existing output instead of refusing."""
     return click.option("--overwrite", is_flag=True, help="Replace existing output instead of refusing.")

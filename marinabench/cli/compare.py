@@ -4,22 +4,50 @@ from __future__ import annotations
 
 import dataclasses
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import click
 
 from marinabench.cli.common import (
     InputError,
-    _layout_option,
-    _overwrite_option,
-    _quiet_option,
+    layout_option,
     on_interrupt,
+    overwrite_option,
+    quiet_option,
     translate_errors,
 )
+from marinabench.core.io import Interrupted, folder_lock
+from marinabench.core.plugins import normalise_target
+
+
+@dataclass(frozen=True)
+class CompareOptions:
+    """The options of ``marinabench compare`` as click parses them (their meaning: its ``--help``)."""
+
+    layout: tuple[str, ...]
+    routes_dir: str
+    split: str
+    n_routes: int | None
+    selectors_text: str
+    k: int
+    seed: int
+    eig_draws: int
+    chunk_size: int
+    workers: int | None
+    scheduler: str | None
+    tracker_name: str | None
+    sim_config_path: str | None
+    time_of_day: str | None
+    date_text: str | None
+    log_measurements: bool
+    out_dir: str
+    overwrite: bool
+    quiet: bool
 
 
 @click.command("compare")
-@_layout_option(multiple=True)
+@layout_option(multiple=True)
 @click.option("--routes", "routes_dir", type=click.Path(file_okay=False), required=True,
               help="Route folder from gen-routes.")
 @click.option("--split", type=click.Choice(["train", "val", "test"]), default="test", show_default=True,
@@ -61,12 +89,11 @@ from marinabench.cli.common import (
                    "detection, z, R, pixel and what the tracker did with it (see `marinabench export`).")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True,
               help="Output folder, e.g. results/compare/NAME.")
-@_overwrite_option()
-@_quiet_option()
+@overwrite_option()
+@quiet_option()
 @on_interrupt("interrupted: finished chunks are kept in {out_dir}; rerun the same command to resume")
 @translate_errors
-def compare(layout, routes_dir, split, n_routes, selectors_text, k, seed, eig_draws, chunk_size, workers, scheduler,
-            tracker_name, sim_config_path, time_of_day, date_text, log_measurements, out_dir, overwrite, quiet):
+def compare(**options):
     """Run selectors on the same episodes (matched seeds) and log every step to parquet.
 
     Writes OUT/steps/layout=L/selector=S/part-*.parquet (each with a _part-*.json record: rows,
@@ -83,46 +110,34 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, k, seed, eig_dr
           --tracker ekf --sim-config settings.yaml --log-measurements --out results/compare/mine
       marinabench compare ... --time-of-day uniform --date 2026-06-21 --out results/compare/daynight
     """
-    from marinabench.core.io import Interrupted, folder_lock
-    from marinabench.core.plugins import normalise_target
-    from marinabench.evaluation.rollout import default_workers, execute, plan_comparison
-    from marinabench.selection.selectors import SelectorSpec, with_k
-    from marinabench.sim.simulation import SimConfig, load_sim_config
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
+    from marinabench.evaluation.rollout import (
+        ComparisonSettings,
+        default_workers,
+        execute,
+        plan_comparison,
+    )
 
-    try:
-        selectors_text = with_k(selectors_text, k)
-    except ValueError as exc:
-        raise InputError(str(exc)) from None
-    try:
-        specs = SelectorSpec.parse_list(selectors_text)
-    except ValueError as exc:
-        raise InputError(f"--selectors: {exc}") from None
-    sim_config = load_sim_config(sim_config_path) if sim_config_path else SimConfig()
-    if tracker_name is not None:
-        if not tracker_name.strip():
-            raise InputError("--tracker: empty name")
-        sim_config = dataclasses.replace(sim_config, tracker_name=normalise_target(tracker_name.strip()))
-    sim_config = _with_time_of_day(sim_config, time_of_day, date_text)
+    opts = CompareOptions(**options)
+    specs = _selector_specs(opts.selectors_text, opts.k)
+    settings = ComparisonSettings(list(opts.layout), opts.routes_dir, opts.split, opts.n_routes, specs, opts.seed,
+                                  eig_draws=opts.eig_draws, chunk_size=opts.chunk_size, sim_config=_sim_config(opts),
+                                  sim_config_source=opts.sim_config_path, log_measurements=opts.log_measurements)
+    out_dir = opts.out_dir
     start = time.perf_counter()
     with folder_lock(out_dir):
-        tasks, manifest = plan_comparison(Path(out_dir), list(layout), routes_dir, split, n_routes, specs, seed,
-                                          eig_draws=eig_draws, chunk_size=chunk_size, overwrite=overwrite,
-                                          log=lambda line: click.echo(line, err=True), sim_config=sim_config,
-                                          sim_config_source=sim_config_path, log_measurements=log_measurements)
-        n_total = len(manifest["config"]["route_ids"]) * len(specs) * len(layout)
-        labels = {s.name for s in specs}
-        for entry in manifest["config"]["selectors"]:  # policies used off their training site or version
-            if entry["name"] in labels:
-                for line in filter(None, [*(entry.get("site_checks") or {}).values(),
-                                          entry.get("sim_version_check")]):
-                    click.echo(line, err=True)
+        tasks, manifest = plan_comparison(Path(out_dir), settings, overwrite=opts.overwrite,
+                                          log=lambda line: click.echo(line, err=True))
+        n_total = len(manifest["config"]["route_ids"]) * len(specs) * len(opts.layout)
+        _echo_policy_checks(manifest, specs)
         if not tasks:
             click.echo(f"{out_dir}: every chunk is already done ({n_total} episodes); nothing to run")
             return
         try:
-            done = execute(tasks, workers=workers or default_workers(), scheduler=scheduler, progress=not quiet)
+            done = execute(tasks, workers=opts.workers or default_workers(), scheduler=opts.scheduler,
+                           progress=not opts.quiet)
         except Interrupted:
-            n_chunks = -(-len(manifest["config"]["route_ids"]) // chunk_size) * len(specs) * len(layout)
+            n_chunks = -(-len(manifest["config"]["route_ids"]) // opts.chunk_size) * len(specs) * len(opts.layout)
             n_done = n_chunks - len(tasks) + sum(Path(t.out_file).exists() for t in tasks)
             raise Interrupted(f"interrupted: {n_done}/{n_chunks} chunks done, kept in {out_dir}; "
                               "rerun the same command to resume") from None
@@ -131,8 +146,48 @@ def compare(layout, routes_dir, split, n_routes, selectors_text, k, seed, eig_dr
                f"{time.perf_counter() - start:.1f} s")
 
 
+def _selector_specs(selectors_text: str, k: int) -> list:
+    """The ``--selectors`` list (SelectorSpecs) with ``--k`` applied (checked: one line naming the option)."""
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
+    from marinabench.selection.selectors import SelectorSpec, with_k
+
+    try:
+        selectors_text = with_k(selectors_text, k)
+    except ValueError as exc:
+        raise InputError(str(exc)) from None
+    try:
+        return SelectorSpec.parse_list(selectors_text)
+    except ValueError as exc:
+        raise InputError(f"--selectors: {exc}") from None
+
+
+def _sim_config(opts: CompareOptions):
+    """The ``--sim-config`` file's settings (default ``SimConfig()``) with ``--tracker``,
+    ``--time-of-day`` and ``--date`` applied."""
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
+    from marinabench.sim.simulation import SimConfig, load_sim_config
+
+    sim_config = load_sim_config(opts.sim_config_path) if opts.sim_config_path else SimConfig()
+    tracker_name = opts.tracker_name
+    if tracker_name is not None:
+        if not tracker_name.strip():
+            raise InputError("--tracker: empty name")
+        sim_config = dataclasses.replace(sim_config, tracker_name=normalise_target(tracker_name.strip()))
+    return _with_time_of_day(sim_config, opts.time_of_day, opts.date_text)
+
+
+def _echo_policy_checks(manifest: dict, specs: list) -> None:
+    """Print the notes on this run's policies used off their training site or simulator version."""
+    labels = {s.name for s in specs}
+    for entry in manifest["config"]["selectors"]:
+        if entry["name"] in labels:
+            for line in filter(None, [*(entry.get("site_checks") or {}).values(), entry.get("sim_version_check")]):
+                click.echo(line, err=True)
+
+
 def _with_time_of_day(sim_config, time_of_day: str | None, date_text: str | None):
     """``sim_config`` with ``--time-of-day`` / ``--date`` applied (checked: one line naming the option)."""
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.sensing.daylight import parse_date, parse_time_of_day
 
     day = sim_config.daynight

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from marinabench.cli.common import InputError, _overwrite_option, refuse_existing, translate_errors
+from marinabench.cli.common import InputError, overwrite_option, refuse_existing, translate_errors
 
 
 @click.group("export")
@@ -28,7 +28,7 @@ def export():
 @click.option("--format", "fmt", type=click.Choice(["parquet", "csv"]), default=None,
               help="Output format [default: from the --out suffix, else parquet].")
 @click.option("--out", "out_path", type=click.Path(dir_okay=False), required=True, help="File to write.")
-@_overwrite_option()
+@overwrite_option()
 @translate_errors
 def measurements(comparison, layout, selector, routes_text, fmt, out_path, overwrite):
     """Write the measurements of one (layout, selector) episode set of COMPARISON (a folder written
@@ -40,6 +40,7 @@ def measurements(comparison, layout, selector, routes_text, fmt, out_path, overw
     Example:
       marinabench export measurements results/compare/mine --selector always-on --out meas.parquet
     """
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.evaluation.measurement_log import read_measurements, write_table
 
     out = Path(out_path)

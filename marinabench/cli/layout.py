@@ -2,18 +2,25 @@
 
 from __future__ import annotations
 
+import json
+import math
+import re
 from pathlib import Path
 
 import click
+import numpy as np
+import yaml
 
 from marinabench.cli.common import (
     InputError,
-    _layout_option,
-    _overwrite_option,
-    _quiet_option,
+    layout_option,
+    overwrite_option,
+    quiet_option,
     refuse_existing,
     translate_errors,
 )
+from marinabench.core.io import atomic_write_bytes
+from marinabench.core.settings import ConfigError, FieldError
 
 
 @click.group()
@@ -37,7 +44,7 @@ def _describe_rule(rule) -> str:
 
 
 @layout.command("check")
-@_layout_option()
+@layout_option()
 @click.option("--strict", is_flag=True, help="Treat warnings as errors (exit code 2).")
 @translate_errors
 def layout_check(layout, strict):
@@ -48,10 +55,7 @@ def layout_check(layout, strict):
       marinabench layout check --layout nominal
       marinabench layout check --layout layouts/perturbed/nominal-p01.yaml
     """
-    import math
-
-    import numpy as np
-
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.sensing.sensors import build_sensors
     from marinabench.site.geo import World
 
@@ -111,13 +115,13 @@ def layout_check(layout, strict):
 
 
 @layout.command("perturb")
-@_layout_option()
+@layout_option()
 @click.option("--n", "n_layouts", type=click.IntRange(min=1), default=10, show_default=True,
               help="Perturbed layouts to write.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of the perturbations.")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True,
               help="Output folder, e.g. layouts/perturbed.")
-@_overwrite_option()
+@overwrite_option()
 @translate_errors
 def layout_perturb(layout, n_layouts, seed, out_dir, overwrite):
     """Perturbed copies for the zero-shot study: camera yaw ±15°, height ±10 m; LiDARs moved ≤ 50 m on land.
@@ -126,6 +130,7 @@ def layout_perturb(layout, n_layouts, seed, out_dir, overwrite):
     Example:
       marinabench layout perturb --layout nominal --n 10 --seed 0 --out layouts/perturbed
     """
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.site.geo import World
     from marinabench.site.perturb import write_perturbed_layouts
 
@@ -155,8 +160,8 @@ def layout_perturb(layout, n_layouts, seed, out_dir, overwrite):
               help="Sensors per cluster, its seed included (2 <= LO <= HI).")
 @click.option("--cluster-radius-m", "cluster_radius", default="10-80", show_default=True, metavar="LO-HI",
               help="A cluster's radius in metres, drawn per cluster: its members lie within it of the seed.")
-@_overwrite_option()
-@_quiet_option()
+@overwrite_option()
+@quiet_option()
 @translate_errors
 def layout_generate(n_sites, n_val, n_test, seed, out_dir, n_sensors, lidar_share, cluster_share, cluster_size,
                     cluster_radius, overwrite, quiet):
@@ -176,7 +181,7 @@ def layout_generate(n_sites, n_val, n_test, seed, out_dir, n_sensors, lidar_shar
       marinabench layout generate --n 120 --val 12 --test 12 --seed 1 --n-sensors 5-40 \\
           --lidar-share 0.25-0.4 --cluster-share 0.5 --out layouts/generated-large
     """
-    from marinabench.core.settings import FieldError
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.site.sitegen import SiteSettings, write_generated_sites
 
     if n_val + n_test >= n_sites:
@@ -225,7 +230,7 @@ def _range_option(option: str, text: str, kind=float) -> tuple:
               help="Width given to breakwater/pier/groyne lines, metres.")
 @click.option("--out", "out", type=click.Path(dir_okay=False), required=True, metavar="NEW.yaml",
               help="Layout skeleton to write; the land file NEW_land.geojson goes beside it.")
-@_overwrite_option()
+@overwrite_option()
 @translate_errors
 def layout_import(coastline, bbox, breakwater_width_m, out, overwrite):
     """Land polygons from a coastline and a box, and a layout skeleton using them.
@@ -240,8 +245,7 @@ def layout_import(coastline, bbox, breakwater_width_m, out, overwrite):
     Example:
       marinabench layout import --coastline coast.osm --bbox 33.98,34.97,34.00,34.99 --out layouts/mysite.yaml
     """
-    import json
-
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.site.coastline import (
         build_land,
         land_geojson,
@@ -288,7 +292,7 @@ def layout_import(coastline, bbox, breakwater_width_m, out, overwrite):
 
 
 @layout.command("sensors")
-@_layout_option()
+@layout_option()
 @click.option("--sheet", "sheet", type=click.Path(dir_okay=False), required=True, metavar="FILE.csv|FILE.yaml",
               help="Sensor sheet: one row per sensor (see below).")
 @click.option("--out", "out", type=click.Path(dir_okay=False), default=None, metavar="FILE.yaml",
@@ -296,7 +300,7 @@ def layout_import(coastline, bbox, breakwater_width_m, out, overwrite):
 @click.option("--into", "into", type=click.Path(dir_okay=False), default=None, metavar="NEW.yaml",
               help="Write a copy of the layout with its `sensors:` replaced by the sheet's (comments and "
                    "everything else kept), checked as a layout before it is written.")
-@_overwrite_option()
+@overwrite_option()
 @translate_errors
 def layout_sensors(layout, sheet, out, into, overwrite):
     """Convert a sensor sheet in installers' units into the layout's `sensors:` entries.
@@ -310,9 +314,7 @@ def layout_sensors(layout, sheet, out, into, overwrite):
     Example:
       marinabench layout sensors --layout mysite.yaml --sheet installers.csv --out sensors.yaml
     """
-    import yaml
-
-    from marinabench.core.io import atomic_write_bytes
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.site.sensor_sheet import convert_sheet, read_sheet
     from marinabench.site.spec import load_layout_spec
 
@@ -336,12 +338,7 @@ def layout_sensors(layout, sheet, out, into, overwrite):
 
 def _write_layout_with_sensors(layout_path: Path, sensors: list[dict], into: Path, overwrite: bool) -> None:
     """Copy of the layout file with its top-level ``sensors:`` block replaced, validated first."""
-    import re
-
-    import yaml
-
-    from marinabench.core.io import atomic_write_bytes
-    from marinabench.core.settings import ConfigError
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.site.geo import World
 
     refuse_existing(into, overwrite)

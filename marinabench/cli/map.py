@@ -8,22 +8,22 @@ import click
 
 from marinabench.cli.common import (
     InputError,
-    _layout_option,
-    _overwrite_option,
+    layout_option,
+    overwrite_option,
     refuse_existing,
     translate_errors,
 )
 
 
 @click.command("map")
-@_layout_option()
+@layout_option()
 @click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default=None,
               help="Route folder to draw an example route from.")
 @click.option("--split", type=click.Choice(["train", "val", "test"]), default="test", show_default=True,
               help="Route split to use.")
 @click.option("--route", "route_id", type=int, default=0, show_default=True, help="Example route id.")
 @click.option("--out", "out_path", type=click.Path(dir_okay=False), required=True, help="PNG file to write.")
-@_overwrite_option()
+@overwrite_option()
 @translate_errors
 def map_cmd(layout, routes_dir, split, route_id, out_path, overwrite):
     """Draw the site: land, breakwaters, zones, sensors with their coverage, and an example route.
@@ -32,6 +32,7 @@ def map_cmd(layout, routes_dir, split, route_id, out_path, overwrite):
     Example:
       marinabench map --layout nominal --routes routes/nominal --route 0 --out map.png
     """
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.analysis.figures import plot_map
     from marinabench.site.geo import World
     from marinabench.site.routes import RouteSplit

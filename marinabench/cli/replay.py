@@ -2,17 +2,22 @@
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import secrets
+from dataclasses import dataclass
 from pathlib import Path
 
 import click
+import numpy as np
+from PIL import Image
+from tqdm.auto import tqdm
 
 from marinabench.cli.common import (
     InputError,
-    _overwrite_option,
-    _quiet_option,
     on_interrupt,
+    overwrite_option,
+    quiet_option,
     refuse_existing,
     translate_errors,
 )
@@ -34,8 +39,6 @@ def _check_out(out: Path, still: float | None) -> str:
         raise InputError(f"--out {out}: unknown video format {suffix or '(no suffix)'!r}; use .gif or .mp4 "
                          "(or --still T with a .png)")
     if suffix == ".mp4":
-        import importlib.util
-
         if importlib.util.find_spec("imageio_ffmpeg") is None:
             raise InputError(VIDEO_MISSING)
     return suffix
@@ -53,9 +56,6 @@ GIF_COLOURS = 64
 def shared_palette(images, key_colours=None, n_colours: int = GIF_COLOURS):
     """A PIL palette image of ``n_colours``: ``key_colours`` ((C, 3) uint8) exactly, the others by
     median cut of ``images`` (RGB arrays), for every frame of a GIF."""
-    import numpy as np
-    from PIL import Image
-
     keys = np.zeros((0, 3), np.uint8) if key_colours is None else np.unique(np.asarray(key_colours, np.uint8), axis=0)
     width = max(im.shape[1] for im in images)
     rows = np.concatenate([np.pad(im, ((0, 0), (0, width - im.shape[1]), (0, 0)), mode="edge") for im in images])
@@ -73,9 +73,6 @@ def _on_palette(frames, probe, key_colours):
     """``frames`` mapped onto one palette (from the first frame, ``probe`` and the key colours),
     without dithering: a static pixel keeps its colour from frame to frame, so the GIF stores only
     what moved."""
-    import numpy as np
-    from PIL import Image
-
     palette = None
     for frame in frames:
         if palette is None:
@@ -92,8 +89,6 @@ def even_size(frame):
     yuv420p (what players expect) stores colour at half resolution and needs both even. The
     :class:`~marinabench.envs.render.Renderer` makes even frames already, so this is a no-op for them;
     padding, not scaling, keeps every other pixel where it was."""
-    import numpy as np
-
     h, w = frame.shape[:2]
     if h % 2 == 0 and w % 2 == 0:
         return frame
@@ -113,20 +108,20 @@ def write_frames(out: Path, frames, fps: float, fmt: str, palette_probe=None, ke
     n = 0
     try:
         if fmt == ".png":
-            import imageio.v3 as iio
+            import imageio.v3 as iio  # imageio: heavy, only when writing frames
 
             for frame in frames:
                 iio.imwrite(tmp, frame, extension=".png")
                 n += 1
         elif fmt == ".gif":
-            import imageio.v3 as iio
+            import imageio.v3 as iio  # imageio: heavy, only when writing frames
 
             with iio.imopen(tmp, "w", plugin="pillow", extension=".gif") as writer:
                 for frame in _on_palette(frames, palette_probe, key_colours):
                     writer.write(frame, duration=1000.0 / fps, loop=0, optimize=True)
                     n += 1
         else:
-            import imageio.v2 as iio2
+            import imageio.v2 as iio2  # imageio: heavy, only when writing frames
 
             writer = iio2.get_writer(tmp, format="FFMPEG", mode="I", fps=fps, codec="libx264", quality=MP4_QUALITY,
                                      macro_block_size=1, pixelformat="yuv420p")
@@ -142,6 +137,27 @@ def write_frames(out: Path, frames, fps: float, fmt: str, palette_probe=None, ke
     finally:
         tmp.unlink(missing_ok=True)
     return n
+
+
+@dataclass(frozen=True)
+class ReplayOptions:
+    """The options of ``marinabench replay`` as click parses them (their meaning: its ``--help``)."""
+
+    comparison: str
+    route_id: int
+    selectors_text: str | None
+    layout: str | None
+    routes_dir: str | None
+    start_s: float | None
+    end_s: float | None
+    every: int
+    fps: float
+    width_px: int
+    view: str
+    still_s: float | None
+    out_path: str
+    overwrite: bool
+    quiet: bool
 
 
 @click.command("replay")
@@ -166,12 +182,11 @@ def write_frames(out: Path, frames, fps: float, fmt: str, palette_probe=None, ke
               help="Write a PNG of the step at T seconds instead of a video.")
 @click.option("--out", "out_path", type=click.Path(dir_okay=False), required=True,
               help="Video (.gif; .mp4 with the [video] extra) or, with --still, a .png.")
-@_overwrite_option()
-@_quiet_option()
+@overwrite_option()
+@quiet_option()
 @on_interrupt("interrupted: {out_path} not written")
 @translate_errors
-def replay(comparison, route_id, selectors_text, layout, routes_dir, start_s, end_s, every, fps, width_px, view,
-           still_s, out_path, overwrite, quiet):
+def replay(**options):
     """Re-run the logged episode ROUTE of COMPARISON and draw its selectors side by side.
 
     The episode is re-run from its keys (seed, layout, split, route) with the comparison's recorded
@@ -190,83 +205,118 @@ def replay(comparison, route_id, selectors_text, layout, routes_dir, start_s, en
           --width 480 --fps 3 --out replay.mp4          # needs pip install 'marinabench[video]'
       marinabench replay results/compare/main --route 12 --still 350 --out step350.png
     """
-    out = Path(out_path)
-    fmt = _check_out(out, still_s)
-    refuse_existing(out, overwrite)
-    if start_s is not None and end_s is not None and end_s <= start_s:
-        raise InputError(f"--end-s {end_s:g} must be after --start-s {start_s:g}")
-    from tqdm.auto import tqdm
+    opts = ReplayOptions(**options)
+    out = Path(opts.out_path)
+    fmt = _check_out(out, opts.still_s)
+    refuse_existing(out, opts.overwrite)
+    if opts.start_s is not None and opts.end_s is not None and opts.end_s <= opts.start_s:
+        raise InputError(f"--end-s {opts.end_s:g} must be after --start-s {opts.start_s:g}")
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
+    from marinabench.evaluation.replay import open_comparison
 
-    from marinabench.analysis.figures import selector_label
-    from marinabench.envs.render import Renderer, strip_limits_of, track_view
-    from marinabench.evaluation.replay import (
-        check_replay,
-        logged_rows,
-        open_comparison,
-        replay_episode,
-        selector_spec,
-    )
+    source = open_comparison(opts.comparison, opts.layout, opts.routes_dir)
+    names = _selector_names(opts, source)
+    traces = _rerun_checked(opts, source, names)
+    t = traces[0].arrays()["t_s"]
+    lo, hi, indices = _frame_steps(opts, traces, t)
+    renderer = _renderer(opts, source, traces, names, t, lo, hi)
 
-    source = open_comparison(comparison, layout, routes_dir)
-    names = ([s.strip() for s in selectors_text.split(",") if s.strip()] if selectors_text
+    def frames():
+        with tqdm(total=len(indices), desc="frames", unit="frame", disable=opts.quiet or len(indices) == 1) as bar:
+            for i in indices:
+                yield renderer.draw(traces, [i] * len(traces))
+                bar.update(1)
+
+    n = write_frames(out, frames(), opts.fps, fmt, palette_probe=renderer.palette_probe(),
+                     key_colours=renderer.key_colours())
+    w, h = renderer.size
+    what = (f"step t = {float(t[indices[0]]):g} s" if opts.still_s is not None else
+            f"{n} frames, t = {float(t[lo]):g}–{float(t[hi - 1]):g} s, {opts.fps:g} fps")
+    click.echo(f"wrote {out} ({w}x{h} px, {what}; {len(traces)} selector(s) re-run and checked against the log)")
+
+
+def _selector_names(opts: ReplayOptions, source) -> list[str]:
+    """The ``--selectors`` to draw (default: all of the comparison's), checked against the width."""
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
+    from marinabench.envs.render import Renderer
+
+    names = ([s.strip() for s in opts.selectors_text.split(",") if s.strip()] if opts.selectors_text
              else list(source.selectors))
     if not names:
         raise InputError("--selectors: no selector given")
     if len(set(names)) != len(names):
         raise InputError(f"--selectors: duplicate names in {','.join(names)}")
+    width_px = opts.width_px
     if width_px < Renderer.min_width(len(names)):
         raise InputError(f"--width {width_px}: frame width {width_px} px is too small for {len(names)} column(s) "
                          f"(at least {Renderer.min_width(len(names))} px)")
+    return names
+
+
+def _rerun_checked(opts: ReplayOptions, source, names: list[str]) -> list:
+    """Each selector's re-run of the route (an EpisodeTrace), checked against its logged rows (all
+    read, and refused if missing, before any re-run)."""
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
+    from marinabench.evaluation.replay import (
+        check_replay,
+        logged_rows,
+        replay_episode,
+        selector_spec,
+    )
+
+    route_id = opts.route_id
     specs = [selector_spec(source, n) for n in names]
     logged = [logged_rows(source, n, route_id) for n in names]  # refused before any re-run if missing
     n_steps = logged[0].num_rows
     traces = []
-    with tqdm(total=n_steps * len(specs), desc="re-run", unit="step", disable=quiet) as bar:
+    with tqdm(total=n_steps * len(specs), desc="re-run", unit="step", disable=opts.quiet) as bar:
         for spec, rows in zip(specs, logged):
             bar.set_postfix_str(spec.name)
             trace, columns = replay_episode(source, spec, route_id, progress=bar.update)
-            check_replay(columns, rows, spec.name, route_id, Path(comparison))
+            check_replay(columns, rows, spec.name, route_id, Path(opts.comparison))
             traces.append(trace)
-    t = traces[0].arrays()["t_s"]
+    return traces
+
+
+def _frame_steps(opts: ReplayOptions, traces: list, t: np.ndarray) -> tuple[int, int, list[int]]:
+    """The window's step range [lo, hi) and the step indices to draw (``--still``: the one step)."""
+    route_id = opts.route_id
     t_last = float(t[-1])
-    lo_t = 0.0 if start_s is None else start_s
-    hi_t = t_last if end_s is None else min(end_s, t_last)
+    lo_t = 0.0 if opts.start_s is None else opts.start_s
+    hi_t = t_last if opts.end_s is None else min(opts.end_s, t_last)
     if lo_t > t_last:
         raise InputError(f"--start-s {lo_t:g}: route {route_id} ends at {t_last:g} s")
     lo, hi = int(t.searchsorted(lo_t - 1e-9)), int(t.searchsorted(hi_t + 1e-9))
+    still_s = opts.still_s
     if still_s is not None:
         if not 0 <= still_s <= t_last:
             raise InputError(f"--still {still_s:g}: route {route_id} runs from 0 to {t_last:g} s")
-        indices = [traces[0].index_of(still_s)]
-    else:
-        indices = list(range(lo, hi, every))
-        if not indices:
-            raise InputError(f"--start-s {lo_t:g} --end-s {hi_t:g}: no step of route {route_id} in this window")
-    map_view = None if view == "site" else track_view(source.world, traces, lo, hi)
+        return lo, hi, [traces[0].index_of(still_s)]
+    indices = list(range(lo, hi, opts.every))
+    if not indices:
+        raise InputError(f"--start-s {lo_t:g} --end-s {hi_t:g}: no step of route {route_id} in this window")
+    return lo, hi, indices
+
+
+def _renderer(opts: ReplayOptions, source, traces: list, names: list[str], t: np.ndarray, lo: int, hi: int):
+    """The renderer of the traces' columns over steps [lo, hi) (``--view``, ``--width``)."""
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
+    from marinabench.analysis.figures import selector_label
+    from marinabench.envs.render import Renderer, strip_limits_of, track_view
+
+    map_view = None if opts.view == "site" else track_view(source.world, traces, lo, hi)
     try:
-        renderer = Renderer(source.world, build_sim_sensors(source), len(traces), width_px, view=map_view,
-                            t_range=(float(t[lo]), float(t[max(hi - 1, lo)])),
-                            strip_limits=strip_limits_of(traces, lo, hi),
-                            titles=[f"{selector_label(n)} · route {route_id}" for n in names])
+        return Renderer(source.world, build_sim_sensors(source), len(traces), opts.width_px, view=map_view,
+                        t_range=(float(t[lo]), float(t[max(hi - 1, lo)])),
+                        strip_limits=strip_limits_of(traces, lo, hi),
+                        titles=[f"{selector_label(n)} · route {opts.route_id}" for n in names])
     except ValueError as exc:
-        raise InputError(f"--width {width_px}: {exc}") from None
-
-    def frames():
-        with tqdm(total=len(indices), desc="frames", unit="frame", disable=quiet or len(indices) == 1) as bar:
-            for i in indices:
-                yield renderer.draw(traces, [i] * len(traces))
-                bar.update(1)
-
-    n = write_frames(out, frames(), fps, fmt, palette_probe=renderer.palette_probe(),
-                     key_colours=renderer.key_colours())
-    w, h = renderer.size
-    what = (f"step t = {float(t[indices[0]]):g} s" if still_s is not None else
-            f"{n} frames, t = {float(t[lo]):g}–{float(t[hi - 1]):g} s, {fps:g} fps")
-    click.echo(f"wrote {out} ({w}x{h} px, {what}; {len(traces)} selector(s) re-run and checked against the log)")
+        raise InputError(f"--width {opts.width_px}: {exc}") from None
 
 
 def build_sim_sensors(source):
     """The sensor models of the comparison's layout with its recorded noise overrides (as simulated)."""
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.sensing.sensors import build_sensors
     from marinabench.sim.simulation import apply_sensor_noise
 

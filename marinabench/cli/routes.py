@@ -9,16 +9,17 @@ import click
 
 from marinabench.cli.common import (
     InputError,
-    _layout_option,
-    _overwrite_option,
-    _quiet_option,
+    layout_option,
     on_interrupt,
+    overwrite_option,
+    quiet_option,
     translate_errors,
 )
+from marinabench.core.settings import load_settings
 
 
 @click.command("gen-routes")
-@_layout_option()
+@layout_option()
 @click.option("--train", "n_train", type=click.IntRange(min=0), default=8000, show_default=True,
               help="Training routes.")
 @click.option("--val", "n_val", type=click.IntRange(min=0), default=1000, show_default=True,
@@ -32,8 +33,8 @@ from marinabench.cli.common import (
               help="Worker processes [default: all CPUs].")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True,
               help="Output folder, e.g. routes/nominal.")
-@_overwrite_option()
-@_quiet_option()
+@overwrite_option()
+@quiet_option()
 @on_interrupt("interrupted: nothing written to {out_dir}")
 @translate_errors
 def gen_routes(layout, n_train, n_val, n_test, seed, settings_path, workers, out_dir, overwrite, quiet):
@@ -48,7 +49,7 @@ def gen_routes(layout, n_train, n_val, n_test, seed, settings_path, workers, out
       marinabench gen-routes --layout nominal --train 8000 --val 1000 --test 1000 --out routes/nominal
       marinabench gen-routes --layout nominal --train 40 --val 10 --test 10 --out demo/routes
     """
-    from marinabench.core.settings import load_settings
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.site.geo import World
     from marinabench.site.routes import default_workers, write_splits
     from marinabench.site.spec import RouteSettings
@@ -73,7 +74,7 @@ def gen_routes(layout, n_train, n_val, n_test, seed, settings_path, workers, out
 @click.option("--routes", "routes_dir", type=click.Path(file_okay=False), required=True, help="Route folder.")
 @click.option("--split", type=click.Choice(["train", "val", "test"]), default="test", show_default=True,
               help="Route split to use.")
-@_layout_option()
+@layout_option()
 @translate_errors
 def routes_info(routes_dir, split, layout):
     """Summarise a route split: counts, speeds, lengths and the time share in each zone.
@@ -82,6 +83,7 @@ def routes_info(routes_dir, split, layout):
     Example:
       marinabench routes-info --routes routes/nominal --split test --layout nominal
     """
+    # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.site.geo import World
     from marinabench.site.routes import RouteSplit, zone_time_shares
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import click
 
-from marinabench.cli.common import _overwrite_option, translate_errors
+from marinabench.cli.common import overwrite_option, translate_errors
 
 
 @click.group()
@@ -40,7 +40,7 @@ def _margin_option(name: str, default: float, what: str):
 @click.option("--nominal", default="nominal", show_default=True, help="Reference layout name.")
 @click.option("--allow-incomplete", is_flag=True,
               help="Report on the good chunks when some are missing or damaged (said at the top of report.md).")
-@_overwrite_option()
+@overwrite_option()
 @translate_errors
 def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_margin, layout_margin,
                  primary_test, family, nominal, allow_incomplete, overwrite):

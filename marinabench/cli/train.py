@@ -9,9 +9,9 @@ import click
 
 from marinabench.cli.common import (
     InputError,
-    _overwrite_option,
-    _quiet_option,
     on_interrupt,
+    overwrite_option,
+    quiet_option,
     translate_errors,
 )
 
@@ -56,8 +56,8 @@ from marinabench.cli.common import (
                    "<= CPUs (on 2 cores: --jobs 2 --torch-threads 1 trained 1.9-2.1x the steps/s of one such job; bench train --concurrent 2 measures it).")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True, help="Run folder.")
 @click.option("--resume", is_flag=True, help="Continue an interrupted run from its last checkpoint.")
-@_overwrite_option()
-@_quiet_option()
+@overwrite_option()
+@quiet_option()
 @on_interrupt("interrupted before training started; nothing new saved in {out_dir}")
 @translate_errors
 def train_cmd(layout, layouts_dir, routes_dir, config, total_steps, n_envs, torch_threads, tracker_parallel,

@@ -25,6 +25,7 @@ import sys
 from importlib import metadata
 from pathlib import Path
 
+from marinabench.core.io import file_sha256
 from marinabench.core.settings import ConfigError
 
 SELECTOR_GROUP = "marinabench.selectors"
@@ -116,8 +117,6 @@ def entry_point_version(group: str, name: str) -> str | None:
 def target_sha256(target: str) -> str | None:
     """SHA-256 of the file that defines a ``module:attr`` / ``file.py:attr`` target (None if not found):
     recorded so a comparison notices when a plug-in's code changed."""
-    from marinabench.core.io import file_sha256
-
     m = TARGET_RE.match(target)
     if not m:
         return None

@@ -13,6 +13,7 @@ import os
 import signal
 import threading
 from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import process as cf_process
 
 STOP_TIMEOUT_S = 3.0
 """How long :func:`stop_pool` waits for terminated workers before killing them."""
@@ -88,8 +89,6 @@ def _forget_wakeup(manager: threading.Thread) -> None:
     ``OSError: [Errno 9] Bad file descriptor`` traceback after our one-line message (seen under
     load). The manager thread has ended, so there is nothing left to wake.
     """
-    from concurrent.futures import process as cf_process
-
     wakeups = getattr(cf_process, "_threads_wakeups", None)  # CPython's private registry
     if wakeups is not None:
         wakeups.pop(manager, None)

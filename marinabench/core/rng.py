@@ -242,7 +242,7 @@ def selector_key(seed: int, site: str, split: str, route_id: int) -> np.uint64:
 
 
 def clock_key(seed: int, site: str, split: str, route_id: int) -> np.uint64:
-    """Key of the episode's clock stream (its start time under day/night, issue 20): ``(seed, site,
+    """Key of the episode's clock stream (its start time under day/night): ``(seed, site,
     split, route_id, "clock")`` — independent of the selector, so every selector starts the episode
     at the same time."""
     return stream_key(seed, site, split, route_id, "clock")

@@ -106,7 +106,7 @@ DAYNIGHT_FIELDS = (
              metadata={"doc": "day/night: geometric solar elevation at the layout's anchor at this step, deg"}),
     pa.field("illumination", pa.string(), metadata={"doc": "day/night: 'day', 'twilight' (civil) or 'night'"}),
 )
-"""The columns a step log has *only* with day/night on (``SimConfig.daynight``, issue 20), after the
+"""The columns a step log has *only* with day/night on (``SimConfig.daynight``), after the
 others. Only then, so the paper configuration's logs stay what they were (same files, same
 checksums) and a log without them reads as day/night off; a comparison never mixes the two
 (:func:`marinabench.evaluation.rollout.read_steps`)."""

@@ -29,7 +29,9 @@ from marinabench.core.procs import (
     sigint_ignored,
     worker_environ,
 )
-from marinabench.sim.features import feature_names
+from marinabench.envs.render import EnvView
+from marinabench.sensing.daylight import illumination
+from marinabench.sim.features import feature_names, token_observation_size
 from marinabench.sim.simulation import Episode, SimConfig, Simulation
 from marinabench.site.geo import World, cached_world
 from marinabench.site.routes import cached_split
@@ -38,7 +40,7 @@ MAX_ROUTE_REDRAWS = 100
 """Routes tried at a reset when the filter never initialises before the route ends."""
 
 
-class _EpisodeSampler:
+class EpisodeSampler:
     """Draws (route, episode seed) from one env's ``np_random``; shared by both envs."""
 
     def __init__(self, world: World, routes: str, split: str):
@@ -122,7 +124,7 @@ class MarinaEnv(gym.Env):
 
     Every entry is clipped to [0, 1].
 
-    **Day and night** (``config.daynight``, issue 20; off by default, and then the table above is
+    **Day and night** (``config.daynight``; off by default, and then the table above is
     the whole observation): ``Box(0, 1, (11 + 9N + 2,))`` (58 for N = 5) — the same 11 + 9N entries,
     then the local solar hour angle h (0 at solar noon) at the coming step:
 
@@ -172,7 +174,7 @@ class MarinaEnv(gym.Env):
     day/night on also ``sun_elevation_deg`` and ``illumination`` (day / twilight / night) of the step.
 
     ## Version History
-    * v0: initial version (IG-RLSS reproduction). Issue 20 added day and night as an option
+    * v0: initial version (IG-RLSS reproduction). Day and night were added as an option
       (``config.daynight``, off by default): with it off, dynamics, rewards and observations are
       unchanged (tested bit for bit), so the id stays v0.
     """
@@ -189,7 +191,7 @@ class MarinaEnv(gym.Env):
         self._view = None  # marinabench.envs.render.EnvView, made at the first reset when rendering
         self.world = cached_world(str(layout))
         self.sim = Simulation(self.world, 1, config)
-        self.sampler = _EpisodeSampler(self.world, str(routes), split)
+        self.sampler = EpisodeSampler(self.world, str(routes), split)
         N = self.sim.n_sensors
         self.action_space = spaces.Discrete(N)
         self.observation_space = spaces.Box(0.0, 1.0, (self.sim.obs_size,), np.float32)
@@ -240,8 +242,6 @@ class MarinaEnv(gym.Env):
             "bootstrap_steps": len(boot),
         }
         if self.sim.daynight_on:
-            from marinabench.sensing.daylight import illumination
-
             elev = float(self.sim.sun_elevation_deg(rec.rows, rec.t_index)[0])
             info.update(sun_elevation_deg=elev, illumination=str(illumination(elev)))
         return obs, float(rec.reward[0]), bool(self.sim.done[0]), False, info
@@ -250,8 +250,6 @@ class MarinaEnv(gym.Env):
     def _view_add(self, records: list, new_episode: bool = False) -> None:
         """Record this step's frames (rendering on only); ``human`` shows the frame."""
         if self._view is None:
-            from marinabench.envs.render import EnvView
-
             self._view = EnvView(self.world, self.sim, self.render_width_px)
         if new_episode:
             self._view.start(self.sim)
@@ -280,7 +278,7 @@ class MarinaEnv(gym.Env):
         super().close()
 
 
-class _SlotsVecEnv(VecEnv):
+class SlotsVecEnv(VecEnv):
     """What the batched vec envs share: no wrapped per-env objects, SB3's ``indices`` convention,
     attributes of the vec env itself (:class:`MarinaWorkerVecEnv` forwards them to its workers)
     and the automatic reset of the in-process ones (:meth:`_auto_reset`)."""
@@ -321,7 +319,7 @@ class _SlotsVecEnv(VecEnv):
         return infos
 
 
-class MarinaVecEnv(_SlotsVecEnv):
+class MarinaVecEnv(SlotsVecEnv):
     """``n_envs`` Marina episodes stepped in one batched simulator call (SB3 ``VecEnv``).
 
     Same semantics as ``DummyVecEnv([MarinaEnv] * n)``: seeds ``seed + i`` per env at the next
@@ -335,10 +333,10 @@ class MarinaVecEnv(_SlotsVecEnv):
                  n_max: int | None = None, gauss_info: bool = False):
         self.world = cached_world(str(layout))
         self.sim = Simulation(self.world, n_envs, config)
-        self.sampler = _EpisodeSampler(self.world, str(routes), split)
+        self.sampler = EpisodeSampler(self.world, str(routes), split)
         self.token_n_max = token_slots(observation, n_max, self.sim.n_sensors)
         """None: the flat 11 + 9N observation and Discrete(N); else the site-invariant token observation
-        of a set policy packed for this many slots, and Discrete(token_n_max) (issue 19)."""
+        of a set policy packed for this many slots, and Discrete(token_n_max)."""
         if gauss_info and self.token_n_max is None:
             raise ValueError("gauss_info is a token feature: it needs observation='tokens'")
         self.token_gauss_info = bool(gauss_info)
@@ -414,7 +412,6 @@ def observation_spaces(sim: Simulation, token_n_max: int | None,
     sensor with ``gauss_info``)."""
     if token_n_max is None:
         return spaces.Box(0.0, 1.0, (sim.obs_size,), np.float32), spaces.Discrete(sim.n_sensors)
-    from marinabench.sim.features import token_observation_size
 
     size = token_observation_size(token_n_max, sim.daynight_on, gauss_info)
     return spaces.Box(0.0, 1.0, (size,), np.float32), spaces.Discrete(token_n_max)
@@ -531,7 +528,7 @@ def _stop_workers(procs: list, conns: list, timeout_s: float = STOP_TIMEOUT_S) -
             conn.close()
 
 
-class MarinaWorkerVecEnv(_SlotsVecEnv):
+class MarinaWorkerVecEnv(SlotsVecEnv):
     """:class:`MarinaVecEnv`'s ``n_envs`` slots split over ``n_workers`` processes that step concurrently.
 
     Worker ``w`` holds a :class:`MarinaVecEnv` of a contiguous share of the slots (``bounds[w]`` to

@@ -1,4 +1,4 @@
-"""Training on many sites (issue 19): the generated sites, their cached route splits, and a vector env
+"""Training on many sites: the generated sites, their cached route splits, and a vector env
 whose slot groups move from site to site.
 
 ``marinabench layout generate`` writes sites and a manifest with train / val / test splits of them
@@ -39,17 +39,22 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
+from tqdm.auto import tqdm
 
+from marinabench.core.io import file_sha256
+from marinabench.core.procs import stop_pool
 from marinabench.core.settings import ConfigError
 from marinabench.envs.marina import (
     MAX_ROUTE_REDRAWS,
-    _EpisodeSampler,
-    _SlotsVecEnv,
+    EpisodeSampler,
+    SlotsVecEnv,
     observation_spaces,
     split_slots,
 )
 from marinabench.sim.simulation import SimConfig, Simulation
 from marinabench.site.geo import World
+from marinabench.site.routes import write_splits
+from marinabench.site.spec import RouteSettings, load_layout_spec
 
 SITES_KIND = "marinabench.generated_layouts"
 SITE_CACHE = 48
@@ -81,8 +86,6 @@ def site_split(layouts_dir: str | Path) -> dict[str, list[Path]]:
 def _routes_ok(folder: Path, world: World, counts: dict[str, int], seed: int) -> bool:
     """Whether ``folder`` already holds ``world``'s routes with exactly ``counts`` and ``seed``
     (False when absent; a ConfigError when it holds other routes)."""
-    from marinabench.core.io import file_sha256
-
     path = folder / "manifest.json"
     if not path.is_file():
         return False
@@ -98,9 +101,6 @@ def _routes_ok(folder: Path, world: World, counts: dict[str, int], seed: int) ->
 
 
 def _make_routes(args) -> str:
-    from marinabench.site.routes import write_splits
-    from marinabench.site.spec import RouteSettings
-
     layout, folder, counts, seed = args
     world = World.load(layout)
     if not _routes_ok(Path(folder), world, counts, seed):
@@ -113,10 +113,6 @@ def ensure_site_routes(layouts: list[Path], routes_root: str | Path, counts: dic
     """Each site's route folder ``ROUTES/<site>/`` (site = the layout's name), generated where
     missing (``counts`` routes per split, ``seed``, default route settings) and reused where present;
     a folder holding other routes is refused. Returns ``{site name: folder}``."""
-    from tqdm.auto import tqdm
-
-    from marinabench.site.spec import load_layout_spec
-
     root = Path(routes_root)
     jobs, out = [], {}
     for layout in layouts:
@@ -134,8 +130,6 @@ def ensure_site_routes(layouts: list[Path], routes_root: str | Path, counts: dic
                 _make_routes(j)
                 bar.update(1)
         else:
-            from marinabench.core.procs import stop_pool
-
             pool = ProcessPoolExecutor(workers)
             try:
                 for _ in pool.map(_make_routes, missing):
@@ -153,7 +147,7 @@ class _Site:
 
     def __init__(self, layout: str, routes: str, split: str):
         self.world = World.load(layout)
-        self.sampler = _EpisodeSampler(self.world, routes, split)
+        self.sampler = EpisodeSampler(self.world, routes, split)
         self.name = self.world.spec.name
 
 
@@ -166,7 +160,7 @@ class _SiteSim:
         self.sim = Simulation(site.world, n_slots, config)
 
 
-class MultiSiteVecEnv(_SlotsVecEnv):
+class MultiSiteVecEnv(SlotsVecEnv):
     """``n_envs`` Marina episodes on many sites, in slot groups that move between sites (module
     docstring); token observations for ``n_max`` slots. SB3 ``VecEnv`` semantics as
     :class:`~marinabench.envs.marina.MarinaVecEnv` (seeds ``seed + i`` at the next reset, automatic reset with

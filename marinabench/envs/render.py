@@ -28,8 +28,12 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
+import shapely
+from gymnasium import logger
+from skimage import measure
 
 from marinabench.core.palette import SENSOR_COLOURS, ZONE_COLOURS
+from marinabench.core.schema import D_LOST_M
 
 __all__ = ["EpisodeTrace", "FrameState", "Renderer", "TRAIL_S", "ellipse_params", "show_human"]
 
@@ -172,7 +176,7 @@ def ellipse_params(cov: np.ndarray, sigma: float = ELLIPSE_SIGMA) -> tuple[float
 
 
 def _rgb(colour: str) -> np.ndarray:
-    from matplotlib.colors import to_rgb
+    from matplotlib.colors import to_rgb  # matplotlib: heavy, only when drawing
 
     return np.array(to_rgb(colour))
 
@@ -221,6 +225,7 @@ class Renderer:
     def __init__(self, world, sensors, n_columns: int = 1, width_px: int = 640, view=None,
                  t_range: tuple[float, float] = (0.0, 60.0), strip_limits: dict | None = None,
                  titles: list[str] | None = None):
+        # matplotlib: heavy, only when drawing
         from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
 
@@ -278,9 +283,6 @@ class Renderer:
     # ------------------------------------------------------------------ static layers
     def _background_image(self) -> dict:
         """The site as one RGB raster at about the map's pixel size, coverage masks and outlines."""
-        import shapely
-        from skimage import measure
-
         xmin, ymin, xmax, ymax = self.view
         cell = max((xmax - xmin) / 700.0, 1.0)
         xs = np.arange(xmin + cell / 2, xmax, cell)
@@ -307,7 +309,7 @@ class Renderer:
 
     def _legend_entries(self) -> tuple[list, list[str]]:
         """Legend handles: the sensors by colour, then the vessel, belief and detection symbols."""
-        from matplotlib.lines import Line2D
+        from matplotlib.lines import Line2D  # matplotlib: heavy, only when drawing
         from matplotlib.patches import Patch
 
         fs = self.font_pt
@@ -327,13 +329,25 @@ class Renderer:
         return handles, labels
 
     def _build_column(self, k: int, ax, strips, title_xy, info_xy) -> _Column:
+        """Column k: its map's static layers and moving artists, its texts and its strips."""
+        highlight, outlines = self._draw_map_layers(ax)
+        moving = self._map_artists(ax)
+        fs = self.font_pt
+        W, H = self.size
+        info = self.fig.text(info_xy[0] / W, info_xy[1] / H, "", ha="left", va="center", fontsize=fs * 0.85)
+        title = self.fig.text(title_xy[0] / W, title_xy[1] / H, self.titles[k], ha="center", va="top",
+                              fontsize=fs * 1.1, fontweight="bold")
+        lines, cursors = self._build_strips(strips)
+        return _Column(ax, strips, title, info, highlight, outlines, *moving, lines, cursors)
+
+    def _draw_map_layers(self, ax) -> tuple[list, list]:
+        """The map's static layers (the site raster, zone outlines, the sensors) and each sensor's
+        coverage highlight and outline (hidden until active); returns those two lists."""
+        # matplotlib: heavy, only when drawing
         from matplotlib.collections import LineCollection
-        from matplotlib.patches import Ellipse
 
         bg, fs = self._background, self.font_pt
-        xmin, ymin, xmax, ymax = self.view
         ax.imshow(bg["rgb"], origin="lower", extent=bg["extent"], interpolation="nearest", zorder=0)
-        box = (xmin, ymin, xmax, ymax)
         for zid in self.world.zone_ids:
             for g in getattr(self.world.zones[zid], "geoms", [self.world.zones[zid]]):
                 xy = np.asarray(g.exterior.coords)
@@ -353,6 +367,15 @@ class Renderer:
             colour = SENSOR_COLOURS[s_k % len(SENSOR_COLOURS)]
             ax.plot(x, y, "^" if s.kind == "camera" else "o", color=colour, mec="k", mew=0.4,
                     ms=fs * 0.8, zorder=6, clip_on=True)
+        return highlight, outlines
+
+    def _map_artists(self, ax) -> tuple:
+        """The map's moving artists, empty until a frame sets them (in :class:`_Column`'s order from
+        ``route`` to ``det_rays``); the axes limited to the view, without ticks."""
+        from matplotlib.patches import Ellipse  # matplotlib: heavy, only when drawing
+
+        fs = self.font_pt
+        xmin, ymin, xmax, ymax = self.view
         route, = ax.plot([], [], "-", color="0.25", lw=0.5, alpha=0.35, zorder=3)
         trail, = ax.plot([], [], "-", color=TRUTH_COLOUR, lw=0.9, alpha=0.8, zorder=4)
         cloud, = ax.plot([], [], ".", color=CLOUD_COLOUR, ms=max(fs * 0.18, 0.8), alpha=0.6, mew=0, zorder=5)
@@ -370,17 +393,18 @@ class Renderer:
         ax.add_patch(est_ellipse)
         estimate, = ax.plot([], [], "+", color=ESTIMATE_COLOUR, ms=fs * 1.0, mew=1.3, zorder=9)
         truth, = ax.plot([], [], "o", color="white", mec=TRUTH_COLOUR, mew=1.0, ms=fs * 0.6, zorder=9)
-        ax.set_xlim(box[0], box[2])
-        ax.set_ylim(box[1], box[3])
+        ax.set_xlim(xmin, xmax)
+        ax.set_ylim(ymin, ymax)
         ax.set_aspect("auto")
         ax.set_xticks([])
         ax.set_yticks([])
         for sp in ax.spines.values():
             sp.set_linewidth(0.5)
-        W, H = self.size
-        info = self.fig.text(info_xy[0] / W, info_xy[1] / H, "", ha="left", va="center", fontsize=fs * 0.85)
-        title = self.fig.text(title_xy[0] / W, title_xy[1] / H, self.titles[k], ha="center", va="top",
-                              fontsize=fs * 1.1, fontweight="bold")
+        return route, trail, truth, cloud, estimate, est_ellipse, det_marks, det_ellipses, det_rays
+
+    def _build_strips(self, strips) -> tuple[list, list]:
+        """The strips of error, entropy and reward over ``t_range``: their (empty) lines and cursors."""
+        fs = self.font_pt
         t0, t1 = self.t_range
         lines, cursors = [], []
         for i, (ax_s, (key, label)) in enumerate(zip(strips, STRIPS)):
@@ -389,8 +413,6 @@ class Renderer:
             lines.append(line)
             cursors.append(ax_s.axvline(t0, color="0.3", lw=0.6))
             if key == "err_m":
-                from marinabench.core.schema import D_LOST_M
-
                 ax_s.axhline(D_LOST_M, color="0.5", lw=0.5, ls=":")
             if key == "reward":
                 ax_s.axhline(0.0, color="0.6", lw=0.4)
@@ -406,8 +428,7 @@ class Renderer:
                 ax_s.set_ylim(*self.strip_limits[key])
             ax_s.locator_params(axis="y", nbins=2)
         strips[-1].set_xlabel("t (s)", fontsize=fs * 0.75, labelpad=0.5)
-        return _Column(ax, strips, title, info, highlight, outlines, route, trail, truth, cloud, estimate,
-                       est_ellipse, det_marks, det_ellipses, det_rays, lines, cursors)
+        return lines, cursors
 
     # ------------------------------------------------------------------ frames
     MAX_BACKGROUNDS = 64
@@ -590,7 +611,7 @@ class _HumanWindow:
     are drawn but not shown, with one warning."""
 
     def __init__(self):
-        import matplotlib
+        import matplotlib  # matplotlib: heavy, only when drawing
 
         self.interactive = matplotlib.get_backend().lower() not in {"agg", "pdf", "ps", "svg", "cairo", "template"}
         self.fig = self.image = None
@@ -599,14 +620,12 @@ class _HumanWindow:
     def show(self, frame: np.ndarray, fps: float) -> None:
         if not self.interactive:
             if not self.warned:
-                from gymnasium import logger
-
                 logger.warn("render_mode='human' with matplotlib's non-interactive backend "
                             f"{__import__('matplotlib').get_backend()!r}: frames are drawn but not shown "
                             "(use render_mode='rgb_array', or an interactive backend)")
                 self.warned = True
             return
-        import matplotlib.pyplot as plt
+        import matplotlib.pyplot as plt  # matplotlib: heavy, only when drawing
 
         if self.fig is None or not plt.fignum_exists(self.fig.number):
             self.fig = plt.figure(figsize=(frame.shape[1] / 100, frame.shape[0] / 100), dpi=100)
@@ -620,7 +639,7 @@ class _HumanWindow:
 
     def close(self) -> None:
         if self.fig is not None:
-            import matplotlib.pyplot as plt
+            import matplotlib.pyplot as plt  # matplotlib: heavy, only when drawing
 
             plt.close(self.fig)
             self.fig = None

@@ -1,4 +1,4 @@
-"""A subset-action vector env for PPO (issue 20): any set of sensors per step, information against energy.
+"""A subset-action vector env for PPO: any set of sensors per step, information against energy.
 
 Design (documented choice): the policy is **independent per-sensor Bernoulli** — Gymnasium's
 ``MultiBinary(N)``, which SB3's PPO turns into N independent Bernoulli logits over the same

@@ -19,10 +19,26 @@ estimates (tested for the particle filter).
 
 from __future__ import annotations
 
-import numpy as np
-import pyarrow as pa
+import json
+from pathlib import Path
 
-from marinabench.evaluation.step_log import TRACKER_METADATA_KEY
+import numpy as np
+import pandas as pd
+import pyarrow as pa
+import pyarrow.compute as pc
+import pyarrow.csv as pacsv
+import pyarrow.parquet as pq
+
+from marinabench.core.io import atomic_write_bytes, pick_recorded
+from marinabench.core.settings import ConfigError
+from marinabench.evaluation.step_log import (
+    TRACKER_METADATA_KEY,
+    expected_chunks,
+    measurements_path,
+    read_steps,
+    verify_chunk,
+)
+from marinabench.trackers.base import Measurements
 from marinabench.trackers.pf import SLOT_ACCEPTED, SLOT_BOOTSTRAP, SLOT_GATED
 
 MEASUREMENT_SCHEMA = pa.schema([
@@ -96,10 +112,6 @@ def replay(table, tracker, keys: dict[int, int] | None = None):
     tracker key) addresses a tracker's random stream (for the particle filter, the run's keys
     :func:`marinabench.core.rng.tracker_key` reproduce the run).
     """
-    import pandas as pd
-
-    from marinabench.trackers.base import Measurements
-
     df = table.to_pandas() if hasattr(table, "to_pandas") else table
     df = df.sort_values(["route_id", "t_index", "sensor"])
     routes = np.unique(df.route_id.to_numpy())
@@ -151,21 +163,6 @@ def read_measurements(out_dir, layout: str | None = None, selector: str | None =
     ``layout``/``selector`` may be omitted where the comparison has only one. Every chunk of the
     pair must be present and verified (checksum, routes), else a ConfigError naming the first bad one.
     """
-    import json
-    from pathlib import Path
-
-    import pyarrow.compute as pc
-    import pyarrow.parquet as pq
-
-    from marinabench.core.io import pick_recorded
-    from marinabench.core.settings import ConfigError
-    from marinabench.evaluation.step_log import (
-        expected_chunks,
-        measurements_path,
-        read_steps,
-        verify_chunk,
-    )
-
     out_dir = Path(out_dir)
     manifest_path = out_dir / "manifest.json"
     if not manifest_path.is_file():
@@ -218,13 +215,6 @@ def read_measurements(out_dir, layout: str | None = None, selector: str | None =
 
 def write_table(table: pa.Table, path, fmt: str, info: dict | None = None) -> None:
     """Write ``table`` atomically as parquet (with ``info`` in its metadata) or CSV."""
-    import json
-
-    import pyarrow.csv as pacsv
-    import pyarrow.parquet as pq
-
-    from marinabench.core.io import atomic_write_bytes
-
     sink = pa.BufferOutputStream()
     if fmt == "csv":
         pacsv.write_csv(table, sink)

@@ -24,9 +24,24 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.compute as pc
 
-from marinabench.core.io import pick_recorded, resolve_recorded_path
+from marinabench.core.io import file_sha256, pick_recorded, resolve_recorded_path
 from marinabench.core.settings import ConfigError, from_mapping
 from marinabench.envs.render import EpisodeTrace
+from marinabench.evaluation.rollout import record_columns
+from marinabench.evaluation.step_log import expected_chunks, read_steps, verify_chunk
+from marinabench.selection.policies import model_file
+from marinabench.selection.selectors import SelectorSpec
+from marinabench.sim.features import FeatureConfig, observation_size
+from marinabench.sim.simulation import (
+    SIM_VERSION,
+    Episode,
+    SimConfig,
+    Simulation,
+    config_record,
+    recorded_sim_version,
+)
+from marinabench.site.geo import World
+from marinabench.site.routes import RouteSplit
 
 FLOAT_RTOL = 1e-7
 """Relative tolerance of the float columns in :func:`check_replay`."""
@@ -57,9 +72,6 @@ class ComparisonSource:
 def sim_config_of(record: dict, source) -> object:
     """The :class:`~marinabench.sim.simulation.SimConfig` a manifest's ``sim_config`` records (the
     features' copies of the tracker's two scales dropped); refused unless it records back the same."""
-    from marinabench.sim.features import FeatureConfig
-    from marinabench.sim.simulation import SimConfig, config_record
-
     data = json.loads(json.dumps(record))
     feats = data.get("features", {})
     known = set(FeatureConfig.__dataclass_fields__)
@@ -73,11 +85,6 @@ def sim_config_of(record: dict, source) -> object:
 
 def open_comparison(folder, layout: str | None = None, routes_dir=None) -> ComparisonSource:
     """Read and check a comparison folder's manifest for re-running its episodes on ``layout``."""
-    from marinabench.core.io import file_sha256
-    from marinabench.sim.simulation import SIM_VERSION, recorded_sim_version
-    from marinabench.site.geo import World
-    from marinabench.site.routes import RouteSplit
-
     folder = Path(folder)
     path = folder / "manifest.json"
     if not path.is_file():
@@ -115,10 +122,6 @@ def open_comparison(folder, layout: str | None = None, routes_dir=None) -> Compa
 def selector_spec(source: ComparisonSource, name: str):
     """The :class:`~marinabench.selection.selectors.SelectorSpec` of a selector of the comparison; a policy's
     model must be where the manifest says (or below the comparison folder's parents) and unchanged."""
-    from marinabench.core.io import file_sha256
-    from marinabench.selection.policies import model_file
-    from marinabench.selection.selectors import SelectorSpec
-
     if name not in source.selectors:
         raise ReplayError(source.folder, "", f"no selector {name!r} in this comparison "
                           f"({', '.join(source.selectors)})")
@@ -141,8 +144,6 @@ def selector_spec(source: ComparisonSource, name: str):
 
 def logged_rows(source: ComparisonSource, selector: str, route_id: int) -> pa.Table:
     """The step-log rows of ``route_id`` for ``selector`` (its chunk verified first), by time."""
-    from marinabench.evaluation.step_log import expected_chunks, read_steps, verify_chunk
-
     if int(route_id) not in {int(r) for r in source.config["route_ids"]}:
         ids = source.config["route_ids"]
         raise ReplayError(source.folder, "", f"route {route_id} is not in this comparison (routes "
@@ -172,10 +173,6 @@ def replay_episode(source: ComparisonSource, spec, route_id: int, progress=None)
     the step-log columns the comparison would have logged (as :func:`marinabench.evaluation.rollout.run_episodes`
     builds them), by time. ``progress(n)`` is called with the steps done after each decision.
     """
-    from marinabench.evaluation.rollout import _record_columns
-    from marinabench.sim.features import observation_size
-    from marinabench.sim.simulation import Episode, Simulation
-
     world, config = source.world, source.config
     n = len(world.spec.sensors)
     selector = spec.build(n, observation_size(n, source.sim_config.daynight.enabled), int(config["eig_draws"]))
@@ -189,7 +186,7 @@ def replay_episode(source: ComparisonSource, spec, route_id: int, progress=None)
     def keep(records):
         trace.add(sim, records)
         for r in records:
-            cols.append(_record_columns(r, sim, None, 0.0, d_lost))
+            cols.append(record_columns(r, sim, 0.0, d_lost))
         if progress is not None and records:
             progress(sum(r.rows.size for r in records))
 

@@ -36,10 +36,11 @@ from pathlib import Path
 
 import numpy as np
 import pyarrow as pa
+from tqdm.auto import tqdm
 
 from marinabench.core.io import Interrupted, atomic_write_json, file_sha256, run_metadata
 from marinabench.core.procs import ignore_sigint, sigint_ignored, stop_pool
-from marinabench.core.settings import ConfigError
+from marinabench.core.settings import ConfigError, to_mapping
 from marinabench.evaluation.measurement_log import MEASUREMENT_FILE_SCHEMA, measurement_columns
 from marinabench.evaluation.step_log import (
     FILE_SCHEMA,
@@ -47,12 +48,12 @@ from marinabench.evaluation.step_log import (
     MAX_LOGGED_SENSORS,
     TIMING_METADATA_KEY,
     TRACKER_METADATA_KEY,
-    _with_measurements,
     check_chunks,
     expected_chunks,
     measurements_path,
     record_path,
     route_steps,
+    with_measurement_check,
     write_chunk,
 )
 from marinabench.selection.policies import (
@@ -62,6 +63,7 @@ from marinabench.selection.policies import (
     trained_sim_version,
 )
 from marinabench.selection.selectors import SelectorSpec
+from marinabench.sensing.daylight import ILLUMINATION_CLASSES, DayNight, illumination_codes
 from marinabench.sensing.sensors import build_sensors
 from marinabench.sim.features import observation_size
 from marinabench.sim.simulation import (
@@ -76,7 +78,7 @@ from marinabench.sim.simulation import (
 )
 from marinabench.site.geo import World, cached_world
 from marinabench.site.routes import RouteSplit, cached_split, default_workers
-from marinabench.trackers import build_tracker, tracker_record
+from marinabench.trackers import EKFConfig, build_tracker, tracker_record
 
 DEFAULT_CHUNK_SIZE = 50
 """Episodes per task (batched inside one simulation)."""
@@ -111,14 +113,15 @@ class RolloutTask:
 
 def _daynight_columns(rec: StepRecord, sim: Simulation) -> dict:
     """The day/night columns of a step record (:data:`marinabench.core.schema.DAYNIGHT_FIELDS`)."""
-    from marinabench.sensing.daylight import ILLUMINATION_CLASSES, illumination_codes
-
     elev = sim.sun_elevation_deg(rec.rows, rec.t_index)
     return {"start_utc_s": sim.start_utc_s[rec.rows].copy(), "sun_elevation_deg": elev,
             "illumination": np.asarray(ILLUMINATION_CLASSES, object)[illumination_codes(elev)]}
 
 
-def _record_columns(rec: StepRecord, sim: Simulation, meta: dict, select_time_s: float, d_lost_m: float) -> dict:
+def record_columns(rec: StepRecord, sim: Simulation, select_time_s: float, d_lost_m: float) -> dict:
+    """The step-log columns of one step record (one row per stepped slot; the schema's constant
+    columns aside): ``err_m`` = |estimate − truth| (NaN until initialised), lost = not initialised or
+    ``err_m`` > ``d_lost_m``, the action and detections as bitmasks over the sensors."""
     res = rec.result
     n = rec.rows.size
     est = res.estimate[:, :2]
@@ -180,7 +183,7 @@ def run_episodes(world: World, episodes: list[Episode], selector, batch_size: in
 
     def keep(recs, select_s=0.0):
         for r in recs:
-            c = _record_columns(r, sim, meta, select_s, config.d_lost_m)
+            c = record_columns(r, sim, select_s, config.d_lost_m)
             cols.append(c)
             if with_measurements:
                 mcols.append(measurement_columns(r, sim, c["route_id"], r.t_index))
@@ -236,7 +239,7 @@ def run_task(task: RolloutTask) -> dict:
     """Run one chunk and write its parquet file atomically; returns a small summary."""
     start = time.perf_counter()
     if task.selector.kind == "policy":
-        import torch
+        import torch  # heavy, optional here: only policy tasks need it
 
         torch.set_num_threads(1)  # one process per core: torch's own threads would oversubscribe
     world = cached_world(task.layout_path)
@@ -303,7 +306,7 @@ def _run_serial(tasks, on_done) -> None:
 
 
 def _run_dask(tasks: list[RolloutTask], scheduler: str, on_done) -> None:
-    from distributed import Client
+    from distributed import Client  # dask: heavy, only with --scheduler
     from distributed import as_completed as dask_completed
 
     with Client(scheduler, timeout="30s") as client:
@@ -323,8 +326,6 @@ def execute(tasks: list[RolloutTask], workers: int = 1, scheduler: str | None = 
     On Ctrl-C, raises :class:`~marinabench.core.io.Interrupted` (``.done``: the summaries of the chunks
     finished, which are kept) once the pending work is cancelled.
     """
-    from tqdm.auto import tqdm
-
     done: list[dict] = []
     bar = tqdm(total=len(tasks), desc="rollouts", unit="chunk", disable=not progress)
 
@@ -351,100 +352,176 @@ def execute(tasks: list[RolloutTask], workers: int = 1, scheduler: str | None = 
 
 
 # ---------------------------------------------------------------------------------- comparison
-def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: str, n_routes: int | None,
-                    selectors: list[SelectorSpec], seed: int, eig_draws: int = 4,
-                    chunk_size: int = DEFAULT_CHUNK_SIZE, overwrite: bool = False,
-                    log: Callable[[str], None] | None = None, sim_config: SimConfig | None = None,
-                    sim_config_source: str | None = None,
-                    log_measurements: bool = False) -> tuple[list[RolloutTask], dict]:
+@dataclass(frozen=True)
+class ComparisonSettings:
+    """What defines a comparison (its manifest records all of it): the layouts, the episodes
+    (routes, split, how many, seed), the selectors and how they run."""
+
+    layouts: Sequence[str]
+    """Layout names or files; every one runs the same episodes."""
+    routes_dir: str
+    """Route folder from ``gen-routes``."""
+    split: str
+    """Route split: train, val or test."""
+    n_routes: int | None
+    """The split's first N routes (None: all of them)."""
+    selectors: Sequence[SelectorSpec]
+    seed: int
+    """Episode seed shared by every selector."""
+    eig_draws: int = 4
+    """Simulated detections per candidate sensor in EIG-SS."""
+    chunk_size: int = DEFAULT_CHUNK_SIZE
+    """Episodes per task."""
+    sim_config: SimConfig | None = None
+    """Simulation settings (None: ``SimConfig()``); the tracker with them."""
+    sim_config_source: str | None = None
+    """The file ``sim_config`` came from, for messages and the manifest."""
+    log_measurements: bool = False
+    """Every chunk also writes its measurement log."""
+
+
+def plan_comparison(out_dir: Path, settings: ComparisonSettings, overwrite: bool = False,
+                    log: Callable[[str], None] | None = None) -> tuple[list[RolloutTask], dict]:
     """Validate inputs, write/check the manifest, verify finished chunks, list the tasks still to run.
 
     A damaged chunk is reported through ``log`` (one line), deleted and planned again; a good
     chunk without a record is adopted (its record written); temporary files of these chunks (left
     by killed workers) are deleted. Call it holding the folder's lock.
 
-    ``sim_config`` (default ``SimConfig()``; ``sim_config_source`` names its file in messages) is
-    part of the comparison's identity, the tracker with it. With ``log_measurements`` every chunk
-    also writes its measurement log; a finished chunk whose log is missing or damaged is recomputed.
+    ``settings.sim_config`` is part of the comparison's identity, the tracker with it. With
+    ``log_measurements`` every chunk also writes its measurement log; a finished chunk whose log is
+    missing or damaged is recomputed.
     """
     out_dir = Path(out_dir)
-    sim_config = sim_config or SimConfig()
-    source = sim_config_source or "--sim-config"
-    split_obj = RouteSplit(routes_dir, split)
+    sim_config = settings.sim_config or SimConfig()
+    split_obj, route_ids = _planned_routes(settings)
+    worlds = _planned_worlds(out_dir, settings, split_obj, sim_config)
+    sites = _check_selectors(settings, worlds, sim_config)
+    config = _comparison_config(settings, split_obj, route_ids, worlds, sites, sim_config)
+    config = _merged_with_manifest(out_dir, config, overwrite, settings.log_measurements)
+    manifest = {"kind": "marinabench.compare", "format_version": 1, "config": config, **run_metadata()}
+    atomic_write_json(out_dir / "manifest.json", manifest)
+    tasks = _tasks_to_run(out_dir, settings, config, worlds, split_obj, sim_config, log)
+    return tasks, manifest
+
+
+def _planned_routes(settings: ComparisonSettings) -> tuple[RouteSplit, list[int]]:
+    """The route split and the ids of the comparison's routes (the first ``n_routes``)."""
+    split_obj = RouteSplit(settings.routes_dir, settings.split)
     route_ids = [int(r) for r in split_obj.route_ids]
+    n_routes = settings.n_routes
     if n_routes is not None:
         if n_routes > len(route_ids):
-            raise ConfigError(routes_dir, "", f"--n-routes {n_routes} but split {split!r} has only {len(route_ids)}")
+            raise ConfigError(settings.routes_dir, "", f"--n-routes {n_routes} but split {settings.split!r} has only "
+                              f"{len(route_ids)}")
         route_ids = route_ids[:n_routes]
+    return split_obj, route_ids
+
+
+def _planned_worlds(out_dir: Path, settings: ComparisonSettings, split_obj: RouteSplit,
+                    sim_config: SimConfig) -> list[World]:
+    """The layouts, checked: the routes' land file, the noise overrides' sensor names, the tracker
+    plug-in, unique names."""
     worlds = []
-    for layout in layouts:
+    for layout in settings.layouts:
         w = World.load(layout)
         if file_sha256(w.land_file) != split_obj.manifest.get("land_sha256"):
-            raise ConfigError(routes_dir, "", f"routes were generated for layout {split_obj.layout!r} (another "
-                              f"land file than layout {w.spec.name!r}'s {w.land_file.name})")
+            raise ConfigError(settings.routes_dir, "", f"routes were generated for layout {split_obj.layout!r} "
+                              f"(another land file than layout {w.spec.name!r}'s {w.land_file.name})")
         worlds.append(w)
+    source = settings.sim_config_source or "--sim-config"
     for w in worlds:  # fail early: sensor names of the noise overrides, the tracker plug-in
         specs = apply_sensor_noise(w.spec.sensors, sim_config.sensor_noise, source=source)
         build_tracker(sim_config, build_sensors(specs, w.sensor_xy_m, w.spec.vessel))
     names = [w.spec.name for w in worlds]
     if len(set(names)) != len(names):
         raise ConfigError(out_dir, "", f"duplicate layout names {names}")
-    sites = {}  # policy name -> where it was trained, and a note / warning per layout (or None)
+    return worlds
+
+
+def _check_selectors(settings: ComparisonSettings, worlds: list[World], sim_config: SimConfig) -> dict:
+    """Fail early on bad policies (missing file, wrong observation size), plug-ins and selectors that
+    do not fit a layout; returns, per policy name, where it was trained and a note per layout."""
+    sites = {}
     timed = sim_config.daynight.enabled
-
-    def obs_size(n: int) -> int:
-        return observation_size(n, timed)
-
-    for s in selectors:  # fail early on bad policies (missing file, wrong observation size) and plug-ins
+    eig_draws = settings.eig_draws
+    sizes = sorted({len(w.spec.sensors) for w in worlds})
+    for s in settings.selectors:
         if s.kind == "plugin":
-            for n in sorted({len(w.spec.sensors) for w in worlds}):
-                s.build(n, obs_size(n), eig_draws)
-        if s.kind in ("eigx", "eigg") and sim_config.daynight.enabled:
+            for n in sizes:
+                s.build(n, observation_size(n, timed), eig_draws)
+        if s.kind in ("eigx", "eigg") and timed:
             # the joint-outcome counterfactual (entropy_after_outcomes) uses the tracker's daylight p_d
             raise ConfigError("--selectors", s.name, "the joint-EIG selectors (eigx, eigg) do not model day and "
                               "night yet; run them with --time-of-day off, or use eig-kK")
         if s.k != 1 or s.has_subset_options:  # k-of-N / budgets: k and the budgets must fit every layout
             for w in worlds:
                 try:
-                    s.build(len(w.spec.sensors), obs_size(len(w.spec.sensors)), eig_draws)
+                    s.build(len(w.spec.sensors), observation_size(len(w.spec.sensors), timed), eig_draws)
                     s.check_layout(w.spec.sensors, sim_config.tracker.dt_s)
                 except ValueError as exc:
                     raise ConfigError(w.source, "sensors", f"selector {s.name!r}: {exc}") from None
         if s.kind == "policy":
-            for n in sorted({len(w.spec.sensors) for w in worlds}):
-                try:
-                    s.build(n, obs_size(n), eig_draws)
-                except ConfigError:
-                    raise
-                except (ValueError, FileNotFoundError) as exc:
-                    note = ""
-                    if timed and "observations of size" in str(exc):
-                        note = (f"; with --time-of-day {sim_config.daynight.time_of_day} the observation has "
-                                f"{obs_size(n)} entries (2 time-of-day features after the {observation_size(n)}): "
-                                "a policy trained with day/night off cannot run here")
-                    raise ConfigError(s.path, "", str(exc) + note) from None
-            trained = trained_on(s.path)
-            trained_version = trained_sim_version(s.path)
-            sites[s.name] = {"trained_on": trained,
-                             "site_checks": {w.spec.name: site_check(s.name, trained, w) for w in worlds},
-                             "trained_sim_version": trained_version,
-                             "sim_version_check": sim_version_check(s.name, trained_version, SIM_VERSION)}
-    config = {
+            sites[s.name] = _check_policy(s, worlds, sizes, eig_draws, sim_config)
+    return sites
+
+
+def _check_policy(s: SelectorSpec, worlds: list[World], sizes: list[int], eig_draws: int,
+                  sim_config: SimConfig) -> dict:
+    """Build policy ``s`` for every sensor count in ``sizes`` (a ConfigError naming its file if it
+    cannot run there); returns where it was trained and its site and version checks."""
+    timed = sim_config.daynight.enabled
+    for n in sizes:
+        try:
+            s.build(n, observation_size(n, timed), eig_draws)
+        except ConfigError:
+            raise
+        except (ValueError, FileNotFoundError) as exc:
+            note = ""
+            if timed and "observations of size" in str(exc):
+                note = (f"; with --time-of-day {sim_config.daynight.time_of_day} the observation has "
+                        f"{observation_size(n, timed)} entries (2 time-of-day features after the "
+                        f"{observation_size(n)}): a policy trained with day/night off cannot run here")
+            raise ConfigError(s.path, "", str(exc) + note) from None
+    trained = trained_on(s.path)
+    trained_version = trained_sim_version(s.path)
+    return {"trained_on": trained,
+            "site_checks": {w.spec.name: site_check(s.name, trained, w) for w in worlds},
+            "trained_sim_version": trained_version,
+            "sim_version_check": sim_version_check(s.name, trained_version, SIM_VERSION)}
+
+
+def _comparison_config(settings: ComparisonSettings, split_obj: RouteSplit, route_ids: list[int],
+                       worlds: list[World], sites: dict, sim_config: SimConfig) -> dict:
+    """The manifest's ``config``: what defines the comparison's episodes, selectors and layouts."""
+    return {
         "sim_version": SIM_VERSION,
-        "routes_dir": str(routes_dir),
+        "routes_dir": str(settings.routes_dir),
         "routes_sha256": split_obj.manifest["files"],
-        "split": split,
+        "split": settings.split,
         "route_ids": route_ids,
-        "seed": int(seed),
-        "selectors": [s.record() | sites.get(s.name, {}) for s in selectors],
+        "seed": int(settings.seed),
+        "selectors": [s.record() | sites.get(s.name, {}) for s in settings.selectors],
         "layouts": {w.spec.name: {"path": str(w.source), "sha256": file_sha256(w.source)} for w in worlds},
-        "eig_draws": int(eig_draws),
-        "chunk_size": int(chunk_size),
+        "eig_draws": int(settings.eig_draws),
+        "chunk_size": int(settings.chunk_size),
         "sim_config": config_record(sim_config),
         "tracker": tracker_record(sim_config.tracker_name),
-        "sim_config_file": sim_config_source,
-        "log_measurements": bool(log_measurements),
+        "sim_config_file": settings.sim_config_source,
+        "log_measurements": bool(settings.log_measurements),
     }
+
+
+def _selector_identity(sel: dict) -> dict:
+    """A selector record without what may change for the same selector: a model moved to another
+    path is the same model; site checks are derived."""
+    return {k: v for k, v in sel.items() if k not in ("path", "trained_on", "site_checks",
+                                                     "trained_sim_version", "sim_version_check")}
+
+
+def _merged_with_manifest(out_dir: Path, config: dict, overwrite: bool, log_measurements: bool) -> dict:
+    """``config`` joined with the folder's manifest: refused if the episodes, tracker, a selector or a
+    layout differ; selectors and layouts may be added. ``overwrite`` starts afresh (the step logs go)."""
     manifest_path = out_dir / "manifest.json"
     if manifest_path.exists() and not overwrite:
         old = json.loads(manifest_path.read_text()).get("config", {})
@@ -452,14 +529,10 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
         differing = [k if k != "sim_config" else f"sim_config ({_difference(old.get(k), config[k])})"
                      for k in MANIFEST_CONFIG_KEYS if old.get(k) != config[k]]
         old_sel = {s["name"]: s for s in old.get("selectors", [])}
-        def identity(sel):  # a model moved to another path is the same model; site checks are derived
-            return {k: v for k, v in sel.items() if k not in ("path", "trained_on", "site_checks",
-                                                         "trained_sim_version", "sim_version_check")}
-
         if old.get("tracker", {"name": "pf", "source": "built-in"}) != config["tracker"]:  # older: the PF
             differing.append("tracker")
         differing += [f"selector {s['name']!r}" for s in config["selectors"]
-                      if s["name"] in old_sel and identity(old_sel[s["name"]]) != identity(s)]
+                      if s["name"] in old_sel and _selector_identity(old_sel[s["name"]]) != _selector_identity(s)]
         old_lay = old.get("layouts", {})
         differing += [f"layout {n!r}" for n, v in config["layouts"].items() if n in old_lay and old_lay[n] != v]
         if differing:
@@ -471,16 +544,23 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
                   "log_measurements": bool(log_measurements or old.get("log_measurements"))}
     elif overwrite:
         shutil.rmtree(out_dir / "steps", ignore_errors=True)
-    manifest = {"kind": "marinabench.compare", "format_version": 1, "config": config, **run_metadata()}
-    atomic_write_json(manifest_path, manifest)
+    return config
+
+
+def _tasks_to_run(out_dir: Path, settings: ComparisonSettings, config: dict, worlds: list[World],
+                  split_obj: RouteSplit, sim_config: SimConfig, log) -> list[RolloutTask]:
+    """Verify every chunk of the comparison's layouts and ``settings.selectors``; the tasks of those
+    missing or damaged (deleted, reported through ``log``). Good chunks without a record are adopted."""
     tasks, adopted = [], 0
     layout_names = [w.spec.name for w in worlds]
-    checks = check_chunks(out_dir, config, route_steps(split_obj), layout_names, [s.name for s in selectors])
+    selector_names = [s.name for s in settings.selectors]
+    checks = check_chunks(out_dir, config, route_steps(split_obj), layout_names, selector_names)
     _remove_temp_files([c.path for c in checks])  # left by killed workers (we hold the lock: nobody else writes)
     log_measurements = config["log_measurements"]  # once asked for, a comparison keeps logging them
     if log_measurements:  # a finished chunk without a good measurement log is recomputed
-        checks = [_with_measurements(c, out_dir, expected) for c, expected in
-                  zip(checks, expected_chunks(out_dir, config, layout_names, [s.name for s in selectors]))]
+        checks = [with_measurement_check(c, out_dir, expected) for c, expected in
+                  zip(checks, expected_chunks(out_dir, config, layout_names, selector_names))]
+    route_ids, chunk_size = config["route_ids"], settings.chunk_size
     for chunk in checks:
         if chunk.problem is None:
             if chunk.adopt:
@@ -493,25 +573,21 @@ def plan_comparison(out_dir: Path, layouts: list[str], routes_dir: str, split: s
             chunk.path.unlink(missing_ok=True)
             record_path(chunk.path).unlink(missing_ok=True)
         w = worlds[layout_names.index(chunk.layout)]
-        spec = next(s for s in selectors if s.name == chunk.selector)
+        spec = next(s for s in settings.selectors if s.name == chunk.selector)
         k = chunk.index * chunk_size
         mpath = measurements_path(out_dir, chunk.layout, chunk.selector, chunk.index) if log_measurements else None
-        tasks.append(RolloutTask(str(w.source), w.spec.name, str(routes_dir), split,
-                                 tuple(route_ids[k:k + chunk_size]), int(seed), spec, eig_draws, chunk.index,
-                                 str(chunk.path), sim_config, str(mpath) if mpath else None))
+        tasks.append(RolloutTask(str(w.source), w.spec.name, str(settings.routes_dir), settings.split,
+                                 tuple(route_ids[k:k + chunk_size]), int(settings.seed), spec, settings.eig_draws,
+                                 chunk.index, str(chunk.path), sim_config, str(mpath) if mpath else None))
     if adopted and log:
         log(f"{out_dir}: adopted {adopted} chunk(s) written without a record (verified: readable, "
             "route ids, steps per episode)")
-    return tasks, manifest
+    return tasks
 
 
 def _difference(old, new, prefix: str = "") -> str:
     """The first few leaf paths where two records differ: ``tracker_name: 'pf' -> 'ekf'``."""
     out = []
-    from marinabench.core.settings import to_mapping
-    from marinabench.sensing.daylight import DayNight
-    from marinabench.trackers import EKFConfig
-
     omitted = {"tracker_name": "pf", "ekf": to_mapping(EKFConfig()), "sensor_noise": {},  # recorded only if not default
                "daynight": to_mapping(DayNight())}
     old = {**omitted, **(old or {})} if prefix == "" else old
@@ -528,4 +604,5 @@ def _difference(old, new, prefix: str = "") -> str:
     return "; ".join(out[:3]) + ("; ..." if len(out) > 3 else "")
 
 
-__all__ = [ "default_workers", "execute", "plan_comparison", "run_episodes", "run_task",]
+__all__ = ["ComparisonSettings", "default_workers", "execute", "plan_comparison", "record_columns", "run_episodes",
+           "run_task"]

@@ -187,8 +187,9 @@ def measurements_path(out_dir: str | Path, layout: str, selector: str, index: in
             / f"part-{index:05d}.parquet")
 
 
-def _with_measurements(check: ChunkCheck, out_dir: Path, expected) -> ChunkCheck:
-    """``check``, made "missing" when its step chunk is good but its measurement log is not."""
+def with_measurement_check(check: ChunkCheck, out_dir: Path, expected) -> ChunkCheck:
+    """``check``, made "missing" when its step chunk is good but its measurement log is not
+    (``expected``: the chunk's entry of :func:`expected_chunks`)."""
     if check.problem is not None:
         return check
     lay, sel, index, ids, _ = expected

@@ -12,10 +12,16 @@ import zipfile
 from pathlib import Path
 
 import numpy as np
+import yaml
+from gymnasium import spaces
 
 from marinabench.core.io import file_sha256
 from marinabench.core.settings import ConfigError
 from marinabench.selection.base import Selector
+from marinabench.sensing.power import drop_to_afford, sensor_power_w
+from marinabench.sim.features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL, token_observation_size
+from marinabench.sim.features import n_token_features as features_with
+from marinabench.sim.simulation import recorded_sim_version
 
 
 class PolicySelector(Selector):
@@ -47,9 +53,7 @@ class PolicySelector(Selector):
 
     @property
     def is_subset(self) -> bool:
-        """A subset policy (``action: subset``: ``MultiBinary(N)``, issue 20)."""
-        from gymnasium import spaces
-
+        """A subset policy (``action: subset``: ``MultiBinary(N)``)."""
         return isinstance(getattr(self.model, "action_space", None), spaces.MultiBinary)
 
     @property
@@ -62,8 +66,6 @@ class PolicySelector(Selector):
         if self.is_subset:  # (R, N) subsets, projected onto the budget as in training (subset_env)
             act = np.asarray(actions).reshape(np.atleast_2d(observation).shape[0], -1).astype(bool)
             if self.power_budget_w is not None:
-                from marinabench.sensing.power import drop_to_afford, sensor_power_w
-
                 act = drop_to_afford(act, sensor_power_w(self.context.sensors),
                                      np.full(act.shape[0], float(self.power_budget_w)))
             return act, state
@@ -97,8 +99,8 @@ class PolicySelector(Selector):
 
 
 def is_set_policy(model) -> bool:
-    """Whether an SB3 model (or its policy) is a sensor-set policy (issue 19)."""
-    from marinabench.selection.set_policy import SensorSetPolicy
+    """Whether an SB3 model (or its policy) is a sensor-set policy."""
+    from marinabench.selection.set_policy import SensorSetPolicy  # torch: heavy, for a loaded model
 
     return isinstance(getattr(model, "policy", model), SensorSetPolicy)
 
@@ -116,7 +118,6 @@ class SetPolicySelector(PolicySelector):
         policy = model.policy
         self.token_n_max = int(policy.n_max)
         self.n_global, self.n_token_features = int(policy.n_global), int(policy.n_token_features)
-        from marinabench.sim.features import N_TOKEN_FEATURES
 
         self.token_gauss_info = self.n_token_features == N_TOKEN_FEATURES + 1
         """The policy reads the optional ``gauss_info`` token feature (``SetPolicyConfig.gauss_info``: 19
@@ -124,14 +125,10 @@ class SetPolicySelector(PolicySelector):
 
     @property
     def observation_size(self) -> int:
-        from marinabench.sim.features import token_observation_size
-
         return token_observation_size(self.token_n_max, gauss_info=self.token_gauss_info)
 
     def check_site(self, n_sensors: int, path: str | None = None) -> None:
         """ValueError unless the policy can run on a site of ``n_sensors`` sensors with this code's tokens."""
-        from marinabench.sim.features import N_TOKEN_FEATURES, N_TOKEN_GLOBAL
-
         where = f"set policy {path}" if path else f"set policy {self.name!r}"
         if self.n_global != N_TOKEN_GLOBAL or self.n_token_features not in (N_TOKEN_FEATURES, N_TOKEN_FEATURES + 1):
             raise ValueError(f"{where}: trained on tokens of {self.n_global} global + {self.n_token_features} "
@@ -230,8 +227,6 @@ def load_normalizer(path: str | Path):
 # ----------------------------------------------------------------------------- training site
 def training_site(world) -> dict:
     """What a policy was trained on, for the run manifest: layout name, file SHA-256, sensors."""
-    from marinabench.core.io import file_sha256
-
     return {"layout": world.spec.name, "path": str(world.source), "sha256": file_sha256(world.source),
             "sensors": [{"name": s.name, "type": s.type} for s in world.spec.sensors]}
 
@@ -261,8 +256,6 @@ def trained_on(model_path: str | Path) -> dict | None:
 def trained_power_budget(model_path: str | Path) -> float | None:
     """The per-step power budget a subset policy was trained under (``train.power_budget_w`` of the run's
     ``config.yaml``; None without one)."""
-    import yaml
-
     path = model_file(model_path).with_name("config.yaml")
     if not path.is_file():
         return None
@@ -277,8 +270,6 @@ def trained_gauss_info(model_path: str | Path) -> bool | None:
     """Whether a set policy was trained with the ``gauss_info`` token feature (``train.set_policy.gauss_info``
     of the run's ``config.yaml``; False when the record has no such field, i.e. off), or None when there is
     no run config beside the model."""
-    import yaml
-
     path = model_file(model_path).with_name("config.yaml")
     if not path.is_file():
         return None
@@ -296,8 +287,6 @@ def check_set_policy_record(model_path: str | Path, n_token_features: int) -> No
     """ConfigError (one line) when the run config beside a set policy's model records a ``gauss_info``
     setting its model does not read (19 per-sensor token features with it, 18 without): the policy would
     be given tokens it was not trained on. Nothing to check without a run config."""
-    from marinabench.sim.features import n_token_features as features_with
-
     recorded = trained_gauss_info(model_path)
     if recorded is None or int(n_token_features) == features_with(recorded):
         return
@@ -311,10 +300,6 @@ def check_set_policy_record(model_path: str | Path, n_token_features: int) -> No
 def trained_sim_version(model_path: str | Path) -> int | None:
     """The simulator version a policy was trained under (its run's ``config.yaml``; runs from
     before the record are version 1), or None when there is no run config beside the model."""
-    import yaml
-
-    from marinabench.sim.simulation import recorded_sim_version
-
     path = model_file(model_path).with_name("config.yaml")
     if not path.is_file():
         return None

@@ -14,6 +14,7 @@ to need it); the others are spared building it.
 from __future__ import annotations
 
 import dataclasses
+import inspect
 import json
 import re
 from dataclasses import dataclass
@@ -23,7 +24,18 @@ import numpy as np
 
 from marinabench.core import rng
 from marinabench.core.io import file_sha256
-from marinabench.core.naming import BASELINE_NAMES, K_OF_N_RE
+from marinabench.core.naming import BASELINE_NAMES, K_OF_N_RE, parse_subset_name
+from marinabench.core.plugins import (
+    SELECTOR_GROUP,
+    entry_point_version,
+    entry_points,
+    is_target,
+    load_entry_point,
+    load_target,
+    normalise_target,
+    target_sha256,
+)
+from marinabench.core.run_folder import read_seed_run, seed_dir
 from marinabench.core.settings import ConfigError
 from marinabench.selection.base import (
     SELECTOR_SUBSTREAM_EIG_INDEX,
@@ -35,6 +47,12 @@ from marinabench.selection.base import (
     top_k_mask,
 )
 from marinabench.selection.policies import PolicySelector, SetPolicySelector, model_file
+from marinabench.selection.subsets import (
+    EXACT_MAX_PATTERNS,
+    EpisodeBudget,
+    SubsetEIG,
+    check_budgets,
+)
 from marinabench.sensing.sensors import IMAGE_PARAMS_SIZE, likelihood_table
 from marinabench.sim.context import BeliefContext, PolicyPredictor, as_action_mask  # noqa: F401  (re-exported)
 from marinabench.sim.features import N_GLOBAL, N_PER_SENSOR
@@ -220,8 +238,6 @@ class ContextRecorder(Selector):
 
 
 def _parse_subset(item: str) -> dict | None:
-    from marinabench.core.naming import parse_subset_name
-
     return parse_subset_name(item)
 
 
@@ -266,25 +282,16 @@ class SelectorSpec:
 
     @property
     def has_subset_options(self) -> bool:
-        """A joint-EIG selector (``eigx``/``eigg``) or a budget: needs the layout checked (issue 20)."""
+        """A joint-EIG selector (``eigx``/``eigg``) or a budget: needs the layout checked."""
         return self.kind in ("eigx", "eigg") or self.power_budget_w is not None or self.energy_budget_kj is not None
 
     def check_layout(self, sensor_specs, dt_s: float = 1.0) -> None:
         """ValueError unless k fits the layout's sensors and each budget pays for its cheapest sensor."""
-        from marinabench.selection.subsets import check_budgets
-
         check_k(self.k, len(sensor_specs))
         check_budgets(self.name, self.power_budget_w, self.energy_budget_kj, sensor_specs, dt_s)
 
     @classmethod
     def parse_list(cls, text: str) -> list[SelectorSpec]:
-        from marinabench.core.plugins import (
-            SELECTOR_GROUP,
-            entry_points,
-            is_target,
-            normalise_target,
-        )
-
         specs = []
         for item in [s.strip() for s in text.split(",") if s.strip()]:
             if "=" in item:
@@ -307,7 +314,7 @@ class SelectorSpec:
             elif K_OF_N_RE.fullmatch(item):
                 base, k = K_OF_N_RE.fullmatch(item).groups()
                 specs.append(cls(item, base, k=check_k(int(k))))
-            elif (sub := _parse_subset(item)) is not None:  # eigx-k2, eigx-b30w, random-k2-e5kj (issue 20)
+            elif (sub := _parse_subset(item)) is not None:  # eigx-k2, eigx-b30w, random-k2-e5kj
                 specs.append(cls(item, sub["family"], k=sub["k"] or 1, power_budget_w=sub["power_budget_w"],
                                  energy_budget_kj=sub["energy_budget_kj"]))
             elif is_target(item):
@@ -345,8 +352,6 @@ class SelectorSpec:
     def _expand_seeds(cls, label: str, run: Path) -> list[SelectorSpec]:
         """``LABEL=RUN_DIR`` of ``train --seeds``: one policy per training seed, named ``LABEL-sN``;
         refused unless every seed has finished training."""
-        from marinabench.core.run_folder import read_seed_run, seed_dir
-
         record = read_seed_run(run)
         total = int(record["train"]["total_timesteps"])
         specs, unfinished = [], []
@@ -364,8 +369,6 @@ class SelectorSpec:
 
     def record(self) -> dict:
         """What a comparison's manifest records about this selector (part of its identity)."""
-        from marinabench.core.plugins import SELECTOR_GROUP, entry_point_version, target_sha256
-
         out = {"name": self.name, "kind": self.kind, "path": self.path,
                "sha256": file_sha256(model_file(self.path)) if self.kind == "policy" and self.path else None}
         if self.group is not None:
@@ -377,8 +380,6 @@ class SelectorSpec:
         if self.energy_budget_kj is not None:
             out["energy_budget_kj"] = self.energy_budget_kj
         if self.kind in ("eigx", "eigg"):
-            from marinabench.selection.subsets import EXACT_MAX_PATTERNS
-
             out["search"] = "greedy" if self.kind == "eigg" else f"exhaustive up to {EXACT_MAX_PATTERNS} patterns, else greedy"
         if self.kind == "plugin":
             out = {"name": self.name, "kind": "plugin", "path": None,
@@ -388,10 +389,6 @@ class SelectorSpec:
         return out
 
     def _build_plugin(self, n_sensors: int, obs_size: int) -> Selector:
-        import inspect
-
-        from marinabench.core.plugins import SELECTOR_GROUP, load_entry_point, load_target
-
         label = f"selector {self.name!r} ({self.path or 'entry point'})"
         obj = load_target(self.path, "selector") if self.path else load_entry_point(SELECTOR_GROUP, self.name,
                                                                                    "selector")
@@ -417,7 +414,6 @@ class SelectorSpec:
     def build(self, n_sensors: int, obs_size: int, eig_draws: int = 4) -> Selector:
         """Instantiate the selector (loads a policy model and checks its observation size)."""
         if self.energy_budget_kj is not None:  # the family's selector under an episode energy budget
-            from marinabench.selection.subsets import EpisodeBudget, SubsetEIG
 
             inner = dataclasses.replace(self, energy_budget_kj=None).build(n_sensors, obs_size, eig_draws)
             if isinstance(inner, SubsetEIG):  # re-optimises over the affordable subsets itself
@@ -426,8 +422,6 @@ class SelectorSpec:
                 return inner
             return EpisodeBudget(inner, self.energy_budget_kj * 1000.0, name=self.name)
         if self.kind in ("eigx", "eigg"):
-            from marinabench.selection.subsets import SubsetEIG
-
             k = None if self.power_budget_w is not None else check_k(self.k, n_sensors)
             return SubsetEIG(eig_draws, k=k, power_budget_w=self.power_budget_w, greedy=self.kind == "eigg",
                              name=self.name)

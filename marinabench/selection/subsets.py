@@ -1,4 +1,4 @@
-"""Sensor subsets (issue 20): the joint expected information gain of a subset, its exact or greedy
+"""Sensor subsets: the joint expected information gain of a subset, its exact or greedy
 maximisation, and energy budgets per step and per episode.
 
 **Joint EIG of a subset S.** Every sensor of S reports a detection or a miss; with the outcome
@@ -58,6 +58,12 @@ import numpy as np
 from numba import njit
 
 from marinabench.core import rng
+from marinabench.selection.base import (
+    SELECTOR_SUBSTREAM_EIG_INDEX,
+    SELECTOR_SUBSTREAM_EIG_NOISE,
+    Selector,
+    detection_probabilities,
+)
 from marinabench.sensing.power import (
     ENERGY_TOL_J,
     bits_mask,
@@ -98,7 +104,7 @@ def n_patterns(masks) -> int:
 
 # ----------------------------------------------------------------------------- the joint EIG
 @njit(cache=True, nogil=True, error_model="numpy")
-def _pattern_kernel(rows, masks, w, pd, u, pat_j, pat_d, pat_p, pat_idx, p_none):  # pragma: no cover - numba
+def pattern_kernel(rows, masks, w, pd, u, pat_j, pat_d, pat_p, pat_idx, p_none):  # pragma: no cover - numba
     """For subset masks[j] on belief row rows[j]: P(no detection) into p_none[j]; every non-empty
     pattern D ⊆ S with P(D) > 0 as a row (j, D, P(D)) with its M particle draws (inverse CDF of
     w Π p_d Π (1 − p_d) at u[row, first sensor of D, m]). Returns the number of pattern rows."""
@@ -147,11 +153,6 @@ def _pattern_kernel(rows, masks, w, pd, u, pat_j, pat_d, pat_p, pat_idx, p_none)
 
 def _draws(ctx: BeliefContext, n_draws: int) -> tuple[np.ndarray, np.ndarray]:
     """EIG-SS's keyed uniforms (R, N, M) and normals (R, N, M, 2) of this step (same indices)."""
-    from marinabench.selection.base import (
-        SELECTOR_SUBSTREAM_EIG_INDEX,
-        SELECTOR_SUBSTREAM_EIG_NOISE,
-    )
-
     R, N, M = ctx.selector_keys.shape[0], len(ctx.sensors), n_draws
     u = rng.keyed_uniforms(ctx.selector_keys, ctx.t_index, N * M, SELECTOR_SUBSTREAM_EIG_INDEX).reshape(R, N, M)
     nrm = rng.keyed_normals(ctx.selector_keys, ctx.t_index, N * M * 2, SELECTOR_SUBSTREAM_EIG_NOISE)
@@ -167,8 +168,6 @@ class JointEIG:
     """
 
     def __init__(self, ctx: BeliefContext, n_draws: int = 4):
-        from marinabench.selection.base import detection_probabilities
-
         if not callable(getattr(ctx.tracker, "entropy_after_outcomes", None)):
             raise ValueError(f"tracker {getattr(ctx.tracker, 'name', type(ctx.tracker).__name__)!r} has no "
                              "entropy_after_outcomes(belief, rows, meas): the joint subset EIG (eigx) needs it "
@@ -213,7 +212,7 @@ class JointEIG:
         pat_p = np.empty(max_pat)
         pat_idx = np.empty((max_pat, M), np.int64)
         p_none = np.zeros(J)
-        n = _pattern_kernel(rows, masks, self.w, self.pd, self.u, pat_j, pat_d, pat_p, pat_idx, p_none)
+        n = pattern_kernel(rows, masks, self.w, self.pd, self.u, pat_j, pat_d, pat_p, pat_idx, p_none)
         pat_j, pat_d, pat_p, pat_idx = pat_j[:n], pat_d[:n], pat_p[:n], pat_idx[:n]
         # the pattern-draw rows (n·M), then one all-miss row per subset
         q_j = np.concatenate([np.repeat(pat_j, M), np.arange(J)])
@@ -357,13 +356,7 @@ class EpisodeEnergy:
 
 
 # ----------------------------------------------------------------------------- selectors
-def _selector_base():
-    from marinabench.selection.base import Selector
-
-    return Selector
-
-
-class SubsetEIG(_selector_base()):
+class SubsetEIG(Selector):
     """``eigx-*`` / ``eigg-*``: the subset with the largest joint EIG (module docstring).
 
     ``k``: exactly k sensors per step; ``power_budget_w``: any non-empty subset within that power;
@@ -437,7 +430,7 @@ class SubsetEIG(_selector_base()):
         return action, state
 
 
-class EpisodeBudget(_selector_base()):
+class EpisodeBudget(Selector):
     """Any selector under a per-episode energy budget of its decisions (module docstring): its choice
     where affordable, else its chosen sensors most expensive first switched off until the rest is."""
 

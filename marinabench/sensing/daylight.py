@@ -1,4 +1,4 @@
-"""Day and night for cameras (issue 20): the sun's elevation at a site and time, the illumination
+"""Day and night for cameras: the sun's elevation at a site and time, the illumination
 class it gives, and how a camera's detection probability and pixel noise follow it.
 
 **Solar elevation** (:func:`solar_elevation_deg`): NOAA's solar-position equations (the
@@ -29,10 +29,14 @@ selectors use the same factors (they know the illumination as they know p_d).
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from datetime import UTC, date, datetime
 
 import numpy as np
+
+from marinabench.core import rng
+from marinabench.core.settings import check
 
 __all__ = ["DEFAULT_DATE", "DayNight", "DaylightSettings", "ILLUMINATION_CLASSES", "camera_factors", "darkness",
            "illumination", "illumination_codes", "julian_day", "parse_time_of_day", "solar_declination_deg",
@@ -131,8 +135,6 @@ class DaylightSettings:
     """Pixel-noise σ multiplier at night; 1 in daylight, linear across twilight."""
 
     def validate(self) -> None:
-        from marinabench.core.settings import check
-
         check(0.0 <= self.night_pd_factor <= 1.0, "night_pd_factor", "must be in [0, 1]")
         check(self.night_sigma_factor >= 1.0, "night_sigma_factor", "must be >= 1 (noise does not fall at night)")
 
@@ -192,8 +194,6 @@ def parse_time_of_day(text: str) -> tuple[str, int | None]:
 def parse_date(text: str) -> date:
     """``YYYY-MM-DD`` → a :class:`datetime.date` (1900–2100, where the solar equations hold); a
     ValueError says what is wrong."""
-    import re
-
     if not isinstance(text, str):
         raise ValueError(f"expected a date YYYY-MM-DD, got {text!r}")
     try:
@@ -225,8 +225,6 @@ class DayNight:
     """Camera pixel-noise σ multiplier at night (1 in daylight, linear across civil twilight); >= 1."""
 
     def validate(self) -> None:
-        from marinabench.core.settings import check
-
         try:
             parse_time_of_day(self.time_of_day)
         except ValueError as exc:
@@ -250,8 +248,6 @@ class DayNight:
     def start_utc_s(self, clock_keys) -> np.ndarray:
         """Start instants (POSIX seconds, UTC) of the episodes with clock-stream keys ``clock_keys``
         (E,) uint64 (:func:`marinabench.core.rng.clock_key`); NaN when off."""
-        from marinabench.core import rng
-
         keys = np.atleast_1d(np.asarray(clock_keys, np.uint64))
         mode, minutes = parse_time_of_day(self.time_of_day)
         if mode == "off":

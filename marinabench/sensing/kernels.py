@@ -14,13 +14,13 @@ arithmetic in one numba pass each, from one table of sensor constants:
 * :func:`~marinabench.sim.belief_mass.belief_mass_kernel` (in :mod:`marinabench.sim`: it reads the
   belief) — per sensor the particle mass inside its coverage.
 
-Day and night (issue 20): :func:`sense_scaled_kernel` and :func:`missed_pd_scaled_kernel` take
+Day and night: :func:`sense_scaled_kernel` and :func:`missed_pd_scaled_kernel` take
 per-row, per-sensor multipliers of p_d and σ_px (``scale`` (M, N, 2); :mod:`marinabench.sensing.daylight`);
 :func:`sense_kernel` and :func:`missed_pd_kernel` are the same code with every multiplier 1, and
 ``x · 1.0 == x`` exactly in IEEE-754 arithmetic (numba compiles without fast-math, so nothing is
 contracted or reordered): with day/night off the results are bit-identical to the kernels before.
 
-The scalar coverage tests are the sensors' own kernels (:func:`~marinabench.sensing.sensors._camera_visible`
+The scalar coverage tests are the sensors' own kernels (:func:`~marinabench.sensing.sensors.camera_visible`
 and the LiDAR annulus), so coverage is decided by one piece of code everywhere.
 
 Rounding: numba's ``exp`` and ``atan2`` come from the C library, numpy's from its CPU-dispatched
@@ -52,35 +52,60 @@ from marinabench.sensing.sensors import (
     Camera,
     Lidar,
     Sensor,
-    _camera_mask,
-    _camera_visible,
-    _lidar_test,
+    camera_mask,
+    camera_visible,
+    lidar_test,
 )
 
-# Columns of :func:`sensing_table` (one row per sensor).
-ST_KIND = 0  #: 0 camera, 1 LiDAR
-ST_PD = 1  #: p_detect inside the coverage region
-ST_PX, ST_PY = 2, 3  #: mount position (m)
-ST_CV = 4  #: start of the camera coverage constants (CV_* entries of Camera.covers_params)
+# The sensor table (:func:`sensing_table`): float64 (N, ST_SIZE), one row per sensor, the columns
+# named by the ST_* constants below. It stays a plain 2-D float array (not a numba record array):
+# the trackers' kernels (marinabench.trackers) take it as one, and empty placeholders of shape
+# (0, 1) stand in for it there.
+#
+#   column                         meaning
+#   -----------------------------  -----------------------------------------------------------------
+#   ST_KIND                        0 camera (KIND_CAMERA), 1 LiDAR (KIND_LIDAR)
+#   ST_PD                          p_detect inside the coverage region
+#   ST_PX, ST_PY                   mount position (m)
+#   ST_CV … ST_CV + CV_SIZE − 1    camera coverage constants: Camera.covers_params (CV_* of sensors)
+#   ST_CX, ST_CY, ST_FX, ST_FY     camera principal point and focal lengths (px)
+#   ST_SIN_YAW, ST_COS_YAW         sin, cos of the optical axis's compass yaw
+#   ST_SIN_PITCH, ST_COS_PITCH     sin, cos of the camera's pitch (depression below the horizontal)
+#   ST_H                           camera mount height (m)
+#   ST_W, ST_HPX                   image width, height (px)
+#   ST_SIGMA_PX                    σ_px at zero range (CameraSpec.pixel_sigma_px)
+#   ST_SIGMA_RANGE_SCALE           range scale of σ_px (CameraSpec.sigma_range_scale_m)
+#   ST_HORIZON_GAIN                σ_px's horizon gain (CameraSpec.horizon_gain)
+#   ST_HORIZON_SCALE               σ_px's horizon scale, px (CameraSpec.horizon_scale_px)
+#   ST_HORIZON_ROW                 the flat-sea horizon row v_h (px)
+#   ST_RMIN2, ST_RMAX2             LiDAR coverage annulus, squared radii (m²)
+#   ST_SIGMA_R, ST_SIGMA_B         LiDAR range (m) and bearing (rad) noise
+#
+# A camera's LiDAR columns and a LiDAR's camera columns are 0.
+ST_KIND = 0
+ST_PD = 1
+ST_PX, ST_PY = 2, 3
+ST_CV = 4
 _C = ST_CV + CV_SIZE
-ST_CX, ST_CY, ST_FX, ST_FY = _C, _C + 1, _C + 2, _C + 3  #: camera intrinsics (px)
+ST_CX, ST_CY, ST_FX, ST_FY = _C, _C + 1, _C + 2, _C + 3
 ST_SIN_YAW, ST_COS_YAW, ST_SIN_PITCH, ST_COS_PITCH = _C + 4, _C + 5, _C + 6, _C + 7
-ST_H = _C + 8  #: mount height (m)
-ST_W, ST_HPX = _C + 9, _C + 10  #: image width, height (px)
-ST_SIGMA_PX, ST_SIGMA_RANGE_SCALE = _C + 11, _C + 12  #: σ_px constants (CameraSpec)
+ST_H = _C + 8
+ST_W, ST_HPX = _C + 9, _C + 10
+ST_SIGMA_PX, ST_SIGMA_RANGE_SCALE = _C + 11, _C + 12
 ST_HORIZON_GAIN, ST_HORIZON_SCALE, ST_HORIZON_ROW = _C + 13, _C + 14, _C + 15
 _L = _C + 16
-ST_RMIN2, ST_RMAX2 = _L, _L + 1  #: LiDAR coverage annulus, squared radii (m²)
-ST_SIGMA_R, ST_SIGMA_B = _L + 2, _L + 3  #: LiDAR range (m) and bearing (rad) noise
-#: Columns of :func:`sensing_table`.
+ST_RMIN2, ST_RMAX2 = _L, _L + 1
+ST_SIGMA_R, ST_SIGMA_B = _L + 2, _L + 3
 ST_SIZE = _L + 4
+"""Columns of :func:`sensing_table` (the table above)."""
 
 KIND_CAMERA = 0
 KIND_LIDAR = 1
 
 
 def sensing_table(sensors: Sequence[Sensor]) -> np.ndarray:
-    """The constants every kernel here needs, one row per sensor → float64 (N, ST_SIZE)."""
+    """The constants every kernel here needs, one row per sensor → float64 (N, ST_SIZE); the
+    columns: the ST_* table at the top of this module."""
     table = np.zeros((len(sensors), ST_SIZE))
     for k, s in enumerate(sensors):
         row = table[k]
@@ -107,18 +132,20 @@ def sensing_table(sensors: Sequence[Sensor]) -> np.ndarray:
     return table
 
 
-_JIT = {"cache": True, "error_model": "numpy", "nogil": True}
+JIT_OPTIONS = {"cache": True, "error_model": "numpy", "nogil": True}
+"""numba options of the simulator's kernels (here and :mod:`marinabench.sim.belief_mass`): cached, numpy's
+error model (no division checks), the GIL released."""
 
 
-@njit(**_JIT)
-def _covers(row, x, y):  # pragma: no cover - numba
+@njit(**JIT_OPTIONS)
+def sensor_covers(row, x, y):  # pragma: no cover - numba
     """Coverage of sea point (x, y) by the sensor of table row ``row``."""
     if row[ST_KIND] == KIND_CAMERA:
-        return _camera_visible(x, y, row[ST_CV: ST_CV + CV_SIZE])
-    return _lidar_test(x - row[ST_PX], y - row[ST_PY], row[ST_RMIN2], row[ST_RMAX2])
+        return camera_visible(x, y, row[ST_CV: ST_CV + CV_SIZE])
+    return lidar_test(x - row[ST_PX], y - row[ST_PY], row[ST_RMIN2], row[ST_RMAX2])
 
 
-@njit(**_JIT)
+@njit(**JIT_OPTIONS)
 def _pixel_sigma(row, range_m, v, sigma_scale):  # pragma: no cover - numba
     """σ_px of Camera.pixel_sigma with the base σ scaled first: (σ0 · s) · (range term) · (horizon term)."""
     rows = max(v - row[ST_HORIZON_ROW], 0.0)
@@ -126,12 +153,12 @@ def _pixel_sigma(row, range_m, v, sigma_scale):  # pragma: no cover - numba
             * (1.0 + row[ST_HORIZON_GAIN] * math.exp(-rows / row[ST_HORIZON_SCALE])))
 
 
-@njit(**_JIT)
+@njit(**JIT_OPTIONS)
 def _camera_measure(row, x, y, u_det, n0, n1, out_z, out_r, out_pix, pd_scale, sigma_scale):  # pragma: no cover
     """One camera draw (Camera.measure for one row, p_d × ``pd_scale``, σ_px × ``sigma_scale``);
     writes z, R, pixel; returns detected."""
     px, py = row[ST_PX], row[ST_PY]
-    covered = _camera_visible(x, y, row[ST_CV: ST_CV + CV_SIZE])
+    covered = camera_visible(x, y, row[ST_CV: ST_CV + CV_SIZE])
     dx = x - px
     dy = y - py
     g = row[ST_CV: ST_CV + CV_SIZE]  # the camera-frame terms of a sea point (Camera.covers_params)
@@ -182,13 +209,13 @@ def _camera_measure(row, x, y, u_det, n0, n1, out_z, out_r, out_pix, pd_scale, s
     return True
 
 
-@njit(**_JIT)
+@njit(**JIT_OPTIONS)
 def _lidar_measure(row, x, y, u_det, n0, n1, out_z, out_r, pd_scale):  # pragma: no cover - numba
     """One LiDAR draw (Lidar.measure for one row, p_d × ``pd_scale``); writes z, R; returns detected."""
     px, py = row[ST_PX], row[ST_PY]
     dx = x - px
     dy = y - py
-    if not (_lidar_test(dx, dy, row[ST_RMIN2], row[ST_RMAX2]) and u_det < row[ST_PD] * pd_scale):
+    if not (lidar_test(dx, dy, row[ST_RMIN2], row[ST_RMAX2]) and u_det < row[ST_PD] * pd_scale):
         return False
     rm = math.hypot(dx, dy) + row[ST_SIGMA_R] * n0
     bm = math.atan2(dy, dx) + row[ST_SIGMA_B] * n1
@@ -205,7 +232,7 @@ def _lidar_measure(row, x, y, u_det, n0, n1, out_z, out_r, pd_scale):  # pragma:
     return True
 
 
-@njit(**_JIT)
+@njit(**JIT_OPTIONS)
 def sense_scaled_kernel(table, truth, action, u, nrm, scale, covers_truth, detected, z, R, pix):  # pragma: no cover
     """Every sensor's draw at truth (M, 2) with detection uniforms u (M, N) and normals (M, N, 2),
     sensor k of row m with p_d × ``scale[m, k, 0]`` and (cameras) σ_px × ``scale[m, k, 1]``.
@@ -220,7 +247,7 @@ def sense_scaled_kernel(table, truth, action, u, nrm, scale, covers_truth, detec
         y = truth[m, 1]
         for k in range(N):
             row = table[k]
-            covers_truth[m, k] = _covers(row, x, y)
+            covers_truth[m, k] = sensor_covers(row, x, y)
             if not action[m, k]:
                 continue
             if row[ST_KIND] == KIND_CAMERA:
@@ -231,43 +258,43 @@ def sense_scaled_kernel(table, truth, action, u, nrm, scale, covers_truth, detec
                                                 z[m, k], R[m, k], scale[m, k, 0])
 
 
-@njit(**_JIT)
+@njit(**JIT_OPTIONS)
 def sense_kernel(table, truth, action, u, nrm, covers_truth, detected, z, R, pix):  # pragma: no cover
     """:func:`sense_scaled_kernel` with every multiplier 1 (day/night off: the paper's sensors)."""
     scale = np.ones((action.shape[0], action.shape[1], 2))
     sense_scaled_kernel(table, truth, action, u, nrm, scale, covers_truth, detected, z, R, pix)
 
 
-@njit(**_JIT)
-def _coverage_row(row, x, y, out):  # pragma: no cover - numba
+@njit(**JIT_OPTIONS)
+def coverage_row(row, x, y, out):  # pragma: no cover - numba
     """out[i] = covers(x[i], y[i]) for the sensor of table row ``row`` (kind tested once)."""
     if row[ST_KIND] == KIND_CAMERA:
-        _camera_mask(row[ST_CV: ST_CV + CV_SIZE], x, y, out)
+        camera_mask(row[ST_CV: ST_CV + CV_SIZE], x, y, out)
     else:
         px, py, rmin2, rmax2 = row[ST_PX], row[ST_PY], row[ST_RMIN2], row[ST_RMAX2]
         for i in range(x.shape[0]):
-            out[i] = _lidar_test(x[i] - px, y[i] - py, rmin2, rmax2)
+            out[i] = lidar_test(x[i] - px, y[i] - py, rmin2, rmax2)
 
 
-@njit(**_JIT)
-def _positions(particles, e, x, y):  # pragma: no cover - numba
+@njit(**JIT_OPTIONS)
+def particle_positions(particles, e, x, y):  # pragma: no cover - numba
     """Contiguous copies of row ``e``'s particle positions (what the coverage loops read)."""
     for i in range(particles.shape[1]):
         x[i] = particles[e, i, 0]
         y[i] = particles[e, i, 1]
 
 
-@njit(**_JIT)
+@njit(**JIT_OPTIONS)
 def _missed_pd_row(table, particles, missing, r, pd_scale, p_d, covered, x, y):  # pragma: no cover - numba
     """Row ``r`` of :func:`missed_pd_scaled_kernel` (``covered``, ``x``, ``y``: scratch of P)."""
     P = particles.shape[1]
-    _positions(particles, r, x, y)
+    particle_positions(particles, r, x, y)
     for i in range(P):
         p_d[r, i] = 1.0
     for k in range(missing.shape[1]):
         if not missing[r, k]:
             continue
-        _coverage_row(table[k], x, y, covered)
+        coverage_row(table[k], x, y, covered)
         q = 1.0 - table[k, ST_PD] * pd_scale[r, k]
         for i in range(P):
             p_d[r, i] *= q if covered[i] else 1.0
@@ -275,7 +302,7 @@ def _missed_pd_row(table, particles, missing, r, pd_scale, p_d, covered, x, y): 
         p_d[r, i] = 1.0 - p_d[r, i]
 
 
-@njit(**_JIT)
+@njit(**JIT_OPTIONS)
 def missed_pd_scaled_kernel(table, particles, missing, rows_missed, pd_scale, p_d):  # pragma: no cover - numba
     """p_d[r, i] = 1 − Π_{k: missing[r, k]} (1 − p_d,k(x_ri) · pd_scale[r, k]) for rows ``rows_missed``.
 
@@ -291,7 +318,7 @@ def missed_pd_scaled_kernel(table, particles, missing, rows_missed, pd_scale, p_
         _missed_pd_row(table, particles, missing, r, pd_scale, p_d, covered, x, y)
 
 
-@njit(parallel=True, **_JIT)
+@njit(parallel=True, **JIT_OPTIONS)
 def missed_pd_scaled_kernel_parallel(table, particles, missing, rows_missed, pd_scale, p_d):  # pragma: no cover
     """:func:`missed_pd_scaled_kernel` with the rows spread over numba's threads (each row as in the serial
     kernel: the same bits; tested). ``rows_missed`` must hold each row once (two threads would build the
@@ -302,7 +329,7 @@ def missed_pd_scaled_kernel_parallel(table, particles, missing, rows_missed, pd_
                        np.empty(P), np.empty(P))
 
 
-@njit(**_JIT)
+@njit(**JIT_OPTIONS)
 def missed_pd_kernel(table, particles, missing, rows_missed, p_d):  # pragma: no cover - numba
     """:func:`missed_pd_scaled_kernel` with every multiplier 1 (day/night off)."""
     missed_pd_scaled_kernel(table, particles, missing, rows_missed, np.ones(missing.shape), p_d)

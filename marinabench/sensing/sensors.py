@@ -180,7 +180,7 @@ def _camera_test(dx, dy, r0, r1, d0, d1, y0, f0, f1, z0, fx, fy, umin, umax, vmi
 
 
 @njit(cache=True, error_model="numpy")
-def _camera_visible(x, y, g):  # pragma: no cover - numba
+def camera_visible(x, y, g):  # pragma: no cover - numba
     """Coverage of sea point (x, y) for the coverage constants ``g`` (CV_* entries)."""
     return _camera_test(x - g[CV_PX], y - g[CV_PY], g[CV_R0], g[CV_R1], g[CV_D0], g[CV_D1], g[CV_Y0],
                         g[CV_F0], g[CV_F1], g[CV_Z0], g[CV_FX], g[CV_FY], g[CV_U_MIN], g[CV_U_MAX],
@@ -188,7 +188,7 @@ def _camera_visible(x, y, g):  # pragma: no cover - numba
 
 
 @njit(cache=True, error_model="numpy", nogil=True)
-def _camera_mask(g, x, y, out):  # pragma: no cover - numba
+def camera_mask(g, x, y, out):  # pragma: no cover - numba
     """out[i] = coverage of (x[i], y[i]); the constants are read once (the loop vectorises)."""
     px, py, r0, r1, d0, d1 = g[CV_PX], g[CV_PY], g[CV_R0], g[CV_R1], g[CV_D0], g[CV_D1]
     y0, f0, f1, z0, fx, fy = g[CV_Y0], g[CV_F0], g[CV_F1], g[CV_Z0], g[CV_FX], g[CV_FY]
@@ -202,7 +202,7 @@ def _camera_mask(g, x, y, out):  # pragma: no cover - numba
 @njit(cache=True, error_model="numpy")
 def _camera_covers_kernel(pts, g):  # pragma: no cover - numba
     out = np.empty(pts.shape[0], dtype=np.bool_)
-    _camera_mask(g, pts[:, 0], pts[:, 1], out)
+    camera_mask(g, pts[:, 0], pts[:, 1], out)
     return out
 
 
@@ -211,12 +211,12 @@ def _camera_pd_kernel(pts, g, p_detect):  # pragma: no cover - numba
     n = pts.shape[0]
     out = np.empty(n, dtype=np.float64)
     for i in range(n):
-        out[i] = p_detect if _camera_visible(pts[i, 0], pts[i, 1], g) else 0.0
+        out[i] = p_detect if camera_visible(pts[i, 0], pts[i, 1], g) else 0.0
     return out
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _lidar_test(dx, dy, rmin2, rmax2):  # pragma: no cover - numba
+def lidar_test(dx, dy, rmin2, rmax2):  # pragma: no cover - numba
     """LiDAR coverage of the sea point at (dx, dy) from the mast: the annulus r_min <= r <= r_max (the one formula)."""
     r2 = dx * dx + dy * dy
     return (r2 >= rmin2) & (r2 <= rmax2)
@@ -227,7 +227,7 @@ def _lidar_covers_kernel(pts, px, py, rmin2, rmax2):  # pragma: no cover - numba
     n = pts.shape[0]
     out = np.zeros(n, dtype=np.bool_)
     for i in range(n):
-        out[i] = _lidar_test(pts[i, 0] - px, pts[i, 1] - py, rmin2, rmax2)
+        out[i] = lidar_test(pts[i, 0] - px, pts[i, 1] - py, rmin2, rmax2)
     return out
 
 
@@ -236,7 +236,7 @@ def _lidar_pd_kernel(pts, px, py, rmin2, rmax2, p_detect):  # pragma: no cover -
     n = pts.shape[0]
     out = np.zeros(n, dtype=np.float64)
     for i in range(n):
-        if _lidar_test(pts[i, 0] - px, pts[i, 1] - py, rmin2, rmax2):
+        if lidar_test(pts[i, 0] - px, pts[i, 1] - py, rmin2, rmax2):
             out[i] = p_detect
     return out
 

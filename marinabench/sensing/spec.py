@@ -96,7 +96,7 @@ class CameraSpec:
     """Detection probability when the vessel is visible (paper: 0.95)."""
     power_w: float = 6.0
     """Electrical power while active, watts (a fixed IP camera with its share of the detector;
-    energy accounting of k-of-N scheduling, issue 20)."""
+    energy accounting of k-of-N scheduling)."""
     pixel_sigma_px: float = 1.0
     """Base standard deviation of the waterline-centre pixel, pixels."""
     sigma_range_scale_m: float = 500.0
@@ -117,7 +117,7 @@ class CameraSpec:
     The same margin decides whether a noisy measured pixel is still a usable sea pixel (else: a
     missed detection), and the filter's image-space likelihood uses it."""
     night_pd_factor: float | None = None
-    """Day/night (``SimConfig.daynight``, issue 20): this camera's p_d multiplier at night, in
+    """Day/night (``SimConfig.daynight``): this camera's p_d multiplier at night, in
     [0, 1] (e.g. near 1 for a thermal or IR-lit camera); None: the simulation's
     ``daynight.night_pd_factor``. Unused while day/night is off."""
     night_sigma_factor: float | None = None

@@ -12,15 +12,15 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from marinabench.sensing.kernels import _JIT, _coverage_row, _positions
+from marinabench.sensing.kernels import JIT_OPTIONS, coverage_row, particle_positions
 from marinabench.trackers.pf import equal_row
 
 
-@njit(**_JIT)
+@njit(**JIT_OPTIONS)
 def _belief_mass_row(table, particles, log_w, e, w, x, y, covered, out):  # pragma: no cover - numba
     """out[k] = Σ_i exp(log_w[e, i]) covers_k(particles[e, i]) (``w``, ``x``, ``y``, ``covered``: scratch of P)."""
     P = particles.shape[1]
-    _positions(particles, e, x, y)
+    particle_positions(particles, e, x, y)
     if equal_row(log_w[e]):
         w0 = math.exp(log_w[e, 0])
         for i in range(P):
@@ -29,7 +29,7 @@ def _belief_mass_row(table, particles, log_w, e, w, x, y, covered, out):  # prag
         for i in range(P):
             w[i] = math.exp(log_w[e, i])
     for k in range(table.shape[0]):
-        _coverage_row(table[k], x, y, covered)
+        coverage_row(table[k], x, y, covered)
         s = 0.0
         for i in range(P):
             if covered[i]:
@@ -37,7 +37,7 @@ def _belief_mass_row(table, particles, log_w, e, w, x, y, covered, out):  # prag
         out[k] = s
 
 
-@njit(**_JIT)
+@njit(**JIT_OPTIONS)
 def belief_mass_kernel(table, particles, log_w, rows, mass):  # pragma: no cover - numba
     """mass[j, k] = Σ_i exp(log_w[e, i]) covers_k(particles[e, i]) for e = rows[j].
 
@@ -53,7 +53,7 @@ def belief_mass_kernel(table, particles, log_w, rows, mass):  # pragma: no cover
         _belief_mass_row(table, particles, log_w, rows[j], w, x, y, covered, mass[j])
 
 
-@njit(parallel=True, **_JIT)
+@njit(parallel=True, **JIT_OPTIONS)
 def belief_mass_kernel_parallel(table, particles, log_w, rows, mass):  # pragma: no cover - numba
     """:func:`belief_mass_kernel` with the rows spread over numba's threads (each row's sums as in the
     serial kernel, so the same bits; tested)."""

@@ -16,6 +16,7 @@ from typing import Any, Protocol, runtime_checkable
 import numpy as np
 
 from marinabench.core.settings import ConfigError
+from marinabench.trackers import ParticleTracker
 from marinabench.trackers.pf import TrackerConfig
 
 __all__ = ["BeliefContext", "PolicyPredictor", "as_action_mask"]
@@ -52,8 +53,6 @@ class BeliefContext:
 
     def __post_init__(self) -> None:
         if self.tracker is None:
-            from marinabench.trackers import ParticleTracker
-
             self.tracker = ParticleTracker(self.tracker_config)
 
     def points(self) -> tuple[np.ndarray, np.ndarray]:

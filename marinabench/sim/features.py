@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
@@ -23,7 +24,7 @@ from marinabench.sensing.kernels import (
     ST_PY,
     ST_SIGMA_B,
     ST_SIGMA_R,
-    _covers,
+    sensor_covers,
 )
 from marinabench.trackers.pf import _camera_innovation_cov
 
@@ -57,7 +58,7 @@ TIME_FEATURES = (
     "solar_hour_sin",  # ½ (1 + sin h), h = local solar hour angle (0 at solar noon): > ½ afternoon (sun setting)
     "solar_hour_cos",  # ½ (1 + cos h): 1 at solar noon, 0 at solar midnight
 )
-"""Day/night only (``SimConfig.daynight``, issue 20): appended to the flat observation (after the
+"""Day/night only (``SimConfig.daynight``): appended to the flat observation (after the
 11 + 9N, so every other index keeps its meaning) and to the token observation's global block.
 
 Why the solar hour angle h, and not the clock or the sun's elevation: the sun's elevation e obeys
@@ -104,6 +105,32 @@ class FeatureConfig:
     """Largest time since the latest detection for 'tracking lock' (s)."""
     rate_window: int = 10
     """Recent activations over which each sensor's detection rate is taken."""
+
+
+class ObservationInputs(NamedTuple):
+    """What both observations (:func:`build_observation`, :func:`build_token_observation`) read of a
+    step's belief, per episode row (E rows), and the tracker's three scales."""
+
+    rows: np.ndarray
+    """(E,) indices of the episodes in the :class:`FeatureHistory` that the other fields describe."""
+    initialized: np.ndarray
+    """(E,) bool: the filter is initialised."""
+    estimate: np.ndarray
+    """(E, 4) weighted mean [x, y, vx, vy] (any value where not initialised)."""
+    spread_m: np.ndarray
+    """(E,) position spread, m."""
+    t_s: np.ndarray
+    """(E,) current time, s."""
+    belief_coverage: np.ndarray
+    """(E, N) particle mass inside each sensor's coverage."""
+    expected_pd: np.ndarray
+    """(E, N) E_w[p_d] of each sensor."""
+    ig_norm_bits: float
+    """log2 N_p (the scale of ``prev_ig``)."""
+    max_speed_mps: float
+    """Velocity scale v_max (the tracker's speed clip, ``TrackerConfig.max_speed_mps``)."""
+    spread_scale_m: float
+    """Spread that maps to 1 (the tracker's ``TrackerConfig.diverge_spread_m``)."""
 
 
 class FeatureHistory:
@@ -279,52 +306,29 @@ def _observation_kernel(rows, bounds, sensor_xy, initialized, estimate, spread_m
             out[j, o + 8] = np.float32(1.0 if h_prev_selected[e, k] else 0.0)
 
 
-def build_observation(
-    config: FeatureConfig,
-    history: FeatureHistory,
-    rows: np.ndarray,
-    bounds_m: tuple[float, float, float, float],
-    sensor_xy_m: np.ndarray,
-    initialized: np.ndarray,
-    estimate: np.ndarray,
-    spread_m: np.ndarray,
-    t_s: np.ndarray,
-    belief_coverage: np.ndarray,
-    expected_pd: np.ndarray,
-    ig_norm_bits: float,
-    max_speed_mps: float,
-    spread_scale_m: float,
-) -> np.ndarray:
+def build_observation(config: FeatureConfig, history: FeatureHistory, inputs: ObservationInputs,
+                      bounds_m: tuple[float, float, float, float], sensor_xy_m: np.ndarray) -> np.ndarray:
     """The (E, 11 + 9N) float32 observation (one numba pass; the numpy version it replaced is
     :func:`marinabench.sim.reference_features.build_observation_reference`, held equal by the tests).
 
-    Parameters
-    ----------
-    rows : (E,) indices of the episodes in ``history`` that the other arguments describe.
-    bounds_m : (xmin, ymin, xmax, ymax) of the map, metres.
-    sensor_xy_m : (N, 2) sensor positions.
-    initialized : (E,) bool; estimate : (E, 4) weighted mean [x, y, vx, vy] (any value where not
-        initialised); spread_m : (E,) position spread; t_s : (E,) current time.
-    belief_coverage, expected_pd : (E, N) particle mass inside each FOV and E_w[p_d].
-    ig_norm_bits : log2 N_p.
-    max_speed_mps : velocity scale v_max (the tracker's speed clip, ``TrackerConfig.max_speed_mps``).
-    spread_scale_m : spread that maps to 1 (the tracker's ``TrackerConfig.diverge_spread_m``).
+    ``inputs``: the belief of the E rows (:class:`ObservationInputs`); ``bounds_m``: (xmin, ymin,
+    xmax, ymax) of the map, metres; ``sensor_xy_m``: (N, 2) sensor positions.
     """
-    c = config
-    out = np.empty((initialized.shape[0], observation_size(sensor_xy_m.shape[0])), np.float32)
+    c, b = config, inputs
+    out = np.empty((b.initialized.shape[0], observation_size(sensor_xy_m.shape[0])), np.float32)
     _observation_kernel(
-        np.asarray(rows, np.int64), np.asarray(bounds_m, np.float64), np.ascontiguousarray(sensor_xy_m, np.float64),
-        np.asarray(initialized, np.bool_), np.asarray(estimate, np.float64), np.asarray(spread_m, np.float64),
-        np.asarray(t_s, np.float64), np.asarray(belief_coverage, np.float64), np.asarray(expected_pd, np.float64),
-        float(ig_norm_bits), float(max_speed_mps), float(spread_scale_m), c.episode_time_scale_s,
-        c.detection_age_scale_s, c.range_scale_m, c.lock_spread_m, c.lock_timeout_s, history.active,
-        history.prev_selected, history.t_last_detection, history.t_last_detection_k, history.prev_ig_bits,
-        history.rate_hits, history.rate_used, out)
+        np.asarray(b.rows, np.int64), np.asarray(bounds_m, np.float64), np.ascontiguousarray(sensor_xy_m, np.float64),
+        np.asarray(b.initialized, np.bool_), np.asarray(b.estimate, np.float64), np.asarray(b.spread_m, np.float64),
+        np.asarray(b.t_s, np.float64), np.asarray(b.belief_coverage, np.float64),
+        np.asarray(b.expected_pd, np.float64), float(b.ig_norm_bits), float(b.max_speed_mps),
+        float(b.spread_scale_m), c.episode_time_scale_s, c.detection_age_scale_s, c.range_scale_m, c.lock_spread_m,
+        c.lock_timeout_s, history.active, history.prev_selected, history.t_last_detection, history.t_last_detection_k,
+        history.prev_ig_bits, history.rate_hits, history.rate_used, out)
     return out
 
 
 # ----------------------------------------------------------------------------- site-invariant tokens
-# The observation of a *set* policy (issue 19, :mod:`marinabench.selection.set_policy`): the same belief and
+# The observation of a *set* policy (:mod:`marinabench.selection.set_policy`): the same belief and
 # history as above, but every entry means the same on every site. The flat observation above is
 # unchanged (the paper policy and the pinned digests depend on it).
 TOKEN_GLOBAL_FEATURES = (
@@ -387,13 +391,14 @@ def n_token_features(gauss_info: bool = False) -> int:
 TOKEN_COUNT_SCALE = 16.0
 """Sensor count that maps to 1 in ``sensor_count``."""
 
-# Columns of :func:`token_sensor_table` (one row per sensor; the static, site-invariant facts).
-TK_KIND = 0  #: 0 camera, 1 LiDAR
-TK_PX, TK_PY = 1, 2  #: mount position (m)
-TK_SIN_YAW, TK_COS_YAW = 3, 4  #: compass yaw of the optical axis (camera; 0, 1 for a LiDAR)
-TK_HALF_FOV = 5  #: half the horizontal FOV (rad; π for a LiDAR)
-TK_REACH = 6  #: reach (m): camera depth where the hull is min_length_px long; LiDAR max range
-TK_SIZE = 7
+TOKEN_TABLE_DTYPE = np.dtype([
+    ("kind", np.float64),  # 0 camera, 1 LiDAR
+    ("x_m", np.float64), ("y_m", np.float64),  # mount position
+    ("sin_yaw", np.float64), ("cos_yaw", np.float64),  # compass yaw of the optical axis (camera; 0, 1 for a LiDAR)
+    ("half_fov_rad", np.float64),  # half the horizontal FOV (π for a LiDAR)
+    ("reach_m", np.float64),  # camera: depth where the hull is min_length_px long; LiDAR: max range
+])
+"""A row of :func:`token_sensor_table`: one sensor's static, site-invariant facts."""
 
 
 def token_observation_size(n_max: int, time_features: bool = False, gauss_info: bool = False) -> int:
@@ -405,25 +410,25 @@ def token_observation_size(n_max: int, time_features: bool = False, gauss_info: 
 
 def token_sensor_table(sensors) -> np.ndarray:
     """The static token facts of ``sensors`` (:class:`~marinabench.sensing.sensors.Camera` / ``Lidar``) →
-    float64 (N, TK_SIZE). A camera without a hull-length limit (``min_length_px`` 0) has an
-    infinite reach (its ``reach`` feature clips to 1, ``range_to_reach`` is 0)."""
-    table = np.zeros((len(sensors), TK_SIZE))
+    (N,) :data:`TOKEN_TABLE_DTYPE` records. A camera without a hull-length limit (``min_length_px`` 0)
+    has an infinite reach (its ``reach`` feature clips to 1, ``range_to_reach`` is 0)."""
+    table = np.zeros(len(sensors), TOKEN_TABLE_DTYPE)
     for k, s in enumerate(sensors):
         row = table[k]
-        row[TK_PX], row[TK_PY] = s.position_xy_m
+        row["x_m"], row["y_m"] = s.position_xy_m
         if s.kind == "camera":
             spec = s.spec
-            row[TK_KIND] = 0.0
-            row[TK_SIN_YAW], row[TK_COS_YAW] = math.sin(math.radians(spec.yaw_deg)), math.cos(math.radians(spec.yaw_deg))
+            row["kind"] = 0.0
+            row["sin_yaw"], row["cos_yaw"] = math.sin(math.radians(spec.yaw_deg)), math.cos(math.radians(spec.yaw_deg))
             left = math.atan(spec.cx_px / spec.fx_px)
             right = math.atan((spec.width_px - spec.cx_px) / spec.fx_px)
-            row[TK_HALF_FOV] = 0.5 * (left + right)
-            row[TK_REACH] = s.max_depth_m
+            row["half_fov_rad"] = 0.5 * (left + right)
+            row["reach_m"] = s.max_depth_m
         else:
-            row[TK_KIND] = 1.0
-            row[TK_SIN_YAW], row[TK_COS_YAW] = 0.0, 1.0
-            row[TK_HALF_FOV] = math.pi
-            row[TK_REACH] = s.max_range_eff_m
+            row["kind"] = 1.0
+            row["sin_yaw"], row["cos_yaw"] = 0.0, 1.0
+            row["half_fov_rad"] = math.pi
+            row["reach_m"] = s.max_range_eff_m
     table.setflags(write=False)
     return table
 
@@ -461,17 +466,18 @@ def _token_observation_kernel(rows, tokens, sensing, initialized, estimate, spre
         for i in range(G, out.shape[1]):
             out[j, i] = np.float32(0.0)
         for k in range(N):
-            camera = tokens[k, TK_KIND] == 0.0
-            reach = tokens[k, TK_REACH]
+            tok = tokens[k]
+            camera = tok.kind == 0.0
+            reach = tok.reach_m
             rate = _detection_rate(h_rate_hits, h_rate_used, e, k)
             age = t_s[j] - h_t_last_k[e, k]
             if ini:
-                dx = ex - tokens[k, TK_PX]
-                dy = ey - tokens[k, TK_PY]
+                dx = ex - tok.x_m
+                dy = ey - tok.y_m
                 rng = math.hypot(dx, dy)
                 f_range = rng / range_scale
                 f_r2r = 0.5 * min(rng / reach, 2.0)
-                f_fov_in = 1.0 if _covers(sensing[k], ex, ey) else 0.0
+                f_fov_in = 1.0 if sensor_covers(sensing[k], ex, ey) else 0.0
                 if rng > 0.0:
                     ux = dx / rng
                     uy = dy / rng
@@ -481,8 +487,8 @@ def _token_observation_kernel(rows, tokens, sensing, initialized, estimate, spre
                     ux, uy = 0.0, 1.0
                     f_vr = f_vl = 0.5
                 if camera:
-                    sy = tokens[k, TK_SIN_YAW]
-                    cy = tokens[k, TK_COS_YAW]
+                    sy = tok.sin_yaw
+                    cy = tok.cos_yaw
                     if rng > 0.0:
                         ca = ux * sy + uy * cy
                         sa = ux * cy - uy * sy
@@ -490,7 +496,7 @@ def _token_observation_kernel(rows, tokens, sensing, initialized, estimate, spre
                         ca, sa = 1.0, 0.0
                     f_bs = 0.5 * (1.0 + sa)
                     f_bc = 0.5 * (1.0 + ca)
-                    f_off = 0.5 * min(abs(math.atan2(sa, ca)) / tokens[k, TK_HALF_FOV], 2.0)
+                    f_off = 0.5 * min(abs(math.atan2(sa, ca)) / tok.half_fov_rad, 2.0)
                 else:
                     f_bs = f_bc = 0.5
                     f_off = 0.0
@@ -514,7 +520,7 @@ def _token_observation_kernel(rows, tokens, sensing, initialized, estimate, spre
             out[j, o + 11] = np.float32(_clip01(f_bs))
             out[j, o + 12] = np.float32(_clip01(f_bc))
             out[j, o + 13] = np.float32(_clip01(f_off))
-            out[j, o + 14] = np.float32(_clip01(tokens[k, TK_HALF_FOV] / math.pi))
+            out[j, o + 14] = np.float32(_clip01(tok.half_fov_rad / math.pi))
             out[j, o + 15] = np.float32(_clip01(f_vr))
             out[j, o + 16] = np.float32(_clip01(f_vl))
             out[j, o + 17] = np.float32(1.0 if h_prev_selected[e, k] else 0.0)
@@ -523,45 +529,30 @@ def _token_observation_kernel(rows, tokens, sensing, initialized, estimate, spre
             out[j, mask0 + k] = np.float32(1.0)
 
 
-def build_token_observation(
-    config: FeatureConfig,
-    history: FeatureHistory,
-    rows: np.ndarray,
-    n_max: int,
-    token_table: np.ndarray,
-    sensing_table: np.ndarray,
-    initialized: np.ndarray,
-    estimate: np.ndarray,
-    spread_m: np.ndarray,
-    t_s: np.ndarray,
-    belief_coverage: np.ndarray,
-    expected_pd: np.ndarray,
-    ig_norm_bits: float,
-    max_speed_mps: float,
-    spread_scale_m: float,
-    gauss_info_bits: np.ndarray | None = None,
-) -> np.ndarray:
+def build_token_observation(config: FeatureConfig, history: FeatureHistory, inputs: ObservationInputs, n_max: int,
+                            token_table: np.ndarray, sensing_table: np.ndarray,
+                            gauss_info_bits: np.ndarray | None = None) -> np.ndarray:
     """The (E, G + N_max (F + 1)) float32 packed token observation ``[global | tokens | mask]``
     of :mod:`marinabench.selection.set_policy` (G = 8 :data:`TOKEN_GLOBAL_FEATURES`, F = 18
     :data:`TOKEN_FEATURES`); sensor k in slot k, slots N … N_max − 1 zero with mask 0. One numba
     pass; the numpy version is :func:`marinabench.sim.reference_features.build_token_observation_reference`
     (held equal by the tests).
 
+    ``inputs``: the belief of the E rows (:class:`ObservationInputs`, as for :func:`build_observation`;
+    the map bounds are not needed: positions in the site's frame are not part of this observation).
     ``token_table``: :func:`token_sensor_table`; ``sensing_table``: the simulator's
-    :func:`~marinabench.sensing.kernels.sensing_table` (for ``in_fov``, the one coverage test). The other
-    arguments are those of :func:`build_observation` (without the map bounds: positions in the
-    site's frame are not part of this observation).
+    :func:`~marinabench.sensing.kernels.sensing_table` (for ``in_fov``, the one coverage test).
 
     ``gauss_info_bits`` (E, N) (:func:`gauss_info_bits`; None: off, the default and the observation
     as before): F = 19, the last token feature :data:`GAUSS_INFO_FEATURE` = bits /
     :data:`GAUSS_INFO_SCALE_BITS` clipped to [0, 1] (0 where the filter is not initialised).
     """
-    c = config
+    c, b = config, inputs
     N = token_table.shape[0]
     if not 1 <= N <= n_max:
         raise ValueError(f"{N} sensors do not fit a token observation of N_max = {n_max} slots")
     with_info = gauss_info_bits is not None
-    E = initialized.shape[0]
+    E = b.initialized.shape[0]
     if with_info:
         info = np.asarray(gauss_info_bits, np.float64)
         if info.shape != (E, N):
@@ -570,11 +561,11 @@ def build_token_observation(
         info = np.zeros((0, 0))
     out = np.empty((E, token_observation_size(n_max, gauss_info=with_info)), np.float32)
     _token_observation_kernel(
-        np.asarray(rows, np.int64), np.ascontiguousarray(token_table, np.float64),
-        np.ascontiguousarray(sensing_table, np.float64), np.asarray(initialized, np.bool_),
-        np.asarray(estimate, np.float64), np.asarray(spread_m, np.float64), np.asarray(t_s, np.float64),
-        np.asarray(belief_coverage, np.float64), np.asarray(expected_pd, np.float64), float(ig_norm_bits),
-        float(max_speed_mps), float(spread_scale_m), c.episode_time_scale_s, c.detection_age_scale_s,
+        np.asarray(b.rows, np.int64), np.ascontiguousarray(token_table, TOKEN_TABLE_DTYPE),
+        np.ascontiguousarray(sensing_table, np.float64), np.asarray(b.initialized, np.bool_),
+        np.asarray(b.estimate, np.float64), np.asarray(b.spread_m, np.float64), np.asarray(b.t_s, np.float64),
+        np.asarray(b.belief_coverage, np.float64), np.asarray(b.expected_pd, np.float64), float(b.ig_norm_bits),
+        float(b.max_speed_mps), float(b.spread_scale_m), c.episode_time_scale_s, c.detection_age_scale_s,
         c.range_scale_m, c.lock_spread_m, c.lock_timeout_s, TOKEN_COUNT_SCALE, history.active,
         history.prev_selected, history.t_last_detection, history.t_last_detection_k, history.prev_ig_bits,
         history.rate_hits, history.rate_used, with_info, info, out)

@@ -18,6 +18,7 @@ from marinabench.sim.features import (
     TOKEN_COUNT_SCALE,
     FeatureConfig,
     FeatureHistory,
+    ObservationInputs,
 )
 
 __all__ = ["build_observation_reference", "build_token_observation_reference", "gauss_info_bits_reference",
@@ -43,14 +44,14 @@ def record_reference(history: FeatureHistory, rows, t_s, active, detected, decis
         history.rate_pos[rr, k] = (pos + 1) % history.config.rate_window
 
 
-def _belief_reference(config: FeatureConfig, history: FeatureHistory, rows, initialized, estimate, spread_m, t_s,
-                      spread_scale_m):
+def _belief_reference(config: FeatureConfig, history: FeatureHistory, inputs: ObservationInputs):
     """What both observations read of the belief: (init 0/1, estimate (zeros where not initialised),
     spread, time since the latest detection, tracking lock), and each sensor's detection rate."""
+    rows, initialized, spread_scale_m = inputs.rows, inputs.initialized, inputs.spread_scale_m
     init = initialized.astype(np.float64)
-    est = np.where(initialized[:, None], np.nan_to_num(estimate), 0.0)
-    spread = np.where(initialized, np.nan_to_num(spread_m, nan=spread_scale_m), spread_scale_m)
-    since = t_s - history.t_last_detection[rows]
+    est = np.where(initialized[:, None], np.nan_to_num(inputs.estimate), 0.0)
+    spread = np.where(initialized, np.nan_to_num(inputs.spread_m, nan=spread_scale_m), spread_scale_m)
+    since = inputs.t_s - history.t_last_detection[rows]
     lock = initialized & (spread <= config.lock_spread_m) & (since <= config.lock_timeout_s)
     used = history.rate_used[rows].sum(-1)
     hits = (history.rate_hits[rows] & history.rate_used[rows]).sum(-1)
@@ -58,62 +59,36 @@ def _belief_reference(config: FeatureConfig, history: FeatureHistory, rows, init
     return init, est, spread, since, lock, rate
 
 
-def build_observation_reference(
-    config: FeatureConfig,
-    history: FeatureHistory,
-    rows: np.ndarray,
-    bounds_m: tuple[float, float, float, float],
-    sensor_xy_m: np.ndarray,
-    initialized: np.ndarray,
-    estimate: np.ndarray,
-    spread_m: np.ndarray,
-    t_s: np.ndarray,
-    belief_coverage: np.ndarray,
-    expected_pd: np.ndarray,
-    ig_norm_bits: float,
-    max_speed_mps: float,
-    spread_scale_m: float,
-) -> np.ndarray:
-    """:func:`marinabench.sim.features.build_observation` in numpy: the (E, 11 + 9N) float32 observation.
-
-    Parameters
-    ----------
-    rows : (E,) indices of the episodes in ``history`` that the other arguments describe.
-    bounds_m : (xmin, ymin, xmax, ymax) of the map, metres.
-    sensor_xy_m : (N, 2) sensor positions.
-    initialized : (E,) bool; estimate : (E, 4) weighted mean [x, y, vx, vy] (any value where not
-        initialised); spread_m : (E,) position spread; t_s : (E,) current time.
-    belief_coverage, expected_pd : (E, N) particle mass inside each FOV and E_w[p_d].
-    ig_norm_bits : log2 N_p.
-    max_speed_mps : velocity scale v_max (the tracker's speed clip, ``TrackerConfig.max_speed_mps``).
-    spread_scale_m : spread that maps to 1 (the tracker's ``TrackerConfig.diverge_spread_m``).
-    """
-    c = config
+def build_observation_reference(config: FeatureConfig, history: FeatureHistory, inputs: ObservationInputs,
+                                bounds_m: tuple[float, float, float, float], sensor_xy_m: np.ndarray) -> np.ndarray:
+    """:func:`marinabench.sim.features.build_observation` in numpy: the (E, 11 + 9N) float32 observation
+    (the same arguments)."""
+    c, b = config, inputs
+    rows, initialized, t_s = b.rows, b.initialized, b.t_s
     E = initialized.shape[0]
     N = sensor_xy_m.shape[0]
-    init, est, spread, since, lock, rate = _belief_reference(c, history, rows, initialized, estimate, spread_m, t_s,
-                                                             spread_scale_m)
+    init, est, spread, since, lock, rate = _belief_reference(c, history, b)
     xmin, ymin, xmax, ymax = bounds_m
     g = np.empty((E, N_GLOBAL))
     g[:, 0] = init
     g[:, 1] = (est[:, 0] - xmin) / (xmax - xmin)
     g[:, 2] = (est[:, 1] - ymin) / (ymax - ymin)
-    g[:, 3] = 0.5 * (1.0 + est[:, 2] / max_speed_mps)
-    g[:, 4] = 0.5 * (1.0 + est[:, 3] / max_speed_mps)
-    g[:, 5] = np.hypot(est[:, 2], est[:, 3]) / max_speed_mps
-    g[:, 6] = spread / spread_scale_m
+    g[:, 3] = 0.5 * (1.0 + est[:, 2] / b.max_speed_mps)
+    g[:, 4] = 0.5 * (1.0 + est[:, 3] / b.max_speed_mps)
+    g[:, 5] = np.hypot(est[:, 2], est[:, 3]) / b.max_speed_mps
+    g[:, 6] = spread / b.spread_scale_m
     g[:, 7] = t_s / c.episode_time_scale_s
     g[:, 8] = np.minimum(since, c.detection_age_scale_s) / c.detection_age_scale_s
     g[:, 9] = lock
-    g[:, 10] = 0.5 * (1.0 + np.clip(history.prev_ig_bits[rows] / ig_norm_bits, -1.0, 1.0))
+    g[:, 10] = 0.5 * (1.0 + np.clip(history.prev_ig_bits[rows] / b.ig_norm_bits, -1.0, 1.0))
     g[:, 1:3] *= init[:, None]  # an uninitialised filter has no position: report 0
     s = np.empty((E, N, N_PER_SENSOR))
     s[..., 0] = history.active[rows]
     s[..., 1] = rate
     age = t_s[:, None] - history.t_last_detection_k[rows]
     s[..., 2] = np.minimum(age, c.detection_age_scale_s) / c.detection_age_scale_s
-    s[..., 3] = belief_coverage * init[:, None]
-    s[..., 4] = expected_pd * init[:, None]
+    s[..., 3] = b.belief_coverage * init[:, None]
+    s[..., 4] = b.expected_pd * init[:, None]
     d = est[:, None, :2] - sensor_xy_m[None, :, :]
     rng_m = np.hypot(d[..., 0], d[..., 1])
     bearing = np.arctan2(d[..., 1], d[..., 0])
@@ -125,24 +100,9 @@ def build_observation_reference(
     return np.clip(obs, 0.0, 1.0).astype(np.float32)
 
 
-def build_token_observation_reference(
-    config: FeatureConfig,
-    history: FeatureHistory,
-    rows: np.ndarray,
-    n_max: int,
-    sensors,
-    initialized: np.ndarray,
-    estimate: np.ndarray,
-    spread_m: np.ndarray,
-    t_s: np.ndarray,
-    belief_coverage: np.ndarray,
-    expected_pd: np.ndarray,
-    ig_norm_bits: float,
-    max_speed_mps: float,
-    spread_scale_m: float,
-    cov_pos: np.ndarray | None = None,
-    sigma_scale: np.ndarray | None = None,
-) -> np.ndarray:
+def build_token_observation_reference(config: FeatureConfig, history: FeatureHistory, inputs: ObservationInputs,
+                                      n_max: int, sensors, cov_pos: np.ndarray | None = None,
+                                      sigma_scale: np.ndarray | None = None) -> np.ndarray:
     """:func:`marinabench.sim.features.build_token_observation` in numpy, from the sensor objects
     themselves (``sensors``: :class:`~marinabench.sensing.sensors.Camera` / ``Lidar``; their specs give yaw,
     FOV and reach, :meth:`~marinabench.sensing.sensors.Sensor.covers` gives ``in_fov``), not from the
@@ -150,19 +110,35 @@ def build_token_observation_reference(
 
     ``cov_pos`` (E, 2, 2) given: the optional ``gauss_info`` feature is on (F = 19), from
     :func:`gauss_info_bits_reference` (``sigma_scale``: day/night σ_px multipliers (E, N))."""
-    c = config
-    E, N = initialized.shape[0], len(sensors)
-    init, est, spread, since, lock, rate = _belief_reference(c, history, rows, initialized, estimate, spread_m, t_s,
-                                                             spread_scale_m)
+    c, b = config, inputs
+    E, N = b.initialized.shape[0], len(sensors)
+    belief = _belief_reference(c, history, b)
+    init, est, spread, since, lock, _ = belief
     g = np.empty((E, N_TOKEN_GLOBAL))
     g[:, 0] = init
-    g[:, 1] = np.hypot(est[:, 2], est[:, 3]) / max_speed_mps
-    g[:, 2] = spread / spread_scale_m
-    g[:, 3] = t_s / c.episode_time_scale_s
+    g[:, 1] = np.hypot(est[:, 2], est[:, 3]) / b.max_speed_mps
+    g[:, 2] = spread / b.spread_scale_m
+    g[:, 3] = b.t_s / c.episode_time_scale_s
     g[:, 4] = np.minimum(since, c.detection_age_scale_s) / c.detection_age_scale_s
     g[:, 5] = lock
-    g[:, 6] = 0.5 * (1.0 + np.clip(history.prev_ig_bits[rows] / ig_norm_bits, -1.0, 1.0))
+    g[:, 6] = 0.5 * (1.0 + np.clip(history.prev_ig_bits[b.rows] / b.ig_norm_bits, -1.0, 1.0))
     g[:, 7] = N / TOKEN_COUNT_SCALE
+    tok = _tokens_reference(c, history, b, sensors, belief)
+    if cov_pos is not None:
+        bits = gauss_info_bits_reference(sensors, b.initialized, b.estimate, cov_pos, b.expected_pd, sigma_scale)
+        tok = np.concatenate([tok, (bits / GAUSS_INFO_SCALE_BITS * init[:, None])[..., None]], axis=-1)
+    F = tok.shape[-1]
+    tok = np.clip(tok, 0.0, 1.0)
+    out = np.zeros((E, N_TOKEN_GLOBAL + n_max * (F + 1)))
+    out[:, :N_TOKEN_GLOBAL] = np.clip(g, 0.0, 1.0)
+    out[:, N_TOKEN_GLOBAL:N_TOKEN_GLOBAL + N * F] = tok.reshape(E, N * F)
+    out[:, N_TOKEN_GLOBAL + n_max * F:][:, :N] = 1.0
+    return out.astype(np.float32)
+
+
+def _sensor_geometry_reference(sensors):
+    """Per sensor: camera or not, mount (N, 2), reach (m), optical-axis yaw (rad; 0 for a LiDAR) and
+    half the horizontal FOV (rad; π for a LiDAR)."""
     is_cam = np.array([s.kind == "camera" for s in sensors])
     pos = np.stack([s.position_xy_m for s in sensors])
     reach = np.array([s.max_depth_m if s.kind == "camera" else s.max_range_eff_m for s in sensors])
@@ -170,15 +146,27 @@ def build_token_observation_reference(
     half_fov = np.array([0.5 * (np.arctan(s.spec.cx_px / s.spec.fx_px)
                                 + np.arctan((s.spec.width_px - s.spec.cx_px) / s.spec.fx_px))
                          if s.kind == "camera" else np.pi for s in sensors])
+    return is_cam, pos, reach, yaw, half_fov
+
+
+def _tokens_reference(config: FeatureConfig, history: FeatureHistory, inputs: ObservationInputs, sensors,
+                      belief) -> np.ndarray:
+    """(E, N, 18) unclipped :data:`~marinabench.sim.features.TOKEN_FEATURES` (``belief``: what
+    :func:`_belief_reference` read)."""
+    c, b = config, inputs
+    rows, initialized = b.rows, b.initialized
+    E, N = initialized.shape[0], len(sensors)
+    init, est, _, _, _, rate = belief
+    is_cam, pos, reach, yaw, half_fov = _sensor_geometry_reference(sensors)
     tok = np.empty((E, N, N_TOKEN_FEATURES))
     tok[..., 0] = is_cam
     tok[..., 1] = ~is_cam
     tok[..., 2] = history.active[rows]
     tok[..., 3] = rate
-    age = t_s[:, None] - history.t_last_detection_k[rows]
+    age = b.t_s[:, None] - history.t_last_detection_k[rows]
     tok[..., 4] = np.minimum(age, c.detection_age_scale_s) / c.detection_age_scale_s
-    tok[..., 5] = belief_coverage * init[:, None]
-    tok[..., 6] = expected_pd * init[:, None]
+    tok[..., 5] = b.belief_coverage * init[:, None]
+    tok[..., 6] = b.expected_pd * init[:, None]
     d = est[:, None, :2] - pos[None]
     rng_m = np.hypot(d[..., 0], d[..., 1])
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -203,19 +191,10 @@ def build_token_observation_reference(
     off = np.minimum(np.abs(np.arctan2(sin_b, cos_b)) / half_fov, 2.0) * 0.5
     tok[..., 13] = np.where(is_cam, np.where(ini, off, 1.0), 0.0)
     tok[..., 14] = half_fov / np.pi
-    tok[..., 15] = np.where(ini & (rng_m > 0), 0.5 * (1.0 + v_rad / max_speed_mps), 0.5)
-    tok[..., 16] = np.where(ini & (rng_m > 0), 0.5 * (1.0 + v_lat / max_speed_mps), 0.5)
+    tok[..., 15] = np.where(ini & (rng_m > 0), 0.5 * (1.0 + v_rad / b.max_speed_mps), 0.5)
+    tok[..., 16] = np.where(ini & (rng_m > 0), 0.5 * (1.0 + v_lat / b.max_speed_mps), 0.5)
     tok[..., 17] = history.prev_selected[rows]
-    if cov_pos is not None:
-        bits = gauss_info_bits_reference(sensors, initialized, estimate, cov_pos, expected_pd, sigma_scale)
-        tok = np.concatenate([tok, (bits / GAUSS_INFO_SCALE_BITS * init[:, None])[..., None]], axis=-1)
-    F = tok.shape[-1]
-    tok = np.clip(tok, 0.0, 1.0)
-    out = np.zeros((E, N_TOKEN_GLOBAL + n_max * (F + 1)))
-    out[:, :N_TOKEN_GLOBAL] = np.clip(g, 0.0, 1.0)
-    out[:, N_TOKEN_GLOBAL:N_TOKEN_GLOBAL + N * F] = tok.reshape(E, N * F)
-    out[:, N_TOKEN_GLOBAL + n_max * F:][:, :N] = 1.0
-    return out.astype(np.float32)
+    return tok
 
 
 def gauss_info_bits_reference(sensors, initialized, estimate, cov_pos, expected_pd, sigma_scale=None) -> np.ndarray:

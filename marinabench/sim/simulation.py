@@ -27,7 +27,7 @@ The episode ends after the last truth sample. Slots whose filter is not initiali
 or after divergence) are stepped by the simulator with all sensors on until three consecutive
 detection steps initialise it; the selector is asked only when a slot is initialised.
 
-Day and night (``SimConfig.daynight``, issue 20; off by default, and then nothing here changes): an
+Day and night (``SimConfig.daynight``; off by default, and then nothing here changes): an
 episode starts at a UTC instant (:class:`~marinabench.sensing.daylight.DayNight`: fixed, or uniform from the
 episode's keyed clock stream) and step ``t`` is ``start + t·dt``. At every step the sun's elevation at
 the layout's anchor gives each camera a p_d and a σ_px multiplier (:func:`~marinabench.sensing.daylight.
@@ -40,7 +40,10 @@ observation gains the sin/cos of the local solar hour angle (:mod:`marinabench.s
 
 from __future__ import annotations
 
+import dataclasses
+import json
 import math
+import re
 import time
 from dataclasses import dataclass, field
 
@@ -48,7 +51,7 @@ import numpy as np
 
 from marinabench.core import rng
 from marinabench.core.schema import D_LOST_M
-from marinabench.core.settings import ConfigError, FieldError, to_mapping
+from marinabench.core.settings import ConfigError, FieldError, load_settings, to_mapping
 from marinabench.sensing import daylight
 from marinabench.sensing.daylight import DayNight
 from marinabench.sensing.kernels import ST_PD, sense_kernel, sense_scaled_kernel, sensing_table
@@ -59,6 +62,7 @@ from marinabench.sim.features import (
     N_TOKEN_GLOBAL,
     FeatureConfig,
     FeatureHistory,
+    ObservationInputs,
     build_observation,
     build_token_observation,
     gauss_info_bits,
@@ -77,10 +81,10 @@ SIM_VERSION = 4
 produces (physics, sensor models, random-stream keys, the filter, divergence, rewards). It is part
 of every comparison's and training run's identity, so results of different code are never mixed
 on resume. History: 1 — the first release; 2 — per-episode selector streams, stream sites shared by
-perturbed layouts, sensor streams keyed by name, per-sensor divergence rule (issue 11); 3 — camera
-detections weighted by an image-space likelihood (``TrackerConfig.camera_likelihood``, issue 11); 4 —
-sensing, missed-detection p_d and belief coverage fused into numba passes (:mod:`marinabench.sensing.kernels`,
-issue 14): the same model, but ``exp``/``atan2`` now come from the C library instead of numpy's
+perturbed layouts, sensor streams keyed by name, per-sensor divergence rule; 3 — camera
+detections weighted by an image-space likelihood (``TrackerConfig.camera_likelihood``); 4 —
+sensing, missed-detection p_d and belief coverage fused into numba passes (:mod:`marinabench.sensing.kernels`):
+the same model, but ``exp``/``atan2`` now come from the C library instead of numpy's
 SIMD loops, so low-order bits differ from v3 (on 60 test routes × 3 selectors: the same actions and
 detections, position errors within 1.3e-7 m)."""
 
@@ -115,8 +119,6 @@ class SensorNoise:
 def apply_sensor_noise(specs, noise: dict[str, SensorNoise], source: str = "<settings>") -> list:
     """The layout's sensor specs with ``noise`` applied by sensor name (validated as a layout's);
     an unknown sensor, or a field the sensor type does not have, is a ConfigError."""
-    import dataclasses
-
     by_name = {s.name: s for s in specs}
     out = {s.name: s for s in specs}
     for name, over in noise.items():
@@ -166,11 +168,10 @@ class SimConfig:
     bootstrap_scan_steps: int = 32
     """Time window the fast bootstrap scans ahead per pass, steps."""
     daynight: DayNight = field(default_factory=DayNight)
-    """Day and night (issue 20): episode start times and the cameras' illumination; off by default
+    """Day and night: episode start times and the cameras' illumination; off by default
     (:class:`~marinabench.sensing.daylight.DayNight`)."""
 
     def __hash__(self) -> int:  # the dict field is not hashable; the record is
-        import json
 
         return hash(json.dumps(to_mapping(self), sort_keys=True))
 
@@ -178,10 +179,6 @@ class SimConfig:
 def load_sim_config(path) -> SimConfig:
     """A SimConfig from a YAML file, strictly (unknown keys, wrong types, out-of-range values: a
     ConfigError naming the file and the field)."""
-    import re
-
-    from marinabench.core.settings import load_settings
-
     try:
         return load_settings(SimConfig, path)
     except ConfigError:
@@ -416,7 +413,6 @@ class Simulation:
         if found is None:
             if len(self._sensors_by_light) > 256:
                 self._sensors_by_light.clear()
-            import dataclasses
 
             found = []
             for s, spec, (pd, sg) in zip(self.sensors, self._specs, scale_row):
@@ -503,23 +499,18 @@ class Simulation:
         self.done[rows] = self.t[rows] >= self.n_steps[rows]
         return rec
 
-    def _belief_features(self, rows: np.ndarray) -> tuple:
-        """The belief arguments both observations take for ``rows``: initialised, estimate, spread,
-        time, belief coverage and expected p_d of each sensor."""
+    def observation_inputs(self, rows: np.ndarray) -> ObservationInputs:
+        """What both observations read of ``rows``: initialised, estimate, spread, time, belief
+        coverage and expected p_d of each sensor, and the tracker's scales."""
         mass = np.empty((rows.size, self.n_sensors))
         points, log_w = self.tracker.points(self.belief)
         kernel = belief_mass_kernel_parallel if self.tc.parallel else belief_mass_kernel  # the same bits
         kernel(self.sensing_table, points, log_w, np.asarray(rows, np.int64), mass)
         t_now = np.minimum(self.t[rows], self.n_steps[rows] - 1)
         p_detect = self._p_detect if not self.daynight_on else self._p_detect * self.light(rows, t_now)[..., 0]
-        return (
-            self.belief.initialized[rows],
-            self.estimate[rows],
-            self.spread_m[rows],
-            t_now * self.tc.dt_s,
-            mass,
-            mass * p_detect,
-        )
+        return ObservationInputs(rows, self.belief.initialized[rows], self.estimate[rows], self.spread_m[rows],
+                                 t_now * self.tc.dt_s, mass, mass * p_detect, self.ig_norm_bits,
+                                 self.tc.max_speed_mps, self.tc.diverge_spread_m)
 
     def _time_features(self, rows: np.ndarray) -> np.ndarray:
         """(R, 2) day/night: sin/cos of the local solar hour angle at the rows' next step."""
@@ -529,35 +520,25 @@ class Simulation:
 
     def observe(self, rows: np.ndarray) -> np.ndarray:
         """Observation (R, 11 + 9N) of ``rows`` from their current belief and history."""
-        obs = build_observation(
-            self.config.features,
-            self.history,
-            rows,
-            self.bounds_m,
-            self.world.sensor_xy_m,
-            *self._belief_features(rows),
-            self.ig_norm_bits,
-            self.tc.max_speed_mps,
-            self.tc.diverge_spread_m,
-        )
+        obs = build_observation(self.config.features, self.history, self.observation_inputs(rows), self.bounds_m,
+                                self.world.sensor_xy_m)
         if self.daynight_on:  # the time features after the 11 + 9N (every per-sensor index unchanged)
             obs = np.concatenate([obs, self._time_features(rows)], axis=1)
         self.obs[rows] = obs
         return obs
 
-    def gauss_info_bits(self, rows: np.ndarray, belief_features: tuple | None = None) -> np.ndarray:
+    def gauss_info_bits(self, rows: np.ndarray, inputs: ObservationInputs | None = None) -> np.ndarray:
         """(R, N) the linear-Gaussian expected information gain of every sensor for ``rows`` (bits;
         :func:`~marinabench.sim.features.gauss_info_bits`) from their current estimate, position covariance
-        and expected p_d (``belief_features``: :meth:`_belief_features` of ``rows`` if already built);
+        and expected p_d (``inputs``: :meth:`observation_inputs` of ``rows`` if already built);
         under day/night with each camera's σ_px at the rows' illumination."""
-        initialized, estimate, _, _, _, expected_pd = (self._belief_features(rows) if belief_features is None
-                                                       else belief_features)
+        b = self.observation_inputs(rows) if inputs is None else inputs
         scale = None
         if self.daynight_on:
             t_now = np.minimum(self.t[rows], self.n_steps[rows] - 1)
             scale = self.light(rows, t_now)[..., 1]
-        return gauss_info_bits(self.likelihood_table, self.sensing_table, initialized, estimate, self.cov_pos[rows],
-                               expected_pd, scale)
+        return gauss_info_bits(self.likelihood_table, self.sensing_table, b.initialized, b.estimate, self.cov_pos[rows],
+                               b.expected_pd, scale)
 
     def observe_tokens(self, rows: np.ndarray, n_max: int, gauss_info: bool = False) -> np.ndarray:
         """The site-invariant token observation (R, G + N_max (F + 1)) of ``rows`` for a set policy
@@ -566,20 +547,10 @@ class Simulation:
         global block (G = 8 + 2: the packed layout's globals are its prefix). ``gauss_info``: the
         optional 19th token feature (:data:`~marinabench.sim.features.GAUSS_INFO_FEATURE`,
         ``SetPolicyConfig.gauss_info``); off, the observation is what it was."""
-        belief = self._belief_features(rows)
-        obs = build_token_observation(
-            self.config.features,
-            self.history,
-            rows,
-            n_max,
-            self.token_table,
-            self.sensing_table,
-            *belief,
-            self.ig_norm_bits,
-            self.tc.max_speed_mps,
-            self.tc.diverge_spread_m,
-            gauss_info_bits=self.gauss_info_bits(rows, belief) if gauss_info else None,
-        )
+        inputs = self.observation_inputs(rows)
+        info = self.gauss_info_bits(rows, inputs) if gauss_info else None
+        obs = build_token_observation(self.config.features, self.history, inputs, n_max, self.token_table,
+                                      self.sensing_table, gauss_info_bits=info)
         if self.daynight_on:
             G = N_TOKEN_GLOBAL
             obs = np.concatenate([obs[:, :G], self._time_features(rows), obs[:, G:]], axis=1)
@@ -706,51 +677,51 @@ class Simulation:
         W = self.config.bootstrap_scan_steps
         K = self.tracker.bootstrap_detections
         t0 = self.t[rows]
-        offs = np.arange(W)
-        t = t0[:, None] + offs[None, :]
+        t = t0[:, None] + np.arange(W)[None, :]
         valid = t < self.n_steps[rows][:, None]
-        rr = np.repeat(rows, W).reshape(rows.size, W)
         truth, covers_truth, detected, z_all, R_all, pix_all = self.sense(
-            rr[valid], t[valid], np.ones((int(valid.sum()), self.n_sensors), bool), with_pixels=True)
-        observable = covers_truth.any(axis=1)
+            np.repeat(rows, W).reshape(rows.size, W)[valid], t[valid],
+            np.ones((int(valid.sum()), self.n_sensors), bool), with_pixels=True)
         det = np.zeros((rows.size, W, self.n_sensors), bool)
         det[valid] = detected
-        hit = det.any(-1)
-        # run[j] = hit[j] & ... & hit[j+K-1] (False past the window or the route end)
-        run = hit.copy()
-        for d in range(1, K):
-            run[:, : W - d] &= hit[:, d:]
-            run[:, W - d:] = False
-        has_run = run.any(1)
-        first = np.where(has_run, run.argmax(1), 0)
-        # without a run in the window: skip all but a trailing partial run (it may continue)
-        n_valid = valid.sum(1)
-        trailing = np.zeros(rows.size, np.int64)
-        for d in range(1, K):
-            ok = (n_valid - d >= 0) & (trailing == d - 1)
-            idx = np.clip(n_valid - d, 0, W - 1)
-            trailing = np.where(ok & hit[np.arange(rows.size), idx], d, trailing)
-        at_end = n_valid < W
-        n_skip = np.where(has_run, first, np.where(at_end, n_valid, n_valid - trailing))
+        has_run, first, n_skip = idle_bootstrap_skips(det.any(-1), valid.sum(1), K)
         # with the tracker's hook, a found run's first K - 1 steps only fill the buffer: jump them too
         buffer = getattr(self.tracker, "buffer_bootstrap", None)
         n_buffer = np.where(has_run, K - 1, 0) if buffer is not None else np.zeros(rows.size, np.int64)
         n_skip = n_skip + n_buffer  # the steps logged here: skipped, then buffered
         if not n_skip.any():
             return None
-        skip = offs[None, :] < n_skip[:, None]
-        obs_full = np.zeros((rows.size, W), bool)
-        obs_full[valid] = observable
-        truth_full = np.zeros((rows.size, W, 2))
-        truth_full[valid] = truth
-        # detection history, step by step over the skipped offsets (cheap array updates)
+        skip = np.arange(W)[None, :] < n_skip[:, None]
+        self._record_skipped_history(rows, t0, skip, det, int(n_skip.max()))
+        full = {}  # the scanned draws on the (R, W) window, zeros past the route's end
+        for name, v in (("observable", covers_truth.any(axis=1)), ("truth", truth), ("z", z_all), ("R", R_all),
+                        ("pix", pix_all)):
+            full[name] = np.zeros((rows.size, W, *v.shape[1:]), v.dtype)
+            full[name][valid] = v
+        if buffer is not None and K > 1 and has_run.any():
+            run_rows = np.repeat(np.flatnonzero(has_run), K - 1)
+            run_offs = (first[has_run][:, None] + np.arange(K - 1)[None, :]).reshape(-1)
+            buffer(self.belief, rows[run_rows], t[run_rows, run_offs], full["z"][run_rows, run_offs],
+                   full["R"][run_rows, run_offs], det[run_rows, run_offs])
+        rec = self._skipped_record(np.repeat(rows, W).reshape(rows.size, W)[skip], t[skip], det[skip],
+                                   {name: v[skip] for name, v in full.items()})
+        self.t[rows] = t0 + n_skip
+        self.done[rows] = self.t[rows] >= self.n_steps[rows]
+        return rec
+
+    def _record_skipped_history(self, rows, t0, skip, det, n_max: int) -> None:
+        """The detection history of skipped bootstrap steps (``skip`` (R, W) of the scanned window,
+        ``det`` (R, W, N)), step by step over the offsets (cheap array updates)."""
         all_on = np.ones((rows.size, self.n_sensors), bool)
-        for j in range(int(n_skip.max())):
+        for j in range(n_max):
             m = skip[:, j]
             self.history.record(rows[m], (t0[m] + j) * self.tc.dt_s, all_on[m], det[m, j],
                                 np.zeros(int(m.sum()), bool), np.full(int(m.sum()), np.nan))
-        sel_rows = rr[skip]
-        n = sel_rows.size
+
+    def _skipped_record(self, sel_rows, t_index, det, full: dict) -> StepRecord:
+        """The step record of skipped bootstrap steps: every sensor on, no filter update (NaN
+        entropies, not initialised), their detections marked as bootstrap slots."""
+        n, N = sel_rows.size, self.n_sensors
         nan = np.full(n, np.nan)
         zeros_i = np.zeros(n, np.int64)
         false = np.zeros(n, bool)
@@ -760,23 +731,32 @@ class Simulation:
             n_eff=nan.copy(), resampled=false.copy(), spread_m=nan.copy(), diverged=false.copy(),
             bootstrapped=false.copy(), initialized=false.copy(), estimate=np.full((n, 4), np.nan),
             covariance=np.full((n, 4, 4), np.nan))
-        result.slot_status = np.where(det[skip], SLOT_BOOTSTRAP, SLOT_NONE).astype(np.int8)
-        N = self.n_sensors
-        z_full, R_full, pix_full = np.zeros((rows.size, W, N, 2)), np.zeros((rows.size, W, N, 2, 2)), \
-            np.zeros((rows.size, W, N, 2))
-        z_full[valid], R_full[valid], pix_full[valid] = z_all, R_all, pix_all
-        if buffer is not None and K > 1 and has_run.any():
-            run_rows = np.repeat(np.flatnonzero(has_run), K - 1)
-            run_offs = (first[has_run][:, None] + np.arange(K - 1)[None, :]).reshape(-1)
-            buffer(self.belief, rows[run_rows], t[run_rows, run_offs], z_full[run_rows, run_offs],
-                   R_full[run_rows, run_offs], det[run_rows, run_offs])
-        meas = Measurements(np.ones((n, N), bool), det[skip], z_full[skip], R_full[skip], pix_full[skip])
-        t_index = t[skip]
-        rec = StepRecord(rows=sel_rows, t_index=t_index, decision=false.copy(),
-                         action=np.ones((n, self.n_sensors), bool), detected=det[skip],
-                         observable=obs_full[skip], covered=obs_full[skip], result=result,
-                         reward=np.zeros(n), truth_xy_m=truth_full[skip], zone=self._zone[sel_rows, t_index],
-                         n_missed=(~det[skip]).sum(1), measurements=meas)
-        self.t[rows] = t0 + n_skip
-        self.done[rows] = self.t[rows] >= self.n_steps[rows]
-        return rec
+        result.slot_status = np.where(det, SLOT_BOOTSTRAP, SLOT_NONE).astype(np.int8)
+        meas = Measurements(np.ones((n, N), bool), det.copy(), full["z"], full["R"], full["pix"])
+        return StepRecord(rows=sel_rows, t_index=t_index, decision=false.copy(), action=np.ones((n, N), bool),
+                          detected=det, observable=full["observable"], covered=full["observable"].copy(), result=result,
+                          reward=np.zeros(n), truth_xy_m=full["truth"], zone=self._zone[sel_rows, t_index],
+                          n_missed=(~det).sum(1), measurements=meas)
+
+
+def idle_bootstrap_skips(hit: np.ndarray, n_valid: np.ndarray, K: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The bootstrap steps a scanned window lets a slot skip. ``hit`` (R, W): some sensor detects at
+    offset j; ``n_valid`` (R,): offsets before the route's end; ``K``: detection steps in a row that
+    initialise the filter. Returns per row whether a run of K hits starts in the window, the first
+    start (0 if none) and the offsets to skip: up to the run, else all but a trailing partial run (it
+    may continue; all of them at the route's end)."""
+    W = hit.shape[1]
+    # run[j] = hit[j] & ... & hit[j+K-1] (False past the window or the route end)
+    run = hit.copy()
+    for d in range(1, K):
+        run[:, : W - d] &= hit[:, d:]
+        run[:, W - d:] = False
+    has_run = run.any(1)
+    first = np.where(has_run, run.argmax(1), 0)
+    trailing = np.zeros(hit.shape[0], np.int64)
+    for d in range(1, K):
+        ok = (n_valid - d >= 0) & (trailing == d - 1)
+        idx = np.clip(n_valid - d, 0, W - 1)
+        trailing = np.where(ok & hit[np.arange(hit.shape[0]), idx], d, trailing)
+    at_end = n_valid < W
+    return has_run, first, np.where(has_run, first, np.where(at_end, n_valid, n_valid - trailing))

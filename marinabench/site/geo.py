@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import shapely
-from pyproj import Transformer
+from pyproj import Geod, Transformer
 from scipy import ndimage
 from shapely.geometry import MultiPolygon, Polygon, shape
 from shapely.ops import unary_union
@@ -47,8 +47,6 @@ def geodesic_km(lon1_deg, lat1_deg, lon2_deg, lat2_deg) -> np.ndarray:
     """WGS84 geodesic distance between points (degrees, broadcast), km."""
     global _GEOD
     if _GEOD is None:
-        from pyproj import Geod
-
         _GEOD = Geod(ellps="WGS84")
     a, b, c, d = np.broadcast_arrays(*(np.asarray(v, float) for v in (lon1_deg, lat1_deg, lon2_deg, lat2_deg)))
     return np.asarray(_GEOD.inv(a, b, c, d)[2]) / 1000.0

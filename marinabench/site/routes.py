@@ -18,6 +18,8 @@ from __future__ import annotations
 import json
 import math
 import os
+import shutil
+import tempfile
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from functools import lru_cache
@@ -26,11 +28,14 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pyarrow as pa
+import pyarrow.compute as pc
 import pyarrow.parquet as pq
 from shapely.geometry import LineString
 from skimage.graph import MCP_Geometric
+from tqdm.auto import tqdm
 
 from marinabench.core.io import atomic_write_bytes, atomic_write_json, file_sha256, run_metadata
+from marinabench.core.procs import ignore_sigint, stop_pool
 from marinabench.core.settings import ConfigError, from_mapping, to_mapping
 from marinabench.site import dubins
 from marinabench.site.geo import World
@@ -266,8 +271,6 @@ _WORKER: dict = {}
 
 
 def _init_worker(layout_path: str, settings: dict) -> None:
-    from marinabench.core.procs import ignore_sigint
-
     ignore_sigint()  # Ctrl-C is the main process's to handle
     world = World.load(layout_path)
     _WORKER["gen"] = RouteGenerator(world, from_mapping(RouteSettings, settings))
@@ -281,8 +284,6 @@ def _generate_chunk(jobs: list[tuple[int, int]]) -> list[Route]:
 def generate_split_routes(world: World, settings: RouteSettings, split: str, n: int, seed: int,
                           workers: int = 1, chunk_size: int = 50, progress: bool = True) -> list[Route]:
     """Generate ``n`` routes of ``split`` (process pool when ``workers > 1``), in route order."""
-    from tqdm.auto import tqdm
-
     jobs = [(i, route_seed(seed, split, i)) for i in range(n)]
     chunks = [jobs[k:k + chunk_size] for k in range(0, n, chunk_size)]
     bar = tqdm(total=n, desc=f"routes {split}", unit="route", disable=not progress)
@@ -293,8 +294,6 @@ def generate_split_routes(world: World, settings: RouteSettings, split: str, n: 
             out.extend(gen.generate(i, s) for i, s in chunk)
             bar.update(len(chunk))
     else:
-        from marinabench.core.procs import stop_pool
-
         pool = ProcessPoolExecutor(workers, initializer=_init_worker,
                                    initargs=(str(world.source), to_mapping(settings)))
         try:
@@ -316,9 +315,6 @@ def write_splits(out_dir: Path, world: World, settings: RouteSettings, counts: d
     Files are written into a temporary folder beside ``out_dir`` that replaces it at the end, so
     an interrupted or failed run leaves neither an empty nor a partial route folder.
     """
-    import shutil
-    import tempfile
-
     out_dir = Path(out_dir)
     manifest_path = out_dir / "manifest.json"
     if manifest_path.exists() and not overwrite:
@@ -336,8 +332,6 @@ def write_splits(out_dir: Path, world: World, settings: RouteSettings, counts: d
 
 def _replace_folder(stage: Path, out_dir: Path) -> None:
     """Put the finished ``stage`` folder in place of ``out_dir`` (its manifest last)."""
-    import shutil
-
     umask = os.umask(0)
     os.umask(umask)
     os.chmod(stage, 0o777 & ~umask)  # mkdtemp creates 0700
@@ -387,8 +381,6 @@ def _write_splits(out_dir: Path, world: World, settings: RouteSettings, counts: 
 
 
 def pc_sum(table: pa.Table, column: str) -> float:
-    import pyarrow.compute as pc
-
     return pc.sum(table[column]).as_py() or 0
 
 

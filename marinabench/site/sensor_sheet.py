@@ -1,4 +1,4 @@
-"""Sensor sheets in the units installers use → the layout's ``sensors:`` entries (issue 15).
+"""Sensor sheets in the units installers use → the layout's ``sensors:`` entries.
 
 A sheet is a CSV file (one row per sensor) or a YAML list of mappings. Per sensor:
 

@@ -1,4 +1,4 @@
-"""Randomised plausible sites (issue 19): ``marinabench layout generate``.
+"""Randomised plausible sites: ``marinabench layout generate``.
 
 Each site is drawn from its own stream (``SeedSequence([seed, index])``) in local metres and
 written like any user layout (a YAML file + a GeoJSON land file, WGS84), then loaded and checked
@@ -32,17 +32,21 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import shapely
 import yaml
 from shapely.geometry import LineString, Point, Polygon, box, mapping
 from shapely.ops import unary_union
+from tqdm.auto import tqdm
 
 from marinabench.core.io import atomic_write_bytes, atomic_write_json, run_metadata
-from marinabench.core.settings import ConfigError, FieldError, check
+from marinabench.core.settings import ConfigError, FieldError, check, to_mapping
+from marinabench.sensing.sensors import build_sensors
 from marinabench.site.geo import LocalFrame, World
 
 __all__ = ["HARBOUR_KINDS", "SiteSettings", "draw_site", "write_generated_sites"]
@@ -149,63 +153,51 @@ def _shore_point(centre, n, t, offset, u, inland_m):
     return centre + u * t + (float(offset(u)) - inland_m) * n
 
 
+class _Coast(NamedTuple):
+    """A drawn coast: the domain box, the seaward normal and the coast's line."""
+
+    domain: Polygon
+    width_m: float
+    height_m: float
+    bearing_deg: float
+    """Compass bearing of the seaward normal ``n``."""
+    n: np.ndarray
+    t: np.ndarray
+    """The along-coast tangent (``n`` turned 90° left)."""
+    centre: np.ndarray
+    """Where the unwaved coast line crosses the normal through the box's centre."""
+    half_len_m: float
+    offset: Callable
+    """s(u): the coast's seaward offset at ``u`` metres along it."""
+
+    def shore_point(self, u: float, inland_m: float) -> np.ndarray:
+        """The point ``inland_m`` behind the coast at ``u`` metres along it."""
+        return _shore_point(self.centre, self.n, self.t, self.offset, u, inland_m)
+
+
+class _Harbour(NamedTuple):
+    """A drawn harbour: its breakwaters, zone 1's rule and name, and spots for LiDARs."""
+
+    land: Polygon
+    breakwaters: list
+    lidar_spots: list
+    rule: dict
+    name: str
+    u0: float
+    """Where along the coast the harbour's root is, m."""
+
+
 def draw_site(rng: np.random.Generator, settings: SiteSettings, kind: str) -> dict:
     """One site in local metres: ``land``, ``breakwaters`` (polygons), ``domain`` (a box),
     ``zones`` (rule dicts with local geometry), ``sensors`` (dicts with ``xy``), ``bearing_deg``."""
-    w, h = _uniform(rng, settings.box_width_m), _uniform(rng, settings.box_height_m)
-    domain = box(-w / 2, -h / 2, w / 2, h / 2)
-    bearing = _uniform(rng, (0.0, 360.0))
-    n, t = _rot(bearing)
-    # The coast crosses the box so that about land_share of it lies behind the line.
-    reach = abs(n[0]) * w / 2 + abs(n[1]) * h / 2  # half-extent of the box along n
-    share = _uniform(rng, settings.land_share)
-    centre = -n * reach * (1 - 2 * share)
-    half_len = 2.0 * max(w, h)
-    land, offset = _coast_polygon(rng, centre, n, t, half_len)
-    breakwaters: list[Polygon] = []
-    u0 = _uniform(rng, (-0.25, 0.25)) * min(w, h)
-    root = _shore_point(centre, n, t, offset, u0, 0.0)
-    lidar_spots: list[np.ndarray] = []
-    if kind == "basin":
-        width, depth = _uniform(rng, (250.0, 450.0)), _uniform(rng, (200.0, 380.0))
-        gap, half = _uniform(rng, (40.0, 90.0)), _uniform(rng, (6.0, 10.0))
-        a = root - width / 2 * t  # the two mole roots on the coast (slightly inland)
-        b = root + width / 2 * t
-        corner = a + (depth + 40.0) * n
-        mole_a = LineString([a - 40.0 * n, corner, corner + (width - gap) * t])
-        mole_b = LineString([b - 40.0 * n, b + (depth + 40.0) * n])
-        breakwaters = [mole_a.buffer(half, cap_style="flat", join_style="mitre"),
-                       mole_b.buffer(half, cap_style="flat", join_style="mitre")]
-        head = corner + (width - gap) * t
-        lidar_spots = [head - 2.0 * t, b + (depth + 36.0) * n]
-        harbour = {"of": "points", "xy": [root + depth / 2 * n], "within_m": math.hypot(width, depth) / 2 + 60.0}
-        name1 = "basin and entrance"
-    elif kind == "estuary":
-        cw = _uniform(rng, (120.0, 250.0))
-        jet = _uniform(rng, (150.0, 350.0))
-        channel = LineString([root + 60.0 * n, root - 3 * half_len * n]).buffer(cw / 2, cap_style="flat")
-        land = land.difference(channel)
-        half = _uniform(rng, (5.0, 8.0))
-        ja = LineString([root - (cw / 2 + half) * t - 30.0 * n, root - (cw / 2 + half) * t + jet * n])
-        jb = LineString([root + (cw / 2 + half) * t - 30.0 * n, root + (cw / 2 + half) * t + jet * n])
-        breakwaters = [g.buffer(half, cap_style="flat") for g in (ja, jb)]
-        lidar_spots = [root - (cw / 2 + half) * t + (jet - 3.0) * n, root + (cw / 2 + half) * t + (jet - 3.0) * n,
-                       root - (cw / 2 + 15.0) * t - 150.0 * n]
-        harbour = {"of": "line", "xy": [root + (jet + 20.0) * n, root - 2 * max(w, h) * n],
-                   "within_m": cw / 2 + 80.0}
-        name1 = "river mouth and channel"
-    else:  # open coast with a pier
-        pier = _uniform(rng, (100.0, 250.0))
-        half = _uniform(rng, (4.0, 7.0))
-        breakwaters = [LineString([root - 30.0 * n, root + pier * n]).buffer(half, cap_style="flat")]
-        lidar_spots = [root + (pier - 3.0) * n, root - 10.0 * n + 60.0 * t]
-        harbour = {"of": "points", "xy": [root + pier / 2 * n], "within_m": pier / 2 + 150.0}
-        name1 = "pier and landing"
-    land = land.intersection(domain.buffer(50.0))
-    bws = [b.difference(land).intersection(domain.buffer(50.0)) for b in breakwaters]
+    coast, land = _draw_coast(rng, settings)
+    harbour = _draw_harbour(rng, coast, land, kind)
+    domain = coast.domain
+    land = harbour.land.intersection(domain.buffer(50.0))
+    bws = [b.difference(land).intersection(domain.buffer(50.0)) for b in harbour.breakwaters]
     bws = [b for b in bws if not b.is_empty]
     zones = [
-        {"id": 1, "name": name1, "rule": harbour},
+        {"id": 1, "name": harbour.name, "rule": harbour.rule},
         {"id": 2, "name": "approach", "rule": {"of": "zone", "zone": 1,
                                                "within_m": round(_uniform(rng, settings.zone2_ring_m), -1)}},
         {"id": 3, "name": "offshore", "rule": {"of": "rest"}},
@@ -220,12 +212,95 @@ def draw_site(rng: np.random.Generator, settings: SiteSettings, kind: str) -> di
     cam_clusters = _cluster_sizes(rng, settings, n_cam)
     lidar_clusters = _cluster_sizes(rng, settings, n_lidar)
     solid = unary_union([land] + bws)
-    span = 0.45 * min(w, h) / max(abs(t[0]), abs(t[1]), 1e-9) / 1.2
+    cams = _draw_cameras(rng, settings, coast, solid, n_cam, cam_clusters)
+    sensors, clusters = [], []
+    for group in cams:
+        names = []
+        for xy, yaw, hfov, height, pitch in group:
+            names.append(f"cam_{len(sensors) + 1}")
+            sensors.append(_camera_entry(names[-1], xy, yaw, hfov, height, pitch))
+        if len(names) > 1:
+            clusters.append(names)
+    lidars = _draw_lidars(rng, settings, coast, solid, harbour, n_lidar, lidar_clusters)
+    n_cams = len(sensors)
+    for group in lidars:
+        names = []
+        for xy, height in group:
+            names.append(f"lidar_{len(sensors) - n_cams + 1}")
+            sensors.append({"type": "lidar", "name": names[-1], "xy": xy, "height_m": height})
+        if len(names) > 1:
+            clusters.append(names)
+    return {"kind": kind, "bearing_deg": coast.bearing_deg, "domain": domain, "land": land, "breakwaters": bws,
+            "zones": zones, "sensors": sensors, "clusters": clusters}
+
+
+def _draw_coast(rng: np.random.Generator, settings: SiteSettings) -> tuple[_Coast, Polygon]:
+    """The domain box, the coast's bearing and line, and the land behind it."""
+    w, h = _uniform(rng, settings.box_width_m), _uniform(rng, settings.box_height_m)
+    domain = box(-w / 2, -h / 2, w / 2, h / 2)
+    bearing = _uniform(rng, (0.0, 360.0))
+    n, t = _rot(bearing)
+    # The coast crosses the box so that about land_share of it lies behind the line.
+    reach = abs(n[0]) * w / 2 + abs(n[1]) * h / 2  # half-extent of the box along n
+    share = _uniform(rng, settings.land_share)
+    centre = -n * reach * (1 - 2 * share)
+    half_len = 2.0 * max(w, h)
+    land, offset = _coast_polygon(rng, centre, n, t, half_len)
+    return _Coast(domain, w, h, bearing, n, t, centre, half_len, offset), land
+
+
+def _draw_harbour(rng: np.random.Generator, coast: _Coast, land: Polygon, kind: str) -> _Harbour:
+    """The harbour of ``kind`` (module docstring) at a root drawn along the coast."""
+    n, t, w, h = coast.n, coast.t, coast.width_m, coast.height_m
+    u0 = _uniform(rng, (-0.25, 0.25)) * min(w, h)
+    root = coast.shore_point(u0, 0.0)
+    if kind == "basin":
+        width, depth = _uniform(rng, (250.0, 450.0)), _uniform(rng, (200.0, 380.0))
+        gap, half = _uniform(rng, (40.0, 90.0)), _uniform(rng, (6.0, 10.0))
+        a = root - width / 2 * t  # the two mole roots on the coast (slightly inland)
+        b = root + width / 2 * t
+        corner = a + (depth + 40.0) * n
+        mole_a = LineString([a - 40.0 * n, corner, corner + (width - gap) * t])
+        mole_b = LineString([b - 40.0 * n, b + (depth + 40.0) * n])
+        breakwaters = [mole_a.buffer(half, cap_style="flat", join_style="mitre"),
+                       mole_b.buffer(half, cap_style="flat", join_style="mitre")]
+        head = corner + (width - gap) * t
+        lidar_spots = [head - 2.0 * t, b + (depth + 36.0) * n]
+        rule = {"of": "points", "xy": [root + depth / 2 * n], "within_m": math.hypot(width, depth) / 2 + 60.0}
+        return _Harbour(land, breakwaters, lidar_spots, rule, "basin and entrance", u0)
+    if kind == "estuary":
+        cw = _uniform(rng, (120.0, 250.0))
+        jet = _uniform(rng, (150.0, 350.0))
+        channel = LineString([root + 60.0 * n, root - 3 * coast.half_len_m * n]).buffer(cw / 2, cap_style="flat")
+        land = land.difference(channel)
+        half = _uniform(rng, (5.0, 8.0))
+        ja = LineString([root - (cw / 2 + half) * t - 30.0 * n, root - (cw / 2 + half) * t + jet * n])
+        jb = LineString([root + (cw / 2 + half) * t - 30.0 * n, root + (cw / 2 + half) * t + jet * n])
+        breakwaters = [g.buffer(half, cap_style="flat") for g in (ja, jb)]
+        lidar_spots = [root - (cw / 2 + half) * t + (jet - 3.0) * n, root + (cw / 2 + half) * t + (jet - 3.0) * n,
+                       root - (cw / 2 + 15.0) * t - 150.0 * n]
+        rule = {"of": "line", "xy": [root + (jet + 20.0) * n, root - 2 * max(w, h) * n], "within_m": cw / 2 + 80.0}
+        return _Harbour(land, breakwaters, lidar_spots, rule, "river mouth and channel", u0)
+    # open coast with a pier
+    pier = _uniform(rng, (100.0, 250.0))
+    half = _uniform(rng, (4.0, 7.0))
+    breakwaters = [LineString([root - 30.0 * n, root + pier * n]).buffer(half, cap_style="flat")]
+    lidar_spots = [root + (pier - 3.0) * n, root - 10.0 * n + 60.0 * t]
+    rule = {"of": "points", "xy": [root + pier / 2 * n], "within_m": pier / 2 + 150.0}
+    return _Harbour(land, breakwaters, lidar_spots, rule, "pier and landing", u0)
+
+
+def _draw_cameras(rng: np.random.Generator, settings: SiteSettings, coast: _Coast, solid, n_cam: int,
+                  cluster_sizes: list[int]) -> list[list[tuple]]:
+    """Camera groups, each a list of (xy, yaw, hfov, height, pitch): the independent cameras on the
+    shore (the first ones seed the clusters), then each cluster's members round its seed."""
+    domain, bearing, t = coast.domain, coast.bearing_deg, coast.t
+    span = 0.45 * min(coast.width_m, coast.height_m) / max(abs(t[0]), abs(t[1]), 1e-9) / 1.2
     cams = []  # (xy, yaw, hfov, height, pitch), unrounded yaw and hfov
-    for _k in range(n_cam - sum(k - 1 for k in cam_clusters)):
+    for _k in range(n_cam - sum(k - 1 for k in cluster_sizes)):
         for _ in range(100):
             u = _uniform(rng, (-span, span))
-            xy = _shore_point(centre, n, t, offset, u, _uniform(rng, (5.0, 25.0)))
+            xy = coast.shore_point(u, _uniform(rng, (5.0, 25.0)))
             if domain.contains(Point(xy)) and solid.contains(Point(xy)):
                 break
         else:
@@ -234,7 +309,7 @@ def draw_site(rng: np.random.Generator, settings: SiteSettings, kind: str) -> di
         hfov = _uniform(rng, settings.camera_hfov_deg)
         height = round(_uniform(rng, settings.camera_height_m), 1)
         cams.append([(xy, yaw, hfov, height, round(_uniform(rng, settings.camera_pitch_deg), 1))])
-    for group, size in zip(cams, cam_clusters):  # the first independent cameras seed the clusters
+    for group, size in zip(cams, cluster_sizes):  # the first independent cameras seed the clusters
         xy0, yaw0, hfov0, height0, pitch0 = group[0]
         jitter = _uniform(rng, settings.cluster_yaw_jitter_deg)
         for _ in range(size - 1):
@@ -246,36 +321,40 @@ def draw_site(rng: np.random.Generator, settings: SiteSettings, kind: str) -> di
             height = _clip(height0 + _uniform(rng, (-1, 1)) * settings.cluster_height_jitter_m, settings.camera_height_m)
             pitch = _clip(pitch0 + _uniform(rng, (-1, 1)) * settings.cluster_pitch_jitter_deg, settings.camera_pitch_deg)
             group.append((xy, (bearing + off) % 360, hfov, round(height, 1), round(pitch, 1)))
-    sensors, clusters = [], []
-    for group in cams:
-        names = []
-        for xy, yaw, hfov, height, pitch in group:
-            wide = hfov > 80.0
-            wpx, hpx = (1280, 720) if wide else (1920, 1080)
-            fx = wpx / (2 * math.tan(math.radians(hfov) / 2))
-            names.append(f"cam_{len(sensors) + 1}")
-            sensors.append({"type": "camera", "name": names[-1], "xy": xy, "height_m": height,
-                            "yaw_deg": round(yaw, 1), "pitch_deg": pitch, "fx_px": round(fx, 1),
-                            "fy_px": round(fx, 1), "cx_px": wpx / 2, "cy_px": hpx / 2, "width_px": wpx,
-                            "height_px": hpx, "min_length_px": 6.0})
-        if len(names) > 1:
-            clusters.append(names)
-    spots = list(lidar_spots)
+    return cams
+
+
+def _camera_entry(name: str, xy, yaw: float, hfov: float, height: float, pitch: float) -> dict:
+    """A camera's layout entry: 1280 × 720 px above an 80° hfov, else 1920 × 1080; fx from the hfov."""
+    wide = hfov > 80.0
+    wpx, hpx = (1280, 720) if wide else (1920, 1080)
+    fx = wpx / (2 * math.tan(math.radians(hfov) / 2))
+    return {"type": "camera", "name": name, "xy": xy, "height_m": height, "yaw_deg": round(yaw, 1),
+            "pitch_deg": pitch, "fx_px": round(fx, 1), "fy_px": round(fx, 1), "cx_px": wpx / 2, "cy_px": hpx / 2,
+            "width_px": wpx, "height_px": hpx, "min_length_px": 6.0}
+
+
+def _draw_lidars(rng: np.random.Generator, settings: SiteSettings, coast: _Coast, solid, harbour: _Harbour,
+                 n_lidar: int, cluster_sizes: list[int]) -> list[list[tuple]]:
+    """LiDAR groups, each a list of (xy, height): the independent ones on the harbour's spots (in a
+    drawn order) or the shore near it, then each cluster's members round a seed drawn among them."""
+    domain = coast.domain
+    spots = list(harbour.lidar_spots)
     rng.shuffle(spots)
     lidars = []  # (xy, height)
-    for k in range(n_lidar - sum(k - 1 for k in lidar_clusters)):
+    for k in range(n_lidar - sum(k - 1 for k in cluster_sizes)):
         if k < len(spots) and solid.buffer(1.0).contains(Point(spots[k])) and domain.contains(Point(spots[k])):
             xy = spots[k]
         else:
             for _ in range(100):
-                xy = _shore_point(centre, n, t, offset, u0 + _uniform(rng, (-400.0, 400.0)), _uniform(rng, (3.0, 10.0)))
+                xy = coast.shore_point(harbour.u0 + _uniform(rng, (-400.0, 400.0)), _uniform(rng, (3.0, 10.0)))
                 if domain.contains(Point(xy)) and solid.contains(Point(xy)):
                     break
             else:
                 raise _Redraw("no shore point for a LiDAR inside the box")
         lidars.append([(xy, round(_uniform(rng, settings.lidar_height_m), 1))])
-    seeds = rng.permutation(len(lidars))[:len(lidar_clusters)] if lidar_clusters else []
-    for i, size in zip(seeds, lidar_clusters):  # seeds anywhere: on mole heads or jetties or the shore
+    seeds = rng.permutation(len(lidars))[:len(cluster_sizes)] if cluster_sizes else []
+    for i, size in zip(seeds, cluster_sizes):  # seeds anywhere: on mole heads or jetties or the shore
         group = lidars[i]
         xy0, height0 = group[0]
         radius = _uniform(rng, settings.cluster_radius_m)
@@ -284,16 +363,7 @@ def draw_site(rng: np.random.Generator, settings: SiteSettings, kind: str) -> di
             height = _clip(height0 + _uniform(rng, (-1, 1)) * settings.cluster_height_jitter_m / 3,
                            settings.lidar_height_m)
             group.append((xy, round(height, 1)))
-    n_cams = len(sensors)
-    for group in lidars:
-        names = []
-        for xy, height in group:
-            names.append(f"lidar_{len(sensors) - n_cams + 1}")
-            sensors.append({"type": "lidar", "name": names[-1], "xy": xy, "height_m": height})
-        if len(names) > 1:
-            clusters.append(names)
-    return {"kind": kind, "bearing_deg": bearing, "domain": domain, "land": land, "breakwaters": bws,
-            "zones": zones, "sensors": sensors, "clusters": clusters}
+    return lidars
 
 
 def _cluster_sizes(rng: np.random.Generator, settings: SiteSettings, n: int) -> list[int]:
@@ -384,8 +454,6 @@ def _site_files(site: dict, name: str, frame: LocalFrame, index: int, seed: int)
 
 def _check(path: Path, min_zone_sea_km2: float = 0.03) -> World:
     """Load the written site as any layout; refuse warnings, tiny zones and sensors that see no sea."""
-    from marinabench.sensing.sensors import build_sensors
-
     try:
         world = World.load(path)
     except ConfigError as exc:
@@ -409,8 +477,6 @@ def write_generated_sites(n: int, seed: int, out_dir: Path, n_val: int = 0, n_te
                           settings: SiteSettings | None = None, overwrite: bool = False, progress: bool = True) -> dict:
     """Draw, write and check ``n`` sites into ``out_dir``; the last ``n_test`` are the test split,
     the ``n_val`` before them validation, the rest training. Returns the manifest."""
-    from tqdm.auto import tqdm
-
     settings = settings or SiteSettings()
     try:
         settings.validate()
@@ -448,7 +514,6 @@ def write_generated_sites(n: int, seed: int, out_dir: Path, n_val: int = 0, n_te
                       "n_cameras": kinds.count("camera"), "n_lidars": kinds.count("lidar"),
                       "clusters": site["clusters"], "sea_km2": round(world.sea_area_km2, 4),
                       "zone_sea_km2": {str(z): round(a, 4) for z, a in world.zone_sea_area_km2().items()}})
-    from marinabench.core.settings import to_mapping
 
     manifest = {"kind": "marinabench.generated_layouts", "format_version": 1, "seed": int(seed), "n": int(n),
                 "splits": {s: [x["name"] for x in sites if x["split"] == s] for s in ("train", "val", "test")},
