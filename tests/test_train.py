@@ -223,7 +223,7 @@ def test_torch_threads_per_phase_collection_then_update():
 
 def _digest(path) -> str:
     from marinabench.bench.train import policy_digest
-    from marinabench.selection.policies import load_ppo
+    from marinabench.core.run_folder import load_ppo
 
     return policy_digest(load_ppo(path))
 
@@ -477,7 +477,7 @@ def test_ctrl_c_is_held_while_waiting_for_an_update():
 def test_last_model_holds_the_final_update(tiny_routes, tmp_path):
     """The last rollout's validation checkpoint comes before that rollout's PPO update; the saved
     last model must still be the final policy (2 rollouts x 2 epochs = 4 updates, not 2)."""
-    from marinabench.selection.policies import load_ppo
+    from marinabench.core.run_folder import load_ppo
 
     run = tmp_path / "run"
     train("nominal", str(tiny_routes), _quick(), run, seed=3, quiet=True)

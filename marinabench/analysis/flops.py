@@ -580,7 +580,7 @@ def build_actor(n_sensors: int, hidden: Sequence[int] = (128, 128)):
 def load_policy(model):
     """An SB3 policy from a PPO model, a policy, or a path to a saved PPO zip (or its folder)."""
     if isinstance(model, str | Path):
-        from marinabench.selection.policies import load_ppo, model_file
+        from marinabench.core.run_folder import load_ppo, model_file
 
         model = load_ppo(model_file(model))
     return getattr(model, "policy", model)

@@ -123,7 +123,7 @@ SMOKE_TEST_SHARE = 0.1
 
 def _caveats(comp: Comparison, n_episodes: int) -> list[str]:
     """Reasons to distrust the numbers: too few episodes, smoke-test policies."""
-    from marinabench.selection.policies import model_file
+    from marinabench.core.run_folder import model_file
     from marinabench.training.train import load_train_config
 
     out = []

@@ -71,12 +71,8 @@ def load_set_policy(path: str | Path):
     """The :class:`~marinabench.selection.set_policy.SensorSetPolicy` of a saved PPO model (a zip or a run folder:
     its ``best_model.zip``), on CPU, in evaluation mode. :class:`ConfigError` (naming the file) for a
     missing, corrupt or non-PPO zip and for a PPO model whose policy is not a set policy."""
-    from marinabench.selection.policies import (
-        check_set_policy_record,
-        is_set_policy,
-        load_ppo,
-        model_file,
-    )
+    from marinabench.core.run_folder import load_ppo, model_file
+    from marinabench.selection.policies import check_set_policy_record, is_set_policy
 
     model_path = model_file(path)
     model = load_ppo(model_path)

@@ -25,11 +25,11 @@ import pyarrow as pa
 import pyarrow.compute as pc
 
 from marinabench.core.io import file_sha256, pick_recorded, resolve_recorded_path
+from marinabench.core.run_folder import model_file
 from marinabench.core.settings import ConfigError, from_mapping
 from marinabench.envs.render import EpisodeTrace
 from marinabench.evaluation.rollout import record_columns
 from marinabench.evaluation.step_log import expected_chunks, read_steps, verify_chunk
-from marinabench.selection.policies import model_file
 from marinabench.selection.selectors import SelectorSpec
 from marinabench.sim.features import FeatureConfig, observation_size
 from marinabench.sim.simulation import (

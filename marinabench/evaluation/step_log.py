@@ -13,11 +13,7 @@ import pyarrow as pa
 import pyarrow.dataset as ds
 import pyarrow.parquet as pq
 
-from marinabench.core.io import (
-    atomic_write_bytes,
-    atomic_write_json,
-    file_sha256,
-)
+from marinabench.core.io import atomic_write_bytes, atomic_write_json, file_sha256
 from marinabench.core.schema import STEP_SCHEMA, STEP_SCHEMA_DAYNIGHT, check_steps
 from marinabench.core.settings import ConfigError
 from marinabench.site.routes import RouteSplit

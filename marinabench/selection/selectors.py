@@ -35,7 +35,7 @@ from marinabench.core.plugins import (
     normalise_target,
     target_sha256,
 )
-from marinabench.core.run_folder import read_seed_run, seed_dir
+from marinabench.core.run_folder import model_file, read_seed_run, seed_dir
 from marinabench.core.settings import ConfigError
 from marinabench.selection.base import (
     SELECTOR_SUBSTREAM_EIG_INDEX,
@@ -46,7 +46,7 @@ from marinabench.selection.base import (
     detection_probabilities,
     top_k_mask,
 )
-from marinabench.selection.policies import PolicySelector, SetPolicySelector, model_file
+from marinabench.selection.policies import PolicySelector, SetPolicySelector
 from marinabench.selection.subsets import (
     EXACT_MAX_PATTERNS,
     EpisodeBudget,

@@ -935,7 +935,8 @@ def _train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int, res
         run_metadata,
     )
     from marinabench.core.procs import sigint_ignored
-    from marinabench.selection.policies import load_normalizer, load_ppo, training_site
+    from marinabench.core.run_folder import load_normalizer, load_ppo
+    from marinabench.selection.policies import training_site
     from marinabench.site.geo import World
 
     cfg_path = out / "config.yaml"
