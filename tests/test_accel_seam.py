@@ -186,8 +186,8 @@ def _as_legacy_zip(path: Path, schedule) -> None:
 def test_resume_continues_a_zip_that_pickles_the_old_schedule_path(tiny_routes, tmp_path, monkeypatch):
     """``train --resume`` loads last_model.zip through load_ppo, which maps ``marinabench.train`` (the module
     older zips pickled LinearSchedule under); the resumed run finishes."""
+    from marinabench.core.run_folder import load_ppo
     from marinabench.core.schedules import LinearSchedule
-    from marinabench.selection.policies import load_ppo
 
     cfg, run = _quick(), tmp_path / "run"
     real, calls = checkpoints.evaluate_and_checkpoint, []

@@ -28,7 +28,7 @@ from marinabench.analysis.report.cost import run_machine
 from marinabench.analysis.stats import METRIC_BOUNDS, decide
 from marinabench.cli import main
 from marinabench.core.settings import ConfigError
-from marinabench.evaluation.rollout import execute, plan_comparison
+from marinabench.evaluation.rollout import ComparisonSettings, execute, plan_comparison
 from marinabench.evaluation.step_log import read_steps
 from marinabench.selection import cost
 from marinabench.selection.cost import selector_cost
@@ -84,8 +84,8 @@ def comparison(tiny_routes, world, tmp_path_factory):
     model = _untrained_ppo(root / "ppo.zip")
     layout = _perturbed_layout(world, root)
     selectors = SelectorSpec.parse_list(f"always-on,eig,ppo={model}")
-    tasks, _ = plan_comparison(root / "cmp", ["nominal", str(layout)], str(tiny_routes), "val",
-                               N_ROUTES, selectors, seed=0)
+    tasks, _ = plan_comparison(root / "cmp", ComparisonSettings(["nominal", str(layout)], str(tiny_routes), "val",
+                                                                N_ROUTES, selectors, seed=0))
     threads = torch.get_num_threads()
     torch.set_num_threads(1)  # one-observation MLP calls: intra-op threads only add overhead
     try:

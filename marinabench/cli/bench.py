@@ -16,7 +16,7 @@ from pathlib import Path
 import click
 import pandas as pd
 
-from marinabench.cli.common import InputError, _layout_option, translate_errors
+from marinabench.cli.common import InputError, layout_option, translate_errors
 from marinabench.core.io import machine_info
 from marinabench.core.settings import FieldError
 from marinabench.site.routes import RouteSplit
@@ -94,7 +94,7 @@ def bench_tracker_cmd(repeats, steps, parallel, against, episodes, particles):
 
 
 @bench.command("consistency")
-@_layout_option(default="nominal")
+@layout_option(default="nominal")
 @click.option("--n", "n", type=click.IntRange(min=1), default=200_000, show_default=True,
               help="Candidate points per sensor (uniform over the layout; sea and covered ones are kept).")
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of the candidate points and noise.")
@@ -116,7 +116,7 @@ def bench_consistency_cmd(layout, n, seed):
 
 
 @bench.command("env")
-@_layout_option(default="nominal")
+@layout_option(default="nominal")
 @click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True,
               help="Route folder the timed episodes come from.")
 @click.option("--steps", type=click.IntRange(min=10), default=400, show_default=True, help="Vec-steps per timed block.")
@@ -162,7 +162,7 @@ def bench_env_cmd(layout, routes_dir, steps, repeats, workers, tracker_parallel)
 
 
 @bench.command("selectors")
-@_layout_option(default="nominal")
+@layout_option(default="nominal")
 @click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True,
               help="Route folder the timed episodes come from.")
 @click.option("--episodes", type=click.IntRange(min=1), default=50, show_default=True,
@@ -239,7 +239,7 @@ def _serving_set_policy(o: ScalingOptions, ns: list[int]):
 
 
 @bench.command("scaling")
-@_layout_option(default="nominal")
+@layout_option(default="nominal")
 @_routes_option()
 @click.option("--sensors", "counts", default="5,10,20,40", show_default=True, help="Sensor counts N.")
 @click.option("--episodes", type=click.IntRange(min=1), default=50, show_default=True,
@@ -277,7 +277,7 @@ def bench_scaling_cmd(**options):
     """
 
     from marinabench.bench.env import header  # heavy (numba kernels, torch)
-    from marinabench.bench.scaling import (  # heavy (numba kernels, torch)
+    from marinabench.bench.scaling import (
         bench_scaling,
         format_accuracy,
         format_cost_rows,
@@ -320,7 +320,7 @@ def _train_command_line(opts, result: dict) -> str:
 
 
 @bench.command("train")
-@_layout_option(default="nominal")
+@layout_option(default="nominal")
 @_routes_option("Route folder whose train split the training episodes come from.")
 @click.option("--config", "config", default="paper", show_default=True, metavar="NAME|PATH",
               help="Training preset (paper, quick) or a YAML file of TrainConfig fields: network, PPO sizes.")
@@ -366,11 +366,7 @@ def bench_train_cmd(**options):
     Example:
       marinabench bench train --routes routes/nominal --n-envs 50 --rollouts 2 --repeats 3
     """
-    from marinabench.bench.train import (  # heavy (torch, SB3)
-        TrainBenchOptions,
-        bench_train,
-        format_profile,
-    )
+    from marinabench.bench.train import TrainBenchOptions, bench_train, format_profile
 
     opts = TrainBenchOptions(**options)
     RouteSplit(opts.routes, "train")
@@ -384,7 +380,7 @@ def bench_train_cmd(**options):
 
 # ------------------------------------------------------------------------------------------------ studies
 @bench.command("tracker-zones")
-@_layout_option(default="nominal")
+@layout_option(default="nominal")
 @_routes_option()
 @click.option("--split", default="test", show_default=True, help="Split the routes come from.")
 @click.option("--n-routes", type=click.IntRange(min=1), default=100, show_default=True,
@@ -410,11 +406,7 @@ def bench_tracker_zones_cmd(csv_path, **fields):
       marinabench bench tracker-zones --n-routes 200 --trackers pf,ekf --selectors always-on,eig
       marinabench bench tracker-zones --n-routes 200 --batch 50
     """
-    from marinabench.bench.tracker_zones import (  # heavy (numba kernels)
-        ZoneCostStudy,
-        format_report,
-        run_study,
-    )
+    from marinabench.bench.tracker_zones import ZoneCostStudy, format_report, run_study
     from marinabench.selection.selectors import SelectorSpec  # heavy (numba kernels)
     from marinabench.trackers import tracker_factory  # heavy (numba kernels)
 
@@ -437,7 +429,7 @@ def bench_tracker_zones_cmd(csv_path, **fields):
 
 
 @bench.command("subset-eig")
-@_layout_option(default="nominal")
+@layout_option(default="nominal")
 @_routes_option()
 @click.option("--split", default="test", show_default=True, help="Split the routes come from.")
 @click.option("--n-routes", type=click.IntRange(min=1), default=40, show_default=True,
@@ -460,7 +452,7 @@ def bench_subset_eig_cmd(budgets, csv_path, **fields):
     Example:
       marinabench bench subset-eig --n-routes 40 --every 5 --csv results/k-of-n/subset_eig.csv
     """
-    from marinabench.bench.subset_eig import (  # heavy (numba kernels)
+    from marinabench.bench.subset_eig import (
         SubsetStudy,
         format_report,
         kept_contexts,
@@ -491,7 +483,7 @@ def bench_subset_eig_cmd(budgets, csv_path, **fields):
 
 
 @bench.command("token-info")
-@_layout_option(default="nominal")
+@layout_option(default="nominal")
 @_routes_option()
 @click.option("--split", default="test", show_default=True, help="Split the routes come from.")
 @click.option("--n-routes", type=click.IntRange(min=1), default=20, show_default=True,
@@ -516,11 +508,7 @@ def bench_token_info_cmd(sensors, csv_path, **fields):
     Example:
       marinabench bench token-info --n-routes 20 --sensors 5,10,20,40 --steps 300 --every 5 --tracker ekf
     """
-    from marinabench.bench.token_info import (  # heavy (numba kernels)
-        AgreementStudy,
-        agreement,
-        format_table,
-    )
+    from marinabench.bench.token_info import AgreementStudy, agreement, format_table
     from marinabench.trackers import tracker_factory  # heavy (numba kernels)
 
     study = AgreementStudy(sensors=tuple(int_list("--sensors", sensors)), **fields)
@@ -563,7 +551,7 @@ def bench_set_policy_update_cmd(batch, n_max, n_range, repeats):
 @bench.command("scaling-picks")
 @click.option("--set-policy", "set_policy_path", type=click.Path(), default="results/anysite/policy",
               show_default=True, metavar="PATH", help="A trained set policy (run folder or zip).")
-@_layout_option(default="nominal")
+@layout_option(default="nominal")
 @_routes_option()
 @click.option("--split", default="test", show_default=True, help="Split the routes come from.")
 @click.option("--n-routes", type=click.IntRange(min=1), default=50, show_default=True,

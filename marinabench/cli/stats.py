@@ -6,7 +6,7 @@ import click
 import pandas as pd
 
 from marinabench.analysis.report import ReportOptions, build_report, comparison_flops
-from marinabench.cli.common import _overwrite_option, translate_errors
+from marinabench.cli.common import overwrite_option, translate_errors
 from marinabench.selection.cost import selector_cost
 
 
@@ -43,7 +43,7 @@ def _margin_option(name: str, default: float, what: str):
 @click.option("--nominal", default="nominal", show_default=True, help="Reference layout name.")
 @click.option("--allow-incomplete", is_flag=True,
               help="Report on the good chunks when some are missing or damaged (said at the top of report.md).")
-@_overwrite_option()
+@overwrite_option()
 @translate_errors
 def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_margin, layout_margin,
                  primary_test, family, nominal, allow_incomplete, overwrite):

@@ -13,11 +13,7 @@ import pyarrow as pa
 import pyarrow.dataset as ds
 import pyarrow.parquet as pq
 
-from marinabench.core.io import (
-    atomic_write_bytes,
-    atomic_write_json,
-    file_sha256,
-)
+from marinabench.core.io import atomic_write_bytes, atomic_write_json, file_sha256
 from marinabench.core.schema import STEP_SCHEMA, STEP_SCHEMA_DAYNIGHT, check_steps
 from marinabench.core.settings import ConfigError
 from marinabench.site.routes import RouteSplit
@@ -187,8 +183,9 @@ def measurements_path(out_dir: str | Path, layout: str, selector: str, index: in
             / f"part-{index:05d}.parquet")
 
 
-def _with_measurements(check: ChunkCheck, out_dir: Path, expected) -> ChunkCheck:
-    """``check``, made "missing" when its step chunk is good but its measurement log is not."""
+def with_measurement_check(check: ChunkCheck, out_dir: Path, expected) -> ChunkCheck:
+    """``check``, made "missing" when its step chunk is good but its measurement log is not
+    (``expected``: the chunk's entry of :func:`expected_chunks`)."""
     if check.problem is not None:
         return check
     lay, sel, index, ids, _ = expected

@@ -59,7 +59,7 @@ from marinabench.core.flop_count import (
     simulated_pixel_flops,
     total_flops,
 )
-from marinabench.selection.policies import load_ppo, model_file
+from marinabench.core.run_folder import load_ppo, model_file
 from marinabench.selection.subsets import EXACT_MAX_PATTERNS, candidate_subsets, n_patterns
 from marinabench.sensing.power import mask_bits, popcount
 from marinabench.sensing.spec import CameraSpec, LidarSpec

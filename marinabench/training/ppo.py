@@ -10,10 +10,10 @@ from pathlib import Path
 import torch
 from stable_baselines3.common.vec_env import VecNormalize
 
+from marinabench.core.run_folder import load_normalizer, load_ppo
 from marinabench.envs.marina import MarinaVecEnv, MarinaWorkerVecEnv
 from marinabench.envs.multisite import MultiSiteVecEnv
 from marinabench.envs.subset import MarinaSubsetVecEnv
-from marinabench.selection.policies import load_normalizer, load_ppo
 from marinabench.selection.set_policy import SensorSetPolicy
 from marinabench.sim.features import N_TIME_FEATURES
 from marinabench.training.accel import Accel, AccelOptions, configure

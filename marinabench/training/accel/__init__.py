@@ -135,9 +135,7 @@ class Accel:
         with ``validation_process`` (closed by the caller), else None (validate in this process)."""
         if not self.options.validation_process:
             return None
-        from marinabench.training.accel.validation_process import (
-            ValidationProcess,  # torch at import: heavy
-        )  # heavy: torch
+        from marinabench.training.accel.validation_process import ValidationProcess  # heavy: torch
 
         return ValidationProcess(layout, routes, cfg, policy)
 
