@@ -1,6 +1,6 @@
 """The tracker's predict phase at (50, 500) on a live MarinaVecEnv state: the whole kernel
-(`_predict_phase_serial`: the motion model, then each row's weights, moments and entropy) against the
-motion model alone (`_predict_batch`), medians of 200 calls, one thread; and how many rows have equal
+(`predict_phase_serial`: the motion model, then each row's weights, moments and entropy) against the
+motion model alone (`predict_batch`), medians of 200 calls, one thread; and how many rows have equal
 log-weights (rows resampled at their last update). Run it from two checkouts for a before/after::
 
     for d in ../old ../new; do (cd $d && PYTHONPATH=$d python scripts/predict_kernel_cost.py); done
@@ -9,26 +9,28 @@ log-weights (rows resampled at their last update). Run it from two checkouts for
 import numpy as np
 from _bench_helpers import live_vec_env, median_s
 
-from marinabench.trackers import pf as T
+from marinabench.trackers.pf import Scratch, plain
+from marinabench.trackers.pf.driver import predict_phase_serial
+from marinabench.trackers.pf.inputs import as_keys, as_steps
+from marinabench.trackers.pf.motion import predict_batch
 
 sim = live_vec_env(50, 80, np.random.default_rng(0)).sim
 b, cfg = sim.belief, sim.tracker.config
 E, P = b.n_episodes, b.n_particles
-keys, t = T._as_keys(sim.tracker_keys, E), T._as_steps(sim.t.astype(np.int64), E)
-ws, h = T._Workspace.new(E, P), np.full(E, np.nan)
-pp, ep = T._predict_params(cfg), T._entropy_params(cfg)
+keys, t = as_keys(sim.tracker_keys, E), as_steps(sim.t.astype(np.int64), E)
+ws, h = Scratch.new(E, P), np.full(E, np.nan)
+pp, ep, _ = cfg.kernel_fields
 p0 = b.particles.copy()
 
 
 def whole():
     b.particles[:] = p0
-    T._predict_phase_serial(b.particles, b.log_w, ws.w, b.initialized, keys, t, ws.xtmp, ws.mean, ws.cov,
-                            ws.scratch, h, pp, ep)
+    predict_phase_serial(plain(b.arrays()), keys, t, plain(ws), h, pp, ep)
 
 
 def motion_only():
     b.particles[:] = p0
-    T._predict_batch(b.particles, keys, t, ws.xtmp, pp)
+    predict_batch(b.particles, keys, t, ws.xtmp, pp)
 
 
 def median_ms(f, n=200):

@@ -10,11 +10,16 @@ import numpy as np
 import pandas as pd
 import pytest
 from click.testing import CliRunner
+from scipy.stats import multivariate_normal as mvn
 
 from marinabench.bench.consistency import passes, sensor_nees
 from marinabench.cli import main
+from marinabench.core.settings import to_mapping
+from marinabench.evaluation.rollout import run_episodes
+from marinabench.selection.selectors import AlwaysOn, ExpectedInformationGain, RandomSelector
 from marinabench.sensing.sensors import likelihood_table
-from marinabench.sim.simulation import SimConfig
+from marinabench.sim.simulation import Episode, SimConfig, Simulation
+from marinabench.site.routes import RouteSplit
 from marinabench.trackers import pf as tr
 from marinabench.trackers import reference as npref
 
@@ -77,16 +82,12 @@ def test_image_loglik_reference_is_the_simulators_noise_model(sensors):
     sig = cam.pixel_sigma(np.linalg.norm(pts - cam.position_xy_m, axis=-1), v)
     pix = np.column_stack([u, v]) + 1.3
     ll, ok = npref.image_loglik_reference(pts, pix, cam)
-    from scipy.stats import multivariate_normal as mvn
-
     want = [mvn(mean=[u[i], v[i]], cov=sig[i] ** 2 * np.eye(2)).logpdf(pix[i]) for i in range(len(pts))]
     assert ok.all()
     np.testing.assert_allclose(ll - np.log(2 * np.pi), want, rtol=1e-12, atol=1e-10)
 
 
 def test_camera_likelihood_setting_is_recorded_and_validated():
-    from marinabench.core.settings import to_mapping
-
     assert tr.TrackerConfig().camera_likelihood == "image"
     assert to_mapping(SimConfig())["tracker"]["camera_likelihood"] == "image"
     with pytest.raises(ValueError, match="camera_likelihood"):
@@ -103,11 +104,6 @@ FIRST_ORDER_RECORDS = Path(__file__).parent / "data" / "first_order_v2_records.p
 
 
 def _episode_records(world, cfg):
-    from marinabench.evaluation.rollout import run_episodes
-    from marinabench.selection.selectors import AlwaysOn, ExpectedInformationGain, RandomSelector
-    from marinabench.sim.simulation import Episode
-    from marinabench.site.routes import RouteSplit
-
     split = RouteSplit("routes/nominal", "test")
     eps = [Episode.from_split(split, rid, 0, world) for rid in (0, 1, 2, 3)]
     eps = [dataclasses.replace(e, truth_xy_m=e.truth_xy_m[:150], zone=e.zone[:150]) for e in eps]
@@ -133,9 +129,6 @@ def test_first_order_reproduces_the_previous_results(world):
 
 def test_first_order_step_equals_the_cartesian_path(world, sensors):
     """update_step with the sensor table under first_order = update_step without it (old path)."""
-    from marinabench.sim.simulation import Episode, Simulation
-    from marinabench.site.routes import RouteSplit
-
     split = RouteSplit("routes/nominal", "test")
     eps = [dataclasses.replace(e, truth_xy_m=e.truth_xy_m[:60], zone=e.zone[:60])
            for e in (Episode.from_split(split, rid, 0, world) for rid in (0, 1))]

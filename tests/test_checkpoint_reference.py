@@ -11,6 +11,7 @@ import pytest
 from scipy import stats as sps
 
 from marinabench.analysis.metrics import episode_zone_metrics
+from marinabench.core.settings import FieldError
 from marinabench.evaluation.rollout import run_episodes
 from marinabench.selection.selectors import ExpectedInformationGain
 from marinabench.sim.simulation import Episode
@@ -80,8 +81,6 @@ def test_sites_are_pooled_with_episodes_paired_within_their_site(eig_frame):
 
 
 def test_the_reference_is_not_part_of_the_runs_identity_and_is_checked():
-    from marinabench.core.settings import FieldError
-
     cfg = load_train_config("anysite-large")
     on = dataclasses.replace(cfg, checkpoint_reference="eig")
     assert same_training(cfg, on) and same_training(on, cfg)  # can be turned on when resuming

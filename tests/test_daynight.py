@@ -160,7 +160,7 @@ def test_tracker_models_misses_and_camera_noise_with_the_factors(world, sensors)
     from marinabench.trackers import ParticleTracker
     from marinabench.trackers import pf as tr
     from marinabench.trackers.base import Measurements
-    from marinabench.trackers.particle import scaled_likelihood_table
+    from marinabench.trackers.pf import scaled_likelihood_table
 
     cfg = tr.TrackerConfig()
     pt = ParticleTracker(cfg, sensors)

@@ -4,15 +4,18 @@ prediction geometry, gate, missed detections, resampling, bootstrap, divergence 
 from __future__ import annotations
 
 import dataclasses
+import inspect
 import math
 
 import numpy as np
 import pytest
 from scipy import stats
 
+from marinabench.core import rng
 from marinabench.core.rng import tracker_key
 from marinabench.trackers import pf as tr
 from marinabench.trackers import reference as npref
+from marinabench.trackers.pf.weights import exp_weights_row
 
 CFG = tr.TrackerConfig()
 P = CFG.n_particles
@@ -62,7 +65,7 @@ def test_config_rejects_bad_values(bad):
 
 
 def test_every_config_field_has_a_docstring():
-    src = open(tr.__file__).read()
+    src = inspect.getsource(tr.TrackerConfig)
     for f in dataclasses.fields(tr.TrackerConfig):
         i = src.index(f"    {f.name}: ")
         assert '"""' in src[i : src.index("\n", i) + 8], f.name
@@ -707,16 +710,13 @@ def test_tracking_rmse_with_missed_detections(kind, sigma):
 
 
 def test_exp_weights_take_one_exp_for_a_uniform_row_with_the_same_bits():
-    # _exp_weights_row's shortcut for rows of equal log-weights (after a resampling) against the
+    # exp_weights_row's shortcut for rows of equal log-weights (after a resampling) against the
     # element-wise exp, on uniform rows, mixed ±0, -inf, NaN and ordinary rows
-    from marinabench.core import rng
-    from marinabench.trackers.pf import _exp_weights_row
-
     rows = [np.full(500, -np.log(500.0)), np.array([0.0, -0.0, 0.0]), np.full(7, -np.inf),
             np.array([np.nan, np.nan]), np.array([-1.0, np.nan]), np.random.default_rng(2).normal(-6, 1, 500),
             np.array([-3.0]), np.zeros(0)]
     for lw in rows:
         w = np.empty_like(lw)
-        _exp_weights_row(lw, w)
+        exp_weights_row(lw, w)
         ref = np.array([rng.exp_nonpositive(x) for x in lw])
         assert np.array_equal(w, ref, equal_nan=True) and np.array_equal(np.signbit(w), np.signbit(ref)), lw[:3]

@@ -2,9 +2,16 @@
 
 from __future__ import annotations
 
-import numpy as np
+import copy
+import pickle
 
-from marinabench.sim.simulation import SimConfig
+import numpy as np
+import pytest
+
+from marinabench.evaluation.rollout import run_episodes
+from marinabench.selection.selectors import ExpectedInformationGain
+from marinabench.sim.simulation import Episode, SimConfig, Simulation
+from marinabench.site.routes import RouteSplit
 from marinabench.trackers import (
     EKFConfig,
     GaussianTracker,
@@ -13,6 +20,7 @@ from marinabench.trackers import (
     build_tracker,
     check_tracker,
 )
+from marinabench.trackers import pf as tracker_module
 from marinabench.trackers.pf import SLOT_ACCEPTED, TrackerConfig
 
 
@@ -150,10 +158,6 @@ def test_bootstrap_and_divergence_follow_the_particle_filter_rules(sensors):
 
 
 def test_ekf_fast_bootstrap_matches_stepping_one_by_one(tiny_routes, world):
-    from marinabench.evaluation.rollout import run_episodes
-    from marinabench.selection.selectors import ExpectedInformationGain
-    from marinabench.sim.simulation import Episode
-    from marinabench.site.routes import RouteSplit
 
     split = RouteSplit(tiny_routes, "train")
     eps = [Episode.from_split(split, r, 2, world) for r in (3, 4)]
@@ -167,12 +171,7 @@ def test_ekf_fast_bootstrap_matches_stepping_one_by_one(tiny_routes, world):
 def test_particle_update_reuses_the_predicted_moments_with_the_same_bits(tiny_routes, world, monkeypatch):
     # ParticleTracker.update takes predict's workspace (weights, moments) for the same belief; the
     # result must equal recomputing them (a fresh workspace), and another belief must not get it
-    import copy
-    import pickle
-
-    from marinabench.sim.simulation import Simulation
-    from marinabench.trackers import pf as tracker_module
-    from tests.test_env import _episode
+    from tests.test_env import _episode  # a test helper of another test module
 
     sim = Simulation(world, 4)
     sim.load(np.arange(4), [_episode(tiny_routes, world, route_id=r, seed=5) for r in range(4)])
@@ -188,9 +187,9 @@ def test_particle_update_reuses_the_predicted_moments_with_the_same_bits(tiny_ro
     outs, seen = [], []
     real = tracker_module.update_step
 
-    def spy(*args, _ws=None, **kwargs):
-        seen.append(_ws)
-        return real(*args, _ws=_ws, **kwargs)
+    def spy(*args, workspace=None, **kwargs):
+        seen.append(workspace)
+        return real(*args, workspace=workspace, **kwargs)
 
     monkeypatch.setattr(tracker_module, "update_step", spy)
     for reuse in (True, False):
@@ -218,10 +217,6 @@ def test_particle_update_reuses_the_predicted_moments_with_the_same_bits(tiny_ro
 def test_buffer_bootstrap_is_what_updates_of_uninitialised_rows_do(sensors):
     # the fast bootstrap's hook: K - 1 buffered steps then one update == K updates; it refuses a step
     # that would complete the buffer, and initialised rows
-    import copy
-
-    import pytest
-
     cfg = TrackerConfig()
     K = cfg.bootstrap_detections
     for tr in (ParticleTracker(cfg, sensors), GaussianTracker(cfg, EKFConfig(), sensors)):

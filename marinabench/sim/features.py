@@ -25,7 +25,7 @@ from marinabench.sensing.kernels import (
     ST_SIGMA_R,
     _covers,
 )
-from marinabench.trackers.pf import _camera_innovation_cov
+from marinabench.trackers.pf.likelihood import camera_innovation_cov as _camera_innovation_cov
 
 GLOBAL_FEATURES = (
     "pf_initialized",  # 1 when the filter is initialised, else 0

@@ -42,7 +42,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, NamedTuple
 
 import numpy as np
 from numba import njit
@@ -50,37 +50,29 @@ from numba import njit
 from marinabench.core.settings import check
 from marinabench.sensing.kernels import missed_pd_scaled_kernel, sensing_table
 from marinabench.sensing.sensors import IMAGE_PARAMS_SIZE, IMG_FLAG, likelihood_table
-from marinabench.trackers import pf as tracker
 from marinabench.trackers.base import Measurements, check_outcomes
 from marinabench.trackers.pf import (
-    OUT_F_H_POST,
-    OUT_F_SIZE,
-    OUT_F_SPREAD,
-    OUT_I_APPLIED,
-    OUT_I_BOOTSTRAPPED,
-    OUT_I_DIVERGED,
-    OUT_I_GATED,
-    OUT_I_MISSED,
-    OUT_I_SIZE,
     SLOT_ACCEPTED,
     SLOT_BOOTSTRAP,
     SLOT_GATED,
+    EntropyParams,
+    RowBelief,
+    SlotMeasurements,
+    StepOutputs,
     StepResult,
     TrackerConfig,
-    _as_keys,
-    _as_steps,
-    _buffer_detection,
-    _camera_gate_d2_row,
-    _camera_pixel,
-    _entropy_bits_row,
-    _ls_velocity,
-    _make_result,
-    _pixel_jacobian,
-    _RowBelief,
-    _stuck_one,
+    UpdateParams,
+    buffer_bootstrap,
+    make_result,
+    plain,
+    scaled_likelihood_table,
 )
+from marinabench.trackers.pf.bootstrap import bootstrap_buffer_of, buffer_detection, ls_velocity
+from marinabench.trackers.pf.config import JIT
+from marinabench.trackers.pf.estimation import entropy_bits_row, lost_by_gating
+from marinabench.trackers.pf.inputs import as_keys, as_steps
+from marinabench.trackers.pf.likelihood import camera_gate_d2_row, camera_pixel, pixel_jacobian
 
-_JIT = {"cache": True, "error_model": "numpy", "nogil": True}
 POINTS_SEED = 20250917
 """Seed of the fixed standard-normal sample points (the same points in every run)."""
 
@@ -104,7 +96,7 @@ class EKFConfig:
 
 
 @dataclass
-class GaussianBelief(_RowBelief):
+class GaussianBelief(RowBelief):
     """Per-episode Gaussian state, batched over E rows (the bootstrap fields are the PF's).
 
     mean (E, 4), cov (E, 4, 4); initialized (E,); boot_z (E, K, 2), boot_R (E, K, 2, 2),
@@ -132,11 +124,61 @@ class GaussianBelief(_RowBelief):
     def n_episodes(self) -> int:
         return self.mean.shape[0]
 
+    def arrays(self) -> GaussianArrays:
+        """This belief's arrays for the kernels (the same objects: the kernels write them in place)."""
+        return GaussianArrays(self.mean, self.cov, self.initialized, self.boot_z, self.boot_R, self.boot_t,
+                              self.boot_count, self.consecutive_gated, self.gated_steps)
+
+
+class GaussianArrays(NamedTuple):
+    """A :class:`GaussianBelief`'s arrays as the numba kernels take them (the bootstrap fields are the PF's)."""
+
+    mean: np.ndarray
+    """(E, 4) float64."""
+    cov: np.ndarray
+    """(E, 4, 4) float64."""
+    initialized: np.ndarray
+    """(E,) bool."""
+    boot_z: np.ndarray
+    """(E, K, 2) float64: the bootstrap buffer (:class:`~marinabench.trackers.pf.BootstrapBuffer`)."""
+    boot_R: np.ndarray
+    """(E, K, 2, 2) float64."""
+    boot_t: np.ndarray
+    """(E, K) int64."""
+    boot_count: np.ndarray
+    """(E,) int64."""
+    consecutive_gated: np.ndarray
+    """(E, S) int64."""
+    gated_steps: np.ndarray
+    """(E,) int64."""
+
+
+class MotionParams(NamedTuple):
+    """The motion noise of the prediction (the PF's settings, read as second moments)."""
+
+    dt_s: float
+    """Prediction interval (s)."""
+    speed_sigma_mps2: float
+    """sigma_s: along-track acceleration std (m/s^2)."""
+    turn_sigma_rad_s: float
+    """sigma_omega: turn-rate std (rad/s)."""
+    position_sigma_m: float
+    """Position jitter std (m)."""
+    max_speed_mps: float
+    """Speed clip of the mean (m/s)."""
+    min_heading_speed_mps: float
+    """Below this speed the acceleration covariance is isotropic (m/s)."""
+
 
 # ------------------------------------------------------------------------------------------ kernels
-@njit(**_JIT)
-def _predict_rows(mean, cov, active, dt, s_speed, s_turn, s_pos, v_max, v_min, ep0, ep1, ep2, h):
-    """Constant-velocity prediction with the PF's acceleration second moments; H(prior) in h."""
+@njit(**JIT)
+def _predict_rows(mean, cov, active, motion, ep, h):
+    """Constant-velocity prediction of the rows ``active`` with the PF's acceleration second moments
+    (module docstring): P <- F P F^T + Q, mean <- F mean (speed clipped); H(prior) in h. motion, ep:
+    a MotionParams's and an EntropyParams's fields as plain tuples (:func:`marinabench.trackers.pf.plain`)."""
+    motion, ep = MotionParams(*motion), EntropyParams(*ep)
+    dt, s_speed, s_turn = motion.dt_s, motion.speed_sigma_mps2, motion.turn_sigma_rad_s
+    s_pos, v_max, v_min = motion.position_sigma_m, motion.max_speed_mps, motion.min_heading_speed_mps
     a = np.empty((4, 4))
     for e in range(mean.shape[0]):
         if not active[e]:
@@ -182,10 +224,10 @@ def _predict_rows(mean, cov, active, dt, s_speed, s_turn, s_pos, v_max, v_min, e
         if sp > v_max:
             mean[e, 2] = vx * v_max / sp
             mean[e, 3] = vy * v_max / sp
-        h[e] = _entropy_bits_row(P, ep0, ep1, ep2, a)
+        h[e] = entropy_bits_row(P, ep.s_p_m, ep.s_v_mps, ep.jitter, a)
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _kalman_apply(x0, P, x_out, Hp, Sinv, r, Rm):
     """x_out = x0 + K r and P <- (I - K H) P (I - K H)^T + K Rm K^T, with K = P Hp^T Sinv
     (Hp: (2, 4), Sinv, Rm: (2, 2))."""
@@ -213,7 +255,7 @@ def _kalman_apply(x0, P, x_out, Hp, Sinv, r, Rm):
             P[i, j] = 0.5 * (Pn[i, j] + Pn[j, i])
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _inv2(s00, s01, s11):
     det = s00 * s11 - s01 * s01
     out = np.empty((2, 2))
@@ -223,22 +265,22 @@ def _inv2(s00, s01, s11):
     return out
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _camera_jacobian(cam, x, y):
     """(ok, u, v, sigma, H (2, 2)) of the pixel model at sea point (x, y)."""
-    ok, u, v, sig = _camera_pixel(cam, x, y)
+    ok, u, v, sig = camera_pixel(cam, x, y)
     H = np.zeros((2, 2))
     if not ok:
         return False, u, v, sig, H
-    H[0, 0], H[0, 1], H[1, 0], H[1, 1] = _pixel_jacobian(cam, x, y)
+    H[0, 0], H[0, 1], H[1, 0], H[1, 1] = pixel_jacobian(cam, x, y)
     return True, u, v, sig, H
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _slot_update(mean, P, z, R, pix, cam, image, gate_d2, iterations):
     """One gated measurement update of (mean (4,), P (4, 4)) in place; True if gated."""
     if image:
-        d2 = _camera_gate_d2_row(mean, P, pix[0], pix[1], cam)
+        d2 = camera_gate_d2_row(mean, P, pix[0], pix[1], cam)
         if not d2 <= gate_d2:
             return True
         x0 = mean.copy()
@@ -295,48 +337,52 @@ def _slot_update(mean, P, z, R, pix, cam, image, gate_d2, iterations):
     return False
 
 
-@njit(**_JIT)
-def _bootstrap_row(e, mean, cov, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated,
-                   gated_steps, t, z, R, has_z, K, dt, pos_scale, vel_sigma, v_max):
+@njit(**JIT)
+def _bootstrap_row(e, belief: GaussianArrays, t, meas: SlotMeasurements, up: UpdateParams):
     """The PF's bootstrap buffer; at K detection steps in a row the row starts as the Gaussian the
     PF samples its cloud from. Returns True when it initialised."""
-    if not _buffer_detection(e, boot_z, boot_R, boot_t, boot_count, t, z, R, has_z, K):
+    buf = bootstrap_buffer_of(belief)
+    K = up.bootstrap_k
+    if not buffer_detection(e, buf, t, meas.z, meas.R, meas.has_z, K):
         return False
-    bz, bR = boot_z[e], boot_R[e]
-    v0, v1, q00, q01, q11 = _ls_velocity(bz, bR, boot_t[e], dt)
+    mean, cov = belief.mean, belief.cov
+    bz, bR = buf.z[e], buf.R[e]
+    v0, v1, q00, q01, q11 = ls_velocity(bz, bR, buf.t[e], up.dt_s)
+    v_max = up.max_speed_mps
     sp = math.sqrt(v0 * v0 + v1 * v1)
     scale = v_max / sp if sp > v_max else 1.0
     last = K - 1
-    s2 = pos_scale * pos_scale
+    s2 = up.init_position_scale * up.init_position_scale
     mean[e, 0], mean[e, 1], mean[e, 2], mean[e, 3] = bz[last, 0], bz[last, 1], v0 * scale, v1 * scale
     cov[e, :, :] = 0.0
     cov[e, 0, 0] = s2 * bR[last, 0, 0]
     cov[e, 0, 1] = cov[e, 1, 0] = s2 * 0.5 * (bR[last, 0, 1] + bR[last, 1, 0])
     cov[e, 1, 1] = s2 * bR[last, 1, 1]
-    var_v = vel_sigma * vel_sigma
+    var_v = up.init_velocity_sigma_mps * up.init_velocity_sigma_mps
     cov[e, 2, 2] = q00 + var_v
     cov[e, 2, 3] = cov[e, 3, 2] = q01
     cov[e, 3, 3] = q11 + var_v
-    boot_count[e] = 0
-    consecutive_gated[e, :] = 0
-    gated_steps[e] = 0
-    initialized[e] = True
+    buf.count[e] = 0
+    belief.consecutive_gated[e, :] = 0
+    belief.gated_steps[e] = 0
+    belief.initialized[e] = True
     return True
 
 
-@njit(**_JIT)
-def _update_rows(mean, cov, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated, gated_steps,
-                 t, z, R, has_z, pix, cam, image, gate_d2, iterations, max_gated, K, dt, pos_scale, vel_sigma,
-                 v_max, out_i, stuck, slot_status):
-    """Detections of every row (bootstrap rows: the bootstrap), in slot order."""
-    for e in range(mean.shape[0]):
-        if not initialized[e]:
-            if _bootstrap_row(e, mean, cov, initialized, boot_z, boot_R, boot_t, boot_count, consecutive_gated,
-                              gated_steps, t, z, R, has_z, K, dt, pos_scale, vel_sigma, v_max):
-                out_i[e, OUT_I_BOOTSTRAPPED] = 1
+@njit(**JIT)
+def _update_rows(belief, t, meas, image, iterations, up, out, stuck):
+    """Detections of every row (bootstrap rows: the bootstrap), in slot order; stuck (E,) the
+    lost-track rule on gating. belief, meas, up, out: the fields of a GaussianArrays,
+    SlotMeasurements, UpdateParams, StepOutputs as plain tuples (:func:`marinabench.trackers.pf.plain`)."""
+    belief, meas, up, out = GaussianArrays(*belief), SlotMeasurements(*meas), UpdateParams(*up), StepOutputs(*out)
+    has_z, cam = meas.has_z, meas.cam
+    for e in range(belief.mean.shape[0]):
+        if not belief.initialized[e]:
+            if _bootstrap_row(e, belief, t, meas, up):
+                out.bootstrapped[e] = True
             for s in range(has_z.shape[1]):
                 if has_z[e, s]:
-                    slot_status[e, s] = SLOT_BOOTSTRAP
+                    out.slot_status[e, s] = SLOT_BOOTSTRAP
             continue
         n_applied = 0
         n_gated = 0
@@ -345,22 +391,23 @@ def _update_rows(mean, cov, initialized, boot_z, boot_R, boot_t, boot_count, con
                 continue
             ce = e % cam.shape[0]  # one table for all rows, or one per row (day/night)
             use_image = image and cam[ce, s, IMG_FLAG] > 0.0
-            gated = _slot_update(mean[e], cov[e], z[e, s], R[e, s], pix[e, s], cam[ce, s], use_image, gate_d2,
-                                 iterations)
+            gated = _slot_update(belief.mean[e], belief.cov[e], meas.z[e, s], meas.R[e, s], meas.pix[e, s],
+                                 cam[ce, s], use_image, up.gate_d2, iterations)
             if gated:
                 n_gated += 1
-                consecutive_gated[e, s] += 1
-                slot_status[e, s] = SLOT_GATED
+                belief.consecutive_gated[e, s] += 1
+                out.slot_status[e, s] = SLOT_GATED
             else:
                 n_applied += 1
-                consecutive_gated[e, s] = 0
-                slot_status[e, s] = SLOT_ACCEPTED
-        stuck[e] = _stuck_one(e, consecutive_gated, gated_steps, n_applied, n_gated, max_gated)
-        out_i[e, OUT_I_APPLIED] = n_applied
-        out_i[e, OUT_I_GATED] = n_gated
+                belief.consecutive_gated[e, s] = 0
+                out.slot_status[e, s] = SLOT_ACCEPTED
+        stuck[e] = lost_by_gating(e, belief.consecutive_gated, belief.gated_steps, n_applied, n_gated,
+                                  up.diverge_gated)
+        out.n_applied[e] = n_applied
+        out.n_gated[e] = n_gated
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _single_updates(mean, cov, z, R, valid, pix, cam, image, gate_d2, iterations):
     """One measurement per row (row e: z[e], cam[e]) on copies held in mean, cov (in place)."""
     for e in range(mean.shape[0]):
@@ -369,7 +416,7 @@ def _single_updates(mean, cov, z, R, valid, pix, cam, image, gate_d2, iterations
                          gate_d2, iterations)
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _slot_sequences(mean, cov, z, R, has_z, pix, cam, image, gate_d2, iterations):
     """Row e's detections has_z[e] applied in slot order to (mean[e], cov[e]) in place, gated as in
     :func:`_update_rows` (no counters)."""
@@ -380,14 +427,14 @@ def _slot_sequences(mean, cov, z, R, has_z, pix, cam, image, gate_d2, iterations
                              gate_d2, iterations)
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _entropies(cov, s_p, s_v, jitter, h):
     a = np.empty((4, 4))
     for e in range(cov.shape[0]):
-        h[e] = _entropy_bits_row(cov[e], s_p, s_v, jitter, a)
+        h[e] = entropy_bits_row(cov[e], s_p, s_v, jitter, a)
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _chol4(c, L):
     """Lower Cholesky factor of the symmetric 4x4 ``c`` into L (pivots clamped at 0: PSD-safe)."""
     for j in range(4):
@@ -406,7 +453,7 @@ def _chol4(c, L):
             L[r, j] = acc / ljj if ljj > 0.0 else 0.0
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _points_row(mean, cov, unit, L, out):
     """out (P, 4) = mean + L z_j for the unit points z_j (L L^T = cov)."""
     _chol4(cov, L)
@@ -418,14 +465,14 @@ def _points_row(mean, cov, unit, L, out):
             out[p, i] = acc
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _points_rows(mean, cov, unit, out):
     L = np.empty((4, 4))
     for e in range(mean.shape[0]):
         _points_row(mean[e], cov[e], unit, L, out[e])
 
 
-@njit(**_JIT)
+@njit(**JIT)
 def _miss_rows(mean, cov, rows, unit, table, missing, pd_scale, floor, p_d_in, out_mean, out_cov):
     """Moment-matched missed-detection update of rows ``rows`` (module docstring): the points
     reweighted by max(1 - p_d, floor); p_d from the sensors ``missing[r]`` (the simulator's
@@ -496,13 +543,12 @@ class GaussianTracker:
     def predict(self, belief: GaussianBelief, keys, t) -> np.ndarray:
         c = self.config
         E = belief.n_episodes
-        _as_keys(keys, E)
-        _as_steps(t, E)
+        as_keys(keys, E)
+        as_steps(t, E)
         h = np.full(E, np.nan)
-        _predict_rows(belief.mean, belief.cov, belief.initialized, c.dt_s, c.speed_noise_mps2,
-                      math.radians(c.turn_rate_sigma_deg_s), c.position_noise_m, c.max_speed_mps,
-                      c.min_heading_speed_mps, c.entropy_position_scale_m, c.entropy_velocity_scale_mps,
-                      c.entropy_jitter, h)
+        motion = MotionParams(float(c.dt_s), float(c.speed_noise_mps2), float(math.radians(c.turn_rate_sigma_deg_s)),
+                              float(c.position_noise_m), float(c.max_speed_mps), float(c.min_heading_speed_mps))
+        _predict_rows(belief.mean, belief.cov, belief.initialized, plain(motion), c.kernel_fields[1], h)
         return h
 
     def _image(self) -> bool:
@@ -510,39 +556,33 @@ class GaussianTracker:
 
     def update(self, belief: GaussianBelief, keys, t, meas: Measurements, h_prior) -> StepResult:
         c, E = self.config, belief.n_episodes
-        t = _as_steps(t, E)
+        t = as_steps(t, E)
         tracked = belief.initialized.copy()
-        out_f = np.full((E, OUT_F_SIZE), np.nan)
-        out_i = np.zeros((E, OUT_I_SIZE), np.int64)
         stuck = np.zeros(E, bool)
         has_z = np.ascontiguousarray(meas.detected, bool)
-        slot_status = np.zeros(has_z.shape, np.int8)
-        _update_rows(belief.mean, belief.cov, belief.initialized, belief.boot_z, belief.boot_R, belief.boot_t,
-                     belief.boot_count, belief.consecutive_gated, belief.gated_steps, t,
-                     np.ascontiguousarray(meas.z, float), np.ascontiguousarray(meas.R, float), has_z,
-                     np.ascontiguousarray(meas.pix, float), self._table(meas), self._image(), c.gate_d2,
-                     self.ekf.iterations, c.diverge_consecutive_gated, c.bootstrap_detections, c.dt_s,
-                     c.init_position_scale, c.init_velocity_sigma_mps, c.max_speed_mps, out_i, stuck, slot_status)
+        out = StepOutputs.new(E, has_z.shape[1])
+        slots = (np.ascontiguousarray(meas.z, float), np.ascontiguousarray(meas.R, float), has_z,
+                 np.ascontiguousarray(meas.pix, float), self._table(meas))  # a SlotMeasurements's fields
+        _update_rows(plain(belief.arrays()), t, slots, self._image(), self.ekf.iterations,
+                     c.kernel_fields[2], plain(out), stuck)
         missing = meas.missing
         missed = missing.any(axis=1) & tracked
         if missed.any() and self.ekf.missed_detections == "moment_match":
             rows = np.flatnonzero(missed)
             scale = None if meas.scale is None else meas.scale[rows, :, 0]
             belief.mean[rows], belief.cov[rows] = self._moment_match(belief, rows, missing[rows], pd_scale=scale)
-            out_i[rows, OUT_I_MISSED] = 1
+            out.missed[rows] = True
         rows = np.flatnonzero(tracked)
         if rows.size:
-            out_f[rows, OUT_F_H_POST] = self._entropy_of(belief.cov[rows])
+            out.h_post_bits[rows] = self._entropy_of(belief.cov[rows])
             spread = np.sqrt(np.maximum(belief.cov[rows, 0, 0] + belief.cov[rows, 1, 1], 0.0))
-            out_f[rows, OUT_F_SPREAD] = spread
+            out.spread_m[rows] = spread
             bad = rows[stuck[rows] | ~(spread <= c.diverge_spread_m)]
             if bad.size:
-                out_i[bad, OUT_I_DIVERGED] = 1
+                out.diverged[bad] = True
                 belief.reset(bad)
-        result = _make_result(tracked, np.array(h_prior, float), out_f, out_i, belief.initialized,
-                              belief.mean.copy(), belief.cov.copy())
-        result.slot_status = slot_status
-        return result
+        return make_result(tracked, np.array(h_prior, float), out, belief.initialized, belief.mean.copy(),
+                           belief.cov.copy())
 
     # -- belief queries -------------------------------------------------------------------------
     def _entropy_of(self, cov: np.ndarray) -> np.ndarray:
@@ -576,13 +616,11 @@ class GaussianTracker:
         """The likelihood table(s) of this step: (1, N, 22) shared, or (R, N, 22) under day/night."""
         if meas.scale is None:
             return self.sensor_table[None]
-        from marinabench.trackers.particle import scaled_likelihood_table
-
         return scaled_likelihood_table(self.sensor_table, meas.scale)
 
     def buffer_bootstrap(self, belief: GaussianBelief, rows, t, z, R, has_z) -> None:
         """The optional fast-bootstrap hook (see :mod:`.base`): the PF's bootstrap buffer, the same kernel."""
-        tracker.buffer_bootstrap(belief, rows, t, z, R, has_z, self.bootstrap_detections)
+        buffer_bootstrap(belief, rows, t, z, R, has_z, self.bootstrap_detections)
 
     def points(self, belief: GaussianBelief) -> tuple[np.ndarray, np.ndarray]:
         n = self.unit.shape[0]

@@ -15,28 +15,32 @@ from marinabench.sensing.kernels import (
     missed_pd_scaled_kernel_parallel,
     sensing_table,
 )
-from marinabench.sensing.sensors import IMG_SIGMA_PX, likelihood_table
-from marinabench.trackers import pf as tracker
+from marinabench.sensing.sensors import likelihood_table
+from marinabench.trackers import pf
 from marinabench.trackers.base import Measurements, check_outcomes
 from marinabench.trackers.pf import (
-    _JIT,
+    CameraInputs,
     ParticleBelief,
+    SlotMeasurements,
     StepResult,
     TrackerConfig,
-    _detection_slot_row,
-    _entropy_bits_row,
-    _exp_weights_row,
-    _missed_row,
-    _moments_row,
+    Workspace,
 )
+from marinabench.trackers.pf.config import JIT, EntropyParams, UpdateParams
+from marinabench.trackers.pf.estimation import entropy_bits_row, moments_row
+from marinabench.trackers.pf.inputs import image_inputs
+from marinabench.trackers.pf.update import detection_slot_row, missed_row
+from marinabench.trackers.pf.weights import exp_weights_row
 
 
-@njit(**_JIT)
-def _outcomes_entropy_kernel(particles, log_w, rows, z, R, has_z, pix, cam, missing, table, gate_d2, floor,
-                             s_p, s_v, jitter, out_h):  # pragma: no cover - numba
-    """out_h[j] = H(row rows[j] after its detections has_z[j] (slot order, gated, moments refreshed
-    after each accepted one, as the filter's update does) and then one missed-detection update of the
-    sensors missing[j] (p_d = 1 − Π(1 − p_d,k), the simulator's kernel)); the belief is not changed."""
+@njit(**JIT)
+def _outcomes_entropy_kernel(particles, log_w, rows, meas, missing, table, up, ep, out_h):  # pragma: no cover - numba
+    """out_h[j] = H(row rows[j] after its detections meas.has_z[j] (slot order, gated, moments
+    refreshed after each accepted one, as the filter's update does) and then one missed-detection
+    update of the sensors missing[j] (p_d = 1 − Π(1 − p_d,k), the simulator's kernel)); the belief
+    is not changed. meas, up, ep: the fields of a SlotMeasurements (of the M rows), UpdateParams,
+    EntropyParams as plain tuples (:func:`marinabench.trackers.pf.plain`)."""
+    meas, up, ep = SlotMeasurements(*meas), UpdateParams(*up), EntropyParams(*ep)
     P = particles.shape[1]
     lw = np.empty(P)
     w = np.empty(P)
@@ -45,39 +49,32 @@ def _outcomes_entropy_kernel(particles, log_w, rows, z, R, has_z, pix, cam, miss
     a = np.empty((4, 4))
     pd = np.empty((1, P))
     zero = np.zeros(1, np.int64)
+    cam = meas.cam
     for j in range(rows.shape[0]):
         e = rows[j]
         x = particles[e]
         for i in range(P):
             lw[i] = log_w[e, i]
-        _exp_weights_row(lw, w)
-        _moments_row(x, w, mean, cov)
+        exp_weights_row(lw, w)
+        moments_row(x, w, mean, cov)
         n_applied = 0
-        for s in range(has_z.shape[1]):
-            if not has_z[j, s]:
+        for s in range(meas.has_z.shape[1]):
+            if not meas.has_z[j, s]:
                 continue
             if n_applied > 0:  # a later slot's gate sees the cloud updated by the earlier ones
-                _moments_row(x, w, mean, cov)
-            if not _detection_slot_row(x, lw, w, mean, cov, z[j, s], R[j, s], pix[j, s],
-                                       cam[j if cam.shape[0] > 1 else 0, s], gate_d2):
+                moments_row(x, w, mean, cov)
+            if not detection_slot_row(x, lw, w, mean, cov, meas.z[j, s], meas.R[j, s], meas.pix[j, s],
+                                      cam[j if cam.shape[0] > 1 else 0, s], up.gate_d2):
                 n_applied += 1
         any_miss = False
         for s in range(missing.shape[1]):
             any_miss = any_miss or missing[j, s]
         if any_miss:
             missed_pd_kernel(table, particles[e:e + 1], missing[j:j + 1], zero, pd)
-            _missed_row(lw, w, pd[0], floor)
-        _exp_weights_row(lw, w)  # the entropy of exp(log_w), as entropy_after_detection / _miss compute it
-        _moments_row(x, w, mean, cov)
-        out_h[j] = _entropy_bits_row(cov, s_p, s_v, jitter, a)
-
-
-def scaled_likelihood_table(table: np.ndarray, scale: np.ndarray) -> np.ndarray:
-    """One likelihood table per row (R, N, 22) from the per-sensor ``table`` (N, 22): each
-    camera's base σ_px times that row's ``scale[..., 1]`` (day/night; a LiDAR row has no σ_px)."""
-    out = np.repeat(table[None], scale.shape[0], axis=0)
-    out[:, :, IMG_SIGMA_PX] *= scale[..., 1]
-    return out
+            missed_row(lw, w, pd[0], up.missed_floor)
+        exp_weights_row(lw, w)  # the entropy of exp(log_w), as entropy_after_detection / _miss compute it
+        moments_row(x, w, mean, cov)
+        out_h[j] = entropy_bits_row(cov, ep.s_p_m, ep.s_v_mps, ep.jitter, a)
 
 
 class ParticleTracker:
@@ -99,10 +96,10 @@ class ParticleTracker:
         return ParticleBelief.empty(n_episodes, self.config, n_slots=getattr(self, "n_sensors", 1))
 
     def predict(self, belief: ParticleBelief, keys, t) -> np.ndarray:
-        ws = tracker._Workspace.new(belief.n_episodes, belief.n_particles)
-        h_prior = tracker.predict_step(belief, keys, t, self.config, _ws=ws)
+        ws = Workspace.new(belief.n_episodes, belief.n_particles)
+        h_prior = pf.predict_step(belief, keys, t, self.config, workspace=ws)
         # the predicted rows' weights and moments, for the update of this same belief (as
-        # tracker.step passes them): recomputing them was a third of the update kernel's time
+        # pf.step passes them): recomputing them was a third of the update kernel's time
         self._pending = (belief, belief.particles, belief.log_w, ws)
         return h_prior
 
@@ -133,36 +130,37 @@ class ParticleTracker:
             # rows over numba's threads when parallel: the same bits (tested)
             kernel = missed_pd_scaled_kernel_parallel if self.config.parallel else missed_pd_scaled_kernel
             kernel(self.sensing_table, belief.particles, missing, rows, scale, p_d)
-        table = self.sensor_table if meas.scale is None else scaled_likelihood_table(self.sensor_table, meas.scale)
-        return tracker.update_step(belief, keys, t, meas.z, meas.R, meas.detected, self.config, h_prior,
-                                   p_d=p_d, missed=missed, pix=meas.pix, sensor_params=table, _ws=ws)
+        table = self.sensor_table if meas.scale is None else pf.scaled_likelihood_table(self.sensor_table, meas.scale)
+        # through the package attribute, so that a timer wrapped around pf.update_step sees it
+        return pf.update_step(belief, keys, t, meas.z, meas.R, meas.detected, self.config, h_prior,
+                              p_d=p_d, missed=missed, camera=CameraInputs(meas.pix, table), workspace=ws)
 
     def buffer_bootstrap(self, belief: ParticleBelief, rows, t, z, R, has_z) -> None:
         """The optional fast-bootstrap hook (see :mod:`.base`): :func:`marinabench.trackers.pf.buffer_bootstrap`."""
-        tracker.buffer_bootstrap(belief, rows, t, z, R, has_z, self.bootstrap_detections)
+        pf.buffer_bootstrap(belief, rows, t, z, R, has_z, self.bootstrap_detections)
 
     def points(self, belief: ParticleBelief) -> tuple[np.ndarray, np.ndarray]:
         return belief.particles, belief.log_w
 
     def moments(self, belief: ParticleBelief) -> tuple[np.ndarray, np.ndarray]:
-        return tracker.estimate(belief.particles, belief.log_w)
+        return pf.estimate(belief.particles, belief.log_w)
 
     def _entropy(self, particles: np.ndarray, log_w: np.ndarray) -> np.ndarray:
         c = self.config
-        return tracker.gaussian_entropy_bits(particles, log_w, c.entropy_position_scale_m,
-                                             c.entropy_velocity_scale_mps, c.entropy_jitter)
+        return pf.gaussian_entropy_bits(particles, log_w, c.entropy_position_scale_m,
+                                        c.entropy_velocity_scale_mps, c.entropy_jitter)
 
     def entropy_bits(self, belief: ParticleBelief) -> np.ndarray:
         return self._entropy(belief.particles, belief.log_w)
 
     def entropy_after_miss(self, belief: ParticleBelief, rows, p_d) -> np.ndarray:
-        lw = tracker.missed_detection_update(belief.log_w[rows], p_d, np.ones(len(rows), bool), self.config)
+        lw = pf.missed_detection_update(belief.log_w[rows], p_d, np.ones(len(rows), bool), self.config)
         return self._entropy(belief.particles[rows], lw)
 
     def entropy_after_detection(self, belief: ParticleBelief, rows, z, R, valid, pix=None,
                                 sensor_params=None) -> np.ndarray:
-        lw, _ = tracker.detection_update(belief.particles[rows], belief.log_w[rows], z, R, valid, self.config,
-                                         pix=pix, sensor_params=sensor_params)
+        lw, _ = pf.detection_update(belief.particles[rows], belief.log_w[rows], z, R, valid, self.config,
+                                    pix=pix, sensor_params=sensor_params)
         return self._entropy(belief.particles[rows], lw)
 
     def entropy_after_outcomes(self, belief: ParticleBelief, rows, meas: Measurements) -> np.ndarray:
@@ -178,10 +176,9 @@ class ParticleTracker:
         has_z, missing = check_outcomes(meas, rows.size, self.n_sensors)
         z = np.ascontiguousarray(meas.z, np.float64)
         R = np.ascontiguousarray(meas.R, np.float64)
-        pix, cam = tracker._image_inputs(meas.pix, self.sensor_table, has_z, self.config)
-        c = self.config
+        pix, cam = image_inputs(meas.pix, self.sensor_table, has_z, self.config)
+        _, ep, up = self.config.kernel_fields
         out = np.empty(rows.size)
-        _outcomes_entropy_kernel(belief.particles, belief.log_w, rows, z, R, has_z, pix, cam, missing,
-                                 self.sensing_table, c.gate_d2, c.missed_weight_floor, c.entropy_position_scale_m,
-                                 c.entropy_velocity_scale_mps, c.entropy_jitter, out)
+        _outcomes_entropy_kernel(belief.particles, belief.log_w, rows, (z, R, has_z, pix, cam), missing,
+                                 self.sensing_table, up, ep, out)
         return out

@@ -1,9 +1,22 @@
-"""Numpy reference of :mod:`marinabench.trackers.pf` -- a test oracle, never run by the simulator.
+"""The reference particle filter: the same equations as :mod:`marinabench.trackers.pf`, written
+as plain numpy array operations, slow and readable, and never run by the simulator.
 
-The same equations as the numba kernels, written with array operations and taking explicit
-noise arrays: :func:`process_noise`, :func:`init_noise` and :func:`resample_uniforms` produce
-exactly the noise the fast path draws from the tracker's keyed streams. Tests hold the two paths
-together to ~1e-12 (``tests/test_tracker.py``, ``tests/test_camera_likelihood.py``).
+What it is: one function per phase of the fast filter -- :func:`predict_reference` (the
+coordinated-turn motion model), :func:`detection_update_reference` and
+:func:`detection_update_image_reference` (gated Cartesian and image-space likelihood updates),
+:func:`missed_detection_update_reference`, :func:`resample_reference` (systematic resampling),
+:func:`estimate_reference` and :func:`gaussian_entropy_bits_reference` (moments and entropy),
+:func:`bootstrap_init_reference` -- and :func:`step_reference`, a whole step built from them. Where
+the fast filter draws noise from the tracker's keyed streams, these take explicit noise arrays;
+:func:`process_noise`, :func:`init_noise` and :func:`resample_uniforms` produce exactly the noise the
+fast path draws, so the two can be compared draw for draw.
+
+What compares it: ``tests/test_tracker.py`` holds each numba phase and whole steps (every branch:
+gating, missed detections, resampling, divergence, bootstrap) to these functions to ~1e-9..1e-12;
+``tests/test_camera_likelihood.py`` holds the image-space update to
+:func:`detection_update_image_reference` and checks :func:`image_loglik_reference` against the
+simulator's own camera noise model. :mod:`marinabench.bench.stonesoup` wraps
+:func:`predict_reference` as a Stone Soup transition model.
 """
 
 from __future__ import annotations
@@ -16,35 +29,28 @@ from scipy.special import logsumexp
 
 from marinabench.core import rng
 from marinabench.trackers.pf import (
-    _LN2,
-    _LOG2_2PIE,
-    _POS_DIM,
-    _STATE_DIM,
-    OUT_F_H_POST,
-    OUT_F_N_EFF,
-    OUT_F_SIZE,
-    OUT_F_SPREAD,
-    OUT_I_APPLIED,
-    OUT_I_BOOTSTRAPPED,
-    OUT_I_DIVERGED,
-    OUT_I_GATED,
-    OUT_I_MISSED,
-    OUT_I_RESAMPLED,
-    OUT_I_SIZE,
+    SLOT_ACCEPTED,
+    SLOT_BOOTSTRAP,
+    SLOT_GATED,
     SUBSTREAM_INIT,
     SUBSTREAM_PREDICT,
     SUBSTREAM_RESAMPLE,
     ParticleBelief,
+    StepOutputs,
     StepResult,
     TrackerConfig,
-    _as_keys,
-    _as_mask,
-    _as_measurements,
-    _as_steps,
-    _check_belief,
-    _ensure_slot_counters,
-    _make_result,
     effective_sample_size,
+    make_result,
+)
+from marinabench.trackers.pf.config import POS_DIM, STATE_DIM
+from marinabench.trackers.pf.estimation import LN2, LOG2_2PIE
+from marinabench.trackers.pf.inputs import (
+    as_keys,
+    as_mask,
+    as_measurements,
+    as_steps,
+    check_belief,
+    ensure_slot_counters,
 )
 
 __all__ = [
@@ -83,14 +89,14 @@ def init_noise(keys, t, n_particles: int) -> np.ndarray:
 
 def _pair_normals(keys, t, n_particles: int, substream: int) -> np.ndarray:
     E, P = np.asarray(keys).shape[0], n_particles
-    n = rng.keyed_normals(keys, _as_steps(t, E), _STATE_DIM * P, substream)
+    n = rng.keyed_normals(keys, as_steps(t, E), STATE_DIM * P, substream)
     return np.ascontiguousarray(n.reshape(E, 2, P, 2).transpose(0, 2, 1, 3).reshape(E, P, 4))
 
 
 def resample_uniforms(keys, t) -> np.ndarray:
     """(E,) the one uniform per episode that systematic resampling uses at step ``t``."""
     E = np.asarray(keys).shape[0]
-    return rng.keyed_uniforms(keys, _as_steps(t, E), 1, SUBSTREAM_RESAMPLE)[:, 0]
+    return rng.keyed_uniforms(keys, as_steps(t, E), 1, SUBSTREAM_RESAMPLE)[:, 0]
 
 
 def _arc_coeffs_reference(phi: np.ndarray):
@@ -166,9 +172,9 @@ def entropy_bits_from_cov(
 ) -> np.ndarray:
     """Closed form ``1/2 log2((2 pi e)^4 det(D cov D + jitter I))``, D = diag(1/s_p, 1/s_p, 1/s_v, 1/s_v)."""
     d = np.array([1.0 / s_p, 1.0 / s_p, 1.0 / s_v, 1.0 / s_v])
-    scaled = np.asarray(cov) * d[:, None] * d[None, :] + jitter * np.eye(_STATE_DIM)
+    scaled = np.asarray(cov) * d[:, None] * d[None, :] + jitter * np.eye(STATE_DIM)
     _, logdet = np.linalg.slogdet(scaled)
-    return 0.5 * (_STATE_DIM * _LOG2_2PIE + logdet / _LN2)
+    return 0.5 * (STATE_DIM * LOG2_2PIE + logdet / LN2)
 
 
 def gaussian_entropy_bits_reference(
@@ -186,8 +192,8 @@ def gaussian_entropy_bits_reference(
 
 def _gate_reference(particles, log_w, z, R):
     mean, cov = estimate_reference(particles, log_w)
-    nu = z - mean[:, :_POS_DIM]
-    S = cov[:, :_POS_DIM, :_POS_DIM] + R
+    nu = z - mean[:, :POS_DIM]
+    S = cov[:, :POS_DIM, :POS_DIM] + R
     return np.einsum("ei,eij,ej->e", nu, np.linalg.inv(S), nu)
 
 
@@ -202,7 +208,7 @@ def detection_update_reference(
     apply = has_z & ~gated
     out = np.array(log_w, dtype=np.float64, copy=True)
     if apply.any():
-        ll = gaussian_loglik(particles[apply, :, :_POS_DIM], z[apply], Rs[apply])
+        ll = gaussian_loglik(particles[apply, :, :POS_DIM], z[apply], Rs[apply])
         out[apply] = _normalize_reference(out[apply] + ll)
     return out, gated
 
@@ -253,7 +259,7 @@ def detection_update_image_reference(
     gated = np.zeros(E, dtype=bool)
     for e in np.flatnonzero(has_z):
         cam = cameras[e]
-        mu = mean[e, :_POS_DIM]
+        mu = mean[e, :POS_DIM]
         _, ok_mu = image_loglik_reference(mu, pix[e], cam)
         if not ok_mu:
             gated[e] = True
@@ -261,12 +267,12 @@ def detection_update_image_reference(
         u, v, _ = cam.project(mu)
         sig = cam.pixel_sigma(np.linalg.norm(mu - cam.position_xy_m), v)
         H = _pixel_jacobian_reference(cam, mu)
-        S = H @ cov[e, :_POS_DIM, :_POS_DIM] @ H.T + sig**2 * np.eye(2)
+        S = H @ cov[e, :POS_DIM, :POS_DIM] @ H.T + sig**2 * np.eye(2)
         r = pix[e] - np.array([u, v])
         if not r @ np.linalg.solve(S, r) <= config.gate_d2:
             gated[e] = True
             continue
-        ll, usable = image_loglik_reference(particles[e, :, :_POS_DIM], pix[e], cam)
+        ll, usable = image_loglik_reference(particles[e, :, :POS_DIM], pix[e], cam)
         if not usable.any():
             gated[e] = True
             continue
@@ -321,12 +327,12 @@ def resample_reference(
 def _fuse_reference(z: np.ndarray, R: np.ndarray, has_z: np.ndarray):
     """Information-weighted fusion over slots: (ok (E,), z (E, 2), R (E, 2, 2))."""
     Rs = 0.5 * (R + np.swapaxes(R, -1, -2))
-    safe = np.where(has_z[..., None, None], Rs, np.eye(_POS_DIM))
+    safe = np.where(has_z[..., None, None], Rs, np.eye(POS_DIM))
     info = np.linalg.inv(safe) * has_z[..., None, None]
     L = info.sum(axis=1)
     eta = np.einsum("esij,esj->ei", info, np.where(has_z[..., None], z, 0.0))
     ok = has_z.any(axis=1)
-    Rf = np.linalg.inv(np.where(ok[:, None, None], L, np.eye(_POS_DIM)))
+    Rf = np.linalg.inv(np.where(ok[:, None, None], L, np.eye(POS_DIM)))
     return ok, np.einsum("eij,ej->ei", Rf, eta), Rf
 
 
@@ -350,18 +356,18 @@ def bootstrap_init_reference(
     c = dtau / (dtau**2).sum(axis=1, keepdims=True)
     Rs = 0.5 * (boot_R + np.swapaxes(boot_R, -1, -2))
     v = np.einsum("ek,eki->ei", c, boot_z)
-    Qv = np.einsum("ek,ekij->eij", c**2, Rs) + config.init_velocity_sigma_mps**2 * np.eye(_POS_DIM)
+    Qv = np.einsum("ek,ekij->eij", c**2, Rs) + config.init_velocity_sigma_mps**2 * np.eye(POS_DIM)
     Lp = (
         np.linalg.cholesky(config.init_position_scale**2 * Rs[:, -1])
         if config.init_position_scale > 0
         else np.zeros((E, 2, 2))
     )
     Lv = np.linalg.cholesky(Qv)
-    x = np.empty((E, P, _STATE_DIM))
-    x[..., :_POS_DIM] = boot_z[:, -1, None, :] + np.einsum("eij,epj->epi", Lp, noise[..., :2])
+    x = np.empty((E, P, STATE_DIM))
+    x[..., :POS_DIM] = boot_z[:, -1, None, :] + np.einsum("eij,epj->epi", Lp, noise[..., :2])
     vel = v[:, None, :] + np.einsum("eij,epj->epi", Lv, noise[..., 2:])
     sp = np.linalg.norm(vel, axis=-1, keepdims=True)
-    x[..., _POS_DIM:] = vel * np.where(
+    x[..., POS_DIM:] = vel * np.where(
         sp > config.max_speed_mps, config.max_speed_mps / np.where(sp > 0, sp, 1.0), 1.0
     )
     return x, np.full((E, P), -math.log(P))
@@ -378,101 +384,122 @@ def step_reference(
     p_d_fn: Callable[[np.ndarray], np.ndarray] | None = None,
     missed=None,
 ) -> StepResult:
-    """Numpy :func:`step` (same arguments, same in-place effect), built from the ``*_reference``
-    functions with the noise of :func:`process_noise`, :func:`init_noise`, :func:`resample_uniforms`.
+    """Numpy :func:`~marinabench.trackers.pf.step` (same arguments, same in-place effect, Cartesian
+    likelihoods only), built from the ``*_reference`` functions with the noise of
+    :func:`process_noise`, :func:`init_noise`, :func:`resample_uniforms`.
     """
-    _check_belief(belief, config)
-    E, P = belief.n_episodes, belief.n_particles
-    keys = _as_keys(keys, E)
-    t = _as_steps(t, E)
-    z, R, has_z = _as_measurements(z, R, has_z, E)
-    _ensure_slot_counters(belief, z.shape[1])
-    missed = _as_mask(missed, E, "missed")
+    check_belief(belief, config)
+    E = belief.n_episodes
+    keys = as_keys(keys, E)
+    t = as_steps(t, E)
+    z, R, has_z = as_measurements(z, R, has_z, E)
+    ensure_slot_counters(belief, z.shape[1])
+    missed = as_mask(missed, E, "missed")
     tracked = belief.initialized.copy()
     missed &= tracked
-    x, lw = belief.particles, belief.log_w
-    out_f = np.full((E, OUT_F_SIZE), np.nan)
-    out_i = np.zeros((E, OUT_I_SIZE), dtype=np.int64)
-    mean = np.full((E, _STATE_DIM), np.nan)
-    cov = np.full((E, _STATE_DIM, _STATE_DIM), np.nan)
-    s_p, s_v = config.entropy_position_scale_m, config.entropy_velocity_scale_mps
-    jitter = config.entropy_jitter
+    out = StepOutputs.new(E, has_z.shape[1])
+    mean = np.full((E, STATE_DIM), np.nan)
+    cov = np.full((E, STATE_DIM, STATE_DIM), np.nan)
     h_prior = np.full(E, np.nan)
     if tracked.any():
-        x[tracked] = predict_reference(
-            x[tracked], process_noise(keys[tracked], t[tracked], P), config
+        h_prior[tracked] = _predict_and_update_reference(belief, keys, t, z, R, has_z, tracked, config, out)
+        _posterior_reference(belief, keys, t, tracked, missed, p_d_fn, config, out, mean, cov)
+    _bootstrap_reference(belief, keys, t, z, R, has_z, ~tracked, config, out, mean, cov)
+    return make_result(tracked, h_prior, out, belief.initialized, mean, cov)
+
+
+def _predict_and_update_reference(belief, keys, t, z, R, has_z, tracked, config: TrackerConfig,
+                                  out: StepOutputs) -> np.ndarray:
+    """Rows ``tracked``: prediction, then the gated detection updates slot by slot (counting accepted
+    and gated detections in ``out``, the per-sensor gated runs in the belief). Returns their H(prior)."""
+    x, lw = belief.particles, belief.log_w
+    P = belief.n_particles
+    s_p, s_v = config.entropy_position_scale_m, config.entropy_velocity_scale_mps
+    x[tracked] = predict_reference(x[tracked], process_noise(keys[tracked], t[tracked], P), config)
+    h_prior = gaussian_entropy_bits_reference(x[tracked], lw[tracked], s_p, s_v, config.entropy_jitter)
+    for s in range(z.shape[1]):
+        rows = tracked & has_z[:, s]
+        if not rows.any():
+            continue
+        new_lw, gated = detection_update_reference(
+            x[rows], lw[rows], z[rows, s], R[rows, s], np.ones(rows.sum(), bool), config
         )
-        h_prior[tracked] = gaussian_entropy_bits_reference(
-            x[tracked], lw[tracked], s_p, s_v, jitter
+        lw[rows] = new_lw
+        r_idx = np.flatnonzero(rows)
+        out.n_gated[r_idx] += gated
+        out.n_applied[r_idx] += ~gated
+        out.slot_status[r_idx, s] = np.where(gated, SLOT_GATED, SLOT_ACCEPTED)
+        belief.consecutive_gated[r_idx, s] = np.where(gated, belief.consecutive_gated[r_idx, s] + 1, 0)
+    return h_prior
+
+
+def _posterior_reference(belief, keys, t, tracked, missed, p_d_fn, config: TrackerConfig, out: StepOutputs,
+                         mean, cov) -> None:
+    """Rows ``tracked`` after their detections: the missed-detection update of rows ``missed``,
+    the estimate (into mean, cov), H(posterior), N_eff, spread, the lost-track rules (reset), then
+    resampling of the rest."""
+    x, lw = belief.particles, belief.log_w
+    if missed.any():
+        p_d = p_d_fn(x[..., :POS_DIM])
+        lw[missed] = missed_detection_update_reference(
+            lw[missed], p_d[missed], np.ones(missed.sum(), bool), config
         )
-        for s in range(z.shape[1]):
-            rows = tracked & has_z[:, s]
-            if not rows.any():
-                continue
-            new_lw, gated = detection_update_reference(
-                x[rows], lw[rows], z[rows, s], R[rows, s], np.ones(rows.sum(), bool), config
-            )
-            lw[rows] = new_lw
-            r_idx = np.flatnonzero(rows)
-            out_i[r_idx, OUT_I_GATED] += gated
-            out_i[r_idx, OUT_I_APPLIED] += ~gated
-            belief.consecutive_gated[r_idx, s] = np.where(
-                gated, belief.consecutive_gated[r_idx, s] + 1, 0
-            )
-        if missed.any():
-            p_d = p_d_fn(x[..., :_POS_DIM])
-            lw[missed] = missed_detection_update_reference(
-                lw[missed], p_d[missed], np.ones(missed.sum(), bool), config
-            )
-            out_i[missed, OUT_I_MISSED] = 1
-        m, c = estimate_reference(x[tracked], lw[tracked])
-        mean[tracked], cov[tracked] = m, c
-        out_f[tracked, OUT_F_H_POST] = gaussian_entropy_bits_reference(
-            x[tracked], lw[tracked], s_p, s_v, jitter
-        )
-        out_f[tracked, OUT_F_N_EFF] = effective_sample_size(lw[tracked])
-        out_f[tracked, OUT_F_SPREAD] = np.sqrt(c[:, 0, 0] + c[:, 1, 1])
-        any_applied = out_i[:, OUT_I_APPLIED] > 0
-        all_gated = ~any_applied & (out_i[:, OUT_I_GATED] > 0)
-        belief.gated_steps[tracked & any_applied] = 0
-        belief.gated_steps[tracked & all_gated] += 1
-        stuck = (belief.gated_steps >= config.diverge_consecutive_gated) | (
-            belief.consecutive_gated >= config.diverge_consecutive_gated
-        ).any(axis=1)
-        diverged = tracked & (stuck | ~(out_f[:, OUT_F_SPREAD] <= config.diverge_spread_m))
-        out_i[diverged, OUT_I_DIVERGED] = 1
-        belief.reset(diverged)
-        rs = tracked & ~diverged
-        if rs.any():
-            u = resample_uniforms(keys[rs], t[rs])
-            x[rs], lw[rs], did = resample_reference(x[rs], lw[rs], u, config)
-            out_i[np.flatnonzero(rs)[did], OUT_I_RESAMPLED] = 1
-    # bootstrap
-    boot = ~tracked
-    if boot.any():
-        ok, zf, Rf = _fuse_reference(z, R, has_z)
-        for e in np.flatnonzero(boot):
-            if not ok[e]:
-                belief.boot_count[e] = 0
-                continue
-            c_ = belief.boot_count[e]
-            if c_ > 0 and belief.boot_t[e, c_ - 1] != t[e] - 1:
-                c_ = 0
-            belief.boot_z[e, c_] = zf[e]
-            belief.boot_R[e, c_] = Rf[e]
-            belief.boot_t[e, c_] = t[e]
-            belief.boot_count[e] = c_ + 1
-        ready = boot & (belief.boot_count >= config.bootstrap_detections)
-        if ready.any():
-            xi, lwi = bootstrap_init_reference(
-                belief.boot_z[ready], belief.boot_R[ready], belief.boot_t[ready],
-                init_noise(keys[ready], t[ready], P), config,
-            )  # fmt: skip
-            x[ready], lw[ready] = xi, lwi
-            belief.initialized[ready] = True
-            belief.boot_count[ready] = 0
-            belief.consecutive_gated[ready] = 0
-            belief.gated_steps[ready] = 0
-            out_i[ready, OUT_I_BOOTSTRAPPED] = 1
-            mean[ready], cov[ready] = estimate_reference(xi, lwi)
-    return _make_result(tracked, h_prior, out_f, out_i, belief.initialized, mean, cov)
+        out.missed[missed] = True
+    m, c = estimate_reference(x[tracked], lw[tracked])
+    mean[tracked], cov[tracked] = m, c
+    out.h_post_bits[tracked] = gaussian_entropy_bits_reference(
+        x[tracked], lw[tracked], config.entropy_position_scale_m, config.entropy_velocity_scale_mps,
+        config.entropy_jitter,
+    )  # fmt: skip
+    out.n_eff[tracked] = effective_sample_size(lw[tracked])
+    out.spread_m[tracked] = np.sqrt(c[:, 0, 0] + c[:, 1, 1])
+    any_applied = out.n_applied > 0
+    all_gated = ~any_applied & (out.n_gated > 0)
+    belief.gated_steps[tracked & any_applied] = 0
+    belief.gated_steps[tracked & all_gated] += 1
+    stuck = (belief.gated_steps >= config.diverge_consecutive_gated) | (
+        belief.consecutive_gated >= config.diverge_consecutive_gated
+    ).any(axis=1)
+    diverged = tracked & (stuck | ~(out.spread_m <= config.diverge_spread_m))
+    out.diverged[diverged] = True
+    belief.reset(diverged)
+    rs = tracked & ~diverged
+    if rs.any():
+        u = resample_uniforms(keys[rs], t[rs])
+        x[rs], lw[rs], did = resample_reference(x[rs], lw[rs], u, config)
+        out.resampled[np.flatnonzero(rs)[did]] = True
+
+
+def _bootstrap_reference(belief, keys, t, z, R, has_z, boot, config: TrackerConfig, out: StepOutputs,
+                         mean, cov) -> None:
+    """Rows ``boot`` (not initialised): buffer the fused detection of each; rows whose buffer holds
+    K consecutive-step detections are initialised (:func:`bootstrap_init_reference`)."""
+    out.slot_status[boot[:, None] & has_z] = SLOT_BOOTSTRAP
+    if not boot.any():
+        return
+    ok, zf, Rf = _fuse_reference(z, R, has_z)
+    for e in np.flatnonzero(boot):
+        if not ok[e]:
+            belief.boot_count[e] = 0
+            continue
+        c_ = belief.boot_count[e]
+        if c_ > 0 and belief.boot_t[e, c_ - 1] != t[e] - 1:
+            c_ = 0
+        belief.boot_z[e, c_] = zf[e]
+        belief.boot_R[e, c_] = Rf[e]
+        belief.boot_t[e, c_] = t[e]
+        belief.boot_count[e] = c_ + 1
+    ready = boot & (belief.boot_count >= config.bootstrap_detections)
+    if not ready.any():
+        return
+    xi, lwi = bootstrap_init_reference(
+        belief.boot_z[ready], belief.boot_R[ready], belief.boot_t[ready],
+        init_noise(keys[ready], t[ready], belief.n_particles), config,
+    )  # fmt: skip
+    belief.particles[ready], belief.log_w[ready] = xi, lwi
+    belief.initialized[ready] = True
+    belief.boot_count[ready] = 0
+    belief.consecutive_gated[ready] = 0
+    belief.gated_steps[ready] = 0
+    out.bootstrapped[ready] = True
+    mean[ready], cov[ready] = estimate_reference(xi, lwi)
