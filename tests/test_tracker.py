@@ -374,9 +374,7 @@ def _run(step_fn, E, T, seed, keys, t_offset, cfg=CFG, n_slots=2):
 
 def _assert_results_close(a, b, atol):
     for f in dataclasses.fields(tr.StepResult):
-        va, vb = getattr(a, f.name), getattr(b, f.name)
-        if vb is None and f.name == "slot_status":  # the numpy reference does not report it
-            continue
+        va, vb = getattr(a, f.name), getattr(b, f.name)  # slot_status too: the reference reports it
         if va.dtype.kind == "f":
             np.testing.assert_allclose(va, vb, rtol=0, atol=atol, err_msg=f.name)
         else:

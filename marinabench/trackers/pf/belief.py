@@ -317,7 +317,8 @@ class StepOutputs(NamedTuple):
         """NaN floats, zero counts, False flags, SLOT_NONE slots (the fields of one dtype are the
         rows of one array: four allocations, not ten)."""
         E = n_episodes
-        f = np.full((3, E), np.nan)
+        f = np.empty((3, E))
+        f.fill(np.nan)  # a third of np.full's time, on the per-step path
         n = np.zeros((2, E), dtype=np.int64)
         b = np.zeros((4, E), dtype=bool)
         return cls(f[0], f[1], f[2], n[0], n[1], b[0], b[1], b[2], b[3], np.zeros((E, n_slots), dtype=np.int8))

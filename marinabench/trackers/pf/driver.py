@@ -232,7 +232,8 @@ def update_phase_parallel(belief, keys, t, meas, miss, have_moments, ws, out, up
 def predict_step(
     belief: ParticleBelief, keys, t, config: TrackerConfig, workspace: Workspace | None = None
 ) -> np.ndarray:
-    """Predict the initialised rows of ``belief`` in place; return ``H(prior)`` in bits, (E,).
+    """Predict the initialised rows of ``belief`` in place, ``x_k^i ~ p(x_k | x_{k-1}^i)``; return
+    ``H(prior) = 1/2 log2((2 pi e)^4 det(D Sigma_k|k-1 D))`` in bits, (E,).
 
     ``keys`` (E,) uint64 tracker keys; ``t`` int or (E,) time-step index (the stream counter).
     Rows that are not initialised are left alone and get NaN. Pure in the stream sense: the same
@@ -244,7 +245,8 @@ def predict_step(
     keys = as_keys(keys, E)
     t = as_steps(t, E)
     ws = workspace if workspace is not None else Workspace.new(E, P)
-    h_prior = np.full(E, np.nan)
+    h_prior = np.empty(E)
+    h_prior.fill(np.nan)  # a third of np.full's time, on the per-step path
     pp, ep, _ = config.kernel_fields
     kernel = predict_phase_parallel if config.parallel else predict_phase_serial
     kernel(plain(belief.arrays()), keys, t, plain(ws.arrays), h_prior, pp, ep)
@@ -280,7 +282,10 @@ def update_step(
     camera: CameraInputs | None = None,
     workspace: Workspace | None = None,
 ) -> StepResult:
-    """Sensing update, entropy, estimate, divergence check, resampling and bootstrap, in place.
+    """Sensing update, entropy, estimate, divergence check, resampling and bootstrap, in place:
+    ``w_k^i ∝ w_{k-1}^i p(z_k | x_k^i)`` slot by slot behind the gates, then
+    ``w_k^i ∝ w_k^i (1 - p_d(x_k^i))`` where the active sensor(s) missed, on log-weights with
+    log-sum-exp; ``H(posterior)``, ``IG = H(prior) - H(posterior)``, ``N_eff = 1 / sum_i (w_k^i)^2``.
 
     Parameters
     ----------
@@ -317,8 +322,8 @@ def update_step(
         raise ValueError(f"h_prior must have shape ({E},), got {h_prior.shape}")
     tracked = belief.initialized.copy()
     miss = _missed_inputs(missed & tracked, p_d, P)
-    camera = camera if camera is not None else CameraInputs(None, None)
-    pix, cam = image_inputs(camera.pix, camera.sensor_params, has_z, config)
+    pix, sensor_params = camera if camera is not None else (None, None)
+    pix, cam = image_inputs(pix, sensor_params, has_z, config)
     ws = workspace if workspace is not None else Workspace.new(E, P)
     out = StepOutputs.new(E, has_z.shape[1])
     _, ep, up = config.kernel_fields
@@ -341,7 +346,9 @@ def step(
     missed=None,
     camera: CameraInputs | None = None,
 ) -> StepResult:
-    """One full filter step, in place: predict, H(prior), updates, H(posterior), resample, estimate.
+    """One full SIR step, in place: :func:`predict_step` (``x_k^i ~ p(x_k | x_{k-1}^i)``, H(prior)),
+    then :func:`update_step` (``w_k^i ∝ w_{k-1}^i p(z_k | x_k^i)``, H(posterior), estimate,
+    resampling).
 
     Same arguments as :func:`update_step`, except that the missed-detection probabilities come
     from ``p_d_fn(xy) -> p_d``: ``xy`` (E, P, 2) are the predicted particle positions, ``p_d``
