@@ -25,7 +25,7 @@ p0 = b.particles.copy()
 
 def whole():
     b.particles[:] = p0
-    predict_phase_serial(plain(b.arrays()), keys, t, plain(ws), h, pp, ep)
+    predict_phase_serial(b.kernel_fields(), keys, t, plain(ws), h, pp, ep)
 
 
 def motion_only():

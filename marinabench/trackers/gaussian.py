@@ -41,6 +41,7 @@ Randomness: none (the filter is deterministic given the measurements).
 from __future__ import annotations
 
 import math
+import operator
 from dataclasses import dataclass
 from typing import Literal, NamedTuple
 
@@ -124,10 +125,10 @@ class GaussianBelief(RowBelief):
     def n_episodes(self) -> int:
         return self.mean.shape[0]
 
-    def arrays(self) -> GaussianArrays:
-        """This belief's arrays for the kernels (the same objects: the kernels write them in place)."""
-        return GaussianArrays(self.mean, self.cov, self.initialized, self.boot_z, self.boot_R, self.boot_t,
-                              self.boot_count, self.consecutive_gated, self.gated_steps)
+    def kernel_fields(self) -> tuple:
+        """This belief's arrays as the kernels take them from Python: the fields of a
+        :class:`GaussianArrays`, as a plain tuple (the same objects: the kernels write them in place)."""
+        return _GAUSSIAN_FIELDS(self)
 
 
 class GaussianArrays(NamedTuple):
@@ -151,6 +152,9 @@ class GaussianArrays(NamedTuple):
     """(E, S) int64."""
     gated_steps: np.ndarray
     """(E,) int64."""
+
+
+_GAUSSIAN_FIELDS = operator.attrgetter(*GaussianArrays._fields)
 
 
 class MotionParams(NamedTuple):
@@ -563,7 +567,7 @@ class GaussianTracker:
         out = StepOutputs.new(E, has_z.shape[1])
         slots = (np.ascontiguousarray(meas.z, float), np.ascontiguousarray(meas.R, float), has_z,
                  np.ascontiguousarray(meas.pix, float), self._table(meas))  # a SlotMeasurements's fields
-        _update_rows(plain(belief.arrays()), t, slots, self._image(), self.ekf.iterations,
+        _update_rows(belief.kernel_fields(), t, slots, self._image(), self.ekf.iterations,
                      c.kernel_fields[2], plain(out), stuck)
         missing = meas.missing
         missed = missing.any(axis=1) & tracked

@@ -5,15 +5,17 @@ its numba kernels take (:class:`BeliefArrays`, :class:`BootstrapBuffer`, :class:
 
 Shapes: ``E`` episode rows, ``P`` particles, ``K`` bootstrap detections, ``S`` measurement slots.
 
-The kernels called from Python take each group as a plain tuple of its fields (:func:`plain`) and
-rebuild the named tuple first thing (``ws = Scratch(*ws)``): numba's dispatcher types a plain tuple of
-arrays in C, but a named tuple field by field in Python, which cost a fifth of a one-episode step.
-The kernels they call take the named tuples themselves.
+The kernels called from Python take each group as a plain tuple of its fields (:func:`plain`,
+:meth:`ParticleBelief.kernel_fields`, :attr:`TrackerConfig.kernel_fields`) and rebuild the named
+tuple first thing (``ws = Scratch(*ws)``): numba's dispatcher types a plain tuple of arrays in C, but
+a named tuple field by field in Python, which cost a fifth of a one-episode step. The kernels they
+call take the named tuples themselves.
 """
 
 from __future__ import annotations
 
 import math
+import operator
 from dataclasses import dataclass
 from typing import NamedTuple, Self
 
@@ -211,10 +213,13 @@ class ParticleBelief(RowBelief):
         super().reset(mask)
         self.log_w[np.asarray(mask)] = -math.log(self.n_particles)
 
-    def arrays(self) -> BeliefArrays:
-        """This belief's arrays for the kernels (the same objects: the kernels write them in place)."""
-        return BeliefArrays(self.particles, self.log_w, self.initialized, self.boot_z, self.boot_R, self.boot_t,
-                            self.boot_count, self.consecutive_gated, self.gated_steps)
+    def kernel_fields(self) -> tuple:
+        """This belief's arrays as the kernels take them from Python: the fields of a
+        :class:`BeliefArrays`, as a plain tuple (the same objects: the kernels write them in place)."""
+        return _BELIEF_FIELDS(self)
+
+
+_BELIEF_FIELDS = operator.attrgetter(*BeliefArrays._fields)
 
 
 class Scratch(NamedTuple):

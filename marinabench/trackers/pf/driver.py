@@ -249,7 +249,7 @@ def predict_step(
     h_prior.fill(np.nan)  # a third of np.full's time, on the per-step path
     pp, ep, _ = config.kernel_fields
     kernel = predict_phase_parallel if config.parallel else predict_phase_serial
-    kernel(plain(belief.arrays()), keys, t, plain(ws.arrays), h_prior, pp, ep)
+    kernel(belief.kernel_fields(), keys, t, plain(ws.arrays), h_prior, pp, ep)
     ws.have_moments = True
     return h_prior
 
@@ -328,7 +328,7 @@ def update_step(
     out = StepOutputs.new(E, has_z.shape[1])
     _, ep, up = config.kernel_fields
     kernel = update_phase_parallel if config.parallel else update_phase_serial
-    kernel(plain(belief.arrays()), keys, t, (z, R, has_z, pix, cam), plain(miss), ws.have_moments, plain(ws.arrays),
+    kernel(belief.kernel_fields(), keys, t, (z, R, has_z, pix, cam), plain(miss), ws.have_moments, plain(ws.arrays),
            plain(out), up, ep)
     out.slot_status[~tracked[:, None] & has_z] = SLOT_BOOTSTRAP
     return make_result(tracked, h_prior, out, belief.initialized, ws.arrays.mean, ws.arrays.cov)
