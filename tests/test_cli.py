@@ -115,5 +115,5 @@ def test_every_command_has_an_example_and_every_option_a_description(runner):
 
 def test_bench_layout_defaults_to_nominal():
     for name in ("env", "selectors", "scaling", "train"):
-        opt = next(p for p in main.commands["bench"].commands[name].params if p.name == "layout")
+        opt = next(p for p in main.get_command(None, "bench").commands[name].params if p.name == "layout")
         assert not opt.required and opt.default == "nominal", name

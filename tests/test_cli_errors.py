@@ -194,7 +194,10 @@ def test_expected_errors_become_one_line(monkeypatch, exc):
     def fail(*args, **kwargs):
         raise exc
 
+    import marinabench.cli.routes as routes_cmd
+
     monkeypatch.setattr(routes, "write_splits", fail)
+    monkeypatch.setattr(routes_cmd, "write_splits", fail)  # the command's own binding
     wrapped = cli.translate_errors(lambda: routes.write_splits())
     if isinstance(exc, ValueError) and not isinstance(exc, pa.ArrowInvalid):
         with pytest.raises(ValueError):  # an unexpected ValueError keeps its traceback

@@ -184,7 +184,7 @@ def test_cli_offers_every_kernel_the_config_takes():
     from marinabench.training.config import UPDATE_KERNELS
 
     for group, name in (("train", None), ("bench", "train")):
-        cmd = main.commands[group] if name is None else main.commands[group].commands[name]
+        cmd = main.get_command(None, group) if name is None else main.get_command(None, group).commands[name]
         (opt,) = [p for p in cmd.params if p.name == "update_kernels"]
         assert tuple(opt.type.choices) == UPDATE_KERNELS, group
 

@@ -65,7 +65,11 @@ def bench_env(routes: str, layout: str = "nominal", split: str = "train", steps:
     own stepping time as a % of the block's wall time (medians over the blocks; 100 % = that worker
     never waited) and the workers' peak RSS (the in-process rows give this process's).
     """
-    from marinabench.envs.marina import MarinaEnv, MarinaVecEnv, MarinaWorkerVecEnv
+    from marinabench.envs.marina import (  # heavy: Stable-Baselines3
+        MarinaEnv,
+        MarinaVecEnv,
+        MarinaWorkerVecEnv,
+    )
     from marinabench.sim.simulation import SimConfig  # heavy: numba kernels
     from marinabench.trackers.pf import TrackerConfig  # heavy: numba kernels
 

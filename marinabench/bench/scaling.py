@@ -39,6 +39,7 @@ from gymnasium import spaces
 
 from marinabench.analysis import stats
 from marinabench.analysis.metrics import episode_zone_metrics
+from marinabench.core.run_folder import load_ppo, model_file
 from marinabench.core.settings import ConfigError, to_mapping
 from marinabench.site.geo import World
 from marinabench.site.perturb import PerturbationSettings, perturb_layout
@@ -76,8 +77,10 @@ def load_set_policy(path: str | Path):
     """The :class:`~marinabench.selection.set_policy.SensorSetPolicy` of a saved PPO model (a zip or a run folder:
     its ``best_model.zip``), on CPU, in evaluation mode. :class:`ConfigError` (naming the file) for a
     missing, corrupt or non-PPO zip and for a PPO model whose policy is not a set policy."""
-    from marinabench.core.run_folder import load_ppo, model_file
-    from marinabench.selection.policies import check_set_policy_record, is_set_policy
+    from marinabench.selection.policies import (  # heavy: numba kernels
+        check_set_policy_record,
+        is_set_policy,
+    )
 
     model_path = model_file(path)
     model = load_ppo(model_path)
@@ -226,7 +229,11 @@ def _scaling_row(world: World, split, n: int, n_episodes: int, steps: int, n_dra
 
 def _cost_row(n: int, kinds: list[str], n_draws: int, camera_likelihood, times: dict, cpu: dict) -> dict:
     """FLOPs and median µs of the MLP policy path and of EIG-SS at N sensors of ``kinds``."""
-    from marinabench.selection.cost import eig_flops, feature_flops, policy_flops
+    from marinabench.selection.cost import (  # heavy: numba kernels
+        eig_flops,
+        feature_flops,
+        policy_flops,
+    )
     from marinabench.sim.features import observation_size  # heavy: numba kernels
 
     pf = policy_flops(n)
@@ -284,7 +291,10 @@ def scaling_accuracy(routes: str, set_policy, layout: str = "nominal", counts=SE
     import torch  # heavy: torch
 
     from marinabench.evaluation.rollout import run_episodes  # heavy: numba kernels
-    from marinabench.selection.selectors import AlwaysOn, ExpectedInformationGain
+    from marinabench.selection.selectors import (  # heavy: numba kernels
+        AlwaysOn,
+        ExpectedInformationGain,
+    )
     from marinabench.sim.simulation import Episode, SimConfig  # heavy: numba kernels
 
     torch.set_num_threads(1)

@@ -64,7 +64,11 @@ class LazyGroup(click.Group):
         if cmd_name not in COMMANDS:
             return None
         module, attr, _ = COMMANDS[cmd_name]
-        return getattr(importlib.import_module(module), attr)
+        try:
+            return getattr(importlib.import_module(module), attr)
+        except KeyboardInterrupt:  # Ctrl-C while the command's modules load: nothing has started yet
+            click.echo(f"interrupted while loading `marinabench {cmd_name}`; nothing was written", err=True)
+            sys.exit(INTERRUPTED_EXIT_CODE)
 
     def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
         limit = formatter.width - 6 - max(len(name) for name in COMMANDS)

@@ -283,7 +283,7 @@ def bench_scaling_cmd(**options):
         format_cost_rows,
         plot_scaling,
         scaling_accuracy,
-    )
+    )  # heavy: numba kernels
 
     o = ScalingOptions(**options)
     ns = _check_scaling(o)
@@ -366,7 +366,11 @@ def bench_train_cmd(**options):
     Example:
       marinabench bench train --routes routes/nominal --n-envs 50 --rollouts 2 --repeats 3
     """
-    from marinabench.bench.train import TrainBenchOptions, bench_train, format_profile
+    from marinabench.bench.train import (  # heavy: numba kernels
+        TrainBenchOptions,
+        bench_train,
+        format_profile,
+    )
 
     opts = TrainBenchOptions(**options)
     RouteSplit(opts.routes, "train")
@@ -406,7 +410,11 @@ def bench_tracker_zones_cmd(csv_path, **fields):
       marinabench bench tracker-zones --n-routes 200 --trackers pf,ekf --selectors always-on,eig
       marinabench bench tracker-zones --n-routes 200 --batch 50
     """
-    from marinabench.bench.tracker_zones import ZoneCostStudy, format_report, run_study
+    from marinabench.bench.tracker_zones import (  # heavy: numba kernels
+        ZoneCostStudy,
+        format_report,
+        run_study,
+    )
     from marinabench.selection.selectors import SelectorSpec  # heavy (numba kernels)
     from marinabench.trackers import tracker_factory  # heavy (numba kernels)
 
@@ -458,7 +466,7 @@ def bench_subset_eig_cmd(budgets, csv_path, **fields):
         kept_contexts,
         measure,
         summary_table,
-    )
+    )  # heavy: numba kernels
     from marinabench.trackers import tracker_factory  # heavy (numba kernels)
 
     try:
@@ -508,7 +516,11 @@ def bench_token_info_cmd(sensors, csv_path, **fields):
     Example:
       marinabench bench token-info --n-routes 20 --sensors 5,10,20,40 --steps 300 --every 5 --tracker ekf
     """
-    from marinabench.bench.token_info import AgreementStudy, agreement, format_table
+    from marinabench.bench.token_info import (  # heavy: numba kernels
+        AgreementStudy,
+        agreement,
+        format_table,
+    )
     from marinabench.trackers import tracker_factory  # heavy (numba kernels)
 
     study = AgreementStudy(sensors=tuple(int_list("--sensors", sensors)), **fields)

@@ -21,6 +21,17 @@ from marinabench.cli.common import (
 )
 from marinabench.core.io import atomic_write_bytes
 from marinabench.core.settings import ConfigError, FieldError
+from marinabench.site.coastline import (
+    build_land,
+    land_geojson,
+    layout_skeleton,
+    parse_bbox,
+    read_coastline,
+)
+from marinabench.site.geo import World
+from marinabench.site.perturb import write_perturbed_layouts
+from marinabench.site.sensor_sheet import convert_sheet, read_sheet
+from marinabench.site.spec import load_layout_spec
 
 
 @click.group()
@@ -57,7 +68,6 @@ def layout_check(layout, strict):
     """
     # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.sensing.sensors import build_sensors
-    from marinabench.site.geo import World
 
     world = World.load(layout)
     g = world.grid
@@ -131,8 +141,6 @@ def layout_perturb(layout, n_layouts, seed, out_dir, overwrite):
       marinabench layout perturb --layout nominal --n 10 --seed 0 --out layouts/perturbed
     """
     # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
-    from marinabench.site.geo import World
-    from marinabench.site.perturb import write_perturbed_layouts
 
     world = World.load(layout)
     for path in write_perturbed_layouts(world, n_layouts, seed, Path(out_dir), overwrite=overwrite):
@@ -246,14 +254,6 @@ def layout_import(coastline, bbox, breakwater_width_m, out, overwrite):
       marinabench layout import --coastline coast.osm --bbox 33.98,34.97,34.00,34.99 --out layouts/mysite.yaml
     """
     # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
-    from marinabench.site.coastline import (
-        build_land,
-        land_geojson,
-        layout_skeleton,
-        parse_bbox,
-        read_coastline,
-    )
-    from marinabench.site.geo import World
 
     try:
         box_deg = parse_bbox(bbox)
@@ -315,8 +315,6 @@ def layout_sensors(layout, sheet, out, into, overwrite):
       marinabench layout sensors --layout mysite.yaml --sheet installers.csv --out sensors.yaml
     """
     # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
-    from marinabench.site.sensor_sheet import convert_sheet, read_sheet
-    from marinabench.site.spec import load_layout_spec
 
     spec, layout_path = load_layout_spec(layout)
     sensors, notes = convert_sheet(read_sheet(sheet), spec, source=sheet)
@@ -339,7 +337,6 @@ def layout_sensors(layout, sheet, out, into, overwrite):
 def _write_layout_with_sensors(layout_path: Path, sensors: list[dict], into: Path, overwrite: bool) -> None:
     """Copy of the layout file with its top-level ``sensors:`` block replaced, validated first."""
     # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
-    from marinabench.site.geo import World
 
     refuse_existing(into, overwrite)
     lines = layout_path.read_text(encoding="utf-8").splitlines(keepends=True)

@@ -13,6 +13,8 @@ from marinabench.cli.common import (
     refuse_existing,
     translate_errors,
 )
+from marinabench.site.geo import World
+from marinabench.site.routes import RouteSplit
 
 
 @click.command("map")
@@ -34,8 +36,6 @@ def map_cmd(layout, routes_dir, split, route_id, out_path, overwrite):
     """
     # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.analysis.figures import plot_map
-    from marinabench.site.geo import World
-    from marinabench.site.routes import RouteSplit
 
     out = Path(out_path)
     refuse_existing(out, overwrite)

@@ -21,6 +21,7 @@ from marinabench.cli.common import (
     refuse_existing,
     translate_errors,
 )
+from marinabench.envs.render import Renderer, strip_limits_of, track_view
 
 VIDEO_MISSING = ("writing .mp4 needs imageio-ffmpeg, an optional extra: pip install 'marinabench[video]' "
                  "(or write a .gif)")
@@ -238,7 +239,6 @@ def replay(**options):
 def _selector_names(opts: ReplayOptions, source) -> list[str]:
     """The ``--selectors`` to draw (default: all of the comparison's), checked against the width."""
     # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
-    from marinabench.envs.render import Renderer
 
     names = ([s.strip() for s in opts.selectors_text.split(",") if s.strip()] if opts.selectors_text
              else list(source.selectors))
@@ -302,7 +302,6 @@ def _renderer(opts: ReplayOptions, source, traces: list, names: list[str], t: np
     """The renderer of the traces' columns over steps [lo, hi) (``--view``, ``--width``)."""
     # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.analysis.figures import selector_label
-    from marinabench.envs.render import Renderer, strip_limits_of, track_view
 
     map_view = None if opts.view == "site" else track_view(source.world, traces, lo, hi)
     try:
@@ -318,7 +317,7 @@ def build_sim_sensors(source):
     """The sensor models of the comparison's layout with its recorded noise overrides (as simulated)."""
     # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.sensing.sensors import build_sensors
-    from marinabench.sim.simulation import apply_sensor_noise
+    from marinabench.sim.simulation import apply_sensor_noise  # heavy: numba kernels
 
     world = source.world
     specs = apply_sensor_noise(world.spec.sensors, source.sim_config.sensor_noise)

@@ -16,6 +16,9 @@ from marinabench.cli.common import (
     translate_errors,
 )
 from marinabench.core.settings import load_settings
+from marinabench.site.geo import World
+from marinabench.site.routes import RouteSplit, default_workers, write_splits, zone_time_shares
+from marinabench.site.spec import RouteSettings
 
 
 @click.command("gen-routes")
@@ -50,9 +53,6 @@ def gen_routes(layout, n_train, n_val, n_test, seed, settings_path, workers, out
       marinabench gen-routes --layout nominal --train 40 --val 10 --test 10 --out demo/routes
     """
     # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
-    from marinabench.site.geo import World
-    from marinabench.site.routes import default_workers, write_splits
-    from marinabench.site.spec import RouteSettings
 
     world = World.load(layout)
     settings = load_settings(RouteSettings, settings_path) if settings_path else RouteSettings()
@@ -84,8 +84,6 @@ def routes_info(routes_dir, split, layout):
       marinabench routes-info --routes routes/nominal --split test --layout nominal
     """
     # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
-    from marinabench.site.geo import World
-    from marinabench.site.routes import RouteSplit, zone_time_shares
 
     world = World.load(layout)
     rs = RouteSplit(routes_dir, split)

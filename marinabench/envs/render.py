@@ -227,7 +227,7 @@ class Renderer:
                  titles: list[str] | None = None):
         # matplotlib: heavy, only when drawing
         from matplotlib.backends.backend_agg import FigureCanvasAgg
-        from matplotlib.figure import Figure
+        from matplotlib.figure import Figure  # heavy: matplotlib
 
         self.world, self.sensors, self.n_columns = world, list(sensors), int(n_columns)
         self.view = tuple(float(v) for v in (view if view is not None else world.grid.bounds))
@@ -310,7 +310,7 @@ class Renderer:
     def _legend_entries(self) -> tuple[list, list[str]]:
         """Legend handles: the sensors by colour, then the vessel, belief and detection symbols."""
         from matplotlib.lines import Line2D  # matplotlib: heavy, only when drawing
-        from matplotlib.patches import Patch
+        from matplotlib.patches import Patch  # heavy: matplotlib
 
         fs = self.font_pt
         handles, labels = [], []

@@ -307,7 +307,7 @@ def _run_serial(tasks, on_done) -> None:
 
 def _run_dask(tasks: list[RolloutTask], scheduler: str, on_done) -> None:
     from distributed import Client  # dask: heavy, only with --scheduler
-    from distributed import as_completed as dask_completed
+    from distributed import as_completed as dask_completed  # heavy: Dask
 
     with Client(scheduler, timeout="30s") as client:
         futures = client.map(run_task, tasks, retries=TASK_RETRIES, pure=False)

@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import gymnasium as gym
 import numpy as np
 
 from marinabench.core.flop_count import (
@@ -314,9 +315,8 @@ class PolicyFlops:
 def build_actor(n_sensors: int, hidden: Sequence[int] = (128, 128)):
     """An SB3 ``ActorCriticPolicy`` as ``marinabench train`` builds it: separate actor and critic
     MLPs ``hidden``, tanh, a linear head to N logits, observation size 11 + 9N."""
-    import gymnasium as gym  # torch and SB3: loaded only where a policy network is counted
-    import torch
-    from stable_baselines3.common.policies import ActorCriticPolicy
+    import torch  # heavy: torch
+    from stable_baselines3.common.policies import ActorCriticPolicy  # heavy: Stable-Baselines3
 
     obs_space = gym.spaces.Box(0.0, 1.0, (observation_size(n_sensors),), np.float32)
     arch = list(hidden)
@@ -355,7 +355,7 @@ def policy_flops(n_sensors: int, hidden: Sequence[int] = (128, 128), model=None)
         states its own (a :class:`~marinabench.selection.set_policy.SetPolicyFlops`).
     """
     import torch  # loaded only where a policy network is counted
-    from torch.utils.flop_counter import FlopCounterMode
+    from torch.utils.flop_counter import FlopCounterMode  # heavy: torch
 
     policy = load_policy(model) if model is not None else build_actor(n_sensors, hidden)
     if hasattr(policy, "count_flops_per_decision"):

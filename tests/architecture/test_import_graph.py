@@ -34,6 +34,8 @@ MAX_KERNEL_LINES = 120
 MAX_PARAMETERS = 12
 
 LONG_KERNELS: dict[str, str] = {
+    "marinabench.sim.features._token_observation_kernel":
+        "one pass over slots and particles; split by sensor geometry it measured 2-3 % slower",
 }
 """numba kernels allowed between MAX_FUNCTION_LINES and MAX_KERNEL_LINES lines, with the reason."""
 
