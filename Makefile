@@ -46,7 +46,7 @@ demo: $(VENV)/.installed
 
 # The paper's experiment at full scale (hours on 2 cores). Every step resumes or skips what is done:
 # committed routes and perturbed layouts are reused, the five training seeds resume (two at a time,
-# each on one torch thread: issue 14's measurement), compare skips finished chunks.
+# each on one torch thread: measured fastest on two cores), compare skips finished chunks.
 PAPER_RUN := results/runs/paper-v4
 PAPER_CMP := results/compare/paper
 PERTURBED := $(sort $(wildcard layouts/perturbed/nominal-p*.yaml))
@@ -61,7 +61,7 @@ reproduce: $(VENV)/.installed
 	$(VENV)/bin/marinabench bench scaling --layout nominal --out results/paper/scaling.png --csv results/paper/scaling.csv
 	@echo "report: results/paper/report/report.md"
 
-# The second example site (issue 15): its layout and routes are committed; the baselines compared
+# The second example site: its layout and routes are committed; the baselines compared
 # on its 1000 test routes (about 5 min on 2 cores), then the report.
 ESTUARY_CMP := results/compare/estuary
 estuary: $(VENV)/.installed

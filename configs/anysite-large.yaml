@@ -1,4 +1,4 @@
-# One policy for any site, up to 40 sensors (issue 19): configs/anysite.yaml with set_policy.n_max: 40,
+# One policy for any site, up to 40 sensors: configs/anysite.yaml with set_policy.n_max: 40,
 # for training on sites of 5-40 sensors with clusters of near-identical ones (layouts/generated-large,
 # `layout generate --n-sensors 5-40 --lidar-share 0.25-0.4 --cluster-share 0.5`), so that the policy has
 # to rank many similar sensors (the 3-8-sensor anysite policy leaves the extra ones unused at N = 10-40).
@@ -27,7 +27,7 @@ eval_seed: 0
 # results/runs/anysite-large (it is not part of the run's identity).
 checkpoint_reference: eig
 architecture: set
-torch_threads: 1          # runs beside another training job on a 2-core machine (issue 14: no oversubscription)
+torch_threads: 1          # runs beside another training job on a 2-core machine (no oversubscription)
 # gauss_info: each token's linear-Gaussian expected information gain (README "A precision token"), the
 # feature that ranks near-identical sensors as EIG-SS does.
 # 32-wide (as results/anysite's first run): with the packed forward pass (present sensors only) a PPO

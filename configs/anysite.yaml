@@ -1,4 +1,4 @@
-# One policy for any site (issue 19): the paper's PPO settings with the sensor-set network over the
+# One policy for any site: the paper's PPO settings with the sensor-set network over the
 # site-invariant token observation, trained on many generated sites (`train --layouts DIR`).
 # Fields: marinabench/training/config.py (TrainConfig, SetPolicyConfig, SitesConfig).
 total_timesteps: 20000000

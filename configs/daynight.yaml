@@ -1,4 +1,4 @@
-# A short PPO run with day and night on (issue 20): the paper's hyperparameters (paper.yaml), a
+# A short PPO run with day and night on: the paper's hyperparameters (paper.yaml), a
 # 1e6-step budget instead of 2e7, and episodes starting at a uniform time over 24 h UTC on the
 # default date (2026-03-20, the March equinox). The observation then has 58 entries (11 + 9N + the
 # two time-of-day features), so this policy runs only in comparisons with --time-of-day on.

@@ -1,4 +1,4 @@
-"""Image-space camera likelihood (issue 11, item 3): kernel vs numpy reference, first-order
+"""Image-space camera likelihood: kernel vs numpy reference, first-order
 regression, per-sensor consistency and the ``bench consistency`` command."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""`checkpoint_reference: eig` (issue 19): validation tests the policy against EIG-SS as the zero-shot table
+"""`checkpoint_reference: eig`: validation tests the policy against EIG-SS as the zero-shot table
 does, per zone, and keeps the checkpoint whose worst test is best (``best_tost_model.zip``)."""
 
 from __future__ import annotations

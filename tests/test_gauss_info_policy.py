@@ -1,4 +1,4 @@
-"""The optional gauss_info token feature in training, loading, compare, bench scaling and FLOPs (issue 19):
+"""The optional gauss_info token feature in training, loading, compare, bench scaling and FLOPs:
 ``set_policy.gauss_info`` is off by default (records and observations as before), recorded in the run
 config when on, a policy trained with it is loaded with it, and a run config that contradicts its model is
 refused in one line (exit code 2)."""

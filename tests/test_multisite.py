@@ -1,4 +1,4 @@
-"""Training on many sites (issue 19, step 3): per-site route caches, the slot-group vec env that
+"""Training on many sites: per-site route caches, the slot-group vec env that
 moves between sites, `train --layouts`, validation on held-out sites, and compare on a test site."""
 
 from __future__ import annotations
@@ -209,7 +209,7 @@ def test_flat_observation_refuses_a_site_with_another_sensor_count(sites, five_s
 
 
 def test_paper_architecture_trains_on_many_sites(five_sensor_sites, tmp_path):
-    """The ablation of issue 19: the paper MLP (flat observation, VecNormalize) trained on randomised sites of
+    """The ablation: the paper MLP (flat observation, VecNormalize) trained on randomised sites of
     the same size, validated on a held-out one, then run by compare with a note (not a warning)."""
     from marinabench.training.config import NetArch, SitesConfig, load_train_config
     from marinabench.training.train import train

@@ -309,7 +309,7 @@ def test_flops_use_the_manifests_camera_likelihood(comparison):
     assert eig_old["selection_flops"] < eig["selection_flops"]
 
 
-# ----------------------------------------------------------------------------- issue 16
+# ----------------------------------------------------------------------------- initial bootstrap, pooled columns
 def _steps(comparison) -> pd.DataFrame:
     steps = read_steps(comparison).to_pandas()
     for c in ("layout", "selector", "split"):

@@ -1,4 +1,4 @@
-"""The sensor-set policy (issue 19): layout, equivariance, masking, any N, save/load, FLOPs, learning."""
+"""The sensor-set policy: layout, equivariance, masking, any N, save/load, FLOPs, learning."""
 
 from __future__ import annotations
 

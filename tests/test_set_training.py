@@ -1,4 +1,4 @@
-"""Set policies in training, compare and FLOPs (issue 19, step 2): `architecture: set` trains the
+"""Set policies in training, compare and FLOPs: `architecture: set` trains the
 sensor-set policy on the token observation; the policy runs on any site with N <= n_max."""
 
 from __future__ import annotations

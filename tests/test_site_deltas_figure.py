@@ -1,4 +1,4 @@
-"""The per-site Δ figure of issue 19's zero-shot evaluation (figures.plot_site_deltas)."""
+"""The per-site Δ figure of the zero-shot evaluation (figures.plot_site_deltas)."""
 
 import numpy as np
 import pandas as pd

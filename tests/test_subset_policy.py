@@ -1,4 +1,4 @@
-"""The subset-action env and PPO subset policy (issue 20): the paper's env unchanged, reward = IG − λ·energy."""
+"""The subset-action env and PPO subset policy: the paper's env unchanged, reward = IG − λ·energy."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Site-invariant token observation (issue 19): numba kernel vs numpy reference, invariance to a
+"""Site-invariant token observation: numba kernel vs numpy reference, invariance to a
 rigid motion of the whole site and to the sensors' order, and the flat observation untouched."""
 
 from __future__ import annotations

@@ -544,7 +544,7 @@ def _tracked_belief(truth, z, n_slots):
 
 @pytest.mark.parametrize("step_fn", [tr.step, npref.step_reference], ids=["kernel", "reference"])
 def test_one_sensor_gated_every_step_diverges_though_another_is_accepted(step_fn):
-    """Issue 11 reproducer in miniature: slot 0 holds the cloud (accepted every step) while slot 1
+    """A reproducer in miniature: slot 0 holds the cloud (accepted every step) while slot 1
     reports 200 m away every step; the old rule (reset on any accepted detection) never diverged."""
     truth, z = _detections(30, seed=3)
     b = _tracked_belief(truth, z, 2)

@@ -1,4 +1,4 @@
-"""The tracker protocol and its Gaussian implementation (issue 17)."""
+"""The tracker protocol and its Gaussian implementation."""
 
 from __future__ import annotations
 

@@ -165,7 +165,7 @@ def test_policy_in_compare_and_wrong_obs_size(tiny_routes, tmp_path):
 
 
 def test_resume_across_a_simulator_version_is_refused(tiny_routes, tmp_path):
-    """A run trained by one simulator version must not be continued by another (issue 11)."""
+    """A run trained by one simulator version must not be continued by another."""
     import yaml
 
     from marinabench.core.settings import to_mapping

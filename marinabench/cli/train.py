@@ -193,7 +193,7 @@ def _report(state: dict, out_dir) -> None:
         click.echo(f"{out_dir}: the run is already complete ({state['timesteps']} steps); nothing to resume")
         return
     best = (f"best validation mean reward {-state['best_criterion']:.4f} (observable-region RMSE "
-            f"{state['best_rmse_m']:.2f} m)" if "best_criterion" in state else  # a subset run (issue 20)
+            f"{state['best_rmse_m']:.2f} m)" if "best_criterion" in state else  # a subset run
             f"best validation observable-region RMSE {state['best_rmse_m']:.2f} m")
     cpu = ""
     if "process_cpu_pct" in state:

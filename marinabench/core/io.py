@@ -184,7 +184,7 @@ def package_versions() -> dict[str, str | None]:
 
 
 def machine_info() -> dict:
-    """This machine now: platform, CPU model, core count and load average (1, 5, 15 min)."""
+    """The machine running the command, now: platform, CPU model, core count and load average (1, 5, 15 min)."""
     model = platform.processor() or None
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
