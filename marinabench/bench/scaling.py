@@ -96,7 +96,7 @@ def widen_set_policy(policy, n_max: int):
     """The same set policy rebuilt for ``n_max`` slots (observation ``G + n_max (F + 1)``, action
     space ``Discrete(n_max)``), with the same weights (strict ``load_state_dict``: no weight depends on
     n_max). Outputs for the present sensors are those of the original for any sensors it could hold
-    (tests/test_bench_scaling.py). ``n_max`` below the policy's own is refused; equal returns it."""
+    (tests/bench/test_bench_scaling.py). ``n_max`` below the policy's own is refused; equal returns it."""
 
     from marinabench.selection.set_policy import set_observation_space  # heavy: torch
 

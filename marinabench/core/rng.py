@@ -47,7 +47,7 @@ reduction; quadrant reduction, which is exact for ``2 pi u``, plus Taylor series
 bit-identical on any IEEE-754 machine, not only across runs on one machine. They convert between
 integers and floats through bit patterns, never with a conversion instruction: AVX2 (no AVX-512) has
 none for 64-bit lanes, and one scalarises the vectorised loop around it (the tracker's motion model ran
-15 % slower on a Zen 3 VM that way; ``tests/test_rng.py`` holds the old formulas and checks the bits).
+15 % slower on a Zen 3 VM that way; ``tests/core/test_rng.py`` holds the old formulas and checks the bits).
 
 The ``@njit`` helpers (:func:`stream_seed`, :func:`uniform_at`, :func:`normal_pair_at`,
 :func:`fill_uniforms`, :func:`fill_normals`, and the maths helpers :func:`log_positive`,

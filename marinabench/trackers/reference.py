@@ -11,9 +11,9 @@ the fast filter draws noise from the tracker's keyed streams, these take explici
 :func:`process_noise`, :func:`init_noise` and :func:`resample_uniforms` produce exactly the noise the
 fast path draws, so the two can be compared draw for draw.
 
-What compares it: ``tests/test_tracker.py`` holds each numba phase and whole steps (every branch:
+What compares it: ``tests/trackers/test_tracker.py`` holds each numba phase and whole steps (every branch:
 gating, missed detections, resampling, divergence, bootstrap) to these functions to ~1e-9..1e-12;
-``tests/test_camera_likelihood.py`` holds the image-space update to
+``tests/trackers/test_camera_likelihood.py`` holds the image-space update to
 :func:`detection_update_image_reference` and checks :func:`image_loglik_reference` against the
 simulator's own camera noise model. :mod:`marinabench.bench.stonesoup` wraps
 :func:`predict_reference` as a Stone Soup transition model.

@@ -24,7 +24,7 @@ from marinabench.cli import main
 from marinabench.core.io import folder_lock
 from marinabench.evaluation.step_log import check_chunks, read_steps, record_path
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 FAST = "always-on,random"
 """Cheap selectors (the reference); SLOW ones make a chunk last long enough to interrupt."""
 SLOW = "eig,myopic"

@@ -19,7 +19,7 @@ from marinabench.sim.simulation import Episode, SimConfig, episode_keys
 from marinabench.site.routes import RouteSplit
 from tests.conftest import one_line_error
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 ROUTE_IDS = (57, 115, 77)
 """Three short test routes of routes/nominal (95, 113, 89 steps) in zones 2-3, 1-2 and 1."""
 

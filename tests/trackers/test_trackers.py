@@ -171,7 +171,7 @@ def test_ekf_fast_bootstrap_matches_stepping_one_by_one(tiny_routes, world):
 def test_particle_update_reuses_the_predicted_moments_with_the_same_bits(tiny_routes, world, monkeypatch):
     # ParticleTracker.update takes predict's workspace (weights, moments) for the same belief; the
     # result must equal recomputing them (a fresh workspace), and another belief must not get it
-    from tests.test_env import _episode  # a test helper of another test module
+    from tests.envs.test_env import _episode  # a test helper of another test module
 
     sim = Simulation(world, 4)
     sim.load(np.arange(4), [_episode(tiny_routes, world, route_id=r, seed=5) for r in range(4)])

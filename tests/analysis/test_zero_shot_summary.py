@@ -13,7 +13,7 @@ from click.testing import CliRunner
 from marinabench.cli import main
 from marinabench.core.settings import ConfigError
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _summary_module():

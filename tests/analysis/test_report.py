@@ -197,7 +197,7 @@ def test_csv_numbers_equal_a_recomputation_from_the_definitions(report, comparis
                                        rtol=1e-9, equal_nan=True)
             checked += 1
     # every RMSE and lost-share row (duration, interruptions: the loop reference of
-    # tests/test_metrics.py checks them)
+    # tests/analysis/test_metrics.py checks them)
     assert checked == got.index.get_level_values("metric").isin(["rmse_m", "lost_pct"]).sum()
     cov = pd.read_csv(report / "coverage.csv").set_index(["layout", "zone"])
     for (layout, zone), eps in unobservable.items():

@@ -24,7 +24,7 @@ from marinabench.training.config import (
     load_train_config,
 )
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 # train CLI flag -> (TrainConfig field, parser)
 _OVERRIDES = {"--total-steps": ("total_timesteps", int), "--n-envs": ("n_envs", int),

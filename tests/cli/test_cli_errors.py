@@ -147,7 +147,7 @@ def test_old_run_folders_load_with_a_warning(fake_run, tiny_routes, tmp_path):
 
 
 def test_paper_policy_still_loads():
-    paper = Path(__file__).resolve().parents[1] / "results" / "paper" / "policy"
+    paper = Path(__file__).resolve().parents[2] / "results" / "paper" / "policy"
     if not (paper / "best_model.zip").exists():
         pytest.skip("results/paper/policy not in this checkout")
     assert PolicySelector.load(paper).observation_size == 56
@@ -440,7 +440,7 @@ def test_subset_selector_errors(tiny_routes, tmp_path, selector, words):
     ({"action": "subsets"}, ("action", "'subsets'")),
 ])
 def test_subset_training_config_errors(tiny_routes, tmp_path, fields, words):
-    cfg = yaml.safe_load((Path(__file__).resolve().parent.parent / "configs" / "quick.yaml").read_text())
+    cfg = yaml.safe_load((Path(__file__).resolve().parents[2] / "configs" / "quick.yaml").read_text())
     path = tmp_path / "bad.yaml"
     path.write_text(yaml.safe_dump({**cfg, **fields, "total_timesteps": 500}))
     res = CliRunner().invoke(main, ["train", "--layout", "nominal", "--routes", str(tiny_routes), "--config", str(path),

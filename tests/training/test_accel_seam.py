@@ -27,7 +27,7 @@ from marinabench.training.config import TrainConfig, load_train_config
 from marinabench.training.ppo import accel_options, make_ppo
 from marinabench.training.train import train
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 TRAINING = ROOT / "marinabench" / "training"
 
 

@@ -100,7 +100,7 @@ def test_camera_likelihood_setting_is_recorded_and_validated():
 # digest of the full records, which SIM_VERSION 4's rounding change (C-library exp/atan2) broke
 # although every decision, detection and lost flag stayed the same (re-checked against 50ef9ed:
 # positions within 4e-10 m, information gains within 8e-10 bits).
-FIRST_ORDER_RECORDS = Path(__file__).parent / "data" / "first_order_v2_records.parquet"
+FIRST_ORDER_RECORDS = Path(__file__).parents[1] / "data" / "first_order_v2_records.parquet"
 
 
 def _episode_records(world, cfg):

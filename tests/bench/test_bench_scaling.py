@@ -42,7 +42,7 @@ from marinabench.site.routes import RouteSplit
 from tests.conftest import one_line_error
 
 th.set_num_threads(1)
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 TRAINED = REPO / "results" / "anysite" / "policy"
 
 

@@ -15,7 +15,7 @@ from click.testing import CliRunner
 from marinabench.cli import main
 from tests.conftest import one_line_error
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 EXAMPLE_SELECTOR = f"{REPO / 'examples' / 'nearest_selector.py'}:NearestSensor"
 EXAMPLE_TRACKER = f"{REPO / 'examples' / 'cartesian_kf.py'}:CartesianKF"
 
