@@ -309,6 +309,39 @@ def test_flops_use_the_manifests_camera_likelihood(comparison):
     assert eig_old["selection_flops"] < eig["selection_flops"]
 
 
+
+def test_flops_leave_out_a_plug_in_selector_and_say_so(comparison):
+    """A plug-in selector states no cost: it is left out of the FLOP tables with a note (it used to
+    stop the report with a traceback); the other selectors' counts are unchanged."""
+    c = load_comparison(comparison)
+    tab, _, _ = comparison_flops(c, selector_cost)
+    with_plugin = copy.copy(c)
+    with_plugin.selectors = [*c.selectors, {**c.selectors[0], "name": "mine", "kind": "plugin"}]
+    tab2, br2, notes = comparison_flops(with_plugin, selector_cost)
+    assert "mine" not in set(tab2["selector"]) and "mine" not in set(br2["selector"])
+    assert any("plug-in selector `mine`" in n for n in notes)
+    pd.testing.assert_frame_equal(tab2.reset_index(drop=True), tab.reset_index(drop=True))
+
+
+def test_flops_refuse_a_comparison_of_another_tracker(comparison, tmp_path):
+    """The FLOP counts are the particle filter's: a comparison run with the EKF gets no FLOP numbers
+    (a clear error from `stats flops`, a note in the report), never PF counts under its name."""
+    c = load_comparison(comparison)
+    ekf = copy.copy(c)
+    ekf.manifest = copy.deepcopy(c.manifest)
+    ekf.manifest["config"]["tracker"] = {"name": "ekf", "source": "built-in"}
+    assert ekf.tracker_name == "ekf" and c.tracker_name == "pf"
+    with pytest.raises(ConfigError, match="'ekf' tracker"):
+        comparison_flops(ekf, selector_cost)
+    folder = tmp_path / "cmp"
+    shutil.copytree(comparison, folder)
+    manifest = json.loads((folder / "manifest.json").read_text())
+    manifest["config"]["tracker"] = {"name": "ekf", "source": "built-in"}
+    (folder / "manifest.json").write_text(json.dumps(manifest))
+    res = CliRunner().invoke(main, ["stats", "flops", str(folder)])
+    assert res.exit_code == 2 and "'ekf' tracker" in res.output and "Traceback" not in res.output
+
+
 # ----------------------------------------------------------------------------- initial bootstrap, pooled columns
 def _steps(comparison) -> pd.DataFrame:
     steps = read_steps(comparison).to_pandas()

@@ -17,6 +17,7 @@ from marinabench.analysis.report.measure import REPORT_SEED, Measured
 from marinabench.core import flop_count
 from marinabench.core.flop_count import CostInputs, SelectorCost
 from marinabench.core.io import machine_info, resolve_recorded_path
+from marinabench.core.settings import ConfigError
 
 WALL_TIME_RESAMPLES = 1999
 """Episode resamples of the wall-time intervals."""
@@ -37,12 +38,20 @@ def comparison_flops(comparison: Comparison | str | Path, selector_cost: Selecto
     selectors' candidate subsets depend on it), the run's camera likelihood
     (:attr:`Comparison.camera_likelihood`) and each policy's saved model (``path`` None when the model
     file is not found: the [128, 128] tanh actor is counted, said in ``notes``). For ``marinabench
-    stats flops``.
+    stats flops``. Plug-in selectors state no cost: they are left out, said in ``notes``. ConfigError
+    for a comparison run with another tracker than the particle filter (the counts are the PF's).
     """
     c = comparison if isinstance(comparison, Comparison) else load_comparison(comparison, nominal)
+    if c.tracker_name != "pf":
+        raise ConfigError(c.folder / "manifest.json", "config.tracker",
+                          f"FLOPs are counted from the particle filter's kernels; this comparison ran the "
+                          f"{c.tracker_name!r} tracker, whose cost (and EIG-SS's on its belief) is not counted")
     power = [float(s.power_w) for s in c.world.spec.sensors] if c.world is not None else None
     selectors, notes = [], []
     for s in c.selectors:
+        if s["kind"] == "plugin":
+            notes.append(f"plug-in selector `{s['name']}` states no cost: left out of the FLOP tables")
+            continue
         if s["kind"] == "policy":
             path = resolve_recorded_path(s.get("path"), c.folder)
             if path is None:
@@ -145,10 +154,12 @@ def flops_section(w: Writer, comp: Comparison, m: Measured, selector_cost: Selec
     the selectors' cost statements, the measured time only)."""
     w.text("## Computational cost per decision step")
     wall = wall_time_table(m.ref_steps, comp.names)
-    if selector_cost is None:
-        w.text("> Note: the selectors' cost statements were not given (`marinabench stats report` gives "
-               "them; from Python pass `selector_cost=marinabench.selection.cost.selector_cost`): no FLOPs, "
-               "only the measured selection time.")
+    if selector_cost is None or comp.tracker_name != "pf":
+        why = ("the selectors' cost statements were not given (`marinabench stats report` gives them; from "
+               "Python pass `selector_cost=marinabench.selection.cost.selector_cost`)" if selector_cost is None
+               else f"FLOPs are counted from the particle filter's kernels and this comparison ran the "
+               f"`{comp.tracker_name}` tracker")
+        w.text(f"> Note: {why}: no FLOPs, only the measured selection time.")
         w.csv("pf_event_ratios", flops.event_ratios(m.ref_steps, comp.sensor_kinds))
         w.csv("wall_time", wall)
         _wall_time_text(w, comp, wall)

@@ -117,6 +117,12 @@ class Comparison:
         return int(self.config.get("sim_config", {}).get("tracker", {}).get("n_particles", 500))
 
     @property
+    def tracker_name(self) -> str:
+        """The run's tracker (``pf`` when the manifest does not say: runs before other trackers existed)."""
+        return str((self.config.get("tracker") or {}).get("name")
+                   or self.config.get("sim_config", {}).get("tracker_name") or "pf")
+
+    @property
     def n_draws(self) -> int:
         """EIG-SS draws per candidate (4 when the manifest does not say)."""
         return int(self.config.get("eig_draws", 4))
