@@ -1,4 +1,4 @@
-"""Shared fixtures (the nominal world and a tiny route folder, built once per session; the
+"""Shared fixtures (the nominal world and a tiny route folder, built once per test run; the
 world's sensor models) and helpers (:func:`one_line_error`)."""
 
 from __future__ import annotations
