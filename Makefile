@@ -38,10 +38,10 @@ demo: $(VENV)/.installed
 	$(VENV)/bin/marinabench map --layout nominal --routes $(DEMO_DIR)/routes --out $(DEMO_DIR)/map.png --overwrite
 	@echo "== demo 3/5: a smoke-test PPO policy (--config quick: 6000 steps, not the paper's 2e7) -> $(DEMO_DIR)/run"
 	$(VENV)/bin/marinabench train --layout nominal --routes $(DEMO_DIR)/routes --config quick --out $(DEMO_DIR)/run --overwrite
-	@echo "== demo 4/5: five selectors on the 10 test routes, matched seeds -> $(DEMO_DIR)/compare"
-	$(VENV)/bin/marinabench compare --layout nominal --routes $(DEMO_DIR)/routes --split test --selectors always-on,random,eig,myopic,policy=$(DEMO_DIR)/run --seed 0 --out $(DEMO_DIR)/compare --overwrite
-	@echo "== demo 5/5: statistics, tables and figures -> $(DEMO_DIR)/report"
-	$(VENV)/bin/marinabench stats report $(DEMO_DIR)/compare --out $(DEMO_DIR)/report --overwrite
+	@echo "== demo 4/5: the baselines, the smoke-test policy and the committed paper policy (ig-rlss, 5 seeds) on the 10 test routes, matched seeds -> $(DEMO_DIR)/compare"
+	$(VENV)/bin/marinabench compare --layout nominal --routes $(DEMO_DIR)/routes --split test --selectors always-on,random,eig,myopic,policy=$(DEMO_DIR)/run,ig-rlss=results/runs/paper-v4 --seed 0 --out $(DEMO_DIR)/compare --overwrite
+	@echo "== demo 5/5: statistics, tables and figures, the paper policy's seed 0 as the candidate -> $(DEMO_DIR)/report"
+	$(VENV)/bin/marinabench stats report $(DEMO_DIR)/compare --out $(DEMO_DIR)/report --candidate ig-rlss-s0 --overwrite
 	@echo "demo report: $(DEMO_DIR)/report/report.md"
 
 # The paper's experiment at full scale (hours on 2 cores). Every step resumes or skips what is done:
