@@ -30,7 +30,7 @@ lint: $(VENV)/.installed
 	$(VENV)/bin/ruff check marinabench tests scripts examples
 	$(VENV)/bin/lint-imports
 
-# About 1.5-2 min after the install on 2 cores (README: "What `make demo` does"); each step says what it does.
+# About 1 min after the install on 2 cores (README: "What `make demo` does"); each step says what it does.
 demo: $(VENV)/.installed
 	@echo "== demo 1/5: 60 routes (40 train, 10 val, 10 test) through the nominal marina -> $(DEMO_DIR)/routes"
 	$(VENV)/bin/marinabench gen-routes --layout nominal --train 40 --val 10 --test 10 --seed 0 --out $(DEMO_DIR)/routes --overwrite
