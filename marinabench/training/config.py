@@ -195,7 +195,7 @@ class TrainConfig:
     Linear + activation of the policy's MLPs as one oneDNN call in the update's forward and backward
     (:mod:`~marinabench.training.accel.update_kernels`; acting, validation and ``compare`` stay on torch's kernels). MKL runs
     AMD's CPUs on its AVX2 GEMM and a scalar tanh; oneDNN runs AVX-512. Paper sizes, 2-core EPYC VM:
-    a minibatch 1.3-1.4x faster (``scripts/ppo_minibatch_cost.py``). On an AVX2-only CPU (the Zen 3 VM)
+    a minibatch 1.3-1.4x faster (docs/benchmarks.md, ``ppo_minibatch_cost``). On an AVX2-only CPU (the Zen 3 VM)
     oneDNN's fused tanh is slower than MKL's, and 'onednn-fast-tanh' runs the Linears on oneDNN and tanh as
     a float32 rational approximation (:func:`~marinabench.training.accel.update_kernels.fast_tanh_`, at most 4.5 ULP; its
     backward uses the approximated output). Experimental, not the same learning result: all four of its paper-scale

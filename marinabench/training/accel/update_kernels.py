@@ -5,7 +5,7 @@ On this project's x86 machines torch's CPU wheels run ``nn.Linear`` on MKL's ``s
 EPYC (Zen 5) it runs ``mkl_blas_def_sgemm_kernel_0_zen`` (AVX2) and ``mkl_vml_kernel_sTanh_EXHAynn``
 (generic, not vectorised; ``perf``). The same torch carries oneDNN, which dispatches on the CPU's
 features: its fp32 inner product runs AVX-512. At the paper's minibatch (2500 × 128 × 128, one
-thread, ``python scripts/ppo_minibatch_cost.py``): ``addmm`` 866 µs, oneDNN's linear 378 µs;
+thread, docs/benchmarks.md, ``ppo_minibatch_cost``): ``addmm`` 866 µs, oneDNN's linear 378 µs;
 ``torch.tanh`` of 2500 × 128 775 µs, oneDNN's linear with the tanh fused 464 µs.
 
 :func:`install` turns a policy's MLPs (``nn.Sequential`` of ``nn.Linear`` and ``nn.Tanh``/``nn.ReLU``)
