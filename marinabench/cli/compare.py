@@ -18,6 +18,7 @@ from marinabench.cli.common import (
     translate_errors,
 )
 from marinabench.core.io import Interrupted, folder_lock
+from marinabench.core.naming import selectors_help
 from marinabench.core.plugins import normalise_target
 
 
@@ -55,8 +56,9 @@ class CompareOptions:
 @click.option("--n-routes", type=click.IntRange(min=1), default=None,
               help="First N routes of the split [default: all].")
 @click.option("--selectors", "selectors_text", default="always-on,random,eig,myopic", show_default=True,
-              help="Comma-separated: always-on, random, eig, myopic, policy=PATH (or LABEL=PATH; a label "
-                   "has letters, digits, '-' and '_'). PATH: a run folder or a model zip. Plug-ins: "
+              help="Comma-separated selector names. " + selectors_help() + " Trained: policy=PATH (or "
+                   "LABEL=PATH; a label has letters, digits, '-' and '_'), PATH a run folder or a model zip, "
+                   "e.g. ig-rlss=results/runs/paper-v4 (each seed of a multi-seed run). Plug-ins: "
                    "LABEL=module:attr, LABEL=file.py:attr, or an installed plug-in's name (entry points "
                    "'marinabench.selectors').")
 @click.option("--k", "k", type=click.IntRange(min=1), default=1, show_default=True,

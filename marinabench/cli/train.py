@@ -16,6 +16,7 @@ from marinabench.cli.common import (
     quiet_option,
     translate_errors,
 )
+from marinabench.core.settings import preset_names
 
 OVERRIDES = {"total_steps": "total_timesteps", "n_envs": "n_envs", "torch_threads": "torch_threads",
              "tracker_parallel": "tracker_parallel", "update_kernels": "update_kernels", "pipeline": "pipeline_update"}
@@ -57,7 +58,7 @@ class TrainOptions:
               help="Route folder; with --layouts the root of the per-site route folders ROUTES/<site>/, generated on "
                    "first use [default: routes/<name of the --layouts folder>].")
 @click.option("--config", "config", default="paper", show_default=True, metavar="NAME|PATH",
-              help="Training preset (paper, quick) or a YAML file of TrainConfig fields.")
+              help="Training preset (" + ", ".join(preset_names()) + ") or a YAML file of TrainConfig fields.")
 @click.option("--total-steps", type=click.IntRange(min=1), default=None, help="Override total_timesteps.")
 @click.option("--n-envs", type=click.IntRange(min=1), default=None, help="Override n_envs.")
 @click.option("--torch-threads", type=click.IntRange(min=1), default=None,

@@ -66,3 +66,27 @@ K_OF_N_RE = re.compile(r"(random|eig|myopic)-k([0-9]+)")
 """A k-of-N baseline: K sensors per step (``eig-k2``)."""
 
 
+BUILTIN_SELECTORS = {
+    "always-on": "every sensor every step",
+    "random": "one sensor uniformly at random",
+    "eig": "EIG-SS, the sensor of largest expected information gain",
+    "myopic": "the sensor of highest expected detection probability",
+    "eigx": "joint EIG over sensor subsets, exhaustive, e.g. eigx-k2, eigx-b30w",
+    "eigg": "joint EIG over sensor subsets, greedy, e.g. eigg-k3",
+}
+"""Every built-in selector family with a one-line description: ``compare --help`` is generated from it,
+and a test holds it to :data:`BASELINE_NAMES` and :data:`SUBSET_FAMILIES`."""
+
+SELECTOR_OPTIONS = {
+    "-kN": "N sensors per step (random, eig, myopic, eigx, eigg)",
+    "-bWw": "a per-step power budget of W watts (eigx, eigg)",
+    "-eEkj": "an episode energy budget of E kJ (any family)",
+}
+"""Suffixes of a selector name (:data:`SUBSET_RE`): ``eigx-k2``, ``eigx-b30w``, ``random-e3kj``."""
+
+
+def selectors_help() -> str:
+    """The built-in selectors and their options in one paragraph, for ``--help``."""
+    families = "; ".join(f"{name} ({text})" for name, text in BUILTIN_SELECTORS.items())
+    options = "; ".join(f"{suffix}: {text}" for suffix, text in SELECTOR_OPTIONS.items())
+    return f"Built in: {families}. Name suffixes: {options}; e.g. eigx-k2, eigx-b30w, random-e3kj."

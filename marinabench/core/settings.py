@@ -18,6 +18,14 @@ import yaml
 
 T = TypeVar("T")
 
+CONFIGS_DIR = Path(__file__).resolve().parents[2] / "configs"
+"""Shipped training presets (``configs/paper.yaml``, ``configs/quick.yaml``, ...)."""
+
+
+def preset_names() -> list[str]:
+    """The training presets shipped in :data:`CONFIGS_DIR` (``train --config NAME``), sorted."""
+    return sorted(p.stem for p in CONFIGS_DIR.glob("*.yaml"))
+
 class ConfigError(ValueError):
     """A settings file or value is invalid; the message names the file and the field."""
 

@@ -8,14 +8,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from marinabench.core.schedules import LinearSchedule
-from marinabench.core.settings import ConfigError, check, load_settings
+from marinabench.core.settings import CONFIGS_DIR, ConfigError, check, load_settings, preset_names
 from marinabench.sensing.daylight import DayNight
 from marinabench.sim.features import N_TOKEN_GLOBAL, n_token_features
 from marinabench.sim.simulation import SimConfig
 from marinabench.trackers.pf import TrackerConfig
-
-CONFIGS_DIR = Path(__file__).resolve().parents[2] / "configs"
-"""Shipped training presets (``paper.yaml``, ``quick.yaml``)."""
 
 
 @dataclass(frozen=True)
@@ -323,7 +320,7 @@ def load_train_config(path_or_name: str | Path) -> TrainConfig:
         path = CONFIGS_DIR / f"{path_or_name}.yaml"
     if not path.exists():
         raise ConfigError(path, "", "training config not found (presets: " +
-                          ", ".join(sorted(p.stem for p in CONFIGS_DIR.glob("*.yaml"))) + ")")
+                          ", ".join(preset_names()) + ")")
     return load_settings(TrainConfig, path)
 
 
