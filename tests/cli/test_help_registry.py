@@ -7,7 +7,12 @@ import re
 from click.testing import CliRunner
 
 from marinabench.cli import main
-from marinabench.core.naming import BASELINE_NAMES, BUILTIN_SELECTORS, SUBSET_FAMILIES, selectors_help
+from marinabench.core.naming import (
+    BASELINE_NAMES,
+    BUILTIN_SELECTORS,
+    SUBSET_FAMILIES,
+    selectors_help,
+)
 from marinabench.core.settings import preset_names
 from marinabench.selection.selectors import SelectorSpec
 
