@@ -51,7 +51,7 @@ import numpy as np
 
 from marinabench.core import rng
 from marinabench.core.schema import D_LOST_M
-from marinabench.core.settings import ConfigError, FieldError, load_settings, to_mapping
+from marinabench.core.settings import ConfigError, FieldError, check, load_settings, to_mapping
 from marinabench.sensing import daylight
 from marinabench.sensing.daylight import DayNight
 from marinabench.sensing.kernels import ST_PD, sense_kernel, sense_scaled_kernel, sensing_table
@@ -170,6 +170,13 @@ class SimConfig:
     daynight: DayNight = field(default_factory=DayNight)
     """Day and night: episode start times and the cameras' illumination; off by default
     (:class:`~marinabench.sensing.daylight.DayNight`)."""
+
+    def validate(self) -> None:
+        """FieldError for a lost-track distance that is not a positive, finite length (a negative one
+        would log every step as lost) or a scan window under one step."""
+        check(math.isfinite(self.d_lost_m) and self.d_lost_m > 0, "d_lost_m",
+              f"must be a distance > 0 m, got {self.d_lost_m:g}")
+        check(self.bootstrap_scan_steps >= 1, "bootstrap_scan_steps", f"must be >= 1, got {self.bootstrap_scan_steps}")
 
     def __hash__(self) -> int:  # the dict field is not hashable; the record is
 
