@@ -512,11 +512,14 @@ def _comparison_config(settings: ComparisonSettings, split_obj: RouteSplit, rout
     }
 
 
-def _selector_identity(sel: dict) -> dict:
+def _selector_identity(sel: dict, recorded: dict | None = None) -> dict:
     """A selector record without what may change for the same selector: a model moved to another
-    path is the same model; site checks are derived."""
-    return {k: v for k, v in sel.items() if k not in ("path", "trained_on", "site_checks",
-                                                     "trained_sim_version", "sim_version_check")}
+    path is the same model; site checks are derived. ``recorded``: the record the folder holds; a
+    policy recorded before manifests held its normaliser's digest is compared without it."""
+    drop = {"path", "trained_on", "site_checks", "trained_sim_version", "sim_version_check"}
+    if recorded is not None and "normalizer_sha256" not in recorded:
+        drop.add("normalizer_sha256")
+    return {k: v for k, v in sel.items() if k not in drop}
 
 
 def _merged_with_manifest(out_dir: Path, config: dict, overwrite: bool, log_measurements: bool) -> dict:
@@ -532,7 +535,8 @@ def _merged_with_manifest(out_dir: Path, config: dict, overwrite: bool, log_meas
         if old.get("tracker", {"name": "pf", "source": "built-in"}) != config["tracker"]:  # older: the PF
             differing.append("tracker")
         differing += [f"selector {s['name']!r}" for s in config["selectors"]
-                      if s["name"] in old_sel and _selector_identity(old_sel[s["name"]]) != _selector_identity(s)]
+                      if s["name"] in old_sel
+                      and _selector_identity(old_sel[s["name"]]) != _selector_identity(s, old_sel[s["name"]])]
         old_lay = old.get("layouts", {})
         differing += [f"layout {n!r}" for n, v in config["layouts"].items() if n in old_lay and old_lay[n] != v]
         if differing:

@@ -35,7 +35,7 @@ from marinabench.core.plugins import (
     normalise_target,
     target_sha256,
 )
-from marinabench.core.run_folder import model_file, read_seed_run, seed_dir
+from marinabench.core.run_folder import model_file, normalizer_file, read_seed_run, seed_dir
 from marinabench.core.settings import ConfigError
 from marinabench.selection.base import (
     SELECTOR_SUBSTREAM_EIG_INDEX,
@@ -371,6 +371,9 @@ class SelectorSpec:
         """What a comparison's manifest records about this selector (part of its identity)."""
         out = {"name": self.name, "kind": self.kind, "path": self.path,
                "sha256": file_sha256(model_file(self.path)) if self.kind == "policy" and self.path else None}
+        if self.kind == "policy" and self.path:  # the observation normaliser is half of the policy
+            norm = normalizer_file(model_file(self.path))
+            out["normalizer_sha256"] = file_sha256(norm) if norm is not None else None
         if self.group is not None:
             out.update(group=self.group, train_seed=self.train_seed)
         if self.k != 1:
