@@ -71,24 +71,36 @@ def translate_errors(func):
 INTERRUPTED_EXIT_CODE = 130
 """Exit code after Ctrl-C (128 + SIGINT), as a shell reports it."""
 
+TERMINATED_EXIT_CODE = 143
+"""Exit code after SIGTERM (128 + SIGTERM), as a shell reports it."""
+
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+"""Signals a long command stops on cleanly: Ctrl-C, and the polite kill of ``kill`` and job schedulers."""
+
 
 def on_interrupt(fallback: str):
-    """Ctrl-C: print one line (the command's own, else ``fallback``) and exit with code 130.
+    """Ctrl-C or SIGTERM: stop the work (worker processes included), print one line (the command's
+    own, else ``fallback``) and exit with code 130 (SIGINT) or 143 (SIGTERM).
 
-    The first SIGINT raises KeyboardInterrupt; later ones are ignored while the command cleans
-    up (the cleanup is bounded) and exits, so a second Ctrl-C can neither hang it nor cut the
-    message.
+    The first of these signals raises KeyboardInterrupt, so the cleanup that Ctrl-C runs (stopping
+    the process pool, keeping finished chunks) runs for SIGTERM too; later ones are ignored while the
+    command cleans up (the cleanup is bounded) and exits, so a second signal can neither hang it nor
+    cut the message.
     """
 
     def decorate(func):
         @functools.wraps(func)
         def wrapper(*args, **kwargs):
-            def first_sigint(signum, frame):
-                signal.signal(signal.SIGINT, signal.SIG_IGN)
+            received = []
+
+            def first_signal(signum, frame):
+                for sig in STOP_SIGNALS:
+                    signal.signal(sig, signal.SIG_IGN)
+                received.append(signum)
                 raise KeyboardInterrupt
 
             main_thread = threading.current_thread() is threading.main_thread()
-            previous = signal.signal(signal.SIGINT, first_sigint) if main_thread else None
+            previous = {sig: signal.signal(sig, first_signal) for sig in STOP_SIGNALS} if main_thread else {}
             try:
                 return func(*args, **kwargs)
             except Interrupted as exc:
@@ -96,10 +108,11 @@ def on_interrupt(fallback: str):
             except KeyboardInterrupt:
                 message = fallback.format(**kwargs)
             finally:
-                if main_thread and signal.getsignal(signal.SIGINT) is first_sigint:
-                    signal.signal(signal.SIGINT, previous)  # no Ctrl-C came: as before
-            click.echo(message, err=True)  # SIGINT stays ignored until the process exits
-            sys.exit(INTERRUPTED_EXIT_CODE)
+                for sig, handler in previous.items():
+                    if signal.getsignal(sig) is first_signal:
+                        signal.signal(sig, handler)  # no signal came: as before
+            click.echo(message, err=True)  # the stop signals stay ignored until the process exits
+            sys.exit(TERMINATED_EXIT_CODE if received == [signal.SIGTERM] else INTERRUPTED_EXIT_CODE)
 
         return wrapper
 

@@ -248,6 +248,30 @@ def test_sigint_stops_compare_quickly_and_keeps_finished_chunks(tiny_routes, tmp
     assert len(_parts(out)) == n_kept
 
 
+def test_sigterm_stops_compare_and_its_workers_like_ctrl_c(tiny_routes, tmp_path):
+    """SIGTERM (kill, a job scheduler) used to end compare with 143 and no word, its worker
+    processes left running and writing; now it stops as Ctrl-C does: one line, exit 143, the
+    finished chunks kept and verified, and nothing written after the exit."""
+    out = tmp_path / "term"
+    proc = _spawn(_args(tiny_routes, out, selectors=SLOW, workers=2))
+    try:
+        _wait_for_parts(proc, out, 2)
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=15)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.communicate()
+    assert proc.returncode == 143, err
+    n_kept = len(_parts(out))
+    assert _one_line(err) == (f"interrupted: {n_kept}/{N_CHUNKS} chunks done, kept in {out}; "
+                              "rerun the same command to resume")
+    assert all(c.problem is None for c in _checks(out) if c.path.exists())
+    time.sleep(2.0)  # workers still alive would go on finishing chunks
+    assert len(_parts(out)) == n_kept
+    assert not [p for p in (out / "steps").rglob(".*") if p.is_file()]
+
+
 def test_sigint_during_gen_routes_leaves_no_folder(tmp_path):
     out = tmp_path / "routes"
     proc = _spawn(["gen-routes", "--layout", "nominal", "--train", "3000", "--val", "0", "--test", "0",
