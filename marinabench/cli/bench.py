@@ -39,6 +39,22 @@ def _routes_option(help_text: str = "Route folder the timed episodes come from."
                         show_default=True, help=help_text)
 
 
+def _split_options(n_routes: int, n_routes_help: str = "The first this-many routes of the split."):
+    """``--split`` (default test) and ``--n-routes N``: the episodes a study runs on."""
+    def decorate(func):
+        func = click.option("--n-routes", type=click.IntRange(min=1), default=n_routes, show_default=True,
+                            help=n_routes_help)(func)
+        return click.option("--split", default="test", show_default=True, help="Split the routes come from.")(func)
+
+    return decorate
+
+
+def _tracker_option():
+    """``--tracker`` of a study's episodes (default pf)."""
+    return click.option("--tracker", default="pf", show_default=True,
+                        help="Tracker of the episodes (pf, ekf, plug-in).")
+
+
 @click.group()
 def bench():
     """Benchmarks that print numbers (medians over repeats; the machine is stated).
@@ -386,9 +402,7 @@ def bench_train_cmd(**options):
 @bench.command("tracker-zones")
 @layout_option(default="nominal")
 @_routes_option()
-@click.option("--split", default="test", show_default=True, help="Split the routes come from.")
-@click.option("--n-routes", type=click.IntRange(min=1), default=100, show_default=True,
-              help="The first this-many routes of the split.")
+@_split_options(100)
 @click.option("--trackers", default="pf,ekf", show_default=True, metavar="NAME,...",
               help="Trackers timed (built in: pf, ekf; or a plug-in name).")
 @click.option("--selectors", default="always-on,eig", show_default=True, help="Selectors, as compare takes them.")
@@ -439,15 +453,13 @@ def bench_tracker_zones_cmd(csv_path, **fields):
 @bench.command("subset-eig")
 @layout_option(default="nominal")
 @_routes_option()
-@click.option("--split", default="test", show_default=True, help="Split the routes come from.")
-@click.option("--n-routes", type=click.IntRange(min=1), default=40, show_default=True,
-              help="The first this-many routes of the split.")
+@_split_options(40)
 @click.option("--every", type=click.IntRange(min=1), default=5, show_default=True,
               help="Keep every this-many-th decision step's belief.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Episode seed.")
 @click.option("--draws", type=click.IntRange(min=1), default=4, show_default=True,
               help="Simulated detections per sensor (EIG-SS and the joint EIG).")
-@click.option("--tracker", default="pf", show_default=True, help="Tracker of the episodes (pf, ekf, plug-in).")
+@_tracker_option()
 @click.option("--budgets", default="12,24,30,36", show_default=True, metavar="W,...",
               help="Per-step power budgets (W), each a constraint beside k = 2 … N−1 sensors; '' for none.")
 @click.option("--csv", "csv_path", type=click.Path(dir_okay=False), default=None, help="Also write the table.")
@@ -493,9 +505,7 @@ def bench_subset_eig_cmd(budgets, csv_path, **fields):
 @bench.command("token-info")
 @layout_option(default="nominal")
 @_routes_option()
-@click.option("--split", default="test", show_default=True, help="Split the routes come from.")
-@click.option("--n-routes", type=click.IntRange(min=1), default=20, show_default=True,
-              help="The first this-many routes of the split.")
+@_split_options(20)
 @click.option("--sensors", default="5,10,20,40", show_default=True, help="Sensor counts N of the copied layouts.")
 @click.option("--steps", type=click.IntRange(min=1), default=300, show_default=True,
               help="Decision steps per episode (the first ones).")
@@ -504,7 +514,7 @@ def bench_subset_eig_cmd(budgets, csv_path, **fields):
 @click.option("--seed", type=int, default=0, show_default=True, help="Episode seed (and layout jitter seed).")
 @click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
               help="Simulated detections per candidate sensor in EIG-SS.")
-@click.option("--tracker", default="pf", show_default=True, help="Tracker of the episodes (pf, ekf, plug-in).")
+@_tracker_option()
 @click.option("--csv", "csv_path", type=click.Path(dir_okay=False), default=None,
               help="Also write the per-(decision, sensor) records.")
 @translate_errors
@@ -565,9 +575,7 @@ def bench_set_policy_update_cmd(batch, n_max, n_range, repeats):
               show_default=True, metavar="PATH", help="A trained set policy (run folder or zip).")
 @layout_option(default="nominal")
 @_routes_option()
-@click.option("--split", default="test", show_default=True, help="Split the routes come from.")
-@click.option("--n-routes", type=click.IntRange(min=1), default=50, show_default=True,
-              help="The first this-many routes of the split (as bench scaling --accuracy-routes).")
+@_split_options(50, "The first this-many routes of the split (as bench scaling --accuracy-routes).")
 @click.option("--sensors", default="5,10,40", show_default=True, help="Sensor counts N of the copied layouts.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Episode seed (and layout jitter seed).")
 @click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
