@@ -5,7 +5,7 @@ PY := $(VENV)/bin/python
 CONSTRAINTS := constraints/local-cpu.txt
 DEMO_DIR := demo
 
-.PHONY: demo test test-all lint clean-demo venv reproduce estuary
+.PHONY: demo test test-all lint docs docs-serve clean-demo venv reproduce estuary
 
 # Install torch first from the local CPU wheel, then the project under the same constraints,
 # so pip can never resolve a newer (CUDA) torch.
@@ -13,7 +13,7 @@ $(VENV)/.installed: pyproject.toml $(CONSTRAINTS)
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
 	$(PY) -m pip install -q -c $(CONSTRAINTS) torch==2.13.0
-	$(PY) -m pip install -q -c $(CONSTRAINTS) -e '.[dev,video,speed]'  # video: MP4 replays (imageio-ffmpeg); speed: numba's TBB layer
+	$(PY) -m pip install -q -c $(CONSTRAINTS) -e '.[dev,docs,video,speed]'  # docs: the site; video: MP4 replays (imageio-ffmpeg); speed: numba's TBB layer
 	touch $@
 
 venv: $(VENV)/.installed
@@ -29,6 +29,14 @@ test-all: $(VENV)/.installed
 lint: $(VENV)/.installed
 	$(VENV)/bin/ruff check marinabench tests scripts examples
 	$(VENV)/bin/lint-imports
+
+# The documentation site -> site/ (open site/index.html). --strict: a broken link, anchor or API
+# reference fails the build, as in CI. `make docs-serve` rebuilds on every edit at http://127.0.0.1:8000.
+docs: $(VENV)/.installed
+	NO_MKDOCS_2_WARNING=1 $(VENV)/bin/mkdocs build --strict --quiet
+
+docs-serve: $(VENV)/.installed
+	NO_MKDOCS_2_WARNING=1 $(VENV)/bin/mkdocs serve
 
 # About 1 min after the install on 2 cores (README: "What `make demo` does"); each step says what it does.
 demo: $(VENV)/.installed
@@ -53,7 +61,7 @@ PERTURBED := $(sort $(wildcard layouts/perturbed/nominal-p*.yaml))
 reproduce: $(VENV)/.installed
 	test -f routes/nominal/manifest.json || $(VENV)/bin/marinabench gen-routes --layout nominal --train 8000 --val 1000 --test 1000 --seed 0 --out routes/nominal
 	test -f layouts/perturbed/manifest.json || $(VENV)/bin/marinabench layout perturb --layout nominal --n 10 --seed 0 --out layouts/perturbed
-	$(VENV)/bin/marinabench train --layout nominal --routes routes/nominal --config paper --update-kernels aten --torch-threads 1 --seeds 0-4 --jobs 2 --out $(PAPER_RUN) --resume
+	$(VENV)/bin/marinabench train --layout nominal --routes routes/nominal --config paper --torch-threads 1 --seeds 0-4 --jobs 2 --out $(PAPER_RUN) --resume
 	$(VENV)/bin/marinabench compare --layout nominal $(foreach L,$(PERTURBED),--layout $(L)) --routes routes/nominal --split test --n-routes 1000 --selectors always-on,random,eig,myopic,ig-rlss=$(PAPER_RUN) --seed 0 --out $(PAPER_CMP)
 	$(VENV)/bin/marinabench stats report $(PAPER_CMP) --out results/paper/report --candidate ig-rlss-s0 --overwrite
 	gzip -9 -k -n -f results/paper/report/episode_metrics.csv  # the per-episode table, committed compressed
