@@ -15,7 +15,8 @@ target_kl: 0.03
 net_arch: {pi: [128, 128], vf: [128, 128]}
 activation: tanh
 normalize_obs: true
-update_kernels: onednn    # the update's MLPs on oneDNN (AVX-512 where MKL runs AVX2). 'aten': torch's default
+update_kernels: aten      # torch's default kernels, as the committed paper seeds (results/runs/paper-v4) were trained.
+                          # --update-kernels onednn: the update 1.3x faster on AVX-512 CPUs, other rounding (docs/performance.md)
 eval_every_steps: 1000000
 eval_routes: 200
 eval_seed: 0

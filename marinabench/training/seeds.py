@@ -127,8 +127,8 @@ def check_same_seed_run(out: Path, existing: dict, record: dict, cfg: TrainConfi
         changes += [(k, v, record[k]) for k, v in same.items() if v != record[k]]
         raise ConfigError(out / "seeds.json", "train", "this multi-seed run was started with other settings ("
                           + (describe_changes(changes) or "an unreadable training config") + "); pass the same "
-                          "settings to continue it (e.g. --update-kernels aten for a run started before the paper "
-                          "preset moved to onednn), or use another --out (--overwrite deletes its seeds)")
+                          "settings to continue it (e.g. the same --update-kernels), or use another --out (--overwrite "
+                          "deletes its seeds)")
 
 
 def train_seeds_on_dask(tasks: list[SeedTask], scheduler: str, log) -> list[dict]:

@@ -1,9 +1,9 @@
 """``make reproduce`` must continue the committed paper runs, not be refused by them.
 
-The paper preset moved to ``update_kernels: onednn`` after the five ``paper-v4`` seeds were trained
-on torch's kernels; the Makefile's training line then stopped at "started with other settings"
-without a test noticing. This test rebuilds the config that line asks for (the preset plus its
-overrides, as ``marinabench train`` does) and checks it against the committed ``seeds.json``.
+A preset that drifts from the settings the committed seeds were trained with (for example other
+update kernels) makes the Makefile's training line stop at "started with other settings". This test
+rebuilds the config that line asks for (the preset plus its overrides, as ``marinabench train``
+does) and checks it against the committed ``seeds.json``; the paper preset itself must match it.
 """
 
 from __future__ import annotations
@@ -13,8 +13,6 @@ import json
 import re
 import shlex
 from pathlib import Path
-
-import pytest
 
 from marinabench.core.settings import from_mapping
 from marinabench.training.config import (
@@ -65,11 +63,21 @@ def test_reproduce_train_line_continues_the_committed_seeds():
     assert sorted(record["seeds"]) == list(range(5))
 
 
-def test_the_check_fails_without_the_aten_override():
-    """The check above can fail: the preset alone differs from the committed record."""
-    record = json.loads((ROOT / "results/runs/paper-v4/seeds.json").read_text())
-    saved = from_mapping(TrainConfig, record["train"], source="seeds.json", path="train")
-    cfg = dataclasses.replace(load_train_config("paper"), torch_threads=1)
-    if cfg.update_kernels == saved.update_kernels:
-        pytest.skip("the preset's kernels equal the committed run's; nothing to guard")
+def _committed_paper_seeds() -> TrainConfig:
+    out = ROOT / _flag(_reproduce_train_args(), "--out")
+    record = json.loads((out / "seeds.json").read_text())
+    return from_mapping(TrainConfig, record["train"], source=out / "seeds.json", path="train")
+
+
+def test_the_paper_preset_is_what_the_committed_seeds_were_trained_with():
+    """Only the thread count (a per-machine choice, part of a run's identity) is given on the line."""
+    saved = _committed_paper_seeds()
+    cfg = dataclasses.replace(load_train_config("paper"), torch_threads=saved.torch_threads)
+    assert not config_changes(saved, cfg), describe_changes(config_changes(saved, cfg))
+
+
+def test_the_check_fails_on_other_update_kernels():
+    """The checks above can fail: a preset asking for oneDNN kernels differs from the committed record."""
+    saved = _committed_paper_seeds()
+    cfg = dataclasses.replace(load_train_config("paper"), torch_threads=saved.torch_threads, update_kernels="onednn")
     assert [c[0] for c in config_changes(saved, cfg)] == ["update_kernels"]

@@ -189,12 +189,6 @@ def test_cli_offers_every_kernel_the_config_takes():
         assert tuple(opt.type.choices) == UPDATE_KERNELS, group
 
 
-def test_paper_preset_runs_the_update_on_onednn():
-    from marinabench.training.config import load_train_config
-
-    assert load_train_config("paper").update_kernels == "onednn"
-
-
 def test_cli_refuses_an_unknown_kernel(tmp_path):
     from click.testing import CliRunner
 
@@ -269,19 +263,19 @@ def test_train_without_onednn_refuses_before_writing(tmp_path, monkeypatch):
 
 
 def test_seeds_refusal_names_the_changed_field(tmp_path):
-    """A five-seed run started before the paper preset moved to onednn: resuming it with the preset names
-    the field and the flag that continues it."""
+    """A five-seed run trained on oneDNN kernels, resumed with the paper preset (torch's kernels): the
+    refusal names the field and the flag that continues it."""
     from marinabench.core.run_folder import SEEDS_KIND
     from marinabench.sim.simulation import SIM_VERSION
     from marinabench.training.config import load_train_config
     from marinabench.training.seeds import train_seeds
 
     paper = load_train_config("paper")
-    old = dataclasses.replace(paper, update_kernels="aten")
+    old = dataclasses.replace(paper, update_kernels="onednn")
     out = tmp_path / "seeds"
     out.mkdir()
     (out / "seeds.json").write_text(json.dumps({"kind": SEEDS_KIND, "format_version": 1, "layout": "nominal",
                                                 "routes": "routes/nominal", "sim_version": SIM_VERSION,
                                                 "train": to_mapping(old)}))
-    with pytest.raises(ConfigError, match=r"update_kernels: 'aten' in the run, 'onednn' here.*--update-kernels aten"):
+    with pytest.raises(ConfigError, match=r"update_kernels: 'onednn' in the run, 'aten' here.*--update-kernels"):
         train_seeds("nominal", "routes/nominal", paper, out, [0], resume=True, quiet=True)
