@@ -71,7 +71,7 @@ class TrainOptions:
 @click.option("--update-kernels", type=click.Choice(["aten", "onednn", "onednn-fast-tanh"]), default=None,
               help="Override update_kernels: the PPO update's MLP arithmetic on torch's default CPU kernels (aten), "
                    "on oneDNN (AVX-512 where MKL runs AVX2), or on oneDNN with a fast float32 tanh (onednn-fast-tanh: "
-                   "experimental, its paper runs learn worse: see the README). Part of the run's identity: its round-off differs.")
+                   "experimental, its paper runs learn worse: see docs/performance.md). Part of the run's identity: its round-off differs.")
 @click.option("--pipeline/--no-pipeline", default=None,
               help="Override pipeline_update: each PPO update runs in its own process while the next rollout "
                    "is collected (a policy lag of one update; torch 1 thread). Part of the run's identity.")

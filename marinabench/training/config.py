@@ -197,7 +197,7 @@ class TrainConfig:
     a float32 rational approximation (:func:`~marinabench.training.accel.update_kernels.fast_tanh_`, at most 4.5 ULP; its
     backward uses the approximated output). Experimental, not the same learning result: all four of its paper-scale
     runs (seeds 0-3) ended with a mean of the last five validations above all nine other paper runs (+0.9 m,
-    exact permutation p = 0.0028; README, "Training speed"), for a cause not found. The update's sums
+    exact permutation p = 0.0028; docs/performance.md), for a cause not found. The update's sums
     are rounded differently, so this is part of a run's identity (like ``torch_threads``)."""
     pipeline_update: bool = False
     """Overlap each PPO update with the next rollout's collection (:class:`~marinabench.training.accel.ppo_pipeline.PipelinedPPO`:

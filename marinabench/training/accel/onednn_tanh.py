@@ -7,7 +7,7 @@ degree-6 polynomial per half-binade of |x| and fetches each lane's 7 coefficient
 which Zen 3 executes slowly. :func:`tanh_` evaluates the same polynomials with the same fused
 multiply-adds in the same order, and fetches each lane's coefficients as one 32-byte row load followed by
 an 8 × 8 transpose (0.34 ms for 2500 × 128 here). Same bits, so the run is the same run: ``update_kernels``
-is unchanged and a paper run's validations are bit-identical (README, "The same polynomials, without gathers").
+is unchanged and a paper run's validations are bit-identical (docs/performance.md, "oneDNN's tanh without gathers").
 
 The algorithm, as oneDNN's AVX2/AVX-512 code evaluates it (its ``jit_uni_eltwise_injector``): with a = |x|,
 - a below a linear bound (~4.2e-4): tanh = a;

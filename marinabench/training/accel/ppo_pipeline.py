@@ -37,7 +37,7 @@ loop), so beside it an update thread took turns with it: an update minibatch too
 loop unless the simulation went to worker processes, whose messages cost most of the gain. The
 update's own process shares nothing with collection but the cores; on a 2-core Zen 3 EPYC VM
 (`bench train --pipeline`, paper sizes, 6 rollouts) it trained 7,553 steps/s against 7,024 with
-the update thread and its simulation worker (README, "Training speed").
+the update thread and its simulation worker (docs/performance.md).
 
 A Ctrl-C while the main thread waits for an update is held until the update is in (seconds); one
 during collection is raised at once, and the update running then is waited for before the
