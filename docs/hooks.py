@@ -1,19 +1,28 @@
-"""MkDocs hook: the changelog page is the repository's CHANGELOG.md (one source), whose links are
-relative to the repository root; they are rewritten relative to docs/ so the strict build checks them."""
+"""MkDocs hooks: pages kept once, at the repository's root, and docstrings' Sphinx roles.
+
+The home page is README.md and the changelog page CHANGELOG.md (one source each); their links are
+relative to the repository root and are rewritten relative to docs/, so the strict build checks them."""
 
 from __future__ import annotations
 
 import re
 from pathlib import Path
 
-_DOCS_LINK = re.compile(r"\]\(docs/")
-_CHANGELOG = Path(__file__).resolve().parent.parent / "CHANGELOG.md"
+_ROOT = Path(__file__).resolve().parent.parent
+_FROM_ROOT = {"index.md": "README.md", "changelog.md": "CHANGELOG.md"}
+"""Docs page -> the repository file it shows."""
+_LINK_TO_DOCS = re.compile(r"\]\(docs/")
+_LINK_TO_ROOT_PAGE = {"](CHANGELOG.md)": "](changelog.md)", "](README.md)": "](index.md)"}
 
 
 def on_page_markdown(markdown: str, page, config, files) -> str:  # noqa: ARG001 - MkDocs' signature
-    if page.file.src_uri == "changelog.md":
-        return _DOCS_LINK.sub("](", _CHANGELOG.read_text(encoding="utf-8"))
-    return markdown
+    source = _FROM_ROOT.get(page.file.src_uri)
+    if source is None:
+        return markdown
+    text = _LINK_TO_DOCS.sub("](", (_ROOT / source).read_text(encoding="utf-8"))
+    for old, new in _LINK_TO_ROOT_PAGE.items():
+        text = text.replace(old, new)
+    return text
 
 
 # The docstrings cross-reference in Sphinx's roles (:func:`name`, :class:`~pkg.Name`); mkdocstrings
