@@ -16,7 +16,6 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[2]
 
-# The patterns are assembled from pieces so that this file does not match itself.
 _ORDINAL = r"(?:first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth|next|last|previous|another)"
 FORBIDDEN = {
     "a tracker number": re.compile(r"\b" + "iss" + r"ues?\s*#?\s*\d+", re.IGNORECASE),
@@ -66,6 +65,9 @@ def _tracked_text_files() -> list[Path]:
         path = REPO / name
         if not name or path.suffix.lower() in BINARY_SUFFIXES or "tfevents" in name or not path.is_file():
             continue
+        if path == Path(__file__).resolve():
+            continue  # this file quotes the refused phrases as its examples
+
         files.append(path)
     return files
 
