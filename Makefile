@@ -52,8 +52,8 @@ PAPER_CMP := results/compare/paper
 PERTURBED := $(sort $(wildcard layouts/perturbed/nominal-p*.yaml))
 reproduce: $(VENV)/.installed
 	test -f routes/nominal/manifest.json || $(VENV)/bin/marinabench gen-routes --layout nominal --train 8000 --val 1000 --test 1000 --seed 0 --out routes/nominal
-	test -f layouts/perturbed/manifest.json || $(VENV)/bin/marinabench layout perturb --layout nominal --n 10 --seed 0 --out layouts/perturbed
-	$(VENV)/bin/marinabench train --layout nominal --routes routes/nominal --config paper --update-kernels aten --torch-threads 1 --seeds 0-4 --jobs 2 --out $(PAPER_RUN) --resume
+	test -f layouts/perturbed/manifest.json || $(VENV)/bin/marinabench layout perturb --layout nominal --n-layouts 10 --seed 0 --out layouts/perturbed
+	$(VENV)/bin/marinabench train --layout nominal --routes routes/nominal --config paper --update-kernels aten --torch-threads 1 --seeds 0-4 --workers 2 --out $(PAPER_RUN) --resume
 	$(VENV)/bin/marinabench compare --layout nominal $(foreach L,$(PERTURBED),--layout $(L)) --routes routes/nominal --split test --n-routes 1000 --selectors always-on,random,eig,myopic,ig-rlss=$(PAPER_RUN) --seed 0 --out $(PAPER_CMP)
 	$(VENV)/bin/marinabench stats report $(PAPER_CMP) --out results/paper/report --candidate ig-rlss-s0 --overwrite
 	gzip -9 -k -n -f results/paper/report/episode_metrics.csv  # the per-episode table, committed compressed

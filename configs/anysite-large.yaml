@@ -2,8 +2,8 @@
 # for training on sites of 5-40 sensors with clusters of near-identical ones (layouts/generated-large,
 # `layout generate --n-sensors 5-40 --lidar-share 0.25-0.4 --cluster-share 0.5`), so that the policy has
 # to rank many similar sensors (the 3-8-sensor anysite policy leaves the extra ones unused at N = 10-40).
-# A site with more than n_max sensors is refused in one line, by `train --layouts` and by `compare`.
-#   marinabench train --layouts layouts/generated-large --config anysite-large --out results/runs/anysite-large
+# A site with more than n_max sensors is refused in one line, by `train --sites` and by `compare`.
+#   marinabench train --sites layouts/generated-large --config anysite-large --out results/runs/anysite-large
 # Fields: marinabench/training/config.py (TrainConfig, SetPolicyConfig, SitesConfig).
 total_timesteps: 20000000
 n_envs: 50

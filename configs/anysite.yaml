@@ -1,5 +1,5 @@
 # One policy for any site: the paper's PPO settings with the sensor-set network over the
-# site-invariant token observation, trained on many generated sites (`train --layouts DIR`).
+# site-invariant token observation, trained on many generated sites (`train --sites DIR`).
 # Fields: marinabench/training/config.py (TrainConfig, SetPolicyConfig, SitesConfig).
 total_timesteps: 20000000
 n_envs: 50

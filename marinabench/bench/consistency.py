@@ -14,7 +14,7 @@ and, for cameras, the first-order Cartesian model (``R = J Sigma_px J^T`` at the
 beyond the gate. Goal: every sensor's share <= 0.3 % and mean NEES in [1.8, 2.2] for the default
 model.
 
-Run: ``marinabench bench consistency [--layout nominal] [--n 200000] [--seed 0]``.
+Run: ``marinabench bench consistency [--layout nominal] [--n-points 200000] [--seed 0]``.
 """
 
 from __future__ import annotations

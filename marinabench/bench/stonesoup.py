@@ -237,7 +237,7 @@ def report(n_episodes: int = 50, n_particles: int = 500, repeats: int = 9, steps
     command = ["marinabench", "bench", "tracker", "--against", "stonesoup", "--episodes", str(n_episodes),
                "--particles", str(n_particles), "--repeats", str(repeats), "--steps", str(steps)]
     if parallel:
-        command.append("--parallel")
+        command.append("--tracker-parallel")
     out = [
         f"machine: {machine_info()}, stonesoup {stonesoup.__version__}"
         + (f", numba threading layer {layer}" if layer else ""),

@@ -7,7 +7,7 @@ H(prior), the update, H(posterior), N_eff, estimate, the divergence check and re
 N_eff < 0.5 P. Reported: the median (and min) over ``repeats`` of the mean time per step of a
 block of ``steps`` steps, divided by E; the cases are timed round-robin.
 
-Run: ``marinabench bench tracker [--repeats N] [--steps N] [--parallel]``; with
+Run: ``marinabench bench tracker [--repeats N] [--steps N] [--tracker-parallel]``; with
 ``--against stonesoup``, the same scenario beside Stone Soup's particle filter
 (:mod:`marinabench.bench.stonesoup`).
 """

@@ -1,16 +1,16 @@
 """Cost of the tracker per zone: µs per episode-step of predict + update, split by the true vessel's zone.
 
     marinabench bench tracker-zones --layout nominal --routes routes/nominal --split test \
-        --n-routes 200 --trackers pf,ekf --selectors always-on,eig --seed 0 [--batch 50]
+        --n-routes 200 --trackers pf,ekf --selectors always-on,eig --seed 0 [--chunk-size 50]
 
 The step log's cost is one number per part file (``tracker_s``: the whole batched chunk); this
 benchmark splits it by zone. The simulation's tracker is wrapped (:class:`ZoneTimedTracker`, any
 tracker of :mod:`marinabench.trackers.base`): each ``predict``/``update`` call is timed with
 ``time.perf_counter`` and charged to the episode-steps it served, each of which is in the zone of
 its episode's truth at that step (looked up from the call's tracker keys and step indices). With
-``--batch 1`` (the default) every call serves one episode-step, so the medians and p90s are those
+``--chunk-size 1`` (the default) every call serves one episode-step, so the medians and p90s are those
 of single steps, and the whole decision step (features, selector, sensing, tracker) is timed per
-step as well. With ``--batch B > 1`` (``compare`` batches 50) a call's rows are regrouped by zone
+step as well. With ``--chunk-size B > 1`` (``compare`` batches 50) a call's rows are regrouped by zone
 and each zone's sub-call is timed on its own (a per-row share per episode-step; the tracker draws
 its randomness per episode key, so the results are unchanged — checked by the tests).
 

@@ -277,7 +277,7 @@ def _concurrent_child(args: tuple, barrier, results) -> None:
 def concurrent_round(cfg, layout: str, routes: str, rollouts: int, seed: int, sim_config, jobs: int) -> dict:
     """``jobs`` fresh runs at once in spawned processes (seeds ``seed``…), their timed parts started
     together (a barrier after each one's set-up): per-job steps/s and the aggregate, all steps over
-    the wall time until the last one ends. What ``train --seeds --jobs`` gets from the cores."""
+    the wall time until the last one ends. What ``train --seeds --workers`` gets from the cores."""
 
     ctx = mp.get_context("spawn")
     barrier, results = ctx.Barrier(jobs), ctx.Queue()
@@ -460,7 +460,7 @@ def _concurrent_lines(result: dict) -> list[str]:
         lines.append(f"  round {i + 1}: per run {per} steps/s; aggregate {r['steps_per_s']:,.0f} steps/s; "
                      f"CPU {r['cpu_pct']:.0f} %")
     lines.append(f"  aggregate median {np.median(agg):,.0f} steps/s = {np.median(agg) / single:.2f}x the single "
-                 f"runs' median {single:,.0f} (what train --seeds --jobs {jobs} gains over one seed at a time)")
+                 f"runs' median {single:,.0f} (what train --seeds --workers {jobs} gains over one seed at a time)")
     return lines
 
 

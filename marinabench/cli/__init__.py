@@ -3,7 +3,8 @@
 :func:`main` is the root group (the console script ``marinabench = marinabench.cli:main``). One
 module per command group — :mod:`.layout`, :mod:`.routes` (``gen-routes``, ``routes-info``),
 :mod:`.compare`, :mod:`.export`, :mod:`.train`, :mod:`.stats`, :mod:`.bench`, :mod:`.map`, :mod:`.replay` — and what they share
-in :mod:`.common` (error translation, Ctrl-C, the ``--layout`` / ``--overwrite`` options).
+in :mod:`.common` (error translation, Ctrl-C, the ``--layout`` / ``--overwrite`` options, the hidden old
+spellings of renamed options).
 
 Library errors (bad layouts, settings, files) become a one-line message and exit code 2; no
 traceback. The root group loads a command's module only when that command runs (:class:`LazyGroup`),

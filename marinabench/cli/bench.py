@@ -16,9 +16,10 @@ from pathlib import Path
 import click
 import pandas as pd
 
-from marinabench.cli.common import InputError, layout_option, translate_errors
+from marinabench.cli.common import InputError, layout_option, option, translate_errors
 from marinabench.core.io import machine_info
-from marinabench.core.settings import FieldError
+from marinabench.core.naming import selector_list_help
+from marinabench.core.settings import FieldError, presets_help
 from marinabench.site.routes import RouteSplit
 
 
@@ -72,7 +73,8 @@ STONESOUP_MISSING = "--against stonesoup needs Stone Soup, an optional extra: pi
 @bench.command("tracker")
 @click.option("--repeats", type=click.IntRange(min=1), default=9, show_default=True, help="Timed repeats (median).")
 @click.option("--steps", type=click.IntRange(min=1), default=20, show_default=True, help="Steps per timed block.")
-@click.option("--parallel", is_flag=True, help="Also time the numba-parallel kernels.")
+@option("--tracker-parallel", "tracker_parallel", old=["--parallel"], is_flag=True,
+        help="Also time the particle filter's numba-parallel kernels.")
 @click.option("--against", type=click.Choice(["stonesoup"]), default=None,
               help="Time Stone Soup's particle filter beside ours on the same measurements, and compare "
                    "their errors (needs the extra: pip install 'marinabench[stonesoup]').")
@@ -80,7 +82,7 @@ STONESOUP_MISSING = "--against stonesoup needs Stone Soup, an optional extra: pi
               help="With --against: episodes E (default 50).")
 @click.option("--particles", type=click.IntRange(min=1), default=None,
               help="With --against: particles per episode P (default 500).")
-def bench_tracker_cmd(repeats, steps, parallel, against, episodes, particles):
+def bench_tracker_cmd(repeats, steps, tracker_parallel, against, episodes, particles):
     """Particle-filter step: µs per episode-step batched (1, 50 episodes; 500, 2000 particles) vs a loop.
 
     With --against stonesoup: ours batched (E episodes in one call), ours one episode at a time and
@@ -97,7 +99,7 @@ def bench_tracker_cmd(repeats, steps, parallel, against, episodes, particles):
             raise InputError("--episodes and --particles apply with --against only")
         from marinabench.bench.tracker import report  # heavy (numba kernels)
 
-        click.echo(report(repeats=repeats, steps=steps, parallel=parallel))
+        click.echo(report(repeats=repeats, steps=steps, parallel=tracker_parallel))
         return
     try:  # stonesoup: an optional extra
         from marinabench.bench.stonesoup import report as against_report  # heavy: Stone Soup
@@ -106,13 +108,13 @@ def bench_tracker_cmd(repeats, steps, parallel, against, episodes, particles):
             raise
         raise InputError(f"{STONESOUP_MISSING} ({exc})") from None
     click.echo(against_report(n_episodes=episodes or 50, n_particles=particles or 500, repeats=repeats,
-                              steps=steps, parallel=parallel))
+                              steps=steps, parallel=tracker_parallel))
 
 
 @bench.command("consistency")
 @layout_option(default="nominal")
-@click.option("--n", "n", type=click.IntRange(min=1), default=200_000, show_default=True,
-              help="Candidate points per sensor (uniform over the layout; sea and covered ones are kept).")
+@option("--n-points", "n", old=["--n"], type=click.IntRange(min=1), default=200_000, show_default=True,
+        help="Candidate points per sensor (uniform over the layout; sea and covered ones are kept).")
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of the candidate points and noise.")
 @translate_errors
 def bench_consistency_cmd(layout, n, seed):
@@ -124,7 +126,7 @@ def bench_consistency_cmd(layout, n, seed):
 
     \b
     Example:
-      marinabench bench consistency --layout nominal --n 200000 --seed 0
+      marinabench bench consistency --layout nominal --n-points 200000 --seed 0
     """
     from marinabench.bench.consistency import report  # heavy (numba kernels)
 
@@ -137,24 +139,24 @@ def bench_consistency_cmd(layout, n, seed):
               help="Route folder the timed episodes come from.")
 @click.option("--steps", type=click.IntRange(min=10), default=400, show_default=True, help="Vec-steps per timed block.")
 @click.option("--repeats", type=click.IntRange(min=1), default=3, show_default=True, help="Timed repeats (median).")
-@click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True,
-              help="Also time MarinaWorkerVecEnv at n = 50 over this many worker processes (blocks interleaved "
-                   "with the in-process env's).")
+@option("--env-workers", "env_workers", old=["--workers"], type=click.IntRange(min=1), default=1, show_default=True,
+        help="Also time MarinaWorkerVecEnv at n = 50 with its envs split over this many worker processes "
+             "(TrainConfig.env_workers; blocks interleaved with the in-process env's).")
 @click.option("--tracker-parallel", is_flag=True,
               help="Also time MarinaVecEnv at n = 50 with the tracker's numba-parallel kernels (both cores in one "
                    "process; blocks interleaved with the serial env's).")
 @translate_errors
-def bench_env_cmd(layout, routes_dir, steps, repeats, workers, tracker_parallel):
+def bench_env_cmd(layout, routes_dir, steps, repeats, env_workers, tracker_parallel):
     """Env-steps/s of MarinaVecEnv (n = 1, 10, 50) and of 50 MarinaEnv stepped one at a time.
 
     \b
     Example:
-      marinabench bench env --routes routes/nominal --workers 2
+      marinabench bench env --routes routes/nominal --env-workers 2
     """
     from marinabench.bench.env import bench_env, header  # heavy (numba kernels, torch)
 
     click.echo(header())
-    rows = bench_env(routes_dir, layout=layout, steps=steps, repeats=repeats, workers=workers,
+    rows = bench_env(routes_dir, layout=layout, steps=steps, repeats=repeats, workers=env_workers,
                      tracker_parallel=tracker_parallel)
     click.echo(f"{'mode':<26}{'n_envs':>7}{'env-steps/s':>14}{'peak RSS MB':>13}")
     for r in rows:
@@ -181,14 +183,14 @@ def bench_env_cmd(layout, routes_dir, steps, repeats, workers, tracker_parallel)
 @layout_option(default="nominal")
 @click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default="routes/nominal", show_default=True,
               help="Route folder the timed episodes come from.")
-@click.option("--episodes", type=click.IntRange(min=1), default=50, show_default=True,
-              help="Episodes batched in one simulation.")
+@option("--n-routes", "n_routes", old=["--episodes"], type=click.IntRange(min=1), default=50, show_default=True,
+        help="The first this-many test routes, their episodes batched in one simulation.")
 @click.option("--steps", type=click.IntRange(min=5), default=60, show_default=True, help="Decision steps timed.")
 @click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
               help="Simulated detections per candidate sensor in EIG-SS.")
 @click.option("--policy", type=click.Path(), default=None, help="Also time a trained policy (model zip or run folder).")
 @translate_errors
-def bench_selectors_cmd(layout, routes_dir, episodes, steps, eig_draws, policy):
+def bench_selectors_cmd(layout, routes_dir, n_routes, steps, eig_draws, policy):
     """Wall time per decision step of each selector, batched over the episodes.
 
     \b
@@ -198,7 +200,7 @@ def bench_selectors_cmd(layout, routes_dir, episodes, steps, eig_draws, policy):
     from marinabench.bench.env import bench_selectors, header  # heavy (numba kernels, torch)
 
     click.echo(header())
-    rows = bench_selectors(routes_dir, layout=layout, n_episodes=episodes, steps=steps, eig_draws=eig_draws,
+    rows = bench_selectors(routes_dir, layout=layout, n_episodes=n_routes, steps=steps, eig_draws=eig_draws,
                            policy=policy)
     click.echo(f"{'selector':<12}{'episodes':>9}{'select µs/ep-step':>19}{'step µs/ep-step':>17}{'x random':>10}")
     for r in rows:
@@ -213,7 +215,7 @@ class ScalingOptions:
     layout: str
     routes: str
     counts: str
-    episodes: int
+    n_routes: int
     steps: int
     repeats: int
     eig_draws: int
@@ -258,8 +260,8 @@ def _serving_set_policy(o: ScalingOptions, ns: list[int]):
 @layout_option(default="nominal")
 @_routes_option()
 @click.option("--sensors", "counts", default="5,10,20,40", show_default=True, help="Sensor counts N.")
-@click.option("--episodes", type=click.IntRange(min=1), default=50, show_default=True,
-              help="Episodes batched in one simulation.")
+@option("--n-routes", "n_routes", old=["--episodes"], type=click.IntRange(min=1), default=50, show_default=True,
+        help="The first this-many test routes timed, their episodes batched in one simulation.")
 @click.option("--steps", type=click.IntRange(min=3), default=30, show_default=True, help="Decision steps timed.")
 @click.option("--repeats", type=click.IntRange(min=1), default=3, show_default=True,
               help="Timings of every path per decision step (rotating order); medians over steps x repeats.")
@@ -288,7 +290,7 @@ def bench_scaling_cmd(**options):
 
     \b
     Example:
-      marinabench bench scaling --episodes 50 --steps 20 --out scaling.png --csv scaling.csv
+      marinabench bench scaling --n-routes 50 --steps 20 --out scaling.png --csv scaling.csv
       marinabench bench scaling --set-policy results/anysite/policy --set-n-max 40 --accuracy-routes 50
     """
 
@@ -306,7 +308,7 @@ def bench_scaling_cmd(**options):
     set_policy = _serving_set_policy(o, ns)
     click.echo(header())
     click.echo(f"load average (1, 5, 15 min): {', '.join(f'{v:.2f}' for v in os.getloadavg())}")
-    rows = bench_scaling(o.routes, layout=o.layout, counts=ns, n_episodes=o.episodes, steps=o.steps,
+    rows = bench_scaling(o.routes, layout=o.layout, counts=ns, n_episodes=o.n_routes, steps=o.steps,
                          n_draws=o.eig_draws, seed=o.seed, set_policy=set_policy, repeats=o.repeats)
     click.echo(format_cost_rows(rows, o.set_policy_path, None if set_policy is None else set_policy.n_max))
     click.echo(f"load average after timing (1 min): {os.getloadavg()[0]:.2f}")
@@ -332,14 +334,14 @@ def _train_command_line(opts, result: dict) -> str:
                f"--torch-threads {cfg.torch_threads} --collect-threads {result['collect_threads']}")
             + f"{' --tracker-parallel' if opts.tracker_parallel else ''} --update-kernels {cfg.update_kernels}"
             + f" --env-workers {cfg.env_workers} --seed {opts.seed}"
-            + (f" --concurrent {opts.concurrent}" if opts.concurrent > 1 else ""))
+            + (f" --workers {opts.concurrent}" if opts.concurrent > 1 else ""))
 
 
 @bench.command("train")
 @layout_option(default="nominal")
 @_routes_option("Route folder whose train split the training episodes come from.")
 @click.option("--config", "config", default="paper", show_default=True, metavar="NAME|PATH",
-              help="Training preset (paper, quick) or a YAML file of TrainConfig fields: network, PPO sizes.")
+              help=presets_help() + " Network, PPO sizes and the speed settings the options below override.")
 @click.option("--n-envs", type=click.IntRange(min=1), default=None,
               help="Parallel environments (default: the preset's, 50 for paper).")
 @click.option("--n-steps", type=click.IntRange(min=2), default=None,
@@ -366,9 +368,9 @@ def _train_command_line(opts, result: dict) -> str:
 @click.option("--pipeline", is_flag=True,
               help="Pipelined PPO (TrainConfig.pipeline_update): each update runs in its own process while the "
                    "next rollout is collected; torch 1 thread. Reports the update's own time and the overlap.")
-@click.option("--concurrent", type=click.IntRange(min=1), default=1, show_default=True,
-              help="Also time this many runs at once (spawned processes, one round after each single run): "
-                   "the aggregate steps/s that train --seeds --jobs gets, against the single runs.")
+@option("--workers", "concurrent", old=["--concurrent"], type=click.IntRange(min=1), default=1, show_default=True,
+        help="Also time this many runs at once (spawned worker processes, one round after each single run): "
+             "the aggregate steps/s that train --seeds --workers gets, against the single runs.")
 @translate_errors
 def bench_train_cmd(**options):
     """Steps/s of a short PPO training, split into simulation, policy inference, PPO update, other.
@@ -405,14 +407,15 @@ def bench_train_cmd(**options):
 @_split_options(100)
 @click.option("--trackers", default="pf,ekf", show_default=True, metavar="NAME,...",
               help="Trackers timed (built in: pf, ekf; or a plug-in name).")
-@click.option("--selectors", default="always-on,eig", show_default=True, help="Selectors, as compare takes them.")
+@click.option("--selectors", default="always-on,eig", show_default=True, help=selector_list_help())
 @click.option("--seed", type=int, default=0, show_default=True, help="Episode seed.")
 @click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
               help="Simulated detections per candidate sensor in EIG-SS.")
-@click.option("--batch", type=click.IntRange(min=1), default=1, show_default=True,
-              help="Episodes per simulation (compare uses 50); above 1 a call's rows are regrouped by zone.")
+@option("--chunk-size", "batch", old=["--batch"], type=click.IntRange(min=1), default=1, show_default=True,
+        help="Episodes batched in one simulation (compare --chunk-size, default 50); above 1 a call's rows are "
+             "regrouped by zone.")
 @click.option("--block", type=click.IntRange(min=1), default=10, show_default=True,
-              help="Routes per block (the trackers' order alternates per block); at least --batch.")
+              help="Routes per block (the trackers' order alternates per block); at least --chunk-size.")
 @click.option("--csv", "csv_path", type=click.Path(dir_okay=False), default=None, help="Also write the per-step table.")
 @translate_errors
 def bench_tracker_zones_cmd(csv_path, **fields):
@@ -422,7 +425,7 @@ def bench_tracker_zones_cmd(csv_path, **fields):
     \b
     Example:
       marinabench bench tracker-zones --n-routes 200 --trackers pf,ekf --selectors always-on,eig
-      marinabench bench tracker-zones --n-routes 200 --batch 50
+      marinabench bench tracker-zones --n-routes 200 --chunk-size 50
     """
     from marinabench.bench.tracker_zones import (  # heavy: numba kernels
         ZoneCostStudy,
@@ -457,8 +460,8 @@ def bench_tracker_zones_cmd(csv_path, **fields):
 @click.option("--every", type=click.IntRange(min=1), default=5, show_default=True,
               help="Keep every this-many-th decision step's belief.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Episode seed.")
-@click.option("--draws", type=click.IntRange(min=1), default=4, show_default=True,
-              help="Simulated detections per sensor (EIG-SS and the joint EIG).")
+@option("--eig-draws", "draws", old=["--draws"], type=click.IntRange(min=1), default=4, show_default=True,
+        help="Simulated detections per candidate sensor in EIG-SS and the joint EIG.")
 @_tracker_option()
 @click.option("--budgets", default="12,24,30,36", show_default=True, metavar="W,...",
               help="Per-step power budgets (W), each a constraint beside k = 2 … N−1 sensors; '' for none.")

@@ -2,7 +2,8 @@
 
 Library errors (bad layouts, settings, files) become a one-line message and exit code 2
 (:func:`translate_errors`, :class:`InputError`); Ctrl-C becomes one line and exit code 130
-(:func:`on_interrupt`).
+(:func:`on_interrupt`). An option that was renamed keeps its old spelling as a hidden alias
+(:func:`option` with ``old=``, :class:`RenamedOption`).
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import signal
 import sys
 import threading
 import zipfile
+from collections.abc import Sequence
 from pathlib import Path
 
 import click
@@ -117,6 +119,62 @@ def on_interrupt(fallback: str):
         return wrapper
 
     return decorate
+
+
+class RenamedOption(click.Option):
+    """A click option that also answers to its old spellings (``old_names``), hidden from ``--help``.
+
+    An old spelling parses exactly as the canonical one (same type, checks and destination) and prints
+    one line on stderr, ``note: --jobs is deprecated; use --workers``. Each old spelling is given to the
+    parser under its own destination, so the option knows which spelling the user typed; the option's
+    ``opts`` (what ``--help`` and error messages show) hold the canonical spellings only. Giving an old
+    and the canonical spelling together is refused (for a repeatable option their values are joined).
+    """
+
+    def __init__(self, *args, old_names: Sequence[str] = (), **kwargs):
+        super().__init__(*args, **kwargs)
+        self.old_names = tuple(old_names)
+        for old in self.old_names:
+            if not old.startswith("--") or old in self.opts or old in self.secondary_opts:
+                raise ValueError(f"{self.opts[0]}: bad old spelling {old!r}")
+
+    def _old_dest(self, old: str) -> str:
+        return f"{self.name}\0{old}"  # a parser destination no parameter name can take
+
+    def add_to_parser(self, parser, ctx: click.Context) -> None:
+        super().add_to_parser(parser, ctx)
+        canonical = self.opts, self.secondary_opts, self.name
+        try:
+            for old in self.old_names:  # the same action and constant as the canonical spelling
+                self.opts, self.secondary_opts, self.name = [old], [], self._old_dest(old)
+                super().add_to_parser(parser, ctx)
+        finally:
+            self.opts, self.secondary_opts, self.name = canonical
+
+    def consume_value(self, ctx: click.Context, opts):
+        used = [old for old in self.old_names if self._old_dest(old) in opts]
+        if not used:
+            return super().consume_value(ctx, opts)
+        new = self.opts[0]
+        if not ctx.resilient_parsing:
+            for old in used:
+                click.echo(f"note: {old} is deprecated; use {new}", err=True)
+        if self.multiple:
+            value = [v for dest in (*map(self._old_dest, used), self.name) for v in opts.get(dest, ())]
+        elif len(used) > 1 or self.name in opts:
+            given = ", ".join([*used, *([new] if self.name in opts else [])])
+            raise click.UsageError(f"{given}: one option under several names; give {new} once", ctx=ctx)
+        else:
+            value = opts[self._old_dest(used[0])]
+        return super().consume_value(ctx, {**opts, self.name: value})
+
+
+def option(*param_decls: str, old: Sequence[str] = (), **attrs):
+    """``click.option``, and with ``old`` the option's former spellings as hidden, deprecated aliases
+    (:class:`RenamedOption`): ``option("--workers", old=["--jobs"], ...)``."""
+    if not old:
+        return click.option(*param_decls, **attrs)
+    return click.option(*param_decls, cls=RenamedOption, old_names=tuple(old), **attrs)
 
 
 def layout_option(multiple: bool = False, default: str | None = None):

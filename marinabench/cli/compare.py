@@ -18,7 +18,7 @@ from marinabench.cli.common import (
     translate_errors,
 )
 from marinabench.core.io import Interrupted, folder_lock
-from marinabench.core.naming import selectors_help
+from marinabench.core.naming import selector_list_help
 from marinabench.core.plugins import normalise_target
 
 
@@ -56,11 +56,7 @@ class CompareOptions:
 @click.option("--n-routes", type=click.IntRange(min=1), default=None,
               help="First N routes of the split [default: all].")
 @click.option("--selectors", "selectors_text", default="always-on,random,eig,myopic", show_default=True,
-              help="Comma-separated selector names. " + selectors_help() + " Trained: policy=PATH (or "
-                   "LABEL=PATH; a label has letters, digits, '-' and '_'), PATH a run folder or a model zip, "
-                   "e.g. ig-rlss=results/runs/paper-v4 (each seed of a multi-seed run). Plug-ins: "
-                   "LABEL=module:attr, LABEL=file.py:attr, or an installed plug-in's name (entry points "
-                   "'marinabench.selectors').")
+              help=selector_list_help())
 @click.option("--k", "k", type=click.IntRange(min=1), default=1, show_default=True,
               help="Sensors per step for the k-capable selectors (random, eig, myopic, eigx, eigg): "
                    "--selectors random,eig --k 2 is random-k2,eig-k2; other selectors unchanged.")

@@ -6,7 +6,13 @@ from pathlib import Path
 
 import click
 
-from marinabench.cli.common import InputError, overwrite_option, refuse_existing, translate_errors
+from marinabench.cli.common import (
+    InputError,
+    option,
+    overwrite_option,
+    refuse_existing,
+    translate_errors,
+)
 
 
 @click.group("export")
@@ -23,8 +29,8 @@ def export():
 @click.argument("comparison", type=click.Path(file_okay=False))
 @click.option("--layout", default=None, help="Layout of the episode set [default: the comparison's only one].")
 @click.option("--selector", default=None, help="Selector of the episode set [default: the comparison's only one].")
-@click.option("--routes", "routes_text", default=None, metavar="IDS",
-              help="Comma-separated route ids [default: all of the comparison's].")
+@option("--route-ids", "routes_text", old=["--routes"], default=None, metavar="IDS",
+        help="Comma-separated route ids, e.g. 3,7 [default: all of the comparison's].")
 @click.option("--format", "fmt", type=click.Choice(["parquet", "csv"]), default=None,
               help="Output format [default: from the --out suffix, else parquet].")
 @click.option("--out", "out_path", type=click.Path(dir_okay=False), required=True, help="File to write.")
@@ -50,7 +56,7 @@ def measurements(comparison, layout, selector, routes_text, fmt, out_path, overw
         try:
             route_ids = [int(r) for r in routes_text.split(",") if r.strip()]
         except ValueError:
-            raise InputError(f"--routes: expected comma-separated integers, got {routes_text!r}") from None
+            raise InputError(f"--route-ids: expected comma-separated integers, got {routes_text!r}") from None
     fmt = fmt or ("csv" if out.suffix.lower() == ".csv" else "parquet")
     table, info = read_measurements(comparison, layout, selector, route_ids)
     write_table(table, out, fmt, info)

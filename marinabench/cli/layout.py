@@ -14,6 +14,7 @@ import yaml
 from marinabench.cli.common import (
     InputError,
     layout_option,
+    option,
     overwrite_option,
     quiet_option,
     refuse_existing,
@@ -126,8 +127,8 @@ def layout_check(layout, strict):
 
 @layout.command("perturb")
 @layout_option()
-@click.option("--n", "n_layouts", type=click.IntRange(min=1), default=10, show_default=True,
-              help="Perturbed layouts to write.")
+@option("--n-layouts", "n_layouts", old=["--n"], type=click.IntRange(min=1), default=10, show_default=True,
+        help="Perturbed layouts to write.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of the perturbations.")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True,
               help="Output folder, e.g. layouts/perturbed.")
@@ -138,7 +139,7 @@ def layout_perturb(layout, n_layouts, seed, out_dir, overwrite):
 
     \b
     Example:
-      marinabench layout perturb --layout nominal --n 10 --seed 0 --out layouts/perturbed
+      marinabench layout perturb --layout nominal --n-layouts 10 --seed 0 --out layouts/perturbed
     """
     # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
 
@@ -148,13 +149,14 @@ def layout_perturb(layout, n_layouts, seed, out_dir, overwrite):
 
 
 @layout.command("generate")
-@click.option("--n", "n_sites", type=click.IntRange(min=1), default=200, show_default=True, help="Sites to draw.")
+@option("--n-sites", "n_sites", old=["--n"], type=click.IntRange(min=1), default=200, show_default=True,
+        help="Sites to draw.")
 @click.option("--val", "n_val", type=click.IntRange(min=0), default=20, show_default=True,
               help="Of them, held out for validation (the ones before the test sites).")
 @click.option("--test", "n_test", type=click.IntRange(min=0), default=20, show_default=True,
               help="Of them, held out for testing (the last ones).")
 @click.option("--seed", type=int, default=0, show_default=True,
-              help="Seed; site i depends only on (seed, i), so a larger --n keeps the first sites.")
+              help="Seed; site i depends only on (seed, i), so a larger --n-sites keeps the first sites.")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True,
               help="Output folder, e.g. layouts/generated.")
 @click.option("--n-sensors", "n_sensors", default="3-8", show_default=True, metavar="LO-HI",
@@ -185,15 +187,15 @@ def layout_generate(n_sites, n_val, n_test, seed, out_dir, n_sensors, lidar_shar
 
     \b
     Example:
-      marinabench layout generate --n 200 --val 20 --test 20 --seed 0 --out layouts/generated
-      marinabench layout generate --n 120 --val 12 --test 12 --seed 1 --n-sensors 5-40 \\
+      marinabench layout generate --n-sites 200 --val 20 --test 20 --seed 0 --out layouts/generated
+      marinabench layout generate --n-sites 120 --val 12 --test 12 --seed 1 --n-sensors 5-40 \\
           --lidar-share 0.25-0.4 --cluster-share 0.5 --out layouts/generated-large
     """
     # loaded when the command runs, under its Ctrl-C handling: the CLI starts instantly
     from marinabench.site.sitegen import SiteSettings, write_generated_sites
 
     if n_val + n_test >= n_sites:
-        raise InputError(f"--val {n_val} + --test {n_test} leave no training sites of --n {n_sites}")
+        raise InputError(f"--val {n_val} + --test {n_test} leave no training sites of --n-sites {n_sites}")
     fields = {"n_sensors": ("--n-sensors", n_sensors), "lidar_share": ("--lidar-share", lidar_share),
               "cluster_share": ("--cluster-share", cluster_share), "cluster_size": ("--cluster-size", cluster_size),
               "cluster_radius_m": ("--cluster-radius-m", cluster_radius)}

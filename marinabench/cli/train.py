@@ -12,11 +12,12 @@ import click
 from marinabench.cli.common import (
     InputError,
     on_interrupt,
+    option,
     overwrite_option,
     quiet_option,
     translate_errors,
 )
-from marinabench.core.settings import preset_names
+from marinabench.core.settings import presets_help
 
 OVERRIDES = {"total_steps": "total_timesteps", "n_envs": "n_envs", "torch_threads": "torch_threads",
              "tracker_parallel": "tracker_parallel", "update_kernels": "update_kernels", "pipeline": "pipeline_update"}
@@ -28,7 +29,7 @@ class TrainOptions:
     """``marinabench train``'s options as parsed (see the command's ``--help`` for each)."""
 
     layout: str | None
-    layouts_dir: str | None
+    sites_dir: str | None
     routes_dir: str | None
     config: str
     total_steps: int | None
@@ -40,7 +41,7 @@ class TrainOptions:
     seed: int | None
     seeds_text: str | None
     scheduler: str | None
-    jobs: int
+    workers: int
     out_dir: str
     resume: bool
     overwrite: bool
@@ -49,16 +50,16 @@ class TrainOptions:
 
 @click.command("train")
 @click.option("--layout", "layout", default=None, metavar="NAME|PATH",
-              help="Layout name (looked up in ./layouts) or path to a layout YAML file (required unless --layouts).")
-@click.option("--layouts", "layouts_dir", type=click.Path(file_okay=False), default=None, metavar="DIR",
-              help="Train on many sites: a `layout generate` folder (its train sites; validation on its val "
-                   "sites); architecture: set (e.g. --config anysite), or paper on sites that all have the "
-                   "same number of sensors. --layout is then not used.")
+              help="Layout name (looked up in ./layouts) or path to a layout YAML file (required unless --sites).")
+@option("--sites", "sites_dir", old=["--layouts"], type=click.Path(file_okay=False), default=None, metavar="DIR",
+        help="Train on many sites: a `layout generate` folder (its train sites; validation on its val "
+             "sites); architecture: set (e.g. --config anysite), or paper on sites that all have the "
+             "same number of sensors. --layout is then not used.")
 @click.option("--routes", "routes_dir", type=click.Path(file_okay=False), default=None,
-              help="Route folder; with --layouts the root of the per-site route folders ROUTES/<site>/, generated on "
-                   "first use [default: routes/<name of the --layouts folder>].")
+              help="Route folder; with --sites the root of the per-site route folders ROUTES/<site>/, generated on "
+                   "first use [default: routes/<name of the --sites folder>].")
 @click.option("--config", "config", default="paper", show_default=True, metavar="NAME|PATH",
-              help="Training preset (" + ", ".join(preset_names()) + ") or a YAML file of TrainConfig fields.")
+              help=presets_help() + " Its fields are overridden by the options below.")
 @click.option("--total-steps", type=click.IntRange(min=1), default=None, help="Override total_timesteps.")
 @click.option("--n-envs", type=click.IntRange(min=1), default=None, help="Override n_envs.")
 @click.option("--torch-threads", type=click.IntRange(min=1), default=None,
@@ -81,10 +82,11 @@ class TrainOptions:
                    "OUT/seeds.json lists them. compare takes OUT as one selector.")
 @click.option("--scheduler", default=None, metavar="tcp://HOST:PORT",
               help="With --seeds: train the seeds as tasks on this Dask scheduler (shared filesystem).")
-@click.option("--jobs", type=click.IntRange(min=1), default=1, show_default=True,
-              help="With --seeds: train this many seeds at once, each in its own process (no progress bars; each "
-                   "seed's eval_log.csv grows every validation). Each job must fit its cores: jobs x torch_threads "
-                   "<= CPUs (on 2 cores: --jobs 2 --torch-threads 1 trained 1.9-2.1x the steps/s of one such job; bench train --concurrent 2 measures it).")
+@option("--workers", old=["--jobs"], type=click.IntRange(min=1), default=1, show_default=True,
+        help="With --seeds: train this many seeds at once, each in its own worker process (no progress bars; "
+             "each seed's eval_log.csv grows every validation). Each worker must fit its cores: workers x "
+             "torch_threads <= CPUs (on 2 cores: --workers 2 --torch-threads 1 trained 1.9-2.1x the steps/s of "
+             "one such run; bench train --workers 2 measures it).")
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True, help="Run folder.")
 @click.option("--resume", is_flag=True, help="Continue an interrupted run from its last checkpoint.")
 @overwrite_option()
@@ -103,9 +105,9 @@ def train_cmd(**options):
       marinabench train --layout nominal --routes routes/nominal --config paper --out results/runs/paper
       marinabench train --layout nominal --routes demo/routes --config quick --out demo/run   # smoke test
       marinabench train --layout nominal --routes routes/nominal --config paper --seeds 0-4 --out results/runs/paper
-      marinabench train --layout nominal --routes routes/nominal --config paper --seeds 0-4 --jobs 2 --torch-threads 1 \\
+      marinabench train --layout nominal --routes routes/nominal --config paper --seeds 0-4 --workers 2 --torch-threads 1 \\
           --out results/runs/paper-seeds   # two seeds at a time on a 2-core machine
-      marinabench train --layouts layouts/generated --config anysite --out results/runs/anysite   # many sites
+      marinabench train --sites layouts/generated --config anysite --out results/runs/anysite   # many sites
     """
     run_train(TrainOptions(**options))
 
@@ -116,22 +118,22 @@ def run_train(o: TrainOptions) -> None:
     from marinabench.training.train import check_route_folder, train  # torch at import: heavy
 
     cfg = train_config(o)
-    if o.jobs > 1 and o.seeds_text is None:
-        raise InputError(f"--jobs {o.jobs} needs --seeds (it trains that many seeds at once)")
-    if o.jobs > 1 and o.scheduler is not None:
-        raise InputError("give --jobs (local processes) or --scheduler (a Dask cluster), not both")
-    if o.layouts_dir is not None:
+    if o.workers > 1 and o.seeds_text is None:
+        raise InputError(f"--workers {o.workers} needs --seeds (it trains that many seeds at once)")
+    if o.workers > 1 and o.scheduler is not None:
+        raise InputError("give --workers (local processes) or --scheduler (a Dask cluster), not both")
+    if o.sites_dir is not None:
         if o.layout is not None:
-            raise InputError("give --layout or --layouts, not both")
+            raise InputError("give --layout or --sites, not both")
         if o.seeds_text is not None or o.scheduler is not None:
             raise InputError("--seeds / --scheduler are for one layout; train many sites one seed at a time (--seed)")
-        routes_dir = o.routes_dir or str(Path("routes") / Path(o.layouts_dir).name)
+        routes_dir = o.routes_dir or str(Path("routes") / Path(o.sites_dir).name)
         state = train(None, routes_dir, cfg, Path(o.out_dir), seed=0 if o.seed is None else o.seed, resume=o.resume,
-                      overwrite=o.overwrite, quiet=o.quiet, layouts=o.layouts_dir)
+                      overwrite=o.overwrite, quiet=o.quiet, layouts=o.sites_dir)
         _report(state, o.out_dir)
         return
     if o.layout is None:
-        raise InputError("Missing option '--layout' (or --layouts DIR to train on many sites)")
+        raise InputError("Missing option '--layout' (or --sites DIR to train on many sites)")
     if o.routes_dir is None:
         raise InputError("Missing option '--routes' (required with --layout)")
     check_route_folder(o.routes_dir)
@@ -161,8 +163,8 @@ def train_config(o: TrainOptions):
 
 
 def run_seeds(o: TrainOptions, cfg) -> None:
-    """``--seeds`` (one after another, ``--jobs`` at a time, or on ``--scheduler``): refused where the jobs would
-    oversubscribe the CPUs."""
+    """``--seeds`` (one after another, ``--workers`` at a time, or on ``--scheduler``): refused where the worker
+    processes would oversubscribe the CPUs."""
     from marinabench.training.ppo import job_cpu_demand  # torch at import: heavy
     from marinabench.training.seeds import parse_seeds, train_seeds  # heavy: torch
 
@@ -174,17 +176,17 @@ def run_seeds(o: TrainOptions, cfg) -> None:
         seeds = parse_seeds(o.seeds_text)
     except ValueError as exc:
         raise InputError(str(exc)) from None
-    if o.jobs > 1:
+    if o.workers > 1:
         demand, cpus = job_cpu_demand(cfg), os.cpu_count() or 1
-        if o.jobs * demand > cpus:
-            raise InputError(f"--jobs {o.jobs}: each job runs {demand} busy thread(s) (torch_threads "
+        if o.workers * demand > cpus:
+            raise InputError(f"--workers {o.workers}: each worker runs {demand} busy thread(s) (torch_threads "
                              f"{cfg.torch_threads}{', pipelined' if cfg.pipeline_update else ''}"
                              f"{', tracker_parallel' if cfg.tracker_parallel else ''}), "
-                             f"{o.jobs * demand} in all on {cpus} CPU(s); oversubscribed jobs train slower than one "
-                             f"(measured on 2 cores: 2 jobs x 2 threads = 0.8x one job). Pass "
-                             f"{'--no-pipeline ' if cfg.pipeline_update else ''}--torch-threads 1 or fewer --jobs")
+                             f"{o.workers * demand} in all on {cpus} CPU(s); oversubscribed workers train slower than "
+                             f"one (measured on 2 cores: 2 workers x 2 threads = 0.8x one run). Pass "
+                             f"{'--no-pipeline ' if cfg.pipeline_update else ''}--torch-threads 1 or fewer --workers")
     results = train_seeds(o.layout, o.routes_dir, cfg, Path(o.out_dir), seeds, resume=o.resume, overwrite=o.overwrite,
-                          quiet=o.quiet, scheduler=o.scheduler, log=click.echo, jobs=o.jobs)
+                          quiet=o.quiet, scheduler=o.scheduler, log=click.echo, jobs=o.workers)
     best = ", ".join(f"seed {r['seed']} {r['best_rmse_m']:.2f} m" for r in results)
     click.echo(f"trained {len(results)} seed(s) -> {o.out_dir}/seed-N; best validation RMSE: {best}")
 

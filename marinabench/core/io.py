@@ -97,7 +97,7 @@ class FolderInUseError(ConfigError):
         self.args = (f"{folder} is in use by another marinabench process (pid {pid}); "
                      f"wait for it or use another {option}",)
 
-    def __reduce__(self):  # rebuilt from its own fields in another process (train --jobs), not from args
+    def __reduce__(self):  # rebuilt from its own fields in another process (train --workers), not from args
         return type(self), (self.folder, self.pid, self.option)
 
     def __str__(self) -> str:

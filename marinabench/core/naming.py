@@ -90,3 +90,13 @@ def selectors_help() -> str:
     families = "; ".join(f"{name} ({text})" for name, text in BUILTIN_SELECTORS.items())
     options = "; ".join(f"{suffix}: {text}" for suffix, text in SELECTOR_OPTIONS.items())
     return f"Built in: {families}. Name suffixes: {options}; e.g. eigx-k2, eigx-b30w, random-e3kj."
+
+
+def selector_list_help() -> str:
+    """The help of a ``--selectors`` option that takes what ``compare --selectors`` takes: the built-in
+    selectors (:func:`selectors_help`), the trained and plug-in forms, and one example."""
+    return ("Comma-separated selector names. " + selectors_help() + " Trained: policy=PATH (or LABEL=PATH; a "
+            "label has letters, digits, '-' and '_'), PATH a run folder or a model zip, e.g. "
+            "ig-rlss=results/runs/paper-v4 (each seed of a multi-seed run). Plug-ins: LABEL=module:attr, "
+            "LABEL=file.py:attr, or an installed plug-in's name (entry points 'marinabench.selectors'). "
+            "Example: always-on,eig,eigx-k2,ig-rlss=results/paper/policy.")

@@ -26,6 +26,15 @@ def preset_names() -> list[str]:
     """The training presets shipped in :data:`CONFIGS_DIR` (``train --config NAME``), sorted."""
     return sorted(p.stem for p in CONFIGS_DIR.glob("*.yaml"))
 
+
+def presets_help() -> str:
+    """The ``--config`` option's help: every shipped preset (:func:`preset_names`) and one example."""
+    names = preset_names()
+    example = "quick" if "quick" in names else (names or ["paper"])[0]
+    return (f"Training preset: {', '.join(names)} (each configs/NAME.yaml; e.g. --config {example}), or a YAML "
+            "file of TrainConfig fields.")
+
+
 class ConfigError(ValueError):
     """A settings file or value is invalid; the message names the file and the field."""
 

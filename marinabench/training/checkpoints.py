@@ -63,7 +63,7 @@ def check_resumable(out: Path, cfg: TrainConfig, layouts) -> dict | None:
                           "--total-steps / --n-envs / --torch-threads / --update-kernels / --pipeline")
     if saved_run.get("layouts") != (None if layouts is None else str(layouts)):
         raise ConfigError(cfg_path, "layouts", f"the run was started on {saved_run.get('layouts') or 'one layout'}"
-                          f", not {layouts or 'one layout'}; resume with the same --layout / --layouts")
+                          f", not {layouts or 'one layout'}; resume with the same --layout / --sites")
     finished = json.loads((out / "state.json").read_text()) if (out / "state.json").exists() else {}
     if finished.get("timesteps", 0) >= cfg.total_timesteps:  # nothing to do: leave the run as it is
         return {**finished, "already_complete": True}

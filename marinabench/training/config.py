@@ -222,7 +222,7 @@ class TrainConfig:
     set_policy: SetPolicyConfig = field(default_factory=SetPolicyConfig)
     """The set policy's network (``architecture: set``)."""
     sites: SitesConfig = field(default_factory=lambda: SitesConfig())
-    """Training on many sites (``train --layouts DIR``): slot groups, site switching, routes per site."""
+    """Training on many sites (``train --sites DIR``): slot groups, site switching, routes per site."""
     daynight: DayNight = field(default_factory=DayNight)
     """Day and night in training and validation (:class:`~marinabench.sensing.daylight.DayNight`,
     e.g. ``daynight: {time_of_day: uniform}``): the observation then has the two time-of-day
@@ -288,7 +288,7 @@ class TrainConfig:
 
 @dataclass(frozen=True)
 class SitesConfig:
-    """Training across many sites (``marinabench train --layouts DIR``, :mod:`marinabench.envs.multisite`)."""
+    """Training across many sites (``marinabench train --sites DIR``, :mod:`marinabench.envs.multisite`)."""
 
     groups: int = 5
     """The ``n_envs`` slots are split into this many contiguous groups; each group's episodes run on

@@ -62,7 +62,7 @@ def speed_of(cfg: TrainConfig, layouts=None) -> Accel:
 
 
 def job_cpu_demand(cfg: TrainConfig) -> int:
-    """Threads one training process of ``cfg`` keeps busy at once (for ``train --seeds --jobs``):
+    """Threads one training process of ``cfg`` keeps busy at once (for ``train --seeds --workers``):
     :meth:`~marinabench.training.accel.Accel.busy_threads`."""
     return speed_of(cfg).busy_threads()
 

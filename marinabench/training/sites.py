@@ -1,4 +1,4 @@
-"""The sites of a run on many sites (``train --layouts DIR``): which a ``layout generate`` folder's sites
+"""The sites of a run on many sites (``train --sites DIR``): which a ``layout generate`` folder's sites
 train and validate, checked against the training config, with their route splits."""
 
 from __future__ import annotations
@@ -35,10 +35,10 @@ def plan_sites(layouts: str | Path, routes: str | Path, cfg: TrainConfig, quiet:
     architecture, every one with the same number) and make sure their route splits exist
     (:func:`~marinabench.envs.multisite.ensure_site_routes`: generated on first use)."""
     if cfg.architecture not in ("set", "paper"):
-        raise ConfigError("training config", "architecture", "training on many sites (--layouts) needs "
+        raise ConfigError("training config", "architecture", "training on many sites (--sites) needs "
                           "architecture: set, or paper on sites that all have the same number of sensors")
     if cfg.action != "sensor":
-        raise ConfigError("training config", "action", "training on many sites (--layouts) picks one sensor "
+        raise ConfigError("training config", "action", "training on many sites (--sites) picks one sensor "
                           "per step (action: sensor)")
     if cfg.sites.groups > cfg.n_envs:
         raise ConfigError("training config", "sites.groups", f"must be <= n_envs ({cfg.n_envs})")

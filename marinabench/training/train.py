@@ -139,7 +139,7 @@ def many_sites(layouts: str | Path, routes: str, cfg: TrainConfig, seed: int, qu
     (:func:`~marinabench.training.sites.plan_sites`: route splits generated on first use)."""
     if cfg.daynight.enabled:
         raise ConfigError("--config", "daynight", "day/night is not built for training on many sites "
-                          "(--layouts) yet; train on one --layout")
+                          "(--sites) yet; train on one --layout")
     plan = plan_sites(layouts, routes, cfg, quiet)
     record = {"layouts": str(layouts), "routes": str(routes), "seed": int(seed), "sim_version": SIM_VERSION,
               "train": to_mapping(cfg)}

@@ -201,7 +201,7 @@ def test_accuracy_rollouts_pair_the_same_episodes(trained, tiny_routes):
 
 # ------------------------------------------------------------------------------------------------ CLI
 def _scaling(*args):
-    return CliRunner().invoke(main, ["bench", "scaling", "--episodes", "2", "--steps", "3", *args])
+    return CliRunner().invoke(main, ["bench", "scaling", "--n-routes", "2", "--steps", "3", *args])
 
 
 def test_cli_refuses_more_sensors_than_the_model_serves():

@@ -137,7 +137,7 @@ def test_cli_pipelined(tiny_routes):
 
 
 def test_concurrent_runs_reproduce_the_single_run_per_seed(tiny_routes, result):
-    """``--concurrent 2``: two spawned runs, seeds 0 and 1; seed 0's policy is the single run's
+    """``--workers 2``: two spawned runs, seeds 0 and 1; seed 0's policy is the single run's
     (a run's result does not depend on what runs beside it), seed 1's differs; the report prints
     the aggregate against the single runs."""
     from marinabench.bench.train import concurrent_round, format_profile

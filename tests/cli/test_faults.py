@@ -345,7 +345,7 @@ def test_read_only_output_folder_is_one_line(tiny_routes, copy, tmp_path, fresh)
 
 
 def test_folder_in_use_error_survives_another_process(tmp_path):
-    """`train --jobs` reports a seed process's error in the parent: the pickled error keeps its message
+    """`train --workers` reports a seed process's error in the parent: the pickled error keeps its message
     (it was rebuilt from its one-string args: 'pid ' empty and 'use another in use')."""
     import pickle
 

@@ -2,19 +2,43 @@
 
 from __future__ import annotations
 
+import importlib
 import re
 
+import click
+import pytest
 from click.testing import CliRunner
 
-from marinabench.cli import main
+from marinabench.cli import COMMANDS, main
 from marinabench.core.naming import (
     BASELINE_NAMES,
     BUILTIN_SELECTORS,
     SUBSET_FAMILIES,
+    selector_list_help,
     selectors_help,
 )
 from marinabench.core.settings import preset_names
 from marinabench.selection.selectors import SelectorSpec
+
+LABEL_SELECTORS = {"replay"}
+"""Commands whose ``--selectors`` picks labels a comparison already has (not selector names to run)."""
+
+
+def _commands_with(option: str) -> list[str]:
+    """Every leaf command (as ``"bench train"``) that has ``option``."""
+    def walk(cmd, path):
+        if isinstance(cmd, click.Group):
+            for name, sub in cmd.commands.items():
+                yield from walk(sub, f"{path} {name}")
+        elif any(option in getattr(p, "opts", ()) for p in cmd.params):
+            yield path
+
+    return [path for name, (module, attr, _) in COMMANDS.items()
+            for path in walk(getattr(importlib.import_module(module), attr), name)]
+
+
+SELECTOR_COMMANDS = [c for c in _commands_with("--selectors") if c not in LABEL_SELECTORS]
+PRESET_COMMANDS = _commands_with("--config")
 
 
 def _help(*args: str) -> str:
@@ -37,8 +61,32 @@ def test_compare_help_lists_every_built_in_selector_and_each_example_parses():
         assert SelectorSpec.parse_list(name)[0].name == name
 
 
-def test_train_help_names_every_shipped_preset():
-    text = _help("train")
+def test_the_commands_taking_selectors_and_presets_are_found():
+    assert {"compare", "bench tracker-zones"} <= set(SELECTOR_COMMANDS)
+    assert {"train", "bench train"} <= set(PRESET_COMMANDS)
     assert len(preset_names()) >= 2
+
+
+@pytest.mark.parametrize("command", SELECTOR_COMMANDS)
+def test_every_selector_help_lists_every_built_in_selector_and_form(command):
+    text = _help(*command.split())
+    for name in BUILTIN_SELECTORS:
+        assert f"{name} (" in text, name
+    for form in ("policy=PATH", "LABEL=module:attr", "-kN", "-bWw", "-eEkj", "Example: "):
+        assert form in text, form
+
+
+def test_the_selector_lists_example_parses():
+    example = re.search(r"Example: (\S+)\.$", selector_list_help()).group(1)
+    specs = SelectorSpec.parse_list(example)
+    assert [s.name for s in specs] == example.split(",")[:-1] + ["ig-rlss"]
+    assert specs[-1].kind == "policy" and specs[-1].path == "results/paper/policy"
+
+
+@pytest.mark.parametrize("command", PRESET_COMMANDS)
+def test_every_config_help_lists_every_shipped_preset_with_an_example(command):
+    text = _help(*command.split())
     for name in preset_names():
-        assert name in text, name
+        assert re.search(rf"(?<![\w-]){re.escape(name)}(?![\w-])", text), name
+    example = re.search(r"e\.g\. --config ([\w-]+)", text)
+    assert example and example.group(1) in preset_names()

@@ -245,7 +245,7 @@ def test_exported_measurements_replay_to_the_logged_estimates(tiny_routes, world
     np.testing.assert_array_equal(again.est_y_m.to_numpy(), steps.est_y_m.to_numpy())
     # CSV too; an existing file is not replaced without --overwrite
     csv = tmp_path / "meas.csv"
-    assert CliRunner().invoke(main, ["export", "measurements", str(out), "--selector", "eig", "--routes", "1",
+    assert CliRunner().invoke(main, ["export", "measurements", str(out), "--selector", "eig", "--route-ids", "1",
                                      "--out", str(csv)]).exit_code == 0
     back = pd.read_csv(csv)
     assert set(back.route_id) == {1} and len(back) == (df.route_id == 1).sum()

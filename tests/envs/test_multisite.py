@@ -1,5 +1,5 @@
 """Training on many sites: per-site route caches, the slot-group vec env that
-moves between sites, `train --layouts`, validation on held-out sites, and compare on a test site."""
+moves between sites, `train --sites`, validation on held-out sites, and compare on a test site."""
 
 from __future__ import annotations
 
@@ -149,11 +149,11 @@ def test_train_on_many_sites_and_compare_zero_shot(sites, tmp_path):
 
 def test_cli_train_layouts_refusals(sites, tmp_path):
     root, _, _ = sites
-    res = CliRunner().invoke(main, ["train", "--layouts", str(root / "layouts"), "--config", "paper", "--out",
+    res = CliRunner().invoke(main, ["train", "--sites", str(root / "layouts"), "--config", "paper", "--out",
                                     str(tmp_path / "r"), "--quiet"])  # these sites have 3-8 sensors
     assert res.exit_code == 2 and "needs the same number on every site" in res.output, res.output
     assert "sensors, but gen-s7-000.yaml has" in res.output
-    res = CliRunner().invoke(main, ["train", "--layouts", str(root / "layouts"), "--layout", "nominal", "--config",
+    res = CliRunner().invoke(main, ["train", "--sites", str(root / "layouts"), "--layout", "nominal", "--config",
                                     "anysite", "--out", str(tmp_path / "r"), "--quiet"])
     assert res.exit_code == 2 and "not both" in res.output
     res = CliRunner().invoke(main, ["train", "--layout", "nominal", "--out", str(tmp_path / "r"), "--quiet"])
@@ -237,7 +237,7 @@ def test_paper_architecture_trains_on_many_sites(five_sensor_sites, tmp_path):
 
 
 def test_many_site_training_runs_under_the_training_sim_config(sites, tmp_path, monkeypatch):
-    """Regression: with --layouts the training env, the EIG-SS reference and the validation rollouts ran
+    """Regression: with --sites the training env, the EIG-SS reference and the validation rollouts ran
     the default SimConfig, so tracker_parallel was recorded in the manifest but not used."""
     import marinabench.envs.multisite as ms
     import marinabench.training.accel.numba_threads as nt

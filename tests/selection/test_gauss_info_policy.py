@@ -124,7 +124,7 @@ def test_a_record_that_contradicts_the_model_is_refused_in_one_line(info_run, ti
                                          "--out", str(tmp_path / "c"), "--quiet"])
 
     one_line_error(compare(run), "train.set_policy.gauss_info", "reads 19")
-    one_line_error(CliRunner().invoke(main, ["bench", "scaling", "--episodes", "2", "--steps", "3", "--routes",
+    one_line_error(CliRunner().invoke(main, ["bench", "scaling", "--n-routes", "2", "--steps", "3", "--routes",
                                              str(tiny_routes), "--sensors", "5", "--set-policy", str(run)]),
                    "train.set_policy.gauss_info", "reads 19")
     _write_record(run, "yes")

@@ -63,15 +63,15 @@ def test_the_generator_varies_what_matters():
 
 def test_cli_generate_and_refusals(tmp_path):
     out = tmp_path / "g"
-    res = CliRunner().invoke(main, ["layout", "generate", "--n", "3", "--val", "1", "--test", "1", "--seed", "0",
+    res = CliRunner().invoke(main, ["layout", "generate", "--n-sites", "3", "--val", "1", "--test", "1", "--seed", "0",
                                     "--out", str(out), "--quiet"])
     assert res.exit_code == 0, res.output
     assert "wrote 3 site(s)" in res.output and "(1 train, 1 val, 1 test)" in res.output
     assert json.loads((out / "manifest.json").read_text())["kind"] == "marinabench.generated_layouts"
-    res = CliRunner().invoke(main, ["layout", "generate", "--n", "3", "--val", "1", "--test", "1", "--out", str(out),
+    res = CliRunner().invoke(main, ["layout", "generate", "--n-sites", "3", "--val", "1", "--test", "1", "--out", str(out),
                                     "--quiet"])
     assert res.exit_code == 2 and "--overwrite" in res.output
-    res = CliRunner().invoke(main, ["layout", "generate", "--n", "3", "--val", "2", "--test", "1",
+    res = CliRunner().invoke(main, ["layout", "generate", "--n-sites", "3", "--val", "2", "--test", "1",
                                     "--out", str(tmp_path / "h"), "--quiet"])
     assert res.exit_code == 2 and "leave no training sites" in res.output and "Traceback" not in res.output
 
@@ -193,7 +193,7 @@ def test_site_settings_refusals():
     (["--cluster-radius-m", "0-50"], ["--cluster-radius-m 0-50"]),
 ])
 def test_cli_generate_refuses_bad_large_site_options(tmp_path, args, words):
-    res = CliRunner().invoke(main, ["layout", "generate", "--n", "3", "--val", "1", "--test", "1",
+    res = CliRunner().invoke(main, ["layout", "generate", "--n-sites", "3", "--val", "1", "--test", "1",
                                     "--out", str(tmp_path / "g"), "--quiet", *args])
     one_line_error(res, *words)
     assert not (tmp_path / "g").exists()
@@ -201,7 +201,7 @@ def test_cli_generate_refuses_bad_large_site_options(tmp_path, args, words):
 
 def test_cli_generate_large_sites(tmp_path):
     out = tmp_path / "g"
-    res = CliRunner().invoke(main, ["layout", "generate", "--n", "3", "--val", "1", "--test", "1", "--seed", "4",
+    res = CliRunner().invoke(main, ["layout", "generate", "--n-sites", "3", "--val", "1", "--test", "1", "--seed", "4",
                                     "--n-sensors", "12-16", "--lidar-share", "0.3-0.4", "--cluster-share", "0.5",
                                     "--cluster-size", "3-3", "--out", str(out), "--quiet"])
     assert res.exit_code == 0, res.output

@@ -165,7 +165,7 @@ def test_first_order_camera_model_fails_the_tail_check(consistency):
 
 
 def test_bench_consistency_cli():
-    res = CliRunner().invoke(main, ["bench", "consistency", "--n", "20000", "--seed", "2"])
+    res = CliRunner().invoke(main, ["bench", "consistency", "--n-points", "20000", "--seed", "2"])
     assert res.exit_code == 0, res.output
     for word in ("machine:", "command:", "goal:", "cam_west", "lidar_basin", "first_order", "image"):
         assert word in res.output

@@ -1,5 +1,5 @@
 """``tracker_parallel``: a speed setting of training (same policy, free at resume), numba's TBB layer
-when installed, and the --jobs CPU check that counts its threads."""
+when installed, and the --workers CPU check that counts its threads."""
 
 from __future__ import annotations
 

@@ -606,8 +606,8 @@ def test_train_seeds_on_a_dask_cluster_match_local(tiny_routes, tmp_path):
 
 
 def test_train_seeds_in_parallel_jobs_match_one_after_another(tiny_routes, tmp_path, monkeypatch):
-    """``--jobs 2`` trains the same policies as one seed after another (a seed's result does not
-    depend on how it was scheduled), and the CLI refuses --jobs that oversubscribe the cores."""
+    """``--workers 2`` trains the same policies as one seed after another (a seed's result does not
+    depend on how it was scheduled), and the CLI refuses --workers that oversubscribe the cores."""
     import yaml
     from click.testing import CliRunner
 
@@ -639,9 +639,9 @@ def test_train_seeds_in_parallel_jobs_match_one_after_another(tiny_routes, tmp_p
     args = ["train", "--layout", "nominal", "--routes", str(tiny_routes), "--config", str(cfg_file), "--quiet",
             "--out", str(tmp_path / "cli")]
     monkeypatch.setattr("os.cpu_count", lambda: 2)
-    for extra, words in ((["--seeds", "0-1", "--jobs", "2"], "oversubscribed"),
-                         (["--jobs", "2"], "needs --seeds"),
-                         (["--seeds", "0-1", "--jobs", "2", "--scheduler", "tcp://127.0.0.1:1"], "not both")):
+    for extra, words in ((["--seeds", "0-1", "--workers", "2"], "oversubscribed"),
+                         (["--workers", "2"], "needs --seeds"),
+                         (["--seeds", "0-1", "--workers", "2", "--scheduler", "tcp://127.0.0.1:1"], "not both")):
         res = CliRunner().invoke(main, args + extra)
         assert res.exit_code == 2 and words in res.output and "Traceback" not in res.output, res.output
     assert not (tmp_path / "cli").exists()
@@ -649,7 +649,7 @@ def test_train_seeds_in_parallel_jobs_match_one_after_another(tiny_routes, tmp_p
 
 @pytest.mark.slow
 def test_ctrl_c_stops_parallel_seeds_with_their_checkpoints(tiny_routes, tmp_path):
-    """``--jobs 2`` started in the background (SIGINT ignored, as nohup's shells do) and sent one
+    """``--workers 2`` started in the background (SIGINT ignored, as nohup's shells do) and sent one
     SIGINT: the running seeds save their checkpoints, the command names them and exits 130, and
     the seed not started yet does not start."""
     import os
@@ -667,7 +667,7 @@ def test_ctrl_c_stops_parallel_seeds_with_their_checkpoints(tiny_routes, tmp_pat
                                                                         torch_threads=1))))
     out = tmp_path / "multi"
     cmd = [sys.executable, "-m", "marinabench.cli", "train", "--layout", "nominal", "--routes", str(tiny_routes),
-           "--config", str(cfg_file), "--seeds", "0-2", "--jobs", "2", "--out", str(out)]
+           "--config", str(cfg_file), "--seeds", "0-2", "--workers", "2", "--out", str(out)]
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                             preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
     deadline = time.monotonic() + 240
