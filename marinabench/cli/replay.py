@@ -201,10 +201,10 @@ def replay(**options):
 
     \b
     Example:
-      marinabench replay results/compare/main --route 12 --selectors eig,policy --out replay.gif
-      marinabench replay results/compare/main --route 12 --start-s 300 --end-s 420 --view track \\
+      marinabench replay results/compare/main --route 2 --selectors eig,policy --out replay.gif
+      marinabench replay results/compare/main --route 2 --start-s 300 --end-s 420 --view track \\
           --width 480 --fps 3 --out replay.mp4          # needs pip install 'marinabench[video]'
-      marinabench replay results/compare/main --route 12 --still 350 --out step350.png
+      marinabench replay results/compare/main --route 2 --still 350 --out step350.png
     """
     opts = ReplayOptions(**options)
     out = Path(opts.out_path)

@@ -75,7 +75,7 @@ def check_out_dir(out_dir: Path, compare_dir: Path, overwrite: bool) -> None:
             raise FileExistsError(f"{out_dir} exists and is not a folder")
         if any(out_dir.iterdir()) and not overwrite:
             raise FileExistsError(f"{out_dir} already holds a report "
-                                  "(pass overwrite=True / --overwrite to replace it)")
+                                  "(--overwrite replaces it)")
 
 
 @dataclass
