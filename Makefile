@@ -39,7 +39,7 @@ demo: $(VENV)/.installed
 	@echo "== demo 3/5: a smoke-test PPO policy (--config quick: 6000 steps, not the paper's 2e7) -> $(DEMO_DIR)/run"
 	$(VENV)/bin/marinabench train --layout nominal --routes $(DEMO_DIR)/routes --config quick --out $(DEMO_DIR)/run --overwrite
 	@echo "== demo 4/5: the baselines, the smoke-test policy and the committed paper policy (ig-rlss, 5 seeds) on the 10 test routes, matched seeds -> $(DEMO_DIR)/compare"
-	$(VENV)/bin/marinabench compare --layout nominal --routes $(DEMO_DIR)/routes --split test --selectors always-on,random,eig,myopic,policy=$(DEMO_DIR)/run,ig-rlss=results/runs/paper-v4 --seed 0 --out $(DEMO_DIR)/compare --overwrite
+	$(VENV)/bin/marinabench compare --layout nominal --routes $(DEMO_DIR)/routes --split test --selectors always-on,random,eig,myopic,policy=$(DEMO_DIR)/run,ig-rlss=results/paper/policy --seed 0 --out $(DEMO_DIR)/compare --overwrite
 	@echo "== demo 5/5: statistics, tables and figures, the paper policy's seed 0 as the candidate -> $(DEMO_DIR)/report"
 	$(VENV)/bin/marinabench stats report $(DEMO_DIR)/compare --out $(DEMO_DIR)/report --candidate ig-rlss-s0 --overwrite
 	@echo "demo report: $(DEMO_DIR)/report/report.md"
@@ -47,7 +47,7 @@ demo: $(VENV)/.installed
 # The paper's experiment at full scale (hours on 2 cores). Every step resumes or skips what is done:
 # committed routes and perturbed layouts are reused, the five training seeds resume (two at a time,
 # each on one torch thread: measured fastest on two cores), compare skips finished chunks.
-PAPER_RUN := results/runs/paper-v4
+PAPER_RUN := results/paper/policy
 PAPER_CMP := results/compare/paper
 PERTURBED := $(sort $(wildcard layouts/perturbed/nominal-p*.yaml))
 reproduce: $(VENV)/.installed

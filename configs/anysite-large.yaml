@@ -3,7 +3,7 @@
 # `layout generate --n-sensors 5-40 --lidar-share 0.25-0.4 --cluster-share 0.5`), so that the policy has
 # to rank many similar sensors (the 3-8-sensor anysite policy leaves the extra ones unused at N = 10-40).
 # A site with more than n_max sensors is refused in one line, by `train --layouts` and by `compare`.
-#   marinabench train --layouts layouts/generated-large --config anysite-large --out results/runs/anysite-large
+#   marinabench train --layouts layouts/generated-large --config anysite-large --out results/any-site/set-large/policy
 # Fields: marinabench/training/config.py (TrainConfig, SetPolicyConfig, SitesConfig).
 total_timesteps: 20000000
 n_envs: 50
@@ -24,13 +24,13 @@ eval_every_steps: 500000
 eval_seed: 0
 # also test each validation against EIG-SS per zone (TOST, as the zero-shot table) and keep the checkpoint
 # whose worst test is best in best_tost_model.zip (best_model.zip: lowest RMSE). Turned on at 1.2e7 steps of
-# results/runs/anysite-large (it is not part of the run's identity).
+# the committed run, results/any-site/set-large/policy (it is not part of the run's identity).
 checkpoint_reference: eig
 architecture: set
 torch_threads: 1          # runs beside another training job on a 2-core machine (no oversubscription)
 # gauss_info: each token's linear-Gaussian expected information gain (README "A precision token"), the
 # feature that ranks near-identical sensors as EIG-SS does.
-# 32-wide (as results/anysite's first run): with the packed forward pass (present sensors only) a PPO
+# 32-wide (as the first any-site run, results/any-site/set-sites): with the packed forward pass (present sensors only) a PPO
 # update of 50,000 samples on sites of 5-40 sensors takes about 14 s on one thread against 35 s for the
 # 64-wide network (60 s before packing), so 2e7 steps fit in about 2.5 h instead of 10-11 h.
 set_policy: {n_max: 40, encoder_arch: [32, 32], head_arch: [32], value_arch: [32], pooling: mean,

@@ -7,17 +7,18 @@
 # each on the first N_ROUTES test routes with matched seeds, then the summary tables. The full zero-shot
 # table (every architecture and training set, all test sites): scripts/zero_shot_eval.sh.
 # Usage: scripts/anysite_eval.sh [RUN_DIR]
-#   env: N_ROUTES=100, WORKERS=2, OUT=results/compare/anysite, SUMMARY=results/anysite (the tables),
+#   env: N_ROUTES=100, WORKERS=2, OUT=results/compare/anysite, SUMMARY=results/any-site/set-sites (the tables),
 #        GEN=layouts/generated (the generated-sites folder), SITES="gen-s0-180 ..." or SITES=all (every
 #        test site of GEN's manifest). The large-site run:
-#   GEN=layouts/generated-large SITES=all OUT=results/compare/anysite-large SUMMARY=results/anysite-large \
+#   GEN=layouts/generated-large SITES=all OUT=results/compare/anysite-large SUMMARY=results/compare/anysite-large \
 #       scripts/anysite_eval.sh results/runs/anysite-large
+#   (RUN_DIR needs its last_model.zip; results/any-site/set-large/policy keeps only its best checkpoints)
 set -euo pipefail
-RUN=${1:-results/runs/anysite}
+RUN=${1:-results/any-site/set-sites/policy}
 N=${N_ROUTES:-100}
 W=${WORKERS:-2}
 OUT=${OUT:-results/compare/anysite}
-SUMMARY=${SUMMARY:-results/anysite}
+SUMMARY=${SUMMARY:-results/any-site/set-sites}
 GEN=${GEN:-layouts/generated}
 GEN_ROUTES=routes/$(basename "$GEN")
 MB=(env PYTHONPATH="$PWD" .venv/bin/python -m marinabench.cli)
@@ -40,7 +41,7 @@ ensure_site_routes([Path('$GEN/' + s + '.yaml') for s in '${SITES[*]}'.split()],
                    {'test': 100}, seed=0, progress=False)"
 
 t "compare nominal" "${MB[@]}" compare --layout nominal --layout layouts/perturbed/nominal-p01.yaml --routes routes/nominal --split test \
-    --n-routes "$N" --selectors "$BASE,ig-rlss=results/runs/paper-v4/seed-0,$POL" --seed 0 --workers "$W" --quiet \
+    --n-routes "$N" --selectors "$BASE,ig-rlss=results/paper/policy/seed-0,$POL" --seed 0 --workers "$W" --quiet \
     --out "$OUT/nominal"
 t "compare estuary" "${MB[@]}" compare --layout estuary --routes routes/estuary --split test --n-routes "$N" \
     --selectors "$BASE,$POL" --seed 0 --workers "$W" --quiet --out "$OUT/estuary"

@@ -7,7 +7,8 @@ pooled over the generated test sites (episodes of all of them, paired within eac
 median selection wall time per decision; and copies each report's ``report.md`` and main CSVs into
 ``OUT/<site>/``.
 
-    python scripts/anysite_summary.py --compare results/compare/anysite --run results/runs/anysite --out results/anysite
+    python scripts/anysite_summary.py --compare results/compare/anysite --run results/any-site/set-sites/policy \
+        --out results/any-site/set-sites
 """
 
 from __future__ import annotations
@@ -67,8 +68,8 @@ def site_delta_figure(tost: pd.DataFrame, n_sensors: dict[str, int], out_png: Pa
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--compare", default="results/compare/anysite")
-    ap.add_argument("--run", default="results/runs/anysite")
-    ap.add_argument("--out", default="results/anysite")
+    ap.add_argument("--run", default="results/any-site/set-sites/policy")
+    ap.add_argument("--out", default="results/any-site/set-sites")
     ap.add_argument("--gen", default="layouts/generated", help="the generated-sites folder (for --figure-only)")
     ap.add_argument("--figure-only", action="store_true",
                     help="only redraw OUT/site_deltas.png from OUT/tost_set_vs_eig.csv (no comparison needed)")

@@ -1,7 +1,8 @@
 """The baselines on the validation episodes of a many-site run: what its eval_log.csv
 RMSE compares with. Same sites, routes and seed as the run's MultiSiteEvaluator.
 
-    python scripts/anysite_val_baselines.py results/runs/anysite > results/anysite/val_baselines.csv
+    python scripts/anysite_val_baselines.py results/any-site/set-sites/policy \
+        > results/any-site/set-sites/val_baselines.csv
 """
 
 from __future__ import annotations

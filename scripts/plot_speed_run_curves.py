@@ -6,10 +6,9 @@ same 200 validation routes); the figure is :func:`marinabench.analysis.figures.p
 per run, median bold, min–max band shaded), and a table is printed: the final, last-five-mean and mean
 RMSE, and how many validations lie inside the first group's min–max band.
 
-    python scripts/plot_speed_run_curves.py --out results/runs/paper-speed-onednn/validation_curves.png \\
-        --group "paper seeds, aten, torch 1 thread" results/runs/paper-v4/seed-{0,1,2,3,4} \\
-        --group "aten, torch 2 threads" results/runs/paper-speed-tbb \\
-        --group "update_kernels onednn" results/runs/paper-speed-onednn
+    python scripts/plot_speed_run_curves.py --out validation_curves.png \\
+        --group "paper seeds, aten, torch 1 thread" results/paper/policy/seed-{0,1,2,3,4} \\
+        --group "my speed runs" results/runs/speed-s0 results/runs/speed-s1
 
 ``--test A B`` (group names) adds an exact two-sided permutation test of the difference in each run's
 mean of the last five and mean of all validations between groups A and B (every split of the pooled runs

@@ -23,9 +23,10 @@
 #   env: OUT=results/compare/zero-shot  N_NAMED=500  N_GEN=50  WORKERS=2
 #        CLASSES="nominal estuary generated generated-n5" (generated-large: add it for n_max-40 policies)
 # e.g.
-#   TAG=base ANY=always-on,random,eig,myopic,set-sites=results/anysite/policy scripts/zero_shot_eval.sh
-#   TAG=nominal-trained ANY=set-nominal=results/runs/set-nominal \
-#       FIVE=paper-nominal=results/runs/paper-v4,paper-sites=results/runs/paper-sites scripts/zero_shot_eval.sh
+#   TAG=base ANY=always-on,random,eig,myopic,set-sites=results/any-site/set-sites/policy scripts/zero_shot_eval.sh
+#   TAG=nominal-trained ANY=set-nominal=results/zero-shot/set-nominal/policy \
+#       FIVE=paper-nominal=results/paper/policy,paper-sites=results/zero-shot/paper-sites/policy \
+#       scripts/zero_shot_eval.sh
 # then: python scripts/zero_shot_summary.py --compare results/compare/zero-shot --out results/zero-shot
 set -euo pipefail
 OUT=${OUT:-results/compare/zero-shot}

@@ -1,9 +1,9 @@
 """Which sensors the one set policy picks at N > 8, and whether its token ``sensor_count`` explains its
 zero-shot accuracy gap (README "Scaling beyond five sensors"; the recorded answer is
-``results/anysite/scaling/diagnose.txt``).
+``results/any-site/set-sites/scaling/diagnose.txt``).
 
-    marinabench bench scaling-picks --set-policy results/anysite/policy --sensors 5,10,40 --n-routes 50 \
-        --out results/anysite/scaling/diagnose.txt
+    marinabench bench scaling-picks --set-policy results/any-site/set-sites/policy --sensors 5,10,40 --n-routes 50 \
+        --out results/any-site/set-sites/scaling/diagnose.txt
 
 On the same test routes and seed as ``bench scaling --accuracy-routes``, for every N-sensor synthetic
 layout (:func:`marinabench.bench.scaling.synthetic_layout`):

@@ -193,7 +193,7 @@ def bench_selectors_cmd(layout, routes_dir, episodes, steps, eig_draws, policy):
 
     \b
     Example:
-      marinabench bench selectors --policy results/paper/policy
+      marinabench bench selectors --policy results/paper/policy/seed-0
     """
     from marinabench.bench.env import bench_selectors, header  # heavy (numba kernels, torch)
 
@@ -289,7 +289,7 @@ def bench_scaling_cmd(**options):
     \b
     Example:
       marinabench bench scaling --episodes 50 --steps 20 --out scaling.png --csv scaling.csv
-      marinabench bench scaling --set-policy results/anysite/policy --set-n-max 40 --accuracy-routes 50
+      marinabench bench scaling --set-policy results/any-site/set-sites/policy --set-n-max 40 --accuracy-routes 50
     """
 
     from marinabench.bench.env import header  # heavy (numba kernels, torch)
@@ -571,7 +571,7 @@ def bench_set_policy_update_cmd(batch, n_max, n_range, repeats):
 
 
 @bench.command("scaling-picks")
-@click.option("--set-policy", "set_policy_path", type=click.Path(), default="results/anysite/policy",
+@click.option("--set-policy", "set_policy_path", type=click.Path(), default="results/any-site/set-sites/policy",
               show_default=True, metavar="PATH", help="A trained set policy (run folder or zip).")
 @layout_option(default="nominal")
 @_routes_option()
@@ -591,7 +591,7 @@ def bench_scaling_picks_cmd(set_policy_path, sensors, out_path, **fields):
 
     \b
     Example:
-      marinabench bench scaling-picks --set-policy results/anysite/policy --sensors 5,10,40 --n-routes 50
+      marinabench bench scaling-picks --set-policy results/any-site/set-sites/policy --sensors 5,10,40 --n-routes 50
     """
     from marinabench.bench.scaling import load_set_policy  # heavy (torch, stable_baselines3)
     from marinabench.bench.scaling_picks import PicksStudy, scaling_picks  # heavy: numba kernels

@@ -58,7 +58,7 @@ class CompareOptions:
 @click.option("--selectors", "selectors_text", default="always-on,random,eig,myopic", show_default=True,
               help="Comma-separated selector names. " + selectors_help() + " Trained: policy=PATH (or "
                    "LABEL=PATH; a label has letters, digits, '-' and '_'), PATH a run folder or a model zip, "
-                   "e.g. ig-rlss=results/runs/paper-v4 (each seed of a multi-seed run). Plug-ins: "
+                   "e.g. ig-rlss=results/paper/policy (each seed of a multi-seed run). Plug-ins: "
                    "LABEL=module:attr, LABEL=file.py:attr, or an installed plug-in's name (entry points "
                    "'marinabench.selectors').")
 @click.option("--k", "k", type=click.IntRange(min=1), default=1, show_default=True,
@@ -106,7 +106,7 @@ def compare(**options):
     \b
     Example:
       marinabench compare --layout nominal --routes routes/nominal --split test --n-routes 100 \\
-          --selectors always-on,random,eig,myopic,policy=results/paper/policy --out results/compare/main
+          --selectors always-on,random,eig,myopic,policy=results/paper/policy/seed-0 --out results/compare/main
       marinabench compare --layout nominal --layout layouts/perturbed/nominal-p01.yaml ... (zero-shot)
       marinabench compare ... --selectors always-on,mine=examples/nearest_selector.py:NearestSensor \\
           --tracker ekf --sim-config settings.yaml --log-measurements --out results/compare/mine

@@ -43,7 +43,8 @@ from tests.conftest import one_line_error
 
 th.set_num_threads(1)
 REPO = Path(__file__).resolve().parents[2]
-TRAINED = REPO / "results" / "anysite" / "policy"
+TRAINED = REPO / "results" / "any-site" / "set-sites" / "policy"
+PAPER_SEED = REPO / "results" / "paper" / "policy" / "seed-0"
 
 
 @pytest.fixture(scope="module")
@@ -212,7 +213,7 @@ def test_cli_refuses_more_sensors_than_the_model_serves():
 
 
 def test_cli_refuses_a_policy_that_is_not_a_set_policy(tmp_path):
-    one_line_error(_scaling("--set-policy", str(REPO / "results" / "paper" / "policy")), "not a set policy",
+    one_line_error(_scaling("--set-policy", str(PAPER_SEED)), "not a set policy",
                    "best_model.zip")
     one_line_error(_scaling("--set-policy", str(tmp_path / "none.zip")), "none.zip")
     (tmp_path / "junk.zip").write_bytes(b"not a zip")
@@ -263,4 +264,4 @@ def test_scaling_picks_prints_accuracy_and_pick_shares(tiny_routes, tmp_path):
 def test_scaling_picks_refuses_bad_counts_and_policies(tmp_path):
     one_line_error(CliRunner().invoke(main, ["bench", "scaling-picks", "--sensors", "5,x"]), "--sensors")
     one_line_error(CliRunner().invoke(main, ["bench", "scaling-picks", "--set-policy",
-                                             str(REPO / "results" / "paper" / "policy")]), "not a set policy")
+                                             str(PAPER_SEED)]), "not a set policy")

@@ -146,10 +146,12 @@ def test_old_run_folders_load_with_a_warning(fake_run, tiny_routes, tmp_path):
     assert "training site unknown" in checks["nominal"]
 
 
-def test_paper_policy_still_loads():
-    paper = Path(__file__).resolve().parents[2] / "results" / "paper" / "policy"
+@pytest.mark.parametrize("run", ["policy/seed-0", "policy-sim-v1"])
+def test_paper_policy_still_loads(run):
+    """The committed paper policies load: a headline seed and the one trained under simulator version 1."""
+    paper = Path(__file__).resolve().parents[2] / "results" / "paper" / run
     if not (paper / "best_model.zip").exists():
-        pytest.skip("results/paper/policy not in this checkout")
+        pytest.skip(f"results/paper/{run} not in this checkout")
     assert PolicySelector.load(paper).observation_size == 56
 
 
@@ -163,7 +165,7 @@ def test_bad_selector_labels_refused(text, tmp_path, tiny_routes):
 
 
 def test_good_selector_labels():
-    specs = SelectorSpec.parse_list("random, ig-rlss_2=results/paper/policy")
+    specs = SelectorSpec.parse_list("random, ig-rlss_2=results/paper/policy/seed-0")
     assert [(s.name, s.kind) for s in specs] == [("random", "random"), ("ig-rlss_2", "policy")]
 
 

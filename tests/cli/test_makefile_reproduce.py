@@ -1,9 +1,10 @@
 """``make reproduce`` must continue the committed paper runs, not be refused by them.
 
-The paper preset moved to ``update_kernels: onednn`` after the five ``paper-v4`` seeds were trained
-on torch's kernels; the Makefile's training line then stopped at "started with other settings"
-without a test noticing. This test rebuilds the config that line asks for (the preset plus its
-overrides, as ``marinabench train`` does) and checks it against the committed ``seeds.json``.
+The paper preset moved to ``update_kernels: onednn`` after the five committed paper seeds
+(``results/paper/policy``) were trained on torch's kernels; the Makefile's training line then
+stopped at "started with other settings" without a test noticing. This test rebuilds the config
+that line asks for (the preset plus its overrides, as ``marinabench train`` does) and checks it
+against the committed ``seeds.json``.
 """
 
 from __future__ import annotations
@@ -67,7 +68,7 @@ def test_reproduce_train_line_continues_the_committed_seeds():
 
 def test_the_check_fails_without_the_aten_override():
     """The check above can fail: the preset alone differs from the committed record."""
-    record = json.loads((ROOT / "results/runs/paper-v4/seeds.json").read_text())
+    record = json.loads((ROOT / "results/paper/policy/seeds.json").read_text())
     saved = from_mapping(TrainConfig, record["train"], source="seeds.json", path="train")
     cfg = dataclasses.replace(load_train_config("paper"), torch_threads=1)
     if cfg.update_kernels == saved.update_kernels:

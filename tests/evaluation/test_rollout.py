@@ -283,7 +283,14 @@ def test_policy_trained_under_another_simulator_version_is_noted(tmp_path):
     from marinabench.selection.policies import sim_version_check, trained_sim_version
     from marinabench.sim.simulation import SIM_VERSION
 
-    assert trained_sim_version("results/paper/policy") == 1  # trained before the version was recorded
+    old_run = tmp_path / "old-run"  # a run folder from before the version was recorded: no sim_version
+    old_run.mkdir()
+    (old_run / "config.yaml").write_text("layout: nominal\nroutes: routes/nominal\nseed: 0\n"
+                                         "train:\n  total_timesteps: 20000000\n  n_envs: 50\n")
+    assert trained_sim_version(old_run) == 1
+    assert trained_sim_version(old_run / "best_model.zip") == 1
+    (old_run / "config.yaml").write_text(f"layout: nominal\nsim_version: {SIM_VERSION}\n")
+    assert trained_sim_version(old_run) == SIM_VERSION
     note = sim_version_check("ig-rlss", 1, SIM_VERSION)
     assert note.startswith("note:") and f"version {SIM_VERSION}" in note
     assert sim_version_check("p", SIM_VERSION, SIM_VERSION) is None

@@ -336,7 +336,7 @@ def test_compare_records_the_setting_and_refuses_to_mix(tiny_routes, tmp_path):
 
 
 def test_paper_policy_is_refused_with_day_night_on(tmp_path, tiny_routes):
-    policy = LAYOUTS_DIR.parent / "results" / "paper" / "policy"
+    policy = LAYOUTS_DIR.parent / "results" / "paper" / "policy" / "seed-0"
     if not (policy / "best_model.zip").exists():
         pytest.skip("no committed paper policy")
     with pytest.raises(ConfigError, match="2 time-of-day features"):
