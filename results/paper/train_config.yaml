@@ -1,5 +1,6 @@
-# The paper preset (configs/paper.yaml) with torch_threads: 1, as the five issue-18 seeds were started
-# (two at a time); equivalent to `--config paper --torch-threads 1`, which resumes them.
+# The paper preset (configs/paper.yaml) with torch_threads: 1, the settings the five seeds in
+# results/paper/policy were trained with (two at a time on a 2-core machine); equivalent to
+# `--config paper --torch-threads 1`, which resumes them.
 total_timesteps: 20000000
 n_envs: 50
 learning_rate: {initial: 1.0e-3, final: 5.0e-5}   # linear

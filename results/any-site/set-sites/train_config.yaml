@@ -1,8 +1,8 @@
-# The first any-site run (issue 19): configs/anysite.yaml with what fits about 30-35 minutes of the 2-core
-# development machine beside another training job: a 7e6-step budget (about 3.9k steps/s measured in a
-# first try), a smaller set network (32-wide encoder, head and value head: a PPO minibatch of 2500 took
-# 105 ms instead of 196 ms on one thread), torch on one thread in the update too (two threads beside the
-# other job: 1560 ms per minibatch against 212 ms), and validation on 10 of the 20 val sites, 4 routes each.
+# The set-sites run: configs/anysite.yaml sized to train in about 30-35 min on a 2-core x86_64 machine
+# beside another training job: a 7e6-step budget (about 3.9k steps/s), a smaller set network (32-wide
+# encoder, head and value head: a PPO minibatch of 2500 takes 105 ms instead of 196 ms on one thread),
+# torch on one thread in the update too (two threads beside the other job: 1560 ms per minibatch against
+# 212 ms), and validation on 10 of the 20 val sites, 4 routes each.
 # Fields: marinabench/training/train.py (TrainConfig, SetPolicyConfig, SitesConfig).
 total_timesteps: 7000000
 n_envs: 50

@@ -1,4 +1,4 @@
-# The PPO subset policy (issue 20): any set of sensors per step (MultiBinary(N), independent per-sensor
+# The PPO subset policy: any set of sensors per step (MultiBinary(N), independent per-sensor
 # Bernoulli), reward = information − λ·energy (marinabench/envs/subset.py). The paper's PPO settings
 # (configs/paper.yaml) on a short budget for a 2-core machine: 6×10^5 steps, a rollout of 50 envs × 200 steps.
 total_timesteps: 600000

@@ -1,6 +1,6 @@
-# Issue 19 ablation: the set policy trained on the nominal site only (configs/anysite.yaml, 32-wide as
-# results/anysite and anysite-large, torch on one thread), for the zero-shot table beside the policies
-# trained on randomised sites.
+# Ablation: the set policy trained on the nominal site only (configs/anysite.yaml, 32-wide as
+# results/any-site/set-sites and results/any-site/set-large, torch on one thread), for the zero-shot
+# table beside the policies trained on randomised sites.
 torch_threads: 1
 total_timesteps: 20000000
 n_envs: 50
