@@ -102,7 +102,7 @@ def compare(**options):
     \b
     Example:
       marinabench compare --layout nominal --routes routes/nominal --split test --n-routes 100 \\
-          --selectors always-on,random,eig,myopic,policy=results/paper/policy --out results/compare/main
+          --selectors always-on,random,eig,myopic,policy=results/paper/policy/seed-0 --out results/compare/main
       marinabench compare --layout nominal --layout layouts/perturbed/nominal-p01.yaml ... (zero-shot)
       marinabench compare ... --selectors always-on,mine=examples/nearest_selector.py:NearestSensor \\
           --tracker ekf --sim-config settings.yaml --log-measurements --out results/compare/mine

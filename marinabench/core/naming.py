@@ -97,6 +97,6 @@ def selector_list_help() -> str:
     selectors (:func:`selectors_help`), the trained and plug-in forms, and one example."""
     return ("Comma-separated selector names. " + selectors_help() + " Trained: policy=PATH (or LABEL=PATH; a "
             "label has letters, digits, '-' and '_'), PATH a run folder or a model zip, e.g. "
-            "ig-rlss=results/runs/paper-v4 (each seed of a multi-seed run). Plug-ins: LABEL=module:attr, "
+            "ig-rlss=results/paper/policy (each seed of a multi-seed run). Plug-ins: LABEL=module:attr, "
             "LABEL=file.py:attr, or an installed plug-in's name (entry points 'marinabench.selectors'). "
             "Example: always-on,eig,eigx-k2,ig-rlss=results/paper/policy.")
