@@ -79,8 +79,10 @@ def test_every_selector_help_lists_every_built_in_selector_and_form(command):
 def test_the_selector_lists_example_parses():
     example = re.search(r"Example: (\S+)\.$", selector_list_help()).group(1)
     specs = SelectorSpec.parse_list(example)
-    assert [s.name for s in specs] == example.split(",")[:-1] + ["ig-rlss"]
-    assert specs[-1].kind == "policy" and specs[-1].path == "results/paper/policy"
+    seeds = [f"ig-rlss-s{k}" for k in range(5)]  # the committed paper policy: one selector per training seed
+    assert [s.name for s in specs] == example.split(",")[:-1] + seeds
+    assert all(s.kind == "policy" and s.group == "ig-rlss" for s in specs[-5:])
+    assert specs[-1].path == "results/paper/policy/seed-4"
 
 
 @pytest.mark.parametrize("command", PRESET_COMMANDS)
