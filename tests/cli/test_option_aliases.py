@@ -145,3 +145,45 @@ def test_an_old_spelling_of_a_flag_with_a_negation():
     assert _runner().invoke(cmd, ["--parallel"]).stdout.strip() == "True"
     assert _runner().invoke(cmd, ["--no-tracker-parallel"]).stdout.strip() == "False"
     assert _runner().invoke(cmd, []).stdout.strip() == "None"
+
+
+# --- the documentation speaks the canonical names ------------------------------------------------
+
+from pathlib import Path  # noqa: E402 - this section's own import
+
+ROOT = Path(__file__).resolve().parents[2]
+DOCUMENTED = ["README.md", "Makefile", "results/README.md", *[str(p.relative_to(ROOT)) for p in
+              sorted((ROOT / "docs").rglob("*.md"))], *[str(p.relative_to(ROOT)) for p in
+              sorted((ROOT / "scripts").glob("*.sh"))]]
+"""Files whose command lines a user copies."""
+
+
+def deprecated_spellings(text: str) -> list[str]:
+    """``'COMMAND OLD'`` for every command line in ``text`` that uses an old spelling of one of its options.
+
+    A command line starts at ``marinabench`` and runs to the end of the line (backslash continuations
+    joined) or to a shell separator or a closing backtick.
+    """
+    joined = re.sub(r"\\\n\s*", " ", text)
+    found = []
+    for match in re.finditer(r"marinabench\s+([^\n`|;&]*)", joined):
+        tokens = match.group(1).split()
+        for cmd, old, _, _ in RENAMES:
+            words = cmd.split()
+            if tokens[:len(words)] == words and any(t == old or t.startswith(old + "=") for t in tokens[len(words):]):
+                found.append(f"{cmd} {old}")
+    return found
+
+
+def test_documented_command_lines_use_the_canonical_option_names():
+    problems = [f"{name}: {hit}" for name in DOCUMENTED if (ROOT / name).is_file()
+                for hit in deprecated_spellings((ROOT / name).read_text(encoding="utf-8"))]
+    assert not problems, "old option spellings in documented commands:\n" + "\n".join(problems)
+
+
+def test_an_old_spelling_in_a_documented_command_is_found():
+    text = "```bash\nmarinabench train --layout nominal --config paper \\\n    --seeds 0-4 --jobs 2 --out RUN\n```\n"
+    assert deprecated_spellings(text) == ["train --jobs"]
+    assert deprecated_spellings("`marinabench layout perturb --layout nominal --n 10`") == ["layout perturb --n"]
+    assert deprecated_spellings("marinabench train --seeds 0-4 --workers 2") == []
+    assert deprecated_spellings("marinabench compare --routes r --n-routes 2") == []
