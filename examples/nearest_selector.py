@@ -21,7 +21,7 @@ The selector protocol (:mod:`marinabench.sim.context`), batched over the R episo
   and ``selector_keys``/``t_index`` for a matched random stream (:mod:`marinabench.core.rng`).
 * The object named on the command line is a class or a function; it is called with the keyword
   arguments it names among ``n_sensors`` and ``observation_size``. An installed package can offer
-  it as an entry point in the group ``marinabench.selection.selectors`` instead of ``module:attr``.
+  it as an entry point in the group ``marinabench.selectors`` instead of ``module:attr``.
 """
 
 from __future__ import annotations

@@ -3,7 +3,7 @@
 A plug-in is named either by a *target* ``module:attr`` (``mypkg.selectors:MySelector``; the module
 is imported with the current folder on ``sys.path``, as ``python -m`` would) or ``path/to/file.py:attr``
 (the file is loaded as a module), or by the *name* of an entry point of an installed distribution in
-the group ``marinabench.selection.selectors`` / ``marinabench.trackers``::
+the group ``marinabench.selectors`` / ``marinabench.trackers``::
 
     # pyproject.toml of your package
     [project.entry-points."marinabench.selectors"]

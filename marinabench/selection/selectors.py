@@ -262,7 +262,7 @@ def with_k(text: str, k: int) -> str:
 class SelectorSpec:
     """A parsed ``--selectors`` entry: a baseline name, ``policy=PATH`` (optionally NAME=PATH), a
     plug-in ``LABEL=module:attr`` / ``LABEL=file.py:attr``, or an installed plug-in's entry-point
-    name (group ``marinabench.selection.selectors``; :mod:`marinabench.core.plugins`)."""
+    name (group ``marinabench.selectors``; :mod:`marinabench.core.plugins`)."""
 
     name: str
     kind: str
