@@ -1,6 +1,10 @@
 # One policy for any site: the paper's PPO settings with the sensor-set network over the
 # site-invariant token observation, trained on many generated sites (`train --sites DIR`).
 # Fields: marinabench/training/config.py (TrainConfig, SetPolicyConfig, SitesConfig).
+# The committed set-sites policy (results/any-site/set-sites) was trained with a shorter variant,
+# results/any-site/set-sites/train_config.yaml, to fit about half an hour on two cores: total_timesteps
+# 7e6, set_policy networks 32 wide (encoder, head, value), sites validated on 10 sites x 4 routes,
+# torch_threads 1.
 total_timesteps: 20000000
 n_envs: 50
 learning_rate: {initial: 1.0e-3, final: 5.0e-5}   # linear

@@ -1,4 +1,6 @@
 # PPO as in the paper's Table I (IG-RLSS). Fields: marinabench/training/config.py (TrainConfig).
+# The committed paper seeds (results/paper/policy) are this preset with torch_threads 1
+# (`--torch-threads 1`: two seeds trained at once on two cores, `make reproduce`).
 total_timesteps: 20000000
 n_envs: 50
 learning_rate: {initial: 1.0e-3, final: 5.0e-5}   # linear
