@@ -277,10 +277,13 @@ def test_sigint_during_gen_routes_leaves_no_folder(tmp_path):
     proc = _spawn(["gen-routes", "--layout", "nominal", "--train", "3000", "--val", "0", "--test", "0",
                    "--workers", "2", "--out", str(out), "--quiet"])
     try:
-        time.sleep(3.0)
+        deadline = time.monotonic() + 120.0  # a loaded machine can take long to import the command
+        while not any(tmp_path.iterdir()) and time.monotonic() < deadline:  # its staging folder: work began
+            time.sleep(0.2)
+        time.sleep(0.5)
         assert proc.poll() is None
         proc.send_signal(signal.SIGINT)
-        _, err = proc.communicate(timeout=15)
+        _, err = proc.communicate(timeout=30)
     finally:
         if proc.poll() is None:
             proc.kill()

@@ -102,9 +102,10 @@ def test_training_with_every_option_off_is_sb3s_own_ppo(tiny_routes, tmp_path, m
 
 
 def test_the_default_options_do_use_the_speed_ups():
-    """The counterpart: a default config's options have the lean forward on, so the test above tests a switch."""
+    """The counterpart: a default config's options have the lean forward on, so the test above tests a switch;
+    the paper preset's other speed options are off (its committed seeds were trained on torch's kernels)."""
     options = accel_options(load_train_config("paper"))
-    assert options.lean_forward and options.update_kernels == "onednn"
+    assert options.lean_forward and options.update_kernels == "aten"
     assert not options.pipeline and not options.tracker_parallel and not options.validation_process
 
 
