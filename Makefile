@@ -38,7 +38,7 @@ docs: $(VENV)/.installed
 docs-serve: $(VENV)/.installed
 	NO_MKDOCS_2_WARNING=1 $(VENV)/bin/mkdocs serve
 
-# About 1 min after the install on 2 cores (README: "What `make demo` does"); each step says what it does.
+# 1-3 min after the install on 2 cores (docs/getting-started.md); each step says what it does.
 demo: $(VENV)/.installed
 	@echo "== demo 1/5: 60 routes (40 train, 10 val, 10 test) through the nominal marina -> $(DEMO_DIR)/routes"
 	$(VENV)/bin/marinabench gen-routes --layout nominal --train 40 --val 10 --test 10 --seed 0 --out $(DEMO_DIR)/routes --overwrite

@@ -28,7 +28,7 @@ eval_seed: 0
 checkpoint_reference: eig
 architecture: set
 torch_threads: 1          # runs beside another training job on a 2-core machine (no oversubscription)
-# gauss_info: each token's linear-Gaussian expected information gain (README "A precision token"), the
+# gauss_info: each token's linear-Gaussian expected information gain (docs/tutorials/any-site.md), the
 # feature that ranks near-identical sensors as EIG-SS does.
 # 32-wide (as the first any-site run, results/any-site/set-sites): with the packed forward pass (present sensors only) a PPO
 # update of 50,000 samples on sites of 5-40 sensors takes about 14 s on one thread against 35 s for the
