@@ -119,6 +119,31 @@ def on_interrupt(fallback: str):
     return decorate
 
 
+class SeedRange(click.IntRange):
+    """A ``--seed`` value: an integer from 0 to ``max_value``, checked while the options are parsed, so a bad
+    seed is refused in one line (exit code 2) before any work starts or any file is written."""
+
+    name = "seed"
+
+    def __init__(self, max_value: int, why: str):
+        super().__init__(min=0, max=max_value)
+        self.why = why
+
+    def convert(self, value, param, ctx):
+        option = param.opts[0] if param is not None and param.opts else "seed"
+        try:
+            return super().convert(value, param, ctx)
+        except click.BadParameter:
+            raise InputError(f"{option} {value}: a seed is an integer from 0 to {self.max} ({self.why})") from None
+
+
+EPISODE_SEED = SeedRange(2**63 - 1, "random streams are keyed by it and step logs store it as int64")
+"""``compare --seed``, ``gen-routes --seed``."""
+
+TRAINING_SEED = SeedRange(2**32 - 1, "numpy's global generator is seeded with it")
+"""``train --seed``: PPO seeds numpy, torch and Python's generators with it."""
+
+
 def layout_option(multiple: bool = False, default: str | None = None):
     """``--layout NAME|PATH`` (required unless it has a default; ``multiple``: repeatable)."""
     # Click >= 8.3 takes an explicit ``default=None`` as a value that satisfies ``required``: pass

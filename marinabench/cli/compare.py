@@ -10,6 +10,7 @@ from pathlib import Path
 import click
 
 from marinabench.cli.common import (
+    EPISODE_SEED,
     InputError,
     layout_option,
     on_interrupt,
@@ -64,7 +65,7 @@ class CompareOptions:
 @click.option("--k", "k", type=click.IntRange(min=1), default=1, show_default=True,
               help="Sensors per step for the k-capable selectors (random, eig, myopic, eigx, eigg): "
                    "--selectors random,eig --k 2 is random-k2,eig-k2; other selectors unchanged.")
-@click.option("--seed", type=int, default=0, show_default=True, help="Episode seed shared by all selectors.")
+@click.option("--seed", type=EPISODE_SEED, default=0, show_default=True, help="Episode seed shared by all selectors.")
 @click.option("--eig-draws", type=click.IntRange(min=1), default=4, show_default=True,
               help="Simulated detections per candidate sensor in EIG-SS.")
 @click.option("--chunk-size", type=click.IntRange(min=1), default=50, show_default=True,

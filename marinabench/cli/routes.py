@@ -8,6 +8,7 @@ from pathlib import Path
 import click
 
 from marinabench.cli.common import (
+    EPISODE_SEED,
     InputError,
     layout_option,
     on_interrupt,
@@ -29,7 +30,7 @@ from marinabench.site.spec import RouteSettings
               help="Validation routes.")
 @click.option("--test", "n_test", type=click.IntRange(min=0), default=1000, show_default=True,
               help="Test routes.")
-@click.option("--seed", type=int, default=0, show_default=True, help="Base seed; each route gets its own.")
+@click.option("--seed", type=EPISODE_SEED, default=0, show_default=True, help="Base seed; each route gets its own.")
 @click.option("--settings", "settings_path", type=click.Path(dir_okay=False), default=None,
               help="YAML file overriding RouteSettings fields (speeds, clearance, distances...).")
 @click.option("--workers", type=click.IntRange(min=1), default=None,

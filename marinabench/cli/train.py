@@ -10,6 +10,7 @@ from pathlib import Path
 import click
 
 from marinabench.cli.common import (
+    TRAINING_SEED,
     InputError,
     on_interrupt,
     overwrite_option,
@@ -75,7 +76,7 @@ class TrainOptions:
 @click.option("--pipeline/--no-pipeline", default=None,
               help="Override pipeline_update: each PPO update runs in its own process while the next rollout "
                    "is collected (a policy lag of one update; torch 1 thread). Part of the run's identity.")
-@click.option("--seed", type=int, default=None, help="Seed of PPO and the training envs [default: 0].")
+@click.option("--seed", type=TRAINING_SEED, default=None, help="Seed of PPO and the training envs [default: 0].")
 @click.option("--seeds", "seeds_text", default=None, metavar="0-4|0,2,7",
               help="Train one policy per seed into OUT/seed-N (one after another, or on --scheduler); "
                    "OUT/seeds.json lists them. compare takes OUT as one selector.")
@@ -128,7 +129,7 @@ def run_train(o: TrainOptions) -> None:
         routes_dir = o.routes_dir or str(Path("routes") / Path(o.layouts_dir).name)
         state = train(None, routes_dir, cfg, Path(o.out_dir), seed=0 if o.seed is None else o.seed, resume=o.resume,
                       overwrite=o.overwrite, quiet=o.quiet, layouts=o.layouts_dir)
-        _report(state, o.out_dir)
+        _report(state, o.out_dir, o.resume)
         return
     if o.layout is None:
         raise InputError("Missing option '--layout' (or --layouts DIR to train on many sites)")
@@ -140,7 +141,7 @@ def run_train(o: TrainOptions) -> None:
         return
     state = train(o.layout, o.routes_dir, cfg, Path(o.out_dir), seed=0 if o.seed is None else o.seed,
                   resume=o.resume, overwrite=o.overwrite, quiet=o.quiet)
-    _report(state, o.out_dir)
+    _report(state, o.out_dir, o.resume)
 
 
 def train_config(o: TrainOptions):
@@ -189,10 +190,12 @@ def run_seeds(o: TrainOptions, cfg) -> None:
     click.echo(f"trained {len(results)} seed(s) -> {o.out_dir}/seed-N; best validation RMSE: {best}")
 
 
-def _report(state: dict, out_dir) -> None:
+def _report(state: dict, out_dir, resumed: bool = False) -> None:
     if state.get("already_complete"):
         click.echo(f"{out_dir}: the run is already complete ({state['timesteps']} steps); nothing to resume")
         return
+    if resumed and state.get("resumed_from"):
+        click.echo(f"resumed from {state['resumed_from']}")
     best = (f"best validation mean reward {-state['best_criterion']:.4f} (observable-region RMSE "
             f"{state['best_rmse_m']:.2f} m)" if "best_criterion" in state else  # a subset run
             f"best validation observable-region RMSE {state['best_rmse_m']:.2f} m")

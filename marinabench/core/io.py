@@ -23,8 +23,9 @@ RECORDED_PACKAGES = ("marinabench", "numpy", "scipy", "pandas", "pyarrow", "shap
                      "scikit-image", "numba", "gymnasium", "stable-baselines3", "torch", "statsmodels")
 
 
-def atomic_write_bytes(path: str | Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` via a temporary file in the same folder and a rename."""
+def atomic_write_bytes(path: str | Path, data: bytes, before_replace=None) -> None:
+    """Write ``data`` to ``path`` via a temporary file in the same folder and a rename. ``before_replace``: called
+    right before the rename (the data is on disk by then); if it raises, nothing is written."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
@@ -36,6 +37,8 @@ def atomic_write_bytes(path: str | Path, data: bytes) -> None:
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)  # mkstemp creates 0600; give the usual permissions
+        if before_replace is not None:
+            before_replace()
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

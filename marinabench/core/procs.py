@@ -1,17 +1,28 @@
-"""Process pools that stop at once on Ctrl-C.
+"""Process pools that stop at once on Ctrl-C and whose workers never outlive the main process.
 
 Workers ignore SIGINT (:func:`ignore_sigint` as, or inside, the pool initializer), so a Ctrl-C
 reaches only the main process. The main process catches ``KeyboardInterrupt`` and calls
 :func:`stop_pool`: queued work is cancelled, the workers are terminated (killed if they linger)
 and every join is bounded, so neither the first nor a second Ctrl-C can leave it waiting.
+
+A main process that ends without cleaning up (SIGKILL, an out-of-memory kill, a crash) runs no
+handler, and a pool worker blocked on its task queue would wait for good, or finish the tasks it
+had queued and write their files into a folder that another run may own by then.
+:func:`die_with_parent` (:func:`pool_worker_init`, the pool initializer) ends each worker with its
+parent: on Linux the kernel sends it SIGKILL when the parent dies (``prctl(PR_SET_PDEATHSIG)``);
+elsewhere a watchdog thread polls the parent's pid every :data:`PARENT_POLL_S` and exits the worker
+once it changed (the worker was re-parented).
 """
 
 from __future__ import annotations
 
 import contextlib
+import ctypes
 import os
 import signal
+import sys
 import threading
+import time
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures import process as cf_process
 
@@ -22,6 +33,60 @@ STOP_TIMEOUT_S = 3.0
 def ignore_sigint(*_args) -> None:
     """Pool initializer: this worker ignores Ctrl-C (the main process handles it)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+PARENT_POLL_S = 0.5
+"""How often the parent watchdog (platforms without ``prctl``) checks that the parent still lives."""
+
+PARENT_GONE_EXIT_CODE = 70
+"""Exit code of a worker the watchdog ended because its parent was gone."""
+
+_PR_SET_PDEATHSIG = 1
+"""``prctl`` option: the signal the kernel sends this process when its parent thread ends (Linux)."""
+
+
+def _parent_death_signal() -> bool:
+    """Ask the kernel for SIGKILL when the parent dies (Linux ``prctl``); False where that is not available."""
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        return libc.prctl(_PR_SET_PDEATHSIG, int(signal.SIGKILL), 0, 0, 0) == 0
+    except (OSError, AttributeError):  # no libc or no prctl symbol
+        return False
+
+
+def _watch_parent(parent_pid: int, poll_s: float) -> None:
+    while os.getppid() == parent_pid:
+        time.sleep(poll_s)
+    os._exit(PARENT_GONE_EXIT_CODE)  # no cleanup: the parent that owned this work is gone
+
+
+def die_with_parent(parent_pid: int, use_prctl: bool = True, poll_s: float = PARENT_POLL_S) -> str:
+    """End this process when ``parent_pid`` (its parent, as the parent saw itself) is gone, whatever ended it.
+
+    ``prctl(PR_SET_PDEATHSIG, SIGKILL)`` on Linux (``use_prctl``), else a daemon thread that polls
+    ``os.getppid()`` every ``poll_s`` and exits with :data:`PARENT_GONE_EXIT_CODE` once it changes. A
+    parent that died before this call (the worker already re-parented) ends the worker at once. Returns
+    the mechanism: ``"prctl"`` or ``"watchdog"``.
+    """
+    how = "prctl" if use_prctl and _parent_death_signal() else "watchdog"
+    if os.getppid() != parent_pid:  # gone before the signal was armed: nobody will send it
+        os._exit(PARENT_GONE_EXIT_CODE)
+    if how == "watchdog":
+        threading.Thread(target=_watch_parent, args=(parent_pid, poll_s), name="parent-watchdog",
+                         daemon=True).start()
+    return how
+
+
+def pool_worker_init(parent_pid: int) -> None:
+    """Pool initializer (``initargs=(os.getpid(),)``): Ctrl-C ignored (:func:`ignore_sigint`), SIGTERM back to
+    its default (a forked worker inherits the main process's handler, which would raise KeyboardInterrupt in it
+    and print a traceback when :func:`stop_pool` terminates it), and the worker ends with its parent
+    (:func:`die_with_parent`)."""
+    ignore_sigint()
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    die_with_parent(parent_pid)
 
 
 class sigint_ignored:
@@ -123,4 +188,4 @@ def worker_environ():
                 os.environ[k] = v
 
 
-__all__ = ["ignore_sigint", "sigint_ignored", "stop_pool"]
+__all__ = ["die_with_parent", "ignore_sigint", "pool_worker_init", "sigint_ignored", "stop_pool"]

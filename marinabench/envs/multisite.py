@@ -34,6 +34,7 @@ architecture trained on randomised sites", where slot k means "the k-th sensor l
 from __future__ import annotations
 
 import json
+import os
 from collections import OrderedDict
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -42,7 +43,7 @@ import numpy as np
 from tqdm.auto import tqdm
 
 from marinabench.core.io import file_sha256
-from marinabench.core.procs import stop_pool
+from marinabench.core.procs import pool_worker_init, stop_pool
 from marinabench.core.settings import ConfigError
 from marinabench.envs.marina import (
     MAX_ROUTE_REDRAWS,
@@ -130,7 +131,7 @@ def ensure_site_routes(layouts: list[Path], routes_root: str | Path, counts: dic
                 _make_routes(j)
                 bar.update(1)
         else:
-            pool = ProcessPoolExecutor(workers)
+            pool = ProcessPoolExecutor(workers, initializer=pool_worker_init, initargs=(os.getpid(),))
             try:
                 for _ in pool.map(_make_routes, missing):
                     bar.update(1)

@@ -36,7 +36,7 @@ from marinabench.evaluation.step_log import (
     expected_chunks,
     measurements_path,
     read_steps,
-    verify_chunk,
+    verify_logged_chunk,
 )
 from marinabench.trackers.base import Measurements
 from marinabench.trackers.pf import SLOT_ACCEPTED, SLOT_BOOTSTRAP, SLOT_GATED
@@ -188,7 +188,7 @@ def read_measurements(out_dir, layout: str | None = None, selector: str | None =
             raise ConfigError(part, "", "missing: this comparison was run without --log-measurements (rerun "
                               "`marinabench compare` with the same options and --log-measurements; finished "
                               "chunks are recomputed identically)")
-        problem, _, _ = verify_chunk(part, ids, None)
+        problem = verify_logged_chunk(part, config, lay, sel, ids)
         if problem is not None:
             raise ConfigError(part, "", f"{problem}; rerun the same `marinabench compare` command to recompute it")
         files.append(part)

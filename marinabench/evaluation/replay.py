@@ -29,7 +29,7 @@ from marinabench.core.run_folder import model_file
 from marinabench.core.settings import ConfigError, from_mapping
 from marinabench.envs.render import EpisodeTrace
 from marinabench.evaluation.rollout import record_columns
-from marinabench.evaluation.step_log import expected_chunks, read_steps, verify_chunk
+from marinabench.evaluation.step_log import expected_chunks, read_steps, verify_logged_chunk
 from marinabench.selection.selectors import SelectorSpec
 from marinabench.sim.features import FeatureConfig, observation_size
 from marinabench.sim.simulation import (
@@ -148,9 +148,9 @@ def logged_rows(source: ComparisonSource, selector: str, route_id: int) -> pa.Ta
         ids = source.config["route_ids"]
         raise ReplayError(source.folder, "", f"route {route_id} is not in this comparison (routes "
                           f"{_ranges(ids)} of split {source.config['split']!r})")
-    for _lay, _sel, _index, ids, part in expected_chunks(source.folder, source.config, [source.layout], [selector]):
+    for lay, sel, _index, ids, part in expected_chunks(source.folder, source.config, [source.layout], [selector]):
         if int(route_id) in {int(i) for i in ids}:
-            problem, _, _ = verify_chunk(part, ids, None)
+            problem = verify_logged_chunk(part, source.config, lay, sel, ids)
             if problem is not None:
                 raise ReplayError(part, "", f"{problem}; rerun the same `marinabench compare` command to recompute it")
             table = read_steps(source.folder, files=[part])

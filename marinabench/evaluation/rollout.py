@@ -26,7 +26,10 @@ see the same sensor draws on the same episodes.
 from __future__ import annotations
 
 import json
+import multiprocessing
+import os
 import shutil
+import sys
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -39,20 +42,25 @@ import pyarrow as pa
 from tqdm.auto import tqdm
 
 from marinabench.core.io import Interrupted, atomic_write_json, file_sha256, run_metadata
-from marinabench.core.procs import ignore_sigint, sigint_ignored, stop_pool
+from marinabench.core.procs import pool_worker_init, sigint_ignored, stop_pool
 from marinabench.core.settings import ConfigError, to_mapping
 from marinabench.evaluation.measurement_log import MEASUREMENT_FILE_SCHEMA, measurement_columns
 from marinabench.evaluation.step_log import (
+    EPISODE_CONFIG_KEYS,
     FILE_SCHEMA,
     FILE_SCHEMA_DAYNIGHT,
     MAX_LOGGED_SENSORS,
+    RUN_IDENTITY_FORMAT,
     TIMING_METADATA_KEY,
     TRACKER_METADATA_KEY,
+    ChunkRefused,
     check_chunks,
+    chunk_identity,
     expected_chunks,
     measurements_path,
     record_path,
     route_steps,
+    selector_identity,
     with_measurement_check,
     write_chunk,
 )
@@ -86,8 +94,7 @@ TASK_RETRIES = 2
 """Times a task whose worker died is resubmitted."""
 
 
-MANIFEST_CONFIG_KEYS = ("sim_version", "routes_sha256", "split", "route_ids", "seed", "eig_draws", "chunk_size",
-                        "sim_config")
+MANIFEST_CONFIG_KEYS = EPISODE_CONFIG_KEYS
 """What defines the episodes of a comparison; a folder refuses a run that differs in any of them.
 Selectors and layouts may be *added* to an existing comparison (same episodes, new rows)."""
 
@@ -109,6 +116,11 @@ class RolloutTask:
     sim_config: SimConfig = SimConfig()
     measurements_file: str | None = None
     """Where to write the chunk's measurement log (``--log-measurements``), or None."""
+    identity: str | None = None
+    """The chunk's run identity (:func:`~marinabench.evaluation.step_log.chunk_identity`), written into it."""
+    manifest_file: str | None = None
+    """The comparison's manifest: checked right before the chunk is renamed into place (an orphaned worker of a
+    replaced run writes nothing)."""
 
 
 def _daynight_columns(rec: StepRecord, sim: Simulation) -> dict:
@@ -249,19 +261,50 @@ def run_task(task: RolloutTask) -> dict:
     episodes = [Episode.from_split(split, rid, task.seed, world) for rid in task.route_ids]
     meta = {"layout": task.layout_name, "selector": task.selector.name, "split": task.split, "seed": task.seed}
     timing: dict = {}
-    if task.measurements_file:
-        table, mtable = run_episodes(world, episodes, selector, batch_size=len(episodes), config=task.sim_config,
-                                     meta=meta, with_measurements=True, timing=timing)
-        write_chunk(Path(task.measurements_file), mtable)  # before the step chunk, which marks the chunk done
-    else:
-        table = run_episodes(world, episodes, selector, batch_size=len(episodes), config=task.sim_config, meta=meta,
-                             timing=timing)
+    try:
+        out = run_episodes(world, episodes, selector, batch_size=len(episodes), config=task.sim_config, meta=meta,
+                           with_measurements=bool(task.measurements_file), timing=timing)
+    except Exception as exc:
+        if task.selector.kind == "plugin" and hasattr(exc, "selector_episodes"):
+            raise plugin_failure(task.selector, exc) from None
+        raise
+    table, mtable = out if task.measurements_file else (out, None)
+    guard = {"identity": task.identity, "manifest_file": None if task.manifest_file is None else Path(task.manifest_file),
+             "layout": task.layout_name, "selector": task.selector.name}
+    if mtable is not None:  # before the step chunk, which marks the chunk done
+        _write_or_refuse(Path(task.measurements_file), mtable, guard)
     timing_meta = json.dumps({"wall_s": round(time.perf_counter() - start, 4),
                               "tracker_s": round(timing["tracker_s"], 4)}).encode()
     table = table.replace_schema_metadata({**table.schema.metadata, TIMING_METADATA_KEY: timing_meta})
-    write_chunk(Path(task.out_file), table)
+    _write_or_refuse(Path(task.out_file), table, guard)
     return {"file": task.out_file, "rows": table.num_rows, "wall_s": time.perf_counter() - start,
             "layout": task.layout_name, "selector": task.selector.name}
+
+
+def _write_or_refuse(part: Path, table: pa.Table, guard: dict) -> None:
+    """:func:`~marinabench.evaluation.step_log.write_chunk` with the run-identity check; a refused chunk is
+    reported in one line on stderr too when this worker's parent is gone (nobody else would say it)."""
+    try:
+        write_chunk(part, table, **guard)
+    except ChunkRefused as exc:
+        parent = multiprocessing.parent_process()
+        if parent is not None and not parent.is_alive():
+            print(exc, file=sys.stderr, flush=True)
+        raise
+
+
+def plugin_failure(spec: SelectorSpec, exc: Exception) -> ConfigError:
+    """One line for a plug-in selector that raised while choosing sensors: the plug-in (its label and
+    ``module:attr``), the episodes it was deciding (``exc.selector_episodes``, set by the simulation) and what it
+    raised. The comparison stays resumable: finished chunks are kept, this one is computed again."""
+    episodes = exc.selector_episodes
+    (layout, split, _), routes = episodes[0], [r for _, _, r in episodes]
+    where = f"route {routes[0]}" if len(routes) == 1 else f"routes {', '.join(map(str, routes))} (one call)"
+    what = str(exc) if isinstance(exc, ConfigError) else f"{type(exc).__name__}: {exc}"
+    target = spec.path or f"entry point {spec.name}"
+    return ConfigError(f"plug-in selector {spec.name!r} ({target})", "",
+                       f"failed on layout {layout}, split {split}, {where}: {what}; the finished chunks are kept: "
+                       "fix the plug-in and rerun the same command to resume")
 
 
 # ---------------------------------------------------------------------------------- execution
@@ -278,7 +321,7 @@ def _run_local(tasks: list[RolloutTask], workers: int, on_done) -> None:
     pending = list(tasks)
     while pending:
         retry = []
-        pool = ProcessPoolExecutor(max_workers=workers, initializer=ignore_sigint)
+        pool = ProcessPoolExecutor(max_workers=workers, initializer=pool_worker_init, initargs=(os.getpid(),))
         try:
             futures = {pool.submit(run_task, t): t for t in pending}
             for fut in as_completed(futures):
@@ -401,6 +444,8 @@ def plan_comparison(out_dir: Path, settings: ComparisonSettings, overwrite: bool
     config = _merged_with_manifest(out_dir, config, overwrite, settings.log_measurements)
     manifest = {"kind": "marinabench.compare", "format_version": 1, "config": config, **run_metadata()}
     atomic_write_json(out_dir / "manifest.json", manifest)
+    if overwrite:  # after the new manifest: a writer of the old run checking it from now on writes nothing
+        shutil.rmtree(out_dir / "steps", ignore_errors=True)
     tasks = _tasks_to_run(out_dir, settings, config, worlds, split_obj, sim_config, log)
     return tasks, manifest
 
@@ -509,22 +554,19 @@ def _comparison_config(settings: ComparisonSettings, split_obj: RouteSplit, rout
         "tracker": tracker_record(sim_config.tracker_name),
         "sim_config_file": settings.sim_config_source,
         "log_measurements": bool(settings.log_measurements),
+        "run_identity": RUN_IDENTITY_FORMAT,
     }
 
 
-def _selector_identity(sel: dict, recorded: dict | None = None) -> dict:
-    """A selector record without what may change for the same selector: a model moved to another
-    path is the same model; site checks are derived. ``recorded``: the record the folder holds; a
-    policy recorded before manifests held its normaliser's digest is compared without it."""
-    drop = {"path", "trained_on", "site_checks", "trained_sim_version", "sim_version_check"}
-    if recorded is not None and "normalizer_sha256" not in recorded:
-        drop.add("normalizer_sha256")
-    return {k: v for k, v in sel.items() if k not in drop}
+def _has_chunks(out_dir: Path, selector: str) -> bool:
+    """Whether the folder holds a step chunk of ``selector`` (any layout)."""
+    return any((out_dir / "steps").glob(f"layout=*/selector={selector}/part-*.parquet"))
 
 
 def _merged_with_manifest(out_dir: Path, config: dict, overwrite: bool, log_measurements: bool) -> dict:
     """``config`` joined with the folder's manifest: refused if the episodes, tracker, a selector or a
-    layout differ; selectors and layouts may be added. ``overwrite`` starts afresh (the step logs go)."""
+    layout differ; selectors and layouts may be added, and a plug-in selector without a chunk yet (one that failed,
+    then was fixed: nothing of it to mix) may change. ``overwrite`` starts afresh (the step logs go)."""
     manifest_path = out_dir / "manifest.json"
     if manifest_path.exists() and not overwrite:
         old = json.loads(manifest_path.read_text()).get("config", {})
@@ -535,8 +577,8 @@ def _merged_with_manifest(out_dir: Path, config: dict, overwrite: bool, log_meas
         if old.get("tracker", {"name": "pf", "source": "built-in"}) != config["tracker"]:  # older: the PF
             differing.append("tracker")
         differing += [f"selector {s['name']!r}" for s in config["selectors"]
-                      if s["name"] in old_sel
-                      and _selector_identity(old_sel[s["name"]]) != _selector_identity(s, old_sel[s["name"]])]
+                      if s["name"] in old_sel and not (s["kind"] == "plugin" and not _has_chunks(out_dir, s["name"]))
+                      and selector_identity(old_sel[s["name"]]) != selector_identity(s, old_sel[s["name"]])]
         old_lay = old.get("layouts", {})
         differing += [f"layout {n!r}" for n, v in config["layouts"].items() if n in old_lay and old_lay[n] != v]
         if differing:
@@ -546,8 +588,8 @@ def _merged_with_manifest(out_dir: Path, config: dict, overwrite: bool, log_meas
         config = {**config, "selectors": config["selectors"] + [s for n, s in old_sel.items() if n not in names],
                   "layouts": {**old_lay, **config["layouts"]},
                   "log_measurements": bool(log_measurements or old.get("log_measurements"))}
-    elif overwrite:
-        shutil.rmtree(out_dir / "steps", ignore_errors=True)
+        if not old.get("run_identity"):  # begun before chunks carried identities: chunks without one are read
+            del config["run_identity"]
     return config
 
 
@@ -562,8 +604,8 @@ def _tasks_to_run(out_dir: Path, settings: ComparisonSettings, config: dict, wor
     _remove_temp_files([c.path for c in checks])  # left by killed workers (we hold the lock: nobody else writes)
     log_measurements = config["log_measurements"]  # once asked for, a comparison keeps logging them
     if log_measurements:  # a finished chunk without a good measurement log is recomputed
-        checks = [with_measurement_check(c, out_dir, expected) for c, expected in
-                  zip(checks, expected_chunks(out_dir, config, layout_names, selector_names))]
+        checks = [with_measurement_check(c, out_dir, expected, chunk_identity(config, c.layout, c.selector))
+                  for c, expected in zip(checks, expected_chunks(out_dir, config, layout_names, selector_names))]
     route_ids, chunk_size = config["route_ids"], settings.chunk_size
     for chunk in checks:
         if chunk.problem is None:
@@ -582,7 +624,8 @@ def _tasks_to_run(out_dir: Path, settings: ComparisonSettings, config: dict, wor
         mpath = measurements_path(out_dir, chunk.layout, chunk.selector, chunk.index) if log_measurements else None
         tasks.append(RolloutTask(str(w.source), w.spec.name, str(settings.routes_dir), settings.split,
                                  tuple(route_ids[k:k + chunk_size]), int(settings.seed), spec, settings.eig_draws,
-                                 chunk.index, str(chunk.path), sim_config, str(mpath) if mpath else None))
+                                 chunk.index, str(chunk.path), sim_config, str(mpath) if mpath else None,
+                                 chunk_identity(config, chunk.layout, chunk.selector), str(out_dir / "manifest.json")))
     if adopted and log:
         log(f"{out_dir}: adopted {adopted} chunk(s) written without a record (verified: readable, "
             "route ids, steps per episode)")

@@ -40,6 +40,7 @@ observation gains the sin/cos of the local solar hour angle (:mod:`marinabench.s
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import json
 import math
@@ -588,17 +589,31 @@ class Simulation:
             observation = np.zeros((rows.size, 0), np.float32)
         start = time.perf_counter()
         who = self.selector_label or getattr(selector, "name", type(selector).__name__)
-        if self.daynight_on and getattr(selector, "needs_belief", False):
-            action = self._decide_by_light(rows, selector, belief, h_prior, observation, who)
-        else:
-            if getattr(selector, "needs_belief", False):
-                selector.bind(BeliefContext(belief, h_prior, self.selector_keys[rows], self.t[rows], self.sensors,
-                                            self.tc, self.tracker))
-            actions, _ = selector.predict(observation, deterministic=True)
-            action = as_action_mask(actions, self.n_sensors, rows.size, who)
+        try:
+            if self.daynight_on and getattr(selector, "needs_belief", False):
+                action = self._decide_by_light(rows, selector, belief, h_prior, observation, who)
+            else:
+                if getattr(selector, "needs_belief", False):
+                    selector.bind(BeliefContext(belief, h_prior, self.selector_keys[rows], self.t[rows], self.sensors,
+                                                self.tc, self.tracker))
+                actions, _ = selector.predict(observation, deterministic=True)
+                action = as_action_mask(actions, self.n_sensors, rows.size, who)
+        except Exception as exc:
+            self._name_episodes(exc, rows, who)
+            raise
         select_s = time.perf_counter() - start
         rec = self.update(rows, belief, is_copy, h_prior, action, np.ones(rows.size, bool))
         return rec, select_s
+
+    def _name_episodes(self, exc: Exception, rows: np.ndarray, who: str) -> None:
+        """Mark an exception raised while selector ``who`` decided ``rows``: ``exc.selector_episodes`` lists their
+        (layout, split, route id), and a note says so in a traceback."""
+        if hasattr(exc, "selector_episodes"):
+            return
+        episodes = [(self.episodes[b].layout, self.episodes[b].split, int(self.episodes[b].route_id)) for b in rows]
+        with contextlib.suppress(AttributeError, TypeError):  # an exception type without attributes: no mark
+            exc.selector_episodes = episodes
+            exc.add_note(f"raised while selector {who} chose sensors for episodes (layout, split, route) {episodes}")
 
     def _decide_by_light(self, rows, selector, belief, h_prior, observation, who) -> np.ndarray:
         """A belief-based selector's (R, N) action under day/night: the rows of each illumination

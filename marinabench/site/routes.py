@@ -35,7 +35,7 @@ from skimage.graph import MCP_Geometric
 from tqdm.auto import tqdm
 
 from marinabench.core.io import atomic_write_bytes, atomic_write_json, file_sha256, run_metadata
-from marinabench.core.procs import ignore_sigint, stop_pool
+from marinabench.core.procs import pool_worker_init, stop_pool
 from marinabench.core.settings import ConfigError, from_mapping, to_mapping
 from marinabench.site import dubins
 from marinabench.site.geo import World
@@ -270,8 +270,8 @@ def _parquet_bytes(table: pa.Table) -> bytes:
 _WORKER: dict = {}
 
 
-def _init_worker(layout_path: str, settings: dict) -> None:
-    ignore_sigint()  # Ctrl-C is the main process's to handle
+def _init_worker(layout_path: str, settings: dict, parent_pid: int) -> None:
+    pool_worker_init(parent_pid)  # Ctrl-C is the main process's to handle; the worker ends with it
     world = World.load(layout_path)
     _WORKER["gen"] = RouteGenerator(world, from_mapping(RouteSettings, settings))
 
@@ -295,7 +295,7 @@ def generate_split_routes(world: World, settings: RouteSettings, split: str, n: 
             bar.update(len(chunk))
     else:
         pool = ProcessPoolExecutor(workers, initializer=_init_worker,
-                                   initargs=(str(world.source), to_mapping(settings)))
+                                   initargs=(str(world.source), to_mapping(settings), os.getpid()))
         try:
             for routes in pool.map(_generate_chunk, chunks):
                 out.extend(routes)

@@ -48,14 +48,15 @@ from marinabench.core.io import atomic_write_bytes, atomic_write_json, run_metad
 from marinabench.core.settings import ConfigError, FieldError, check, to_mapping
 from marinabench.sensing.sensors import build_sensors
 from marinabench.site.geo import LocalFrame, World
+from marinabench.site.spec import MAX_SENSORS
 
 __all__ = ["HARBOUR_KINDS", "SiteSettings", "draw_site", "write_generated_sites"]
 
 HARBOUR_KINDS = ("basin", "estuary", "open")
 #: Redraws allowed per site before giving up (a draw that fails the layout check is redrawn).
 MAX_DRAWS = 50
-#: Sensors a site may have (``rollout.MAX_LOGGED_SENSORS``: the step log's int64 bitmasks).
-MAX_SITE_SENSORS = 63
+#: Sensors a site may have (:data:`marinabench.site.spec.MAX_SENSORS`: the step log's int64 bitmasks).
+MAX_SITE_SENSORS = MAX_SENSORS
 
 
 @dataclass(frozen=True)

@@ -131,6 +131,12 @@ class DomainBox:
                 (self.lon_max_deg, self.lat_max_deg), (self.lon_min_deg, self.lat_max_deg)]
 
 
+MAX_SENSORS = 63
+"""Sensors a layout may have: the step log's int64 bitmask columns ``action`` and ``detected`` hold bit k for
+sensor k (the sign bit unused). Checked when a layout loads, so ``layout check`` refuses what ``compare``
+could not log."""
+
+
 @dataclass(frozen=True)
 class LayoutSpec:
     """A georeferenced site: frame anchor, land file, evaluation zones and fixed sensors."""
@@ -185,6 +191,8 @@ class LayoutSpec:
                       "'of: rest' needs the layout's domain box (domain: {lon_min_deg: .., lat_min_deg: .., "
                       "lon_max_deg: .., lat_max_deg: ..})")
         check(len(self.sensors) >= 1, "sensors", "at least one sensor is needed")
+        check(len(self.sensors) <= MAX_SENSORS, "sensors", f"{len(self.sensors)} sensors; a layout has at most "
+              f"{MAX_SENSORS} (the step log's action and detected columns are 64-bit masks, bit k = sensor k)")
         names = [s.name for s in self.sensors]
         dup = sorted({n for n in names if names.count(n) > 1})
         check(not dup, "sensors", f"duplicate sensor names {dup}")

@@ -84,11 +84,30 @@ class Validate(BaseCallback):
                 state["next_eval"] += self.cfg.eval_every_steps
 
 
-def make_callbacks(cfg: TrainConfig, run: Path, evaluator, state: dict, speed: Accel, validator=None) -> list:
-    """A run's callbacks in their order: entropy schedule, progress, validation, then the speed-ups' (torch's
-    threads per phase last, so a validation at a rollout's end runs with the collection's threads)."""
-    return [EntropySchedule(cfg, state), Progress(cfg, state), Validate(cfg, run, evaluator, state, validator),
+class ResumePoints(BaseCallback):
+    """At every rollout start (after the previous update, before any step of this rollout): the resume point
+    (:func:`~marinabench.training.checkpoints.save_resume_point`), which ``--resume`` continues from
+    bit-identically."""
+
+    def __init__(self, run: Path, state: dict, venv) -> None:
+        super().__init__()
+        self.run, self.state, self.venv = run, state, venv
+
+    def _on_rollout_start(self) -> None:
+        checkpoints.save_resume_point(self.model, self.venv, self.run, self.state)
+
+    def _on_step(self) -> bool:
+        return True
+
+
+def make_callbacks(cfg: TrainConfig, run: Path, evaluator, state: dict, speed: Accel, validator=None,
+                   resume_points=None) -> list:
+    """A run's callbacks in their order: entropy schedule, resume points (``resume_points``: the VecMonitor of a
+    leg that takes them, else None), progress, validation, then the speed-ups' (torch's threads per phase last,
+    so a validation at a rollout's end runs with the collection's threads)."""
+    points = [] if resume_points is None else [ResumePoints(run, state, resume_points)]
+    return [EntropySchedule(cfg, state), *points, Progress(cfg, state), Validate(cfg, run, evaluator, state, validator),
             *speed.callbacks()]
 
 
-__all__ = ["EntropySchedule", "Progress", "Validate", "make_callbacks"]
+__all__ = ["EntropySchedule", "Progress", "ResumePoints", "Validate", "make_callbacks"]

@@ -4,19 +4,22 @@ both build through here."""
 
 from __future__ import annotations
 
+import io
 import os
+import pickle
 from pathlib import Path
 
 import torch
-from stable_baselines3.common.vec_env import VecNormalize
+from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
-from marinabench.core.run_folder import load_normalizer, load_ppo
+from marinabench.core.run_folder import legacy_pickle_paths, load_normalizer, load_ppo
 from marinabench.envs.marina import MarinaVecEnv, MarinaWorkerVecEnv
 from marinabench.envs.multisite import MultiSiteVecEnv
 from marinabench.envs.subset import MarinaSubsetVecEnv
 from marinabench.selection.set_policy import SensorSetPolicy
 from marinabench.sim.features import N_TIME_FEATURES
 from marinabench.training.accel import Accel, AccelOptions, configure
+from marinabench.training.checkpoints import ResumePoint
 from marinabench.training.config import TrainConfig, sim_config_of, simulation_workers
 from marinabench.training.sites import SitesPlan
 
@@ -151,6 +154,30 @@ def resumed_ppo(run: Path, cfg: TrainConfig, venv, speed: Accel) -> tuple[object
     return speed.install(model), norm
 
 
+def restored_ppo(point: ResumePoint, cfg: TrainConfig, speed: Accel) -> tuple[object, object, VecMonitor]:
+    """(model, env it trains on, the VecMonitor) exactly as they were at the resume ``point``
+    (:mod:`~marinabench.training.checkpoints`): the pickled env with its monitor's counters, the normaliser with
+    its running returns, and the model loaded without an env, so that loading neither re-seeds the env nor drops
+    the last observations. The global random generators are set by the caller, right before learning (building
+    the model draws from them)."""
+    env = pickle.loads(point.env)
+    venv = VecMonitor(env)
+    returns, lengths, count = point.monitor
+    venv.episode_returns, venv.episode_lengths, venv.episode_count = returns.copy(), lengths.copy(), count
+    if point.normalizer is None:
+        norm = venv
+    else:
+        norm = pickle.loads(point.normalizer)
+        norm.set_venv(venv)
+        norm.returns = point.returns.copy()
+    with legacy_pickle_paths():
+        model = speed.ppo_class().load(io.BytesIO(point.model), env=None, device=cfg.device,
+                                       custom_objects={"learning_rate": cfg.learning_rate,
+                                                       "lr_schedule": cfg.learning_rate})
+    model.set_env(norm, force_reset=False)
+    return speed.install(model), norm, venv
+
+
 __all__ = ["VALIDATION_PROCESS_MIN_CORES", "accel_options", "job_cpu_demand", "make_ppo", "make_sites_env",
-           "make_training_env", "new_ppo", "phase_threads", "policy_spec", "resumed_ppo", "speed_of",
+           "make_training_env", "new_ppo", "phase_threads", "policy_spec", "restored_ppo", "resumed_ppo", "speed_of",
            "validate_beside_training"]

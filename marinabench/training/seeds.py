@@ -22,6 +22,9 @@ from marinabench.training.config import TrainConfig, config_changes, describe_ch
 from marinabench.training.ppo import speed_of
 from marinabench.training.train import train
 
+MAX_TRAINING_SEED = 2**32 - 1
+"""The largest training seed: PPO seeds numpy's global (legacy) generator with it."""
+
 
 def parse_seeds(text: str) -> list[int]:
     """``'0-4'`` → [0, 1, 2, 3, 4]; ``'0,2,7'`` → [0, 2, 7]; ``'1-2,5'`` → [1, 2, 5]. ValueError if malformed."""
@@ -35,6 +38,9 @@ def parse_seeds(text: str) -> list[int]:
             raise ValueError(f"--seeds {text!r}: expected seeds like 0-4 or 0,2,7 (non-negative integers)") from None
         if a < 0 or b < a:
             raise ValueError(f"--seeds {text!r}: {part!r} is not a range LOW-HIGH with 0 <= LOW <= HIGH")
+        if b > MAX_TRAINING_SEED:
+            raise ValueError(f"--seeds {text!r}: {b} is above {MAX_TRAINING_SEED} (numpy's global generator is "
+                             "seeded with it)")
         seeds.extend(range(a, b + 1))
     if len(set(seeds)) != len(seeds):
         raise ValueError(f"--seeds {text!r}: a seed is listed twice")

@@ -10,14 +10,12 @@ and the last one, an evaluation log, and TensorBoard logs with namespaced keys.
 
 from __future__ import annotations
 
-import json
 import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-import yaml
 from stable_baselines3.common.vec_env import VecMonitor
 
 from marinabench.core.io import (
@@ -38,11 +36,12 @@ from marinabench.site.spec import load_layout_spec
 from marinabench.training import checkpoints
 from marinabench.training.accel import Accel
 from marinabench.training.callbacks import make_callbacks
-from marinabench.training.config import TrainConfig
+from marinabench.training.config import TrainConfig, sim_config_of, simulation_workers
 from marinabench.training.ppo import (
     make_sites_env,
     make_training_env,
     new_ppo,
+    restored_ppo,
     resumed_ppo,
     speed_of,
 )
@@ -74,19 +73,48 @@ def train(layout: str, routes: str, cfg: TrainConfig, out: Path, seed: int = 0, 
         threading_layer = speed.start()  # before any parallel kernel; recorded in the manifest
         site = one_site(layout, routes, cfg, seed) if layouts is None else many_sites(layouts, routes, cfg, seed,
                                                                                       quiet)
-        atomic_write_bytes(out / "config.yaml", yaml.safe_dump(site.record, sort_keys=False).encode())
-        venv = VecMonitor(site.make_env())
+        atomic_write_bytes(out / "config.yaml", checkpoints.run_config_bytes(site.record))
         state = {"next_eval": cfg.eval_every_steps, "quiet": quiet}
-        if resume:
-            state.update(json.loads((out / "state.json").read_text()))
-            model, norm = resumed_ppo(out, cfg, venv, speed)
-            state["next_eval"] = (model.num_timesteps // cfg.eval_every_steps + 1) * cfg.eval_every_steps
-        else:
-            model, norm = new_ppo(cfg, venv, seed, speed, tensorboard_log=str(out / "tb"))
+        model, norm, venv, rng = start_model(site, cfg, out, seed, speed, state, resume)
         write_manifest(out, site, resume, threading_layer)
-        run = Run(cfg, out, speed, site, model, norm, venv, site.make_evaluator(), state)
+        run = Run(cfg, out, speed, site, model, norm, venv, site.make_evaluator(), state, rng)
         leg = learn(run, resume)
         return finish(run, leg)
+
+
+def start_model(site: RunSite, cfg: TrainConfig, out: Path, seed: int, speed: Accel, state: dict,
+                resume: bool) -> tuple[object, object, object, dict | None]:
+    """(model, the env it trains on, the VecMonitor, the random generators' states to set right before learning
+    or None) of a fresh run or a resumed one; ``state`` is filled from the run's.
+
+    A resumed run continues from its resume point (bit-identical to a run never stopped) when it has one and
+    this leg's env runs in this process with the same tracker setting; otherwise from ``last_model.zip``,
+    which is not bit-identical (what differs: :mod:`~marinabench.training.checkpoints`).
+    ``state["resumed_from"]`` says which.
+    """
+    point = checkpoints.load_resume_point(out) if resume else None
+    if point is not None and simulation_workers(cfg) == 0:
+        model, norm, venv = restored_ppo(point, cfg, speed)
+        if venv.venv.sim.config == sim_config_of(cfg):  # else tracker_parallel changed: the env is rebuilt
+            timing = checkpoints.read_state(out) if (out / "state.json").exists() else {}
+            state.update(point.state)
+            state.update({k: v for k, v in timing.items() if k in checkpoints.TIMING_STATE_KEYS})
+            state["resumed_from"] = f"resume point at {point.timesteps} steps (bit-identical)"
+            checkpoints.rewind_logs(out, point.timesteps)
+            return model, norm, venv, point.rng
+        venv.close()
+    checkpoints.drop_resume_point(out)  # none, or one this leg cannot continue from: never a stale one left
+    venv = VecMonitor(site.make_env())
+    if not resume:
+        model, norm = new_ppo(cfg, venv, seed, speed, tensorboard_log=str(out / "tb"))
+        return model, norm, venv, None
+    state.update(checkpoints.read_state(out))
+    model, norm = resumed_ppo(out, cfg, venv, speed)
+    state["next_eval"] = (model.num_timesteps // cfg.eval_every_steps + 1) * cfg.eval_every_steps
+    state["resumed_from"] = (f"last_model.zip at {model.num_timesteps} steps (not bit-identical: "
+                             + ("no resume point" if point is None else "env_workers or tracker_parallel changed")
+                             + ")")
+    return model, norm, venv, None
 
 
 def check_route_folder(routes: str | Path) -> None:
@@ -181,6 +209,8 @@ class Run:
     evaluator: object
     state: dict
     """``state.json``'s content as it grows (and the ``quiet`` flag)."""
+    rng: dict | None = None
+    """The global random generators' states of a resume point, set right before learning (None: as they are)."""
 
 
 @dataclass
@@ -209,7 +239,13 @@ def learn(run: Run, resume: bool) -> Leg:
         return leg
     try:
         leg.validator = run.speed.validator(run.site.layout_file, run.site.routes, run.cfg, model.policy)
-        callbacks = make_callbacks(run.cfg, run.out, run.evaluator, state, run.speed, leg.validator)
+        points = checkpoints.takes_resume_points(model, run.venv)
+        if not points:
+            checkpoints.drop_resume_point(run.out)
+        callbacks = make_callbacks(run.cfg, run.out, run.evaluator, state, run.speed, leg.validator,
+                                   run.venv if points else None)
+        if run.rng is not None:  # a resume point's: after every draw that building the model made
+            checkpoints.set_rng_states(run.rng)
         with run.speed.acting():
             model.learn(total_timesteps=leg.remaining, callback=callbacks, reset_num_timesteps=not resume,
                         tb_log_name="ppo", progress_bar=False)
@@ -266,6 +302,7 @@ def finish(run: Run, leg: Leg) -> dict:
         state["validation_process_s"] = state.get("validation_process_s", 0.0) + leg.validator.busy_s
     state["timesteps"] = int(model.num_timesteps)
     checkpoints.write_state(run.out, state)
+    checkpoints.drop_resume_point(run.out)  # the run is complete: nothing to resume
     return state
 
 
@@ -279,4 +316,4 @@ def _add_update_process_cpu(state: dict, model) -> float | None:
 
 
 __all__ = ["Leg", "Run", "RunSite", "check_route_folder", "finish", "learn", "many_sites", "one_site",
-           "save_interrupted", "train", "write_manifest"]
+           "save_interrupted", "start_model", "train", "write_manifest"]

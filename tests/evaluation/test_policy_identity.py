@@ -66,3 +66,26 @@ def test_a_folder_recorded_before_the_normaliser_digest_still_resumes(tiny_route
         s.pop("normalizer_sha256", None)
     (out / "manifest.json").write_text(json.dumps(manifest))
     _plan(out, tiny_routes, policy)
+
+
+def test_a_chunk_of_a_policy_with_another_normaliser_is_refused_on_write_and_on_read(tiny_routes, tmp_path, policy):
+    """The normaliser is in each chunk's run identity too: a chunk computed with the replaced normaliser (a
+    writer of the earlier run, or a file copied in) is refused by the writer's check and by the readers."""
+    import dataclasses
+
+    from marinabench.evaluation.rollout import run_task
+    from marinabench.evaluation.step_log import ChunkRefused, check_chunks
+
+    out = tmp_path / "cmp"
+    tasks, _ = _plan(out, tiny_routes, policy)
+    old = next(t for t in tasks if t.selector.name == "ppo")
+    _normaliser(policy.with_name("ppo_vecnormalize.pkl"), 0.5)
+    specs = SelectorSpec.parse_list(f"always-on,ppo={policy}")
+    plan_comparison(out, ComparisonSettings(["nominal"], str(tiny_routes), "test", 1, specs, seed=0), overwrite=True)
+    with pytest.raises(ChunkRefused, match="not written: the folder now holds another run"):
+        run_task(old)
+    assert not (out / "steps").exists() or not list((out / "steps").rglob("part-*.parquet"))
+    run_task(dataclasses.replace(old, manifest_file=None))  # as if it got in before the new manifest
+    config = json.loads((out / "manifest.json").read_text())["config"]
+    (check,) = [c for c in check_chunks(out, config, None) if c.selector == "ppo"]
+    assert check.problem.startswith(f"written by another run (run identity {old.identity}, this comparison's ")

@@ -205,5 +205,7 @@ def test_resume_continues_a_zip_that_pickles_the_old_schedule_path(tiny_routes, 
     _as_legacy_zip(run / "last_model.zip", cfg.learning_rate)
     legacy = load_ppo(run / "last_model.zip")
     assert type(legacy.learning_rate) is LinearSchedule and legacy.learning_rate == cfg.learning_rate
+    (run / "resume_point.pkl").unlink()  # a run folder of a version before resume points: last_model.zip is read
     state = train("nominal", str(tiny_routes), cfg, run, seed=1, resume=True, quiet=True)
     assert state["timesteps"] == 2000
+    assert state["resumed_from"] == f"last_model.zip at {legacy.num_timesteps} steps (not bit-identical: no resume point)"
