@@ -24,7 +24,9 @@ Read in this order, one concept a module:
 8. :mod:`~marinabench.analysis.stats.sensitivity`: fully lost zone visits counted, zero-shot
    layout perturbations;
 9. :mod:`~marinabench.analysis.stats.pooled`: step-pooled views, and per-step quantities
-   bootstrapped over episodes.
+   bootstrapped over episodes;
+10. :mod:`~marinabench.analysis.stats.crossed`: several training seeds against a baseline on
+    shared episodes (the crossed seed × episode model, its checks).
 
 Decisions the paper is silent on are stated where they are made: Wilcoxon zeros, ties and
 constant Δ in :mod:`~marinabench.analysis.stats.paired`; Holm families, the primary test and the
@@ -48,6 +50,21 @@ from marinabench.analysis.stats.conventions import (
     PAIR_KEYS,
     PAPER_METRICS,
     metric_order,
+)
+from marinabench.analysis.stats.crossed import (
+    TWO_WAY_BOOTSTRAP_REPS,
+    CrossedFit,
+    MixedLMCheck,
+    complete_episodes,
+    crossed_anova,
+    crossed_interval,
+    crossed_noninferiority,
+    crossed_t_test,
+    crossed_tost,
+    mixedlm_crossed,
+    pigeonhole_variance,
+    seed_means_interval,
+    two_way_bootstrap,
 )
 from marinabench.analysis.stats.decisions import (
     DECISION_KEYS,
@@ -125,7 +142,10 @@ __all__ = [
     "TIE_ATOL",
     "TIE_RTOL",
     "TOST_COLUMNS",
+    "TWO_WAY_BOOTSTRAP_REPS",
+    "CrossedFit",
     "LayoutSensitivity",
+    "MixedLMCheck",
     "NonInferiorityResult",
     "TInterval",
     "TostResult",
@@ -135,7 +155,13 @@ __all__ = [
     "cluster_bootstrap",
     "cohen_dz",
     "compare",
+    "complete_episodes",
     "count_fully_lost",
+    "crossed_anova",
+    "crossed_interval",
+    "crossed_noninferiority",
+    "crossed_t_test",
+    "crossed_tost",
     "decide",
     "decision_changes",
     "difference_tests",
@@ -143,18 +169,22 @@ __all__ = [
     "layout_sensitivity",
     "margin_pair",
     "metric_order",
+    "mixedlm_crossed",
     "non_inferiority",
     "other_family",
     "other_test",
     "paired_differences",
     "paired_t_test",
     "paired_tests",
+    "pigeonhole_variance",
     "pooled_zone_metrics",
+    "seed_means_interval",
     "signed_rank_direction",
     "signed_rank_test",
     "t_interval",
     "t_interval_from_summary",
     "tie_to_zero",
     "tost_equivalence",
+    "two_way_bootstrap",
     "weighted_quantiles",
 ]
