@@ -170,7 +170,7 @@ def main() -> None:
                      f"[{r.tost_ci_low:+.2f}, {r.tost_ci_high:+.2f}] | {_yn(r.equivalent)} |")
     lines += ["", "![set − EIG-SS per site](site_deltas.png)", "",
               "Per site and zone: the paired mean difference of the chosen checkpoint with its 90 % interval; "
-              "shaded: the ±2 margin; open markers: equivalence not shown; in brackets: the site's sensors."]
+              "shaded: the ±2 margin; open markers: equivalence not established; in brackets: the site's sensors."]
     if pooled is not None:
         lines += ["", "Pooled over the generated test sites (episodes paired within their site):", "",
                   "| Policy | Zone | Metric | n | Δ mean | 90 % CI | equivalent |", "|---|---|---|---|---|---|---|"]

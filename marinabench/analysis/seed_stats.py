@@ -14,10 +14,12 @@ selector per seed, ``LABEL-sN``, whose manifest entry carries ``group: LABEL`` a
 * **probability of improvement** over a baseline (:func:`probability_of_improvement`, as
   ``rliable.metrics.probability_of_improvement``: P(seed's score better than the baseline's),
   averaged over zones; a deterministic baseline is one "run"), with a stratified-bootstrap
-  interval;
-* **TOST per seed and on the seed-level means** (:func:`seed_tost`): each seed's paired TOST over
-  episodes, and a TOST over the seeds' mean paired differences (n = number of seeds), which
-  counts training variance.
+  interval.
+
+These intervals resample seeds with the episodes fixed: they describe the training variance on
+this episode set. The tests of a group against a baseline, which must also count the episode
+variance every seed shares, are :mod:`marinabench.analysis.seed_inference` (the crossed seed ×
+episode model).
 
 rliable's own bootstrap (``rliable.library.StratifiedBootstrap``) needs ``arch < 8``, which does
 not import under pandas 3 (and arch 8 drops the ``random_state`` argument rliable passes), so
@@ -35,17 +37,10 @@ import numpy as np
 import pandas as pd
 from scipy.stats import trim_mean
 
-from marinabench.analysis.stats import (
-    DEFAULT_MARGINS,
-    HIGHER_IS_WORSE,
-    PAPER_METRICS,
-    paired_differences,
-    tost_equivalence,
-)
+from marinabench.analysis.stats import HIGHER_IS_WORSE, PAPER_METRICS, tie_to_zero
 
 __all__ = ["SEED_BOOTSTRAP_REPS", "aggregate_across_seeds", "iqm_rows", "overall_aggregates",
-           "probability_of_improvement", "seed_groups", "seed_level_scores", "seed_tost",
-           "stratified_bootstrap"]
+           "probability_of_improvement", "seed_groups", "seed_level_scores", "stratified_bootstrap"]
 
 SEED_BOOTSTRAP_REPS = 9999
 """Bootstrap resamples of the across-seed intervals."""
@@ -202,7 +197,9 @@ def probability_of_improvement(group: Sequence[np.ndarray], baseline: Sequence[n
     Per task t with group runs ``x_i`` and baseline runs ``y_j``:
     ``P_t = (1 / (m n)) Σ_i Σ_j [1(x_i better than y_j) + ½ · 1(x_i = y_j)]`` (the Mann–Whitney
     U / (m n) of rliable's ``probability_of_improvement``), "better" meaning lower when
-    ``higher_is_worse``; the result is ``mean_t P_t``.
+    ``higher_is_worse``; the result is ``mean_t P_t``. "Equal" is the paired tie rule
+    (:func:`marinabench.analysis.stats.tie_to_zero`: equal to within 1e-12 + 1e-9 relative), so two
+    scores that differ by rounding only are a tie, not an improvement.
 
     Parameters
     ----------
@@ -220,11 +217,9 @@ def probability_of_improvement(group: Sequence[np.ndarray], baseline: Sequence[n
     per_task = []
     for x, y in zip(group, baseline):
         x, y = np.atleast_2d(np.asarray(x, float)), np.asarray(y, float).ravel()
-        if higher_is_worse:
-            better = x[:, :, None] < y[None, None, :]
-        else:
-            better = x[:, :, None] > y[None, None, :]
-        ties = x[:, :, None] == y[None, None, :]
+        delta = tie_to_zero(x[:, :, None], y[None, None, :])
+        better = delta < 0 if higher_is_worse else delta > 0
+        ties = delta == 0
         per_task.append((better + 0.5 * ties).mean(axis=(1, 2)))
     return np.mean(per_task, axis=0)
 
@@ -270,57 +265,4 @@ def overall_aggregates(scores: pd.DataFrame, baseline_scores: pd.DataFrame | Non
                     tasks, lambda t, b=base, up=worse_up: probability_of_improvement(t, b, up), rng, reps)
                 row.update(p_improve=p, p_improve_ci_low=p_lo, p_improve_ci_high=p_hi)
         rows.append(row)
-    return pd.DataFrame(rows)
-
-
-def _tost_row(seed: int, zone: int, metric: str, delta, margin: float, alpha: float) -> dict:
-    """One :func:`seed_tost` row: the ±``margin`` TOST of ``delta`` (shape ``(n,)``) and its
-    ``1 − 2α`` interval."""
-    r = tost_equivalence(delta, -margin, margin, alpha)
-    return {"train_seed": seed, "zone": zone, "metric": metric, "n": r.n, "mean_delta": r.mean,
-            "ci90_low": r.ci_low, "ci90_high": r.ci_high, "p_tost": r.p, "equivalent": r.equivalent}
-
-
-def seed_tost(ep: pd.DataFrame, members: Sequence[tuple[int, str]], baseline: str, layout: str,
-              margins: Mapping[str, float] = DEFAULT_MARGINS, alpha: float = 0.05) -> pd.DataFrame:
-    """TOST (±margin) of each seed against ``baseline``, and of the seeds' mean differences.
-
-    Per seed s, zone and metric: the paired Δ over episodes (:func:`paired_differences`) and its
-    TOST (:func:`tost_equivalence`, n = episodes). Then the seed-level test: the seeds' means
-    ``Δ̄_s`` as the sample (n = number of seeds), which counts training variance.
-
-    Parameters
-    ----------
-    ep : pandas.DataFrame, one row per selector × episode × zone
-        Episode × zone metrics (:func:`paired_differences`'s columns).
-    members : sequence of (int, str)
-        The group's (training seed, selector name) pairs.
-    baseline : str
-        Selector compared against.
-    layout : str
-        Layout whose episodes are paired.
-    margins : mapping metric → float
-        Symmetric equivalence margin of each metric tested.
-    alpha : float
-        Level of each one-sided test (the interval is the ``1 − 2α`` one).
-
-    Returns
-    -------
-    pandas.DataFrame
-        One row per seed and zone × metric (``train_seed`` −1: the seed-level test), columns
-        ``train_seed, zone, metric, n, mean_delta, ci90_low, ci90_high, p_tost, equivalent``.
-    """
-    part = ep[ep["layout"] == layout]
-    rows = []
-    for metric, margin in margins.items():
-        per_seed: dict[int, pd.DataFrame] = {}
-        for seed, name in members:
-            d = paired_differences(part, name, baseline, metrics=[metric])
-            per_seed[seed] = d
-            for zone, g in d.groupby("zone"):
-                rows.append(_tost_row(seed, int(zone), metric, g["delta"].to_numpy(), margin, alpha))
-        zones = sorted({int(z) for d in per_seed.values() for z in d["zone"].unique()})
-        for zone in zones:
-            means = np.array([d.loc[d["zone"] == zone, "delta"].mean() for d in per_seed.values()])
-            rows.append(_tost_row(-1, zone, metric, means, margin, alpha))
     return pd.DataFrame(rows)

@@ -5,7 +5,12 @@ from __future__ import annotations
 import click
 import pandas as pd
 
-from marinabench.analysis.report import ReportOptions, build_report, comparison_flops
+from marinabench.analysis.report import (
+    ReportOptions,
+    build_report,
+    build_seed_report,
+    comparison_flops,
+)
 from marinabench.cli.common import overwrite_option, translate_errors
 from marinabench.selection.cost import selector_cost
 
@@ -14,9 +19,12 @@ from marinabench.selection.cost import selector_cost
 def stats():
     """Zone-wise metrics, paired tests, TOST and FLOPs from a comparison's step logs.
 
+    `stats seeds` recomputes the across-seed inference from a per-episode table alone.
+
     \b
     Example:
       marinabench stats report results/compare/main --candidate policy
+      marinabench stats seeds results/paper/report/episode_metrics.csv.gz --out results/paper/seeds
     """
 
 
@@ -66,6 +74,44 @@ def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_m
                             primary_test=primary_test, family=family)
     path = build_report(compare_dir, out_dir, options, overwrite=overwrite, selector_cost=selector_cost)
     click.echo(f"wrote {path / 'report.md'}" if path.is_dir() else f"wrote {path}")
+
+
+@stats.command("seeds")
+@click.argument("episode_table", type=click.Path(dir_okay=False, exists=True))
+@click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True, help="Output folder.")
+@click.option("--candidate-group", "groups", multiple=True,
+              help="Multi-seed selector group (its seeds are the selectors GROUP-s0, GROUP-s1, ...); "
+                   "repeatable [default: every group in the table].")
+@click.option("--baselines", default=None, help="Comma-separated baselines [default: every selector of no group].")
+@click.option("--baseline", "equivalence_to", default="eig", show_default=True,
+              help="Baseline of the equivalence test (TOST).")
+@click.option("--ni-baseline", "noninferiority_to", default="always-on", show_default=True,
+              help="Baseline of the non-inferiority test.")
+@click.option("--layout", default="nominal", show_default=True, help="Layout whose episodes are used.")
+@_margin_option("rmse", 2.0, "Equivalence / non-inferiority margin for RMSE, m.")
+@_margin_option("lost", 2.0, "Equivalence / non-inferiority margin for lost-track share, percentage points.")
+@click.option("--no-mixedlm", is_flag=True, help="Skip the REML (statsmodels MixedLM) check of unbalanced cells.")
+@overwrite_option()
+@translate_errors
+def stats_seeds(episode_table, out_dir, groups, baselines, equivalence_to, noninferiority_to, layout, rmse_margin,
+                lost_margin, no_mixedlm, overwrite):
+    """Across-seed inference from a per-episode table: seeds.md, CSV and LaTeX tables.
+
+    Per baseline, zone and metric, the paired differences of every training seed on the shared
+    episodes are fitted with a seed effect and an episode effect (crossed model, Satterthwaite df):
+    equivalence, non-inferiority and differences pooled and per seed, with a two-way bootstrap
+    and a MixedLM check. No step logs needed: EPISODE_TABLE is a report's episode_metrics.csv.gz.
+
+    \b
+    Example:
+      marinabench stats seeds results/paper/report/episode_metrics.csv.gz --candidate-group ig-rlss --baseline eig --out results/paper/seeds
+    """
+    path = build_seed_report(episode_table, out_dir, groups=list(groups) or None,
+                             baselines=[b.strip() for b in baselines.split(",")] if baselines else None,
+                             equivalence_to=equivalence_to, noninferiority_to=noninferiority_to, layout=layout,
+                             margins={"rmse_m": rmse_margin, "lost_pct": lost_margin}, mixedlm=not no_mixedlm,
+                             overwrite=overwrite)
+    click.echo(f"wrote {path / 'seeds.md'}")
 
 
 @stats.command("flops")

@@ -139,7 +139,9 @@ def test_report_text_is_generated_from_the_numbers(report, comparison):
     expected = f"Always-on {r['mean']:.1f} [{r.shown_ci_low:.1f}, {r.shown_ci_high:.1f}] † %"
     assert expected in md
     assert "ppo vs EIG-SS" in md and "ppo vs Always-on" in md
-    assert "equivalent to EIG-SS" in md and "non-inferior to Always-on" in md
+    assert "equivalent to EIG-SS" in md or "equivalence of ppo to EIG-SS is not established" in md
+    assert "non-inferior to Always-on" in md or "non-inferiority of ppo to Always-on is not established" in md
+    assert "not shown" not in md  # a failed test reads "... not established"
     f = pd.read_csv(report / "flops.csv").set_index("selector")
     assert f.loc["ppo", "selection_flops"] == cost.policy_flops(5).total
     assert f.loc["ppo", "feature_flops"] > 0 and f.loc["always-on", "selection_flops"] == 0

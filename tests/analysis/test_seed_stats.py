@@ -71,32 +71,6 @@ def test_probability_of_improvement_is_the_share_of_better_seeds():
     assert over.iloc[0]["p_improve"] == pytest.approx(2 / 3) and over.iloc[0]["zones"] == 2
 
 
-def test_seed_tost_per_seed_and_on_the_seed_means():
-    rng = np.random.default_rng(0)
-    rows = []
-    deltas = {0: rng.normal(0.3, 1.0, 40), 1: rng.normal(-0.2, 1.0, 40), 2: rng.normal(2.5, 1.0, 40)}
-    for r in range(40):
-        base = 10.0 + r
-        rows.append({"selector": "eig", "layout": "L", "split": "test", "route_id": r, "seed": 0, "zone": 1,
-                     "rmse_m": base, "lost_pct": 0.0})
-        for s, d in deltas.items():
-            rows.append({"selector": f"ig-s{s}", "layout": "L", "split": "test", "route_id": r, "seed": 0,
-                         "zone": 1, "rmse_m": base + d[r], "lost_pct": 0.0})
-    ep = pd.DataFrame(rows)
-    members = [(0, "ig-s0"), (1, "ig-s1"), (2, "ig-s2")]
-    t = seed_stats.seed_tost(ep, members, "eig", "L", margins={"rmse_m": 2.0})
-    for s in (0, 1, 2):
-        row = t[(t.train_seed == s)].iloc[0]
-        want = stats.tost_equivalence(stats.tie_to_zero(10.0 + np.arange(40) + deltas[s], 10.0 + np.arange(40)),
-                                      -2.0, 2.0)
-        assert row["p_tost"] == pytest.approx(want.p) and row["equivalent"] == want.equivalent
-    assert list(t[t.train_seed >= 0]["equivalent"]) == [True, True, False]  # seed 2 is 2.5 m worse
-    seed_row = t[t.train_seed == -1].iloc[0]
-    means = [float(np.mean(deltas[s])) for s in (0, 1, 2)]
-    assert seed_row["n"] == 3 and seed_row["mean_delta"] == pytest.approx(np.mean(means))
-    assert seed_row["p_tost"] == pytest.approx(stats.tost_equivalence(np.array(means), -2.0, 2.0).p)
-
-
 def test_seed_groups_from_manifest_records():
     recs = [{"name": "eig"}, {"name": "ig-s1", "group": "ig", "train_seed": 1},
             {"name": "ig-s0", "group": "ig", "train_seed": 0}, {"name": "x-s4", "group": "x", "train_seed": 4}]

@@ -552,17 +552,16 @@ def test_train_several_seeds_resume_and_refusals(tiny_routes, tmp_path):
     rep = build_report(tmp_path / "cmp", tmp_path / "cmp" / "report")
     md = (rep / "report.md").read_text()
     assert "## Across training seeds" in md and "`ig`: 3 training seed(s) (0, 1, 2)" in md
-    assert (rep / "seed_curves.png").exists() and (rep / "seed_tost.tex").exists()
+    assert (rep / "seed_curves.png").exists() and (rep / "seed_equivalence_eig_ig.tex").exists()
     ep = metrics.episode_zone_metrics(read_steps(tmp_path / "cmp").to_pandas().astype({"layout": str, "selector": str, "split": str}))
     agg = pd.read_csv(rep / "seed_aggregate.csv")
-    for r in agg[agg.metric == "lost_pct"].itertuples():
+    for r in agg[(agg.metric == "lost_pct") & (agg.n_episodes >= 2)].itertuples():  # every visit has lost track
         per_seed = [ep[(ep.selector == f"ig-s{k}") & (ep.zone == r.zone)]["lost_pct"].mean() for k in (0, 1, 2)]
         assert r.n_seeds == 3 and r.mean == pytest.approx(np.mean(per_seed))
-    tost = pd.read_csv(rep / "seed_tost.csv")
-    assert set(tost.train_seed) == {-1, 0, 1, 2}
-    for r in tost[tost.train_seed == -1].itertuples():  # seeds with no paired episode there drop out
-        per = tost[(tost.train_seed >= 0) & (tost.zone == r.zone) & (tost.metric == r.metric)]
-        assert r.n == int((per.n > 0).sum()) and 2 <= r.n <= 3
+    dec = pd.read_csv(rep / "seed_decisions.csv")
+    assert set(dec.train_seed) == {-1, 0, 1, 2} and set(dec.family) >= {"equivalence", "difference"}
+    for (_, zone, metric), g in dec.groupby(["family", "zone", "metric"]):  # one episode set per zone x metric
+        assert g.n_episodes.nunique() == 1
     state = json.loads((out / "seed-2" / "state.json").read_text())
     (out / "seed-2" / "state.json").write_text(json.dumps({**state, "timesteps": 500}))
     res = CliRunner().invoke(main, cmp_args + ["--out", str(tmp_path / "cmp2")])

@@ -56,10 +56,15 @@ Decisions
   both. Wall time: pooled median / p95 / mean with an episode bootstrap (:func:`wall_time_table`).
 """
 
-from marinabench.analysis.report.build import REPORT_FILES, ReportOptions, build_report
+from marinabench.analysis.report.build import (
+    REPORT_FILES,
+    ReportOptions,
+    build_report,
+    build_seed_report,
+)
 from marinabench.analysis.report.cost import comparison_flops, wall_time_table
 from marinabench.analysis.report.inputs import Comparison, load_comparison, verified_chunks
 from marinabench.analysis.report.measure import initial_bootstrap
 
-__all__ = ["REPORT_FILES", "Comparison", "ReportOptions", "build_report", "comparison_flops", "initial_bootstrap",
-           "load_comparison", "verified_chunks", "wall_time_table"]
+__all__ = ["REPORT_FILES", "Comparison", "ReportOptions", "build_report", "build_seed_report", "comparison_flops",
+           "initial_bootstrap", "load_comparison", "verified_chunks", "wall_time_table"]

@@ -11,8 +11,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 
-from marinabench.analysis import stats
+from marinabench.analysis import seed_inference, stats
 from marinabench.analysis.report.comparisons import comparisons_section
 from marinabench.analysis.report.cost import flops_section
 from marinabench.analysis.report.daynight import daynight_section
@@ -23,7 +24,7 @@ from marinabench.analysis.report.guide import reading_section, settings_section
 from marinabench.analysis.report.inputs import Comparison, check_out_dir, load_comparison
 from marinabench.analysis.report.layouts import layout_sensitivity_section, map_section
 from marinabench.analysis.report.measure import REPORT_SEED, measure
-from marinabench.analysis.report.seeds import seeds_section
+from marinabench.analysis.report.seeds import seeds_section, write_seed_analysis
 from marinabench.analysis.report.tracking import (
     bootstrap_section,
     coverage_section,
@@ -33,8 +34,15 @@ from marinabench.analysis.report.tracking import (
     zone_summary_section,
 )
 from marinabench.core.flop_count import SelectorCost
-from marinabench.core.io import atomic_write_bytes, atomic_write_json, machine_info, run_metadata
+from marinabench.core.io import (
+    atomic_write_bytes,
+    atomic_write_json,
+    file_sha256,
+    machine_info,
+    run_metadata,
+)
 from marinabench.core.settings import ConfigError
+from marinabench.site.spec import load_layout_spec
 
 REPORT_FILES = ("report.md", "manifest.json", "zone_summary.png", "flops.png", "map.png")
 """Files every report has (plus the CSV / .tex tables and, with several layouts,
@@ -196,7 +204,7 @@ def _build(stage: Path, comp: Comparison, opt: ReportOptions, settings: StatSett
     if "illumination" in comp.steps.columns:
         daynight_section(w, comp, m)
     comparisons_section(w, comp, m, analysis, settings)
-    seeds_section(w, comp, m)
+    seeds_section(w, comp, m, settings.margins, settings.alpha)
     energy_section(w, comp, m)
     if len(comp.layouts) > 1:
         layout_sensitivity_section(w, comp, m, opt.layout_margin_m)
@@ -206,3 +214,96 @@ def _build(stage: Path, comp: Comparison, opt: ReportOptions, settings: StatSett
     atomic_write_bytes(stage / "report.md", ("\n".join(w.md).rstrip() + "\n").encode())
     files = {"files": [*w.files, "report.md", "manifest.json"], "example_route": route_id}
     atomic_write_json(stage / "manifest.json", _report_manifest(comp, files, opt, settings))
+
+
+SEED_TABLE_COLUMNS = ("layout", "selector", "split", "route_id", "seed", "zone", *stats.PAPER_METRICS)
+"""Columns a per-episode table needs for :func:`build_seed_report`."""
+
+
+def _zone_names(layout: str) -> dict:
+    """The layout's zone names where its file can be found (else none: zones print as numbers)."""
+    try:
+        spec, _ = load_layout_spec(layout)
+    except (ConfigError, OSError):
+        return {}
+    return {z.id: z.name for z in spec.zones}
+
+
+def build_seed_report(episode_table: str | Path, out_dir: str | Path, *, groups: Sequence[str] | None = None,
+                      baselines: Sequence[str] | None = None, equivalence_to: str | None = "eig",
+                      noninferiority_to: str | None = "always-on", layout: str = "nominal",
+                      margins: Mapping | None = None, alpha: float = 0.05, mixedlm: bool = True,
+                      overwrite: bool = False) -> Path:
+    """The across-seed analysis (:func:`marinabench.analysis.report.seeds.write_seed_analysis`) of a
+    per-episode table, without step logs: ``seeds.md``, CSV and LaTeX tables and ``manifest.json``.
+
+    Parameters
+    ----------
+    episode_table : path
+        A CSV (optionally gzip-compressed) with one row per selector × episode × zone and the
+        columns :data:`SEED_TABLE_COLUMNS` (a report's ``episode_metrics.csv.gz``). The seeds of a
+        group are the selectors named ``GROUP-sN``.
+    out_dir : path
+        The folder written (atomically); must be empty or absent unless ``overwrite``.
+    groups : sequence of str, optional
+        The multi-seed groups analysed (default: every group in the table).
+    baselines : sequence of str, optional
+        The selectors compared with (default: every selector of no group).
+    equivalence_to, noninferiority_to : str or None
+        Baselines of the TOST and of the non-inferiority test (skipped when not among the baselines).
+    layout : str
+        The layout whose episodes are used; its zone names are read from its layout file if found.
+    margins, alpha, mixedlm
+        As :func:`marinabench.analysis.seed_inference.seed_inference`.
+
+    Raises
+    ------
+    ConfigError
+        Missing columns, no such layout, group or baseline.
+    FileExistsError
+        ``out_dir`` holds files and ``overwrite`` is False.
+    """
+    src, out_dir = Path(episode_table), Path(out_dir)
+    ep = pd.read_csv(src)
+    missing = [c for c in SEED_TABLE_COLUMNS if c not in ep.columns]
+    if missing:
+        raise ConfigError(src, "", f"not a per-episode table: no column(s) {', '.join(missing)}")
+    ep = ep.astype({"layout": str, "selector": str, "split": str})
+    if layout not in set(ep["layout"]):
+        raise ConfigError(src, "", f"no episodes of layout {layout!r} (layouts: {', '.join(sorted(set(ep.layout)))})")
+    names = list(dict.fromkeys(ep.loc[ep["layout"] == layout, "selector"]))
+    found = seed_inference.group_members(names)
+    chosen = {g: found[g] for g in (groups or found) if g in found}
+    if not chosen or (groups and len(chosen) < len(groups)):
+        raise ConfigError(src, "", f"no multi-seed group {', '.join(groups or [])} (selectors named GROUP-sN; "
+                          f"found: {', '.join(found) or 'none'})")
+    grouped = {n for members in found.values() for _, n in members}
+    baselines = list(baselines) if baselines else [n for n in names if n not in grouped]
+    unknown = [b for b in baselines if b not in names]
+    if unknown or not baselines:
+        raise ConfigError(src, "", f"baselines {unknown or '(none)'} have no episodes of layout {layout!r}")
+    if out_dir.exists() and any(out_dir.iterdir()) and not overwrite:
+        raise FileExistsError(f"{out_dir} already holds files (--overwrite replaces them)")
+    margins = dict(stats.DEFAULT_MARGINS if margins is None else margins)
+
+    def write(stage: Path) -> None:
+        w = Writer(stage)
+        w.text("# Across-seed inference", f"- Per-episode table: `{src}` (SHA-256 `{file_sha256(src)[:16]}`…), "
+               f"layout `{layout}`.", "- Baselines: " + ", ".join(f"`{b}`" for b in baselines) + ".")
+        write_seed_analysis(w, ep, chosen, baselines, layout, zone_names=_zone_names(layout), margins=margins,
+                            alpha=alpha, equivalence_to=equivalence_to, noninferiority_to=noninferiority_to,
+                            mixedlm=mixedlm)
+        w.text("## Files", *[f"- `{f}`" for f in sorted(set(w.files)) + ["manifest.json"]])
+        atomic_write_bytes(stage / "seeds.md", ("\n".join(w.md).rstrip() + "\n").encode())
+        atomic_write_json(stage / "manifest.json", {
+            "kind": "marinabench.seeds", "format_version": 1,
+            "config": {"episode_table": str(src), "episode_table_sha256": file_sha256(src), "layout": layout,
+                       "groups": {g: [n for _, n in m] for g, m in chosen.items()}, "baselines": baselines,
+                       "equivalence_to": equivalence_to, "noninferiority_to": noninferiority_to,
+                       "margins": {k: v if np.isscalar(v) else list(v) for k, v in margins.items()},
+                       "alpha": alpha, "mixedlm": mixedlm, "bootstrap_seed": REPORT_SEED,
+                       "bootstrap_reps": stats.TWO_WAY_BOOTSTRAP_REPS},
+            "files": sorted({*w.files, "seeds.md", "manifest.json"}), **run_metadata()})
+
+    _write_atomically(out_dir, write)
+    return out_dir

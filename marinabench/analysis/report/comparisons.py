@@ -125,6 +125,7 @@ def _equivalence_table(w: Writer, a: Analysis, st: StatSettings, flags: dict, ca
     for kind, pcol, padj, col, word, who in (
             ("equivalence", "p_tost", "p_tost_adj", "equivalent", "equivalent", a.eq_to),
             ("non-inferiority", "p_ni", "p_ni_adj", "non_inferior", "non-inferior", a.ni_to)):
+        failed = f"{kind} not established"
         if who is None:
             continue
         g = a.ref[(a.ref["baseline"] == who) & a.ref[pcol].notna()]
@@ -143,7 +144,7 @@ def _equivalence_table(w: Writer, a: Analysis, st: StatSettings, flags: dict, ca
                 "Δ": signed_num(r.mean_delta, 2) + unit_suffix(r.metric), level: ci + unit_suffix(r.metric),
                 "Margin": mtxt + unit_suffix(r.metric), "p": p_text(getattr(r, pcol)),
                 "p (Holm)" if st.family == "all" else "p (not adjusted)": p_text(getattr(r, padj)),
-                "Decision": "–" if dec is pd.NA else (word if bool(dec) else "not shown"),
+                "Decision": "–" if dec is pd.NA else (word if bool(dec) else failed),
                 "Flags": flags.get((r.baseline, int(r.zone), r.metric, kind), ""),
             })
     if not rows:
@@ -246,6 +247,7 @@ def _comparison_lines(a: Analysis, cand: str, st: StatSettings) -> list[str]:
                          + tail)
         for kind, col, pcol, what, who in (("tost", "equivalent", "p_tost_adj", "equivalent", a.eq_to),
                                            ("ni", "non_inferior", "p_ni_adj", "non-inferior", a.ni_to)):
+            noun = "equivalence" if kind == "tost" else "non-inferiority"
             if b != who:
                 continue
             t = g[g[pcol].notna()]
@@ -269,9 +271,9 @@ def _comparison_lines(a: Analysis, cand: str, st: StatSettings) -> list[str]:
                 if len(no) == 0:
                     lines.append(head + f"{cand} is {what} to {bl} in every zone: " + zones_p(yes) + ".")
                 elif len(yes) == 0:
-                    lines.append(head + f"{cand} is not shown to be {what} to {bl} in any zone: "
+                    lines.append(head + f"{noun} of {cand} to {bl} is not established in any zone: "
                                  + zones_p(no) + ".")
                 else:
                     lines.append(head + f"{cand} is {what} to {bl} in " + zones_p(yes)
-                                 + "; not shown in " + zones_p(no) + ".")
+                                 + f"; {noun} not established in " + zones_p(no) + ".")
     return lines

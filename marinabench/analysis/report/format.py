@@ -51,19 +51,27 @@ KIND_LABEL = {"difference": "difference", "equivalence": "equivalence (TOST)",
 
 
 def num(x, digits: int = 1) -> str:
-    """``x`` with ``digits`` decimals (never "-0.0"); "–" for None or not finite."""
+    """``x`` with ``digits`` decimals; "–" for None or not finite.
+
+    A negative value keeps its minus sign at every precision (−0.004 → "-0.00" with two
+    decimals): a difference that rounds to zero still says on which side it lies. Zero (and
+    −0.0) prints without a sign.
+    """
     if x is None or not np.isfinite(float(x)):
         return "–"
     x = float(x)
-    return f"{0.0 if round(x, digits) == 0 else x:.{digits}f}"  # no "-0.0"
+    text = f"{abs(x):.{digits}f}"
+    return "-" + text if x < 0 else text
 
 
 def signed_num(x, digits: int = 2) -> str:
-    """``x`` with its sign and ``digits`` decimals; "–" for None or not finite."""
+    """``x`` with its sign and ``digits`` decimals ("+0.00" for a small positive value, "-0.00" for a
+    small negative one, "0.00" for zero); "–" for None or not finite."""
     if x is None or not np.isfinite(float(x)):
         return "–"
     x = float(x)
-    return f"{0.0 if round(x, digits) == 0 else x:+.{digits}f}"
+    text = f"{abs(x):.{digits}f}"
+    return ("+" if x > 0 else "-" if x < 0 else "") + text
 
 
 def ci_text(mean, lo, hi, digits: int = 1, signed: bool = False, nonneg: bool = False) -> str:

@@ -101,6 +101,10 @@ def settings_section(w: Writer, comp: Comparison, m: Measured, a: Analysis, st: 
         f"episode mean ({BOOT_MARK}, 9999 resamples, seed {REPORT_SEED}) where n < {stats.SMALL_N} "
         "episodes or the t-interval leaves the metric's range (RMSE, durations and counts ≥ 0; "
         "shares in [0, 100] %). Paired differences: Student-t intervals of the mean Δ.",
+        f"- Ties: a paired difference is set to exactly 0 where |a − b| ≤ {stats.TIE_ATOL:g} + "
+        f"{stats.TIE_RTOL:g} · max(|a|, |b|) (`TIE_ATOL`, `TIE_RTOL`): two selectors with the same "
+        "trajectory differ by floating-point rounding only. Such pairs count in `n_zero`, rank as zeros "
+        "for the Wilcoxon test (Pratt) and count one half in a probability of improvement.",
         "- Headline lost track: every step of the zone, the initial bootstrap included (SPEC "
         "§9); without it: sensitivity analysis B.",
         f"- Fully lost zone visits (no non-lost step) have no RMSE or duration and are dropped "

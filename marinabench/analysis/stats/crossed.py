@@ -219,7 +219,7 @@ def _standardised(fit: CrossedFit, value) -> np.ndarray:
     """``(d̄.. − value) / se``; ±inf (or 0 for an exact match) where se = 0."""
     with np.errstate(divide="ignore", invalid="ignore"):
         z = (fit.mean - value) / fit.se
-    return np.where(fit.se > 0, z, np.sign(fit.mean - value) * np.inf)
+        return np.where(fit.se > 0, z, np.sign(fit.mean - value) * np.inf)
 
 
 def crossed_t_test(fit: CrossedFit) -> np.ndarray:

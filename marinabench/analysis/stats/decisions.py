@@ -211,7 +211,7 @@ def _decision_long(d: pd.DataFrame) -> pd.DataFrame:
         part = d.loc[has, keys].copy()
         part["kind"] = kind
         part["decision"] = np.where(d.loc[has, col].fillna(False).to_numpy(dtype=bool), word,
-                                    "not shown")
+                                    f"{kind} not established")
         part["p_adj"] = d.loc[has, pcol].to_numpy()
         parts.append(part)
     return pd.concat(parts, ignore_index=True)
@@ -235,7 +235,8 @@ def decision_changes(headline: pd.DataFrame, alternative: pd.DataFrame) -> pd.Da
     pandas.DataFrame
         Columns :data:`DECISION_KEYS`, ``kind`` (difference / equivalence / non-inferiority),
         ``headline, alternative`` (the decision in words: higher / lower / no difference /
-        untestable; equivalent / non-inferior / not shown), ``p_adj_headline,
+        untestable; equivalent / non-inferior / equivalence not established / non-inferiority
+        not established), ``p_adj_headline,
         p_adj_alternative``; only rows whose decision differs.
     """
     keys = [*DECISION_KEYS, "kind"]
