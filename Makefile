@@ -65,6 +65,7 @@ reproduce: $(VENV)/.installed
 	$(VENV)/bin/marinabench compare --layout nominal $(foreach L,$(PERTURBED),--layout $(L)) --routes routes/nominal --split test --n-routes 1000 --selectors always-on,random,eig,myopic,ig-rlss=$(PAPER_RUN) --seed 0 --out $(PAPER_CMP)
 	$(VENV)/bin/marinabench stats report $(PAPER_CMP) --out results/paper/report --candidate ig-rlss-s0 --overwrite
 	gzip -9 -k -n -f results/paper/report/episode_metrics.csv  # the per-episode table, committed compressed
+	$(VENV)/bin/marinabench stats seeds results/paper/report/episode_metrics.csv.gz --candidate-group ig-rlss --baseline eig --out results/paper/seeds --overwrite
 	cp $(PAPER_CMP)/manifest.json results/paper/compare_manifest.json
 	$(VENV)/bin/marinabench bench scaling --layout nominal --out results/paper/scaling.png --csv results/paper/scaling.csv
 	@echo "report: results/paper/report/report.md"

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -127,3 +129,15 @@ def test_stats_seeds_command_writes_the_analysis_and_refuses_bad_tables(tmp_path
     _table().drop(columns="lost_pct").to_csv(src, index=False)
     res = CliRunner().invoke(main, [*args, "--overwrite"])
     assert res.exit_code == 2 and "no column(s) lost_pct" in res.output
+
+
+def test_the_committed_paper_sentences_come_from_the_committed_csvs():
+    folder = Path(__file__).resolve().parents[2] / "results" / "paper" / "seeds"
+    md = (folder / "seeds.md").read_text()
+    tables = [pd.read_csv(folder / f"seed_{n}.csv") for n in ("crossed", "decisions", "episodes")]
+    lines = seed_verdicts(seed_inference.SeedInference.from_tables(*tables, group="ig-rlss"))
+    block = md.split("#### Verdicts: `ig-rlss`\n", 1)[1].split("\n\n", 1)[0].splitlines()
+    assert lines == block
+    c = tables[0].set_index(["baseline", "zone", "metric"]).loc[("eig", 3, "lost_pct")]
+    assert f"[{c.ci90_low:+.2f}, {c.ci90_high:+.2f}]" == "[+1.02, +1.98]"  # Zone 3 lost track, after
+    assert f"[{c.seed_means_ci90_low:+.2f}, {c.seed_means_ci90_high:+.2f}]" == "[+1.18, +1.82]"  # before

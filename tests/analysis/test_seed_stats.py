@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from marinabench.analysis import seed_stats, stats
+from marinabench.analysis import seed_stats
 
 
 def test_stratified_bootstrap_matches_the_exact_resampling_distribution():
