@@ -19,7 +19,7 @@ from pathlib import Path
 
 import click
 
-from marinabench.core.io import Interrupted
+from marinabench.core.io import Interrupted, package_changes, repository_root
 from marinabench.core.settings import ConfigError
 
 
@@ -188,6 +188,26 @@ def layout_option(multiple: bool = False, default: str | None = None):
         help="Layout name (looked up in ./layouts) or path to a layout YAML file"
         + (" (repeat for several)." if multiple else "."),
     )
+
+
+def allow_dirty_option():
+    """``--allow-dirty``: write into results/ although the package has uncommitted changes."""
+    return click.option("--allow-dirty", is_flag=True,
+                        help="Write into results/ even though the package (marinabench/) has uncommitted changes "
+                             "(the manifest's commit then ends in -dirty).")
+
+
+def refuse_dirty_results(out_dir, allow_dirty: bool) -> None:
+    """Refuse (exit 2) to write into the repository's ``results/`` from a tree whose package has
+    uncommitted changes, unless ``allow_dirty``: a committed result must come from a commit."""
+    root = repository_root()
+    if allow_dirty or root is None or not Path(out_dir).resolve().is_relative_to(root / "results"):
+        return
+    changed = package_changes()
+    if changed:
+        shown = ", ".join(changed[:3]) + (f" and {len(changed) - 3} more" if len(changed) > 3 else "")
+        raise InputError(f"{out_dir}: refusing to write into results/ with uncommitted changes to the package "
+                         f"({shown}); commit them, or pass --allow-dirty")
 
 
 def refuse_existing(path, overwrite: bool) -> None:

@@ -11,10 +11,12 @@ import click
 
 from marinabench.cli.common import (
     InputError,
+    allow_dirty_option,
     layout_option,
     on_interrupt,
     overwrite_option,
     quiet_option,
+    refuse_dirty_results,
     translate_errors,
 )
 from marinabench.core.io import Interrupted, folder_lock
@@ -44,6 +46,7 @@ class CompareOptions:
     log_measurements: bool
     out_dir: str
     overwrite: bool
+    allow_dirty: bool
     quiet: bool
 
 
@@ -88,6 +91,7 @@ class CompareOptions:
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True,
               help="Output folder, e.g. results/compare/NAME.")
 @overwrite_option()
+@allow_dirty_option()
 @quiet_option()
 @on_interrupt("interrupted: finished chunks are kept in {out_dir}; rerun the same command to resume")
 @translate_errors
@@ -117,6 +121,7 @@ def compare(**options):
     )
 
     opts = CompareOptions(**options)
+    refuse_dirty_results(opts.out_dir, opts.allow_dirty)
     specs = _selector_specs(opts.selectors_text, opts.k)
     settings = ComparisonSettings(list(opts.layout), opts.routes_dir, opts.split, opts.n_routes, specs, opts.seed,
                                   eig_draws=opts.eig_draws, chunk_size=opts.chunk_size, sim_config=_sim_config(opts),

@@ -1,4 +1,4 @@
-"""Statistics commands: ``marinabench stats report`` and ``stats flops``."""
+"""Statistics commands: ``marinabench stats report``, ``stats seeds`` and ``stats flops``."""
 
 from __future__ import annotations
 
@@ -11,7 +11,12 @@ from marinabench.analysis.report import (
     build_seed_report,
     comparison_flops,
 )
-from marinabench.cli.common import overwrite_option, translate_errors
+from marinabench.cli.common import (
+    allow_dirty_option,
+    overwrite_option,
+    refuse_dirty_results,
+    translate_errors,
+)
 from marinabench.selection.cost import selector_cost
 
 
@@ -52,9 +57,9 @@ def _margin_option(name: str, default: float, what: str):
 @click.option("--allow-incomplete", is_flag=True,
               help="Report on the good chunks when some are missing or damaged (said at the top of report.md).")
 @overwrite_option()
+@allow_dirty_option()
 @translate_errors
-def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_margin, layout_margin,
-                 primary_test, family, nominal, allow_incomplete, overwrite):
+def stats_report(compare_dir, out_dir, overwrite, allow_dirty, **o):
     """Write report.md, CSV and LaTeX tables and PNG figures for a comparison.
 
     Refuses (exit 2) a comparison with a chunk missing or damaged, naming them in one line,
@@ -67,11 +72,12 @@ def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_m
       marinabench stats report results/compare/main --out results/compare/main/report --candidate policy
       marinabench stats report results/compare/main --primary-test wilcoxon --family all --overwrite
     """
-    options = ReportOptions(candidate=candidate,
-                            baselines=[b.strip() for b in baselines.split(",")] if baselines else None,
-                            margins={"rmse_m": rmse_margin, "lost_pct": lost_margin}, nominal=nominal,
-                            layout_margin_m=layout_margin, allow_incomplete=allow_incomplete,
-                            primary_test=primary_test, family=family)
+    refuse_dirty_results(out_dir if out_dir is not None else f"{compare_dir}/report", allow_dirty)
+    options = ReportOptions(candidate=o["candidate"],
+                            baselines=[b.strip() for b in o["baselines"].split(",")] if o["baselines"] else None,
+                            margins={"rmse_m": o["rmse_margin"], "lost_pct": o["lost_margin"]}, nominal=o["nominal"],
+                            layout_margin_m=o["layout_margin"], allow_incomplete=o["allow_incomplete"],
+                            primary_test=o["primary_test"], family=o["family"])
     path = build_report(compare_dir, out_dir, options, overwrite=overwrite, selector_cost=selector_cost)
     click.echo(f"wrote {path / 'report.md'}" if path.is_dir() else f"wrote {path}")
 
@@ -92,9 +98,10 @@ def stats_report(compare_dir, out_dir, candidate, baselines, rmse_margin, lost_m
 @_margin_option("lost", 2.0, "Equivalence / non-inferiority margin for lost-track share, percentage points.")
 @click.option("--no-mixedlm", is_flag=True, help="Skip the REML (statsmodels MixedLM) check of unbalanced cells.")
 @overwrite_option()
+@allow_dirty_option()
 @translate_errors
 def stats_seeds(episode_table, out_dir, groups, baselines, equivalence_to, noninferiority_to, layout, rmse_margin,
-                lost_margin, no_mixedlm, overwrite):
+                lost_margin, no_mixedlm, overwrite, allow_dirty):
     """Across-seed inference from a per-episode table: seeds.md, CSV and LaTeX tables.
 
     Per baseline, zone and metric, the paired differences of every training seed on the shared
@@ -106,6 +113,7 @@ def stats_seeds(episode_table, out_dir, groups, baselines, equivalence_to, nonin
     Example:
       marinabench stats seeds results/paper/report/episode_metrics.csv.gz --candidate-group ig-rlss --baseline eig --out results/paper/seeds
     """
+    refuse_dirty_results(out_dir, allow_dirty)
     path = build_seed_report(episode_table, out_dir, groups=list(groups) or None,
                              baselines=[b.strip() for b in baselines.split(",")] if baselines else None,
                              equivalence_to=equivalence_to, noninferiority_to=noninferiority_to, layout=layout,

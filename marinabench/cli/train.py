@@ -11,10 +11,12 @@ import click
 
 from marinabench.cli.common import (
     InputError,
+    allow_dirty_option,
     on_interrupt,
     option,
     overwrite_option,
     quiet_option,
+    refuse_dirty_results,
     translate_errors,
 )
 from marinabench.core.settings import presets_help
@@ -45,6 +47,7 @@ class TrainOptions:
     out_dir: str
     resume: bool
     overwrite: bool
+    allow_dirty: bool
     quiet: bool
 
 
@@ -90,6 +93,7 @@ class TrainOptions:
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True, help="Run folder.")
 @click.option("--resume", is_flag=True, help="Continue an interrupted run from its last checkpoint.")
 @overwrite_option()
+@allow_dirty_option()
 @quiet_option()
 @on_interrupt("interrupted before training started; nothing new saved in {out_dir}")
 @translate_errors
@@ -109,7 +113,9 @@ def train_cmd(**options):
           --out results/runs/paper-seeds   # two seeds at a time on a 2-core machine
       marinabench train --sites layouts/generated --config anysite --out results/runs/anysite   # many sites
     """
-    run_train(TrainOptions(**options))
+    o = TrainOptions(**options)
+    refuse_dirty_results(o.out_dir, o.allow_dirty)
+    run_train(o)
 
 
 def run_train(o: TrainOptions) -> None:

@@ -172,6 +172,30 @@ def git_commit(cwd: str | Path | None = None) -> str | None:
         return None
 
 
+def _package_git(*args: str) -> str | None:
+    """``git ARGS`` run in the package folder (its stdout), None outside git or when git fails."""
+    try:
+        return subprocess.run(["git", *args], cwd=Path(__file__).resolve().parents[1], capture_output=True,
+                              text=True, timeout=5, check=True).stdout
+    except (OSError, subprocess.SubprocessError):
+        return None
+
+
+def repository_root() -> Path | None:
+    """The root of the git working tree the package runs from, None outside git."""
+    out = _package_git("rev-parse", "--show-toplevel")
+    return Path(out.strip()) if out else None
+
+
+def package_changes() -> list[str] | None:
+    """Tracked files of the package (``marinabench/``) with uncommitted changes, as git names them
+    (relative to the repository root); [] for a clean package, None outside git."""
+    out = _package_git("status", "--porcelain", "--untracked-files=no", "--", ".")
+    if out is None:
+        return None
+    return [line[3:].strip() for line in out.splitlines() if line.strip()]
+
+
 def package_versions() -> dict[str, str | None]:
     """Installed versions of :data:`RECORDED_PACKAGES` (None when absent)."""
     out = {}

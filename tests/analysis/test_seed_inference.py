@@ -141,3 +141,52 @@ def test_the_committed_paper_sentences_come_from_the_committed_csvs():
     c = tables[0].set_index(["baseline", "zone", "metric"]).loc[("eig", 3, "lost_pct")]
     assert f"[{c.ci90_low:+.2f}, {c.ci90_high:+.2f}]" == "[+1.02, +1.98]"  # Zone 3 lost track, after
     assert f"[{c.seed_means_ci90_low:+.2f}, {c.seed_means_ci90_high:+.2f}]" == "[+1.18, +1.82]"  # before
+
+
+def test_writing_into_results_from_a_dirty_package_is_refused(tmp_path, monkeypatch):
+    import json
+
+    from click.testing import CliRunner
+
+    from marinabench.cli import common, main
+
+    src = tmp_path / "report" / "episode_metrics.csv.gz"
+    src.parent.mkdir()
+    _table().to_csv(src, index=False)
+    (src.parent / "manifest.json").write_text(json.dumps(
+        {"kind": "marinabench.report", "git_commit": "abc", "source": {"git_commit": "1090401-dirty"}}))
+    monkeypatch.setattr(common, "repository_root", lambda: tmp_path)
+    monkeypatch.setattr(common, "package_changes", lambda: ["marinabench/analysis/metrics.py"])
+    args = ["stats", "seeds", str(src), "--layout", "L", "--out", str(tmp_path / "results" / "s"), "--no-mixedlm"]
+    res = CliRunner().invoke(main, args)
+    assert res.exit_code == 2 and "uncommitted changes to the package (marinabench/analysis/metrics.py)" in res.output
+    assert "--allow-dirty" in res.output and not (tmp_path / "results" / "s").exists()
+    res = CliRunner().invoke(main, [*args, "--allow-dirty"])
+    assert res.exit_code == 0, res.output
+    md = (tmp_path / "results" / "s" / "seeds.md").read_text()
+    assert "Warning: built from uncommitted code.** The table's comparison (commit `1090401-dirty`)" in md
+    outside = ["stats", "seeds", str(src), "--layout", "L", "--out", str(tmp_path / "elsewhere"), "--no-mixedlm"]
+    assert CliRunner().invoke(main, outside).exit_code == 0  # only results/ is guarded
+    for cmd in (["compare"], ["train"], ["stats", "report"]):
+        help_text = CliRunner().invoke(main, [*cmd, "--help"]).output
+        assert "--allow-dirty" in help_text, cmd
+
+
+def test_dirty_sources_name_the_comparison_and_each_dirty_training_run(tmp_path):
+    import json
+    from types import SimpleNamespace
+
+    from marinabench.analysis.report.inputs import dirty_sources
+
+    run = tmp_path / "policy" / "seed-0"
+    run.mkdir(parents=True)
+    (run / "manifest.json").write_text(json.dumps({"git_commit": "75275aa"}))
+    (run / "manifest_resume_1.json").write_text(json.dumps({"git_commit": "0bc4d5f-dirty"}))
+    comp = SimpleNamespace(folder=tmp_path, manifest={"git_commit": "1090401-dirty"},
+                           selectors=[{"name": "eig", "kind": "eig"},
+                                      {"name": "ig-s0", "kind": "policy", "path": str(run)}])
+    assert dirty_sources(comp) == ["the comparison (commit `1090401-dirty`)",
+                                   "policy `ig-s0`'s training (commit `0bc4d5f-dirty`)"]
+    comp.manifest = {"git_commit": "1090401"}
+    (run / "manifest_resume_1.json").write_text(json.dumps({"git_commit": "0bc4d5f"}))
+    assert dirty_sources(comp) == []

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import json
 import os
 import shutil
 import tempfile
@@ -220,6 +221,42 @@ SEED_TABLE_COLUMNS = ("layout", "selector", "split", "route_id", "seed", "zone",
 """Columns a per-episode table needs for :func:`build_seed_report`."""
 
 
+def _seed_inputs(src: Path, layout: str, groups, baselines) -> tuple[pd.DataFrame, dict, list[str]]:
+    """The per-episode table, the groups and the baselines of :func:`build_seed_report`, checked."""
+    ep = pd.read_csv(src)
+    missing = [c for c in SEED_TABLE_COLUMNS if c not in ep.columns]
+    if missing:
+        raise ConfigError(src, "", f"not a per-episode table: no column(s) {', '.join(missing)}")
+    ep = ep.astype({"layout": str, "selector": str, "split": str})
+    if layout not in set(ep["layout"]):
+        raise ConfigError(src, "", f"no episodes of layout {layout!r} (layouts: {', '.join(sorted(set(ep.layout)))})")
+    names = list(dict.fromkeys(ep.loc[ep["layout"] == layout, "selector"]))
+    found = seed_inference.group_members(names)
+    chosen = {g: found[g] for g in (groups or found) if g in found}
+    if not chosen or (groups and len(chosen) < len(groups)):
+        raise ConfigError(src, "", f"no multi-seed group {', '.join(groups or [])} (selectors named GROUP-sN; "
+                          f"found: {', '.join(found) or 'none'})")
+    grouped = {n for members in found.values() for _, n in members}
+    baselines = list(baselines) if baselines else [n for n in names if n not in grouped]
+    unknown = [b for b in baselines if b not in names]
+    if unknown or not baselines:
+        raise ConfigError(src, "", f"baselines {unknown or '(none)'} have no episodes of layout {layout!r}")
+    return ep, chosen, baselines
+
+
+def _table_origin(src: Path) -> dict[str, str]:
+    """The commits behind a report's per-episode table (its comparison's and the report's), read from
+    the report's ``manifest.json`` beside it; empty when there is none."""
+    try:
+        manifest = json.loads((src.parent / "manifest.json").read_text())
+    except (OSError, ValueError):
+        return {}
+    if not isinstance(manifest, dict) or manifest.get("kind") != "marinabench.report":
+        return {}
+    out = {"comparison": (manifest.get("source") or {}).get("git_commit"), "report": manifest.get("git_commit")}
+    return {k: v for k, v in out.items() if v}
+
+
 def _zone_names(layout: str) -> dict:
     """The layout's zone names where its file can be found (else none: zones print as numbers)."""
     try:
@@ -264,32 +301,23 @@ def build_seed_report(episode_table: str | Path, out_dir: str | Path, *, groups:
         ``out_dir`` holds files and ``overwrite`` is False.
     """
     src, out_dir = Path(episode_table), Path(out_dir)
-    ep = pd.read_csv(src)
-    missing = [c for c in SEED_TABLE_COLUMNS if c not in ep.columns]
-    if missing:
-        raise ConfigError(src, "", f"not a per-episode table: no column(s) {', '.join(missing)}")
-    ep = ep.astype({"layout": str, "selector": str, "split": str})
-    if layout not in set(ep["layout"]):
-        raise ConfigError(src, "", f"no episodes of layout {layout!r} (layouts: {', '.join(sorted(set(ep.layout)))})")
-    names = list(dict.fromkeys(ep.loc[ep["layout"] == layout, "selector"]))
-    found = seed_inference.group_members(names)
-    chosen = {g: found[g] for g in (groups or found) if g in found}
-    if not chosen or (groups and len(chosen) < len(groups)):
-        raise ConfigError(src, "", f"no multi-seed group {', '.join(groups or [])} (selectors named GROUP-sN; "
-                          f"found: {', '.join(found) or 'none'})")
-    grouped = {n for members in found.values() for _, n in members}
-    baselines = list(baselines) if baselines else [n for n in names if n not in grouped]
-    unknown = [b for b in baselines if b not in names]
-    if unknown or not baselines:
-        raise ConfigError(src, "", f"baselines {unknown or '(none)'} have no episodes of layout {layout!r}")
+    ep, chosen, baselines = _seed_inputs(src, layout, groups, baselines)
     if out_dir.exists() and any(out_dir.iterdir()) and not overwrite:
         raise FileExistsError(f"{out_dir} already holds files (--overwrite replaces them)")
     margins = dict(stats.DEFAULT_MARGINS if margins is None else margins)
 
+    origin = _table_origin(src)
+
     def write(stage: Path) -> None:
         w = Writer(stage)
-        w.text("# Across-seed inference", f"- Per-episode table: `{src}` (SHA-256 `{file_sha256(src)[:16]}`…), "
-               f"layout `{layout}`.", "- Baselines: " + ", ".join(f"`{b}`" for b in baselines) + ".")
+        w.text("# Across-seed inference")
+        if any(str(c).endswith("-dirty") for c in origin.values()):
+            w.text("> **Warning: built from uncommitted code.** The table's "
+                   + " and ".join(f"{k} (commit `{c}`)" for k, c in origin.items() if str(c).endswith("-dirty"))
+                   + " ran from a working tree with uncommitted changes: no commit reproduces these numbers exactly.")
+        w.text(f"- Per-episode table: `{src}` (SHA-256 `{file_sha256(src)[:16]}`…), layout `{layout}`"
+               + "".join(f"; {k} commit `{c}`" for k, c in origin.items()) + ".",
+               "- Baselines: " + ", ".join(f"`{b}`" for b in baselines) + ".")
         write_seed_analysis(w, ep, chosen, baselines, layout, zone_names=_zone_names(layout), margins=margins,
                             alpha=alpha, equivalence_to=equivalence_to, noninferiority_to=noninferiority_to,
                             mixedlm=mixedlm)
@@ -297,7 +325,8 @@ def build_seed_report(episode_table: str | Path, out_dir: str | Path, *, groups:
         atomic_write_bytes(stage / "seeds.md", ("\n".join(w.md).rstrip() + "\n").encode())
         atomic_write_json(stage / "manifest.json", {
             "kind": "marinabench.seeds", "format_version": 1,
-            "config": {"episode_table": str(src), "episode_table_sha256": file_sha256(src), "layout": layout,
+            "config": {"episode_table": str(src), "episode_table_sha256": file_sha256(src),
+                       "episode_table_commits": origin, "layout": layout,
                        "groups": {g: [n for _, n in m] for g, m in chosen.items()}, "baselines": baselines,
                        "equivalence_to": equivalence_to, "noninferiority_to": noninferiority_to,
                        "margins": {k: v if np.isscalar(v) else list(v) for k, v in margins.items()},

@@ -229,3 +229,30 @@ def run_manifest_file(path: Path) -> Path:
     """The ``manifest.json`` of a policy's training run: in the run folder ``path``, or beside the
     model zip ``path``."""
     return (path if path.is_dir() else path.parent) / "manifest.json"
+
+
+def dirty_sources(comp: Comparison) -> list[str]:
+    """What this report's data came from a working tree with uncommitted changes: the comparison
+    (its manifest's ``git_commit`` ends in ``-dirty``) and each policy's training run (its run
+    manifest's, the resumed parts' included)."""
+    out = []
+    commit = str(comp.manifest.get("git_commit") or "")
+    if commit.endswith("-dirty"):
+        out.append(f"the comparison (commit `{commit}`)")
+    for s in comp.selectors:
+        path = resolve_recorded_path(s.get("path"), comp.folder) if s.get("kind") == "policy" else None
+        manifest = run_manifest_file(path) if path is not None else None
+        if manifest is None or not manifest.parent.is_dir():
+            continue
+        dirty = []
+        for f in sorted(manifest.parent.glob("manifest*.json")):
+            try:
+                c = str(json.loads(f.read_text()).get("git_commit") or "")
+            except (ValueError, OSError, AttributeError):
+                continue
+            if c.endswith("-dirty"):
+                dirty.append(f"`{c}`")
+        if dirty:
+            out.append(f"policy `{s['name']}`'s training (commit {', '.join(dirty)})")
+    return out
+

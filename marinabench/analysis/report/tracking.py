@@ -12,7 +12,7 @@ import pandas as pd
 
 from marinabench.analysis import figures, stats
 from marinabench.analysis.report.format import METRIC_INFO, Writer, num, zone_label
-from marinabench.analysis.report.inputs import Comparison, policy_caveats
+from marinabench.analysis.report.inputs import Comparison, dirty_sources, policy_caveats
 from marinabench.analysis.report.measure import (
     Measured,
     interval_note,
@@ -29,6 +29,11 @@ def title_section(w: Writer, comp: Comparison, m: Measured) -> None:
     if comp.incomplete:
         w.text(f"> **WARNING: INCOMPLETE COMPARISON** (built with `--allow-incomplete`): "
                f"{comp.incomplete}. Every number below covers only the chunks that are present and good.")
+    dirty = dirty_sources(comp)
+    if dirty:
+        text = "; ".join(dirty)
+        w.text("> **Warning: built from uncommitted code.** " + text[:1].upper() + text[1:] + " ran from a "
+               "working tree with uncommitted changes: no commit reproduces these numbers exactly.")
     n_ep = reference_episodes(comp, m)
     caveats = policy_caveats(comp, int(n_ep.min()) if len(n_ep) else 0)
     if caveats:
