@@ -120,18 +120,28 @@ def zone_table(rep: Path, group: str, nominal: str) -> list[str]:
                 cells.append(_ci(r["mean"], r.shown_ci_low, r.shown_ci_high))
             a = agg[(agg.zone == zone) & (agg.metric == metric)].iloc[0]
             per = " / ".join(f"{float(v):.1f}" for v in str(a.per_seed).split())
-            lines.append(f"| {zone} | {label} | " + " | ".join(cells)
-                         + f" | {_ci(a['mean'], a.mean_ci_low, a.mean_ci_high)} | {per} |")
+            lo, hi = (a.ci95_low, a.ci95_high) if "ci95_low" in agg else (a.mean_ci_low, a.mean_ci_high)
+            lines.append(f"| {zone} | {label} | " + " | ".join(cells) + f" | {_ci(a['mean'], lo, hi)} | {per} |")
     return lines
 
 
 def tost_table(rep: Path, group: str) -> list[str]:
-    """TOST of ``group`` against EIG-SS per training seed and over the seeds' mean paired differences."""
-    t = pd.read_csv(rep / "seed_tost.csv")
+    """TOST of ``group`` against EIG-SS per training seed and pooled: from ``seed_decisions.csv`` (the
+    crossed seed × episode model) where the folder has it, else from an older report's ``seed_tost.csv``
+    (over the seeds' mean paired differences)."""
+    if (rep / "seed_decisions.csv").is_file():
+        d = pd.read_csv(rep / "seed_decisions.csv")
+        d = d[(d.group == group) & (d.family == "equivalence")]
+        t = d.rename(columns={"ci_low": "ci90_low", "ci_high": "ci90_high", "passed": "equivalent"})
+        pooled = "pooled (seeds and episodes)"
+    else:
+        t = pd.read_csv(rep / "seed_tost.csv")
+        pooled = None
     t = t[t.group == group]
     seeds = sorted(s for s in t.train_seed.unique() if s >= 0)
-    lines = ["| Zone | Metric | " + " | ".join(f"seed {s}" for s in seeds) + " | seeds equivalent | over seeds (n = "
-             f"{len(seeds)}) |", "|---|---|" + "---|" * (len(seeds) + 2)]
+    last = pooled or f"over seeds (n = {len(seeds)})"
+    lines = ["| Zone | Metric | " + " | ".join(f"seed {s}" for s in seeds) + f" | seeds equivalent | {last} |",
+             "|---|---|" + "---|" * (len(seeds) + 2)]
     for zone in sorted(t.zone.unique()):
         for metric in METRICS:
             g = t[(t.zone == zone) & (t.metric == metric)]
@@ -140,14 +150,14 @@ def tost_table(rep: Path, group: str) -> list[str]:
             cells = []
             for s in seeds:
                 r = g[g.train_seed == s].iloc[0]
-                mark = "" if r.equivalent else " **not eq.**"
+                mark = "" if r.equivalent else " **equivalence not established**"
                 cells.append(_ci(r.mean_delta, r.ci90_low, r.ci90_high, 2, signed=True) + mark)
             per = g[g.train_seed >= 0]
             lvl = g[g.train_seed == -1].iloc[0]
             lines.append(f"| {zone} | {METRICS[metric]} | " + " | ".join(cells)
                          + f" | {int(per.equivalent.sum())} of {len(per)} | "
                          + _ci(lvl.mean_delta, lvl.ci90_low, lvl.ci90_high, 2, signed=True)
-                         + (" eq." if lvl.equivalent else " **not eq.**") + " |")
+                         + (" eq." if lvl.equivalent else " **equivalence not established**") + " |")
     return lines
 
 
