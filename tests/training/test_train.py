@@ -560,7 +560,7 @@ def test_train_several_seeds_resume_and_refusals(tiny_routes, tmp_path):
         assert r.n_seeds == 3 and r.mean == pytest.approx(np.mean(per_seed))
     dec = pd.read_csv(rep / "seed_decisions.csv")
     assert set(dec.train_seed) == {-1, 0, 1, 2} and set(dec.family) >= {"equivalence", "difference"}
-    for (_, zone, metric), g in dec.groupby(["family", "zone", "metric"]):  # one episode set per zone x metric
+    for _, g in dec.groupby(["family", "zone", "metric"]):  # one episode set per zone x metric
         assert g.n_episodes.nunique() == 1
     state = json.loads((out / "seed-2" / "state.json").read_text())
     (out / "seed-2" / "state.json").write_text(json.dumps({**state, "timesteps": 500}))
