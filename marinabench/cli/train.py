@@ -12,10 +12,12 @@ import click
 from marinabench.cli.common import (
     TRAINING_SEED,
     InputError,
+    allow_dirty_option,
     on_interrupt,
     option,
     overwrite_option,
     quiet_option,
+    refuse_dirty_results,
     translate_errors,
 )
 from marinabench.core.settings import presets_help
@@ -46,6 +48,7 @@ class TrainOptions:
     out_dir: str
     resume: bool
     overwrite: bool
+    allow_dirty: bool
     quiet: bool
 
 
@@ -91,6 +94,7 @@ class TrainOptions:
 @click.option("--out", "out_dir", type=click.Path(file_okay=False), required=True, help="Run folder.")
 @click.option("--resume", is_flag=True, help="Continue an interrupted run from its last checkpoint.")
 @overwrite_option()
+@allow_dirty_option()
 @quiet_option()
 @on_interrupt("interrupted before training started; nothing new saved in {out_dir}")
 @translate_errors
@@ -110,7 +114,9 @@ def train_cmd(**options):
           --out results/runs/paper-seeds   # two seeds at a time on a 2-core machine
       marinabench train --sites layouts/generated --config anysite --out results/runs/anysite   # many sites
     """
-    run_train(TrainOptions(**options))
+    o = TrainOptions(**options)
+    refuse_dirty_results(o.out_dir, o.allow_dirty)
+    run_train(o)
 
 
 def run_train(o: TrainOptions) -> None:
