@@ -9,6 +9,7 @@ sensitivity of every selector. Nothing is recomputed.
     .venv/bin/python scripts/readme_results.py results/paper/report [--candidate ig-rlss]
     .venv/bin/python scripts/readme_results.py --sites nominal=results/paper/report estuary=results/estuary/report
     .venv/bin/python scripts/readme_results.py results/paper/report --seed-tables [--group ig-rlss]
+    .venv/bin/python scripts/readme_results.py --headline results/paper/seeds   # the README's table
 """
 
 from __future__ import annotations
@@ -188,9 +189,39 @@ def seed_tables(report: Path, group: str, nominal: str) -> None:
         print("\n".join(lines) + "\n")
 
 
+METRICS = (("rmse_m", "non-lost RMSE (m)"), ("lost_pct", "lost track (%)"))
+
+
+def headline_table(seeds_dir: Path, group: str = "ig-rlss") -> str:
+    """The README's headline table from a ``stats seeds`` folder: per zone and metric, over one set of
+    episodes (n), the baselines' means, the policy's mean over seeds with its 95 % interval (seeds and
+    episodes), and its difference to EIG-SS with the 90 % interval, the TOST decision and how many
+    seeds pass it alone."""
+    agg = pd.read_csv(seeds_dir / "seed_aggregate.csv")
+    dec = pd.read_csv(seeds_dir / "seed_decisions.csv")
+    agg, dec = agg[agg.group == group], dec[(dec.group == group) & (dec.family == "equivalence")]
+    lines = ["| Zone | Metric | n | always-on | random | EIG-SS | myopic | IG-RLSS, 5 seeds [95 % CI] "
+             "| IG-RLSS − EIG-SS [90 % CI] | equivalent ±2 | seeds passing |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for zone in (1, 2, 3):
+        for metric, label in METRICS:
+            a = agg[(agg.zone == zone) & (agg.metric == metric)].iloc[0]
+            d = dec[(dec.zone == zone) & (dec.metric == metric)]
+            pooled, per_seed = d[d.train_seed < 0].iloc[0], d[d.train_seed >= 0]
+            cells = [f"{a[f'mean_{b}']:.1f}" for b in ORDER]
+            lines.append(
+                f"| {zone} | {label} | {int(a.n_episodes)} | " + " | ".join(cells)
+                + f" | {_ci(a['mean'], a.ci95_low, a.ci95_high)}"
+                + f" | {_ci(pooled.mean_delta, pooled.ci_low, pooled.ci_high, d=2, signed=True)}"
+                + f" | {'yes' if pooled.passed else 'not established'} | {int(per_seed.passed.sum())} of {len(per_seed)} |")
+    return "\n".join(lines)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("report", type=Path, nargs="?")
+    ap.add_argument("--headline", type=Path, metavar="SEEDS_DIR",
+                    help="Print the README's headline table from a `stats seeds` folder.")
     ap.add_argument("--sites", nargs="+", metavar="LAYOUT=REPORT_DIR",
                     help="Side-by-side baseline table of several sites' reports.")
     ap.add_argument("--candidate", default="ig-rlss")
@@ -199,7 +230,9 @@ def main() -> None:
                     help="The multi-seed tables of the training seeds of --group.")
     ap.add_argument("--group", default="ig-rlss", help="With --seed-tables: the multi-seed policy's group.")
     args = ap.parse_args()
-    if args.sites:
+    if args.headline:
+        print(headline_table(args.headline, args.group))
+    elif args.sites:
         sites_table(args.sites)
     elif args.seed_tables:
         seed_tables(args.report, args.group, args.layout)
