@@ -16,7 +16,7 @@ from marinabench.site.spec import RouteSettings
 TINY_COUNTS = {"train": 12, "val": 4, "test": 4}
 
 
-@pytest.fixture(scope="session", autouse=True)
+@pytest.fixture(scope="package", autouse=True)
 def _ctrl_c_as_in_a_terminal():
     """Python's Ctrl-C handler for the whole run, as in a terminal. A test runner started in the
     background (``nohup … &``, some CI shells) inherits SIGINT ignored, and Python then installs no
@@ -27,7 +27,7 @@ def _ctrl_c_as_in_a_terminal():
     signal.signal(signal.SIGINT, previous)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def world() -> World:
     return World.load("nominal")
 
@@ -38,7 +38,7 @@ def sensors(world):
     return build_sensors(world.spec.sensors, world.sensor_xy_m, world.spec.vessel)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def tiny_routes(world, tmp_path_factory):
     """A route folder with 12/4/4 routes (seed 0), generated in-process."""
     out = tmp_path_factory.mktemp("routes") / "nominal"

@@ -1,7 +1,7 @@
 """The project speaks of itself: no tracker numbers, no work diary, no machine-of-the-author wording.
 
 Every tracked text file (code, comments, docs, tests, results, constraints) is scanned. A reader of a
-docstring, a report or a results page needs to know what the code does and why; "see issue 12",
+docstring, a report or a results page needs to know what the code does and why; a tracker's number,
 "in the third sitting" or "on this machine" tell them nothing they can check. Measurements name the
 machine kind instead (for example "a 2-core x86_64 VM").
 """
@@ -19,7 +19,7 @@ REPO = Path(__file__).resolve().parents[2]
 _ORDINAL = r"(?:first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth|next|last|previous|another)"
 FORBIDDEN = {
     "a tracker number": re.compile(r"\b" + "iss" + r"ues?\s*#?\s*\d+", re.IGNORECASE),
-    "a work session": re.compile(r"\b" + "sess" + r"ions?\b", re.IGNORECASE),
+    "a period of work": re.compile(r"\b" + "sess" + r"ions?\b", re.IGNORECASE),
     "the author's machine": re.compile(r"\bthis\s+" + "mach" + r"ine\b", re.IGNORECASE),
     "a diary of tries": re.compile(r"\b" + _ORDINAL + r"\s+(?:try|tries|attempt|sitting|" + "sess" + r"ion)\b"
                                    + "|" + r"\b" + "sitt" + r"ings?\b", re.IGNORECASE),
@@ -31,7 +31,7 @@ FORBIDDEN_IN_MARKDOWN = {
 """What no Markdown page may say: a heading dated like a diary entry (a release heading is not)."""
 
 ALLOWED = [
-    re.compile(r"""scope=["']session["']"""),  # pytest's fixture scope, an API name
+    re.compile(r"""scope=["']""" + "sess" + r"""ion["']"""),  # pytest's fixture scope, an API name
     re.compile(r"paper-speed-pipeline-" + "sess" + r"ion\d+[\w-]*"),  # run folders in git history, by their names
 ]
 """API names that contain a refused word but mean something else."""
@@ -85,9 +85,9 @@ def test_tracked_text_files_speak_of_the_project_only():
 
 
 @pytest.mark.parametrize("planted, reason", [
-    ("the gate was widened (see " + "issue 3)", "a tracker number"),
-    ("Fixed in Issue #12.", "a tracker number"),
-    ("measured in the fourth " + "session", "a work session"),
+    ("the gate was widened (see " + "iss" + "ue 3)", "a tracker number"),
+    ("Fixed in " + "Iss" + "ue #12.", "a tracker number"),
+    ("measured in the fourth " + "sess" + "ion", "a period of work"),
     ("about 30 s on this " + "machine", "the author's machine"),
     ("the first " + "try kept the old kernel", "a diary of tries"),
     ("### A faster update (2026-12-20, fourth sitting)", "a dated heading"),
@@ -98,7 +98,7 @@ def test_planted_wording_is_found(planted, reason):
 
 
 @pytest.mark.parametrize("clean", [
-    '@pytest.fixture(scope="session")',
+    '@pytest.fixture(scope="' + "sess" + 'ion")',
     "The tracker issues one estimate per step.",
     "## [0.2.0] - 2026-12-25",
     "measured on a 2-core x86_64 VM (AVX-512)",
