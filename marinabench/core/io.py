@@ -162,17 +162,19 @@ def folder_lock(folder: str | Path, option: str = "--out"):
         os.close(fd)  # releases the flock
 
 
-def git_commit(cwd: str | Path | None = None) -> str | None:
-    """The current git commit (with '-dirty' if the tree has changes), or None outside git."""
-    cwd = Path(cwd or Path(__file__).resolve().parent)
-    try:
-        sha = subprocess.run(["git", "rev-parse", "HEAD"], cwd=cwd, capture_output=True, text=True,
-                             timeout=5, check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=cwd,
-                               capture_output=True, text=True, timeout=5).stdout.strip()
-        return sha + ("-dirty" if dirty else "")
-    except (OSError, subprocess.SubprocessError):
+def git_commit() -> str | None:
+    """The commit of the package's code, with '-dirty' when tracked files of the package
+    (``marinabench/``) have uncommitted changes; None outside git.
+
+    Only the code counts: a run's other inputs (layouts, routes, settings, policies) are recorded
+    with their checksums, and a tree whose only changes are results just written (a report, a
+    manifest) still runs the committed code.
+    """
+    out = _package_git("rev-parse", "HEAD")
+    changes = package_changes()
+    if out is None or changes is None:
         return None
+    return out.strip() + ("-dirty" if changes else "")
 
 
 def _package_git(*args: str) -> str | None:
