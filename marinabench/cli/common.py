@@ -73,19 +73,18 @@ def translate_errors(func):
 INTERRUPTED_EXIT_CODE = 130
 """Exit code after Ctrl-C (128 + SIGINT), as a shell reports it."""
 
-TERMINATED_EXIT_CODE = 143
-"""Exit code after SIGTERM (128 + SIGTERM), as a shell reports it."""
-
-STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
-"""Signals a long command stops on cleanly: Ctrl-C, and the polite kill of ``kill`` and job schedulers."""
+STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, *([signal.SIGHUP] if hasattr(signal, "SIGHUP") else []))
+"""Signals a long command stops on cleanly: Ctrl-C, the polite kill of ``kill`` and job schedulers, and the
+hangup of a closed terminal or SSH session."""
 
 
 def on_interrupt(fallback: str):
-    """Ctrl-C or SIGTERM: stop the work (worker processes included), print one line (the command's
-    own, else ``fallback``) and exit with code 130 (SIGINT) or 143 (SIGTERM).
+    """Ctrl-C, SIGTERM or SIGHUP: stop the work (worker processes included), print one line (the
+    command's own, else ``fallback``) and exit with code 128 + the signal's number, as a shell reports
+    it (130 for SIGINT, 143 for SIGTERM, 129 for SIGHUP).
 
     The first of these signals raises KeyboardInterrupt, so the cleanup that Ctrl-C runs (stopping
-    the process pool, keeping finished chunks) runs for SIGTERM too; later ones are ignored while the
+    the process pool, keeping finished chunks) runs for SIGTERM and SIGHUP too; later ones are ignored while the
     command cleans up (the cleanup is bounded) and exits, so a second signal can neither hang it nor
     cut the message.
     """
@@ -114,7 +113,7 @@ def on_interrupt(fallback: str):
                     if signal.getsignal(sig) is first_signal:
                         signal.signal(sig, handler)  # no signal came: as before
             click.echo(message, err=True)  # the stop signals stay ignored until the process exits
-            sys.exit(TERMINATED_EXIT_CODE if received == [signal.SIGTERM] else INTERRUPTED_EXIT_CODE)
+            sys.exit(128 + received[0] if received else INTERRUPTED_EXIT_CODE)
 
         return wrapper
 

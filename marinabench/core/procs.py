@@ -80,12 +80,14 @@ def die_with_parent(parent_pid: int, use_prctl: bool = True, poll_s: float = PAR
 
 
 def pool_worker_init(parent_pid: int) -> None:
-    """Pool initializer (``initargs=(os.getpid(),)``): Ctrl-C ignored (:func:`ignore_sigint`), SIGTERM back to
-    its default (a forked worker inherits the main process's handler, which would raise KeyboardInterrupt in it
+    """Pool initializer (``initargs=(os.getpid(),)``): Ctrl-C ignored (:func:`ignore_sigint`), SIGTERM and
+    SIGHUP back to their defaults (a forked worker inherits the main process's handler, which would raise KeyboardInterrupt in it
     and print a traceback when :func:`stop_pool` terminates it), and the worker ends with its parent
     (:func:`die_with_parent`)."""
     ignore_sigint()
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    if hasattr(signal, "SIGHUP"):
+        signal.signal(signal.SIGHUP, signal.SIG_DFL)
     die_with_parent(parent_pid)
 
 

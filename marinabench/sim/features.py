@@ -17,6 +17,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
+from marinabench.core.settings import check
 from marinabench.sensing.kernels import (
     KIND_CAMERA,
     ST_KIND,
@@ -105,6 +106,15 @@ class FeatureConfig:
     """Largest time since the latest detection for 'tracking lock' (s)."""
     rate_window: int = 10
     """Recent activations over which each sensor's detection rate is taken."""
+
+    def validate(self) -> None:
+        """FieldError for a scale that is not a positive, finite number (a feature divided by it would be
+        infinite or NaN) or a rate window under one activation."""
+        for name in ("episode_time_scale_s", "detection_age_scale_s", "range_scale_m", "lock_spread_m",
+                     "lock_timeout_s"):
+            value = getattr(self, name)
+            check(math.isfinite(value) and value > 0, name, f"must be > 0, got {value:g}")
+        check(self.rate_window >= 1, "rate_window", f"must be >= 1, got {self.rate_window}")
 
 
 class ObservationInputs(NamedTuple):

@@ -252,21 +252,23 @@ def test_sigint_stops_compare_quickly_and_keeps_finished_chunks(tiny_routes, tmp
     assert len(_parts(out)) == n_kept
 
 
-def test_sigterm_stops_compare_and_its_workers_like_ctrl_c(tiny_routes, tmp_path):
+@pytest.mark.parametrize("stop, code", [(signal.SIGTERM, 143), (signal.SIGHUP, 129)], ids=["SIGTERM", "SIGHUP"])
+def test_a_stop_signal_stops_compare_and_its_workers_like_ctrl_c(tiny_routes, tmp_path, stop, code):
     """SIGTERM (kill, a job scheduler) used to end compare with 143 and no word, its worker
-    processes left running and writing; now it stops as Ctrl-C does: one line, exit 143, the
-    finished chunks kept and verified, and nothing written after the exit."""
+    processes left running and writing; SIGHUP (a closed terminal) killed it without cleanup. Both
+    now stop it as Ctrl-C does: one line, exit 128 + the signal, the finished chunks kept and
+    verified, and nothing written after the exit."""
     out = tmp_path / "term"
     proc = _spawn(_args(tiny_routes, out, selectors=SLOW, workers=2))
     try:
         _wait_for_parts(proc, out, 2)
-        proc.send_signal(signal.SIGTERM)
+        proc.send_signal(stop)
         _, err = proc.communicate(timeout=15)
     finally:
         if proc.poll() is None:
             proc.kill()
             proc.communicate()
-    assert proc.returncode == 143, err
+    assert proc.returncode == code, err
     n_kept = len(_parts(out))
     assert _one_line(err) == (f"interrupted: {n_kept}/{N_CHUNKS} chunks done, kept in {out}; "
                               "rerun the same command to resume")

@@ -1,55 +1,62 @@
-"""A run's recorded commit is marked dirty by changes to the package's code only."""
+"""A run's recorded commit is marked dirty by changes to the package's code only.
+
+The package is copied into a scratch git repository beside a results file, and the commit is read
+by a fresh interpreter from that copy, as a command run from that checkout would record it.
+"""
 
 from __future__ import annotations
 
+import os
+import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 
-from marinabench.core import io
+PACKAGE = Path(__file__).resolve().parents[2] / "marinabench"
 
 
-def _repo(tmp_path: Path) -> Path:
-    """A git repository holding a copy of a one-file package ``marinabench/`` and a results file."""
-    for args in (["init", "-q"], ["config", "user.email", "t@t"], ["config", "user.name", "t"]):
-        subprocess.run(["git", *args], cwd=tmp_path, check=True)
-    (tmp_path / "marinabench").mkdir()
-    (tmp_path / "marinabench" / "code.py").write_text("x = 1\n")
-    (tmp_path / "results").mkdir()
-    (tmp_path / "results" / "report.md").write_text("old\n")
-    subprocess.run(["git", "add", "-A"], cwd=tmp_path, check=True)
-    subprocess.run(["git", "commit", "-qm", "c"], cwd=tmp_path, check=True)
-    return tmp_path
+def _git(repo: Path, *args: str) -> str:
+    return subprocess.run(["git", *args], cwd=repo, check=True, capture_output=True, text=True).stdout.strip()
 
 
-@pytest.fixture
-def package_in(monkeypatch, tmp_path):
-    """Point the package's git queries at a scratch repository's ``marinabench/``."""
-    repo = _repo(tmp_path)
-
-    def git(*args):
-        try:
-            return subprocess.run(["git", *args], cwd=repo / "marinabench", capture_output=True, text=True,
-                                  timeout=5, check=True).stdout
-        except subprocess.CalledProcessError:
-            return None
-
-    monkeypatch.setattr(io, "_package_git", git)
+@pytest.fixture(scope="module")
+def checkout(tmp_path_factory) -> Path:
+    """A committed checkout: the package and ``results/report.md``."""
+    repo = tmp_path_factory.mktemp("checkout")
+    shutil.copytree(PACKAGE, repo / "marinabench", ignore=shutil.ignore_patterns("__pycache__"))
+    (repo / "results").mkdir()
+    (repo / "results" / "report.md").write_text("old\n")
+    _git(repo, "init", "-q")
+    _git(repo, "add", "-A")
+    _git(repo, "-c", "user.email=t@t", "-c", "user.name=t", "commit", "-qm", "c")
     return repo
 
 
-def test_a_clean_package_is_its_commit(package_in):
-    sha = subprocess.run(["git", "rev-parse", "HEAD"], cwd=package_in, capture_output=True, text=True).stdout.strip()
-    assert io.git_commit() == sha
+def _recorded_commit(repo: Path) -> str:
+    env = {**os.environ, "PYTHONPATH": str(repo)}
+    code = "from marinabench.core.io import git_commit; print(git_commit())"
+    return subprocess.run([sys.executable, "-c", code], cwd=repo, env=env, check=True, capture_output=True,
+                          text=True).stdout.strip().splitlines()[-1]
 
 
-def test_results_written_into_the_tree_do_not_make_the_code_dirty(package_in):
-    (package_in / "results" / "report.md").write_text("new\n")
-    assert not io.git_commit().endswith("-dirty")
+def test_a_clean_checkout_records_its_commit(checkout):
+    assert _recorded_commit(checkout) == _git(checkout, "rev-parse", "HEAD")
 
 
-def test_a_changed_package_file_is_dirty(package_in):
-    (package_in / "marinabench" / "code.py").write_text("x = 2\n")
-    assert io.git_commit().endswith("-dirty")
-    assert io.package_changes() == ["marinabench/code.py"]
+def test_results_written_into_the_tree_do_not_make_the_code_dirty(checkout):
+    (checkout / "results" / "report.md").write_text("a report just written\n")
+    try:
+        assert _recorded_commit(checkout) == _git(checkout, "rev-parse", "HEAD")
+    finally:
+        _git(checkout, "checkout", "--", "results/report.md")
+
+
+def test_a_changed_package_file_is_dirty(checkout):
+    code = checkout / "marinabench" / "core" / "palette.py"
+    code.write_text(code.read_text() + "\n# a local change\n")
+    try:
+        assert _recorded_commit(checkout) == _git(checkout, "rev-parse", "HEAD") + "-dirty"
+    finally:
+        _git(checkout, "checkout", "--", "marinabench/core/palette.py")

@@ -15,6 +15,11 @@ from marinabench.sim.simulation import SimConfig, load_sim_config
     ("d_lost_m: 0\n", "d_lost_m"),
     ("d_lost_m: .nan\n", "d_lost_m"),
     ("bootstrap_scan_steps: 0\n", "bootstrap_scan_steps"),
+    ("features:\n  range_scale_m: 0\n", "features.range_scale_m"),
+    ("features:\n  episode_time_scale_s: -1\n", "features.episode_time_scale_s"),
+    ("features:\n  lock_timeout_s: .inf\n", "features.lock_timeout_s"),
+    ("features:\n  rate_window: 0\n", "features.rate_window"),
+    ("tracker:\n  gate_probability: 1.5\n", "tracker.gate_probability"),
 ])
 def test_bad_sim_config_values_are_refused_naming_the_field(tmp_path, text, field):
     path = tmp_path / "sim.yaml"
