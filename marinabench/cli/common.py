@@ -75,7 +75,7 @@ INTERRUPTED_EXIT_CODE = 130
 
 STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM, *([signal.SIGHUP] if hasattr(signal, "SIGHUP") else []))
 """Signals a long command stops on cleanly: Ctrl-C, the polite kill of ``kill`` and job schedulers, and the
-hangup of a closed terminal or SSH session."""
+hangup of a closed terminal or SSH connection."""
 
 
 def on_interrupt(fallback: str):
